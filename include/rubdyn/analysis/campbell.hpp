@@ -1,0 +1,47 @@
+// Campbell diagram: modes over a speed range, tracked from speed to speed by the modal assurance
+// criterion, and critical speeds where a mode's damped frequency meets an n×/rev line.
+#pragma once
+
+#include <vector>
+
+#include "rubdyn/analysis/modal_analysis.hpp"
+
+namespace rubdyn {
+
+struct CampbellOptions {
+  std::vector<double> speeds;          ///< Ω (rad/s), ascending
+  std::vector<double> harmonics{1.0};  ///< n of the n×/rev lines
+  Index modes = 8;                     ///< branches to track
+  bool refine_critical_speeds = true;  ///< solve for the crossing, not only interpolate it
+};
+
+/// One tracked mode across the speeds; points[k] belongs to speeds[k] (shapes dropped).
+struct CampbellBranch {
+  Index id = 0;
+  Whirl whirl = Whirl::None;  ///< the majority whirl over speeds where it is determined
+  ModeKind kind = ModeKind::Lateral;
+  std::vector<Mode> points;
+  std::vector<double> tracking_mac;  ///< MAC with the previous speed's shape (1 at the first)
+};
+
+struct CriticalSpeed {
+  double speed = 0;     ///< Ω (rad/s) where ωd = n Ω
+  double harmonic = 1;  ///< n
+  Index branch = 0;
+  Whirl whirl = Whirl::None;
+  ModeKind kind = ModeKind::Lateral;
+  double damping_ratio = 0;  ///< ζ of the mode at that speed
+  bool refined = false;      ///< true if solved for, false if linearly interpolated
+};
+
+struct CampbellResult {
+  std::vector<double> speeds;
+  std::vector<double> harmonics;
+  std::vector<CampbellBranch> branches;
+  std::vector<CriticalSpeed> critical_speeds;  ///< ascending speed
+  double min_tracking_mac = 1;                 ///< worst MAC met while tracking (quality)
+};
+
+CampbellResult campbell_diagram(const ModalSolver& solver, const CampbellOptions& options);
+
+}  // namespace rubdyn

@@ -1,0 +1,87 @@
+// Modes of the rotor at a given spin speed: complex eigenvalues of the state-space system, with
+// natural and damped frequency, damping ratio, log decrement, whirl direction and motion type.
+#pragma once
+
+#include <string_view>
+#include <vector>
+
+#include "rubdyn/analysis/linear_system.hpp"
+#include "rubdyn/core/types.hpp"
+
+namespace rubdyn {
+
+enum class Whirl {
+  Forward,       ///< orbit in the direction of spin
+  Backward,      ///< orbit against spin
+  Planar,        ///< straight-line orbit (|whirl ratio| < 1e-3)
+  Undetermined,  ///< repeated eigenvalue: any combination of the pair is a mode (e.g. Ω = 0)
+  None,          ///< not a whirling mode (axial, torsional, overdamped)
+};
+enum class ModeKind { Lateral, Axial, Torsional, Coupled };
+
+std::string_view to_string(Whirl whirl);
+std::string_view to_string(ModeKind kind);
+
+struct Mode {
+  Complex eigenvalue;            ///< λ (1/s); q(t) = Re(shape·e^{λt})
+  double natural_frequency = 0;  ///< ωn = |λ| (rad/s)
+  double damped_frequency = 0;   ///< ωd = Im λ (rad/s)
+  double damping_ratio = 0;      ///< ζ = −Re λ / |λ|
+  double log_decrement = 0;      ///< δ = −2π Re λ / Im λ (infinite when ωd = 0)
+  ModeKind kind = ModeKind::Lateral;
+  MotionShares shares;  ///< kinetic-energy shares by motion type
+  Whirl whirl = Whirl::None;
+  double whirl_ratio = 0;   ///< +1 circular forward … −1 circular backward
+  Index whirl_node = -1;    ///< node position where the whirl was read
+  bool rigid_body = false;  ///< frequency below the solve's resolution (see docs/theory.md)
+  bool overdamped = false;  ///< real eigenvalue
+  bool stable = true;       ///< Re λ ≤ 1e-9 |λ|
+  double residual = 0;      ///< ‖(λ²M + λD + K)q‖ relative to the matrices' norms
+  bool spurious = false;    ///< residual above 1e-6: numerically unreliable
+  ComplexVector shape;      ///< full DOF vector, largest entry scaled to 1
+};
+
+struct ModalResult {
+  double speed = 0;         ///< Ω (rad/s)
+  std::vector<Mode> modes;  ///< ascending ωn; one per complex-conjugate pair
+};
+
+struct ModalOptions {
+  enum class Method { Automatic, Dense, Sparse };
+  Index count = 12;  ///< modes to report (rigid-body modes included)
+  Method method = Method::Automatic;
+  Index dense_limit = 400;  ///< blocks up to this many DOFs are solved densely
+};
+
+/// Solves modes at any speed; blocks that do not depend on speed are solved once, here.
+class ModalSolver {
+ public:
+  ModalSolver(LinearRotorSystem system, ModalOptions options);
+
+  /// The options.count lowest modes at speed Ω (rad/s).
+  ModalResult solve(double speed) const { return solve(speed, options_.count); }
+  ModalResult solve(double speed, Index count) const;
+
+  const LinearRotorSystem& system() const { return system_; }
+  const ModalOptions& options() const { return options_; }
+
+ private:
+  struct Block {
+    std::vector<Index> dofs;
+    SparseMatrix mass, stiffness, damping, gyroscopic;
+    bool speed_dependent = false;
+    bool dense = true;
+    std::vector<Mode> cached;  // for speed-independent blocks
+  };
+  std::vector<Mode> solve_block(const Block& block, double speed, Index count) const;
+
+  LinearRotorSystem system_;
+  ModalOptions options_;
+  std::vector<Block> blocks_;
+  Index cache_count_;
+};
+
+/// Complex modal assurance criterion |aᴴb|² / (aᴴa · bᴴb) ∈ [0, 1].
+double modal_assurance(const ComplexVector& a, const ComplexVector& b);
+
+}  // namespace rubdyn

@@ -1,0 +1,47 @@
+// The element interface: every element contributes constant matrices on the 6 DOFs of each of its
+// nodes. Speed enters only through the global combination (C + Ω G) and (K + Ω̇ Kst), which the
+// linear system forms (see model/linear_system.hpp), so elements stay speed-independent.
+#pragma once
+
+#include <string_view>
+#include <vector>
+
+#include "rubdyn/core/types.hpp"
+
+namespace rubdyn {
+
+class Element {
+ public:
+  virtual ~Element() = default;
+
+  /// Short name of the element type ("shaft", "disk", ...), for messages and listings.
+  virtual std::string_view kind() const = 0;
+
+  /// Indices into the model's node list; local DOF 6·i + d belongs to nodes()[i], DOF d.
+  const std::vector<Index>& nodes() const { return nodes_; }
+  Index local_size() const { return static_cast<Index>(nodes_.size()) * kDofsPerNode; }
+
+  /// Mass matrix M (model mass unit; inertia unit on rotational DOFs).
+  virtual Matrix mass() const;
+  /// Stiffness matrix K (force/length, moment/rad on rotational DOFs).
+  virtual Matrix stiffness() const;
+  /// Viscous damping matrix C, independent of speed (force·s/length).
+  virtual Matrix damping() const;
+  /// Gyroscopic matrix G: the term Ω G q̇ of the equation of motion (skew-symmetric).
+  virtual Matrix gyroscopic() const;
+  /// Kst: the term Ω̇ Kst q. For a body of revolution H = Ip Ω n + ..., so d/dt gives the same
+  /// matrix as G (SPEC §2); elements override only if that is not so.
+  virtual Matrix spin_acceleration_stiffness() const { return gyroscopic(); }
+
+  /// True if structural damping g (SPEC §2 (a)) applies to this element's stiffness.
+  virtual bool carries_structural_damping() const { return false; }
+
+ protected:
+  explicit Element(std::vector<Index> nodes) : nodes_(std::move(nodes)) {}
+  Matrix zero() const { return Matrix::Zero(local_size(), local_size()); }
+
+ private:
+  std::vector<Index> nodes_;
+};
+
+}  // namespace rubdyn

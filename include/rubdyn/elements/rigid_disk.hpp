@@ -1,0 +1,28 @@
+// Rigid disk lumped at a node: mass m, polar inertia Ip, diametral inertia Id, and its
+// gyroscopic terms Id r̈x + Ip Ω ṙy + Ip Ω̇ ry = Mx, Id r̈y − Ip Ω ṙx − Ip Ω̇ rx = My (SPEC §2).
+#pragma once
+
+#include "rubdyn/elements/element.hpp"
+
+namespace rubdyn {
+
+struct DiskProperties {
+  double mass = 0.0;               ///< m (mass unit)
+  double polar_inertia = 0.0;      ///< Ip about z (mass·length²)
+  double diametral_inertia = 0.0;  ///< Id about a diameter (mass·length²)
+};
+
+class RigidDisk final : public Element {
+ public:
+  RigidDisk(Index node, DiskProperties properties);
+
+  std::string_view kind() const override { return "disk"; }
+  Matrix mass() const override;
+  Matrix gyroscopic() const override;
+  const DiskProperties& properties() const { return properties_; }
+
+ private:
+  DiskProperties properties_;
+};
+
+}  // namespace rubdyn

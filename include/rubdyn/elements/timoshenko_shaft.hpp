@@ -1,0 +1,51 @@
+// Timoshenko beam element for a hollow or solid circular shaft along z: bending in both lateral
+// planes with shear deformation and rotary inertia, gyroscopic terms, axial bar and torsion.
+// Matrices follow Nelson (1980) / Friswell et al. (2010) §5.4, derived in docs/theory.md.
+#pragma once
+
+#include <optional>
+
+#include "rubdyn/elements/element.hpp"
+#include "rubdyn/model/material.hpp"
+
+namespace rubdyn {
+
+struct ShaftSection {
+  double outer_diameter = 0.0;  ///< length unit
+  double inner_diameter = 0.0;  ///< length unit; 0 for a solid shaft
+
+  double area() const;                                           ///< A (length²)
+  double second_moment() const;                                  ///< I about a diameter (length⁴)
+  double polar_moment() const { return 2.0 * second_moment(); }  ///< J (length⁴)
+};
+
+/// Cowper's shear coefficient of a hollow circular section (Cowper 1966):
+/// κ = 6(1+ν)(1+r²)² / [(7+6ν)(1+r²)² + (20+12ν) r²], r = ID/OD.
+double cowper_shear_coefficient(const ShaftSection& section, double poisson_ratio);
+
+class TimoshenkoShaft final : public Element {
+ public:
+  /// `shear_coefficient` κ; std::nullopt gives the Euler–Bernoulli element (no shear).
+  TimoshenkoShaft(Index node_a, Index node_b, double length, ShaftSection section,
+                  Material material, std::optional<double> shear_coefficient);
+
+  std::string_view kind() const override { return "shaft"; }
+  Matrix mass() const override;
+  Matrix stiffness() const override;
+  Matrix gyroscopic() const override;
+  bool carries_structural_damping() const override { return true; }
+
+  double length() const { return length_; }
+  const ShaftSection& section() const { return section_; }
+  const Material& material() const { return material_; }
+  /// Shear parameter φ = 12 E I / (κ G A L²); 0 without shear.
+  double shear_parameter() const { return phi_; }
+
+ private:
+  double length_;
+  ShaftSection section_;
+  Material material_;
+  double phi_;
+};
+
+}  // namespace rubdyn

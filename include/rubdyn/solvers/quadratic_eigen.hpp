@@ -1,0 +1,41 @@
+// Eigenvalues λ and right eigenvectors q of the quadratic problem (λ² M + λ D + K) q = 0, solved
+// in first-order (state-space) form. D may be non-symmetric (it holds Ω G); M must be positive
+// definite. Dense: all 2n eigenpairs. Sparse: the `count` eigenvalues nearest a real shift, by
+// Spectra's shift-and-invert Arnoldi with one sparse LU of K + σD + σ²M.
+#pragma once
+
+#include "rubdyn/core/types.hpp"
+
+namespace rubdyn {
+
+struct QuadraticEigenResult {
+  ComplexVector values;   ///< λ (1/s)
+  ComplexMatrix vectors;  ///< columns: q part of each eigenvector (unit 2-norm)
+};
+
+QuadraticEigenResult solve_quadratic_eigen_dense(const Matrix& mass, const Matrix& damping,
+                                                 const Matrix& stiffness);
+
+struct SparseEigenOptions {
+  Index count = 20;          ///< eigenvalues wanted (conjugates count separately)
+  double shift = -1.0;       ///< σ (1/s); slightly negative so that free rotors (K singular) work
+  double tolerance = 1e-10;  ///< Spectra's relative convergence tolerance
+  Index max_iterations = 1000;
+};
+
+QuadraticEigenResult solve_quadratic_eigen_sparse(const SparseMatrix& mass,
+                                                  const SparseMatrix& damping,
+                                                  const SparseMatrix& stiffness,
+                                                  const SparseEigenOptions& options);
+
+/// Lowest undamped modes: K φ = ω² M φ with M-normalised φ, ω² ascending.
+struct UndampedModes {
+  Vector omega_squared;  ///< ω² (1/s²); tiny negative values from round-off are kept as computed
+  Matrix shapes;         ///< columns φ with φᵀ M φ = 1
+};
+
+UndampedModes solve_undamped_dense(const Matrix& mass, const Matrix& stiffness);
+UndampedModes solve_undamped_sparse(const SparseMatrix& mass, const SparseMatrix& stiffness,
+                                    Index count);
+
+}  // namespace rubdyn

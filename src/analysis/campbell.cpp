@@ -1,0 +1,172 @@
+#include "rubdyn/analysis/campbell.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+
+#include "rubdyn/core/error.hpp"
+
+namespace rubdyn {
+namespace {
+
+// Extra candidate modes solved at each speed, so that a branch that drops below a neighbour in
+// frequency order is still found.
+constexpr Index kTrackingMargin = 4;
+
+// Greedy assignment by descending MAC: each branch takes the best unclaimed candidate.
+std::vector<std::pair<Index, double>> match(const std::vector<ComplexVector>& previous,
+                                            const std::vector<Mode>& candidates) {
+  struct Pair {
+    double mac;
+    Index branch, candidate;
+  };
+  std::vector<Pair> pairs;
+  for (std::size_t b = 0; b < previous.size(); ++b)
+    for (std::size_t c = 0; c < candidates.size(); ++c)
+      pairs.push_back({modal_assurance(previous[b], candidates[c].shape), static_cast<Index>(b),
+                       static_cast<Index>(c)});
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.mac > b.mac; });
+  std::vector<std::pair<Index, double>> assigned(previous.size(), {-1, 0.0});
+  std::vector<bool> taken(candidates.size(), false);
+  for (const Pair& p : pairs) {
+    if (assigned[p.branch].first >= 0 || taken[p.candidate]) continue;
+    assigned[p.branch] = {p.candidate, p.mac};
+    taken[p.candidate] = true;
+  }
+  return assigned;
+}
+
+Mode without_shape(Mode m) {
+  m.shape.resize(0);
+  return m;
+}
+
+// The mode at speed Ω that best matches `shape` (by MAC).
+Mode follow(const ModalSolver& solver, double speed, Index count, const ComplexVector& shape) {
+  ModalResult r = solver.solve(speed, count);
+  Index best = 0;
+  double best_mac = -1;
+  for (std::size_t i = 0; i < r.modes.size(); ++i) {
+    const double mac = modal_assurance(shape, r.modes[i].shape);
+    if (mac > best_mac) {
+      best_mac = mac;
+      best = static_cast<Index>(i);
+    }
+  }
+  return std::move(r.modes[static_cast<std::size_t>(best)]);
+}
+
+// Illinois (modified regula falsi) on h(Ω) = ωd(Ω) − nΩ, bracketed by [a, b].
+CriticalSpeed refine(const ModalSolver& solver, Index count, const ComplexVector& shape,
+                     double harmonic, double a, double ha, double b, double hb) {
+  CriticalSpeed c;
+  c.harmonic = harmonic;
+  c.refined = true;
+  int side = 0;
+  double s = a;
+  Mode at;
+  for (int it = 0; it < 40; ++it) {
+    s = (a * hb - b * ha) / (hb - ha);
+    at = follow(solver, s, count, shape);
+    const double hs = at.damped_frequency - harmonic * s;
+    if (std::abs(hs) <= 1e-12 * std::max(1.0, at.damped_frequency) ||
+        std::abs(b - a) <= 1e-12 * std::max(1.0, std::abs(s)))
+      break;
+    if ((hs > 0) == (ha > 0)) {
+      a = s;
+      ha = hs;
+      if (side == -1) hb /= 2;
+      side = -1;
+    } else {
+      b = s;
+      hb = hs;
+      if (side == 1) ha /= 2;
+      side = 1;
+    }
+  }
+  c.speed = s;
+  c.damping_ratio = at.damping_ratio;
+  return c;
+}
+
+}  // namespace
+
+CampbellResult campbell_diagram(const ModalSolver& solver, const CampbellOptions& options) {
+  if (options.speeds.empty()) throw InputError({}, "speeds", "a Campbell diagram needs speeds");
+  if (!std::is_sorted(options.speeds.begin(), options.speeds.end()))
+    throw InputError({}, "speeds", "speeds must be ascending");
+  CampbellResult result;
+  result.speeds = options.speeds;
+  result.harmonics = options.harmonics;
+  const Index candidates = options.modes + kTrackingMargin;
+
+  std::vector<ComplexVector> shapes;  // each branch's shape at the previous speed
+  for (std::size_t k = 0; k < options.speeds.size(); ++k) {
+    const double speed = options.speeds[k];
+    ModalResult r = solver.solve(speed, k == 0 ? options.modes : candidates);
+    if (k == 0) {
+      for (std::size_t i = 0; i < r.modes.size(); ++i) {
+        CampbellBranch b;
+        b.id = static_cast<Index>(i);
+        b.points.push_back(without_shape(r.modes[i]));
+        b.tracking_mac.push_back(1.0);
+        shapes.push_back(r.modes[i].shape);
+        result.branches.push_back(std::move(b));
+      }
+      continue;
+    }
+    const auto assigned = match(shapes, r.modes);
+    for (std::size_t b = 0; b < assigned.size(); ++b) {
+      CampbellBranch& branch = result.branches[b];
+      const Mode& now = r.modes[static_cast<std::size_t>(assigned[b].first)];
+      const Mode& before = branch.points.back();
+      result.min_tracking_mac = std::min(result.min_tracking_mac, assigned[b].second);
+      for (double n : options.harmonics) {
+        if (before.damped_frequency <= 0 || now.damped_frequency <= 0) continue;
+        const double s0 = options.speeds[k - 1];
+        const double h0 = before.damped_frequency - n * s0;
+        const double h1 = now.damped_frequency - n * speed;
+        // Half-open intervals (h0 ≠ 0, h1 may be 0) count each crossing once.
+        const bool crossed = h0 != 0 && (h1 == 0 || (h0 > 0) != (h1 > 0));
+        if (!crossed) continue;
+        CriticalSpeed c;
+        if (options.refine_critical_speeds && h1 != 0) {
+          c = refine(solver, candidates, shapes[b], n, s0, h0, speed, h1);
+        } else {
+          c.harmonic = n;
+          c.speed = s0 + (speed - s0) * h0 / (h0 - h1);
+          c.damping_ratio = now.damping_ratio;
+        }
+        c.branch = branch.id;
+        result.critical_speeds.push_back(c);
+      }
+      shapes[b] = now.shape;
+      branch.points.push_back(without_shape(now));
+      branch.tracking_mac.push_back(assigned[b].second);
+    }
+  }
+  for (CampbellBranch& b : result.branches) {
+    std::map<Whirl, int> votes;
+    for (const Mode& m : b.points)
+      if (m.whirl == Whirl::Forward || m.whirl == Whirl::Backward || m.whirl == Whirl::Planar)
+        ++votes[m.whirl];
+    b.whirl = b.points.front().whirl == Whirl::None ? Whirl::None : Whirl::Undetermined;
+    int most = 0;
+    for (const auto& [w, n] : votes)
+      if (n > most) {
+        most = n;
+        b.whirl = w;
+      }
+    b.kind = b.points.back().kind;
+  }
+  for (CriticalSpeed& c : result.critical_speeds) {
+    c.whirl = result.branches[static_cast<std::size_t>(c.branch)].whirl;
+    c.kind = result.branches[static_cast<std::size_t>(c.branch)].kind;
+  }
+  std::sort(result.critical_speeds.begin(), result.critical_speeds.end(),
+            [](const CriticalSpeed& a, const CriticalSpeed& b) { return a.speed < b.speed; });
+  return result;
+}
+
+}  // namespace rubdyn

@@ -1,0 +1,155 @@
+#include "rubdyn/analysis/linear_system.hpp"
+
+#include <fmt/format.h>
+#include <cmath>
+
+#include "rubdyn/core/error.hpp"
+#include "rubdyn/model/assembly.hpp"
+#include "rubdyn/solvers/dof_partition.hpp"
+#include "rubdyn/solvers/quadratic_eigen.hpp"
+
+namespace rubdyn {
+namespace {
+
+// Above this many DOFs in a block, undamped modes come from Spectra instead of a dense solve.
+constexpr Index kDenseUndampedLimit = 600;
+// Modal damping forms a dense block C; beyond this it would not fit a sparse workflow.
+constexpr Index kModalDampingLimit = 3000;
+
+UndampedModes undamped_block(const SparseMatrix& m, const SparseMatrix& k, Index count) {
+  if (m.rows() <= kDenseUndampedLimit) return solve_undamped_dense(Matrix(m), Matrix(k));
+  return solve_undamped_sparse(m, k, std::min(count, m.rows() - 1));
+}
+
+double first_bending_frequency(const SparseMatrix& mass, const SparseMatrix& stiffness,
+                               const std::vector<std::vector<Index>>& blocks) {
+  const double rigid = rigid_body_threshold(mass, stiffness);
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& dofs : blocks) {
+    const SparseMatrix m = extract_block(mass, dofs);
+    const SparseMatrix k = extract_block(stiffness, dofs);
+    const UndampedModes modes = undamped_block(m, k, 12);
+    for (Index j = 0; j < modes.omega_squared.size(); ++j) {
+      const double w = std::sqrt(std::max(0.0, modes.omega_squared[j]));
+      if (w <= rigid) continue;
+      ComplexVector full = ComplexVector::Zero(mass.rows());
+      for (std::size_t i = 0; i < dofs.size(); ++i) full[dofs[i]] = modes.shapes(i, j);
+      if (motion_shares(mass, full).lateral > 0.5) {
+        best = std::min(best, w);
+        break;
+      }
+    }
+  }
+  if (!std::isfinite(best))
+    throw ModelError(
+        "structural damping needs a reference frequency: the model has no elastic bending mode; "
+        "give damping.reference_frequency_hz");
+  return best;
+}
+
+SparseMatrix modal_damping(const SparseMatrix& mass, const SparseMatrix& stiffness,
+                           const std::vector<std::vector<Index>>& blocks, double zeta) {
+  const double rigid = rigid_body_threshold(mass, stiffness);
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (const auto& dofs : blocks) {
+    const auto n = static_cast<Index>(dofs.size());
+    if (n > kModalDampingLimit)
+      throw ModelError(fmt::format(
+          "modal damping needs all modes of a {}-DOF block (limit {}); use structural or Rayleigh "
+          "damping for a model this size",
+          n, kModalDampingLimit));
+    const Matrix m(extract_block(mass, dofs));
+    const UndampedModes modes = solve_undamped_dense(m, Matrix(extract_block(stiffness, dofs)));
+    Vector weights(n);
+    for (Index j = 0; j < n; ++j) {
+      const double w = std::sqrt(std::max(0.0, modes.omega_squared[j]));
+      weights[j] = w > rigid ? 2.0 * zeta * w : 0.0;  // rigid-body modes stay undamped
+    }
+    const Matrix mphi = m * modes.shapes;
+    const Matrix c = mphi * weights.asDiagonal() * mphi.transpose();
+    const double drop = 1e-14 * c.cwiseAbs().maxCoeff();
+    for (Index i = 0; i < n; ++i)
+      for (Index j = 0; j < n; ++j)
+        if (std::abs(c(i, j)) > drop) triplets.emplace_back(dofs[i], dofs[j], c(i, j));
+  }
+  SparseMatrix out(mass.rows(), mass.rows());
+  out.setFromTriplets(triplets.begin(), triplets.end());
+  return out;
+}
+
+}  // namespace
+
+MotionShares motion_shares(const SparseMatrix& mass, const ComplexVector& shape) {
+  const Vector md = mass.diagonal();
+  MotionShares s;
+  for (Index i = 0; i < shape.size(); ++i) {
+    const double e = std::norm(shape[i]) * std::abs(md[i]);
+    const auto dof = static_cast<Dof>(i % kDofsPerNode);
+    if (dof == Dof::Uz)
+      s.axial += e;
+    else if (dof == Dof::Rz)
+      s.torsional += e;
+    else
+      s.lateral += e;
+  }
+  const double total = s.lateral + s.axial + s.torsional;
+  if (total > 0) {
+    s.lateral /= total;
+    s.axial /= total;
+    s.torsional /= total;
+  }
+  return s;
+}
+
+double rigid_body_threshold(const SparseMatrix& mass, const SparseMatrix& stiffness) {
+  const Vector md = mass.diagonal();
+  const Vector kd = stiffness.diagonal();
+  double wmax2 = 0.0;
+  for (Index i = 0; i < md.size(); ++i)
+    if (md[i] > 0) wmax2 = std::max(wmax2, kd[i] / md[i]);
+  return 1e-6 * std::sqrt(wmax2);
+}
+
+SparseMatrix LinearRotorSystem::effective_matrix(double a, double b, double c, double speed,
+                                                 double spin_acceleration_rate) const {
+  SparseMatrix h = a * stiffness + (a * spin_acceleration_rate) * spin_acceleration + b * damping +
+                   (b * speed) * gyroscopic + c * mass;
+  h.makeCompressed();
+  return h;
+}
+
+LinearRotorSystem build_linear_system(const RotorModel& model) {
+  AssembledMatrices a = assemble(model);
+  LinearRotorSystem sys;
+  sys.mass = std::move(a.mass);
+  sys.stiffness = std::move(a.stiffness);
+  sys.gyroscopic = std::move(a.gyroscopic);
+  sys.spin_acceleration = std::move(a.spin_acceleration);
+  const std::vector<std::vector<Index>> blocks =
+      coupled_blocks(sys.size(), {&sys.mass, &sys.stiffness, &a.damping, &sys.gyroscopic});
+
+  SparseMatrix model_damping(sys.size(), sys.size());
+  std::visit(
+      [&](const auto& d) {
+        using T = std::decay_t<decltype(d)>;
+        if constexpr (std::is_same_v<T, StructuralDamping>) {
+          const double w = d.reference_frequency
+                               ? *d.reference_frequency
+                               : first_bending_frequency(sys.mass, sys.stiffness, blocks);
+          sys.damping_reference_frequency = w;
+          model_damping = (d.g / w) * a.structural_stiffness;
+        } else if constexpr (std::is_same_v<T, ModalDamping>) {
+          model_damping = modal_damping(sys.mass, sys.stiffness, blocks, d.zeta);
+        } else if constexpr (std::is_same_v<T, RayleighDamping>) {
+          model_damping = d.alpha * sys.mass + d.beta * sys.stiffness;
+        }
+      },
+      model.damping());
+  sys.damping = a.damping + model_damping;
+  sys.damping.makeCompressed();
+  sys.blocks =
+      coupled_blocks(sys.size(), {&sys.mass, &sys.stiffness, &sys.damping, &sys.gyroscopic});
+  return sys;
+}
+
+}  // namespace rubdyn

@@ -1,0 +1,213 @@
+#include "rubdyn/analysis/modal_analysis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "rubdyn/solvers/dof_partition.hpp"
+#include "rubdyn/solvers/quadratic_eigen.hpp"
+
+namespace rubdyn {
+namespace {
+
+// Eigenvalues with |Im λ| below this share of |λ| are real (overdamped or rigid-body).
+constexpr double kRealTolerance = 1e-12;
+// Two eigenvalues this close (relative) form a repeated pair whose whirl is undetermined.
+constexpr double kRepeatedTolerance = 1e-7;
+// Residuals above this mark a mode as numerically unreliable.
+constexpr double kSpuriousResidual = 1e-6;
+
+struct WhirlReading {
+  Whirl whirl = Whirl::None;
+  double ratio = 0;
+  Index node = -1;
+};
+
+// Orbit direction at the node of largest lateral translation: for x = Re(X e^{iωt}),
+// y = Re(Y e^{iωt}), the mean of x ẏ − y ẋ is ω Im(X Ȳ), so the sign of Im(X Ȳ) tells forward
+// (counter-clockwise, +z spin) from backward.
+WhirlReading read_whirl(const ComplexVector& shape) {
+  const Index nodes = shape.size() / kDofsPerNode;
+  WhirlReading best;
+  double best_amplitude = 0;
+  for (Index n = 0; n < nodes; ++n) {
+    Complex x = shape[global_dof(n, Dof::Ux)];
+    Complex y = shape[global_dof(n, Dof::Uy)];
+    double amplitude = std::norm(x) + std::norm(y);
+    if (amplitude <= best_amplitude) continue;
+    best_amplitude = amplitude;
+    best.node = n;
+    best.ratio = 2.0 * std::imag(x * std::conj(y)) / amplitude;
+  }
+  if (best.node < 0) return best;
+  if (best.ratio > 1e-3)
+    best.whirl = Whirl::Forward;
+  else if (best.ratio < -1e-3)
+    best.whirl = Whirl::Backward;
+  else
+    best.whirl = Whirl::Planar;
+  return best;
+}
+
+ModeKind classify_kind(const MotionShares& s) {
+  if (s.lateral >= 0.9) return ModeKind::Lateral;
+  if (s.axial >= 0.9) return ModeKind::Axial;
+  if (s.torsional >= 0.9) return ModeKind::Torsional;
+  return ModeKind::Coupled;
+}
+
+double relative_residual(const SparseMatrix& m, const SparseMatrix& d, const SparseMatrix& k,
+                         Complex lambda, const ComplexVector& q) {
+  const ComplexVector r = (lambda * lambda) * (m.cast<Complex>() * q) +
+                          lambda * (d.cast<Complex>() * q) + k.cast<Complex>() * q;
+  const double scale =
+      (std::norm(lambda) * m.norm() + std::abs(lambda) * d.norm() + k.norm()) * q.norm();
+  return scale > 0 ? r.norm() / scale : 0.0;
+}
+
+void scale_largest_to_one(ComplexVector& v) {
+  Index imax = 0;
+  v.cwiseAbs().maxCoeff(&imax);
+  if (std::abs(v[imax]) > 0) v /= v[imax];
+}
+
+}  // namespace
+
+std::string_view to_string(Whirl whirl) {
+  switch (whirl) {
+    case Whirl::Forward:
+      return "forward";
+    case Whirl::Backward:
+      return "backward";
+    case Whirl::Planar:
+      return "planar";
+    case Whirl::Undetermined:
+      return "undetermined";
+    case Whirl::None:
+      return "none";
+  }
+  return "?";
+}
+
+std::string_view to_string(ModeKind kind) {
+  switch (kind) {
+    case ModeKind::Lateral:
+      return "lateral";
+    case ModeKind::Axial:
+      return "axial";
+    case ModeKind::Torsional:
+      return "torsional";
+    case ModeKind::Coupled:
+      return "coupled";
+  }
+  return "?";
+}
+
+double modal_assurance(const ComplexVector& a, const ComplexVector& b) {
+  const double den = a.squaredNorm() * b.squaredNorm();
+  return den > 0 ? std::norm(a.dot(b)) / den : 0.0;
+}
+
+ModalSolver::ModalSolver(LinearRotorSystem system, ModalOptions options)
+    : system_(std::move(system)), options_(options), cache_count_(options.count + 8) {
+  for (const auto& dofs : system_.blocks) {
+    Block b;
+    b.dofs = dofs;
+    b.mass = extract_block(system_.mass, dofs);
+    b.stiffness = extract_block(system_.stiffness, dofs);
+    b.damping = extract_block(system_.damping, dofs);
+    b.gyroscopic = extract_block(system_.gyroscopic, dofs);
+    b.speed_dependent = b.gyroscopic.nonZeros() > 0;
+    const auto n = static_cast<Index>(dofs.size());
+    b.dense = options_.method == ModalOptions::Method::Dense ||
+              (options_.method == ModalOptions::Method::Automatic && n <= options_.dense_limit);
+    if (!b.dense && 2 * n < 4) b.dense = true;  // Arnoldi needs room for the Krylov space
+    if (!b.speed_dependent) b.cached = solve_block(b, 0.0, cache_count_);
+    blocks_.push_back(std::move(b));
+  }
+}
+
+std::vector<Mode> ModalSolver::solve_block(const Block& block, double speed, Index count) const {
+  const SparseMatrix d = block.speed_dependent
+                             ? SparseMatrix(block.damping + speed * block.gyroscopic)
+                             : block.damping;
+  QuadraticEigenResult eig;
+  if (block.dense) {
+    eig = solve_quadratic_eigen_dense(Matrix(block.mass), Matrix(d), Matrix(block.stiffness));
+  } else {
+    SparseEigenOptions so;
+    so.count = 2 * count + 6;
+    eig = solve_quadratic_eigen_sparse(block.mass, d, block.stiffness, so);
+  }
+  const double rigid = rigid_body_threshold(block.mass, block.stiffness);
+  const Index full = system_.size();
+  std::vector<Mode> modes;
+  for (Index j = 0; j < eig.values.size(); ++j) {
+    const Complex lambda = eig.values[j];
+    const double mag = std::abs(lambda);
+    const bool real = std::abs(lambda.imag()) <= kRealTolerance * std::max(mag, 1e-300);
+    if (!real && lambda.imag() < 0) continue;  // the conjugate of a pair already kept
+    Mode m;
+    m.eigenvalue = real ? Complex(lambda.real(), 0.0) : lambda;
+    m.natural_frequency = mag;
+    m.damped_frequency = real ? 0.0 : lambda.imag();
+    m.damping_ratio = mag > 0 ? -lambda.real() / mag : 0.0;
+    m.log_decrement = real ? std::numeric_limits<double>::infinity()
+                           : -2.0 * std::numbers::pi * lambda.real() / lambda.imag();
+    m.rigid_body = mag <= rigid;
+    m.overdamped = real && !m.rigid_body;
+    m.stable = lambda.real() <= 1e-9 * mag;
+    m.residual = relative_residual(block.mass, d, block.stiffness, lambda, eig.vectors.col(j));
+    m.spurious = m.residual > kSpuriousResidual;
+    m.shape = ComplexVector::Zero(full);
+    for (std::size_t i = 0; i < block.dofs.size(); ++i)
+      m.shape[block.dofs[i]] = eig.vectors(static_cast<Index>(i), j);
+    if (real) m.shape = m.shape.real().cast<Complex>().eval();
+    scale_largest_to_one(m.shape);
+    m.shares = motion_shares(system_.mass, m.shape);
+    m.kind = classify_kind(m.shares);
+    if (!real && m.shares.lateral > 0.5) {
+      const WhirlReading w = read_whirl(m.shape);
+      m.whirl = w.whirl;
+      m.whirl_ratio = w.ratio;
+      m.whirl_node = w.node;
+    }
+    modes.push_back(std::move(m));
+  }
+  std::sort(modes.begin(), modes.end(),
+            [](const Mode& a, const Mode& b) { return a.natural_frequency < b.natural_frequency; });
+  if (static_cast<Index>(modes.size()) > count) modes.resize(static_cast<std::size_t>(count));
+  return modes;
+}
+
+ModalResult ModalSolver::solve(double speed, Index count) const {
+  ModalResult result;
+  result.speed = speed;
+  for (const Block& b : blocks_) {
+    if (!b.speed_dependent && count <= cache_count_) {
+      result.modes.insert(result.modes.end(), b.cached.begin(), b.cached.end());
+    } else {
+      std::vector<Mode> modes = solve_block(b, speed, count);
+      std::move(modes.begin(), modes.end(), std::back_inserter(result.modes));
+    }
+  }
+  std::sort(result.modes.begin(), result.modes.end(),
+            [](const Mode& a, const Mode& b) { return a.natural_frequency < b.natural_frequency; });
+  if (static_cast<Index>(result.modes.size()) > count)
+    result.modes.resize(static_cast<std::size_t>(count));
+  // A repeated eigenvalue (an isotropic rotor at rest) has no definite whirl.
+  for (std::size_t i = 0; i < result.modes.size(); ++i) {
+    Mode& m = result.modes[i];
+    if (m.whirl == Whirl::None) continue;
+    for (std::size_t j = 0; j < result.modes.size(); ++j) {
+      if (i != j && std::abs(result.modes[j].eigenvalue - m.eigenvalue) <=
+                        kRepeatedTolerance * m.natural_frequency) {
+        m.whirl = Whirl::Undetermined;
+        break;
+      }
+    }
+  }
+  return result;
+}
+
+}  // namespace rubdyn

@@ -1,0 +1,21 @@
+#include "rubdyn/elements/spring_damper.hpp"
+
+namespace rubdyn {
+
+SpringDamper::SpringDamper(Index node, SupportCoefficients coefficients)
+    : Element({node}), coefficients_(coefficients) {}
+
+SpringDamper::SpringDamper(Index node_a, Index node_b, SupportCoefficients coefficients)
+    : Element({node_a, node_b}), coefficients_(coefficients) {}
+
+Matrix SpringDamper::expand(const Eigen::Matrix<double, 6, 6>& k) const {
+  if (grounded()) return k;
+  Matrix out(12, 12);
+  out << k, -k, -k, k;
+  return out;
+}
+
+Matrix SpringDamper::stiffness() const { return expand(coefficients_.stiffness); }
+Matrix SpringDamper::damping() const { return expand(coefficients_.damping); }
+
+}  // namespace rubdyn

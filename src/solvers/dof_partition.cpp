@@ -1,0 +1,57 @@
+#include "rubdyn/solvers/dof_partition.hpp"
+
+#include <map>
+#include <numeric>
+
+namespace rubdyn {
+namespace {
+
+Index find_root(std::vector<Index>& parent, Index i) {
+  while (parent[i] != i) {
+    parent[i] = parent[parent[i]];
+    i = parent[i];
+  }
+  return i;
+}
+
+}  // namespace
+
+std::vector<std::vector<Index>> coupled_blocks(Index size,
+                                               const std::vector<const SparseMatrix*>& matrices) {
+  std::vector<Index> parent(static_cast<std::size_t>(size));
+  std::iota(parent.begin(), parent.end(), Index{0});
+  for (const SparseMatrix* m : matrices) {
+    for (Index col = 0; col < m->outerSize(); ++col) {
+      for (SparseMatrix::InnerIterator it(*m, col); it; ++it) {
+        if (it.value() == 0.0) continue;
+        const Index a = find_root(parent, it.row());
+        const Index b = find_root(parent, it.col());
+        if (a != b) parent[std::max(a, b)] = std::min(a, b);
+      }
+    }
+  }
+  std::map<Index, std::vector<Index>> groups;
+  for (Index i = 0; i < size; ++i) groups[find_root(parent, i)].push_back(i);
+  std::vector<std::vector<Index>> blocks;
+  blocks.reserve(groups.size());
+  for (auto& [root, dofs] : groups) blocks.push_back(std::move(dofs));
+  return blocks;
+}
+
+SparseMatrix extract_block(const SparseMatrix& m, const std::vector<Index>& dofs) {
+  std::vector<Index> local(static_cast<std::size_t>(m.rows()), -1);
+  for (std::size_t i = 0; i < dofs.size(); ++i) local[dofs[i]] = static_cast<Index>(i);
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (Index col : dofs) {
+    for (SparseMatrix::InnerIterator it(m, col); it; ++it) {
+      if (local[it.row()] >= 0) triplets.emplace_back(local[it.row()], local[col], it.value());
+    }
+  }
+  const auto n = static_cast<Index>(dofs.size());
+  SparseMatrix out(n, n);
+  out.setFromTriplets(triplets.begin(), triplets.end());
+  out.makeCompressed();
+  return out;
+}
+
+}  // namespace rubdyn

@@ -1,0 +1,26 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(RUBDYN_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(RUBDYN_EXAMPLES_DIR ${PROJECT_SOURCE_DIR}/examples)
+
+add_library(rubdyn_test_support STATIC support/reference_case.cpp support/test_models.cpp)
+target_include_directories(rubdyn_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rubdyn_test_support PUBLIC rubdyn::rubdyn nlohmann_json::nlohmann_json
+  GTest::gtest PRIVATE rubdyn_warnings)
+target_compile_definitions(rubdyn_test_support PUBLIC
+  RUBDYN_TEST_DATA_DIR="${RUBDYN_TEST_DATA_DIR}"
+  RUBDYN_EXAMPLES_DIR="${RUBDYN_EXAMPLES_DIR}")
+
+# One executable per folder keeps link times short; each test is registered with CTest.
+function(rubdyn_test_suite name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE rubdyn_test_support rubdyn::rubdyn GTest::gtest_main
+    rubdyn_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+file(GLOB UNIT_TESTS CONFIGURE_DEPENDS unit/*.cpp)
+file(GLOB VERIFICATION_TESTS CONFIGURE_DEPENDS verification/*.cpp)
+rubdyn_test_suite(rubdyn_unit_tests ${UNIT_TESTS})
+rubdyn_test_suite(rubdyn_verification_tests ${VERIFICATION_TESTS})

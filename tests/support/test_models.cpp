@@ -1,0 +1,43 @@
+#include "support/test_models.hpp"
+
+#include "rubdyn/elements/spring_damper.hpp"
+#include "rubdyn/elements/timoshenko_shaft.hpp"
+
+namespace rubdyn::test {
+
+RotorModel uniform_beam(const UniformBeam& beam) {
+  const ShaftSection section{beam.outer_diameter, beam.inner_diameter};
+  const double l = beam.length / beam.elements;
+  std::vector<Node> nodes;
+  std::vector<std::shared_ptr<const Element>> elements;
+  for (int i = 0; i <= beam.elements; ++i) nodes.push_back({i, i * l});
+  for (int i = 0; i < beam.elements; ++i)
+    elements.push_back(std::make_shared<TimoshenkoShaft>(i, i + 1, l, section, beam.material,
+                                                         beam.shear_coefficient));
+  const double L = beam.length;
+  const double E = beam.material.youngs_modulus;
+  const double kb = 1e6 * E * section.second_moment() / (L * L * L);
+  const double kr = 1e6 * E * section.second_moment() / L;
+  const double ka = 1e6 * E * section.area() / L;
+  const double kt = 1e6 * beam.material.shear_modulus * section.polar_moment() / L;
+  auto support = [&](bool rotations) {
+    SupportCoefficients c;
+    c.stiffness(0, 0) = c.stiffness(1, 1) = kb;
+    c.stiffness(2, 2) = ka;
+    c.stiffness(5, 5) = kt;
+    if (rotations) c.stiffness(3, 3) = c.stiffness(4, 4) = kr;
+    return c;
+  };
+  if (beam.ends == BeamEnds::Cantilever) {
+    elements.push_back(std::make_shared<SpringDamper>(0, support(true)));
+  } else if (beam.ends == BeamEnds::Pinned) {
+    elements.push_back(std::make_shared<SpringDamper>(0, support(false)));
+    SupportCoefficients far;
+    far.stiffness(0, 0) = far.stiffness(1, 1) = kb;
+    elements.push_back(std::make_shared<SpringDamper>(beam.elements, far));
+  }
+  return RotorModel("uniform beam", UnitSystem::SI, std::move(nodes), std::move(elements),
+                    NoDamping{});
+}
+
+}  // namespace rubdyn::test

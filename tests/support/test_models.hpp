@@ -1,0 +1,28 @@
+// Small models built in code for closed-form checks.
+#pragma once
+
+#include <optional>
+
+#include "rubdyn/model/material.hpp"
+#include "rubdyn/model/rotor_model.hpp"
+
+namespace rubdyn::test {
+
+enum class BeamEnds { Cantilever, FreeFree, Pinned };
+
+struct UniformBeam {
+  double length = 1.0;
+  double outer_diameter = 0.05;
+  double inner_diameter = 0.0;
+  Material material{"steel", 211e9, 81.2e9, 7810.0};
+  int elements = 40;
+  std::optional<double> shear_coefficient;  ///< nullopt = Euler–Bernoulli
+  BeamEnds ends = BeamEnds::Cantilever;
+};
+
+/// A uniform shaft with node 0 at z = 0. Cantilever: node 0 clamped (all 6 DOF); pinned: lateral
+/// translations (and axial/torsion at node 0) held at both ends; free-free: no supports. Ends are
+/// held by springs 1e6 times stiffer than the beam's EI/L³, EA/L and GJ/L.
+RotorModel uniform_beam(const UniformBeam& beam);
+
+}  // namespace rubdyn::test
