@@ -17,6 +17,21 @@ add_library(rubdyn
   analysis/static_analysis.cpp
 )
 add_library(rubdyn::rubdyn ALIAS rubdyn)
+
+# Input and output (TOML, CSV/JSON, pictures) are a separate library so that the numerical core
+# does not depend on them.
+add_library(rubdyn_io
+  io/toml_reader.cpp
+  io/model_reader.cpp
+  io/atomic_file.cpp
+  io/modal_output.cpp
+  io/gnuplot.cpp
+  io/campbell_plot.cpp
+)
+add_library(rubdyn::io ALIAS rubdyn_io)
+target_link_libraries(rubdyn_io
+  PUBLIC rubdyn nlohmann_json::nlohmann_json
+  PRIVATE tomlplusplus::tomlplusplus rubdyn_warnings)
 target_include_directories(rubdyn PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(rubdyn
   PUBLIC Eigen3::Eigen fmt::fmt

@@ -121,7 +121,10 @@ CampbellResult campbell_diagram(const ModalSolver& solver, const CampbellOptions
       CampbellBranch& branch = result.branches[b];
       const Mode& now = r.modes[static_cast<std::size_t>(assigned[b].first)];
       const Mode& before = branch.points.back();
-      result.min_tracking_mac = std::min(result.min_tracking_mac, assigned[b].second);
+      // From a repeated pair (an isotropic rotor at rest) any combination is a valid shape, so a
+      // low MAC there says nothing about the tracking; it is not counted.
+      if (before.whirl != Whirl::Undetermined)
+        result.min_tracking_mac = std::min(result.min_tracking_mac, assigned[b].second);
       for (double n : options.harmonics) {
         if (before.damped_frequency <= 0 || now.damped_frequency <= 0) continue;
         const double s0 = options.speeds[k - 1];

@@ -14,6 +14,9 @@ namespace {
 constexpr double kRealTolerance = 1e-12;
 // Two eigenvalues this close (relative) form a repeated pair whose whirl is undetermined.
 constexpr double kRepeatedTolerance = 1e-7;
+// |ζ| below this is numerical zero: undamped models show |Re λ| ≈ 1e-10…1e-8 |λ| from round-off
+// when stiff clamps put ω_max² near 1e13, so a mode counts as unstable only above it.
+constexpr double kNeutralDamping = 1e-7;
 // Residuals above this mark a mode as numerically unreliable.
 constexpr double kSpuriousResidual = 1e-6;
 
@@ -156,7 +159,7 @@ std::vector<Mode> ModalSolver::solve_block(const Block& block, double speed, Ind
                            : -2.0 * std::numbers::pi * lambda.real() / lambda.imag();
     m.rigid_body = mag <= rigid;
     m.overdamped = real && !m.rigid_body;
-    m.stable = lambda.real() <= 1e-9 * mag;
+    m.stable = lambda.real() <= kNeutralDamping * mag;
     m.residual = relative_residual(block.mass, d, block.stiffness, lambda, eig.vectors.col(j));
     m.spurious = m.residual > kSpuriousResidual;
     m.shape = ComplexVector::Zero(full);

@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <cmath>
 
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/solvers/quadratic_eigen.hpp"
@@ -21,9 +22,14 @@ QuadraticEigenResult solve_quadratic_eigen_dense(const Matrix& mass, const Matri
     Matrix t = L.solve(a);                              // L⁻¹ A
     return Matrix(L.solve(t.transpose()).transpose());  // L⁻¹ A L⁻ᵀ
   };
+  // State (x, ẋ/s) with s = ω_max ≈ √max K̃_ii: both off-diagonal blocks then have norm ≈ ω_max
+  // instead of 1 and ω_max². QR's absolute eigenvalue error is ε‖A‖, so with stiff clamps
+  // (ω_max² ≈ 1e13) this gains about six digits on the low modes.
+  const Matrix k_scaled = scale(stiffness);
+  const double s = std::sqrt(std::max(k_scaled.diagonal().cwiseAbs().maxCoeff(), 1e-300));
   Matrix a = Matrix::Zero(2 * n, 2 * n);
-  a.topRightCorner(n, n).setIdentity();
-  a.bottomLeftCorner(n, n) = -scale(stiffness);
+  a.topRightCorner(n, n).diagonal().setConstant(s);
+  a.bottomLeftCorner(n, n) = -k_scaled / s;
   a.bottomRightCorner(n, n) = -scale(damping);
 
   Eigen::EigenSolver<Matrix> solver(a, true);

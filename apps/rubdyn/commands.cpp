@@ -1,0 +1,202 @@
+#include "commands.hpp"
+
+#include <fmt/format.h>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+#include "rubdyn/analysis/campbell.hpp"
+#include "rubdyn/analysis/static_analysis.hpp"
+#include "rubdyn/core/error.hpp"
+#include "rubdyn/core/units.hpp"
+#include "rubdyn/io/atomic_file.hpp"
+#include "rubdyn/io/campbell_plot.hpp"
+#include "rubdyn/io/modal_output.hpp"
+#include "rubdyn/io/model_reader.hpp"
+#include "speed_list.hpp"
+
+namespace rubdyn::cli {
+namespace fs = std::filesystem;
+namespace {
+
+fs::path output_dir(const std::string& given, const std::string& model, const char* what) {
+  fs::path dir = given.empty()
+                     ? fs::path(fmt::format("{}-{}", fs::path(model).stem().string(), what))
+                     : fs::path(given);
+  fs::create_directories(dir);
+  return dir;
+}
+
+ModalOptions::Method parse_method(const std::string& m) {
+  if (m == "dense") return ModalOptions::Method::Dense;
+  if (m == "sparse") return ModalOptions::Method::Sparse;
+  return ModalOptions::Method::Automatic;
+}
+
+std::string note(const Mode& m) {
+  std::string n;
+  auto add = [&](const char* s) { n += n.empty() ? s : std::string(", ") + s; };
+  if (m.rigid_body) add("rigid-body");
+  if (m.overdamped) add("overdamped");
+  if (!m.stable) add("UNSTABLE");
+  if (m.spurious) add("spurious (large residual)");
+  return n;
+}
+
+void print_modes(const RotorModel& model, const ModalResult& r) {
+  fmt::print("Modes of \"{}\" at {:.6g} rpm ({:.6g} rad/s)\n", model.name(), rad_s_to_rpm(r.speed),
+             r.speed);
+  fmt::print("{:>4} {:>12} {:>12} {:>9} {:>9} {:<10} {:<12} {}\n", "#", "f_n (Hz)", "f_d (Hz)",
+             "zeta", "log dec", "kind", "whirl", "note");
+  for (std::size_t i = 0; i < r.modes.size(); ++i) {
+    const Mode& m = r.modes[i];
+    // Shown to 5 decimals; round-off of order 1e-10 would otherwise print as "-0.00000".
+    const double zeta = std::abs(m.damping_ratio) < 5e-6 ? 0.0 : m.damping_ratio;
+    fmt::print("{:>4} {:>12.5f} {:>12.5f} {:>9.5f} {:>9} {:<10} {:<12} {}\n", i + 1,
+               rad_s_to_hz(m.natural_frequency), rad_s_to_hz(m.damped_frequency), zeta,
+               std::isfinite(m.log_decrement)
+                   ? fmt::format("{:.4f}", std::abs(m.log_decrement) < 5e-5 ? 0.0 : m.log_decrement)
+                   : "-",
+               to_string(m.kind), to_string(m.whirl), note(m));
+  }
+}
+
+std::vector<double> to_rad_s(const std::string& rpm, const std::string& rad_s) {
+  if (rpm.empty() == rad_s.empty())
+    throw std::invalid_argument("give the speeds with exactly one of --rpm and --rad-s");
+  std::vector<double> v = parse_speed_list(rpm.empty() ? rad_s : rpm);
+  if (!rpm.empty())
+    for (double& s : v) s = rpm_to_rad_s(s);
+  return v;
+}
+
+Dof parse_dof(const std::string& s) {
+  for (int d = 0; d < kDofsPerNode; ++d)
+    if (dof_name(static_cast<Dof>(d)) == s) return static_cast<Dof>(d);
+  throw std::invalid_argument(fmt::format("'{}' is not a DOF (ux, uy, uz, rx, ry, rz)", s));
+}
+
+}  // namespace
+
+int run_check(const std::string& path) {
+  const RotorModel model = read_model_file(path);
+  const LinearRotorSystem sys = build_linear_system(model);
+  const UnitNames u = unit_names(model.units());
+  Vector ones = Vector::Zero(sys.size());
+  for (Index i = 0; i < sys.size(); i += kDofsPerNode) ones[i] = 1.0;
+  fmt::print("{}: \"{}\" is valid\n", path, model.name());
+  fmt::print("  units {}; {} nodes, {} elements, {} DOFs in {} independent blocks\n",
+             to_string(model.units()), model.nodes().size(), model.elements().size(), sys.size(),
+             sys.blocks.size());
+  fmt::print("  total mass {:.6g} {}\n", ones.dot(sys.mass * ones), u.mass);
+  if (sys.damping_reference_frequency)
+    fmt::print("  structural damping reference frequency {:.6g} Hz\n",
+               rad_s_to_hz(*sys.damping_reference_frequency));
+  return 0;
+}
+
+int run_modes(const ModesArgs& args) {
+  if (args.rpm && args.rad_s) throw std::invalid_argument("give --rpm or --rad-s, not both");
+  const double speed = args.rpm ? rpm_to_rad_s(*args.rpm) : args.rad_s.value_or(0.0);
+  if (speed < 0) throw std::invalid_argument("the speed must be >= 0");
+  const RotorModel model = read_model_file(args.model);
+  ModalOptions options;
+  options.count = args.count;
+  options.method = parse_method(args.method);
+  const ModalSolver solver(build_linear_system(model), options);
+  const ModalResult r = solver.solve(speed);
+  print_modes(model, r);
+  const fs::path dir = output_dir(args.output, args.model, "modes");
+  write_file_atomically(dir / "modes.csv", modes_csv(r));
+  write_file_atomically(dir / "modes.json", modes_json(model, r).dump(1));
+  fmt::print("wrote {}/modes.csv, modes.json\n", dir.string());
+  return 0;
+}
+
+int run_campbell(const CampbellArgs& args) {
+  CampbellOptions options;
+  options.speeds = to_rad_s(args.rpm, args.rad_s);
+  options.harmonics = parse_number_list(args.harmonics);
+  for (double n : options.harmonics)
+    if (!(n > 0)) throw std::invalid_argument("--harmonics must be positive");
+  options.modes = args.count;
+  options.refine_critical_speeds = !args.no_refine;
+  const RotorModel model = read_model_file(args.model);
+  ModalOptions modal;
+  modal.count = args.count;
+  modal.method = parse_method(args.method);
+  const ModalSolver solver(build_linear_system(model), modal);
+  const CampbellResult r = campbell_diagram(solver, options);
+
+  const auto labels = branch_labels(r);
+  fmt::print(
+      "Campbell diagram of \"{}\": {} speeds from {:.6g} to {:.6g} rpm, {} modes tracked "
+      "(worst tracking MAC {:.3f})\n",
+      model.name(), r.speeds.size(), rad_s_to_rpm(r.speeds.front()), rad_s_to_rpm(r.speeds.back()),
+      r.branches.size(), r.min_tracking_mac);
+  fmt::print("{:>6} {:<10} {:<10} {:>14} {:>14}\n", "branch", "kind", "whirl", "f at start (Hz)",
+             "f at end (Hz)");
+  for (std::size_t b = 0; b < r.branches.size(); ++b)
+    fmt::print("{:>6} {:<10} {:<10} {:>14.4f} {:>14.4f}\n", labels[b],
+               to_string(r.branches[b].kind), to_string(r.branches[b].whirl),
+               rad_s_to_hz(r.branches[b].points.front().damped_frequency),
+               rad_s_to_hz(r.branches[b].points.back().damped_frequency));
+  if (r.critical_speeds.empty()) {
+    fmt::print("no critical speeds in the range\n");
+  } else {
+    fmt::print("critical speeds:\n");
+    for (const CriticalSpeed& c : r.critical_speeds)
+      fmt::print("  {:>10.2f} rpm  {:g}x/rev  {:<4} {:<9} zeta {:.4f}{}\n", rad_s_to_rpm(c.speed),
+                 c.harmonic, labels[static_cast<std::size_t>(c.branch)], to_string(c.whirl),
+                 std::abs(c.damping_ratio) < 5e-5 ? 0.0 : c.damping_ratio,
+                 c.refined ? "" : " (interpolated)");
+  }
+  const fs::path dir = output_dir(args.output, args.model, "campbell");
+  write_file_atomically(dir / "campbell.csv", campbell_csv(r));
+  write_file_atomically(dir / "critical_speeds.csv", critical_speeds_csv(r));
+  write_file_atomically(dir / "campbell.json", campbell_json(model, r).dump(1));
+  plot_campbell(r, fmt::format("Campbell diagram: {}", model.name()), dir / "campbell");
+  fmt::print(
+      "wrote {}/campbell.csv, critical_speeds.csv, campbell.json, campbell.png, "
+      "campbell.svg\n",
+      dir.string());
+  return 0;
+}
+
+int run_static(const StaticArgs& args) {
+  const RotorModel model = read_model_file(args.model);
+  const LinearRotorSystem sys = build_linear_system(model);
+  Vector f = Vector::Zero(sys.size());
+  if (args.gravity) f += gravity_load(sys, Eigen::Vector3d(0, -standard_gravity(model.units()), 0));
+  for (const std::string& load : args.loads) {
+    const auto c1 = load.find(','), c2 = load.rfind(',');
+    if (c1 == std::string::npos || c1 == c2)
+      throw std::invalid_argument(fmt::format("--load '{}': expected NODE,DOF,VALUE", load));
+    const int node = std::stoi(load.substr(0, c1));
+    const Dof dof = parse_dof(load.substr(c1 + 1, c2 - c1 - 1));
+    const double value = parse_number_list(load.substr(c2 + 1)).at(0);
+    f[global_dof(model.node_index(node), dof)] += value;
+  }
+  if (f.isZero(0.0)) throw std::invalid_argument("give --gravity and/or --load: there is no load");
+  const Vector q = static_deflection(model, sys, f);
+  const UnitNames u = unit_names(model.units());
+  fmt::print("Static deflection of \"{}\" ({}; rotations in rad)\n", model.name(),
+             to_string(model.units()));
+  fmt::print("{:>6} {:>10} {:>13} {:>13} {:>13} {:>13} {:>13} {:>13}\n", "node", "z", "ux", "uy",
+             "uz", "rx", "ry", "rz");
+  std::string csv = fmt::format("node,z_{0},ux_{0},uy_{0},uz_{0},rx_rad,ry_rad,rz_rad\n", u.length);
+  for (std::size_t i = 0; i < model.nodes().size(); ++i) {
+    const auto n = static_cast<Index>(i);
+    const auto s = q.segment<6>(n * kDofsPerNode);
+    fmt::print("{:>6} {:>10.4g} {:>13.5e} {:>13.5e} {:>13.5e} {:>13.5e} {:>13.5e} {:>13.5e}\n",
+               model.nodes()[i].id, model.nodes()[i].z, s[0], s[1], s[2], s[3], s[4], s[5]);
+    csv += fmt::format("{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n",
+                       model.nodes()[i].id, model.nodes()[i].z, s[0], s[1], s[2], s[3], s[4], s[5]);
+  }
+  const fs::path dir = output_dir(args.output, args.model, "static");
+  write_file_atomically(dir / "static.csv", csv);
+  fmt::print("wrote {}/static.csv\n", dir.string());
+  return 0;
+}
+
+}  // namespace rubdyn::cli

@@ -1,0 +1,40 @@
+// The rubdyn subcommands: each reads its input, runs one analysis and writes its outputs.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rubdyn::cli {
+
+struct ModesArgs {
+  std::string model;
+  std::optional<double> rpm, rad_s;
+  int count = 12;
+  std::string method = "auto";
+  std::string output;
+};
+
+struct CampbellArgs {
+  std::string model;
+  std::string rpm, rad_s;  ///< speed lists (see speed_list.hpp); exactly one is given
+  std::string harmonics = "1";
+  int count = 8;
+  std::string method = "auto";
+  std::string output;
+  bool no_refine = false;
+};
+
+struct StaticArgs {
+  std::string model;
+  bool gravity = false;
+  std::vector<std::string> loads;  ///< "NODE,DOF,VALUE"
+  std::string output;
+};
+
+int run_check(const std::string& model);
+int run_modes(const ModesArgs& args);
+int run_campbell(const CampbellArgs& args);
+int run_static(const StaticArgs& args);
+
+}  // namespace rubdyn::cli

@@ -1,0 +1,79 @@
+// rubdyn command line: parse → build → run → write. Exit codes: 0 success, 1 bad input or
+// unusable model, 2 usage error, 3 numerical failure.
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+
+#include "commands.hpp"
+#include "rubdyn/core/error.hpp"
+
+int main(int argc, char** argv) {
+  using namespace rubdyn::cli;
+  CLI::App app{"rubdyn: rotor dynamics for blade-out and blade/casing rub events"};
+  app.require_subcommand(1);
+
+  std::string check_model;
+  auto* check = app.add_subcommand("check", "validate a model file and summarise it");
+  check->add_option("MODEL", check_model, "model file (TOML)")->required();
+
+  ModesArgs modes;
+  auto* modes_cmd = app.add_subcommand("modes", "complex modes at one speed");
+  modes_cmd->add_option("MODEL", modes.model, "model file (TOML)")->required();
+  auto* rpm = modes_cmd->add_option("--rpm", modes.rpm, "spin speed in rpm (default: at rest)");
+  modes_cmd->add_option("--rad-s", modes.rad_s, "spin speed in rad/s")->excludes(rpm);
+  modes_cmd->add_option("--count", modes.count, "modes to report")->check(CLI::Range(1, 100000));
+  modes_cmd->add_option("--method", modes.method, "eigen-solver")
+      ->check(CLI::IsMember({"auto", "dense", "sparse"}));
+  modes_cmd->add_option("-o,--output", modes.output, "output folder (default MODEL-modes)");
+
+  CampbellArgs camp;
+  auto* camp_cmd = app.add_subcommand("campbell", "Campbell diagram and critical speeds");
+  camp_cmd->add_option("MODEL", camp.model, "model file (TOML)")->required();
+  auto* crpm = camp_cmd->add_option("--rpm", camp.rpm, "speeds in rpm: start:stop:count or a,b,c");
+  camp_cmd->add_option("--rad-s", camp.rad_s, "speeds in rad/s: start:stop:count or a,b,c")
+      ->excludes(crpm);
+  camp_cmd->add_option("--harmonics", camp.harmonics, "n of the n x/rev lines, e.g. 1,2")
+      ->capture_default_str();
+  camp_cmd->add_option("--count", camp.count, "modes to track")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  camp_cmd->add_option("--method", camp.method, "eigen-solver")
+      ->check(CLI::IsMember({"auto", "dense", "sparse"}));
+  camp_cmd->add_flag("--no-refine", camp.no_refine,
+                     "interpolate critical speeds instead of solving for them");
+  camp_cmd->add_option("-o,--output", camp.output, "output folder (default MODEL-campbell)");
+
+  StaticArgs stat;
+  auto* stat_cmd = app.add_subcommand("static", "static deflection under gravity and loads");
+  stat_cmd->add_option("MODEL", stat.model, "model file (TOML)")->required();
+  stat_cmd->add_flag("--gravity", stat.gravity, "standard gravity along -y");
+  stat_cmd->add_option("--load", stat.loads, "nodal load NODE,DOF,VALUE (model units), repeatable");
+  stat_cmd->add_option("-o,--output", stat.output, "output folder (default MODEL-static)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    if (*check) return run_check(check_model);
+    if (*modes_cmd) return run_modes(modes);
+    if (*camp_cmd) return run_campbell(camp);
+    if (*stat_cmd) return run_static(stat);
+  } catch (const rubdyn::InputError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 1;
+  } catch (const rubdyn::ModelError& e) {
+    fmt::print(stderr, "error in the model: {}\n", e.what());
+    return 1;
+  } catch (const std::invalid_argument& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 2;
+  } catch (const rubdyn::SolverError& e) {
+    fmt::print(stderr, "numerical failure: {}\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 3;
+  }
+  return 2;
+}

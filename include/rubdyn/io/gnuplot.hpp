@@ -1,0 +1,23 @@
+// Renders pictures with gnuplot (PNG through pngcairo and SVG), feeding the script on stdin.
+// Each picture is written to a temporary name and renamed when gnuplot has succeeded.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace rubdyn {
+
+/// A gnuplot datablock: `$name << EOD` followed by rows.
+std::string gnuplot_datablock(const std::string& name,
+                              const std::vector<std::vector<double>>& rows);
+
+/// Quotes a string for a gnuplot script (single quotes; embedded quotes doubled).
+std::string gnuplot_quote(const std::string& text);
+
+/// Runs `body` (everything after terminal and output) once per file of `base` + ".png" / ".svg".
+/// Throws std::runtime_error with gnuplot's message if it is missing or fails.
+void render_gnuplot(const std::string& body, const std::filesystem::path& base, int width = 1200,
+                    int height = 800);
+
+}  // namespace rubdyn

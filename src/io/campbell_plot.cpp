@@ -1,0 +1,97 @@
+#include "rubdyn/io/campbell_plot.hpp"
+
+#include <fmt/format.h>
+#include <algorithm>
+#include <limits>
+
+#include "rubdyn/core/units.hpp"
+#include "rubdyn/io/gnuplot.hpp"
+#include "rubdyn/io/modal_output.hpp"
+
+namespace rubdyn {
+namespace {
+
+std::string branch_style(const CampbellBranch& br) {
+  if (br.kind != ModeKind::Lateral || br.points.front().rigid_body)
+    return "lc rgb '#888888' dt 4 lw 1.5";
+  if (br.whirl == Whirl::Forward) return "lc rgb '#1f5fbf' dt 1 lw 2";
+  if (br.whirl == Whirl::Backward) return "lc rgb '#c0392b' dt 2 lw 2";
+  return "lc rgb '#2e8b57' dt 5 lw 2";
+}
+
+// Frame the range the n×/rev lines sweep (plus a margin), but always show the lowest elastic
+// branch whole.
+double frame_top_hz(const CampbellResult& r) {
+  const double hmax = *std::max_element(r.harmonics.begin(), r.harmonics.end());
+  double top = 1.25 * hmax * rad_s_to_rpm(r.speeds.back()) / 60.0;
+  for (const CampbellBranch& br : r.branches) {
+    if (br.points.front().rigid_body) continue;
+    for (const Mode& m : br.points) top = std::max(top, 1.1 * rad_s_to_hz(m.damped_frequency));
+    break;
+  }
+  return std::max(top, 1e-9);
+}
+
+}  // namespace
+
+void plot_campbell(const CampbellResult& r, const std::string& title,
+                   const std::filesystem::path& base) {
+  const auto labels = branch_labels(r);
+  const double fmax = frame_top_hz(r);
+  std::string script;
+  std::vector<std::string> plots;
+  int hidden = 0;  // branches wholly above the frame: left out of the picture, not of the data
+  for (std::size_t b = 0; b < r.branches.size(); ++b) {
+    const CampbellBranch& br = r.branches[b];
+    std::vector<std::vector<double>> rows;
+    double lowest = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < r.speeds.size(); ++k) {
+      const double hz = rad_s_to_hz(br.points[k].damped_frequency);
+      rows.push_back({rad_s_to_rpm(r.speeds[k]), hz});
+      lowest = std::min(lowest, hz);
+    }
+    if (lowest > fmax) {
+      ++hidden;
+      continue;
+    }
+    const std::string name = fmt::format("B{}", b);
+    script += gnuplot_datablock(name, rows);
+    plots.push_back(
+        fmt::format("${} with lines {} title {}", name, branch_style(br),
+                    gnuplot_quote(fmt::format("{} ({}, {})", labels[b], to_string(br.kind),
+                                              to_string(br.whirl)))));
+  }
+  for (double n : r.harmonics)
+    plots.push_back(fmt::format("x*{:.10g}/60.0 with lines lc rgb 'black' dt 3 lw 1 title {}", n,
+                                gnuplot_quote(fmt::format("{:g}x/rev", n))));
+  if (!r.critical_speeds.empty()) {
+    std::vector<std::vector<double>> rows;
+    for (const CriticalSpeed& c : r.critical_speeds) {
+      const double rpm = rad_s_to_rpm(c.speed);
+      const double hz = c.harmonic * rpm / 60.0;
+      rows.push_back({rpm, hz});
+      // Forward crossings labelled above-left, backward ones below-right: pairs stay legible.
+      const bool above = c.whirl != Whirl::Backward;
+      script += fmt::format("set label {} at {:.10g},{:.10g} {} offset {} font ',9'\n",
+                            gnuplot_quote(fmt::format("{:.0f} rpm", rpm)), rpm, hz,
+                            above ? "right" : "left", above ? "-0.8,1.2" : "0.8,-1.2");
+    }
+    script += gnuplot_datablock("CRIT", rows);
+    plots.push_back("$CRIT with points pt 7 ps 1.4 lc rgb 'black' title 'critical speeds'");
+  }
+  if (hidden > 0)
+    script += fmt::format(
+        "set label {} at graph 0.99, graph 0.97 right font ',9' tc rgb '#555555'\n",
+        gnuplot_quote(fmt::format(
+            "{} higher tracked modes are above the frame (see the data files)", hidden)));
+  script += fmt::format(
+      "set title {}\nset xlabel 'Rotor speed (rpm)'\nset ylabel 'Damped natural frequency (Hz)'\n"
+      "set grid\nset key outside right top\nset xrange [{:.10g}:{:.10g}]\nset yrange [0:{:.10g}]\n",
+      gnuplot_quote(title), rad_s_to_rpm(r.speeds.front()), rad_s_to_rpm(r.speeds.back()), fmax);
+  script += "plot ";
+  for (std::size_t i = 0; i < plots.size(); ++i) script += (i ? ", \\\n  " : "") + plots[i];
+  script += "\n";
+  render_gnuplot(script, base);
+}
+
+}  // namespace rubdyn

@@ -1,0 +1,273 @@
+#include "rubdyn/io/model_reader.hpp"
+
+#include <fmt/format.h>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "rubdyn/core/units.hpp"
+#include "rubdyn/elements/point_mass.hpp"
+#include "rubdyn/elements/rigid_disk.hpp"
+#include "rubdyn/elements/spring_damper.hpp"
+#include "rubdyn/elements/timoshenko_shaft.hpp"
+
+namespace rubdyn {
+namespace {
+
+struct NodeTable {
+  std::vector<Node> nodes;
+  std::map<int, Index> index_of;
+  std::vector<SourceLocation> locations;  // of each [[node]] table, for later errors
+};
+
+UnitSystem read_units(TableReader& root) {
+  TableReader units = root.table("units");
+  const std::string system = units.choice("system", {"in-lbf-s", "SI"});
+  units.finish();
+  return system == "SI" ? UnitSystem::SI : UnitSystem::InLbfS;
+}
+
+std::map<std::string, Material> read_materials(TableReader& root, UnitSystem units) {
+  std::map<std::string, Material> out;
+  for (TableReader t : root.table_array("material")) {
+    Material m;
+    m.name = t.string("name");
+    if (out.count(m.name)) t.fail("name", fmt::format("material \"{}\" is defined twice", m.name));
+    m.youngs_modulus = t.number("E", Check::Positive);
+    const bool has_nu = t.has("nu"), has_g = t.has("G");
+    if (has_nu == has_g) t.fail_here("give exactly one of 'nu' (Poisson's ratio) and 'G'");
+    if (has_nu) {
+      const double nu = t.number("nu");
+      if (!(nu > -1.0 && nu < 0.5)) t.fail("nu", fmt::format("expected -1 < nu < 0.5, got {}", nu));
+      m.shear_modulus = m.youngs_modulus / (2.0 * (1.0 + nu));
+    } else {
+      m.shear_modulus = t.number("G", Check::Positive);
+    }
+    const bool has_rho = t.has("rho"), has_lbm = t.has("rho_lbm_per_in3");
+    if (has_rho == has_lbm)
+      t.fail_here("give exactly one of 'rho' (consistent density unit) and 'rho_lbm_per_in3'");
+    if (has_rho) {
+      m.density = t.number("rho", Check::Positive);
+    } else {
+      if (units != UnitSystem::InLbfS)
+        t.fail("rho_lbm_per_in3", "lbm/in^3 is accepted only in an in-lbf-s model");
+      m.density = t.number("rho_lbm_per_in3", Check::Positive) / kGcInPerS2;
+    }
+    t.finish();
+    out.emplace(m.name, m);
+  }
+  return out;
+}
+
+NodeTable read_nodes(TableReader& root) {
+  NodeTable table;
+  std::vector<TableReader> items = root.table_array("node");
+  if (items.empty()) root.fail("node", "missing: the model needs [[node]] entries (id, z)");
+  for (TableReader& t : items) {
+    const int id = t.integer("id");
+    const double z = t.number("z");
+    if (table.index_of.count(id)) t.fail("id", fmt::format("node {} is defined twice", id));
+    table.index_of[id] = static_cast<Index>(table.nodes.size());
+    table.nodes.push_back({id, z});
+    table.locations.push_back(t.location());
+    t.finish();
+  }
+  return table;
+}
+
+Index node_ref(TableReader& t, std::string_view key, int id, const NodeTable& nodes) {
+  const auto it = nodes.index_of.find(id);
+  if (it == nodes.index_of.end()) t.fail(key, fmt::format("node {} is not defined", id));
+  return it->second;
+}
+
+void read_shafts(TableReader& root, const NodeTable& nodes,
+                 const std::map<std::string, Material>& materials,
+                 std::vector<std::shared_ptr<const Element>>& out, std::set<Index>& on_shaft) {
+  for (TableReader t : root.table_array("shaft")) {
+    const std::vector<int> ids = t.integer_list("nodes");
+    if (ids.size() < 2) t.fail("nodes", "expected at least two nodes");
+    const std::string name = t.string("material");
+    const auto mat = materials.find(name);
+    if (mat == materials.end())
+      t.fail("material", fmt::format("material \"{}\" is not defined", name));
+    ShaftSection s;
+    s.outer_diameter = t.number("outer_diameter", Check::Positive);
+    s.inner_diameter = t.optional_number("inner_diameter", Check::NonNegative).value_or(0.0);
+    if (s.inner_diameter >= s.outer_diameter)
+      t.fail("inner_diameter", fmt::format("expected inner_diameter < outer_diameter ({}), got {}",
+                                           s.outer_diameter, s.inner_diameter));
+    std::optional<double> kappa = cowper_shear_coefficient(s, mat->second.poisson_ratio());
+    if (t.is_string("shear")) {
+      if (t.choice("shear", {"cowper", "none"}) == "none") kappa.reset();
+    } else if (t.has("shear")) {
+      kappa = t.number("shear", Check::Positive);
+    }
+    for (std::size_t i = 0; i + 1 < ids.size(); ++i) {
+      const Index a = node_ref(t, "nodes", ids[i], nodes);
+      const Index b = node_ref(t, "nodes", ids[i + 1], nodes);
+      const double length = std::abs(nodes.nodes[b].z - nodes.nodes[a].z);
+      if (!(length > 0))
+        t.fail("nodes", fmt::format("nodes {} and {} are at the same z: zero-length element",
+                                    ids[i], ids[i + 1]));
+      // Elements run from the lower to the higher z so that the local axis is +z.
+      const bool forward = nodes.nodes[b].z > nodes.nodes[a].z;
+      out.push_back(std::make_shared<TimoshenkoShaft>(forward ? a : b, forward ? b : a, length, s,
+                                                      mat->second, kappa));
+      on_shaft.insert(a);
+      on_shaft.insert(b);
+    }
+    t.finish();
+  }
+}
+
+void read_disks(TableReader& root, const NodeTable& nodes,
+                std::vector<std::shared_ptr<const Element>>& out, std::set<Index>& massive) {
+  for (TableReader t : root.table_array("disk")) {
+    const Index n = node_ref(t, "node", t.integer("node"), nodes);
+    DiskProperties p;
+    p.mass = t.number("mass", Check::NonNegative);
+    p.polar_inertia = t.number("polar_inertia", Check::NonNegative);
+    p.diametral_inertia = t.number("diametral_inertia", Check::NonNegative);
+    t.finish();
+    out.push_back(std::make_shared<RigidDisk>(n, p));
+    if (p.mass > 0 && p.polar_inertia > 0 && p.diametral_inertia > 0) massive.insert(n);
+  }
+}
+
+void read_point_masses(TableReader& root, const NodeTable& nodes,
+                       std::vector<std::shared_ptr<const Element>>& out) {
+  for (TableReader t : root.table_array("point_mass")) {
+    const Index n = node_ref(t, "node", t.integer("node"), nodes);
+    PointMassProperties p;
+    if (t.has("mass")) {
+      if (t.has("mass_x") || t.has("mass_y") || t.has("mass_z"))
+        t.fail("mass", "give either 'mass' or 'mass_x', 'mass_y', 'mass_z', not both");
+      p.mass_x = p.mass_y = p.mass_z = t.number("mass", Check::NonNegative);
+    } else {
+      p.mass_x = t.number("mass_x", Check::NonNegative);
+      p.mass_y = t.number("mass_y", Check::NonNegative);
+      p.mass_z = t.number("mass_z", Check::NonNegative);
+    }
+    t.finish();
+    out.push_back(std::make_shared<PointMass>(n, p));
+  }
+}
+
+// Coefficient keys of a support: (row, column) in the 6×6 block on ux, uy, uz, rx, ry, rz.
+struct CoefficientKey {
+  std::string_view suffix;
+  int row, col;
+};
+constexpr CoefficientKey kSupportKeys[] = {{"xx", 0, 0},  {"yy", 1, 1}, {"xy", 0, 1}, {"yx", 1, 0},
+                                           {"zz", 2, 2},  {"rx", 3, 3}, {"ry", 4, 4}, {"rxy", 3, 4},
+                                           {"ryx", 4, 3}, {"rz", 5, 5}};
+
+void read_supports(TableReader& root, const NodeTable& nodes,
+                   std::vector<std::shared_ptr<const Element>>& out) {
+  for (TableReader t : root.table_array("support")) {
+    t.optional_string("name");
+    SupportCoefficients c;
+    bool any = false;
+    for (const auto& key : kSupportKeys) {
+      for (const char kind : {'k', 'c'}) {
+        const std::string name = fmt::format("{}{}", kind, key.suffix);
+        if (auto v = t.optional_number(name)) {
+          (kind == 'k' ? c.stiffness : c.damping)(key.row, key.col) = *v;
+          any = true;
+          const bool diagonal = key.row == key.col;
+          if (diagonal && *v < 0) t.fail(name, fmt::format("expected a number >= 0, got {}", *v));
+        }
+      }
+    }
+    if (!any) t.fail_here("a support needs at least one coefficient (kxx, kyy, cxx, ...)");
+    const bool has_node = t.has("node"), has_nodes = t.has("nodes");
+    if (has_node == has_nodes)
+      t.fail_here("give 'node' (support to ground) or 'nodes' = [a, b] (between two nodes)");
+    if (has_node) {
+      out.push_back(
+          std::make_shared<SpringDamper>(node_ref(t, "node", t.integer("node"), nodes), c));
+    } else {
+      const std::vector<int> ids = t.integer_list("nodes");
+      if (ids.size() != 2 || ids[0] == ids[1]) t.fail("nodes", "expected two different nodes");
+      out.push_back(std::make_shared<SpringDamper>(node_ref(t, "nodes", ids[0], nodes),
+                                                   node_ref(t, "nodes", ids[1], nodes), c));
+    }
+    t.finish();
+  }
+}
+
+DampingSpec read_damping(TableReader& root) {
+  TableReader t = root.table("damping");
+  const std::string model = t.choice("model", {"none", "structural", "modal", "rayleigh"});
+  DampingSpec spec = NoDamping{};
+  if (model == "structural") {
+    StructuralDamping s;
+    s.g = t.number("g", Check::NonNegative);
+    const auto hz = t.optional_number("reference_frequency_hz", Check::Positive);
+    const auto rad = t.optional_number("reference_frequency_rad_s", Check::Positive);
+    if (hz && rad)
+      t.fail("reference_frequency_rad_s",
+             "give reference_frequency_hz or reference_frequency_rad_s, not both");
+    if (hz) s.reference_frequency = 2.0 * std::numbers::pi * *hz;
+    if (rad) s.reference_frequency = *rad;
+    spec = s;
+  } else if (model == "modal") {
+    ModalDamping m;
+    m.zeta = t.number("zeta", Check::NonNegative);
+    if (m.zeta >= 1.0) t.fail("zeta", fmt::format("expected 0 <= zeta < 1, got {}", m.zeta));
+    spec = m;
+  } else if (model == "rayleigh") {
+    RayleighDamping r;
+    r.alpha = t.number("alpha", Check::NonNegative);
+    r.beta = t.number("beta", Check::NonNegative);
+    spec = r;
+  }
+  t.finish();
+  return spec;
+}
+
+}  // namespace
+
+RotorModel read_model(TableReader& root) {
+  const std::string name = root.optional_string("name").value_or("rotor");
+  const UnitSystem units = read_units(root);
+  const auto materials = read_materials(root, units);
+  const NodeTable nodes = read_nodes(root);
+  std::vector<std::shared_ptr<const Element>> elements;
+  std::set<Index> on_shaft, massive;
+  read_shafts(root, nodes, materials, elements, on_shaft);
+  read_disks(root, nodes, elements, massive);
+  read_point_masses(root, nodes, elements);
+  read_supports(root, nodes, elements);
+  const DampingSpec damping = read_damping(root);
+  // Every DOF needs inertia for the equations of motion to be well posed: a node off the shaft
+  // needs a disk with mass and both inertias (a point mass alone leaves its rotations massless).
+  for (std::size_t i = 0; i < nodes.nodes.size(); ++i) {
+    const auto n = static_cast<Index>(i);
+    if (on_shaft.count(n) == 0 && massive.count(n) == 0)
+      throw InputError(nodes.locations[i], fmt::format("node[{}]", i + 1),
+                       fmt::format("node {} is not on a shaft and has no disk with mass and "
+                                   "inertia: its DOFs would have no mass",
+                                   nodes.nodes[i].id));
+  }
+  return RotorModel(name, units, nodes.nodes, std::move(elements), damping);
+}
+
+RotorModel read_model_file(const std::string& path) {
+  const TomlDocument doc = TomlDocument::from_file(path);
+  TableReader root = TableReader::root(doc);
+  RotorModel model = read_model(root);
+  root.finish();
+  return model;
+}
+
+RotorModel read_model_string(std::string_view text, std::string source_name) {
+  const TomlDocument doc = TomlDocument::from_string(text, std::move(source_name));
+  TableReader root = TableReader::root(doc);
+  RotorModel model = read_model(root);
+  root.finish();
+  return model;
+}
+
+}  // namespace rubdyn

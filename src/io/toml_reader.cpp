@@ -1,0 +1,223 @@
+#include "rubdyn/io/toml_reader.hpp"
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace rubdyn {
+namespace {
+
+SourceLocation to_location(const toml::source_region& region, const std::string& file) {
+  return {file, static_cast<int>(region.begin.line), static_cast<int>(region.begin.column)};
+}
+
+std::string type_name(const toml::node& node) {
+  std::ostringstream s;
+  s << node.type();
+  return s.str();
+}
+
+std::string describe(Check check) {
+  switch (check) {
+    case Check::Positive:
+      return "a positive number";
+    case Check::NonNegative:
+      return "a number >= 0";
+    case Check::Any:
+      break;
+  }
+  return "a number";
+}
+
+}  // namespace
+
+TomlDocument::TomlDocument(std::unique_ptr<toml::table> root, std::string source_name)
+    : root_(std::move(root)), source_name_(std::move(source_name)) {}
+TomlDocument::~TomlDocument() = default;
+TomlDocument::TomlDocument(TomlDocument&&) noexcept = default;
+
+TomlDocument TomlDocument::from_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({path, 0, 0}, "", "cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return from_string(text.str(), path);
+}
+
+TomlDocument TomlDocument::from_string(std::string_view text, std::string source_name) {
+  try {
+    auto table = std::make_unique<toml::table>(toml::parse(text, std::string_view(source_name)));
+    return TomlDocument(std::move(table), std::move(source_name));
+  } catch (const toml::parse_error& e) {
+    throw InputError(to_location(e.source(), source_name), "",
+                     fmt::format("TOML syntax error: {}", e.description()));
+  }
+}
+
+TableReader::TableReader(const toml::table& table, std::string context, std::string file)
+    : table_(&table), context_(std::move(context)), file_(std::move(file)) {}
+
+TableReader TableReader::root(const TomlDocument& document) {
+  return TableReader(document.root(), "", document.source_name());
+}
+
+bool TableReader::has(std::string_view key) const { return table_->get(key) != nullptr; }
+
+bool TableReader::is_string(std::string_view key) const {
+  const toml::node* n = table_->get(key);
+  return n != nullptr && n->is_string();
+}
+
+const toml::node* TableReader::lookup(std::string_view key) {
+  used_.emplace(key);
+  return table_->get(key);
+}
+
+std::string TableReader::path(std::string_view key) const {
+  return context_.empty() ? std::string(key) : fmt::format("{}.{}", context_, key);
+}
+
+SourceLocation TableReader::location(std::string_view key) const {
+  if (const toml::node* n = table_->get(key)) return to_location(n->source(), file_);
+  return location();
+}
+
+SourceLocation TableReader::location() const { return to_location(table_->source(), file_); }
+
+void TableReader::fail(std::string_view key, const std::string& message) const {
+  throw InputError(location(key), path(key), message);
+}
+
+void TableReader::fail_here(const std::string& message) const {
+  throw InputError(location(), context_, message);
+}
+
+std::optional<double> TableReader::optional_number(std::string_view key, Check check) {
+  const toml::node* n = lookup(key);
+  if (n == nullptr) return std::nullopt;
+  if (!n->is_number())
+    fail(key, fmt::format("expected {}, got a {}", describe(check), type_name(*n)));
+  const double v = n->value<double>().value();
+  if (!std::isfinite(v)) fail(key, fmt::format("expected {}, got {}", describe(check), v));
+  if ((check == Check::Positive && !(v > 0)) || (check == Check::NonNegative && !(v >= 0)))
+    fail(key, fmt::format("expected {}, got {}", describe(check), v));
+  return v;
+}
+
+double TableReader::number(std::string_view key, Check check) {
+  if (!has(key)) fail(key, fmt::format("missing: expected {}", describe(check)));
+  return *optional_number(key, check);
+}
+
+std::optional<int> TableReader::optional_integer(std::string_view key) {
+  const toml::node* n = lookup(key);
+  if (n == nullptr) return std::nullopt;
+  if (!n->is_integer()) fail(key, fmt::format("expected an integer, got a {}", type_name(*n)));
+  const auto v = n->value<std::int64_t>().value();
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+    fail(key, fmt::format("integer {} is out of range", v));
+  return static_cast<int>(v);
+}
+
+int TableReader::integer(std::string_view key) {
+  if (!has(key)) fail(key, "missing: expected an integer");
+  return *optional_integer(key);
+}
+
+std::optional<std::string> TableReader::optional_string(std::string_view key) {
+  const toml::node* n = lookup(key);
+  if (n == nullptr) return std::nullopt;
+  if (!n->is_string()) fail(key, fmt::format("expected a string, got a {}", type_name(*n)));
+  return n->value<std::string>().value();
+}
+
+std::string TableReader::string(std::string_view key) {
+  if (!has(key)) fail(key, "missing: expected a string");
+  return *optional_string(key);
+}
+
+std::string TableReader::choice(std::string_view key,
+                                const std::vector<std::string_view>& options) {
+  std::string list;
+  for (auto o : options) list += fmt::format("{}\"{}\"", list.empty() ? "" : ", ", o);
+  if (!has(key)) fail(key, fmt::format("missing: expected one of {}", list));
+  std::string v = string(key);
+  for (auto o : options)
+    if (v == o) return v;
+  fail(key, fmt::format("expected one of {}, got \"{}\"", list, v));
+}
+
+std::vector<int> TableReader::integer_list(std::string_view key) {
+  const toml::node* n = lookup(key);
+  if (n == nullptr) fail(key, "missing: expected an array of integers");
+  const toml::array* a = n->as_array();
+  if (a == nullptr)
+    fail(key, fmt::format("expected an array of integers, got a {}", type_name(*n)));
+  std::vector<int> out;
+  for (const toml::node& item : *a) {
+    if (!item.is_integer())
+      throw InputError(to_location(item.source(), file_), path(key),
+                       fmt::format("expected an integer, got a {}", type_name(item)));
+    out.push_back(static_cast<int>(item.value<std::int64_t>().value()));
+  }
+  return out;
+}
+
+std::vector<double> TableReader::number_list(std::string_view key, Check check) {
+  const toml::node* n = lookup(key);
+  if (n == nullptr) fail(key, "missing: expected an array of numbers");
+  const toml::array* a = n->as_array();
+  if (a == nullptr) fail(key, fmt::format("expected an array of numbers, got a {}", type_name(*n)));
+  std::vector<double> out;
+  for (const toml::node& item : *a) {
+    const auto v = item.value<double>();
+    const bool ok = item.is_number() && v && std::isfinite(*v) &&
+                    !(check == Check::Positive && !(*v > 0)) &&
+                    !(check == Check::NonNegative && !(*v >= 0));
+    if (!ok)
+      throw InputError(to_location(item.source(), file_), path(key),
+                       fmt::format("expected {} in the array", describe(check)));
+    out.push_back(*v);
+  }
+  return out;
+}
+
+std::optional<TableReader> TableReader::optional_table(std::string_view key) {
+  const toml::node* n = lookup(key);
+  if (n == nullptr) return std::nullopt;
+  const toml::table* t = n->as_table();
+  if (t == nullptr) fail(key, fmt::format("expected a table, got a {}", type_name(*n)));
+  return TableReader(*t, path(key), file_);
+}
+
+TableReader TableReader::table(std::string_view key) {
+  if (!has(key)) fail(key, "missing: expected a table");
+  return *optional_table(key);
+}
+
+std::vector<TableReader> TableReader::table_array(std::string_view key) {
+  const toml::node* n = lookup(key);
+  std::vector<TableReader> out;
+  if (n == nullptr) return out;
+  const toml::array* a = n->as_array();
+  if (a == nullptr || !a->is_array_of_tables())
+    fail(key, fmt::format("expected an array of tables ([[{}]]), got a {}", key, type_name(*n)));
+  std::size_t i = 0;
+  for (const toml::node& item : *a)
+    out.emplace_back(*item.as_table(), fmt::format("{}[{}]", path(key), ++i), file_);
+  return out;
+}
+
+void TableReader::finish() const {
+  for (auto&& [key, value] : *table_) {
+    if (used_.count(key.str()) == 0) {
+      throw InputError(to_location(key.source(), file_), path(key.str()),
+                       "unknown key (see docs/input.md for the keys of this table)");
+    }
+  }
+}
+
+}  // namespace rubdyn
