@@ -23,7 +23,6 @@ UndampedModes undamped_block(const SparseMatrix& m, const SparseMatrix& k, Index
 
 double first_bending_frequency(const SparseMatrix& mass, const SparseMatrix& stiffness,
                                const std::vector<std::vector<Index>>& blocks) {
-  const double rigid = rigid_body_threshold(mass, stiffness);
   double best = std::numeric_limits<double>::infinity();
   for (const auto& dofs : blocks) {
     const SparseMatrix m = extract_block(mass, dofs);
@@ -31,7 +30,7 @@ double first_bending_frequency(const SparseMatrix& mass, const SparseMatrix& sti
     const UndampedModes modes = undamped_block(m, k, 12);
     for (Index j = 0; j < modes.omega_squared.size(); ++j) {
       const double w = std::sqrt(std::max(0.0, modes.omega_squared[j]));
-      if (w <= rigid) continue;
+      if (is_rigid_body(k, modes.shapes.col(j).cast<Complex>())) continue;
       ComplexVector full = ComplexVector::Zero(mass.rows());
       for (std::size_t i = 0; i < dofs.size(); ++i) full[dofs[i]] = modes.shapes(i, j);
       if (motion_shares(mass, full).lateral > 0.5) {
@@ -49,7 +48,6 @@ double first_bending_frequency(const SparseMatrix& mass, const SparseMatrix& sti
 
 SparseMatrix modal_damping(const SparseMatrix& mass, const SparseMatrix& stiffness,
                            const std::vector<std::vector<Index>>& blocks, double zeta) {
-  const double rigid = rigid_body_threshold(mass, stiffness);
   std::vector<Eigen::Triplet<double>> triplets;
   for (const auto& dofs : blocks) {
     const auto n = static_cast<Index>(dofs.size());
@@ -59,11 +57,13 @@ SparseMatrix modal_damping(const SparseMatrix& mass, const SparseMatrix& stiffne
           "damping for a model this size",
           n, kModalDampingLimit));
     const Matrix m(extract_block(mass, dofs));
-    const UndampedModes modes = solve_undamped_dense(m, Matrix(extract_block(stiffness, dofs)));
+    const SparseMatrix k = extract_block(stiffness, dofs);
+    const UndampedModes modes = solve_undamped_dense(m, Matrix(k));
     Vector weights(n);
     for (Index j = 0; j < n; ++j) {
       const double w = std::sqrt(std::max(0.0, modes.omega_squared[j]));
-      weights[j] = w > rigid ? 2.0 * zeta * w : 0.0;  // rigid-body modes stay undamped
+      const bool rigid = is_rigid_body(k, modes.shapes.col(j).cast<Complex>());
+      weights[j] = rigid ? 0.0 : 2.0 * zeta * w;  // rigid-body modes stay undamped
     }
     const Matrix mphi = m * modes.shapes;
     const Matrix c = mphi * weights.asDiagonal() * mphi.transpose();
@@ -101,13 +101,10 @@ MotionShares motion_shares(const SparseMatrix& mass, const ComplexVector& shape)
   return s;
 }
 
-double rigid_body_threshold(const SparseMatrix& mass, const SparseMatrix& stiffness) {
-  const Vector md = mass.diagonal();
-  const Vector kd = stiffness.diagonal();
-  double wmax2 = 0.0;
-  for (Index i = 0; i < md.size(); ++i)
-    if (md[i] > 0) wmax2 = std::max(wmax2, kd[i] / md[i]);
-  return 1e-6 * std::sqrt(wmax2);
+bool is_rigid_body(const SparseMatrix& stiffness, const ComplexVector& shape) {
+  const double kmax = stiffness.diagonal().cwiseAbs().maxCoeff();
+  const double strain = std::abs(shape.dot(stiffness.cast<Complex>() * shape));
+  return strain <= 1e-12 * kmax * shape.squaredNorm();
 }
 
 SparseMatrix LinearRotorSystem::effective_matrix(double a, double b, double c, double speed,

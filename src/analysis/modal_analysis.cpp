@@ -142,7 +142,6 @@ std::vector<Mode> ModalSolver::solve_block(const Block& block, double speed, Ind
     so.count = 2 * count + 6;
     eig = solve_quadratic_eigen_sparse(block.mass, d, block.stiffness, so);
   }
-  const double rigid = rigid_body_threshold(block.mass, block.stiffness);
   const Index full = system_.size();
   std::vector<Mode> modes;
   for (Index j = 0; j < eig.values.size(); ++j) {
@@ -157,7 +156,7 @@ std::vector<Mode> ModalSolver::solve_block(const Block& block, double speed, Ind
     m.damping_ratio = mag > 0 ? -lambda.real() / mag : 0.0;
     m.log_decrement = real ? std::numeric_limits<double>::infinity()
                            : -2.0 * std::numbers::pi * lambda.real() / lambda.imag();
-    m.rigid_body = mag <= rigid;
+    m.rigid_body = is_rigid_body(block.stiffness, eig.vectors.col(j));
     m.overdamped = real && !m.rigid_body;
     m.stable = lambda.real() <= kNeutralDamping * mag;
     m.residual = relative_residual(block.mass, d, block.stiffness, lambda, eig.vectors.col(j));

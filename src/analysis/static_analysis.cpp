@@ -16,18 +16,24 @@ Vector gravity_load(const LinearRotorSystem& system, const Eigen::Vector3d& acce
 Vector static_deflection(const RotorModel& model, const LinearRotorSystem& system,
                          const Vector& load) {
   Eigen::SimplicialLDLT<SparseMatrix> ldlt(system.stiffness);
-  if (ldlt.info() != Eigen::Success) throw SolverError("factorisation of K failed");
-  // A pivot near zero (relative to the largest) means a DOF that nothing restrains.
-  const Vector d = ldlt.vectorD();
-  const double dmax = d.cwiseAbs().maxCoeff();
-  for (Index i = 0; i < d.size(); ++i) {
-    if (d[i] <= 1e-13 * dmax) {
-      const Index dof = ldlt.permutationPinv().indices()[i];
-      throw ModelError(fmt::format(
-          "the model is not restrained for a static solve: {} (and possibly others) can move "
-          "freely; add a support",
-          model.describe_dof(dof)));
-    }
+  const auto unrestrained = [&](const Eigen::SimplicialLDLT<SparseMatrix>& f) -> Index {
+    const Vector d = f.vectorD();
+    const double dmax = d.cwiseAbs().maxCoeff();
+    for (Index i = 0; i < d.size(); ++i)
+      if (d[i] <= 1e-12 * dmax) return f.permutationPinv().indices()[i];
+    return -1;
+  };
+  if (ldlt.info() != Eigen::Success || unrestrained(ldlt) >= 0) {
+    // A zero pivot means a DOF that nothing restrains. To name one, factor K plus a tiny
+    // diagonal (which always succeeds for K ≥ 0): the pivot that stays tiny points at it.
+    SparseMatrix shifted = system.stiffness;
+    const double kmax = system.stiffness.diagonal().cwiseAbs().maxCoeff();
+    for (Index i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) += 1e-14 * kmax;
+    Eigen::SimplicialLDLT<SparseMatrix> probe(shifted);
+    const Index dof = probe.info() == Eigen::Success ? unrestrained(probe) : -1;
+    throw ModelError(fmt::format(
+        "the model is not restrained for a static solve: {} can move freely; add a support",
+        dof >= 0 ? model.describe_dof(dof) : std::string("some DOF")));
   }
   Vector q = ldlt.solve(load);
   if (ldlt.info() != Eigen::Success || !q.allFinite()) throw SolverError("static solve failed");

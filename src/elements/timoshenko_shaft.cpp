@@ -100,12 +100,14 @@ double cowper_shear_coefficient(const ShaftSection& section, double nu) {
 }
 
 TimoshenkoShaft::TimoshenkoShaft(Index node_a, Index node_b, double length, ShaftSection section,
-                                 Material material, std::optional<double> shear_coefficient)
+                                 Material material, std::optional<double> shear_coefficient,
+                                 bool rotary_inertia)
     : Element({node_a, node_b}),
       length_(length),
       section_(section),
       material_(std::move(material)),
-      phi_(0.0) {
+      phi_(0.0),
+      rotary_inertia_(rotary_inertia) {
   assert(length_ > 0 && section_.outer_diameter > section_.inner_diameter);
   if (shear_coefficient) {
     phi_ = 12.0 * material_.youngs_modulus * section_.second_moment() /
@@ -127,8 +129,8 @@ Matrix TimoshenkoShaft::stiffness() const {
 Matrix TimoshenkoShaft::mass() const {
   Matrix m = zero();
   const double rho = material_.density;
-  const Matrix4 mb = plane_translational_mass(rho * section_.area(), length_, phi_) +
-                     plane_rotary_inertia(rho * section_.second_moment(), length_, phi_);
+  Matrix4 mb = plane_translational_mass(rho * section_.area(), length_, phi_);
+  if (rotary_inertia_) mb += plane_rotary_inertia(rho * section_.second_moment(), length_, phi_);
   add_plane(m, kXPlane, kPlus, kXPlane, kPlus, mb);
   add_plane(m, kYPlane, kYSign, kYPlane, kYSign, mb);
   add_consistent_rod_mass(m, 2, 8, rho * section_.area() * length_);

@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <cmath>
 
 #include "rubdyn/core/error.hpp"
@@ -12,36 +13,33 @@ namespace rubdyn {
 QuadraticEigenResult solve_quadratic_eigen_dense(const Matrix& mass, const Matrix& damping,
                                                  const Matrix& stiffness) {
   const Index n = mass.rows();
-  // Symmetric scaling with M = L Lᵀ and x = Lᵀ q keeps the state matrix well balanced:
-  // ẍ + L⁻¹ D L⁻ᵀ ẋ + L⁻¹ K L⁻ᵀ x = 0.
-  Eigen::LLT<Matrix> llt(mass);
-  if (llt.info() != Eigen::Success)
+  if (Eigen::LLT<Matrix>(mass).info() != Eigen::Success)
     throw ModelError("the mass matrix is not positive definite: every DOF needs mass or inertia");
-  const auto L = llt.matrixL();
-  auto scale = [&](const Matrix& a) {
-    Matrix t = L.solve(a);                              // L⁻¹ A
-    return Matrix(L.solve(t.transpose()).transpose());  // L⁻¹ A L⁻ᵀ
-  };
-  // State (x, ẋ/s) with s = ω_max ≈ √max K̃_ii: both off-diagonal blocks then have norm ≈ ω_max
-  // instead of 1 and ω_max². QR's absolute eigenvalue error is ε‖A‖, so with stiff clamps
-  // (ω_max² ≈ 1e13) this gains about six digits on the low modes.
-  const Matrix k_scaled = scale(stiffness);
-  const double s = std::sqrt(std::max(k_scaled.diagonal().cwiseAbs().maxCoeff(), 1e-300));
-  Matrix a = Matrix::Zero(2 * n, 2 * n);
-  a.topRightCorner(n, n).diagonal().setConstant(s);
-  a.bottomLeftCorner(n, n) = -k_scaled / s;
-  a.bottomRightCorner(n, n) = -scale(damping);
+  // Shift-and-invert in dense form. QR on the state matrix A itself has an absolute eigenvalue
+  // error of about ε ω_max²/ω, so a stiff clamp or a very light DOF (ω_max ≈ 1e7…1e10) would
+  // blur the low modes that matter. The inverse B = (A − σ𝔅)⁻¹𝔅 turns them into the largest
+  // eigenvalues μ = 1/(λ − σ), found to relative accuracy ε. With P = K + σD + σ²M:
+  // B = [U; V], U = −P⁻¹ [D + σM, M], V = [I 0] + σU.
+  double sigma = -1.0;  // 1/s: a small negative shift keeps P regular for a free rotor
+  Eigen::PartialPivLU<Matrix> lu;
+  for (int attempt = 0;; ++attempt) {
+    lu.compute(stiffness + sigma * damping + sigma * sigma * mass);
+    if (lu.rcond() > 1e-13) break;
+    if (attempt == 5) throw SolverError("K + σD + σ²M is singular for every shift tried");
+    sigma *= 7.3;  // an eigenvalue sits at the shift: move away from it
+  }
+  Matrix b(2 * n, 2 * n);
+  b.topLeftCorner(n, n) = -lu.solve(damping + sigma * mass);
+  b.topRightCorner(n, n) = -lu.solve(mass);
+  b.bottomRows(n) = sigma * b.topRows(n);
+  b.bottomLeftCorner(n, n).diagonal().array() += 1.0;
 
-  Eigen::EigenSolver<Matrix> solver(a, true);
+  Eigen::EigenSolver<Matrix> solver(b, true);
   if (solver.info() != Eigen::Success)
     throw SolverError("dense eigenvalue solver did not converge");
-
   QuadraticEigenResult result;
-  result.values = solver.eigenvalues();
-  const ComplexMatrix x = solver.eigenvectors().topRows(n);
-  // q = L⁻ᵀ x, column by column.
-  const ComplexMatrix lt = llt.matrixU().toDenseMatrix().cast<Complex>();
-  result.vectors = lt.triangularView<Eigen::Upper>().solve(x);
+  result.values = (solver.eigenvalues().array().inverse() + sigma).matrix();
+  result.vectors = solver.eigenvectors().topRows(n);
   for (Index j = 0; j < result.vectors.cols(); ++j) {
     const double norm = result.vectors.col(j).norm();
     if (norm > 0) result.vectors.col(j) /= norm;

@@ -65,25 +65,33 @@ QuadraticEigenResult solve_quadratic_eigen_sparse(const SparseMatrix& mass,
                                                   const SparseMatrix& stiffness,
                                                   const SparseEigenOptions& options) {
   const Index n2 = 2 * mass.rows();
-  const Index nev = std::min(options.count, n2 - 2);
-  const Index ncv = std::min(n2, std::max<Index>(2 * nev + 1, nev + 20));
   QuadraticShiftInvertOp op(mass, damping, stiffness);
-  Spectra::GenEigsRealShiftSolver<QuadraticShiftInvertOp> solver(op, nev, ncv, options.shift);
-  solver.init();
-  solver.compute(Spectra::SortRule::LargestMagn, options.max_iterations, options.tolerance,
-                 Spectra::SortRule::SmallestMagn);
-  if (solver.info() != Spectra::CompInfo::Successful)
-    throw SolverError(
-        fmt::format("sparse eigen-solve did not converge: {} eigenvalues wanted, {} iterations",
-                    nev, solver.num_iterations()));
-  QuadraticEigenResult result;
-  result.values = solver.eigenvalues();
-  result.vectors = solver.eigenvectors().topRows(mass.rows());
-  for (Index j = 0; j < result.vectors.cols(); ++j) {
-    const double norm = result.vectors.col(j).norm();
-    if (norm > 0) result.vectors.col(j) /= norm;
+  // Conjugate pairs, and the x/y pairs of an isotropic rotor at rest, give clusters of up to four
+  // eigenvalues of equal magnitude; a cut through a cluster stalls Arnoldi. A stalled solve is
+  // retried with the cut moved by one. The first cut is at a multiple of four, which falls between
+  // clusters in the usual cases.
+  const Index first = (options.count + 3) / 4 * 4;
+  for (Index extra = 0; extra < 4; ++extra) {
+    const Index nev = std::min(first + extra, n2 - 2);
+    const Index ncv = std::min(n2, std::max<Index>(2 * nev + 1, nev + 20));
+    Spectra::GenEigsRealShiftSolver<QuadraticShiftInvertOp> solver(op, nev, ncv, options.shift);
+    solver.init();
+    solver.compute(Spectra::SortRule::LargestMagn, options.max_iterations, options.tolerance,
+                   Spectra::SortRule::SmallestMagn);
+    if (solver.info() != Spectra::CompInfo::Successful) continue;
+    QuadraticEigenResult result;
+    result.values = solver.eigenvalues();
+    result.vectors = solver.eigenvectors().topRows(mass.rows());
+    for (Index j = 0; j < result.vectors.cols(); ++j) {
+      const double norm = result.vectors.col(j).norm();
+      if (norm > 0) result.vectors.col(j) /= norm;
+    }
+    return result;
   }
-  return result;
+  throw SolverError(fmt::format(
+      "sparse eigen-solve did not converge for {} eigenvalues near the shift {} 1/s in {} "
+      "iterations (four cuts tried)",
+      options.count, options.shift, options.max_iterations));
 }
 
 UndampedModes solve_undamped_sparse(const SparseMatrix& mass, const SparseMatrix& stiffness,

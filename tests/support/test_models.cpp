@@ -5,6 +5,15 @@
 
 namespace rubdyn::test {
 
+EndSprings end_springs(const UniformBeam& beam) {
+  const ShaftSection section{beam.outer_diameter, beam.inner_diameter};
+  const double L = beam.length;
+  const double EI = beam.material.youngs_modulus * section.second_moment();
+  return {1e10 * EI / (L * L * L), 1e10 * EI / L,
+          1e10 * beam.material.youngs_modulus * section.area() / L,
+          1e10 * beam.material.shear_modulus * section.polar_moment() / L};
+}
+
 RotorModel uniform_beam(const UniformBeam& beam) {
   const ShaftSection section{beam.outer_diameter, beam.inner_diameter};
   const double l = beam.length / beam.elements;
@@ -12,14 +21,11 @@ RotorModel uniform_beam(const UniformBeam& beam) {
   std::vector<std::shared_ptr<const Element>> elements;
   for (int i = 0; i <= beam.elements; ++i) nodes.push_back({i, i * l});
   for (int i = 0; i < beam.elements; ++i)
-    elements.push_back(std::make_shared<TimoshenkoShaft>(i, i + 1, l, section, beam.material,
-                                                         beam.shear_coefficient));
-  const double L = beam.length;
-  const double E = beam.material.youngs_modulus;
-  const double kb = 1e6 * E * section.second_moment() / (L * L * L);
-  const double kr = 1e6 * E * section.second_moment() / L;
-  const double ka = 1e6 * E * section.area() / L;
-  const double kt = 1e6 * beam.material.shear_modulus * section.polar_moment() / L;
+    elements.push_back(std::make_shared<TimoshenkoShaft>(
+        i, i + 1, l, section, beam.material, beam.shear_coefficient, beam.rotary_inertia));
+  const EndSprings springs = end_springs(beam);
+  const double kb = springs.lateral, kr = springs.rotational, ka = springs.axial,
+               kt = springs.torsional;
   auto support = [&](bool rotations) {
     SupportCoefficients c;
     c.stiffness(0, 0) = c.stiffness(1, 1) = kb;

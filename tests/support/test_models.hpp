@@ -16,13 +16,20 @@ struct UniformBeam {
   double inner_diameter = 0.0;
   Material material{"steel", 211e9, 81.2e9, 7810.0};
   int elements = 40;
-  std::optional<double> shear_coefficient;  ///< nullopt = Euler–Bernoulli
+  std::optional<double> shear_coefficient;  ///< nullopt = no shear deformation
+  bool rotary_inertia = true;               ///< false with no shear = classical Euler–Bernoulli
   BeamEnds ends = BeamEnds::Cantilever;
 };
 
 /// A uniform shaft with node 0 at z = 0. Cantilever: node 0 clamped (all 6 DOF); pinned: lateral
 /// translations (and axial/torsion at node 0) held at both ends; free-free: no supports. Ends are
-/// held by springs 1e6 times stiffer than the beam's EI/L³, EA/L and GJ/L.
+/// held by springs 1e10 times stiffer than the beam's EI/L³, EA/L and GJ/L.
 RotorModel uniform_beam(const UniformBeam& beam);
+
+/// The end springs uniform_beam() uses (N/m and N·m/rad): lateral, rotational, axial, torsional.
+struct EndSprings {
+  double lateral, rotational, axial, torsional;
+};
+EndSprings end_springs(const UniformBeam& beam);
 
 }  // namespace rubdyn::test

@@ -41,9 +41,11 @@ struct MotionShares {
 };
 MotionShares motion_shares(const SparseMatrix& mass, const ComplexVector& shape);
 
-/// Frequency (rad/s) below which a mode counts as rigid-body: the eigenvalue error of ω² is about
-/// machine-ε·ω_max², so ω ≲ √ε·ω_max cannot be told from zero; 1e-6·ω_max leaves a margin of
-/// 100. ω_max is estimated from the diagonals as max √(K_ii / M_ii).
-double rigid_body_threshold(const SparseMatrix& mass, const SparseMatrix& stiffness);
+/// True if `shape` is a rigid-body motion as far as double precision can tell: its strain energy
+/// |qᴴKq| is below 1e-12 · max_i K_ii · ‖q‖². Round-off leaves about 1e-16 of that on a true
+/// rigid motion; an elastic mode needs ω² qᴴMq below it, i.e. a restraint a trillion times softer
+/// than the stiffest DOF. Judging the shape, not the frequency, keeps light DOFs (a massless
+/// shaft, a stiff clamp) from blurring the line.
+bool is_rigid_body(const SparseMatrix& stiffness, const ComplexVector& shape);
 
 }  // namespace rubdyn

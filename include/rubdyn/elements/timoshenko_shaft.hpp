@@ -26,8 +26,11 @@ double cowper_shear_coefficient(const ShaftSection& section, double poisson_rati
 class TimoshenkoShaft final : public Element {
  public:
   /// `shear_coefficient` κ; std::nullopt gives the Euler–Bernoulli element (no shear).
+  /// `rotary_inertia` false drops the sections' rotary inertia from M (the classical
+  /// Euler–Bernoulli beam); the gyroscopic matrix is kept either way.
   TimoshenkoShaft(Index node_a, Index node_b, double length, ShaftSection section,
-                  Material material, std::optional<double> shear_coefficient);
+                  Material material, std::optional<double> shear_coefficient,
+                  bool rotary_inertia = true);
 
   std::string_view kind() const override { return "shaft"; }
   Matrix mass() const override;
@@ -46,6 +49,7 @@ class TimoshenkoShaft final : public Element {
   ShaftSection section_;
   Material material_;
   double phi_;
+  bool rotary_inertia_;
 };
 
 }  // namespace rubdyn

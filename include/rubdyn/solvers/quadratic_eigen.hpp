@@ -20,7 +20,7 @@ struct SparseEigenOptions {
   Index count = 20;          ///< eigenvalues wanted (conjugates count separately)
   double shift = -1.0;       ///< σ (1/s); slightly negative so that free rotors (K singular) work
   double tolerance = 1e-10;  ///< Spectra's relative convergence tolerance
-  Index max_iterations = 1000;
+  Index max_iterations = 100;  ///< restarts per attempt
 };
 
 QuadraticEigenResult solve_quadratic_eigen_sparse(const SparseMatrix& mass,
