@@ -103,6 +103,7 @@ void read_shafts(TableReader& root, const NodeTable& nodes,
     } else if (t.has("shear")) {
       kappa = t.number("shear", Check::Positive);
     }
+    const bool rotary_inertia = t.optional_boolean("rotary_inertia").value_or(true);
     for (std::size_t i = 0; i + 1 < ids.size(); ++i) {
       const Index a = node_ref(t, "nodes", ids[i], nodes);
       const Index b = node_ref(t, "nodes", ids[i + 1], nodes);
@@ -113,7 +114,7 @@ void read_shafts(TableReader& root, const NodeTable& nodes,
       // Elements run from the lower to the higher z so that the local axis is +z.
       const bool forward = nodes.nodes[b].z > nodes.nodes[a].z;
       out.push_back(std::make_shared<TimoshenkoShaft>(forward ? a : b, forward ? b : a, length, s,
-                                                      mat->second, kappa));
+                                                      mat->second, kappa, rotary_inertia));
       on_shaft.insert(a);
       on_shaft.insert(b);
     }

@@ -134,6 +134,13 @@ std::optional<std::string> TableReader::optional_string(std::string_view key) {
   return n->value<std::string>().value();
 }
 
+std::optional<bool> TableReader::optional_boolean(std::string_view key) {
+  const toml::node* n = lookup(key);
+  if (n == nullptr) return std::nullopt;
+  if (!n->is_boolean()) fail(key, fmt::format("expected true or false, got a {}", type_name(*n)));
+  return n->value<bool>().value();
+}
+
 std::string TableReader::string(std::string_view key) {
   if (!has(key)) fail(key, "missing: expected a string");
   return *optional_string(key);

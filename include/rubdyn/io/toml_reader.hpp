@@ -53,6 +53,7 @@ class TableReader {
   std::optional<int> optional_integer(std::string_view key);
   std::string string(std::string_view key);
   std::optional<std::string> optional_string(std::string_view key);
+  std::optional<bool> optional_boolean(std::string_view key);
   /// A string that must be one of `options`.
   std::string choice(std::string_view key, const std::vector<std::string_view>& options);
   std::vector<int> integer_list(std::string_view key);
