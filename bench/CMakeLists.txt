@@ -1,0 +1,5 @@
+find_package(benchmark REQUIRED CONFIG)
+add_executable(rubdyn_bench_modal modal_bench.cpp)
+target_link_libraries(rubdyn_bench_modal PRIVATE rubdyn::rubdyn rubdyn::io benchmark::benchmark
+  rubdyn_warnings)
+target_compile_definitions(rubdyn_bench_modal PRIVATE RUBDYN_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

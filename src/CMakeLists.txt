@@ -11,6 +11,7 @@ add_library(rubdyn
   solvers/dof_partition.cpp
   solvers/quadratic_eigen_dense.cpp
   solvers/quadratic_eigen_sparse.cpp
+  solvers/eigenpair_refinement.cpp
   analysis/linear_system.cpp
   analysis/modal_analysis.cpp
   analysis/campbell.cpp

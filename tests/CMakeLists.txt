@@ -24,3 +24,10 @@ file(GLOB UNIT_TESTS CONFIGURE_DEPENDS unit/*.cpp)
 file(GLOB VERIFICATION_TESTS CONFIGURE_DEPENDS verification/*.cpp)
 rubdyn_test_suite(rubdyn_unit_tests ${UNIT_TESTS})
 rubdyn_test_suite(rubdyn_verification_tests ${VERIFICATION_TESTS})
+
+add_executable(rubdyn_cli_tests cli/cli_test.cpp)
+target_link_libraries(rubdyn_cli_tests PRIVATE GTest::gtest_main rubdyn_warnings)
+target_compile_definitions(rubdyn_cli_tests PRIVATE RUBDYN_CLI="$<TARGET_FILE:rubdyn_cli>"
+  RUBDYN_EXAMPLES_DIR="${RUBDYN_EXAMPLES_DIR}")
+add_dependencies(rubdyn_cli_tests rubdyn_cli)
+gtest_discover_tests(rubdyn_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -11,11 +11,13 @@ namespace rubdyn {
 namespace {
 
 // Extra candidate modes solved at each speed, so that a branch that drops below a neighbour in
-// frequency order is still found.
-constexpr Index kTrackingMargin = 4;
+// frequency order is still found (one crossing pair at the top of the list).
+constexpr Index kTrackingMargin = 2;
+// Critical speeds are solved to this relative precision in speed (1e-9 of 3000 rpm is 3 µrpm).
+constexpr double kCriticalSpeedTolerance = 1e-9;
 
 // Greedy assignment by descending MAC: each branch takes the best unclaimed candidate.
-std::vector<std::pair<Index, double>> match(const std::vector<ComplexVector>& previous,
+std::vector<std::pair<Index, double>> match(const std::vector<Mode>& previous,
                                             const std::vector<Mode>& candidates) {
   struct Pair {
     double mac;
@@ -24,8 +26,8 @@ std::vector<std::pair<Index, double>> match(const std::vector<ComplexVector>& pr
   std::vector<Pair> pairs;
   for (std::size_t b = 0; b < previous.size(); ++b)
     for (std::size_t c = 0; c < candidates.size(); ++c)
-      pairs.push_back({modal_assurance(previous[b], candidates[c].shape), static_cast<Index>(b),
-                       static_cast<Index>(c)});
+      pairs.push_back({modal_assurance(previous[b].shape, candidates[c].shape),
+                       static_cast<Index>(b), static_cast<Index>(c)});
   std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.mac > b.mac; });
   std::vector<std::pair<Index, double>> assigned(previous.size(), {-1, 0.0});
   std::vector<bool> taken(candidates.size(), false);
@@ -42,13 +44,15 @@ Mode without_shape(Mode m) {
   return m;
 }
 
-// The mode at speed Ω that best matches `shape` (by MAC).
-Mode follow(const ModalSolver& solver, double speed, Index count, const ComplexVector& shape) {
+// The mode at speed Ω continuing `from`: Newton on that eigenpair, or, if that fails, the
+// candidate of a full solve that best matches its shape.
+Mode follow(const ModalSolver& solver, double speed, Index count, const Mode& from) {
+  if (auto m = solver.follow(from, speed)) return std::move(*m);
   ModalResult r = solver.solve(speed, count);
   Index best = 0;
   double best_mac = -1;
   for (std::size_t i = 0; i < r.modes.size(); ++i) {
-    const double mac = modal_assurance(shape, r.modes[i].shape);
+    const double mac = modal_assurance(from.shape, r.modes[i].shape);
     if (mac > best_mac) {
       best_mac = mac;
       best = static_cast<Index>(i);
@@ -58,20 +62,20 @@ Mode follow(const ModalSolver& solver, double speed, Index count, const ComplexV
 }
 
 // Illinois (modified regula falsi) on h(Ω) = ωd(Ω) − nΩ, bracketed by [a, b].
-CriticalSpeed refine(const ModalSolver& solver, Index count, const ComplexVector& shape,
-                     double harmonic, double a, double ha, double b, double hb) {
+CriticalSpeed refine(const ModalSolver& solver, Index count, const Mode& start, double harmonic,
+                     double a, double ha, double b, double hb) {
   CriticalSpeed c;
   c.harmonic = harmonic;
   c.refined = true;
   int side = 0;
   double s = a;
-  Mode at;
+  Mode at = start;
   for (int it = 0; it < 40; ++it) {
     s = (a * hb - b * ha) / (hb - ha);
-    at = follow(solver, s, count, shape);
+    at = follow(solver, s, count, at);
     const double hs = at.damped_frequency - harmonic * s;
-    if (std::abs(hs) <= 1e-12 * std::max(1.0, at.damped_frequency) ||
-        std::abs(b - a) <= 1e-12 * std::max(1.0, std::abs(s)))
+    if (std::abs(hs) <= kCriticalSpeedTolerance * std::max(1.0, harmonic * s) ||
+        std::abs(b - a) <= kCriticalSpeedTolerance * std::max(1.0, std::abs(s)))
       break;
     if ((hs > 0) == (ha > 0)) {
       a = s;
@@ -101,7 +105,7 @@ CampbellResult campbell_diagram(const ModalSolver& solver, const CampbellOptions
   result.harmonics = options.harmonics;
   const Index candidates = options.modes + kTrackingMargin;
 
-  std::vector<ComplexVector> shapes;  // each branch's shape at the previous speed
+  std::vector<Mode> previous;  // each branch's mode (with shape) at the previous speed
   for (std::size_t k = 0; k < options.speeds.size(); ++k) {
     const double speed = options.speeds[k];
     ModalResult r = solver.solve(speed, k == 0 ? options.modes : candidates);
@@ -111,12 +115,12 @@ CampbellResult campbell_diagram(const ModalSolver& solver, const CampbellOptions
         b.id = static_cast<Index>(i);
         b.points.push_back(without_shape(r.modes[i]));
         b.tracking_mac.push_back(1.0);
-        shapes.push_back(r.modes[i].shape);
+        previous.push_back(r.modes[i]);
         result.branches.push_back(std::move(b));
       }
       continue;
     }
-    const auto assigned = match(shapes, r.modes);
+    const auto assigned = match(previous, r.modes);
     for (std::size_t b = 0; b < assigned.size(); ++b) {
       CampbellBranch& branch = result.branches[b];
       const Mode& now = r.modes[static_cast<std::size_t>(assigned[b].first)];
@@ -135,7 +139,7 @@ CampbellResult campbell_diagram(const ModalSolver& solver, const CampbellOptions
         if (!crossed) continue;
         CriticalSpeed c;
         if (options.refine_critical_speeds && h1 != 0) {
-          c = refine(solver, candidates, shapes[b], n, s0, h0, speed, h1);
+          c = refine(solver, candidates, previous[b], n, s0, h0, speed, h1);
         } else {
           c.harmonic = n;
           c.speed = s0 + (speed - s0) * h0 / (h0 - h1);
@@ -144,7 +148,7 @@ CampbellResult campbell_diagram(const ModalSolver& solver, const CampbellOptions
         c.branch = branch.id;
         result.critical_speeds.push_back(c);
       }
-      shapes[b] = now.shape;
+      previous[b] = now;
       branch.points.push_back(without_shape(now));
       branch.tracking_mac.push_back(assigned[b].second);
     }

@@ -61,8 +61,15 @@ ModeKind classify_kind(const MotionShares& s) {
 
 double relative_residual(const SparseMatrix& m, const SparseMatrix& d, const SparseMatrix& k,
                          Complex lambda, const ComplexVector& q) {
-  const ComplexVector r = (lambda * lambda) * (m.cast<Complex>() * q) +
-                          lambda * (d.cast<Complex>() * q) + k.cast<Complex>() * q;
+  // Real matrices on the real and imaginary parts: no complex copies of the matrices.
+  const Vector qr = q.real(), qi = q.imag();
+  auto apply = [&](const SparseMatrix& a) {
+    ComplexVector out(q.size());
+    out.real() = a * qr;
+    out.imag() = a * qi;
+    return out;
+  };
+  const ComplexVector r = (lambda * lambda) * apply(m) + lambda * apply(d) + apply(k);
   const double scale =
       (std::norm(lambda) * m.norm() + std::abs(lambda) * d.norm() + k.norm()) * q.norm();
   return scale > 0 ? r.norm() / scale : 0.0;
@@ -126,77 +133,115 @@ ModalSolver::ModalSolver(LinearRotorSystem system, ModalOptions options)
               (options_.method == ModalOptions::Method::Automatic && n <= options_.dense_limit);
     if (!b.dense && 2 * n < 4) b.dense = true;  // Arnoldi needs room for the Krylov space
     if (!b.speed_dependent) b.cached = solve_block(b, 0.0, cache_count_);
-    blocks_.push_back(std::move(b));
+    blocks_.push_back(std::move(b));  // dofs stay ascending: follow() searches them
   }
 }
 
+Mode ModalSolver::describe(const Block& block, const SparseMatrix& damping, Complex lambda,
+                           const ComplexVector& q) const {
+  const double mag = std::abs(lambda);
+  const bool real = std::abs(lambda.imag()) <= kRealTolerance * std::max(mag, 1e-300);
+  Mode m;
+  m.eigenvalue = real ? Complex(lambda.real(), 0.0) : lambda;
+  m.natural_frequency = mag;
+  m.damped_frequency = real ? 0.0 : lambda.imag();
+  m.damping_ratio = mag > 0 ? -lambda.real() / mag : 0.0;
+  m.log_decrement = real ? std::numeric_limits<double>::infinity()
+                         : -2.0 * std::numbers::pi * lambda.real() / lambda.imag();
+  m.rigid_body = is_rigid_body(block.stiffness, q);
+  m.overdamped = real && !m.rigid_body;
+  m.stable = lambda.real() <= kNeutralDamping * mag;
+  m.residual = relative_residual(block.mass, damping, block.stiffness, lambda, q);
+  m.spurious = m.residual > kSpuriousResidual;
+  m.shape = ComplexVector::Zero(system_.size());
+  for (std::size_t i = 0; i < block.dofs.size(); ++i)
+    m.shape[block.dofs[i]] = q[static_cast<Index>(i)];
+  if (real) m.shape = m.shape.real().cast<Complex>().eval();
+  scale_largest_to_one(m.shape);
+  m.shares = motion_shares(system_.mass, m.shape);
+  m.kind = classify_kind(m.shares);
+  if (!real && m.shares.lateral > 0.5) {
+    const WhirlReading w = read_whirl(m.shape);
+    m.whirl = w.whirl;
+    m.whirl_ratio = w.ratio;
+    m.whirl_node = w.node;
+  }
+  return m;
+}
+
+SparseMatrix ModalSolver::damping_at(const Block& block, double speed) const {
+  return block.speed_dependent ? SparseMatrix(block.damping + speed * block.gyroscopic)
+                               : block.damping;
+}
+
 std::vector<Mode> ModalSolver::solve_block(const Block& block, double speed, Index count) const {
-  const SparseMatrix d = block.speed_dependent
-                             ? SparseMatrix(block.damping + speed * block.gyroscopic)
-                             : block.damping;
+  const SparseMatrix d = damping_at(block, speed);
   QuadraticEigenResult eig;
   if (block.dense) {
     eig = solve_quadratic_eigen_dense(Matrix(block.mass), Matrix(d), Matrix(block.stiffness));
   } else {
     SparseEigenOptions so;
-    so.count = 2 * count + 6;
+    so.count = 2 * count + 2;  // conjugates count twice; +2 keeps a pair cut at the edge
     eig = solve_quadratic_eigen_sparse(block.mass, d, block.stiffness, so);
   }
-  const Index full = system_.size();
-  std::vector<Mode> modes;
+  // Keep one eigenvalue per conjugate pair, lowest |λ| first, and describe only the `count`
+  // that are reported.
+  std::vector<Index> order;
   for (Index j = 0; j < eig.values.size(); ++j) {
     const Complex lambda = eig.values[j];
-    const double mag = std::abs(lambda);
-    const bool real = std::abs(lambda.imag()) <= kRealTolerance * std::max(mag, 1e-300);
-    if (!real && lambda.imag() < 0) continue;  // the conjugate of a pair already kept
-    Mode m;
-    m.eigenvalue = real ? Complex(lambda.real(), 0.0) : lambda;
-    m.natural_frequency = mag;
-    m.damped_frequency = real ? 0.0 : lambda.imag();
-    m.damping_ratio = mag > 0 ? -lambda.real() / mag : 0.0;
-    m.log_decrement = real ? std::numeric_limits<double>::infinity()
-                           : -2.0 * std::numbers::pi * lambda.real() / lambda.imag();
-    m.rigid_body = is_rigid_body(block.stiffness, eig.vectors.col(j));
-    m.overdamped = real && !m.rigid_body;
-    m.stable = lambda.real() <= kNeutralDamping * mag;
-    m.residual = relative_residual(block.mass, d, block.stiffness, lambda, eig.vectors.col(j));
-    m.spurious = m.residual > kSpuriousResidual;
-    m.shape = ComplexVector::Zero(full);
-    for (std::size_t i = 0; i < block.dofs.size(); ++i)
-      m.shape[block.dofs[i]] = eig.vectors(static_cast<Index>(i), j);
-    if (real) m.shape = m.shape.real().cast<Complex>().eval();
-    scale_largest_to_one(m.shape);
-    m.shares = motion_shares(system_.mass, m.shape);
-    m.kind = classify_kind(m.shares);
-    if (!real && m.shares.lateral > 0.5) {
-      const WhirlReading w = read_whirl(m.shape);
-      m.whirl = w.whirl;
-      m.whirl_ratio = w.ratio;
-      m.whirl_node = w.node;
-    }
-    modes.push_back(std::move(m));
+    const bool real =
+        std::abs(lambda.imag()) <= kRealTolerance * std::max(std::abs(lambda), 1e-300);
+    if (real || lambda.imag() > 0) order.push_back(j);
   }
-  std::sort(modes.begin(), modes.end(),
-            [](const Mode& a, const Mode& b) { return a.natural_frequency < b.natural_frequency; });
-  if (static_cast<Index>(modes.size()) > count) modes.resize(static_cast<std::size_t>(count));
+  std::sort(order.begin(), order.end(),
+            [&](Index a, Index b) { return std::abs(eig.values[a]) < std::abs(eig.values[b]); });
+  if (static_cast<Index>(order.size()) > count) order.resize(static_cast<std::size_t>(count));
+  std::vector<Mode> modes;
+  for (Index j : order) modes.push_back(describe(block, d, eig.values[j], eig.vectors.col(j)));
   return modes;
 }
 
+std::optional<Mode> ModalSolver::follow(const Mode& guess, double speed) const {
+  // The block that carries the mode: the one holding its largest entry.
+  Index peak = 0;
+  guess.shape.cwiseAbs().maxCoeff(&peak);
+  for (const Block& b : blocks_) {
+    if (!std::binary_search(b.dofs.begin(), b.dofs.end(), peak)) continue;
+    ComplexVector q0(static_cast<Index>(b.dofs.size()));
+    for (std::size_t i = 0; i < b.dofs.size(); ++i)
+      q0[static_cast<Index>(i)] = guess.shape[b.dofs[i]];
+    const SparseMatrix d = damping_at(b, speed);
+    const auto pair = refine_quadratic_eigenpair(b.mass, d, b.stiffness, guess.eigenvalue, q0);
+    if (!pair) return std::nullopt;
+    Mode m = describe(b, d, pair->value, pair->vector);
+    // Converging to another mode would silently switch branches: demand the same shape.
+    if (modal_assurance(m.shape, guess.shape) < 0.8) return std::nullopt;
+    return m;
+  }
+  return std::nullopt;
+}
+
 ModalResult ModalSolver::solve(double speed, Index count) const {
+  // One mode beyond `count` is kept until the repeated-eigenvalue check below, so that the
+  // partner of a pair at the cut is seen.
+  const Index wanted = count + 1;
   ModalResult result;
   result.speed = speed;
   for (const Block& b : blocks_) {
-    if (!b.speed_dependent && count <= cache_count_) {
-      result.modes.insert(result.modes.end(), b.cached.begin(), b.cached.end());
+    if (!b.speed_dependent && wanted <= cache_count_) {
+      result.modes.insert(
+          result.modes.end(), b.cached.begin(),
+          b.cached.begin() +
+              std::min<std::ptrdiff_t>(wanted, static_cast<std::ptrdiff_t>(b.cached.size())));
     } else {
-      std::vector<Mode> modes = solve_block(b, speed, count);
+      std::vector<Mode> modes = solve_block(b, speed, wanted);
       std::move(modes.begin(), modes.end(), std::back_inserter(result.modes));
     }
   }
   std::sort(result.modes.begin(), result.modes.end(),
             [](const Mode& a, const Mode& b) { return a.natural_frequency < b.natural_frequency; });
-  if (static_cast<Index>(result.modes.size()) > count)
-    result.modes.resize(static_cast<std::size_t>(count));
+  if (static_cast<Index>(result.modes.size()) > wanted)
+    result.modes.resize(static_cast<std::size_t>(wanted));
   // A repeated eigenvalue (an isotropic rotor at rest) has no definite whirl.
   for (std::size_t i = 0; i < result.modes.size(); ++i) {
     Mode& m = result.modes[i];
@@ -209,6 +254,8 @@ ModalResult ModalSolver::solve(double speed, Index count) const {
       }
     }
   }
+  if (static_cast<Index>(result.modes.size()) > count)
+    result.modes.resize(static_cast<std::size_t>(count));
   return result;
 }
 

@@ -73,7 +73,9 @@ QuadraticEigenResult solve_quadratic_eigen_sparse(const SparseMatrix& mass,
   const Index first = (options.count + 3) / 4 * 4;
   for (Index extra = 0; extra < 4; ++extra) {
     const Index nev = std::min(first + extra, n2 - 2);
-    const Index ncv = std::min(n2, std::max<Index>(2 * nev + 1, nev + 20));
+    // An even ncv: with an odd one the restarts kept splitting conjugate pairs and stalled
+    // (measured: 1000-DOF rod blocks 14 ms with ncv = 2 nev, no convergence with 2 nev + 1).
+    const Index ncv = std::min(n2, std::max<Index>(2 * nev, nev + 20));
     Spectra::GenEigsRealShiftSolver<QuadraticShiftInvertOp> solver(op, nev, ncv, options.shift);
     solver.init();
     solver.compute(Spectra::SortRule::LargestMagn, options.max_iterations, options.tolerance,

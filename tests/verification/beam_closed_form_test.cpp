@@ -16,8 +16,8 @@ namespace {
 std::vector<double> elastic_frequencies(const RotorModel& model, ModeKind kind, Index count) {
   ModalOptions options;
   // Enough modes that `count` distinct ones of `kind` are among them: bending pairs count twice,
-  // and axial/torsional modes interleave.
-  options.count = 4 * count + 12;
+  // and a slender shaft has a dozen bending modes below its first axial one.
+  options.count = kind == ModeKind::Lateral ? 4 * count + 12 : 60;
   const ModalResult r = ModalSolver(build_linear_system(model), options).solve(0.0);
   std::vector<double> w;
   for (const Mode& m : r.modes) {

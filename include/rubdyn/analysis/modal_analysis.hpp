@@ -2,6 +2,7 @@
 // natural and damped frequency, damping ratio, log decrement, whirl direction and motion type.
 #pragma once
 
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -62,6 +63,11 @@ class ModalSolver {
   ModalResult solve(double speed) const { return solve(speed, options_.count); }
   ModalResult solve(double speed, Index count) const;
 
+  /// The mode continuing `guess` (a mode at a nearby speed) at speed Ω, by Newton iteration on
+  /// that one eigenpair: much cheaper than a full solve. std::nullopt if it does not converge
+  /// to a mode of the same shape (MAC ≥ 0.8); callers then fall back to solve().
+  std::optional<Mode> follow(const Mode& guess, double speed) const;
+
   const LinearRotorSystem& system() const { return system_; }
   const ModalOptions& options() const { return options_; }
 
@@ -74,6 +80,9 @@ class ModalSolver {
     std::vector<Mode> cached;  // for speed-independent blocks
   };
   std::vector<Mode> solve_block(const Block& block, double speed, Index count) const;
+  SparseMatrix damping_at(const Block& block, double speed) const;
+  Mode describe(const Block& block, const SparseMatrix& damping, Complex lambda,
+                const ComplexVector& q) const;
 
   LinearRotorSystem system_;
   ModalOptions options_;

@@ -4,6 +4,8 @@
 // Spectra's shift-and-invert Arnoldi with one sparse LU of K + σD + σ²M.
 #pragma once
 
+#include <optional>
+
 #include "rubdyn/core/types.hpp"
 
 namespace rubdyn {
@@ -17,9 +19,11 @@ QuadraticEigenResult solve_quadratic_eigen_dense(const Matrix& mass, const Matri
                                                  const Matrix& stiffness);
 
 struct SparseEigenOptions {
-  Index count = 20;          ///< eigenvalues wanted (conjugates count separately)
-  double shift = -1.0;       ///< σ (1/s); slightly negative so that free rotors (K singular) work
-  double tolerance = 1e-10;  ///< Spectra's relative convergence tolerance
+  Index count = 20;     ///< eigenvalues wanted (conjugates count separately)
+  double shift = -1.0;  ///< σ (1/s); slightly negative so that free rotors (K singular) work
+  /// Spectra's relative residual tolerance: 1e-8 gives eigenvalues to ~1e-14 (residual² / gap)
+  /// and vectors to 1e-8; tighter stalls on round-off in the LU solves of stiff rotors.
+  double tolerance = 1e-8;
   Index max_iterations = 100;  ///< restarts per attempt
 };
 
@@ -27,6 +31,20 @@ QuadraticEigenResult solve_quadratic_eigen_sparse(const SparseMatrix& mass,
                                                   const SparseMatrix& damping,
                                                   const SparseMatrix& stiffness,
                                                   const SparseEigenOptions& options);
+
+/// One eigenpair of (λ²M + λD + K) q = 0 refined from a nearby guess by nonlinear inverse
+/// iteration (Ruhe 1973): u = P(λ)⁻¹ P'(λ) q, λ ← λ − 1/(vᴴu), q ← u/(vᴴu), v = the guess.
+/// Quadratic convergence to a simple eigenvalue; std::nullopt if |Δλ| ≤ 1e-12 |λ| is not
+/// reached in `max_iterations`. Sparse complex LU of P(λ) each step.
+struct EigenPair {
+  Complex value;
+  ComplexVector vector;  ///< unit 2-norm
+};
+std::optional<EigenPair> refine_quadratic_eigenpair(const SparseMatrix& mass,
+                                                    const SparseMatrix& damping,
+                                                    const SparseMatrix& stiffness, Complex guess,
+                                                    const ComplexVector& guess_vector,
+                                                    int max_iterations = 12);
 
 /// Lowest undamped modes: K φ = ω² M φ with M-normalised φ, ω² ascending.
 struct UndampedModes {

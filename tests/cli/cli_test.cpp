@@ -1,0 +1,119 @@
+// The rubdyn program end to end: exit codes, messages and the files each command writes.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int status = -1;
+  std::string output;  // stdout and stderr together
+};
+
+Outcome run(const std::string& arguments) {
+  const std::string command = std::string(RUBDYN_CLI) + " " + arguments + " 2>&1";
+  Outcome r;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    r.output.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fs::temp_directory_path() /
+          ("rubdyn-cli-" +
+           std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+  fs::path dir;
+  const std::string rotor = std::string(RUBDYN_EXAMPLES_DIR) + "/reference_rotor/rotor.toml";
+};
+
+TEST_F(Cli, CheckAcceptsTheReferenceRotor) {
+  const Outcome r = run("check " + rotor);
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("is valid"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("36 DOFs"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, BadModelFailsWithFileLineAndKey) {
+  std::string text = read_text(rotor);
+  text.replace(text.find("outer_diameter = 6.0"), 20, "outer_diameter = 6.0\ncolour = \"red\"");
+  const fs::path bad = dir / "bad.toml";
+  std::ofstream(bad) << text;
+  const Outcome r = run("check " + bad.string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find(bad.string() + ":"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("'shaft[1].colour': unknown key"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, CampbellWritesTablesAndPictures) {
+  const Outcome r = run("campbell " + rotor + " --rpm 0:6000:13 -o " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("critical speeds:"), std::string::npos) << r.output;
+  for (const char* f :
+       {"campbell.csv", "critical_speeds.csv", "campbell.json", "campbell.png", "campbell.svg"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  EXPECT_EQ(read_text(dir / "campbell.png").substr(1, 3), "PNG");
+  EXPECT_NE(read_text(dir / "campbell.svg").find("<svg"), std::string::npos);
+  // 13 speeds × 8 tracked modes + header.
+  const std::string csv = read_text(dir / "campbell.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 13 * 8 + 1);
+  const std::string crit = read_text(dir / "critical_speeds.csv");
+  EXPECT_NE(crit.find(",1F,forward,lateral,"), std::string::npos) << crit;
+  for (const auto& entry : fs::directory_iterator(dir))
+    EXPECT_NE(entry.path().extension(), ".tmp") << "temporary file left behind: " << entry.path();
+}
+
+TEST_F(Cli, ModesAtSpeedWritesCsvAndJson) {
+  const Outcome r = run("modes " + rotor + " --rpm 3000 --count 6 -o " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("forward"), std::string::npos);
+  EXPECT_NE(r.output.find("backward"), std::string::npos);
+  const std::string csv = read_text(dir / "modes.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7);
+  EXPECT_NE(read_text(dir / "modes.json").find("\"shape\""), std::string::npos);
+}
+
+TEST_F(Cli, ConflictingSpeedOptionsAreAUsageError) {
+  EXPECT_EQ(run("modes " + rotor + " --rpm 1 --rad-s 1").status, 2);
+  EXPECT_EQ(run("campbell " + rotor + " -o " + dir.string()).status, 2);
+  const Outcome r = run("campbell " + rotor + " --rpm 5000:100:3 -o " + dir.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("stop must exceed start"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, StaticDeflectionUnderGravity) {
+  const Outcome r = run("static " + rotor + " --gravity -o " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string csv = read_text(dir / "static.csv");
+  EXPECT_NE(csv.find("node,z_in,ux_in,uy_in"), std::string::npos) << csv;
+  EXPECT_EQ(run("static " + rotor + " -o " + dir.string()).status, 2);  // no load given
+  EXPECT_EQ(run("static " + rotor + " --load 9,uy,1 -o " + dir.string()).status, 1);
+}
+
+}  // namespace

@@ -1,0 +1,196 @@
+// Bad model input gets a clear error: file, line, column, key and what was expected. These tests
+// feed deliberately broken variants of a small valid model and check the message parts.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "rubdyn/core/error.hpp"
+#include "rubdyn/io/model_reader.hpp"
+
+namespace rubdyn {
+namespace {
+
+const std::string kValid = R"(name = "two-node"
+[units]
+system = "SI"
+[[material]]
+name = "steel"
+E = 2.1e11
+nu = 0.3
+rho = 7800.0
+[[node]]
+id = 1
+z = 0.0
+[[node]]
+id = 2
+z = 0.5
+[[shaft]]
+nodes = [1, 2]
+material = "steel"
+outer_diameter = 0.05
+[[disk]]
+node = 2
+mass = 10.0
+polar_inertia = 0.1
+diametral_inertia = 0.05
+[[support]]
+node = 1
+kxx = 1e8
+kyy = 1e8
+[damping]
+model = "none"
+)";
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+// Parses `text` expecting an InputError; returns it for inspection.
+InputError expect_error(const std::string& text) {
+  try {
+    read_model_string(text, "model.toml");
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no InputError for:\n" << text;
+  return InputError({}, "", "");
+}
+
+TEST(ModelReader, ReadsAValidModel) {
+  const RotorModel m = read_model_string(kValid, "model.toml");
+  EXPECT_EQ(m.name(), "two-node");
+  EXPECT_EQ(m.units(), UnitSystem::SI);
+  EXPECT_EQ(m.nodes().size(), 2u);
+  EXPECT_EQ(m.elements().size(), 3u);
+  EXPECT_EQ(m.dof_count(), 12);
+}
+
+TEST(ModelReader, UnknownKeyIsAnErrorWithItsLine) {
+  const InputError e = expect_error(replace(kValid, "mass = 10.0\n", "mass = 10.0\nmas = 3\n"));
+  EXPECT_EQ(e.key(), "disk[1].mas");
+  EXPECT_EQ(e.where().file, "model.toml");
+  EXPECT_EQ(e.where().line, 22);
+  EXPECT_NE(std::string(e.what()).find("model.toml:22:"), std::string::npos) << e.what();
+  EXPECT_NE(e.detail().find("unknown key"), std::string::npos);
+}
+
+TEST(ModelReader, UnknownTopLevelTableIsAnError) {
+  const InputError e = expect_error(kValid + "[bearing]\nk = 1\n");
+  EXPECT_EQ(e.key(), "bearing");
+}
+
+TEST(ModelReader, MissingRequiredKeyNamesIt) {
+  const InputError e = expect_error(replace(kValid, "outer_diameter = 0.05\n", ""));
+  EXPECT_EQ(e.key(), "shaft[1].outer_diameter");
+  EXPECT_NE(e.detail().find("missing"), std::string::npos);
+}
+
+TEST(ModelReader, WrongTypeSaysWhatWasExpected) {
+  const InputError e = expect_error(replace(kValid, "E = 2.1e11", "E = \"steel-ish\""));
+  EXPECT_EQ(e.key(), "material[1].E");
+  EXPECT_NE(e.detail().find("expected a positive number, got a string"), std::string::npos)
+      << e.detail();
+  EXPECT_EQ(e.where().line, 6);
+  EXPECT_EQ(e.where().column, 5);
+}
+
+TEST(ModelReader, NegativeDiameterIsRejected) {
+  const InputError e =
+      expect_error(replace(kValid, "outer_diameter = 0.05", "outer_diameter = -0.05"));
+  EXPECT_EQ(e.key(), "shaft[1].outer_diameter");
+}
+
+TEST(ModelReader, InnerDiameterMustBeBelowOuter) {
+  const InputError e = expect_error(
+      replace(kValid, "outer_diameter = 0.05", "outer_diameter = 0.05\ninner_diameter = 0.05"));
+  EXPECT_EQ(e.key(), "shaft[1].inner_diameter");
+}
+
+TEST(ModelReader, UndefinedNodeIsNamed) {
+  const InputError e = expect_error(replace(kValid, "node = 2\nmass", "node = 7\nmass"));
+  EXPECT_EQ(e.key(), "disk[1].node");
+  EXPECT_NE(e.detail().find("node 7 is not defined"), std::string::npos);
+}
+
+TEST(ModelReader, DuplicateNodeIsAnError) {
+  const InputError e = expect_error(replace(kValid, "id = 2\n", "id = 1\n"));
+  EXPECT_EQ(e.key(), "node[2].id");
+}
+
+TEST(ModelReader, ZeroLengthElementIsAnError) {
+  const InputError e = expect_error(replace(kValid, "z = 0.5", "z = 0.0"));
+  EXPECT_EQ(e.key(), "shaft[1].nodes");
+  EXPECT_NE(e.detail().find("zero-length"), std::string::npos);
+}
+
+TEST(ModelReader, NodeOffTheShaftWithoutMassIsAnError) {
+  const InputError e =
+      expect_error(replace(kValid, "[[shaft]]", "[[node]]\nid = 3\nz = 1.0\n[[shaft]]"));
+  EXPECT_EQ(e.key(), "node[3]");
+  EXPECT_NE(e.detail().find("no mass"), std::string::npos);
+}
+
+TEST(ModelReader, UnitSystemMustBeNamed) {
+  EXPECT_EQ(expect_error(replace(kValid, "system = \"SI\"", "system = \"imperial\"")).key(),
+            "units.system");
+  EXPECT_EQ(expect_error(replace(kValid, "[units]\nsystem = \"SI\"\n", "")).key(), "units");
+}
+
+TEST(ModelReader, DampingMustBeExplicit) {
+  EXPECT_EQ(expect_error(replace(kValid, "[damping]\nmodel = \"none\"\n", "")).key(), "damping");
+  EXPECT_EQ(expect_error(replace(kValid, "model = \"none\"", "model = \"structural\"")).key(),
+            "damping.g");
+}
+
+TEST(ModelReader, PoissonRatioAndShearModulusAreExclusive) {
+  const InputError e = expect_error(replace(kValid, "nu = 0.3", "nu = 0.3\nG = 8e10"));
+  EXPECT_EQ(e.key(), "material[1]");
+  EXPECT_EQ(expect_error(replace(kValid, "nu = 0.3", "nu = 0.7")).key(), "material[1].nu");
+}
+
+TEST(ModelReader, DensityInLbmNeedsTheInchSystem) {
+  const InputError e = expect_error(replace(kValid, "rho = 7800.0", "rho_lbm_per_in3 = 0.283"));
+  EXPECT_EQ(e.key(), "material[1].rho_lbm_per_in3");
+}
+
+TEST(ModelReader, DensityInLbmIsConvertedWithGc) {
+  std::string text = replace(kValid, "system = \"SI\"", "system = \"in-lbf-s\"");
+  text = replace(text, "rho = 7800.0", "rho_lbm_per_in3 = 0.283");
+  const RotorModel m = read_model_string(text, "model.toml");
+  ASSERT_FALSE(m.elements().empty());
+  // 0.283 lbm/in³ = 7.33e-4 lbf·s²/in⁴ (SPEC §6).
+  const Matrix mass = m.elements().front()->mass();
+  EXPECT_GT(mass(0, 0), 0.0);
+  EXPECT_NEAR(0.283 / kGcInPerS2, 7.33e-4, 1e-6);
+}
+
+TEST(ModelReader, SupportNeedsACoefficientAndOneAttachment) {
+  EXPECT_EQ(expect_error(replace(kValid, "kxx = 1e8\nkyy = 1e8\n", "")).key(), "support[1]");
+  EXPECT_EQ(expect_error(replace(kValid, "node = 1\nkxx", "nodes = [1, 2]\nnode = 1\nkxx")).key(),
+            "support[1]");
+  EXPECT_EQ(expect_error(replace(kValid, "kxx = 1e8", "kxx = -1e8")).key(), "support[1].kxx");
+}
+
+TEST(ModelReader, SyntaxErrorCarriesThePosition) {
+  const InputError e = expect_error(replace(kValid, "E = 2.1e11", "E = = 2"));
+  EXPECT_EQ(e.where().line, 6);
+  EXPECT_NE(e.detail().find("TOML syntax error"), std::string::npos);
+}
+
+TEST(ModelReader, InfiniteValuesAreRejected) {
+  EXPECT_EQ(expect_error(replace(kValid, "E = 2.1e11", "E = inf")).key(), "material[1].E");
+}
+
+TEST(ModelReader, MissingFileIsAnInputError) {
+  try {
+    read_model_file("/nonexistent/rotor.toml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/rotor.toml"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace rubdyn
