@@ -1,6 +1,7 @@
 #include "commands.hpp"
 
 #include <fmt/format.h>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
@@ -172,10 +173,19 @@ int run_static(const StaticArgs& args) {
     const auto c1 = load.find(','), c2 = load.rfind(',');
     if (c1 == std::string::npos || c1 == c2)
       throw std::invalid_argument(fmt::format("--load '{}': expected NODE,DOF,VALUE", load));
-    const int node = std::stoi(load.substr(0, c1));
+    const std::string id = load.substr(0, c1);
+    int node = 0;
+    const auto [end, ec] = std::from_chars(id.data(), id.data() + id.size(), node);
+    if (ec != std::errc() || end != id.data() + id.size())
+      throw std::invalid_argument(fmt::format("--load '{}': '{}' is not a node number", load, id));
     const Dof dof = parse_dof(load.substr(c1 + 1, c2 - c1 - 1));
     const double value = parse_number_list(load.substr(c2 + 1)).at(0);
-    f[global_dof(model.node_index(node), dof)] += value;
+    Index index = -1;
+    for (std::size_t i = 0; i < model.nodes().size(); ++i)
+      if (model.nodes()[i].id == node) index = static_cast<Index>(i);
+    if (index < 0)
+      throw std::invalid_argument(fmt::format("--load '{}': the model has no node {}", load, node));
+    f[global_dof(index, dof)] += value;
   }
   if (f.isZero(0.0)) throw std::invalid_argument("give --gravity and/or --load: there is no load");
   const Vector q = static_deflection(model, sys, f);

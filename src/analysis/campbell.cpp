@@ -130,7 +130,10 @@ CampbellResult campbell_diagram(const ModalSolver& solver, const CampbellOptions
       if (before.whirl != Whirl::Undetermined)
         result.min_tracking_mac = std::min(result.min_tracking_mac, assigned[b].second);
       for (double n : options.harmonics) {
-        if (before.damped_frequency <= 0 || now.damped_frequency <= 0) continue;
+        // Rigid-body "frequencies" are round-off: they must not make critical speeds near 0.
+        if (before.damped_frequency <= 0 || now.damped_frequency <= 0 || before.rigid_body ||
+            now.rigid_body)
+          continue;
         const double s0 = options.speeds[k - 1];
         const double h0 = before.damped_frequency - n * s0;
         const double h1 = now.damped_frequency - n * speed;

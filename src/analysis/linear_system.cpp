@@ -115,6 +115,15 @@ SparseMatrix LinearRotorSystem::effective_matrix(double a, double b, double c, d
   return h;
 }
 
+// The undamped reference modes (for ω_ref and modal damping) come from the symmetric part of K:
+// cross-coupled supports (kxy ≠ kyx) are non-conservative and have no undamped modes of their own,
+// and the symmetric solvers read one triangle only.
+SparseMatrix symmetric_part(const SparseMatrix& k) {
+  SparseMatrix s = 0.5 * (k + SparseMatrix(k.transpose()));
+  s.makeCompressed();
+  return s;
+}
+
 LinearRotorSystem build_linear_system(const RotorModel& model) {
   AssembledMatrices a = assemble(model);
   LinearRotorSystem sys;
@@ -130,13 +139,14 @@ LinearRotorSystem build_linear_system(const RotorModel& model) {
       [&](const auto& d) {
         using T = std::decay_t<decltype(d)>;
         if constexpr (std::is_same_v<T, StructuralDamping>) {
-          const double w = d.reference_frequency
-                               ? *d.reference_frequency
-                               : first_bending_frequency(sys.mass, sys.stiffness, blocks);
+          const double w =
+              d.reference_frequency
+                  ? *d.reference_frequency
+                  : first_bending_frequency(sys.mass, symmetric_part(sys.stiffness), blocks);
           sys.damping_reference_frequency = w;
           model_damping = (d.g / w) * a.structural_stiffness;
         } else if constexpr (std::is_same_v<T, ModalDamping>) {
-          model_damping = modal_damping(sys.mass, sys.stiffness, blocks, d.zeta);
+          model_damping = modal_damping(sys.mass, symmetric_part(sys.stiffness), blocks, d.zeta);
         } else if constexpr (std::is_same_v<T, RayleighDamping>) {
           model_damping = d.alpha * sys.mass + d.beta * sys.stiffness;
         }

@@ -150,7 +150,8 @@ Mode ModalSolver::describe(const Block& block, const SparseMatrix& damping, Comp
                          : -2.0 * std::numbers::pi * lambda.real() / lambda.imag();
   m.rigid_body = is_rigid_body(block.stiffness, q);
   m.overdamped = real && !m.rigid_body;
-  m.stable = lambda.real() <= kNeutralDamping * mag;
+  // A rigid-body motion is neutral: its ±ε roots say nothing about stability.
+  m.stable = m.rigid_body || lambda.real() <= kNeutralDamping * mag;
   m.residual = relative_residual(block.mass, damping, block.stiffness, lambda, q);
   m.spurious = m.residual > kSpuriousResidual;
   m.shape = ComplexVector::Zero(system_.size());

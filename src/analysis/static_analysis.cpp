@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
 
 #include "rubdyn/core/error.hpp"
 
@@ -35,8 +36,18 @@ Vector static_deflection(const RotorModel& model, const LinearRotorSystem& syste
         "the model is not restrained for a static solve: {} can move freely; add a support",
         dof >= 0 ? model.describe_dof(dof) : std::string("some DOF")));
   }
-  Vector q = ldlt.solve(load);
-  if (ldlt.info() != Eigen::Success || !q.allFinite()) throw SolverError("static solve failed");
+  // Cross-coupled supports (kxy ≠ kyx) make K non-symmetric; LDLᵀ reads one triangle only, so
+  // such a K is solved by LU (the LDLᵀ above still served to detect missing restraints).
+  const SparseMatrix asym = SparseMatrix(system.stiffness.transpose()) - system.stiffness;
+  Vector q;
+  if (asym.norm() > 1e-14 * system.stiffness.norm()) {
+    Eigen::SparseLU<SparseMatrix> lu(system.stiffness);
+    if (lu.info() != Eigen::Success) throw SolverError("LU of the non-symmetric K failed");
+    q = lu.solve(load);
+  } else {
+    q = ldlt.solve(load);
+  }
+  if (!q.allFinite()) throw SolverError("static solve failed");
   return q;
 }
 

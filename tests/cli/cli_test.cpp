@@ -113,7 +113,9 @@ TEST_F(Cli, StaticDeflectionUnderGravity) {
   const std::string csv = read_text(dir / "static.csv");
   EXPECT_NE(csv.find("node,z_in,ux_in,uy_in"), std::string::npos) << csv;
   EXPECT_EQ(run("static " + rotor + " -o " + dir.string()).status, 2);  // no load given
-  EXPECT_EQ(run("static " + rotor + " --load 9,uy,1 -o " + dir.string()).status, 1);
+  EXPECT_EQ(run("static " + rotor + " --load 9,uy,1 -o " + dir.string()).status, 2);
+  EXPECT_EQ(run("static " + rotor + " --load 2x,uy,1 -o " + dir.string()).status, 2);
+  EXPECT_EQ(run("static " + rotor + " --load 1,uy,10 -o " + dir.string()).status, 0);
 }
 
 }  // namespace

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "rubdyn/analysis/modal_analysis.hpp"
+#include "rubdyn/analysis/campbell.hpp"
 #include "support/reference_case.hpp"
 #include "support/test_models.hpp"
 
@@ -55,7 +55,7 @@ class BeamCase : public ::testing::TestWithParam<int> {
 };
 
 // Bending: 40 Hermite elements put the 4th mode within ~1e-6 (the JSON's own 200-element check
-// reaches 1e-6); the end springs are 1e6 times the beam stiffness, adding ~1e-6. Tolerance 1e-5.
+// reaches 1e-6); the end springs are 1e10 times the beam stiffness, adding ~1e-10. Tolerance 1e-5.
 TEST_P(BeamCase, EulerBernoulliCantilever) {
   expect_frequencies(
       elastic_frequencies(test::uniform_beam(beam(test::BeamEnds::Cantilever, false)),
@@ -79,8 +79,19 @@ TEST_P(BeamCase, EulerBernoulliFreeFreeWithRigidBodyModesReported) {
   // Free in space: 2 lateral translations, 2 tilts, axial, torsion — six zero frequencies, each
   // reported (a rigid mode is a double zero eigenvalue of the state form, kept once per mode).
   int rigid = 0;
-  for (const Mode& m : r.modes) rigid += m.rigid_body ? 1 : 0;
+  for (const Mode& m : r.modes) {
+    rigid += m.rigid_body ? 1 : 0;
+    EXPECT_TRUE(m.stable);  // rigid-body roots ±ε are neutral, never "unstable"
+  }
   EXPECT_GE(rigid, 6);
+  // Rigid-body "frequencies" are round-off and must not cross the 1x/rev line near 0 rpm: below
+  // the first elastic mode a free beam has no critical speed.
+  CampbellOptions campbell;
+  for (int k = 0; k <= 10; ++k)
+    campbell.speeds.push_back(0.05 * k * c["EB_free_free_elastic_rad_s"][0].get<double>());
+  campbell.modes = 8;
+  EXPECT_TRUE(campbell_diagram(ModalSolver(build_linear_system(model), options), campbell)
+                  .critical_speeds.empty());
 }
 
 // Timoshenko pinned–pinned: the shear-deformable element converges like h² (the JSON's own

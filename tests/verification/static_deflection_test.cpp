@@ -7,6 +7,8 @@
 
 #include "rubdyn/analysis/static_analysis.hpp"
 #include "rubdyn/core/error.hpp"
+#include "rubdyn/elements/rigid_disk.hpp"
+#include "rubdyn/elements/spring_damper.hpp"
 #include "rubdyn/elements/timoshenko_shaft.hpp"
 #include "support/test_models.hpp"
 
@@ -83,6 +85,34 @@ TEST(StaticDeflection, UnrestrainedModelIsAnErrorNamingTheDof) {
     EXPECT_NE(std::string(e.what()).find("not restrained"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("node"), std::string::npos) << e.what();
   }
+}
+
+}  // namespace
+}  // namespace rubdyn
+
+namespace rubdyn {
+namespace {
+
+TEST(StaticDeflection, CrossCoupledSupportIsSolvedAsNonSymmetric) {
+  // A rigid disk on a support with kxy = a, kyx = −a (a follower-type cross coupling):
+  // [k a; −a k] q = (f, 0) ⇒ qx = f k/(k² + a²), qy = f a/(k² + a²). A symmetric solver would
+  // read one triangle and get qy = ∓f a/(k² − a²)·…; exact to round-off here.
+  const double k = 1e6, a = 4e5, f = 100.0;
+  SupportCoefficients c;
+  c.stiffness(0, 0) = c.stiffness(1, 1) = k;
+  c.stiffness(0, 1) = a;
+  c.stiffness(1, 0) = -a;
+  for (int i = 2; i < 6; ++i) c.stiffness(i, i) = k;
+  std::vector<std::shared_ptr<const Element>> e = {
+      std::make_shared<RigidDisk>(0, DiskProperties{1.0, 0.1, 0.05}),
+      std::make_shared<SpringDamper>(0, c)};
+  const RotorModel model("cross-coupled", UnitSystem::SI, {{1, 0.0}}, e, NoDamping{});
+  const LinearRotorSystem sys = build_linear_system(model);
+  Vector load = Vector::Zero(6);
+  load[0] = f;
+  const Vector q = static_deflection(model, sys, load);
+  EXPECT_NEAR(q[0], f * k / (k * k + a * a), 1e-12);
+  EXPECT_NEAR(q[1], f * a / (k * k + a * a), 1e-12);
 }
 
 }  // namespace
