@@ -16,7 +16,11 @@ Vector gravity_load(const LinearRotorSystem& system, const Eigen::Vector3d& acce
 
 Vector static_deflection(const RotorModel& model, const LinearRotorSystem& system,
                          const Vector& load) {
-  Eigen::SimplicialLDLT<SparseMatrix> ldlt(system.stiffness);
+  // Restraints are judged on the symmetric part: LDLᵀ reads one triangle only, and with strong
+  // cross coupling (kyx² > kxx kyy) that triangle alone would be indefinite.
+  const SparseMatrix symmetric =
+      0.5 * (system.stiffness + SparseMatrix(system.stiffness.transpose()));
+  Eigen::SimplicialLDLT<SparseMatrix> ldlt(symmetric);
   const auto unrestrained = [&](const Eigen::SimplicialLDLT<SparseMatrix>& f) -> Index {
     const Vector d = f.vectorD();
     const double dmax = d.cwiseAbs().maxCoeff();
@@ -27,7 +31,7 @@ Vector static_deflection(const RotorModel& model, const LinearRotorSystem& syste
   if (ldlt.info() != Eigen::Success || unrestrained(ldlt) >= 0) {
     // A zero pivot means a DOF that nothing restrains. To name one, factor K plus a tiny
     // diagonal (which always succeeds for K ≥ 0): the pivot that stays tiny points at it.
-    SparseMatrix shifted = system.stiffness;
+    SparseMatrix shifted = symmetric;
     const double kmax = system.stiffness.diagonal().cwiseAbs().maxCoeff();
     for (Index i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) += 1e-14 * kmax;
     Eigen::SimplicialLDLT<SparseMatrix> probe(shifted);

@@ -75,7 +75,7 @@ QuadraticEigenResult solve_quadratic_eigen_sparse(const SparseMatrix& mass,
     const Index nev = std::min(first + extra, n2 - 2);
     // An even ncv: with an odd one the restarts kept splitting conjugate pairs and stalled
     // (measured: 1000-DOF rod blocks 14 ms with ncv = 2 nev, no convergence with 2 nev + 1).
-    const Index ncv = std::min(n2, std::max<Index>(2 * nev, nev + 20));
+    const Index ncv = std::min(n2, (std::max<Index>(2 * nev, nev + 20) + 1) / 2 * 2);
     Spectra::GenEigsRealShiftSolver<QuadraticShiftInvertOp> solver(op, nev, ncv, options.shift);
     solver.init();
     solver.compute(Spectra::SortRule::LargestMagn, options.max_iterations, options.tolerance,

@@ -21,8 +21,10 @@ QuadraticEigenResult solve_quadratic_eigen_dense(const Matrix& mass, const Matri
 struct SparseEigenOptions {
   Index count = 20;     ///< eigenvalues wanted (conjugates count separately)
   double shift = -1.0;  ///< σ (1/s); slightly negative so that free rotors (K singular) work
-  /// Spectra's relative residual tolerance: 1e-8 gives eigenvalues to ~1e-14 (residual² / gap)
-  /// and vectors to 1e-8; tighter stalls on round-off in the LU solves of stiff rotors.
+  /// Spectra's relative residual tolerance. The operator is not symmetric, so eigenvalue errors are
+  /// first order in the residual: about 1e-8 relative at worst (much less in practice, where the
+  /// Ritz values converge ahead of the vectors); tighter stalls on round-off in the LU solves of
+  /// stiff rotors.
   double tolerance = 1e-8;
   Index max_iterations = 100;  ///< restarts per attempt
 };

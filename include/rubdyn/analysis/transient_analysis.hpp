@@ -1,0 +1,64 @@
+// Transient response of a rotor (a blade-out run): integrates the rotor's equations in time and
+// records what the studies need — probe histories, support loads, and a diagnosis if it diverges.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rubdyn/analysis/rotor_transient_system.hpp"
+#include "rubdyn/model/rotor_model.hpp"
+#include "rubdyn/solvers/generalized_alpha.hpp"
+
+namespace rubdyn {
+
+struct TransientSettings {
+  double duration = 0.1;  ///< s, from t = 0
+  TimeScheme scheme = TimeScheme::newmark_average_acceleration();
+  StepControl control;
+  enum class Initial { Rest, Static, Given };
+  Initial initial = Initial::Rest;  ///< Static: equilibrium under the constant loads at t = 0
+  Vector q0, v0;                    ///< for Initial::Given (full DOF vectors)
+  std::vector<Index> probe_nodes;   ///< node positions whose 6 DOFs are recorded
+  bool record_all_dofs = false;
+  int record_every = 1;           ///< keep every n-th accepted step (and the last)
+  double displacement_limit = 0;  ///< |lateral displacement| beyond this stops the run (0: off)
+};
+
+/// One support's load history: the force and moment it transmits to ground (or, node-to-node,
+/// from its first node to its second) on ux, uy, uz, rx, ry, rz: K_e q + C_e q̇ at its first node.
+struct SupportLoadHistory {
+  std::string name;
+  Index node = 0;
+  Matrix load;  ///< rows: recorded times; columns: 6 components
+};
+
+struct TransientResult {
+  enum class Status { Completed, Diverged, Interrupted, Failed };
+  Status status = Status::Completed;
+  std::string message;  ///< diagnosis when not completed
+  std::vector<double> time, speed, angle;
+  std::vector<Index> probe_nodes;
+  std::vector<Matrix> probe_displacement, probe_velocity;  ///< per probe: rows = times, 6 columns
+  Matrix all_dofs;                                         ///< rows = times (if recorded)
+  std::vector<SupportLoadHistory> supports;
+  IntegrationStats stats;
+  double wall_time = 0;  ///< s
+  IntegratorState final_state;
+};
+
+std::string_view to_string(TransientResult::Status status);
+
+/// Runs the transient. `progress(t)` is called after each accepted step; returning false
+/// interrupts the run cleanly (what was computed is kept).
+TransientResult run_transient(const RotorModel& model, const RotorTransientSystem& system,
+                              const TransientSettings& settings,
+                              const std::function<bool(double)>& progress = {});
+
+/// Static equilibrium under the constant loads (gravity, nodal loads) and the nonlinear forces at
+/// t = 0, by Newton's method from q = 0.
+Vector static_equilibrium(const RotorModel& model, const RotorTransientSystem& system);
+
+}  // namespace rubdyn

@@ -1,0 +1,55 @@
+// Nonlinear force elements (contact, rub, nonlinear springs): given the state they return their
+// force on the rotor and its analytic tangent, and nothing else. They know nothing of the
+// integrator (STYLE.md); the integrator assembles them.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "rubdyn/core/types.hpp"
+
+namespace rubdyn {
+
+/// Everything besides q and q̇ that a force element may depend on at one instant.
+struct KinematicState {
+  double time = 0;          ///< t (s)
+  double angle = 0;         ///< ψ (rad)
+  double speed = 0;         ///< Ω (rad/s)
+  double acceleration = 0;  ///< Ω̇ (rad/s²)
+};
+
+/// A force element's output on its own DOFs (the order of dofs()).
+struct ForceContribution {
+  Vector force;                 ///< f (force / moment units)
+  Matrix d_force_d_q;           ///< ∂f/∂q
+  Matrix d_force_d_qdot;        ///< ∂f/∂q̇
+  double dissipated_power = 0;  ///< power removed from the rotor (≥ 0 for a passive element)
+  bool active = false;          ///< false when the element exerts no force (e.g. an open gap)
+};
+
+class ForceElement {
+ public:
+  virtual ~ForceElement() = default;
+  virtual std::string_view kind() const = 0;
+  const std::string& name() const { return name_; }
+  /// Global DOF indices the element reads and loads.
+  const std::vector<Index>& dofs() const { return dofs_; }
+
+  /// Evaluates the element at local displacements q and velocities qdot (on dofs()).
+  /// Checks the sizes, then calls do_evaluate(); `out` is resized and zeroed first.
+  void evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
+                ForceContribution& out) const;
+
+ protected:
+  ForceElement(std::string name, std::vector<Index> dofs)
+      : name_(std::move(name)), dofs_(std::move(dofs)) {}
+  virtual void do_evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
+                           ForceContribution& out) const = 0;
+
+ private:
+  std::string name_;
+  std::vector<Index> dofs_;
+};
+
+}  // namespace rubdyn

@@ -1,0 +1,23 @@
+// A hardening (Duffing) spring from a node to ground in x and y: f = −(k₁ u + k₃ u³) per
+// direction. The simplest nonlinear force element; it proves the integrator's Newton iteration.
+#pragma once
+
+#include "rubdyn/interaction/force_element.hpp"
+
+namespace rubdyn {
+
+class NonlinearSpring final : public ForceElement {
+ public:
+  /// k1 (force/length), k3 (force/length³), acting on the ux, uy DOFs of node position `node`.
+  NonlinearSpring(std::string name, Index node, double k1, double k3);
+  std::string_view kind() const override { return "nonlinear_spring"; }
+  /// Potential energy ½k₁u² + ¼k₃u⁴ summed over x and y (u on dofs()), for energy checks.
+  double potential_energy(const Vector& q) const;
+
+ private:
+  void do_evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
+                   ForceContribution& out) const override;
+  double k1_, k3_;
+};
+
+}  // namespace rubdyn

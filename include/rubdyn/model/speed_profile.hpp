@@ -1,0 +1,32 @@
+// Spin speed as a function of time (SPEC §3): constant, linear spin-down, or a piecewise-linear
+// table. Ω is held constant before the first and after the last point; ψ(t) is the exact integral.
+#pragma once
+
+#include <vector>
+
+namespace rubdyn {
+
+class SpeedProfile {
+ public:
+  /// Constant Ω (rad/s).
+  static SpeedProfile constant(double speed);
+  /// Ω0 until t0, linearly to 0 at t1, then at rest (Ω0 in rad/s, times in s).
+  static SpeedProfile spin_down(double speed, double start, double stop);
+  /// Piecewise linear through (times[i], speeds[i]); times strictly ascending, speeds ≥ 0.
+  static SpeedProfile table(std::vector<double> times, std::vector<double> speeds);
+
+  double speed(double t) const;         ///< Ω (rad/s)
+  double acceleration(double t) const;  ///< Ω̇ (rad/s²); right-sided at the corners
+  double angle(double t) const;         ///< ψ(t) = ∫₀ᵗ Ω dτ (rad), ψ(0) = 0
+  /// Ω̇ is constant on each segment; true if [t_a, t_b] lies within one segment (or outside all).
+  bool same_segment(double t_a, double t_b) const;
+  /// The corner times, where Ω̇ jumps (a time integrator should step onto them).
+  const std::vector<double>& corners() const { return times_; }
+
+ private:
+  SpeedProfile(std::vector<double> times, std::vector<double> speeds);
+  std::size_t segment(double t) const;  // index i with times_[i] ≤ t < times_[i+1], or the ends
+  std::vector<double> times_, speeds_, angles_;  // angles_[i] = ψ(times_[i])
+};
+
+}  // namespace rubdyn

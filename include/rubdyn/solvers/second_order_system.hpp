@@ -1,0 +1,48 @@
+// The operator a time integrator consumes: M q̈ + C(t) q̇ + K(t) q = f(t) + g(q, q̇, t), with
+// C(t) = C₀ + c(t) C₁ and K(t) = K₀ + k(t) K₁ (for a rotor c = Ω, C₁ = G, k = Ω̇, K₁ = Kst).
+// Knowing the scalars lets the integrator tell when its iteration matrix is unchanged.
+#pragma once
+
+#include <vector>
+
+#include "rubdyn/core/types.hpp"
+
+namespace rubdyn {
+
+/// Entries of ∂g/∂q and ∂g/∂q̇ (global indices; repeated entries add up).
+struct NonlinearTangent {
+  std::vector<Eigen::Triplet<double>> d_q, d_qdot;
+  void clear() {
+    d_q.clear();
+    d_qdot.clear();
+  }
+};
+
+class SecondOrderSystem {
+ public:
+  virtual ~SecondOrderSystem() = default;
+
+  virtual Index size() const = 0;
+  virtual const SparseMatrix& mass() const = 0;
+  virtual const SparseMatrix& damping() const = 0;            ///< C₀
+  virtual const SparseMatrix& varying_damping() const = 0;    ///< C₁
+  virtual const SparseMatrix& stiffness() const = 0;          ///< K₀
+  virtual const SparseMatrix& varying_stiffness() const = 0;  ///< K₁
+  virtual double damping_scale(double t) const = 0;           ///< c(t)
+  virtual double stiffness_scale(double t) const = 0;         ///< k(t)
+
+  /// f(t) (sets `force`, which has size()).
+  virtual void external_force(double t, Vector& force) const = 0;
+  /// Adds g(q, q̇, t) to `force` and, if `tangent` is given, appends ∂g/∂q and ∂g/∂q̇.
+  /// Returns false if g is identically zero at this state (no element active).
+  virtual bool add_nonlinear_force(double t, const Vector& q, const Vector& qdot, Vector& force,
+                                   NonlinearTangent* tangent) const = 0;
+  /// True if g can ever be non-zero.
+  virtual bool nonlinear() const = 0;
+  /// DOF pairs whose tangent entries g may produce (to fix the sparsity pattern once).
+  virtual std::vector<std::pair<Index, Index>> nonlinear_pattern() const = 0;
+  /// Times where f or the coefficients jump (speed-profile corners, sudden loads).
+  virtual std::vector<double> breakpoints() const = 0;
+};
+
+}  // namespace rubdyn

@@ -1,0 +1,231 @@
+#include "rubdyn/analysis/transient_analysis.hpp"
+
+#include <fmt/format.h>
+#include <Eigen/SparseLU>
+#include <chrono>
+#include <cmath>
+
+#include "rubdyn/analysis/modal_analysis.hpp"
+#include "rubdyn/analysis/static_analysis.hpp"
+#include "rubdyn/core/error.hpp"
+#include "rubdyn/core/units.hpp"
+#include "rubdyn/elements/spring_damper.hpp"
+
+namespace rubdyn {
+namespace {
+
+struct SupportProbe {
+  const SpringDamper* element;
+  std::vector<Index> dofs;
+  Matrix k, c;
+};
+
+std::vector<SupportProbe> find_supports(const RotorModel& model) {
+  std::vector<SupportProbe> out;
+  for (const auto& e : model.elements()) {
+    const auto* s = dynamic_cast<const SpringDamper*>(e.get());
+    if (s == nullptr) continue;
+    SupportProbe p{s, {}, s->stiffness(), s->damping()};
+    for (Index n : s->nodes())
+      for (int d = 0; d < kDofsPerNode; ++d) p.dofs.push_back(n * kDofsPerNode + d);
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+// Names the likely cause of a divergence: a linear instability at the current speed if there is
+// one (small models only: a dense modal solve), else the nonlinear forces or the step.
+std::string diagnose(const RotorTransientSystem& system, double t) {
+  const double speed = system.speed().speed(t);
+  if (system.size() <= 600) {
+    try {
+      ModalOptions o;
+      o.count = 12;
+      LinearRotorSystem lin;
+      lin.mass = system.mass();
+      lin.stiffness = system.stiffness();
+      lin.damping = system.damping();
+      lin.gyroscopic = system.varying_damping();
+      lin.spin_acceleration = system.varying_stiffness();
+      lin.blocks = {{}};
+      for (Index i = 0; i < system.size(); ++i) lin.blocks[0].push_back(i);
+      const ModalResult r = ModalSolver(std::move(lin), o).solve(speed);
+      for (const Mode& m : r.modes)
+        if (!m.stable)
+          return fmt::format(
+              "the linear rotor is unstable at {:.1f} rpm: a {} {} mode at {:.2f} Hz grows at "
+              "{:.3g} 1/s (check the damping and cross-coupled supports)",
+              rad_s_to_rpm(speed), to_string(m.whirl), to_string(m.kind),
+              rad_s_to_hz(m.damped_frequency), m.eigenvalue.real());
+    } catch (const std::exception&) {
+      // The diagnosis is best effort; the divergence itself is reported regardless.
+    }
+  }
+  if (system.nonlinear())
+    return "the linear rotor is stable at this speed, so the growth comes from the nonlinear "
+           "forces (contact stiffness, friction) or a step too large for them";
+  return "the linear rotor is stable at this speed: the loads are too large for the limit, or "
+         "the response is resonant";
+}
+
+}  // namespace
+
+std::string_view to_string(TransientResult::Status status) {
+  switch (status) {
+    case TransientResult::Status::Completed:
+      return "completed";
+    case TransientResult::Status::Diverged:
+      return "diverged";
+    case TransientResult::Status::Interrupted:
+      return "interrupted";
+    case TransientResult::Status::Failed:
+      return "failed";
+  }
+  return "?";
+}
+
+Vector static_equilibrium(const RotorModel& model, const RotorTransientSystem& system) {
+  const Index n = system.size();
+  Vector q = Vector::Zero(n);
+  const Vector zero = Vector::Zero(n);
+  const SparseMatrix k =
+      system.stiffness() + system.stiffness_scale(0.0) * system.varying_stiffness();
+  for (int it = 0; it < 50; ++it) {
+    Vector f = system.constant_force();
+    NonlinearTangent tangent;
+    system.add_nonlinear_force(0.0, q, zero, f, &tangent);
+    const Vector r = k * q - f;
+    if (it > 0 && r.cwiseAbs().maxCoeff() <= 1e-10 * std::max(f.cwiseAbs().maxCoeff(), 1e-300))
+      return q;
+    if (tangent.d_q.empty() && it == 0) {
+      LinearRotorSystem lin;
+      lin.stiffness = k;
+      lin.mass = system.mass();
+      return static_deflection(model, lin, f);
+    }
+    SparseMatrix j = k;
+    for (const auto& e : tangent.d_q) j.coeffRef(e.row(), e.col()) -= e.value();
+    Eigen::SparseLU<SparseMatrix> lu(j);
+    if (lu.info() != Eigen::Success) throw SolverError("static equilibrium: singular tangent");
+    q -= lu.solve(r);
+  }
+  throw SolverError("static equilibrium: Newton's method did not converge in 50 iterations");
+}
+
+TransientResult run_transient(const RotorModel& model, const RotorTransientSystem& system,
+                              const TransientSettings& settings,
+                              const std::function<bool(double)>& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  const Index n = system.size();
+  TransientResult result;
+  result.probe_nodes = settings.probe_nodes;
+
+  Vector q0 = Vector::Zero(n), v0 = Vector::Zero(n);
+  if (settings.initial == TransientSettings::Initial::Static)
+    q0 = static_equilibrium(model, system);
+  if (settings.initial == TransientSettings::Initial::Given) {
+    if (settings.q0.size() != n || settings.v0.size() != n)
+      throw std::invalid_argument("given initial state has the wrong size");
+    q0 = settings.q0;
+    v0 = settings.v0;
+  }
+  GeneralizedAlphaIntegrator integrator(system, settings.scheme, settings.control);
+  IntegratorState state = integrator.initial_state(0.0, q0, v0);
+
+  const std::vector<SupportProbe> supports = find_supports(model);
+  std::vector<std::vector<double>> probe_rows(settings.probe_nodes.size()),
+      velocity_rows(settings.probe_nodes.size()), support_rows(supports.size());
+  std::vector<double> all_rows;
+  auto record = [&](const IntegratorState& s) {
+    result.time.push_back(s.time);
+    result.speed.push_back(system.speed().speed(s.time));
+    result.angle.push_back(system.speed().angle(s.time));
+    for (std::size_t p = 0; p < settings.probe_nodes.size(); ++p) {
+      const Index base = settings.probe_nodes[p] * kDofsPerNode;
+      for (int d = 0; d < kDofsPerNode; ++d) {
+        probe_rows[p].push_back(s.q[base + d]);
+        velocity_rows[p].push_back(s.v[base + d]);
+      }
+    }
+    for (std::size_t k = 0; k < supports.size(); ++k) {
+      const SupportProbe& sp = supports[k];
+      Vector ql(static_cast<Index>(sp.dofs.size())), vl(ql.size());
+      for (std::size_t i = 0; i < sp.dofs.size(); ++i) {
+        ql[static_cast<Index>(i)] = s.q[sp.dofs[i]];
+        vl[static_cast<Index>(i)] = s.v[sp.dofs[i]];
+      }
+      const Vector load = sp.k * ql + sp.c * vl;
+      for (int d = 0; d < kDofsPerNode; ++d) support_rows[k].push_back(load[d]);
+    }
+    if (settings.record_all_dofs) all_rows.insert(all_rows.end(), s.q.data(), s.q.data() + n);
+  };
+  record(state);
+
+  long step = 0;
+  std::optional<std::string> divergence;
+  IntegratorState last_recorded = state;
+  const auto observer = [&](const IntegratorState& s) {
+    ++step;
+    const bool keep = step % std::max(1, settings.record_every) == 0;
+    if (keep) record(s);
+    last_recorded = s;
+    if (!s.q.allFinite()) {
+      divergence = fmt::format("the solution became non-finite at t = {:.6g} s", s.time);
+      return false;
+    }
+    if (settings.displacement_limit > 0) {
+      for (Index node = 0; node < n / kDofsPerNode; ++node) {
+        const double r = std::hypot(s.q[global_dof(node, Dof::Ux)], s.q[global_dof(node, Dof::Uy)]);
+        if (r > settings.displacement_limit) {
+          if (!keep) record(s);
+          divergence = fmt::format(
+              "at t = {:.6g} s ({:.1f} rpm) node {} moved {:.4g} {} radially, beyond the limit "
+              "{:.4g}; {}",
+              s.time, rad_s_to_rpm(system.speed().speed(s.time)), model.nodes()[node].id, r,
+              unit_names(model.units()).length, settings.displacement_limit,
+              diagnose(system, s.time));
+          return false;
+        }
+      }
+    }
+    return !progress || progress(s.time);
+  };
+  const IntegrationReport report = integrator.integrate(state, settings.duration, observer);
+  if (result.time.back() < state.time && state.q.allFinite()) record(state);  // always the last
+
+  result.stats = report.stats;
+  result.final_state = state;
+  if (divergence) {
+    result.status = TransientResult::Status::Diverged;
+    result.message = *divergence;
+  } else if (report.status == IntegrationReport::Status::Stopped) {
+    result.status = TransientResult::Status::Interrupted;
+    result.message = fmt::format("interrupted at t = {:.6g} s", state.time);
+  } else if (report.status == IntegrationReport::Status::Failed) {
+    result.status = TransientResult::Status::Failed;
+    result.message = report.message + "; " + diagnose(system, state.time);
+  }
+
+  const auto rows = static_cast<Index>(result.time.size());
+  auto to_matrix = [rows](const std::vector<double>& data, Index cols) {
+    Matrix m(rows, cols);
+    for (Index r = 0; r < rows; ++r)
+      for (Index c = 0; c < cols; ++c) m(r, c) = data[static_cast<std::size_t>(r * cols + c)];
+    return m;
+  };
+  for (std::size_t p = 0; p < settings.probe_nodes.size(); ++p) {
+    result.probe_displacement.push_back(to_matrix(probe_rows[p], kDofsPerNode));
+    result.probe_velocity.push_back(to_matrix(velocity_rows[p], kDofsPerNode));
+  }
+  for (std::size_t k = 0; k < supports.size(); ++k) {
+    const Index node = supports[k].element->nodes().front();
+    result.supports.push_back({fmt::format("support_node_{}", model.nodes()[node].id), node,
+                               to_matrix(support_rows[k], kDofsPerNode)});
+  }
+  if (settings.record_all_dofs) result.all_dofs = to_matrix(all_rows, n);
+  result.wall_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace rubdyn

@@ -1,0 +1,69 @@
+#include "rubdyn/model/speed_profile.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <stdexcept>
+
+namespace rubdyn {
+
+SpeedProfile::SpeedProfile(std::vector<double> times, std::vector<double> speeds)
+    : times_(std::move(times)), speeds_(std::move(speeds)) {
+  if (times_.empty() || times_.size() != speeds_.size())
+    throw std::invalid_argument("a speed profile needs matching, non-empty time and speed lists");
+  for (std::size_t i = 1; i < times_.size(); ++i)
+    if (!(times_[i] > times_[i - 1]))
+      throw std::invalid_argument("speed profile times must be strictly ascending");
+  for (double s : speeds_)
+    if (!(s >= 0)) throw std::invalid_argument("speeds must be >= 0 (spin is about +z)");
+  // ψ at the knots, from ψ(0) = 0: before the first knot Ω = Ω₀ is constant.
+  angles_.resize(times_.size());
+  angles_[0] = speeds_[0] * times_[0];
+  for (std::size_t i = 1; i < times_.size(); ++i)
+    angles_[i] = angles_[i - 1] + 0.5 * (speeds_[i] + speeds_[i - 1]) * (times_[i] - times_[i - 1]);
+}
+
+SpeedProfile SpeedProfile::constant(double speed) { return SpeedProfile({0.0}, {speed}); }
+
+SpeedProfile SpeedProfile::spin_down(double speed, double start, double stop) {
+  return SpeedProfile({start, stop}, {speed, 0.0});
+}
+
+SpeedProfile SpeedProfile::table(std::vector<double> times, std::vector<double> speeds) {
+  return SpeedProfile(std::move(times), std::move(speeds));
+}
+
+std::size_t SpeedProfile::segment(double t) const {
+  // Last knot with times_[i] ≤ t (0 if t is before all of them).
+  const auto it = std::upper_bound(times_.begin(), times_.end(), t);
+  return it == times_.begin() ? 0 : static_cast<std::size_t>(it - times_.begin() - 1);
+}
+
+double SpeedProfile::speed(double t) const {
+  if (t <= times_.front()) return speeds_.front();
+  if (t >= times_.back()) return speeds_.back();
+  const std::size_t i = segment(t);
+  const double f = (t - times_[i]) / (times_[i + 1] - times_[i]);
+  return speeds_[i] + f * (speeds_[i + 1] - speeds_[i]);
+}
+
+double SpeedProfile::acceleration(double t) const {
+  if (t < times_.front() || t >= times_.back()) return 0.0;
+  const std::size_t i = segment(t);
+  return (speeds_[i + 1] - speeds_[i]) / (times_[i + 1] - times_[i]);
+}
+
+double SpeedProfile::angle(double t) const {
+  if (t <= times_.front()) return speeds_.front() * t;
+  if (t >= times_.back()) return angles_.back() + speeds_.back() * (t - times_.back());
+  const std::size_t i = segment(t);
+  const double dt = t - times_[i];
+  return angles_[i] + speeds_[i] * dt + 0.5 * acceleration(t) * dt * dt;
+}
+
+bool SpeedProfile::same_segment(double t_a, double t_b) const {
+  for (double c : times_)
+    if (t_a < c && c < t_b) return false;
+  return true;
+}
+
+}  // namespace rubdyn

@@ -1,0 +1,310 @@
+#include "rubdyn/solvers/generalized_alpha.hpp"
+
+#include <fmt/format.h>
+#include <Eigen/LU>
+#include <Eigen/SparseLU>
+#include <algorithm>
+#include <cmath>
+
+#include "rubdyn/core/error.hpp"
+
+namespace rubdyn {
+
+TimeScheme TimeScheme::newmark_average_acceleration() { return {"newmark", 0.0, 0.0, 0.25, 0.5}; }
+
+TimeScheme TimeScheme::hht(double alpha) {
+  if (!(alpha >= -1.0 / 3.0 && alpha <= 0.0))
+    throw std::invalid_argument(fmt::format("HHT-alpha needs -1/3 <= alpha <= 0, got {}", alpha));
+  return {"hht", 0.0, -alpha, 0.25 * (1 - alpha) * (1 - alpha), 0.5 - alpha};
+}
+
+TimeScheme TimeScheme::generalized_alpha(double rho) {
+  if (!(rho >= 0.0 && rho <= 1.0))
+    throw std::invalid_argument(
+        fmt::format("generalized-alpha needs 0 <= rho_inf <= 1, got {}", rho));
+  const double am = (2 * rho - 1) / (rho + 1), af = rho / (rho + 1);
+  return {"generalized-alpha", am, af, 0.25 * (1 - am + af) * (1 - am + af), 0.5 - am + af};
+}
+
+// Matrices of the system in dense form for small models (faster per step) or sparse for large
+// ones, with the iteration matrix J = c_M M + c_C C(t) + c_K K(t) − c_C ∂g/∂q̇ − c_K ∂g/∂q and
+// its factorisation, reused while its coefficients are unchanged and g has no tangent.
+class GeneralizedAlphaIntegrator::Impl {
+ public:
+  static constexpr Index kDenseLimit = 250;
+
+  explicit Impl(const SecondOrderSystem& s) : sys(s), n(s.size()), dense(n <= kDenseLimit) {
+    if (dense) {
+      m = Matrix(s.mass());
+      c0 = Matrix(s.damping());
+      c1 = Matrix(s.varying_damping());
+      k0 = Matrix(s.stiffness());
+      k1 = Matrix(s.varying_stiffness());
+    } else {
+      // One fixed sparsity pattern: the union of all matrices and of the nonlinear tangents.
+      std::vector<Eigen::Triplet<double>> t;
+      for (const SparseMatrix* a :
+           {&s.mass(), &s.damping(), &s.varying_damping(), &s.stiffness(), &s.varying_stiffness()})
+        for (Index c = 0; c < a->outerSize(); ++c)
+          for (SparseMatrix::InnerIterator it(*a, c); it; ++it)
+            t.emplace_back(it.row(), it.col(), 0.0);
+      for (auto [i, j] : s.nonlinear_pattern()) t.emplace_back(i, j, 0.0);
+      for (Index i = 0; i < n; ++i) t.emplace_back(i, i, 0.0);
+      pattern = SparseMatrix(n, n);
+      pattern.setFromTriplets(t.begin(), t.end());
+      pattern.makeCompressed();
+    }
+    // M is factorised once for the accelerations at the start and after breakpoints.
+    if (dense) {
+      mass_lu.compute(m);
+    } else {
+      mass_slu.compute(s.mass());
+      if (mass_slu.info() != Eigen::Success) throw ModelError("the mass matrix is singular");
+    }
+  }
+
+  Vector mass_times(const Vector& x) const {
+    return dense ? Vector(m * x) : Vector(sys.mass() * x);
+  }
+
+  /// C(t) v + K(t) q with the scales c, k.
+  Vector internal(double c, double k, const Vector& q, const Vector& v) const {
+    if (dense) {
+      Vector out = c0 * v + k0 * q;
+      if (c != 0) out.noalias() += c * (c1 * v);
+      if (k != 0) out.noalias() += k * (k1 * q);
+      return out;
+    }
+    Vector out = sys.damping() * v + sys.stiffness() * q;
+    if (c != 0) out += c * (sys.varying_damping() * v);
+    if (k != 0) out += k * (sys.varying_stiffness() * q);
+    return out;
+  }
+
+  Vector solve_mass(const Vector& rhs) const {
+    return dense ? Vector(mass_lu.solve(rhs)) : Vector(mass_slu.solve(rhs));
+  }
+
+  struct Key {
+    double cm, cc, ck, c, k;
+    bool operator==(const Key&) const = default;
+  };
+
+  /// Factorises J unless the previous factorisation is still exact. Returns false if singular.
+  bool factorize(const Key& key, const NonlinearTangent& tangent, IntegrationStats& stats) {
+    const bool has_tangent = !tangent.d_q.empty() || !tangent.d_qdot.empty();
+    if (factored && !has_tangent && !last_had_tangent && key == last_key) return true;
+    ++stats.factorizations;
+    if (dense) {
+      Matrix j = key.cm * m + key.cc * c0 + key.ck * k0;
+      if (key.c != 0) j += (key.cc * key.c) * c1;
+      if (key.k != 0) j += (key.ck * key.k) * k1;
+      for (const auto& e : tangent.d_q) j(e.row(), e.col()) -= key.ck * e.value();
+      for (const auto& e : tangent.d_qdot) j(e.row(), e.col()) -= key.cc * e.value();
+      lu.compute(j);
+      if (!(lu.rcond() > 1e-14)) return false;
+    } else {
+      SparseMatrix j = pattern;
+      j += key.cm * sys.mass() + key.cc * sys.damping() + key.ck * sys.stiffness();
+      if (key.c != 0) j += (key.cc * key.c) * sys.varying_damping();
+      if (key.k != 0) j += (key.ck * key.k) * sys.varying_stiffness();
+      for (const auto& e : tangent.d_q) j.coeffRef(e.row(), e.col()) -= key.ck * e.value();
+      for (const auto& e : tangent.d_qdot) j.coeffRef(e.row(), e.col()) -= key.cc * e.value();
+      if (!analyzed) {
+        slu.analyzePattern(j);
+        analyzed = true;
+      }
+      slu.factorize(j);
+      if (slu.info() != Eigen::Success) return false;
+    }
+    factored = true;
+    last_key = key;
+    last_had_tangent = has_tangent;
+    return true;
+  }
+
+  Vector solve(const Vector& rhs) const {
+    return dense ? Vector(lu.solve(rhs)) : Vector(slu.solve(rhs));
+  }
+
+  const SecondOrderSystem& sys;
+  Index n;
+  bool dense;
+  Matrix m, c0, c1, k0, k1;
+  SparseMatrix pattern;
+  Eigen::PartialPivLU<Matrix> lu, mass_lu;
+  Eigen::SparseLU<SparseMatrix> slu, mass_slu;
+  bool analyzed = false, factored = false, last_had_tangent = false;
+  Key last_key{};
+};
+
+GeneralizedAlphaIntegrator::GeneralizedAlphaIntegrator(const SecondOrderSystem& system,
+                                                       TimeScheme scheme, StepControl control)
+    : system_(system),
+      scheme_(std::move(scheme)),
+      control_(control),
+      impl_(std::make_unique<Impl>(system)) {
+  if (!(control_.time_step > 0)) throw std::invalid_argument("the time step must be > 0");
+}
+
+GeneralizedAlphaIntegrator::~GeneralizedAlphaIntegrator() = default;
+
+IntegratorState GeneralizedAlphaIntegrator::initial_state(double t0, Vector q0, Vector v0) const {
+  IntegratorState s;
+  s.time = t0;
+  Vector f(system_.size());
+  system_.external_force(t0, f);
+  system_.add_nonlinear_force(t0, q0, v0, f, nullptr);
+  f -= impl_->internal(system_.damping_scale(t0), system_.stiffness_scale(t0), q0, v0);
+  s.a = impl_->solve_mass(f);
+  s.q = std::move(q0);
+  s.v = std::move(v0);
+  return s;
+}
+
+namespace {
+
+double max_abs(const Vector& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
+
+}  // namespace
+
+IntegrationReport GeneralizedAlphaIntegrator::integrate(
+    IntegratorState& state, double t_end,
+    const std::function<bool(const IntegratorState&)>& observer) {
+  IntegrationReport report;
+  IntegrationStats& stats = report.stats;
+  Impl& im = *impl_;
+  const double am = scheme_.alpha_m, af = scheme_.alpha_f, beta = scheme_.beta,
+               gamma = scheme_.gamma;
+  const Index n = system_.size();
+  const bool nonlinear = system_.nonlinear();
+
+  std::vector<double> breaks = system_.breakpoints();
+  std::sort(breaks.begin(), breaks.end());
+
+  // Quantities carried from step to step: M a₀ and h₀ = C v₀ + K q₀ − f₀ − g₀ (the α-terms).
+  Vector f(n), g(n), ma0, h0;
+  auto restart = [&](IntegratorState& s) {
+    f.setZero();
+    system_.external_force(s.time, f);
+    g.setZero();
+    system_.add_nonlinear_force(s.time, s.q, s.v, g, nullptr);
+    h0 = im.internal(system_.damping_scale(s.time), system_.stiffness_scale(s.time), s.q, s.v) - f -
+         g;
+    s.a = im.solve_mass(-h0);
+    ma0 = -h0;
+  };
+  restart(state);
+
+  double h = std::min(control_.time_step, control_.max_step);
+  double peak = max_abs(state.q);
+  NonlinearTangent tangent;
+  Vector q1(n), v1(n), a1(n), r(n), internal(n), ma1(n);
+  int halvings = 0;
+
+  while (state.time < t_end * (1 - 1e-14)) {
+    const double t0 = state.time;
+    // Land on breakpoints and on t_end exactly.
+    double target = t_end;
+    for (double b : breaks)
+      if (b > t0 * (1 + 1e-14) + 1e-300 && b < target) {
+        target = b;
+        break;
+      }
+    double step = std::min(h, target - t0);
+    const bool lands = step >= target - t0 - 1e-12 * std::max(1.0, std::abs(target));
+    if (lands) step = target - t0;
+    const double t1 = lands ? target : t0 + step;
+
+    const double cs = system_.damping_scale(t1), ks = system_.stiffness_scale(t1);
+    f.setZero();
+    system_.external_force(t1, f);
+    // Predictor: constant acceleration.
+    q1 = state.q + step * state.v + (0.5 * step * step) * state.a;
+    v1 = state.v + step * state.a;
+    a1 = state.a;
+    const double cm = (1 - am) / (beta * step * step), cc = (1 - af) * gamma / (beta * step),
+                 ck = 1 - af;
+    bool converged = false;
+    for (int it = 0; it <= control_.max_newton_iterations; ++it) {
+      g.setZero();
+      tangent.clear();
+      if (nonlinear) system_.add_nonlinear_force(t1, q1, v1, g, &tangent);
+      internal = im.internal(cs, ks, q1, v1) - f - g;
+      ma1 = im.mass_times(a1);
+      r = (1 - am) * ma1 + am * ma0 + (1 - af) * internal + af * h0;
+      if (!r.allFinite()) break;
+      if (it > 0) {
+        // A linear system is solved exactly by one Newton step; a nonlinear one when the
+        // residual is small against the forces in play.
+        if (!nonlinear) {
+          converged = true;
+          break;
+        }
+        const double scale =
+            std::max({max_abs(f), max_abs(g), max_abs(ma1), max_abs(internal + f + g), 1e-300});
+        if (max_abs(r) <= control_.newton_tolerance * scale) {
+          converged = true;
+          break;
+        }
+      }
+      if (it == control_.max_newton_iterations) break;
+      if (!im.factorize({cm, cc, ck, cs, ks}, tangent, stats)) break;
+      const Vector dq = -im.solve(r);
+      ++stats.newton_iterations;
+      q1 += dq;
+      v1 += (gamma / (beta * step)) * dq;
+      a1 += (1.0 / (beta * step * step)) * dq;
+      if (!q1.allFinite()) break;
+    }
+
+    bool accept = converged;
+    std::string why;
+    if (!converged) why = "Newton iteration did not converge";
+    if (accept && control_.adaptive) {
+      // Local truncation error of the Newmark family (Zienkiewicz & Xie 1991).
+      const double err = max_abs((step * step * std::abs(beta - 1.0 / 6.0)) * (a1 - state.a)) /
+                         (control_.relative_tolerance * std::max(peak, max_abs(q1)) +
+                          control_.absolute_tolerance + 1e-300);
+      if (err > 1.0) {
+        accept = false;
+        why = "local error above tolerance";
+      }
+      const double factor = std::clamp(0.9 * std::pow(std::max(err, 1e-10), -1.0 / 3.0), 0.3, 2.0);
+      h = std::clamp(step * factor, control_.min_step, control_.max_step);
+    }
+    if (!accept) {
+      ++stats.rejected_steps;
+      if (!converged) {
+        h = step * 0.5;
+        if (++halvings > control_.max_step_halvings || h < control_.min_step) {
+          report.status = IntegrationReport::Status::Failed;
+          report.message =
+              fmt::format("{} at t = {:.9g} s even with the step cut to {:.3g} s", why, t0, step);
+          return report;
+        }
+      }
+      continue;
+    }
+    halvings = 0;
+    // Accept: the converged residual gives the α-terms of the next step.
+    state.time = t1;
+    state.q = q1;
+    state.v = v1;
+    state.a = a1;
+    ma0 = ma1;
+    h0 = internal;
+    peak = std::max(peak, max_abs(q1));
+    ++stats.steps;
+    if (!control_.adaptive) h = control_.time_step;
+    if (lands && target < t_end) restart(state);  // f or the coefficients jump here
+    if (!observer(state)) {
+      report.status = IntegrationReport::Status::Stopped;
+      report.message = fmt::format("stopped at t = {:.9g} s", state.time);
+      return report;
+    }
+  }
+  return report;
+}
+
+}  // namespace rubdyn

@@ -1,0 +1,35 @@
+#include "support/test_systems.hpp"
+
+namespace rubdyn::test {
+
+MatrixSystem::MatrixSystem(Matrix m, Matrix c, Matrix k, std::function<void(double, Vector&)> force,
+                           double k3)
+    : m_(m.sparseView()),
+      c_(c.sparseView()),
+      k_(k.sparseView()),
+      zero_(m.rows(), m.cols()),
+      force_(std::move(force)),
+      k3_(k3) {}
+
+void MatrixSystem::external_force(double t, Vector& f) const {
+  f.setZero(size());
+  if (force_) force_(t, f);
+}
+
+bool MatrixSystem::add_nonlinear_force(double, const Vector& q, const Vector&, Vector& f,
+                                       NonlinearTangent* tangent) const {
+  if (k3_ == 0.0) return false;
+  for (Index i = 0; i < size(); ++i) {
+    f[i] -= k3_ * q[i] * q[i] * q[i];
+    if (tangent) tangent->d_q.emplace_back(i, i, -3.0 * k3_ * q[i] * q[i]);
+  }
+  return true;
+}
+
+std::vector<std::pair<Index, Index>> MatrixSystem::nonlinear_pattern() const {
+  std::vector<std::pair<Index, Index>> p;
+  for (Index i = 0; i < size(); ++i) p.emplace_back(i, i);
+  return p;
+}
+
+}  // namespace rubdyn::test

@@ -1,0 +1,36 @@
+// Small SecondOrderSystems with known solutions, for integrator tests.
+#pragma once
+
+#include <functional>
+
+#include "rubdyn/solvers/second_order_system.hpp"
+
+namespace rubdyn::test {
+
+/// M q̈ + C q̇ + K q = f(t) + g(q), constant matrices, optional Duffing term g_i = −k₃ q_i³.
+class MatrixSystem final : public SecondOrderSystem {
+ public:
+  MatrixSystem(Matrix m, Matrix c, Matrix k, std::function<void(double, Vector&)> force = {},
+               double k3 = 0.0);
+  Index size() const override { return m_.rows(); }
+  const SparseMatrix& mass() const override { return m_; }
+  const SparseMatrix& damping() const override { return c_; }
+  const SparseMatrix& varying_damping() const override { return zero_; }
+  const SparseMatrix& stiffness() const override { return k_; }
+  const SparseMatrix& varying_stiffness() const override { return zero_; }
+  double damping_scale(double) const override { return 0.0; }
+  double stiffness_scale(double) const override { return 0.0; }
+  void external_force(double t, Vector& f) const override;
+  bool add_nonlinear_force(double t, const Vector& q, const Vector& qdot, Vector& f,
+                           NonlinearTangent* tangent) const override;
+  bool nonlinear() const override { return k3_ != 0.0; }
+  std::vector<std::pair<Index, Index>> nonlinear_pattern() const override;
+  std::vector<double> breakpoints() const override { return {}; }
+
+ private:
+  SparseMatrix m_, c_, k_, zero_;
+  std::function<void(double, Vector&)> force_;
+  double k3_;
+};
+
+}  // namespace rubdyn::test
