@@ -19,6 +19,7 @@ find_package(tomlplusplus REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(fmt REQUIRED CONFIG)
 find_package(nlohmann_json REQUIRED CONFIG)
+find_package(HDF5 REQUIRED COMPONENTS C)
 
 add_library(rubdyn_warnings INTERFACE)
 target_compile_options(rubdyn_warnings INTERFACE -Wall -Wextra -Wpedantic)

@@ -16,7 +16,7 @@ add_library(rubdyn_io ${RUBDYN_IO_SOURCES})
 add_library(rubdyn::io ALIAS rubdyn_io)
 target_link_libraries(rubdyn_io
   PUBLIC rubdyn nlohmann_json::nlohmann_json
-  PRIVATE tomlplusplus::tomlplusplus rubdyn_warnings)
+  PRIVATE tomlplusplus::tomlplusplus hdf5::hdf5 rubdyn_warnings)
 
 # GCC 12 reports a false -Wuse-after-free inside Spectra's UpperHessenbergEigen (inlined Eigen
 # temporaries); it is not in our code, so it is silenced for this one file only.

@@ -1,10 +1,13 @@
 // rubdyn command line: parse → build → run → write. Exit codes: 0 success, 1 bad input or
-// unusable model, 2 usage error, 3 numerical failure.
+// unusable model, 2 usage error, 3 numerical failure, 4 a transient that diverged or failed
+// (its outputs are written), 130 interrupted by Ctrl-C (outputs written).
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
 #include "rubdyn/core/error.hpp"
+#include "rubdyn/io/study_reader.hpp"
+#include "run_command.hpp"
 
 int main(int argc, char** argv) {
   using namespace rubdyn::cli;
@@ -12,8 +15,14 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   std::string check_model;
-  auto* check = app.add_subcommand("check", "validate a model file and summarise it");
-  check->add_option("MODEL", check_model, "model file (TOML)")->required();
+  auto* check = app.add_subcommand("check", "validate a model or study file and summarise it");
+  check->add_option("FILE", check_model, "model or study file (TOML)")->required();
+
+  RunArgs run;
+  auto* run_cmd = app.add_subcommand("run", "run a transient study (blade-out)");
+  run_cmd->add_option("STUDY", run.study, "study file (TOML)")->required();
+  run_cmd->add_option("-o,--output", run.output, "output folder (default STUDY-run)");
+  run_cmd->add_flag("-q,--quiet", run.quiet, "no progress display");
 
   ModesArgs modes;
   auto* modes_cmd = app.add_subcommand("modes", "complex modes at one speed");
@@ -55,7 +64,9 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
-    if (*check) return run_check(check_model);
+    if (*check)
+      return rubdyn::is_study_file(check_model) ? check_study(check_model) : run_check(check_model);
+    if (*run_cmd) return run_study(run);
     if (*modes_cmd) return run_modes(modes);
     if (*camp_cmd) return run_campbell(camp);
     if (*stat_cmd) return run_static(stat);

@@ -198,8 +198,7 @@ void read_supports(TableReader& root, const NodeTable& nodes,
   }
 }
 
-DampingSpec read_damping(TableReader& root) {
-  TableReader t = root.table("damping");
+DampingSpec read_damping_from(TableReader& t) {
   const std::string model = t.choice("model", {"none", "structural", "modal", "rayleigh"});
   DampingSpec spec = NoDamping{};
   if (model == "structural") {
@@ -230,6 +229,8 @@ DampingSpec read_damping(TableReader& root) {
 
 }  // namespace
 
+DampingSpec read_damping(TableReader& table) { return read_damping_from(table); }
+
 RotorModel read_model(TableReader& root) {
   const std::string name = root.optional_string("name").value_or("rotor");
   const UnitSystem units = read_units(root);
@@ -241,7 +242,8 @@ RotorModel read_model(TableReader& root) {
   read_disks(root, nodes, elements, massive);
   read_point_masses(root, nodes, elements);
   read_supports(root, nodes, elements);
-  const DampingSpec damping = read_damping(root);
+  TableReader damping_table = root.table("damping");
+  const DampingSpec damping = read_damping_from(damping_table);
   // Every DOF needs inertia for the equations of motion to be well posed: a node off the shaft
   // needs a disk with mass and both inertias (a point mass alone leaves its rotations massless).
   for (std::size_t i = 0; i < nodes.nodes.size(); ++i) {

@@ -1,0 +1,120 @@
+#include "run_command.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+
+#include "rubdyn/analysis/transient_analysis.hpp"
+#include "rubdyn/core/units.hpp"
+#include "rubdyn/io/study_reader.hpp"
+#include "rubdyn/io/transient_output.hpp"
+
+namespace rubdyn::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The one piece of process-wide state: a signal handler can do nothing but set a flag.
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_interrupt(int) { g_interrupted.store(true); }
+
+// Progress on a terminal as a bar redrawn in place; otherwise a plain line every 10 %.
+class Progress {
+ public:
+  Progress(double duration, bool quiet)
+      : duration_(duration), quiet_(quiet), terminal_(::isatty(STDOUT_FILENO) == 1) {}
+  void update(double t) {
+    if (quiet_) return;
+    const double f = std::min(1.0, t / duration_);
+    if (terminal_) {
+      const int percent = static_cast<int>(100 * f);
+      if (percent == last_) return;
+      last_ = percent;
+      const int filled = percent / 2;
+      fmt::print("\r  [{:<50}] {:3d}%  t = {:.4f} s",
+                 std::string(static_cast<std::size_t>(filled), '#'), percent, t);
+      std::fflush(stdout);
+    } else if (static_cast<int>(10 * f) > last_) {
+      last_ = static_cast<int>(10 * f);
+      fmt::print("  {:3d}% t = {:.6g} s\n", 10 * last_, t);
+      std::fflush(stdout);
+    }
+  }
+  void done() {
+    if (!quiet_ && terminal_) fmt::print("\n");
+  }
+
+ private:
+  double duration_;
+  bool quiet_, terminal_;
+  int last_ = -1;
+};
+
+void describe(const Study& s) {
+  const auto& m = *s.model;
+  fmt::print("study \"{}\": model \"{}\" ({}, {} nodes, {} DOFs)\n", s.title, m.name(),
+             to_string(m.units()), m.nodes().size(), m.dof_count());
+  fmt::print(
+      "  speed {:.6g} rpm at t = 0, {:.6g} rpm at t = {:.6g} s; {} unbalance(s), {} "
+      "interaction(s)\n",
+      rad_s_to_rpm(s.speed.speed(0)), rad_s_to_rpm(s.speed.speed(s.transient.duration)),
+      s.transient.duration, s.loads.unbalances.size(), s.interactions.size());
+  fmt::print("  {} scheme, step {:.3g} s{}, {} steps nominal\n", s.transient.scheme.name,
+             s.transient.control.time_step, s.transient.control.adaptive ? " (adaptive)" : "",
+             static_cast<long>(std::ceil(s.transient.duration / s.transient.control.time_step)));
+}
+
+}  // namespace
+
+int check_study(const std::string& path) {
+  const Study s = read_study_file(path);
+  fmt::print("{}: valid study\n", path);
+  describe(s);
+  return 0;
+}
+
+int run_study(const RunArgs& args) {
+  const Study study = read_study_file(args.study);
+  if (!args.quiet) describe(study);
+  const fs::path dir = args.output.empty() ? fs::path(fs::path(args.study).stem().string() + "-run")
+                                           : fs::path(args.output);
+  const LinearRotorSystem linear = build_linear_system(*study.model);
+  const RotorTransientSystem system(linear, study.speed, study.loads, study.interactions);
+  g_interrupted.store(false);
+  const auto previous = std::signal(SIGINT, on_interrupt);
+  Progress progress(study.transient.duration, args.quiet);
+  const TransientResult result =
+      run_transient(*study.model, system, study.transient, [&](double t) {
+        progress.update(t);
+        return !g_interrupted.load();
+      });
+  progress.done();
+  std::signal(SIGINT, previous);
+
+  write_transient_outputs(study, result, dir);
+  const UnitNames u = unit_names(study.model->units());
+  fmt::print("{}: {} steps, {} Newton iterations, {} rejected, {:.3f} s wall\n",
+             to_string(result.status), result.stats.steps, result.stats.newton_iterations,
+             result.stats.rejected_steps, result.wall_time);
+  for (const ProbePeak& p : probe_peaks(*study.model, result))
+    fmt::print("  node {}: max radial displacement {:.6g} {} at t = {:.6g} s\n", p.node_id,
+               p.radial, u.length, p.time);
+  if (!result.message.empty()) fmt::print("{}\n", result.message);
+  fmt::print(
+      "wrote {}/ (summary.json, probes.csv, supports.csv, transient.h5, displacement.png, "
+      "orbit.png)\n",
+      dir.string());
+  switch (result.status) {
+    case TransientResult::Status::Completed:
+      return 0;
+    case TransientResult::Status::Interrupted:
+      return 130;
+    default:
+      return 4;  // diverged or failed: the outputs hold what was computed
+  }
+}
+
+}  // namespace rubdyn::cli

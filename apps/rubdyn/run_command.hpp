@@ -1,0 +1,19 @@
+// `rubdyn run STUDY`: a transient blade-out run with a progress display; Ctrl-C stops it cleanly
+// and what was computed is written.
+#pragma once
+
+#include <string>
+
+namespace rubdyn::cli {
+
+struct RunArgs {
+  std::string study;
+  std::string output;  ///< default: STUDY-stem next to the working directory
+  bool quiet = false;
+};
+
+int run_study(const RunArgs& args);
+/// `rubdyn check STUDY`: validates a study file and prints what it would run.
+int check_study(const std::string& path);
+
+}  // namespace rubdyn::cli

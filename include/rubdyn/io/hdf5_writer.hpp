@@ -1,0 +1,35 @@
+// A small writer for HDF5 files of results: groups, chunked and compressed 2-D datasets of
+// doubles, and string attributes for units. Wraps the HDF5 C library (Debian libhdf5-dev).
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "rubdyn/core/types.hpp"
+
+namespace rubdyn {
+
+class Hdf5Writer {
+ public:
+  /// Creates (truncates) the file; throws std::runtime_error on failure.
+  explicit Hdf5Writer(const std::filesystem::path& path);
+  ~Hdf5Writer();
+  Hdf5Writer(const Hdf5Writer&) = delete;
+  Hdf5Writer& operator=(const Hdf5Writer&) = delete;
+
+  /// Creates a group (and its parents), e.g. "/probes/node_1".
+  void group(const std::string& path);
+  /// A rows × cols dataset of doubles, chunked (≤ 2048 rows) with shuffle + deflate, and a
+  /// "units" attribute (and "columns" naming them, comma-separated, if given).
+  void matrix(const std::string& path, const Matrix& data, const std::string& units,
+              const std::string& columns = "");
+  void vector(const std::string& path, const std::vector<double>& data, const std::string& units);
+  /// A string attribute on the object at `path` ("/" for the file).
+  void attribute(const std::string& path, const std::string& name, const std::string& value);
+  void close();
+
+ private:
+  long long file_ = -1;
+};
+
+}  // namespace rubdyn

@@ -1,0 +1,27 @@
+// Writes a transient run's results into a folder: probes.csv, supports.csv, transient.h5,
+// pictures (displacement vs time, orbits) and summary.json — the summary last, so a folder with a
+// summary is complete; every file goes through a temporary name.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "rubdyn/analysis/transient_analysis.hpp"
+#include "rubdyn/io/study_reader.hpp"
+
+namespace rubdyn {
+
+/// Maximum radial displacement √(ux² + uy²) of each probe and when it occurred.
+struct ProbePeak {
+  int node_id = 0;
+  double radial = 0, time = 0;
+};
+std::vector<ProbePeak> probe_peaks(const RotorModel& model, const TransientResult& result);
+
+nlohmann::json transient_summary(const Study& study, const TransientResult& result);
+
+/// Writes all outputs; pictures are skipped (with the reason in the summary) if gnuplot fails.
+void write_transient_outputs(const Study& study, const TransientResult& result,
+                             const std::filesystem::path& dir);
+
+}  // namespace rubdyn

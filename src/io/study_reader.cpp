@@ -1,0 +1,227 @@
+#include "rubdyn/io/study_reader.hpp"
+
+#include <fmt/format.h>
+#include <filesystem>
+#include <numbers>
+
+#include "rubdyn/core/units.hpp"
+#include "rubdyn/interaction/nonlinear_spring.hpp"
+#include "rubdyn/io/model_reader.hpp"
+#include "rubdyn/io/toml_reader.hpp"
+
+namespace rubdyn {
+namespace {
+
+namespace fs = std::filesystem;
+
+Index node_position(TableReader& t, std::string_view key, const RotorModel& model) {
+  const int id = t.integer(key);
+  for (std::size_t i = 0; i < model.nodes().size(); ++i)
+    if (model.nodes()[i].id == id) return static_cast<Index>(i);
+  t.fail(key, fmt::format("the model has no node {}", id));
+}
+
+// A speed given as rpm = … or rad_s = … (exactly one), converted to rad/s.
+double speed_value(TableReader& t) {
+  const bool rpm = t.has("rpm"), rad = t.has("rad_s");
+  if (rpm == rad) t.fail_here("give the speed as exactly one of 'rpm' and 'rad_s'");
+  return rpm ? rpm_to_rad_s(t.number("rpm", Check::NonNegative))
+             : t.number("rad_s", Check::NonNegative);
+}
+
+SpeedProfile read_speed(TableReader& root) {
+  TableReader t = root.table("speed");
+  const std::string profile = t.choice("profile", {"constant", "spin-down", "table"});
+  SpeedProfile out = SpeedProfile::constant(0.0);
+  if (profile == "constant") {
+    out = SpeedProfile::constant(speed_value(t));
+  } else if (profile == "spin-down") {
+    const double w = speed_value(t);
+    const double start = t.number("start", Check::NonNegative);
+    const double stop = t.number("stop", Check::Positive);
+    if (!(stop > start))
+      t.fail("stop", fmt::format("expected stop > start ({} s), got {} s", start, stop));
+    out = SpeedProfile::spin_down(w, start, stop);
+  } else {
+    std::vector<double> times = t.number_list("time", Check::NonNegative);
+    const bool rpm = t.has("rpm");
+    if (rpm == t.has("rad_s"))
+      t.fail_here("give the speeds as exactly one of 'rpm' and 'rad_s' lists");
+    std::vector<double> speeds = t.number_list(rpm ? "rpm" : "rad_s", Check::NonNegative);
+    if (speeds.size() != times.size() || times.size() < 2)
+      t.fail(rpm ? "rpm" : "rad_s",
+             fmt::format("expected {} speeds (one per time, at least 2), got {}", times.size(),
+                         speeds.size()));
+    for (std::size_t i = 1; i < times.size(); ++i)
+      if (!(times[i] > times[i - 1])) t.fail("time", "times must be strictly ascending");
+    if (rpm)
+      for (double& s : speeds) s = rpm_to_rad_s(s);
+    out = SpeedProfile::table(times, speeds);
+  }
+  t.finish();
+  return out;
+}
+
+Dof dof_named(TableReader& t, std::string_view key) {
+  const std::string d = t.choice(key, {"ux", "uy", "uz", "rx", "ry", "rz"});
+  for (int i = 0; i < kDofsPerNode; ++i)
+    if (dof_name(static_cast<Dof>(i)) == d) return static_cast<Dof>(i);
+  return Dof::Ux;
+}
+
+LoadSet read_loads(TableReader& root, const RotorModel& model) {
+  LoadSet loads;
+  for (TableReader t : root.table_array("unbalance")) {
+    Unbalance u;
+    u.node = node_position(t, "node", model);
+    u.amount = t.number("amount", Check::NonNegative);
+    u.phase = t.optional_number("phase_deg").value_or(0.0) * std::numbers::pi / 180.0;
+    u.onset = t.optional_number("onset", Check::NonNegative).value_or(0.0);
+    t.finish();
+    loads.unbalances.push_back(u);
+  }
+  for (TableReader t : root.table_array("load")) {
+    const Index node = node_position(t, "node", model);
+    const Dof dof = dof_named(t, "dof");
+    loads.constant.push_back({global_dof(node, dof), t.number("value")});
+    t.finish();
+  }
+  if (auto g = root.optional_table("gravity")) {
+    const bool on = g->optional_boolean("enabled").value_or(true);
+    if (g->has("vector")) {
+      const std::vector<double> v = g->number_list("vector");
+      if (v.size() != 3) g->fail("vector", "expected [ax, ay, az] in length/s^2");
+      loads.gravity = Eigen::Vector3d(v[0], v[1], v[2]);
+    } else {
+      loads.gravity = Eigen::Vector3d(0, -standard_gravity(model.units()), 0);
+    }
+    if (!on) loads.gravity.setZero();
+    g->finish();
+  }
+  return loads;
+}
+
+std::vector<std::shared_ptr<const ForceElement>> read_interactions(TableReader& root,
+                                                                   const RotorModel& model) {
+  std::vector<std::shared_ptr<const ForceElement>> out;
+  for (TableReader t : root.table_array("interaction")) {
+    const std::string type = t.choice("type", {"nonlinear_spring"});
+    const std::string name =
+        t.optional_string("name").value_or(fmt::format("{}_{}", type, out.size() + 1));
+    const Index node = node_position(t, "node", model);
+    out.push_back(std::make_shared<NonlinearSpring>(name, node, t.number("k1", Check::NonNegative),
+                                                    t.number("k3", Check::NonNegative)));
+    t.finish();
+  }
+  return out;
+}
+
+TransientSettings read_transient(TableReader& root, const RotorModel& model) {
+  TransientSettings s;
+  TableReader t = root.table("transient");
+  s.duration = t.number("duration", Check::Positive);
+  s.control.time_step = t.number("time_step", Check::Positive);
+  if (s.control.time_step > s.duration)
+    t.fail("time_step", fmt::format("expected a step below the duration ({} s)", s.duration));
+  const std::string scheme = t.optional_string("scheme").has_value()
+                                 ? t.choice("scheme", {"newmark", "hht", "generalized-alpha"})
+                                 : std::string("newmark");
+  if (scheme == "hht") {
+    const double a = t.optional_number("alpha").value_or(-0.05);
+    if (!(a >= -1.0 / 3.0 && a <= 0.0))
+      t.fail("alpha", fmt::format("expected -1/3 <= alpha <= 0, got {}", a));
+    s.scheme = TimeScheme::hht(a);
+  } else if (scheme == "generalized-alpha") {
+    const double r = t.optional_number("rho_infinity").value_or(0.8);
+    if (!(r >= 0.0 && r <= 1.0))
+      t.fail("rho_infinity", fmt::format("expected 0 <= rho_infinity <= 1, got {}", r));
+    s.scheme = TimeScheme::generalized_alpha(r);
+  }
+  if (scheme != "hht" && t.has("alpha")) t.fail("alpha", "'alpha' belongs to scheme = \"hht\"");
+  if (scheme != "generalized-alpha" && t.has("rho_infinity"))
+    t.fail("rho_infinity", "'rho_infinity' belongs to scheme = \"generalized-alpha\"");
+  s.control.adaptive = t.optional_boolean("adaptive").value_or(false);
+  if (auto tol = t.optional_number("tolerance", Check::Positive)) {
+    if (!s.control.adaptive) t.fail("tolerance", "'tolerance' needs adaptive = true");
+    s.control.relative_tolerance = *tol;
+  }
+  if (auto mx = t.optional_number("max_step", Check::Positive)) s.control.max_step = *mx;
+  const std::string initial =
+      t.optional_string("initial").has_value() ? t.choice("initial", {"rest", "static"}) : "rest";
+  s.initial =
+      initial == "static" ? TransientSettings::Initial::Static : TransientSettings::Initial::Rest;
+  t.finish();
+
+  if (auto o = root.optional_table("output")) {
+    if (o->has("probes"))
+      for (int id : o->integer_list("probes")) {
+        bool found = false;
+        for (std::size_t i = 0; i < model.nodes().size(); ++i)
+          if (model.nodes()[i].id == id) {
+            s.probe_nodes.push_back(static_cast<Index>(i));
+            found = true;
+          }
+        if (!found) o->fail("probes", fmt::format("the model has no node {}", id));
+      }
+    s.record_all_dofs = o->optional_boolean("all_dofs").value_or(false);
+    const int every = o->optional_integer("every").value_or(1);
+    if (every < 1) o->fail("every", fmt::format("expected an integer >= 1, got {}", every));
+    s.record_every = every;
+    s.displacement_limit = o->optional_number("displacement_limit", Check::Positive).value_or(0.0);
+    o->finish();
+  }
+  return s;
+}
+
+Study read_study(TableReader& root, const std::string& path) {
+  Study study;
+  study.path = path;
+  study.title = root.optional_string("title").value_or(fs::path(path).stem().string());
+  TableReader m = root.table("model");
+  std::shared_ptr<RotorModel> model;
+  if (m.has("file")) {
+    fs::path file = m.string("file");
+    if (file.is_relative()) file = fs::path(path).parent_path() / file;
+    m.finish();
+    model = std::make_shared<RotorModel>(read_model_file(file.string()));
+  } else {
+    model = std::make_shared<RotorModel>(read_model(m));
+    m.finish();
+  }
+  if (auto d = root.optional_table("damping")) {
+    const DampingSpec damping = read_damping(*d);
+    model = std::make_shared<RotorModel>(model->name(), model->units(), model->nodes(),
+                                         model->elements(), damping);
+  }
+  study.model = model;
+  study.speed = read_speed(root);
+  study.loads = read_loads(root, *model);
+  study.interactions = read_interactions(root, *model);
+  study.transient = read_transient(root, *model);
+  if (study.transient.probe_nodes.empty())
+    for (const Unbalance& u : study.loads.unbalances) study.transient.probe_nodes.push_back(u.node);
+  root.finish();
+  return study;
+}
+
+}  // namespace
+
+Study read_study_file(const std::string& path) {
+  const TomlDocument doc = TomlDocument::from_file(path);
+  TableReader root = TableReader::root(doc);
+  return read_study(root, path);
+}
+
+Study read_study_string(std::string_view text, std::string source_name) {
+  const TomlDocument doc = TomlDocument::from_string(text, source_name);
+  TableReader root = TableReader::root(doc);
+  return read_study(root, source_name);
+}
+
+bool is_study_file(const std::string& path) {
+  const TomlDocument doc = TomlDocument::from_file(path);
+  const TableReader root = TableReader::root(doc);
+  return root.has("model") || root.has("transient");
+}
+
+}  // namespace rubdyn

@@ -1,0 +1,202 @@
+#include "rubdyn/io/transient_output.hpp"
+
+#include <fmt/format.h>
+#include <cmath>
+
+#include "rubdyn/core/units.hpp"
+#include "rubdyn/io/atomic_file.hpp"
+#include "rubdyn/io/gnuplot.hpp"
+#include "rubdyn/io/hdf5_writer.hpp"
+
+namespace rubdyn {
+namespace fs = std::filesystem;
+namespace {
+
+const char* kComponents = "ux,uy,uz,rx,ry,rz";
+
+int node_id(const RotorModel& model, Index node) {
+  return model.nodes()[static_cast<std::size_t>(node)].id;
+}
+
+std::string probes_csv(const RotorModel& model, const TransientResult& r) {
+  std::string out = "time_s,speed_rpm";
+  for (Index node : r.probe_nodes)
+    for (const char* c : {"ux", "uy", "uz", "rx", "ry", "rz", "radial"})
+      out += fmt::format(",node{}_{}", node_id(model, node), c);
+  out += "\n";
+  for (std::size_t k = 0; k < r.time.size(); ++k) {
+    out += fmt::format("{:.10g},{:.8g}", r.time[k], rad_s_to_rpm(r.speed[k]));
+    for (const Matrix& d : r.probe_displacement) {
+      const auto row = static_cast<Index>(k);
+      for (int c = 0; c < kDofsPerNode; ++c) out += fmt::format(",{:.10g}", d(row, c));
+      out += fmt::format(",{:.10g}", std::hypot(d(row, 0), d(row, 1)));
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string supports_csv(const TransientResult& r) {
+  std::string out = "time_s";
+  for (const auto& s : r.supports)
+    for (const char* c : {"fx", "fy", "fz", "mx", "my", "mz"})
+      out += fmt::format(",{}_{}", s.name, c);
+  out += "\n";
+  for (std::size_t k = 0; k < r.time.size(); ++k) {
+    out += fmt::format("{:.10g}", r.time[k]);
+    for (const auto& s : r.supports)
+      for (int c = 0; c < kDofsPerNode; ++c)
+        out += fmt::format(",{:.10g}", s.load(static_cast<Index>(k), c));
+    out += "\n";
+  }
+  return out;
+}
+
+void write_hdf5(const Study& study, const TransientResult& r, const fs::path& file) {
+  const UnitNames u = unit_names(study.model->units());
+  const fs::path tmp = temporary_path_for(file);
+  {
+    Hdf5Writer h5(tmp);
+    h5.attribute("/", "title", study.title);
+    h5.attribute("/", "unit_system", std::string(to_string(study.model->units())));
+    h5.attribute("/", "status", std::string(to_string(r.status)));
+    h5.vector("/time", r.time, "s");
+    h5.vector("/speed", r.speed, "rad/s");
+    h5.vector("/angle", r.angle, "rad");
+    const std::string disp = fmt::format("{0} (ux,uy,uz), rad (rx,ry,rz)", u.length);
+    const std::string vel = fmt::format("{0}/s (ux,uy,uz), rad/s (rx,ry,rz)", u.length);
+    for (std::size_t p = 0; p < r.probe_nodes.size(); ++p) {
+      const std::string g = fmt::format("/probes/node_{}", node_id(*study.model, r.probe_nodes[p]));
+      h5.matrix(g + "/displacement", r.probe_displacement[p], disp, kComponents);
+      h5.matrix(g + "/velocity", r.probe_velocity[p], vel, kComponents);
+    }
+    for (const auto& s : r.supports)
+      h5.matrix("/supports/" + s.name + "/load", s.load,
+                fmt::format("{} (fx,fy,fz), {} (mx,my,mz)", u.force, u.moment),
+                "fx,fy,fz,mx,my,mz");
+    if (r.all_dofs.size() > 0)
+      h5.matrix("/all_dofs/displacement", r.all_dofs, disp + "; 6 columns per node in model order");
+    h5.close();
+  }
+  commit_temporary(tmp, file);
+}
+
+void plot_histories(const Study& study, const TransientResult& r, const fs::path& dir) {
+  const UnitNames u = unit_names(study.model->units());
+  std::string data, lines, orbits;
+  // Keep pictures light: at most ~4000 points per curve.
+  const std::size_t stride = std::max<std::size_t>(1, r.time.size() / 4000);
+  for (std::size_t p = 0; p < r.probe_nodes.size(); ++p) {
+    std::vector<std::vector<double>> rows;
+    for (std::size_t k = 0; k < r.time.size(); k += stride) {
+      const auto i = static_cast<Index>(k);
+      const Matrix& d = r.probe_displacement[p];
+      rows.push_back({r.time[k], d(i, 0), d(i, 1), std::hypot(d(i, 0), d(i, 1))});
+    }
+    const std::string name = fmt::format("P{}", p);
+    data += gnuplot_datablock(name, rows);
+    const int id = node_id(*study.model, r.probe_nodes[p]);
+    lines += fmt::format("{}${} using 1:4 with lines lw 1.5 title 'node {} radial'",
+                         lines.empty() ? "" : ", ", name, id);
+    orbits += fmt::format("{}${} using 2:3 with lines lw 1 title 'node {}'",
+                          orbits.empty() ? "" : ", ", name, id);
+  }
+  if (lines.empty()) return;
+  const std::string status = r.status == TransientResult::Status::Completed
+                                 ? ""
+                                 : fmt::format(" ({})", to_string(r.status));
+  render_gnuplot(
+      data + fmt::format(
+                 "set title {}\nset xlabel 'Time (s)'\nset ylabel 'Radial displacement ({})'\n"
+                 "set grid\nset key top right\nplot {}\n",
+                 gnuplot_quote(study.title + ": displacement vs time" + status), u.length, lines),
+      dir / "displacement");
+  render_gnuplot(
+      data + fmt::format(
+                 "set title {0}\nset xlabel 'ux ({1})'\nset ylabel 'uy ({1})'\nset size ratio -1\n"
+                 "set grid\nset key top right\nplot {2}\n",
+                 gnuplot_quote(study.title + ": orbits" + status), u.length, orbits),
+      dir / "orbit", 900, 900);
+}
+
+}  // namespace
+
+std::vector<ProbePeak> probe_peaks(const RotorModel& model, const TransientResult& r) {
+  std::vector<ProbePeak> peaks;
+  for (std::size_t p = 0; p < r.probe_nodes.size(); ++p) {
+    ProbePeak peak{node_id(model, r.probe_nodes[p]), 0, 0};
+    const Matrix& d = r.probe_displacement[p];
+    for (Index k = 0; k < d.rows(); ++k) {
+      const double radial = std::hypot(d(k, 0), d(k, 1));
+      if (radial > peak.radial) peak = {peak.node_id, radial, r.time[static_cast<std::size_t>(k)]};
+    }
+    peaks.push_back(peak);
+  }
+  return peaks;
+}
+
+nlohmann::json transient_summary(const Study& study, const TransientResult& r) {
+  const UnitNames u = unit_names(study.model->units());
+  nlohmann::json probes = nlohmann::json::array();
+  for (const ProbePeak& p : probe_peaks(*study.model, r))
+    probes.push_back(
+        {{"node", p.node_id}, {"max_radial_displacement", p.radial}, {"time_of_max_s", p.time}});
+  nlohmann::json final_probes = nlohmann::json::array();
+  for (std::size_t p = 0; p < r.probe_nodes.size(); ++p) {
+    const Vector last = r.probe_displacement[p].bottomRows(1).transpose();      // a copy: rows of a
+    final_probes.push_back({{"node", node_id(*study.model, r.probe_nodes[p])},  // column-major
+                            {"displacement", std::vector<double>(last.data(), last.data() + 6)},
+                            {"components", kComponents}});
+  }
+  nlohmann::json supports = nlohmann::json::array();
+  for (const auto& s : r.supports) {
+    double peak = 0;
+    for (Index k = 0; k < s.load.rows(); ++k)
+      peak = std::max(peak, std::hypot(s.load(k, 0), s.load(k, 1)));
+    supports.push_back({{"name", s.name}, {"max_radial_force", peak}});
+  }
+  return {
+      {"title", study.title},
+      {"study", study.path},
+      {"status", to_string(r.status)},
+      {"message", r.message},
+      {"units",
+       {{"system", to_string(study.model->units())},
+        {"length", u.length},
+        {"force", u.force},
+        {"time", "s"},
+        {"speed", "rpm"}}},
+      {"scheme", study.transient.scheme.name},
+      {"time_step_s", study.transient.control.time_step},
+      {"adaptive", study.transient.control.adaptive},
+      {"duration_s", study.transient.duration},
+      {"final_time_s", r.final_state.time},
+      {"final_speed_rpm", rad_s_to_rpm(study.speed.speed(r.final_state.time))},
+      {"probes", probes},
+      {"final_state", final_probes},
+      {"supports", supports},
+      {"steps", r.stats.steps},
+      {"newton_iterations", r.stats.newton_iterations},
+      {"rejected_steps", r.stats.rejected_steps},
+      {"factorizations", r.stats.factorizations},
+      {"recorded_times", r.time.size()},
+      {"wall_time_s", r.wall_time},
+  };
+}
+
+void write_transient_outputs(const Study& study, const TransientResult& r, const fs::path& dir) {
+  fs::create_directories(dir);
+  fs::remove(dir / "summary.json");  // a stale summary must not vouch for new, partial files
+  write_file_atomically(dir / "probes.csv", probes_csv(*study.model, r));
+  write_file_atomically(dir / "supports.csv", supports_csv(r));
+  write_hdf5(study, r, dir / "transient.h5");
+  nlohmann::json summary = transient_summary(study, r);
+  try {
+    plot_histories(study, r, dir);
+  } catch (const std::exception& e) {
+    summary["pictures_error"] = e.what();
+  }
+  write_file_atomically(dir / "summary.json", summary.dump(1));
+}
+
+}  // namespace rubdyn
