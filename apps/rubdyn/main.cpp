@@ -8,6 +8,7 @@
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/io/study_reader.hpp"
 #include "run_command.hpp"
+#include "unbalance_command.hpp"
 
 int main(int argc, char** argv) {
   using namespace rubdyn::cli;
@@ -58,6 +59,22 @@ int main(int argc, char** argv) {
   stat_cmd->add_option("--load", stat.loads, "nodal load NODE,DOF,VALUE (model units), repeatable");
   stat_cmd->add_option("-o,--output", stat.output, "output folder (default MODEL-static)");
 
+  UnbalanceArgs unb;
+  auto* unb_cmd = app.add_subcommand("unbalance", "steady-state unbalance response (Bode, polar)");
+  unb_cmd->add_option("MODEL", unb.model, "model file (TOML)")->required();
+  auto* urpm = unb_cmd->add_option("--rpm", unb.rpm, "speeds in rpm: start:stop:count or a,b,c");
+  unb_cmd->add_option("--rad-s", unb.rad_s, "speeds in rad/s: start:stop:count or a,b,c")
+      ->excludes(urpm);
+  unb_cmd
+      ->add_option("--unbalance", unb.unbalances,
+                   "NODE,AMOUNT,PHASE_DEG (AMOUNT in mass*length model units), repeatable")
+      ->required();
+  unb_cmd->add_option("--probe", unb.probes,
+                      "node to report, repeatable (default: the unbalance nodes)");
+  unb_cmd->add_option("--critical-rpm", unb.critical_rpm,
+                      "critical speeds to mark, e.g. 2874,3013");
+  unb_cmd->add_option("-o,--output", unb.output, "output folder (default MODEL-unbalance)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -67,6 +84,7 @@ int main(int argc, char** argv) {
     if (*check)
       return rubdyn::is_study_file(check_model) ? check_study(check_model) : run_check(check_model);
     if (*run_cmd) return run_study(run);
+    if (*unb_cmd) return run_unbalance(unb);
     if (*modes_cmd) return run_modes(modes);
     if (*camp_cmd) return run_campbell(camp);
     if (*stat_cmd) return run_static(stat);

@@ -1,0 +1,159 @@
+#include "unbalance_command.hpp"
+
+#include <fmt/format.h>
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <stdexcept>
+
+#include "rubdyn/analysis/linear_system.hpp"
+#include "rubdyn/analysis/unbalance_response.hpp"
+#include "rubdyn/core/units.hpp"
+#include "rubdyn/io/atomic_file.hpp"
+#include "rubdyn/io/model_reader.hpp"
+#include "rubdyn/io/unbalance_output.hpp"
+#include "speed_list.hpp"
+
+namespace rubdyn::cli {
+namespace fs = std::filesystem;
+namespace {
+
+// The same rules as the other commands (commands.cpp).
+std::vector<double> speeds_rad_s(const std::string& rpm, const std::string& rad_s) {
+  if (rpm.empty() == rad_s.empty())
+    throw std::invalid_argument("give the speeds with exactly one of --rpm and --rad-s");
+  std::vector<double> v = parse_speed_list(rpm.empty() ? rad_s : rpm);
+  if (!rpm.empty())
+    for (double& s : v) s = rpm_to_rad_s(s);
+  return v;
+}
+
+struct UnbalanceInput {
+  int node_id = 0;
+  double amount = 0;     // U (mass·length)
+  double phase_deg = 0;  // φ (degrees)
+};
+
+UnbalanceInput parse_unbalance(const std::string& text) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t p = text.find(',', start);
+    parts.push_back(text.substr(start, p - start));
+    if (p == std::string::npos) break;
+    start = p + 1;
+  }
+  if (parts.size() != 3)
+    throw std::invalid_argument(
+        fmt::format("--unbalance '{}': expected NODE,AMOUNT,PHASE_DEG (e.g. 1,0.2,0)", text));
+  UnbalanceInput u;
+  const std::string& id = parts[0];
+  const auto [end, ec] = std::from_chars(id.data(), id.data() + id.size(), u.node_id);
+  if (id.empty() || ec != std::errc() || end != id.data() + id.size())
+    throw std::invalid_argument(
+        fmt::format("--unbalance '{}': '{}' is not a node number", text, id));
+  u.amount = parse_number_list(parts[1]).at(0);
+  u.phase_deg = parse_number_list(parts[2]).at(0);
+  if (!(u.amount > 0))
+    throw std::invalid_argument(fmt::format(
+        "--unbalance '{}': the amount must be > 0 (turn the phase by 180 deg instead)", text));
+  return u;
+}
+
+Index node_position(const RotorModel& model, int id, const std::string& what) {
+  for (std::size_t i = 0; i < model.nodes().size(); ++i)
+    if (model.nodes()[i].id == id) return static_cast<Index>(i);
+  throw std::invalid_argument(fmt::format("{}: the model has no node {}", what, id));
+}
+
+}  // namespace
+
+int run_unbalance(const UnbalanceArgs& args) {
+  // Everything that does not need the model is checked before it is read.
+  const std::vector<double> speeds = speeds_rad_s(args.rpm, args.rad_s);
+  if (args.unbalances.empty())
+    throw std::invalid_argument("give at least one --unbalance NODE,AMOUNT,PHASE_DEG");
+  std::vector<UnbalanceInput> inputs;
+  for (const std::string& s : args.unbalances) inputs.push_back(parse_unbalance(s));
+  std::vector<double> critical_rpm;
+  if (!args.critical_rpm.empty()) {
+    critical_rpm = parse_number_list(args.critical_rpm);
+    for (double c : critical_rpm)
+      if (!(c > 0)) throw std::invalid_argument("--critical-rpm: speeds must be > 0");
+  }
+
+  const RotorModel model = read_model_file(args.model);
+  std::vector<Unbalance> unbalances;
+  std::vector<Index> probes;
+  const auto add_probe = [&](Index p) {
+    if (std::find(probes.begin(), probes.end(), p) == probes.end()) probes.push_back(p);
+  };
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const UnbalanceInput& in = inputs[i];
+    Unbalance u;
+    u.node = node_position(model, in.node_id, fmt::format("--unbalance '{}'", args.unbalances[i]));
+    u.amount = in.amount;
+    u.phase = in.phase_deg * std::numbers::pi / 180.0;
+    unbalances.push_back(u);
+  }
+  for (int id : args.probes) add_probe(node_position(model, id, fmt::format("--probe {}", id)));
+  if (args.probes.empty())
+    for (const Unbalance& u : unbalances) add_probe(u.node);
+
+  const LinearRotorSystem sys = build_linear_system(model);
+  const UnbalanceResponse response = unbalance_response(sys, unbalances, speeds);
+
+  const UnitNames units = unit_names(model.units());
+  const UnbalanceInput& first = inputs.front();
+  UnbalanceReport report;
+  report.model = &model;
+  report.response = &response;
+  report.probes = probes;
+  report.reference_angle = unbalances.front().phase;
+  report.reference_label =
+      inputs.size() == 1
+          ? fmt::format("the unbalance at node {}", first.node_id)
+          : fmt::format("the first unbalance (node {}, {:g} deg)", first.node_id, first.phase_deg);
+  report.critical_speeds_rpm = critical_rpm;
+
+  fmt::print("Unbalance response of \"{}\": {} speeds from {:.6g} to {:.6g} rpm\n", model.name(),
+             speeds.size(), rad_s_to_rpm(speeds.front()), rad_s_to_rpm(speeds.back()));
+  for (const UnbalanceInput& in : inputs)
+    fmt::print("  unbalance at node {}: U = {:g} {} at {:g} deg\n", in.node_id, in.amount,
+               model.units() == UnitSystem::InLbfS ? "lbf*s^2" : "kg*m", in.phase_deg);
+  if (sys.damping.norm() == 0.0)
+    fmt::print(
+        "  note: the model is undamped; amplitudes grow without bound at the critical speeds\n");
+  fmt::print("{:>6} {:>16} {:>12} {:>14} {:>12}\n", "probe",
+             fmt::format("peak orbit ({})", units.length), "at rpm", "ux lag (deg)", "whirl ratio");
+  for (Index p : probes) {
+    const ResponsePeak peak = peak_response(response, p);
+    const NodeOrbit o = node_orbit(response.amplitudes[peak.index], p, report.reference_angle);
+    const bool edge = peak.index == 0 || peak.index + 1 == speeds.size();
+    fmt::print("{:>6} {:>16.5e} {:>12.2f} {:>14.2f} {:>12.4f}{}\n",
+               model.nodes()[static_cast<std::size_t>(p)].id, peak.major_semi_axis,
+               rad_s_to_rpm(peak.speed), o.phase_lag_x_deg, o.whirl_ratio,
+               edge && speeds.size() > 1 ? "  (at the end of the speed range)" : "");
+  }
+
+  const fs::path dir =
+      args.output.empty()
+          ? fs::path(fmt::format("{}-unbalance", fs::path(args.model).stem().string()))
+          : fs::path(args.output);
+  fs::create_directories(dir);
+  write_file_atomically(dir / "unbalance.csv", unbalance_csv(report));
+  plot_unbalance_bode(report, fmt::format("Unbalance response: {}", model.name()),
+                      dir / "unbalance_bode");
+  plot_unbalance_polar(report, probes.front(),
+                       fmt::format("Unbalance response, polar: {}", model.name()),
+                       dir / "unbalance_polar");
+  fmt::print(
+      "wrote {}/unbalance.csv, unbalance_bode.png, unbalance_bode.svg, unbalance_polar.png, "
+      "unbalance_polar.svg\n",
+      dir.string());
+  return 0;
+}
+
+}  // namespace rubdyn::cli

@@ -1,0 +1,86 @@
+// Steady-state synchronous unbalance response in the frequency domain: at a constant speed Ω the
+// rotor of SPEC §2 driven by the unbalances of SPEC §3 settles (if it is stable and damped) to
+// q(t) = Re(Q e^{iΩt}), with Q the solution of
+//
+//     (K − Ω² M + iΩ (C + Ω G)) Q = F.
+//
+// Units: Ω in rad/s; U in the model's mass·length unit (lbf·s² or kg·m); F in force (lbf or N);
+// Q in length (in or m) on ux, uy, uz and in rad on rx, ry, rz. Phases are in degrees.
+// No file I/O here (see io/unbalance_output.hpp).
+#pragma once
+
+#include <vector>
+
+#include "rubdyn/analysis/linear_system.hpp"
+#include "rubdyn/core/types.hpp"
+#include "rubdyn/model/loads.hpp"
+
+namespace rubdyn {
+
+using ComplexSparseMatrix = Eigen::SparseMatrix<Complex>;
+
+/// The synchronous force amplitude F (one entry per DOF, force unit) of `unbalances` at speed Ω
+/// (rad/s). With Ω̇ = 0 and ψ = Ωt, SPEC §3 gives f_x = U Ω² cos(Ωt + φ) = Re(U Ω² e^{iφ} e^{iΩt})
+/// and f_y = U Ω² sin(Ωt + φ) = Re(−i U Ω² e^{iφ} e^{iΩt}), so F_x = U Ω² e^{iφ} and
+/// F_y = −i U Ω² e^{iφ} at the unbalance node. The onset time is ignored: this is the steady state
+/// with every unbalance present.
+ComplexVector unbalance_force_amplitude(Index size, const std::vector<Unbalance>& unbalances,
+                                        double speed);
+
+/// The dynamic stiffness K − Ω² M + iΩ (C + Ω G) at speed Ω (rad/s), on all DOFs.
+ComplexSparseMatrix synchronous_dynamic_stiffness(const LinearRotorSystem& system, double speed);
+
+struct UnbalanceResponse {
+  std::vector<double> speeds;             ///< Ω (rad/s), as given
+  std::vector<ComplexVector> amplitudes;  ///< Q at speeds[k]: one complex amplitude per DOF
+};
+
+/// Solves the steady state at each speed by sparse complex LU. Only the independent DOF blocks
+/// (LinearRotorSystem::blocks) that carry an unbalance force are solved; the others stay at rest.
+/// At Ω = 0 the force vanishes and Q = 0. Throws std::invalid_argument for an unbalance node
+/// outside the model or a negative speed, SolverError if the dynamic stiffness is singular (an
+/// undamped resonance hit exactly).
+UnbalanceResponse unbalance_response(const LinearRotorSystem& system,
+                                     const std::vector<Unbalance>& unbalances,
+                                     const std::vector<double>& speeds);
+
+/// The lateral response of one node, read from a full Q. x(t) = Re(X e^{iΩt}),
+/// y(t) = Re(Y e^{iΩt}).
+struct NodeOrbit {
+  Complex x, y;                ///< X, Y (length unit)
+  double amplitude_x = 0;      ///< |X| (length unit)
+  double amplitude_y = 0;      ///< |Y|
+  double phase_lag_x_deg = 0;  ///< lag of x behind the reference's x projection, (−180, 180]
+  double phase_lag_y_deg = 0;  ///< lag of y behind the reference's y projection, (−180, 180]
+  Complex forward, backward;   ///< circular components (X + iY)/2 and (X − iY)/2
+  double major_semi_axis = 0;  ///< |forward| + |backward| (length unit)
+  double minor_semi_axis = 0;  ///< ||forward| − |backward||
+  /// (|forward| − |backward|) / (|forward| + |backward|): +1 circular forward, −1 circular
+  /// backward, 0 a straight line; 0 for a node at rest.
+  double whirl_ratio = 0;
+};
+
+/// Phase lag (degrees, in (−180, 180]) of a response component `amplitude` behind a reference
+/// rotating with the rotor at angle Ωt + reference_angle (rad), read in direction `dof` (Ux or
+/// Uy). The x projection of the reference is cos(Ωt + φ_ref) = Re(e^{iφ_ref} e^{iΩt}), its
+/// y projection sin(Ωt + φ_ref) = Re(−i e^{iφ_ref} e^{iΩt}); the lag is arg(reference) −
+/// arg(amplitude). This is the Jeffcott convention (closed_form_jeffcott_unbalance.json:
+/// z = A e^{i(Ωt − lag)} behind the unbalance at Ωt + φ): 0 well below a critical speed, 90 at
+/// it, toward 180 above it. A forward circular orbit has the same lag in x and y.
+double phase_lag_deg(Complex amplitude, double reference_angle, Dof dof);
+
+/// The orbit of node position `node` (0-based) with phases against reference_angle (rad; with a
+/// single unbalance, its phase φ).
+NodeOrbit node_orbit(const ComplexVector& amplitudes, Index node, double reference_angle);
+
+struct ResponsePeak {
+  std::size_t index = 0;       ///< position in UnbalanceResponse::speeds
+  double speed = 0;            ///< Ω (rad/s)
+  double major_semi_axis = 0;  ///< the orbit's major semi-axis there (length unit)
+};
+
+/// The solved speed with the largest orbit (major semi-axis) at node position `node`; the first
+/// speed if the node never moves. Throws std::invalid_argument for an empty response.
+ResponsePeak peak_response(const UnbalanceResponse& response, Index node);
+
+}  // namespace rubdyn

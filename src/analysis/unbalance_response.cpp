@@ -1,0 +1,185 @@
+#include "rubdyn/analysis/unbalance_response.hpp"
+
+#include <fmt/format.h>
+#include <Eigen/OrderingMethods>
+#include <Eigen/SparseLU>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "rubdyn/core/error.hpp"
+#include "rubdyn/core/units.hpp"
+#include "rubdyn/solvers/dof_partition.hpp"
+
+namespace rubdyn {
+namespace {
+
+constexpr Complex kI{0.0, 1.0};
+
+ComplexSparseMatrix to_complex(const SparseMatrix& m) {
+  ComplexSparseMatrix c = m.cast<Complex>();
+  c.makeCompressed();
+  return c;
+}
+
+// One independent DOF block, with its matrices as complex ones (so that the sum below keeps one
+// sparsity pattern at every speed and the LU's symbolic analysis is done once).
+struct Block {
+  std::vector<Index> dofs;
+  ComplexSparseMatrix mass, stiffness, damping, gyroscopic;
+};
+
+ComplexSparseMatrix dynamic_stiffness(const ComplexSparseMatrix& k, const ComplexSparseMatrix& m,
+                                      const ComplexSparseMatrix& c, const ComplexSparseMatrix& g,
+                                      double speed) {
+  // Eigen's sparse sum keeps the union of the patterns even where values cancel or a factor is
+  // zero, so the pattern does not depend on Ω.
+  ComplexSparseMatrix a = k + Complex(-speed * speed, 0.0) * m + Complex(0.0, speed) * c +
+                          Complex(0.0, speed * speed) * g;
+  a.makeCompressed();
+  return a;
+}
+
+double wrap_degrees(double deg) {
+  // Into (−180, 180].
+  double w = std::remainder(deg, 360.0);
+  if (w <= -180.0) w += 360.0;
+  return w;
+}
+
+}  // namespace
+
+ComplexVector unbalance_force_amplitude(Index size, const std::vector<Unbalance>& unbalances,
+                                        double speed) {
+  ComplexVector f = ComplexVector::Zero(size);
+  for (const Unbalance& u : unbalances) {
+    if (u.node < 0 || global_dof(u.node, Dof::Rz) >= size)
+      throw std::invalid_argument(fmt::format(
+          "unbalance at node position {}: the model has {} nodes", u.node, size / kDofsPerNode));
+    // SPEC §3 with Ω̇ = 0, ψ = Ωt: f_x = U Ω² cos θ, f_y = U Ω² sin θ, θ = Ωt + φ.
+    // cos θ = Re(e^{iφ} e^{iΩt}) and sin θ = Re(−i e^{iφ} e^{iΩt}).
+    const Complex e = u.amount * speed * speed * std::polar(1.0, u.phase);
+    f[global_dof(u.node, Dof::Ux)] += e;
+    f[global_dof(u.node, Dof::Uy)] += -kI * e;
+  }
+  return f;
+}
+
+ComplexSparseMatrix synchronous_dynamic_stiffness(const LinearRotorSystem& system, double speed) {
+  return dynamic_stiffness(to_complex(system.stiffness), to_complex(system.mass),
+                           to_complex(system.damping), to_complex(system.gyroscopic), speed);
+}
+
+UnbalanceResponse unbalance_response(const LinearRotorSystem& system,
+                                     const std::vector<Unbalance>& unbalances,
+                                     const std::vector<double>& speeds) {
+  const Index n = system.size();
+  for (double s : speeds)
+    if (!(s >= 0.0) || !std::isfinite(s))
+      throw std::invalid_argument(fmt::format("unbalance response: speed {} rad/s is not >= 0", s));
+  // The force pattern (which DOFs are loaded) is the same at every speed Ω > 0.
+  const ComplexVector pattern = unbalance_force_amplitude(n, unbalances, 1.0);
+
+  std::vector<std::vector<Index>> block_dofs = system.blocks;
+  if (block_dofs.empty()) {  // a system built by hand: one block of everything
+    block_dofs.emplace_back(static_cast<std::size_t>(n));
+    for (Index i = 0; i < n; ++i) block_dofs.back()[static_cast<std::size_t>(i)] = i;
+  }
+  std::vector<Block> blocks;
+  for (const auto& dofs : block_dofs) {
+    bool loaded = false;
+    for (Index d : dofs) loaded = loaded || pattern[d] != Complex(0.0);
+    if (!loaded) continue;
+    blocks.push_back({dofs, to_complex(extract_block(system.mass, dofs)),
+                      to_complex(extract_block(system.stiffness, dofs)),
+                      to_complex(extract_block(system.damping, dofs)),
+                      to_complex(extract_block(system.gyroscopic, dofs))});
+  }
+
+  UnbalanceResponse out;
+  out.speeds = speeds;
+  out.amplitudes.assign(speeds.size(), ComplexVector::Zero(n));
+  for (const Block& b : blocks) {
+    Eigen::SparseLU<ComplexSparseMatrix, Eigen::COLAMDOrdering<int>> lu;
+    bool analysed = false;
+    const auto m = static_cast<Index>(b.dofs.size());
+    for (std::size_t k = 0; k < speeds.size(); ++k) {
+      const double w = speeds[k];
+      if (w == 0.0) continue;  // F = U Ω² e^{iφ} = 0: the rotor is at rest
+      const ComplexSparseMatrix a =
+          dynamic_stiffness(b.stiffness, b.mass, b.damping, b.gyroscopic, w);
+      if (!analysed) {
+        lu.analyzePattern(a);
+        analysed = true;
+      }
+      lu.factorize(a);
+      if (lu.info() != Eigen::Success)
+        throw SolverError(fmt::format(
+            "unbalance response: the dynamic stiffness K - W^2 M + iW(C + W G) is singular at "
+            "{:.6g} rpm ({:.6g} rad/s), an undamped resonance; add damping or avoid that speed",
+            rad_s_to_rpm(w), w));
+      ComplexVector f(m);
+      for (Index i = 0; i < m; ++i) f[i] = w * w * pattern[b.dofs[static_cast<std::size_t>(i)]];
+      const ComplexVector q = lu.solve(f);
+      if (!q.allFinite())
+        throw SolverError(fmt::format(
+            "unbalance response: the solve at {:.6g} rpm gave non-finite amplitudes (undamped "
+            "resonance); add damping or avoid that speed",
+            rad_s_to_rpm(w)));
+      for (Index i = 0; i < m; ++i) out.amplitudes[k][b.dofs[static_cast<std::size_t>(i)]] = q[i];
+    }
+  }
+  return out;
+}
+
+double phase_lag_deg(Complex amplitude, double reference_angle, Dof dof) {
+  if (dof != Dof::Ux && dof != Dof::Uy)
+    throw std::invalid_argument("phase_lag_deg: the direction must be ux or uy");
+  if (amplitude == Complex(0.0)) return 0.0;
+  // The reference's projection on the direction as a complex amplitude: e^{iφ} on x
+  // (cos(Ωt + φ)) and −i e^{iφ} on y (sin(Ωt + φ)).
+  const Complex ref = std::polar(1.0, reference_angle) * (dof == Dof::Ux ? Complex(1.0) : -kI);
+  // lag = arg(ref) − arg(amplitude) = arg(ref · conj(amplitude)).
+  const double lag = std::arg(ref * std::conj(amplitude)) * 180.0 / std::numbers::pi;
+  return wrap_degrees(lag);
+}
+
+NodeOrbit node_orbit(const ComplexVector& q, Index node, double reference_angle) {
+  if (node < 0 || global_dof(node, Dof::Uy) >= q.size())
+    throw std::invalid_argument(fmt::format("node position {} is outside the response", node));
+  NodeOrbit o;
+  o.x = q[global_dof(node, Dof::Ux)];
+  o.y = q[global_dof(node, Dof::Uy)];
+  o.amplitude_x = std::abs(o.x);
+  o.amplitude_y = std::abs(o.y);
+  o.phase_lag_x_deg = phase_lag_deg(o.x, reference_angle, Dof::Ux);
+  o.phase_lag_y_deg = phase_lag_deg(o.y, reference_angle, Dof::Uy);
+  // Circular decomposition. With e = e^{iΩt}, x = (X e + X̄ ē)/2 and y = (Y e + Ȳ ē)/2, so the
+  // orbit as a complex number z = x + iy is
+  //     z(t) = (X + iY)/2 · e^{iΩt} + conj((X − iY)/2) · e^{−iΩt} = F e^{iΩt} + B̄ e^{−iΩt}:
+  // a circle of radius |F| turning with the spin (counter-clockwise, forward, SPEC §1) plus one of
+  // radius |B| turning against it (backward). Check: x = cos Ωt, y = sin Ωt (forward) has X = 1,
+  // Y = −i, so F = 1 and B = 0. (Written with the opposite labels, F = (X − iY)/2, the forward
+  // part would belong to the e^{−iΩt} convention q = Re(Q e^{−iΩt}); rubdyn uses e^{+iΩt}.)
+  // |z| runs between ||F| − |B|| (when the two phasors oppose) and |F| + |B| (when they align):
+  // those are the minor and major semi-axes of the ellipse.
+  o.forward = 0.5 * (o.x + kI * o.y);
+  o.backward = 0.5 * (o.x - kI * o.y);
+  const double f = std::abs(o.forward), b = std::abs(o.backward);
+  o.major_semi_axis = f + b;
+  o.minor_semi_axis = std::abs(f - b);
+  o.whirl_ratio = f + b > 0 ? (f - b) / (f + b) : 0.0;
+  return o;
+}
+
+ResponsePeak peak_response(const UnbalanceResponse& response, Index node) {
+  if (response.speeds.empty()) throw std::invalid_argument("peak_response: no speeds");
+  ResponsePeak peak;
+  for (std::size_t k = 0; k < response.speeds.size(); ++k) {
+    const double a = node_orbit(response.amplitudes[k], node, 0.0).major_semi_axis;
+    if (k == 0 || a > peak.major_semi_axis) peak = {k, response.speeds[k], a};
+  }
+  return peak;
+}
+
+}  // namespace rubdyn

@@ -1,0 +1,270 @@
+#include "rubdyn/io/unbalance_output.hpp"
+
+#include <fmt/format.h>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "rubdyn/core/units.hpp"
+#include "rubdyn/io/gnuplot.hpp"
+
+namespace rubdyn {
+namespace {
+
+const char* const kColours[] = {"#1f5fbf", "#c0392b", "#2e8b57", "#8e44ad", "#d35400", "#16a085"};
+
+const char* colour(std::size_t i) { return kColours[i % (sizeof kColours / sizeof *kColours)]; }
+
+void check(const UnbalanceReport& r) {
+  if (r.model == nullptr || r.response == nullptr)
+    throw std::invalid_argument("unbalance report: model and response are required");
+  if (r.response->speeds.size() != r.response->amplitudes.size())
+    throw std::invalid_argument("unbalance report: one amplitude vector per speed is required");
+  const auto nodes = static_cast<Index>(r.model->nodes().size());
+  for (Index p : r.probes)
+    if (p < 0 || p >= nodes)
+      throw std::invalid_argument(
+          fmt::format("unbalance report: probe position {} is not a node "
+                      "of the model ({} nodes)",
+                      p, nodes));
+}
+
+int node_id(const UnbalanceReport& r, Index p) {
+  return r.model->nodes()[static_cast<std::size_t>(p)].id;
+}
+
+// Removes the ±360° jumps of a sequence of wrapped phases (degrees).
+std::vector<double> unwrap_degrees(const std::vector<double>& wrapped) {
+  std::vector<double> out = wrapped;
+  for (std::size_t k = 1; k < out.size(); ++k) {
+    double d = wrapped[k] - wrapped[k - 1];
+    // Into (−180, 180]: a jump of exactly 180° (an undamped resonance) counts as a growing lag,
+    // the limit of light damping.
+    d -= 360.0 * std::ceil((d - 180.0) / 360.0);
+    out[k] = out[k - 1] + d;
+  }
+  return out;
+}
+
+std::string join_plots(const std::vector<std::string>& plots) {
+  std::string s = "plot ";
+  for (std::size_t i = 0; i < plots.size(); ++i) s += (i ? ", \\\n  " : "") + plots[i];
+  return s + "\n";
+}
+
+std::string critical_speed_marks(const UnbalanceReport& r, double lo, double hi) {
+  std::string s;
+  for (double rpm : r.critical_speeds_rpm) {
+    if (rpm < lo || rpm > hi) continue;
+    s += fmt::format(
+        "set arrow from {0:.10g}, graph 0 to {0:.10g}, graph 1 nohead dt 3 lw 1.2 "
+        "lc rgb 'black'\n",
+        rpm);
+  }
+  return s;
+}
+
+std::string critical_speed_labels(const UnbalanceReport& r, double lo, double hi) {
+  std::string s;
+  for (double rpm : r.critical_speeds_rpm) {
+    if (rpm < lo || rpm > hi) continue;
+    // Rotated along its line, on the left of it: close pairs (1B, 1F) stay legible.
+    s += fmt::format(
+        "set label {} at {:.10g}, graph 0.03 left rotate by 90 offset -0.6,0 font ',9'\n",
+        gnuplot_quote(fmt::format("critical {:.0f} rpm", rpm)), rpm);
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string unbalance_csv(const UnbalanceReport& r) {
+  check(r);
+  const std::string L = unit_names(r.model->units()).length;
+  std::string out = fmt::format(
+      "speed_rpm,speed_rad_s,node,ux_amplitude_{0},ux_phase_lag_deg,uy_amplitude_{0},"
+      "uy_phase_lag_deg,major_semi_axis_{0}\n",
+      L);
+  const UnbalanceResponse& u = *r.response;
+  for (std::size_t k = 0; k < u.speeds.size(); ++k) {
+    for (Index p : r.probes) {
+      const NodeOrbit o = node_orbit(u.amplitudes[k], p, r.reference_angle);
+      out += fmt::format("{:.10g},{:.10g},{},{:.10g},{:.6f},{:.10g},{:.6f},{:.10g}\n",
+                         rad_s_to_rpm(u.speeds[k]), u.speeds[k], node_id(r, p), o.amplitude_x,
+                         o.phase_lag_x_deg, o.amplitude_y, o.phase_lag_y_deg, o.major_semi_axis);
+    }
+  }
+  return out;
+}
+
+void plot_unbalance_bode(const UnbalanceReport& r, const std::string& title,
+                         const std::filesystem::path& base) {
+  check(r);
+  const UnbalanceResponse& u = *r.response;
+  const std::string L = unit_names(r.model->units()).length;
+  std::vector<std::size_t> ks;  // speeds with a response (Ω > 0)
+  for (std::size_t k = 0; k < u.speeds.size(); ++k)
+    if (u.speeds[k] > 0) ks.push_back(k);
+
+  std::string script;
+  std::vector<std::string> amp_plots, phase_plots;
+  for (std::size_t i = 0; i < r.probes.size(); ++i) {
+    const Index p = r.probes[i];
+    std::vector<double> lag_x, lag_y;
+    std::vector<std::vector<double>> amp_x, amp_y;
+    for (std::size_t k : ks) {
+      const NodeOrbit o = node_orbit(u.amplitudes[k], p, r.reference_angle);
+      const double rpm = rad_s_to_rpm(u.speeds[k]);
+      lag_x.push_back(o.phase_lag_x_deg);
+      lag_y.push_back(o.phase_lag_y_deg);
+      // A log axis cannot show zero: such points are left out.
+      if (o.amplitude_x > 0) amp_x.push_back({rpm, o.amplitude_x});
+      if (o.amplitude_y > 0) amp_y.push_back({rpm, o.amplitude_y});
+    }
+    const std::vector<double> ux = unwrap_degrees(lag_x), uy = unwrap_degrees(lag_y);
+    std::vector<std::vector<double>> ph_x, ph_y;
+    for (std::size_t j = 0; j < ks.size(); ++j) {
+      const double rpm = rad_s_to_rpm(u.speeds[ks[j]]);
+      ph_x.push_back({rpm, ux[j]});
+      ph_y.push_back({rpm, uy[j]});
+    }
+    const int id = node_id(r, p);
+    const std::string c = colour(i);
+    const auto add = [&](std::vector<std::string>& plots, const std::string& name,
+                         const std::vector<std::vector<double>>& rows, const char* dash,
+                         const std::string& label) {
+      if (rows.empty()) return;
+      script += gnuplot_datablock(name, rows);
+      plots.push_back(fmt::format("${} with lines lc rgb '{}' dt {} lw 2 title {}", name, c, dash,
+                                  gnuplot_quote(label)));
+    };
+    add(amp_plots, fmt::format("AX{}", i), amp_x, "1", fmt::format("node {} ux", id));
+    add(amp_plots, fmt::format("AY{}", i), amp_y, "2", fmt::format("node {} uy", id));
+    add(phase_plots, fmt::format("PX{}", i), ph_x, "1", fmt::format("node {} ux", id));
+    add(phase_plots, fmt::format("PY{}", i), ph_y, "2", fmt::format("node {} uy", id));
+  }
+
+  const double lo = ks.empty() ? 0.0 : rad_s_to_rpm(u.speeds[ks.front()]);
+  const double hi = ks.empty() ? 1.0 : rad_s_to_rpm(u.speeds[ks.back()]);
+  script += fmt::format("set multiplot layout 2,1 title {} font ',13'\n", gnuplot_quote(title));
+  script += "set grid\nset lmargin 14\nset rmargin 4\n";
+  if (hi > lo) script += fmt::format("set xrange [{:.10g}:{:.10g}]\n", lo, hi);
+  script += critical_speed_marks(r, lo, hi);
+  // Top: amplitude.
+  script += critical_speed_labels(r, lo, hi);
+  script += fmt::format(
+      "set ylabel 'Amplitude ({})'\nset format y '%.0e'\nset key top left box opaque\n"
+      "unset xlabel\n",
+      L);
+  if (amp_plots.empty()) {
+    script +=
+        "set yrange [0:1]\nset label 'no response at these speeds' at graph 0.5, graph 0.5 "
+        "center\n";
+    script += "plot 0 with lines lc rgb 'white' notitle\nunset label\nset autoscale y\n";
+  } else {
+    script += "set logscale y\n" + join_plots(amp_plots) + "unset logscale y\n";
+  }
+  // Bottom: phase lag.
+  script += "unset label\nset format y '%g'\nunset key\nset xlabel 'Rotor speed (rpm)'\n";
+  script +=
+      fmt::format("set ylabel {}\n",
+                  gnuplot_quote(r.reference_label.empty()
+                                    ? std::string("Phase lag (deg)")
+                                    : fmt::format("Phase lag behind {} (deg)", r.reference_label)));
+  if (phase_plots.empty()) {
+    script += "set yrange [0:180]\nplot 0 with lines lc rgb 'white' notitle\n";
+  } else {
+    script += "set ytics 45\n" + join_plots(phase_plots);
+  }
+  script += "unset multiplot\n";
+  render_gnuplot(script, base, 1200, 1000);
+}
+
+void plot_unbalance_polar(const UnbalanceReport& r, Index probe, const std::string& title,
+                          const std::filesystem::path& base) {
+  check(r);
+  const UnbalanceResponse& u = *r.response;
+  const auto nodes = static_cast<Index>(r.model->nodes().size());
+  if (probe < 0 || probe >= nodes)
+    throw std::invalid_argument(
+        fmt::format("polar plot: node position {} is not in the model", probe));
+  const std::string L = unit_names(r.model->units()).length;
+  const Complex turn = std::polar(1.0, -r.reference_angle);
+  const auto value = [&](std::size_t k) {
+    return u.amplitudes[k][global_dof(probe, Dof::Ux)] * turn;
+  };
+  std::vector<std::vector<double>> curve;
+  for (std::size_t k = 0; k < u.speeds.size(); ++k)
+    curve.push_back({value(k).real(), value(k).imag()});
+
+  std::string script = gnuplot_datablock("NYQ", curve);
+  std::vector<std::string> plots{
+      fmt::format("$NYQ with lines lc rgb '{}' lw 2 title {}", colour(0),
+                  gnuplot_quote(fmt::format("node {} ux", node_id(r, probe))))};
+
+  // Speeds labelled at about nine points evenly spaced along the curve (not along the speed
+  // list: away from resonance the curve barely moves), skipping any within 4 % of the curve's
+  // extent of one already labelled.
+  const std::size_t n = u.speeds.size();
+  if (n > 0) {
+    std::vector<double> arc(n, 0.0);
+    double extent = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      extent = std::max(extent, std::abs(value(k)));
+      if (k > 0) arc[k] = arc[k - 1] + std::abs(value(k) - value(k - 1));
+    }
+    constexpr int kMarks = 8;
+    std::vector<std::vector<double>> rows;
+    std::vector<Complex> placed;
+    for (int j = 0; j <= kMarks; ++j) {
+      const double target = arc.back() * j / kMarks;
+      const std::size_t k = static_cast<std::size_t>(
+          std::lower_bound(arc.begin(), arc.end(), target * (1 - 1e-12)) - arc.begin());
+      const Complex v = value(std::min(k, n - 1));
+      bool crowded = false;
+      for (const Complex& p : placed) crowded = crowded || std::abs(v - p) < 0.04 * 2 * extent;
+      if (crowded && j > 0) continue;
+      placed.push_back(v);
+      rows.push_back({v.real(), v.imag()});
+      script += fmt::format(
+          "set label {} at {:.10g},{:.10g} left offset 0.7,0.7 font ',9'\n",
+          gnuplot_quote(fmt::format("{:.0f} rpm", rad_s_to_rpm(u.speeds[std::min(k, n - 1)]))),
+          v.real(), v.imag());
+    }
+    script += gnuplot_datablock("MARKS", rows);
+    plots.push_back(fmt::format("$MARKS with points pt 6 ps 1.2 lc rgb '{}' notitle", colour(0)));
+  }
+
+  // Critical speeds, interpolated linearly between the neighbouring solved speeds.
+  std::vector<std::vector<double>> crit;
+  for (double rpm : r.critical_speeds_rpm) {
+    const double w = rpm_to_rad_s(rpm);
+    for (std::size_t k = 0; k + 1 < n; ++k) {
+      if (!(u.speeds[k] <= w && w <= u.speeds[k + 1])) continue;
+      const double t = (w - u.speeds[k]) / (u.speeds[k + 1] - u.speeds[k]);
+      const Complex v = (1 - t) * value(k) + t * value(k + 1);
+      crit.push_back({v.real(), v.imag()});
+      script +=
+          fmt::format("set label {} at {:.10g},{:.10g} right offset -0.8,-0.8 font ',9'\n",
+                      gnuplot_quote(fmt::format("critical {:.0f} rpm", rpm)), v.real(), v.imag());
+      break;
+    }
+  }
+  if (!crit.empty()) {
+    script += gnuplot_datablock("CRIT", crit);
+    plots.push_back("$CRIT with points pt 7 ps 1.4 lc rgb 'black' title 'critical speeds'");
+  }
+  if (!r.reference_label.empty())
+    script += fmt::format(
+        "set label {} at graph 0.01, graph 0.02 left font ',9' tc rgb '#555555'\n",
+        gnuplot_quote(fmt::format("phase reference: {}; a lag turns the point clockwise",
+                                  r.reference_label)));
+  script += fmt::format(
+      "set title {}\nset xlabel 'Re ux ({})'\nset ylabel 'Im ux ({})'\nset size ratio -1\n"
+      "set grid\nset xzeroaxis lt -1\nset yzeroaxis lt -1\nset key top right box opaque\n",
+      gnuplot_quote(title), L, L);
+  script += join_plots(plots);
+  render_gnuplot(script, base, 1000, 1000);
+}
+
+}  // namespace rubdyn
