@@ -1,0 +1,237 @@
+// The transient engine on rotors: Jeffcott steady unbalance response against the closed form
+// (tests/data/reference_cases/closed_form_jeffcott_unbalance.json); the reference rotor started on
+// its harmonic steady state (rubdyn unbalance) must stay on it; and the Ω̇ terms of a spin-down
+// (unbalance Ω̇ part and Kst) against an independent integration of the full rigid-body equations.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <numbers>
+
+#include "rubdyn/analysis/transient_analysis.hpp"
+#include "rubdyn/analysis/unbalance_response.hpp"
+#include "rubdyn/core/units.hpp"
+#include "rubdyn/elements/rigid_disk.hpp"
+#include "rubdyn/elements/spring_damper.hpp"
+#include "rubdyn/io/model_reader.hpp"
+#include "support/reference_case.hpp"
+
+namespace rubdyn {
+namespace {
+
+// A rigid disk on grounded springs: the Jeffcott rotor in x, y, plus tilt springs kr.
+RotorModel disk_on_springs(double m, double ip, double id, double k, double c, double kr) {
+  SupportCoefficients s;
+  s.stiffness(0, 0) = s.stiffness(1, 1) = k;
+  s.damping(0, 0) = s.damping(1, 1) = c;
+  s.stiffness(2, 2) = k;
+  s.stiffness(3, 3) = s.stiffness(4, 4) = kr;
+  s.stiffness(5, 5) = kr;
+  std::vector<std::shared_ptr<const Element>> e = {
+      std::make_shared<RigidDisk>(0, DiskProperties{m, ip, id}),
+      std::make_shared<SpringDamper>(0, s)};
+  return RotorModel("disk on springs", UnitSystem::SI, {{1, 0.0}}, e, NoDamping{});
+}
+
+// Least-squares fit x(t) ≈ a cos(Ωt) + b sin(Ωt) over the samples with t ≥ t_from.
+std::pair<double, double> harmonic_fit(const std::vector<double>& t, const Matrix& x, int col,
+                                       double speed, double t_from) {
+  Eigen::Matrix2d n = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d r = Eigen::Vector2d::Zero();
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (t[k] < t_from) continue;
+    const Eigen::Vector2d phi(std::cos(speed * t[k]), std::sin(speed * t[k]));
+    n += phi * phi.transpose();
+    r += phi * x(static_cast<Index>(k), col);
+  }
+  const Eigen::Vector2d ab = n.ldlt().solve(r);
+  return {ab[0], ab[1]};
+}
+
+TEST(TransientJeffcott, SteadyUnbalanceAmplitudeAndPhaseMatchTheClosedForm) {
+  // After 1 s (16 decay time constants 1/ζωn: the start transient is down to 1e-7) the response
+  // is fitted over the last 0.1 s. Average acceleration's period error (Ωh)²/12 ≤ 1.4e-5 at
+  // h = 2e-5 is amplified at most 1/(2ζ) = 10 times at resonance: amplitude to 5e-4 relative,
+  // phase to 0.05°.
+  const auto ref = test::load_reference_case("closed_form_jeffcott_unbalance.json");
+  const auto& m = ref["model"];
+  const double mass = m["m_kg"], k = m["k_N_m"], c = m["c_Ns_m"], e = m["e_m"], wn = m["wn_rad_s"];
+  const RotorModel model = disk_on_springs(mass, 0.02, 0.01, k, c, 1e5);
+  const LinearRotorSystem linear = build_linear_system(model);
+  for (std::size_t i = 0; i < ref["expected"]["r"].size(); ++i) {
+    const double r = ref["expected"]["r"][i], speed = r * wn;
+    LoadSet loads;
+    loads.unbalances.push_back({0, mass * e, 0.0, 0.0});
+    const RotorTransientSystem system(linear, SpeedProfile::constant(speed), loads, {});
+    TransientSettings s;
+    s.duration = 1.0;
+    s.control.time_step = 2e-5;
+    s.probe_nodes = {0};
+    const TransientResult result = run_transient(model, system, s);
+    ASSERT_EQ(result.status, TransientResult::Status::Completed);
+    // f_x = UΩ² cos Ωt; the response x = A cos(Ωt − lag) = A cos(lag) cos Ωt + A sin(lag) sin Ωt.
+    const auto [a, b] = harmonic_fit(result.time, result.probe_displacement[0], 0, speed, 0.9);
+    const double amplitude = std::hypot(a, b), lag = std::atan2(b, a) * 180 / std::numbers::pi;
+    const double want_a = ref["expected"]["A_m"][i], want_lag = ref["expected"]["phase_deg"][i];
+    EXPECT_NEAR(amplitude, want_a, 5e-4 * want_a) << "r = " << r;
+    EXPECT_NEAR(lag, want_lag, 0.05) << "r = " << r;
+  }
+}
+
+TEST(TransientReferenceRotor, StaysOnTheHarmonicUnbalanceResponse) {
+  // Started on q = Re(Q), q̇ = Re(iΩQ) of the frequency-domain solution (rubdyn unbalance), the
+  // time integration must follow Re(Q e^{iΩt}) — at 2000, 4000 and 6000 rpm with 2 % modal
+  // damping, for 0.05 s at h = 1e-5 s. Newmark's phase error (Ωh)²/12 ≤ 3.3e-6 per radian grows
+  // to ≤ 1e-3 of the amplitude over 30 rad of rotation; tolerance 2e-3 of the orbit radius.
+  const RotorModel undamped =
+      read_model_file(std::string(RUBDYN_EXAMPLES_DIR) + "/reference_rotor/rotor.toml");
+  const RotorModel model(undamped.name(), undamped.units(), undamped.nodes(), undamped.elements(),
+                         ModalDamping{0.02});
+  const LinearRotorSystem linear = build_linear_system(model);
+  const Index disk = model.node_index(1);
+  for (double rpm : {2000.0, 4000.0, 6000.0}) {
+    const double speed = rpm_to_rad_s(rpm);
+    LoadSet loads;
+    loads.unbalances.push_back({disk, 0.2, 0.0, 0.0});
+    const ComplexVector q = unbalance_response(linear, loads.unbalances, {speed}).amplitudes[0];
+    TransientSettings s;
+    s.duration = 0.05;
+    s.control.time_step = 1e-5;
+    s.initial = TransientSettings::Initial::Given;
+    s.q0 = q.real();
+    s.v0 = (Complex(0, speed) * q).real();
+    s.probe_nodes = {disk};
+    const RotorTransientSystem system(linear, SpeedProfile::constant(speed), loads, {});
+    const TransientResult result = run_transient(model, system, s);
+    ASSERT_EQ(result.status, TransientResult::Status::Completed);
+    const double radius = std::abs(q[global_dof(disk, Dof::Ux)]);
+    double worst = 0;
+    for (std::size_t k = 0; k < result.time.size(); ++k) {
+      const Complex rot = std::exp(Complex(0, speed * result.time[k]));
+      const double ex = (q[global_dof(disk, Dof::Ux)] * rot).real();
+      const double ey = (q[global_dof(disk, Dof::Uy)] * rot).real();
+      const auto row = static_cast<Index>(k);
+      worst = std::max(worst, std::hypot(result.probe_displacement[0](row, 0) - ex,
+                                         result.probe_displacement[0](row, 1) - ey));
+    }
+    EXPECT_LT(worst, 2e-3 * radius) << rpm << " rpm, orbit radius " << radius;
+    // A linear constant-speed run factorises its iteration matrix once (twice if the last step
+    // is shortened to land on the end time).
+    EXPECT_LE(result.stats.factorizations, 2);
+    EXPECT_EQ(result.stats.newton_iterations, result.stats.steps);
+  }
+}
+
+// Independent reference for a spin-down: the disk as a full rigid body (Tait–Bryan angles α about
+// x, β about y, then the spin φ about the body axis, φ̇ prescribed) integrated by RK4 from
+// dH/dt = M with H = I(n) ω, I = Id (1 − n nᵀ) + Ip n nᵀ, a drive torque about the fixed z axis
+// holding φ̈ = Ω̇ (SPEC §2's equations assume this: a drive torque about the tilted disk axis n
+// would have x, y components Ip Ω̇ (ry, −rx) that cancel the Ω̇ Kst term; see docs/theory.md),
+// and its centre under the unbalance point mass m_u at radius e (Lagrange:
+// (m + m_u) ẍ + k x = m_u e (ψ̇² cos ψ + ψ̈ sin ψ), ψ integrated as a state).
+struct RigidDiskReference {
+  double m, mu, e, ip, id, k, kr;
+  std::function<double(double)> speed, acceleration;
+
+  // State: x, y, ẋ, ẏ, α, β, α̇, β̇, ψ.
+  using State = Eigen::Matrix<double, 9, 1>;
+  State derivative(double t, const State& s) const {
+    State d = State::Zero();
+    const double w = speed(t), wd = acceleration(t), psi = s[8];
+    const double fx = mu * e * (w * w * std::cos(psi) + wd * std::sin(psi));
+    const double fy = mu * e * (w * w * std::sin(psi) - wd * std::cos(psi));
+    d[0] = s[2];
+    d[1] = s[3];
+    d[2] = (fx - k * s[0]) / (m + mu);
+    d[3] = (fy - k * s[1]) / (m + mu);
+    const double a = s[4], b = s[5], ad = s[6], bd = s[7];
+    const Eigen::Vector3d ex(1, 0, 0);
+    const Eigen::Matrix3d rx = Eigen::AngleAxisd(a, ex).toRotationMatrix();
+    const Eigen::Matrix3d ry = Eigen::AngleAxisd(b, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    const Eigen::Vector3d e2 = rx * Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d n = rx * ry * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d omega_tilt = ad * ex + bd * e2;
+    const Eigen::Vector3d omega = omega_tilt + w * n;
+    const Eigen::Vector3d ndot = omega_tilt.cross(n);
+    const Eigen::Vector3d e2dot = (ad * ex).cross(e2);
+    const Eigen::Matrix3d inertia =
+        id * (Eigen::Matrix3d::Identity() - n * n.transpose()) + ip * n * n.transpose();
+    const Eigen::Matrix3d inertia_dot = (ip - id) * (ndot * n.transpose() + n * ndot.transpose());
+    // I (α̈ e_x + β̈ e2) − T e_z = M_spring − İ ω − I (β̇ ė2 + Ω̇ n + Ω ṅ)
+    const Eigen::Vector3d spring(-kr * a, -kr * b, 0);
+    const Eigen::Vector3d rhs =
+        spring - inertia_dot * omega - inertia * (bd * e2dot + wd * n + w * ndot);
+    Eigen::Matrix3d lhs;
+    lhs.col(0) = inertia * ex;
+    lhs.col(1) = inertia * e2;
+    lhs.col(2) = -Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d sol = lhs.partialPivLu().solve(rhs);
+    d[4] = ad;
+    d[5] = bd;
+    d[6] = sol[0];
+    d[7] = sol[1];
+    d[8] = w;
+    return d;
+  }
+
+  State integrate(State s, double t_end, double h) const {
+    double t = 0;
+    const int n = static_cast<int>(std::round(t_end / h));
+    for (int i = 0; i < n; ++i, t += h) {
+      const State k1 = derivative(t, s), k2 = derivative(t + h / 2, s + h / 2 * k1),
+                  k3 = derivative(t + h / 2, s + h / 2 * k2), k4 = derivative(t + h, s + h * k3);
+      s += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    }
+    return s;
+  }
+};
+
+TEST(TransientSpinDown, OmegaDotTermsMatchAnIndependentRigidBodyIntegration) {
+  // Ω from 600 rad/s to 0 in 0.2 s (Ω̇ = −3000 rad/s²): Ip Ω̇ is 20 % of the tilt stiffness kr,
+  // and the unbalance's Ω̇ part is 1.7 % of UΩ² at the start and dominant near rest. Tilt started
+  // at 1e-5 rad so that the rigid-body equations are linear to 1e-5. Newmark at h = 5e-6 s vs RK4
+  // at 1e-6 s: (ωh)²/12 ≤ 1e-6 per radian over ~60 rad; tolerance 1e-4 of the peak amplitudes.
+  // Dropping Kst (the Ip Ω̇ term) would change the tilt by far more (checked below).
+  const double m = 20.0, mu = 0.05, e = 0.1, ip = 0.35, id = 0.2, k = 2e6, kr = 5000;
+  const double w0 = 600, t1 = 0.2;
+  auto speed = [=](double t) { return t < t1 ? w0 * (1 - t / t1) : 0.0; };
+  auto accel = [=](double t) { return t < t1 ? -w0 / t1 : 0.0; };
+  const RigidDiskReference reference{m, mu, e, ip, id, k, kr, speed, accel};
+  RigidDiskReference::State s0 = RigidDiskReference::State::Zero();
+  s0[4] = 1e-5;
+  const double t_end = 0.15;
+  const RigidDiskReference::State want = reference.integrate(s0, t_end, 1e-6);
+
+  const RotorModel model = disk_on_springs(m + mu, ip, id, k, 0.0, kr);
+  const LinearRotorSystem linear = build_linear_system(model);
+  LoadSet loads;
+  loads.unbalances.push_back({0, mu * e, 0.0, 0.0});
+  TransientSettings s;
+  s.duration = t_end;
+  s.control.time_step = 5e-6;
+  s.initial = TransientSettings::Initial::Given;
+  s.q0 = Vector::Zero(6);
+  s.q0[3] = 1e-5;
+  s.v0 = Vector::Zero(6);
+  s.probe_nodes = {0};
+  const RotorTransientSystem system(linear, SpeedProfile::spin_down(w0, 0.0, t1), loads, {});
+  const TransientResult got = run_transient(model, system, s);
+  ASSERT_EQ(got.status, TransientResult::Status::Completed);
+  const Vector q = got.final_state.q;
+  const double lateral_scale = std::max(std::abs(want[0]), std::abs(want[1]));
+  EXPECT_NEAR(q[0], want[0], 1e-4 * lateral_scale);
+  EXPECT_NEAR(q[1], want[1], 1e-4 * lateral_scale);
+  const double tilt_scale = 1e-5;
+  EXPECT_NEAR(q[3], want[4], 1e-4 * tilt_scale);  // rx = α
+  EXPECT_NEAR(q[4], want[5], 1e-4 * tilt_scale);  // ry = β
+
+  // The same run without the Ω̇ Kst term must miss the reference by much more than the tolerance.
+  LinearRotorSystem without = linear;
+  without.spin_acceleration.setZero();
+  const RotorTransientSystem system2(without, SpeedProfile::spin_down(w0, 0.0, t1), loads, {});
+  const Vector q2 = run_transient(model, system2, s).final_state.q;
+  EXPECT_GT(std::hypot(q2[3] - want[4], q2[4] - want[5]), 100 * 1e-4 * tilt_scale);
+}
+
+}  // namespace
+}  // namespace rubdyn
