@@ -2,20 +2,77 @@
 
 #include <algorithm>
 
+#include <cmath>
+
 #include "rubdyn/analysis/static_analysis.hpp"
+#include "rubdyn/solvers/dof_partition.hpp"
 
 namespace rubdyn {
 
 RotorTransientSystem::RotorTransientSystem(const LinearRotorSystem& linear, SpeedProfile speed,
                                            LoadSet loads,
-                                           std::vector<std::shared_ptr<const ForceElement>> forces)
+                                           std::vector<std::shared_ptr<const ForceElement>> forces,
+                                           const std::vector<Index>& moving)
     : linear_(linear),
       speed_(std::move(speed)),
       loads_(std::move(loads)),
       forces_(std::move(forces)) {
-  constant_ = Vector::Zero(linear_.size());
-  if (!loads_.gravity.isZero(0.0)) constant_ += gravity_load(linear_, loads_.gravity);
-  for (const NodalLoad& l : loads_.constant) constant_[l.dof] += l.value;
+  const Index n = linear_.size();
+  Vector constant = Vector::Zero(n);
+  if (!loads_.gravity.isZero(0.0)) constant += gravity_load(linear_, loads_.gravity);
+  for (const NodalLoad& l : loads_.constant) constant[l.dof] += l.value;
+
+  // Which independent blocks move: those holding a loaded DOF, an unbalance, a force element's
+  // DOF or a given moving DOF; a force element spanning several blocks moves them all.
+  std::vector<Index> block_of(static_cast<std::size_t>(n), -1);
+  for (std::size_t b = 0; b < linear_.blocks.size(); ++b)
+    for (Index d : linear_.blocks[b]) block_of[static_cast<std::size_t>(d)] = static_cast<Index>(b);
+  std::vector<bool> moves(linear_.blocks.size(), false);
+  auto mark = [&](Index dof) {
+    const Index b = block_of[static_cast<std::size_t>(dof)];
+    if (b >= 0) moves[static_cast<std::size_t>(b)] = true;
+  };
+  for (Index d = 0; d < n; ++d)
+    if (constant[d] != 0.0) mark(d);
+  for (const Unbalance& u : loads_.unbalances) {
+    mark(global_dof(u.node, Dof::Ux));
+    mark(global_dof(u.node, Dof::Uy));
+  }
+  for (const auto& e : forces_)
+    for (Index d : e->dofs()) mark(d);
+  for (Index d : moving) mark(d);
+  if (linear_.blocks.empty()) moves.clear();
+  local_.assign(static_cast<std::size_t>(n), -1);
+  for (Index d = 0; d < n; ++d) {
+    const Index b = block_of[static_cast<std::size_t>(d)];
+    if (b < 0 || moves[static_cast<std::size_t>(b)]) {
+      local_[static_cast<std::size_t>(d)] = static_cast<Index>(active_.size());
+      active_.push_back(d);
+    }
+  }
+  mass_ = extract_block(linear_.mass, active_);
+  damping_ = extract_block(linear_.damping, active_);
+  gyroscopic_ = extract_block(linear_.gyroscopic, active_);
+  stiffness_ = extract_block(linear_.stiffness, active_);
+  spin_acceleration_ = extract_block(linear_.spin_acceleration, active_);
+  constant_ = restrict(constant);
+  for (const auto& e : forces_) {
+    std::vector<Index> local;
+    for (Index d : e->dofs()) local.push_back(local_index(d));
+    force_dofs_.push_back(std::move(local));
+  }
+}
+
+Vector RotorTransientSystem::expand(const Vector& active) const {
+  Vector full = Vector::Zero(linear_.size());
+  for (std::size_t i = 0; i < active_.size(); ++i) full[active_[i]] = active[static_cast<Index>(i)];
+  return full;
+}
+
+Vector RotorTransientSystem::restrict(const Vector& full) const {
+  Vector out(static_cast<Index>(active_.size()));
+  for (std::size_t i = 0; i < active_.size(); ++i) out[static_cast<Index>(i)] = full[active_[i]];
+  return out;
 }
 
 KinematicState RotorTransientSystem::kinematics(double t) const {
@@ -24,9 +81,13 @@ KinematicState RotorTransientSystem::kinematics(double t) const {
 
 void RotorTransientSystem::external_force(double t, Vector& force) const {
   force = constant_;
-  if (!loads_.unbalances.empty())
-    add_unbalance_forces(loads_.unbalances, t, speed_.angle(t), speed_.speed(t),
-                         speed_.acceleration(t), force);
+  if (loads_.unbalances.empty()) return;
+  const double psi = speed_.angle(t), w = speed_.speed(t), wd = speed_.acceleration(t);
+  for (const Unbalance& u : loads_.unbalances) {
+    const Eigen::Vector2d f = unbalance_force(u, t, psi, w, wd);
+    force[local_index(global_dof(u.node, Dof::Ux))] += f[0];
+    force[local_index(global_dof(u.node, Dof::Uy))] += f[1];
+  }
 }
 
 bool RotorTransientSystem::add_nonlinear_force(double t, const Vector& q, const Vector& qdot,
@@ -36,8 +97,9 @@ bool RotorTransientSystem::add_nonlinear_force(double t, const Vector& q, const 
   ForceContribution c;
   bool any = false;
   Vector ql, vl;
-  for (const auto& e : forces_) {
-    const auto& dofs = e->dofs();
+  for (std::size_t k = 0; k < forces_.size(); ++k) {
+    const auto& e = forces_[k];
+    const auto& dofs = force_dofs_[k];
     const auto n = static_cast<Index>(dofs.size());
     ql.resize(n);
     vl.resize(n);
@@ -63,9 +125,9 @@ bool RotorTransientSystem::add_nonlinear_force(double t, const Vector& q, const 
 
 std::vector<std::pair<Index, Index>> RotorTransientSystem::nonlinear_pattern() const {
   std::vector<std::pair<Index, Index>> p;
-  for (const auto& e : forces_)
-    for (Index i : e->dofs())
-      for (Index j : e->dofs()) p.emplace_back(i, j);
+  for (const auto& dofs : force_dofs_)
+    for (Index i : dofs)
+      for (Index j : dofs) p.emplace_back(i, j);
   return p;
 }
 

@@ -85,6 +85,7 @@ std::string_view to_string(TransientResult::Status status) {
 }
 
 Vector static_equilibrium(const RotorModel& model, const RotorTransientSystem& system) {
+  (void)model;
   const Index n = system.size();
   Vector q = Vector::Zero(n);
   const Vector zero = Vector::Zero(n);
@@ -97,16 +98,13 @@ Vector static_equilibrium(const RotorModel& model, const RotorTransientSystem& s
     const Vector r = k * q - f;
     if (it > 0 && r.cwiseAbs().maxCoeff() <= 1e-10 * std::max(f.cwiseAbs().maxCoeff(), 1e-300))
       return q;
-    if (tangent.d_q.empty() && it == 0) {
-      LinearRotorSystem lin;
-      lin.stiffness = k;
-      lin.mass = system.mass();
-      return static_deflection(model, lin, f);
-    }
     SparseMatrix j = k;
     for (const auto& e : tangent.d_q) j.coeffRef(e.row(), e.col()) -= e.value();
     Eigen::SparseLU<SparseMatrix> lu(j);
-    if (lu.info() != Eigen::Success) throw SolverError("static equilibrium: singular tangent");
+    if (lu.info() != Eigen::Success)
+      throw ModelError(
+          "static equilibrium: the loaded part of the model is not restrained (singular "
+          "stiffness); add supports or start at rest");
     q -= lu.solve(r);
   }
   throw SolverError("static equilibrium: Newton's method did not converge in 50 iterations");
@@ -124,10 +122,17 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
   if (settings.initial == TransientSettings::Initial::Static)
     q0 = static_equilibrium(model, system);
   if (settings.initial == TransientSettings::Initial::Given) {
-    if (settings.q0.size() != n || settings.v0.size() != n)
+    const Index full = system.full_size();
+    if (settings.q0.size() != full || settings.v0.size() != full)
       throw std::invalid_argument("given initial state has the wrong size");
-    q0 = settings.q0;
-    v0 = settings.v0;
+    for (Index d = 0; d < full; ++d)
+      if (system.local_index(d) < 0 && (settings.q0[d] != 0.0 || settings.v0[d] != 0.0))
+        throw std::invalid_argument(fmt::format(
+            "the given initial state moves {}, which no load or element reaches: build the "
+            "RotorTransientSystem with it among the moving DOFs",
+            model.describe_dof(d)));
+    q0 = system.restrict(settings.q0);
+    v0 = system.restrict(settings.v0);
   }
   GeneralizedAlphaIntegrator integrator(system, settings.scheme, settings.control);
   IntegratorState state = integrator.initial_state(0.0, q0, v0);
@@ -136,7 +141,18 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
   std::vector<std::vector<double>> probe_rows(settings.probe_nodes.size()),
       velocity_rows(settings.probe_nodes.size()), support_rows(supports.size());
   std::vector<double> all_rows;
-  auto record = [&](const IntegratorState& s) {
+  // Lateral DOFs (active positions) of each node, for the displacement limit.
+  struct LateralPair {
+    Index node, x, y;
+  };
+  std::vector<LateralPair> lateral;
+  for (Index node = 0; node < system.full_size() / kDofsPerNode; ++node) {
+    const Index x = system.local_index(global_dof(node, Dof::Ux)),
+                y = system.local_index(global_dof(node, Dof::Uy));
+    if (x >= 0 && y >= 0) lateral.push_back({node, x, y});
+  }
+  auto record = [&](const IntegratorState& active) {
+    const IntegratorState s{active.time, system.expand(active.q), system.expand(active.v), {}};
     result.time.push_back(s.time);
     result.speed.push_back(system.speed().speed(s.time));
     result.angle.push_back(system.speed().angle(s.time));
@@ -157,25 +173,25 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
       const Vector load = sp.k * ql + sp.c * vl;
       for (int d = 0; d < kDofsPerNode; ++d) support_rows[k].push_back(load[d]);
     }
-    if (settings.record_all_dofs) all_rows.insert(all_rows.end(), s.q.data(), s.q.data() + n);
+    if (settings.record_all_dofs)
+      all_rows.insert(all_rows.end(), s.q.data(), s.q.data() + system.full_size());
   };
   record(state);
 
   long step = 0;
   std::optional<std::string> divergence;
-  IntegratorState last_recorded = state;
   const auto observer = [&](const IntegratorState& s) {
     ++step;
     const bool keep = step % std::max(1, settings.record_every) == 0;
     if (keep) record(s);
-    last_recorded = s;
     if (!s.q.allFinite()) {
       divergence = fmt::format("the solution became non-finite at t = {:.6g} s", s.time);
       return false;
     }
     if (settings.displacement_limit > 0) {
-      for (Index node = 0; node < n / kDofsPerNode; ++node) {
-        const double r = std::hypot(s.q[global_dof(node, Dof::Ux)], s.q[global_dof(node, Dof::Uy)]);
+      for (const LateralPair& p : lateral) {
+        const Index node = p.node;
+        const double r = std::hypot(s.q[p.x], s.q[p.y]);
         if (r > settings.displacement_limit) {
           if (!keep) record(s);
           divergence = fmt::format(
@@ -194,7 +210,8 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
   if (result.time.back() < state.time && state.q.allFinite()) record(state);  // always the last
 
   result.stats = report.stats;
-  result.final_state = state;
+  result.final_state = {state.time, system.expand(state.q), system.expand(state.v),
+                        system.expand(state.a)};
   if (divergence) {
     result.status = TransientResult::Status::Diverged;
     result.message = *divergence;
@@ -222,7 +239,7 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
     result.supports.push_back({fmt::format("support_node_{}", model.nodes()[node].id), node,
                                to_matrix(support_rows[k], kDofsPerNode)});
   }
-  if (settings.record_all_dofs) result.all_dofs = to_matrix(all_rows, n);
+  if (settings.record_all_dofs) result.all_dofs = to_matrix(all_rows, system.full_size());
   result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

@@ -4,14 +4,21 @@
 
 namespace rubdyn {
 
+Eigen::Vector2d unbalance_force(const Unbalance& u, double t, double psi, double speed,
+                                double acceleration) {
+  if (t < u.onset) return Eigen::Vector2d::Zero();
+  const double theta = psi + u.phase;
+  const double c = std::cos(theta), s = std::sin(theta);
+  return {u.amount * (speed * speed * c + acceleration * s),
+          u.amount * (speed * speed * s - acceleration * c)};
+}
+
 void add_unbalance_forces(const std::vector<Unbalance>& unbalances, double t, double psi,
                           double speed, double acceleration, Vector& force) {
   for (const Unbalance& u : unbalances) {
-    if (t < u.onset) continue;
-    const double theta = psi + u.phase;
-    const double c = std::cos(theta), s = std::sin(theta);
-    force[global_dof(u.node, Dof::Ux)] += u.amount * (speed * speed * c + acceleration * s);
-    force[global_dof(u.node, Dof::Uy)] += u.amount * (speed * speed * s - acceleration * c);
+    const Eigen::Vector2d f = unbalance_force(u, t, psi, speed, acceleration);
+    force[global_dof(u.node, Dof::Ux)] += f[0];
+    force[global_dof(u.node, Dof::Uy)] += f[1];
   }
 }
 

@@ -31,7 +31,7 @@ TimeScheme TimeScheme::generalized_alpha(double rho) {
 // its factorisation, reused while its coefficients are unchanged and g has no tangent.
 class GeneralizedAlphaIntegrator::Impl {
  public:
-  static constexpr Index kDenseLimit = 250;
+  static constexpr Index kDenseLimit = 60;
 
   explicit Impl(const SecondOrderSystem& s) : sys(s), n(s.size()), dense(n <= kDenseLimit) {
     if (dense) {
@@ -63,21 +63,29 @@ class GeneralizedAlphaIntegrator::Impl {
     }
   }
 
-  Vector mass_times(const Vector& x) const {
-    return dense ? Vector(m * x) : Vector(sys.mass() * x);
+  void mass_times(const Vector& x, Vector& out) const {
+    if (dense)
+      out.noalias() = m * x;
+    else
+      out = sys.mass() * x;
   }
 
-  /// C(t) v + K(t) q with the scales c, k.
-  Vector internal(double c, double k, const Vector& q, const Vector& v) const {
+  /// out = C(t) v + K(t) q with the scales c, k (no allocation on the dense path).
+  void internal(double c, double k, const Vector& q, const Vector& v, Vector& out) const {
     if (dense) {
-      Vector out = c0 * v + k0 * q;
+      out.noalias() = c0 * v;
+      out.noalias() += k0 * q;
       if (c != 0) out.noalias() += c * (c1 * v);
       if (k != 0) out.noalias() += k * (k1 * q);
-      return out;
+      return;
     }
-    Vector out = sys.damping() * v + sys.stiffness() * q;
+    out = sys.damping() * v + sys.stiffness() * q;
     if (c != 0) out += c * (sys.varying_damping() * v);
     if (k != 0) out += k * (sys.varying_stiffness() * q);
+  }
+  Vector internal(double c, double k, const Vector& q, const Vector& v) const {
+    Vector out(q.size());
+    internal(c, k, q, v, out);
     return out;
   }
 
@@ -103,6 +111,9 @@ class GeneralizedAlphaIntegrator::Impl {
       for (const auto& e : tangent.d_qdot) j(e.row(), e.col()) -= key.cc * e.value();
       lu.compute(j);
       if (!(lu.rcond() > 1e-14)) return false;
+      // Small dense systems: one matrix-vector product per solve beats two triangular solves
+      // (J is dominated by M/(βh²) and well conditioned; rcond was checked above).
+      inverse = lu.inverse();
     } else {
       SparseMatrix j = pattern;
       j += key.cm * sys.mass() + key.cc * sys.damping() + key.ck * sys.stiffness();
@@ -123,14 +134,17 @@ class GeneralizedAlphaIntegrator::Impl {
     return true;
   }
 
-  Vector solve(const Vector& rhs) const {
-    return dense ? Vector(lu.solve(rhs)) : Vector(slu.solve(rhs));
+  void solve(const Vector& rhs, Vector& out) const {
+    if (dense)
+      out.noalias() = inverse * rhs;
+    else
+      out = slu.solve(rhs);
   }
 
   const SecondOrderSystem& sys;
   Index n;
   bool dense;
-  Matrix m, c0, c1, k0, k1;
+  Matrix m, c0, c1, k0, k1, inverse;
   SparseMatrix pattern;
   Eigen::PartialPivLU<Matrix> lu, mass_lu;
   Eigen::SparseLU<SparseMatrix> slu, mass_slu;
@@ -199,7 +213,7 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
   double h = std::min(control_.time_step, control_.max_step);
   double peak = max_abs(state.q);
   NonlinearTangent tangent;
-  Vector q1(n), v1(n), a1(n), r(n), internal(n), ma1(n);
+  Vector q1(n), v1(n), a1(n), r(n), internal(n), ma1(n), dq(n);
   int halvings = 0;
 
   while (state.time < t_end * (1 - 1e-14)) {
@@ -230,32 +244,44 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
       g.setZero();
       tangent.clear();
       if (nonlinear) system_.add_nonlinear_force(t1, q1, v1, g, &tangent);
-      internal = im.internal(cs, ks, q1, v1) - f - g;
-      ma1 = im.mass_times(a1);
-      r = (1 - am) * ma1 + am * ma0 + (1 - af) * internal + af * h0;
-      if (!r.allFinite()) break;
+      im.internal(cs, ks, q1, v1, internal);
+      internal -= f;
+      internal -= g;
+      if (it == 0)
+        ma1 = ma0;  // the predictor keeps a₁ = a₀
+      else
+        im.mass_times(a1, ma1);
       if (it > 0) {
-        // A linear system is solved exactly by one Newton step; a nonlinear one when the
-        // residual is small against the forces in play.
-        if (!nonlinear) {
-          converged = true;
-          break;
-        }
+        // A nonlinear step has converged when the residual is small against the forces in play.
+        r = (1 - am) * ma1 + am * ma0 + (1 - af) * internal + af * h0;
+        if (!r.allFinite()) break;
         const double scale =
             std::max({max_abs(f), max_abs(g), max_abs(ma1), max_abs(internal + f + g), 1e-300});
         if (max_abs(r) <= control_.newton_tolerance * scale) {
           converged = true;
           break;
         }
+      } else {
+        r = (1 - am) * ma1 + am * ma0 + (1 - af) * internal + af * h0;
+        if (!r.allFinite()) break;
       }
       if (it == control_.max_newton_iterations) break;
       if (!im.factorize({cm, cc, ck, cs, ks}, tangent, stats)) break;
-      const Vector dq = -im.solve(r);
+      im.solve(r, dq);
+      dq = -dq;
       ++stats.newton_iterations;
       q1 += dq;
       v1 += (gamma / (beta * step)) * dq;
       a1 += (1.0 / (beta * step * step)) * dq;
       if (!q1.allFinite()) break;
+      if (!nonlinear) {
+        // A linear residual is zeroed by one exact Newton step. The α-terms of the next step
+        // follow from r = 0 with one product: (1−α_f) h₁ = −[(1−α_m) M a₁ + α_m M a₀ + α_f h₀].
+        im.mass_times(a1, ma1);
+        internal = -((1 - am) * ma1 + am * ma0 + af * h0) / (1 - af);
+        converged = true;
+        break;
+      }
     }
 
     bool accept = converged;

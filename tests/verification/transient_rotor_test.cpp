@@ -214,7 +214,9 @@ TEST(TransientSpinDown, OmegaDotTermsMatchAnIndependentRigidBodyIntegration) {
   s.q0[3] = 1e-5;
   s.v0 = Vector::Zero(6);
   s.probe_nodes = {0};
-  const RotorTransientSystem system(linear, SpeedProfile::spin_down(w0, 0.0, t1), loads, {});
+  // On one node the tilt is a block of its own that no load reaches: it must be declared moving.
+  const std::vector<Index> tilt = {3, 4};
+  const RotorTransientSystem system(linear, SpeedProfile::spin_down(w0, 0.0, t1), loads, {}, tilt);
   const TransientResult got = run_transient(model, system, s);
   ASSERT_EQ(got.status, TransientResult::Status::Completed);
   const Vector q = got.final_state.q;
@@ -228,7 +230,8 @@ TEST(TransientSpinDown, OmegaDotTermsMatchAnIndependentRigidBodyIntegration) {
   // The same run without the Ω̇ Kst term must miss the reference by much more than the tolerance.
   LinearRotorSystem without = linear;
   without.spin_acceleration.setZero();
-  const RotorTransientSystem system2(without, SpeedProfile::spin_down(w0, 0.0, t1), loads, {});
+  const RotorTransientSystem system2(without, SpeedProfile::spin_down(w0, 0.0, t1), loads, {},
+                                     tilt);
   const Vector q2 = run_transient(model, system2, s).final_state.q;
   EXPECT_GT(std::hypot(q2[3] - want[4], q2[4] - want[5]), 100 * 1e-4 * tilt_scale);
 }

@@ -1,6 +1,12 @@
 // The rotor as a SecondOrderSystem for the time integrators: M q̈ + (C + Ω G) q̇ + (K + Ω̇ Kst) q
 // = f(t) + f_nl, with Ω(t) from a speed profile, unbalance and constant loads, and nonlinear
 // force elements (SPEC §2–§3).
+//
+// Only the active DOFs are integrated: the independent blocks of the linear system that a load,
+// a force element or the initial state reaches (blocks coupled by a force element merge). The
+// others stay exactly at rest — for a rotor under unbalance the axial and torsional DOFs — so
+// leaving them out is exact and saves work. State vectors here are on the active DOFs; expand()
+// gives the full DOF vector.
 #pragma once
 
 #include <memory>
@@ -16,15 +22,17 @@ namespace rubdyn {
 
 class RotorTransientSystem final : public SecondOrderSystem {
  public:
+  /// `moving` lists further global DOFs that must be integrated (e.g. a given initial state).
   RotorTransientSystem(const LinearRotorSystem& linear, SpeedProfile speed, LoadSet loads,
-                       std::vector<std::shared_ptr<const ForceElement>> forces);
+                       std::vector<std::shared_ptr<const ForceElement>> forces,
+                       const std::vector<Index>& moving = {});
 
-  Index size() const override { return linear_.size(); }
-  const SparseMatrix& mass() const override { return linear_.mass; }
-  const SparseMatrix& damping() const override { return linear_.damping; }
-  const SparseMatrix& varying_damping() const override { return linear_.gyroscopic; }
-  const SparseMatrix& stiffness() const override { return linear_.stiffness; }
-  const SparseMatrix& varying_stiffness() const override { return linear_.spin_acceleration; }
+  Index size() const override { return static_cast<Index>(active_.size()); }
+  const SparseMatrix& mass() const override { return mass_; }
+  const SparseMatrix& damping() const override { return damping_; }
+  const SparseMatrix& varying_damping() const override { return gyroscopic_; }
+  const SparseMatrix& stiffness() const override { return stiffness_; }
+  const SparseMatrix& varying_stiffness() const override { return spin_acceleration_; }
   double damping_scale(double t) const override { return speed_.speed(t); }
   double stiffness_scale(double t) const override { return speed_.acceleration(t); }
   void external_force(double t, Vector& force) const override;
@@ -37,8 +45,17 @@ class RotorTransientSystem final : public SecondOrderSystem {
   KinematicState kinematics(double t) const;
   const SpeedProfile& speed() const { return speed_; }
   const LoadSet& loads() const { return loads_; }
-  /// The constant part of f (gravity and nodal loads).
+  /// The constant part of f (gravity and nodal loads), on the active DOFs.
   const Vector& constant_force() const { return constant_; }
+  /// Global DOF index of each active DOF (ascending).
+  const std::vector<Index>& active_dofs() const { return active_; }
+  /// Active position of global DOF `dof`, or −1 if it is not integrated (it stays at rest).
+  Index local_index(Index dof) const { return local_[static_cast<std::size_t>(dof)]; }
+  Index full_size() const { return linear_.size(); }
+  /// The full DOF vector of an active-DOF vector (zeros elsewhere).
+  Vector expand(const Vector& active) const;
+  /// The active part of a full DOF vector.
+  Vector restrict(const Vector& full) const;
   const std::vector<std::shared_ptr<const ForceElement>>& forces() const { return forces_; }
 
  private:
@@ -46,6 +63,10 @@ class RotorTransientSystem final : public SecondOrderSystem {
   SpeedProfile speed_;
   LoadSet loads_;
   std::vector<std::shared_ptr<const ForceElement>> forces_;
+  std::vector<Index> active_;
+  std::vector<Index> local_;                    // global → active position, −1 if at rest
+  std::vector<std::vector<Index>> force_dofs_;  // each force element's DOFs, active positions
+  SparseMatrix mass_, damping_, gyroscopic_, stiffness_, spin_acceleration_;
   Vector constant_;
 };
 

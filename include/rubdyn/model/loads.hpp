@@ -11,16 +11,16 @@ namespace rubdyn {
 /// present from t_on (a sudden onset). With θ = ψ + φ the force on the rotor is
 /// f_x = U (Ω² cos θ + Ω̇ sin θ), f_y = U (Ω² sin θ − Ω̇ cos θ).
 struct Unbalance {
-  Index node = 0;        ///< node position in the model
-  double amount = 0.0;   ///< U (mass·length, e.g. lbf·s² or kg·m)
-  double phase = 0.0;    ///< φ (rad)
-  double onset = 0.0;    ///< t_on (s); before it the unbalance is absent
+  Index node = 0;       ///< node position in the model
+  double amount = 0.0;  ///< U (mass·length, e.g. lbf·s² or kg·m)
+  double phase = 0.0;   ///< φ (rad)
+  double onset = 0.0;   ///< t_on (s); before it the unbalance is absent
 };
 
 /// A constant force or moment on one DOF.
 struct NodalLoad {
-  Index dof = 0;        ///< global DOF index
-  double value = 0.0;   ///< force or moment unit
+  Index dof = 0;       ///< global DOF index
+  double value = 0.0;  ///< force or moment unit
 };
 
 struct LoadSet {
@@ -29,6 +29,11 @@ struct LoadSet {
   /// Uniform acceleration field (length/s²) whose body force M·a acts on the rotor; zero = none.
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
 };
+
+/// The force (f_x, f_y) of one unbalance at time t, spin angle ψ (rad), speed Ω (rad/s) and
+/// Ω̇ (rad/s²); zero before its onset.
+Eigen::Vector2d unbalance_force(const Unbalance& unbalance, double t, double psi, double speed,
+                                double acceleration);
 
 /// Adds the unbalance forces at spin angle ψ (rad), speed Ω (rad/s) and Ω̇ (rad/s²) and time t.
 void add_unbalance_forces(const std::vector<Unbalance>& unbalances, double t, double psi,

@@ -1,0 +1,82 @@
+// Transient benchmarks (issue goals): the reference rotor at a constant 6000 rpm for 0.5 s with
+// h = 1e-5 s (50 000 steps), U = 0.2 lbf·s², 2 % damping — goal under 40 ms; the same run on a
+// 1200-DOF rotor — goal under 10 s; and how the cost grows with the DOF count.
+#include <benchmark/benchmark.h>
+
+#include "rubdyn/analysis/transient_analysis.hpp"
+#include "rubdyn/core/units.hpp"
+#include "rubdyn/elements/rigid_disk.hpp"
+#include "rubdyn/elements/spring_damper.hpp"
+#include "rubdyn/elements/timoshenko_shaft.hpp"
+#include "rubdyn/io/model_reader.hpp"
+
+namespace rubdyn {
+namespace {
+
+RotorModel reference_rotor_with(DampingSpec damping) {
+  const RotorModel m =
+      read_model_file(std::string(RUBDYN_EXAMPLES_DIR) + "/reference_rotor/rotor.toml");
+  return RotorModel(m.name(), m.units(), m.nodes(), m.elements(), damping);
+}
+
+// The reference rotor's shaft split into `elements` equal Timoshenko elements (6·(elements+1)
+// DOFs), same disk, clamp and 2 % structural damping.
+RotorModel refined_reference_rotor(int elements) {
+  const Material steel{"steel", 30e6, 30e6 / 2.6, 0.283 / kGcInPerS2};
+  const ShaftSection s{6.0, 5.0};
+  const double kappa = cowper_shear_coefficient(s, steel.poisson_ratio());
+  std::vector<Node> nodes;
+  std::vector<std::shared_ptr<const Element>> e;
+  for (int i = 0; i <= elements; ++i) nodes.push_back({i + 1, 40.0 * (elements - i) / elements});
+  for (int i = 0; i < elements; ++i)
+    e.push_back(std::make_shared<TimoshenkoShaft>(i + 1, i, 40.0 / elements, s, steel, kappa));
+  e.push_back(std::make_shared<RigidDisk>(0, DiskProperties{0.4, 16.0, 8.0}));
+  SupportCoefficients clamp;
+  for (int d = 0; d < 6; ++d) clamp.stiffness(d, d) = d < 3 ? 1e10 : 1e12;
+  e.push_back(std::make_shared<SpringDamper>(elements, clamp));
+  return RotorModel("refined reference rotor", UnitSystem::InLbfS, nodes, e,
+                    StructuralDamping{0.02, std::nullopt});
+}
+
+void run_constant_speed(benchmark::State& state, const RotorModel& model) {
+  const LinearRotorSystem linear = build_linear_system(model);
+  LoadSet loads;
+  loads.unbalances.push_back({model.node_index(1), 0.2, 0.0, 0.0});
+  const RotorTransientSystem system(linear, SpeedProfile::constant(rpm_to_rad_s(6000)), loads, {});
+  TransientSettings s;
+  s.duration = 0.5;
+  s.control.time_step = 1e-5;
+  s.probe_nodes = {model.node_index(1)};
+  s.record_every = 10;
+  long steps = 0;
+  for (auto _ : state) {
+    const TransientResult r = run_transient(model, system, s);
+    steps = r.stats.steps;
+    benchmark::DoNotOptimize(r.final_state.q.data());
+  }
+  state.counters["steps"] = static_cast<double>(steps);
+  state.counters["us_per_step"] = benchmark::Counter(
+      static_cast<double>(steps) * 1e-6,
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["dofs"] = static_cast<double>(model.dof_count());
+}
+
+void ReferenceRotor6000rpm50kSteps(benchmark::State& state) {
+  run_constant_speed(state, reference_rotor_with(StructuralDamping{0.02, std::nullopt}));
+}
+BENCHMARK(ReferenceRotor6000rpm50kSteps)->Unit(benchmark::kMillisecond);
+
+void RefinedRotor6000rpm50kSteps(benchmark::State& state) {
+  run_constant_speed(state, refined_reference_rotor(static_cast<int>(state.range(0))));
+}
+BENCHMARK(RefinedRotor6000rpm50kSteps)
+    ->Arg(20)
+    ->Arg(50)
+    ->Arg(199)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+}  // namespace
+}  // namespace rubdyn
+
+BENCHMARK_MAIN();
