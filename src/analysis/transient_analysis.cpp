@@ -50,6 +50,12 @@ std::string diagnose(const RotorTransientSystem& system, double t) {
       lin.blocks = {{}};
       for (Index i = 0; i < system.size(); ++i) lin.blocks[0].push_back(i);
       const ModalResult r = ModalSolver(std::move(lin), o).solve(speed);
+      const Mode* nearest = nullptr;  // the mode closest to the 1x/rev excitation
+      for (const Mode& m : r.modes)
+        if (m.damped_frequency > 0 && m.kind == ModeKind::Lateral &&
+            (nearest == nullptr ||
+             std::abs(m.damped_frequency - speed) < std::abs(nearest->damped_frequency - speed)))
+          nearest = &m;
       for (const Mode& m : r.modes)
         if (!m.stable)
           return fmt::format(
@@ -57,6 +63,14 @@ std::string diagnose(const RotorTransientSystem& system, double t) {
               "{:.3g} 1/s (check the damping and cross-coupled supports)",
               rad_s_to_rpm(speed), to_string(m.whirl), to_string(m.kind),
               rad_s_to_hz(m.damped_frequency), m.eigenvalue.real());
+      if (nearest != nullptr && speed > 0 &&
+          std::abs(nearest->damped_frequency - speed) < 0.05 * speed)
+        return fmt::format(
+            "the linear rotor is stable, but {:.1f} rpm is within {:.1f} % of its {} {} mode at "
+            "{:.2f} Hz (damping ratio {:.3f}): a resonant unbalance response",
+            rad_s_to_rpm(speed), 100 * std::abs(nearest->damped_frequency - speed) / speed,
+            to_string(nearest->whirl), to_string(nearest->kind),
+            rad_s_to_hz(nearest->damped_frequency), nearest->damping_ratio);
     } catch (const std::exception&) {
       // The diagnosis is best effort; the divergence itself is reported regardless.
     }

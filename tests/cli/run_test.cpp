@@ -1,0 +1,106 @@
+// `rubdyn run` and `rubdyn check` on study files, end to end.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::pair<int, std::string> rubdyn(const std::string& arguments) {
+  const std::string command = std::string(RUBDYN_CLI) + " " + arguments + " 2>&1";
+  std::string output;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    output.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+class RunCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fs::temp_directory_path() /
+          ("rubdyn-run-" +
+           std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+
+  // A short copy of the constant-speed example, with `extra` appended to [output].
+  fs::path study(const std::string& output_extra = "") {
+    const fs::path p = dir / "study.toml";
+    std::ofstream(p)
+        << "title = \"short run\"\n[model]\nfile = \"" << RUBDYN_EXAMPLES_DIR
+        << "/reference_rotor/rotor.toml\"\n[damping]\nmodel = \"structural\"\ng = 0.02\n"
+        << "[speed]\nprofile = \"constant\"\nrpm = 4000.0\n[[unbalance]]\nnode = 1\n"
+        << "amount = 0.2\n[transient]\nduration = 0.02\ntime_step = 1e-5\n[output]\n"
+        << "probes = [1, 3]\n"
+        << output_extra;
+    return p;
+  }
+  nlohmann::json summary() const {
+    std::ifstream in(dir / "out" / "summary.json");
+    return nlohmann::json::parse(in);
+  }
+  fs::path dir;
+};
+
+TEST_F(RunCommand, WritesEveryOutputAndASummary) {
+  const auto [status, output] = rubdyn("run " + study().string() + " -o " + (dir / "out").string());
+  ASSERT_EQ(status, 0) << output;
+  for (const char* f : {"summary.json", "probes.csv", "supports.csv", "transient.h5",
+                        "displacement.png", "displacement.svg", "orbit.png", "orbit.svg"})
+    EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
+  const nlohmann::json s = summary();
+  EXPECT_EQ(s["status"], "completed");
+  EXPECT_EQ(s["steps"], 2000);
+  EXPECT_EQ(s["probes"].size(), 2u);
+  EXPECT_GT(s["probes"][0]["max_radial_displacement"].get<double>(), 0.0);
+  EXPECT_EQ(s["units"]["length"], "in");
+  EXPECT_EQ(s["supports"].size(), 1u);
+  // HDF5 files start with the signature \x89HDF.
+  std::ifstream h5(dir / "out" / "transient.h5", std::ios::binary);
+  char sig[4] = {};
+  h5.read(sig, 4);
+  EXPECT_EQ(std::string(sig + 1, 3), "HDF");
+}
+
+TEST_F(RunCommand, DivergenceStopsWithADiagnosisAndKeepsWhatWasComputed) {
+  const auto [status, output] = rubdyn("run " + study("displacement_limit = 0.05\n").string() +
+                                       " -q -o " + (dir / "out").string());
+  EXPECT_EQ(status, 4) << output;
+  const nlohmann::json s = summary();
+  EXPECT_EQ(s["status"], "diverged");
+  const std::string message = s["message"];
+  EXPECT_NE(message.find("beyond the limit"), std::string::npos) << message;
+  EXPECT_NE(message.find("node 1"), std::string::npos) << message;
+  EXPECT_LT(s["final_time_s"].get<double>(), 0.02);
+  EXPECT_GT(s["recorded_times"].get<int>(), 1);
+  EXPECT_TRUE(fs::exists(dir / "out" / "probes.csv"));
+}
+
+TEST_F(RunCommand, CheckValidatesAStudy) {
+  const auto [status, output] = rubdyn("check " + study().string());
+  EXPECT_EQ(status, 0) << output;
+  EXPECT_NE(output.find("valid study"), std::string::npos) << output;
+}
+
+TEST_F(RunCommand, BadStudyNamesFileLineAndKey) {
+  const fs::path p = study("colour = \"red\"\n");
+  const auto [status, output] = rubdyn("check " + p.string());
+  EXPECT_EQ(status, 1) << output;
+  EXPECT_NE(output.find(p.string() + ":18:"), std::string::npos) << output;
+  EXPECT_NE(output.find("'output.colour': unknown key"), std::string::npos) << output;
+}
+
+}  // namespace

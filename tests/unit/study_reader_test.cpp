@@ -1,0 +1,147 @@
+// Study files: a valid study maps onto the settings the run uses; bad ones fail with the key.
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "rubdyn/core/error.hpp"
+#include "rubdyn/core/units.hpp"
+#include "rubdyn/io/study_reader.hpp"
+
+namespace rubdyn {
+namespace {
+
+const std::string kModel = R"(
+[model]
+name = "inline"
+[model.units]
+system = "SI"
+[[model.material]]
+name = "steel"
+E = 2.1e11
+nu = 0.3
+rho = 7800.0
+[[model.node]]
+id = 1
+z = 0.0
+[[model.node]]
+id = 2
+z = 0.5
+[[model.shaft]]
+nodes = [1, 2]
+material = "steel"
+outer_diameter = 0.05
+[[model.disk]]
+node = 2
+mass = 10.0
+polar_inertia = 0.1
+diametral_inertia = 0.05
+[[model.support]]
+node = 1
+kxx = 1e8
+kyy = 1e8
+kzz = 1e8
+krx = 1e7
+kry = 1e7
+krz = 1e7
+[model.damping]
+model = "none"
+)";
+
+const std::string kRest = R"(
+[speed]
+profile = "spin-down"
+rpm = 6000.0
+start = 0.1
+stop = 1.0
+[[unbalance]]
+node = 2
+amount = 0.01
+phase_deg = 90.0
+onset = 0.1
+[transient]
+duration = 0.5
+time_step = 1e-4
+scheme = "hht"
+alpha = -0.1
+[output]
+probes = [2]
+every = 4
+displacement_limit = 0.01
+)";
+
+InputError expect_error(const std::string& text) {
+  try {
+    read_study_string(text, "study.toml");
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no InputError";
+  return InputError({}, "", "");
+}
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+TEST(StudyReader, MapsAValidStudyOntoTheRunSettings) {
+  const Study s = read_study_string(kModel + kRest, "study.toml");
+  EXPECT_EQ(s.model->nodes().size(), 2u);
+  EXPECT_NEAR(s.speed.speed(0.0), rpm_to_rad_s(6000), 1e-9);
+  EXPECT_NEAR(s.speed.speed(0.55), rpm_to_rad_s(3000), 1e-9);
+  EXPECT_NEAR(s.speed.acceleration(0.5), -rpm_to_rad_s(6000) / 0.9, 1e-9);
+  ASSERT_EQ(s.loads.unbalances.size(), 1u);
+  EXPECT_EQ(s.loads.unbalances[0].node, 1);  // node id 2 is the second node
+  EXPECT_NEAR(s.loads.unbalances[0].phase, std::numbers::pi / 2, 1e-12);
+  EXPECT_EQ(s.transient.scheme.name, "hht");
+  EXPECT_NEAR(s.transient.scheme.alpha_f, 0.1, 1e-15);
+  EXPECT_EQ(s.transient.record_every, 4);
+  EXPECT_EQ(s.transient.probe_nodes, std::vector<Index>{1});
+  EXPECT_EQ(s.transient.displacement_limit, 0.01);
+}
+
+TEST(StudyReader, DampingTableReplacesTheModels) {
+  const Study s =
+      read_study_string(kModel + kRest + "[damping]\nmodel = \"modal\"\nzeta = 0.03\n", "s");
+  ASSERT_TRUE(std::holds_alternative<ModalDamping>(s.model->damping()));
+  EXPECT_EQ(std::get<ModalDamping>(s.model->damping()).zeta, 0.03);
+}
+
+TEST(StudyReader, ErrorsNameTheKey) {
+  EXPECT_EQ(expect_error(kModel + replace(kRest, "stop = 1.0", "stop = 0.05")).key(), "speed.stop");
+  EXPECT_EQ(
+      expect_error(kModel + replace(kRest, "profile = \"spin-down\"", "profile = \"ramp\"")).key(),
+      "speed.profile");
+  EXPECT_EQ(expect_error(kModel + replace(kRest, "node = 2\namount", "node = 9\namount")).key(),
+            "unbalance[1].node");
+  EXPECT_EQ(expect_error(kModel + replace(kRest, "scheme = \"hht\"", "scheme = \"newmark\"")).key(),
+            "transient.alpha");
+  EXPECT_EQ(expect_error(kModel + replace(kRest, "time_step = 1e-4", "time_step = 1.0")).key(),
+            "transient.time_step");
+  EXPECT_EQ(expect_error(kModel + replace(kRest, "every = 4", "every = 0")).key(), "output.every");
+  EXPECT_EQ(expect_error(kModel + replace(kRest, "probes = [2]", "probes = [7]")).key(),
+            "output.probes");
+  EXPECT_EQ(expect_error(kModel + kRest + "[transient2]\n").key(), "transient2");
+  EXPECT_EQ(
+      expect_error(kModel + replace(kRest, "duration = 0.5", "duration = 0.5\ntolerance = 1e-3"))
+          .key(),
+      "transient.tolerance");
+  EXPECT_EQ(expect_error(replace(kModel, "E = 2.1e11", "E = -1.0") + kRest).key(),
+            "model.material[1].E");
+}
+
+TEST(StudyReader, SpeedTableNeedsOneSpeedPerTime) {
+  const std::string table =
+      replace(kRest, "profile = \"spin-down\"\nrpm = 6000.0\nstart = 0.1\nstop = 1.0",
+              "profile = \"table\"\ntime = [0.0, 0.5, 1.0]\nrpm = [6000.0, 3000.0]");
+  EXPECT_EQ(expect_error(kModel + table).key(), "speed.rpm");
+}
+
+TEST(StudyReader, ModelFileIsResolvedNextToTheStudy) {
+  const InputError e = expect_error("[model]\nfile = \"missing.toml\"\n" + kRest);
+  EXPECT_NE(std::string(e.what()).find("missing.toml"), std::string::npos) << e.what();
+}
+
+}  // namespace
+}  // namespace rubdyn
