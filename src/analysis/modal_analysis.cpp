@@ -149,6 +149,12 @@ Mode ModalSolver::describe(const Block& block, const SparseMatrix& damping, Comp
   m.log_decrement = real ? std::numeric_limits<double>::infinity()
                          : -2.0 * std::numbers::pi * lambda.real() / lambda.imag();
   m.rigid_body = is_rigid_body(block.stiffness, q);
+  if (m.rigid_body) {
+    // A rigid-body motion comes out as a pair ±ε (real or complex) of round-off: it has no
+    // damping ratio or decrement to speak of, and reporting ζ = ±1 would mislead.
+    m.damping_ratio = 0;
+    m.log_decrement = std::numeric_limits<double>::infinity();
+  }
   m.overdamped = real && !m.rigid_body;
   // A rigid-body motion is neutral: its ±ε roots say nothing about stability.
   m.stable = m.rigid_body || lambda.real() <= kNeutralDamping * mag;

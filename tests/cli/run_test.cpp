@@ -89,6 +89,30 @@ TEST_F(RunCommand, DivergenceStopsWithADiagnosisAndKeepsWhatWasComputed) {
   EXPECT_TRUE(fs::exists(dir / "out" / "probes.csv"));
 }
 
+TEST_F(RunCommand, InterruptKeepsWhatWasComputed) {
+  // 20 s at h = 1e-6 s would take ~10 s; SIGINT after 1 s must stop it cleanly (exit 130) and
+  // write the outputs with status "interrupted".
+  fs::path p = study("every = 10000\n");
+  std::string text;
+  {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    text = s.str();
+  }
+  text.replace(text.find("duration = 0.02\ntime_step = 1e-5"), 32,
+               "duration = 20.0\ntime_step = 1e-6");
+  std::ofstream(p) << text;
+  const auto [status, output] = rubdyn("run " + p.string() + " -q -o " + (dir / "out").string() +
+                                       " & pid=$!; sleep 1; kill -INT $pid; wait $pid");
+  EXPECT_EQ(status, 130) << output;
+  const nlohmann::json s = summary();
+  EXPECT_EQ(s["status"], "interrupted");
+  EXPECT_GT(s["final_time_s"].get<double>(), 0.0);
+  EXPECT_LT(s["final_time_s"].get<double>(), 20.0);
+  EXPECT_TRUE(fs::exists(dir / "out" / "transient.h5"));
+}
+
 TEST_F(RunCommand, CheckValidatesAStudy) {
   const auto [status, output] = rubdyn("check " + study().string());
   EXPECT_EQ(status, 0) << output;

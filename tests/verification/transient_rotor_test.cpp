@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "rubdyn/analysis/static_analysis.hpp"
 #include "rubdyn/analysis/transient_analysis.hpp"
 #include "rubdyn/analysis/unbalance_response.hpp"
 #include "rubdyn/core/units.hpp"
@@ -234,6 +235,40 @@ TEST(TransientSpinDown, OmegaDotTermsMatchAnIndependentRigidBodyIntegration) {
                                      tilt);
   const Vector q2 = run_transient(model, system2, s).final_state.q;
   EXPECT_GT(std::hypot(q2[3] - want[4], q2[4] - want[5]), 100 * 1e-4 * tilt_scale);
+}
+
+}  // namespace
+}  // namespace rubdyn
+
+namespace rubdyn {
+namespace {
+
+TEST(TransientInitialConditions, StaticEquilibriumUnderGravityStaysAtRest) {
+  // Started from the static deflection under gravity (initial = "static") and with no other load
+  // the rotor must not move: |q(t) − q_static| ≤ 1e-9 |q_static| over 0.02 s (round-off only; a
+  // start from rest would swing by the full static deflection). The static state must equal
+  // `rubdyn static --gravity` (K q = M g) to 1e-12.
+  const RotorModel undamped =
+      read_model_file(std::string(RUBDYN_EXAMPLES_DIR) + "/reference_rotor/rotor.toml");
+  const RotorModel model(undamped.name(), undamped.units(), undamped.nodes(), undamped.elements(),
+                         StructuralDamping{0.02, std::nullopt});
+  const LinearRotorSystem linear = build_linear_system(model);
+  LoadSet loads;
+  loads.gravity = Eigen::Vector3d(0, -standard_gravity(model.units()), 0);
+  const RotorTransientSystem system(linear, SpeedProfile::constant(rpm_to_rad_s(3000)), loads, {});
+  TransientSettings s;
+  s.duration = 0.02;
+  s.control.time_step = 1e-5;
+  s.initial = TransientSettings::Initial::Static;
+  s.probe_nodes = {model.node_index(1)};
+  const TransientResult r = run_transient(model, system, s);
+  ASSERT_EQ(r.status, TransientResult::Status::Completed);
+  const Vector q_static = static_deflection(model, linear, gravity_load(linear, loads.gravity));
+  const double tip = q_static[global_dof(model.node_index(1), Dof::Uy)];
+  EXPECT_LT(tip, 0.0);
+  EXPECT_NEAR(r.probe_displacement[0](0, 1), tip, 1e-12 * std::abs(tip));
+  for (Index k = 0; k < r.probe_displacement[0].rows(); ++k)
+    EXPECT_NEAR(r.probe_displacement[0](k, 1), tip, 1e-9 * std::abs(tip));
 }
 
 }  // namespace
