@@ -13,6 +13,8 @@ void ForceElement::evaluate(const KinematicState& state, const Vector& q, const 
   out.d_force_d_qdot.setZero(n, n);
   out.dissipated_power = 0;
   out.active = false;
+  out.contacts = 0;
+  out.max_penetration = 0;
   do_evaluate(state, q, qdot, out);
 }
 

@@ -21,11 +21,16 @@ struct KinematicState {
 
 /// A force element's output on its own DOFs (the order of dofs()).
 struct ForceContribution {
-  Vector force;                 ///< f (force / moment units)
-  Matrix d_force_d_q;           ///< ∂f/∂q
-  Matrix d_force_d_qdot;        ///< ∂f/∂q̇
-  double dissipated_power = 0;  ///< power removed from the rotor (≥ 0 for a passive element)
-  bool active = false;          ///< false when the element exerts no force (e.g. an open gap)
+  Vector force;           ///< f (force / moment units)
+  Matrix d_force_d_q;     ///< ∂f/∂q
+  Matrix d_force_d_qdot;  ///< ∂f/∂q̇
+  /// Power dissipated by friction or plowing at the contact: force × slip velocity (≥ 0 while
+  /// the contact slips in the direction the law assumes; the spin drive supplies the part due to
+  /// Ω R). Normal contact forces are conservative and dissipate nothing.
+  double dissipated_power = 0;
+  bool active = false;         ///< false when the element exerts no force (e.g. an open gap)
+  int contacts = 0;            ///< blades or gap elements in contact
+  double max_penetration = 0;  ///< largest penetration among the contacts (length unit)
 };
 
 class ForceElement {

@@ -1,0 +1,55 @@
+// Rigid bladed disk rubbing a casing (SPEC §4.3–4.4, the paper's P1–P19): N rigid blades at
+// β_j = ψ + β₀ + 2πj/N, tips p_j = u + R_b (cos β_j, sin β_j) − c (c: casing centre offset),
+// penetration r_p = |p_j| − R_c. A blade in contact gets the radial force −k r_p e_r (P18) and a
+// tangential force: Coulomb friction −μ k r_p e_t opposing spin, or the hydrodynamic plowing
+// force f = D V² γ_t c r_p (P5) with its circumferential part f sin γ₀ against rotation and its
+// axial part f cos γ₀ along +z, which also gives the moments M_rx = f_a R_b sin β,
+// M_ry = −f_a R_b cos β (P12–P17). Tip forces are summed at the disk node as forces and moments.
+#pragma once
+
+#include "rubdyn/core/piecewise_linear.hpp"
+#include "rubdyn/interaction/force_element.hpp"
+
+namespace rubdyn {
+
+struct PlowingParameters {
+  double coefficient = 0;  ///< D, a mass density in the model's consistent unit (SPEC §4.4)
+  double chord = 0;        ///< c, blade tip chord (length): rub area A = c r_p
+  double incidence = 0;    ///< γ₀ (rad)
+  bool vibratory_incidence = true;  ///< γ_t = γ₀ − (ṙy cos β − ṙx sin β)/Ω (P10); else γ₀
+};
+
+struct BladedDiskParameters {
+  int blades = 16;
+  double blade_phase = 0;                                   ///< β₀ (rad)
+  double tip_radius = 0;                                    ///< R_b (length)
+  double casing_radius = 0;                                 ///< R_c (length); clearance R_c − R_b
+  double stiffness = 0;                                     ///< k per blade (force/length)
+  PiecewiseLinear friction{0.0};                            ///< μ, constant or vs time
+  Eigen::Vector2d casing_offset = Eigen::Vector2d::Zero();  ///< casing centre (length)
+  bool plowing = false;
+  PlowingParameters plow;
+};
+
+class BladedDisk final : public ForceElement {
+ public:
+  BladedDisk(std::string name, Index node, BladedDiskParameters parameters);
+  std::string_view kind() const override { return "bladed_disk"; }
+  const BladedDiskParameters& parameters() const { return p_; }
+
+  /// One blade's contact at a state, for outputs and hand checks.
+  struct BladeContact {
+    double angle = 0;          ///< β_j (rad)
+    double penetration = 0;    ///< r_p (length); ≤ 0 means no contact
+    double plowing_force = 0;  ///< f (force), 0 without plowing or contact
+  };
+  std::vector<BladeContact> blade_contacts(const KinematicState& state, const Vector& q,
+                                           const Vector& qdot) const;
+
+ private:
+  void do_evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
+                   ForceContribution& out) const override;
+  BladedDiskParameters p_;
+};
+
+}  // namespace rubdyn

@@ -1,0 +1,39 @@
+// A ring of N one-dimensional gap elements (NASTRAN CGAP-like, SPEC §4.2) around a rotor node:
+// element i at θ_i = θ₀ + 2πi/N along n_i = (cos θ_i, sin θ_i). With δ_u = u·n_i the axial force
+// is KB δ_u while open (δ_u ≤ U0) and KA (δ_u − U0) + KB U0 once closed (continuous, as CGAP);
+// a closed element adds friction −μ F t_i, t_i = (−sin θ_i, cos θ_i).
+#pragma once
+
+#include "rubdyn/interaction/force_element.hpp"
+
+namespace rubdyn {
+
+struct GapRingParameters {
+  int count = 8;                ///< N
+  double start_angle = 0;       ///< θ₀ (rad)
+  double opening = 0;           ///< U0 (length)
+  double closed_stiffness = 0;  ///< KA per element (force/length)
+  double open_stiffness = 0;    ///< KB per element (force/length)
+  double friction = 0;          ///< μ
+
+  /// KA from an equivalent radial stiffness k, the paper's "zero gap" match: with zero opening
+  /// only the elements in compression act, whose radial stiffness Σ KA cos² = N KA / 4, so
+  /// KA = 4 k / N (SPEC §4.2).
+  static double closed_stiffness_for_radial(double radial_stiffness, int count) {
+    return 4.0 * radial_stiffness / count;
+  }
+};
+
+class GapRing final : public ForceElement {
+ public:
+  GapRing(std::string name, Index node, GapRingParameters parameters);
+  std::string_view kind() const override { return "gap_ring"; }
+  const GapRingParameters& parameters() const { return p_; }
+
+ private:
+  void do_evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
+                   ForceContribution& out) const override;
+  GapRingParameters p_;
+};
+
+}  // namespace rubdyn

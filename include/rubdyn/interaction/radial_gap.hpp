@@ -1,0 +1,45 @@
+// Nonlinear radial gap (NASTRAN NLRGAP-like, SPEC §4.1): a circular clearance between a rotor
+// node and the casing (ground, or a case node). Penetration δ = r − g; normal force N = k δ (or a
+// force–penetration table); friction μ N against spin (default) or against the true slip
+// velocity of the contact point with a regularised Coulomb law.
+#pragma once
+
+#include <optional>
+
+#include "rubdyn/core/piecewise_linear.hpp"
+#include "rubdyn/interaction/force_element.hpp"
+
+namespace rubdyn {
+
+struct RadialGapParameters {
+  double clearance = 0;  ///< g (length)
+  /// N(δ): linear k δ, or a table of force (force unit) vs penetration (length) starting at 0.
+  double stiffness = 0;  ///< k (force/length), used when `force_table` is empty
+  std::optional<PiecewiseLinear> force_table;
+  PiecewiseLinear friction{0.0};  ///< μ, constant or vs time (s)
+  enum class Slip { Spin, Surface };
+  /// Spin: friction always opposes the rotation (NASTRAN, the paper). Surface: it opposes the
+  /// slip velocity v = Ω R + (u × u̇)_z / r, regularised as μ N tanh(v / v_reg).
+  Slip slip = Slip::Spin;
+  double radius = 0;                   ///< R: rotor radius at the contact (length); 0 = none
+  double regularization_velocity = 0;  ///< v_reg (length/s), Surface only
+};
+
+class RadialGap final : public ForceElement {
+ public:
+  /// `rotor_node` and optional `case_node` are node positions in the model. With a radius R > 0
+  /// the friction torque −μ N R loads the rotor's torsion DOF rz.
+  RadialGap(std::string name, Index rotor_node, std::optional<Index> case_node,
+            RadialGapParameters parameters);
+  std::string_view kind() const override { return "radial_gap"; }
+  const RadialGapParameters& parameters() const { return p_; }
+
+ private:
+  void do_evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
+                   ForceContribution& out) const override;
+  RadialGapParameters p_;
+  bool has_case_;
+  bool has_torque_;
+};
+
+}  // namespace rubdyn

@@ -1,0 +1,35 @@
+#include "rubdyn/core/piecewise_linear.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace rubdyn {
+
+PiecewiseLinear::PiecewiseLinear(double value) : x_{0.0}, y_{value} {}
+
+PiecewiseLinear::PiecewiseLinear(std::vector<double> x, std::vector<double> y)
+    : x_(std::move(x)), y_(std::move(y)) {
+  if (x_.empty() || x_.size() != y_.size())
+    throw std::invalid_argument("a table needs matching, non-empty x and y lists");
+  for (std::size_t i = 1; i < x_.size(); ++i)
+    if (!(x_[i] > x_[i - 1]))
+      throw std::invalid_argument("table x values must be strictly ascending");
+}
+
+double PiecewiseLinear::operator()(double x) const {
+  if (x <= x_.front()) return y_.front();
+  if (x >= x_.back()) return y_.back();
+  const auto i =
+      static_cast<std::size_t>(std::upper_bound(x_.begin(), x_.end(), x) - x_.begin()) - 1;
+  const double f = (x - x_[i]) / (x_[i + 1] - x_[i]);
+  return y_[i] + f * (y_[i + 1] - y_[i]);
+}
+
+double PiecewiseLinear::slope(double x) const {
+  if (x < x_.front() || x >= x_.back() || x_.size() == 1) return 0.0;
+  const auto i =
+      static_cast<std::size_t>(std::upper_bound(x_.begin(), x_.end(), x) - x_.begin()) - 1;
+  return (y_[i + 1] - y_[i]) / (x_[i + 1] - x_[i]);
+}
+
+}  // namespace rubdyn

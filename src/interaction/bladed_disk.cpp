@@ -1,0 +1,136 @@
+#include "rubdyn/interaction/bladed_disk.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace rubdyn {
+namespace {
+
+// Local DOF order: the disk node's ux, uy, uz, rx, ry, rz.
+constexpr int kX = 0, kY = 1, kZ = 2, kRx = 3, kRy = 4, kRz = 5;
+
+std::vector<Index> node_dofs(Index node) {
+  std::vector<Index> d;
+  for (int i = 0; i < kDofsPerNode; ++i) d.push_back(node * kDofsPerNode + i);
+  return d;
+}
+
+}  // namespace
+
+BladedDisk::BladedDisk(std::string name, Index node, BladedDiskParameters parameters)
+    : ForceElement(std::move(name), node_dofs(node)), p_(std::move(parameters)) {
+  if (p_.blades < 1) throw std::invalid_argument("bladed disk: blades must be >= 1");
+  if (!(p_.tip_radius > 0) || !(p_.casing_radius > 0))
+    throw std::invalid_argument("bladed disk: tip and casing radii must be > 0");
+  if (!(p_.stiffness > 0)) throw std::invalid_argument("bladed disk: stiffness must be > 0");
+  if (p_.plowing && (!(p_.plow.coefficient >= 0) || !(p_.plow.chord > 0)))
+    throw std::invalid_argument("bladed disk: plowing needs D >= 0 and a chord > 0");
+}
+
+std::vector<BladedDisk::BladeContact> BladedDisk::blade_contacts(const KinematicState& state,
+                                                                 const Vector& q,
+                                                                 const Vector& qdot) const {
+  std::vector<BladeContact> out;
+  const Eigen::Vector2d u(q[kX], q[kY]);
+  for (int j = 0; j < p_.blades; ++j) {
+    BladeContact c;
+    c.angle = state.angle + p_.blade_phase + 2.0 * std::numbers::pi * j / p_.blades;
+    const Eigen::Vector2d tip =
+        u + p_.tip_radius * Eigen::Vector2d(std::cos(c.angle), std::sin(c.angle)) -
+        p_.casing_offset;
+    c.penetration = tip.norm() - p_.casing_radius;
+    if (c.penetration > 0 && p_.plowing) {
+      const double v = state.speed * p_.tip_radius;
+      double gamma = p_.plow.incidence;
+      if (p_.plow.vibratory_incidence && state.speed > 0)
+        gamma -= (qdot[kRy] * std::cos(c.angle) - qdot[kRx] * std::sin(c.angle)) / state.speed;
+      c.plowing_force = p_.plow.coefficient * v * v * gamma * p_.plow.chord * c.penetration;
+    }
+    out.push_back(c);
+  }
+  return out;
+}
+
+void BladedDisk::do_evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
+                             ForceContribution& out) const {
+  using Vec2 = Eigen::Vector2d;
+  using Mat2 = Eigen::Matrix2d;
+  const Mat2 J = (Mat2() << 0, -1, 1, 0).finished();
+  const Vec2 u(q[kX], q[kY]), ud(qdot[kX], qdot[kY]);
+  const double mu = p_.friction(state.time);
+  const double rb = p_.tip_radius, w = state.speed;
+  for (int j = 0; j < p_.blades; ++j) {
+    const double beta = state.angle + p_.blade_phase + 2.0 * std::numbers::pi * j / p_.blades;
+    const double cb = std::cos(beta), sb = std::sin(beta);
+    const Vec2 tip = u + rb * Vec2(cb, sb) - p_.casing_offset;
+    const double dist = tip.norm();
+    const double rp = dist - p_.casing_radius;
+    if (!(rp > 0)) continue;
+    ++out.contacts;
+    out.active = true;
+    out.max_penetration = std::max(out.max_penetration, rp);
+
+    const Vec2 er = tip / dist, et = J * er;
+    const Mat2 der = (Mat2::Identity() - er * er.transpose()) / dist;  // ∂e_r/∂u
+    const Vec2 eb(-sb, cb);  // the blade's direction of motion
+    // In-plane force on the blade tip and its derivatives (∂/∂u; ∂/∂(ṙx, ṙy) for plowing).
+    Vec2 f = -p_.stiffness * rp * er;
+    Mat2 df_du = -p_.stiffness * (er * er.transpose() + rp * der);
+    Mat2 df_drd = Mat2::Zero();  // columns: ∂/∂ṙx, ∂/∂ṙy
+    if (mu != 0) {
+      f += -mu * p_.stiffness * rp * et;
+      df_du += -mu * p_.stiffness * (et * er.transpose() + rp * J * der);
+      out.dissipated_power += mu * p_.stiffness * rp * (w * rb + et.dot(ud));
+    }
+    if (p_.plowing) {
+      const double v = w * rb;
+      double gamma = p_.plow.incidence;
+      Vec2 dgamma = Vec2::Zero();  // ∂γ_t/∂(ṙx, ṙy)
+      if (p_.plow.vibratory_incidence && w > 0) {
+        gamma -= (qdot[kRy] * cb - qdot[kRx] * sb) / w;
+        dgamma = Vec2(sb / w, -cb / w);
+      }
+      const double scale = p_.plow.coefficient * v * v * p_.plow.chord;  // f = scale γ r_p
+      const double fp = scale * gamma * rp;
+      const Vec2 dfp_du = scale * gamma * er;
+      const Vec2 dfp_drd = scale * rp * dgamma;
+      const double sg = std::sin(p_.plow.incidence), cg = std::cos(p_.plow.incidence);
+      // Circumferential part against rotation: (f_x, f_y) = f sin γ₀ (sin β, −cos β) = −f sin γ₀
+      // e_β.
+      f += -fp * sg * eb;
+      df_du += -sg * eb * dfp_du.transpose();
+      df_drd += -sg * eb * dfp_drd.transpose();
+      // Axial part along +z and its moments about x and y (P12, P16, P17).
+      const double fa = fp * cg;
+      out.force[kZ] += fa;
+      out.force[kRx] += fa * rb * sb;
+      out.force[kRy] += -fa * rb * cb;
+      for (int k = 0; k < 2; ++k) {
+        const double dq = cg * dfp_du[k], dv = cg * dfp_drd[k];
+        out.d_force_d_q(kZ, k) += dq;
+        out.d_force_d_q(kRx, k) += dq * rb * sb;
+        out.d_force_d_q(kRy, k) += -dq * rb * cb;
+        out.d_force_d_qdot(kZ, kRx + k) += dv;
+        out.d_force_d_qdot(kRx, kRx + k) += dv * rb * sb;
+        out.d_force_d_qdot(kRy, kRx + k) += -dv * rb * cb;
+      }
+      out.dissipated_power += fp * sg * (v + eb.dot(ud));
+    }
+    // Tip forces act at R_b (cos β, sin β) from the disk centre: torque M_z = R_b (cos β f_y − sin
+    // β f_x).
+    out.force[kX] += f.x();
+    out.force[kY] += f.y();
+    out.force[kRz] += rb * (cb * f.y() - sb * f.x());
+    for (int k = 0; k < 2; ++k) {
+      out.d_force_d_q(kX, k) += df_du(0, k);
+      out.d_force_d_q(kY, k) += df_du(1, k);
+      out.d_force_d_q(kRz, k) += rb * (cb * df_du(1, k) - sb * df_du(0, k));
+      out.d_force_d_qdot(kX, kRx + k) += df_drd(0, k);
+      out.d_force_d_qdot(kY, kRx + k) += df_drd(1, k);
+      out.d_force_d_qdot(kRz, kRx + k) += rb * (cb * df_drd(1, k) - sb * df_drd(0, k));
+    }
+  }
+}
+
+}  // namespace rubdyn

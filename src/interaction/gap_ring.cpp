@@ -1,0 +1,42 @@
+#include "rubdyn/interaction/gap_ring.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace rubdyn {
+
+GapRing::GapRing(std::string name, Index node, GapRingParameters parameters)
+    : ForceElement(std::move(name), {global_dof(node, Dof::Ux), global_dof(node, Dof::Uy)}),
+      p_(parameters) {
+  if (p_.count < 1) throw std::invalid_argument("gap ring: count must be >= 1");
+  if (!(p_.closed_stiffness > 0)) throw std::invalid_argument("gap ring: KA must be > 0");
+  if (!(p_.open_stiffness >= 0) || !(p_.opening >= 0))
+    throw std::invalid_argument("gap ring: KB and U0 must be >= 0");
+}
+
+void GapRing::do_evaluate(const KinematicState&, const Vector& q, const Vector& qdot,
+                          ForceContribution& out) const {
+  const Eigen::Vector2d u(q[0], q[1]), ud(qdot[0], qdot[1]);
+  for (int i = 0; i < p_.count; ++i) {
+    const double theta = p_.start_angle + 2.0 * std::numbers::pi * i / p_.count;
+    const Eigen::Vector2d n(std::cos(theta), std::sin(theta)), t(-n.y(), n.x());
+    const double du = u.dot(n);
+    if (du > p_.opening) {
+      // Closed: F = KA (δ_u − U0) + KB U0 in compression, friction −μ F t.
+      const double f = p_.closed_stiffness * (du - p_.opening) + p_.open_stiffness * p_.opening;
+      out.force += -f * n - p_.friction * f * t;
+      out.d_force_d_q += -p_.closed_stiffness * (n + p_.friction * t) * n.transpose();
+      out.dissipated_power += p_.friction * f * t.dot(ud);
+      out.active = true;
+      ++out.contacts;
+      out.max_penetration = std::max(out.max_penetration, du - p_.opening);
+    } else if (p_.open_stiffness > 0) {
+      out.force += -p_.open_stiffness * du * n;
+      out.d_force_d_q += -p_.open_stiffness * n * n.transpose();
+      out.active = true;
+    }
+  }
+}
+
+}  // namespace rubdyn

@@ -1,0 +1,118 @@
+#include "rubdyn/interaction/radial_gap.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace rubdyn {
+namespace {
+
+std::vector<Index> gap_dofs(Index rotor, std::optional<Index> casing, bool torque) {
+  std::vector<Index> d = {global_dof(rotor, Dof::Ux), global_dof(rotor, Dof::Uy)};
+  if (torque) d.push_back(global_dof(rotor, Dof::Rz));
+  if (casing) {
+    d.push_back(global_dof(*casing, Dof::Ux));
+    d.push_back(global_dof(*casing, Dof::Uy));
+  }
+  return d;
+}
+
+}  // namespace
+
+RadialGap::RadialGap(std::string name, Index rotor_node, std::optional<Index> case_node,
+                     RadialGapParameters parameters)
+    : ForceElement(std::move(name), gap_dofs(rotor_node, case_node, parameters.radius > 0)),
+      p_(std::move(parameters)),
+      has_case_(case_node.has_value()),
+      has_torque_(p_.radius > 0) {
+  if (!(p_.clearance >= 0)) throw std::invalid_argument("radial gap: clearance must be >= 0");
+  if (!p_.force_table && !(p_.stiffness > 0))
+    throw std::invalid_argument("radial gap: give a stiffness > 0 or a force table");
+  if (p_.slip == RadialGapParameters::Slip::Surface && !(p_.regularization_velocity > 0))
+    throw std::invalid_argument("radial gap: slip = surface needs a regularization velocity > 0");
+}
+
+void RadialGap::do_evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
+                            ForceContribution& out) const {
+  using Vec2 = Eigen::Vector2d;
+  using Mat2 = Eigen::Matrix2d;
+  const Index cx = has_torque_ ? 3 : 2;  // position of the case DOFs, if any
+  Vec2 u(q[0], q[1]), ud(qdot[0], qdot[1]);
+  if (has_case_) {
+    u -= Vec2(q[cx], q[cx + 1]);
+    ud -= Vec2(qdot[cx], qdot[cx + 1]);
+  }
+  const double r = u.norm();
+  const double delta = r - p_.clearance;
+  if (!(delta > 0) || r == 0) return;
+
+  const Vec2 er = u / r, et(-er.y(), er.x());  // e_t: the direction of spin at the contact
+  const Mat2 J = (Mat2() << 0, -1, 1, 0).finished();
+  const Mat2 der = (Mat2::Identity() - er * er.transpose()) / r;  // ∂e_r/∂u
+  const Mat2 det = J * der;                                       // ∂e_t/∂u
+  const double n = p_.force_table ? (*p_.force_table)(delta) : p_.stiffness * delta;
+  const double dn = p_.force_table ? p_.force_table->slope(delta) : p_.stiffness;
+  const double mu = p_.friction(state.time);
+
+  // Normal part: F = −N e_r.
+  Vec2 f = -n * er;
+  Mat2 dfdu = -dn * er * er.transpose() - n * der;
+  Mat2 dfdv = Mat2::Zero();
+  Vec2 dtorque_du = Vec2::Zero(), dtorque_dv = Vec2::Zero();
+  double torque = 0;
+
+  double s = 1, v_slip = 0;
+  if (mu != 0) {
+    // Friction −μ N s e_t, s = 1 (against spin) or tanh(v/v_reg) (against the surface slip).
+    const double w = u.x() * ud.y() - u.y() * ud.x();
+    v_slip = state.speed * p_.radius + w / r;
+    Vec2 ds_du = Vec2::Zero(), ds_dv = Vec2::Zero();
+    if (p_.slip == RadialGapParameters::Slip::Surface) {
+      const double x = v_slip / p_.regularization_velocity;
+      s = std::tanh(x);
+      const double sp = (1 - s * s) / p_.regularization_velocity;
+      const Vec2 dv_du = Vec2(ud.y(), -ud.x()) / r - (w / (r * r)) * er;
+      ds_du = sp * dv_du;
+      ds_dv = sp * et;  // ∂v/∂u̇ = e_t
+    } else {
+      v_slip = state.speed * p_.radius + et.dot(ud);
+    }
+    f += -mu * n * s * et;
+    dfdu += -mu * (s * dn * et * er.transpose() + n * et * ds_du.transpose() + n * s * det);
+    dfdv += -mu * n * et * ds_dv.transpose();
+    out.dissipated_power = mu * n * s * v_slip;
+    if (has_torque_) {
+      // The tangential force at radius R brakes the spin: M_z = −μ N s R.
+      torque = -mu * n * s * p_.radius;
+      dtorque_du = -mu * p_.radius * (s * dn * er + n * ds_du);
+      dtorque_dv = -mu * p_.radius * n * ds_dv;
+    }
+  }
+
+  out.active = true;
+  out.contacts = 1;
+  out.max_penetration = delta;
+  out.force.segment<2>(0) = f;
+  out.d_force_d_q.block<2, 2>(0, 0) = dfdu;
+  out.d_force_d_qdot.block<2, 2>(0, 0) = dfdv;
+  if (has_torque_) {
+    out.force[2] = torque;
+    out.d_force_d_q.block<1, 2>(2, 0) = dtorque_du.transpose();
+    out.d_force_d_qdot.block<1, 2>(2, 0) = dtorque_dv.transpose();
+  }
+  if (has_case_) {
+    // The casing takes the opposite force; u = u_rotor − u_case.
+    out.force.segment<2>(cx) = -f;
+    out.d_force_d_q.block<2, 2>(0, cx) = -dfdu;
+    out.d_force_d_q.block<2, 2>(cx, 0) = -dfdu;
+    out.d_force_d_q.block<2, 2>(cx, cx) = dfdu;
+    out.d_force_d_qdot.block<2, 2>(0, cx) = -dfdv;
+    out.d_force_d_qdot.block<2, 2>(cx, 0) = -dfdv;
+    out.d_force_d_qdot.block<2, 2>(cx, cx) = dfdv;
+    if (has_torque_) {
+      out.d_force_d_q.block<1, 2>(2, cx) = -dtorque_du.transpose();
+      out.d_force_d_qdot.block<1, 2>(2, cx) = -dtorque_dv.transpose();
+    }
+  }
+}
+
+}  // namespace rubdyn

@@ -1,0 +1,248 @@
+// Interaction models (SPEC §4): analytic tangents against central finite differences, and forces
+// at prescribed states computed by hand from the paper's equations (P1)–(P19).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "rubdyn/interaction/bladed_disk.hpp"
+#include "rubdyn/interaction/gap_ring.hpp"
+#include "rubdyn/interaction/radial_gap.hpp"
+
+namespace rubdyn {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// Central differences of the element force: the error is O(h²) ≈ 1e-10 relative at h = 1e-5 of
+// the state scale, far inside the 1e-6 asked (the laws are smooth away from contact onset,
+// where these states are kept).
+void expect_tangents_match(const ForceElement& e, const KinematicState& s, const Vector& q,
+                           const Vector& v, double scale_q, double scale_v) {
+  ForceContribution c, cp, cm;
+  e.evaluate(s, q, v, c);
+  ASSERT_TRUE(c.active);
+  const Index n = q.size();
+  const double fscale = std::max(c.force.cwiseAbs().maxCoeff(), 1e-300);
+  for (Index j = 0; j < n; ++j) {
+    for (int which = 0; which < 2; ++which) {
+      const double h = 1e-5 * (which == 0 ? scale_q : scale_v);
+      Vector qp = q, qm = q, vp = v, vm = v;
+      if (which == 0) {
+        qp[j] += h;
+        qm[j] -= h;
+      } else {
+        vp[j] += h;
+        vm[j] -= h;
+      }
+      e.evaluate(s, qp, vp, cp);
+      e.evaluate(s, qm, vm, cm);
+      const Vector fd = (cp.force - cm.force) / (2 * h);
+      const Vector an = which == 0 ? Vector(c.d_force_d_q.col(j)) : Vector(c.d_force_d_qdot.col(j));
+      const double dscale = fscale / (which == 0 ? scale_q : scale_v);
+      EXPECT_LE((fd - an).cwiseAbs().maxCoeff(), 1e-6 * dscale)
+          << e.kind() << (which == 0 ? " d/dq" : " d/dqdot") << " column " << j << "\nfd "
+          << fd.transpose() << "\nan " << an.transpose();
+    }
+  }
+}
+
+TEST(RadialGap, ForceByHandAndFrictionAgainstSpin) {
+  RadialGapParameters p;
+  p.clearance = 0.2;
+  p.stiffness = 5e5;
+  p.friction = PiecewiseLinear(0.1);
+  const RadialGap gap("gap", 0, std::nullopt, p);
+  ForceContribution c;
+  Vector q(2), v = Vector::Zero(2);
+  q << 0.25, 0.0;  // δ = 0.05 along +x: e_r = (1, 0), e_t = (0, 1)
+  gap.evaluate({0, 0, 600, 0}, q, v, c);
+  EXPECT_NEAR(c.force[0], -5e5 * 0.05, 1e-9);
+  EXPECT_NEAR(c.force[1], -0.1 * 5e5 * 0.05, 1e-9);  // opposes the spin direction e_t
+  EXPECT_EQ(c.contacts, 1);
+  EXPECT_NEAR(c.max_penetration, 0.05, 1e-15);
+  q << 0.1, 0.1;  // inside the clearance: no force
+  gap.evaluate({0, 0, 600, 0}, q, v, c);
+  EXPECT_FALSE(c.active);
+  EXPECT_EQ(c.force.norm(), 0.0);
+}
+
+TEST(RadialGap, TangentsMatchFiniteDifferences) {
+  Vector q(2), v(2);
+  q << 0.19, -0.13;
+  v << 3.0, 7.0;
+  for (auto slip : {RadialGapParameters::Slip::Spin, RadialGapParameters::Slip::Surface}) {
+    RadialGapParameters p;
+    p.clearance = 0.2;
+    p.stiffness = 5e5;
+    p.friction = PiecewiseLinear(0.1);
+    p.slip = slip;
+    p.radius = 10.0;
+    p.regularization_velocity = 50.0;
+    const RadialGap gap("gap", 0, std::nullopt, p);
+    Vector q3(3), v3(3);  // ux, uy, rz (the friction torque at R > 0)
+    q3 << q, 0.0;
+    v3 << v, 0.0;
+    expect_tangents_match(gap, {0, 0.3, 5.0, 0}, q3, v3, 0.2, 10.0);
+  }
+}
+
+TEST(RadialGap, TableAndCaseNodeTangents) {
+  RadialGapParameters p;
+  p.clearance = 0.1;
+  p.force_table = PiecewiseLinear({0.0, 0.05, 0.2}, {0.0, 1e4, 9e4});
+  p.friction = PiecewiseLinear({0.0, 1.0}, {0.0, 0.2});
+  const RadialGap gap("gap", 0, Index{1}, p);
+  Vector q(4), v(4);
+  q << 0.12, 0.09, 0.01, -0.02;  // rotor ux, uy, case ux, uy: relative (0.11, 0.11), δ ≈ 0.056
+  v << 1.0, -2.0, 0.5, 0.3;
+  expect_tangents_match(gap, {0.5, 0, 300, 0}, q, v, 0.1, 1.0);
+}
+
+TEST(GapRing, ForceByHandForAClosedElement) {
+  GapRingParameters p;
+  p.count = 4;
+  p.opening = 0.4;
+  p.closed_stiffness = GapRingParameters::closed_stiffness_for_radial(5e5, 4);
+  EXPECT_EQ(p.closed_stiffness, 5e5);  // KA = 4k/N (SPEC §4.2)
+  p.friction = 0.1;
+  const GapRing ring("ring", 0, p);
+  ForceContribution c;
+  Vector q(2), v = Vector::Zero(2);
+  q << 0.45, 0.0;  // element 0 (θ = 0) closed by 0.05; element 2 (θ = π) at −0.45 stays open
+  ring.evaluate({}, q, v, c);
+  EXPECT_EQ(c.contacts, 1);
+  EXPECT_NEAR(c.force[0], -5e5 * 0.05, 1e-9);
+  EXPECT_NEAR(c.force[1], -0.1 * 5e5 * 0.05, 1e-9);  // −μ F t, t = (0, 1)
+}
+
+TEST(GapRing, ZeroOpeningStiffnessIsKInEveryDirectionForEvenN) {
+  // The paper's match "for a zero gap condition" (KA = 4k/N): with U0 = 0 only the elements in
+  // compression act, and for even N exactly one of each opposite pair is compressed, so the
+  // radial stiffness Σ KA cos²(θ_i − a) = ½ Σ_all KA cos² = N KA/4 = k in every direction a
+  // (checked on 360 directions to round-off, 1e-12).
+  for (int n : {4, 8, 32}) {
+    GapRingParameters p;
+    p.count = n;
+    p.closed_stiffness = GapRingParameters::closed_stiffness_for_radial(5e5, n);
+    const GapRing ring("ring", 0, p);
+    for (int k = 0; k < 360; ++k) {
+      const double a = 2 * kPi * (k + 0.3) / 360;
+      const Eigen::Vector2d dir(std::cos(a), std::sin(a));
+      ForceContribution c;
+      ring.evaluate({}, 1e-6 * dir, Vector::Zero(2), c);
+      EXPECT_NEAR(-dir.dot(c.d_force_d_q * dir), 5e5, 1e-12 * 5e5) << n << " elements";
+    }
+  }
+}
+
+TEST(GapRing, ClearanceIsAPolygonWhoseCornersReachU0OverCosPiOverN) {
+  // With an opening U0 the contact boundary of the ring is the regular N-gon of inradius U0, not
+  // the circle of the radial gap: midway between two elements contact starts only at
+  // U0/cos(π/N) — 41 % beyond U0 for N = 4, 8 % for 8, 0.5 % for 32. This is why rings follow
+  // the radial gap "with slightly larger amplitude" and never converge to it exactly for finite
+  // N, and why 4 elements deviate most (SPEC §4.2; checked to 1e-9 relative).
+  for (int n : {4, 8, 32}) {
+    GapRingParameters p;
+    p.count = n;
+    p.opening = 0.4;
+    p.closed_stiffness = GapRingParameters::closed_stiffness_for_radial(5e5, n);
+    const GapRing ring("ring", 0, p);
+    const double a = kPi / n, corner = 0.4 / std::cos(kPi / n);
+    const Eigen::Vector2d dir(std::cos(a), std::sin(a));
+    ForceContribution inside, outside;
+    ring.evaluate({}, (1 - 1e-9) * corner * dir, Vector::Zero(2), inside);
+    ring.evaluate({}, (1 + 1e-9) * corner * dir, Vector::Zero(2), outside);
+    EXPECT_FALSE(inside.active) << n;
+    EXPECT_TRUE(outside.active) << n;
+    EXPECT_EQ(outside.contacts, 2) << n;  // the two neighbours close together
+  }
+}
+
+TEST(GapRing, TangentsMatchFiniteDifferences) {
+  GapRingParameters p;
+  p.count = 8;
+  p.start_angle = 0.1;
+  p.opening = 0.2;
+  p.closed_stiffness = 2e5;
+  p.open_stiffness = 10.0;
+  p.friction = 0.1;
+  const GapRing ring("ring", 0, p);
+  Vector q(2), v(2);
+  q << 0.23, 0.05;
+  v << 1.0, 2.0;
+  expect_tangents_match(ring, {}, q, v, 0.2, 1.0);
+}
+
+TEST(BladedDisk, OneBladeForcesAndTorqueByHand) {
+  // β = 0, disk centre moved e = 0.25 along +x: tip at (R_b + e, 0), r_p = R_b + e − R_c (P4).
+  BladedDiskParameters p;
+  p.blades = 1;
+  p.tip_radius = 10.0;
+  p.casing_radius = 10.2;
+  p.stiffness = 5e5;
+  p.friction = PiecewiseLinear(0.1);
+  const BladedDisk disk("disk", 0, p);
+  Vector q = Vector::Zero(6), v = Vector::Zero(6);
+  q[0] = 0.25;
+  ForceContribution c;
+  disk.evaluate({0, 0, 600, 0}, q, v, c);
+  const double rp = 10.0 + 0.25 - 10.2;
+  EXPECT_NEAR(c.force[0], -5e5 * rp, 1e-8);               // radial −k r_p e_r (P18)
+  EXPECT_NEAR(c.force[1], -0.1 * 5e5 * rp, 1e-8);         // friction −μ k r_p e_t, opposing spin
+  EXPECT_NEAR(c.force[5], -0.1 * 5e5 * rp * 10.0, 1e-7);  // braking torque about z
+  EXPECT_NEAR(c.max_penetration, rp, 1e-12);
+}
+
+TEST(BladedDisk, PlowingForceAndMomentsByHand) {
+  // D = 1e-4 lbf·s²/in⁴ (the consistent density unit, SPEC §4.4), Ω = 9000 rpm, R_b = 10 in,
+  // chord 2 in, r_p = 0.05 in, γ₀ = 30°, β = 0, no vibratory incidence:
+  // f = D V² γ₀ c r_p (P5) with V = Ω R_b and γ₀ in radians; f_t = f sin γ₀ against rotation:
+  // (f_x, f_y) = f_t (sin β, −cos β) (P14, P15); f_a = f cos γ₀ (+z); M_ry = −f_a R_b cos β (P17).
+  BladedDiskParameters p;
+  p.blades = 1;
+  p.tip_radius = 10.0;
+  p.casing_radius = 10.2;
+  p.stiffness = 5e5;
+  p.plowing = true;
+  p.plow = {1e-4, 2.0, kPi / 6, false};
+  const BladedDisk disk("disk", 0, p);
+  Vector q = Vector::Zero(6), v = Vector::Zero(6);
+  q[0] = 0.25;
+  const double w = 9000 * 2 * kPi / 60, V = w * 10.0, rp = 0.05;
+  const double f = 1e-4 * V * V * (kPi / 6) * 2.0 * rp;  // ≈ 4.65e3 lbf
+  ForceContribution c;
+  disk.evaluate({0, 0, w, 0}, q, v, c);
+  EXPECT_NEAR(c.force[0], -5e5 * rp, 1e-6);
+  EXPECT_NEAR(c.force[1], -f * std::sin(kPi / 6), 1e-9 * f);
+  EXPECT_NEAR(c.force[2], f * std::cos(kPi / 6), 1e-9 * f);
+  EXPECT_NEAR(c.force[3], 0.0, 1e-9 * f);  // M_rx = f_a R_b sin β = 0 at β = 0
+  EXPECT_NEAR(c.force[4], -f * std::cos(kPi / 6) * 10.0, 1e-9 * f * 10);
+  EXPECT_NEAR(disk.blade_contacts({0, 0, w, 0}, q, v)[0].plowing_force, f, 1e-9 * f);
+}
+
+TEST(BladedDisk, TangentsMatchFiniteDifferencesWithPlowingAndFriction) {
+  for (bool plowing : {false, true}) {
+    BladedDiskParameters p;
+    p.blades = 16;
+    p.blade_phase = 0.05;
+    p.tip_radius = 10.0;
+    p.casing_radius = 10.2;
+    p.stiffness = 5e5;
+    p.casing_offset = Eigen::Vector2d(0.01, -0.02);
+    if (plowing) {
+      p.plowing = true;
+      p.plow = {1e-4, 2.0, kPi / 2, true};
+    } else {
+      p.friction = PiecewiseLinear(0.1);
+    }
+    const BladedDisk disk("disk", 0, p);
+    Vector q(6), v(6);
+    q << 0.21, 0.17, 0.001, 0.002, -0.001, 0.0;
+    v << 2.0, -3.0, 0.1, 0.5, -0.7, 0.0;
+    expect_tangents_match(disk, {0, 0.37, 900.0, 0}, q, v, 0.2, 1.0);
+  }
+}
+
+}  // namespace
+}  // namespace rubdyn
