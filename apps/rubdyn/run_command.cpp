@@ -81,6 +81,7 @@ int run_study(const RunArgs& args) {
   if (!args.quiet) describe(study);
   const fs::path dir = args.output.empty() ? fs::path(fs::path(args.study).stem().string() + "-run")
                                            : fs::path(args.output);
+  fs::create_directories(dir);  // a bad output folder fails now, not after the run
   const LinearRotorSystem linear = build_linear_system(*study.model);
   const RotorTransientSystem system(linear, study.speed, study.loads, study.interactions);
   g_interrupted.store(false);

@@ -123,6 +123,18 @@ bool RotorTransientSystem::add_nonlinear_force(double t, const Vector& q, const 
   return any;
 }
 
+void RotorTransientSystem::evaluate_force(std::size_t k, double t, const Vector& q,
+                                          const Vector& qdot, ForceContribution& out) const {
+  const auto& dofs = force_dofs_[k];
+  const auto n = static_cast<Index>(dofs.size());
+  Vector ql(n), vl(n);
+  for (Index i = 0; i < n; ++i) {
+    ql[i] = q[dofs[i]];
+    vl[i] = qdot[dofs[i]];
+  }
+  forces_[k]->evaluate(kinematics(t), ql, vl, out);
+}
+
 std::vector<std::pair<Index, Index>> RotorTransientSystem::nonlinear_pattern() const {
   std::vector<std::pair<Index, Index>> p;
   for (const auto& dofs : force_dofs_)

@@ -4,6 +4,7 @@
 #include <Eigen/SparseLU>
 #include <chrono>
 #include <cmath>
+#include <map>
 
 #include "rubdyn/analysis/modal_analysis.hpp"
 #include "rubdyn/analysis/static_analysis.hpp"
@@ -37,18 +38,12 @@ std::vector<SupportProbe> find_supports(const RotorModel& model) {
 // one (small models only: a dense modal solve), else the nonlinear forces or the step.
 std::string diagnose(const RotorTransientSystem& system, double t) {
   const double speed = system.speed().speed(t);
-  if (system.size() <= 600) {
+  if (system.full_size() <= 600) {
     try {
+      // On the full model: mode kinds and whirl are read per node of 6 DOFs.
       ModalOptions o;
       o.count = 12;
-      LinearRotorSystem lin;
-      lin.mass = system.mass();
-      lin.stiffness = system.stiffness();
-      lin.damping = system.damping();
-      lin.gyroscopic = system.varying_damping();
-      lin.spin_acceleration = system.varying_stiffness();
-      lin.blocks = {{}};
-      for (Index i = 0; i < system.size(); ++i) lin.blocks[0].push_back(i);
+      LinearRotorSystem lin = system.linear();
       const ModalResult r = ModalSolver(std::move(lin), o).solve(speed);
       const Mode* nearest = nullptr;  // the mode closest to the 1x/rev excitation
       for (const Mode& m : r.modes)
@@ -165,7 +160,41 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
                 y = system.local_index(global_dof(node, Dof::Uy));
     if (x >= 0 && y >= 0) lateral.push_back({node, x, y});
   }
+  // Interaction monitors: evaluated at every accepted step so that the rub work is integrated
+  // with the step, recorded with the other histories.
+  const std::size_t ni = system.forces().size();
+  std::vector<double> work(ni, 0.0), last_power(ni, 0.0), load_rows;
+  std::vector<ForceContribution> current(ni);
+  std::vector<std::vector<int>> contacts(ni);
+  std::vector<std::vector<double>> penetration(ni), power(ni), work_rows(ni), interaction_load(ni);
+  double last_time = state.time;
+  auto monitor = [&](const IntegratorState& s, bool first) {
+    for (std::size_t k = 0; k < ni; ++k) {
+      system.evaluate_force(k, s.time, s.q, s.v, current[k]);
+      const double p = current[k].dissipated_power;
+      if (!first) work[k] += 0.5 * (p + last_power[k]) * (s.time - last_time);
+      last_power[k] = p;
+    }
+    last_time = s.time;
+  };
+  auto record_interactions = [&]() {
+    for (std::size_t k = 0; k < ni; ++k) {
+      const ForceContribution& c = current[k];
+      const auto& dofs = system.forces()[k]->dofs();
+      const Index node = dofs.front() / kDofsPerNode;
+      double row[kDofsPerNode] = {0, 0, 0, 0, 0, 0};
+      for (std::size_t i = 0; i < dofs.size(); ++i)
+        if (dofs[i] / kDofsPerNode == node)
+          row[dofs[i] % kDofsPerNode] += c.force[static_cast<Index>(i)];
+      interaction_load[k].insert(interaction_load[k].end(), row, row + kDofsPerNode);
+      contacts[k].push_back(c.contacts);
+      penetration[k].push_back(c.max_penetration);
+      power[k].push_back(c.dissipated_power);
+      work_rows[k].push_back(work[k]);
+    }
+  };
   auto record = [&](const IntegratorState& active) {
+    record_interactions();
     const IntegratorState s{active.time, system.expand(active.q), system.expand(active.v), {}};
     result.time.push_back(s.time);
     result.speed.push_back(system.speed().speed(s.time));
@@ -190,12 +219,14 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
     if (settings.record_all_dofs)
       all_rows.insert(all_rows.end(), s.q.data(), s.q.data() + system.full_size());
   };
+  monitor(state, true);
   record(state);
 
   long step = 0;
   std::optional<std::string> divergence;
   const auto observer = [&](const IntegratorState& s) {
     ++step;
+    if (ni > 0) monitor(s, false);
     const bool keep = step % std::max(1, settings.record_every) == 0;
     if (keep) record(s);
     if (!s.q.allFinite()) {
@@ -248,12 +279,21 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
     result.probe_displacement.push_back(to_matrix(probe_rows[p], kDofsPerNode));
     result.probe_velocity.push_back(to_matrix(velocity_rows[p], kDofsPerNode));
   }
+  std::map<std::string, int> seen;  // two supports on one node get distinct names
   for (std::size_t k = 0; k < supports.size(); ++k) {
     const Index node = supports[k].element->nodes().front();
-    result.supports.push_back({fmt::format("support_node_{}", model.nodes()[node].id), node,
-                               to_matrix(support_rows[k], kDofsPerNode)});
+    std::string name = fmt::format("support_node_{}", model.nodes()[node].id);
+    if (const int n = ++seen[name]; n > 1) name += fmt::format("_{}", n);
+    result.supports.push_back({name, node, to_matrix(support_rows[k], kDofsPerNode)});
   }
   if (settings.record_all_dofs) result.all_dofs = to_matrix(all_rows, system.full_size());
+  for (std::size_t k = 0; k < ni; ++k) {
+    const auto& e = system.forces()[k];
+    result.interactions.push_back({e->name(), std::string(e->kind()),
+                                   e->dofs().front() / kDofsPerNode,
+                                   to_matrix(interaction_load[k], kDofsPerNode), contacts[k],
+                                   penetration[k], power[k], work_rows[k]});
+  }
   result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

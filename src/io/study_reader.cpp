@@ -1,11 +1,15 @@
 #include "rubdyn/io/study_reader.hpp"
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <filesystem>
 #include <numbers>
 
 #include "rubdyn/core/units.hpp"
+#include "rubdyn/interaction/bladed_disk.hpp"
+#include "rubdyn/interaction/gap_ring.hpp"
 #include "rubdyn/interaction/nonlinear_spring.hpp"
+#include "rubdyn/interaction/radial_gap.hpp"
 #include "rubdyn/io/model_reader.hpp"
 #include "rubdyn/io/toml_reader.hpp"
 
@@ -101,16 +105,149 @@ LoadSet read_loads(TableReader& root, const RotorModel& model) {
   return loads;
 }
 
+PiecewiseLinear read_friction(TableReader& t) {
+  const bool constant = t.has("friction"), table = t.has("friction_time");
+  if (constant && table)
+    t.fail("friction_time", "give 'friction' or 'friction_time' + 'friction_values', not both");
+  if (table) {
+    std::vector<double> time = t.number_list("friction_time", Check::NonNegative);
+    std::vector<double> mu = t.number_list("friction_values", Check::NonNegative);
+    if (time.size() != mu.size() || time.empty())
+      t.fail("friction_values", fmt::format("expected {} values, one per time", time.size()));
+    for (std::size_t i = 1; i < time.size(); ++i)
+      if (!(time[i] > time[i - 1])) t.fail("friction_time", "times must be strictly ascending");
+    return PiecewiseLinear(time, mu);
+  }
+  return PiecewiseLinear(t.optional_number("friction", Check::NonNegative).value_or(0.0));
+}
+
+double degrees(TableReader& t, std::string_view key, double fallback) {
+  return t.optional_number(key).value_or(fallback) * std::numbers::pi / 180.0;
+}
+
+std::shared_ptr<const ForceElement> read_radial_gap(TableReader& t, const std::string& name,
+                                                    const RotorModel& model) {
+  const Index node = node_position(t, "node", model);
+  std::optional<Index> casing;
+  if (t.has("case_node")) casing = node_position(t, "case_node", model);
+  RadialGapParameters p;
+  p.clearance = t.number("clearance", Check::NonNegative);
+  const bool linear = t.has("stiffness"), table = t.has("penetration");
+  if (linear == table)
+    t.fail_here("give 'stiffness' or 'penetration' + 'force' (a table), exactly one");
+  if (linear) {
+    p.stiffness = t.number("stiffness", Check::Positive);
+  } else {
+    std::vector<double> pen = t.number_list("penetration", Check::NonNegative);
+    std::vector<double> force = t.number_list("force", Check::NonNegative);
+    if (pen.size() != force.size() || pen.size() < 2 || pen.front() != 0.0 || force.front() != 0.0)
+      t.fail("force", "expected a table starting at (0, 0) with one force per penetration");
+    for (std::size_t i = 1; i < pen.size(); ++i)
+      if (!(pen[i] > pen[i - 1])) t.fail("penetration", "penetrations must be strictly ascending");
+    p.force_table = PiecewiseLinear(pen, force);
+  }
+  p.friction = read_friction(t);
+  const std::string slip =
+      t.optional_string("slip").has_value() ? t.choice("slip", {"spin", "surface"}) : "spin";
+  p.slip = slip == "surface" ? RadialGapParameters::Slip::Surface : RadialGapParameters::Slip::Spin;
+  p.radius = t.optional_number("radius", Check::NonNegative).value_or(0.0);
+  if (p.slip == RadialGapParameters::Slip::Surface) {
+    p.regularization_velocity = t.number("regularization_velocity", Check::Positive);
+    if (!(p.radius > 0))
+      t.fail("radius", "slip = \"surface\" needs the rotor radius at the contact");
+  } else if (t.has("regularization_velocity")) {
+    t.fail("regularization_velocity", "belongs to slip = \"surface\"");
+  }
+  return std::make_shared<RadialGap>(name, node, casing, p);
+}
+
+std::shared_ptr<const ForceElement> read_gap_ring(TableReader& t, const std::string& name,
+                                                  const RotorModel& model) {
+  const Index node = node_position(t, "node", model);
+  GapRingParameters p;
+  p.count = t.integer("count");
+  if (p.count < 1) t.fail("count", fmt::format("expected an integer >= 1, got {}", p.count));
+  p.start_angle = degrees(t, "start_angle_deg", 0.0);
+  p.opening = t.number("opening", Check::NonNegative);
+  const bool per = t.has("closed_stiffness"), radial = t.has("radial_stiffness");
+  if (per == radial)
+    t.fail_here(
+        "give 'closed_stiffness' (KA per element) or 'radial_stiffness' (KA = 4k/N), exactly one");
+  p.closed_stiffness = per ? t.number("closed_stiffness", Check::Positive)
+                           : GapRingParameters::closed_stiffness_for_radial(
+                                 t.number("radial_stiffness", Check::Positive), p.count);
+  p.open_stiffness = t.optional_number("open_stiffness", Check::NonNegative).value_or(0.0);
+  p.friction = t.optional_number("friction", Check::NonNegative).value_or(0.0);
+  return std::make_shared<GapRing>(name, node, p);
+}
+
+std::shared_ptr<const ForceElement> read_bladed_disk(TableReader& t, const std::string& name,
+                                                     const RotorModel& model) {
+  const Index node = node_position(t, "node", model);
+  BladedDiskParameters p;
+  p.blades = t.integer("blades");
+  if (p.blades < 1) t.fail("blades", fmt::format("expected an integer >= 1, got {}", p.blades));
+  p.blade_phase = degrees(t, "blade_phase_deg", 0.0);
+  p.tip_radius = t.number("tip_radius", Check::Positive);
+  const bool radius = t.has("casing_radius"), clearance = t.has("clearance");
+  if (radius == clearance) t.fail_here("give 'casing_radius' or 'clearance', exactly one");
+  p.casing_radius = radius ? t.number("casing_radius", Check::Positive)
+                           : p.tip_radius + t.number("clearance", Check::NonNegative);
+  p.stiffness = t.number("stiffness", Check::Positive);
+  p.friction = read_friction(t);
+  if (t.has("casing_offset")) {
+    const std::vector<double> c = t.number_list("casing_offset");
+    if (c.size() != 2) t.fail("casing_offset", "expected [x, y] (length)");
+    p.casing_offset = Eigen::Vector2d(c[0], c[1]);
+  }
+  if (auto plow = t.optional_table("plowing")) {
+    p.plowing = true;
+    const bool consistent = plow->has("coefficient"), lbm = plow->has("coefficient_lbm_per_in3");
+    if (consistent == lbm)
+      plow->fail_here("give 'coefficient' (consistent density unit) or 'coefficient_lbm_per_in3'");
+    if (consistent) {
+      p.plow.coefficient = plow->number("coefficient", Check::NonNegative);
+    } else {
+      if (model.units() != UnitSystem::InLbfS)
+        plow->fail("coefficient_lbm_per_in3", "lbm/in^3 is accepted only in an in-lbf-s model");
+      p.plow.coefficient = plow->number("coefficient_lbm_per_in3", Check::NonNegative) / kGcInPerS2;
+    }
+    p.plow.chord = plow->number("chord", Check::Positive);
+    p.plow.incidence = plow->number("incidence_deg") * std::numbers::pi / 180.0;
+    p.plow.vibratory_incidence = plow->optional_boolean("vibratory_incidence").value_or(true);
+    plow->finish();
+    if (!p.friction.is_constant() || p.friction(0.0) != 0.0)
+      t.fail("friction", "the tangential force is friction or plowing (SPEC 4.3): not both");
+  }
+  return std::make_shared<BladedDisk>(name, node, p);
+}
+
 std::vector<std::shared_ptr<const ForceElement>> read_interactions(TableReader& root,
                                                                    const RotorModel& model) {
   std::vector<std::shared_ptr<const ForceElement>> out;
   for (TableReader t : root.table_array("interaction")) {
-    const std::string type = t.choice("type", {"nonlinear_spring"});
+    const std::string type =
+        t.choice("type", {"radial_gap", "gap_ring", "bladed_disk", "nonlinear_spring"});
     const std::string name =
         t.optional_string("name").value_or(fmt::format("{}_{}", type, out.size() + 1));
-    const Index node = node_position(t, "node", model);
-    out.push_back(std::make_shared<NonlinearSpring>(name, node, t.number("k1", Check::NonNegative),
-                                                    t.number("k3", Check::NonNegative)));
+    for (const auto& e : out)
+      if (e->name() == name)
+        t.fail("name", fmt::format("interaction \"{}\" is defined twice", name));
+    try {
+      if (type == "radial_gap") {
+        out.push_back(read_radial_gap(t, name, model));
+      } else if (type == "gap_ring") {
+        out.push_back(read_gap_ring(t, name, model));
+      } else if (type == "bladed_disk") {
+        out.push_back(read_bladed_disk(t, name, model));
+      } else {
+        const Index node = node_position(t, "node", model);
+        out.push_back(std::make_shared<NonlinearSpring>(
+            name, node, t.number("k1", Check::NonNegative), t.number("k3", Check::NonNegative)));
+      }
+    } catch (const std::invalid_argument& e) {
+      t.fail_here(e.what());
+    }
     t.finish();
   }
   return out;
@@ -145,7 +282,11 @@ TransientSettings read_transient(TableReader& root, const RotorModel& model) {
     if (!s.control.adaptive) t.fail("tolerance", "'tolerance' needs adaptive = true");
     s.control.relative_tolerance = *tol;
   }
-  if (auto mx = t.optional_number("max_step", Check::Positive)) s.control.max_step = *mx;
+  if (auto mx = t.optional_number("max_step", Check::Positive)) {
+    if (!s.control.adaptive)
+      t.fail("max_step", "'max_step' needs adaptive = true (time_step is the step)");
+    s.control.max_step = *mx;
+  }
   const std::string initial =
       t.optional_string("initial").has_value() ? t.choice("initial", {"rest", "static"}) : "rest";
   s.initial =
@@ -162,6 +303,8 @@ TransientSettings read_transient(TableReader& root, const RotorModel& model) {
             found = true;
           }
         if (!found) o->fail("probes", fmt::format("the model has no node {}", id));
+        if (std::count(s.probe_nodes.begin(), s.probe_nodes.end(), s.probe_nodes.back()) > 1)
+          o->fail("probes", fmt::format("node {} is listed twice", id));
       }
     s.record_all_dofs = o->optional_boolean("all_dofs").value_or(false);
     const int every = o->optional_integer("every").value_or(1);
@@ -199,7 +342,10 @@ Study read_study(TableReader& root, const std::string& path) {
   study.interactions = read_interactions(root, *model);
   study.transient = read_transient(root, *model);
   if (study.transient.probe_nodes.empty())
-    for (const Unbalance& u : study.loads.unbalances) study.transient.probe_nodes.push_back(u.node);
+    for (const Unbalance& u : study.loads.unbalances)
+      if (std::find(study.transient.probe_nodes.begin(), study.transient.probe_nodes.end(),
+                    u.node) == study.transient.probe_nodes.end())
+        study.transient.probe_nodes.push_back(u.node);
   root.finish();
   return study;
 }

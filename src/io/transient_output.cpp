@@ -2,8 +2,12 @@
 
 #include <fmt/format.h>
 #include <cmath>
+#include <numbers>
 
 #include "rubdyn/core/units.hpp"
+#include "rubdyn/interaction/bladed_disk.hpp"
+#include "rubdyn/interaction/gap_ring.hpp"
+#include "rubdyn/interaction/radial_gap.hpp"
 #include "rubdyn/io/atomic_file.hpp"
 #include "rubdyn/io/gnuplot.hpp"
 #include "rubdyn/io/hdf5_writer.hpp"
@@ -52,6 +56,83 @@ std::string supports_csv(const TransientResult& r) {
   return out;
 }
 
+std::string interactions_csv(const TransientResult& r) {
+  std::string out = "time_s";
+  for (const auto& h : r.interactions)
+    for (const char* c : {"fx", "fy", "fz", "mx", "my", "mz", "radial_force", "contacts",
+                          "max_penetration", "dissipated_power", "rub_work"})
+      out += fmt::format(",{}_{}", h.name, c);
+  out += "\n";
+  for (std::size_t k = 0; k < r.time.size(); ++k) {
+    out += fmt::format("{:.10g}", r.time[k]);
+    const auto row = static_cast<Index>(k);
+    for (const auto& h : r.interactions) {
+      for (int c = 0; c < kDofsPerNode; ++c) out += fmt::format(",{:.10g}", h.load(row, c));
+      out += fmt::format(",{:.10g},{},{:.10g},{:.10g},{:.10g}",
+                         std::hypot(h.load(row, 0), h.load(row, 1)), h.contacts[k],
+                         h.max_penetration[k], h.dissipated_power[k], h.work[k]);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+// The clearance boundary of an interaction, as a closed polyline for the orbit picture (empty if
+// the element has none).
+std::vector<std::vector<double>> clearance_outline(const ForceElement& e) {
+  std::vector<std::vector<double>> pts;
+  auto circle = [&](double radius, double cx, double cy) {
+    for (int k = 0; k <= 360; ++k) {
+      const double a = 2 * std::numbers::pi * k / 360;
+      pts.push_back({cx + radius * std::cos(a), cy + radius * std::sin(a)});
+    }
+  };
+  if (const auto* g = dynamic_cast<const RadialGap*>(&e)) circle(g->parameters().clearance, 0, 0);
+  if (const auto* d = dynamic_cast<const BladedDisk*>(&e)) {
+    const auto& p = d->parameters();
+    circle(p.casing_radius - p.tip_radius, p.casing_offset.x(), p.casing_offset.y());
+  }
+  if (const auto* ring = dynamic_cast<const GapRing*>(&e)) {
+    // The N-gon of inradius U0: corners midway between the elements.
+    const auto& p = ring->parameters();
+    const double corner = p.opening / std::cos(std::numbers::pi / p.count);
+    for (int k = 0; k <= p.count; ++k) {
+      const double a = p.start_angle + std::numbers::pi * (2 * k + 1) / p.count;
+      pts.push_back({corner * std::cos(a), corner * std::sin(a)});
+    }
+  }
+  return pts;
+}
+
+void plot_interactions(const Study& study, const TransientResult& r, const fs::path& dir) {
+  if (r.interactions.empty()) return;
+  const UnitNames u = unit_names(study.model->units());
+  const std::size_t stride = std::max<std::size_t>(1, r.time.size() / 4000);
+  std::string data, force, pen;
+  for (std::size_t k = 0; k < r.interactions.size(); ++k) {
+    const auto& h = r.interactions[k];
+    std::vector<std::vector<double>> rows;
+    for (std::size_t i = 0; i < r.time.size(); i += stride) {
+      const auto row = static_cast<Index>(i);
+      rows.push_back({r.time[i], std::hypot(h.load(row, 0), h.load(row, 1)), h.max_penetration[i],
+                      static_cast<double>(h.contacts[i])});
+    }
+    const std::string name = fmt::format("I{}", k);
+    data += gnuplot_datablock(name, rows);
+    force += fmt::format("{}${} using 1:2 with lines lw 1.5 title {}", force.empty() ? "" : ", ",
+                         name, gnuplot_quote(h.name));
+    pen += fmt::format("{}${} using 1:3 with lines lw 1.5 title {}", pen.empty() ? "" : ", ", name,
+                       gnuplot_quote(h.name));
+  }
+  render_gnuplot(
+      data + fmt::format("set multiplot layout 2,1 title {}\nset grid\nset key top right\n"
+                         "set ylabel 'In-plane contact force ({})'\nplot {}\n"
+                         "set xlabel 'Time (s)'\nset ylabel 'Max penetration ({})'\nplot {}\n"
+                         "unset multiplot\n",
+                         gnuplot_quote(study.title + ": contact"), u.force, force, u.length, pen),
+      dir / "contact");
+}
+
 void write_hdf5(const Study& study, const TransientResult& r, const fs::path& file) {
   const UnitNames u = unit_names(study.model->units());
   const fs::path tmp = temporary_path_for(file);
@@ -74,6 +155,17 @@ void write_hdf5(const Study& study, const TransientResult& r, const fs::path& fi
       h5.matrix("/supports/" + s.name + "/load", s.load,
                 fmt::format("{} (fx,fy,fz), {} (mx,my,mz)", u.force, u.moment),
                 "fx,fy,fz,mx,my,mz");
+    for (const auto& h : r.interactions) {
+      const std::string g = "/interactions/" + h.name;
+      h5.matrix(g + "/load", h.load, fmt::format("{} (fx,fy,fz), {} (mx,my,mz)", u.force, u.moment),
+                "fx,fy,fz,mx,my,mz");
+      std::vector<double> contacts(h.contacts.begin(), h.contacts.end());
+      h5.vector(g + "/contacts", contacts, "count");
+      h5.vector(g + "/max_penetration", h.max_penetration, u.length);
+      h5.vector(g + "/dissipated_power", h.dissipated_power, u.force + "*" + u.length + "/s");
+      h5.vector(g + "/rub_work", h.work, u.force + "*" + u.length);
+      h5.attribute(g, "kind", h.kind);
+    }
     if (r.all_dofs.size() > 0)
       h5.matrix("/all_dofs/displacement", r.all_dofs, disp + "; 6 columns per node in model order");
     h5.close();
@@ -102,6 +194,14 @@ void plot_histories(const Study& study, const TransientResult& r, const fs::path
                           orbits.empty() ? "" : ", ", name, id);
   }
   if (lines.empty()) return;
+  for (std::size_t k = 0; k < study.interactions.size(); ++k) {
+    const auto outline = clearance_outline(*study.interactions[k]);
+    if (outline.empty()) continue;
+    const std::string name = fmt::format("C{}", k);
+    data += gnuplot_datablock(name, outline);
+    orbits += fmt::format(", ${} using 1:2 with lines lc rgb 'black' dt 2 lw 1.5 title {}", name,
+                          gnuplot_quote(study.interactions[k]->name() + " clearance"));
+  }
   const std::string status = r.status == TransientResult::Status::Completed
                                  ? ""
                                  : fmt::format(" ({})", to_string(r.status));
@@ -155,7 +255,30 @@ nlohmann::json transient_summary(const Study& study, const TransientResult& r) {
       peak = std::max(peak, std::hypot(s.load(k, 0), s.load(k, 1)));
     supports.push_back({{"name", s.name}, {"max_radial_force", peak}});
   }
+  nlohmann::json interactions = nlohmann::json::array();
+  for (const auto& h : r.interactions) {
+    double fmax = 0, pmax = 0;
+    int cmax = 0;
+    std::size_t in_contact = 0;
+    for (std::size_t k = 0; k < h.contacts.size(); ++k) {
+      fmax = std::max(
+          fmax, std::hypot(h.load(static_cast<Index>(k), 0), h.load(static_cast<Index>(k), 1)));
+      pmax = std::max(pmax, h.max_penetration[k]);
+      cmax = std::max(cmax, h.contacts[k]);
+      in_contact += h.contacts[k] > 0 ? 1 : 0;
+    }
+    interactions.push_back(
+        {{"name", h.name},
+         {"kind", h.kind},
+         {"max_in_plane_force", fmax},
+         {"max_penetration", pmax},
+         {"max_contacts", cmax},
+         {"share_of_time_in_contact",
+          h.contacts.empty() ? 0.0 : static_cast<double>(in_contact) / h.contacts.size()},
+         {"rub_work", h.work.empty() ? 0.0 : h.work.back()}});
+  }
   return {
+      {"interactions", interactions},
       {"title", study.title},
       {"study", study.path},
       {"status", to_string(r.status)},
@@ -186,13 +309,20 @@ nlohmann::json transient_summary(const Study& study, const TransientResult& r) {
 
 void write_transient_outputs(const Study& study, const TransientResult& r, const fs::path& dir) {
   fs::create_directories(dir);
-  fs::remove(dir / "summary.json");  // a stale summary must not vouch for new, partial files
+  // Outputs of an earlier run must not mix with this one's: a stale summary would vouch for
+  // partial files, stale pictures would show another run.
+  for (const char* f : {"summary.json", "probes.csv", "supports.csv", "interactions.csv",
+                        "transient.h5", "displacement.png", "displacement.svg", "orbit.png",
+                        "orbit.svg", "contact.png", "contact.svg"})
+    fs::remove(dir / f);
   write_file_atomically(dir / "probes.csv", probes_csv(*study.model, r));
   write_file_atomically(dir / "supports.csv", supports_csv(r));
+  if (!r.interactions.empty()) write_file_atomically(dir / "interactions.csv", interactions_csv(r));
   write_hdf5(study, r, dir / "transient.h5");
   nlohmann::json summary = transient_summary(study, r);
   try {
     plot_histories(study, r, dir);
+    plot_interactions(study, r, dir);
   } catch (const std::exception& e) {
     summary["pictures_error"] = e.what();
   }

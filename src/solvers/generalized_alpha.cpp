@@ -214,15 +214,17 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
   double peak = max_abs(state.q);
   NonlinearTangent tangent;
   Vector q1(n), v1(n), a1(n), r(n), internal(n), ma1(n), dq(n);
-  int halvings = 0;
+  int halvings = 0, error_rejections = 0;
 
   while (state.time < t_end * (1 - 1e-14)) {
     const double t0 = state.time;
     // Land on breakpoints and on t_end exactly.
     double target = t_end;
+    bool at_break = false;
     for (double b : breaks)
       if (b > t0 * (1 + 1e-14) + 1e-300 && b < target) {
         target = b;
+        at_break = true;
         break;
       }
     double step = std::min(h, target - t0);
@@ -230,9 +232,13 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
     if (lands) step = target - t0;
     const double t1 = lands ? target : t0 + step;
 
-    const double cs = system_.damping_scale(t1), ks = system_.stiffness_scale(t1);
+    // A step that ends on a breakpoint takes the left limits there (the forcing before the jump;
+    // the new values enter through the restart after it). The loads and profiles are right-sided,
+    // so they are read a hair before t₁.
+    const double te = lands && at_break ? t1 - 1e-12 * std::max(1.0, std::abs(t1)) : t1;
+    const double cs = system_.damping_scale(te), ks = system_.stiffness_scale(te);
     f.setZero();
-    system_.external_force(t1, f);
+    system_.external_force(te, f);
     // Predictor: constant acceleration.
     q1 = state.q + step * state.v + (0.5 * step * step) * state.a;
     v1 = state.v + step * state.a;
@@ -243,7 +249,7 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
     for (int it = 0; it <= control_.max_newton_iterations; ++it) {
       g.setZero();
       tangent.clear();
-      if (nonlinear) system_.add_nonlinear_force(t1, q1, v1, g, &tangent);
+      if (nonlinear) system_.add_nonlinear_force(te, q1, v1, g, &tangent);
       im.internal(cs, ks, q1, v1, internal);
       internal -= f;
       internal -= g;
@@ -301,6 +307,14 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
     }
     if (!accept) {
       ++stats.rejected_steps;
+      if (converged && ++error_rejections > 60) {
+        report.status = IntegrationReport::Status::Failed;
+        report.message = fmt::format(
+            "the local error stays above the tolerance at t = {:.9g} s with the step at {:.3g} s "
+            "(min_step {:.3g} s)",
+            t0, step, control_.min_step);
+        return report;
+      }
       if (!converged) {
         h = step * 0.5;
         if (++halvings > control_.max_step_halvings || h < control_.min_step) {
@@ -313,6 +327,7 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
       continue;
     }
     halvings = 0;
+    error_rejections = 0;
     // Accept: the converged residual gives the α-terms of the next step.
     state.time = t1;
     state.q = q1;
@@ -322,7 +337,7 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
     h0 = internal;
     peak = std::max(peak, max_abs(q1));
     ++stats.steps;
-    if (!control_.adaptive) h = control_.time_step;
+    if (!control_.adaptive) h = std::min(control_.time_step, control_.max_step);
     if (lands && target < t_end) restart(state);  // f or the coefficients jump here
     if (!observer(state)) {
       report.status = IntegrationReport::Status::Stopped;

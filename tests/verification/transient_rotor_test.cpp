@@ -273,3 +273,31 @@ TEST(TransientInitialConditions, StaticEquilibriumUnderGravityStaysAtRest) {
 
 }  // namespace
 }  // namespace rubdyn
+
+namespace rubdyn {
+namespace {
+
+TEST(TransientBreakpoints, SuddenOnsetKeepsSecondOrderAccuracy) {
+  // An unbalance appearing at t_on = 0.0123 s (a breakpoint the steps land on): the step ending
+  // there must use the force before the jump and the next one restart after it, else the jump
+  // costs an impulse F h / 2 and the error drops to first order. Errors at t = 0.05 s against
+  // h = 1e-6 s for h = 2e-4 and 1e-4 s: observed order ≥ 1.8 (2 expected).
+  const RotorModel model = disk_on_springs(10.0, 0.02, 0.01, 1e6, 300.0, 1e5);
+  const LinearRotorSystem linear = build_linear_system(model);
+  LoadSet loads;
+  loads.unbalances.push_back({0, 1e-3, 0.4, 0.0123});
+  auto tip = [&](double h) {
+    const RotorTransientSystem system(linear, SpeedProfile::constant(400.0), loads, {});
+    TransientSettings s;
+    s.duration = 0.05;
+    s.control.time_step = h;
+    s.probe_nodes = {0};
+    return run_transient(model, system, s).final_state.q[0];
+  };
+  const double reference = tip(1e-6);
+  const double e1 = std::abs(tip(2e-4) - reference), e2 = std::abs(tip(1e-4) - reference);
+  EXPECT_GT(std::log2(e1 / e2), 1.8) << e1 << " " << e2;
+}
+
+}  // namespace
+}  // namespace rubdyn

@@ -43,6 +43,8 @@ class RotorTransientSystem final : public SecondOrderSystem {
   std::vector<double> breakpoints() const override;
 
   KinematicState kinematics(double t) const;
+  /// The full linear system (all DOFs), e.g. for a modal diagnosis.
+  const LinearRotorSystem& linear() const { return linear_; }
   const SpeedProfile& speed() const { return speed_; }
   const LoadSet& loads() const { return loads_; }
   /// The constant part of f (gravity and nodal loads), on the active DOFs.
@@ -57,6 +59,9 @@ class RotorTransientSystem final : public SecondOrderSystem {
   /// The active part of a full DOF vector.
   Vector restrict(const Vector& full) const;
   const std::vector<std::shared_ptr<const ForceElement>>& forces() const { return forces_; }
+  /// Evaluates force element `k` at an active-DOF state (for monitoring, not for the solve).
+  void evaluate_force(std::size_t k, double t, const Vector& q, const Vector& qdot,
+                      ForceContribution& out) const;
 
  private:
   const LinearRotorSystem& linear_;

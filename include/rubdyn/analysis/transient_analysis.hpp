@@ -35,6 +35,19 @@ struct SupportLoadHistory {
   Matrix load;  ///< rows: recorded times; columns: 6 components
 };
 
+/// One interaction element's history at the recorded times. The load is what the element exerts
+/// on the rotor node it is attached to (its first node), on ux, uy, uz, rx, ry, rz.
+struct InteractionHistory {
+  std::string name;
+  std::string kind;
+  Index node = 0;
+  Matrix load;                           ///< rows: recorded times; 6 columns
+  std::vector<int> contacts;             ///< blades or gap elements in contact
+  std::vector<double> max_penetration;   ///< length
+  std::vector<double> dissipated_power;  ///< force·length/s
+  std::vector<double> work;              ///< ∫ dissipated power dt so far (trapezoid, every step)
+};
+
 struct TransientResult {
   enum class Status { Completed, Diverged, Interrupted, Failed };
   Status status = Status::Completed;
@@ -44,6 +57,7 @@ struct TransientResult {
   std::vector<Matrix> probe_displacement, probe_velocity;  ///< per probe: rows = times, 6 columns
   Matrix all_dofs;                                         ///< rows = times (if recorded)
   std::vector<SupportLoadHistory> supports;
+  std::vector<InteractionHistory> interactions;
   IntegrationStats stats;
   double wall_time = 0;  ///< s
   IntegratorState final_state;
