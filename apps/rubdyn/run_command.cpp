@@ -104,10 +104,8 @@ int run_study(const RunArgs& args) {
     fmt::print("  node {}: max radial displacement {:.6g} {} at t = {:.6g} s\n", p.node_id,
                p.radial, u.length, p.time);
   if (!result.message.empty()) fmt::print("{}\n", result.message);
-  fmt::print(
-      "wrote {}/ (summary.json, probes.csv, supports.csv, transient.h5, displacement.png, "
-      "orbit.png)\n",
-      dir.string());
+  fmt::print("wrote {}/ (summary.json lists the run; pictures unless gnuplot failed)\n",
+             dir.string());
   switch (result.status) {
     case TransientResult::Status::Completed:
       return 0;
