@@ -62,15 +62,6 @@ void print_modes(const RotorModel& model, const ModalResult& r) {
   }
 }
 
-std::vector<double> to_rad_s(const std::string& rpm, const std::string& rad_s) {
-  if (rpm.empty() == rad_s.empty())
-    throw std::invalid_argument("give the speeds with exactly one of --rpm and --rad-s");
-  std::vector<double> v = parse_speed_list(rpm.empty() ? rad_s : rpm);
-  if (!rpm.empty())
-    for (double& s : v) s = rpm_to_rad_s(s);
-  return v;
-}
-
 Dof parse_dof(const std::string& s) {
   for (int d = 0; d < kDofsPerNode; ++d)
     if (dof_name(static_cast<Dof>(d)) == s) return static_cast<Dof>(d);
@@ -116,7 +107,7 @@ int run_modes(const ModesArgs& args) {
 
 int run_campbell(const CampbellArgs& args) {
   CampbellOptions options;
-  options.speeds = to_rad_s(args.rpm, args.rad_s);
+  options.speeds = speeds_rad_s(args.rpm, args.rad_s);
   options.harmonics = parse_number_list(args.harmonics);
   for (double n : options.harmonics)
     if (!(n > 0)) throw std::invalid_argument("--harmonics must be positive");

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "rubdyn/core/units.hpp"
+
 namespace rubdyn::cli {
 namespace {
 
@@ -60,6 +62,15 @@ std::vector<double> parse_speed_list(const std::string& text) {
       std::adjacent_find(out.begin(), out.end()) != out.end())
     throw std::invalid_argument(fmt::format("'{}': speeds must be strictly ascending", text));
   return out;
+}
+
+std::vector<double> speeds_rad_s(const std::string& rpm, const std::string& rad_s) {
+  if (rpm.empty() == rad_s.empty())
+    throw std::invalid_argument("give the speeds with exactly one of --rpm and --rad-s");
+  std::vector<double> v = parse_speed_list(rpm.empty() ? rad_s : rpm);
+  if (!rpm.empty())
+    for (double& s : v) s = rpm_to_rad_s(s);
+  return v;
 }
 
 }  // namespace rubdyn::cli

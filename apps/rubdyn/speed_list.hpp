@@ -10,4 +10,7 @@ namespace rubdyn::cli {
 std::vector<double> parse_speed_list(const std::string& text);
 std::vector<double> parse_number_list(const std::string& text);
 
+/// The speed list given with exactly one of --rpm and --rad-s, in rad/s.
+std::vector<double> speeds_rad_s(const std::string& rpm, const std::string& rad_s);
+
 }  // namespace rubdyn::cli

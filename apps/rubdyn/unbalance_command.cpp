@@ -20,16 +20,6 @@ namespace rubdyn::cli {
 namespace fs = std::filesystem;
 namespace {
 
-// The same rules as the other commands (commands.cpp).
-std::vector<double> speeds_rad_s(const std::string& rpm, const std::string& rad_s) {
-  if (rpm.empty() == rad_s.empty())
-    throw std::invalid_argument("give the speeds with exactly one of --rpm and --rad-s");
-  std::vector<double> v = parse_speed_list(rpm.empty() ? rad_s : rpm);
-  if (!rpm.empty())
-    for (double& s : v) s = rpm_to_rad_s(s);
-  return v;
-}
-
 struct UnbalanceInput {
   int node_id = 0;
   double amount = 0;     // U (mass·length)

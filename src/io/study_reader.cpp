@@ -166,7 +166,8 @@ std::shared_ptr<const ForceElement> read_gap_ring(TableReader& t, const std::str
   const Index node = node_position(t, "node", model);
   GapRingParameters p;
   p.count = t.integer("count");
-  if (p.count < 1) t.fail("count", fmt::format("expected an integer >= 1, got {}", p.count));
+  if (p.count < 1 || p.count > 100000)
+    t.fail("count", fmt::format("expected an integer from 1 to 100000, got {}", p.count));
   p.start_angle = degrees(t, "start_angle_deg", 0.0);
   p.opening = t.number("opening", Check::NonNegative);
   const bool per = t.has("closed_stiffness"), radial = t.has("radial_stiffness");
@@ -186,7 +187,8 @@ std::shared_ptr<const ForceElement> read_bladed_disk(TableReader& t, const std::
   const Index node = node_position(t, "node", model);
   BladedDiskParameters p;
   p.blades = t.integer("blades");
-  if (p.blades < 1) t.fail("blades", fmt::format("expected an integer >= 1, got {}", p.blades));
+  if (p.blades < 1 || p.blades > 100000)
+    t.fail("blades", fmt::format("expected an integer from 1 to 100000, got {}", p.blades));
   p.blade_phase = degrees(t, "blade_phase_deg", 0.0);
   p.tip_radius = t.number("tip_radius", Check::Positive);
   const bool radius = t.has("casing_radius"), clearance = t.has("clearance");
