@@ -131,8 +131,8 @@ LinearRotorSystem build_linear_system(const RotorModel& model) {
   sys.stiffness = std::move(a.stiffness);
   sys.gyroscopic = std::move(a.gyroscopic);
   sys.spin_acceleration = std::move(a.spin_acceleration);
-  const std::vector<std::vector<Index>> blocks =
-      coupled_blocks(sys.size(), {&sys.mass, &sys.stiffness, &a.damping, &sys.gyroscopic});
+  const std::vector<std::vector<Index>> blocks = coupled_blocks(
+      sys.size(), {&sys.mass, &sys.stiffness, &a.damping, &sys.gyroscopic, &sys.spin_acceleration});
 
   SparseMatrix model_damping(sys.size(), sys.size());
   std::visit(
@@ -154,8 +154,8 @@ LinearRotorSystem build_linear_system(const RotorModel& model) {
       model.damping());
   sys.damping = a.damping + model_damping;
   sys.damping.makeCompressed();
-  sys.blocks =
-      coupled_blocks(sys.size(), {&sys.mass, &sys.stiffness, &sys.damping, &sys.gyroscopic});
+  sys.blocks = coupled_blocks(sys.size(), {&sys.mass, &sys.stiffness, &sys.damping, &sys.gyroscopic,
+                                           &sys.spin_acceleration});
   return sys;
 }
 

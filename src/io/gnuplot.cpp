@@ -3,33 +3,46 @@
 #include <fmt/format.h>
 #include <sys/wait.h>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "rubdyn/io/atomic_file.hpp"
 
 namespace rubdyn {
 namespace {
 
-void run(const std::string& script, const std::filesystem::path& log) {
-  const std::string command = fmt::format("gnuplot > {} 2>&1", gnuplot_quote(log.string()));
-  FILE* pipe = ::popen(command.c_str(), "w");
-  if (pipe == nullptr) throw std::runtime_error("cannot start gnuplot");
-  std::fwrite(script.data(), 1, script.size(), pipe);
-  const int status = ::pclose(pipe);
-  if (status != 0) {
-    std::string message;
-    if (FILE* f = std::fopen(log.c_str(), "r")) {
-      char buffer[4096];
-      const std::size_t n = std::fread(buffer, 1, sizeof buffer, f);
-      message.assign(buffer, n);
-      std::fclose(f);
+// Runs gnuplot on a script file (not a pipe: a gnuplot that exits early must not kill rubdyn with
+// SIGPIPE). Every temporary is removed whatever happens.
+void run(const std::string& script, const std::filesystem::path& base_tmp) {
+  std::filesystem::path script_file = base_tmp, log = base_tmp;
+  script_file += ".gp";
+  log += ".log";
+  struct Cleanup {
+    std::vector<std::filesystem::path> files;
+    ~Cleanup() {
+      std::error_code ec;
+      for (const auto& f : files) std::filesystem::remove(f, ec);
     }
-    std::filesystem::remove(log);
+  } cleanup{{script_file, log}};
+  {
+    std::ofstream out(script_file, std::ios::binary);
+    out << script;
+    if (!out) throw std::runtime_error("cannot write the gnuplot script " + script_file.string());
+  }
+  const std::string command = fmt::format(
+      "gnuplot {} > {} 2>&1", gnuplot_quote(script_file.string()), gnuplot_quote(log.string()));
+  const int status = std::system(command.c_str());
+  if (status != 0) {
+    std::ifstream in(log);
+    std::stringstream message;
+    message << in.rdbuf();
     if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
       throw std::runtime_error("gnuplot is not installed (Debian package gnuplot-nox)");
-    throw std::runtime_error(fmt::format("gnuplot failed: {}", message));
+    throw std::runtime_error(fmt::format("gnuplot failed: {}", message.str()));
   }
-  std::filesystem::remove(log);
 }
 
 }  // namespace
@@ -68,11 +81,15 @@ void render_gnuplot(const std::string& body, const std::filesystem::path& base, 
     std::filesystem::path file = base;
     file += t.extension;
     const std::filesystem::path tmp = temporary_path_for(file);
-    std::filesystem::path log = tmp;
-    log += ".log";
-    run(fmt::format("{}\nset output {}\n{}\nunset output\n", t.terminal,
-                    gnuplot_quote(tmp.string()), body),
-        log);
+    try {
+      run(fmt::format("{}\nset output {}\n{}\nunset output\n", t.terminal,
+                      gnuplot_quote(tmp.string()), body),
+          tmp);
+    } catch (...) {
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw;
+    }
     commit_temporary(tmp, file);
   }
 }

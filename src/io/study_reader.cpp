@@ -129,7 +129,10 @@ std::shared_ptr<const ForceElement> read_radial_gap(TableReader& t, const std::s
                                                     const RotorModel& model) {
   const Index node = node_position(t, "node", model);
   std::optional<Index> casing;
-  if (t.has("case_node")) casing = node_position(t, "case_node", model);
+  if (t.has("case_node")) {
+    casing = node_position(t, "case_node", model);
+    if (*casing == node) t.fail("case_node", "the case node must differ from the rotor node");
+  }
   RadialGapParameters p;
   p.clearance = t.number("clearance", Check::NonNegative);
   const bool linear = t.has("stiffness"), table = t.has("penetration");
@@ -144,7 +147,7 @@ std::shared_ptr<const ForceElement> read_radial_gap(TableReader& t, const std::s
       t.fail("force", "expected a table starting at (0, 0) with one force per penetration");
     for (std::size_t i = 1; i < pen.size(); ++i)
       if (!(pen[i] > pen[i - 1])) t.fail("penetration", "penetrations must be strictly ascending");
-    p.force_table = PiecewiseLinear(pen, force);
+    p.force_table = PiecewiseLinear(pen, force, PiecewiseLinear::Beyond::ExtendLast);
   }
   p.friction = read_friction(t);
   const std::string slip =
@@ -195,12 +198,21 @@ std::shared_ptr<const ForceElement> read_bladed_disk(TableReader& t, const std::
   if (radius == clearance) t.fail_here("give 'casing_radius' or 'clearance', exactly one");
   p.casing_radius = radius ? t.number("casing_radius", Check::Positive)
                            : p.tip_radius + t.number("clearance", Check::NonNegative);
+  if (p.casing_radius < p.tip_radius)
+    t.fail(
+        radius ? "casing_radius" : "clearance",
+        fmt::format("the casing radius ({}) is below the blade tip radius ({}): the blades would "
+                    "start inside the casing",
+                    p.casing_radius, p.tip_radius));
   p.stiffness = t.number("stiffness", Check::Positive);
   p.friction = read_friction(t);
   if (t.has("casing_offset")) {
     const std::vector<double> c = t.number_list("casing_offset");
     if (c.size() != 2) t.fail("casing_offset", "expected [x, y] (length)");
     p.casing_offset = Eigen::Vector2d(c[0], c[1]);
+    if (p.casing_offset.norm() > p.casing_radius - p.tip_radius)
+      t.fail("casing_offset",
+             "the offset exceeds the clearance: the blades would start inside the casing");
   }
   if (auto plow = t.optional_table("plowing")) {
     p.plowing = true;
@@ -232,6 +244,11 @@ std::vector<std::shared_ptr<const ForceElement>> read_interactions(TableReader& 
         t.choice("type", {"radial_gap", "gap_ring", "bladed_disk", "nonlinear_spring"});
     const std::string name =
         t.optional_string("name").value_or(fmt::format("{}_{}", type, out.size() + 1));
+    // Names become CSV columns and HDF5 groups: letters, digits, '_' and '-' only.
+    if (name.empty() ||
+        name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                               "0123456789_-") != std::string::npos)
+      t.fail("name", fmt::format("\"{}\": use letters, digits, '_' and '-' only", name));
     for (const auto& e : out)
       if (e->name() == name)
         t.fail("name", fmt::format("interaction \"{}\" is defined twice", name));
@@ -262,6 +279,10 @@ TransientSettings read_transient(TableReader& root, const RotorModel& model) {
   s.control.time_step = t.number("time_step", Check::Positive);
   if (s.control.time_step > s.duration)
     t.fail("time_step", fmt::format("expected a step below the duration ({} s)", s.duration));
+  if (s.duration / s.control.time_step > 1e8)
+    t.fail("time_step",
+           fmt::format("{:.3g} steps: more than 1e8 (raise time_step or shorten the run)",
+                       s.duration / s.control.time_step));
   const std::string scheme = t.optional_string("scheme").has_value()
                                  ? t.choice("scheme", {"newmark", "hht", "generalized-alpha"})
                                  : std::string("newmark");
@@ -312,6 +333,9 @@ TransientSettings read_transient(TableReader& root, const RotorModel& model) {
     const int every = o->optional_integer("every").value_or(1);
     if (every < 1) o->fail("every", fmt::format("expected an integer >= 1, got {}", every));
     s.record_every = every;
+    if (s.duration / s.control.time_step / every > 2e7)
+      o->fail("every", fmt::format("about {:.3g} recorded times: more than 2e7 (raise 'every')",
+                                   s.duration / s.control.time_step / every));
     s.displacement_limit = o->optional_number("displacement_limit", Check::Positive).value_or(0.0);
     o->finish();
   }

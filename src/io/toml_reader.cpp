@@ -168,7 +168,11 @@ std::vector<int> TableReader::integer_list(std::string_view key) {
     if (!item.is_integer())
       throw InputError(to_location(item.source(), file_), path(key),
                        fmt::format("expected an integer, got a {}", type_name(item)));
-    out.push_back(static_cast<int>(item.value<std::int64_t>().value()));
+    const auto v = item.value<std::int64_t>().value();
+    if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+      throw InputError(to_location(item.source(), file_), path(key),
+                       fmt::format("integer {} is out of range", v));
+    out.push_back(static_cast<int>(v));
   }
   return out;
 }

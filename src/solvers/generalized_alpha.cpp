@@ -57,6 +57,7 @@ class GeneralizedAlphaIntegrator::Impl {
     // M is factorised once for the accelerations at the start and after breakpoints.
     if (dense) {
       mass_lu.compute(m);
+      if (!(mass_lu.rcond() > 1e-14)) throw ModelError("the mass matrix is singular");
     } else {
       mass_slu.compute(s.mass());
       if (mass_slu.info() != Eigen::Success) throw ModelError("the mass matrix is singular");
@@ -227,6 +228,10 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
         at_break = true;
         break;
       }
+    // A breakpoint on t_end itself (a spin-down ending with the run) still needs left limits.
+    if (!at_break)
+      for (double b : breaks)
+        if (std::abs(b - target) <= 1e-12 * std::max(1.0, std::abs(target))) at_break = true;
     double step = std::min(h, target - t0);
     const bool lands = step >= target - t0 - 1e-12 * std::max(1.0, std::abs(target));
     if (lands) step = target - t0;
@@ -257,19 +262,16 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
         ma1 = ma0;  // the predictor keeps a₁ = a₀
       else
         im.mass_times(a1, ma1);
+      r = (1 - am) * ma1 + am * ma0 + (1 - af) * internal + af * h0;
+      if (!r.allFinite()) break;
       if (it > 0) {
         // A nonlinear step has converged when the residual is small against the forces in play.
-        r = (1 - am) * ma1 + am * ma0 + (1 - af) * internal + af * h0;
-        if (!r.allFinite()) break;
         const double scale =
             std::max({max_abs(f), max_abs(g), max_abs(ma1), max_abs(internal + f + g), 1e-300});
         if (max_abs(r) <= control_.newton_tolerance * scale) {
           converged = true;
           break;
         }
-      } else {
-        r = (1 - am) * ma1 + am * ma0 + (1 - af) * internal + af * h0;
-        if (!r.allFinite()) break;
       }
       if (it == control_.max_newton_iterations) break;
       if (!im.factorize({cm, cc, ck, cs, ks}, tangent, stats)) break;

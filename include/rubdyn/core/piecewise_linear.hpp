@@ -1,5 +1,6 @@
-// A piecewise-linear function y(x) through points with strictly ascending x, held constant
-// beyond the ends (tables of force vs penetration, friction vs time).
+// A piecewise-linear function y(x) through points with strictly ascending x (tables of force vs
+// penetration, friction vs time). Beyond the ends it is held constant, or, for a force table,
+// extended with the slope of its last segment (a casing does not go soft past the table).
 #pragma once
 
 #include <vector>
@@ -11,15 +12,17 @@ class PiecewiseLinear {
   /// A constant.
   explicit PiecewiseLinear(double value = 0.0);
   /// Throws std::invalid_argument unless x is strictly ascending and sizes match (≥ 1 point).
-  PiecewiseLinear(std::vector<double> x, std::vector<double> y);
+  enum class Beyond { Hold, ExtendLast };
+  PiecewiseLinear(std::vector<double> x, std::vector<double> y, Beyond beyond = Beyond::Hold);
 
   double operator()(double x) const;
-  /// dy/dx (0 beyond the ends; right-sided at the points).
+  /// dy/dx (right-sided at the points; beyond the ends 0, or the last slope if extended).
   double slope(double x) const;
   bool is_constant() const { return x_.size() == 1; }
 
  private:
   std::vector<double> x_, y_;
+  Beyond beyond_ = Beyond::Hold;
 };
 
 }  // namespace rubdyn
