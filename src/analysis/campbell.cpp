@@ -5,6 +5,8 @@
 #include <map>
 #include <optional>
 
+#include <fmt/format.h>
+
 #include "rubdyn/core/error.hpp"
 
 namespace rubdyn {
@@ -91,6 +93,8 @@ CriticalSpeed refine(const ModalSolver& solver, Index count, const Mode& start, 
   }
   c.speed = s;
   c.damping_ratio = at.damping_ratio;
+  c.whirl = at.whirl;  // the mode at the crossing, not the branch's majority
+  c.kind = at.kind;
   return c;
 }
 
@@ -120,6 +124,11 @@ CampbellResult campbell_diagram(const ModalSolver& solver, const CampbellOptions
       }
       continue;
     }
+    if (r.modes.size() < previous.size())
+      throw SolverError(fmt::format(
+          "Campbell tracking lost modes at {:.6g} rad/s: {} solved for {} branches; ask for fewer "
+          "modes",
+          speed, r.modes.size(), previous.size()));
     const auto assigned = match(previous, r.modes);
     for (std::size_t b = 0; b < assigned.size(); ++b) {
       CampbellBranch& branch = result.branches[b];
@@ -147,6 +156,8 @@ CampbellResult campbell_diagram(const ModalSolver& solver, const CampbellOptions
           c.harmonic = n;
           c.speed = s0 + (speed - s0) * h0 / (h0 - h1);
           c.damping_ratio = now.damping_ratio;
+          c.whirl = now.whirl;
+          c.kind = now.kind;
         }
         c.branch = branch.id;
         result.critical_speeds.push_back(c);
@@ -170,10 +181,9 @@ CampbellResult campbell_diagram(const ModalSolver& solver, const CampbellOptions
       }
     b.kind = b.points.back().kind;
   }
-  for (CriticalSpeed& c : result.critical_speeds) {
-    c.whirl = result.branches[static_cast<std::size_t>(c.branch)].whirl;
-    c.kind = result.branches[static_cast<std::size_t>(c.branch)].kind;
-  }
+  for (CriticalSpeed& c : result.critical_speeds)  // fall back on the branch where undecided
+    if (c.whirl != Whirl::Forward && c.whirl != Whirl::Backward)
+      c.whirl = result.branches[static_cast<std::size_t>(c.branch)].whirl;
   std::sort(result.critical_speeds.begin(), result.critical_speeds.end(),
             [](const CriticalSpeed& a, const CriticalSpeed& b) { return a.speed < b.speed; });
   return result;

@@ -107,14 +107,6 @@ bool is_rigid_body(const SparseMatrix& stiffness, const ComplexVector& shape) {
   return strain <= 1e-12 * kmax * shape.squaredNorm();
 }
 
-SparseMatrix LinearRotorSystem::effective_matrix(double a, double b, double c, double speed,
-                                                 double spin_acceleration_rate) const {
-  SparseMatrix h = a * stiffness + (a * spin_acceleration_rate) * spin_acceleration + b * damping +
-                   (b * speed) * gyroscopic + c * mass;
-  h.makeCompressed();
-  return h;
-}
-
 // The undamped reference modes (for ω_ref and modal damping) come from the symmetric part of K:
 // cross-coupled supports (kxy ≠ kyx) are non-conservative and have no undamped modes of their own,
 // and the symmetric solvers read one triangle only.

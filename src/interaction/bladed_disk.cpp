@@ -58,7 +58,7 @@ void BladedDisk::do_evaluate(const KinematicState& state, const Vector& q, const
   using Mat2 = Eigen::Matrix2d;
   const Mat2 J = (Mat2() << 0, -1, 1, 0).finished();
   const Vec2 u(q[kX], q[kY]), ud(qdot[kX], qdot[kY]);
-  const double mu = p_.friction(state.time);
+  const double mu = state.speed > 0 ? p_.friction(state.time) : 0.0;  // against spin: needs spin
   const double rb = p_.tip_radius, w = state.speed;
   for (int j = 0; j < p_.blades; ++j) {
     const double beta = state.angle + p_.blade_phase + 2.0 * std::numbers::pi * j / p_.blades;
@@ -81,7 +81,9 @@ void BladedDisk::do_evaluate(const KinematicState& state, const Vector& q, const
     if (mu != 0) {
       f += -mu * p_.stiffness * rp * et;
       df_du += -mu * p_.stiffness * (et * er.transpose() + rp * J * der);
-      out.dissipated_power += mu * p_.stiffness * rp * (w * rb + et.dot(ud));
+      // Power of friction: μ k r_p times the tip's slip speed along e_t, tip velocity
+      // u̇ + (Ω + ṙz) R_b e_β.
+      out.dissipated_power += mu * p_.stiffness * rp * et.dot(ud + (w + qdot[kRz]) * rb * eb);
     }
     if (p_.plowing) {
       const double v = w * rb;
@@ -115,7 +117,7 @@ void BladedDisk::do_evaluate(const KinematicState& state, const Vector& q, const
         out.d_force_d_qdot(kRx, kRx + k) += dv * rb * sb;
         out.d_force_d_qdot(kRy, kRx + k) += -dv * rb * cb;
       }
-      out.dissipated_power += fp * sg * (v + eb.dot(ud));
+      out.dissipated_power += fp * sg * ((w + qdot[kRz]) * rb + eb.dot(ud));
     }
     // Tip forces act at R_b (cos β, sin β) from the disk centre: torque M_z = R_b (cos β f_y − sin
     // β f_x).

@@ -15,8 +15,9 @@ GapRing::GapRing(std::string name, Index node, GapRingParameters parameters)
     throw std::invalid_argument("gap ring: KB and U0 must be >= 0");
 }
 
-void GapRing::do_evaluate(const KinematicState&, const Vector& q, const Vector& qdot,
+void GapRing::do_evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
                           ForceContribution& out) const {
+  const double mu = state.speed > 0 ? p_.friction : 0.0;  // against spin: needs spin
   const Eigen::Vector2d u(q[0], q[1]), ud(qdot[0], qdot[1]);
   for (int i = 0; i < p_.count; ++i) {
     const double theta = p_.start_angle + 2.0 * std::numbers::pi * i / p_.count;
@@ -25,9 +26,9 @@ void GapRing::do_evaluate(const KinematicState&, const Vector& q, const Vector& 
     if (du > p_.opening) {
       // Closed: F = KA (δ_u − U0) + KB U0 in compression, friction −μ F t.
       const double f = p_.closed_stiffness * (du - p_.opening) + p_.open_stiffness * p_.opening;
-      out.force += -f * n - p_.friction * f * t;
-      out.d_force_d_q += -p_.closed_stiffness * (n + p_.friction * t) * n.transpose();
-      out.dissipated_power += p_.friction * f * t.dot(ud);
+      out.force += -f * n - mu * f * t;
+      out.d_force_d_q += -p_.closed_stiffness * (n + mu * t) * n.transpose();
+      out.dissipated_power += mu * f * t.dot(ud);
       out.active = true;
       ++out.contacts;
       out.max_penetration = std::max(out.max_penetration, du - p_.opening);

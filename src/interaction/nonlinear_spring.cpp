@@ -16,11 +16,4 @@ void NonlinearSpring::do_evaluate(const KinematicState&, const Vector& q, const 
   out.active = true;
 }
 
-double NonlinearSpring::potential_energy(const Vector& q) const {
-  double e = 0;
-  for (Index i = 0; i < 2; ++i)
-    e += 0.5 * k1_ * q[i] * q[i] + 0.25 * k3_ * q[i] * q[i] * q[i] * q[i];
-  return e;
-}
-
 }  // namespace rubdyn

@@ -51,41 +51,47 @@ void RadialGap::do_evaluate(const KinematicState& state, const Vector& q, const 
   const Mat2 det = J * der;                                       // ∂e_t/∂u
   const double n = p_.force_table ? (*p_.force_table)(delta) : p_.stiffness * delta;
   const double dn = p_.force_table ? p_.force_table->slope(delta) : p_.stiffness;
-  const double mu = p_.friction(state.time);
+  // Friction "against spin" needs spin: at rest (Ω = 0, e.g. a static start) there is none.
+  const double mu = p_.slip == RadialGapParameters::Slip::Spin && !(state.speed > 0)
+                        ? 0.0
+                        : p_.friction(state.time);
 
   // Normal part: F = −N e_r.
   Vec2 f = -n * er;
   Mat2 dfdu = -dn * er * er.transpose() - n * der;
   Mat2 dfdv = Mat2::Zero();
-  Vec2 dtorque_du = Vec2::Zero(), dtorque_dv = Vec2::Zero();
-  double torque = 0;
+  Vec2 dtorque_du = Vec2::Zero(), dtorque_dv = Vec2::Zero(), df_dtwist = Vec2::Zero();
+  double torque = 0, dtorque_dtwist = 0;
 
   double s = 1, v_slip = 0;
   if (mu != 0) {
+    // Slip velocity of the rotor surface over the casing at the contact point:
+    // v = (Ω + ṙz) R + e_t·u̇ (the whirl part e_t·u̇ = (u × u̇)_z / r).
+    const double twist_rate = has_torque_ ? qdot[2] : 0.0;
+    v_slip = (state.speed + twist_rate) * p_.radius + et.dot(ud);
     // Friction −μ N s e_t, s = 1 (against spin) or tanh(v/v_reg) (against the surface slip).
-    const double w = u.x() * ud.y() - u.y() * ud.x();
-    v_slip = state.speed * p_.radius + w / r;
     Vec2 ds_du = Vec2::Zero(), ds_dv = Vec2::Zero();
+    double ds_dtwist = 0;
     if (p_.slip == RadialGapParameters::Slip::Surface) {
-      const double x = v_slip / p_.regularization_velocity;
-      s = std::tanh(x);
+      s = std::tanh(v_slip / p_.regularization_velocity);
       const double sp = (1 - s * s) / p_.regularization_velocity;
-      const Vec2 dv_du = Vec2(ud.y(), -ud.x()) / r - (w / (r * r)) * er;
-      ds_du = sp * dv_du;
-      ds_dv = sp * et;  // ∂v/∂u̇ = e_t
-    } else {
-      v_slip = state.speed * p_.radius + et.dot(ud);
+      const double w = u.x() * ud.y() - u.y() * ud.x();
+      ds_du = sp * (Vec2(ud.y(), -ud.x()) / r - (w / (r * r)) * er);  // ∂(e_t·u̇)/∂u
+      ds_dv = sp * et;
+      ds_dtwist = sp * p_.radius;
     }
     f += -mu * n * s * et;
     dfdu += -mu * (s * dn * et * er.transpose() + n * et * ds_du.transpose() + n * s * det);
     dfdv += -mu * n * et * ds_dv.transpose();
-    out.dissipated_power = mu * n * s * v_slip;
     if (has_torque_) {
+      df_dtwist = -mu * n * et * ds_dtwist;
       // The tangential force at radius R brakes the spin: M_z = −μ N s R.
       torque = -mu * n * s * p_.radius;
       dtorque_du = -mu * p_.radius * (s * dn * er + n * ds_du);
       dtorque_dv = -mu * p_.radius * n * ds_dv;
+      dtorque_dtwist = -mu * p_.radius * n * ds_dtwist;
     }
+    out.dissipated_power = mu * n * s * v_slip;
   }
 
   out.active = true;
@@ -98,6 +104,8 @@ void RadialGap::do_evaluate(const KinematicState& state, const Vector& q, const 
     out.force[2] = torque;
     out.d_force_d_q.block<1, 2>(2, 0) = dtorque_du.transpose();
     out.d_force_d_qdot.block<1, 2>(2, 0) = dtorque_dv.transpose();
+    out.d_force_d_qdot.block<2, 1>(0, 2) = df_dtwist;
+    out.d_force_d_qdot(2, 2) = dtorque_dtwist;
   }
   if (has_case_) {
     // The casing takes the opposite force; u = u_rotor − u_case.
@@ -111,6 +119,7 @@ void RadialGap::do_evaluate(const KinematicState& state, const Vector& q, const 
     if (has_torque_) {
       out.d_force_d_q.block<1, 2>(2, cx) = -dtorque_du.transpose();
       out.d_force_d_qdot.block<1, 2>(2, cx) = -dtorque_dv.transpose();
+      out.d_force_d_qdot.block<2, 1>(cx, 2) = -df_dtwist;
     }
   }
 }

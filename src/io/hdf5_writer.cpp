@@ -35,16 +35,6 @@ void Hdf5Writer::close() {
   file_ = -1;
 }
 
-void Hdf5Writer::group(const std::string& path) {
-  const hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
-  H5Pset_create_intermediate_group(lcpl, 1);
-  const hid_t g =
-      check_id(H5Gcreate2(static_cast<hid_t>(file_), path.c_str(), lcpl, H5P_DEFAULT, H5P_DEFAULT),
-               "creating group " + path);
-  H5Gclose(g);
-  H5Pclose(lcpl);
-}
-
 void Hdf5Writer::matrix(const std::string& path, const Matrix& data, const std::string& units,
                         const std::string& columns) {
   const hsize_t dims[2] = {static_cast<hsize_t>(data.rows()), static_cast<hsize_t>(data.cols())};
@@ -83,7 +73,7 @@ void Hdf5Writer::vector(const std::string& path, const std::vector<double>& data
 void Hdf5Writer::attribute(const std::string& path, const std::string& name,
                            const std::string& value) {
   const hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, std::max<std::size_t>(value.size(), 1));
+  H5Tset_size(type, value.size() + 1);  // room for the terminator of a NULLTERM string
   H5Tset_strpad(type, H5T_STR_NULLTERM);
   const hid_t space = H5Screate(H5S_SCALAR);
   const hid_t attr =

@@ -316,6 +316,8 @@ TransientSettings read_transient(TableReader& root, const RotorModel& model) {
       initial == "static" ? TransientSettings::Initial::Static : TransientSettings::Initial::Rest;
   t.finish();
 
+  if (!root.has("output") && s.duration / s.control.time_step > 2e7)
+    root.fail("transient", "more than 2e7 recorded times: add [output] every = N");
   if (auto o = root.optional_table("output")) {
     if (o->has("probes"))
       for (int id : o->integer_list("probes")) {

@@ -59,7 +59,7 @@ std::string supports_csv(const TransientResult& r) {
 std::string interactions_csv(const TransientResult& r) {
   std::string out = "time_s";
   for (const auto& h : r.interactions)
-    for (const char* c : {"fx", "fy", "fz", "mx", "my", "mz", "radial_force", "contacts",
+    for (const char* c : {"fx", "fy", "fz", "mx", "my", "mz", "in_plane_force", "contacts",
                           "max_penetration", "dissipated_power", "rub_work"})
       out += fmt::format(",{}_{}", h.name, c);
   out += "\n";
@@ -92,7 +92,7 @@ std::vector<std::vector<double>> clearance_outline(const ForceElement& e) {
     const auto& p = d->parameters();
     circle(p.casing_radius - p.tip_radius, p.casing_offset.x(), p.casing_offset.y());
   }
-  if (const auto* ring = dynamic_cast<const GapRing*>(&e)) {
+  if (const auto* ring = dynamic_cast<const GapRing*>(&e); ring && ring->parameters().count >= 3) {
     // The N-gon of inradius U0: corners midway between the elements.
     const auto& p = ring->parameters();
     const double corner = p.opening / std::cos(std::numbers::pi / p.count);
@@ -136,7 +136,7 @@ void plot_interactions(const Study& study, const TransientResult& r, const fs::p
 void write_hdf5(const Study& study, const TransientResult& r, const fs::path& file) {
   const UnitNames u = unit_names(study.model->units());
   const fs::path tmp = temporary_path_for(file);
-  {
+  try {
     Hdf5Writer h5(tmp);
     h5.attribute("/", "title", study.title);
     h5.attribute("/", "unit_system", std::string(to_string(study.model->units())));
@@ -169,6 +169,10 @@ void write_hdf5(const Study& study, const TransientResult& r, const fs::path& fi
     if (r.all_dofs.size() > 0)
       h5.matrix("/all_dofs/displacement", r.all_dofs, disp + "; 6 columns per node in model order");
     h5.close();
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(tmp, ec);  // never leave a partial HDF5 file behind
+    throw;
   }
   commit_temporary(tmp, file);
 }

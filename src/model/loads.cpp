@@ -13,13 +13,4 @@ Eigen::Vector2d unbalance_force(const Unbalance& u, double t, double psi, double
           u.amount * (speed * speed * s - acceleration * c)};
 }
 
-void add_unbalance_forces(const std::vector<Unbalance>& unbalances, double t, double psi,
-                          double speed, double acceleration, Vector& force) {
-  for (const Unbalance& u : unbalances) {
-    const Eigen::Vector2d f = unbalance_force(u, t, psi, speed, acceleration);
-    force[global_dof(u.node, Dof::Ux)] += f[0];
-    force[global_dof(u.node, Dof::Uy)] += f[1];
-  }
-}
-
 }  // namespace rubdyn

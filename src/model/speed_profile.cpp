@@ -60,10 +60,4 @@ double SpeedProfile::angle(double t) const {
   return angles_[i] + speeds_[i] * dt + 0.5 * acceleration(t) * dt * dt;
 }
 
-bool SpeedProfile::same_segment(double t_a, double t_b) const {
-  for (double c : times_)
-    if (t_a < c && c < t_b) return false;
-  return true;
-}
-
 }  // namespace rubdyn

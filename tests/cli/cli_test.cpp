@@ -86,7 +86,8 @@ TEST_F(Cli, CampbellWritesTablesAndPictures) {
   const std::string crit = read_text(dir / "critical_speeds.csv");
   EXPECT_NE(crit.find(",1F,forward,lateral,"), std::string::npos) << crit;
   for (const auto& entry : fs::directory_iterator(dir))
-    EXPECT_NE(entry.path().extension(), ".tmp") << "temporary file left behind: " << entry.path();
+    EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos)
+        << "temporary file left behind: " << entry.path();
 }
 
 TEST_F(Cli, ModesAtSpeedWritesCsvAndJson) {

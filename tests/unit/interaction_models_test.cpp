@@ -15,8 +15,9 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 // Central differences of the element force: the error is O(h²) ≈ 1e-10 relative at h = 1e-5 of
-// the state scale, far inside the 1e-6 asked (the laws are smooth away from contact onset,
-// where these states are kept).
+// the state scale. Each entry must agree to 1e-6 of itself plus 1e-9 of the largest force over
+// the state scale (so small rows, such as the axial plowing terms, are checked too; the laws are
+// smooth away from contact onset, where these states are kept).
 void expect_tangents_match(const ForceElement& e, const KinematicState& s, const Vector& q,
                            const Vector& v, double scale_q, double scale_v) {
   ForceContribution c, cp, cm;
@@ -40,7 +41,8 @@ void expect_tangents_match(const ForceElement& e, const KinematicState& s, const
       const Vector fd = (cp.force - cm.force) / (2 * h);
       const Vector an = which == 0 ? Vector(c.d_force_d_q.col(j)) : Vector(c.d_force_d_qdot.col(j));
       const double dscale = fscale / (which == 0 ? scale_q : scale_v);
-      EXPECT_LE((fd - an).cwiseAbs().maxCoeff(), 1e-6 * dscale)
+      const Vector allowed = 1e-6 * an.cwiseAbs().array() + 1e-9 * dscale;
+      EXPECT_TRUE(((fd - an).cwiseAbs().array() <= allowed.array()).all())
           << e.kind() << (which == 0 ? " d/dq" : " d/dqdot") << " column " << j << "\nfd "
           << fd.transpose() << "\nan " << an.transpose();
     }
@@ -67,6 +69,21 @@ TEST(RadialGap, ForceByHandAndFrictionAgainstSpin) {
   EXPECT_EQ(c.force.norm(), 0.0);
 }
 
+TEST(RadialGap, NoFrictionAgainstSpinAtRest) {
+  // Friction that opposes the spin needs spin: at Ω = 0 (a static start) only the normal force.
+  RadialGapParameters p;
+  p.clearance = 0.2;
+  p.stiffness = 5e5;
+  p.friction = PiecewiseLinear(0.1);
+  const RadialGap gap("gap", 0, std::nullopt, p);
+  ForceContribution c;
+  Vector q(2), v = Vector::Zero(2);
+  q << 0.25, 0.0;
+  gap.evaluate({0, 0, 0.0, 0}, q, v, c);
+  EXPECT_NEAR(c.force[0], -5e5 * 0.05, 1e-9);
+  EXPECT_EQ(c.force[1], 0.0);
+}
+
 TEST(RadialGap, TangentsMatchFiniteDifferences) {
   Vector q(2), v(2);
   q << 0.19, -0.13;
@@ -80,9 +97,9 @@ TEST(RadialGap, TangentsMatchFiniteDifferences) {
     p.radius = 10.0;
     p.regularization_velocity = 50.0;
     const RadialGap gap("gap", 0, std::nullopt, p);
-    Vector q3(3), v3(3);  // ux, uy, rz (the friction torque at R > 0)
+    Vector q3(3), v3(3);  // ux, uy, rz (the friction torque at R > 0; ṙz enters the slip)
     q3 << q, 0.0;
-    v3 << v, 0.0;
+    v3 << v, 0.8;
     expect_tangents_match(gap, {0, 0.3, 5.0, 0}, q3, v3, 0.2, 10.0);
   }
 }
@@ -110,7 +127,7 @@ TEST(GapRing, ForceByHandForAClosedElement) {
   ForceContribution c;
   Vector q(2), v = Vector::Zero(2);
   q << 0.45, 0.0;  // element 0 (θ = 0) closed by 0.05; element 2 (θ = π) at −0.45 stays open
-  ring.evaluate({}, q, v, c);
+  ring.evaluate({0, 0, 600, 0}, q, v, c);  // spinning: friction against spin acts
   EXPECT_EQ(c.contacts, 1);
   EXPECT_NEAR(c.force[0], -5e5 * 0.05, 1e-9);
   EXPECT_NEAR(c.force[1], -0.1 * 5e5 * 0.05, 1e-9);  // −μ F t, t = (0, 1)
@@ -159,6 +176,29 @@ TEST(GapRing, ClearanceIsAPolygonWhoseCornersReachU0OverCosPiOverN) {
   }
 }
 
+TEST(GapRing, ManyElementsConvergeToADifferentLawThanTheRadialGap) {
+  // With an opening U0, a ring of N → ∞ elements matched as the paper does (KA = 4k/N) gives the
+  // mean radial force (2k/π)[(U0 + δ) Δ − U0 sin Δ], Δ = arccos(U0/(U0 + δ)) (the continuum of
+  // elements within ±Δ of the displacement is closed): about (8√2/3π) k δ^{3/2}/√U0 at first
+  // contact, not the radial gap's k δ. Checked with N = 4000 elements to 1e-3, at δ = U0/4 where
+  // it is 52 % of k δ. This, more than the polygon corners, is why rings never match the
+  // radial gap exactly (and are softer at first contact).
+  const double k = 5e5, u0 = 0.4, delta = 0.1;
+  GapRingParameters p;
+  p.count = 4000;
+  p.opening = u0;
+  p.closed_stiffness = GapRingParameters::closed_stiffness_for_radial(k, p.count);
+  const GapRing ring("ring", 0, p);
+  ForceContribution c;
+  const double a = 0.1234;
+  ring.evaluate({}, (u0 + delta) * Eigen::Vector2d(std::cos(a), std::sin(a)), Vector::Zero(2), c);
+  const double radial = -c.force.dot(Eigen::Vector2d(std::cos(a), std::sin(a)));
+  const double span = std::acos(u0 / (u0 + delta));
+  const double want = 2 * k / kPi * ((u0 + delta) * span - u0 * std::sin(span));
+  EXPECT_NEAR(radial, want, 1e-3 * want);
+  EXPECT_NEAR(want / (k * delta), 0.52, 0.01);
+}
+
 TEST(GapRing, TangentsMatchFiniteDifferences) {
   GapRingParameters p;
   p.count = 8;
@@ -171,7 +211,7 @@ TEST(GapRing, TangentsMatchFiniteDifferences) {
   Vector q(2), v(2);
   q << 0.23, 0.05;
   v << 1.0, 2.0;
-  expect_tangents_match(ring, {}, q, v, 0.2, 1.0);
+  expect_tangents_match(ring, {0, 0, 600, 0}, q, v, 0.2, 1.0);
 }
 
 TEST(BladedDisk, OneBladeForcesAndTorqueByHand) {
@@ -210,7 +250,7 @@ TEST(BladedDisk, PlowingForceAndMomentsByHand) {
   Vector q = Vector::Zero(6), v = Vector::Zero(6);
   q[0] = 0.25;
   const double w = 9000 * 2 * kPi / 60, V = w * 10.0, rp = 0.05;
-  const double f = 1e-4 * V * V * (kPi / 6) * 2.0 * rp;  // ≈ 4.65e3 lbf
+  const double f = 1e-4 * V * V * (kPi / 6) * 2.0 * rp;  // ≈ 465 lbf
   ForceContribution c;
   disk.evaluate({0, 0, w, 0}, q, v, c);
   EXPECT_NEAR(c.force[0], -5e5 * rp, 1e-6);
@@ -232,7 +272,7 @@ TEST(BladedDisk, TangentsMatchFiniteDifferencesWithPlowingAndFriction) {
     p.casing_offset = Eigen::Vector2d(0.01, -0.02);
     if (plowing) {
       p.plowing = true;
-      p.plow = {1e-4, 2.0, kPi / 2, true};
+      p.plow = {1e-4, 2.0, kPi / 6, true};  // γ₀ = 30°: both the axial and circumferential parts
     } else {
       p.friction = PiecewiseLinear(0.1);
     }

@@ -200,7 +200,7 @@ TEST(TransientSpinDown, OmegaDotTermsMatchAnIndependentRigidBodyIntegration) {
   const RigidDiskReference reference{m, mu, e, ip, id, k, kr, speed, accel};
   RigidDiskReference::State s0 = RigidDiskReference::State::Zero();
   s0[4] = 1e-5;
-  const double t_end = 0.15;
+  const double t_end = 0.25;  // past the corner at t1 = 0.2 s where Ω̇ jumps to 0
   const RigidDiskReference::State want = reference.integrate(s0, t_end, 1e-6);
 
   const RotorModel model = disk_on_springs(m + mu, ip, id, k, 0.0, kr);

@@ -22,11 +22,6 @@ struct LinearRotorSystem {
   std::vector<std::vector<Index>> blocks;
 
   Index size() const { return mass.rows(); }
-  /// The speed-dependent damping C + Ω G (Ω in rad/s).
-  SparseMatrix damping_at(double speed) const { return damping + speed * gyroscopic; }
-  /// H = a (K + Ω̇ Kst) + b (C + Ω G) + c M: the matrix an implicit time step factorises.
-  SparseMatrix effective_matrix(double a, double b, double c, double speed,
-                                double spin_acceleration_rate) const;
 };
 
 /// Assembles the model and forms its damping. Structural damping without a given ω_ref, and

@@ -11,8 +11,6 @@ class NonlinearSpring final : public ForceElement {
   /// k1 (force/length), k3 (force/length³), acting on the ux, uy DOFs of node position `node`.
   NonlinearSpring(std::string name, Index node, double k1, double k3);
   std::string_view kind() const override { return "nonlinear_spring"; }
-  /// Potential energy ½k₁u² + ¼k₃u⁴ summed over x and y (u on dofs()), for energy checks.
-  double potential_energy(const Vector& q) const;
 
  private:
   void do_evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,

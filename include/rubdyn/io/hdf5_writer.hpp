@@ -17,8 +17,6 @@ class Hdf5Writer {
   Hdf5Writer(const Hdf5Writer&) = delete;
   Hdf5Writer& operator=(const Hdf5Writer&) = delete;
 
-  /// Creates a group (and its parents), e.g. "/probes/node_1".
-  void group(const std::string& path);
   /// A rows × cols dataset of doubles, chunked (≤ 2048 rows) with shuffle + deflate, and a
   /// "units" attribute (and "columns" naming them, comma-separated, if given).
   void matrix(const std::string& path, const Matrix& data, const std::string& units,

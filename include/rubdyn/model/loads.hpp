@@ -35,8 +35,4 @@ struct LoadSet {
 Eigen::Vector2d unbalance_force(const Unbalance& unbalance, double t, double psi, double speed,
                                 double acceleration);
 
-/// Adds the unbalance forces at spin angle ψ (rad), speed Ω (rad/s) and Ω̇ (rad/s²) and time t.
-void add_unbalance_forces(const std::vector<Unbalance>& unbalances, double t, double psi,
-                          double speed, double acceleration, Vector& force);
-
 }  // namespace rubdyn

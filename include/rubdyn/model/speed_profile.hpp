@@ -18,8 +18,6 @@ class SpeedProfile {
   double speed(double t) const;         ///< Ω (rad/s)
   double acceleration(double t) const;  ///< Ω̇ (rad/s²); right-sided at the corners
   double angle(double t) const;         ///< ψ(t) = ∫₀ᵗ Ω dτ (rad), ψ(0) = 0
-  /// Ω̇ is constant on each segment; true if [t_a, t_b] lies within one segment (or outside all).
-  bool same_segment(double t_a, double t_b) const;
   /// The corner times, where Ω̇ jumps (a time integrator should step onto them).
   const std::vector<double>& corners() const { return times_; }
 
