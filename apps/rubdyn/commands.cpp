@@ -34,16 +34,6 @@ ModalOptions::Method parse_method(const std::string& m) {
   return ModalOptions::Method::Automatic;
 }
 
-std::string note(const Mode& m) {
-  std::string n;
-  auto add = [&](const char* s) { n += n.empty() ? s : std::string(", ") + s; };
-  if (m.rigid_body) add("rigid-body");
-  if (m.overdamped) add("overdamped");
-  if (!m.stable) add("UNSTABLE");
-  if (m.spurious) add("spurious (large residual)");
-  return n;
-}
-
 void print_modes(const RotorModel& model, const ModalResult& r) {
   fmt::print("Modes of \"{}\" at {:.6g} rpm ({:.6g} rad/s)\n", model.name(), rad_s_to_rpm(r.speed),
              r.speed);
@@ -58,7 +48,7 @@ void print_modes(const RotorModel& model, const ModalResult& r) {
                std::isfinite(m.log_decrement)
                    ? fmt::format("{:.4f}", std::abs(m.log_decrement) < 5e-5 ? 0.0 : m.log_decrement)
                    : "-",
-               to_string(m.kind), to_string(m.whirl), note(m));
+               to_string(m.kind), to_string(m.whirl), mode_flags(m, ", "));
   }
 }
 

@@ -8,16 +8,6 @@
 namespace rubdyn {
 namespace {
 
-std::string flags(const Mode& m) {
-  std::string f;
-  auto add = [&](const char* s) { f += f.empty() ? s : std::string(";") + s; };
-  if (m.rigid_body) add("rigid-body");
-  if (m.overdamped) add("overdamped");
-  if (!m.stable) add("unstable");
-  if (m.spurious) add("spurious");
-  return f;
-}
-
 nlohmann::json mode_json(const Mode& m, bool with_shape) {
   nlohmann::json j = {
       {"eigenvalue_real_1_per_s", m.eigenvalue.real()},
@@ -63,6 +53,16 @@ nlohmann::json units_json(const RotorModel& model) {
 
 }  // namespace
 
+std::string mode_flags(const Mode& m, const std::string& separator) {
+  std::string f;
+  auto add = [&](const char* s) { f += f.empty() ? std::string(s) : separator + s; };
+  if (m.rigid_body) add("rigid-body");
+  if (m.overdamped) add("overdamped");
+  if (!m.stable) add("unstable");
+  if (m.spurious) add("spurious");
+  return f;
+}
+
 std::string modes_csv(const ModalResult& r) {
   std::string out =
       "speed_rpm,speed_rad_s,mode,eigenvalue_real_1_per_s,eigenvalue_imag_rad_s,"
@@ -75,7 +75,7 @@ std::string modes_csv(const ModalResult& r) {
         rad_s_to_rpm(r.speed), r.speed, i + 1, m.eigenvalue.real(), m.eigenvalue.imag(),
         rad_s_to_hz(m.natural_frequency), rad_s_to_hz(m.damped_frequency), m.damping_ratio,
         std::isfinite(m.log_decrement) ? fmt::format("{:.6g}", m.log_decrement) : "",
-        to_string(m.kind), to_string(m.whirl), m.whirl_ratio, flags(m));
+        to_string(m.kind), to_string(m.whirl), m.whirl_ratio, mode_flags(m, ";"));
   }
   return out;
 }

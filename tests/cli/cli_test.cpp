@@ -1,6 +1,8 @@
 // The rubdyn program end to end: exit codes, messages and the files each command writes.
 #include <gtest/gtest.h>
 
+#include "run_cli.hpp"
+
 #include <sys/wait.h>
 #include <array>
 #include <cstdio>
@@ -13,24 +15,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int status = -1;
-  std::string output;  // stdout and stderr together
-};
+using rubdyn::test::Outcome;
 
-Outcome run(const std::string& arguments) {
-  const std::string command = std::string(RUBDYN_CLI) + " " + arguments + " 2>&1";
-  Outcome r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    r.output.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+Outcome run(const std::string& arguments) { return rubdyn::test::run_rubdyn(arguments); }
 
 std::string read_text(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

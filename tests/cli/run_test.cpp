@@ -1,6 +1,8 @@
 // `rubdyn run` and `rubdyn check` on study files, end to end.
 #include <gtest/gtest.h>
 
+#include "run_cli.hpp"
+
 #include <sys/wait.h>
 #include <array>
 #include <cstdio>
@@ -14,15 +16,8 @@ namespace {
 namespace fs = std::filesystem;
 
 std::pair<int, std::string> rubdyn(const std::string& arguments) {
-  const std::string command = std::string(RUBDYN_CLI) + " " + arguments + " 2>&1";
-  std::string output;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    output.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+  const auto r = rubdyn::test::run_rubdyn(arguments);
+  return {r.status, r.output};
 }
 
 class RunCommand : public ::testing::Test {

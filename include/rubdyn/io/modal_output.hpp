@@ -10,6 +10,9 @@
 
 namespace rubdyn {
 
+/// The flags of a mode (rigid-body, overdamped, unstable, spurious) joined by `separator`.
+std::string mode_flags(const Mode& mode, const std::string& separator);
+
 /// One row per mode: speed, eigenvalue, frequencies, damping, whirl, kind, flags.
 std::string modes_csv(const ModalResult& result);
 /// The same plus mode shapes (complex amplitude per DOF as [re, im]).
