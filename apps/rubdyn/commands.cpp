@@ -12,6 +12,7 @@
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/io/atomic_file.hpp"
 #include "rubdyn/io/campbell_plot.hpp"
+#include "rubdyn/io/gnuplot.hpp"
 #include "rubdyn/io/modal_output.hpp"
 #include "rubdyn/io/model_reader.hpp"
 #include "speed_list.hpp"
@@ -134,6 +135,7 @@ int run_campbell(const CampbellArgs& args) {
                  c.refined ? "" : " (interpolated)");
   }
   const fs::path dir = output_dir(args.output, args.model, "campbell");
+  remove_pictures(dir / "campbell");
   write_file_atomically(dir / "campbell.csv", campbell_csv(r));
   write_file_atomically(dir / "critical_speeds.csv", critical_speeds_csv(r));
   write_file_atomically(dir / "campbell.json", campbell_json(model, r).dump(1));

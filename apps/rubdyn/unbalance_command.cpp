@@ -12,6 +12,7 @@
 #include "rubdyn/analysis/unbalance_response.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/io/atomic_file.hpp"
+#include "rubdyn/io/gnuplot.hpp"
 #include "rubdyn/io/model_reader.hpp"
 #include "rubdyn/io/unbalance_output.hpp"
 #include "speed_list.hpp"
@@ -134,6 +135,8 @@ int run_unbalance(const UnbalanceArgs& args) {
           : fs::path(args.output);
   fs::create_directories(dir);
   write_file_atomically(dir / "unbalance.csv", unbalance_csv(report));
+  remove_pictures(dir / "unbalance_bode");
+  remove_pictures(dir / "unbalance_polar");
   plot_unbalance_bode(report, fmt::format("Unbalance response: {}", model.name()),
                       dir / "unbalance_bode");
   plot_unbalance_polar(report, probes.front(),

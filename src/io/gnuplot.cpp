@@ -64,6 +64,15 @@ std::string gnuplot_datablock(const std::string& name,
   return out + "EOD\n";
 }
 
+void remove_pictures(const std::filesystem::path& base) {
+  std::error_code ec;
+  for (const char* ext : {".png", ".svg"}) {
+    std::filesystem::path f = base;
+    f += ext;
+    std::filesystem::remove(f, ec);
+  }
+}
+
 void render_gnuplot(const std::string& body, const std::filesystem::path& base, int width,
                     int height) {
   struct Target {

@@ -15,6 +15,10 @@ std::string gnuplot_datablock(const std::string& name,
 /// Quotes a string for a gnuplot script (single quotes; embedded quotes doubled).
 std::string gnuplot_quote(const std::string& text);
 
+/// Removes `base`.png and `base`.svg of an earlier run, so that a picture that fails now cannot
+/// be mistaken for the current one.
+void remove_pictures(const std::filesystem::path& base);
+
 /// Runs `body` (everything after terminal and output) once per file of `base` + ".png" / ".svg".
 /// Throws std::runtime_error with gnuplot's message if it is missing or fails.
 void render_gnuplot(const std::string& body, const std::filesystem::path& base, int width = 1200,
