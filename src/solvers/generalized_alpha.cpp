@@ -31,9 +31,8 @@ TimeScheme TimeScheme::generalized_alpha(double rho) {
 // its factorisation, reused while its coefficients are unchanged and g has no tangent.
 class GeneralizedAlphaIntegrator::Impl {
  public:
-  static constexpr Index kDenseLimit = 60;
-
-  explicit Impl(const SecondOrderSystem& s) : sys(s), n(s.size()), dense(n <= kDenseLimit) {
+  Impl(const SecondOrderSystem& s, Index dense_limit)
+      : sys(s), n(s.size()), dense(n <= dense_limit) {
     if (dense) {
       m = Matrix(s.mass());
       c0 = Matrix(s.damping());
@@ -158,7 +157,7 @@ GeneralizedAlphaIntegrator::GeneralizedAlphaIntegrator(const SecondOrderSystem& 
     : system_(system),
       scheme_(std::move(scheme)),
       control_(control),
-      impl_(std::make_unique<Impl>(system)) {
+      impl_(std::make_unique<Impl>(system, control.dense_limit)) {
   if (!(control_.time_step > 0)) throw std::invalid_argument("the time step must be > 0");
 }
 

@@ -97,3 +97,50 @@ TEST(RubEnergyBalance, WorkOfTheUnbalanceIsAccountedFor) {
 
 }  // namespace
 }  // namespace rubdyn
+
+namespace rubdyn {
+namespace {
+
+TEST(RubIntegrator, DenseAndSparsePathsAgreeWithContact) {
+  // The same rubbing run on the dense path (explicit inverse) and on the sparse path (sparse LU
+  // with the contact tangent in a fixed pattern) must agree to round-off amplified by the
+  // contact's Newton iterations: 1e-9 of the peak displacement.
+  const double m = 10.0, k = 1e6, c = 200.0;
+  SupportCoefficients s;
+  s.stiffness(0, 0) = s.stiffness(1, 1) = k;
+  s.damping(0, 0) = s.damping(1, 1) = c;
+  for (int i = 2; i < 6; ++i) s.stiffness(i, i) = k;
+  const RotorModel model("disk", UnitSystem::SI, {{1, 0.0}},
+                         {std::make_shared<RigidDisk>(0, DiskProperties{m, 0.02, 0.01}),
+                          std::make_shared<SpringDamper>(0, s)},
+                         NoDamping{});
+  const LinearRotorSystem linear = build_linear_system(model);
+  RadialGapParameters p;
+  p.clearance = 1e-4;
+  p.stiffness = 5e6;
+  p.friction = PiecewiseLinear(0.05);
+  LoadSet loads;
+  loads.unbalances.push_back({0, 1e-3, 0.0, 0.0});
+  const RotorTransientSystem system(linear, SpeedProfile::constant(250.0), loads,
+                                    {std::make_shared<RadialGap>("gap", 0, std::nullopt, p)});
+  auto run = [&](Index dense_limit) {
+    TransientSettings settings;
+    settings.duration = 0.1;
+    settings.control.time_step = 1e-5;
+    settings.control.dense_limit = dense_limit;
+    settings.probe_nodes = {0};
+    return run_transient(model, system, settings);
+  };
+  const TransientResult dense = run(1000), sparse = run(0);
+  ASSERT_EQ(dense.status, TransientResult::Status::Completed);
+  ASSERT_EQ(sparse.status, TransientResult::Status::Completed);
+  const double peak = dense.probe_displacement[0].leftCols(2).cwiseAbs().maxCoeff();
+  EXPECT_GT(peak, 1e-4);  // it rubs
+  EXPECT_LT((dense.probe_displacement[0] - sparse.probe_displacement[0]).cwiseAbs().maxCoeff(),
+            1e-9 * peak);
+  const auto& contacts = sparse.interactions[0].contacts;
+  EXPECT_GT(*std::max_element(contacts.begin(), contacts.end()), 0);
+}
+
+}  // namespace
+}  // namespace rubdyn

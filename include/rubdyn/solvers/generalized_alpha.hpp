@@ -34,6 +34,9 @@ struct StepControl {
   int max_newton_iterations = 25;
   double newton_tolerance = 1e-10;  ///< residual relative to the force scale
   int max_step_halvings = 12;       ///< per step, when Newton fails
+  /// Systems up to this many DOFs use dense matrices (an explicit inverse of the iteration
+  /// matrix); larger ones sparse LU. Measured crossover on this machine: about 60-80 DOFs.
+  Index dense_limit = 60;
 };
 
 struct IntegratorState {
