@@ -1,0 +1,31 @@
+// Runs the rubdyn program for the end-to-end tests.
+#pragma once
+
+#include <sys/wait.h>
+#include <array>
+#include <cstdio>
+#include <string>
+
+namespace rubdyn::test {
+
+struct Outcome {
+  int status = -1;
+  std::string output;  // stdout and stderr together
+};
+
+/// `rubdyn ARGUMENTS` through the shell (so ARGUMENTS may hold shell syntax); exit status or −1.
+inline Outcome run_rubdyn(const std::string& arguments) {
+  const std::string command = std::string(RUBDYN_CLI) + " " + arguments + " 2>&1";
+  Outcome r;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    r.output.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+}  // namespace rubdyn::test
