@@ -83,7 +83,11 @@ int run_study(const RunArgs& args) {
                                            : fs::path(args.output);
   fs::create_directories(dir);  // a bad output folder fails now, not after the run
   const LinearRotorSystem linear = build_linear_system(*study.model);
-  const RotorTransientSystem system(linear, study.speed, study.loads, study.interactions);
+  // DOFs a given initial state moves are integrated even if no load reaches them.
+  std::vector<Index> moving;
+  for (Index d = 0; d < study.transient.q0.size(); ++d)
+    if (study.transient.q0[d] != 0.0 || study.transient.v0[d] != 0.0) moving.push_back(d);
+  const RotorTransientSystem system(linear, study.speed, study.loads, study.interactions, moving);
   g_interrupted.store(false);
   const auto previous = std::signal(SIGINT, on_interrupt);
   Progress progress(study.transient.duration, args.quiet);

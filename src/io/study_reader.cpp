@@ -310,10 +310,28 @@ TransientSettings read_transient(TableReader& root, const RotorModel& model) {
       t.fail("max_step", "'max_step' needs adaptive = true (time_step is the step)");
     s.control.max_step = *mx;
   }
-  const std::string initial =
-      t.optional_string("initial").has_value() ? t.choice("initial", {"rest", "static"}) : "rest";
-  s.initial =
-      initial == "static" ? TransientSettings::Initial::Static : TransientSettings::Initial::Rest;
+  const std::string initial = t.optional_string("initial").has_value()
+                                  ? t.choice("initial", {"rest", "static", "given"})
+                                  : "rest";
+  s.initial = initial == "static"  ? TransientSettings::Initial::Static
+              : initial == "given" ? TransientSettings::Initial::Given
+                                   : TransientSettings::Initial::Rest;
+  std::vector<TableReader> given = root.table_array("initial_state");
+  if (initial == "given" && given.empty())
+    t.fail("initial", "initial = \"given\" needs [[initial_state]] entries (node, dof, q, v)");
+  if (initial != "given" && !given.empty())
+    root.fail("initial_state", "[[initial_state]] needs initial = \"given\" in [transient]");
+  if (!given.empty()) {
+    s.q0 = Vector::Zero(model.dof_count());
+    s.v0 = Vector::Zero(model.dof_count());
+    for (TableReader& g : given) {
+      const Index node = node_position(g, "node", model);
+      const Index dof = global_dof(node, dof_named(g, "dof"));
+      s.q0[dof] = g.optional_number("q").value_or(0.0);
+      s.v0[dof] = g.optional_number("v").value_or(0.0);
+      g.finish();
+    }
+  }
   t.finish();
 
   if (!root.has("output") && s.duration / s.control.time_step > 2e7)

@@ -131,6 +131,22 @@ TEST(StudyReader, ErrorsNameTheKey) {
             "model.material[1].E");
 }
 
+TEST(StudyReader, GivenInitialState) {
+  const std::string given = replace(kRest, "alpha = -0.1", "alpha = -0.1\ninitial = \"given\"") +
+                            "[[initial_state]]\nnode = 2\ndof = \"rx\"\nq = 1e-3\nv = 0.5\n";
+  const Study s = read_study_string(kModel + given, "s");
+  EXPECT_EQ(s.transient.initial, TransientSettings::Initial::Given);
+  EXPECT_EQ(s.transient.q0[global_dof(1, Dof::Rx)], 1e-3);
+  EXPECT_EQ(s.transient.v0[global_dof(1, Dof::Rx)], 0.5);
+  EXPECT_EQ(
+      expect_error(kModel + replace(kRest, "alpha = -0.1", "alpha = -0.1\ninitial = \"given\""))
+          .key(),
+      "transient.initial");
+  EXPECT_EQ(
+      expect_error(kModel + kRest + "[[initial_state]]\nnode = 2\ndof = \"ux\"\nq = 1.0\n").key(),
+      "initial_state");
+}
+
 TEST(StudyReader, SpeedTableNeedsOneSpeedPerTime) {
   const std::string table =
       replace(kRest, "profile = \"spin-down\"\nrpm = 6000.0\nstart = 0.1\nstop = 1.0",
