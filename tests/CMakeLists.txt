@@ -32,3 +32,7 @@ target_compile_definitions(rubdyn_cli_tests PRIVATE RUBDYN_CLI="$<TARGET_FILE:ru
   RUBDYN_EXAMPLES_DIR="${RUBDYN_EXAMPLES_DIR}")
 add_dependencies(rubdyn_cli_tests rubdyn_cli)
 gtest_discover_tests(rubdyn_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Paper reproductions: the paper's claims checked on numbers the committed studies produce.
+file(GLOB VALIDATION_TESTS CONFIGURE_DEPENDS validation/*.cpp)
+rubdyn_test_suite(rubdyn_validation_tests ${VALIDATION_TESTS})
