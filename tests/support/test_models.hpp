@@ -26,6 +26,10 @@ struct UniformBeam {
 /// held by springs 1e10 times stiffer than the beam's EI/L³, EA/L and GJ/L.
 RotorModel uniform_beam(const UniformBeam& beam);
 
+/// A rigid disk (mass m, inertias ip, id) on grounded springs: the Jeffcott rotor in x, y (k, c),
+/// axial spring k, tilt and torsion springs kr. One node, SI units, no damping model.
+RotorModel disk_on_springs(double m, double ip, double id, double k, double c, double kr);
+
 /// The end springs uniform_beam() uses (N/m and N·m/rad): lateral, rotational, axial, torsional.
 struct EndSprings {
   double lateral, rotational, axial, torsional;

@@ -15,6 +15,7 @@
 #include "rubdyn/elements/rigid_disk.hpp"
 #include "rubdyn/elements/spring_damper.hpp"
 #include "rubdyn/interaction/radial_gap.hpp"
+#include "support/test_models.hpp"
 
 namespace rubdyn {
 namespace {
@@ -67,14 +68,7 @@ bool rub_is_stable(const Rub& p, double w, double mu, double r) {
 
 // Mean and spread of the radial displacement over the last 0.2 s of a 1.5 s run (16 decay times).
 std::pair<double, double> settled_radius(const Rub& p, double w, double mu) {
-  SupportCoefficients s;
-  s.stiffness(0, 0) = s.stiffness(1, 1) = p.k;
-  s.damping(0, 0) = s.damping(1, 1) = p.c;
-  for (int i = 2; i < 6; ++i) s.stiffness(i, i) = p.k;
-  const RotorModel model("jeffcott", UnitSystem::SI, {{1, 0.0}},
-                         {std::make_shared<RigidDisk>(0, DiskProperties{p.m, 0.02, 0.01}),
-                          std::make_shared<SpringDamper>(0, s)},
-                         NoDamping{});
+  const RotorModel model = test::disk_on_springs(p.m, 0.02, 0.01, p.k, p.c, p.k);
   const LinearRotorSystem linear = build_linear_system(model);
   RadialGapParameters gp;
   gp.clearance = p.g;

@@ -9,6 +9,7 @@
 #include "rubdyn/elements/rigid_disk.hpp"
 #include "rubdyn/elements/spring_damper.hpp"
 #include "rubdyn/interaction/radial_gap.hpp"
+#include "support/test_models.hpp"
 
 namespace rubdyn {
 namespace {
@@ -22,14 +23,7 @@ struct Balance {
 
 Balance run(double mu, double h) {
   const double m = 10.0, k = 1e6, c = 200.0, g = 1e-4, kc = 5e6, U = 1e-3, w = 250.0;
-  SupportCoefficients s;
-  s.stiffness(0, 0) = s.stiffness(1, 1) = k;
-  s.damping(0, 0) = s.damping(1, 1) = c;
-  for (int i = 2; i < 6; ++i) s.stiffness(i, i) = k;
-  const RotorModel model("disk", UnitSystem::SI, {{1, 0.0}},
-                         {std::make_shared<RigidDisk>(0, DiskProperties{m, 0.02, 0.01}),
-                          std::make_shared<SpringDamper>(0, s)},
-                         NoDamping{});
+  const RotorModel model = test::disk_on_springs(m, 0.02, 0.01, k, c, k);
   const LinearRotorSystem linear = build_linear_system(model);
   RadialGapParameters p;
   p.clearance = g;
@@ -106,14 +100,7 @@ TEST(RubIntegrator, DenseAndSparsePathsAgreeWithContact) {
   // with the contact tangent in a fixed pattern) must agree to round-off amplified by the
   // contact's Newton iterations: 1e-9 of the peak displacement.
   const double m = 10.0, k = 1e6, c = 200.0;
-  SupportCoefficients s;
-  s.stiffness(0, 0) = s.stiffness(1, 1) = k;
-  s.damping(0, 0) = s.damping(1, 1) = c;
-  for (int i = 2; i < 6; ++i) s.stiffness(i, i) = k;
-  const RotorModel model("disk", UnitSystem::SI, {{1, 0.0}},
-                         {std::make_shared<RigidDisk>(0, DiskProperties{m, 0.02, 0.01}),
-                          std::make_shared<SpringDamper>(0, s)},
-                         NoDamping{});
+  const RotorModel model = test::disk_on_springs(m, 0.02, 0.01, k, c, k);
   const LinearRotorSystem linear = build_linear_system(model);
   RadialGapParameters p;
   p.clearance = 1e-4;

@@ -16,23 +16,12 @@
 #include "rubdyn/elements/spring_damper.hpp"
 #include "rubdyn/io/model_reader.hpp"
 #include "support/reference_case.hpp"
+#include "support/test_models.hpp"
 
 namespace rubdyn {
 namespace {
 
-// A rigid disk on grounded springs: the Jeffcott rotor in x, y, plus tilt springs kr.
-RotorModel disk_on_springs(double m, double ip, double id, double k, double c, double kr) {
-  SupportCoefficients s;
-  s.stiffness(0, 0) = s.stiffness(1, 1) = k;
-  s.damping(0, 0) = s.damping(1, 1) = c;
-  s.stiffness(2, 2) = k;
-  s.stiffness(3, 3) = s.stiffness(4, 4) = kr;
-  s.stiffness(5, 5) = kr;
-  std::vector<std::shared_ptr<const Element>> e = {
-      std::make_shared<RigidDisk>(0, DiskProperties{m, ip, id}),
-      std::make_shared<SpringDamper>(0, s)};
-  return RotorModel("disk on springs", UnitSystem::SI, {{1, 0.0}}, e, NoDamping{});
-}
+using test::disk_on_springs;
 
 // Least-squares fit x(t) ≈ a cos(Ωt) + b sin(Ωt) over the samples with t ≥ t_from.
 std::pair<double, double> harmonic_fit(const std::vector<double>& t, const Matrix& x, int col,
