@@ -7,8 +7,8 @@
 // Each reports µs per step and Newton iterations (linear solves) per step.
 #include <benchmark/benchmark.h>
 
-#include "rubdyn/analysis/transient_analysis.hpp"
 #include "rubdyn/io/study_reader.hpp"
+#include "rubdyn/study/run.hpp"
 
 namespace rubdyn {
 namespace {
@@ -17,11 +17,10 @@ void run_study(benchmark::State& state, const std::string& file, double time_ste
   Study study = read_study_file(std::string(RUBDYN_EXAMPLES_DIR) + "/paper/" + file);
   study.transient.displacement_limit = 0;  // the whole run, as the goal states it
   if (time_step > 0) study.transient.control.time_step = time_step;
-  const LinearRotorSystem linear = build_linear_system(*study.model);
-  const RotorTransientSystem system(linear, study.speed, study.loads, study.interactions);
+  const StudySystem system = build(study);  // built once: the benchmark times the transient
   TransientResult r;
   for (auto _ : state) {
-    r = run_transient(*study.model, system, study.transient);
+    r = run(system, study.transient);
     benchmark::DoNotOptimize(r.final_state.q.data());
   }
   const auto steps = static_cast<double>(r.stats.steps);
@@ -29,7 +28,7 @@ void run_study(benchmark::State& state, const std::string& file, double time_ste
   state.counters["us_per_step"] = benchmark::Counter(
       steps * 1e-6, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["newton_per_step"] = static_cast<double>(r.stats.newton_iterations) / steps;
-  state.counters["active_dofs"] = static_cast<double>(system.size());
+  state.counters["active_dofs"] = static_cast<double>(system.transient->size());
   if (r.status != TransientResult::Status::Completed) state.SkipWithError(r.message.c_str());
 }
 

@@ -3,12 +3,12 @@
 // 1200-DOF rotor — goal under 10 s; and how the cost grows with the DOF count.
 #include <benchmark/benchmark.h>
 
-#include "rubdyn/analysis/transient_analysis.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/elements/rigid_disk.hpp"
 #include "rubdyn/elements/spring_damper.hpp"
 #include "rubdyn/elements/timoshenko_shaft.hpp"
 #include "rubdyn/io/model_reader.hpp"
+#include "rubdyn/study/run.hpp"
 
 namespace rubdyn {
 namespace {
@@ -39,18 +39,19 @@ RotorModel refined_reference_rotor(int elements) {
 }
 
 void run_constant_speed(benchmark::State& state, const RotorModel& model) {
-  const LinearRotorSystem linear = build_linear_system(model);
-  LoadSet loads;
-  loads.unbalances.push_back({model.node_index(1), 0.2, 0.0, 0.0});
-  const RotorTransientSystem system(linear, SpeedProfile::constant(rpm_to_rad_s(6000)), loads, {});
-  TransientSettings s;
+  Study study;
+  study.model = std::make_shared<const RotorModel>(model);
+  study.speed = SpeedProfile::constant(rpm_to_rad_s(6000));
+  study.loads.unbalances.push_back({model.node_index(1), 0.2, 0.0, 0.0});
+  TransientSettings& s = study.transient;
   s.duration = 0.5;
   s.control.time_step = 1e-5;
   s.probe_nodes = {model.node_index(1)};
   s.record_every = 10;
+  const StudySystem system = build(study);  // built once: the benchmark times the transient
   long steps = 0;
   for (auto _ : state) {
-    const TransientResult r = run_transient(model, system, s);
+    const TransientResult r = run(system, s);
     steps = r.stats.steps;
     benchmark::DoNotOptimize(r.final_state.q.data());
   }

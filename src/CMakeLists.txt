@@ -1,7 +1,7 @@
 # One library per layer group; sources are picked up by folder so that adding a file needs no edit
 # here (CONFIGURE_DEPENDS re-globs on build).
 file(GLOB RUBDYN_CORE_SOURCES CONFIGURE_DEPENDS
-  core/*.cpp elements/*.cpp model/*.cpp interaction/*.cpp solvers/*.cpp analysis/*.cpp)
+  core/*.cpp elements/*.cpp model/*.cpp interaction/*.cpp solvers/*.cpp analysis/*.cpp study/*.cpp)
 add_library(rubdyn ${RUBDYN_CORE_SOURCES})
 add_library(rubdyn::rubdyn ALIAS rubdyn)
 target_include_directories(rubdyn PUBLIC ${PROJECT_SOURCE_DIR}/include)

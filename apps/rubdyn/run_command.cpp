@@ -7,10 +7,10 @@
 #include <optional>
 
 #include "interrupt.hpp"
-#include "rubdyn/analysis/transient_analysis.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/io/study_reader.hpp"
 #include "rubdyn/io/transient_output.hpp"
+#include "rubdyn/study/run.hpp"
 
 namespace rubdyn::cli {
 namespace {
@@ -78,19 +78,14 @@ int run_study(const RunArgs& args) {
   const fs::path dir = args.output.empty() ? fs::path(fs::path(args.study).stem().string() + "-run")
                                            : fs::path(args.output);
   fs::create_directories(dir);  // a bad output folder fails now, not after the run
-  const LinearRotorSystem linear = build_linear_system(*study.model);
-  // DOFs a given initial state moves are integrated even if no load reaches them.
-  std::vector<Index> moving;
-  for (Index d = 0; d < study.transient.q0.size(); ++d)
-    if (study.transient.q0[d] != 0.0 || study.transient.v0[d] != 0.0) moving.push_back(d);
-  const RotorTransientSystem system(linear, study.speed, study.loads, study.interactions, moving);
   std::optional<InterruptGuard> guard(std::in_place);
   Progress progress(study.transient.duration, args.quiet);
-  const TransientResult result =
-      run_transient(*study.model, system, study.transient, [&](double t) {
-        progress.update(t);
-        return !interrupted();
-      });
+  RunControl control;
+  control.progress = [&](double t) {
+    progress.update(t);
+    return !interrupted();
+  };
+  const TransientResult result = run(study, control);
   progress.done();
   guard.reset();  // a Ctrl-C while the outputs are written ends the program the usual way
 

@@ -4,9 +4,9 @@
 #include <chrono>
 #include <limits>
 
-#include "rubdyn/analysis/rotor_transient_system.hpp"
 #include "rubdyn/analysis/transient_metrics.hpp"
 #include "rubdyn/io/transient_output.hpp"
+#include "rubdyn/study/run.hpp"
 
 namespace rubdyn::cli {
 
@@ -18,13 +18,9 @@ std::optional<SweepRecord> run_sweep_case(const CaseJob& job, const std::functio
   const Study& study = *job.study;
   const auto start = std::chrono::steady_clock::now();
   try {
-    const LinearRotorSystem linear = build_linear_system(*study.model);
-    std::vector<Index> moving;  // DOFs a given initial state moves are integrated too
-    for (Index d = 0; d < study.transient.q0.size(); ++d)
-      if (study.transient.q0[d] != 0.0 || study.transient.v0[d] != 0.0) moving.push_back(d);
-    const RotorTransientSystem system(linear, study.speed, study.loads, study.interactions, moving);
-    const TransientResult result =
-        run_transient(*study.model, system, study.transient, [&](double) { return !stop(); });
+    RunControl control;
+    control.progress = [&](double) { return !stop(); };
+    const TransientResult result = run(study, control);
     if (result.status == TransientResult::Status::Interrupted) return std::nullopt;
     record.status = std::string(to_string(result.status));
     record.message = result.message;

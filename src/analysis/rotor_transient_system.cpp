@@ -4,7 +4,10 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "rubdyn/analysis/static_analysis.hpp"
+#include "rubdyn/core/error.hpp"
 #include "rubdyn/solvers/dof_partition.hpp"
 
 namespace rubdyn {
@@ -13,21 +16,41 @@ RotorTransientSystem::RotorTransientSystem(const LinearRotorSystem& linear, Spee
                                            LoadSet loads,
                                            std::vector<std::shared_ptr<const ForceElement>> forces,
                                            const std::vector<Index>& moving)
-    : linear_(linear),
+    : RotorTransientSystem(std::make_shared<const LinearRotorSystem>(linear), std::move(speed),
+                           std::move(loads), std::move(forces), moving) {}
+
+RotorTransientSystem::RotorTransientSystem(std::shared_ptr<const LinearRotorSystem> linear,
+                                           SpeedProfile speed, LoadSet loads,
+                                           std::vector<std::shared_ptr<const ForceElement>> forces,
+                                           const std::vector<Index>& moving)
+    : linear_(std::move(linear)),
       speed_(std::move(speed)),
       loads_(std::move(loads)),
       forces_(std::move(forces)) {
-  const Index n = linear_.size();
+  if (!linear_) throw ModelError("a transient system needs a linear system (got none)");
+  const Index n = linear_->size();
+  const auto check = [n](Index dof, std::string_view what) {
+    if (dof < 0 || dof >= n)
+      throw ModelError(fmt::format("{} acts on DOF {}, outside the model's {} DOFs", what, dof, n));
+  };
+  for (const NodalLoad& l : loads_.constant) check(l.dof, "a nodal load");
+  for (const Unbalance& u : loads_.unbalances) check(global_dof(u.node, Dof::Uy), "an unbalance");
+  for (const auto& e : forces_) {
+    if (!e) throw ModelError("a transient system was given a null force element");
+    for (Index d : e->dofs()) check(d, fmt::format("force element \"{}\"", e->name()));
+  }
+  for (Index d : moving) check(d, "a moving DOF");
   Vector constant = Vector::Zero(n);
-  if (!loads_.gravity.isZero(0.0)) constant += gravity_load(linear_, loads_.gravity);
+  if (!loads_.gravity.isZero(0.0)) constant += gravity_load(*linear_, loads_.gravity);
   for (const NodalLoad& l : loads_.constant) constant[l.dof] += l.value;
 
   // Which independent blocks move: those holding a loaded DOF, an unbalance, a force element's
   // DOF or a given moving DOF; a force element spanning several blocks moves them all.
   std::vector<Index> block_of(static_cast<std::size_t>(n), -1);
-  for (std::size_t b = 0; b < linear_.blocks.size(); ++b)
-    for (Index d : linear_.blocks[b]) block_of[static_cast<std::size_t>(d)] = static_cast<Index>(b);
-  std::vector<bool> moves(linear_.blocks.size(), false);
+  for (std::size_t b = 0; b < linear_->blocks.size(); ++b)
+    for (Index d : linear_->blocks[b])
+      block_of[static_cast<std::size_t>(d)] = static_cast<Index>(b);
+  std::vector<bool> moves(linear_->blocks.size(), false);
   auto mark = [&](Index dof) {
     const Index b = block_of[static_cast<std::size_t>(dof)];
     if (b >= 0) moves[static_cast<std::size_t>(b)] = true;
@@ -41,7 +64,7 @@ RotorTransientSystem::RotorTransientSystem(const LinearRotorSystem& linear, Spee
   for (const auto& e : forces_)
     for (Index d : e->dofs()) mark(d);
   for (Index d : moving) mark(d);
-  if (linear_.blocks.empty()) moves.clear();
+  if (linear_->blocks.empty()) moves.clear();
   local_.assign(static_cast<std::size_t>(n), -1);
   for (Index d = 0; d < n; ++d) {
     const Index b = block_of[static_cast<std::size_t>(d)];
@@ -50,11 +73,11 @@ RotorTransientSystem::RotorTransientSystem(const LinearRotorSystem& linear, Spee
       active_.push_back(d);
     }
   }
-  mass_ = extract_block(linear_.mass, active_);
-  damping_ = extract_block(linear_.damping, active_);
-  gyroscopic_ = extract_block(linear_.gyroscopic, active_);
-  stiffness_ = extract_block(linear_.stiffness, active_);
-  spin_acceleration_ = extract_block(linear_.spin_acceleration, active_);
+  mass_ = extract_block(linear_->mass, active_);
+  damping_ = extract_block(linear_->damping, active_);
+  gyroscopic_ = extract_block(linear_->gyroscopic, active_);
+  stiffness_ = extract_block(linear_->stiffness, active_);
+  spin_acceleration_ = extract_block(linear_->spin_acceleration, active_);
   constant_ = restrict(constant);
   for (const auto& e : forces_) {
     std::vector<Index> local;
@@ -64,7 +87,7 @@ RotorTransientSystem::RotorTransientSystem(const LinearRotorSystem& linear, Spee
 }
 
 Vector RotorTransientSystem::expand(const Vector& active) const {
-  Vector full = Vector::Zero(linear_.size());
+  Vector full = Vector::Zero(linear_->size());
   for (std::size_t i = 0; i < active_.size(); ++i) full[active_[i]] = active[static_cast<Index>(i)];
   return full;
 }

@@ -10,13 +10,12 @@
 #include "rubdyn/analysis/static_analysis.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/core/units.hpp"
-#include "rubdyn/elements/spring_damper.hpp"
 
 namespace rubdyn {
 namespace {
 
 struct SupportProbe {
-  const SpringDamper* element;
+  const Element* element;
   std::vector<Index> dofs;
   Matrix k, c;
 };
@@ -24,8 +23,8 @@ struct SupportProbe {
 std::vector<SupportProbe> find_supports(const RotorModel& model) {
   std::vector<SupportProbe> out;
   for (const auto& e : model.elements()) {
-    const auto* s = dynamic_cast<const SpringDamper*>(e.get());
-    if (s == nullptr) continue;
+    if (!e->transmits_support_load()) continue;
+    const Element* s = e.get();
     SupportProbe p{s, {}, s->stiffness(), s->damping()};
     for (Index n : s->nodes())
       for (int d = 0; d < kDofsPerNode; ++d) p.dofs.push_back(n * kDofsPerNode + d);
@@ -123,6 +122,10 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
                               const TransientSettings& settings,
                               const std::function<bool(double)>& progress) {
   const auto start = std::chrono::steady_clock::now();
+  if (system.full_size() != model.dof_count())
+    throw ModelError(fmt::format(
+        "run_transient: the system has {} DOFs but the model \"{}\" has {}: not built from it",
+        system.full_size(), model.name(), model.dof_count()));
   const Index n = system.size();
   TransientResult result;
   result.probe_nodes = settings.probe_nodes;
@@ -133,10 +136,12 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
   if (settings.initial == TransientSettings::Initial::Given) {
     const Index full = system.full_size();
     if (settings.q0.size() != full || settings.v0.size() != full)
-      throw std::invalid_argument("given initial state has the wrong size");
+      throw ModelError(
+          fmt::format("the given initial state has {} and {} entries; the model has {} DOFs",
+                      settings.q0.size(), settings.v0.size(), full));
     for (Index d = 0; d < full; ++d)
       if (system.local_index(d) < 0 && (settings.q0[d] != 0.0 || settings.v0[d] != 0.0))
-        throw std::invalid_argument(fmt::format(
+        throw ModelError(fmt::format(
             "the given initial state moves {}, which no load or element reaches: build the "
             "RotorTransientSystem with it among the moving DOFs",
             model.describe_dof(d)));
@@ -308,7 +313,7 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
     result.interactions.push_back(
         {e->name(), std::string(e->kind()), e->dofs().front() / kDofsPerNode, e->contact_points(),
          to_matrix(interaction_load[k], kDofsPerNode), contacts[k], penetration[k], power[k],
-         work_rows[k], to_matrix(gyroscopic_rows[k], 2)});
+         work_rows[k], to_matrix(gyroscopic_rows[k], 2), e->clearance_outline()});
   }
   result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

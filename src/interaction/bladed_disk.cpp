@@ -2,7 +2,8 @@
 
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
+
+#include "rubdyn/core/error.hpp"
 
 namespace rubdyn {
 namespace {
@@ -20,12 +21,12 @@ std::vector<Index> node_dofs(Index node) {
 
 BladedDisk::BladedDisk(std::string name, Index node, BladedDiskParameters parameters)
     : ForceElement(std::move(name), node_dofs(node)), p_(std::move(parameters)) {
-  if (p_.blades < 1) throw std::invalid_argument("bladed disk: blades must be >= 1");
+  if (p_.blades < 1) throw ModelError("bladed disk: blades must be >= 1");
   if (!(p_.tip_radius > 0) || !(p_.casing_radius > 0))
-    throw std::invalid_argument("bladed disk: tip and casing radii must be > 0");
-  if (!(p_.stiffness > 0)) throw std::invalid_argument("bladed disk: stiffness must be > 0");
+    throw ModelError("bladed disk: tip and casing radii must be > 0");
+  if (!(p_.stiffness > 0)) throw ModelError("bladed disk: stiffness must be > 0");
   if (p_.plowing && (!(p_.plow.coefficient >= 0) || !(p_.plow.chord > 0)))
-    throw std::invalid_argument("bladed disk: plowing needs D >= 0 and a chord > 0");
+    throw ModelError("bladed disk: plowing needs D >= 0 and a chord > 0");
   for (int j = 0; j < p_.blades; ++j) {
     const double a = p_.blade_phase + 2.0 * std::numbers::pi * j / p_.blades;
     offsets_.emplace_back(std::cos(a), std::sin(a));
@@ -145,6 +146,11 @@ void BladedDisk::do_evaluate(const KinematicState& state, const Vector& q, const
       out.d_force_d_qdot(kRz, kRx + k) += rb * (cb * df_drd(1, k) - sb * df_drd(0, k));
     }
   }
+}
+
+std::vector<Eigen::Vector2d> BladedDisk::clearance_outline() const {
+  // The disk centre meets the casing when a tip does: a circle of radius R_c − R_b about c.
+  return circle_outline(p_.casing_radius - p_.tip_radius, p_.casing_offset);
 }
 
 }  // namespace rubdyn

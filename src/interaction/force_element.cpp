@@ -1,13 +1,19 @@
 #include "rubdyn/interaction/force_element.hpp"
 
-#include <cassert>
+#include <fmt/format.h>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
 
 namespace rubdyn {
 
 void ForceElement::evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
                             ForceContribution& out) const {
   const auto n = static_cast<Index>(dofs_.size());
-  assert(q.size() == n && qdot.size() == n);
+  // A mis-sized vector (e.g. from a binding) must never read past the end.
+  if (q.size() != n || qdot.size() != n)
+    throw std::length_error(fmt::format("{} \"{}\": expected q and qdot of size {}, got {} and {}",
+                                        kind(), name_, n, q.size(), qdot.size()));
   out.force.setZero(n);
   out.d_force_d_q.setZero(n, n);
   out.d_force_d_qdot.setZero(n, n);
@@ -16,6 +22,16 @@ void ForceElement::evaluate(const KinematicState& state, const Vector& q, const 
   out.contacts = 0;
   out.max_penetration = 0;
   do_evaluate(state, q, qdot, out);
+}
+
+std::vector<Eigen::Vector2d> circle_outline(double radius, const Eigen::Vector2d& centre) {
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(361);
+  for (int k = 0; k <= 360; ++k) {
+    const double a = 2 * std::numbers::pi * k / 360;
+    points.push_back(centre + radius * Eigen::Vector2d(std::cos(a), std::sin(a)));
+  }
+  return points;
 }
 
 }  // namespace rubdyn

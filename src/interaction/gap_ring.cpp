@@ -2,17 +2,18 @@
 
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
+
+#include "rubdyn/core/error.hpp"
 
 namespace rubdyn {
 
 GapRing::GapRing(std::string name, Index node, GapRingParameters parameters)
     : ForceElement(std::move(name), {global_dof(node, Dof::Ux), global_dof(node, Dof::Uy)}),
       p_(parameters) {
-  if (p_.count < 1) throw std::invalid_argument("gap ring: count must be >= 1");
-  if (!(p_.closed_stiffness > 0)) throw std::invalid_argument("gap ring: KA must be > 0");
+  if (p_.count < 1) throw ModelError("gap ring: count must be >= 1");
+  if (!(p_.closed_stiffness > 0)) throw ModelError("gap ring: KA must be > 0");
   if (!(p_.open_stiffness >= 0) || !(p_.opening >= 0))
-    throw std::invalid_argument("gap ring: KB and U0 must be >= 0");
+    throw ModelError("gap ring: KB and U0 must be >= 0");
 }
 
 void GapRing::do_evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
@@ -38,6 +39,18 @@ void GapRing::do_evaluate(const KinematicState& state, const Vector& q, const Ve
       out.active = true;
     }
   }
+}
+
+std::vector<Eigen::Vector2d> GapRing::clearance_outline() const {
+  if (p_.count < 3) return {};
+  // The N-gon of inradius U0: corners midway between the elements.
+  const double corner = p_.opening / std::cos(std::numbers::pi / p_.count);
+  std::vector<Eigen::Vector2d> points;
+  for (int k = 0; k <= p_.count; ++k) {
+    const double a = p_.start_angle + std::numbers::pi * (2 * k + 1) / p_.count;
+    points.emplace_back(corner * std::cos(a), corner * std::sin(a));
+  }
+  return points;
 }
 
 }  // namespace rubdyn

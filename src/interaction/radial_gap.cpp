@@ -1,7 +1,8 @@
 #include "rubdyn/interaction/radial_gap.hpp"
 
 #include <cmath>
-#include <stdexcept>
+
+#include "rubdyn/core/error.hpp"
 
 namespace rubdyn {
 namespace {
@@ -24,11 +25,11 @@ RadialGap::RadialGap(std::string name, Index rotor_node, std::optional<Index> ca
       p_(std::move(parameters)),
       has_case_(case_node.has_value()),
       has_torque_(p_.radius > 0) {
-  if (!(p_.clearance >= 0)) throw std::invalid_argument("radial gap: clearance must be >= 0");
+  if (!(p_.clearance >= 0)) throw ModelError("radial gap: clearance must be >= 0");
   if (!p_.force_table && !(p_.stiffness > 0))
-    throw std::invalid_argument("radial gap: give a stiffness > 0 or a force table");
+    throw ModelError("radial gap: give a stiffness > 0 or a force table");
   if (p_.slip == RadialGapParameters::Slip::Surface && !(p_.regularization_velocity > 0))
-    throw std::invalid_argument("radial gap: slip = surface needs a regularization velocity > 0");
+    throw ModelError("radial gap: slip = surface needs a regularization velocity > 0");
 }
 
 void RadialGap::do_evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
@@ -122,6 +123,10 @@ void RadialGap::do_evaluate(const KinematicState& state, const Vector& q, const 
       out.d_force_d_qdot.block<2, 1>(cx, 2) = -df_dtwist;
     }
   }
+}
+
+std::vector<Eigen::Vector2d> RadialGap::clearance_outline() const {
+  return circle_outline(p_.clearance, Eigen::Vector2d::Zero());
 }
 
 }  // namespace rubdyn

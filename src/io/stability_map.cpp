@@ -7,12 +7,12 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "rubdyn/analysis/transient_analysis.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/io/atomic_file.hpp"
 #include "rubdyn/io/gnuplot.hpp"
 #include "rubdyn/io/sweep_studies.hpp"
 #include "rubdyn/io/sweep_table.hpp"
+#include "rubdyn/study/run.hpp"
 
 namespace rubdyn {
 namespace {
@@ -37,11 +37,11 @@ StabilityPoint solve(const Study& study, const Vector* guess) {
     p.message = "the speed is not constant: a steady rub needs a constant speed";
     return p;
   }
-  const LinearRotorSystem linear = build_linear_system(*study.model);
+  const StudySystem built = build(study);
   std::string why;
   auto attempt = [&](const Vector* g) {
     try {
-      p.result = rub_stability(linear, study.loads, study.interactions, p.speed, g);
+      p.result = rub_stability(*built.linear, study.loads, built.interactions, p.speed, g);
       p.solved = true;
     } catch (const ModelError& e) {  // no steady rub from here
       why = e.what();
@@ -52,10 +52,9 @@ StabilityPoint solve(const Study& study, const Vector* guess) {
   };
   if (guess != nullptr && attempt(guess)) return p;
   if (attempt(nullptr)) return p;
-  const RotorTransientSystem system(linear, study.speed, study.loads, study.interactions);
   TransientResult t;
   try {
-    t = run_transient(*study.model, system, study.transient);
+    t = run(built, study.transient);
   } catch (const std::exception& e) {
     p.message = why + fmt::format("; its transient failed ({})", e.what());
     return p;

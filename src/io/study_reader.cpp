@@ -25,6 +25,11 @@ Index node_position(TableReader& t, std::string_view key, const RotorModel& mode
   t.fail(key, fmt::format("the model has no node {}", id));
 }
 
+// A node id that must exist in the model.
+int node_id(TableReader& t, std::string_view key, const RotorModel& model) {
+  return model.nodes()[static_cast<std::size_t>(node_position(t, key, model))].id;
+}
+
 // A speed given as rpm = … or rad_s = … (exactly one), converted to rad/s.
 double speed_value(TableReader& t) {
   const bool rpm = t.has("rpm"), rad = t.has("rad_s");
@@ -125,13 +130,12 @@ double degrees(TableReader& t, std::string_view key, double fallback) {
   return t.optional_number(key).value_or(fallback) * std::numbers::pi / 180.0;
 }
 
-std::shared_ptr<const ForceElement> read_radial_gap(TableReader& t, const std::string& name,
-                                                    const RotorModel& model) {
-  const Index node = node_position(t, "node", model);
-  std::optional<Index> casing;
+void read_radial_gap(TableReader& t, InteractionSpec& spec, const RotorModel& model) {
+  spec.node = node_id(t, "node", model);
   if (t.has("case_node")) {
-    casing = node_position(t, "case_node", model);
-    if (*casing == node) t.fail("case_node", "the case node must differ from the rotor node");
+    spec.case_node = node_id(t, "case_node", model);
+    if (*spec.case_node == spec.node)
+      t.fail("case_node", "the case node must differ from the rotor node");
   }
   RadialGapParameters p;
   p.clearance = t.number("clearance", Check::NonNegative);
@@ -161,12 +165,11 @@ std::shared_ptr<const ForceElement> read_radial_gap(TableReader& t, const std::s
   } else if (t.has("regularization_velocity")) {
     t.fail("regularization_velocity", "belongs to slip = \"surface\"");
   }
-  return std::make_shared<RadialGap>(name, node, casing, p);
+  spec.parameters = p;
 }
 
-std::shared_ptr<const ForceElement> read_gap_ring(TableReader& t, const std::string& name,
-                                                  const RotorModel& model) {
-  const Index node = node_position(t, "node", model);
+void read_gap_ring(TableReader& t, InteractionSpec& spec, const RotorModel& model) {
+  spec.node = node_id(t, "node", model);
   GapRingParameters p;
   p.count = t.integer("count");
   if (p.count < 1 || p.count > 100000)
@@ -182,12 +185,11 @@ std::shared_ptr<const ForceElement> read_gap_ring(TableReader& t, const std::str
                                  t.number("radial_stiffness", Check::Positive), p.count);
   p.open_stiffness = t.optional_number("open_stiffness", Check::NonNegative).value_or(0.0);
   p.friction = t.optional_number("friction", Check::NonNegative).value_or(0.0);
-  return std::make_shared<GapRing>(name, node, p);
+  spec.parameters = p;
 }
 
-std::shared_ptr<const ForceElement> read_bladed_disk(TableReader& t, const std::string& name,
-                                                     const RotorModel& model) {
-  const Index node = node_position(t, "node", model);
+void read_bladed_disk(TableReader& t, InteractionSpec& spec, const RotorModel& model) {
+  spec.node = node_id(t, "node", model);
   BladedDiskParameters p;
   p.blades = t.integer("blades");
   if (p.blades < 1 || p.blades > 100000)
@@ -234,12 +236,11 @@ std::shared_ptr<const ForceElement> read_bladed_disk(TableReader& t, const std::
     if (!p.friction.is_constant() || p.friction(0.0) != 0.0)
       t.fail("friction", "the tangential force is friction or plowing (SPEC 4.3): not both");
   }
-  return std::make_shared<BladedDisk>(name, node, p);
+  spec.parameters = p;
 }
 
-std::vector<std::shared_ptr<const ForceElement>> read_interactions(TableReader& root,
-                                                                   const RotorModel& model) {
-  std::vector<std::shared_ptr<const ForceElement>> out;
+std::vector<InteractionSpec> read_interactions(TableReader& root, const RotorModel& model) {
+  std::vector<InteractionSpec> out;
   for (TableReader t : root.table_array("interaction")) {
     const std::string type =
         t.choice("type", {"radial_gap", "gap_ring", "bladed_disk", "nonlinear_spring"});
@@ -250,25 +251,30 @@ std::vector<std::shared_ptr<const ForceElement>> read_interactions(TableReader& 
         name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
                                "0123456789_-") != std::string::npos)
       t.fail("name", fmt::format("\"{}\": use letters, digits, '_' and '-' only", name));
-    for (const auto& e : out)
-      if (e->name() == name)
-        t.fail("name", fmt::format("interaction \"{}\" is defined twice", name));
+    for (const InteractionSpec& e : out)
+      if (e.name == name) t.fail("name", fmt::format("interaction \"{}\" is defined twice", name));
+    InteractionSpec spec;
+    spec.name = name;
+    if (type == "radial_gap") {
+      read_radial_gap(t, spec, model);
+    } else if (type == "gap_ring") {
+      read_gap_ring(t, spec, model);
+    } else if (type == "bladed_disk") {
+      read_bladed_disk(t, spec, model);
+    } else {
+      spec.node = node_id(t, "node", model);
+      spec.parameters = NonlinearSpringParameters{t.number("k1", Check::NonNegative),
+                                                  t.number("k3", Check::NonNegative)};
+    }
+    // Building the element checks what the reader does not (its own constructor's rules), so
+    // a study that reads is a study that builds; the error points at this table.
     try {
-      if (type == "radial_gap") {
-        out.push_back(read_radial_gap(t, name, model));
-      } else if (type == "gap_ring") {
-        out.push_back(read_gap_ring(t, name, model));
-      } else if (type == "bladed_disk") {
-        out.push_back(read_bladed_disk(t, name, model));
-      } else {
-        const Index node = node_position(t, "node", model);
-        out.push_back(std::make_shared<NonlinearSpring>(
-            name, node, t.number("k1", Check::NonNegative), t.number("k3", Check::NonNegative)));
-      }
-    } catch (const std::invalid_argument& e) {
+      build_interaction(spec, model);
+    } catch (const ModelError& e) {
       t.fail_here(e.what());
     }
     t.finish();
+    out.push_back(std::move(spec));
   }
   return out;
 }
@@ -368,7 +374,7 @@ Study read_study(TableReader& root, const std::string& path) {
   study.path = path;
   study.title = root.optional_string("title").value_or(fs::path(path).stem().string());
   TableReader m = root.table("model");
-  std::shared_ptr<RotorModel> model;
+  std::shared_ptr<const RotorModel> model;
   if (m.has("file")) {
     fs::path file = m.string("file");
     if (file.is_relative()) file = fs::path(path).parent_path() / file;
@@ -378,11 +384,7 @@ Study read_study(TableReader& root, const std::string& path) {
     model = std::make_shared<RotorModel>(read_model(m));
     m.finish();
   }
-  if (auto d = root.optional_table("damping")) {
-    const DampingSpec damping = read_damping(*d);
-    model = std::make_shared<RotorModel>(model->name(), model->units(), model->nodes(),
-                                         model->elements(), damping);
-  }
+  if (auto d = root.optional_table("damping")) study.damping = read_damping(*d);
   study.model = model;
   study.speed = read_speed(root);
   study.loads = read_loads(root, *model);

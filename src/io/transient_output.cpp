@@ -5,9 +5,6 @@
 #include <numbers>
 
 #include "rubdyn/core/units.hpp"
-#include "rubdyn/interaction/bladed_disk.hpp"
-#include "rubdyn/interaction/gap_ring.hpp"
-#include "rubdyn/interaction/radial_gap.hpp"
 #include "rubdyn/io/atomic_file.hpp"
 #include "rubdyn/io/gnuplot.hpp"
 #include "rubdyn/io/hdf5_writer.hpp"
@@ -78,33 +75,6 @@ std::string interactions_csv(const TransientResult& r) {
     out += "\n";
   }
   return out;
-}
-
-// The clearance boundary of an interaction, as a closed polyline for the orbit picture (empty if
-// the element has none).
-std::vector<std::vector<double>> clearance_outline(const ForceElement& e) {
-  std::vector<std::vector<double>> pts;
-  auto circle = [&](double radius, double cx, double cy) {
-    for (int k = 0; k <= 360; ++k) {
-      const double a = 2 * std::numbers::pi * k / 360;
-      pts.push_back({cx + radius * std::cos(a), cy + radius * std::sin(a)});
-    }
-  };
-  if (const auto* g = dynamic_cast<const RadialGap*>(&e)) circle(g->parameters().clearance, 0, 0);
-  if (const auto* d = dynamic_cast<const BladedDisk*>(&e)) {
-    const auto& p = d->parameters();
-    circle(p.casing_radius - p.tip_radius, p.casing_offset.x(), p.casing_offset.y());
-  }
-  if (const auto* ring = dynamic_cast<const GapRing*>(&e); ring && ring->parameters().count >= 3) {
-    // The N-gon of inradius U0: corners midway between the elements.
-    const auto& p = ring->parameters();
-    const double corner = p.opening / std::cos(std::numbers::pi / p.count);
-    for (int k = 0; k <= p.count; ++k) {
-      const double a = p.start_angle + std::numbers::pi * (2 * k + 1) / p.count;
-      pts.push_back({corner * std::cos(a), corner * std::sin(a)});
-    }
-  }
-  return pts;
 }
 
 void plot_interactions(const Study& study, const TransientResult& r, const fs::path& dir,
@@ -205,13 +175,15 @@ void plot_histories(const Study& study, const TransientResult& r, const fs::path
                           orbits.empty() ? "" : ", ", name, id);
   }
   if (lines.empty()) return;
-  for (std::size_t k = 0; k < study.interactions.size(); ++k) {
-    const auto outline = clearance_outline(*study.interactions[k]);
-    if (outline.empty()) continue;
+  for (std::size_t k = 0; k < r.interactions.size(); ++k) {
+    const InteractionHistory& h = r.interactions[k];
+    if (h.clearance.empty()) continue;
+    std::vector<std::vector<double>> outline;
+    for (const Eigen::Vector2d& point : h.clearance) outline.push_back({point.x(), point.y()});
     const std::string name = fmt::format("C{}", k);
     data += gnuplot_datablock(name, outline);
     orbits += fmt::format(", ${} using 1:2 with lines lc rgb 'black' dt 2 lw 1.5 title {}", name,
-                          gnuplot_quote(study.interactions[k]->name() + " clearance"));
+                          gnuplot_quote(h.name + " clearance"));
   }
   const std::string status = r.status == TransientResult::Status::Completed
                                  ? ""

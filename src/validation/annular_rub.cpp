@@ -8,6 +8,7 @@
 
 #include "rubdyn/analysis/rub_stability.hpp"
 #include "rubdyn/interaction/radial_gap.hpp"
+#include "rubdyn/study/run.hpp"
 #include "rubdyn/validation/reference_models.hpp"
 
 namespace rubdyn::validation {
@@ -15,12 +16,20 @@ namespace {
 
 RotorModel rotor(const JeffcottRub& p) { return disk_on_springs(p.m, 0.02, 0.01, p.k, p.c, p.k); }
 
-std::shared_ptr<const ForceElement> casing(const JeffcottRub& p, double mu) {
+RadialGapParameters casing_parameters(const JeffcottRub& p, double mu) {
   RadialGapParameters gp;
   gp.clearance = p.g;
   gp.stiffness = p.kc;
   gp.friction = PiecewiseLinear(mu);
-  return std::make_shared<RadialGap>("casing", 0, std::nullopt, gp);
+  return gp;
+}
+
+// The casing on the disk node (position 0).
+std::shared_ptr<const ForceElement> casing(const JeffcottRub& p, double mu) {
+  return std::make_shared<RadialGap>("casing", 0, std::nullopt, casing_parameters(p, mu));
+}
+InteractionSpec casing_spec(const RotorModel& model, const JeffcottRub& p, double mu) {
+  return {"casing", model.nodes()[0].id, std::nullopt, casing_parameters(p, mu)};
 }
 
 LoadSet unbalance(const JeffcottRub& p) {
@@ -73,16 +82,18 @@ ClosedFormStability closed_form_rub_stability(const JeffcottRub& p, double w, do
 }
 
 SettledRub settled_rub(const JeffcottRub& p, double w, double mu) {
-  const RotorModel model = rotor(p);
-  const LinearRotorSystem linear = build_linear_system(model);
-  const RotorTransientSystem system(linear, SpeedProfile::constant(w), unbalance(p),
-                                    {casing(p, mu)});
-  TransientSettings t;
+  Study study;
+  study.title = "Jeffcott rotor in an annular rub";
+  study.model = std::make_shared<const RotorModel>(rotor(p));
+  study.speed = SpeedProfile::constant(w);
+  study.loads = unbalance(p);
+  study.interactions = {casing_spec(*study.model, p, mu)};
+  TransientSettings& t = study.transient;
   t.duration = 1.5;
   t.control.time_step = 2e-5;
   t.probe_nodes = {0};
   t.record_every = 5;
-  const TransientResult r = run_transient(model, system, t);
+  const TransientResult r = run(study);
   double sum = 0, lo = 1e300, hi = 0;
   int n = 0;
   for (std::size_t i = 0; i < r.time.size(); ++i) {

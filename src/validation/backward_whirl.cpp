@@ -6,6 +6,7 @@
 #include <complex>
 
 #include "rubdyn/interaction/radial_gap.hpp"
+#include "rubdyn/study/run.hpp"
 #include "rubdyn/validation/reference_models.hpp"
 
 namespace rubdyn::validation {
@@ -36,8 +37,10 @@ CreepingWhirl creeping(const WhirlRotor& p, double mu) {
 }
 
 WhirlRun run_whirl(const WhirlRotor& p, double mu) {
-  const RotorModel model = disk_on_springs(p.m, 0.02, 0.01, p.k, p.c, 1e6);
-  const LinearRotorSystem linear = build_linear_system(model);
+  Study study;
+  study.title = "backward whirl in a radial gap";
+  study.model = std::make_shared<const RotorModel>(disk_on_springs(p.m, 0.02, 0.01, p.k, p.c, 1e6));
+  const Index dofs = study.model->dof_count();
   RadialGapParameters gp;
   gp.clearance = p.g;
   gp.stiffness = p.kc;
@@ -45,21 +48,21 @@ WhirlRun run_whirl(const WhirlRotor& p, double mu) {
   gp.slip = RadialGapParameters::Slip::Surface;
   gp.radius = p.radius;
   gp.regularization_velocity = p.v_reg;
-  const RotorTransientSystem system(linear, SpeedProfile::constant(p.spin), LoadSet{},
-                                    {std::make_shared<RadialGap>("casing", 0, std::nullopt, gp)});
+  study.speed = SpeedProfile::constant(p.spin);
+  study.interactions = {{"casing", study.model->nodes()[0].id, std::nullopt, gp}};
   // Newmark at h = 5e-5 s: ω₀h = 0.025, period error (ω₀h)²/12 = 5e-5. The window [0.2, 0.4] s
   // starts after 3 decay times 2m/c of the rotor.
-  TransientSettings t;
+  TransientSettings& t = study.transient;
   t.duration = 0.4;
   t.control.time_step = 5e-5;
   t.probe_nodes = {0};
   t.initial = TransientSettings::Initial::Given;
-  t.q0 = Vector::Zero(linear.size());
-  t.v0 = Vector::Zero(linear.size());
+  t.q0 = Vector::Zero(dofs);
+  t.v0 = Vector::Zero(dofs);
   const SteadyWhirl start = rolling(p);
   t.q0[global_dof(0, Dof::Ux)] = start.radius;
   t.v0[global_dof(0, Dof::Uy)] = -p.surface_speed();  // backward: −y at +x while Ω > 0
-  const TransientResult r = run_transient(model, system, t);
+  const TransientResult r = run(study);
 
   WhirlRun out;
   out.status = r.status;

@@ -15,6 +15,7 @@ namespace rubdyn::validation {
 namespace {
 
 constexpr double kStiffness = 5e5, kClearance = 0.2;  // lbf/in, in
+constexpr int kDiskNode = 1;                          // the disk of the reference rotor
 
 class Runs {
  public:
@@ -25,8 +26,8 @@ class Runs {
     study_.transient.duration = 0.3;
   }
 
-  std::vector<double> radius(std::shared_ptr<const ForceElement> casing,
-                             const std::string& stem = "", const std::string& title = "") {
+  std::vector<double> radius(InteractionSpec casing, const std::string& stem = "",
+                             const std::string& title = "") {
     Study s = study_;
     s.interactions = {std::move(casing)};
     const TransientResult r = simulate(s);
@@ -42,7 +43,7 @@ class Runs {
     RadialGapParameters p;
     p.clearance = kClearance;
     p.stiffness = kStiffness;
-    return radius(std::make_shared<RadialGap>("gap", disk(), std::nullopt, p));
+    return radius(InteractionSpec{"gap", kDiskNode, std::nullopt, p});
   }
 
   // The radial gap with the N → ∞ law of the discrete models as its force table.
@@ -57,7 +58,7 @@ class Runs {
     RadialGapParameters p;
     p.clearance = kClearance;
     p.force_table = PiecewiseLinear(pen, force, PiecewiseLinear::Beyond::ExtendLast);
-    return radius(std::make_shared<RadialGap>("gap", disk(), std::nullopt, p));
+    return radius(InteractionSpec{"gap", kDiskNode, std::nullopt, p});
   }
 
   std::vector<double> ring(int n) {
@@ -65,7 +66,7 @@ class Runs {
     p.count = n;
     p.opening = kClearance;
     p.closed_stiffness = GapRingParameters::closed_stiffness_for_radial(kStiffness, n);
-    return radius(std::make_shared<GapRing>("ring", disk(), p));
+    return radius(InteractionSpec{"ring", kDiskNode, std::nullopt, p});
   }
 
   std::vector<double> blades(int n) {
@@ -75,14 +76,12 @@ class Runs {
     p.casing_radius = 10.0 + kClearance;
     p.stiffness = 4 * kStiffness / n;
     const bool drawn = n == 4 || n == 16;  // the paper's Fig. 10 pair
-    return radius(std::make_shared<BladedDisk>("fan", disk(), p),
+    return radius(InteractionSpec{"fan", kDiskNode, std::nullopt, p},
                   drawn ? fmt::format("fig10_blades_{}_0.3s", n) : "",
                   fmt::format("Fig. 10: {} rigid blades, 6000 rpm, 0.3 s", n));
   }
 
  private:
-  Index disk() const { return study_.model->node_index(1); }
-
   ValidationInputs inputs_;
   Study study_;
   DiscreteLimitMeasurement& m_;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "rubdyn/analysis/unbalance_response.hpp"
+#include "rubdyn/study/run.hpp"
 #include "rubdyn/validation/study_runs.hpp"
 
 namespace rubdyn::validation {
@@ -17,9 +18,9 @@ Fig5Measurement measure_fig5(const ValidationInputs& inputs) {
     o.status = r.status;
     o.late_transient = peak_radius(r, 0.4);  // the disk, node 1
     const Index disk = study.transient.probe_nodes.front();
-    const ComplexVector q = unbalance_response(build_linear_system(*study.model),
-                                               study.loads.unbalances, {study.speed.speed(0.0)})
-                                .amplitudes[0];
+    const ComplexVector q =
+        unbalance_response(*build(study).linear, study.loads.unbalances, {study.speed.speed(0.0)})
+            .amplitudes[0];
     o.steady = node_orbit(q, disk, 0.0).major_semi_axis;
     for (std::string& p : run_pictures(inputs, study, r, stem)) m.pictures.push_back(std::move(p));
   }

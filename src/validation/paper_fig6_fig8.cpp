@@ -20,11 +20,7 @@ std::string fig_stem(int figure, int rpm) {
 
 // The same study with another friction coefficient.
 Study with_friction(Study s, double mu) {
-  const auto& gap = dynamic_cast<const RadialGap&>(*s.interactions.front());
-  RadialGapParameters p = gap.parameters();
-  p.friction = PiecewiseLinear(mu);
-  s.interactions.front() =
-      std::make_shared<RadialGap>(gap.name(), gap.dofs().front() / kDofsPerNode, std::nullopt, p);
+  std::get<RadialGapParameters>(s.interactions.front().parameters).friction = PiecewiseLinear(mu);
   s.title += fmt::format(" (mu = {})", mu);
   return s;
 }

@@ -7,27 +7,21 @@
 #include <numbers>
 
 #include "rubdyn/core/units.hpp"
-#include "rubdyn/interaction/bladed_disk.hpp"
 #include "rubdyn/io/gnuplot.hpp"
+#include "rubdyn/study/run.hpp"
 #include "rubdyn/validation/study_runs.hpp"
 
 namespace rubdyn::validation {
 
 Study plowing_study(const ValidationInputs& inputs, const PlowingCase& c, double d) {
   Study s = read_example_study(inputs, "paper/fig11_plowing_base.toml");
-  const RotorModel& m = *s.model;
-  const DampingSpec damping = c.damping > 0
-                                  ? DampingSpec(StructuralDamping{c.damping, std::nullopt})
-                                  : DampingSpec(NoDamping{});
-  s.model = std::make_shared<RotorModel>(m.name(), m.units(), m.nodes(), m.elements(), damping);
+  s.damping = c.damping > 0 ? DampingSpec(StructuralDamping{c.damping, std::nullopt})
+                            : DampingSpec(NoDamping{});
   s.speed = SpeedProfile::constant(rpm_to_rad_s(c.rpm));
-  const auto& fan = dynamic_cast<const BladedDisk&>(*s.interactions.front());
-  BladedDiskParameters p = fan.parameters();
+  BladedDiskParameters& p = std::get<BladedDiskParameters>(s.interactions.front().parameters);
   p.plow.coefficient = d;
   p.plow.incidence = c.incidence_deg * std::numbers::pi / 180;
   p.plow.axial_force = c.axial_force;
-  s.interactions.front() =
-      std::make_shared<BladedDisk>(fan.name(), fan.dofs().front() / kDofsPerNode, p);
   s.title = fmt::format("Plowing, D = {:g}, {:g} rpm, {:g} deg, g = {:g}", d, c.rpm,
                         c.incidence_deg, c.damping);
   return s;
@@ -59,8 +53,9 @@ StabilityAlongD::StabilityAlongD(const ValidationInputs& inputs, const PlowingCa
 
 RubStability StabilityAlongD::at(double d) {
   const Study s = plowing_study(inputs_, case_, d);
-  const RubStability r = rub_stability(build_linear_system(*s.model), s.loads, s.interactions,
-                                       s.speed.speed(0), &guess_);
+  const StudySystem built = build(s);
+  const RubStability r =
+      rub_stability(*built.linear, s.loads, built.interactions, s.speed.speed(0), &guess_);
   guess_ = r.steady;
   return r;
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "rubdyn/io/transient_output.hpp"
+#include "rubdyn/study/run.hpp"
 
 namespace rubdyn::validation {
 
@@ -10,11 +11,7 @@ Study read_example_study(const ValidationInputs& inputs, const std::string& rela
   return read_study_file((inputs.examples / relative).string());
 }
 
-TransientResult simulate(const Study& study) {
-  const LinearRotorSystem linear = build_linear_system(*study.model);
-  const RotorTransientSystem system(linear, study.speed, study.loads, study.interactions);
-  return run_transient(*study.model, system, study.transient);
-}
+TransientResult simulate(const Study& study) { return run(study); }
 
 std::vector<double> radial_history(const TransientResult& result) {
   std::vector<double> out;

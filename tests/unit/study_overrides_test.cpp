@@ -72,13 +72,13 @@ TEST(StudyOverrides, SetValuesReachTheStudy) {
   EXPECT_EQ(set_number_at_path(doc.mutable_root(), "model.disk.mass", 12.5), "model.disk[1].mass");
   const Study s = read_study_document(doc);
   EXPECT_DOUBLE_EQ(s.speed.speed(0.0), 6000 * 2 * 3.14159265358979323846 / 60);  // exact input
-  const auto* gap = dynamic_cast<const RadialGap*>(s.interactions[0].get());
+  const auto* gap = std::get_if<RadialGapParameters>(&s.interactions[0].parameters);
   ASSERT_NE(gap, nullptr);
-  EXPECT_EQ(gap->parameters().stiffness, 2.5e7);
-  const auto* disk = dynamic_cast<const BladedDisk*>(s.interactions[1].get());
+  EXPECT_EQ(gap->stiffness, 2.5e7);
+  const auto* disk = std::get_if<BladedDiskParameters>(&s.interactions[1].parameters);
   ASSERT_NE(disk, nullptr);
-  EXPECT_EQ(disk->parameters().blades, 8);  // 8.0 was stored as the TOML integer 8
-  EXPECT_EQ(disk->contact_points(), 8);
+  EXPECT_EQ(disk->blades, 8);  // 8.0 was stored as the TOML integer 8
+  EXPECT_EQ(build_interaction(s.interactions[1], *s.model)->contact_points(), 8);
 }
 
 TEST(StudyOverrides, AShortPathNeedsTheIndexWhenTheArrayHasSeveralEntries) {

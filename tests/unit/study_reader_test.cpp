@@ -104,8 +104,11 @@ TEST(StudyReader, MapsAValidStudyOntoTheRunSettings) {
 TEST(StudyReader, DampingTableReplacesTheModels) {
   const Study s =
       read_study_string(kModel + kRest + "[damping]\nmodel = \"modal\"\nzeta = 0.03\n", "s");
-  ASSERT_TRUE(std::holds_alternative<ModalDamping>(s.model->damping()));
-  EXPECT_EQ(std::get<ModalDamping>(s.model->damping()).zeta, 0.03);
+  ASSERT_TRUE(s.damping.has_value());
+  ASSERT_TRUE(std::holds_alternative<ModalDamping>(*s.damping));
+  EXPECT_EQ(std::get<ModalDamping>(*s.damping).zeta, 0.03);
+  // The model stays as modelled; the run uses the study's damping.
+  ASSERT_TRUE(std::holds_alternative<ModalDamping>(effective_model(s)->damping()));
 }
 
 TEST(StudyReader, ErrorsNameTheKey) {

@@ -4,8 +4,8 @@
 // disk is its opposite, (−Ip Ω ṙy, Ip Ω ṙx).
 #include <gtest/gtest.h>
 
-#include "rubdyn/analysis/transient_analysis.hpp"
 #include "rubdyn/io/study_reader.hpp"
+#include "rubdyn/study/run.hpp"
 
 namespace rubdyn {
 namespace {
@@ -13,11 +13,9 @@ namespace {
 TEST(GyroscopicMoment, IsMinusTheRateOfChangeOfTheDisksAngularMomentum) {
   const Study study =
       read_study_file(std::string(RUBDYN_EXAMPLES_DIR) + "/paper/fig11_plowing_base.toml");
-  const LinearRotorSystem linear = build_linear_system(*study.model);
-  const RotorTransientSystem system(linear, study.speed, study.loads, study.interactions);
-  TransientSettings settings = study.transient;
-  settings.duration = 0.02;
-  const TransientResult r = run_transient(*study.model, system, settings);
+  Study shorter = study;
+  shorter.transient.duration = 0.02;
+  const TransientResult r = run(shorter);
   ASSERT_EQ(r.status, TransientResult::Status::Completed);
   ASSERT_EQ(r.probe_nodes.front(), r.interactions.front().node);  // the disk node is probed
   const double ip = 16.0;  // lbf·s²·in, the reference rotor's disk (SPEC §6)

@@ -5,11 +5,11 @@
 
 #include <cmath>
 
-#include "rubdyn/analysis/transient_analysis.hpp"
 #include "rubdyn/elements/rigid_disk.hpp"
 #include "rubdyn/elements/spring_damper.hpp"
 #include "rubdyn/interaction/radial_gap.hpp"
 #include "rubdyn/io/study_reader.hpp"
+#include "rubdyn/study/run.hpp"
 #include "support/test_models.hpp"
 
 namespace rubdyn {
@@ -131,15 +131,14 @@ TEST(RubIntegrator, LowRankUpdateAgreesWithSparseLuOnTheReferenceRotor) {
   // round-off amplified over the run: 1e-8 of the peak.
   const Study study =
       read_study_file(std::string(RUBDYN_EXAMPLES_DIR) + "/paper/fig11_plowing_base.toml");
-  const LinearRotorSystem linear = build_linear_system(*study.model);
-  const RotorTransientSystem system(linear, study.speed, study.loads, study.interactions);
-  auto run = [&](Index dense_limit) {
+  const StudySystem system = build(study);
+  auto run_with = [&](Index dense_limit) {
     TransientSettings settings = study.transient;
     settings.duration = 0.03;
     settings.control.dense_limit = dense_limit;
-    return run_transient(*study.model, system, settings);
+    return run(system, settings);
   };
-  const TransientResult dense = run(1000), sparse = run(0);
+  const TransientResult dense = run_with(1000), sparse = run_with(0);
   ASSERT_EQ(dense.status, TransientResult::Status::Completed);
   ASSERT_EQ(sparse.status, TransientResult::Status::Completed);
   EXPECT_GT(dense.stats.low_rank_updates, 100);  // the low-rank path ran

@@ -23,6 +23,12 @@ namespace rubdyn {
 class RotorTransientSystem final : public SecondOrderSystem {
  public:
   /// `moving` lists further global DOFs that must be integrated (e.g. a given initial state).
+  /// The system shares `linear` (never null), so it stays valid however long it lives.
+  /// Throws ModelError if a force element, load or moving DOF lies outside the linear system.
+  RotorTransientSystem(std::shared_ptr<const LinearRotorSystem> linear, SpeedProfile speed,
+                       LoadSet loads, std::vector<std::shared_ptr<const ForceElement>> forces,
+                       const std::vector<Index>& moving = {});
+  /// The same with a copy of `linear` (a temporary is safe).
   RotorTransientSystem(const LinearRotorSystem& linear, SpeedProfile speed, LoadSet loads,
                        std::vector<std::shared_ptr<const ForceElement>> forces,
                        const std::vector<Index>& moving = {});
@@ -44,7 +50,7 @@ class RotorTransientSystem final : public SecondOrderSystem {
 
   KinematicState kinematics(double t) const;
   /// The full linear system (all DOFs), e.g. for a modal diagnosis.
-  const LinearRotorSystem& linear() const { return linear_; }
+  const LinearRotorSystem& linear() const { return *linear_; }
   const SpeedProfile& speed() const { return speed_; }
   const LoadSet& loads() const { return loads_; }
   /// The constant part of f (gravity and nodal loads), on the active DOFs.
@@ -53,7 +59,7 @@ class RotorTransientSystem final : public SecondOrderSystem {
   const std::vector<Index>& active_dofs() const { return active_; }
   /// Active position of global DOF `dof`, or −1 if it is not integrated (it stays at rest).
   Index local_index(Index dof) const { return local_[static_cast<std::size_t>(dof)]; }
-  Index full_size() const { return linear_.size(); }
+  Index full_size() const { return linear_->size(); }
   /// The full DOF vector of an active-DOF vector (zeros elsewhere).
   Vector expand(const Vector& active) const;
   /// The active part of a full DOF vector.
@@ -64,7 +70,7 @@ class RotorTransientSystem final : public SecondOrderSystem {
                       ForceContribution& out) const;
 
  private:
-  const LinearRotorSystem& linear_;
+  std::shared_ptr<const LinearRotorSystem> linear_;
   SpeedProfile speed_;
   LoadSet loads_;
   std::vector<std::shared_ptr<const ForceElement>> forces_;

@@ -50,6 +50,8 @@ struct InteractionHistory {
   /// The gyroscopic moment on the node's disk(s), −Ω (G_disk q̇) on rx, ry (2 columns): the
   /// paper's Fig. 15 sets it beside the plowing moment (load columns 3 and 4).
   Matrix gyroscopic_moment;
+  /// The element's clearance boundary (ForceElement::clearance_outline), for the orbit picture.
+  std::vector<Eigen::Vector2d> clearance;
 };
 
 struct TransientResult {

@@ -33,6 +33,10 @@ class Element {
   /// matrix as G (SPEC §2); elements override only if that is not so.
   virtual Matrix spin_acceleration_stiffness() const { return gyroscopic(); }
 
+  /// True for a support (spring/damper to ground or between nodes): its load K q + C q̇ at its
+  /// first node is recorded as a support load history in transient runs.
+  virtual bool transmits_support_load() const { return false; }
+
   /// True if structural damping g (SPEC §2 (a)) applies to this element's stiffness.
   virtual bool carries_structural_damping() const { return false; }
 

@@ -24,6 +24,7 @@ class SpringDamper final : public Element {
   SpringDamper(Index node_a, Index node_b, SupportCoefficients coefficients);
 
   std::string_view kind() const override { return "support"; }
+  bool transmits_support_load() const override { return true; }
   Matrix stiffness() const override;
   Matrix damping() const override;
   const SupportCoefficients& coefficients() const { return coefficients_; }

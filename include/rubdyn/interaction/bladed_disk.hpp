@@ -43,6 +43,7 @@ class BladedDisk final : public ForceElement {
   bool axisymmetric() const override {
     return p_.casing_offset.isZero() && p_.friction.is_constant();
   }
+  std::vector<Eigen::Vector2d> clearance_outline() const override;
   const BladedDiskParameters& parameters() const { return p_; }
 
   /// One blade's contact at a state, for outputs and hand checks.

@@ -44,12 +44,16 @@ class ForceElement {
   /// and the spin angle together by any angle about the axis rotates the force the same way.
   /// Only then is a synchronous whirl an equilibrium in the rotor frame (rub_stability.hpp).
   virtual bool axisymmetric() const { return false; }
+  /// The clearance boundary the rotor node meets, in the x–y plane (length): a closed polyline,
+  /// first point repeated last, for pictures of the orbit. Empty if the element has none.
+  virtual std::vector<Eigen::Vector2d> clearance_outline() const { return {}; }
   const std::string& name() const { return name_; }
   /// Global DOF indices the element reads and loads.
   const std::vector<Index>& dofs() const { return dofs_; }
 
   /// Evaluates the element at local displacements q and velocities qdot (on dofs()).
-  /// Checks the sizes, then calls do_evaluate(); `out` is resized and zeroed first.
+  /// Checks the sizes (always, also in release builds: std::length_error naming the element),
+  /// then calls do_evaluate(); `out` is resized and zeroed first.
   void evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
                 ForceContribution& out) const;
 
@@ -63,5 +67,8 @@ class ForceElement {
   std::string name_;
   std::vector<Index> dofs_;
 };
+
+/// A circle of `radius` about `centre` as a closed polyline of 361 points (clearance_outline()).
+std::vector<Eigen::Vector2d> circle_outline(double radius, const Eigen::Vector2d& centre);
 
 }  // namespace rubdyn

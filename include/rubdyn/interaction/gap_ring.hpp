@@ -29,6 +29,7 @@ class GapRing final : public ForceElement {
   GapRing(std::string name, Index node, GapRingParameters parameters);
   std::string_view kind() const override { return "gap_ring"; }
   int contact_points() const override { return p_.count; }
+  std::vector<Eigen::Vector2d> clearance_outline() const override;
   // Not axisymmetric: the elements stay at fixed angles while the rotor turns.
   const GapRingParameters& parameters() const { return p_; }
 

@@ -6,6 +6,11 @@
 
 namespace rubdyn {
 
+struct NonlinearSpringParameters {
+  double k1 = 0;  ///< linear stiffness (force/length)
+  double k3 = 0;  ///< cubic stiffness (force/length³)
+};
+
 class NonlinearSpring final : public ForceElement {
  public:
   /// k1 (force/length), k3 (force/length³), acting on the ux, uy DOFs of node position `node`.

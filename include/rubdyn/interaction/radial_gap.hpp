@@ -34,6 +34,7 @@ class RadialGap final : public ForceElement {
   std::string_view kind() const override { return "radial_gap"; }
   int contact_points() const override { return 1; }
   bool axisymmetric() const override { return p_.friction.is_constant(); }
+  std::vector<Eigen::Vector2d> clearance_outline() const override;
   const RadialGapParameters& parameters() const { return p_; }
 
  private:

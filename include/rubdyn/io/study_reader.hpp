@@ -1,30 +1,16 @@
-// Reads a study file (TOML): a model (inline or by path), the speed profile, loads, interaction
-// elements and the transient settings. Keys: docs/input.md. Errors name file, line, column, key.
+// Reads a study file (TOML) into a Study (study/study.hpp): a model (inline or by path), the
+// speed profile, loads, interaction elements and the transient settings. Keys: docs/input.md.
+// Errors name file, line, column, key.
 #pragma once
 
-#include <memory>
 #include <string>
-#include <vector>
+#include <string_view>
 
-#include "rubdyn/analysis/transient_analysis.hpp"
-#include "rubdyn/interaction/force_element.hpp"
-#include "rubdyn/model/loads.hpp"
-#include "rubdyn/model/rotor_model.hpp"
-#include "rubdyn/model/speed_profile.hpp"
+#include "rubdyn/study/study.hpp"
 
 namespace rubdyn {
 
 class TomlDocument;
-
-struct Study {
-  std::string path;
-  std::string title;
-  std::shared_ptr<const RotorModel> model;  ///< with the study's damping, if it gives one
-  SpeedProfile speed = SpeedProfile::constant(0.0);
-  LoadSet loads;
-  std::vector<std::shared_ptr<const ForceElement>> interactions;
-  TransientSettings transient;
-};
 
 Study read_study_file(const std::string& path);
 Study read_study_string(std::string_view text, std::string source_name);

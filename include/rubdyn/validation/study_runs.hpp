@@ -14,7 +14,7 @@ namespace rubdyn::validation {
 /// examples/`relative` of the inputs, read.
 Study read_example_study(const ValidationInputs& inputs, const std::string& relative);
 
-/// The study's transient run (all its interactions, no extra moving DOFs).
+/// The study's transient run (rubdyn::run).
 TransientResult simulate(const Study& study);
 
 /// √(ux² + uy²) of the first probe at every recorded time.

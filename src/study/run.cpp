@@ -1,0 +1,40 @@
+#include "rubdyn/study/run.hpp"
+
+#include <fmt/format.h>
+
+#include "rubdyn/core/error.hpp"
+
+namespace rubdyn {
+
+StudySystem build(const Study& study) {
+  StudySystem out;
+  out.model = effective_model(study);
+  out.linear = std::make_shared<const LinearRotorSystem>(build_linear_system(*out.model));
+  out.interactions = build_interactions(study, *out.model);
+  // DOFs a given initial state moves are integrated even if no load or element reaches them.
+  const TransientSettings& t = study.transient;
+  std::vector<Index> moving;
+  if (t.initial == TransientSettings::Initial::Given) {
+    const Index n = out.model->dof_count();
+    if (t.q0.size() != n || t.v0.size() != n)
+      throw ModelError(fmt::format(
+          "study \"{}\": the given initial state has {} and {} entries; the model has {} DOFs",
+          study.title, t.q0.size(), t.v0.size(), n));
+    for (Index d = 0; d < n; ++d)
+      if (t.q0[d] != 0.0 || t.v0[d] != 0.0) moving.push_back(d);
+  }
+  out.transient = std::make_shared<const RotorTransientSystem>(out.linear, study.speed, study.loads,
+                                                               out.interactions, moving);
+  return out;
+}
+
+TransientResult run(const StudySystem& system, const TransientSettings& settings,
+                    const RunControl& control) {
+  return run_transient(*system.model, *system.transient, settings, control.progress);
+}
+
+TransientResult run(const Study& study, const RunControl& control) {
+  return run(build(study), study.transient, control);
+}
+
+}  // namespace rubdyn

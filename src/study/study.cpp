@@ -1,0 +1,96 @@
+#include "rubdyn/study/study.hpp"
+
+#include <fmt/format.h>
+
+#include "rubdyn/core/error.hpp"
+
+namespace rubdyn {
+namespace {
+
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+
+}  // namespace
+
+std::string_view interaction_type(const InteractionSpec::Parameters& parameters) {
+  return std::visit(Overloaded{[](const RadialGapParameters&) { return "radial_gap"; },
+                               [](const GapRingParameters&) { return "gap_ring"; },
+                               [](const BladedDiskParameters&) { return "bladed_disk"; },
+                               [](const NonlinearSpringParameters&) { return "nonlinear_spring"; }},
+                    parameters);
+}
+
+std::shared_ptr<const RotorModel> effective_model(const Study& study) {
+  if (!study.model) throw ModelError(fmt::format("study \"{}\" has no model", study.title));
+  if (!study.damping) return study.model;
+  const RotorModel& m = *study.model;
+  return std::make_shared<const RotorModel>(m.name(), m.units(), m.nodes(), m.elements(),
+                                            *study.damping);
+}
+
+std::shared_ptr<const ForceElement> build_interaction(const InteractionSpec& spec,
+                                                      const RotorModel& model) {
+  const auto where = [&] {
+    return fmt::format("interaction \"{}\" ({})", spec.name, interaction_type(spec.parameters));
+  };
+  const auto position = [&](int id) {
+    for (std::size_t i = 0; i < model.nodes().size(); ++i)
+      if (model.nodes()[i].id == id) return static_cast<Index>(i);
+    throw ModelError(fmt::format("{}: the model has no node {}", where(), id));
+  };
+  const Index node = position(spec.node);
+  if (spec.case_node && !std::holds_alternative<RadialGapParameters>(spec.parameters))
+    throw ModelError(fmt::format("{}: only a radial gap takes a case node", where()));
+  std::optional<Index> casing;
+  if (spec.case_node) casing = position(*spec.case_node);
+  try {
+    return std::visit(
+        Overloaded{[&](const RadialGapParameters& p) -> std::shared_ptr<const ForceElement> {
+                     return std::make_shared<RadialGap>(spec.name, node, casing, p);
+                   },
+                   [&](const GapRingParameters& p) -> std::shared_ptr<const ForceElement> {
+                     return std::make_shared<GapRing>(spec.name, node, p);
+                   },
+                   [&](const BladedDiskParameters& p) -> std::shared_ptr<const ForceElement> {
+                     return std::make_shared<BladedDisk>(spec.name, node, p);
+                   },
+                   [&](const NonlinearSpringParameters& p) -> std::shared_ptr<const ForceElement> {
+                     return std::make_shared<NonlinearSpring>(spec.name, node, p.k1, p.k3);
+                   }},
+        spec.parameters);
+  } catch (const ModelError& e) {  // the element's own checks: say which interaction
+    throw ModelError(fmt::format("{}: {}", where(), e.what()));
+  }
+}
+
+std::vector<std::shared_ptr<const ForceElement>> build_interactions(const Study& study,
+                                                                    const RotorModel& model) {
+  std::vector<std::shared_ptr<const ForceElement>> out;
+  for (std::size_t k = 0; k < study.interactions.size(); ++k) {
+    const InteractionSpec& spec = study.interactions[k];
+    for (std::size_t j = 0; j < k; ++j)
+      if (study.interactions[j].name == spec.name)
+        throw ModelError(fmt::format("interaction \"{}\" is defined twice", spec.name));
+    out.push_back(build_interaction(spec, model));
+  }
+  return out;
+}
+
+InteractionSpec& interaction(Study& study, std::string_view name) {
+  for (InteractionSpec& spec : study.interactions)
+    if (spec.name == name) return spec;
+  std::string names;
+  for (const InteractionSpec& spec : study.interactions)
+    names += fmt::format("{}\"{}\"", names.empty() ? "" : ", ", spec.name);
+  throw ModelError(fmt::format("study \"{}\" has no interaction \"{}\" (it has: {})", study.title,
+                               name, names.empty() ? "none" : names));
+}
+
+void throw_wrong_interaction_type(const InteractionSpec& spec, std::string_view name) {
+  throw ModelError(fmt::format("interaction \"{}\" is a {}, not the type asked for", name,
+                               interaction_type(spec.parameters)));
+}
+
+}  // namespace rubdyn
