@@ -1,7 +1,7 @@
 // `rubdyn sweep SWEEP`: runs every case of a parameter sweep on worker threads (-j) and, under
 // mpirun, across MPI ranks; records each finished case in a journal at once, so a killed sweep
-// restarted with the same command runs only the cases that are missing. Outputs: docs/input.md,
-// "Sweep files".
+// restarted with the same command runs only the cases that are missing. Outputs: docs/input.md
+// §7.7 (the command: §6.8).
 #pragma once
 
 #include <string>

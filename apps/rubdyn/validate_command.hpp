@@ -1,6 +1,6 @@
 // `rubdyn validate`: runs the paper's claims and the published verification cases (all, the fast
 // subset CI runs, or the ones named) and writes DIR/report.md with the pictures in
-// DIR/figures/. Exit code 0 if every check passes, 5 if one fails (docs/input.md, §30).
+// DIR/figures/. Exit code 0 if every check passes, 5 if one fails (docs/input.md §6.10).
 #pragma once
 
 #include <string>

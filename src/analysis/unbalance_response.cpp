@@ -56,7 +56,7 @@ ComplexVector unbalance_force_amplitude(Index size, const std::vector<Unbalance>
     if (u.node < 0 || global_dof(u.node, Dof::Rz) >= size)
       throw std::invalid_argument(fmt::format(
           "unbalance at node position {}: the model has {} nodes", u.node, size / kDofsPerNode));
-    // SPEC §3 with Ω̇ = 0, ψ = Ωt: f_x = U Ω² cos θ, f_y = U Ω² sin θ, θ = Ωt + φ.
+    // docs/theory.md §2.9 with Ω̇ = 0, ψ = Ωt: f_x = U Ω² cos θ, f_y = U Ω² sin θ, θ = Ωt + φ.
     // cos θ = Re(e^{iφ} e^{iΩt}) and sin θ = Re(−i e^{iφ} e^{iΩt}).
     const Complex e = u.amount * speed * speed * std::polar(1.0, u.phase);
     f[global_dof(u.node, Dof::Ux)] += e;
@@ -157,10 +157,10 @@ NodeOrbit node_orbit(const ComplexVector& q, Index node, double reference_angle)
   // Circular decomposition. With e = e^{iΩt}, x = (X e + X̄ ē)/2 and y = (Y e + Ȳ ē)/2, so the
   // orbit as a complex number z = x + iy is
   //     z(t) = (X + iY)/2 · e^{iΩt} + conj((X − iY)/2) · e^{−iΩt} = F e^{iΩt} + B̄ e^{−iΩt}:
-  // a circle of radius |F| turning with the spin (counter-clockwise, forward, SPEC §1) plus one of
-  // radius |B| turning against it (backward). Check: x = cos Ωt, y = sin Ωt (forward) has X = 1,
-  // Y = −i, so F = 1 and B = 0. (Written with the opposite labels, F = (X − iY)/2, the forward
-  // part would belong to the e^{−iΩt} convention q = Re(Q e^{−iΩt}); rubdyn uses e^{+iΩt}.)
+  // a circle of radius |F| turning with the spin (counter-clockwise, forward, theory.md §1) plus
+  // one of radius |B| turning against it (backward). Check: x = cos Ωt, y = sin Ωt (forward) has
+  // X = 1, Y = −i, so F = 1 and B = 0. (Written with the opposite labels, F = (X − iY)/2, the
+  // forward part would belong to the e^{−iΩt} convention q = Re(Q e^{−iΩt}); rubdyn uses e^{+iΩt}.)
   // |z| runs between ||F| − |B|| (when the two phasors oppose) and |F| + |B| (when they align):
   // those are the minor and major semi-axes of the ellipse.
   o.forward = 0.5 * (o.x + kI * o.y);

@@ -139,7 +139,7 @@ Matrix TimoshenkoShaft::mass() const {
 }
 
 Matrix TimoshenkoShaft::gyroscopic() const {
-  // A slice has angular momentum ρJ Ω (ry, −rx) per unit length (SPEC §2), so
+  // A slice has angular momentum ρJ Ω (ry, −rx) per unit length (docs/theory.md §2.2), so
   // G = ∫ ρJ (N_rxᵀ N_ry − N_ryᵀ N_rx) dz with rx = −N_θ T a_y, ry = N_θ a_x and
   // ρJ = 2ρI: G_xy = 2 R T, G_yx = −2 T R, with R the plane rotary inertia matrix.
   Matrix g = zero();

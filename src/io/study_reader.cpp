@@ -234,7 +234,8 @@ void read_bladed_disk(TableReader& t, InteractionSpec& spec, const RotorModel& m
     p.plow.axial_force = plow->optional_boolean("axial_force").value_or(true);
     plow->finish();
     if (!p.friction.is_constant() || p.friction(0.0) != 0.0)
-      t.fail("friction", "the tangential force is friction or plowing (SPEC 4.3): not both");
+      t.fail("friction",
+             "the tangential force is friction or plowing, not both (docs/theory.md §6.5)");
   }
   spec.parameters = p;
 }

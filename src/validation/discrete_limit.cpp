@@ -172,7 +172,7 @@ std::vector<ClaimResult> discrete_limit_claims(const DiscreteLimitMeasurement& m
                               m.ring_to_limit[0], m.ring_to_limit[4],
                               *std::min_element(m.ring_to_gap.begin(), m.ring_to_gap.end()),
                               *std::max_element(m.ring_to_gap.begin(), m.ring_to_gap.end())),
-          .reference = "closed-form limit law (theory.md §23)",
+          .reference = "closed-form limit law (theory.md §6.3)",
           .status = status_of(rings),
           .passed = rings,
           .note = "",

@@ -112,7 +112,7 @@ std::vector<ClaimResult> fig3_claims(const Fig3Measurement& m) {
       .pictures = m.pictures};
 
   // "4 deviates most" does not hold on the radius: the matching KA = 4k/N is exact only at zero
-  // opening; with 0.4 in, many-element rings tend to a softer law ∝ δ^1.5 (theory.md §23).
+  // opening; with 0.4 in, many-element rings tend to a softer law ∝ δ^1.5 (theory.md §6.3).
   const bool finding = m.same_times && m.rms_deviation[0] < m.rms_deviation[1] &&
                        m.rms_deviation[0] < m.rms_deviation[2] &&
                        m.max_deviation[0] < m.max_deviation[2];
@@ -136,7 +136,7 @@ std::vector<ClaimResult> fig3_claims(const Fig3Measurement& m) {
       .status = ClaimStatus::NotReproduced,
       .passed = finding,
       .note =
-          "Hinges on KA = 4k/N, exact only at zero opening (theory.md §23): with the 0.4 in "
+          "Hinges on KA = 4k/N, exact only at zero opening (theory.md §6.3): with the 0.4 in "
           "opening, "
           "rings of many elements tend to a softer law ∝ δ^1.5, not to the gap, so 8 and 32 settle "
           "on "

@@ -190,7 +190,7 @@ std::vector<ClaimResult> fig8_claims(const Fig8Measurement& m) {
           "Hinges on friction vs damping: small friction damps the start transient's free whirl "
           "(more regular than without friction); above mu = {:.4f}-{:.4f} a backward whirl takes "
           "over (irregular), and above mu = {:.4f}-{:.4f} it grows without bound on the linear "
-          "casing spring (SPEC §6), so the paper's mu = 0.1 diverges for our stand-in.",
+          "casing spring (docs/theory.md §8.1), so the paper's mu = 0.1 diverges for our stand-in.",
           m.regular, m.irregular, m.bounded, m.unbounded),
       .pictures = m.pictures}};
 }

@@ -11,7 +11,7 @@
 namespace rubdyn::validation {
 namespace {
 
-// Over the last 0.5 s. The paper's gyroscopic moment is Ip Ω × tilt rate (SPEC §5), the
+// Over the last 0.5 s. The paper's gyroscopic moment is Ip Ω × tilt rate (docs/theory.md §6.7), the
 // opposite of the moment −Ω G q̇ the gyroscopics exert on the disk, which rubdyn records beside
 // the interaction's load; the phase is taken against the paper's.
 Moments moments(const TransientResult& t) {

@@ -39,8 +39,8 @@ Fig4Measurement measure_fig4(const ValidationInputs& inputs) {
 
 std::vector<ClaimResult> fig4_claims(const Fig4Measurement& m) {
   const Criticals& c = m.criticals;
-  // "Close to 3000 rpm" (SPEC §6): the stand-in was sized to within a few per cent; below the EB
-  // estimate; gyroscopic stiffening puts the backward critical below the forward one.
+  // "Close to 3000 rpm" (theory.md §8.1): the stand-in was sized to within a few per cent;
+  // below the EB estimate; gyroscopic stiffening puts the backward critical below the forward one.
   const bool passed = std::abs(c.forward_rpm - 3000.0) <= 0.03 * 3000.0 && c.forward_rpm < 3070.0 &&
                       c.backward_rpm < c.forward_rpm;
   return {ClaimResult{

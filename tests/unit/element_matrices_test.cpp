@@ -56,7 +56,8 @@ TEST(TimoshenkoShaft, StiffnessHasExactlySixRigidBodyModes) {
 }
 
 TEST(TimoshenkoShaft, RigidTiltProducesNoForce) {
-  // Rigid rotation θ about y: ux = θ z, ry = θ (dux/dz = ry, SPEC §1); about x: uy = −θ z, rx = θ.
+  // Rigid rotation θ about y: ux = θ z, ry = θ (dux/dz = ry, theory.md §1); about x: uy = −θ z,
+  // rx = θ.
   const TimoshenkoShaft e = hollow_shaft();
   const double L = e.length();
   Vector about_y = Vector::Zero(12), about_x = Vector::Zero(12);
@@ -83,7 +84,7 @@ TEST(TimoshenkoShaft, TotalMassAndRotaryInertiaAreExact) {
 }
 
 TEST(RigidDisk, GyroscopicSignFollowsSpec) {
-  // SPEC §2: Id r̈x + Ip Ω ṙy = Mx, so G(rx, ry) = +Ip and G(ry, rx) = −Ip.
+  // docs/theory.md §2.2: Id r̈x + Ip Ω ṙy = Mx, so G(rx, ry) = +Ip and G(ry, rx) = −Ip.
   const RigidDisk d(0, {2.0, 0.5, 0.3});
   const Matrix g = d.gyroscopic();
   EXPECT_EQ(g(3, 4), 0.5);

@@ -1,5 +1,5 @@
-// Interaction models (SPEC §4): analytic tangents against central finite differences, and forces
-// at prescribed states computed by hand from the paper's equations (P1)–(P19).
+// Interaction models (theory.md §6): analytic tangents against central finite differences, and
+// forces at prescribed states computed by hand from the paper's equations (P1)–(P19).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -148,7 +148,7 @@ TEST(GapRing, ForceByHandForAClosedElement) {
   p.count = 4;
   p.opening = 0.4;
   p.closed_stiffness = GapRingParameters::closed_stiffness_for_radial(5e5, 4);
-  EXPECT_EQ(p.closed_stiffness, 5e5);  // KA = 4k/N (SPEC §4.2)
+  EXPECT_EQ(p.closed_stiffness, 5e5);  // KA = 4k/N (docs/theory.md §6.3)
   p.friction = 0.1;
   const GapRing ring("ring", 0, p);
   ForceContribution c;
@@ -185,7 +185,7 @@ TEST(GapRing, ClearanceIsAPolygonWhoseCornersReachU0OverCosPiOverN) {
   // the circle of the radial gap: midway between two elements contact starts only at
   // U0/cos(π/N) — 41 % beyond U0 for N = 4, 8 % for 8, 0.5 % for 32. This is why rings follow
   // the radial gap "with slightly larger amplitude" and never converge to it exactly for finite
-  // N, and why 4 elements deviate most (SPEC §4.2; checked to 1e-9 relative).
+  // N, and why 4 elements deviate most (docs/theory.md §6.3; checked to 1e-9 relative).
   for (int n : {4, 8, 32}) {
     GapRingParameters p;
     p.count = n;
@@ -262,7 +262,7 @@ TEST(BladedDisk, OneBladeForcesAndTorqueByHand) {
 }
 
 TEST(BladedDisk, PlowingForceAndMomentsByHand) {
-  // D = 1e-4 lbf·s²/in⁴ (the consistent density unit, SPEC §4.4), Ω = 9000 rpm, R_b = 10 in,
+  // D = 1e-4 lbf·s²/in⁴ (the consistent density unit, theory.md §6.5), Ω = 9000 rpm, R_b = 10 in,
   // chord 2 in, r_p = 0.05 in, γ₀ = 30°, β = 0, no vibratory incidence:
   // f = D V² γ₀ c r_p (P5) with V = Ω R_b and γ₀ in radians; f_t = f sin γ₀ against rotation:
   // (f_x, f_y) = f_t (sin β, −cos β) (P14, P15); f_a = f cos γ₀ (+z); M_ry = −f_a R_b cos β (P17).

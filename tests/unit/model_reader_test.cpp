@@ -160,7 +160,7 @@ TEST(ModelReader, DensityInLbmIsConvertedWithGc) {
   text = replace(text, "rho = 7800.0", "rho_lbm_per_in3 = 0.283");
   const RotorModel m = read_model_string(text, "model.toml");
   ASSERT_FALSE(m.elements().empty());
-  // 0.283 lbm/in³ = 7.33e-4 lbf·s²/in⁴ (SPEC §6).
+  // 0.283 lbm/in³ = 7.33e-4 lbf·s²/in⁴ (docs/theory.md §8.1).
   const Matrix mass = m.elements().front()->mass();
   EXPECT_GT(mass(0, 0), 0.0);
   EXPECT_NEAR(0.283 / kGcInPerS2, 7.33e-4, 1e-6);

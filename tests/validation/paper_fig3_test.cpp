@@ -39,7 +39,7 @@ TEST(PaperFig3, IdenticalUntilContactThenRingsLargerAndFourOscillatesMost) {
   for (const auto* r : {&gap, &r8, &r32}) EXPECT_GT(r4.total_variation, 1.1 * r->total_variation);
   // "4 deviates most" does NOT hold for our stand-in on the radius: rms deviation from the gap
   // 0.032 (4) vs 0.049 (8) and 0.049 (32) in; largest deviation 0.13 vs 0.22 and 0.22 in. It
-  // hinges on the matching KA = 4k/N, exact only at zero opening (theory.md §23): with the
+  // hinges on the matching KA = 4k/N, exact only at zero opening (theory.md §6.3): with the
   // 0.4 in opening, rings of many elements tend to a softer law ∝ δ^1.5, not to the gap, so 8
   // and 32 settle on a different (deeper, phase-shifted) orbit, while the 4-element ring's stiff
   // faces keep it nearer the gap's radius. Kept as a measured finding (validation/README.md).

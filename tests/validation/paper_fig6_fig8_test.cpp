@@ -48,7 +48,8 @@ TEST(PaperFig8, FrictionMakesTheMotionIrregularAboveAThresholdAndUnboundedBeyond
   // "less regular with friction" hinges on friction vs damping: small friction damps the free
   // whirl (more regular than without friction); above μ ≈ 0.016 a backward whirl takes
   // over (irregular), and above μ ≈ 0.031 it grows without bound on the linear casing spring
-  // (SPEC §6) — the committed μ = 0.1 study hits its 20 in limit. Both thresholds by bisection.
+  // (theory.md §8.1) — the committed μ = 0.1 study hits its 20 in limit. Both thresholds by
+  // bisection.
   const validation::Fig8Measurement m = validation::measure_fig8(test::validation_inputs());
   std::vector<double> share;
   for (std::size_t k = 0; k < m.at.size(); ++k) {

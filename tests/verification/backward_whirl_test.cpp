@@ -1,5 +1,5 @@
 // Dry-friction backward whirl (rolling) of a Jeffcott rotor in the radial gap with slip =
-// "surface", against its closed form (docs/theory.md §22.1; Black 1968, Crandall 1990, Jiang &
+// "surface", against its closed form (docs/theory.md §6.2.1; Black 1968, Crandall 1990, Jiang &
 // Ulbrich 2007). A steady circular whirl z = r e^{−i|ω|t} in contact (r > g) balances, along e_r
 // and e_t,
 //   (m ω² − k) r = k_c (r − g),      c |ω| r = μ s k_c (r − g),      s = tanh(v / v_reg),
@@ -57,7 +57,7 @@ TEST(BackwardWhirl, ClosedFormThresholdOfTheTestRotor) {
 // at the creeping closed form to 1e-3 in frequency (period error 5e-5) and 1e-4 in radius (the
 // start lies ≤ 1.1e-3 of r off the creeping orbit and is damped by ≥ e^{−3} before the window),
 // and at the rolling ω₀ to 2e-3 (the creep lowers |ω| by 0.42 v/ΩR, v/ΩR = 1e-3 atanh(μ*/μ) ≤
-// 1.9e-3 for μ ≥ 1.05 μ*: ≤ 8e-4, theory.md §22.1).
+// 1.9e-3 for μ ≥ 1.05 μ*: ≤ 8e-4, theory.md §6.2.1).
 void expect_sustained(const WhirlRotor& p, double mu, const WhirlRun& w) {
   const SteadyWhirl roll = rolling(p), creep = creeping_whirl(p, mu);
   EXPECT_EQ(w.status, TransientResult::Status::Completed);

@@ -1,6 +1,6 @@
-// Damping models of SPEC §2 on a free–free steel beam (no supports, so K is all shaft stiffness
-// and every model is exactly proportional): the damping ratio of each elastic mode has a closed
-// form. The eigen-solve resolves ζ to ~1e-9, so 1e-7 absolute is asked.
+// Damping models of theory.md §3 on a free–free steel beam (no supports, so K is all shaft
+// stiffness and every model is exactly proportional): the damping ratio of each elastic mode has a
+// closed form. The eigen-solve resolves ζ to ~1e-9, so 1e-7 absolute is asked.
 #include <gtest/gtest.h>
 
 #include "rubdyn/analysis/modal_analysis.hpp"

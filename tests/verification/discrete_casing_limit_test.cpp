@@ -1,7 +1,7 @@
 // Rings of N gap elements and bladed disks of N blades as N grows, against the continuous radial
 // gap (the interaction issue: "show the trend and explain the limit"). With KA = 4k/N (k_b for
 // blades), matched "for a zero gap condition", the N → ∞ limit of the elements in contact at a
-// displacement ρ beyond the opening c is not k (ρ − c) but (theory.md §23)
+// displacement ρ beyond the opening c is not k (ρ − c) but (theory.md §6.3)
 //   F(ρ) = (2k/π) [ρ Δ − c sin Δ],  Δ = arccos(c/ρ),
 // softer at first contact (∝ δ^1.5) and k ρ − 4kc/π at large ρ. So the discrete models converge,
 // but to a radial gap with that force law, not to the linear one: we agree with the paper that

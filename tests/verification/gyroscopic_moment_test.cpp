@@ -18,7 +18,7 @@ TEST(GyroscopicMoment, IsMinusTheRateOfChangeOfTheDisksAngularMomentum) {
   const TransientResult r = run(shorter);
   ASSERT_EQ(r.status, TransientResult::Status::Completed);
   ASSERT_EQ(r.probe_nodes.front(), r.interactions.front().node);  // the disk node is probed
-  const double ip = 16.0;  // lbf·s²·in, the reference rotor's disk (SPEC §6)
+  const double ip = 16.0;  // lbf·s²·in, the reference rotor's disk (docs/theory.md §8.1)
   const Matrix& v = r.probe_velocity.front();
   const Matrix& m = r.interactions.front().gyroscopic_moment;
   ASSERT_EQ(m.rows(), v.rows());

@@ -1,4 +1,4 @@
-// The reference rotor of SPEC §6 (examples/reference_rotor/rotor.toml): its first forward
+// The reference rotor of theory.md §8.1 (examples/reference_rotor/rotor.toml): its first forward
 // critical speed must be close to the paper's 3000 rpm (Fig. 4), below the Euler–Bernoulli hand
 // estimate of ~3070 rpm (shear and rotary inertia soften it), and converge under mesh refinement.
 // The Fig. 4 claim is the validation library's (rubdyn/validation/reference_rotor.hpp).
@@ -56,7 +56,7 @@ TEST(ReferenceRotor, FirstForwardCriticalNear3000rpm) {
   const Criticals& c = m.criticals;
   RecordProperty("first_forward_critical_rpm", fmt::format("{:.2f}", c.forward_rpm));
   RecordProperty("first_backward_critical_rpm", fmt::format("{:.2f}", c.backward_rpm));
-  // "Close to 3000 rpm" (SPEC §6): the stand-in was sized to within a few per cent.
+  // "Close to 3000 rpm" (docs/theory.md §8.1): the stand-in was sized to within a few per cent.
   EXPECT_NEAR(c.forward_rpm, 3000.0, 0.03 * 3000.0);
   EXPECT_LT(c.forward_rpm, 3070.0);  // below the EB estimate: shear and rotary inertia soften
   // Gyroscopic stiffening: the backward critical lies below the forward one.
@@ -71,7 +71,8 @@ TEST(ReferenceRotor, FirstCriticalConvergesUnderMeshRefinement) {
   // Measured: the shear-deformable element with consistent rotary inertia converges like h² here
   // (successive differences 5→10→20→40 elements shrink by ≈ 4), with a tiny constant: the
   // paper's 5 elements sit within 1e-5 of the 40-element value. (The Euler–Bernoulli element,
-  // shear = "none", is converged to 1e-7 already at 5 elements: 3069.34 rpm, SPEC's estimate.)
+  // shear = "none", is converged to 1e-7 already at 5 elements: 3069.34 rpm, the hand estimate
+  // of theory.md §8.1.)
   std::vector<double> f;
   for (int n : {5, 10, 20, 40})
     f.push_back(

@@ -115,8 +115,9 @@ TEST(TransientReferenceRotor, StaysOnTheHarmonicUnbalanceResponse) {
 // Independent reference for a spin-down: the disk as a full rigid body (Tait–Bryan angles α about
 // x, β about y, then the spin φ about the body axis, φ̇ prescribed) integrated by RK4 from
 // dH/dt = M with H = I(n) ω, I = Id (1 − n nᵀ) + Ip n nᵀ, a drive torque about the fixed z axis
-// holding φ̈ = Ω̇ (SPEC §2's equations assume this: a drive torque about the tilted disk axis n
-// would have x, y components Ip Ω̇ (ry, −rx) that cancel the Ω̇ Kst term; see docs/theory.md),
+// holding φ̈ = Ω̇ (the equations of theory.md §2.2 assume this: a drive torque about the tilted
+// disk axis n would have x, y components Ip Ω̇ (ry, −rx) that cancel the Ω̇ Kst term; see
+// theory.md §2.3),
 // and its centre under the unbalance point mass m_u at radius e (Lagrange:
 // (m + m_u) ẍ + k x = m_u e (ψ̇² cos ψ + ψ̈ sin ψ), ψ integrated as a state).
 struct RigidDiskReference {

@@ -4,7 +4,7 @@
 //   uy equations are m ẍ + c ẋ + k x = f, with nothing else coupled to them), so only round-off
 //   separates the two: 1e-9 relative is asked;
 // - the orbit of an isotropic rotor under unbalance is a forward circle;
-// - the damped reference rotor (SPEC §6, modal ζ = 2 %) peaks at its first forward critical
+// - the damped reference rotor (theory.md §8.1, modal ζ = 2 %) peaks at its first forward critical
 //   speed (not the backward one) and passes 90° of phase lag there;
 // - the sparse complex LU agrees with a dense solve of the same matrices.
 #include <fmt/format.h>
@@ -207,7 +207,7 @@ class UnbalanceReferenceRotor : public ::testing::Test {
   RotorModel model = damped_reference_rotor();
   LinearRotorSystem sys = build_linear_system(model);
   Index disk = model.node_index(1);
-  // SPEC §6: U = 0.2 lbf·s² at the disk.
+  // docs/theory.md §8.1: U = 0.2 lbf·s² at the disk.
   std::vector<Unbalance> unbalance{{disk, 0.2, 0.0, 0.0}};
 };
 

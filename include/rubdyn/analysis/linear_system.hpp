@@ -1,5 +1,5 @@
-// The linear rotor equations M q̈ + (C + Ω G) q̇ + (K + Ω̇ Kst) q = f of SPEC §2, with the damping
-// model of the rotor turned into the matrix C.
+// The linear rotor equations M q̈ + (C + Ω G) q̇ + (K + Ω̇ Kst) q = f of theory.md §2.1, with the
+// damping model of the rotor turned into the matrix C.
 #pragma once
 
 #include <optional>

@@ -34,7 +34,7 @@ struct Mode {
   Whirl whirl = Whirl::None;
   double whirl_ratio = 0;   ///< +1 circular forward … −1 circular backward
   Index whirl_node = -1;    ///< node position where the whirl was read
-  bool rigid_body = false;  ///< a shape without strain energy (is_rigid_body(), docs/theory.md)
+  bool rigid_body = false;  ///< a shape without strain energy (is_rigid_body(), theory.md §4.1.5)
   bool overdamped = false;  ///< real eigenvalue
   bool stable = true;       ///< Re λ ≤ 1e-7 |λ| (round-off below that), or rigid-body
   double residual = 0;      ///< ‖(λ²M + λD + K)q‖ relative to the matrices' norms

@@ -1,6 +1,6 @@
 // The rotor as a SecondOrderSystem for the time integrators: M q̈ + (C + Ω G) q̇ + (K + Ω̇ Kst) q
 // = f(t) + f_nl, with Ω(t) from a speed profile, unbalance and constant loads, and nonlinear
-// force elements (SPEC §2–§3).
+// force elements (docs/theory.md §2).
 //
 // Only the active DOFs are integrated: the independent blocks of the linear system that a load,
 // a force element or the initial state reaches (blocks coupled by a force element merge). The

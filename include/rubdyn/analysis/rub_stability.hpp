@@ -9,7 +9,7 @@
 // tangents F_q, F_v,
 //   M δp̈ + (C + ΩG + 2ΩMJ − F_v) δṗ + (K + Ω(C + ΩG)J + Ω²MJ² − F_q − ΩF_vJ) δp = 0,
 // is unstable when an eigenvalue has Re λ > 0 (the real parts are those of the inertial frame).
-// docs/theory.md §28.
+// docs/theory.md §7.
 #pragma once
 
 #include <memory>

@@ -1,5 +1,5 @@
 // Steady-state synchronous unbalance response in the frequency domain: at a constant speed Ω the
-// rotor of SPEC §2 driven by the unbalances of SPEC §3 settles (if it is stable and damped) to
+// rotor of theory.md §2.1 driven by the unbalances of §2.9 settles (if it is stable and damped) to
 // q(t) = Re(Q e^{iΩt}), with Q the solution of
 //
 //     (K − Ω² M + iΩ (C + Ω G)) Q = F.
@@ -20,8 +20,9 @@ namespace rubdyn {
 using ComplexSparseMatrix = Eigen::SparseMatrix<Complex>;
 
 /// The synchronous force amplitude F (one entry per DOF, force unit) of `unbalances` at speed Ω
-/// (rad/s). With Ω̇ = 0 and ψ = Ωt, SPEC §3 gives f_x = U Ω² cos(Ωt + φ) = Re(U Ω² e^{iφ} e^{iΩt})
-/// and f_y = U Ω² sin(Ωt + φ) = Re(−i U Ω² e^{iφ} e^{iΩt}), so F_x = U Ω² e^{iφ} and
+/// (rad/s). With Ω̇ = 0 and ψ = Ωt, theory.md §2.9 gives
+/// f_x = U Ω² cos(Ωt + φ) = Re(U Ω² e^{iφ} e^{iΩt}) and
+/// f_y = U Ω² sin(Ωt + φ) = Re(−i U Ω² e^{iφ} e^{iΩt}), so F_x = U Ω² e^{iφ} and
 /// F_y = −i U Ω² e^{iφ} at the unbalance node. The onset time is ignored: this is the steady state
 /// with every unbalance present.
 ComplexVector unbalance_force_amplitude(Index size, const std::vector<Unbalance>& unbalances,

@@ -16,7 +16,7 @@ using ComplexVector = Eigen::VectorXcd;
 using ComplexMatrix = Eigen::MatrixXcd;
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
-/// Degrees of freedom per node, in the order of SPEC §1: ux, uy, uz, rx, ry, rz.
+/// Degrees of freedom per node, in the order of docs/theory.md §1: ux, uy, uz, rx, ry, rz.
 inline constexpr int kDofsPerNode = 6;
 
 enum class Dof : int { Ux = 0, Uy = 1, Uz = 2, Rx = 3, Ry = 4, Rz = 5 };

@@ -30,14 +30,14 @@ class Element {
   /// Gyroscopic matrix G: the term Ω G q̇ of the equation of motion (skew-symmetric).
   virtual Matrix gyroscopic() const;
   /// Kst: the term Ω̇ Kst q. For a body of revolution H = Ip Ω n + ..., so d/dt gives the same
-  /// matrix as G (SPEC §2); elements override only if that is not so.
+  /// matrix as G (docs/theory.md §2.2); elements override only if that is not so.
   virtual Matrix spin_acceleration_stiffness() const { return gyroscopic(); }
 
   /// True for a support (spring/damper to ground or between nodes): its load K q + C q̇ at its
   /// first node is recorded as a support load history in transient runs.
   virtual bool transmits_support_load() const { return false; }
 
-  /// True if structural damping g (SPEC §2 (a)) applies to this element's stiffness.
+  /// True if structural damping g (docs/theory.md §3.1) applies to this element's stiffness.
   virtual bool carries_structural_damping() const { return false; }
 
  protected:

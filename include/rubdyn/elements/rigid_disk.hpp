@@ -1,5 +1,6 @@
 // Rigid disk lumped at a node: mass m, polar inertia Ip, diametral inertia Id, and its
-// gyroscopic terms Id r̈x + Ip Ω ṙy + Ip Ω̇ ry = Mx, Id r̈y − Ip Ω ṙx − Ip Ω̇ rx = My (SPEC §2).
+// gyroscopic terms Id r̈x + Ip Ω ṙy + Ip Ω̇ ry = Mx, Id r̈y − Ip Ω ṙx − Ip Ω̇ rx = My
+// (theory.md §2.2).
 #pragma once
 
 #include "rubdyn/elements/element.hpp"

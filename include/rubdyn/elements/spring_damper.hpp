@@ -9,7 +9,7 @@
 
 namespace rubdyn {
 
-/// 6×6 coefficients on (ux, uy, uz, rx, ry, rz); only the blocks named in SPEC §2 are used:
+/// 6×6 coefficients on (ux, uy, uz, rx, ry, rz); only the blocks of docs/theory.md §2.7 are used:
 /// the lateral 2×2 blocks (x,y) and (rx,ry) and the diagonal uz, rz terms.
 struct SupportCoefficients {
   Eigen::Matrix<double, 6, 6> stiffness = Eigen::Matrix<double, 6, 6>::Zero();

@@ -1,6 +1,6 @@
 // Timoshenko beam element for a hollow or solid circular shaft along z: bending in both lateral
 // planes with shear deformation and rotary inertia, gyroscopic terms, axial bar and torsion.
-// Matrices follow Nelson (1980) / Friswell et al. (2010) §5.4, derived in docs/theory.md.
+// Matrices follow Nelson (1980) / Friswell et al. (2010) §5.4, derived in docs/theory.md §2.4.
 #pragma once
 
 #include <optional>

@@ -1,4 +1,4 @@
-// Rigid bladed disk rubbing a casing (SPEC §4.3–4.4, the paper's P1–P19): N rigid blades at
+// Rigid bladed disk rubbing a casing (theory.md §6.4–§6.5, the paper's P1–P19): N rigid blades at
 // β_j = ψ + β₀ + 2πj/N, tips p_j = u + R_b (cos β_j, sin β_j) − c (c: casing centre offset),
 // penetration r_p = |p_j| − R_c. A blade in contact gets the radial force −k r_p e_r (P18) and a
 // tangential force: Coulomb friction −μ k r_p e_t opposing spin, or the hydrodynamic plowing
@@ -13,7 +13,7 @@
 namespace rubdyn {
 
 struct PlowingParameters {
-  double coefficient = 0;  ///< D, a mass density in the model's consistent unit (SPEC §4.4)
+  double coefficient = 0;  ///< D, a mass density in the model's consistent unit (theory.md §6.5)
   double chord = 0;        ///< c, blade tip chord (length): rub area A = c r_p
   double incidence = 0;    ///< γ₀ (rad)
   bool vibratory_incidence = true;  ///< γ_t = γ₀ − (ṙy cos β − ṙx sin β)/Ω (P10); else γ₀

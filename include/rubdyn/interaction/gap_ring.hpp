@@ -1,4 +1,4 @@
-// A ring of N one-dimensional gap elements (NASTRAN CGAP-like, SPEC §4.2) around a rotor node:
+// A ring of N one-dimensional gap elements (NASTRAN CGAP-like, theory.md §6.3) around a rotor node:
 // element i at θ_i = θ₀ + 2πi/N along n_i = (cos θ_i, sin θ_i). With δ_u = u·n_i the axial force
 // is KB δ_u while open (δ_u ≤ U0) and KA (δ_u − U0) + KB U0 once closed (continuous, as CGAP);
 // a closed element adds friction −μ F t_i, t_i = (−sin θ_i, cos θ_i).
@@ -18,7 +18,7 @@ struct GapRingParameters {
 
   /// KA from an equivalent radial stiffness k, the paper's "zero gap" match: with zero opening
   /// only the elements in compression act, whose radial stiffness Σ KA cos² = N KA / 4, so
-  /// KA = 4 k / N (SPEC §4.2).
+  /// KA = 4 k / N (docs/theory.md §6.3).
   static double closed_stiffness_for_radial(double radial_stiffness, int count) {
     return 4.0 * radial_stiffness / count;
   }

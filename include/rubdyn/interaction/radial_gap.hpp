@@ -1,4 +1,4 @@
-// Nonlinear radial gap (NASTRAN NLRGAP-like, SPEC §4.1): a circular clearance between a rotor
+// Nonlinear radial gap (NASTRAN NLRGAP-like, theory.md §6.2): a circular clearance between a rotor
 // node and the casing (ground, or a case node). Penetration δ = r − g; normal force N = k δ (or a
 // force–penetration table); friction μ N against spin (default) or against the true slip
 // velocity of the contact point with a regularised Coulomb law.

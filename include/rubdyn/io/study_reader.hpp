@@ -1,5 +1,5 @@
 // Reads a study file (TOML) into a Study (study/study.hpp): a model (inline or by path), the
-// speed profile, loads, interaction elements and the transient settings. Keys: docs/input.md.
+// speed profile, loads, interaction elements and the transient settings. Keys: docs/input.md §3.
 // Errors name file, line, column, key.
 #pragma once
 

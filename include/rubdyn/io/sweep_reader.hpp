@@ -1,6 +1,6 @@
 // Reads a sweep file (TOML): a base study and the parameters to vary — value lists or ranges
 // combined as a grid or zipped, or Monte Carlo draws — with what to keep and plot. Keys:
-// docs/input.md, "Sweep files". Errors name file, line, column and key, as for studies.
+// docs/input.md §4. Errors name file, line, column and key, as for studies.
 #pragma once
 
 #include <cstdint>

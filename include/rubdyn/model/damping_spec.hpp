@@ -1,4 +1,4 @@
-// Which damping model a rotor uses (SPEC §2). The matrices are formed by
+// Which damping model a rotor uses (docs/theory.md §3). The matrices are formed by
 // analysis/linear_system.hpp, because two of the models need the undamped modes.
 #pragma once
 

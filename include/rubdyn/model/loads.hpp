@@ -1,4 +1,4 @@
-// External loads on the rotor (SPEC §3), in the model's consistent units.
+// External loads on the rotor (docs/theory.md §2.9), in the model's consistent units.
 #pragma once
 
 #include <vector>

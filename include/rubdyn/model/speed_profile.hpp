@@ -1,5 +1,6 @@
-// Spin speed as a function of time (SPEC §3): constant, linear spin-down, or a piecewise-linear
-// table. Ω is held constant before the first and after the last point; ψ(t) is the exact integral.
+// Spin speed as a function of time (theory.md §2.8): constant, linear spin-down, or a
+// piecewise-linear table. Ω is held constant before the first and after the last point; ψ(t) is
+// the exact integral.
 #pragma once
 
 #include <vector>

@@ -1,5 +1,5 @@
 // Dry-friction backward whirl (rolling) of a Jeffcott rotor in the radial gap with slip =
-// "surface", against its closed form (docs/theory.md §22.1; Black 1968, Crandall 1990, Jiang &
+// "surface", against its closed form (docs/theory.md §6.2.1; Black 1968, Crandall 1990, Jiang &
 // Ulbrich 2007). A steady circular whirl z = r e^{−i|ω|t} in contact (r > g) balances, along e_r
 // and e_t,
 //   (m ω² − k) r = k_c (r − g),      c |ω| r = μ s k_c (r − g),      s = tanh(v / v_reg),

@@ -1,6 +1,6 @@
 // A checked claim of the paper or of a published verification case: what it says, how rubdyn
 // measures it, the numbers, the reference and the verdict. The validation tests assert `passed`
-// and `rubdyn validate` reports it (docs/input.md, "rubdyn validate").
+// and `rubdyn validate` reports it (docs/input.md §6.10).
 #pragma once
 
 #include <filesystem>

@@ -1,6 +1,7 @@
-// The paper's Fig. 4 on the reference rotor of SPEC §6 (examples/reference_rotor/rotor.toml):
-// its first forward critical speed must be close to the paper's 3000 rpm, below the
-// Euler–Bernoulli hand estimate of ~3070 rpm (shear and rotary inertia soften it).
+// The paper's Fig. 4 on the reference rotor of theory.md §8.1
+// (examples/reference_rotor/rotor.toml): its first forward critical speed must be close to the
+// paper's 3000 rpm, below the Euler–Bernoulli hand estimate of ~3070 rpm (shear and rotary
+// inertia soften it).
 #pragma once
 
 #include <cmath>
