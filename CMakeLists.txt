@@ -10,8 +10,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(RUBDYN_BUILD_TESTS "Build the test suite" ON)
-option(RUBDYN_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# Tests and benchmarks are built when rubdyn is the top-level project, not when another project
+# adds it with add_subdirectory or FetchContent.
+option(RUBDYN_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(RUBDYN_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(RUBDYN_WITH_MPI "Build the rubdyn program with MPI (rubdyn sweep under mpirun)" ON)
+option(RUBDYN_WITH_HDF5 "Write HDF5 result files (transient.h5, results.h5)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Spectra REQUIRED CONFIG)
@@ -19,8 +23,9 @@ find_package(tomlplusplus REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(fmt REQUIRED CONFIG)
 find_package(nlohmann_json REQUIRED CONFIG)
-find_package(HDF5 REQUIRED COMPONENTS C)
-find_package(MPI REQUIRED COMPONENTS CXX)  # the CLI only (rubdyn sweep under mpirun)
+if(RUBDYN_WITH_HDF5)
+  find_package(HDF5 REQUIRED COMPONENTS C)
+endif()
 find_package(Threads REQUIRED)
 
 add_library(rubdyn_warnings INTERFACE)

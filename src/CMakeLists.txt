@@ -5,18 +5,28 @@ file(GLOB RUBDYN_CORE_SOURCES CONFIGURE_DEPENDS
 add_library(rubdyn ${RUBDYN_CORE_SOURCES})
 add_library(rubdyn::rubdyn ALIAS rubdyn)
 target_include_directories(rubdyn PUBLIC ${PROJECT_SOURCE_DIR}/include)
+# No public header includes fmt, so it is a private dependency (link-only for a static library).
 target_link_libraries(rubdyn
-  PUBLIC Eigen3::Eigen fmt::fmt
-  PRIVATE Spectra::Spectra rubdyn_warnings)
+  PUBLIC Eigen3::Eigen
+  PRIVATE fmt::fmt Spectra::Spectra rubdyn_warnings)
 
 # Input and output (TOML, CSV/JSON, HDF5, pictures) are a separate library so that the numerical
-# core does not depend on them.
+# core does not depend on them. Without HDF5 (RUBDYN_WITH_HDF5=OFF) hdf5_writer_none.cpp replaces
+# hdf5_writer.cpp: no .h5 file is written.
 file(GLOB RUBDYN_IO_SOURCES CONFIGURE_DEPENDS io/*.cpp)
+if(RUBDYN_WITH_HDF5)
+  list(REMOVE_ITEM RUBDYN_IO_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/io/hdf5_writer_none.cpp)
+else()
+  list(REMOVE_ITEM RUBDYN_IO_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/io/hdf5_writer.cpp)
+endif()
 add_library(rubdyn_io ${RUBDYN_IO_SOURCES})
 add_library(rubdyn::io ALIAS rubdyn_io)
 target_link_libraries(rubdyn_io
   PUBLIC rubdyn nlohmann_json::nlohmann_json
-  PRIVATE tomlplusplus::tomlplusplus hdf5::hdf5 rubdyn_warnings)
+  PRIVATE fmt::fmt tomlplusplus::tomlplusplus rubdyn_warnings)
+if(RUBDYN_WITH_HDF5)
+  target_link_libraries(rubdyn_io PRIVATE hdf5::hdf5)
+endif()
 
 # GCC 12 reports a false -Wuse-after-free inside Spectra's UpperHessenbergEigen (inlined Eigen
 # temporaries); it is not in our code, so it is silenced for this one file only.
@@ -30,4 +40,5 @@ endif()
 file(GLOB RUBDYN_VALIDATION_SOURCES CONFIGURE_DEPENDS validation/*.cpp)
 add_library(rubdyn_validation ${RUBDYN_VALIDATION_SOURCES})
 add_library(rubdyn::validation ALIAS rubdyn_validation)
-target_link_libraries(rubdyn_validation PUBLIC rubdyn::rubdyn rubdyn::io PRIVATE rubdyn_warnings)
+target_link_libraries(rubdyn_validation PUBLIC rubdyn::rubdyn rubdyn::io
+  PRIVATE fmt::fmt rubdyn_warnings)

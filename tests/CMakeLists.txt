@@ -8,7 +8,7 @@ add_library(rubdyn_test_support STATIC support/reference_case.cpp support/test_m
   support/test_systems.cpp)
 target_include_directories(rubdyn_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rubdyn_test_support PUBLIC rubdyn::rubdyn rubdyn::io rubdyn::validation
-  nlohmann_json::nlohmann_json
+  nlohmann_json::nlohmann_json fmt::fmt
   GTest::gtest PRIVATE rubdyn_warnings)
 target_compile_definitions(rubdyn_test_support PUBLIC
   RUBDYN_TEST_DATA_DIR="${RUBDYN_TEST_DATA_DIR}"
@@ -33,8 +33,9 @@ target_link_libraries(rubdyn_cli_tests PRIVATE GTest::gtest_main nlohmann_json::
   rubdyn_warnings)
 target_compile_definitions(rubdyn_cli_tests PRIVATE RUBDYN_CLI="$<TARGET_FILE:rubdyn_cli>"
   RUBDYN_EXAMPLES_DIR="${RUBDYN_EXAMPLES_DIR}" RUBDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# The sweep's MPI test runs `mpiexec -n 2 rubdyn sweep …` (skipped if CMake found no mpiexec).
-if(MPIEXEC_EXECUTABLE)
+# The sweep's MPI test runs `mpiexec -n 2 rubdyn sweep …` (skipped if CMake found no mpiexec, or
+# the program is built without MPI).
+if(RUBDYN_WITH_MPI AND MPIEXEC_EXECUTABLE)
   target_compile_definitions(rubdyn_cli_tests PRIVATE RUBDYN_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
 add_dependencies(rubdyn_cli_tests rubdyn_cli)

@@ -1,15 +1,20 @@
 #include "mpi_context.hpp"
 
+#if RUBDYN_WITH_MPI
 #include <mpi.h>
+#endif
 
 #include <cstdlib>
 #include <stdexcept>
+#include <string_view>
 
 namespace rubdyn::cli {
 
 bool MpiContext::launched_by_mpirun() {
   return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMIX_RANK") != nullptr;
 }
+
+#if RUBDYN_WITH_MPI
 
 MpiContext::MpiContext() {
   if (!launched_by_mpirun()) return;
@@ -71,5 +76,33 @@ std::optional<MpiContext::Message> MpiContext::poll() const {
   m.tag = status.MPI_TAG;
   return m;
 }
+
+#else  // built without MPI: one process, rank 0 of 1, never active
+
+MpiContext::MpiContext() {
+  // Several ranks would each run every case into the same folder: refuse, unless mpirun says
+  // it started this one process alone.
+  const char* size = std::getenv("OMPI_COMM_WORLD_SIZE");
+  if (launched_by_mpirun() && (size == nullptr || std::string_view(size) != "1"))
+    throw std::runtime_error(
+        "this rubdyn was built without MPI (RUBDYN_WITH_MPI=OFF): run it without mpirun "
+        "(-j sets the threads)");
+}
+
+MpiContext::~MpiContext() = default;
+
+void MpiContext::barrier() const {}
+
+void MpiContext::broadcast(std::vector<long>&) const {}
+
+int MpiContext::max_over_ranks(int value) const { return value; }
+
+void MpiContext::abort(int code) const { std::exit(code); }
+
+void MpiContext::send_to_root(int, long) const {}
+
+std::optional<MpiContext::Message> MpiContext::poll() const { return std::nullopt; }
+
+#endif
 
 }  // namespace rubdyn::cli

@@ -1,6 +1,8 @@
 // MPI for `rubdyn sweep` under mpirun. MPI is initialised only when the process was started by
 // mpirun (OMPI_COMM_WORLD_SIZE or PMIX_RANK in the environment), so a plain run never touches it
-// and is rank 0 of 1. Only the main thread calls MPI (MPI_THREAD_FUNNELED).
+// and is rank 0 of 1. Only the main thread calls MPI (MPI_THREAD_FUNNELED). A program built without
+// MPI (RUBDYN_WITH_MPI=0) is always rank 0 of 1 and refuses to start under an mpirun of several
+// ranks.
 #pragma once
 
 #include <optional>

@@ -20,6 +20,8 @@ hid_t check_id(hid_t id, const std::string& what) {
 
 }  // namespace
 
+bool hdf5_writer_available() { return true; }
+
 Hdf5Writer::Hdf5Writer(const std::filesystem::path& path) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by exceptions instead
   file_ = check_id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),

@@ -284,8 +284,10 @@ void write_transient_outputs(const Study& study, const TransientResult& r, const
   write_file_atomically(dir / "probes.csv", probes_csv(*study.model, r));
   write_file_atomically(dir / "supports.csv", supports_csv(r));
   if (!r.interactions.empty()) write_file_atomically(dir / "interactions.csv", interactions_csv(r));
-  write_hdf5(study, r, dir / "transient.h5");
+  const bool hdf5 = hdf5_writer_available();
+  if (hdf5) write_hdf5(study, r, dir / "transient.h5");
   nlohmann::json summary = transient_summary(study, r);
+  if (!hdf5) summary["hdf5_skipped"] = "transient.h5 not written: rubdyn was built without HDF5";
   try {
     write_transient_pictures(study, r, dir);
   } catch (const std::exception& e) {

@@ -10,6 +10,10 @@
 
 namespace rubdyn {
 
+/// False if rubdyn was built without HDF5 (RUBDYN_WITH_HDF5=OFF): then every Hdf5Writer
+/// constructor throws std::runtime_error and callers skip their .h5 files.
+bool hdf5_writer_available();
+
 class Hdf5Writer {
  public:
   /// Creates (truncates) the file; throws std::runtime_error on failure.

@@ -20,7 +20,8 @@ nlohmann::json transient_summary(const Study& study, const TransientResult& resu
 void write_transient_pictures(const Study& study, const TransientResult& result,
                               const std::filesystem::path& dir, PictureStyle style = {});
 
-/// Writes all outputs; pictures are skipped (with the reason in the summary) if gnuplot fails.
+/// Writes all outputs; pictures are skipped (with the reason in the summary) if gnuplot fails,
+/// transient.h5 (the summary says so) if rubdyn was built without HDF5.
 void write_transient_outputs(const Study& study, const TransientResult& result,
                              const std::filesystem::path& dir);
 
