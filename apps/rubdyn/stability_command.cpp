@@ -3,7 +3,8 @@
 #include <fmt/format.h>
 #include <filesystem>
 
-#include "rubdyn/io/stability_map.hpp"
+#include "rubdyn/io/stability_output.hpp"
+#include "rubdyn/io/sweep_studies.hpp"
 #include "rubdyn/io/sweep_table.hpp"
 
 namespace rubdyn::cli {
@@ -18,7 +19,8 @@ int run_stability(const StabilityArgs& args) {
   if (!args.quiet)
     fmt::print("stability map \"{}\": {} points along {}\n", sweep.title, sweep.cases.size(),
                sweep.parameters.front().path);
-  const StabilityMap map = stability_map(sweep, [&](std::size_t done, std::size_t total) {
+  const CaseStudy study_of = file_case_study(sweep, read_sweep_inputs(sweep));
+  const StabilityMap map = stability_map(sweep, study_of, [&](std::size_t done, std::size_t total) {
     if (!args.quiet && (done == total || done % std::max<std::size_t>(1, total / 10) == 0))
       fmt::print("  {}/{} points\n", done, total);
   });

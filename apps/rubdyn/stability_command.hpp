@@ -1,6 +1,6 @@
 // `rubdyn stability SWEEP`: the stability map of the steady rub over a sweep's grid — growth
 // rate of the linearised rubbing rotor per case and the onset along the first parameter for each
-// value of the others (io/stability_map.hpp). Outputs: docs/input.md §7.8 (the maps: §5).
+// value of the others (study/stability_map.hpp). Outputs: docs/input.md §7.8 (the maps: §5).
 #pragma once
 
 #include <string>

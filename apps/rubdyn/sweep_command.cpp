@@ -212,7 +212,7 @@ int run_sweep(const SweepArgs& args) {
                          table_preamble(p.fingerprint, p.units), sweep_csv_header(paths));
     const InterruptGuard guard;
     SweepProgress progress(sweep.cases.size(), earlier.size(), args.quiet || !root);
-    CasePool pool(
+    SweepCases pool(
         std::move(jobs), threads, [] { return interrupted(); },
         [&journal](const SweepRecord& r) { journal.append(sweep_csv_line(r)); });
     long sent_recorded = 0, sent_failures = 0;

@@ -1,19 +1,18 @@
-// Runs the cases of a sweep on worker threads. Each case builds its own linear and transient
-// systems from its own Study (nothing mutable is shared between cases), runs, and becomes a
-// record of its metrics; an exception or a divergence is a record too, so the sweep goes on.
+// Runs the cases of a sweep on worker threads (CaseRunner, study/case_runner.hpp): each case runs
+// its own Study (study/sweep.hpp run_case) and becomes a record of its metrics, and the cases
+// that keep their histories write their full outputs.
 #pragma once
 
 #include <atomic>
-#include <condition_variable>
+#include <chrono>
 #include <filesystem>
 #include <functional>
 #include <mutex>
 #include <optional>
-#include <thread>
 #include <vector>
 
-#include "rubdyn/io/study_reader.hpp"
-#include "rubdyn/io/sweep_table.hpp"
+#include "rubdyn/study/case_runner.hpp"
+#include "rubdyn/study/sweep.hpp"
 
 namespace rubdyn::cli {
 
@@ -24,42 +23,27 @@ struct CaseJob {
   std::optional<std::filesystem::path> history_dir;  ///< write the full run outputs here
 };
 
-/// Runs one case. Returns nothing if `stop()` turned true during the run (the case is abandoned
-/// and runs again on restart). `outputs` serialises the writing of full histories (HDF5 is not
-/// thread-safe).
-std::optional<SweepRecord> run_sweep_case(const CaseJob& job, const std::function<bool()>& stop,
-                                          std::mutex& outputs);
-
-/// Worker threads that take the next case from an atomic counter until none is left or `stop()`
-/// is true. `finished(record)` is called on the worker's thread for each recorded case and must
-/// be thread-safe; an exception from it stops the pool and is rethrown by wait().
-class CasePool {
+/// `finished(record)` is called on the worker's thread for each recorded case and must be
+/// thread-safe; an exception from it stops the cases and is rethrown by wait().
+class SweepCases {
  public:
-  CasePool(std::vector<CaseJob> jobs, int threads, std::function<bool()> stop,
-           std::function<void(const SweepRecord&)> finished);
-  ~CasePool();
-  CasePool(const CasePool&) = delete;
-  CasePool& operator=(const CasePool&) = delete;
+  SweepCases(std::vector<CaseJob> jobs, int threads, std::function<bool()> stop,
+             std::function<void(const SweepRecord&)> finished);
 
   /// Waits until a case finishes or `timeout` passes; true once every worker has ended.
-  bool wait_for(std::chrono::milliseconds timeout);
+  bool wait_for(std::chrono::milliseconds timeout) { return runner_.wait_for(timeout); }
   /// Joins the workers; rethrows the first exception of a `finished` callback.
-  void wait();
-  std::size_t recorded() const { return recorded_.load(); }
+  void wait() { runner_.wait(); }
+  std::size_t recorded() const { return runner_.done(); }
   std::size_t failures() const { return failures_.load(); }
 
  private:
-  void work();
+  bool run(std::size_t k, const std::function<bool()>& stop);
   std::vector<CaseJob> jobs_;
-  std::function<bool()> stop_;
   std::function<void(const SweepRecord&)> finished_;
-  std::atomic<std::size_t> next_{0}, recorded_{0}, failures_{0};
-  std::atomic<bool> broken_{false};
-  std::mutex mutex_, outputs_;
-  std::condition_variable changed_;
-  int running_ = 0;
-  std::exception_ptr error_;
-  std::vector<std::thread> threads_;
+  std::mutex outputs_;  // HDF5 is not thread-safe: one case writes its histories at a time
+  std::atomic<std::size_t> failures_{0};
+  CaseRunner runner_;  // last: its workers start once the members above exist
 };
 
 }  // namespace rubdyn::cli

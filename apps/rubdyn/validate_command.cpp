@@ -3,14 +3,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
 #include <stdexcept>
-#include <thread>
 
+#include "rubdyn/study/case_runner.hpp"
 #include "rubdyn/validation/claim_groups.hpp"
 #include "rubdyn/validation/report.hpp"
 
@@ -86,32 +85,25 @@ int run_validate(const ValidateArgs& args) {
   std::fflush(stdout);
 
   std::vector<std::vector<ClaimResult>> results(groups.size());
-  std::atomic<std::size_t> next{0};
   std::mutex print;
-  auto worker = [&] {
-    for (std::size_t k = next++; k < groups.size(); k = next++) {
-      const ClaimGroup& g = groups[k];
-      const auto t0 = std::chrono::steady_clock::now();
-      try {
-        results[k] = g.run(inputs);
-      } catch (const std::exception& e) {
-        results[k] = failed_group(g, e.what());
-      }
-      const double seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const std::lock_guard lock(print);
-      for (const ClaimResult& c : results[k])
-        if (wanted(args, g, c))
-          fmt::print("{:<38} {:<15} {:6.1f} s  {}\n", c.id, validation::verdict(c), seconds,
-                     c.passed ? c.ours : c.note);
-      std::fflush(stdout);
+  run_cases(groups.size(), args.jobs, [&](std::size_t k, const std::function<bool()>&) {
+    const ClaimGroup& g = groups[k];
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      results[k] = g.run(inputs);
+    } catch (const std::exception& e) {
+      results[k] = failed_group(g, e.what());
     }
-  };
-  std::vector<std::thread> threads;
-  for (int t = 1; t < std::min<int>(args.jobs, static_cast<int>(groups.size())); ++t)
-    threads.emplace_back(worker);
-  worker();
-  for (std::thread& t : threads) t.join();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const std::lock_guard lock(print);
+    for (const ClaimResult& c : results[k])
+      if (wanted(args, g, c))
+        fmt::print("{:<38} {:<15} {:6.1f} s  {}\n", c.id, validation::verdict(c), seconds,
+                   c.passed ? c.ours : c.note);
+    std::fflush(stdout);
+    return true;
+  });
 
   std::vector<ClaimResult> claims;
   for (std::size_t k = 0; k < groups.size(); ++k)

@@ -3,22 +3,11 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 #include <cmath>
-#include <stdexcept>
+
+#include "rubdyn/core/error.hpp"
 
 namespace rubdyn {
 namespace {
-
-bool bare_key_char(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
-         c == '-';
-}
-
-[[noreturn]] void bad_syntax(std::string_view path, const std::string& why) {
-  throw std::invalid_argument(fmt::format(
-      "\"{}\" is not a key path ({}); write keys joined by dots and array entries by their index "
-      "from 1, e.g. \"interaction[1].stiffness\"",
-      path, why));
-}
 
 std::string type_of(const toml::node& n) {
   if (n.is_table()) return "a table";
@@ -46,39 +35,15 @@ bool assign_in_place(toml::node& n, double value) {
   return false;
 }
 
-}  // namespace
-
-std::vector<KeyPathStep> parse_key_path(std::string_view path) {
-  std::vector<KeyPathStep> steps;
-  std::size_t i = 0;
-  if (path.empty()) bad_syntax(path, "it is empty");
-  while (i < path.size()) {
-    KeyPathStep step;
-    while (i < path.size() && bare_key_char(path[i])) step.key += path[i++];
-    if (step.key.empty()) bad_syntax(path, fmt::format("a key is missing at character {}", i + 1));
-    if (i < path.size() && path[i] == '[') {
-      const std::size_t close = path.find(']', i);
-      if (close == std::string_view::npos) bad_syntax(path, "a '[' is not closed");
-      const std::string_view digits = path.substr(i + 1, close - i - 1);
-      if (digits.empty() || digits.size() > 9 ||
-          digits.find_first_not_of("0123456789") != std::string_view::npos)
-        bad_syntax(path, fmt::format("\"[{}]\" is not an index", digits));
-      step.index = std::stoi(std::string(digits));
-      if (*step.index < 1) bad_syntax(path, "indices count from 1");
-      i = close + 1;
-    }
-    steps.push_back(std::move(step));
-    if (i == path.size()) break;
-    if (path[i] != '.')
-      bad_syntax(path, fmt::format("unexpected '{}' at character {}", path[i], i + 1));
-    if (++i == path.size()) bad_syntax(path, "it ends with '.'");
-  }
-  return steps;
+[[noreturn]] void throw_path_error(std::string_view path, std::string message) {
+  throw InputError({}, std::string(path), std::move(message));
 }
+
+}  // namespace
 
 std::string set_number_at_path(toml::table& root, std::string_view path, double value) {
   if (!std::isfinite(value))
-    throw std::invalid_argument(fmt::format("\"{}\": the value {} is not finite", path, value));
+    throw_path_error(path, fmt::format("\"{}\": the value {} is not finite", path, value));
   const std::vector<KeyPathStep> steps = parse_key_path(path);
   toml::table* table = &root;
   std::string done;  // the canonical path so far
@@ -89,7 +54,7 @@ std::string set_number_at_path(toml::table& root, std::string_view path, double 
     toml::node* node = table->get(step.key);
     if (node == nullptr) {
       if (!last || step.index)
-        throw std::invalid_argument(fmt::format(
+        throw_path_error(path, fmt::format(
             "\"{}\": the study has no '{}' (the tables on the way must exist in the study)", path,
             here));
       if (integral(value))
@@ -103,12 +68,12 @@ std::string set_number_at_path(toml::table& root, std::string_view path, double 
       if (step.index) {
         index = *step.index;
         if (static_cast<std::size_t>(index) > array->size())
-          throw std::invalid_argument(
+          throw_path_error(path, 
               fmt::format("\"{}\": '{}' has {} entries, not {}", path, here, array->size(), index));
       } else if (array->size() == 1 && !last) {
         index = 1;
       } else {
-        throw std::invalid_argument(
+        throw_path_error(path, 
             fmt::format("\"{}\": '{}' is an array of {} entries: give the entry's index, e.g. "
                         "'{}[1]'",
                         path, here, array->size(), here));
@@ -117,30 +82,30 @@ std::string set_number_at_path(toml::table& root, std::string_view path, double 
       toml::node& item = *array->get(static_cast<std::size_t>(index - 1));
       if (last) {
         if (!item.is_number())
-          throw std::invalid_argument(
+          throw_path_error(path, 
               fmt::format("\"{}\": '{}' is {}, not a number", path, entry, type_of(item)));
         if (!assign_in_place(item, value)) array->replace(array->cbegin() + (index - 1), value);
         return entry;
       }
       if (!item.is_table())
-        throw std::invalid_argument(
+        throw_path_error(path, 
             fmt::format("\"{}\": '{}' is {}, not a table", path, entry, type_of(item)));
       table = item.as_table();
       done = entry;
       continue;
     }
     if (step.index)
-      throw std::invalid_argument(
+      throw_path_error(path, 
           fmt::format("\"{}\": '{}' is {}, not an array", path, here, type_of(*node)));
     if (last) {
       if (!node->is_number())
-        throw std::invalid_argument(fmt::format("\"{}\": '{}' is {} in the study, not a number",
+        throw_path_error(path, fmt::format("\"{}\": '{}' is {} in the study, not a number",
                                                 path, here, type_of(*node)));
       if (!assign_in_place(*node, value)) table->insert_or_assign(step.key, value);
       return here;
     }
     if (!node->is_table())
-      throw std::invalid_argument(
+      throw_path_error(path, 
           fmt::format("\"{}\": '{}' is {}, not a table", path, here, type_of(*node)));
     table = node->as_table();
     done = here;

@@ -18,12 +18,6 @@ namespace {
 
 const char* kFingerprintLine = "# rubdyn sweep results; fingerprint ";
 
-std::vector<std::string> parameter_paths(const SweepDefinition& sweep) {
-  std::vector<std::string> out;
-  for (const auto& p : sweep.parameters) out.push_back(p.path);
-  return out;
-}
-
 void write_all(int fd, const std::string& text, const fs::path& path) {
   std::size_t done = 0;
   while (done < text.size()) {

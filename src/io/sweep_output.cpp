@@ -14,12 +14,6 @@ namespace rubdyn {
 namespace fs = std::filesystem;
 namespace {
 
-std::vector<std::string> parameter_paths(const SweepDefinition& sweep) {
-  std::vector<std::string> out;
-  for (const auto& p : sweep.parameters) out.push_back(p.path);
-  return out;
-}
-
 std::size_t parameter_position(const SweepDefinition& sweep, const std::string& path) {
   for (std::size_t k = 0; k < sweep.parameters.size(); ++k)
     if (sweep.parameters[k].path == path) return k;

@@ -89,8 +89,8 @@ SweepDefinition read_sweep(TableReader& root, const std::string& path) {
     p.where = t.location("path");
     try {
       parse_key_path(p.path);
-    } catch (const std::invalid_argument& e) {
-      t.fail("path", e.what());
+    } catch (const InputError& e) {
+      t.fail("path", e.detail());
     }
     for (const SweepParameter& q : s.parameters)
       if (q.path == p.path) t.fail("path", fmt::format("\"{}\" is varied twice", p.path));
@@ -209,18 +209,6 @@ SweepDefinition read_sweep(TableReader& root, const std::string& path) {
 }
 
 }  // namespace
-
-std::string_view to_string(SweepDefinition::Design design) {
-  switch (design) {
-    case SweepDefinition::Design::Grid:
-      return "grid";
-    case SweepDefinition::Design::Zip:
-      return "zip";
-    case SweepDefinition::Design::MonteCarlo:
-      break;
-  }
-  return "monte_carlo";
-}
 
 SweepDefinition read_sweep_file(const std::string& path) {
   const TomlDocument doc = TomlDocument::from_file(path);

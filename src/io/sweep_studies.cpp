@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -22,12 +23,13 @@ std::string read_text(const std::string& path) {
   return text.str();
 }
 
-[[noreturn]] void blame(const SweepDefinition& sweep, std::size_t parameter, std::size_t c,
+[[noreturn]] void blame(const SweepDefinition& sweep, std::size_t parameter,
+                        const std::string& label, const std::vector<double>& values,
                         const std::string& message) {
   const SweepParameter& p = sweep.parameters[parameter];
   throw InputError(p.where, "",
-                   fmt::format("parameter \"{}\" (case {}, value {}): {}", p.path, c,
-                               sweep.cases[c][parameter], message));
+                   fmt::format("parameter \"{}\" ({}, value {}): {}", p.path, label,
+                               values[parameter], message));
 }
 
 // Which parameter a reader error at `key` is about: the one at that key, or below the table the
@@ -51,6 +53,34 @@ int culprit(const std::vector<std::string>& canonical, const std::string& key) {
   return best;
 }
 
+// The base study with `values` set at the parameters' paths, read by the strict reader; errors
+// name `label` ("case 3") and the parameter they are about.
+Study study_with(const SweepDefinition& sweep, const SweepInputs& inputs,
+                 const std::vector<double>& values, const std::string& label) {
+  TomlDocument doc = TomlDocument::from_string(inputs.study_text, sweep.study_path);
+  std::vector<std::string> canonical;
+  for (std::size_t k = 0; k < sweep.parameters.size(); ++k) {
+    try {
+      canonical.push_back(
+          set_number_at_path(doc.mutable_root(), sweep.parameters[k].path, values[k]));
+    } catch (const InputError& e) {
+      blame(sweep, k, label, values, e.detail());
+    }
+  }
+  try {
+    return read_study_document(doc);
+  } catch (const std::exception& e) {
+    const auto* input = dynamic_cast<const InputError*>(&e);
+    const int k = culprit(canonical, input ? input->key() : std::string());
+    if (k >= 0) blame(sweep, static_cast<std::size_t>(k), label, values, e.what());
+    std::string text;
+    for (std::size_t j = 0; j < sweep.parameters.size(); ++j)
+      text += fmt::format("{}{} = {}", j ? ", " : "", sweep.parameters[j].path, values[j]);
+    throw InputError(sweep.parameters.front().where, "",
+                     fmt::format("{} ({}): {}", label, text, e.what()));
+  }
+}
+
 }  // namespace
 
 SweepInputs read_sweep_inputs(const SweepDefinition& sweep) {
@@ -71,32 +101,19 @@ SweepInputs read_sweep_inputs(const SweepDefinition& sweep) {
 std::vector<Study> sweep_case_studies(const SweepDefinition& sweep, const SweepInputs& inputs) {
   std::vector<Study> studies;
   studies.reserve(sweep.cases.size());
-  for (std::size_t c = 0; c < sweep.cases.size(); ++c) {
-    TomlDocument doc = TomlDocument::from_string(inputs.study_text, sweep.study_path);
-    std::vector<std::string> canonical;
-    for (std::size_t k = 0; k < sweep.parameters.size(); ++k) {
-      try {
-        canonical.push_back(
-            set_number_at_path(doc.mutable_root(), sweep.parameters[k].path, sweep.cases[c][k]));
-      } catch (const std::invalid_argument& e) {
-        blame(sweep, k, c, e.what());
-      }
-    }
-    try {
-      studies.push_back(read_study_document(doc));
-    } catch (const std::exception& e) {
-      const auto* input = dynamic_cast<const InputError*>(&e);
-      const int k = culprit(canonical, input ? input->key() : std::string());
-      if (k >= 0) blame(sweep, static_cast<std::size_t>(k), c, e.what());
-      std::string values;
-      for (std::size_t j = 0; j < sweep.parameters.size(); ++j)
-        values +=
-            fmt::format("{}{} = {}", j ? ", " : "", sweep.parameters[j].path, sweep.cases[c][j]);
-      throw InputError(sweep.parameters.front().where, "",
-                       fmt::format("case {} ({}): {}", c, values, e.what()));
-    }
-  }
+  for (std::size_t c = 0; c < sweep.cases.size(); ++c)
+    studies.push_back(study_with(sweep, inputs, sweep.cases[c], fmt::format("case {}", c)));
   return studies;
+}
+
+CaseStudy file_case_study(const SweepDefinition& sweep, const SweepInputs& inputs) {
+  return [sweep, inputs](const std::vector<double>& values) {
+    const auto c = std::find(sweep.cases.begin(), sweep.cases.end(), values);
+    const std::string label = c == sweep.cases.end()
+                                  ? std::string("a point between cases")
+                                  : fmt::format("case {}", c - sweep.cases.begin());
+    return study_with(sweep, inputs, values, label);
+  };
 }
 
 }  // namespace rubdyn

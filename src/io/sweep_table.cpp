@@ -60,44 +60,6 @@ std::string csv_field(std::string_view text) {
   return out + "\"";
 }
 
-std::string metric_unit(const MetricColumn& column, UnitSystem system) {
-  const UnitNames u = unit_names(system);
-  switch (column.quantity) {
-    case MetricColumn::Quantity::Length:
-      return u.length;
-    case MetricColumn::Quantity::Force:
-      return u.force;
-    case MetricColumn::Quantity::Work:
-      return u.force + "*" + u.length;
-    case MetricColumn::Quantity::Time:
-      return "s";
-    case MetricColumn::Quantity::Count:
-    case MetricColumn::Quantity::Ratio:
-      break;
-  }
-  return "";
-}
-
-int metric_index(std::string_view name) {
-  for (std::size_t i = 0; i < kMetricColumns.size(); ++i)
-    if (kMetricColumns[i].name == name) return static_cast<int>(i);
-  return -1;
-}
-
-std::vector<double> metric_values(const TransientMetrics& m) {
-  return {m.max_radial_displacement,
-          static_cast<double>(m.max_radial_node),
-          m.time_of_max_radial,
-          m.max_contact_force,
-          m.max_penetration,
-          m.rub_work,
-          m.contact_share,
-          m.final_time,
-          static_cast<double>(m.steps),
-          static_cast<double>(m.newton_iterations),
-          m.wall_time};
-}
-
 std::string table_number(double value) {
   return std::isnan(value) ? std::string() : fmt::format("{}", value);
 }

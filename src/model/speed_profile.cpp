@@ -2,19 +2,20 @@
 
 #include <algorithm>
 #include <cassert>
-#include <stdexcept>
+
+#include "rubdyn/core/error.hpp"
 
 namespace rubdyn {
 
-SpeedProfile::SpeedProfile(std::vector<double> times, std::vector<double> speeds)
-    : times_(std::move(times)), speeds_(std::move(speeds)) {
+SpeedProfile::SpeedProfile(Kind kind, std::vector<double> times, std::vector<double> speeds)
+    : kind_(kind), times_(std::move(times)), speeds_(std::move(speeds)) {
   if (times_.empty() || times_.size() != speeds_.size())
-    throw std::invalid_argument("a speed profile needs matching, non-empty time and speed lists");
+    throw ModelError("a speed profile needs matching, non-empty time and speed lists");
   for (std::size_t i = 1; i < times_.size(); ++i)
     if (!(times_[i] > times_[i - 1]))
-      throw std::invalid_argument("speed profile times must be strictly ascending");
+      throw ModelError("speed profile times must be strictly ascending");
   for (double s : speeds_)
-    if (!(s >= 0)) throw std::invalid_argument("speeds must be >= 0 (spin is about +z)");
+    if (!(s >= 0)) throw ModelError("speeds must be >= 0 (spin is about +z)");
   // ψ at the knots, from ψ(0) = 0: before the first knot Ω = Ω₀ is constant.
   angles_.resize(times_.size());
   angles_[0] = speeds_[0] * times_[0];
@@ -22,14 +23,14 @@ SpeedProfile::SpeedProfile(std::vector<double> times, std::vector<double> speeds
     angles_[i] = angles_[i - 1] + 0.5 * (speeds_[i] + speeds_[i - 1]) * (times_[i] - times_[i - 1]);
 }
 
-SpeedProfile SpeedProfile::constant(double speed) { return SpeedProfile({0.0}, {speed}); }
+SpeedProfile SpeedProfile::constant(double speed) { return SpeedProfile(Kind::Constant, {0.0}, {speed}); }
 
 SpeedProfile SpeedProfile::spin_down(double speed, double start, double stop) {
-  return SpeedProfile({start, stop}, {speed, 0.0});
+  return SpeedProfile(Kind::SpinDown, {start, stop}, {speed, 0.0});
 }
 
 SpeedProfile SpeedProfile::table(std::vector<double> times, std::vector<double> speeds) {
-  return SpeedProfile(std::move(times), std::move(speeds));
+  return SpeedProfile(Kind::Table, std::move(times), std::move(speeds));
 }
 
 std::size_t SpeedProfile::segment(double t) const {

@@ -1,5 +1,6 @@
 // `rubdyn run` and `rubdyn check` on study files, end to end.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "run_cli.hpp"
 
@@ -25,7 +26,8 @@ class RunCommand : public ::testing::Test {
   void SetUp() override {
     dir = fs::temp_directory_path() /
           ("rubdyn-run-" +
-           std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
+           std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
   }

@@ -3,6 +3,7 @@
 // killed sweep resumes without rerunning finished cases, failures are recorded and bad input
 // stops the sweep before any case runs.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "run_cli.hpp"
 
@@ -79,7 +80,8 @@ class SweepCommand : public ::testing::Test {
   void SetUp() override {
     dir = fs::temp_directory_path() /
           ("rubdyn-sweep-" +
-           std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
+           std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     std::ofstream(dir / "base.toml")

@@ -1,6 +1,7 @@
 // `rubdyn validate --fast`, end to end: the subset CI runs writes a report listing each fast
 // claim with a status, and every picture it references exists.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -34,7 +35,8 @@ std::string validate_arguments(const fs::path& dir) {
 }
 
 TEST(ValidateCommand, FastSubsetWritesTheReportWithItsPictures) {
-  const fs::path dir = fs::temp_directory_path() / "rubdyn-validate-fast";
+  const fs::path dir =
+      fs::temp_directory_path() / ("rubdyn-validate-fast-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   const auto r = rubdyn::test::run_rubdyn(validate_arguments(dir));
   ASSERT_EQ(r.status, 0) << r.output;
@@ -66,7 +68,7 @@ TEST(ValidateCommand, FastSubsetWritesTheReportWithItsPictures) {
 TEST(ValidateCommand, UnknownClaimIsAUsageError) {
   const auto r = rubdyn::test::run_rubdyn(
       std::string("validate --root ") + RUBDYN_SOURCE_DIR + " --only no-such-claim -o " +
-      (fs::temp_directory_path() / "rubdyn-validate-bad").string());
+      (fs::temp_directory_path() / ("rubdyn-validate-bad-" + std::to_string(::getpid()))).string());
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("no-such-claim"), std::string::npos) << r.output;
 }

@@ -59,7 +59,7 @@ TEST(StudyOverrides, ParsesDottedKeysAndOneBasedIndices) {
   EXPECT_EQ(steps[1].index, 3);
   EXPECT_EQ(parse_key_path("damping.g").size(), 2u);
   for (const char* bad : {"", "a..b", "a.", ".a", "a[0].b", "a[x]", "a[1", "a b"})
-    EXPECT_THROW(parse_key_path(bad), std::invalid_argument) << bad;
+    EXPECT_THROW(parse_key_path(bad), InputError) << bad;
 }
 
 TEST(StudyOverrides, SetValuesReachTheStudy) {
@@ -133,8 +133,7 @@ TEST(StudyOverrides, AValueSetInPlaceKeepsItsLineInTheReadersMessages) {
 
 TEST(StudyOverrides, NonFiniteValuesAreRefused) {
   TomlDocument doc = document();
-  EXPECT_THROW(set_number_at_path(doc.mutable_root(), "speed.rpm", std::nan("")),
-               std::invalid_argument);
+  EXPECT_THROW(set_number_at_path(doc.mutable_root(), "speed.rpm", std::nan("")), InputError);
 }
 
 }  // namespace

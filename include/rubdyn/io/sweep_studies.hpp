@@ -25,4 +25,8 @@ SweepInputs read_sweep_inputs(const SweepDefinition& sweep);
 /// values instead and points at the first parameter.
 std::vector<Study> sweep_case_studies(const SweepDefinition& sweep, const SweepInputs& inputs);
 
+/// The same for any values of the parameters (a case's, or a point between cases, as a stability
+/// map's bisection needs): a CaseStudy (study/sweep.hpp) over the sweep file's base study.
+CaseStudy file_case_study(const SweepDefinition& sweep, const SweepInputs& inputs);
+
 }  // namespace rubdyn

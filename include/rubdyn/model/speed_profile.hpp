@@ -21,9 +21,15 @@ class SpeedProfile {
   double angle(double t) const;         ///< ψ(t) = ∫₀ᵗ Ω dτ (rad), ψ(0) = 0
   /// The corner times, where Ω̇ jumps (a time integrator should step onto them).
   const std::vector<double>& corners() const { return times_; }
+  /// Ω at each corner (rad/s): for a spin-down {Ω0, 0}, for a constant speed {Ω}.
+  const std::vector<double>& corner_speeds() const { return speeds_; }
+  enum class Kind { Constant, SpinDown, Table };
+  /// Which factory made the profile (how a study names its numbers).
+  Kind kind() const { return kind_; }
 
  private:
-  SpeedProfile(std::vector<double> times, std::vector<double> speeds);
+  SpeedProfile(Kind kind, std::vector<double> times, std::vector<double> speeds);
+  Kind kind_;
   std::size_t segment(double t) const;  // index i with times_[i] ≤ t < times_[i+1], or the ends
   std::vector<double> times_, speeds_, angles_;  // angles_[i] = ψ(times_[i])
 };

@@ -13,7 +13,7 @@ using CaseTable = std::vector<std::vector<double>>;
 
 /// `count` values from `from` to `to` (both included; `from` alone if count = 1), evenly spaced,
 /// or evenly spaced in log(value) if `log` (then from, to > 0); rounded to 15 significant
-/// digits (1e4 … 1e6 in 3 gives exactly 1e5). Throws std::invalid_argument.
+/// digits (1e4 … 1e6 in 3 gives exactly 1e5). Throws InputError.
 std::vector<double> spaced_values(double from, double to, int count, bool log);
 
 /// Every combination of the lists (full factorial): the first list varies slowest, the last
@@ -21,7 +21,7 @@ std::vector<double> spaced_values(double from, double to, int count, bool log);
 CaseTable grid_cases(const std::vector<std::vector<double>>& lists);
 
 /// Case i takes the i-th value of every list; the lists must have the same length (else
-/// std::invalid_argument).
+/// InputError).
 CaseTable zip_cases(const std::vector<std::vector<double>>& lists);
 
 struct Distribution {

@@ -5,12 +5,13 @@
 // rub turns unstable — refined by bisection between the grid points around it.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "rubdyn/analysis/rub_stability.hpp"
-#include "rubdyn/io/sweep_reader.hpp"
+#include "rubdyn/study/sweep.hpp"
 
 namespace rubdyn {
 
@@ -44,11 +45,9 @@ struct StabilityMap {
 /// failing that from its study's settled transient taken into the rotor frame; each next point is
 /// continued from the last one solved. Monte Carlo sweeps are refused (InputError): a map needs
 /// a grid or zip. `progress(done, total)` after each point.
-StabilityMap stability_map(const SweepDefinition& sweep,
+/// `study_of` gives the study of each case and of each bisection point between two (every
+/// case's study is made first, so a bad value stops the map before it starts).
+StabilityMap stability_map(const SweepDefinition& sweep, const CaseStudy& study_of,
                            const std::function<void(std::size_t, std::size_t)>& progress = {});
-
-/// Writes stability.csv, onset.csv, the growth-rate picture and summary.json (last) into `dir`.
-void write_stability_outputs(const SweepDefinition& sweep, const StabilityMap& map,
-                             const std::string& dir);
 
 }  // namespace rubdyn

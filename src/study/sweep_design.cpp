@@ -1,19 +1,21 @@
-#include "rubdyn/analysis/sweep_design.hpp"
+#include "rubdyn/study/sweep_design.hpp"
 
 #include <fmt/format.h>
 #include <cmath>
 #include <numbers>
 #include <random>
-#include <stdexcept>
+
+#include "rubdyn/core/error.hpp"
 
 namespace rubdyn {
 
 std::vector<double> spaced_values(double from, double to, int count, bool log) {
-  if (count < 1) throw std::invalid_argument(fmt::format("expected a count >= 1, got {}", count));
+  if (count < 1) throw InputError({}, "", fmt::format("expected a count >= 1, got {}", count));
   if (!std::isfinite(from) || !std::isfinite(to))
-    throw std::invalid_argument("the range ends must be finite");
+    throw InputError({}, "", "the range ends must be finite");
   if (log && !(from > 0 && to > 0))
-    throw std::invalid_argument(
+    throw InputError(
+        {}, "",
         fmt::format("a log range needs from > 0 and to > 0, got from = {}, to = {}", from, to));
   std::vector<double> out(static_cast<std::size_t>(count));
   for (int i = 0; i < count; ++i) {
@@ -52,9 +54,11 @@ CaseTable zip_cases(const std::vector<std::vector<double>>& lists) {
   if (lists.empty()) return out;
   for (std::size_t p = 1; p < lists.size(); ++p)
     if (lists[p].size() != lists[0].size())
-      throw std::invalid_argument(fmt::format(
-          "zipped lists must have the same length: list 1 has {} values, list {} has {}",
-          lists[0].size(), p + 1, lists[p].size()));
+      throw InputError(
+          {}, "",
+          fmt::format(
+              "zipped lists must have the same length: list 1 has {} values, list {} has {}",
+              lists[0].size(), p + 1, lists[p].size()));
   for (std::size_t c = 0; c < lists[0].size(); ++c) {
     std::vector<double> row;
     for (const auto& l : lists) row.push_back(l[c]);
@@ -65,8 +69,7 @@ CaseTable zip_cases(const std::vector<std::vector<double>>& lists) {
 
 CaseTable monte_carlo_cases(const std::vector<Distribution>& distributions, int samples,
                             std::uint64_t seed) {
-  if (samples < 1)
-    throw std::invalid_argument(fmt::format("expected samples >= 1, got {}", samples));
+  if (samples < 1) throw InputError({}, "", fmt::format("expected samples >= 1, got {}", samples));
   std::mt19937_64 rng(seed);
   // A uniform draw in (0, 1]: the top 53 bits of the generator's output, plus one.
   auto uniform = [&rng]() { return (static_cast<double>(rng() >> 11) + 1.0) * 0x1.0p-53; };
