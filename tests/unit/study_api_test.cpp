@@ -1,0 +1,229 @@
+// The library's front door (study/): a Study is a plain value that code can read, edit and run;
+// its numbers by key path mean what the same key paths mean in a study file; sweeps of a study
+// held in code agree with sweeps of the file; the case runner runs, stops and reports errors.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <stdexcept>
+
+#include "rubdyn/core/error.hpp"
+#include "rubdyn/io/study_reader.hpp"
+#include "rubdyn/io/sweep_reader.hpp"
+#include "rubdyn/io/sweep_studies.hpp"
+#include "rubdyn/study/case_runner.hpp"
+#include "rubdyn/study/run.hpp"
+#include "rubdyn/study/study_parameters.hpp"
+#include "rubdyn/study/sweep.hpp"
+
+namespace rubdyn {
+namespace {
+
+const std::string kExamples = RUBDYN_EXAMPLES_DIR;
+
+Study plowing_study() { return read_study_file(kExamples + "/paper/fig11_plowing_base.toml"); }
+
+// Two runs of the same study on the same machine are bitwise identical: the integrator has no
+// randomness and no threading inside one run, so "the same" is checked exactly.
+void expect_same_run(const TransientResult& a, const TransientResult& b) {
+  ASSERT_EQ(a.status, b.status);
+  ASSERT_EQ(a.time.size(), b.time.size());
+  EXPECT_EQ(a.final_state.q, b.final_state.q);
+  ASSERT_EQ(a.probe_displacement.size(), b.probe_displacement.size());
+  for (std::size_t p = 0; p < a.probe_displacement.size(); ++p)
+    EXPECT_EQ(a.probe_displacement[p], b.probe_displacement[p]);
+}
+
+TEST(StudyValues, ReadAndWriteByTheKeyPathsOfTheStudyFile) {
+  Study s = plowing_study();
+  const auto& fan = std::get<BladedDiskParameters>(s.interactions.at(0).parameters);
+  EXPECT_EQ(study_value(s, "interaction.plowing.coefficient"), fan.plow.coefficient);
+  EXPECT_EQ(study_value(s, "interaction[1].blades"), 16.0);
+  EXPECT_NEAR(study_value(s, "speed.rpm"), 9000.0, 1e-9);
+
+  set_study_value(s, "interaction.plowing.coefficient", 2e-5);
+  set_study_value(s, "interaction.plowing.incidence_deg", 30.0);
+  set_study_value(s, "speed.rpm", 6000.0);
+  set_study_value(s, "damping.g", 0.01);
+  const auto& changed = std::get<BladedDiskParameters>(s.interactions[0].parameters);
+  EXPECT_EQ(changed.plow.coefficient, 2e-5);
+  EXPECT_NEAR(changed.plow.incidence, 30.0 * std::acos(-1.0) / 180, 1e-15);
+  EXPECT_NEAR(s.speed.speed(0.0), 6000.0 * 2 * std::acos(-1.0) / 60, 1e-9);
+  ASSERT_TRUE(s.damping && std::holds_alternative<StructuralDamping>(*s.damping));
+  EXPECT_EQ(std::get<StructuralDamping>(*s.damping).g, 0.01);
+}
+
+TEST(StudyValues, RefusedValuesLeaveTheStudyUnchangedAndNameThePath) {
+  Study s = plowing_study();
+  const double d = study_value(s, "interaction.plowing.coefficient");
+  auto key_of = [&](std::string_view path, double v) {
+    try {
+      set_study_value(s, path, v);
+    } catch (const InputError& e) {
+      return e.key();
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(key_of("interaction.blades", 0.0), "interaction.blades");  // the element refuses it
+  EXPECT_EQ(key_of("interaction.blades", 2.5), "interaction.blades");  // not a whole number
+  EXPECT_EQ(key_of("interaction.plowing.coefficient", std::nan("")),
+            "interaction.plowing.coefficient");
+  EXPECT_EQ(key_of("interaction.no_such_key", 1.0), "interaction.no_such_key");
+  EXPECT_EQ(key_of("interaction[2].stiffness", 1.0), "interaction[2].stiffness");
+  EXPECT_EQ(key_of("model.disk[1].mass", 1.0), "model.disk[1].mass");
+  EXPECT_EQ(key_of("damping.zeta", 0.1), "damping.zeta");  // the study's damping is structural
+  EXPECT_EQ(key_of("speed.start", 0.1), "speed.start");    // a constant speed has no start
+  EXPECT_EQ(key_of("a..b", 1.0), "a..b");
+  EXPECT_EQ(study_value(s, "interaction[1].blades"), 16.0);
+  EXPECT_EQ(study_value(s, "interaction.plowing.coefficient"), d);
+}
+
+TEST(StudyValues, SpinDownAndTableSpeedsByTheirOwnKeys) {
+  Study s = read_study_file(kExamples + "/blade_out/spin_down_6000rpm.toml");
+  ASSERT_EQ(s.speed.kind(), SpeedProfile::Kind::SpinDown);
+  set_study_value(s, "speed.stop", 2.0);
+  set_study_value(s, "speed.rpm", 3000.0);
+  EXPECT_EQ(s.speed.kind(), SpeedProfile::Kind::SpinDown);
+  EXPECT_NEAR(s.speed.speed(0.0), 3000.0 * 2 * std::acos(-1.0) / 60, 1e-9);
+  EXPECT_EQ(s.speed.corners().back(), 2.0);
+  EXPECT_EQ(s.speed.speed(2.0), 0.0);
+  s.speed = SpeedProfile::table({0.0, 1.0}, {100.0, 50.0});
+  set_study_value(s, "speed.rad_s[2]", 20.0);
+  EXPECT_EQ(s.speed.speed(1.0), 20.0);
+  EXPECT_EQ(study_value(s, "speed.time[2]"), 1.0);
+}
+
+TEST(StudyValues, MeanWhatTheSameKeyPathsMeanInTheSweepFile) {
+  // Every case of the committed sweep, made by setting the study's numbers in code, runs exactly
+  // as the case made by the sweep file (the base file with the values written in, re-read).
+  const SweepDefinition sweep =
+      read_sweep_file(kExamples + "/sweeps/radial_gap_stiffness_speed.toml");
+  const std::vector<Study> from_file = sweep_case_studies(sweep, read_sweep_inputs(sweep));
+  const CaseStudy in_code = vary_study(read_study_file(sweep.study_path), parameter_paths(sweep));
+  for (const std::size_t c : {std::size_t{0}, std::size_t{7}, sweep.cases.size() - 1}) {
+    Study a = from_file[c], b = in_code(sweep.cases[c]);
+    a.transient.duration = b.transient.duration = 0.05;  // enough to rub; keeps the test short
+    expect_same_run(run(a), run(b));
+  }
+}
+
+TEST(StudySweep, ThreadsDoNotChangeTheRecords) {
+  SweepDefinition sweep;
+  sweep.title = "disk plowing coefficient";
+  sweep.parameters = {{"interaction.plowing.coefficient", {}, {}, {}}};
+  sweep.cases = grid_cases({{1e-6, 1e-5, 3e-5, 1e-4}});
+  Study base = plowing_study();
+  base.transient.duration = 0.05;
+  const CaseStudy cases = vary_study(base, parameter_paths(sweep));
+  SweepControl one, two;
+  two.threads = 2;
+  std::atomic<int> recorded{0};
+  two.recorded = [&](const SweepRecord&) { ++recorded; };
+  const std::vector<SweepRecord> a = run_sweep(sweep, cases, one), b = run_sweep(sweep, cases, two);
+  ASSERT_EQ(a.size(), 4u);
+  ASSERT_EQ(b.size(), 4u);
+  EXPECT_EQ(recorded.load(), 4);
+  const int peak = metric_index("max_radial_displacement");
+  for (std::size_t c = 0; c < a.size(); ++c) {
+    EXPECT_EQ(a[c].id, c);
+    EXPECT_EQ(b[c].id, c);
+    EXPECT_EQ(a[c].status, "completed");
+    EXPECT_EQ(a[c].metrics[peak], b[c].metrics[peak]);
+    EXPECT_EQ(a[c].values, sweep.cases[c]);
+  }
+  EXPECT_GT(a[3].metrics[peak], 0.0);
+}
+
+TEST(StudySweep, ABadValueNamesTheParameterBeforeAnyRun) {
+  SweepDefinition sweep;
+  sweep.parameters = {{"interaction.blades", {"sweep.toml", 4, 1}, {}, {}}};
+  sweep.cases = {{8}, {0}};
+  try {
+    case_studies(sweep, vary_study(plowing_study(), parameter_paths(sweep)));
+    FAIL() << "blades = 0 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, "sweep.toml");
+    EXPECT_EQ(e.where().line, 4);
+    EXPECT_NE(std::string(e.what()).find("parameter \"interaction.blades\" (case 1, value 0)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(CaseRunner, RunsEveryCaseOnceStopsOnRequestAndRethrows) {
+  std::vector<std::atomic<int>> runs(50);
+  run_cases(runs.size(), 2, [&](std::size_t k, const std::function<bool()>&) {
+    ++runs[k];
+    return true;
+  });
+  for (const auto& r : runs) EXPECT_EQ(r.load(), 1);
+
+  std::atomic<int> started{0};
+  run_cases(
+      100, 2,
+      [&](std::size_t, const std::function<bool()>&) {
+        ++started;
+        return true;
+      },
+      [&] { return started.load() >= 3; });
+  EXPECT_LE(started.load(), 4);  // each of the 2 workers may take one case as the stop comes
+
+  EXPECT_THROW(run_cases(10, 2,
+                         [](std::size_t k, const std::function<bool()>&) -> bool {
+                           if (k == 3) throw std::runtime_error("case 3");
+                           return true;
+                         }),
+               std::runtime_error);
+}
+
+TEST(StudyRun, AGivenInitialStateMovesItsDofs) {
+  // A free vibration from a given displacement: no load or element reaches the axial DOF, so
+  // only the moving-DOF rule of build() integrates it.
+  Study s = read_study_file(kExamples + "/blade_out/constant_2000rpm.toml");
+  s.loads = {};
+  s.interactions.clear();
+  s.transient.duration = 0.01;
+  s.transient.initial = TransientSettings::Initial::Given;
+  s.transient.q0 = Vector::Zero(s.model->dof_count());
+  s.transient.v0 = Vector::Zero(s.model->dof_count());
+  const Index uz = global_dof(s.model->node_index(1), Dof::Uz);
+  s.transient.q0[uz] = 1e-3;
+  s.transient.probe_nodes = {s.model->node_index(1)};
+  const StudySystem built = build(s);
+  EXPECT_GE(built.transient->local_index(uz), 0);
+  const TransientResult r = run(s);
+  ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
+  EXPECT_NE(r.probe_displacement[0](r.time.size() - 1, 2), 0.0);  // it moved
+
+  s.transient.q0.resize(3);  // a mis-sized state is refused with a reason, never read past
+  EXPECT_THROW(build(s), ModelError);
+}
+
+TEST(StudyRun, InteractionsAreCheckedWhenBuilt) {
+  Study s = plowing_study();
+  s.interactions[0].node = 99;
+  EXPECT_THROW(build(s), ModelError);
+  s = plowing_study();
+  s.interactions[0].case_node = 2;  // only a radial gap has a case node
+  EXPECT_THROW(build(s), ModelError);
+  s = plowing_study();
+  s.interactions.push_back(s.interactions[0]);  // the same name twice
+  EXPECT_THROW(build(s), ModelError);
+  EXPECT_THROW(interaction_parameters<RadialGapParameters>(s, s.interactions[0].name), ModelError);
+  EXPECT_THROW(interaction(s, "no such"), ModelError);
+}
+
+TEST(StudyRun, ASystemBuiltFromATemporaryLinearSystemStaysValid) {
+  // The transient system shares what it is built from, so a temporary cannot dangle.
+  const Study s = plowing_study();
+  const StudySystem built = build(s);
+  const RotorTransientSystem from_temporary(build_linear_system(*built.model), s.speed, s.loads,
+                                            built.interactions);
+  TransientSettings t = s.transient;
+  t.duration = 0.02;
+  expect_same_run(run_transient(*built.model, from_temporary, t),
+                  run_transient(*built.model, *built.transient, t));
+}
+
+}  // namespace
+}  // namespace rubdyn
