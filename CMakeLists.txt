@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
 # C is enabled because HDF5's and MPI's CMake components need it.
-project(rubdyn VERSION 0.1.0 LANGUAGES C CXX)
+project(rubdyn VERSION 0.2.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -28,11 +28,51 @@ if(RUBDYN_WITH_HDF5)
 endif()
 find_package(Threads REQUIRED)
 
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# The exported libraries take the flags directly (an exported target cannot link a build-only
+# one); everything else links rubdyn_warnings.
+set(RUBDYN_WARNING_FLAGS -Wall -Wextra -Wpedantic)
 add_library(rubdyn_warnings INTERFACE)
-target_compile_options(rubdyn_warnings INTERFACE -Wall -Wextra -Wpedantic)
+target_compile_options(rubdyn_warnings INTERFACE ${RUBDYN_WARNING_FLAGS})
+
+# rubdyn/version.hpp (RUBDYN_VERSION_*, rubdyn::version()) from the project's version.
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/rubdyn/version.hpp @ONLY)
 
 add_subdirectory(src)
 add_subdirectory(apps/rubdyn)
+
+# The installable package: find_package(rubdyn 0.2 CONFIG) gives rubdyn::rubdyn, rubdyn::io and
+# rubdyn::cli, from an install prefix (cmake --install) or from this build tree (rubdyn_DIR set to
+# the build folder). The validation library and its headers stay out of it.
+install(TARGETS rubdyn rubdyn_io rubdyn_cli EXPORT rubdynTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/rubdyn DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  FILES_MATCHING PATTERN "*.hpp"
+  PATTERN "validation" EXCLUDE)
+install(FILES ${PROJECT_BINARY_DIR}/include/rubdyn/version.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rubdyn)
+
+set(RUBDYN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/rubdyn)
+get_target_property(_rubdyn_type rubdyn TYPE)
+if(_rubdyn_type STREQUAL "STATIC_LIBRARY")
+  set(RUBDYN_STATIC_LIBRARIES ON)
+else()
+  set(RUBDYN_STATIC_LIBRARIES OFF)
+endif()
+# One config file serves both trees: it only includes rubdynTargets.cmake beside itself.
+configure_package_config_file(cmake/rubdynConfig.cmake.in ${PROJECT_BINARY_DIR}/rubdynConfig.cmake
+  INSTALL_DESTINATION ${RUBDYN_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/rubdynConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(EXPORT rubdynTargets NAMESPACE rubdyn:: DESTINATION ${RUBDYN_CMAKE_DIR})
+install(FILES ${PROJECT_BINARY_DIR}/rubdynConfig.cmake ${PROJECT_BINARY_DIR}/rubdynConfigVersion.cmake
+  DESTINATION ${RUBDYN_CMAKE_DIR})
+export(EXPORT rubdynTargets NAMESPACE rubdyn:: FILE ${PROJECT_BINARY_DIR}/rubdynTargets.cmake)
 
 if(RUBDYN_BUILD_TESTS)
   enable_testing()

@@ -4,11 +4,19 @@ file(GLOB RUBDYN_CORE_SOURCES CONFIGURE_DEPENDS
   core/*.cpp elements/*.cpp model/*.cpp interaction/*.cpp solvers/*.cpp analysis/*.cpp study/*.cpp)
 add_library(rubdyn ${RUBDYN_CORE_SOURCES})
 add_library(rubdyn::rubdyn ALIAS rubdyn)
-target_include_directories(rubdyn PUBLIC ${PROJECT_SOURCE_DIR}/include)
+# The generated rubdyn/version.hpp lives in the build tree's include/.
+target_include_directories(rubdyn PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(rubdyn PUBLIC cxx_std_20)
+target_compile_options(rubdyn PRIVATE ${RUBDYN_WARNING_FLAGS})
 # No public header includes fmt, so it is a private dependency (link-only for a static library).
-target_link_libraries(rubdyn
-  PUBLIC Eigen3::Eigen
-  PRIVATE fmt::fmt Spectra::Spectra rubdyn_warnings)
+# Spectra is header-only: its include folders, not the target, so that it stays out of the
+# exported link interface.
+target_link_libraries(rubdyn PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)
+target_include_directories(rubdyn PRIVATE
+  $<TARGET_PROPERTY:Spectra::Spectra,INTERFACE_INCLUDE_DIRECTORIES>)
 
 # Input and output (TOML, CSV/JSON, HDF5, pictures) are a separate library so that the numerical
 # core does not depend on them. Without HDF5 (RUBDYN_WITH_HDF5=OFF) hdf5_writer_none.cpp replaces
@@ -21,9 +29,11 @@ else()
 endif()
 add_library(rubdyn_io ${RUBDYN_IO_SOURCES})
 add_library(rubdyn::io ALIAS rubdyn_io)
+set_target_properties(rubdyn_io PROPERTIES EXPORT_NAME io)  # rubdyn::io when installed
 target_link_libraries(rubdyn_io
   PUBLIC rubdyn nlohmann_json::nlohmann_json
-  PRIVATE fmt::fmt tomlplusplus::tomlplusplus rubdyn_warnings)
+  PRIVATE fmt::fmt tomlplusplus::tomlplusplus)
+target_compile_options(rubdyn_io PRIVATE ${RUBDYN_WARNING_FLAGS})
 if(RUBDYN_WITH_HDF5)
   target_link_libraries(rubdyn_io PRIVATE hdf5::hdf5)
 endif()
@@ -36,7 +46,8 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_G
 endif()
 
 # The paper's claims and the published verification cases, computed once for the tests and for
-# `rubdyn validate` (a layer above io: it reads the committed studies and draws pictures).
+# `rubdyn validate` (a layer above io: it reads the committed studies and draws pictures). Not
+# installed: the program links it, library users have no need for it.
 file(GLOB RUBDYN_VALIDATION_SOURCES CONFIGURE_DEPENDS validation/*.cpp)
 add_library(rubdyn_validation ${RUBDYN_VALIDATION_SOURCES})
 add_library(rubdyn::validation ALIAS rubdyn_validation)

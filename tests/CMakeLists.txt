@@ -32,7 +32,8 @@ add_executable(rubdyn_cli_tests cli/cli_test.cpp cli/run_test.cpp cli/sweep_test
 target_link_libraries(rubdyn_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json
   rubdyn_warnings)
 target_compile_definitions(rubdyn_cli_tests PRIVATE RUBDYN_CLI="$<TARGET_FILE:rubdyn_cli>"
-  RUBDYN_EXAMPLES_DIR="${RUBDYN_EXAMPLES_DIR}" RUBDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  RUBDYN_EXAMPLES_DIR="${RUBDYN_EXAMPLES_DIR}" RUBDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  RUBDYN_PROJECT_VERSION="${PROJECT_VERSION}")
 # The sweep's MPI test runs `mpiexec -n 2 rubdyn sweep …` (skipped if CMake found no mpiexec, or
 # the program is built without MPI).
 if(RUBDYN_WITH_MPI AND MPIEXEC_EXECUTABLE)

@@ -1,6 +1,6 @@
 file(GLOB RUBDYN_CLI_SOURCES CONFIGURE_DEPENDS *.cpp)
 add_executable(rubdyn_cli ${RUBDYN_CLI_SOURCES})
-set_target_properties(rubdyn_cli PROPERTIES OUTPUT_NAME rubdyn)
+set_target_properties(rubdyn_cli PROPERTIES OUTPUT_NAME rubdyn EXPORT_NAME cli)  # rubdyn::cli
 target_link_libraries(rubdyn_cli PRIVATE rubdyn::rubdyn rubdyn::io rubdyn::validation CLI11::CLI11
   fmt::fmt nlohmann_json::nlohmann_json Threads::Threads rubdyn_warnings)
 # MPI only here: the library never depends on it (`rubdyn sweep` under mpirun, mpi_context.cpp).

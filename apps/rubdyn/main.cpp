@@ -9,6 +9,7 @@
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/io/study_reader.hpp"
 #include "rubdyn/io/sweep_reader.hpp"
+#include "rubdyn/version.hpp"
 #include "run_command.hpp"
 #include "stability_command.hpp"
 #include "sweep_command.hpp"
@@ -18,6 +19,8 @@
 int main(int argc, char** argv) {
   using namespace rubdyn::cli;
   CLI::App app{"rubdyn: rotor dynamics for blade-out and blade/casing rub events"};
+  app.set_version_flag("--version", fmt::format("rubdyn {}", rubdyn::version()),
+                       "print the version and exit");
   app.require_subcommand(1);
 
   std::string check_model;

@@ -40,6 +40,12 @@ class Cli : public ::testing::Test {
   const std::string rotor = std::string(RUBDYN_EXAMPLES_DIR) + "/reference_rotor/rotor.toml";
 };
 
+TEST_F(Cli, VersionPrintsTheProjectVersion) {
+  const Outcome r = run("--version");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output, "rubdyn " RUBDYN_PROJECT_VERSION "\n");  // project() in CMakeLists.txt
+}
+
 TEST_F(Cli, CheckAcceptsTheReferenceRotor) {
   const Outcome r = run("check " + rotor);
   EXPECT_EQ(r.status, 0) << r.output;
