@@ -45,3 +45,15 @@ gtest_discover_tests(rubdyn_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 30
 # Paper reproductions: the paper's claims checked on numbers the committed studies produce.
 file(GLOB VALIDATION_TESTS CONFIGURE_DEPENDS validation/*.cpp)
 rubdyn_test_suite(rubdyn_validation_tests ${VALIDATION_TESTS})
+
+# The installable package used from outside, by its own small project (tests/package): installed
+# into a prefix under this build folder (cmake --install), and from the build tree's export.
+foreach(mode install build)
+  add_test(NAME Package.${mode} COMMAND ${CMAKE_COMMAND}
+    -DMODE=${mode} -DRUBDYN_BUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package
+    -DEXAMPLES=${RUBDYN_EXAMPLES_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package-${mode}
+    "-DGENERATOR=${CMAKE_GENERATOR}" -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    "-DCXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/package/package_test.cmake)
+  set_tests_properties(Package.${mode} PROPERTIES LABELS package TIMEOUT 300)
+endforeach()
