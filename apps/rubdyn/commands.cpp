@@ -6,8 +6,6 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "rubdyn/analysis/campbell.hpp"
-#include "rubdyn/analysis/static_analysis.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/io/atomic_file.hpp"
@@ -15,6 +13,7 @@
 #include "rubdyn/io/gnuplot.hpp"
 #include "rubdyn/io/modal_output.hpp"
 #include "rubdyn/io/model_reader.hpp"
+#include "rubdyn/study/analyses.hpp"
 #include "speed_list.hpp"
 
 namespace rubdyn::cli {
@@ -86,8 +85,7 @@ int run_modes(const ModesArgs& args) {
   ModalOptions options;
   options.count = args.count;
   options.method = parse_method(args.method);
-  const ModalSolver solver(build_linear_system(model), options);
-  const ModalResult r = solver.solve(speed);
+  const ModalResult r = modes(model, speed, options);
   print_modes(model, r);
   const fs::path dir = output_dir(args.output, args.model, "modes");
   write_file_atomically(dir / "modes.csv", modes_csv(r));
@@ -108,8 +106,7 @@ int run_campbell(const CampbellArgs& args) {
   ModalOptions modal;
   modal.count = args.count;
   modal.method = parse_method(args.method);
-  const ModalSolver solver(build_linear_system(model), modal);
-  const CampbellResult r = campbell_diagram(solver, options);
+  const CampbellResult r = campbell(model, options, modal);
 
   const auto labels = branch_labels(r);
   fmt::print(
@@ -149,9 +146,8 @@ int run_campbell(const CampbellArgs& args) {
 
 int run_static(const StaticArgs& args) {
   const RotorModel model = read_model_file(args.model);
-  const LinearRotorSystem sys = build_linear_system(model);
-  Vector f = Vector::Zero(sys.size());
-  if (args.gravity) f += gravity_load(sys, Eigen::Vector3d(0, -standard_gravity(model.units()), 0));
+  LoadSet loads;
+  if (args.gravity) loads.gravity = Eigen::Vector3d(0, -standard_gravity(model.units()), 0);
   for (const std::string& load : args.loads) {
     const auto c1 = load.find(','), c2 = load.rfind(',');
     if (c1 == std::string::npos || c1 == c2)
@@ -168,10 +164,12 @@ int run_static(const StaticArgs& args) {
       if (model.nodes()[i].id == node) index = static_cast<Index>(i);
     if (index < 0)
       throw std::invalid_argument(fmt::format("--load '{}': the model has no node {}", load, node));
-    f[global_dof(index, dof)] += value;
+    loads.constant.push_back({global_dof(index, dof), value});
   }
-  if (f.isZero(0.0)) throw std::invalid_argument("give --gravity and/or --load: there is no load");
-  const Vector q = static_deflection(model, sys, f);
+  bool loaded = !loads.gravity.isZero(0.0);
+  for (const NodalLoad& l : loads.constant) loaded = loaded || l.value != 0.0;
+  if (!loaded) throw std::invalid_argument("give --gravity and/or --load: there is no load");
+  const Vector q = static_deflection(model, loads);
   const UnitNames u = unit_names(model.units());
   fmt::print("Static deflection of \"{}\" ({}; rotations in rad)\n", model.name(),
              to_string(model.units()));

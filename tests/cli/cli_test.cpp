@@ -1,5 +1,6 @@
 // The rubdyn program end to end: exit codes, messages and the files each command writes.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "run_cli.hpp"
 
@@ -31,7 +32,8 @@ class Cli : public ::testing::Test {
   void SetUp() override {
     dir = fs::temp_directory_path() /
           ("rubdyn-cli-" +
-           std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
+           std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
   }

@@ -11,6 +11,7 @@
 #include "rubdyn/io/study_reader.hpp"
 #include "rubdyn/io/sweep_reader.hpp"
 #include "rubdyn/io/sweep_studies.hpp"
+#include "rubdyn/study/analyses.hpp"
 #include "rubdyn/study/case_runner.hpp"
 #include "rubdyn/study/run.hpp"
 #include "rubdyn/study/study_parameters.hpp"
@@ -223,6 +224,39 @@ TEST(StudyRun, ASystemBuiltFromATemporaryLinearSystemStaysValid) {
   t.duration = 0.02;
   expect_same_run(run_transient(*built.model, from_temporary, t),
                   run_transient(*built.model, *built.transient, t));
+}
+
+}  // namespace
+}  // namespace rubdyn
+
+namespace rubdyn {
+namespace {
+
+TEST(StudyAnalyses, OneCallEachGivesWhatTheAnalysisLayerGives) {
+  const Study s = read_study_file(kExamples + "/blade_out/constant_2000rpm.toml");
+  const RotorModel& model = *s.model;
+  const ModalSolver solver(build_linear_system(model), ModalOptions{});
+  const ModalResult direct = solver.solve(300.0), one_call = modes(model, 300.0);
+  ASSERT_EQ(direct.modes.size(), one_call.modes.size());
+  for (std::size_t i = 0; i < direct.modes.size(); ++i)
+    EXPECT_EQ(direct.modes[i].eigenvalue, one_call.modes[i].eigenvalue);
+
+  CampbellOptions c;
+  c.speeds = {0.0, 200.0, 400.0};
+  const CampbellResult a = campbell_diagram(solver, c), b = campbell(model, c);
+  ASSERT_EQ(a.critical_speeds.size(), b.critical_speeds.size());
+  for (std::size_t i = 0; i < a.critical_speeds.size(); ++i)
+    EXPECT_EQ(a.critical_speeds[i].speed, b.critical_speeds[i].speed);
+
+  const UnbalanceResponse u = unbalance(model, s.loads.unbalances, {100.0, 200.0});
+  EXPECT_EQ(u.amplitudes.size(), 2u);
+
+  LoadSet gravity;
+  gravity.gravity = Eigen::Vector3d(0, -386.088, 0);
+  const Vector q = static_deflection(model, gravity);
+  EXPECT_LT(q[global_dof(model.node_index(1), Dof::Uy)], 0.0);  // it sags under gravity
+  EXPECT_THROW(static_deflection(model, s.loads), ModelError);  // unbalances are not static
+  EXPECT_THROW(static_deflection(model, LoadSet{}), ModelError);
 }
 
 }  // namespace
