@@ -43,7 +43,7 @@ void Hdf5Writer::matrix(const std::string& path, const Matrix& data, const std::
   const hid_t space = check_id(H5Screate_simple(2, dims, nullptr), "dataspace " + path);
   const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
   if (data.rows() > 0 && data.cols() > 0) {
-    // Chunks under the 1 MiB chunk cache (STACK.md): ≤ 2048 rows.
+    // Chunks under HDF5's default 1 MiB chunk cache: ≤ 2048 rows.
     const hsize_t chunk[2] = {std::min<hsize_t>(dims[0], 2048), dims[1]};
     H5Pset_chunk(dcpl, 2, chunk);
     H5Pset_shuffle(dcpl);

@@ -1,6 +1,6 @@
 // Nonlinear force elements (contact, rub, nonlinear springs): given the state they return their
 // force on the rotor and its analytic tangent, and nothing else. They know nothing of the
-// integrator (STYLE.md); the integrator assembles them.
+// integrator (interaction sits below analysis in the layers); the integrator assembles them.
 #pragma once
 
 #include <string>
