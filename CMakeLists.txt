@@ -10,10 +10,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-# Tests and benchmarks are built when rubdyn is the top-level project, not when another project
+# Tests, benchmarks and examples are built when rubdyn is the top-level project, not when another project
 # adds it with add_subdirectory or FetchContent.
 option(RUBDYN_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(RUBDYN_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(RUBDYN_BUILD_EXAMPLES "Build the example programs of examples/cpp" ${PROJECT_IS_TOP_LEVEL})
 option(RUBDYN_WITH_MPI "Build the rubdyn program with MPI (rubdyn sweep under mpirun)" ON)
 option(RUBDYN_WITH_HDF5 "Write HDF5 result files (transient.h5, results.h5)" ON)
 
@@ -80,4 +81,7 @@ if(RUBDYN_BUILD_TESTS)
 endif()
 if(RUBDYN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(RUBDYN_BUILD_EXAMPLES)
+  add_subdirectory(examples/cpp)
 endif()
