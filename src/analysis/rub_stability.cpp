@@ -120,7 +120,7 @@ RubStability rub_stability(const LinearRotorSystem& linear, const LoadSet& loads
   // near its solution.
   RubStability out;
   if (guess != nullptr && guess->size() != n)
-    throw std::invalid_argument("rub stability: the guess has the wrong size");
+    throw ModelError("rub stability: the guess has the wrong size");
   Vector p = guess != nullptr ? *guess : Vector(Eigen::PartialPivLU<Matrix>(a0).solve(fu * 0.05));
   if (!p.allFinite())
     throw ModelError(

@@ -54,8 +54,8 @@ ComplexVector unbalance_force_amplitude(Index size, const std::vector<Unbalance>
   ComplexVector f = ComplexVector::Zero(size);
   for (const Unbalance& u : unbalances) {
     if (u.node < 0 || global_dof(u.node, Dof::Rz) >= size)
-      throw std::invalid_argument(fmt::format(
-          "unbalance at node position {}: the model has {} nodes", u.node, size / kDofsPerNode));
+      throw ModelError(fmt::format("unbalance at node position {}: the model has {} nodes", u.node,
+                                   size / kDofsPerNode));
     // docs/theory.md §2.9 with Ω̇ = 0, ψ = Ωt: f_x = U Ω² cos θ, f_y = U Ω² sin θ, θ = Ωt + φ.
     // cos θ = Re(e^{iφ} e^{iΩt}) and sin θ = Re(−i e^{iφ} e^{iΩt}).
     const Complex e = u.amount * speed * speed * std::polar(1.0, u.phase);
@@ -76,7 +76,7 @@ UnbalanceResponse unbalance_response(const LinearRotorSystem& system,
   const Index n = system.size();
   for (double s : speeds)
     if (!(s >= 0.0) || !std::isfinite(s))
-      throw std::invalid_argument(fmt::format("unbalance response: speed {} rad/s is not >= 0", s));
+      throw ModelError(fmt::format("unbalance response: speed {} rad/s is not >= 0", s));
   // The force pattern (which DOFs are loaded) is the same at every speed Ω > 0.
   const ComplexVector pattern = unbalance_force_amplitude(n, unbalances, 1.0);
 
@@ -134,7 +134,7 @@ UnbalanceResponse unbalance_response(const LinearRotorSystem& system,
 
 double phase_lag_deg(Complex amplitude, double reference_angle, Dof dof) {
   if (dof != Dof::Ux && dof != Dof::Uy)
-    throw std::invalid_argument("phase_lag_deg: the direction must be ux or uy");
+    throw ModelError("phase_lag_deg: the direction must be ux or uy");
   if (amplitude == Complex(0.0)) return 0.0;
   // The reference's projection on the direction as a complex amplitude: e^{iφ} on x
   // (cos(Ωt + φ)) and −i e^{iφ} on y (sin(Ωt + φ)).
@@ -146,7 +146,7 @@ double phase_lag_deg(Complex amplitude, double reference_angle, Dof dof) {
 
 NodeOrbit node_orbit(const ComplexVector& q, Index node, double reference_angle) {
   if (node < 0 || global_dof(node, Dof::Uy) >= q.size())
-    throw std::invalid_argument(fmt::format("node position {} is outside the response", node));
+    throw ModelError(fmt::format("node position {} is outside the response", node));
   NodeOrbit o;
   o.x = q[global_dof(node, Dof::Ux)];
   o.y = q[global_dof(node, Dof::Uy)];
@@ -173,7 +173,7 @@ NodeOrbit node_orbit(const ComplexVector& q, Index node, double reference_angle)
 }
 
 ResponsePeak peak_response(const UnbalanceResponse& response, Index node) {
-  if (response.speeds.empty()) throw std::invalid_argument("peak_response: no speeds");
+  if (response.speeds.empty()) throw ModelError("peak_response: no speeds");
   ResponsePeak peak;
   for (std::size_t k = 0; k < response.speeds.size(); ++k) {
     const double a = node_orbit(response.amplitudes[k], node, 0.0).major_semi_axis;

@@ -1,7 +1,8 @@
 #include "rubdyn/core/piecewise_linear.hpp"
 
 #include <algorithm>
-#include <stdexcept>
+
+#include "rubdyn/core/error.hpp"
 
 namespace rubdyn {
 
@@ -10,10 +11,9 @@ PiecewiseLinear::PiecewiseLinear(double value) : x_{0.0}, y_{value} {}
 PiecewiseLinear::PiecewiseLinear(std::vector<double> x, std::vector<double> y, Beyond beyond)
     : x_(std::move(x)), y_(std::move(y)), beyond_(beyond) {
   if (x_.empty() || x_.size() != y_.size())
-    throw std::invalid_argument("a table needs matching, non-empty x and y lists");
+    throw ModelError("a table needs matching, non-empty x and y lists");
   for (std::size_t i = 1; i < x_.size(); ++i)
-    if (!(x_[i] > x_[i - 1]))
-      throw std::invalid_argument("table x values must be strictly ascending");
+    if (!(x_[i] > x_[i - 1])) throw ModelError("table x values must be strictly ascending");
 }
 
 double PiecewiseLinear::operator()(double x) const {

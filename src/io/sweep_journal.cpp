@@ -159,11 +159,11 @@ JournalContents read_journals(const fs::path& dir, const std::string& fingerprin
       SweepRecord r;
       try {
         r = parse_sweep_csv_line(line, sweep.parameters.size());
-      } catch (const std::invalid_argument& e) {
+      } catch (const InputError& e) {
         throw InputError({file.string(), number, 1}, "",
                          fmt::format("malformed row ({}): remove the line, or rerun with "
                                      "--restart to start the sweep over",
-                                     e.what()));
+                                     e.detail()));
       }
       if (r.id >= sweep.cases.size())
         throw InputError({file.string(), number, 1}, "",

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "rubdyn/core/error.hpp"
 #include "rubdyn/io/atomic_file.hpp"
 #include "rubdyn/io/gnuplot.hpp"
 #include "rubdyn/io/hdf5_writer.hpp"
@@ -17,7 +18,7 @@ namespace {
 std::size_t parameter_position(const SweepDefinition& sweep, const std::string& path) {
   for (std::size_t k = 0; k < sweep.parameters.size(); ++k)
     if (sweep.parameters[k].path == path) return k;
-  throw std::invalid_argument(fmt::format("\"{}\" is not a parameter of the sweep", path));
+  throw InputError({}, "", fmt::format("\"{}\" is not a parameter of the sweep", path));
 }
 
 void plot_one(const fs::path& dir, const SweepOutputContext& context, const SweepPlot& plot,

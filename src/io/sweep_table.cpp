@@ -4,7 +4,8 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
+
+#include "rubdyn/core/error.hpp"
 
 namespace rubdyn {
 namespace {
@@ -32,7 +33,7 @@ std::vector<std::string> split_csv(std::string_view line) {
       fields.back() += c;
     }
   }
-  if (quoted) throw std::invalid_argument("an unterminated quoted field");
+  if (quoted) throw InputError({}, "", "an unterminated quoted field");
   return fields;
 }
 
@@ -41,7 +42,7 @@ double parse_number(const std::string& field) {
   double v = 0;
   const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
   if (ec != std::errc() || end != field.data() + field.size())
-    throw std::invalid_argument(fmt::format("\"{}\" is not a number", field));
+    throw InputError({}, "", fmt::format("\"{}\" is not a number", field));
   return v;
 }
 
@@ -84,18 +85,18 @@ SweepRecord parse_sweep_csv_line(std::string_view line, std::size_t parameter_co
   const std::vector<std::string> f = split_csv(line);
   const std::size_t expected = 1 + parameter_count + 1 + kMetricColumns.size() + 1;
   if (f.size() != expected)
-    throw std::invalid_argument(fmt::format("{} fields, expected {}", f.size(), expected));
+    throw InputError({}, "", fmt::format("{} fields, expected {}", f.size(), expected));
   SweepRecord r;
   const double id = parse_number(f[0]);
   if (!(id >= 0) || id != std::trunc(id))
-    throw std::invalid_argument(fmt::format("\"{}\" is not a case id", f[0]));
+    throw InputError({}, "", fmt::format("\"{}\" is not a case id", f[0]));
   r.id = static_cast<std::size_t>(id);
   std::size_t k = 1;
   for (std::size_t p = 0; p < parameter_count; ++p) r.values.push_back(parse_number(f[k++]));
   r.status = f[k++];
   if (r.status != "completed" && r.status != "diverged" && r.status != "failed" &&
       r.status != "interrupted")
-    throw std::invalid_argument(fmt::format("\"{}\" is not a status", r.status));
+    throw InputError({}, "", fmt::format("\"{}\" is not a status", r.status));
   for (std::size_t m = 0; m < kMetricColumns.size(); ++m) r.metrics.push_back(parse_number(f[k++]));
   r.message = f[k];
   return r;

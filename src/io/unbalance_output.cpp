@@ -3,8 +3,8 @@
 #include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
+#include "rubdyn/core/error.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/io/gnuplot.hpp"
 
@@ -17,13 +17,13 @@ const char* colour(std::size_t i) { return kColours[i % (sizeof kColours / sizeo
 
 void check(const UnbalanceReport& r) {
   if (r.model == nullptr || r.response == nullptr)
-    throw std::invalid_argument("unbalance report: model and response are required");
+    throw ModelError("unbalance report: model and response are required");
   if (r.response->speeds.size() != r.response->amplitudes.size())
-    throw std::invalid_argument("unbalance report: one amplitude vector per speed is required");
+    throw ModelError("unbalance report: one amplitude vector per speed is required");
   const auto nodes = static_cast<Index>(r.model->nodes().size());
   for (Index p : r.probes)
     if (p < 0 || p >= nodes)
-      throw std::invalid_argument(
+      throw ModelError(
           fmt::format("unbalance report: probe position {} is not a node "
                       "of the model ({} nodes)",
                       p, nodes));
@@ -186,8 +186,7 @@ void plot_unbalance_polar(const UnbalanceReport& r, Index probe, const std::stri
   const UnbalanceResponse& u = *r.response;
   const auto nodes = static_cast<Index>(r.model->nodes().size());
   if (probe < 0 || probe >= nodes)
-    throw std::invalid_argument(
-        fmt::format("polar plot: node position {} is not in the model", probe));
+    throw ModelError(fmt::format("polar plot: node position {} is not in the model", probe));
   const std::string L = unit_names(r.model->units()).length;
   const Complex turn = std::polar(1.0, -r.reference_angle);
   const auto value = [&](std::size_t k) {

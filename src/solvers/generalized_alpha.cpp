@@ -15,14 +15,13 @@ TimeScheme TimeScheme::newmark_average_acceleration() { return {"newmark", 0.0, 
 
 TimeScheme TimeScheme::hht(double alpha) {
   if (!(alpha >= -1.0 / 3.0 && alpha <= 0.0))
-    throw std::invalid_argument(fmt::format("HHT-alpha needs -1/3 <= alpha <= 0, got {}", alpha));
+    throw InputError({}, "", fmt::format("HHT-alpha needs -1/3 <= alpha <= 0, got {}", alpha));
   return {"hht", 0.0, -alpha, 0.25 * (1 - alpha) * (1 - alpha), 0.5 - alpha};
 }
 
 TimeScheme TimeScheme::generalized_alpha(double rho) {
   if (!(rho >= 0.0 && rho <= 1.0))
-    throw std::invalid_argument(
-        fmt::format("generalized-alpha needs 0 <= rho_inf <= 1, got {}", rho));
+    throw InputError({}, "", fmt::format("generalized-alpha needs 0 <= rho_inf <= 1, got {}", rho));
   const double am = (2 * rho - 1) / (rho + 1), af = rho / (rho + 1);
   return {"generalized-alpha", am, af, 0.25 * (1 - am + af) * (1 - am + af), 0.5 - am + af};
 }
@@ -236,7 +235,7 @@ GeneralizedAlphaIntegrator::GeneralizedAlphaIntegrator(const SecondOrderSystem& 
       scheme_(std::move(scheme)),
       control_(control),
       impl_(std::make_unique<Impl>(system, control.dense_limit)) {
-  if (!(control_.time_step > 0)) throw std::invalid_argument("the time step must be > 0");
+  if (!(control_.time_step > 0)) throw InputError({}, "", "the time step must be > 0");
 }
 
 GeneralizedAlphaIntegrator::~GeneralizedAlphaIntegrator() = default;

@@ -103,8 +103,10 @@ std::string step_text(const KeyPathStep& s) {
 // The rest of a path from step `from` on, as written ("plowing.coefficient").
 std::string rest_of(const std::vector<KeyPathStep>& steps, std::size_t from) {
   std::string out;
-  for (std::size_t i = from; i < steps.size(); ++i)
-    out += (i > from ? "." : "") + step_text(steps[i]);
+  for (std::size_t i = from; i < steps.size(); ++i) {
+    if (i > from) out += '.';
+    out += step_text(steps[i]);
+  }
   return out;
 }
 
@@ -329,10 +331,11 @@ void set_study_value(Study& study, std::string_view path, double value) {
   Study changed = study;  // the study stays as it was if the value is refused
   try {
     resolve(changed, path).set(value);
-  } catch (const ModelError& e) {
+  } catch (const ModelError& e) {  // refused by the element or the speed profile
     no_number(path, e.what());
-  } catch (const std::invalid_argument& e) {  // a time scheme's own range check
-    no_number(path, e.what());
+  } catch (const InputError& e) {  // a setting's own range check (a time scheme's)
+    if (!e.key().empty()) throw;
+    no_number(path, e.detail());
   }
   study = std::move(changed);
 }

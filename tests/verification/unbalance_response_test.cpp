@@ -182,8 +182,8 @@ TEST_F(UnbalanceJeffcott, AtRestThereIsNoResponse) {
 }
 
 TEST_F(UnbalanceJeffcott, BadInputIsRejected) {
-  EXPECT_THROW(unbalance_response(sys, {{7, 1.0, 0.0, 0.0}}, {1.0}), std::invalid_argument);
-  EXPECT_THROW(unbalance_response(sys, unbalance, {-1.0}), std::invalid_argument);
+  EXPECT_THROW(unbalance_response(sys, {{7, 1.0, 0.0, 0.0}}, {1.0}), ModelError);
+  EXPECT_THROW(unbalance_response(sys, unbalance, {-1.0}), ModelError);
 }
 
 // The reference rotor (examples/reference_rotor/rotor.toml) with modal damping ζ = 2 % instead
@@ -292,7 +292,7 @@ TEST(UnbalanceOutput, CsvHasOneRowPerSpeedAndProbe) {
             "uy_phase_lag_deg,major_semi_axis_m");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
   report.probes = {3};
-  EXPECT_THROW(unbalance_csv(report), std::invalid_argument);
+  EXPECT_THROW(unbalance_csv(report), ModelError);
 }
 
 }  // namespace

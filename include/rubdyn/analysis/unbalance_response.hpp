@@ -38,7 +38,7 @@ struct UnbalanceResponse {
 
 /// Solves the steady state at each speed by sparse complex LU. Only the independent DOF blocks
 /// (LinearRotorSystem::blocks) that carry an unbalance force are solved; the others stay at rest.
-/// At Ω = 0 the force vanishes and Q = 0. Throws std::invalid_argument for an unbalance node
+/// At Ω = 0 the force vanishes and Q = 0. Throws ModelError for an unbalance node
 /// outside the model or a negative speed, SolverError if the dynamic stiffness is singular (an
 /// undamped resonance hit exactly).
 UnbalanceResponse unbalance_response(const LinearRotorSystem& system,
@@ -81,7 +81,7 @@ struct ResponsePeak {
 };
 
 /// The solved speed with the largest orbit (major semi-axis) at node position `node`; the first
-/// speed if the node never moves. Throws std::invalid_argument for an empty response.
+/// speed if the node never moves. Throws ModelError for an empty response.
 ResponsePeak peak_response(const UnbalanceResponse& response, Index node);
 
 }  // namespace rubdyn

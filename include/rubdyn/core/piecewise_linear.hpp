@@ -11,7 +11,7 @@ class PiecewiseLinear {
  public:
   /// A constant.
   explicit PiecewiseLinear(double value = 0.0);
-  /// Throws std::invalid_argument unless x is strictly ascending and sizes match (≥ 1 point).
+  /// Throws ModelError unless x is strictly ascending and sizes match (≥ 1 point).
   enum class Beyond { Hold, ExtendLast };
   PiecewiseLinear(std::vector<double> x, std::vector<double> y, Beyond beyond = Beyond::Hold);
 

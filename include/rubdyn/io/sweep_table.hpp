@@ -16,7 +16,7 @@ namespace rubdyn {
 std::string sweep_csv_header(const std::vector<std::string>& parameter_paths);
 /// A record as one CSV line (no newline); the message is quoted and its line breaks become spaces.
 std::string sweep_csv_line(const SweepRecord& record);
-/// Reads a line written by sweep_csv_line; throws std::invalid_argument if it is not one.
+/// Reads a line written by sweep_csv_line; throws InputError if it is not one.
 SweepRecord parse_sweep_csv_line(std::string_view line, std::size_t parameter_count);
 
 /// A number as written in the tables: shortest round-trip form, empty for NaN.
