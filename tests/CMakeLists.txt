@@ -12,7 +12,7 @@ target_link_libraries(rubdyn_test_support PUBLIC rubdyn::rubdyn rubdyn::io rubdy
   GTest::gtest PRIVATE rubdyn_warnings)
 target_compile_definitions(rubdyn_test_support PUBLIC
   RUBDYN_TEST_DATA_DIR="${RUBDYN_TEST_DATA_DIR}"
-  RUBDYN_EXAMPLES_DIR="${RUBDYN_EXAMPLES_DIR}")
+  RUBDYN_EXAMPLES_DIR="${RUBDYN_EXAMPLES_DIR}" RUBDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # One executable per folder keeps link times short; each test is registered with CTest.
 function(rubdyn_test_suite name)
@@ -25,6 +25,7 @@ endfunction()
 file(GLOB UNIT_TESTS CONFIGURE_DEPENDS unit/*.cpp)
 file(GLOB VERIFICATION_TESTS CONFIGURE_DEPENDS verification/*.cpp)
 rubdyn_test_suite(rubdyn_unit_tests ${UNIT_TESTS})
+target_link_libraries(rubdyn_unit_tests PRIVATE tomlplusplus::tomlplusplus)  # input_docs_test
 rubdyn_test_suite(rubdyn_verification_tests ${VERIFICATION_TESTS})
 
 add_executable(rubdyn_cli_tests cli/cli_test.cpp cli/run_test.cpp cli/sweep_test.cpp
