@@ -1,8 +1,10 @@
 #include "rubdyn/elements/timoshenko_shaft.hpp"
 
+#include <fmt/format.h>
 #include <array>
-#include <cassert>
 #include <numbers>
+
+#include "rubdyn/core/error.hpp"
 
 namespace rubdyn {
 namespace {
@@ -108,7 +110,13 @@ TimoshenkoShaft::TimoshenkoShaft(Index node_a, Index node_b, double length, Shaf
       material_(std::move(material)),
       phi_(0.0),
       rotary_inertia_(rotary_inertia) {
-  assert(length_ > 0 && section_.outer_diameter > section_.inner_diameter);
+  // Always checked: a model built in code (or from Python) reaches here without a reader.
+  if (!(length_ > 0))
+    throw ModelError(fmt::format("shaft element: the length must be > 0, got {}", length_));
+  if (!(section_.outer_diameter > section_.inner_diameter && section_.inner_diameter >= 0))
+    throw ModelError(fmt::format(
+        "shaft element: expected outer diameter > inner diameter >= 0, got {} and {}",
+        section_.outer_diameter, section_.inner_diameter));
   if (shear_coefficient) {
     phi_ = 12.0 * material_.youngs_modulus * section_.second_moment() /
            (*shear_coefficient * material_.shear_modulus * section_.area() * length_ * length_);

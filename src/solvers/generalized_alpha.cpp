@@ -331,10 +331,18 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
     const double cm = (1 - am) / (beta * step * step), cc = (1 - af) * gamma / (beta * step),
                  ck = 1 - af;
     bool converged = false;
+    std::string recoverable;  // why the force could not be evaluated at the trial state
     for (int it = 0; it <= control_.max_newton_iterations; ++it) {
       g.setZero();
       tangent.clear();
-      if (nonlinear) system_.add_nonlinear_force(te, q1, v1, g, &tangent);
+      if (nonlinear) {
+        try {
+          system_.add_nonlinear_force(te, q1, v1, g, &tangent);
+        } catch (const RecoverableError& e) {  // a shorter step may avoid it
+          recoverable = e.what();
+          break;
+        }
+      }
       im.internal(cs, ks, q1, v1, internal);
       internal -= f;
       internal -= g;
@@ -374,7 +382,8 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
 
     bool accept = converged;
     std::string why;
-    if (!converged) why = "Newton iteration did not converge";
+    if (!converged)
+      why = recoverable.empty() ? "Newton iteration did not converge" : recoverable;
     if (accept && control_.adaptive) {
       // Local truncation error of the Newmark family (Zienkiewicz & Xie 1991).
       const double err = max_abs((step * step * std::abs(beta - 1.0 / 6.0)) * (a1 - state.a)) /

@@ -4,7 +4,7 @@
 #include <optional>
 #include <string>
 
-#include "rubdyn/model/material.hpp"
+#include "rubdyn/elements/material.hpp"
 #include "rubdyn/model/rotor_model.hpp"
 #include "rubdyn/validation/reference_models.hpp"
 

@@ -1,5 +1,6 @@
-// The three kinds of failure rubdyn reports. Programming errors use assert(); everything a user
-// can cause is thrown as one of these, with enough context to fix the input.
+// The three kinds of failure rubdyn reports. Everything a user can cause is thrown as one of
+// these, with enough context to fix the input; the checks at the library's boundary (sizes,
+// ranges) are always on, also in release builds.
 #pragma once
 
 #include <stdexcept>
@@ -39,6 +40,16 @@ class ModelError : public std::runtime_error {
 class SolverError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+/// A failure at one trial state that a shorter step may avoid: a force element or system that
+/// cannot evaluate there (the state lies outside the range its law holds in, e.g. a step too
+/// large for a contact) throws this, and the time integrator rejects the step and retries it
+/// shorter, as it does when Newton's method fails or a residual is not finite. Every other
+/// exception from a force element or system ends the integration and propagates.
+class RecoverableError : public SolverError {
+ public:
+  using SolverError::SolverError;
 };
 
 }  // namespace rubdyn

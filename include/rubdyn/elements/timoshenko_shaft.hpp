@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "rubdyn/elements/element.hpp"
-#include "rubdyn/model/material.hpp"
+#include "rubdyn/elements/material.hpp"
 
 namespace rubdyn {
 

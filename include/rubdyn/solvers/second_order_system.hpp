@@ -1,6 +1,12 @@
 // The operator a time integrator consumes: M q̈ + C(t) q̇ + K(t) q = f(t) + g(q, q̇, t), with
 // C(t) = C₀ + c(t) C₁ and K(t) = K₀ + k(t) K₁ (for a rotor c = Ω, C₁ = G, k = Ω̇, K₁ = Kst).
 // Knowing the scalars lets the integrator tell when its iteration matrix is unchanged.
+//
+// Failure protocol between a system (and the force elements it holds) and the integrator:
+// - a non-finite force or tangent, or a RecoverableError (core/error.hpp) thrown from
+//   add_nonlinear_force, rejects the trial step: the integrator halves it and tries again,
+//   up to StepControl::max_step_halvings times, then reports Failed with the reason;
+// - any other exception is fatal: it propagates out of the integration unchanged.
 #pragma once
 
 #include <vector>
