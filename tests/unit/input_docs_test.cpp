@@ -32,6 +32,17 @@ std::string read_text(const fs::path& path) {
   return text.str();
 }
 
+// The one file of this name under include/ or src/, wherever it lives (headers move between the
+// public include/ and the private src/).
+fs::path source_file(const std::string& name) {
+  std::vector<fs::path> found;
+  for (const char* top : {"include", "src"})
+    for (const auto& entry : fs::recursive_directory_iterator(kSource / top))
+      if (entry.is_regular_file() && entry.path().filename() == name) found.push_back(entry.path());
+  EXPECT_EQ(found.size(), 1u) << "expected one " << name << " under include/ or src/";
+  return found.empty() ? kSource / "src" / name : found.front();
+}
+
 // "file:line" of an offset into a file's text.
 std::string where(const std::string& file, const std::string& text, std::size_t offset) {
   const auto n = std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n');
@@ -140,12 +151,14 @@ struct ReaderKey {
 // The keys one reader source reads: literals given to TableReader's reading methods and to the
 // file's helpers that take (TableReader&, std::string_view key).
 std::vector<ReaderKey> keys_read_by(const std::string& file, std::vector<std::string>& errors) {
-  const std::string text = without_comments(read_text(kSource / "src/io" / file));
+  const fs::path source = source_file(file);
+  const std::string shown = fs::relative(source, kSource).generic_string();
+  const std::string text = without_comments(read_text(source));
   std::vector<ReaderKey> out;
   auto add = [&](const std::string& argument, std::size_t at) {
     if (trimmed(argument).empty()) return;  // a call without arguments takes no key
     const std::vector<std::string> literals = string_literals(argument);
-    const std::string at_line = where("src/io/" + file, text, at);
+    const std::string at_line = where(shown, text, at);
     if (literals.empty() && !kKeysNotLiteral.count({file, trimmed(argument)}))
       errors.push_back(at_line + ": a key read through '" + trimmed(argument) +
                        "', not a literal: add it to kKeysNotLiteral with what it is");
@@ -187,7 +200,7 @@ std::vector<ReaderKey> keys_read_by(const std::string& file, std::vector<std::st
       const std::string block = text.substr(table, table_end - table);
       for (const std::string& suffix : string_literals(block))
         for (const char* kind : {"k", "c"})
-          out.push_back({kind + suffix, where("src/io/" + file, text, table)});
+          out.push_back({kind + suffix, where(shown, text, table)});
     }
   }
   return out;
@@ -282,7 +295,7 @@ std::string joined(const std::vector<std::string>& lines) {
 }
 
 TEST(InputDocs, EveryMethodOfTheReaderThatTakesAKeyIsKnownToThisTest) {
-  const std::string header = read_text(kSource / "include/rubdyn/io/toml_reader.hpp");
+  const std::string header = read_text(source_file("toml_reader.hpp"));
   static const std::regex method(R"((\w+)\(std::string_view key\b)");
   std::set<std::string> found;
   for (std::sregex_iterator it(header.begin(), header.end(), method), end; it != end; ++it)
@@ -334,7 +347,7 @@ TEST(InputDocs, EveryDocumentedKeyIsRead) {
     for (const DocKey& k : it->second)
       if (!read.count(k.key))
         unread.push_back("docs/input.md:" + std::to_string(k.line) + ": '" + k.key + "' (§" +
-                         std::to_string(section) + ") is not read by src/io/" + file);
+                         std::to_string(section) + ") is not read by " + file);
   }
   EXPECT_TRUE(errors.empty()) << joined(errors);
   EXPECT_TRUE(unread.empty()) << unread.size() << " documented key(s) no reader reads:\n"
