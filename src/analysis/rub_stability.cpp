@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "rubdyn/core/error.hpp"
+#include "rubdyn/solvers/newton.hpp"
 #include "rubdyn/solvers/quadratic_eigen.hpp"
 
 namespace rubdyn {
@@ -126,42 +127,38 @@ RubStability rub_stability(const LinearRotorSystem& linear, const LoadSet& loads
     throw ModelError(
         "rub stability: the rotor-frame matrix is singular (a free DOF, or a critical speed of the "
         "undamped rotor)");
-  auto residual = [&](const Vector& x, double share, RubForce& f) {
+  RubForce f;  // at the last residual: the accepted iterate's, for the tangent and the outputs
+  double share = 0;
+  NewtonFunctions functions;
+  functions.residual = [&](const Vector& x, Vector& r) {
     f = rub_force(interactions, x, speed * (j * x), speed);
-    return Vector(a0 * x - share * fu - f.force);
+    r = a0 * x - share * fu - f.force;
+    return force_scale;
   };
-  RubForce f;
+  functions.step = [&](const Vector&, const Vector& r, Vector& dp) {
+    const Matrix jac = a0 - f.d_q - speed * f.d_v * j;
+    dp = Eigen::PartialPivLU<Matrix>(jac).solve(-r);
+    return true;  // a singular Jacobian gives a non-finite step, which newton_solve reports
+  };
+  NewtonOptions options;
+  options.max_steps = 60;
+  options.backtracking = true;  // the contact law is only piecewise smooth
   const int stages = guess != nullptr ? 1 : 20;
   for (int stage = 1; stage <= stages; ++stage) {
-    const double share = static_cast<double>(stage) / stages;
-    Vector r = residual(p, share, f);
-    int it = 0;
-    while (!(r.cwiseAbs().maxCoeff() <= 1e-10 * force_scale)) {  // NaN is not converged
-      if (++it > 60)
-        throw ModelError(fmt::format(
-            "rub stability at {:.6g} rad/s: Newton found no steady rub at {:.0f} % of the "
-            "unbalance (residual {:.3g} of the unbalance force)",
-            speed, 100 * share, r.cwiseAbs().maxCoeff() / force_scale));
-      const Matrix jac = a0 - f.d_q - speed * f.d_v * j;
-      const Vector dp = Eigen::PartialPivLU<Matrix>(jac).solve(-r);
-      if (!dp.allFinite())
-        throw ModelError(fmt::format(
-            "rub stability at {:.6g} rad/s: singular Jacobian at {:.0f} % of the unbalance", speed,
-            100 * share));
-      // Backtracking: the contact law is only piecewise smooth.
-      double step = 1.0;
-      RubForce trial_force;
-      Vector trial = residual(p + dp, share, trial_force);
-      while (!(trial.cwiseAbs().maxCoeff() <= r.cwiseAbs().maxCoeff()) && step > 1e-3) {
-        step *= 0.5;
-        trial = residual(p + step * dp, share, trial_force);
-      }
-      p += step * dp;
-      r = trial;
-      f = trial_force;
-      ++out.newton_iterations;
-    }
-    out.residual = r.cwiseAbs().maxCoeff() / force_scale;
+    share = static_cast<double>(stage) / stages;
+    const NewtonResult step = newton_solve(p, functions, options);
+    out.newton_iterations += step.steps;
+    if (step.status == NewtonResult::Status::Singular)
+      throw ModelError(fmt::format(
+          "rub stability at {:.6g} rad/s: singular Jacobian at {:.0f} % of the unbalance", speed,
+          100 * share));
+    if (step.status == NewtonResult::Status::NotConverged)
+      throw ModelError(fmt::format(
+          "rub stability at {:.6g} rad/s: Newton found no steady rub at {:.0f} % of the "
+          "unbalance (residual {:.3g} of the unbalance force)",
+          speed, 100 * share, step.relative_residual));
+    p = step.x;
+    out.residual = step.relative_residual;
   }
   out.steady = p;
   out.contacts = f.contacts;

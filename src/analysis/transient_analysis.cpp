@@ -10,6 +10,7 @@
 #include "rubdyn/analysis/static_analysis.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/core/units.hpp"
+#include "rubdyn/solvers/newton.hpp"
 
 namespace rubdyn {
 namespace {
@@ -95,27 +96,44 @@ std::string_view to_string(TransientResult::Status status) {
 Vector static_equilibrium(const RotorModel& model, const RotorTransientSystem& system) {
   (void)model;
   const Index n = system.size();
-  Vector q = Vector::Zero(n);
   const Vector zero = Vector::Zero(n);
   const SparseMatrix k =
       system.stiffness() + system.stiffness_scale(0.0) * system.varying_stiffness();
-  for (int it = 0; it < 50; ++it) {
+  NonlinearTangent tangent;  // of the last residual, for the step
+  NewtonFunctions functions;
+  functions.residual = [&](const Vector& q, Vector& r) {
     Vector f = system.constant_force();
-    NonlinearTangent tangent;
+    tangent.clear();
     system.add_nonlinear_force(0.0, q, zero, f, &tangent);
-    const Vector r = k * q - f;
-    if (it > 0 && r.cwiseAbs().maxCoeff() <= 1e-10 * std::max(f.cwiseAbs().maxCoeff(), 1e-300))
-      return q;
+    r = k * q - f;
+    return std::max(f.cwiseAbs().maxCoeff(), 1e-300);
+  };
+  functions.step = [&](const Vector&, const Vector& r, Vector& dq) {
     SparseMatrix j = k;
     for (const auto& e : tangent.d_q) j.coeffRef(e.row(), e.col()) -= e.value();
     Eigen::SparseLU<SparseMatrix> lu(j);
-    if (lu.info() != Eigen::Success)
+    if (lu.info() != Eigen::Success) return false;
+    dq = -lu.solve(r);
+    return true;
+  };
+  NewtonOptions options;
+  options.max_steps = 50;
+  options.at_least_one_step = true;  // the scale is that of the forces at the solution
+  const NewtonResult result = newton_solve(Vector::Zero(n), functions, options);
+  switch (result.status) {
+    case NewtonResult::Status::Converged:
+      return result.x;
+    case NewtonResult::Status::Singular:
       throw ModelError(
           "static equilibrium: the loaded part of the model is not restrained (singular "
           "stiffness); add supports or start at rest");
-    q -= lu.solve(r);
+    case NewtonResult::Status::NotConverged:
+      break;
   }
-  throw SolverError("static equilibrium: Newton's method did not converge in 50 iterations");
+  throw SolverError(fmt::format(
+      "static equilibrium: Newton's method did not converge in {} steps (residual {:.3g} of the "
+      "forces)",
+      options.max_steps, result.relative_residual));
 }
 
 TransientResult run_transient(const RotorModel& model, const RotorTransientSystem& system,
