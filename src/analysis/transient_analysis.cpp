@@ -161,7 +161,7 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
       if (system.local_index(d) < 0 && (settings.q0[d] != 0.0 || settings.v0[d] != 0.0))
         throw ModelError(fmt::format(
             "the given initial state moves {}, which no load or element reaches: build the "
-            "RotorTransientSystem with it among the moving DOFs",
+            "transient system with it among the moving DOFs (rubdyn::build does)",
             model.describe_dof(d)));
     q0 = system.restrict(settings.q0);
     v0 = system.restrict(settings.v0);

@@ -23,6 +23,7 @@ StudySystem build(const Study& study) {
     for (Index d = 0; d < n; ++d)
       if (t.q0[d] != 0.0 || t.v0[d] != 0.0) moving.push_back(d);
   }
+  // The library's one composition of a transient: a RotorTransientSystem over the moving DOFs.
   out.transient = std::make_shared<const RotorTransientSystem>(out.linear, study.speed, study.loads,
                                                                out.interactions, moving);
   return out;
