@@ -10,8 +10,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-# Tests, benchmarks and examples are built when rubdyn is the top-level project, not when another project
-# adds it with add_subdirectory or FetchContent.
+# Tests, benchmarks and examples are built when rubdyn is the top-level project, not when another
+# project adds it with add_subdirectory or FetchContent.
 option(RUBDYN_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(RUBDYN_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(RUBDYN_BUILD_EXAMPLES "Build the example programs of examples/cpp" ${PROJECT_IS_TOP_LEVEL})

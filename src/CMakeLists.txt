@@ -30,6 +30,10 @@ endif()
 add_library(rubdyn_io ${RUBDYN_IO_SOURCES})
 add_library(rubdyn::io ALIAS rubdyn_io)
 set_target_properties(rubdyn_io PROPERTIES EXPORT_NAME io)  # rubdyn::io when installed
+# The io library's private headers (src/io/detail: the TOML table reader, HDF5 writer, gnuplot,
+# atomic files, sweep journals) are included as "io/detail/…"; they are not installed, and the
+# validation library, the program and the tests use them the same way.
+target_include_directories(rubdyn_io PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rubdyn_io
   PUBLIC rubdyn nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt tomlplusplus::tomlplusplus)
@@ -53,3 +57,4 @@ add_library(rubdyn_validation ${RUBDYN_VALIDATION_SOURCES})
 add_library(rubdyn::validation ALIAS rubdyn_validation)
 target_link_libraries(rubdyn_validation PUBLIC rubdyn::rubdyn rubdyn::io
   PRIVATE fmt::fmt rubdyn_warnings)
+target_include_directories(rubdyn_validation PRIVATE ${PROJECT_SOURCE_DIR}/src)  # io/detail

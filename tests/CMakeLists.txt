@@ -19,6 +19,7 @@ function(rubdyn_test_suite name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE rubdyn_test_support rubdyn::rubdyn GTest::gtest_main
     rubdyn_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)  # io/detail
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 

@@ -6,11 +6,11 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "io/detail/atomic_file.hpp"
+#include "io/detail/gnuplot.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/core/units.hpp"
-#include "rubdyn/io/atomic_file.hpp"
 #include "rubdyn/io/campbell_plot.hpp"
-#include "rubdyn/io/gnuplot.hpp"
 #include "rubdyn/io/modal_output.hpp"
 #include "rubdyn/io/model_reader.hpp"
 #include "rubdyn/study/analyses.hpp"

@@ -9,11 +9,11 @@
 #include <thread>
 
 #include "interrupt.hpp"
+#include "io/detail/atomic_file.hpp"
+#include "io/detail/gnuplot.hpp"
+#include "io/detail/sweep_journal.hpp"
 #include "mpi_context.hpp"
 #include "rubdyn/core/error.hpp"
-#include "rubdyn/io/atomic_file.hpp"
-#include "rubdyn/io/gnuplot.hpp"
-#include "rubdyn/io/sweep_journal.hpp"
 #include "rubdyn/io/sweep_output.hpp"
 #include "rubdyn/io/sweep_reader.hpp"
 #include "rubdyn/io/sweep_studies.hpp"

@@ -8,11 +8,11 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "io/detail/atomic_file.hpp"
+#include "io/detail/gnuplot.hpp"
 #include "rubdyn/analysis/linear_system.hpp"
 #include "rubdyn/analysis/unbalance_response.hpp"
 #include "rubdyn/core/units.hpp"
-#include "rubdyn/io/atomic_file.hpp"
-#include "rubdyn/io/gnuplot.hpp"
 #include "rubdyn/io/model_reader.hpp"
 #include "rubdyn/io/unbalance_output.hpp"
 #include "speed_list.hpp"

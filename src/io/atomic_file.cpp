@@ -1,4 +1,4 @@
-#include "rubdyn/io/atomic_file.hpp"
+#include "io/detail/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "io/detail/gnuplot.hpp"
 #include "rubdyn/core/units.hpp"
-#include "rubdyn/io/gnuplot.hpp"
 #include "rubdyn/io/modal_output.hpp"
 
 namespace rubdyn {

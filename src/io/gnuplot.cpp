@@ -1,4 +1,4 @@
-#include "rubdyn/io/gnuplot.hpp"
+#include "io/detail/gnuplot.hpp"
 
 #include <fmt/format.h>
 #include <sys/wait.h>
@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "rubdyn/io/atomic_file.hpp"
+#include "io/detail/atomic_file.hpp"
 
 namespace rubdyn {
 namespace {

@@ -1,4 +1,4 @@
-#include "rubdyn/io/hdf5_writer.hpp"
+#include "io/detail/hdf5_writer.hpp"
 
 #include <hdf5.h>
 

@@ -1,5 +1,5 @@
 // The HDF5 writer of a build without HDF5 (RUBDYN_WITH_HDF5=OFF): it cannot open a file.
-#include "rubdyn/io/hdf5_writer.hpp"
+#include "io/detail/hdf5_writer.hpp"
 
 #include <stdexcept>
 

@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "io/detail/model_tables.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/elements/point_mass.hpp"
 #include "rubdyn/elements/rigid_disk.hpp"

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "rubdyn/io/atomic_file.hpp"
-#include "rubdyn/io/gnuplot.hpp"
+#include "io/detail/atomic_file.hpp"
+#include "io/detail/gnuplot.hpp"
 #include "rubdyn/io/sweep_table.hpp"
 
 namespace rubdyn {

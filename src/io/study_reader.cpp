@@ -5,13 +5,14 @@
 #include <filesystem>
 #include <numbers>
 
+#include "io/detail/model_tables.hpp"
+#include "io/detail/toml_reader.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/interaction/bladed_disk.hpp"
 #include "rubdyn/interaction/gap_ring.hpp"
 #include "rubdyn/interaction/nonlinear_spring.hpp"
 #include "rubdyn/interaction/radial_gap.hpp"
 #include "rubdyn/io/model_reader.hpp"
-#include "rubdyn/io/toml_reader.hpp"
 
 namespace rubdyn {
 namespace {

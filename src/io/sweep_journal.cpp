@@ -1,4 +1,4 @@
-#include "rubdyn/io/sweep_journal.hpp"
+#include "io/detail/sweep_journal.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>

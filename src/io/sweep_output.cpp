@@ -5,11 +5,11 @@
 #include <cmath>
 #include <limits>
 
+#include "io/detail/atomic_file.hpp"
+#include "io/detail/gnuplot.hpp"
+#include "io/detail/hdf5_writer.hpp"
+#include "io/detail/sweep_journal.hpp"
 #include "rubdyn/core/error.hpp"
-#include "rubdyn/io/atomic_file.hpp"
-#include "rubdyn/io/gnuplot.hpp"
-#include "rubdyn/io/hdf5_writer.hpp"
-#include "rubdyn/io/sweep_journal.hpp"
 
 namespace rubdyn {
 namespace fs = std::filesystem;

@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <limits>
 
+#include "io/detail/toml_reader.hpp"
 #include "rubdyn/io/study_overrides.hpp"
 #include "rubdyn/io/sweep_table.hpp"
-#include "rubdyn/io/toml_reader.hpp"
 
 namespace rubdyn {
 namespace {

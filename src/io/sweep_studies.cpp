@@ -7,8 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/detail/toml_reader.hpp"
 #include "rubdyn/io/study_overrides.hpp"
-#include "rubdyn/io/toml_reader.hpp"
 
 namespace rubdyn {
 namespace {

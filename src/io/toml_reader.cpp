@@ -1,4 +1,4 @@
-#include "rubdyn/io/toml_reader.hpp"
+#include "io/detail/toml_reader.hpp"
 
 #include <fmt/format.h>
 #include <toml++/toml.h>

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "io/detail/atomic_file.hpp"
+#include "io/detail/gnuplot.hpp"
+#include "io/detail/hdf5_writer.hpp"
 #include "rubdyn/core/units.hpp"
-#include "rubdyn/io/atomic_file.hpp"
-#include "rubdyn/io/gnuplot.hpp"
-#include "rubdyn/io/hdf5_writer.hpp"
 
 namespace rubdyn {
 namespace fs = std::filesystem;

@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "io/detail/gnuplot.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/core/units.hpp"
-#include "rubdyn/io/gnuplot.hpp"
 
 namespace rubdyn {
 namespace {

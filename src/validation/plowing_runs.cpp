@@ -6,8 +6,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "io/detail/gnuplot.hpp"
 #include "rubdyn/core/units.hpp"
-#include "rubdyn/io/gnuplot.hpp"
 #include "rubdyn/study/run.hpp"
 #include "rubdyn/validation/study_runs.hpp"
 

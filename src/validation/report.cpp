@@ -6,7 +6,7 @@
 #include <cctype>
 #include <map>
 
-#include "rubdyn/io/atomic_file.hpp"
+#include "io/detail/atomic_file.hpp"
 
 namespace rubdyn::validation {
 namespace {

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "rubdyn/analysis/campbell.hpp"
-#include "rubdyn/io/gnuplot.hpp"
+#include "rubdyn/io/picture_style.hpp"
 
 namespace rubdyn {
 

@@ -8,7 +8,7 @@
 
 #include "rubdyn/analysis/transient_analysis.hpp"
 #include "rubdyn/analysis/transient_metrics.hpp"  // probe_peaks
-#include "rubdyn/io/gnuplot.hpp"
+#include "rubdyn/io/picture_style.hpp"
 #include "rubdyn/io/study_reader.hpp"
 
 namespace rubdyn {

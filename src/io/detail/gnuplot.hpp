@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "rubdyn/io/picture_style.hpp"
+
 namespace rubdyn {
 
 /// A gnuplot datablock: `$name << EOD` followed by rows.
@@ -18,14 +20,6 @@ std::string gnuplot_quote(const std::string& text);
 /// Removes `base`.png and `base`.svg of an earlier run, so that a picture that fails now cannot
 /// be mistaken for the current one.
 void remove_pictures(const std::filesystem::path& base);
-
-/// How a picture is rendered: `scale` multiplies its size in pixels; reports that embed
-/// pictures need small PNGs only (the committed report stays a few MB).
-struct PictureStyle {
-  bool svg = true;
-  double scale = 1.0;
-};
-inline constexpr PictureStyle kReportPicture{false, 0.5};
 
 /// Runs `body` (everything after terminal and output) once per file of `base` + ".png" / ".svg".
 /// Throws std::runtime_error with gnuplot's message if it is missing or fails.
