@@ -86,13 +86,25 @@ RotorTransientSystem::RotorTransientSystem(std::shared_ptr<const LinearRotorSyst
   }
 }
 
+namespace {
+
+// Always checked: vectors may come from a binding, and a wrong size must not read past the end.
+void require_size(const Vector& v, Index n, const char* what) {
+  if (v.size() != n)
+    throw ModelError(fmt::format("{}: expected a vector of {} entries, got {}", what, n, v.size()));
+}
+
+}  // namespace
+
 Vector RotorTransientSystem::expand(const Vector& active) const {
+  require_size(active, size(), "RotorTransientSystem::expand (active DOFs)");
   Vector full = Vector::Zero(linear_->size());
   for (std::size_t i = 0; i < active_.size(); ++i) full[active_[i]] = active[static_cast<Index>(i)];
   return full;
 }
 
 Vector RotorTransientSystem::restrict(const Vector& full) const {
+  require_size(full, full_size(), "RotorTransientSystem::restrict (all DOFs)");
   Vector out(static_cast<Index>(active_.size()));
   for (std::size_t i = 0; i < active_.size(); ++i) out[static_cast<Index>(i)] = full[active_[i]];
   return out;
@@ -116,6 +128,9 @@ void RotorTransientSystem::external_force(double t, Vector& force) const {
 bool RotorTransientSystem::add_nonlinear_force(double t, const Vector& q, const Vector& qdot,
                                                Vector& force, NonlinearTangent* tangent) const {
   if (forces_.empty()) return false;
+  require_size(q, size(), "RotorTransientSystem: q");
+  require_size(qdot, size(), "RotorTransientSystem: qdot");
+  require_size(force, size(), "RotorTransientSystem: force");
   const KinematicState state = kinematics(t);
   ForceContribution c;
   bool any = false;
@@ -148,6 +163,10 @@ bool RotorTransientSystem::add_nonlinear_force(double t, const Vector& q, const 
 
 void RotorTransientSystem::evaluate_force(std::size_t k, double t, const Vector& q,
                                           const Vector& qdot, ForceContribution& out) const {
+  if (k >= forces_.size())
+    throw ModelError(fmt::format("force element {} of {}: no such element", k, forces_.size()));
+  require_size(q, size(), "RotorTransientSystem::evaluate_force: q");
+  require_size(qdot, size(), "RotorTransientSystem::evaluate_force: qdot");
   const auto& dofs = force_dofs_[k];
   const auto n = static_cast<Index>(dofs.size());
   Vector ql(n), vl(n);

@@ -3,7 +3,8 @@
 #include <fmt/format.h>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
+
+#include "rubdyn/core/error.hpp"
 
 namespace rubdyn {
 
@@ -12,8 +13,8 @@ void ForceElement::evaluate(const KinematicState& state, const Vector& q, const 
   const auto n = static_cast<Index>(dofs_.size());
   // A mis-sized vector (e.g. from a binding) must never read past the end.
   if (q.size() != n || qdot.size() != n)
-    throw std::length_error(fmt::format("{} \"{}\": expected q and qdot of size {}, got {} and {}",
-                                        kind(), name_, n, q.size(), qdot.size()));
+    throw ModelError(fmt::format("{} \"{}\": expected q and qdot of size {}, got {} and {}", kind(),
+                                 name_, n, q.size(), qdot.size()));
   out.force.setZero(n);
   out.d_force_d_q.setZero(n, n);
   out.d_force_d_qdot.setZero(n, n);

@@ -241,6 +241,9 @@ GeneralizedAlphaIntegrator::GeneralizedAlphaIntegrator(const SecondOrderSystem& 
 GeneralizedAlphaIntegrator::~GeneralizedAlphaIntegrator() = default;
 
 IntegratorState GeneralizedAlphaIntegrator::initial_state(double t0, Vector q0, Vector v0) const {
+  if (q0.size() != system_.size() || v0.size() != system_.size())
+    throw ModelError(fmt::format("initial state: expected q0 and v0 of {} entries, got {} and {}",
+                                 system_.size(), q0.size(), v0.size()));
   IntegratorState s;
   s.time = t0;
   Vector f(system_.size());
@@ -266,6 +269,10 @@ double max_abs(const Eigen::MatrixBase<Expression>& v) {
 IntegrationReport GeneralizedAlphaIntegrator::integrate(
     IntegratorState& state, double t_end,
     const std::function<bool(const IntegratorState&)>& observer) {
+  if (state.q.size() != system_.size() || state.v.size() != system_.size() ||
+      state.a.size() != system_.size())
+    throw ModelError(fmt::format("integrate: the state has {}, {} and {} entries; the system {}",
+                                 state.q.size(), state.v.size(), state.a.size(), system_.size()));
   IntegrationReport report;
   IntegrationStats& stats = report.stats;
   Impl& im = *impl_;
@@ -382,8 +389,7 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
 
     bool accept = converged;
     std::string why;
-    if (!converged)
-      why = recoverable.empty() ? "Newton iteration did not converge" : recoverable;
+    if (!converged) why = recoverable.empty() ? "Newton iteration did not converge" : recoverable;
     if (accept && control_.adaptive) {
       // Local truncation error of the Newmark family (Zienkiewicz & Xie 1991).
       const double err = max_abs((step * step * std::abs(beta - 1.0 / 6.0)) * (a1 - state.a)) /

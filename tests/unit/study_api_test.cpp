@@ -261,3 +261,27 @@ TEST(StudyAnalyses, OneCallEachGivesWhatTheAnalysisLayerGives) {
 
 }  // namespace
 }  // namespace rubdyn
+
+namespace rubdyn {
+namespace {
+
+TEST(StudyRun, MisSizedVectorsAreRefusedAtTheBoundary) {
+  // Always on, also in release builds: a binding's wrong-sized array must never be read past.
+  const StudySystem built = build(plowing_study());
+  const Index n = built.transient->size();
+  EXPECT_THROW(built.transient->expand(Vector::Zero(n + 1)), ModelError);
+  EXPECT_THROW(built.transient->restrict(Vector::Zero(3)), ModelError);
+  ForceContribution out;
+  EXPECT_THROW(built.transient->evaluate_force(0, 0.0, Vector::Zero(3), Vector::Zero(n), out),
+               ModelError);
+  EXPECT_THROW(built.transient->evaluate_force(7, 0.0, Vector::Zero(n), Vector::Zero(n), out),
+               ModelError);
+  EXPECT_THROW(built.interactions[0]->evaluate({}, Vector::Zero(2), Vector::Zero(6), out),
+               ModelError);
+  GeneralizedAlphaIntegrator integrator(*built.transient,
+                                        TimeScheme::newmark_average_acceleration(), StepControl{});
+  EXPECT_THROW(integrator.initial_state(0.0, Vector::Zero(n - 1), Vector::Zero(n)), ModelError);
+}
+
+}  // namespace
+}  // namespace rubdyn

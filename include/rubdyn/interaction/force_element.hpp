@@ -52,7 +52,7 @@ class ForceElement {
   const std::vector<Index>& dofs() const { return dofs_; }
 
   /// Evaluates the element at local displacements q and velocities qdot (on dofs()).
-  /// Checks the sizes (always, also in release builds: std::length_error naming the element),
+  /// Checks the sizes (always, also in release builds: ModelError naming the element),
   /// then calls do_evaluate(); `out` is resized and zeroed first.
   void evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
                 ForceContribution& out) const;
