@@ -69,7 +69,7 @@ endif()
 configure_package_config_file(cmake/rubdynConfig.cmake.in ${PROJECT_BINARY_DIR}/rubdynConfig.cmake
   INSTALL_DESTINATION ${RUBDYN_CMAKE_DIR})
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/rubdynConfigVersion.cmake
-  COMPATIBILITY SameMajorVersion)
+  COMPATIBILITY SameMinorVersion)  # 0.x: a minor release may change the API
 install(EXPORT rubdynTargets NAMESPACE rubdyn:: DESTINATION ${RUBDYN_CMAKE_DIR})
 install(FILES ${PROJECT_BINARY_DIR}/rubdynConfig.cmake ${PROJECT_BINARY_DIR}/rubdynConfigVersion.cmake
   DESTINATION ${RUBDYN_CMAKE_DIR})

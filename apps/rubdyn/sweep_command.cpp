@@ -101,8 +101,9 @@ int finish(const fs::path& dir, const Prepared& p, bool stopped, double wall_tim
   write_results_csv(dir, context, all.records);
   for (const fs::path& f : journal_files(dir))
     if (f.filename() != "results.csv") fs::remove(f);  // merged into results.csv
-  write_results_h5(dir, context, all.records);
+  const bool h5 = write_results_h5(dir, context, all.records);
   nlohmann::json summary = sweep_summary(context, all.records);
+  if (!h5) summary["hdf5_skipped"] = "results.h5 not written: rubdyn was built without HDF5";
   const auto plot_errors = write_sweep_plots(dir, context, all.records);
   if (!plot_errors.empty()) summary["pictures_error"] = plot_errors;
   write_file_atomically(dir / "summary.json", summary.dump(1));
@@ -115,8 +116,8 @@ int finish(const fs::path& dir, const Prepared& p, bool stopped, double wall_tim
       fmt::print("  case {} {}: {}\n", id, r.status, r.message);
   for (const auto& [name, error] : plot_errors)
     fmt::print("  picture {} not made: {}\n", name, error);
-  fmt::print("wrote {}/ (results.csv, results.h5, {} picture(s), summary.json)\n", dir.string(),
-             p.sweep.plots.size() - plot_errors.size());
+  fmt::print("wrote {}/ (results.csv, {}{} picture(s), summary.json)\n", dir.string(),
+             h5 ? "results.h5, " : "", p.sweep.plots.size() - plot_errors.size());
   return counts["completed"] == total ? 0 : 4;
 }
 

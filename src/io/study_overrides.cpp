@@ -1,4 +1,4 @@
-#include "rubdyn/io/study_overrides.hpp"
+#include "io/detail/study_overrides.hpp"
 
 #include <fmt/format.h>
 #include <toml++/toml.h>

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "io/detail/model_tables.hpp"
+#include "io/detail/study_document.hpp"
 #include "io/detail/toml_reader.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/interaction/bladed_disk.hpp"

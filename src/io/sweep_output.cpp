@@ -102,8 +102,9 @@ void write_results_csv(const fs::path& dir, const SweepOutputContext& context,
   write_file_atomically(dir / "results.csv", out);
 }
 
-void write_results_h5(const fs::path& dir, const SweepOutputContext& context,
+bool write_results_h5(const fs::path& dir, const SweepOutputContext& context,
                       const std::map<std::size_t, SweepRecord>& records) {
+  if (!hdf5_writer_available()) return false;
   const SweepDefinition& sweep = *context.sweep;
   const fs::path file = dir / "results.h5";
   const fs::path tmp = temporary_path_for(file);
@@ -151,6 +152,7 @@ void write_results_h5(const fs::path& dir, const SweepOutputContext& context,
     throw;
   }
   commit_temporary(tmp, file);
+  return true;
 }
 
 std::map<std::string, std::string> write_sweep_plots(

@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "io/detail/toml_reader.hpp"
-#include "rubdyn/io/study_overrides.hpp"
+#include "io/detail/study_overrides.hpp"
 #include "rubdyn/io/sweep_table.hpp"
 
 namespace rubdyn {

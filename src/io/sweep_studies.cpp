@@ -7,8 +7,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/detail/study_document.hpp"
 #include "io/detail/toml_reader.hpp"
-#include "rubdyn/io/study_overrides.hpp"
+#include "io/detail/study_overrides.hpp"
 
 namespace rubdyn {
 namespace {

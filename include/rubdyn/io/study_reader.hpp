@@ -10,13 +10,8 @@
 
 namespace rubdyn {
 
-class TomlDocument;
-
 Study read_study_file(const std::string& path);
 Study read_study_string(std::string_view text, std::string source_name);
-/// Reads a study from an already parsed (possibly modified) document: its source name names the
-/// file in errors and is the base of a relative `[model] file` path.
-Study read_study_document(const TomlDocument& document);
 
 /// True if the TOML file looks like a study (has a [model] or [transient] table), false for a
 /// model file; used by `rubdyn check`.

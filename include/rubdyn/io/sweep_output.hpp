@@ -32,8 +32,9 @@ void write_results_csv(const std::filesystem::path& dir, const SweepOutputContex
                        const std::map<std::size_t, SweepRecord>& records);
 
 /// results.h5: /case, /parameters (columns = paths), /status and /message (strings), and
-/// /metrics/<name> with a `units` attribute each; NaN where a case has no value.
-void write_results_h5(const std::filesystem::path& dir, const SweepOutputContext& context,
+/// /metrics/<name> with a `units` attribute each; NaN where a case has no value. Returns false
+/// (and writes nothing) when rubdyn was built without HDF5 (RUBDYN_WITH_HDF5=OFF).
+bool write_results_h5(const std::filesystem::path& dir, const SweepOutputContext& context,
                       const std::map<std::size_t, SweepRecord>& records);
 
 /// One picture (PNG and SVG) per [[plot]]: the metric against the x parameter, one curve per
