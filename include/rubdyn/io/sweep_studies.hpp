@@ -1,6 +1,6 @@
 // The study of every case of a sweep: the base study file with the case's values set at the
-// parameters' key paths (io/detail/study_overrides.hpp), read by the strict study reader. All cases are
-// built before any runs, so a bad path or value stops the sweep before it starts.
+// parameters' key paths (io/detail/study_overrides.hpp), read by the strict study reader. All cases
+// are built before any runs, so a bad path or value stops the sweep before it starts.
 #pragma once
 
 #include <string>
