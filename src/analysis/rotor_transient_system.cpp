@@ -89,9 +89,14 @@ RotorTransientSystem::RotorTransientSystem(std::shared_ptr<const LinearRotorSyst
 namespace {
 
 // Always checked: vectors may come from a binding, and a wrong size must not read past the end.
-void require_size(const Vector& v, Index n, const char* what) {
-  if (v.size() != n)
-    throw ModelError(fmt::format("{}: expected a vector of {} entries, got {}", what, n, v.size()));
+[[noreturn, gnu::cold, gnu::noinline]] void wrong_size(Index size, Index n, const char* what) {
+  throw ModelError(fmt::format("{}: expected a vector of {} entries, got {}", what, n, size));
+}
+
+// Inline and cheap on the hot path (every Newton iteration); the message is built out of line.
+inline void require_size(const Vector& v, Index n, const char* what) {
+  if (v.size() != n) [[unlikely]]
+    wrong_size(v.size(), n, what);
 }
 
 }  // namespace

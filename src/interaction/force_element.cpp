@@ -12,9 +12,8 @@ void ForceElement::evaluate(const KinematicState& state, const Vector& q, const 
                             ForceContribution& out) const {
   const auto n = static_cast<Index>(dofs_.size());
   // A mis-sized vector (e.g. from a binding) must never read past the end.
-  if (q.size() != n || qdot.size() != n)
-    throw ModelError(fmt::format("{} \"{}\": expected q and qdot of size {}, got {} and {}", kind(),
-                                 name_, n, q.size(), qdot.size()));
+  if (q.size() != n || qdot.size() != n) [[unlikely]]
+    throw_wrong_size(q.size(), qdot.size());
   out.force.setZero(n);
   out.d_force_d_q.setZero(n, n);
   out.d_force_d_qdot.setZero(n, n);
@@ -23,6 +22,11 @@ void ForceElement::evaluate(const KinematicState& state, const Vector& q, const 
   out.contacts = 0;
   out.max_penetration = 0;
   do_evaluate(state, q, qdot, out);
+}
+
+void ForceElement::throw_wrong_size(Index q, Index qdot) const {
+  throw ModelError(fmt::format("{} \"{}\": expected q and qdot of size {}, got {} and {}", kind(),
+                               name_, dofs_.size(), q, qdot));
 }
 
 std::vector<Eigen::Vector2d> circle_outline(double radius, const Eigen::Vector2d& centre) {

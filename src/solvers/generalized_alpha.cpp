@@ -303,6 +303,7 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
   NonlinearTangent tangent;
   Vector q1(n), v1(n), a1(n), r(n), internal(n), ma1(n), dq(n);
   int halvings = 0, error_rejections = 0;
+  std::string recoverable;  // why the force could not be evaluated at a trial state
 
   while (state.time < t_end * (1 - 1e-14)) {
     const double t0 = state.time;
@@ -338,7 +339,7 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
     const double cm = (1 - am) / (beta * step * step), cc = (1 - af) * gamma / (beta * step),
                  ck = 1 - af;
     bool converged = false;
-    std::string recoverable;  // why the force could not be evaluated at the trial state
+    recoverable.clear();
     for (int it = 0; it <= control_.max_newton_iterations; ++it) {
       g.setZero();
       tangent.clear();

@@ -64,6 +64,7 @@ class ForceElement {
                            ForceContribution& out) const = 0;
 
  private:
+  [[noreturn, gnu::cold, gnu::noinline]] void throw_wrong_size(Index q, Index qdot) const;
   std::string name_;
   std::vector<Index> dofs_;
 };
