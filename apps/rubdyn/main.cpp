@@ -57,6 +57,10 @@ int main(int argc, char** argv) {
       ->required();
   stability_cmd->add_option("-o,--output", stability.output,
                             "output folder (default SWEEP-stability)");
+  stability_cmd
+      ->add_option("-j,--jobs", stability.jobs,
+                   "curves computed at once (default: every core; the map does not depend on it)")
+      ->check(CLI::Range(1, 4096));
   stability_cmd->add_flag("-q,--quiet", stability.quiet, "no progress display");
 
   ModesArgs modes;

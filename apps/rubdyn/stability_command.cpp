@@ -1,7 +1,9 @@
 #include "stability_command.hpp"
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <filesystem>
+#include <thread>
 
 #include "rubdyn/io/stability_output.hpp"
 #include "rubdyn/io/sweep_studies.hpp"
@@ -20,10 +22,16 @@ int run_stability(const StabilityArgs& args) {
     fmt::print("stability map \"{}\": {} points along {}\n", sweep.title, sweep.cases.size(),
                sweep.parameters.front().path);
   const CaseStudy study_of = file_case_study(sweep, read_sweep_inputs(sweep));
-  const StabilityMap map = stability_map(sweep, study_of, [&](std::size_t done, std::size_t total) {
-    if (!args.quiet && (done == total || done % std::max<std::size_t>(1, total / 10) == 0))
-      fmt::print("  {}/{} points\n", done, total);
-  });
+  const int threads = args.jobs > 0
+                          ? args.jobs
+                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const StabilityMap map = stability_map(
+      sweep, study_of,
+      [&](std::size_t done, std::size_t total) {
+        if (!args.quiet && (done == total || done % std::max<std::size_t>(1, total / 10) == 0))
+          fmt::print("  {}/{} points\n", done, total);
+      },
+      threads);
   write_stability_outputs(sweep, map, dir.string());
 
   int failed = 0;

@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <mutex>
 
 #include "rubdyn/core/error.hpp"
+#include "rubdyn/study/case_runner.hpp"
 #include "rubdyn/study/run.hpp"
 
 namespace rubdyn {
@@ -58,7 +60,8 @@ double midpoint(double a, double b) { return a > 0 && b > 0 ? std::sqrt(a * b) :
 }  // namespace
 
 StabilityMap stability_map(const SweepDefinition& sweep, const CaseStudy& study_of,
-                           const std::function<void(std::size_t, std::size_t)>& progress) {
+                           const std::function<void(std::size_t, std::size_t)>& progress,
+                           int threads) {
   if (sweep.design == SweepDefinition::Design::MonteCarlo)
     throw InputError({sweep.path, 0, 0}, "",
                      "a stability map needs a grid or zipped values, not Monte Carlo draws");
@@ -83,8 +86,17 @@ StabilityMap stability_map(const SweepDefinition& sweep, const CaseStudy& study_
     }
     map.curves[it->second].points.push_back(c);
   }
+  // Curves are independent (each continues from its own points), so they run on threads; the
+  // map is the same for any thread count.
+  std::mutex progress_mutex;
   std::size_t done = 0;
-  for (StabilityCurve& curve : map.curves) {
+  const auto point_done = [&] {
+    if (!progress) return;
+    const std::lock_guard<std::mutex> lock(progress_mutex);
+    progress(++done, map.points.size());
+  };
+  run_cases(map.curves.size(), threads, [&](std::size_t k, const std::function<bool()>&) {
+    StabilityCurve& curve = map.curves[k];
     std::sort(curve.points.begin(), curve.points.end(), [&](std::size_t a, std::size_t b) {
       return map.points[a].values.front() < map.points[b].values.front();
     });
@@ -97,7 +109,7 @@ StabilityMap stability_map(const SweepDefinition& sweep, const CaseStudy& study_
       p.message = s.message;
       p.speed = s.speed;
       p.result = s.result;
-      if (progress) progress(++done, map.points.size());
+      point_done();
       if (!p.solved) continue;
       last = p.result.steady;
       if (!curve.onset && !curve.unstable_from_start) {
@@ -133,7 +145,8 @@ StabilityMap stability_map(const SweepDefinition& sweep, const CaseStudy& study_
       }
       previous = index;
     }
-  }
+    return true;
+  });
   return map;
 }
 

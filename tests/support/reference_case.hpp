@@ -1,5 +1,5 @@
-// Loads the reference cases of tests/data/reference_cases (copied from shared/data) and builds
-// rotor models from them.
+// Loads the reference cases of tests/data/reference_cases (closed forms and published cases, each
+// naming its source) and builds rotor models from them.
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -14,6 +14,7 @@
 #include "rubdyn/study/analyses.hpp"
 #include "rubdyn/study/case_runner.hpp"
 #include "rubdyn/study/run.hpp"
+#include "rubdyn/study/stability_map.hpp"
 #include "rubdyn/study/study_parameters.hpp"
 #include "rubdyn/study/sweep.hpp"
 
@@ -281,6 +282,40 @@ TEST(StudyRun, MisSizedVectorsAreRefusedAtTheBoundary) {
   GeneralizedAlphaIntegrator integrator(*built.transient,
                                         TimeScheme::newmark_average_acceleration(), StepControl{});
   EXPECT_THROW(integrator.initial_state(0.0, Vector::Zero(n - 1), Vector::Zero(n)), ModelError);
+}
+
+}  // namespace
+}  // namespace rubdyn
+
+namespace rubdyn {
+namespace {
+
+TEST(StudyStabilityMap, CurvesOnThreadsGiveTheSameMap) {
+  // Two damping curves of the plowing rotor's steady rub along the plowing coefficient: each
+  // curve is continued on its own, so two threads must reproduce one thread exactly.
+  SweepDefinition sweep;
+  sweep.parameters = {{"interaction.plowing.coefficient", {}, {}, {}}, {"damping.g", {}, {}, {}}};
+  sweep.cases = grid_cases({{1e-6, 1e-5, 1e-4}, {0.01, 0.03}});
+  const CaseStudy cases = vary_study(plowing_study(), parameter_paths(sweep));
+  std::atomic<std::size_t> reported{0};
+  const StabilityMap one = stability_map(sweep, cases, {}, 1);
+  const StabilityMap two = stability_map(
+      sweep, cases, [&](std::size_t, std::size_t) { ++reported; }, 2);
+  EXPECT_EQ(reported.load(), sweep.cases.size());
+  ASSERT_EQ(one.curves.size(), 2u);
+  ASSERT_EQ(two.points.size(), one.points.size());
+  for (std::size_t i = 0; i < one.points.size(); ++i) {
+    ASSERT_EQ(one.points[i].solved, two.points[i].solved) << one.points[i].message;
+    if (one.points[i].solved) {
+      EXPECT_EQ(one.points[i].result.growth_rate, two.points[i].result.growth_rate);
+    }
+  }
+  for (std::size_t k = 0; k < one.curves.size(); ++k) {
+    EXPECT_EQ(one.curves[k].onset.has_value(), two.curves[k].onset.has_value());
+    if (one.curves[k].onset) {
+      EXPECT_EQ(*one.curves[k].onset, *two.curves[k].onset);
+    }
+  }
 }
 
 }  // namespace

@@ -46,8 +46,11 @@ struct StabilityMap {
 /// continued from the last one solved. Monte Carlo sweeps are refused (InputError): a map needs
 /// a grid or zip. `progress(done, total)` after each point.
 /// `study_of` gives the study of each case and of each bisection point between two (every
-/// case's study is made first, so a bad value stops the map before it starts).
+/// case's study is made first, so a bad value stops the map before it starts); it is called
+/// from several threads at once when `threads` > 1 (the curves run in parallel; the map does not
+/// depend on the thread count). `progress` is called under a lock.
 StabilityMap stability_map(const SweepDefinition& sweep, const CaseStudy& study_of,
-                           const std::function<void(std::size_t, std::size_t)>& progress = {});
+                           const std::function<void(std::size_t, std::size_t)>& progress = {},
+                           int threads = 1);
 
 }  // namespace rubdyn
