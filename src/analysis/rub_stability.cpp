@@ -148,7 +148,8 @@ RubStability rub_stability(const LinearRotorSystem& linear, const LoadSet& loads
     share = static_cast<double>(stage) / stages;
     const NewtonResult step = newton_solve(p, functions, options);
     out.newton_iterations += step.steps;
-    if (step.status == NewtonResult::Status::Singular)
+    if (step.status == NewtonResult::Status::Singular ||
+        step.status == NewtonResult::Status::NonFinite)
       throw ModelError(fmt::format(
           "rub stability at {:.6g} rad/s: singular Jacobian at {:.0f} % of the unbalance", speed,
           100 * share));

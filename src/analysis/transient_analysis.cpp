@@ -128,6 +128,7 @@ Vector static_equilibrium(const RotorModel& model, const RotorTransientSystem& s
           "static equilibrium: the loaded part of the model is not restrained (singular "
           "stiffness); add supports or start at rest");
     case NewtonResult::Status::NotConverged:
+    case NewtonResult::Status::NonFinite:
       break;
   }
   throw SolverError(fmt::format(
@@ -145,6 +146,12 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
         "run_transient: the system has {} DOFs but the model \"{}\" has {}: not built from it",
         system.full_size(), model.name(), model.dof_count()));
   const Index n = system.size();
+  for (Index p : settings.probe_nodes)
+    if (p < 0 || p >= model.dof_count() / kDofsPerNode)
+      throw ModelError(fmt::format(
+          "probe node position {} is outside the model's {} nodes (probes are node positions: "
+          "RotorModel::node_index(id) gives one)",
+          p, model.nodes().size()));
   TransientResult result;
   result.probe_nodes = settings.probe_nodes;
 

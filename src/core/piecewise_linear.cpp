@@ -41,4 +41,6 @@ double PiecewiseLinear::slope(double x) const {
   return (y_[i + 1] - y_[i]) / (x_[i + 1] - x_[i]);
 }
 
+double PiecewiseLinear::min_value() const { return *std::min_element(y_.begin(), y_.end()); }
+
 }  // namespace rubdyn

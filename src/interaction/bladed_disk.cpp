@@ -1,5 +1,6 @@
 #include "rubdyn/interaction/bladed_disk.hpp"
 
+#include <fmt/format.h>
 #include <cmath>
 #include <numbers>
 
@@ -21,12 +22,28 @@ std::vector<Index> node_dofs(Index node) {
 
 BladedDisk::BladedDisk(std::string name, Index node, BladedDiskParameters parameters)
     : ForceElement(std::move(name), node_dofs(node)), p_(std::move(parameters)) {
-  if (p_.blades < 1) throw ModelError("bladed disk: blades must be >= 1");
+  // The same rules as the study reader's, for parameters set in code.
+  if (p_.blades < 1 || p_.blades > 100000)
+    throw ModelError(fmt::format("bladed disk: expected 1 to 100000 blades, got {}", p_.blades));
   if (!(p_.tip_radius > 0) || !(p_.casing_radius > 0))
     throw ModelError("bladed disk: tip and casing radii must be > 0");
+  if (p_.casing_radius < p_.tip_radius)
+    throw ModelError(fmt::format(
+        "bladed disk: the casing radius ({}) is below the blade tip radius ({}): the blades would "
+        "start inside the casing",
+        p_.casing_radius, p_.tip_radius));
+  if (!(p_.casing_offset.norm() <= p_.casing_radius - p_.tip_radius))
+    throw ModelError(
+        "bladed disk: the casing offset exceeds the clearance: the blades would start inside the "
+        "casing");
   if (!(p_.stiffness > 0)) throw ModelError("bladed disk: stiffness must be > 0");
+  if (!(p_.friction.min_value() >= 0)) throw ModelError("bladed disk: friction must be >= 0");
   if (p_.plowing && (!(p_.plow.coefficient >= 0) || !(p_.plow.chord > 0)))
     throw ModelError("bladed disk: plowing needs D >= 0 and a chord > 0");
+  if (p_.plowing && (!p_.friction.is_constant() || p_.friction(0.0) != 0.0))
+    throw ModelError(
+        "bladed disk: the tangential force is friction or plowing, not both (docs/theory.md "
+        "§6.5)");
   for (int j = 0; j < p_.blades; ++j) {
     const double a = p_.blade_phase + 2.0 * std::numbers::pi * j / p_.blades;
     offsets_.emplace_back(std::cos(a), std::sin(a));

@@ -10,7 +10,9 @@ namespace rubdyn {
 GapRing::GapRing(std::string name, Index node, GapRingParameters parameters)
     : ForceElement(std::move(name), {global_dof(node, Dof::Ux), global_dof(node, Dof::Uy)}),
       p_(parameters) {
-  if (p_.count < 1) throw ModelError("gap ring: count must be >= 1");
+  if (p_.count < 1 || p_.count > 100000)
+    throw ModelError("gap ring: expected 1 to 100000 gap elements");
+  if (!(p_.friction >= 0)) throw ModelError("gap ring: friction must be >= 0");
   if (!(p_.closed_stiffness > 0)) throw ModelError("gap ring: KA must be > 0");
   if (!(p_.open_stiffness >= 0) || !(p_.opening >= 0))
     throw ModelError("gap ring: KB and U0 must be >= 0");

@@ -26,6 +26,8 @@ RadialGap::RadialGap(std::string name, Index rotor_node, std::optional<Index> ca
       has_case_(case_node.has_value()),
       has_torque_(p_.radius > 0) {
   if (!(p_.clearance >= 0)) throw ModelError("radial gap: clearance must be >= 0");
+  if (!(p_.friction.min_value() >= 0)) throw ModelError("radial gap: friction must be >= 0");
+  if (!(p_.radius >= 0)) throw ModelError("radial gap: the radius must be >= 0");
   if (!p_.force_table && !(p_.stiffness > 0))
     throw ModelError("radial gap: give a stiffness > 0 or a force table");
   if (p_.slip == RadialGapParameters::Slip::Surface && !(p_.regularization_velocity > 0))

@@ -274,7 +274,11 @@ std::vector<InteractionSpec> read_interactions(TableReader& root, const RotorMod
     try {
       build_interaction(spec, model);
     } catch (const ModelError& e) {
-      t.fail_here(e.what());
+      // The location already names the interaction: keep only the element's own words.
+      const std::string prefix =
+          fmt::format("interaction \"{}\" ({}): ", spec.name, interaction_type(spec.parameters));
+      const std::string what = e.what();
+      t.fail_here(what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
     }
     t.finish();
     out.push_back(std::move(spec));

@@ -20,8 +20,16 @@ NewtonResult newton_solve(Vector x, const NewtonFunctions& functions,
       break;
     }
     if (step == options.max_steps) break;
-    if (!functions.step(x, r, dx) || !dx.allFinite()) {
+    if (!r.allFinite()) {
+      out.status = NewtonResult::Status::NonFinite;
+      break;
+    }
+    if (!functions.step(x, r, dx)) {
       out.status = NewtonResult::Status::Singular;
+      break;
+    }
+    if (!dx.allFinite()) {
+      out.status = NewtonResult::Status::NonFinite;
       break;
     }
     ++out.steps;

@@ -8,7 +8,13 @@ CaseRunner::CaseRunner(std::size_t count, int threads, Job job, std::function<bo
     : count_(count), job_(std::move(job)), stop_(std::move(stop)) {
   const std::size_t n = std::min(static_cast<std::size_t>(std::max(1, threads)), count_);
   running_ = static_cast<int>(n);
-  for (std::size_t i = 0; i < n; ++i) threads_.emplace_back([this] { work(); });
+  try {
+    for (std::size_t i = 0; i < n; ++i) threads_.emplace_back([this] { work(); });
+  } catch (...) {  // no thread to be had: stop the ones started before leaving
+    broken_.store(true);
+    for (std::thread& t : threads_) t.join();
+    throw;
+  }
 }
 
 CaseRunner::~CaseRunner() {
@@ -22,15 +28,21 @@ void CaseRunner::work() {
   while (!stopped()) {
     const std::size_t k = next_.fetch_add(1);
     if (k >= count_) break;
+    bool finished = false;
     try {
-      if (!job_(k, stopped)) break;
-      ++done_;
+      finished = job_(k, stopped);
     } catch (...) {
       const std::lock_guard<std::mutex> lock(mutex_);
       if (!error_) error_ = std::current_exception();
       broken_.store(true);
     }
+    {
+      // Counted under the lock, so that wait_for() cannot miss the change.
+      const std::lock_guard<std::mutex> lock(mutex_);
+      if (finished) ++done_;
+    }
     changed_.notify_all();
+    if (!finished) break;
   }
   const std::lock_guard<std::mutex> lock(mutex_);
   --running_;

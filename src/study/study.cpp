@@ -40,7 +40,14 @@ std::shared_ptr<const ForceElement> build_interaction(const InteractionSpec& spe
       if (model.nodes()[i].id == id) return static_cast<Index>(i);
     throw ModelError(fmt::format("{}: the model has no node {}", where(), id));
   };
+  // Names become CSV columns and HDF5 groups.
+  if (spec.name.empty() ||
+      spec.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                  "0123456789_-") != std::string::npos)
+    throw ModelError(fmt::format("{}: use letters, digits, '_' and '-' only in the name", where()));
   const Index node = position(spec.node);
+  if (spec.case_node && *spec.case_node == spec.node)
+    throw ModelError(fmt::format("{}: the case node must differ from the rotor node", where()));
   if (spec.case_node && !std::holds_alternative<RadialGapParameters>(spec.parameters))
     throw ModelError(fmt::format("{}: only a radial gap takes a case node", where()));
   std::optional<Index> casing;

@@ -135,8 +135,9 @@ Slot field_slot(std::string_view path, P& p, const Field<P> (&fields)[N], const 
     if (f.key == key)
       return {[&p, &f] { return f.get(p); },
               [&p, &f, path](double v) {
-                if (f.whole && v != std::trunc(v))
-                  no_number(path, fmt::format("expected a whole number, got {}", v));
+                if (f.whole && !(v == std::trunc(v) && v >= 1 && v <= 100000))
+                  no_number(path,
+                            fmt::format("expected a whole number from 1 to 100000, got {}", v));
                 f.set(p, v);
               }};
   std::string keys;
@@ -301,8 +302,8 @@ Slot resolve(Study& study, std::string_view path) {
     if (rest == "every")
       return {[&t] { return double(t.record_every); },
               [&t, path](double v) {
-                if (!(v >= 1 && v == std::trunc(v)))
-                  no_number(path, fmt::format("expected a whole number >= 1, got {}", v));
+                if (!(v >= 1 && v == std::trunc(v) && v <= 1e9))
+                  no_number(path, fmt::format("expected a whole number from 1 to 1e9, got {}", v));
                 t.record_every = static_cast<int>(v);
               }};
   }

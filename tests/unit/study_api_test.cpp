@@ -68,6 +68,11 @@ TEST(StudyValues, RefusedValuesLeaveTheStudyUnchangedAndNameThePath) {
   };
   EXPECT_EQ(key_of("interaction.blades", 0.0), "interaction.blades");  // the element refuses it
   EXPECT_EQ(key_of("interaction.blades", 2.5), "interaction.blades");  // not a whole number
+  EXPECT_EQ(key_of("interaction.blades", 1e9), "interaction.blades");  // beyond 100000
+  // The element's own rules are the reader's: the tips would start inside the casing, and a
+  // plowing disk takes no friction (the tangential force is one or the other).
+  EXPECT_EQ(key_of("interaction.casing_radius", 1.0), "interaction.casing_radius");
+  EXPECT_EQ(key_of("interaction.friction", 0.1), "interaction.friction");
   EXPECT_EQ(key_of("interaction.plowing.coefficient", std::nan("")),
             "interaction.plowing.coefficient");
   EXPECT_EQ(key_of("interaction.no_such_key", 1.0), "interaction.no_such_key");
@@ -196,6 +201,9 @@ TEST(StudyRun, AGivenInitialStateMovesItsDofs) {
   const TransientResult r = run(s);
   ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
   EXPECT_NE(r.probe_displacement[0](r.time.size() - 1, 2), 0.0);  // it moved
+
+  s.transient.probe_nodes = {99};  // a node id given where a position is expected
+  EXPECT_THROW(run(s), ModelError);
 
   s.transient.q0.resize(3);  // a mis-sized state is refused with a reason, never read past
   EXPECT_THROW(build(s), ModelError);

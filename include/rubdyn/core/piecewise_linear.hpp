@@ -19,6 +19,8 @@ class PiecewiseLinear {
   /// dy/dx (right-sided at the points; beyond the ends 0, or the last slope if extended).
   double slope(double x) const;
   bool is_constant() const { return x_.size() == 1; }
+  /// The smallest value at the points (a lower bound of the function: it is linear between them).
+  double min_value() const;
 
  private:
   std::vector<double> x_, y_;

@@ -1,6 +1,7 @@
-// The study of every case of a sweep: the base study file with the case's values set at the
-// parameters' key paths (io/detail/study_overrides.hpp), read by the strict study reader. All cases
-// are built before any runs, so a bad path or value stops the sweep before it starts.
+// The study of every case of a sweep file: the base study file with the case's values written
+// in at the parameters' key paths and read again by the strict study reader, so every key of the
+// file (the model's too) can be varied. All cases are built before any runs, so a bad path or
+// value stops the sweep before it starts.
 #pragma once
 
 #include <string>

@@ -25,12 +25,14 @@ struct NewtonOptions {
 struct NewtonFunctions {
   /// R(x) into `r`; returns the scale max|R| is measured against (> 0).
   std::function<double(const Vector& x, Vector& r)> residual;
-  /// The Newton step dx = −J(x)⁻¹ R at the last x given to `residual`; false if J is singular.
+  /// The Newton step dx = −J(x)⁻¹ R at the last x given to `residual`; false if J is singular
+  /// (a step that comes out non-finite is reported as NonFinite).
   std::function<bool(const Vector& x, const Vector& r, Vector& dx)> step;
 };
 
 struct NewtonResult {
-  enum class Status { Converged, NotConverged, Singular };
+  /// Singular: the step could not be solved; NonFinite: the residual or the step is not finite.
+  enum class Status { Converged, NotConverged, Singular, NonFinite };
   Status status = Status::NotConverged;
   Vector x;  ///< the last iterate
   Vector r;  ///< its residual
@@ -40,7 +42,6 @@ struct NewtonResult {
 
 /// Iterates from `x`. A non-finite residual never passes the test. Never throws for a problem
 /// that does not converge: the status says so and the caller words the error.
-NewtonResult newton_solve(Vector x, const NewtonFunctions& functions,
-                          const NewtonOptions& options);
+NewtonResult newton_solve(Vector x, const NewtonFunctions& functions, const NewtonOptions& options);
 
 }  // namespace rubdyn

@@ -5,7 +5,8 @@
 // Failure protocol between a system (and the force elements it holds) and the integrator:
 // - a non-finite force or tangent, or a RecoverableError (core/error.hpp) thrown from
 //   add_nonlinear_force, rejects the trial step: the integrator halves it and tries again,
-//   up to StepControl::max_step_halvings times, then reports Failed with the reason;
+//   up to StepControl::max_step_halvings times, then reports Failed with the reason (at the
+//   initial state there is no step to shorten: there it propagates);
 // - any other exception is fatal: it propagates out of the integration unchanged.
 #pragma once
 

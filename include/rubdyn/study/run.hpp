@@ -38,7 +38,8 @@ struct RunControl {
 /// Builds and runs the study's transient. Never throws for a run that diverges or fails: the
 /// result's status and message say what happened and its histories keep what was computed.
 /// Throws ModelError or SolverError when the study cannot be built or its start cannot be found
-/// (e.g. no static equilibrium).
+/// (e.g. no static equilibrium); an exception from a force element other than RecoverableError
+/// propagates (solvers/second_order_system.hpp).
 TransientResult run(const Study& study, const RunControl& control = {});
 
 /// Runs an already built study (the same as run(study) when `system` is build(study)).

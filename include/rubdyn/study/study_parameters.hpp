@@ -12,7 +12,12 @@
 // interaction; the keys of its type in the study file: e.g. stiffness, clearance, friction,
 // blades, tip_radius, casing_radius, casing_offset[1], plowing.coefficient,
 // plowing.incidence_deg, count, opening, radial_stiffness, k1, k3).
-// The model's own numbers (model.*) are not reachable: give the study another model.
+// The model's own numbers (model.*) are not reachable: give the study another model. Derived
+// numbers set the parameter they stand for once (a bladed disk's clearance sets casing_radius =
+// tip_radius + clearance; a gap ring's radial_stiffness sets KA = 4k/N with the current count).
+// Values are checked by the rules the study reader applies to the same keys where the element
+// states them (its constructor); a damping number needs the study's or the model's damping to
+// be of that kind.
 #pragma once
 
 #include <string_view>
