@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "io/detail/study_document.hpp"
-#include "io/detail/toml_reader.hpp"
 #include "io/detail/study_overrides.hpp"
+#include "io/detail/toml_reader.hpp"
 
 namespace rubdyn {
 namespace {
@@ -100,6 +100,7 @@ SweepInputs read_sweep_inputs(const SweepDefinition& sweep) {
 }
 
 std::vector<Study> sweep_case_studies(const SweepDefinition& sweep, const SweepInputs& inputs) {
+  check_cases(sweep);
   std::vector<Study> studies;
   studies.reserve(sweep.cases.size());
   for (std::size_t c = 0; c < sweep.cases.size(); ++c)
@@ -108,7 +109,12 @@ std::vector<Study> sweep_case_studies(const SweepDefinition& sweep, const SweepI
 }
 
 CaseStudy file_case_study(const SweepDefinition& sweep, const SweepInputs& inputs) {
+  check_cases(sweep);
   return [sweep, inputs](const std::vector<double>& values) {
+    if (values.size() != sweep.parameters.size())
+      throw InputError({sweep.path, 0, 0}, "",
+                       fmt::format("expected {} values (one per parameter), got {}",
+                                   sweep.parameters.size(), values.size()));
     const auto c = std::find(sweep.cases.begin(), sweep.cases.end(), values);
     const std::string label = c == sweep.cases.end()
                                   ? std::string("a point between cases")

@@ -62,6 +62,7 @@ double midpoint(double a, double b) { return a > 0 && b > 0 ? std::sqrt(a * b) :
 StabilityMap stability_map(const SweepDefinition& sweep, const CaseStudy& study_of,
                            const std::function<void(std::size_t, std::size_t)>& progress,
                            int threads) {
+  check_cases(sweep);
   if (sweep.design == SweepDefinition::Design::MonteCarlo)
     throw InputError({sweep.path, 0, 0}, "",
                      "a stability map needs a grid or zipped values, not Monte Carlo draws");

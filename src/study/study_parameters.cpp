@@ -151,6 +151,14 @@ Slot interaction_slot(std::string_view path, Study& study, const std::vector<Key
   InteractionSpec& spec = study.interactions[entry(path, steps[0], study.interactions.size())];
   const std::string key = rest_of(steps, 1);
   const std::string_view type = interaction_type(spec.parameters);
+  if (auto* disk = std::get_if<BladedDiskParameters>(&spec.parameters);
+      disk && key == "plowing.coefficient_lbm_per_in3") {
+    // D in lbm/in³ as the study file accepts it: only for an in-lbf-s model (D = value / g_c).
+    if (!study.model || study.model->units() != UnitSystem::InLbfS)
+      no_number(path, "lbm/in^3 is accepted only in an in-lbf-s model");
+    return {[disk] { return disk->plow.coefficient * kGcInPerS2; },
+            [disk](double v) { disk->plow.coefficient = v / kGcInPerS2; }};
+  }
   Slot slot = std::visit(
       [&](auto& p) -> Slot {
         using P = std::decay_t<decltype(p)>;

@@ -36,6 +36,19 @@ CaseStudy vary_study(Study base, std::vector<std::string> paths) {
   };
 }
 
+void check_cases(const SweepDefinition& sweep) {
+  const SourceLocation where{sweep.path, 0, 0};
+  if (sweep.parameters.empty()) throw InputError(where, "", "a sweep needs at least one parameter");
+  if (sweep.cases.empty()) throw InputError(where, "", "a sweep needs at least one case");
+  if (sweep.cases.size() > kMaxSweepCases)
+    throw InputError(where, "", fmt::format("more than {} cases", kMaxSweepCases));
+  for (std::size_t c = 0; c < sweep.cases.size(); ++c)
+    if (sweep.cases[c].size() != sweep.parameters.size())
+      throw InputError(where, "",
+                       fmt::format("case {} has {} values for {} parameters", c,
+                                   sweep.cases[c].size(), sweep.parameters.size()));
+}
+
 std::vector<std::string> parameter_paths(const SweepDefinition& sweep) {
   std::vector<std::string> out;
   for (const SweepParameter& p : sweep.parameters) out.push_back(p.path);
@@ -43,6 +56,7 @@ std::vector<std::string> parameter_paths(const SweepDefinition& sweep) {
 }
 
 std::vector<Study> case_studies(const SweepDefinition& sweep, const CaseStudy& study_of) {
+  check_cases(sweep);
   std::vector<Study> out;
   out.reserve(sweep.cases.size());
   for (std::size_t c = 0; c < sweep.cases.size(); ++c) {

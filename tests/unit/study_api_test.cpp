@@ -42,6 +42,9 @@ TEST(StudyValues, ReadAndWriteByTheKeyPathsOfTheStudyFile) {
   EXPECT_EQ(study_value(s, "interaction.plowing.coefficient"), fan.plow.coefficient);
   EXPECT_EQ(study_value(s, "interaction[1].blades"), 16.0);
   EXPECT_NEAR(study_value(s, "speed.rpm"), 9000.0, 1e-9);
+  // The file's other spelling of D, lbm/in³ (the model is in in-lbf-s): D = value / g_c.
+  EXPECT_NEAR(study_value(s, "interaction.plowing.coefficient_lbm_per_in3"),
+              fan.plow.coefficient * 386.08858267716535, 1e-15);
 
   set_study_value(s, "interaction.plowing.coefficient", 2e-5);
   set_study_value(s, "interaction.plowing.incidence_deg", 30.0);
@@ -139,6 +142,16 @@ TEST(StudySweep, ThreadsDoNotChangeTheRecords) {
     EXPECT_EQ(a[c].values, sweep.cases[c]);
   }
   EXPECT_GT(a[3].metrics[peak], 0.0);
+}
+
+TEST(StudySweep, ADefinitionWithoutParametersOrWithShortRowsIsRefused) {
+  SweepDefinition sweep;
+  const CaseStudy same = [](const std::vector<double>&) { return Study{}; };
+  EXPECT_THROW(case_studies(sweep, same), InputError);  // no parameter
+  sweep.parameters = {{"speed.rpm", {}, {}, {}}};
+  sweep.cases = {{1000.0}, {}};
+  EXPECT_THROW(case_studies(sweep, same), InputError);  // case 1 has no value
+  EXPECT_THROW(stability_map(sweep, same), InputError);
 }
 
 TEST(StudySweep, ABadValueNamesTheParameterBeforeAnyRun) {

@@ -11,7 +11,8 @@
 // output.every | displacement_limit; interaction[i].<key> (or interaction.<key> with one
 // interaction; the keys of its type in the study file: e.g. stiffness, clearance, friction,
 // blades, tip_radius, casing_radius, casing_offset[1], plowing.coefficient,
-// plowing.incidence_deg, count, opening, radial_stiffness, k1, k3).
+// plowing.coefficient_lbm_per_in3 (in-lbf-s models), plowing.incidence_deg, count, opening,
+// radial_stiffness, k1, k3).
 // The model's own numbers (model.*) are not reachable: give the study another model. Derived
 // numbers set the parameter they stand for once (a bladed disk's clearance sets casing_radius =
 // tip_radius + clearance; a gap ring's radial_stiffness sets KA = 4k/N with the current count).

@@ -64,6 +64,10 @@ using CaseStudy = std::function<Study(const std::vector<double>& values)>;
 /// (set_study_value). An error names the parameter, the case's value and what was wrong.
 CaseStudy vary_study(Study base, std::vector<std::string> paths);
 
+/// Throws InputError unless the sweep has a parameter, 1 to kMaxSweepCases cases, and one value
+/// per parameter in every case (case_studies and stability_map check it).
+void check_cases(const SweepDefinition& sweep);
+
 /// The parameter paths of a sweep, in order.
 std::vector<std::string> parameter_paths(const SweepDefinition& sweep);
 
