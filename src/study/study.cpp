@@ -1,6 +1,7 @@
 #include "rubdyn/study/study.hpp"
 
 #include <fmt/format.h>
+#include <utility>
 
 #include "rubdyn/core/error.hpp"
 
@@ -86,7 +87,11 @@ std::vector<std::shared_ptr<const ForceElement>> build_interactions(const Study&
 }
 
 InteractionSpec& interaction(Study& study, std::string_view name) {
-  for (InteractionSpec& spec : study.interactions)
+  return const_cast<InteractionSpec&>(interaction(std::as_const(study), name));
+}
+
+const InteractionSpec& interaction(const Study& study, std::string_view name) {
+  for (const InteractionSpec& spec : study.interactions)
     if (spec.name == name) return spec;
   std::string names;
   for (const InteractionSpec& spec : study.interactions)

@@ -72,7 +72,9 @@ std::vector<std::shared_ptr<const ForceElement>> build_interactions(const Study&
 
 /// The interaction named `name`; throws ModelError if the study has none of that name.
 InteractionSpec& interaction(Study& study, std::string_view name);
+const InteractionSpec& interaction(const Study& study, std::string_view name);
 
+/// (The error of interaction_parameters, out of line.)
 [[noreturn]] void throw_wrong_interaction_type(const InteractionSpec& spec, std::string_view name);
 
 /// The parameters of interaction `name` as type P (e.g. BladedDiskParameters); throws ModelError
@@ -81,6 +83,12 @@ template <class P>
 P& interaction_parameters(Study& study, std::string_view name) {
   InteractionSpec& spec = interaction(study, name);
   if (P* p = std::get_if<P>(&spec.parameters)) return *p;
+  throw_wrong_interaction_type(spec, name);
+}
+template <class P>
+const P& interaction_parameters(const Study& study, std::string_view name) {
+  const InteractionSpec& spec = interaction(study, name);
+  if (const P* p = std::get_if<P>(&spec.parameters)) return *p;
   throw_wrong_interaction_type(spec, name);
 }
 
