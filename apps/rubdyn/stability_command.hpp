@@ -10,7 +10,7 @@ namespace rubdyn::cli {
 struct StabilityArgs {
   std::string sweep;
   std::string output;  ///< default: SWEEP-stem + "-stability"
-  int jobs = 0;  ///< curves at once; 0: every core
+  int jobs = 0;        ///< curves at once; 0: every core
   bool quiet = false;
 };
 

@@ -114,9 +114,9 @@ TimoshenkoShaft::TimoshenkoShaft(Index node_a, Index node_b, double length, Shaf
   if (!(length_ > 0))
     throw ModelError(fmt::format("shaft element: the length must be > 0, got {}", length_));
   if (!(section_.outer_diameter > section_.inner_diameter && section_.inner_diameter >= 0))
-    throw ModelError(fmt::format(
-        "shaft element: expected outer diameter > inner diameter >= 0, got {} and {}",
-        section_.outer_diameter, section_.inner_diameter));
+    throw ModelError(
+        fmt::format("shaft element: expected outer diameter > inner diameter >= 0, got {} and {}",
+                    section_.outer_diameter, section_.inner_diameter));
   if (shear_coefficient) {
     phi_ = 12.0 * material_.youngs_modulus * section_.second_moment() /
            (*shear_coefficient * material_.shear_modulus * section_.area() * length_ * length_);

@@ -54,9 +54,11 @@ std::string set_number_at_path(toml::table& root, std::string_view path, double 
     toml::node* node = table->get(step.key);
     if (node == nullptr) {
       if (!last || step.index)
-        throw_path_error(path, fmt::format(
-            "\"{}\": the study has no '{}' (the tables on the way must exist in the study)", path,
-            here));
+        throw_path_error(
+            path,
+            fmt::format(
+                "\"{}\": the study has no '{}' (the tables on the way must exist in the study)",
+                path, here));
       if (integral(value))
         table->insert_or_assign(step.key, static_cast<std::int64_t>(value));
       else
@@ -68,12 +70,13 @@ std::string set_number_at_path(toml::table& root, std::string_view path, double 
       if (step.index) {
         index = *step.index;
         if (static_cast<std::size_t>(index) > array->size())
-          throw_path_error(path, 
-              fmt::format("\"{}\": '{}' has {} entries, not {}", path, here, array->size(), index));
+          throw_path_error(path, fmt::format("\"{}\": '{}' has {} entries, not {}", path, here,
+                                             array->size(), index));
       } else if (array->size() == 1 && !last) {
         index = 1;
       } else {
-        throw_path_error(path, 
+        throw_path_error(
+            path,
             fmt::format("\"{}\": '{}' is an array of {} entries: give the entry's index, e.g. "
                         "'{}[1]'",
                         path, here, array->size(), here));
@@ -82,31 +85,31 @@ std::string set_number_at_path(toml::table& root, std::string_view path, double 
       toml::node& item = *array->get(static_cast<std::size_t>(index - 1));
       if (last) {
         if (!item.is_number())
-          throw_path_error(path, 
-              fmt::format("\"{}\": '{}' is {}, not a number", path, entry, type_of(item)));
+          throw_path_error(
+              path, fmt::format("\"{}\": '{}' is {}, not a number", path, entry, type_of(item)));
         if (!assign_in_place(item, value)) array->replace(array->cbegin() + (index - 1), value);
         return entry;
       }
       if (!item.is_table())
-        throw_path_error(path, 
-            fmt::format("\"{}\": '{}' is {}, not a table", path, entry, type_of(item)));
+        throw_path_error(
+            path, fmt::format("\"{}\": '{}' is {}, not a table", path, entry, type_of(item)));
       table = item.as_table();
       done = entry;
       continue;
     }
     if (step.index)
-      throw_path_error(path, 
-          fmt::format("\"{}\": '{}' is {}, not an array", path, here, type_of(*node)));
+      throw_path_error(path,
+                       fmt::format("\"{}\": '{}' is {}, not an array", path, here, type_of(*node)));
     if (last) {
       if (!node->is_number())
-        throw_path_error(path, fmt::format("\"{}\": '{}' is {} in the study, not a number",
-                                                path, here, type_of(*node)));
+        throw_path_error(path, fmt::format("\"{}\": '{}' is {} in the study, not a number", path,
+                                           here, type_of(*node)));
       if (!assign_in_place(*node, value)) table->insert_or_assign(step.key, value);
       return here;
     }
     if (!node->is_table())
-      throw_path_error(path, 
-          fmt::format("\"{}\": '{}' is {}, not a table", path, here, type_of(*node)));
+      throw_path_error(path,
+                       fmt::format("\"{}\": '{}' is {}, not a table", path, here, type_of(*node)));
     table = node->as_table();
     done = here;
   }

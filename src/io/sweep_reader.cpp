@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <limits>
 
-#include "io/detail/toml_reader.hpp"
 #include "io/detail/study_overrides.hpp"
+#include "io/detail/toml_reader.hpp"
 #include "rubdyn/io/sweep_table.hpp"
 
 namespace rubdyn {

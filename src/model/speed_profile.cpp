@@ -23,7 +23,9 @@ SpeedProfile::SpeedProfile(Kind kind, std::vector<double> times, std::vector<dou
     angles_[i] = angles_[i - 1] + 0.5 * (speeds_[i] + speeds_[i - 1]) * (times_[i] - times_[i - 1]);
 }
 
-SpeedProfile SpeedProfile::constant(double speed) { return SpeedProfile(Kind::Constant, {0.0}, {speed}); }
+SpeedProfile SpeedProfile::constant(double speed) {
+  return SpeedProfile(Kind::Constant, {0.0}, {speed});
+}
 
 SpeedProfile SpeedProfile::spin_down(double speed, double start, double stop) {
   return SpeedProfile(Kind::SpinDown, {start, stop}, {speed, 0.0});

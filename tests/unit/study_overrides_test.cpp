@@ -6,11 +6,11 @@
 #include <functional>
 
 #include "io/detail/study_document.hpp"
+#include "io/detail/study_overrides.hpp"
 #include "io/detail/toml_reader.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/interaction/bladed_disk.hpp"
 #include "rubdyn/interaction/radial_gap.hpp"
-#include "io/detail/study_overrides.hpp"
 #include "rubdyn/io/study_reader.hpp"
 #include "support/test_models.hpp"
 
