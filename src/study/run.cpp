@@ -31,7 +31,13 @@ StudySystem build(const Study& study) {
 
 TransientResult run(const StudySystem& system, const TransientSettings& settings,
                     const RunControl& control) {
-  return run_transient(*system.model, *system.transient, settings, control.progress);
+  if (!control.cancel)
+    return run_transient(*system.model, *system.transient, settings, control.progress);
+  const auto progress = [&control](double t) {
+    if (control.cancel->load(std::memory_order_relaxed)) return false;
+    return !control.progress || control.progress(t);
+  };
+  return run_transient(*system.model, *system.transient, settings, progress);
 }
 
 TransientResult run(const Study& study, const RunControl& control) {

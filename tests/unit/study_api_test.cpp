@@ -222,6 +222,22 @@ TEST(StudyRun, AGivenInitialStateMovesItsDofs) {
   EXPECT_THROW(build(s), ModelError);
 }
 
+TEST(StudyRun, ACancelFlagStopsTheRunAndKeepsWhatWasComputed) {
+  Study s = plowing_study();
+  std::atomic<bool> cancel{false};
+  RunControl control;
+  control.cancel = &cancel;
+  control.progress = [&](double t) {
+    if (t >= 0.01) cancel = true;  // as another thread would
+    return true;
+  };
+  const TransientResult r = run(s, control);
+  EXPECT_EQ(r.status, TransientResult::Status::Interrupted);
+  EXPECT_GE(r.final_state.time, 0.01);
+  EXPECT_LT(r.final_state.time, 0.0101);  // stopped at the next step
+  EXPECT_EQ(r.time.back(), r.final_state.time);
+}
+
 TEST(StudyRun, InteractionsAreCheckedWhenBuilt) {
   Study s = plowing_study();
   s.interactions[0].node = 99;

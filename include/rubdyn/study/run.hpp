@@ -4,6 +4,7 @@
 // the validation claims and the benchmarks all run studies through here.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -30,9 +31,12 @@ StudySystem build(const Study& study);
 
 struct RunControl {
   /// Called after each accepted step with its time (s); returning false stops the run cleanly
-  /// (status Interrupted, what was computed is kept). Cancellation from another thread or a
-  /// signal handler goes through here too.
+  /// (status Interrupted, what was computed is kept).
   std::function<bool(double)> progress;
+  /// If given, the run stops the same way once it reads true (checked after each accepted step,
+  /// without a call): how another thread, a signal handler or an interpreter cancels a run
+  /// without a callback on every step. The flag must outlive the run.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// Builds and runs the study's transient. Never throws for a run that diverges or fails: the
