@@ -13,6 +13,7 @@
 #include "rubdyn/io/campbell_plot.hpp"
 #include "rubdyn/io/modal_output.hpp"
 #include "rubdyn/io/model_reader.hpp"
+#include "rubdyn/io/static_output.hpp"
 #include "rubdyn/study/analyses.hpp"
 #include "speed_list.hpp"
 
@@ -170,22 +171,18 @@ int run_static(const StaticArgs& args) {
   for (const NodalLoad& l : loads.constant) loaded = loaded || l.value != 0.0;
   if (!loaded) throw std::invalid_argument("give --gravity and/or --load: there is no load");
   const Vector q = static_deflection(model, loads);
-  const UnitNames u = unit_names(model.units());
   fmt::print("Static deflection of \"{}\" ({}; rotations in rad)\n", model.name(),
              to_string(model.units()));
   fmt::print("{:>6} {:>10} {:>13} {:>13} {:>13} {:>13} {:>13} {:>13}\n", "node", "z", "ux", "uy",
              "uz", "rx", "ry", "rz");
-  std::string csv = fmt::format("node,z_{0},ux_{0},uy_{0},uz_{0},rx_rad,ry_rad,rz_rad\n", u.length);
   for (std::size_t i = 0; i < model.nodes().size(); ++i) {
     const auto n = static_cast<Index>(i);
     const auto s = q.segment<6>(n * kDofsPerNode);
     fmt::print("{:>6} {:>10.4g} {:>13.5e} {:>13.5e} {:>13.5e} {:>13.5e} {:>13.5e} {:>13.5e}\n",
                model.nodes()[i].id, model.nodes()[i].z, s[0], s[1], s[2], s[3], s[4], s[5]);
-    csv += fmt::format("{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n",
-                       model.nodes()[i].id, model.nodes()[i].z, s[0], s[1], s[2], s[3], s[4], s[5]);
   }
   const fs::path dir = output_dir(args.output, args.model, "static");
-  write_file_atomically(dir / "static.csv", csv);
+  write_file_atomically(dir / "static.csv", static_csv(model, q));
   fmt::print("wrote {}/static.csv\n", dir.string());
   return 0;
 }
