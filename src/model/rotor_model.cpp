@@ -5,6 +5,26 @@
 #include "rubdyn/core/error.hpp"
 
 namespace rubdyn {
+namespace {
+
+// The study reader's rules for the damping models, for models and studies built in code.
+void check_damping(const DampingSpec& damping) {
+  if (const auto* s = std::get_if<StructuralDamping>(&damping)) {
+    if (!(s->g >= 0))
+      throw ModelError(fmt::format("structural damping: expected g >= 0, got {}", s->g));
+    if (s->reference_frequency && !(*s->reference_frequency > 0))
+      throw ModelError("structural damping: the reference frequency must be > 0");
+  } else if (const auto* m = std::get_if<ModalDamping>(&damping)) {
+    if (!(m->zeta >= 0 && m->zeta < 1))
+      throw ModelError(fmt::format("modal damping: expected 0 <= zeta < 1, got {}", m->zeta));
+  } else if (const auto* r = std::get_if<RayleighDamping>(&damping)) {
+    if (!(r->alpha >= 0 && r->beta >= 0))
+      throw ModelError(fmt::format("Rayleigh damping: expected alpha, beta >= 0, got {} and {}",
+                                   r->alpha, r->beta));
+  }
+}
+
+}  // namespace
 
 RotorModel::RotorModel(std::string name, UnitSystem units, std::vector<Node> nodes,
                        std::vector<std::shared_ptr<const Element>> elements, DampingSpec damping)
@@ -14,6 +34,7 @@ RotorModel::RotorModel(std::string name, UnitSystem units, std::vector<Node> nod
       elements_(std::move(elements)),
       damping_(damping) {
   if (nodes_.empty()) throw ModelError("a rotor model needs at least one node");
+  check_damping(damping_);
   for (const auto& element : elements_) {
     for (Index n : element->nodes()) {
       if (n < 0 || n >= static_cast<Index>(nodes_.size()))

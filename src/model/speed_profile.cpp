@@ -1,5 +1,6 @@
 #include "rubdyn/model/speed_profile.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cassert>
 
@@ -28,6 +29,9 @@ SpeedProfile SpeedProfile::constant(double speed) {
 }
 
 SpeedProfile SpeedProfile::spin_down(double speed, double start, double stop) {
+  if (!(start >= 0 && stop > start))
+    throw ModelError(
+        fmt::format("a spin-down needs 0 <= start < stop, got start {} s, stop {} s", start, stop));
   return SpeedProfile(Kind::SpinDown, {start, stop}, {speed, 0.0});
 }
 

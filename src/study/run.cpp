@@ -6,7 +6,30 @@
 
 namespace rubdyn {
 
+namespace {
+
+// The study reader's rules for the transient settings, for studies built or edited in code.
+void check_settings(const Study& study) {
+  const TransientSettings& t = study.transient;
+  const auto fail = [&](const std::string& why) {
+    throw ModelError(fmt::format("study \"{}\": {}", study.title, why));
+  };
+  if (!(t.duration > 0)) fail(fmt::format("the duration must be > 0 s, got {}", t.duration));
+  if (!(t.control.time_step > 0 && t.control.time_step <= t.duration))
+    fail(fmt::format("expected a time step in (0, duration = {} s], got {}", t.duration,
+                     t.control.time_step));
+  if (t.record_every < 1) fail(fmt::format("record every >= 1 step, got {}", t.record_every));
+}
+
+}  // namespace
+
+void check_study(const Study& study) {
+  check_settings(study);
+  build_interactions(study, *effective_model(study));  // the model's and elements' own rules
+}
+
 StudySystem build(const Study& study) {
+  check_settings(study);
   StudySystem out;
   out.model = effective_model(study);
   out.linear = std::make_shared<const LinearRotorSystem>(build_linear_system(*out.model));

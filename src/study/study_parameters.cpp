@@ -8,6 +8,7 @@
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/study/key_path.hpp"
+#include "rubdyn/study/run.hpp"
 
 namespace rubdyn {
 namespace {
@@ -159,7 +160,7 @@ Slot interaction_slot(std::string_view path, Study& study, const std::vector<Key
     return {[disk] { return disk->plow.coefficient * kGcInPerS2; },
             [disk](double v) { disk->plow.coefficient = v / kGcInPerS2; }};
   }
-  Slot slot = std::visit(
+  return std::visit(
       [&](auto& p) -> Slot {
         using P = std::decay_t<decltype(p)>;
         if constexpr (std::is_same_v<P, RadialGapParameters>)
@@ -172,13 +173,6 @@ Slot interaction_slot(std::string_view path, Study& study, const std::vector<Key
           return field_slot(path, p, kNonlinearSpring, key, type);
       },
       spec.parameters);
-  // A value the element refuses fails here, not when the study runs.
-  Slot checked = slot;
-  checked.set = [&study, &spec, set = slot.set](double v) {
-    set(v);
-    if (study.model) build_interaction(spec, *study.model);
-  };
-  return checked;
 }
 
 Slot speed_slot(std::string_view path, Study& study, const std::vector<KeyPathStep>& steps) {
@@ -340,6 +334,8 @@ void set_study_value(Study& study, std::string_view path, double value) {
   Study changed = study;  // the study stays as it was if the value is refused
   try {
     resolve(changed, path).set(value);
+    // A value the model, an element or the settings refuse fails here, not when the study runs.
+    if (changed.model) check_study(changed);
   } catch (const ModelError& e) {  // refused by the element or the speed profile
     no_number(path, e.what());
   } catch (const InputError& e) {  // a setting's own range check (a time scheme's)

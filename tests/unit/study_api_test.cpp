@@ -76,6 +76,8 @@ TEST(StudyValues, RefusedValuesLeaveTheStudyUnchangedAndNameThePath) {
   // plowing disk takes no friction (the tangential force is one or the other).
   EXPECT_EQ(key_of("interaction.casing_radius", 1.0), "interaction.casing_radius");
   EXPECT_EQ(key_of("interaction.friction", 0.1), "interaction.friction");
+  EXPECT_EQ(key_of("damping.g", -0.1), "damping.g");                      // the model's rule
+  EXPECT_EQ(key_of("transient.time_step", 10.0), "transient.time_step");  // above the duration
   EXPECT_EQ(key_of("interaction.plowing.coefficient", std::nan("")),
             "interaction.plowing.coefficient");
   EXPECT_EQ(key_of("interaction.no_such_key", 1.0), "interaction.no_such_key");

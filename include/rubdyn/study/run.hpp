@@ -25,6 +25,10 @@ struct StudySystem {
   std::shared_ptr<const RotorTransientSystem> transient;
 };
 
+/// Checks what build() checks without assembling anything: the transient settings (duration,
+/// step, recording), the damping and the interaction elements. Throws ModelError.
+void check_study(const Study& study);
+
 /// Builds the study's systems. Throws ModelError for a study that cannot be built (no model,
 /// an interaction on a missing node, duplicate interaction names, a mis-sized initial state).
 StudySystem build(const Study& study);
