@@ -16,9 +16,9 @@
 // The model's own numbers (model.*) are not reachable: give the study another model. Derived
 // numbers set the parameter they stand for once (a bladed disk's clearance sets casing_radius =
 // tip_radius + clearance; a gap ring's radial_stiffness sets KA = 4k/N with the current count).
-// Values are checked by the rules the study reader applies to the same keys where the element
-// states them (its constructor); a damping number needs the study's or the model's damping to
-// be of that kind.
+// After each value the whole study is checked as build() checks it (check_study in run.hpp: the
+// elements', the damping's and the transient settings' own rules, which are the study reader's);
+// a damping number needs the study's or the model's damping to be of that kind.
 #pragma once
 
 #include <string_view>
