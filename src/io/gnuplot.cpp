@@ -1,10 +1,14 @@
 #include "io/detail/gnuplot.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -16,10 +20,13 @@
 namespace rubdyn {
 namespace {
 
-// Runs gnuplot on a script file (not a pipe: a gnuplot that exits early must not kill rubdyn with
-// SIGPIPE). Every temporary is removed whatever happens.
-void run(const std::string& script, const std::filesystem::path& base_tmp) {
-  std::filesystem::path script_file = base_tmp, log = base_tmp;
+// Runs gnuplot on a script file, started directly (no shell: nothing of the input is ever a
+// command line), with the picture on its standard output, which goes into `output` (so the
+// script names no path), and its messages into a log. A file, not a pipe, carries the script: a
+// gnuplot that exits early must not kill rubdyn with SIGPIPE. The temporaries are removed
+// whatever happens.
+void run(const std::string& script, const std::filesystem::path& output) {
+  std::filesystem::path script_file = output, log = output;
   script_file += ".gp";
   log += ".log";
   struct Cleanup {
@@ -34,15 +41,33 @@ void run(const std::string& script, const std::filesystem::path& base_tmp) {
     out << script;
     if (!out) throw std::runtime_error("cannot write the gnuplot script " + script_file.string());
   }
-  const std::string command = fmt::format(
-      "gnuplot {} > {} 2>&1", gnuplot_quote(script_file.string()), gnuplot_quote(log.string()));
-  const int status = std::system(command.c_str());
-  if (status != 0) {
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  struct Actions {
+    posix_spawn_file_actions_t* a;
+    ~Actions() { posix_spawn_file_actions_destroy(a); }
+  } actions{&files};
+  const std::string out_name = output.string(), log_name = log.string();
+  posix_spawn_file_actions_addopen(&files, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, out_name.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&files, STDERR_FILENO, log_name.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::string program = "gnuplot", script_arg = script_file.string();
+  char* argv[] = {program.data(), script_arg.data(), nullptr};
+  pid_t pid = 0;
+  const int spawned = posix_spawnp(&pid, "gnuplot", &files, nullptr, argv, environ);
+  if (spawned == ENOENT)
+    throw std::runtime_error("gnuplot is not installed (Debian package gnuplot-nox)");
+  if (spawned != 0)
+    throw std::runtime_error(fmt::format("cannot start gnuplot: {}", std::strerror(spawned)));
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) throw std::runtime_error("lost the gnuplot process");
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::ifstream in(log);
     std::stringstream message;
     message << in.rdbuf();
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
-      throw std::runtime_error("gnuplot is not installed (Debian package gnuplot-nox)");
     throw std::runtime_error(fmt::format("gnuplot failed: {}", message.str()));
   }
 }
@@ -50,8 +75,19 @@ void run(const std::string& script, const std::filesystem::path& base_tmp) {
 }  // namespace
 
 std::string gnuplot_quote(const std::string& text) {
+  // Inside single quotes gnuplot interprets nothing but the quote, which is doubled; a line
+  // break would end the string and make the rest a command, so every control character becomes
+  // a space.
   std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\'')
+      out += "''";
+    else if (u < 0x20 || u == 0x7f)
+      out += ' ';
+    else
+      out += c;
+  }
   return out + "'";
 }
 
@@ -96,9 +132,7 @@ void render_gnuplot(const std::string& body, const std::filesystem::path& base, 
     file += t.extension;
     const std::filesystem::path tmp = temporary_path_for(file);
     try {
-      run(fmt::format("{}\nset output {}\n{}\nunset output\n", t.terminal,
-                      gnuplot_quote(tmp.string()), body),
-          tmp);
+      run(fmt::format("{}\n{}\n", t.terminal, body), tmp);
     } catch (...) {
       std::error_code ec;
       std::filesystem::remove(tmp, ec);

@@ -52,6 +52,38 @@ class RunCommand : public ::testing::Test {
   fs::path dir;
 };
 
+TEST_F(RunCommand, TitlesAndPathsAreDataNeverCommands) {
+  // A title that would run commands if it reached gnuplot (or a shell) as script text, and an
+  // output folder named with quotes, a backslash, $(…) and a space: the pictures are drawn, the
+  // title is kept as given, and nothing runs.
+  const fs::path mark = dir / "ran";
+  const fs::path p = study();
+  std::string text;
+  {
+    std::ifstream in(p);
+    std::stringstream b;
+    b << in.rdbuf();
+    text = b.str();
+  }
+  const std::string title = "x\\nsystem(\\\"touch " + mark.string() + "-1\\\")\\n#' \\\\ $(touch " +
+                            mark.string() + "-2) `touch " + mark.string() + "-3`";
+  text.replace(text.find("\"short run\""), std::string("\"short run\"").size(),
+               "\"" + title + "\"");
+  std::ofstream(p) << text;
+  const fs::path out = dir / "out $(touch ran-4) \\ \"q\" x";
+  const auto [status, output] = rubdyn("run " + p.string() + " -q -o '" + out.string() + "'");
+  ASSERT_EQ(status, 0) << output;
+  for (const char* f : {"displacement.png", "orbit.png", "displacement.svg", "orbit.svg"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  for (int k = 1; k <= 3; ++k) EXPECT_FALSE(fs::exists(mark.string() + "-" + std::to_string(k)));
+  EXPECT_FALSE(fs::exists(dir / "ran-4"));
+  EXPECT_FALSE(fs::exists("ran-4"));
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_FALSE(s.contains("pictures_error")) << s.dump();
+  EXPECT_NE(s["title"].get<std::string>().find("\nsystem("), std::string::npos);  // kept as given
+}
+
 TEST_F(RunCommand, WritesEveryOutputAndASummary) {
   const auto [status, output] = rubdyn("run " + study().string() + " -o " + (dir / "out").string());
   ASSERT_EQ(status, 0) << output;

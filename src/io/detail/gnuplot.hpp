@@ -1,4 +1,5 @@
-// Renders pictures with gnuplot (PNG through pngcairo and SVG), feeding the script on stdin.
+// Renders pictures with gnuplot (PNG through pngcairo and SVG): gnuplot is started directly, no
+// shell, on a script file, and writes the picture to its standard output.
 // Each picture is written to a temporary name and renamed when gnuplot has succeeded.
 #pragma once
 
@@ -14,7 +15,8 @@ namespace rubdyn {
 std::string gnuplot_datablock(const std::string& name,
                               const std::vector<std::vector<double>>& rows);
 
-/// Quotes a string for a gnuplot script (single quotes; embedded quotes doubled).
+/// Quotes a string for a gnuplot script as data: single quotes, embedded quotes doubled, control
+/// characters (line breaks included) replaced by spaces, so no text can become a command.
 std::string gnuplot_quote(const std::string& text);
 
 /// Removes `base`.png and `base`.svg of an earlier run, so that a picture that fails now cannot
