@@ -9,10 +9,9 @@ namespace rubdyn {
 namespace {
 
 // The study reader's rules for the transient settings, for studies built or edited in code.
-void check_settings(const Study& study) {
-  const TransientSettings& t = study.transient;
+void check_settings(const TransientSettings& t, const std::string& owner) {
   const auto fail = [&](const std::string& why) {
-    throw ModelError(fmt::format("study \"{}\": {}", study.title, why));
+    throw ModelError(fmt::format("{}: {}", owner, why));
   };
   if (!(t.duration > 0)) fail(fmt::format("the duration must be > 0 s, got {}", t.duration));
   if (!(t.control.time_step > 0 && t.control.time_step <= t.duration))
@@ -24,12 +23,12 @@ void check_settings(const Study& study) {
 }  // namespace
 
 void check_study(const Study& study) {
-  check_settings(study);
+  check_settings(study.transient, fmt::format("study \"{}\"", study.title));
   build_interactions(study, *effective_model(study));  // the model's and elements' own rules
 }
 
 StudySystem build(const Study& study) {
-  check_settings(study);
+  check_settings(study.transient, fmt::format("study \"{}\"", study.title));
   StudySystem out;
   out.model = effective_model(study);
   out.linear = std::make_shared<const LinearRotorSystem>(build_linear_system(*out.model));
@@ -54,6 +53,7 @@ StudySystem build(const Study& study) {
 
 TransientResult run(const StudySystem& system, const TransientSettings& settings,
                     const RunControl& control) {
+  check_settings(settings, fmt::format("model \"{}\"", system.model->name()));
   if (!control.cancel)
     return run_transient(*system.model, *system.transient, settings, control.progress);
   const auto progress = [&control](double t) {

@@ -236,7 +236,7 @@ TEST(StudyRun, ACancelFlagStopsTheRunAndKeepsWhatWasComputed) {
   const TransientResult r = run(s, control);
   EXPECT_EQ(r.status, TransientResult::Status::Interrupted);
   EXPECT_GE(r.final_state.time, 0.01);
-  EXPECT_LT(r.final_state.time, 0.0101);  // stopped at the next step
+  EXPECT_LT(r.final_state.time, 0.0101);  // stopped at the next step (h = 50 µs)
   EXPECT_EQ(r.time.back(), r.final_state.time);
 }
 
