@@ -376,21 +376,25 @@ TransientSettings read_transient(TableReader& root, const RotorModel& model) {
   return s;
 }
 
-Study read_study(TableReader& root, const std::string& path) {
-  Study study;
-  study.path = path;
-  study.title = root.optional_string("title").value_or(fs::path(path).stem().string());
+std::shared_ptr<const RotorModel> read_study_model(TableReader& root, const std::string& path) {
   TableReader m = root.table("model");
-  std::shared_ptr<const RotorModel> model;
   if (m.has("file")) {
     fs::path file = m.string("file");
     if (file.is_relative()) file = fs::path(path).parent_path() / file;
     m.finish();
-    model = std::make_shared<RotorModel>(read_model_file(file.string()));
-  } else {
-    model = std::make_shared<RotorModel>(read_model(m));
-    m.finish();
+    return std::make_shared<RotorModel>(read_model_file(file.string()));
   }
+  auto model = std::make_shared<RotorModel>(read_model(m));
+  m.finish();
+  return model;
+}
+
+// Everything but the model, which is read (or given) first because the rest names its nodes.
+Study read_study(TableReader& root, const std::string& path,
+                 std::shared_ptr<const RotorModel> model) {
+  Study study;
+  study.path = path;
+  study.title = root.optional_string("title").value_or(fs::path(path).stem().string());
   if (auto d = root.optional_table("damping")) study.damping = read_damping(*d);
   study.model = model;
   study.speed = read_speed(root);
@@ -410,7 +414,15 @@ Study read_study(TableReader& root, const std::string& path) {
 
 Study read_study_document(const TomlDocument& document) {
   TableReader root = TableReader::root(document);
-  return read_study(root, document.source_name());
+  auto model = read_study_model(root, document.source_name());
+  return read_study(root, document.source_name(), std::move(model));
+}
+
+Study read_study_document(const TomlDocument& document, std::shared_ptr<const RotorModel> model) {
+  TableReader root = TableReader::root(document);
+  if (root.has("model")) root.fail("model", "the model is given: the document must not name one");
+  if (!model) throw ModelError("the study needs a model");
+  return read_study(root, "", std::move(model));
 }
 
 Study read_study_file(const std::string& path) {

@@ -57,6 +57,10 @@ TomlDocument TomlDocument::from_string(std::string_view text, std::string source
   }
 }
 
+TomlDocument TomlDocument::from_table(toml::table table, std::string source_name) {
+  return TomlDocument(std::make_unique<toml::table>(std::move(table)), std::move(source_name));
+}
+
 TableReader::TableReader(const toml::table& table, std::string context, std::string file)
     : table_(&table), context_(std::move(context)), file_(std::move(file)) {}
 

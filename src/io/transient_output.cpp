@@ -273,6 +273,19 @@ void write_transient_pictures(const Study& study, const TransientResult& r, cons
   plot_interactions(study, r, dir, style);
 }
 
+void write_transient_csv(const Study& study, const TransientResult& r, const fs::path& dir) {
+  fs::create_directories(dir);
+  write_file_atomically(dir / "probes.csv", probes_csv(*study.model, r));
+  write_file_atomically(dir / "supports.csv", supports_csv(r));
+  if (!r.interactions.empty()) write_file_atomically(dir / "interactions.csv", interactions_csv(r));
+}
+
+bool write_transient_hdf5(const Study& study, const TransientResult& r, const fs::path& file) {
+  if (!hdf5_writer_available()) return false;
+  write_hdf5(study, r, file);
+  return true;
+}
+
 void write_transient_outputs(const Study& study, const TransientResult& r, const fs::path& dir) {
   fs::create_directories(dir);
   // Outputs of an earlier run must not mix with this one's: a stale summary would vouch for
@@ -281,11 +294,8 @@ void write_transient_outputs(const Study& study, const TransientResult& r, const
                         "transient.h5", "displacement.png", "displacement.svg", "orbit.png",
                         "orbit.svg", "contact.png", "contact.svg"})
     fs::remove(dir / f);
-  write_file_atomically(dir / "probes.csv", probes_csv(*study.model, r));
-  write_file_atomically(dir / "supports.csv", supports_csv(r));
-  if (!r.interactions.empty()) write_file_atomically(dir / "interactions.csv", interactions_csv(r));
-  const bool hdf5 = hdf5_writer_available();
-  if (hdf5) write_hdf5(study, r, dir / "transient.h5");
+  write_transient_csv(study, r, dir);
+  const bool hdf5 = write_transient_hdf5(study, r, dir / "transient.h5");
   nlohmann::json summary = transient_summary(study, r);
   if (!hdf5) summary["hdf5_skipped"] = "transient.h5 not written: rubdyn was built without HDF5";
   try {

@@ -11,4 +11,8 @@ namespace rubdyn {
 /// errors and is the base of a relative `[model] file` path.
 Study read_study_document(const TomlDocument& document);
 
+/// The same for a document without a [model] table, on the model given (the Python module's
+/// studies built in code). The study's path is empty; its title defaults to "".
+Study read_study_document(const TomlDocument& document, std::shared_ptr<const RotorModel> model);
+
 }  // namespace rubdyn

@@ -25,6 +25,9 @@ class TomlDocument {
  public:
   static TomlDocument from_file(const std::string& path);
   static TomlDocument from_string(std::string_view text, std::string source_name);
+  /// A document built in code (the Python module's dictionaries): errors name `source_name` and
+  /// the key path, without a line.
+  static TomlDocument from_table(toml::table table, std::string source_name);
   ~TomlDocument();
   TomlDocument(TomlDocument&&) noexcept;
 
