@@ -30,7 +30,7 @@ target_link_libraries(rubdyn_unit_tests PRIVATE tomlplusplus::tomlplusplus)  # i
 rubdyn_test_suite(rubdyn_verification_tests ${VERIFICATION_TESTS})
 
 add_executable(rubdyn_cli_tests cli/cli_test.cpp cli/run_test.cpp cli/sweep_test.cpp
-  cli/stability_test.cpp cli/validate_test.cpp)
+  cli/stability_test.cpp cli/validate_test.cpp cli/outputs_test.cpp)
 target_link_libraries(rubdyn_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json
   rubdyn_warnings)
 target_compile_definitions(rubdyn_cli_tests PRIVATE RUBDYN_CLI="$<TARGET_FILE:rubdyn_cli>"
