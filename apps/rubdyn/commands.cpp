@@ -8,6 +8,7 @@
 
 #include "io/detail/atomic_file.hpp"
 #include "io/detail/gnuplot.hpp"
+#include "output_folder.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/io/campbell_plot.hpp"
@@ -21,12 +22,10 @@ namespace rubdyn::cli {
 namespace fs = std::filesystem;
 namespace {
 
-fs::path output_dir(const std::string& given, const std::string& model, const char* what) {
-  fs::path dir = given.empty()
-                     ? fs::path(fmt::format("{}-{}", fs::path(model).stem().string(), what))
-                     : fs::path(given);
-  fs::create_directories(dir);
-  return dir;
+OutputFolder output_dir(const std::string& given, const std::string& model, const char* what) {
+  return claim_output_folder(
+      given.empty() ? fs::path(fmt::format("{}-{}", fs::path(model).stem().string(), what))
+                    : fs::path(given));
 }
 
 ModalOptions::Method parse_method(const std::string& m) {
@@ -88,7 +87,8 @@ int run_modes(const ModesArgs& args) {
   options.method = parse_method(args.method);
   const ModalResult r = modes(model, speed, options);
   print_modes(model, r);
-  const fs::path dir = output_dir(args.output, args.model, "modes");
+  const OutputFolder folder = output_dir(args.output, args.model, "modes");
+  const fs::path& dir = folder.dir;
   write_file_atomically(dir / "modes.csv", modes_csv(r));
   write_file_atomically(dir / "modes.json", modes_json(model, r).dump(1));
   fmt::print("wrote {}/modes.csv, modes.json\n", dir.string());
@@ -132,7 +132,8 @@ int run_campbell(const CampbellArgs& args) {
                  std::abs(c.damping_ratio) < 5e-5 ? 0.0 : c.damping_ratio,
                  c.refined ? "" : " (interpolated)");
   }
-  const fs::path dir = output_dir(args.output, args.model, "campbell");
+  const OutputFolder folder = output_dir(args.output, args.model, "campbell");
+  const fs::path& dir = folder.dir;
   remove_pictures(dir / "campbell");
   write_file_atomically(dir / "campbell.csv", campbell_csv(r));
   write_file_atomically(dir / "critical_speeds.csv", critical_speeds_csv(r));
@@ -181,7 +182,8 @@ int run_static(const StaticArgs& args) {
     fmt::print("{:>6} {:>10.4g} {:>13.5e} {:>13.5e} {:>13.5e} {:>13.5e} {:>13.5e} {:>13.5e}\n",
                model.nodes()[i].id, model.nodes()[i].z, s[0], s[1], s[2], s[3], s[4], s[5]);
   }
-  const fs::path dir = output_dir(args.output, args.model, "static");
+  const OutputFolder folder = output_dir(args.output, args.model, "static");
+  const fs::path& dir = folder.dir;
   write_file_atomically(dir / "static.csv", static_csv(model, q));
   fmt::print("wrote {}/static.csv\n", dir.string());
   return 0;

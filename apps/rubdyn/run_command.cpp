@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "interrupt.hpp"
+#include "output_folder.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/io/study_reader.hpp"
 #include "rubdyn/io/transient_output.hpp"
@@ -77,7 +78,8 @@ int run_study(const RunArgs& args) {
   if (!args.quiet) describe(study);
   const fs::path dir = args.output.empty() ? fs::path(fs::path(args.study).stem().string() + "-run")
                                            : fs::path(args.output);
-  fs::create_directories(dir);  // a bad output folder fails now, not after the run
+  // A bad or busy output folder fails now, not after the run.
+  const OutputFolder folder = claim_output_folder(dir);
   std::optional<InterruptGuard> guard(std::in_place);
   Progress progress(study.transient.duration, args.quiet);
   RunControl control;

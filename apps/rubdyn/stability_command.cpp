@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "output_folder.hpp"
 #include "rubdyn/io/stability_output.hpp"
 #include "rubdyn/io/sweep_studies.hpp"
 #include "rubdyn/io/sweep_table.hpp"
@@ -17,7 +18,8 @@ int run_stability(const StabilityArgs& args) {
   const fs::path dir = args.output.empty()
                            ? fs::path(fs::path(args.sweep).stem().string() + "-stability")
                            : fs::path(args.output);
-  fs::create_directories(dir);  // a bad output folder fails now, not after the work
+  // A bad or busy output folder fails now, not after the work.
+  const OutputFolder folder = claim_output_folder(dir);
   if (!args.quiet)
     fmt::print("stability map \"{}\": {} points along {}\n", sweep.title, sweep.cases.size(),
                sweep.parameters.front().path);

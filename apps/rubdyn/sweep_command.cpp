@@ -13,6 +13,7 @@
 #include "io/detail/gnuplot.hpp"
 #include "io/detail/sweep_journal.hpp"
 #include "mpi_context.hpp"
+#include "output_folder.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/io/sweep_output.hpp"
 #include "rubdyn/io/sweep_reader.hpp"
@@ -73,12 +74,16 @@ void wipe(const fs::path& dir, const SweepDefinition& sweep) {
   fs::remove_all(dir / "cases");
 }
 
-// Rank 0: the folder made ready, the ids already recorded. Returns [status, ids...].
-std::vector<long> prepare_folder(const fs::path& dir, const Prepared& p, bool restart) {
-  fs::create_directories(dir);
+// Rank 0: the folder claimed (locked until the command ends) and made ready, the ids already
+// recorded. Returns [status, ids...].
+std::vector<long> prepare_folder(const fs::path& dir, const Prepared& p, bool restart,
+                                 OutputFolder& folder) {
+  folder = claim_output_folder(dir);
   if (restart) wipe(dir, p.sweep);
-  fs::remove(dir / "summary.json");  // the folder is complete again only when it is rewritten
+  // Read (and check) the journals first: a sweep refused for a changed definition must leave
+  // the earlier sweep's files, summary.json included, as they were.
   const JournalContents journals = read_journals(dir, p.fingerprint, p.sweep);
+  fs::remove(dir / "summary.json");  // the folder is complete again only when it is rewritten
   for (const std::string& note : journals.notes) fmt::print("note: {}\n", note);
   write_cases_csv(dir, {&p.sweep, p.fingerprint, p.units, 0.0});
   std::vector<long> out{0};
@@ -165,9 +170,10 @@ int run_sweep(const SweepArgs& args) {
                            : fs::path(args.output);
 
   std::vector<long> shared;  // from rank 0: status, then the ids recorded before
+  OutputFolder folder;       // rank 0 holds the folder's lock for the whole sweep
   if (root) {
     try {
-      shared = prepare_folder(dir, p, args.restart);
+      shared = prepare_folder(dir, p, args.restart, folder);
     } catch (const std::exception& e) {
       if (!mpi.active()) throw;
       fmt::print(stderr, "error: {}\n", e.what());

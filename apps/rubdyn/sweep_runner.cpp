@@ -29,9 +29,12 @@ bool SweepCases::run(std::size_t k, const std::function<bool()>& stop) {
         }
       });
   if (!record) return false;
-  if (!write_error.empty())
+  if (!write_error.empty()) {
+    // A case whose kept outputs are missing (a full disk) is not complete; the sweep goes on.
+    record->status = "failed";
     record->message += fmt::format("{}the full outputs could not be written: {}",
                                    record->message.empty() ? "" : "; ", write_error);
+  }
   finished_(*record);
   if (record->status != "completed") ++failures_;
   return true;

@@ -10,6 +10,7 @@
 
 #include "io/detail/atomic_file.hpp"
 #include "io/detail/gnuplot.hpp"
+#include "output_folder.hpp"
 #include "rubdyn/analysis/linear_system.hpp"
 #include "rubdyn/analysis/unbalance_response.hpp"
 #include "rubdyn/core/units.hpp"
@@ -133,7 +134,7 @@ int run_unbalance(const UnbalanceArgs& args) {
       args.output.empty()
           ? fs::path(fmt::format("{}-unbalance", fs::path(args.model).stem().string()))
           : fs::path(args.output);
-  fs::create_directories(dir);
+  const OutputFolder folder = claim_output_folder(dir);
   write_file_atomically(dir / "unbalance.csv", unbalance_csv(report));
   remove_pictures(dir / "unbalance_bode");
   remove_pictures(dir / "unbalance_polar");

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "output_folder.hpp"
 #include "rubdyn/study/case_runner.hpp"
 #include "rubdyn/validation/claim_groups.hpp"
 #include "rubdyn/validation/report.hpp"
@@ -77,7 +78,7 @@ int run_validate(const ValidateArgs& args) {
         fs::absolute(root).string()));
   const std::vector<ClaimGroup> groups = selected(args);
   // A report is complete only when rewritten; old pictures must not pass for this run's.
-  fs::create_directories(dir);
+  const OutputFolder folder = claim_output_folder(dir);
   fs::remove(dir / "report.md");
   fs::remove_all(dir / "figures");
   fmt::print("validating {} claim group(s){} with {} thread(s)\n", groups.size(),

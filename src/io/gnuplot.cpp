@@ -5,6 +5,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -21,39 +22,26 @@ namespace rubdyn {
 namespace {
 
 // Runs gnuplot on a script file, started directly (no shell: nothing of the input is ever a
-// command line), with the picture on its standard output, which goes into `output` (so the
+// command line), with the picture on its standard output, which is `picture`'s descriptor (so the
 // script names no path), and its messages into a log. A file, not a pipe, carries the script: a
-// gnuplot that exits early must not kill rubdyn with SIGPIPE. The temporaries are removed
-// whatever happens.
-void run(const std::string& script, const std::filesystem::path& output) {
-  std::filesystem::path script_file = output, log = output;
-  script_file += ".gp";
-  log += ".log";
-  struct Cleanup {
-    std::vector<std::filesystem::path> files;
-    ~Cleanup() {
-      std::error_code ec;
-      for (const auto& f : files) std::filesystem::remove(f, ec);
-    }
-  } cleanup{{script_file, log}};
-  {
-    std::ofstream out(script_file, std::ios::binary);
-    out << script;
-    if (!out) throw std::runtime_error("cannot write the gnuplot script " + script_file.string());
-  }
+// gnuplot that exits early must not kill rubdyn with SIGPIPE. Script and log are temporaries
+// too, removed whatever happens.
+void run(const std::string& script, TemporaryFile& picture) {
+  std::filesystem::path script_name = picture.target(), log_name = picture.target();
+  script_name += ".gp";
+  log_name += ".log";
+  TemporaryFile script_file(script_name), log(log_name);
+  script_file.write(script);
   posix_spawn_file_actions_t files;
   posix_spawn_file_actions_init(&files);
   struct Actions {
     posix_spawn_file_actions_t* a;
     ~Actions() { posix_spawn_file_actions_destroy(a); }
   } actions{&files};
-  const std::string out_name = output.string(), log_name = log.string();
   posix_spawn_file_actions_addopen(&files, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, out_name.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&files, STDERR_FILENO, log_name.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::string program = "gnuplot", script_arg = script_file.string();
+  posix_spawn_file_actions_adddup2(&files, picture.descriptor(), STDOUT_FILENO);
+  posix_spawn_file_actions_adddup2(&files, log.descriptor(), STDERR_FILENO);
+  std::string program = "gnuplot", script_arg = script_file.path().string();
   char* argv[] = {program.data(), script_arg.data(), nullptr};
   pid_t pid = 0;
   const int spawned = posix_spawnp(&pid, "gnuplot", &files, nullptr, argv, environ);
@@ -65,10 +53,16 @@ void run(const std::string& script, const std::filesystem::path& output) {
   while (waitpid(pid, &status, 0) < 0)
     if (errno != EINTR) throw std::runtime_error("lost the gnuplot process");
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::ifstream in(log);
+    std::ifstream in(log.path());
     std::stringstream message;
     message << in.rdbuf();
-    throw std::runtime_error(fmt::format("gnuplot failed: {}", message.str()));
+    std::string text = message.str();
+    while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
+    if (text.empty())
+      text = WIFSIGNALED(status) ? fmt::format("killed by signal {}", WTERMSIG(status))
+                                 : fmt::format("exit code {}", WEXITSTATUS(status));
+    throw std::runtime_error(
+        fmt::format("gnuplot failed on {}: {}", picture.target().string(), text));
   }
 }
 
@@ -130,15 +124,9 @@ void render_gnuplot(const std::string& body, const std::filesystem::path& base, 
     if (!style.svg && std::string_view(t.extension) == ".svg") continue;
     std::filesystem::path file = base;
     file += t.extension;
-    const std::filesystem::path tmp = temporary_path_for(file);
-    try {
-      run(fmt::format("{}\n{}\n", t.terminal, body), tmp);
-    } catch (...) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw;
-    }
-    commit_temporary(tmp, file);
+    TemporaryFile picture(file);  // removed if gnuplot fails
+    run(fmt::format("{}\n{}\n", t.terminal, body), picture);
+    picture.commit();
   }
 }
 

@@ -5,64 +5,98 @@
 #include <fmt/format.h>
 #include <algorithm>
 #include <stdexcept>
+#include <string>
+
+#include "io/detail/atomic_file.hpp"
 
 namespace rubdyn {
 namespace {
 
-void check(herr_t status, const std::string& what) {
-  if (status < 0) throw std::runtime_error(fmt::format("HDF5: {} failed", what));
-}
+// An HDF5 id released at the end of its scope, also when a write throws (a sweep that goes on
+// after a full disk must not keep files and memory of the failed one).
+class Owned {
+ public:
+  Owned(hid_t id, herr_t (*release)(hid_t)) : id_(id), release_(release) {}
+  ~Owned() {
+    if (id_ >= 0) release_(id_);
+  }
+  Owned(const Owned&) = delete;
+  Owned& operator=(const Owned&) = delete;
+  hid_t get() const { return id_; }
 
-hid_t check_id(hid_t id, const std::string& what) {
-  if (id < 0) throw std::runtime_error(fmt::format("HDF5: {} failed", what));
-  return id;
-}
+ private:
+  hid_t id_;
+  herr_t (*release_)(hid_t);
+};
 
 }  // namespace
 
+void Hdf5Writer::check(int status, const std::string& what) const {
+  if (status < 0)
+    throw std::runtime_error(fmt::format("cannot write {}: HDF5: {} failed", path_.string(), what));
+}
+
+long long Hdf5Writer::check_id(long long id, const std::string& what) const {
+  check(id < 0 ? -1 : 0, what);
+  return id;
+}
+
 bool hdf5_writer_available() { return true; }
 
-Hdf5Writer::Hdf5Writer(const std::filesystem::path& path) {
+Hdf5Writer::Hdf5Writer(const std::filesystem::path& path) : path_(path) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by exceptions instead
-  file_ = check_id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
-                   "creating " + path.string());
+  // In memory, grown 1 MiB at a time, never backed by a file of HDF5's own; a strong close
+  // closes whatever a failed call left open in it.
+  const Owned access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  check(H5Pset_fapl_core(access.get(), 1 << 20, 0), "setting up the file in memory");
+  H5Pset_fclose_degree(access.get(), H5F_CLOSE_STRONG);
+  // The name only identifies the file within HDF5 (no file is opened by it).
+  file_ = check_id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()),
+                   "creating the file");
 }
 
 Hdf5Writer::~Hdf5Writer() {
-  if (file_ >= 0) H5Fclose(static_cast<hid_t>(file_));
+  if (file_ >= 0) H5Fclose(static_cast<hid_t>(file_));  // in memory: nothing is written
 }
 
-void Hdf5Writer::close() {
-  if (file_ >= 0) check(H5Fclose(static_cast<hid_t>(file_)), "closing the file");
+void Hdf5Writer::commit() {
+  check(H5Fflush(static_cast<hid_t>(file_), H5F_SCOPE_GLOBAL), "flushing the file");
+  const ssize_t size = H5Fget_file_image(static_cast<hid_t>(file_), nullptr, 0);
+  check(size < 0 ? -1 : 0, "measuring the file");
+  std::string image(static_cast<std::size_t>(size), '\0');
+  check(H5Fget_file_image(static_cast<hid_t>(file_), image.data(), image.size()) == size ? 0 : -1,
+        "copying the file");
+  const long long file = file_;
   file_ = -1;
+  check(H5Fclose(static_cast<hid_t>(file)), "closing the file");
+  write_file_atomically(path_, image);  // its errors name the file as well
 }
 
 void Hdf5Writer::matrix(const std::string& path, const Matrix& data, const std::string& units,
                         const std::string& columns) {
   const hsize_t dims[2] = {static_cast<hsize_t>(data.rows()), static_cast<hsize_t>(data.cols())};
-  const hid_t space = check_id(H5Screate_simple(2, dims, nullptr), "dataspace " + path);
-  const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  const Owned space(check_id(H5Screate_simple(2, dims, nullptr), "dataspace " + path), H5Sclose);
+  const Owned dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
   if (data.rows() > 0 && data.cols() > 0) {
     // Chunks under HDF5's default 1 MiB chunk cache: ≤ 2048 rows.
     const hsize_t chunk[2] = {std::min<hsize_t>(dims[0], 2048), dims[1]};
-    H5Pset_chunk(dcpl, 2, chunk);
-    H5Pset_shuffle(dcpl);
-    H5Pset_deflate(dcpl, 4);
+    H5Pset_chunk(dcpl.get(), 2, chunk);
+    H5Pset_shuffle(dcpl.get());
+    H5Pset_deflate(dcpl.get(), 4);
   }
-  const hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
-  H5Pset_create_intermediate_group(lcpl, 1);
-  const hid_t set = check_id(H5Dcreate2(static_cast<hid_t>(file_), path.c_str(), H5T_IEEE_F64LE,
-                                        space, lcpl, dcpl, H5P_DEFAULT),
-                             "dataset " + path);
-  // Eigen stores column-major; HDF5 expects row-major.
-  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = data;
-  if (data.size() > 0)
-    check(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, rows.data()),
-          "writing " + path);
-  H5Dclose(set);
-  H5Pclose(lcpl);
-  H5Pclose(dcpl);
-  H5Sclose(space);
+  const Owned lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
+  H5Pset_create_intermediate_group(lcpl.get(), 1);
+  {
+    const Owned set(check_id(H5Dcreate2(static_cast<hid_t>(file_), path.c_str(), H5T_IEEE_F64LE,
+                                        space.get(), lcpl.get(), dcpl.get(), H5P_DEFAULT),
+                             "dataset " + path),
+                    H5Dclose);
+    // Eigen stores column-major; HDF5 expects row-major.
+    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = data;
+    if (data.size() > 0)
+      check(H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, rows.data()),
+            "writing " + path);
+  }
   attribute(path, "units", units);
   if (!columns.empty()) attribute(path, "columns", columns);
 }
@@ -74,45 +108,35 @@ void Hdf5Writer::vector(const std::string& path, const std::vector<double>& data
 
 void Hdf5Writer::strings(const std::string& path, const std::vector<std::string>& data) {
   const hsize_t dims[1] = {static_cast<hsize_t>(data.size())};
-  const hid_t space = check_id(H5Screate_simple(1, dims, nullptr), "dataspace " + path);
-  const hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, H5T_VARIABLE);
-  H5Tset_cset(type, H5T_CSET_UTF8);
-  const hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
-  H5Pset_create_intermediate_group(lcpl, 1);
-  const hid_t set = H5Dcreate2(static_cast<hid_t>(file_), path.c_str(), type, space, lcpl,
-                               H5P_DEFAULT, H5P_DEFAULT);
-  if (set < 0) {  // release what was made before reporting
-    H5Pclose(lcpl);
-    H5Tclose(type);
-    H5Sclose(space);
-    check_id(set, "dataset " + path);
-  }
+  const Owned space(check_id(H5Screate_simple(1, dims, nullptr), "dataspace " + path), H5Sclose);
+  const Owned type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type.get(), H5T_VARIABLE);
+  H5Tset_cset(type.get(), H5T_CSET_UTF8);
+  const Owned lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
+  H5Pset_create_intermediate_group(lcpl.get(), 1);
+  const Owned set(check_id(H5Dcreate2(static_cast<hid_t>(file_), path.c_str(), type.get(),
+                                      space.get(), lcpl.get(), H5P_DEFAULT, H5P_DEFAULT),
+                           "dataset " + path),
+                  H5Dclose);
   std::vector<const char*> pointers;
   for (const std::string& text : data) pointers.push_back(text.c_str());
-  const herr_t status =
-      data.empty() ? 0 : H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, pointers.data());
-  H5Dclose(set);
-  H5Pclose(lcpl);
-  H5Tclose(type);
-  H5Sclose(space);
-  check(status, "writing " + path);
+  if (!data.empty())
+    check(H5Dwrite(set.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, pointers.data()),
+          "writing " + path);
 }
 
 void Hdf5Writer::attribute(const std::string& path, const std::string& name,
                            const std::string& value) {
-  const hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, value.size() + 1);  // room for the terminator of a NULLTERM string
-  H5Tset_strpad(type, H5T_STR_NULLTERM);
-  const hid_t space = H5Screate(H5S_SCALAR);
-  const hid_t attr =
-      check_id(H5Acreate_by_name(static_cast<hid_t>(file_), path.c_str(), name.c_str(), type, space,
-                                 H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-               "attribute " + name + " on " + path);
-  check(H5Awrite(attr, type, value.c_str()), "writing attribute " + name);
-  H5Aclose(attr);
-  H5Sclose(space);
-  H5Tclose(type);
+  const Owned type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type.get(), value.size() + 1);  // room for the terminator of a NULLTERM string
+  H5Tset_strpad(type.get(), H5T_STR_NULLTERM);
+  const Owned space(H5Screate(H5S_SCALAR), H5Sclose);
+  const Owned attr(
+      check_id(H5Acreate_by_name(static_cast<hid_t>(file_), path.c_str(), name.c_str(), type.get(),
+                                 space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+               "attribute " + name + " on " + path),
+      H5Aclose);
+  check(H5Awrite(attr.get(), type.get(), value.c_str()), "writing attribute " + name);
 }
 
 }  // namespace rubdyn

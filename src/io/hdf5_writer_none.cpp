@@ -2,6 +2,7 @@
 #include "io/detail/hdf5_writer.hpp"
 
 #include <stdexcept>
+#include <string>
 
 namespace rubdyn {
 
@@ -19,6 +20,6 @@ void Hdf5Writer::matrix(const std::string&, const Matrix&, const std::string&, c
 void Hdf5Writer::vector(const std::string&, const std::vector<double>&, const std::string&) {}
 void Hdf5Writer::strings(const std::string&, const std::vector<std::string>&) {}
 void Hdf5Writer::attribute(const std::string&, const std::string&, const std::string&) {}
-void Hdf5Writer::close() {}
+void Hdf5Writer::commit() {}
 
 }  // namespace rubdyn

@@ -87,7 +87,7 @@ std::vector<fs::path> journal_files(const fs::path& dir) {
 SweepJournal::SweepJournal(const fs::path& path, const std::string& preamble,
                            const std::string& header)
     : path_(path) {
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_NOFOLLOW | O_CLOEXEC, 0644);
   if (fd_ < 0)
     throw std::runtime_error(
         fmt::format("cannot open {}: {}", path.string(), std::strerror(errno)));

@@ -107,7 +107,6 @@ bool write_results_h5(const fs::path& dir, const SweepOutputContext& context,
   if (!hdf5_writer_available()) return false;
   const SweepDefinition& sweep = *context.sweep;
   const fs::path file = dir / "results.h5";
-  const fs::path tmp = temporary_path_for(file);
   const auto rows = static_cast<Index>(records.size());
   const auto np = static_cast<Index>(sweep.parameters.size());
   std::vector<double> ids;
@@ -124,8 +123,8 @@ bool write_results_h5(const fs::path& dir, const SweepOutputContext& context,
       metrics(row, static_cast<Index>(m)) = r.metrics[m];
     ++row;
   }
-  try {
-    Hdf5Writer h5(tmp);
+  {
+    Hdf5Writer h5(file);  // written only by commit(), atomically
     h5.attribute("/", "title", sweep.title);
     h5.attribute("/", "sweep", sweep.path);
     h5.attribute("/", "study", sweep.study_path);
@@ -145,13 +144,8 @@ bool write_results_h5(const fs::path& dir, const SweepOutputContext& context,
       h5.matrix(path, metrics.col(static_cast<Index>(m)), unit.empty() ? "1" : unit);
       h5.attribute(path, "meaning", std::string(kMetricColumns[m].meaning));
     }
-    h5.close();
-  } catch (...) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw;
+    h5.commit();
   }
-  commit_temporary(tmp, file);
   return true;
 }
 

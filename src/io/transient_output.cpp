@@ -109,9 +109,8 @@ void plot_interactions(const Study& study, const TransientResult& r, const fs::p
 
 void write_hdf5(const Study& study, const TransientResult& r, const fs::path& file) {
   const UnitNames u = unit_names(study.model->units());
-  const fs::path tmp = temporary_path_for(file);
-  try {
-    Hdf5Writer h5(tmp);
+  {
+    Hdf5Writer h5(file);  // written only by commit(), atomically
     h5.attribute("/", "title", study.title);
     h5.attribute("/", "unit_system", std::string(to_string(study.model->units())));
     h5.attribute("/", "status", std::string(to_string(r.status)));
@@ -144,13 +143,8 @@ void write_hdf5(const Study& study, const TransientResult& r, const fs::path& fi
     }
     if (r.all_dofs.size() > 0)
       h5.matrix("/all_dofs/displacement", r.all_dofs, disp + "; 6 columns per node in model order");
-    h5.close();
-  } catch (...) {
-    std::error_code ec;
-    fs::remove(tmp, ec);  // never leave a partial HDF5 file behind
-    throw;
+    h5.commit();
   }
-  commit_temporary(tmp, file);
 }
 
 void plot_histories(const Study& study, const TransientResult& r, const fs::path& dir,

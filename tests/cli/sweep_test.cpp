@@ -225,11 +225,14 @@ TEST_F(SweepCommand, AChangedSweepIsRefusedUnlessRestarted) {
   sweep();
   const std::string out = " -q -o " + (dir / "out").string();
   ASSERT_EQ(rubdyn::test::run_rubdyn(run("-j 2" + out)).status, 0);
+  const std::string summary = read_file(dir / "out" / "summary.json");
   sweep("interaction.stiffness", "[2e5, 1e6]");
   const auto refused = rubdyn::test::run_rubdyn(run("-j 2" + out));
   EXPECT_EQ(refused.status, 1) << refused.output;
   EXPECT_NE(refused.output.find("belong to another sweep definition"), std::string::npos)
       << refused.output;
+  // The refusal leaves the earlier sweep complete: its summary.json was deleted before.
+  EXPECT_EQ(read_file(dir / "out" / "summary.json"), summary);
   const auto restarted = rubdyn::test::run_rubdyn(run("-j 2 --restart" + out));
   EXPECT_EQ(restarted.status, 0) << restarted.output;
   EXPECT_EQ(field(rows(dir / "out" / "results.csv")[0], 1), "200000");

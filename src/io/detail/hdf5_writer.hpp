@@ -1,5 +1,8 @@
 // A small writer for HDF5 files of results: groups, chunked and compressed 2-D datasets of
 // doubles, and string attributes for units. Wraps the HDF5 C library (Debian libhdf5-dev).
+// The file is built in memory (HDF5's core driver) and written by rubdyn itself, through a
+// temporary renamed into place: HDF5 never meets a disk error. (When its writes or its close
+// fail on a full disk, HDF5 1.12 keeps the file in its tables and crashes at exit closing it.)
 #pragma once
 
 #include <filesystem>
@@ -16,7 +19,7 @@ bool hdf5_writer_available();
 
 class Hdf5Writer {
  public:
-  /// Creates (truncates) the file; throws std::runtime_error on failure.
+  /// Starts the file that commit() writes to `path`; errors are std::runtime_error naming it.
   explicit Hdf5Writer(const std::filesystem::path& path);
   ~Hdf5Writer();
   Hdf5Writer(const Hdf5Writer&) = delete;
@@ -31,9 +34,14 @@ class Hdf5Writer {
   void strings(const std::string& path, const std::vector<std::string>& data);
   /// A string attribute on the object at `path` ("/" for the file).
   void attribute(const std::string& path, const std::string& name, const std::string& value);
-  void close();
+  /// Writes the file to its path (atomically: a temporary renamed into place, removed if the
+  /// write fails) and closes it. Without commit() nothing is written.
+  void commit();
 
  private:
+  void check(int status, const std::string& what) const;
+  long long check_id(long long id, const std::string& what) const;
+  std::filesystem::path path_;
   long long file_ = -1;
 };
 

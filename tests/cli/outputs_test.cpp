@@ -1,0 +1,188 @@
+// What rubdyn promises about its output folders, end to end: a full disk fails cleanly (exit 3,
+// the file named, no temporary left, a sweep goes on), a folder in use is refused, temporaries a
+// killed run left are removed, and a folder name with an apostrophe still gets its pictures.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include "limited_run.hpp"
+#include "run_cli.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Every file under `dir` whose name marks it as a temporary (ours or a gnuplot script/log).
+std::vector<std::string> temporaries(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.ends_with(".rubdyn-tmp") || name.ends_with(".tmp") || name.ends_with(".gp") ||
+        name.ends_with(".log"))
+      out.push_back(e.path().string());
+  }
+  return out;
+}
+
+class Outputs : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fs::temp_directory_path() /
+          ("rubdyn-outputs-" +
+           std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
+           std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::ofstream(dir / "study.toml")
+        << "title = \"short run\"\n[model]\nfile = \"" << RUBDYN_EXAMPLES_DIR
+        << "/reference_rotor/rotor.toml\"\n[damping]\nmodel = \"structural\"\ng = 0.02\n"
+        << "[speed]\nprofile = \"constant\"\nrpm = 4000.0\n[[unbalance]]\nnode = 1\n"
+        << "amount = 0.2\n[transient]\nduration = 0.02\ntime_step = 1e-5\n[output]\n"
+        << "probes = [1, 3]\nall_dofs = true\n";
+  }
+  void TearDown() override { fs::remove_all(dir); }
+  std::string study() const { return (dir / "study.toml").string(); }
+  fs::path dir;
+};
+
+TEST_F(Outputs, AFullDiskFailsCleanlyNamingTheFile) {
+  // 400 kB holds the CSV tables (~320 kB) but not transient.h5 (all DOFs, ~720 kB): HDF5 fails
+  // while writing or closing. It used to crash (SIGSEGV) closing the file a second time.
+  const fs::path out = dir / "out";
+  const auto r = rubdyn::test::run_rubdyn_limited({"run", study(), "-q", "-o", out.string()},
+                                                  400'000, dir / "log.txt");
+  EXPECT_EQ(r.status, 3) << r.output;
+  EXPECT_NE(r.output.find("cannot write " + (out / "transient.h5").string()), std::string::npos)
+      << r.output;
+  EXPECT_TRUE(fs::exists(out / "probes.csv"));
+  EXPECT_FALSE(fs::exists(out / "transient.h5"));
+  EXPECT_FALSE(fs::exists(out / "summary.json"));  // the folder does not claim to be complete
+  EXPECT_TRUE(temporaries(out).empty()) << temporaries(out).front();
+  EXPECT_FALSE(fs::exists(out / ".rubdyn.lock"));
+}
+
+TEST_F(Outputs, AFullDiskForATableFailsCleanlyToo) {
+  // 1 kB: the first table, probes.csv, cannot be written.
+  const fs::path out = dir / "out";
+  const auto r = rubdyn::test::run_rubdyn_limited({"run", study(), "-q", "-o", out.string()}, 1000,
+                                                  dir / "log.txt");
+  EXPECT_EQ(r.status, 3) << r.output;
+  EXPECT_NE(r.output.find("cannot write " + (out / "probes.csv").string()), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(out / "probes.csv"));
+  EXPECT_TRUE(temporaries(out).empty()) << temporaries(out).front();
+}
+
+TEST_F(Outputs, ASweepRecordsACaseWhoseOutputsDoNotFitAsFailedAndGoesOn) {
+  // Case 1 keeps its full outputs (all DOFs: its transient.h5 is beyond the limit); the
+  // sweep's own files are small.
+  std::ofstream(dir / "sweep.toml")
+      << "title = \"full disk\"\nstudy = \"study.toml\"\n[[parameter]]\npath = \"speed.rpm\"\n"
+      << "values = [3000, 4000, 5000]\n[output]\nkeep_histories = [1]\n";
+  const fs::path out = dir / "out";
+  const auto r = rubdyn::test::run_rubdyn_limited(
+      {"sweep", (dir / "sweep.toml").string(), "-q", "-j", "1", "-o", out.string()}, 400'000,
+      dir / "log.txt");
+  EXPECT_EQ(r.status, 4) << r.output;  // some case failed; the table is complete
+  const std::string results = read_file(out / "results.csv");
+  std::istringstream lines(results);
+  std::string line;
+  std::vector<std::string> rows;
+  while (std::getline(lines, line))
+    if (!line.empty() && std::isdigit(static_cast<unsigned char>(line.front())))
+      rows.push_back(line);
+  ASSERT_EQ(rows.size(), 3u) << results;
+  EXPECT_NE(rows[0].find(",completed,"), std::string::npos) << rows[0];
+  EXPECT_NE(rows[1].find(",failed,"), std::string::npos) << rows[1];
+  EXPECT_NE(rows[1].find("transient.h5"), std::string::npos) << rows[1];
+  EXPECT_NE(rows[2].find(",completed,"), std::string::npos) << rows[2];
+  EXPECT_TRUE(fs::exists(out / "summary.json"));
+  EXPECT_TRUE(temporaries(out).empty()) << temporaries(out).front();
+}
+
+TEST_F(Outputs, AFolderInUseIsRefused) {
+  // Another command holds the folder's lock (here: this test): the run is refused at once,
+  // before it writes anything, and names the holder.
+  const fs::path out = dir / "out";
+  fs::create_directories(out);
+  const int fd = ::open((out / ".rubdyn.lock").c_str(), O_RDWR | O_CREAT, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  ASSERT_EQ(::write(fd, "4242\n", 5), 5);
+  const auto refused = rubdyn::test::run_rubdyn("run " + study() + " -q -o " + out.string());
+  EXPECT_EQ(refused.status, 3) << refused.output;
+  EXPECT_NE(refused.output.find("is in use by another rubdyn command (process 4242)"),
+            std::string::npos)
+      << refused.output;
+  EXPECT_FALSE(fs::exists(out / "probes.csv"));
+  const auto modes = rubdyn::test::run_rubdyn("modes " + std::string(RUBDYN_EXAMPLES_DIR) +
+                                              "/reference_rotor/rotor.toml -o " + out.string());
+  EXPECT_EQ(modes.status, 3) << modes.output;
+  EXPECT_FALSE(fs::exists(out / "modes.csv"));
+  ::close(fd);  // released: the next run proceeds, and removes the lock file when done
+  const auto ok = rubdyn::test::run_rubdyn("run " + study() + " -q -o " + out.string());
+  EXPECT_EQ(ok.status, 0) << ok.output;
+  EXPECT_FALSE(fs::exists(out / ".rubdyn.lock"));
+}
+
+TEST_F(Outputs, TwoRunsIntoOneFolderNeverBothWrite) {
+  // Started together, one run writes and the other is refused (or, if the first had already
+  // ended, runs after it): never two exit codes 0 with mixed files.
+  const fs::path out = dir / "out";
+  const auto r = rubdyn::test::run_shell(
+      std::string(RUBDYN_CLI) + " run " + study() + " -q -o " + out.string() + " > " +
+      (dir / "a.txt").string() + " 2>&1 & a=$!; " + RUBDYN_CLI + " run " + study() + " -q -o " +
+      out.string() + " > " + (dir / "b.txt").string() + " 2>&1; b=$?; wait $a; echo \"$? $b\"");
+  const std::string a = read_file(dir / "a.txt"), b = read_file(dir / "b.txt");
+  const bool refused = r.output == "0 3\n" || r.output == "3 0\n";
+  EXPECT_TRUE(refused || r.output == "0 0\n") << r.output << a << b;
+  if (refused) {
+    EXPECT_NE((a + b).find("is in use by another rubdyn command"), std::string::npos) << a << b;
+  }
+  const auto s = nlohmann::json::parse(read_file(out / "summary.json"));
+  EXPECT_EQ(s["status"], "completed");
+}
+
+TEST_F(Outputs, TemporariesAKilledRunLeftAreRemovedAndOnlyThose) {
+  const fs::path out = dir / "out";
+  fs::create_directories(out / "cases" / "case-0001");
+  const fs::path stale = out / ".probes.csv.Ab3dEf9h.rubdyn-tmp";
+  const fs::path nested = out / "cases" / "case-0001" / ".orbit.png.zzzzzzzz.rubdyn-tmp";
+  for (const fs::path& p : {stale, nested, out / ".keep.rubdyn-tmp", out / "notes.txt"})
+    std::ofstream(p) << "x";
+  const auto r = rubdyn::test::run_rubdyn("run " + study() + " -q -o " + out.string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("removed 2 temporary file(s)"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_FALSE(fs::exists(nested));
+  EXPECT_TRUE(fs::exists(out / ".keep.rubdyn-tmp"));  // not of our pattern
+  EXPECT_TRUE(fs::exists(out / "notes.txt"));
+}
+
+TEST_F(Outputs, AnApostropheInTheFolderNameKeepsThePictures) {
+  // It used to fail with "gnuplot failed: " and no reason.
+  const fs::path out = dir / "it's here";
+  const auto r = rubdyn::test::run_rubdyn("run " + study() + " -q -o \"" + out.string() + "\"");
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* f : {"displacement.png", "orbit.png", "displacement.svg", "orbit.svg"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const auto s = nlohmann::json::parse(read_file(out / "summary.json"));
+  EXPECT_FALSE(s.contains("pictures_error")) << s.dump();
+}
+
+}  // namespace
