@@ -26,7 +26,11 @@ std::vector<double> read_range(TableReader& r) {
     r.fail_here(
         fmt::format("spacing = \"log\" needs from > 0 and to > 0, got {} and {}", from, to));
   r.finish();
-  return spaced_values(from, to, count, log);
+  try {
+    return spaced_values(from, to, count, log);
+  } catch (const InputError& e) {
+    r.fail_here(e.detail());  // with the file, line and key of the range
+  }
 }
 
 Distribution read_distribution(TableReader& d) {

@@ -1,6 +1,7 @@
 #include "rubdyn/study/sweep_design.hpp"
 
 #include <fmt/format.h>
+#include <charconv>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -20,11 +21,16 @@ std::vector<double> spaced_values(double from, double to, int count, bool log) {
   std::vector<double> out(static_cast<std::size_t>(count));
   for (int i = 0; i < count; ++i) {
     const double f = count == 1 ? 0.0 : static_cast<double>(i) / (count - 1);
-    const double v = log ? std::exp(std::log(from) + f * (std::log(to) - std::log(from)))
-                         : from + f * (to - from);
+    double v = log ? std::exp(std::log(from) + f * (std::log(to) - std::log(from)))
+                   : from + f * (to - from);
+    if (!log && !std::isfinite(v)) v = (1 - f) * from + f * to;  // to − from overflowed
     // Rounded to 15 significant digits, so that 1e4 … 1e6 in three steps gives 1e5 and not
-    // 100000.00000000001: no input is known to more digits.
-    out[static_cast<std::size_t>(i)] = v == 0.0 ? 0.0 : std::stod(fmt::format("{:.15g}", v));
+    // 100000.00000000001: no input is known to more digits. from_chars, unlike std::stod,
+    // reads subnormal numbers (it keeps v if the text does not round-trip).
+    double rounded = v;
+    const std::string text = fmt::format("{:.15g}", v);
+    std::from_chars(text.data(), text.data() + text.size(), rounded);
+    out[static_cast<std::size_t>(i)] = v == 0.0 ? 0.0 : rounded;
   }
   out.front() = from;  // the ends exactly as written
   if (count > 1) out.back() = to;

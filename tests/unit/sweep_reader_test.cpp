@@ -88,6 +88,32 @@ range = {from = 1e-6, to = 1e-2, count = 5, spacing = "log"}
             std::string::npos);
 }
 
+TEST(SweepReader, RangesWithSubnormalOrExtremeEndsAreRead) {
+  // Subnormal ends used to fail as "stod" (no file, line or key); ends near ±DBL_MAX made the
+  // middle values infinite.
+  const SweepDefinition tiny = sweep(R"(
+[[parameter]]
+path = "a.b"
+range = {from = 1e-310, to = 3e-310, count = 3}
+)");
+  ASSERT_EQ(tiny.cases.size(), 3u);
+  EXPECT_EQ(tiny.cases[0][0], 1e-310);
+  EXPECT_NEAR(tiny.cases[1][0], 2e-310, 1e-320);
+  const SweepDefinition log = sweep(R"(
+[[parameter]]
+path = "a.b"
+range = {from = 1e-320, to = 1e-300, count = 3, spacing = "log"}
+)");
+  EXPECT_NEAR(log.cases[1][0] / 1e-310, 1.0, 1e-3);
+  const SweepDefinition huge = sweep(R"(
+[[parameter]]
+path = "a.b"
+range = {from = -1.7e308, to = 1.7e308, count = 3}
+)");
+  EXPECT_EQ(huge.cases[1][0], 0.0);
+  EXPECT_TRUE(std::isfinite(huge.cases[2][0]));
+}
+
 TEST(SweepReader, MonteCarloDrawsDependOnlyOnTheSeed) {
   const std::string text = R"(
 [monte_carlo]
