@@ -11,6 +11,7 @@
 #include "rubdyn/elements/rigid_disk.hpp"
 #include "rubdyn/elements/spring_damper.hpp"
 #include "rubdyn/elements/timoshenko_shaft.hpp"
+#include "rubdyn/model/assembly.hpp"
 
 namespace rubdyn {
 namespace {
@@ -82,6 +83,16 @@ Index node_ref(TableReader& t, std::string_view key, int id, const NodeTable& no
   return it->second;
 }
 
+// Finite inputs can still give an element infinite or NaN matrices (E = 1e308, G = 1e-300): that
+// is an error at the element's table, not a "singular" matrix later.
+void check_element(const TableReader& t, const Element& element, const NodeTable& nodes) {
+  try {
+    check_element_matrices(element, nodes.nodes);
+  } catch (const ModelError& e) {
+    t.fail_here(e.what());
+  }
+}
+
 void read_shafts(TableReader& root, const NodeTable& nodes,
                  const std::map<std::string, Material>& materials,
                  std::vector<std::shared_ptr<const Element>>& out, std::set<Index>& on_shaft) {
@@ -116,6 +127,7 @@ void read_shafts(TableReader& root, const NodeTable& nodes,
       const bool forward = nodes.nodes[b].z > nodes.nodes[a].z;
       out.push_back(std::make_shared<TimoshenkoShaft>(forward ? a : b, forward ? b : a, length, s,
                                                       mat->second, kappa, rotary_inertia));
+      check_element(t, *out.back(), nodes);
       on_shaft.insert(a);
       on_shaft.insert(b);
     }
@@ -133,6 +145,7 @@ void read_disks(TableReader& root, const NodeTable& nodes,
     p.diametral_inertia = t.number("diametral_inertia", Check::NonNegative);
     t.finish();
     out.push_back(std::make_shared<RigidDisk>(n, p));
+    check_element(t, *out.back(), nodes);
     if (p.mass > 0 && p.polar_inertia > 0 && p.diametral_inertia > 0) massive.insert(n);
   }
 }
@@ -153,6 +166,7 @@ void read_point_masses(TableReader& root, const NodeTable& nodes,
     }
     t.finish();
     out.push_back(std::make_shared<PointMass>(n, p));
+    check_element(t, *out.back(), nodes);
   }
 }
 
@@ -195,6 +209,7 @@ void read_supports(TableReader& root, const NodeTable& nodes,
       out.push_back(std::make_shared<SpringDamper>(node_ref(t, "nodes", ids[0], nodes),
                                                    node_ref(t, "nodes", ids[1], nodes), c));
     }
+    check_element(t, *out.back(), nodes);
     t.finish();
   }
 }

@@ -4,9 +4,12 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "rubdyn/core/error.hpp"
 #include "rubdyn/elements/rigid_disk.hpp"
 #include "rubdyn/elements/spring_damper.hpp"
 #include "rubdyn/elements/timoshenko_shaft.hpp"
+#include "rubdyn/model/assembly.hpp"
+#include "support/test_models.hpp"
 
 namespace rubdyn {
 namespace {
@@ -112,6 +115,32 @@ TEST(SpringDamper, NodeToNodeActsOnRelativeMotion) {
   EXPECT_EQ((s.stiffness() * same).norm(), 0.0);
   EXPECT_EQ(s.stiffness()(0, 7), -1.0);
   EXPECT_EQ(s.damping()(7, 7), 2.0);
+}
+
+TEST(Assembly, RefusesElementsWithNonFiniteOrHugeEntries) {
+  // A model built in code gets the check of the model reader: an element whose matrices
+  // overflow is a ModelError naming it, not a NaN mass or a "singular" matrix later.
+  test::UniformBeam beam;
+  beam.elements = 2;
+  beam.material.youngs_modulus = 1e308;
+  try {
+    assemble(test::uniform_beam(beam));
+    ADD_FAILURE() << "no ModelError";
+  } catch (const ModelError& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("matrix of the shaft element at node(s) 0, 1 has an entry of"),
+        std::string::npos)
+        << e.what();
+  }
+  SupportCoefficients c;
+  c.stiffness(0, 0) = 1e200;
+  const RotorModel stiff("stiff", UnitSystem::SI, {{1, 0.0}},
+                         {std::make_shared<RigidDisk>(0, DiskProperties{1.0, 1.0, 1.0}),
+                          std::make_shared<SpringDamper>(0, c)},
+                         NoDamping{});
+  EXPECT_THROW(assemble(stiff), ModelError);
+  beam.material.youngs_modulus = 211e9;
+  EXPECT_NO_THROW(assemble(test::uniform_beam(beam)));
 }
 
 }  // namespace

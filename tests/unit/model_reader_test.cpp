@@ -183,6 +183,27 @@ TEST(ModelReader, InfiniteValuesAreRejected) {
   EXPECT_EQ(expect_error(replace(kValid, "E = 2.1e11", "E = inf")).key(), "material[1].E");
 }
 
+TEST(ModelReader, FiniteButExtremeValuesAreErrorsAtTheirElement) {
+  // Each passed `check` with a total mass of -nan, then failed later as "singular".
+  struct Case {
+    std::string from, to, key, line_text;
+  };
+  const Case cases[] = {
+      {"E = 2.1e11", "E = 1e308", "shaft[1]", "not finite"},
+      {"nu = 0.3", "G = 1e-300", "shaft[1]", "not finite"},
+      {"outer_diameter = 0.05", "outer_diameter = 1e200", "shaft[1]", "not finite"},
+      {"z = 0.5", "z = 1e308", "shaft[1]", "not finite"},
+      {"mass = 10.0", "mass = 1e300", "disk[1]", "beyond"},
+      {"kxx = 1e8", "kxx = 1e200", "support[1]", "beyond"},
+  };
+  for (const Case& c : cases) {
+    const InputError e = expect_error(replace(kValid, c.from, c.to));
+    EXPECT_EQ(e.key(), c.key) << c.to;
+    EXPECT_NE(e.detail().find(c.line_text), std::string::npos) << c.to << ": " << e.detail();
+    EXPECT_NE(e.detail().find("too large or too small"), std::string::npos) << e.detail();
+  }
+}
+
 TEST(ModelReader, MissingFileIsAnInputError) {
   try {
     read_model_file("/nonexistent/rotor.toml");

@@ -2,6 +2,8 @@
 // them).
 #pragma once
 
+#include <vector>
+
 #include "rubdyn/core/types.hpp"
 #include "rubdyn/model/rotor_model.hpp"
 
@@ -16,6 +18,17 @@ struct AssembledMatrices {
   SparseMatrix spin_acceleration;     ///< Kst (multiplies Ω̇ q)
 };
 
+/// Throws ModelError (naming the element's kind and nodes) unless every entry of the element's
+/// matrices is finite and within ±kMatrixEntryLimit.
 AssembledMatrices assemble(const RotorModel& model);
+
+/// The largest magnitude an element matrix entry may have: beyond it, the products and sums of
+/// the solvers would overflow (a stiffness of 1e200 squared is infinite). Finite inputs can still
+/// produce infinite or NaN entries (E = 1e308, G = 1e-300, a diameter of 1e200).
+inline constexpr double kMatrixEntryLimit = 1e150;
+
+/// Checks one element as assemble() does; `nodes` gives the ids of the model's nodes for the
+/// message. Throws ModelError.
+void check_element_matrices(const Element& element, const std::vector<Node>& nodes);
 
 }  // namespace rubdyn
