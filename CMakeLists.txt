@@ -18,6 +18,28 @@ option(RUBDYN_BUILD_EXAMPLES "Build the example programs of examples/cpp" ${PROJ
 option(RUBDYN_WITH_MPI "Build the rubdyn program with MPI (rubdyn sweep under mpirun)" ON)
 option(RUBDYN_WITH_HDF5 "Write HDF5 result files (transient.h5, results.h5)" ON)
 
+# The Python module: on when pybind11 and the interpreter's headers are found. Debian's
+# /usr/bin/python3 is preferred to another python3 on the PATH (its numpy and matplotlib are the
+# ones the install script provides).
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python 3.8 COMPONENTS Interpreter Development.Module QUIET)
+if(Python_FOUND)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+if(Python_FOUND AND pybind11_FOUND)
+  set(_rubdyn_python_default ON)
+else()
+  set(_rubdyn_python_default OFF)
+endif()
+option(RUBDYN_WITH_PYTHON "Build the Python module (pybind11)" ${_rubdyn_python_default})
+if(RUBDYN_WITH_PYTHON AND NOT (Python_FOUND AND pybind11_FOUND))
+  message(FATAL_ERROR "RUBDYN_WITH_PYTHON needs Python 3 with its headers and pybind11 "
+                      "(Debian: python3-dev pybind11-dev)")
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Spectra REQUIRED CONFIG)
 find_package(tomlplusplus REQUIRED CONFIG)
@@ -43,6 +65,11 @@ configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/rubdyn/version
 
 add_subdirectory(src)
 add_subdirectory(apps/rubdyn)
+if(RUBDYN_WITH_PYTHON)
+  # The module is a shared object: the static libraries it links must be position independent.
+  set_target_properties(rubdyn rubdyn_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  add_subdirectory(python)
+endif()
 
 # The installable package: find_package(rubdyn 0.2 CONFIG) gives rubdyn::rubdyn, rubdyn::io and
 # rubdyn::cli, from an install prefix (cmake --install) or from this build tree (rubdyn_DIR set to

@@ -1,0 +1,134 @@
+// Models: read from a file or from a dictionary with the model file's keys, and what Python
+// needs to see of one (nodes, units, the assembled matrices).
+#include <fmt/format.h>
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "dict_document.hpp"
+#include "io/detail/model_tables.hpp"
+#include "rubdyn/analysis/linear_system.hpp"
+#include "rubdyn/core/error.hpp"
+#include "rubdyn/core/units.hpp"
+#include "rubdyn/io/model_reader.hpp"
+
+namespace rubdyn::python {
+
+py::array_t<double> to_numpy(const std::vector<double>& values) {
+  py::array_t<double> out(static_cast<py::ssize_t>(values.size()));
+  std::copy(values.begin(), values.end(), out.mutable_data());
+  return out;
+}
+
+Index node_position(const RotorModel& model, int id, const std::string& what) {
+  for (std::size_t i = 0; i < model.nodes().size(); ++i)
+    if (model.nodes()[i].id == id) return static_cast<Index>(i);
+  throw ModelError(fmt::format("{}: the model \"{}\" has no node {}", what, model.name(), id));
+}
+
+int node_id(const RotorModel& model, Index position) {
+  return model.nodes()[static_cast<std::size_t>(position)].id;
+}
+
+namespace {
+
+std::shared_ptr<RotorModel> model_from_dict(const py::dict& dict) {
+  const TomlDocument document = document_from_dict(dict, "<model built in Python>");
+  TableReader root = TableReader::root(document);
+  auto model = std::make_shared<RotorModel>(read_model(root));
+  root.finish();
+  return model;
+}
+
+py::dict unit_names_dict(UnitSystem system) {
+  const UnitNames u = unit_names(system);
+  py::dict d;
+  d["length"] = u.length;
+  d["force"] = u.force;
+  d["mass"] = u.mass;
+  d["density"] = u.density;
+  d["inertia"] = u.inertia;
+  d["stiffness"] = u.stiffness;
+  d["rotational_stiffness"] = u.rotational_stiffness;
+  d["damping"] = u.damping;
+  d["rotational_damping"] = u.rotational_damping;
+  d["pressure"] = u.pressure;
+  d["moment"] = u.moment;
+  d["time"] = "s";
+  return d;
+}
+
+py::dict matrices(const RotorModel& model) {
+  LinearRotorSystem system;
+  {
+    py::gil_scoped_release release;
+    system = build_linear_system(model);
+  }
+  py::dict d;
+  d["M"] = Matrix(system.mass);
+  d["K"] = Matrix(system.stiffness);
+  d["C"] = Matrix(system.damping);
+  d["G"] = Matrix(system.gyroscopic);
+  d["Kst"] = Matrix(system.spin_acceleration);
+  return d;
+}
+
+}  // namespace
+
+void bind_model(py::module_& m) {
+  py::class_<RotorModel, std::shared_ptr<RotorModel>>(m, "Model", R"(A rotor model (immutable).
+
+Read one with rubdyn.load_model(path) or build one with rubdyn.ModelBuilder. Every number is in
+the model's consistent unit system (units: "in-lbf-s" or "SI"; see unit_names).)")
+      .def_property_readonly("name", &RotorModel::name)
+      .def_property_readonly(
+          "units", [](const RotorModel& r) { return std::string(to_string(r.units())); },
+          "The unit system: \"in-lbf-s\" or \"SI\".")
+      .def_property_readonly(
+          "unit_names", [](const RotorModel& r) { return unit_names_dict(r.units()); },
+          "The name of each consistent unit (length, force, mass, ...).")
+      .def_property_readonly(
+          "node_ids",
+          [](const RotorModel& r) {
+            std::vector<int> ids;
+            for (const Node& n : r.nodes()) ids.push_back(n.id);
+            return py::array_t<int>(static_cast<py::ssize_t>(ids.size()), ids.data());
+          },
+          "The user's node numbers, in model order.")
+      .def_property_readonly(
+          "node_z",
+          [](const RotorModel& r) {
+            std::vector<double> z;
+            for (const Node& n : r.nodes()) z.push_back(n.z);
+            return to_numpy(z);
+          },
+          "Axial position of each node (length unit), in model order.")
+      .def_property_readonly("dof_count", &RotorModel::dof_count,
+                             "6 per node: ux, uy, uz, rx, ry, rz.")
+      .def_property_readonly("element_count",
+                             [](const RotorModel& r) { return r.elements().size(); })
+      .def("node_index", &RotorModel::node_index, py::arg("id"),
+           "Position (0-based) of node `id` in the model; ModelError if there is none.")
+      .def("describe_dof", &RotorModel::describe_dof, py::arg("dof"),
+           "\"node 3 uy\" for a global DOF index (node position * 6 + component).")
+      .def("matrices", &matrices,
+           "The assembled matrices as dense numpy arrays: M, K, C (supports and the damping "
+           "model), G (multiplies the speed, rad/s, times the velocity) and Kst (multiplies the "
+           "spin acceleration); DOF order node by node, ux, uy, uz, rx, ry, rz.")
+      .def("__repr__", [](const RotorModel& r) {
+        return fmt::format("<rubdyn.Model \"{}\": {} nodes, {} elements, {}>", r.name(),
+                           r.nodes().size(), r.elements().size(), to_string(r.units()));
+      });
+
+  m.def(
+      "load_model",
+      [](const std::string& path) {
+        py::gil_scoped_release release;
+        return std::make_shared<RotorModel>(read_model_file(path));
+      },
+      py::arg("path"), "Reads a model file (TOML). Errors name file, line, column and key.");
+  m.def("model_from_dict", &model_from_dict, py::arg("document"),
+        "A model from a dictionary with the keys of a model file.");
+}
+
+}  // namespace rubdyn::python
