@@ -112,6 +112,12 @@ UnbalanceResponse unbalance_response(const LinearRotorSystem& system,
         lu.analyzePattern(a);
         analysed = true;
       }
+      for (Index j = 0; j < a.nonZeros(); ++j)
+        if (!std::isfinite(a.valuePtr()[j].real()) || !std::isfinite(a.valuePtr()[j].imag()))
+          throw ModelError(fmt::format(
+              "unbalance response: the dynamic stiffness at {:.6g} rpm holds non-finite numbers "
+              "(inf or NaN): the speed or an input is too large for double precision",
+              rad_s_to_rpm(w)));
       lu.factorize(a);
       if (lu.info() != Eigen::Success)
         throw SolverError(fmt::format(

@@ -382,7 +382,14 @@ std::shared_ptr<const RotorModel> read_study_model(TableReader& root, const std:
     fs::path file = m.string("file");
     if (file.is_relative()) file = fs::path(path).parent_path() / file;
     m.finish();
-    return std::make_shared<RotorModel>(read_model_file(file.string()));
+    try {
+      return std::make_shared<RotorModel>(read_model_file(file.string()));
+    } catch (const InputError& e) {
+      // A model file that cannot be read (missing, a folder, empty) is an error at the study's
+      // line that names it; an error inside the model file stays at its own line.
+      if (e.where().file != file.string() || e.where().line > 0) throw;
+      m.fail("file", fmt::format("cannot read the model {}: {}", file.string(), e.detail()));
+    }
   }
   auto model = std::make_shared<RotorModel>(read_model(m));
   m.finish();

@@ -63,6 +63,7 @@ SweepDefinition read_sweep(TableReader& root, const std::string& path) {
   fs::path study = root.string("study");
   if (study.is_relative()) study = fs::path(path).parent_path() / study;
   s.study_path = study.string();
+  s.study_where = root.location("study");
 
   std::optional<TableReader> mc = root.optional_table("monte_carlo");
   if (mc) {

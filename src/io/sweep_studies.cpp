@@ -16,12 +16,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0, 0}, "", "cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+// The base study's text; a study that cannot be read is an error at the sweep's 'study' key.
+std::string read_study_text(const SweepDefinition& sweep) {
+  try {
+    return read_input_file(sweep.study_path);
+  } catch (const InputError& e) {
+    throw InputError(sweep.study_where, "study",
+                     fmt::format("cannot read the study {}: {}", sweep.study_path, e.detail()));
+  }
 }
 
 [[noreturn]] void blame(const SweepDefinition& sweep, std::size_t parameter,
@@ -86,7 +88,7 @@ Study study_with(const SweepDefinition& sweep, const SweepInputs& inputs,
 
 SweepInputs read_sweep_inputs(const SweepDefinition& sweep) {
   SweepInputs in;
-  in.study_text = read_text(sweep.study_path);
+  in.study_text = read_study_text(sweep);
   const TomlDocument doc = TomlDocument::from_string(in.study_text, sweep.study_path);
   if (const toml::node* file = doc.root().at_path("model.file").node(); file && file->is_string()) {
     fs::path model = file->value<std::string>().value();

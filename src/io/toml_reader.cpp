@@ -2,10 +2,15 @@
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
+
+#include "io/detail/toml_bytes.hpp"
 
 namespace rubdyn {
 namespace {
@@ -14,10 +19,13 @@ SourceLocation to_location(const toml::source_region& region, const std::string&
   return {file, static_cast<int>(region.begin.line), static_cast<int>(region.begin.column)};
 }
 
+// The node's TOML type with its article: "a string", "an integer", "an array".
 std::string type_name(const toml::node& node) {
   std::ostringstream s;
   s << node.type();
-  return s.str();
+  const std::string name = s.str();
+  return (std::string_view("aeiou").find(name.front()) == std::string_view::npos ? "a " : "an ") +
+         name;
 }
 
 std::string describe(Check check) {
@@ -39,15 +47,35 @@ TomlDocument::TomlDocument(std::unique_ptr<toml::table> root, std::string source
 TomlDocument::~TomlDocument() = default;
 TomlDocument::TomlDocument(TomlDocument&&) noexcept = default;
 
-TomlDocument TomlDocument::from_file(const std::string& path) {
+std::string read_input_file(const std::string& path) {
+  // A folder opens as an empty stream: it would read as an empty file.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError({path, 0, 0}, "", "this is a folder, not a file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0, 0}, "", "cannot open the file");
+  if (!in)
+    throw InputError({path, 0, 0}, "",
+                     fmt::format("cannot open the file: {}", std::strerror(errno)));
   std::ostringstream text;
   text << in.rdbuf();
-  return from_string(text.str(), path);
+  if (in.bad()) throw InputError({path, 0, 0}, "", "cannot read the file");
+  return text.str();
+}
+
+TomlDocument TomlDocument::from_file(const std::string& path) {
+  const std::string text = read_input_file(path);
+  TomlDocument document = from_string(text, path);
+  // An empty file would be reported as its first missing key.
+  if (document.root().empty())
+    throw InputError({path, 0, 0}, "",
+                     text.find_first_not_of(" \t\r\n") == std::string::npos
+                         ? "the file is empty"
+                         : "the file holds no keys, only comments");
+  return document;
 }
 
 TomlDocument TomlDocument::from_string(std::string_view text, std::string source_name) {
+  check_toml_bytes(text, source_name);  // before toml++, which some bytes crash
   try {
     auto table = std::make_unique<toml::table>(toml::parse(text, std::string_view(source_name)));
     return TomlDocument(std::move(table), std::move(source_name));
@@ -103,7 +131,7 @@ std::optional<double> TableReader::optional_number(std::string_view key, Check c
   const toml::node* n = lookup(key);
   if (n == nullptr) return std::nullopt;
   if (!n->is_number())
-    fail(key, fmt::format("expected {}, got a {}", describe(check), type_name(*n)));
+    fail(key, fmt::format("expected {}, got {}", describe(check), type_name(*n)));
   const double v = n->value<double>().value();
   if (!std::isfinite(v)) fail(key, fmt::format("expected {}, got {}", describe(check), v));
   if ((check == Check::Positive && !(v > 0)) || (check == Check::NonNegative && !(v >= 0)))
@@ -119,7 +147,7 @@ double TableReader::number(std::string_view key, Check check) {
 std::optional<int> TableReader::optional_integer(std::string_view key) {
   const toml::node* n = lookup(key);
   if (n == nullptr) return std::nullopt;
-  if (!n->is_integer()) fail(key, fmt::format("expected an integer, got a {}", type_name(*n)));
+  if (!n->is_integer()) fail(key, fmt::format("expected an integer, got {}", type_name(*n)));
   const auto v = n->value<std::int64_t>().value();
   if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
     fail(key, fmt::format("integer {} is out of range", v));
@@ -134,14 +162,14 @@ int TableReader::integer(std::string_view key) {
 std::optional<std::string> TableReader::optional_string(std::string_view key) {
   const toml::node* n = lookup(key);
   if (n == nullptr) return std::nullopt;
-  if (!n->is_string()) fail(key, fmt::format("expected a string, got a {}", type_name(*n)));
+  if (!n->is_string()) fail(key, fmt::format("expected a string, got {}", type_name(*n)));
   return n->value<std::string>().value();
 }
 
 std::optional<bool> TableReader::optional_boolean(std::string_view key) {
   const toml::node* n = lookup(key);
   if (n == nullptr) return std::nullopt;
-  if (!n->is_boolean()) fail(key, fmt::format("expected true or false, got a {}", type_name(*n)));
+  if (!n->is_boolean()) fail(key, fmt::format("expected true or false, got {}", type_name(*n)));
   return n->value<bool>().value();
 }
 
@@ -165,13 +193,12 @@ std::vector<int> TableReader::integer_list(std::string_view key) {
   const toml::node* n = lookup(key);
   if (n == nullptr) fail(key, "missing: expected an array of integers");
   const toml::array* a = n->as_array();
-  if (a == nullptr)
-    fail(key, fmt::format("expected an array of integers, got a {}", type_name(*n)));
+  if (a == nullptr) fail(key, fmt::format("expected an array of integers, got {}", type_name(*n)));
   std::vector<int> out;
   for (const toml::node& item : *a) {
     if (!item.is_integer())
       throw InputError(to_location(item.source(), file_), path(key),
-                       fmt::format("expected an integer, got a {}", type_name(item)));
+                       fmt::format("expected an integer, got {}", type_name(item)));
     const auto v = item.value<std::int64_t>().value();
     if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
       throw InputError(to_location(item.source(), file_), path(key),
@@ -185,7 +212,7 @@ std::vector<double> TableReader::number_list(std::string_view key, Check check) 
   const toml::node* n = lookup(key);
   if (n == nullptr) fail(key, "missing: expected an array of numbers");
   const toml::array* a = n->as_array();
-  if (a == nullptr) fail(key, fmt::format("expected an array of numbers, got a {}", type_name(*n)));
+  if (a == nullptr) fail(key, fmt::format("expected an array of numbers, got {}", type_name(*n)));
   std::vector<double> out;
   for (const toml::node& item : *a) {
     const auto v = item.value<double>();
@@ -204,7 +231,7 @@ std::optional<TableReader> TableReader::optional_table(std::string_view key) {
   const toml::node* n = lookup(key);
   if (n == nullptr) return std::nullopt;
   const toml::table* t = n->as_table();
-  if (t == nullptr) fail(key, fmt::format("expected a table, got a {}", type_name(*n)));
+  if (t == nullptr) fail(key, fmt::format("expected a table, got {}", type_name(*n)));
   return TableReader(*t, path(key), file_);
 }
 
@@ -219,7 +246,7 @@ std::vector<TableReader> TableReader::table_array(std::string_view key) {
   if (n == nullptr) return out;
   const toml::array* a = n->as_array();
   if (a == nullptr || !a->is_array_of_tables())
-    fail(key, fmt::format("expected an array of tables ([[{}]]), got a {}", key, type_name(*n)));
+    fail(key, fmt::format("expected an array of tables ([[{}]]), got {}", key, type_name(*n)));
   std::size_t i = 0;
   for (const toml::node& item : *a)
     out.emplace_back(*item.as_table(), fmt::format("{}[{}]", path(key), ++i), file_);

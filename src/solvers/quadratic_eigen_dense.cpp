@@ -13,6 +13,11 @@ namespace rubdyn {
 QuadraticEigenResult solve_quadratic_eigen_dense(const Matrix& mass, const Matrix& damping,
                                                  const Matrix& stiffness) {
   const Index n = mass.rows();
+  // NaN or inf (an overflowing speed times G) would be reported below as "singular".
+  if (!mass.allFinite() || !damping.allFinite() || !stiffness.allFinite())
+    throw ModelError(
+        "the matrices M, C + ΩG, K hold non-finite numbers (inf or NaN): a speed or an input is "
+        "too large for double precision");
   if (Eigen::LLT<Matrix>(mass).info() != Eigen::Success)
     throw ModelError("the mass matrix is not positive definite: every DOF needs mass or inertia");
   // Shift-and-invert in dense form. QR on the state matrix A itself has an absolute eigenvalue

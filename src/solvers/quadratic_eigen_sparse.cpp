@@ -7,6 +7,7 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
 #include <algorithm>
+#include <cmath>
 
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/solvers/quadratic_eigen.hpp"
@@ -65,6 +66,17 @@ QuadraticEigenResult solve_quadratic_eigen_sparse(const SparseMatrix& mass,
                                                   const SparseMatrix& stiffness,
                                                   const SparseEigenOptions& options) {
   const Index n2 = 2 * mass.rows();
+  // NaN or inf (an overflowing speed times G) would be reported as a failed factorisation.
+  const auto finite = [](const SparseMatrix& m) {
+    for (Index j = 0; j < m.outerSize(); ++j)
+      for (SparseMatrix::InnerIterator it(m, j); it; ++it)
+        if (!std::isfinite(it.value())) return false;
+    return true;
+  };
+  if (!finite(mass) || !finite(damping) || !finite(stiffness))
+    throw ModelError(
+        "the matrices M, C + ΩG, K hold non-finite numbers (inf or NaN): a speed or an input is "
+        "too large for double precision");
   QuadraticShiftInvertOp op(mass, damping, stiffness);
   // Conjugate pairs, and the x/y pairs of an isotropic rotor at rest, give clusters of up to four
   // eigenvalues of equal magnitude; a cut through a cluster stalls Arnoldi. A stalled solve is

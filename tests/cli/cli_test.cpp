@@ -103,6 +103,19 @@ TEST_F(Cli, ConflictingSpeedOptionsAreAUsageError) {
   EXPECT_NE(r.output.find("stop must exceed start"), std::string::npos) << r.output;
 }
 
+TEST_F(Cli, AnOverflowingSpeedIsNotCalledSingular) {
+  // Ω G overflows at 1.7e308 rpm: the matrices hold inf and NaN, which used to be reported as
+  // "K + σD + σ²M is singular for every shift tried" (exit 3).
+  for (const std::string& args :
+       {"modes " + rotor + " --rpm 1.7e308", "modes " + rotor + " --rpm 1.7e308 --method sparse",
+        "unbalance " + rotor + " --rpm 1.7e308 --unbalance 1,0.2,0"}) {
+    const Outcome r = run(args + " -o " + (dir / "out").string());
+    EXPECT_EQ(r.status, 1) << args << ": " << r.output;
+    EXPECT_NE(r.output.find("non-finite numbers (inf or NaN)"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("singular"), std::string::npos) << r.output;
+  }
+}
+
 TEST_F(Cli, StaticDeflectionUnderGravity) {
   const Outcome r = run("static " + rotor + " --gravity -o " + dir.string());
   ASSERT_EQ(r.status, 0) << r.output;

@@ -37,9 +37,10 @@ struct SweepPlot {
 };
 
 struct SweepDefinition {
-  std::string path;        ///< the sweep file as given (empty for a sweep built in code)
-  std::string title;       ///< default: the file's stem
-  std::string study_path;  ///< the base study, resolved against the sweep file's folder
+  std::string path;            ///< the sweep file as given (empty for a sweep built in code)
+  std::string title;           ///< default: the file's stem
+  std::string study_path;      ///< the base study, resolved against the sweep file's folder
+  SourceLocation study_where;  ///< where the sweep file names it (for a study that is missing)
   enum class Design { Grid, Zip, MonteCarlo };
   Design design = Design::Grid;
   int samples = 0;         ///< Monte Carlo only

@@ -20,6 +20,9 @@ class node;
 
 namespace rubdyn {
 
+/// The whole file; InputError at the file (line 0) if it is a folder or cannot be read.
+std::string read_input_file(const std::string& path);
+
 /// Parses a TOML file; syntax errors become InputError with the parser's position.
 class TomlDocument {
  public:
