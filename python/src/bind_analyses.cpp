@@ -353,6 +353,8 @@ complex amplitudes per speed; phase lags (degrees) behind the reference unbalanc
                                return ids;
                              })
       .def_readonly("reference_label", &UnbalanceRecord::reference_label)
+      .def_readonly("reference_angle", &UnbalanceRecord::reference_angle,
+                    "φ_ref (rad): phase lags are read against Ωt + φ_ref.")
       .def(
           "amplitude",
           [](const UnbalanceRecord& r, int node) {

@@ -1,0 +1,237 @@
+"""Models and studies built in code.
+
+Every builder collects the tables of a model or study file as dictionaries, with the same keys
+(docs/input.md), and the C++ readers read them: a model or study built here is checked by the
+same rules, with the same messages, as the file that says the same, and runs identically. A
+keyword left at None is left out (the file's default applies). Units: the model's consistent
+units (lengths, forces, masses), seconds, rpm where a key says rpm, degrees where it ends in
+_deg.
+"""
+
+import copy
+
+from . import _rubdyn
+
+
+def _table(**keys):
+    """A table with the keys that were given (None leaves a key out)."""
+    return {k: v for k, v in keys.items() if v is not None}
+
+
+class ModelBuilder:
+    """Builds a rotor model in code, table by table, as a model file does.
+
+        b = rubdyn.ModelBuilder("reference rotor", units="in-lbf-s")
+        b.material("steel", E=30e6, nu=0.3, rho_lbm_per_in3=0.283)
+        b.nodes([1, 2, 3, 4, 5, 6], z=[40, 32, 24, 16, 8, 0])
+        b.shaft([6, 5, 4, 3, 2, 1], "steel", outer_diameter=6.0, inner_diameter=5.0)
+        b.disk(1, mass=0.4, polar_inertia=16.0, diametral_inertia=8.0)
+        b.support(6, name="clamp", kxx=1e10, kyy=1e10, kzz=1e10, krx=1e12, kry=1e12, krz=1e12)
+        model = b.build()
+
+    units: "SI" (m, N, kg, s) or "in-lbf-s" (in, lbf, lbf·s²/in, s).
+    """
+
+    def __init__(self, name="rotor", units="SI"):
+        self._document = {"name": name, "units": {"system": units}, "material": [], "node": [],
+                          "shaft": [], "disk": [], "point_mass": [], "support": [],
+                          "damping": {"model": "none"}}
+
+    def material(self, name, E, *, nu=None, G=None, rho=None, rho_lbm_per_in3=None):
+        """An isotropic material: E and G in force/length², nu (Poisson), rho in mass/length³
+        (or rho_lbm_per_in3 in an in-lbf-s model). Give one of nu and G, one of the densities."""
+        self._document["material"].append(
+            _table(name=name, E=E, nu=nu, G=G, rho=rho, rho_lbm_per_in3=rho_lbm_per_in3))
+        return self
+
+    def node(self, id, z):
+        """A node on the rotor axis: id (a whole number) at axial position z (length)."""
+        self._document["node"].append({"id": id, "z": z})
+        return self
+
+    def nodes(self, ids, z):
+        """Several nodes: ids and their axial positions z (length)."""
+        ids, z = list(ids), list(z)
+        if len(ids) != len(z):
+            raise ValueError(f"nodes: {len(ids)} ids but {len(z)} positions")
+        for i, zi in zip(ids, z):
+            self.node(i, zi)
+        return self
+
+    def shaft(self, nodes, material, outer_diameter, inner_diameter=None, *, shear=None,
+              rotary_inertia=None):
+        """Timoshenko shaft elements between consecutive node ids (diameters in length).
+        shear: "cowper" (default), "none" (Euler–Bernoulli) or a shear coefficient κ;
+        rotary_inertia: False drops the sections' rotary inertia."""
+        self._document["shaft"].append(_table(
+            nodes=list(nodes), material=material, outer_diameter=outer_diameter,
+            inner_diameter=inner_diameter, shear=shear, rotary_inertia=rotary_inertia))
+        return self
+
+    def disk(self, node, mass, polar_inertia, diametral_inertia):
+        """A rigid disk at a node: mass (mass unit), polar and diametral inertia
+        (mass·length²)."""
+        self._document["disk"].append({"node": node, "mass": mass, "polar_inertia": polar_inertia,
+                                       "diametral_inertia": diametral_inertia})
+        return self
+
+    def point_mass(self, node, mass=None, *, mass_x=None, mass_y=None, mass_z=None):
+        """A translational point mass (mass unit), the same in x, y, z or one per direction."""
+        self._document["point_mass"].append(
+            _table(node=node, mass=mass, mass_x=mass_x, mass_y=mass_y, mass_z=mass_z))
+        return self
+
+    def support(self, node=None, *, nodes=None, name=None, **coefficients):
+        """A linear support to ground (node=id) or between two nodes (nodes=[a, b]).
+
+        coefficients: kxx kyy kxy kyx kzz (force/length), krx kry krxy kryx krz
+        (moment/rad), and the dampers cxx … crz (force·s/length, moment·s/rad)."""
+        self._document["support"].append(
+            _table(node=node, nodes=None if nodes is None else list(nodes), name=name,
+                   **coefficients))
+        return self
+
+    def damping(self, model="none", **parameters):
+        """The model's damping: "none"; "structural" (g, reference_frequency_hz or _rad_s);
+        "modal" (zeta); "rayleigh" (alpha in 1/s, beta in s)."""
+        self._document["damping"] = _table(model=model, **parameters)
+        return self
+
+    def to_dict(self):
+        """The model file's tables as a dictionary (empty tables left out)."""
+        return {k: v for k, v in copy.deepcopy(self._document).items() if v != []}
+
+    def build(self):
+        """The Model. InputError names the table and key of what is wrong ('shaft[1].nodes')."""
+        return _rubdyn.model_from_dict(self.to_dict())
+
+
+def constant_speed(rpm=None, *, rad_s=None):
+    """A constant spin speed (rpm or rad_s)."""
+    return _table(profile="constant", rpm=rpm, rad_s=rad_s)
+
+
+def spin_down(rpm=None, *, rad_s=None, start, stop):
+    """Constant speed until `start` (s), then linearly to rest at `stop` (s)."""
+    return _table(profile="spin-down", rpm=rpm, rad_s=rad_s, start=start, stop=stop)
+
+
+def speed_table(time, rpm=None, *, rad_s=None):
+    """Piecewise linear speed through (time[i] in s, rpm[i] or rad_s[i])."""
+    return _table(profile="table", time=list(time), rpm=None if rpm is None else list(rpm),
+                  rad_s=None if rad_s is None else list(rad_s))
+
+
+def unbalance(node, amount, phase_deg=None, *, onset=None):
+    """An unbalance (a lost blade): amount U = m·e (mass·length) at node id, at angle phase_deg
+    at ψ = 0, present from `onset` (s)."""
+    return _table(node=node, amount=amount, phase_deg=phase_deg, onset=onset)
+
+
+def load(node, dof, value):
+    """A constant force or moment on one DOF (ux uy uz rx ry rz) of node id."""
+    return {"node": node, "dof": dof, "value": value}
+
+
+def transient(duration, time_step, *, scheme=None, alpha=None, rho_infinity=None, adaptive=None,
+              tolerance=None, max_step=None, initial=None):
+    """The [transient] table: duration and time_step (s); scheme "newmark", "hht" (alpha) or
+    "generalized-alpha" (rho_infinity); adaptive with tolerance and max_step (s); initial
+    "rest", "static" or "given"."""
+    return _table(duration=duration, time_step=time_step, scheme=scheme, alpha=alpha,
+                  rho_infinity=rho_infinity, adaptive=adaptive, tolerance=tolerance,
+                  max_step=max_step, initial=initial)
+
+
+def _friction(friction, friction_time, friction_values):
+    return dict(friction=friction,
+                friction_time=None if friction_time is None else list(friction_time),
+                friction_values=None if friction_values is None else list(friction_values))
+
+
+def radial_gap(node, clearance, *, stiffness=None, penetration=None, force=None, friction=None,
+               friction_time=None, friction_values=None, slip=None, radius=None,
+               regularization_velocity=None, case_node=None, name=None):
+    """A nonlinear radial gap (NLRGAP-like) at node id: clearance (length), stiffness
+    (force/length) or a force table (penetration, force); friction μ (or friction_time,
+    friction_values); slip "spin" or "surface" (with radius and regularization_velocity);
+    case_node: a casing node id (default ground)."""
+    return _table(type="radial_gap", name=name, node=node, case_node=case_node,
+                  clearance=clearance, stiffness=stiffness,
+                  penetration=None if penetration is None else list(penetration),
+                  force=None if force is None else list(force),
+                  slip=slip, radius=radius, regularization_velocity=regularization_velocity,
+                  **_friction(friction, friction_time, friction_values))
+
+
+def gap_ring(node, count, opening, *, closed_stiffness=None, radial_stiffness=None,
+             open_stiffness=None, friction=None, start_angle_deg=None, name=None):
+    """A ring of `count` 1-D gap elements (CGAP-like) at node id: opening U0 (length),
+    closed_stiffness KA per element or radial_stiffness k (KA = 4k/N), open_stiffness KB
+    (force/length), friction μ, start_angle_deg."""
+    return _table(type="gap_ring", name=name, node=node, count=count, opening=opening,
+                  closed_stiffness=closed_stiffness, radial_stiffness=radial_stiffness,
+                  open_stiffness=open_stiffness, friction=friction,
+                  start_angle_deg=start_angle_deg)
+
+
+def plowing(chord, incidence_deg, *, coefficient=None, coefficient_lbm_per_in3=None,
+            vibratory_incidence=None, axial_force=None):
+    """The hydrodynamic plowing force of a bladed disk: coefficient D (mass/length³, or
+    coefficient_lbm_per_in3), blade tip chord (length), incidence_deg."""
+    return _table(coefficient=coefficient, coefficient_lbm_per_in3=coefficient_lbm_per_in3,
+                  chord=chord, incidence_deg=incidence_deg,
+                  vibratory_incidence=vibratory_incidence, axial_force=axial_force)
+
+
+def bladed_disk(node, blades, tip_radius, stiffness, *, clearance=None, casing_radius=None,
+                friction=None, friction_time=None, friction_values=None, blade_phase_deg=None,
+                casing_offset=None, plowing=None, name=None):
+    """A rigid bladed disk rubbing a casing at node id: blades, tip_radius and casing_radius
+    (or clearance) in length, stiffness per blade (force/length), friction μ or plowing
+    (rubdyn.plowing(...)), blade_phase_deg, casing_offset [x, y] (length)."""
+    return _table(type="bladed_disk", name=name, node=node, blades=blades,
+                  tip_radius=tip_radius, casing_radius=casing_radius, clearance=clearance,
+                  stiffness=stiffness, blade_phase_deg=blade_phase_deg,
+                  casing_offset=None if casing_offset is None else list(casing_offset),
+                  plowing=plowing, **_friction(friction, friction_time, friction_values))
+
+
+def nonlinear_spring(node, k1, k3, *, name=None):
+    """A cubic spring to ground at node id: k1 (force/length), k3 (force/length³)."""
+    return _table(type="nonlinear_spring", name=name, node=node, k1=k1, k3=k3)
+
+
+def study(model, *, speed, transient, title=None, damping=None, unbalances=(), loads=(),
+          gravity=None, interactions=(), output=None, initial_state=()):
+    """A transient study on `model`, with the tables of a study file.
+
+    speed: constant_speed(...), spin_down(...) or speed_table(...); transient:
+    rubdyn.transient(duration, time_step, ...) or a dict of the [transient] keys; damping: a
+    dict of the [damping] keys (replaces the model's, e.g. dict(model="structural", g=0.02));
+    unbalances: rubdyn.unbalance(...) items; loads: rubdyn.load(...) items; gravity: True
+    (standard gravity along −y) or a vector [ax, ay, az] (length/s²); interactions:
+    radial_gap / gap_ring / bladed_disk / nonlinear_spring items; output: dict(probes=[ids],
+    every=n, displacement_limit=length, all_dofs=bool); initial_state: dicts (node, dof, q, v)
+    with transient initial="given".
+    """
+    document = _table(title=title, speed=speed, transient=transient, damping=damping,
+                      output=output)
+    if unbalances:
+        document["unbalance"] = list(unbalances)
+    if loads:
+        document["load"] = list(loads)
+    if gravity is True:
+        document["gravity"] = {}
+    elif gravity is not None and gravity is not False:
+        document["gravity"] = {"vector": [float(a) for a in gravity]}
+    if interactions:
+        document["interaction"] = list(interactions)
+    if initial_state:
+        document["initial_state"] = list(initial_state)
+    return study_from_dict(model, document)
+
+
+def study_from_dict(model, document):
+    """A study on `model` from a dictionary with the study file's tables (without [model])."""
+    return _rubdyn.study_from_dict(model, document)
