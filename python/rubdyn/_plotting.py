@@ -32,10 +32,10 @@ def plot_campbell(self, ax=None):
     for n in self.harmonics:
         ax.plot(rpm, n * rpm / 60.0, color="grey", linewidth=0.8)
         ax.annotate(f"{n:g}x", (rpm[-1], n * rpm[-1] / 60.0), fontsize=8, color="grey")
-    for c in self.critical_speeds:
+    for i, c in enumerate(self.critical_speeds):  # labels staggered: criticals come in pairs
         ax.plot(c.rpm, c.harmonic * c.rpm / 60.0, "ko", markersize=4)
         ax.annotate(f"{c.rpm:.0f} rpm {self.labels[c.branch]}", (c.rpm, c.harmonic * c.rpm / 60.0),
-                    textcoords="offset points", xytext=(4, -10), fontsize=8)
+                    textcoords="offset points", xytext=(6, 8 + 12 * (i % 3)), fontsize=8)
     ax.set_ylim(0, top * 1.1)
     ax.set_xlabel("speed (rpm)")
     ax.set_ylabel("damped natural frequency (Hz)")
@@ -195,8 +195,9 @@ def plot_sweep(self, x, y, curves=None, ax=None, log_x=False, log_y=False):
             ax.plot([r[x] for r in failed], [r[y] for r in failed], "kx")
     ax.set_xscale("log" if log_x else "linear")
     ax.set_yscale("log" if log_y else "linear")
+    unit = self.summary["units"].get(y, "")
     ax.set_xlabel(x)
-    ax.set_ylabel(y)
+    ax.set_ylabel(f"{y} ({unit})" if unit else y)
     ax.grid(True)
     if curves:
         ax.legend(fontsize=8)

@@ -1,0 +1,90 @@
+"""Shapes, types and units of every result array, and the files results write."""
+
+import numpy as np
+import pytest
+
+import rubdyn
+from conftest import BLADE_OUT, PLOWING, cli_speeds
+
+
+@pytest.fixture(scope="module")
+def blade_out():
+    return rubdyn.run(rubdyn.load_study(str(BLADE_OUT)))
+
+
+def test_transient_arrays(blade_out):
+    r = blade_out
+    n = len(r.time)
+    assert n == 10001  # 1 s at 2e-5 s, every 5th step, plus t = 0
+    assert r.time.shape == r.speed.shape == r.rpm.shape == r.angle.shape == (n,)
+    assert r.time[0] == 0.0 and r.time[-1] == pytest.approx(1.0)
+    assert r.rpm[0] == pytest.approx(6000.0) and r.rpm[-1] == pytest.approx(0.0, abs=1e-9)
+    assert r.speed[0] == pytest.approx(6000.0 * np.pi / 30.0)
+    assert r.probes == [1, 3]
+    for node in r.probes:
+        assert r.probe(node).shape == (n, 6) and r.probe(node).dtype == np.float64
+        assert r.probe_velocity(node).shape == (n, 6)
+    assert list(r.supports) == ["support_node_6"]  # the clamp: support names are by node
+    assert r.supports["support_node_6"].shape == (n, 6)
+    assert r.all_dofs is None
+    assert r.interactions == {}
+    assert r.summary["units"] == {"system": "in-lbf-s", "length": "in", "force": "lbf",
+                                  "time": "s", "speed": "rpm"}
+    assert r.metrics["max_radial_displacement"] == pytest.approx(6.2674, abs=5e-5)
+    assert r.stats["steps"] == 50000
+    assert r.final_q.shape == (36,)
+
+
+def test_interaction_arrays():
+    study = rubdyn.load_study(str(PLOWING))
+    study["transient.duration"] = 0.02
+    study.record_all_dofs = True
+    r = rubdyn.run(study)
+    n = len(r.time)
+    fan = r.interactions["fan"]
+    assert fan.kind == "bladed_disk" and fan.contact_points == 16
+    assert fan.load.shape == (n, 6)
+    assert fan.contacts.shape == fan.max_penetration.shape == fan.work.shape == (n,)
+    assert fan.contacts.dtype.kind == "i"
+    assert fan.gyroscopic_moment.shape == (n, 2)
+    assert fan.clearance.shape[1] == 2
+    assert np.allclose(np.hypot(fan.clearance[:, 0], fan.clearance[:, 1]), 0.2)  # 0.2 in
+    assert r.all_dofs.shape == (n, 36)
+    assert np.array_equal(r.all_dofs[:, 0:6], r.probe(1))
+
+
+def test_linear_analysis_arrays(rotor):
+    m = rubdyn.modes(rotor, rpm=3000, count=6)
+    assert len(m) == len(m.modes) == 6
+    assert m.natural_frequencies_hz.shape == (6,)
+    assert np.all(np.diff(m.natural_frequencies_hz) >= 0)
+    assert m.modes[0].shape.shape == (36,) and m.modes[0].shape.dtype == np.complex128
+    assert m.shape_at(0, 1).shape == (6,)
+    assert m.rpm == pytest.approx(3000.0)
+
+    speeds = cli_speeds(0.0, 10000.0, 11)
+    c = rubdyn.campbell(rotor, rpm=speeds, modes=4)
+    assert c.rpm.shape == (11,) and c.rad_s[-1] == pytest.approx(10000 * np.pi / 30)
+    assert c.damped_frequencies_hz.shape == c.tracking_mac.shape == (11, 4)
+    assert len(c.labels) == len(c.whirl) == 4
+
+    u = rubdyn.unbalance_response(rotor, [dict(node=1, amount=0.2)], rpm=speeds, probes=[1, 3])
+    assert u.amplitude(1).shape == (11, 6) and u.amplitude(1).dtype == np.complex128
+    orbit = u.orbit(3)
+    assert orbit["major_semi_axis"].shape == (11,)
+    rpm, peak = u.peak(1)
+    assert 2000 <= rpm <= 4000 and peak > 0
+
+    s = rubdyn.static(rotor, gravity=True)
+    assert s.displacement.shape == (6, 6)
+    tip = s.displacement[0]  # node 1, the overhung disk, sags along -y
+    assert tip[1] < 0
+    assert s.q.shape == (36,)
+
+
+def test_written_files(blade_out, tmp_path):
+    blade_out.to_hdf5(str(tmp_path / "run.h5"))
+    assert (tmp_path / "run.h5").read_bytes()[:8] == b"\x89HDF\r\n\x1a\n"
+    blade_out.write(str(tmp_path / "all"))
+    for name in ("summary.json", "probes.csv", "supports.csv", "transient.h5"):
+        assert (tmp_path / "all" / name).stat().st_size > 0

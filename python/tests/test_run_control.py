@@ -1,0 +1,75 @@
+"""Runs and sweeps from Python: a progress function can stop them, Ctrl-C interrupts them
+cleanly with what was computed, and the GIL is released while they run."""
+
+import os
+import signal
+import threading
+import time
+
+import pytest
+
+import rubdyn
+from conftest import BLADE_OUT
+
+
+def long_study():
+    study = rubdyn.load_study(str(BLADE_OUT))
+    study["transient.duration"] = 1.0
+    study["transient.time_step"] = 2.0e-6  # 500k steps: several seconds
+    return study
+
+
+def test_progress_reports_times_and_can_stop_a_run():
+    seen = []
+
+    def progress(t):
+        seen.append(t)
+        return len(seen) < 3  # stop at the third call
+
+    result = rubdyn.run(long_study(), progress=progress)
+    assert result.status == "interrupted"
+    assert len(seen) == 3 and seen == sorted(seen) and seen[-1] > 0
+    assert 0 < result.time[-1] < 1.0
+    assert result.probe(1).shape == (len(result.time), 6)
+
+
+def test_ctrl_c_interrupts_a_run_and_keeps_the_result():
+    timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    started = time.monotonic()
+    with pytest.raises(rubdyn.Interrupted) as interrupted:
+        rubdyn.run(long_study())
+    timer.join()
+    assert time.monotonic() - started < 5.0
+    result = interrupted.value.result
+    assert result.status == "interrupted"
+    assert 0 < result.time[-1] < 1.0
+
+
+def test_other_python_threads_run_during_a_run():
+    ticks = []
+    stop = threading.Event()
+
+    def count():
+        while not stop.is_set():
+            ticks.append(1)
+            time.sleep(0.01)
+
+    worker = threading.Thread(target=count)
+    study = long_study()
+    study["transient.duration"] = 0.3
+    worker.start()
+    result = rubdyn.run(study)
+    stop.set()
+    worker.join()
+    assert result.status == "completed"
+    assert result.wall_time > 0.2
+    assert len(ticks) > 0.5 * result.wall_time / 0.01 * 0.5  # the GIL was free most of the run
+
+
+def test_exception_in_progress_stops_the_run_and_propagates():
+    def progress(t):
+        raise RuntimeError("from the callback")
+
+    with pytest.raises(RuntimeError, match="from the callback"):
+        rubdyn.run(long_study(), progress=progress)
