@@ -63,6 +63,9 @@ target_compile_options(rubdyn_warnings INTERFACE ${RUBDYN_WARNING_FLAGS})
 # rubdyn/version.hpp (RUBDYN_VERSION_*, rubdyn::version()) from the project's version.
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/rubdyn/version.hpp @ONLY)
 
+if(RUBDYN_BUILD_TESTS)
+  enable_testing()  # before python/, which adds its own tests
+endif()
 add_subdirectory(src)
 add_subdirectory(apps/rubdyn)
 if(RUBDYN_WITH_PYTHON)
@@ -103,7 +106,6 @@ install(FILES ${PROJECT_BINARY_DIR}/rubdynConfig.cmake ${PROJECT_BINARY_DIR}/rub
 export(EXPORT rubdynTargets NAMESPACE rubdyn:: FILE ${PROJECT_BINARY_DIR}/rubdynTargets.cmake)
 
 if(RUBDYN_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 if(RUBDYN_BUILD_BENCHMARKS)

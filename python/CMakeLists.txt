@@ -41,11 +41,9 @@ add_dependencies(rubdyn_python rubdyn_python_package)
 # site-packages under the install prefix, as the interpreter names it (on Debian with prefix
 # /usr/local: /usr/local/lib/python3.11/dist-packages, on its sys.path).
 if(NOT DEFINED RUBDYN_PYTHON_INSTALL_DIR)
-  execute_process(
-    COMMAND ${Python_EXECUTABLE} -c
-      "import sysconfig, sys; print(sysconfig.get_path('platlib', vars={'platbase': sys.argv[1], 'base': sys.argv[1]}))"
-      ${CMAKE_INSTALL_PREFIX}
-    OUTPUT_VARIABLE _platlib OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/install_dir.py
+                          ${CMAKE_INSTALL_PREFIX}
+    OUTPUT_VARIABLE _platlib OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
   set(RUBDYN_PYTHON_INSTALL_DIR ${_platlib} CACHE PATH "Where cmake --install puts the rubdyn package")
 endif()
 install(TARGETS rubdyn_python LIBRARY DESTINATION ${RUBDYN_PYTHON_INSTALL_DIR}/rubdyn)
@@ -63,6 +61,11 @@ if(RUBDYN_BUILD_TESTS)
       COMMAND ${Python_EXECUTABLE} ${_example} --output ${PROJECT_BINARY_DIR}/python-examples/${_name})
     list(APPEND _python_tests Python.example.${_name})
   endforeach()
+  add_test(NAME Python.install COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DSTAGE=${PROJECT_BINARY_DIR}/python-install-test -DPYTHON=${Python_EXECUTABLE}
+    -DINSTALL_DIR=${RUBDYN_PYTHON_INSTALL_DIR}
+    -DMODEL=${PROJECT_SOURCE_DIR}/examples/reference_rotor/rotor.toml
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
   set_tests_properties(${_python_tests} PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;RUBDYN_SOURCE_DIR=${PROJECT_SOURCE_DIR};RUBDYN_CLI=$<TARGET_FILE:rubdyn_cli>;MPLBACKEND=Agg"
     TIMEOUT 600)
