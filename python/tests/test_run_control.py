@@ -63,8 +63,10 @@ def test_other_python_threads_run_during_a_run():
     stop.set()
     worker.join()
     assert result.status == "completed"
-    assert result.wall_time > 0.2
-    assert len(ticks) > 0.5 * result.wall_time / 0.01 * 0.5  # the GIL was free most of the run
+    assert result.wall_time > 0.3
+    # With the GIL held for the whole run the counter would stop (one or two ticks); free, it
+    # ticks every 10 ms: at least 10 even on a loaded machine.
+    assert len(ticks) >= 10
 
 
 def test_exception_in_progress_stops_the_run_and_propagates():
