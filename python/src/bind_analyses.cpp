@@ -85,6 +85,14 @@ void write_text(const std::string& path, const std::string& text) {
   write_file_atomically(p, text);
 }
 
+// One number of every mode, as a numpy array.
+template <class Get>
+py::array_t<double> mode_column(const ModesResult& r, Get get) {
+  std::vector<double> out;
+  for (const Mode& x : r.result.modes) out.push_back(get(x));
+  return to_numpy(out);
+}
+
 // (speeds × branches) array of one number of each branch's modes.
 template <class Get>
 Matrix branch_table(const CampbellResult& r, Get get) {
@@ -155,25 +163,19 @@ void bind_modes(py::module_& m) {
       .def_property_readonly(
           "modes", [](const ModesResult& r) { return r.result.modes; },
           "The modes in ascending natural frequency.")
-      .def_property_readonly("natural_frequencies_hz",
-                             [](const ModesResult& r) {
-                               std::vector<double> f;
-                               for (const Mode& x : r.result.modes)
-                                 f.push_back(rad_s_to_hz(x.natural_frequency));
-                               return to_numpy(f);
-                             })
-      .def_property_readonly("damped_frequencies_hz",
-                             [](const ModesResult& r) {
-                               std::vector<double> f;
-                               for (const Mode& x : r.result.modes)
-                                 f.push_back(rad_s_to_hz(x.damped_frequency));
-                               return to_numpy(f);
-                             })
+      .def_property_readonly(
+          "natural_frequencies_hz",
+          [](const ModesResult& r) {
+            return mode_column(r, [](const Mode& x) { return rad_s_to_hz(x.natural_frequency); });
+          })
+      .def_property_readonly(
+          "damped_frequencies_hz",
+          [](const ModesResult& r) {
+            return mode_column(r, [](const Mode& x) { return rad_s_to_hz(x.damped_frequency); });
+          })
       .def_property_readonly("damping_ratios",
                              [](const ModesResult& r) {
-                               std::vector<double> z;
-                               for (const Mode& x : r.result.modes) z.push_back(x.damping_ratio);
-                               return to_numpy(z);
+                               return mode_column(r, [](const Mode& x) { return x.damping_ratio; });
                              })
       .def(
           "shape_at",
