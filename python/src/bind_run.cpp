@@ -75,7 +75,7 @@ py::object run_study(const Study& study, const py::object& progress) {
     return go.is_none() || go.cast<bool>();
   };
   BackgroundOutcome outcome =
-      run_in_background([&] { record.result = run(study, control); }, cancel, poll);
+      run_in_background([&] { record.result = run(record.study, control); }, cancel, poll);
   if (outcome.error) {
     if (outcome.interrupted) {
       // Ctrl-C: raise rubdyn.Interrupted (a KeyboardInterrupt) carrying what was computed.
