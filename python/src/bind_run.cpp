@@ -68,7 +68,7 @@ py::object run_study(const Study& study, const py::object& progress) {
       time_reached.store(t, std::memory_order_relaxed);
       return true;
     };
-  RunRecord record{study, {}};
+  RunRecord record{study, {}};  // run on this copy: another Python thread may change `study`
   const std::function<bool()> poll = [&]() -> bool {
     if (progress.is_none()) return true;
     const py::object go = progress(time_reached.load(std::memory_order_relaxed));
