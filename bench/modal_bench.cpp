@@ -86,6 +86,55 @@ BENCHMARK(LargeRotorTenModes51Speeds)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 
+// One `modes` call (assembly, blocks, eigen-solve at 3000 rpm, 12 modes) on a long rotor of
+// `nodes` nodes, by each method: where the sparse (shift-invert Arnoldi) solver overtakes the
+// dense (QZ) one decides ModalOptions::dense_limit. The lateral block holds 4/6 of the DOFs.
+void ModesByMethod(benchmark::State& state) {
+  const int nodes = static_cast<int>(state.range(0));
+  const RotorModel model = long_rotor(nodes);
+  ModalOptions modal;
+  modal.method = state.range(1) == 0 ? ModalOptions::Method::Dense : ModalOptions::Method::Sparse;
+  for (auto _ : state) {
+    const ModalSolver solver(build_linear_system(model), modal);
+    benchmark::DoNotOptimize(solver.solve(rpm_to_rad_s(3000)));
+  }
+  state.counters["lateral_block_dofs"] = 4.0 * nodes;
+  state.SetLabel(state.range(1) == 0 ? "dense" : "sparse");
+}
+BENCHMARK(ModesByMethod)
+    ->ArgsProduct({{5, 8, 10, 12, 15, 20, 25, 35, 50, 100}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
+
+// The default method across sizes: its cost should grow with the DOF count, with no cliff.
+void ModesAutomatic(benchmark::State& state) {
+  const RotorModel model = long_rotor(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    const ModalSolver solver(build_linear_system(model), ModalOptions{});
+    benchmark::DoNotOptimize(solver.solve(rpm_to_rad_s(3000)));
+  }
+  state.counters["dofs"] = 6.0 * static_cast<double>(state.range(0));
+}
+BENCHMARK(ModesAutomatic)
+    ->Arg(10)
+    ->Arg(34)
+    ->Arg(67)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Unit(benchmark::kMillisecond);
+
+// A 600-DOF rotor's Campbell diagram, 41 speeds, 8 modes (issue goal: under 1 s).
+void Campbell600Dofs41Speeds(benchmark::State& state) {
+  const RotorModel model = long_rotor(100);
+  CampbellOptions options;
+  options.speeds = rpm_range(6000, 41);
+  options.modes = 8;
+  for (auto _ : state) {
+    const ModalSolver solver(build_linear_system(model), ModalOptions{});
+    benchmark::DoNotOptimize(campbell_diagram(solver, options));
+  }
+}
+BENCHMARK(Campbell600Dofs41Speeds)->Unit(benchmark::kMillisecond)->Iterations(1);
+
 }  // namespace
 }  // namespace rubdyn
 

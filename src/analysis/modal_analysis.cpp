@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "rubdyn/core/error.hpp"
 #include "rubdyn/solvers/dof_partition.hpp"
 #include "rubdyn/solvers/quadratic_eigen.hpp"
 
@@ -17,6 +18,9 @@ constexpr double kRepeatedTolerance = 1e-7;
 // |ζ| below this is numerical zero: undamped models show |Re λ| ≈ 1e-10…1e-8 |λ| from round-off
 // when stiff clamps put ω_max² near 1e13, so a mode counts as unstable only above it.
 constexpr double kNeutralDamping = 1e-7;
+// Blocks up to this many DOFs fall back to the dense solve when Arnoldi does not converge
+// (the dense solve of a 2000-DOF block takes about 2 min and 0.5 GB: beyond it, the error stands).
+constexpr Index kDenseFallbackLimit = 2000;
 // Residuals above this mark a mode as numerically unreliable.
 constexpr double kSpuriousResidual = 1e-6;
 
@@ -75,6 +79,14 @@ double relative_residual(const SparseMatrix& m, const SparseMatrix& d, const Spa
   return scale > 0 ? r.norm() / scale : 0.0;
 }
 
+// The sparse solve asks Arnoldi for 2·count + 2 eigenvalues of the 2n-dimensional state space,
+// with a Krylov space of about twice that (solvers/quadratic_eigen_sparse.cpp): when that space
+// is most of the state space, the dense solve costs no more and finds every mode.
+bool arnoldi_pays(Index block_dofs, Index count) {
+  const Index eigenvalues = (2 * count + 2 + 3) / 4 * 4;
+  return std::max<Index>(2 * eigenvalues, eigenvalues + 20) < 2 * block_dofs;
+}
+
 void scale_largest_to_one(ComplexVector& v) {
   Index imax = 0;
   v.cwiseAbs().maxCoeff(&imax);
@@ -129,8 +141,12 @@ ModalSolver::ModalSolver(LinearRotorSystem system, ModalOptions options)
     b.gyroscopic = extract_block(system_.gyroscopic, dofs);
     b.speed_dependent = b.gyroscopic.nonZeros() > 0;
     const auto n = static_cast<Index>(dofs.size());
+    // A dense damping matrix (modal damping: C = M Φ diag(2ζω) Φᵀ M couples every DOF) takes
+    // away what Arnoldi gains from sparsity, and its modes came out to only ~1e-6: dense too.
+    const bool dense_damping = 4 * b.damping.nonZeros() > n * n;
     b.dense = options_.method == ModalOptions::Method::Dense ||
-              (options_.method == ModalOptions::Method::Automatic && n <= options_.dense_limit);
+              (options_.method == ModalOptions::Method::Automatic &&
+               (n <= options_.dense_limit || dense_damping));
     if (!b.dense && 2 * n < 4) b.dense = true;  // Arnoldi needs room for the Krylov space
     if (!b.speed_dependent) b.cached = solve_block(b, 0.0, cache_count_);
     blocks_.push_back(std::move(b));  // dofs stay ascending: follow() searches them
@@ -183,21 +199,54 @@ SparseMatrix ModalSolver::damping_at(const Block& block, double speed) const {
 
 std::vector<Mode> ModalSolver::solve_block(const Block& block, double speed, Index count) const {
   const SparseMatrix d = damping_at(block, speed);
+  const auto n = static_cast<Index>(block.dofs.size());
+  const auto dense_solve = [&] {
+    return solve_quadratic_eigen_dense(Matrix(block.mass), Matrix(d), Matrix(block.stiffness));
+  };
   QuadraticEigenResult eig;
-  if (block.dense) {
-    eig = solve_quadratic_eigen_dense(Matrix(block.mass), Matrix(d), Matrix(block.stiffness));
+  if (block.dense || !arnoldi_pays(n, count)) {
+    eig = dense_solve();
   } else {
     SparseEigenOptions so;
     so.count = 2 * count + 2;  // conjugates count twice; +2 keeps a pair cut at the edge
-    eig = solve_quadratic_eigen_sparse(block.mass, d, block.stiffness, so);
+    try {
+      eig = solve_quadratic_eigen_sparse(block.mass, d, block.stiffness, so);
+    } catch (const SolverError&) {
+      // The shift-invert LU fails when the shift is an eigenvalue, and Arnoldi may not converge
+      // in its restarts: the dense solve has neither weakness, so a block small enough for it is
+      // solved that way instead of failing (unless Sparse was asked for).
+      if (n > kDenseFallbackLimit || options_.method == ModalOptions::Method::Sparse) throw;
+      eig = dense_solve();
+    }
   }
   // Keep one eigenvalue per conjugate pair, lowest |λ| first, and describe only the `count`
-  // that are reported.
+  // that are reported. An undamped rigid-body motion is a double root at 0 that round-off splits
+  // into a conjugate pair (kept once) or a real pair ±ε: its negative twin is dropped too, so
+  // that each rigid-body motion is one mode whichever solver ran. (A damped one, roots 0 and
+  // −α under Rayleigh αM, keeps both: −α is no twin of ε.)
+  const auto is_real = [](Complex lambda) {
+    return std::abs(lambda.imag()) <= kRealTolerance * std::max(std::abs(lambda), 1e-300);
+  };
+  std::vector<Index> rigid_real;  // real roots with a rigid-body shape
+  for (Index j = 0; j < eig.values.size(); ++j)
+    if (is_real(eig.values[j]) && is_rigid_body(block.stiffness, eig.vectors.col(j)))
+      rigid_real.push_back(j);
+  const auto negative_twin = [&](Index j) {
+    const double x = eig.values[j].real();
+    if (!(x < 0)) return false;
+    for (Index k : rigid_real) {
+      const double y = eig.values[k].real();
+      if (y > 0 && std::abs(x + y) <= 0.5 * std::abs(x)) return true;
+    }
+    return false;
+  };
   std::vector<Index> order;
   for (Index j = 0; j < eig.values.size(); ++j) {
     const Complex lambda = eig.values[j];
-    const bool real =
-        std::abs(lambda.imag()) <= kRealTolerance * std::max(std::abs(lambda), 1e-300);
+    const bool real = is_real(lambda);
+    if (real && std::find(rigid_real.begin(), rigid_real.end(), j) != rigid_real.end() &&
+        negative_twin(j))
+      continue;
     if (real || lambda.imag() > 0) order.push_back(j);
   }
   std::sort(order.begin(), order.end(),

@@ -51,7 +51,12 @@ struct ModalOptions {
   enum class Method { Automatic, Dense, Sparse };
   Index count = 12;  ///< modes to report (rigid-body modes included)
   Method method = Method::Automatic;
-  Index dense_limit = 400;  ///< blocks up to this many DOFs are solved densely
+  /// Blocks up to this many DOFs are solved densely (QZ on the whole state space); larger ones
+  /// by shift-invert Arnoldi for the lowest modes only. Measured crossover (bench/modal_bench,
+  /// ModesByMethod, one 12-mode solve): equal at a 20-DOF block, sparse 2.2 times faster at 40
+  /// and 66 times at 400. A block is also solved densely when the modes asked for need most of
+  /// its state space (Arnoldi would gain nothing).
+  Index dense_limit = 24;
 };
 
 /// Solves modes at any speed; blocks that do not depend on speed are solved once, here.

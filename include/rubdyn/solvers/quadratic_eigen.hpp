@@ -26,7 +26,10 @@ struct SparseEigenOptions {
   /// Ritz values converge ahead of the vectors); tighter stalls on round-off in the LU solves of
   /// stiff rotors.
   double tolerance = 1e-8;
-  Index max_iterations = 100;  ///< restarts per attempt
+  /// Restarts per attempt. The lateral block of a finely meshed overhung rotor (the reference
+  /// rotor in 40 elements) needs a few hundred; a converged solve stops at once, so the bound
+  /// costs nothing where it is not needed.
+  Index max_iterations = 1000;
 };
 
 QuadraticEigenResult solve_quadratic_eigen_sparse(const SparseMatrix& mass,
