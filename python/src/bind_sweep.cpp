@@ -64,9 +64,8 @@ SweepRun run_study_sweep(const Study& base, const std::vector<std::string>& path
   for (const std::string& p : paths) out.sweep.parameters.push_back({p, {}, {}, {}});
   out.sweep.cases = cases;
   check_cases(out.sweep);
+  // run_sweep makes (and checks) every case's study before any runs: a bad value raises then.
   const CaseStudy study_of = vary_study(base, paths);
-  // Every case's study is made (and checked) here, before any runs, as run_sweep does.
-  case_studies(out.sweep, study_of);
 
   std::atomic<bool> cancel{false};
   std::atomic<std::size_t> done{0};
