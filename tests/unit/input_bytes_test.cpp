@@ -52,6 +52,19 @@ TEST(InputBytes, BadBytesAreErrorsAtTheirLineAndColumn) {
       {"# \xc3\xa9\nname = \"\x01\"\n", 2, 9, "control character U+0001"},
       {"name = 'a'\r\nz = 1\r\n\x7f", 3, 1, "control character U+007F"},
       {"a = \"\"\"x\n\"\"\"\"\nb = 1\xcf\xbf\n", 3, 6, "non-ASCII"},
+      // toml++ asserts that a header's name starts with a key character (found by fuzzing).
+      {"[\n", 1, 2, "expected a table name after '['"},
+      {"x = 1\n  [[ !a]]\n", 2, 6, "expected a table name after '['"},
+      // ... that a quote right after a bare value is followed by no letter of U+00A1..U+0499
+      // (its __builtin_unreachable), and that a digit follows a date's 'T' (an assertion).
+      {"n=3\"\xcf\xb0", 1, 5, "a non-ASCII character in a value"},
+      {"a=1['\xcf\xb0", 1, 6, "a non-ASCII character in a value"},
+      {"t = 1ial-09-52 4\n", 1, 16, "a date and a time are written"},
+      {"s = \"\"\"\\\xcd\xbd\"\"\"", 1, 9, "invalid escape"},
+      {"s = \"\"\"\\\n\xef\xbb\xbd\"\"\"", 1, 8, "U+FEFD cannot follow a backslash"},
+      {"s = \"\"\"\\\t\xcc\xbf\"\"\"", 1, 8, "U+033F cannot follow a backslash"},
+      {"k = 1979-05-27t:", 1, 15, "expected the time"},
+      {"d = [1, {a = [}]}", 1, 15, "unexpected '}': the innermost bracket open is '['"},
   };
   for (const Case& c : cases) {
     const InputError e = model_error(c.text);
@@ -65,6 +78,7 @@ TEST(InputBytes, TextInStringsCommentsAndQuotedKeysMayBeAnyUnicode) {
   // Past the byte check, the first error is the model's own (no [units]).
   const InputError e = model_error(
       "name = \"Ротор \\\"ü\\\" 🚀\" # комментарий\n\"ключ\" = 'é'\n"
+      "v = [\n  [\n 1\n ],\n { a = 1 }\n]\n"
       "t = \"\"\"a\n\"ä\" \\\n b\"\"\"\nl = '''\n'ö'''\n");
   EXPECT_EQ(e.key(), "units") << e.what();
 }
