@@ -59,3 +59,6 @@ foreach(mode install build)
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package/package_test.cmake)
   set_tests_properties(Package.${mode} PROPERTIES LABELS package TIMEOUT 300)
 endforeach()
+
+# Fuzzing of the readers (libFuzzer; a clang build of its own when this compiler has none).
+add_subdirectory(fuzz)
