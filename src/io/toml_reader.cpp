@@ -56,10 +56,17 @@ std::string read_input_file(const std::string& path) {
   if (!in)
     throw InputError({path, 0, 0}, "",
                      fmt::format("cannot open the file: {}", std::strerror(errno)));
-  std::ostringstream text;
-  text << in.rdbuf();
+  // Input files are small text; a bound keeps a name like /dev/zero from filling the memory.
+  constexpr std::size_t kLimit = 64u << 20;
+  std::string text;
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kLimit)
+      throw InputError({path, 0, 0}, "", "the file is larger than 64 MiB: not an input file");
+  }
   if (in.bad()) throw InputError({path, 0, 0}, "", "cannot read the file");
-  return text.str();
+  return text;
 }
 
 TomlDocument TomlDocument::from_file(const std::string& path) {

@@ -113,6 +113,12 @@ TEST_F(InputFiles, AFolderOrAnEmptyFileSaysSo) {
             std::string::npos);
 }
 
+TEST_F(InputFiles, AnEndlessFileIsCutShort) {
+  // A model.file of /dev/zero used to be read until the memory ran out.
+  EXPECT_NE(error_of([] { read_model_file("/dev/zero"); }).detail().find("larger than 64 MiB"),
+            std::string::npos);
+}
+
 TEST_F(InputFiles, AMissingModelIsAnErrorAtTheStudysLine) {
   std::ofstream(dir / "study.toml") << "title = \"t\"\n[model]\nfile = \"rotor.toml\"\n";
   const InputError e = error_of([&] { read_study_file((dir / "study.toml").string()); });
