@@ -24,12 +24,19 @@ def test_transient_arrays(blade_out):
     for node in r.probes:
         assert r.probe(node).shape == (n, 6) and r.probe(node).dtype == np.float64
         assert r.probe_velocity(node).shape == (n, 6)
-    assert list(r.supports) == ["support_node_6"]  # the clamp: support names are by node
-    assert r.supports["support_node_6"].shape == (n, 6)
+    assert list(r.supports) == ["clamp"]  # the model's [[support]] name
+    assert r.supports["clamp"].shape == (n, 6)
     assert r.all_dofs is None
     assert r.interactions == {}
     assert r.summary["units"] == {"system": "in-lbf-s", "length": "in", "force": "lbf",
-                                  "time": "s", "speed": "rpm"}
+                                  "moment": "lbf*in", "time": "s", "speed": "rpm"}
+    clamp = r.summary["supports"][0]
+    assert clamp["name"] == "clamp" and clamp["node"] == 6
+    radial = np.hypot(r.supports["clamp"][:, 0], r.supports["clamp"][:, 1])
+    assert clamp["max_radial_force"] == radial.max()
+    assert clamp["time_of_max_radial_force_s"] == r.time[radial.argmax()]
+    moment = np.hypot(r.supports["clamp"][:, 3], r.supports["clamp"][:, 4])
+    assert clamp["max_bending_moment"] == moment.max() > 0
     assert r.metrics["max_radial_displacement"] == pytest.approx(6.2674, abs=5e-5)
     assert r.stats["steps"] == 50000
     assert r.final_q.shape == (36,)

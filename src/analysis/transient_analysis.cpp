@@ -8,31 +8,13 @@
 
 #include "rubdyn/analysis/modal_analysis.hpp"
 #include "rubdyn/analysis/static_analysis.hpp"
+#include "rubdyn/analysis/support_loads.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/solvers/newton.hpp"
 
 namespace rubdyn {
 namespace {
-
-struct SupportProbe {
-  const Element* element;
-  std::vector<Index> dofs;
-  Matrix k, c;
-};
-
-std::vector<SupportProbe> find_supports(const RotorModel& model) {
-  std::vector<SupportProbe> out;
-  for (const auto& e : model.elements()) {
-    if (!e->transmits_support_load()) continue;
-    const Element* s = e.get();
-    SupportProbe p{s, {}, s->stiffness(), s->damping()};
-    for (Index n : s->nodes())
-      for (int d = 0; d < kDofsPerNode; ++d) p.dofs.push_back(n * kDofsPerNode + d);
-    out.push_back(std::move(p));
-  }
-  return out;
-}
 
 // Names the likely cause of a divergence: a linear instability at the current speed if there is
 // one (small models only: a dense modal solve), else the nonlinear forces or the step.
@@ -176,7 +158,7 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
   GeneralizedAlphaIntegrator integrator(system, settings.scheme, settings.control);
   IntegratorState state = integrator.initial_state(0.0, q0, v0);
 
-  const std::vector<SupportProbe> supports = find_supports(model);
+  const std::vector<SupportLoadPath> supports = support_load_paths(model);
   std::vector<std::vector<double>> probe_rows(settings.probe_nodes.size()),
       velocity_rows(settings.probe_nodes.size()), support_rows(supports.size());
   std::vector<double> all_rows;
@@ -253,13 +235,13 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
       }
     }
     for (std::size_t k = 0; k < supports.size(); ++k) {
-      const SupportProbe& sp = supports[k];
+      const SupportLoadPath& sp = supports[k];
       Vector ql(static_cast<Index>(sp.dofs.size())), vl(ql.size());
       for (std::size_t i = 0; i < sp.dofs.size(); ++i) {
         ql[static_cast<Index>(i)] = s.q[sp.dofs[i]];
         vl[static_cast<Index>(i)] = s.v[sp.dofs[i]];
       }
-      const Vector load = sp.k * ql + sp.c * vl;
+      const Vector load = sp.stiffness * ql + sp.damping * vl;
       for (int d = 0; d < kDofsPerNode; ++d) support_rows[k].push_back(load[d]);
     }
     if (settings.record_all_dofs)
@@ -325,13 +307,9 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
     result.probe_displacement.push_back(to_matrix(probe_rows[p], kDofsPerNode));
     result.probe_velocity.push_back(to_matrix(velocity_rows[p], kDofsPerNode));
   }
-  std::map<std::string, int> seen;  // two supports on one node get distinct names
-  for (std::size_t k = 0; k < supports.size(); ++k) {
-    const Index node = supports[k].element->nodes().front();
-    std::string name = fmt::format("support_node_{}", model.nodes()[node].id);
-    if (const int n = ++seen[name]; n > 1) name += fmt::format("_{}", n);
-    result.supports.push_back({name, node, to_matrix(support_rows[k], kDofsPerNode)});
-  }
+  for (std::size_t k = 0; k < supports.size(); ++k)
+    result.supports.push_back(
+        {supports[k].name, supports[k].node, to_matrix(support_rows[k], kDofsPerNode)});
   if (settings.record_all_dofs) result.all_dofs = to_matrix(all_rows, system.full_size());
   for (std::size_t k = 0; k < ni; ++k) {
     const auto& e = system.forces()[k];

@@ -2,11 +2,12 @@
 
 namespace rubdyn {
 
-SpringDamper::SpringDamper(Index node, SupportCoefficients coefficients)
-    : Element({node}), coefficients_(coefficients) {}
+SpringDamper::SpringDamper(Index node, SupportCoefficients coefficients, std::string name)
+    : Element({node}), coefficients_(coefficients), name_(std::move(name)) {}
 
-SpringDamper::SpringDamper(Index node_a, Index node_b, SupportCoefficients coefficients)
-    : Element({node_a, node_b}), coefficients_(coefficients) {}
+SpringDamper::SpringDamper(Index node_a, Index node_b, SupportCoefficients coefficients,
+                           std::string name)
+    : Element({node_a, node_b}), coefficients_(coefficients), name_(std::move(name)) {}
 
 Matrix SpringDamper::expand(const Eigen::Matrix<double, 6, 6>& k) const {
   if (grounded()) return k;

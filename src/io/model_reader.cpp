@@ -181,8 +181,16 @@ constexpr CoefficientKey kSupportKeys[] = {{"xx", 0, 0},  {"yy", 1, 1}, {"xy", 0
 
 void read_supports(TableReader& root, const NodeTable& nodes,
                    std::vector<std::shared_ptr<const Element>>& out) {
+  std::set<std::string> names;
   for (TableReader t : root.table_array("support")) {
-    t.optional_string("name");
+    // The name labels the support's load in CSV columns and HDF5 groups.
+    const std::string name = t.optional_string("name").value_or("");
+    if (!name.empty() &&
+        name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                               "0123456789_-") != std::string::npos)
+      t.fail("name", fmt::format("\"{}\": use letters, digits, '_' and '-' only", name));
+    if (!name.empty() && !names.insert(name).second)
+      t.fail("name", fmt::format("support \"{}\" is defined twice", name));
     SupportCoefficients c;
     bool any = false;
     for (const auto& key : kSupportKeys) {
@@ -202,12 +210,12 @@ void read_supports(TableReader& root, const NodeTable& nodes,
       t.fail_here("give 'node' (support to ground) or 'nodes' = [a, b] (between two nodes)");
     if (has_node) {
       out.push_back(
-          std::make_shared<SpringDamper>(node_ref(t, "node", t.integer("node"), nodes), c));
+          std::make_shared<SpringDamper>(node_ref(t, "node", t.integer("node"), nodes), c, name));
     } else {
       const std::vector<int> ids = t.integer_list("nodes");
       if (ids.size() != 2 || ids[0] == ids[1]) t.fail("nodes", "expected two different nodes");
       out.push_back(std::make_shared<SpringDamper>(node_ref(t, "nodes", ids[0], nodes),
-                                                   node_ref(t, "nodes", ids[1], nodes), c));
+                                                   node_ref(t, "nodes", ids[1], nodes), c, name));
     }
     check_element(t, *out.back(), nodes);
     t.finish();

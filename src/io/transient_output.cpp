@@ -213,10 +213,32 @@ nlohmann::json transient_summary(const Study& study, const TransientResult& r) {
   }
   nlohmann::json supports = nlohmann::json::array();
   for (const auto& s : r.supports) {
-    double peak = 0;
-    for (Index k = 0; k < s.load.rows(); ++k)
-      peak = std::max(peak, std::hypot(s.load(k, 0), s.load(k, 1)));
-    supports.push_back({{"name", s.name}, {"max_radial_force", peak}});
+    // Peak of one measure of the load over the recorded times, and when it occurs.
+    const auto peak = [&](auto measure) {
+      double value = 0, time = 0;
+      for (Index k = 0; k < s.load.rows(); ++k)
+        if (const double v = measure(k); v > value) {
+          value = v;
+          time = r.time[static_cast<std::size_t>(k)];
+        }
+      return std::pair{value, time};
+    };
+    const auto [radial, radial_time] =
+        peak([&](Index k) { return std::hypot(s.load(k, 0), s.load(k, 1)); });
+    const auto [axial, axial_time] = peak([&](Index k) { return std::abs(s.load(k, 2)); });
+    const auto [moment, moment_time] =
+        peak([&](Index k) { return std::hypot(s.load(k, 3), s.load(k, 4)); });
+    const auto [torque, torque_time] = peak([&](Index k) { return std::abs(s.load(k, 5)); });
+    supports.push_back({{"name", s.name},
+                        {"node", node_id(*study.model, s.node)},
+                        {"max_radial_force", radial},
+                        {"time_of_max_radial_force_s", radial_time},
+                        {"max_axial_force", axial},
+                        {"time_of_max_axial_force_s", axial_time},
+                        {"max_bending_moment", moment},
+                        {"time_of_max_bending_moment_s", moment_time},
+                        {"max_torque", torque},
+                        {"time_of_max_torque_s", torque_time}});
   }
   nlohmann::json interactions = nlohmann::json::array();
   for (const auto& h : r.interactions) {
@@ -239,6 +261,7 @@ nlohmann::json transient_summary(const Study& study, const TransientResult& r) {
        {{"system", to_string(study.model->units())},
         {"length", u.length},
         {"force", u.force},
+        {"moment", u.moment},
         {"time", "s"},
         {"speed", "rpm"}}},
       {"scheme", study.transient.scheme.name},

@@ -96,7 +96,20 @@ TEST_F(RunCommand, WritesEveryOutputAndASummary) {
   EXPECT_EQ(s["probes"].size(), 2u);
   EXPECT_GT(s["probes"][0]["max_radial_displacement"].get<double>(), 0.0);
   EXPECT_EQ(s["units"]["length"], "in");
-  EXPECT_EQ(s["supports"].size(), 1u);
+  ASSERT_EQ(s["supports"].size(), 1u);
+  // The clamp by its [[support]] name, with each peak of its load and when it occurs.
+  const nlohmann::json& clamp = s["supports"][0];
+  EXPECT_EQ(clamp["name"], "clamp");
+  EXPECT_EQ(clamp["node"], 6);
+  for (const char* peak : {"radial_force", "bending_moment"}) {
+    EXPECT_GT(clamp[std::string("max_") + peak].get<double>(), 0.0) << peak;
+    const double t = clamp[std::string("time_of_max_") + peak + "_s"];
+    EXPECT_GT(t, 0.0) << peak;
+    EXPECT_LE(t, s["final_time_s"].get<double>()) << peak;
+  }
+  EXPECT_GE(clamp["max_axial_force"].get<double>(), 0.0);
+  EXPECT_GE(clamp["max_torque"].get<double>(), 0.0);
+  EXPECT_EQ(s["units"]["moment"], "lbf*in");
   // HDF5 files start with the signature \x89HDF.
   std::ifstream h5(dir / "out" / "transient.h5", std::ios::binary);
   char sig[4] = {};

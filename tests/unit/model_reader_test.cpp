@@ -173,6 +173,22 @@ TEST(ModelReader, SupportNeedsACoefficientAndOneAttachment) {
   EXPECT_EQ(expect_error(replace(kValid, "kxx = 1e8", "kxx = -1e8")).key(), "support[1].kxx");
 }
 
+TEST(ModelReader, SupportNamesLabelTheirLoadsAndMustBeUniqueAndPlain) {
+  const RotorModel m = read_model_string(
+      replace(kValid, "[[support]]\n", "[[support]]\nname = \"bearing-1\"\n"), "model.toml");
+  ASSERT_EQ(m.elements().size(), 3u);
+  EXPECT_EQ(m.elements()[2]->name(), "bearing-1");
+  const InputError spaces =
+      expect_error(replace(kValid, "[[support]]\n", "[[support]]\nname = \"front bearing\"\n"));
+  EXPECT_EQ(spaces.key(), "support[1].name");
+  EXPECT_NE(spaces.detail().find("letters, digits"), std::string::npos) << spaces.what();
+  const std::string twice = replace(kValid, "[[support]]\n", "[[support]]\nname = \"b\"\n") +
+                            "[[support]]\nname = \"b\"\nnode = 2\nkxx = 1.0\n";
+  const InputError duplicate = expect_error(twice);
+  EXPECT_EQ(duplicate.key(), "support[2].name");
+  EXPECT_NE(duplicate.detail().find("defined twice"), std::string::npos) << duplicate.what();
+}
+
 TEST(ModelReader, SyntaxErrorCarriesThePosition) {
   const InputError e = expect_error(replace(kValid, "E = 2.1e11", "E = = 2"));
   EXPECT_EQ(e.where().line, 6);

@@ -33,6 +33,9 @@ class Element {
   /// matrix as G (docs/theory.md §2.2); elements override only if that is not so.
   virtual Matrix spin_acceleration_stiffness() const { return gyroscopic(); }
 
+  /// The user's name of this element, if it has one (a support's names its load history).
+  virtual std::string_view name() const { return {}; }
+
   /// True for a support (spring/damper to ground or between nodes): its load K q + C q̇ at its
   /// first node is recorded as a support load history in transient runs.
   virtual bool transmits_support_load() const { return false; }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 
 #include "rubdyn/elements/element.hpp"
 
@@ -18,10 +19,10 @@ struct SupportCoefficients {
 
 class SpringDamper final : public Element {
  public:
-  /// Between `node` and ground.
-  SpringDamper(Index node, SupportCoefficients coefficients);
+  /// Between `node` and ground. `name` (optional) names its load history in outputs.
+  SpringDamper(Index node, SupportCoefficients coefficients, std::string name = {});
   /// Between `node_a` and `node_b`: the force depends on q_a − q_b.
-  SpringDamper(Index node_a, Index node_b, SupportCoefficients coefficients);
+  SpringDamper(Index node_a, Index node_b, SupportCoefficients coefficients, std::string name = {});
 
   std::string_view kind() const override { return "support"; }
   bool transmits_support_load() const override { return true; }
@@ -29,10 +30,12 @@ class SpringDamper final : public Element {
   Matrix damping() const override;
   const SupportCoefficients& coefficients() const { return coefficients_; }
   bool grounded() const { return nodes().size() == 1; }
+  std::string_view name() const override { return name_; }
 
  private:
   Matrix expand(const Eigen::Matrix<double, 6, 6>& k) const;
   SupportCoefficients coefficients_;
+  std::string name_;
 };
 
 }  // namespace rubdyn

@@ -1,0 +1,26 @@
+// The supports of a model as load paths: which elements transmit a support load, under which
+// name, and the load K_e q + C_e q̇ each transmits at its first node (theory.md §4.5.4), for the
+// transient histories and the unbalance response alike.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "rubdyn/core/types.hpp"
+#include "rubdyn/model/rotor_model.hpp"
+
+namespace rubdyn {
+
+struct SupportLoadPath {
+  /// The support's own name (`[[support]] name`), else support_node_<ID> of its first node;
+  /// a repeated name gets _2, _3, … in model order.
+  std::string name;
+  Index node = 0;             ///< its first node (position)
+  std::vector<Index> dofs;    ///< the global DOFs of its nodes, 6 per node
+  Matrix stiffness, damping;  ///< the element's K_e and C_e on those DOFs
+};
+
+/// Every element of the model that transmits a support load, in model order.
+std::vector<SupportLoadPath> support_load_paths(const RotorModel& model);
+
+}  // namespace rubdyn
