@@ -12,6 +12,7 @@
 #include "io/detail/gnuplot.hpp"
 #include "output_folder.hpp"
 #include "rubdyn/analysis/linear_system.hpp"
+#include "rubdyn/analysis/support_loads.hpp"
 #include "rubdyn/analysis/unbalance_response.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/io/model_reader.hpp"
@@ -130,22 +131,45 @@ int run_unbalance(const UnbalanceArgs& args) {
                edge && speeds.size() > 1 ? "  (at the end of the speed range)" : "");
   }
 
+  // The largest radial force each support transmits over the speeds, and where.
+  const std::vector<SupportLoadPath> supports = support_load_paths(model);
+  if (!supports.empty())
+    fmt::print("{:>16} {:>22} {:>12}\n", "support",
+               fmt::format("peak radial force ({})", units.force), "at rpm");
+  for (const SupportLoadPath& s : supports) {
+    double peak = 0, at = 0;
+    for (std::size_t k = 0; k < speeds.size(); ++k) {
+      const double major =
+          support_load_orbits(support_load_amplitude(s, response.amplitudes[k], speeds[k]), 0.0)
+              .force.major_semi_axis;
+      if (major > peak) {
+        peak = major;
+        at = speeds[k];
+      }
+    }
+    fmt::print("{:>16} {:>22.5e} {:>12.2f}\n", s.name, peak, rad_s_to_rpm(at));
+  }
+
   const fs::path dir =
       args.output.empty()
           ? fs::path(fmt::format("{}-unbalance", fs::path(args.model).stem().string()))
           : fs::path(args.output);
   const OutputFolder folder = claim_output_folder(dir);
   write_file_atomically(dir / "unbalance.csv", unbalance_csv(report));
+  write_file_atomically(dir / "unbalance_supports.csv", unbalance_supports_csv(report));
   remove_pictures(dir / "unbalance_bode");
   remove_pictures(dir / "unbalance_polar");
+  remove_pictures(dir / "unbalance_supports");
   plot_unbalance_bode(report, fmt::format("Unbalance response: {}", model.name()),
                       dir / "unbalance_bode");
   plot_unbalance_polar(report, probes.front(),
                        fmt::format("Unbalance response, polar: {}", model.name()),
                        dir / "unbalance_polar");
+  plot_unbalance_supports(report, fmt::format("Support loads under unbalance: {}", model.name()),
+                          dir / "unbalance_supports");
   fmt::print(
-      "wrote {}/unbalance.csv, unbalance_bode.png, unbalance_bode.svg, unbalance_polar.png, "
-      "unbalance_polar.svg\n",
+      "wrote {}/unbalance.csv, unbalance_supports.csv, unbalance_bode.png/.svg, "
+      "unbalance_polar.png/.svg, unbalance_supports.png/.svg\n",
       dir.string());
   return 0;
 }

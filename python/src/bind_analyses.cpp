@@ -11,6 +11,7 @@
 
 #include "bindings.hpp"
 #include "io/detail/atomic_file.hpp"
+#include "rubdyn/analysis/support_loads.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/io/campbell_plot.hpp"
@@ -404,6 +405,35 @@ complex amplitudes per speed; phase lags (degrees) behind the reference unbalanc
             return py::make_tuple(rad_s_to_rpm(peak.speed), peak.major_semi_axis);
           },
           py::arg("node"), "(rpm, major semi-axis) of the largest orbit at node id.")
+      .def_property_readonly(
+          "supports",
+          [](const UnbalanceRecord& r) {
+            std::vector<std::string> names;
+            for (const SupportLoadPath& s : support_load_paths(*r.model)) names.push_back(s.name);
+            return names;
+          },
+          "The supports' names, in model order.")
+      .def(
+          "support_load",
+          [](const UnbalanceRecord& r, const std::string& name) {
+            for (const SupportLoadPath& s : support_load_paths(*r.model)) {
+              if (s.name != name) continue;
+              Eigen::MatrixXcd out(static_cast<Index>(r.response.speeds.size()), kDofsPerNode);
+              for (std::size_t k = 0; k < r.response.speeds.size(); ++k)
+                out.row(static_cast<Index>(k)) =
+                    support_load_amplitude(s, r.response.amplitudes[k], r.response.speeds[k])
+                        .transpose();
+              return out;
+            }
+            throw ModelError(fmt::format("the model has no support \"{}\"", name));
+          },
+          py::arg("name"),
+          "(speeds, 6) complex load amplitudes the support transmits: fx fy fz (force unit), "
+          "mx my mz (moment unit); f(t) = Re(F e^{iΩt}).")
+      .def(
+          "supports_csv",
+          [](const UnbalanceRecord& r) { return unbalance_supports_csv(report_of(r)); },
+          "unbalance_supports.csv of the command line, as text.")
       .def("csv", [](const UnbalanceRecord& r) { return unbalance_csv(report_of(r)); })
       .def(
           "to_csv",
@@ -411,6 +441,12 @@ complex amplitudes per speed; phase lags (degrees) behind the reference unbalanc
             write_text(path, unbalance_csv(report_of(r)));
           },
           py::arg("path"), "unbalance.csv of the command line.")
+      .def(
+          "to_supports_csv",
+          [](const UnbalanceRecord& r, const std::string& path) {
+            write_text(path, unbalance_supports_csv(report_of(r)));
+          },
+          py::arg("path"), "unbalance_supports.csv of the command line.")
       .def(
           "save_pictures",
           [](const UnbalanceRecord& r, const std::string& dir) {
@@ -422,7 +458,8 @@ complex amplitudes per speed; phase lags (degrees) behind the reference unbalanc
             plot_unbalance_polar(report, r.probes.front(), title,
                                  fs::path(dir) / "unbalance_polar");
           },
-          py::arg("dir"), "The command line's Bode and polar pictures (gnuplot) into `dir`.");
+          py::arg("dir"),
+          "The command line's Bode, polar and support-load pictures (gnuplot) into `dir`.");
 
   m.def(
       "unbalance_response",

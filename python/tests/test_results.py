@@ -81,6 +81,14 @@ def test_linear_analysis_arrays(rotor):
     assert orbit["major_semi_axis"].shape == (11,)
     rpm, peak = u.peak(1)
     assert 2000 <= rpm <= 4000 and peak > 0
+    assert u.supports == ["clamp"]
+    load = u.support_load("clamp")
+    assert load.shape == (11, 6) and load.dtype == np.complex128
+    # Below the first critical the clamp carries more than the unbalance force U Ω² (the disk
+    # swings out in phase with it) and, undamped, in phase with it.
+    w = 1000.0 * np.pi / 30.0
+    assert abs(load[1, 0]) > 0.2 * w * w and abs(np.angle(load[1, 0])) < 1e-6
+    assert u.supports_csv().splitlines()[2].startswith("1000,")  # after the header and 0 rpm
 
     s = rubdyn.static(rotor, gravity=True)
     assert s.displacement.shape == (6, 6)

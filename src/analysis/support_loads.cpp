@@ -25,4 +25,14 @@ std::vector<SupportLoadPath> support_load_paths(const RotorModel& model) {
   return out;
 }
 
+Eigen::Matrix<Complex, 6, 1> support_load_amplitude(const SupportLoadPath& support,
+                                                    const ComplexVector& amplitudes, double speed) {
+  ComplexVector q(static_cast<Index>(support.dofs.size()));
+  for (std::size_t i = 0; i < support.dofs.size(); ++i)
+    q[static_cast<Index>(i)] = amplitudes[support.dofs[i]];
+  const ComplexVector load = support.stiffness.cast<Complex>() * q +
+                             Complex(0.0, speed) * (support.damping.cast<Complex>() * q);
+  return load.head<6>();
+}
+
 }  // namespace rubdyn

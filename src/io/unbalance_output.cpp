@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "io/detail/gnuplot.hpp"
+#include "rubdyn/analysis/support_loads.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/core/units.hpp"
 
@@ -77,6 +78,101 @@ std::string critical_speed_labels(const UnbalanceReport& r, double lo, double hi
 }
 
 }  // namespace
+
+SupportLoadOrbits support_load_orbits(const Eigen::Matrix<Complex, 6, 1>& load,
+                                      double reference_angle) {
+  // node_orbit on a 6-vector holding the force (then the moment) where a node's ux, uy are.
+  ComplexVector f = ComplexVector::Zero(kDofsPerNode), m = ComplexVector::Zero(kDofsPerNode);
+  f.head<2>() = load.head<2>();
+  m.head<2>() = load.segment<2>(3);
+  return {node_orbit(f, 0, reference_angle), node_orbit(m, 0, reference_angle), std::abs(load[2]),
+          std::abs(load[5])};
+}
+
+std::string unbalance_supports_csv(const UnbalanceReport& r) {
+  check(r);
+  const UnitNames u = unit_names(r.model->units());
+  std::string out = fmt::format(
+      // Support names are letters, digits, '_' and '-' (the model reader's rule): no quoting.
+      "speed_rpm,speed_rad_s,support,node,fx_amplitude_{0},fx_phase_lag_deg,fy_amplitude_{0},"
+      "fy_phase_lag_deg,radial_force_major_{0},fz_amplitude_{0},mx_amplitude_{1},"
+      "my_amplitude_{1},bending_moment_major_{1},mz_amplitude_{1}\n",
+      u.force, u.moment);
+  const std::vector<SupportLoadPath> supports = support_load_paths(*r.model);
+  const UnbalanceResponse& response = *r.response;
+  for (std::size_t k = 0; k < response.speeds.size(); ++k) {
+    for (const SupportLoadPath& s : supports) {
+      const double w = response.speeds[k];
+      const SupportLoadOrbits o = support_load_orbits(
+          support_load_amplitude(s, response.amplitudes[k], w), r.reference_angle);
+      out += fmt::format(
+          "{:.10g},{:.10g},{},{},{:.10g},{:.6f},{:.10g},{:.6f},{:.10g},{:.10g},{:.10g},{:.10g},"
+          "{:.10g},{:.10g}\n",
+          rad_s_to_rpm(w), w, s.name, node_id(r, s.node), o.force.amplitude_x,
+          o.force.phase_lag_x_deg, o.force.amplitude_y, o.force.phase_lag_y_deg,
+          o.force.major_semi_axis, o.axial_force, o.moment.amplitude_x, o.moment.amplitude_y,
+          o.moment.major_semi_axis, o.torque);
+    }
+  }
+  return out;
+}
+
+void plot_unbalance_supports(const UnbalanceReport& r, const std::string& title,
+                             const std::filesystem::path& base) {
+  check(r);
+  const UnitNames u = unit_names(r.model->units());
+  const UnbalanceResponse& response = *r.response;
+  const std::vector<SupportLoadPath> supports = support_load_paths(*r.model);
+  std::string script;
+  std::vector<std::string> force_plots, moment_plots;
+  for (std::size_t i = 0; i < supports.size(); ++i) {
+    std::vector<std::vector<double>> force, moment;
+    for (std::size_t k = 0; k < response.speeds.size(); ++k) {
+      const double w = response.speeds[k];
+      if (!(w > 0)) continue;
+      const SupportLoadOrbits o = support_load_orbits(
+          support_load_amplitude(supports[i], response.amplitudes[k], w), r.reference_angle);
+      // A log axis cannot show zero: such points are left out.
+      if (o.force.major_semi_axis > 0) force.push_back({rad_s_to_rpm(w), o.force.major_semi_axis});
+      if (o.moment.major_semi_axis > 0)
+        moment.push_back({rad_s_to_rpm(w), o.moment.major_semi_axis});
+    }
+    const auto add = [&](std::vector<std::string>& plots, const std::string& name,
+                         const std::vector<std::vector<double>>& rows) {
+      if (rows.empty()) return;
+      script += gnuplot_datablock(name, rows);
+      plots.push_back(fmt::format("${} with lines lc rgb '{}' lw 2 title {}", name, colour(i),
+                                  gnuplot_quote(supports[i].name)));
+    };
+    add(force_plots, fmt::format("F{}", i), force);
+    add(moment_plots, fmt::format("M{}", i), moment);
+  }
+  double lo = 0, hi = 1;
+  for (double w : response.speeds)
+    if (w > 0) {
+      hi = std::max(hi, rad_s_to_rpm(w));
+      lo = lo > 0 ? std::min(lo, rad_s_to_rpm(w)) : rad_s_to_rpm(w);
+    }
+  script += fmt::format("set multiplot layout 2,1 title {} font ',13'\n", gnuplot_quote(title));
+  script += "set grid\nset lmargin 14\nset rmargin 4\nset format y '%.0e'\n";
+  if (hi > lo) script += fmt::format("set xrange [{:.10g}:{:.10g}]\n", lo, hi);
+  script += critical_speed_marks(r, lo, hi) + critical_speed_labels(r, lo, hi);
+  const auto panel = [&](const std::vector<std::string>& plots, const std::string& ylabel) {
+    script += fmt::format("set ylabel {}\n", gnuplot_quote(ylabel));
+    if (plots.empty()) {
+      script += "set yrange [0:1]\nplot 0 with lines lc rgb 'white' notitle\nset autoscale y\n";
+    } else {
+      script += "set logscale y\nset key top left box opaque\n" + join_plots(plots) +
+                "unset logscale y\n";
+    }
+  };
+  script += "unset xlabel\n";
+  panel(force_plots, fmt::format("Radial force, orbit major semi-axis ({})", u.force));
+  script += "unset label\nset xlabel 'Rotor speed (rpm)'\n";
+  panel(moment_plots, fmt::format("Bending moment, major semi-axis ({})", u.moment));
+  script += "unset multiplot\n";
+  render_gnuplot(script, base, 1200, 1000);
+}
 
 std::string unbalance_csv(const UnbalanceReport& r) {
   check(r);

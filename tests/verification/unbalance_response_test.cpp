@@ -6,7 +6,9 @@
 // - the orbit of an isotropic rotor under unbalance is a forward circle;
 // - the damped reference rotor (theory.md §8.1, modal ζ = 2 %) peaks at its first forward critical
 //   speed (not the backward one) and passes 90° of phase lag there;
-// - the sparse complex LU agrees with a dense solve of the same matrices.
+// - the sparse complex LU agrees with a dense solve of the same matrices;
+// - the load the Jeffcott rotor's support transmits is (k + iΩc) X, X the closed form's
+//   amplitude, to the same 1e-9; its force orbit is a forward circle of that radius.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -18,6 +20,7 @@
 #include <sstream>
 
 #include "rubdyn/analysis/campbell.hpp"
+#include "rubdyn/analysis/support_loads.hpp"
 #include "rubdyn/analysis/unbalance_response.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/elements/rigid_disk.hpp"
@@ -276,6 +279,47 @@ TEST_F(UnbalanceReferenceRotor, SparseLuMatchesADenseSolve) {
   EXPECT_LE((r.amplitudes[0] - q).norm(), 1e-10 * q.norm());
   // The sparse dynamic stiffness is the same matrix.
   EXPECT_LE((ComplexMatrix(synchronous_dynamic_stiffness(sys, w)) - a).norm(), 1e-15 * a.norm());
+}
+
+TEST(UnbalanceSupportLoads, JeffcottSupportTransmitsItsSpringAndDamperForce) {
+  // m ẍ + c ẋ + k x = U Ω² cos Ωt: X = U Ω² / (k − m Ω² + i c Ω); the support carries
+  // (k + i c Ω) X on x and −i times that on y (the forward circle of the unbalance force).
+  const double m = 10.0, k = 1e6, c = 316.0, u = 1e-3;
+  const RotorModel model = jeffcott_rotor(m, k, c);
+  const std::vector<double> speeds{100.0, std::sqrt(k / m), 600.0};
+  const UnbalanceResponse r =
+      unbalance_response(build_linear_system(model), {{0, u, 0.0, 0.0}}, speeds);
+  const std::vector<SupportLoadPath> supports = support_load_paths(model);
+  ASSERT_EQ(supports.size(), 1u);
+  EXPECT_EQ(supports[0].name, "support_node_1");
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    const double w = speeds[i];
+    const Complex x = u * w * w / Complex(k - m * w * w, c * w);
+    const Complex fx = Complex(k, c * w) * x;
+    const auto load = support_load_amplitude(supports[0], r.amplitudes[i], w);
+    EXPECT_LT(std::abs(load[0] - fx), kJeffcottRelative * std::abs(fx)) << w;
+    EXPECT_LT(std::abs(load[1] - Complex(0, -1) * fx), kJeffcottRelative * std::abs(fx)) << w;
+    const SupportLoadOrbits o = support_load_orbits(load, 0.0);
+    EXPECT_NEAR(o.force.major_semi_axis, std::abs(fx), kJeffcottRelative * std::abs(fx));
+    EXPECT_NEAR(o.force.whirl_ratio, 1.0, 1e-12);  // forward circle
+  }
+}
+
+TEST(UnbalanceOutput, SupportCsvHasOneRowPerSpeedAndSupport) {
+  const RotorModel model = jeffcott_rotor(10.0, 1e6, 316.0);
+  const UnbalanceResponse r =
+      unbalance_response(build_linear_system(model), {{0, 1e-3, 0.0, 0.0}}, {0.0, 100.0, 316.0});
+  UnbalanceReport report;
+  report.model = &model;
+  report.response = &r;
+  report.probes = {0};
+  const std::string csv = unbalance_supports_csv(report);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "speed_rpm,speed_rad_s,support,node,fx_amplitude_N,fx_phase_lag_deg,fy_amplitude_N,"
+            "fy_phase_lag_deg,radial_force_major_N,fz_amplitude_N,mx_amplitude_N*m,"
+            "my_amplitude_N*m,bending_moment_major_N*m,mz_amplitude_N*m");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
+  EXPECT_NE(csv.find("\n0,0,support_node_1,1,0,"), std::string::npos) << csv;  // at rest: no load
 }
 
 TEST(UnbalanceOutput, CsvHasOneRowPerSpeedAndProbe) {

@@ -23,4 +23,10 @@ struct SupportLoadPath {
 /// Every element of the model that transmits a support load, in model order.
 std::vector<SupportLoadPath> support_load_paths(const RotorModel& model);
 
+/// The steady load amplitude a support transmits at speed Ω (rad/s) under the response
+/// q(t) = Re(Q e^{iΩt}) (`amplitudes`: one complex amplitude per DOF of the model):
+/// (K_e + iΩ C_e) Q_e at its first node, on fx, fy, fz (force unit), mx, my, mz (moment unit).
+Eigen::Matrix<Complex, 6, 1> support_load_amplitude(const SupportLoadPath& support,
+                                                    const ComplexVector& amplitudes, double speed);
+
 }  // namespace rubdyn

@@ -25,6 +25,31 @@ struct UnbalanceReport {
 /// model's length unit. Phase lags in (−180, 180] (see phase_lag_deg).
 std::string unbalance_csv(const UnbalanceReport& report);
 
+/// A support's steady load (support_load_amplitude) read as orbits, as a node's displacement is
+/// (node_orbit): the in-plane force (fx, fy) and bending moment (mx, my) with their amplitudes,
+/// phase lags behind the reference and semi-axes, and the axial force and torque amplitudes.
+struct SupportLoadOrbits {
+  NodeOrbit force;   ///< force unit
+  NodeOrbit moment;  ///< moment unit
+  double axial_force = 0, torque = 0;
+};
+SupportLoadOrbits support_load_orbits(const Eigen::Matrix<Complex, 6, 1>& load,
+                                      double reference_angle);
+
+/// One row per (speed, support): speed_rpm, speed_rad_s, support (its name), node (its first
+/// node's id), fx_amplitude_<F>, fx_phase_lag_deg, fy_amplitude_<F>, fy_phase_lag_deg,
+/// radial_force_major_<F> (the major semi-axis of the force's orbit), fz_amplitude_<F>,
+/// mx_amplitude_<M>, my_amplitude_<M>, bending_moment_major_<M>, mz_amplitude_<M>: the load each
+/// support transmits, (K_e + iΩ C_e) Q at its first node (analysis/support_loads.hpp), with <F>
+/// and <M> the model's force and moment units. Phase lags as unbalance_csv's.
+std::string unbalance_supports_csv(const UnbalanceReport& report);
+
+/// Support-load picture, `base`.png and `base`.svg: on top the radial force of every support
+/// (its orbit's major semi-axis) against rpm, below the bending moment, log axes; critical
+/// speeds marked.
+void plot_unbalance_supports(const UnbalanceReport& report, const std::string& title,
+                             const std::filesystem::path& base);
+
 /// Bode picture, `base`.png and `base`.svg: on top the amplitude of ux (solid) and uy (dashed)
 /// of every probe against rpm on a log axis, below the phase lags, unwrapped along speed so the
 /// curves are continuous through ±180°. Critical speeds as vertical dotted lines. Speed 0 (no
