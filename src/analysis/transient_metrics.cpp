@@ -74,6 +74,17 @@ TransientMetrics transient_metrics(const RotorModel& model, const TransientResul
     m.max_penetration = std::max(m.max_penetration, peaks.max_penetration);
     m.rub_work += peaks.rub_work;
   }
+  for (const SupportLoadHistory& s : r.supports)
+    for (Index k = 0; k < s.load.rows(); ++k) {
+      const double radial = std::hypot(s.load(k, 0), s.load(k, 1));
+      if (radial > m.max_support_force) {
+        m.max_support_force = radial;
+        m.max_support_force_node = model.nodes()[static_cast<std::size_t>(s.node)].id;
+        m.time_of_max_support_force = r.time[static_cast<std::size_t>(k)];
+      }
+      m.max_support_axial_force = std::max(m.max_support_axial_force, std::abs(s.load(k, 2)));
+      m.max_support_moment = std::max(m.max_support_moment, std::hypot(s.load(k, 3), s.load(k, 4)));
+    }
   m.contact_share = contact_share(r);
   m.status = r.status;
   m.final_time = r.final_state.time;

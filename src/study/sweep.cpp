@@ -82,6 +82,8 @@ std::string metric_unit(const MetricColumn& column, UnitSystem system) {
       return u.length;
     case MetricColumn::Quantity::Force:
       return u.force;
+    case MetricColumn::Quantity::Moment:
+      return u.moment;
     case MetricColumn::Quantity::Work:
       return u.force + "*" + u.length;
     case MetricColumn::Quantity::Time:
@@ -110,7 +112,12 @@ std::vector<double> metric_values(const TransientMetrics& m) {
           m.final_time,
           static_cast<double>(m.steps),
           static_cast<double>(m.newton_iterations),
-          m.wall_time};
+          m.wall_time,
+          m.max_support_force,
+          static_cast<double>(m.max_support_force_node),
+          m.time_of_max_support_force,
+          m.max_support_axial_force,
+          m.max_support_moment};
 }
 
 std::optional<SweepRecord> run_case(std::size_t id, const std::vector<double>& values,

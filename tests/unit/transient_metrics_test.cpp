@@ -35,6 +35,18 @@ TEST(TransientMetrics, PeaksWorkAndContactShareOfAHandBuiltRun) {
   gap.max_penetration = {0.0, 0.0, 5e-3, 4e-3};
   gap.work = {0.0, 0.0, 0.5, 1.5};
   r.interactions = {ring, gap};
+  // Two supports: the second's radial force 13 at t = 0.2 is the peak; the first's axial force
+  // 7 and bending moment 10 are the largest of those.
+  SupportLoadHistory front{"front", 0, Matrix::Zero(4, 6)};
+  front.load(1, 0) = 12.0;  // radial 12 at t = 0.1
+  front.load(3, 2) = -7.0;  // axial 7 at t = 0.4
+  front.load(2, 3) = 6.0;
+  front.load(2, 4) = 8.0;  // bending moment 10 at t = 0.2
+  SupportLoadHistory rear{"rear", 0, Matrix::Zero(4, 6)};
+  rear.load(2, 0) = 5.0;
+  rear.load(2, 1) = 12.0;  // radial 13 at t = 0.2
+  rear.load(0, 5) = 99.0;  // a torque: no part of these metrics
+  r.supports = {front, rear};
   r.stats.steps = 40;
   r.stats.newton_iterations = 95;
   r.wall_time = 0.25;
@@ -55,6 +67,11 @@ TEST(TransientMetrics, PeaksWorkAndContactShareOfAHandBuiltRun) {
   EXPECT_EQ(m.newton_iterations, 95);
   EXPECT_DOUBLE_EQ(m.final_time, 0.4);
   EXPECT_DOUBLE_EQ(m.wall_time, 0.25);
+  EXPECT_DOUBLE_EQ(m.max_support_force, 13.0);
+  EXPECT_EQ(m.max_support_force_node, model.nodes()[0].id);
+  EXPECT_DOUBLE_EQ(m.time_of_max_support_force, 0.2);
+  EXPECT_DOUBLE_EQ(m.max_support_axial_force, 7.0);
+  EXPECT_DOUBLE_EQ(m.max_support_moment, 10.0);
 
   const InteractionPeaks p = interaction_peaks(ring);
   EXPECT_EQ(p.max_contacts, 4);
@@ -70,6 +87,8 @@ TEST(TransientMetrics, ARunWithoutProbesOrInteractionsHasZeroPeaks) {
   EXPECT_EQ(m.max_radial_node, 0);
   EXPECT_EQ(m.max_contact_force, 0.0);
   EXPECT_EQ(m.contact_share, 0.0);
+  EXPECT_EQ(m.max_support_force, 0.0);
+  EXPECT_EQ(m.max_support_force_node, 0);
 }
 
 }  // namespace

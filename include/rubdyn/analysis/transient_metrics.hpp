@@ -45,7 +45,12 @@ struct TransientMetrics {
   double final_time = 0;  ///< s: the time reached
   long steps = 0;
   long newton_iterations = 0;
-  double wall_time = 0;  ///< s (TransientResult::wall_time)
+  double wall_time = 0;            ///< s (TransientResult::wall_time)
+  double max_support_force = 0;    ///< force: largest √(fx² + fy²) over supports and times
+  int max_support_force_node = 0;  ///< that support's first node id (0: no supports)
+  double time_of_max_support_force = 0;  ///< s
+  double max_support_axial_force = 0;    ///< force: largest |fz| over supports and times
+  double max_support_moment = 0;  ///< moment: largest √(mx² + my²) over supports and times
 };
 TransientMetrics transient_metrics(const RotorModel& model, const TransientResult& result);
 

@@ -79,11 +79,11 @@ std::vector<Study> case_studies(const SweepDefinition& sweep, const CaseStudy& s
 /// One metric column: its name (a plot's `y`) and the kind of quantity, which gives its unit.
 struct MetricColumn {
   std::string_view name;
-  enum class Quantity { Length, Force, Work, Time, Count, Ratio } quantity;
+  enum class Quantity { Length, Force, Moment, Work, Time, Count, Ratio } quantity;
   std::string_view meaning;
 };
 
-inline constexpr std::array<MetricColumn, 11> kMetricColumns{{
+inline constexpr std::array<MetricColumn, 16> kMetricColumns{{
     {"max_radial_displacement", MetricColumn::Quantity::Length,
      "largest sqrt(ux^2 + uy^2) over the probes and recorded times"},
     {"max_radial_node", MetricColumn::Quantity::Count, "node id of the probe where it occurs"},
@@ -98,6 +98,15 @@ inline constexpr std::array<MetricColumn, 11> kMetricColumns{{
     {"steps", MetricColumn::Quantity::Count, "accepted time steps"},
     {"newton_iterations", MetricColumn::Quantity::Count, "Newton iterations (linear solves)"},
     {"wall_time", MetricColumn::Quantity::Time, "wall time of the transient analysis"},
+    {"max_support_force", MetricColumn::Quantity::Force,
+     "largest radial force sqrt(fx^2 + fy^2) any support transmits"},
+    {"max_support_force_node", MetricColumn::Quantity::Count,
+     "node id of that support's first node"},
+    {"time_of_max_support_force", MetricColumn::Quantity::Time, "when it occurs"},
+    {"max_support_axial_force", MetricColumn::Quantity::Force,
+     "largest axial force |fz| any support transmits"},
+    {"max_support_moment", MetricColumn::Quantity::Moment,
+     "largest bending moment sqrt(mx^2 + my^2) any support transmits"},
 }};
 
 /// The unit of a metric column in a unit system ("" for counts and ratios).
