@@ -142,6 +142,9 @@ support loads, interaction histories, the command line's summary and files.)")
           "message", [](const RunRecord& r) { return r.result.message; },
           "The diagnosis when not completed.")
       .def_property_readonly(
+          "warnings", [](const RunRecord& r) { return r.result.warnings; },
+          "What the run went on despite (a contact closed at t = 0), as sentences.")
+      .def_property_readonly(
           "completed",
           [](const RunRecord& r) { return r.result.status == TransientResult::Status::Completed; })
       .def_property_readonly(

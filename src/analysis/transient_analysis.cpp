@@ -318,6 +318,15 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
          to_matrix(interaction_load[k], kDofsPerNode), contacts[k], penetration[k], power[k],
          work_rows[k], to_matrix(gyroscopic_rows[k], 2), e->clearance_outline()});
   }
+  // A contact closed at t = 0 (a clearance below the static sag, a given state inside the
+  // casing) is not an error, but the run then begins with a rub the user may not have meant.
+  for (const InteractionHistory& h : result.interactions)
+    if (!h.max_penetration.empty() && h.max_penetration.front() > 0)
+      result.warnings.push_back(fmt::format(
+          "interaction \"{}\" ({}) is in contact at t = 0 with a penetration of {:.4g} {}: the "
+          "initial state starts inside its clearance (check the clearance against the static "
+          "deflection or the given state)",
+          h.name, h.kind, h.max_penetration.front(), unit_names(model.units()).length));
   result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

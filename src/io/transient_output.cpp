@@ -257,6 +257,7 @@ nlohmann::json transient_summary(const Study& study, const TransientResult& r) {
       {"study", study.path},
       {"status", to_string(r.status)},
       {"message", r.message},
+      {"warnings", r.warnings},
       {"units",
        {{"system", to_string(study.model->units())},
         {"length", u.length},

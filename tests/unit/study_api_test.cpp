@@ -224,6 +224,25 @@ TEST(StudyRun, AGivenInitialStateMovesItsDofs) {
   EXPECT_THROW(build(s), ModelError);
 }
 
+TEST(StudyRun, AContactClosedAtTheStartIsAWarningWithItsPenetration) {
+  // The 16-blade plowing study started 0.25 in off centre toward +x: 0.05 in beyond the 0.2 in
+  // clearance, so the blade at β = 0 starts 0.05 in deep.
+  Study s = plowing_study();
+  s.transient.duration = 1e-3;
+  s.transient.initial = TransientSettings::Initial::Given;
+  s.transient.q0 = Vector::Zero(s.model->dof_count());
+  s.transient.v0 = Vector::Zero(s.model->dof_count());
+  s.transient.q0[global_dof(s.model->node_index(1), Dof::Ux)] = 0.25;
+  const TransientResult r = run(s);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("\"fan\" (bladed_disk) is in contact at t = 0"), std::string::npos)
+      << r.warnings[0];
+  EXPECT_NE(r.warnings[0].find("penetration of 0.05 in"), std::string::npos) << r.warnings[0];
+  Study centred = plowing_study();
+  centred.transient.duration = 1e-3;
+  EXPECT_TRUE(run(centred).warnings.empty());  // from rest, centred: no contact at t = 0
+}
+
 TEST(StudyRun, ACancelFlagStopsTheRunAndKeepsWhatWasComputed) {
   Study s = plowing_study();
   std::atomic<bool> cancel{false};

@@ -58,6 +58,9 @@ struct TransientResult {
   enum class Status { Completed, Diverged, Interrupted, Failed };
   Status status = Status::Completed;
   std::string message;  ///< diagnosis when not completed
+  /// What the run went on despite, each a sentence: an interaction already in contact at t = 0
+  /// (the initial state starts inside its clearance), with the penetration.
+  std::vector<std::string> warnings;
   std::vector<double> time, speed, angle;
   std::vector<Index> probe_nodes;
   std::vector<Matrix> probe_displacement, probe_velocity;  ///< per probe: rows = times, 6 columns
