@@ -151,12 +151,14 @@ def _friction(friction, friction_time, friction_values):
 
 def radial_gap(node, clearance, *, stiffness=None, penetration=None, force=None, friction=None,
                friction_time=None, friction_values=None, slip=None, radius=None,
-               regularization_velocity=None, case_node=None, name=None):
+               regularization_velocity=None, case_node=None, casing_offset=None, name=None):
     """A nonlinear radial gap (NLRGAP-like) at node id: clearance (length), stiffness
     (force/length) or a force table (penetration, force); friction μ (or friction_time,
     friction_values); slip "spin" or "surface" (with radius and regularization_velocity);
-    case_node: a casing node id (default ground)."""
+    case_node: a casing node id (default ground); casing_offset [x, y]: the casing centre at rest
+    (length)."""
     return _table(type="radial_gap", name=name, node=node, case_node=case_node,
+                  casing_offset=None if casing_offset is None else list(casing_offset),
                   clearance=clearance, stiffness=stiffness,
                   penetration=None if penetration is None else list(penetration),
                   force=None if force is None else list(force),
@@ -165,11 +167,14 @@ def radial_gap(node, clearance, *, stiffness=None, penetration=None, force=None,
 
 
 def gap_ring(node, count, opening, *, closed_stiffness=None, radial_stiffness=None,
-             open_stiffness=None, friction=None, start_angle_deg=None, name=None):
+             open_stiffness=None, friction=None, start_angle_deg=None, casing_offset=None,
+             name=None):
     """A ring of `count` 1-D gap elements (CGAP-like) at node id: opening U0 (length),
     closed_stiffness KA per element or radial_stiffness k (KA = 4k/N), open_stiffness KB
-    (force/length), friction μ, start_angle_deg."""
+    (force/length), friction μ, start_angle_deg, casing_offset [x, y]: the ring's centre
+    (length)."""
     return _table(type="gap_ring", name=name, node=node, count=count, opening=opening,
+                  casing_offset=None if casing_offset is None else list(casing_offset),
                   closed_stiffness=closed_stiffness, radial_stiffness=radial_stiffness,
                   open_stiffness=open_stiffness, friction=friction,
                   start_angle_deg=start_angle_deg)

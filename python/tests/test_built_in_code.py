@@ -72,3 +72,20 @@ def test_key_paths_read_and_change_a_study():
     copy["interaction.plowing.coefficient"] = 2.0e-5
     assert copy["interaction.plowing.coefficient"] == 2.0e-5
     assert study["interaction.plowing.coefficient"] == 1.0e-4  # a copy is independent
+
+
+def test_an_offset_casing_built_in_code_is_read_and_edited_as_in_a_file():
+    model = reference_rotor_in_code()
+    study = rubdyn.study(
+        model, speed=rubdyn.constant_speed(3000.0), unbalances=[rubdyn.unbalance(1, 0.2)],
+        interactions=[rubdyn.radial_gap(1, 0.2, stiffness=1e5, casing_offset=[0.05, 0.0])],
+        transient=rubdyn.transient(0.01, 1e-4))
+    assert study["interaction.casing_offset[1]"] == 0.05
+    result = rubdyn.run(study)
+    clearance = result.interactions["radial_gap_1"].clearance
+    assert np.allclose(np.hypot(clearance[:, 0] - 0.05, clearance[:, 1]), 0.2)
+    with pytest.raises(rubdyn.InputError, match="exceeds the clearance"):
+        rubdyn.study(model, speed=rubdyn.constant_speed(3000.0),
+                     interactions=[rubdyn.gap_ring(1, 8, 0.2, radial_stiffness=1e5,
+                                                   casing_offset=[0.3, 0.0])],
+                     transient=rubdyn.transient(0.01, 1e-4))

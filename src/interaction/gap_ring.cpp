@@ -16,12 +16,14 @@ GapRing::GapRing(std::string name, Index node, GapRingParameters parameters)
   if (!(p_.closed_stiffness > 0)) throw ModelError("gap ring: KA must be > 0");
   if (!(p_.open_stiffness >= 0) || !(p_.opening >= 0))
     throw ModelError("gap ring: KB and U0 must be >= 0");
+  if (!p_.casing_offset.allFinite()) throw ModelError("gap ring: the casing offset must be finite");
 }
 
 void GapRing::do_evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
                           ForceContribution& out) const {
   const double mu = state.speed > 0 ? p_.friction : 0.0;  // against spin: needs spin
-  const Eigen::Vector2d u(q[0], q[1]), ud(qdot[0], qdot[1]);
+  // Relative to the ring's centre: a constant shift leaves every tangent as it is.
+  const Eigen::Vector2d u = Eigen::Vector2d(q[0], q[1]) - p_.casing_offset, ud(qdot[0], qdot[1]);
   for (int i = 0; i < p_.count; ++i) {
     const double theta = p_.start_angle + 2.0 * std::numbers::pi * i / p_.count;
     const Eigen::Vector2d n(std::cos(theta), std::sin(theta)), t(-n.y(), n.x());
@@ -50,7 +52,8 @@ std::vector<Eigen::Vector2d> GapRing::clearance_outline() const {
   std::vector<Eigen::Vector2d> points;
   for (int k = 0; k <= p_.count; ++k) {
     const double a = p_.start_angle + std::numbers::pi * (2 * k + 1) / p_.count;
-    points.emplace_back(corner * std::cos(a), corner * std::sin(a));
+    points.push_back(p_.casing_offset +
+                     Eigen::Vector2d(corner * std::cos(a), corner * std::sin(a)));
   }
   return points;
 }

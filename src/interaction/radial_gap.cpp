@@ -28,6 +28,8 @@ RadialGap::RadialGap(std::string name, Index rotor_node, std::optional<Index> ca
   if (!(p_.clearance >= 0)) throw ModelError("radial gap: clearance must be >= 0");
   if (!(p_.friction.min_value() >= 0)) throw ModelError("radial gap: friction must be >= 0");
   if (!(p_.radius >= 0)) throw ModelError("radial gap: the radius must be >= 0");
+  if (!p_.casing_offset.allFinite())
+    throw ModelError("radial gap: the casing offset must be finite");
   if (!p_.force_table && !(p_.stiffness > 0))
     throw ModelError("radial gap: give a stiffness > 0 or a force table");
   if (p_.slip == RadialGapParameters::Slip::Surface && !(p_.regularization_velocity > 0))
@@ -44,6 +46,7 @@ void RadialGap::do_evaluate(const KinematicState& state, const Vector& q, const 
     u -= Vec2(q[cx], q[cx + 1]);
     ud -= Vec2(qdot[cx], qdot[cx + 1]);
   }
+  u -= p_.casing_offset;  // a constant shift: the tangents below are those of u
   const double r = u.norm();
   const double delta = r - p_.clearance;
   if (!(delta > 0) || r == 0) return;
@@ -128,7 +131,7 @@ void RadialGap::do_evaluate(const KinematicState& state, const Vector& q, const 
 }
 
 std::vector<Eigen::Vector2d> RadialGap::clearance_outline() const {
-  return circle_outline(p_.clearance, Eigen::Vector2d::Zero());
+  return circle_outline(p_.clearance, p_.casing_offset);
 }
 
 }  // namespace rubdyn

@@ -112,6 +112,19 @@ LoadSet read_loads(TableReader& root, const RotorModel& model) {
   return loads;
 }
 
+// `casing_offset = [x, y]` (length; default none): the casing centre at rest. An offset beyond the
+// clearance would start the rotor inside the casing, so it is refused.
+Eigen::Vector2d casing_offset(TableReader& t, double clearance) {
+  if (!t.has("casing_offset")) return Eigen::Vector2d::Zero();
+  const std::vector<double> c = t.number_list("casing_offset");
+  if (c.size() != 2) t.fail("casing_offset", "expected [x, y] (length)");
+  const Eigen::Vector2d offset(c[0], c[1]);
+  if (offset.norm() > clearance)
+    t.fail("casing_offset",
+           "the offset exceeds the clearance: the rotor would start inside the casing");
+  return offset;
+}
+
 PiecewiseLinear read_friction(TableReader& t) {
   const bool constant = t.has("friction"), table = t.has("friction_time");
   if (constant && table)
@@ -160,6 +173,7 @@ void read_radial_gap(TableReader& t, InteractionSpec& spec, const RotorModel& mo
       t.optional_string("slip").has_value() ? t.choice("slip", {"spin", "surface"}) : "spin";
   p.slip = slip == "surface" ? RadialGapParameters::Slip::Surface : RadialGapParameters::Slip::Spin;
   p.radius = t.optional_number("radius", Check::NonNegative).value_or(0.0);
+  p.casing_offset = casing_offset(t, p.clearance);
   if (p.slip == RadialGapParameters::Slip::Surface) {
     p.regularization_velocity = t.number("regularization_velocity", Check::Positive);
     if (!(p.radius > 0))
@@ -187,6 +201,7 @@ void read_gap_ring(TableReader& t, InteractionSpec& spec, const RotorModel& mode
                                  t.number("radial_stiffness", Check::Positive), p.count);
   p.open_stiffness = t.optional_number("open_stiffness", Check::NonNegative).value_or(0.0);
   p.friction = t.optional_number("friction", Check::NonNegative).value_or(0.0);
+  p.casing_offset = casing_offset(t, p.opening);
   spec.parameters = p;
 }
 
@@ -210,14 +225,7 @@ void read_bladed_disk(TableReader& t, InteractionSpec& spec, const RotorModel& m
                     p.casing_radius, p.tip_radius));
   p.stiffness = t.number("stiffness", Check::Positive);
   p.friction = read_friction(t);
-  if (t.has("casing_offset")) {
-    const std::vector<double> c = t.number_list("casing_offset");
-    if (c.size() != 2) t.fail("casing_offset", "expected [x, y] (length)");
-    p.casing_offset = Eigen::Vector2d(c[0], c[1]);
-    if (p.casing_offset.norm() > p.casing_radius - p.tip_radius)
-      t.fail("casing_offset",
-             "the offset exceeds the clearance: the blades would start inside the casing");
-  }
+  p.casing_offset = casing_offset(t, p.casing_radius - p.tip_radius);
   if (auto plow = t.optional_table("plowing")) {
     p.plowing = true;
     const bool consistent = plow->has("coefficient"), lbm = plow->has("coefficient_lbm_per_in3");

@@ -45,6 +45,10 @@ const Field<RadialGapParameters> kRadialGap[] = {
     {"radius", [](const auto& p) { return p.radius; }, [](auto& p, double v) { p.radius = v; }},
     {"regularization_velocity", [](const auto& p) { return p.regularization_velocity; },
      [](auto& p, double v) { p.regularization_velocity = v; }},
+    {"casing_offset[1]", [](const auto& p) { return p.casing_offset.x(); },
+     [](auto& p, double v) { p.casing_offset.x() = v; }},
+    {"casing_offset[2]", [](const auto& p) { return p.casing_offset.y(); },
+     [](auto& p, double v) { p.casing_offset.y() = v; }},
 };
 
 const Field<GapRingParameters> kGapRing[] = {
@@ -63,6 +67,10 @@ const Field<GapRingParameters> kGapRing[] = {
      [](auto& p, double v) { p.open_stiffness = v; }},
     {"friction", [](const auto& p) { return p.friction; },
      [](auto& p, double v) { p.friction = v; }},
+    {"casing_offset[1]", [](const auto& p) { return p.casing_offset.x(); },
+     [](auto& p, double v) { p.casing_offset.x() = v; }},
+    {"casing_offset[2]", [](const auto& p) { return p.casing_offset.y(); },
+     [](auto& p, double v) { p.casing_offset.y() = v; }},
 };
 
 const Field<BladedDiskParameters> kBladedDisk[] = {

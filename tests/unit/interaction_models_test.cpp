@@ -241,6 +241,60 @@ TEST(GapRing, TangentsMatchFiniteDifferences) {
   expect_tangents_match(ring, {0, 0, 600, 0}, q, v, 0.2, 1.0);
 }
 
+TEST(CasingOffset, RadialGapAndRingCloseAroundTheOffsetCentre) {
+  // A casing centred at c = (0.1, −0.05): the radial gap and the ring read u − c, so the force
+  // at c + u' is the centred element's force at u', tangents included, and the clearance
+  // outline moves with the centre.
+  const Eigen::Vector2d centre(0.1, -0.05);
+  RadialGapParameters gp;
+  gp.clearance = 0.2;
+  gp.stiffness = 5e5;
+  gp.friction = PiecewiseLinear(0.1);
+  RadialGapParameters shifted_gp = gp;
+  shifted_gp.casing_offset = centre;
+  GapRingParameters rp;
+  rp.count = 8;
+  rp.opening = 0.2;
+  rp.closed_stiffness = 2e5;
+  rp.open_stiffness = 10.0;
+  rp.friction = 0.1;
+  GapRingParameters shifted_rp = rp;
+  shifted_rp.casing_offset = centre;
+  const RadialGap gap("gap", 0, std::nullopt, gp), shifted_gap("gap", 0, std::nullopt, shifted_gp);
+  const GapRing ring("ring", 0, rp), shifted_ring("ring", 0, shifted_rp);
+  Vector u(2), v(2);
+  u << 0.23, 0.05;
+  v << 1.0, 2.0;
+  const Vector shifted_u = u + centre;
+  const KinematicState spin{0, 0, 600, 0};
+  for (const auto& [centred, offset] :
+       {std::pair<const ForceElement*, const ForceElement*>{&gap, &shifted_gap},
+        {&ring, &shifted_ring}}) {
+    ForceContribution a, b;
+    centred->evaluate(spin, u, v, a);
+    offset->evaluate(spin, shifted_u, v, b);
+    ASSERT_TRUE(a.active);
+    EXPECT_EQ(b.contacts, a.contacts) << centred->kind();
+    EXPECT_LT((b.force - a.force).norm(), 1e-9 * a.force.norm()) << centred->kind();
+    EXPECT_LT((b.d_force_d_q - a.d_force_d_q).norm(), 1e-9 * a.d_force_d_q.norm());
+    EXPECT_NEAR(b.max_penetration, a.max_penetration, 1e-15);
+    expect_tangents_match(*offset, spin, shifted_u, v, 0.2, 1.0);
+    const auto outline = centred->clearance_outline(), moved = offset->clearance_outline();
+    ASSERT_EQ(outline.size(), moved.size());
+    for (std::size_t i = 0; i < outline.size(); ++i)
+      EXPECT_LT((moved[i] - outline[i] - centre).norm(), 1e-15);
+  }
+  // The gap closes 0.2 from the offset centre: at (0.3, −0.05) it just touches, beyond it pushes.
+  Vector rest(2);
+  rest << 0.3, -0.05;
+  ForceContribution c;
+  shifted_gap.evaluate(spin, rest, Vector::Zero(2), c);
+  EXPECT_FALSE(c.active);  // |(0.3, −0.05) − (0.1, −0.05)| = 0.2 (up to round-off)
+  rest[0] = 0.31;
+  shifted_gap.evaluate(spin, rest, Vector::Zero(2), c);
+  EXPECT_NEAR(c.max_penetration, 0.01, 1e-12);
+}
+
 TEST(BladedDisk, OneBladeForcesAndTorqueByHand) {
   // β = 0, disk centre moved e = 0.25 along +x: tip at (R_b + e, 0), r_p = R_b + e − R_c (P4).
   BladedDiskParameters p;

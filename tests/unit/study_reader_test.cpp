@@ -6,6 +6,7 @@
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/io/study_reader.hpp"
+#include "rubdyn/study/study_parameters.hpp"
 
 namespace rubdyn {
 namespace {
@@ -132,6 +133,24 @@ TEST(StudyReader, ErrorsNameTheKey) {
       "transient.tolerance");
   EXPECT_EQ(expect_error(replace(kModel, "E = 2.1e11", "E = -1.0") + kRest).key(),
             "model.material[1].E");
+}
+
+TEST(StudyReader, EveryInteractionTakesACasingOffsetWithinItsClearance) {
+  const std::string gap =
+      "[[interaction]]\ntype = \"radial_gap\"\nnode = 2\nclearance = 0.001\nstiffness = 1e7\n";
+  const std::string ring =
+      "[[interaction]]\ntype = \"gap_ring\"\nnode = 2\ncount = 8\nopening = 0.001\n"
+      "radial_stiffness = 1e7\n";
+  for (const std::string& table : {gap, ring}) {
+    Study s = read_study_string(kModel + kRest + table + "casing_offset = [2e-4, -1e-4]\n", "s");
+    EXPECT_EQ(study_value(s, "interaction.casing_offset[1]"), 2e-4);
+    EXPECT_EQ(study_value(s, "interaction.casing_offset[2]"), -1e-4);
+    set_study_value(s, "interaction.casing_offset[2]", 3e-4);
+    EXPECT_EQ(study_value(s, "interaction.casing_offset[2]"), 3e-4);
+    const InputError e = expect_error(kModel + kRest + table + "casing_offset = [0.002, 0.0]\n");
+    EXPECT_EQ(e.key(), "interaction[1].casing_offset");
+    EXPECT_NE(e.detail().find("exceeds the clearance"), std::string::npos) << e.what();
+  }
 }
 
 TEST(StudyReader, GivenInitialState) {

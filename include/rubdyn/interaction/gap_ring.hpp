@@ -15,6 +15,9 @@ struct GapRingParameters {
   double closed_stiffness = 0;  ///< KA per element (force/length)
   double open_stiffness = 0;    ///< KB per element (force/length)
   double friction = 0;          ///< μ
+  /// The ring's centre relative to the rotor axis at rest (length): element i reads
+  /// (u − offset)·n_i.
+  Eigen::Vector2d casing_offset = Eigen::Vector2d::Zero();
 
   /// KA from an equivalent radial stiffness k, the paper's "zero gap" match: with zero opening
   /// only the elements in compression act, whose radial stiffness Σ KA cos² = N KA / 4, so

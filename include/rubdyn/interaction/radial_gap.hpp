@@ -23,6 +23,9 @@ struct RadialGapParameters {
   Slip slip = Slip::Spin;
   double radius = 0;                   ///< R: rotor radius at the contact (length); 0 = none
   double regularization_velocity = 0;  ///< v_reg (length/s), Surface only
+  /// The casing centre relative to the rotor axis (or to the case node) at rest (length): the
+  /// gap closes where |u − u_case − offset| = clearance.
+  Eigen::Vector2d casing_offset = Eigen::Vector2d::Zero();
 };
 
 class RadialGap final : public ForceElement {
