@@ -33,6 +33,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("STUDY", run.study, "study file (TOML)")->required();
   run_cmd->add_option("-o,--output", run.output, "output folder (default STUDY-run)");
   run_cmd->add_flag("-q,--quiet", run.quiet, "no progress display");
+  run_cmd->add_flag("--force", run.force,
+                    "run even if the recorded histories would not fit in this machine's memory");
 
   SweepArgs sweep;
   auto* sweep_cmd = app.add_subcommand(

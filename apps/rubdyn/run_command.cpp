@@ -8,15 +8,22 @@
 
 #include "interrupt.hpp"
 #include "output_folder.hpp"
+#include "rubdyn/core/error.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/io/study_reader.hpp"
 #include "rubdyn/io/transient_output.hpp"
 #include "rubdyn/study/run.hpp"
+#include "rubdyn/study/run_size.hpp"
 
 namespace rubdyn::cli {
 namespace {
 
 namespace fs = std::filesystem;
+
+std::string bytes_text(double bytes) {
+  if (bytes >= 1e9) return fmt::format("{:.3g} GB", bytes / 1e9);
+  return fmt::format("{:.3g} MB", bytes / 1e6);
+}
 
 // Progress on a terminal as a bar redrawn in place; otherwise a plain line every 10 %.
 class Progress {
@@ -62,6 +69,30 @@ void describe(const Study& s) {
   fmt::print("  {} scheme, step {:.3g} s{}, {} steps nominal\n", s.transient.scheme.name,
              s.transient.control.time_step, s.transient.control.adaptive ? " (adaptive)" : "",
              static_cast<long>(std::ceil(s.transient.duration / s.transient.control.time_step)));
+  const RunSizeEstimate size = estimate_run_size(s);
+  fmt::print("  about {:.3g} recorded times of {:.0f} values: {} of histories in memory\n",
+             size.recorded_times, size.values_per_time, bytes_text(size.history_bytes));
+}
+
+// This machine's physical memory in bytes (0 if unknown).
+double physical_memory() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
+}
+
+// A run whose histories cannot fit in memory would fail (or swap) only after its hours of work:
+// it is refused before it starts, unless forced.
+void check_size(const Study& study, bool force) {
+  const RunSizeEstimate size = estimate_run_size(study);
+  const double memory = physical_memory();
+  if (force || memory == 0.0 || size.history_bytes <= memory) return;
+  throw InputError({study.path, 0, 0}, "output",
+                   fmt::format("the run would hold about {} of recorded histories ({:.3g} times of "
+                               "{:.0f} values), more than this machine's {} of memory: raise "
+                               "[output] every, record fewer probes or no all_dofs, or shorten "
+                               "the run; --force runs it anyway",
+                               bytes_text(size.history_bytes), size.recorded_times,
+                               size.values_per_time, bytes_text(memory)));
 }
 
 }  // namespace
@@ -76,6 +107,7 @@ int check_study(const std::string& path) {
 int run_study(const RunArgs& args) {
   const Study study = read_study_file(args.study);
   if (!args.quiet) describe(study);
+  check_size(study, args.force);
   const fs::path dir = args.output.empty() ? fs::path(fs::path(args.study).stem().string() + "-run")
                                            : fs::path(args.output);
   // A bad or busy output folder fails now, not after the run.

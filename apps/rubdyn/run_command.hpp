@@ -10,6 +10,7 @@ struct RunArgs {
   std::string study;
   std::string output;  ///< default: STUDY-stem next to the working directory
   bool quiet = false;
+  bool force = false;  ///< run even if the histories would not fit in the machine's memory
 };
 
 int run_study(const RunArgs& args);

@@ -174,6 +174,38 @@ TEST_F(Outputs, TemporariesAKilledRunLeftAreRemovedAndOnlyThose) {
   EXPECT_TRUE(fs::exists(out / "notes.txt"));
 }
 
+TEST_F(Outputs, ARunTooLargeForTheMemoryIsRefusedBeforeItStarts) {
+  // 2e7 recorded times of all 1206 DOFs of a 201-node shaft: about 590 GB of histories. It would
+  // have run until the memory ran out; it is refused at once (exit 1), and `check` gives the size.
+  std::ostringstream text;
+  text << "title = \"huge\"\n[model]\n[model.units]\nsystem = \"SI\"\n[[model.material]]\n"
+       << "name = \"steel\"\nE = 2.1e11\nnu = 0.3\nrho = 7800.0\n";
+  for (int n = 1; n <= 201; ++n)
+    text << "[[model.node]]\nid = " << n << "\nz = " << n * 0.01 << "\n";
+  text << "[[model.shaft]]\nnodes = [";
+  for (int n = 1; n <= 201; ++n) text << (n > 1 ? ", " : "") << n;
+  text << "]\nmaterial = \"steel\"\nouter_diameter = 0.05\n[[model.support]]\nnode = 1\n"
+       << "kxx = 1e8\nkyy = 1e8\nkzz = 1e8\nkrx = 1e8\nkry = 1e8\nkrz = 1e8\n[model.damping]\n"
+       << "model = \"none\"\n[speed]\nprofile = \"constant\"\nrpm = 1000\n[transient]\n"
+       << "duration = 200.0\ntime_step = 1e-5\n[output]\nprobes = [201]\nall_dofs = true\n";
+  std::ofstream(dir / "huge.toml") << text.str();
+  const fs::path out = dir / "out";
+  const auto r =
+      rubdyn::test::run_rubdyn("run " + (dir / "huge.toml").string() + " -o " + out.string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("of recorded histories (2e+07 times of 1227 values), more than this "
+                          "machine's"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("--force runs it anyway"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));  // refused before the folder is made
+  const auto check = rubdyn::test::run_rubdyn("check " + (dir / "huge.toml").string());
+  EXPECT_EQ(check.status, 0) << check.output;
+  EXPECT_NE(check.output.find("about 2e+07 recorded times of 1227 values: 589 GB of histories"),
+            std::string::npos)
+      << check.output;
+}
+
 TEST_F(Outputs, AnApostropheInTheFolderNameKeepsThePictures) {
   // It used to fail with "gnuplot failed: " and no reason.
   const fs::path out = dir / "it's here";
