@@ -5,8 +5,8 @@ target_link_libraries(rubdyn_bench_modal PRIVATE rubdyn::rubdyn rubdyn::io bench
 target_compile_definitions(rubdyn_bench_modal PRIVATE RUBDYN_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 
 add_executable(rubdyn_bench_transient transient_bench.cpp)
-target_link_libraries(rubdyn_bench_transient PRIVATE rubdyn::rubdyn rubdyn::io benchmark::benchmark
-  rubdyn_warnings)
+target_link_libraries(rubdyn_bench_transient PRIVATE rubdyn::rubdyn rubdyn::io rubdyn::validation
+  benchmark::benchmark rubdyn_warnings)
 target_compile_definitions(rubdyn_bench_transient PRIVATE RUBDYN_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 
 add_executable(rubdyn_bench_interaction interaction_bench.cpp)

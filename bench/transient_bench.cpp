@@ -9,6 +9,7 @@
 #include "rubdyn/elements/timoshenko_shaft.hpp"
 #include "rubdyn/io/model_reader.hpp"
 #include "rubdyn/study/run.hpp"
+#include "rubdyn/validation/reference_models.hpp"
 
 namespace rubdyn {
 namespace {
@@ -17,25 +18,6 @@ RotorModel reference_rotor_with(DampingSpec damping) {
   const RotorModel m =
       read_model_file(std::string(RUBDYN_EXAMPLES_DIR) + "/reference_rotor/rotor.toml");
   return RotorModel(m.name(), m.units(), m.nodes(), m.elements(), damping);
-}
-
-// The reference rotor's shaft split into `elements` equal Timoshenko elements (6·(elements+1)
-// DOFs), same disk, clamp and 2 % structural damping.
-RotorModel refined_reference_rotor(int elements) {
-  const Material steel{"steel", 30e6, 30e6 / 2.6, 0.283 / kGcInPerS2};
-  const ShaftSection s{6.0, 5.0};
-  const double kappa = cowper_shear_coefficient(s, steel.poisson_ratio());
-  std::vector<Node> nodes;
-  std::vector<std::shared_ptr<const Element>> e;
-  for (int i = 0; i <= elements; ++i) nodes.push_back({i + 1, 40.0 * (elements - i) / elements});
-  for (int i = 0; i < elements; ++i)
-    e.push_back(std::make_shared<TimoshenkoShaft>(i + 1, i, 40.0 / elements, s, steel, kappa));
-  e.push_back(std::make_shared<RigidDisk>(0, DiskProperties{0.4, 16.0, 8.0}));
-  SupportCoefficients clamp;
-  for (int d = 0; d < 6; ++d) clamp.stiffness(d, d) = d < 3 ? 1e10 : 1e12;
-  e.push_back(std::make_shared<SpringDamper>(elements, clamp));
-  return RotorModel("refined reference rotor", UnitSystem::InLbfS, nodes, e,
-                    StructuralDamping{0.02, std::nullopt});
 }
 
 void run_constant_speed(benchmark::State& state, const RotorModel& model) {
@@ -68,7 +50,7 @@ void ReferenceRotor6000rpm50kSteps(benchmark::State& state) {
 BENCHMARK(ReferenceRotor6000rpm50kSteps)->Unit(benchmark::kMillisecond);
 
 void RefinedRotor6000rpm50kSteps(benchmark::State& state) {
-  run_constant_speed(state, refined_reference_rotor(static_cast<int>(state.range(0))));
+  run_constant_speed(state, validation::refined_reference_rotor(static_cast<int>(state.range(0))));
 }
 BENCHMARK(RefinedRotor6000rpm50kSteps)
     ->Arg(20)

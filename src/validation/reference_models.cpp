@@ -3,6 +3,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "rubdyn/core/units.hpp"
 #include "rubdyn/elements/rigid_disk.hpp"
 #include "rubdyn/elements/spring_damper.hpp"
 #include "rubdyn/elements/timoshenko_shaft.hpp"
@@ -64,6 +65,24 @@ RotorModel disk_on_springs(double m, double ip, double id, double k, double c, d
       std::make_shared<RigidDisk>(0, DiskProperties{m, ip, id}),
       std::make_shared<SpringDamper>(0, s)};
   return RotorModel("disk on springs", UnitSystem::SI, {{1, 0.0}}, e, NoDamping{});
+}
+
+RotorModel refined_reference_rotor(int elements) {
+  const Material steel{"steel", 30e6, 30e6 / 2.6, 0.283 / kGcInPerS2};
+  const ShaftSection section{6.0, 5.0};
+  const double kappa = cowper_shear_coefficient(section, steel.poisson_ratio());
+  std::vector<Node> nodes;
+  std::vector<std::shared_ptr<const Element>> e;
+  for (int i = 0; i <= elements; ++i) nodes.push_back({i + 1, 40.0 * (elements - i) / elements});
+  for (int i = 0; i < elements; ++i)
+    e.push_back(
+        std::make_shared<TimoshenkoShaft>(i + 1, i, 40.0 / elements, section, steel, kappa));
+  e.push_back(std::make_shared<RigidDisk>(0, DiskProperties{0.4, 16.0, 8.0}));
+  SupportCoefficients clamp;
+  for (int d = 0; d < 6; ++d) clamp.stiffness(d, d) = d < 3 ? 1e10 : 1e12;
+  e.push_back(std::make_shared<SpringDamper>(elements, clamp));
+  return RotorModel("refined reference rotor", UnitSystem::InLbfS, nodes, e,
+                    StructuralDamping{0.02, std::nullopt});
 }
 
 }  // namespace rubdyn::validation

@@ -14,6 +14,7 @@
 #include "rubdyn/elements/rigid_disk.hpp"
 #include "rubdyn/elements/spring_damper.hpp"
 #include "rubdyn/elements/timoshenko_shaft.hpp"
+#include "rubdyn/validation/reference_models.hpp"
 #include "support/test_models.hpp"
 
 namespace rubdyn {
@@ -56,6 +57,13 @@ double worst_disagreement(const RotorModel& model, double speed) {
   return worst;
 }
 
+// The automatic method's modes are those of the path it should have picked, bit for bit.
+void expect_same_modes(const ModalResult& a, const ModalResult& b) {
+  ASSERT_EQ(a.modes.size(), b.modes.size());
+  for (std::size_t i = 0; i < a.modes.size(); ++i)
+    EXPECT_EQ(a.modes[i].eigenvalue, b.modes[i].eigenvalue) << "mode " << i;
+}
+
 RotorModel free_beam(DampingSpec damping) {
   test::UniformBeam b;
   b.ends = test::BeamEnds::FreeFree;
@@ -80,47 +88,24 @@ TEST(EigenMethods, ModalDampingIsSolvedDensely) {
   automatic.count = 12;
   const ModalResult a = ModalSolver(build_linear_system(model), automatic).solve(0.0);
   const ModalResult d = solve_with(model, ModalOptions::Method::Dense, 0.0);
-  ASSERT_EQ(a.modes.size(), d.modes.size());
-  for (std::size_t i = 0; i < a.modes.size(); ++i)
-    EXPECT_EQ(a.modes[i].eigenvalue, d.modes[i].eigenvalue);
-}
-
-// The reference rotor's hollow shaft in `elements` Timoshenko elements, its disk and its clamp
-// (springs 1e10 lbf/in and 1e12 lbf·in/rad, about 1e4 times the shaft's own stiffness).
-RotorModel refined_reference_rotor(int elements) {
-  const Material steel{"steel", 30e6, 30e6 / 2.6, 0.283 / kGcInPerS2};
-  const ShaftSection section{6.0, 5.0};
-  const double kappa = cowper_shear_coefficient(section, steel.poisson_ratio());
-  std::vector<Node> nodes;
-  std::vector<std::shared_ptr<const Element>> e;
-  for (int i = 0; i <= elements; ++i) nodes.push_back({i + 1, 40.0 * (elements - i) / elements});
-  for (int i = 0; i < elements; ++i)
-    e.push_back(
-        std::make_shared<TimoshenkoShaft>(i + 1, i, 40.0 / elements, section, steel, kappa));
-  e.push_back(std::make_shared<RigidDisk>(0, DiskProperties{0.4, 16.0, 8.0}));
-  SupportCoefficients clamp;
-  for (int d = 0; d < 6; ++d) clamp.stiffness(d, d) = d < 3 ? 1e10 : 1e12;
-  e.push_back(std::make_shared<SpringDamper>(elements, clamp));
-  return RotorModel("refined reference rotor", UnitSystem::InLbfS, nodes, e,
-                    StructuralDamping{0.02, std::nullopt});
+  expect_same_modes(a, d);
 }
 
 TEST(EigenMethods, AgreeOnASpinningOverhungRotor) {
-  const RotorModel model = refined_reference_rotor(40);  // 164-DOF lateral block, gyroscopic
+  const RotorModel model =
+      validation::refined_reference_rotor(40);  // 164-DOF lateral block, gyroscopic
   for (double rpm : {0.0, 3000.0, 30000.0})
     EXPECT_LT(worst_disagreement(model, rpm_to_rad_s(rpm)), kRelativeTolerance) << rpm << " rpm";
 }
 
 TEST(EigenMethods, AutomaticPicksSparseAboveTheCrossover) {
   // The automatic choice gives the sparse solver's modes for a large block, bit for bit.
-  const RotorModel model = refined_reference_rotor(40);
+  const RotorModel model = validation::refined_reference_rotor(40);
   ModalOptions automatic;
   automatic.count = 12;
   const ModalResult a = ModalSolver(build_linear_system(model), automatic).solve(1000.0);
   const ModalResult s = solve_with(model, ModalOptions::Method::Sparse, 1000.0);
-  ASSERT_EQ(a.modes.size(), s.modes.size());
-  for (std::size_t i = 0; i < a.modes.size(); ++i)
-    EXPECT_EQ(a.modes[i].eigenvalue, s.modes[i].eigenvalue);
+  expect_same_modes(a, s);
 }
 
 TEST(EigenMethods, ABlockTheSparseSolveFailsOnFallsBackToTheDenseSolve) {
@@ -132,9 +117,7 @@ TEST(EigenMethods, ABlockTheSparseSolveFailsOnFallsBackToTheDenseSolve) {
   automatic.count = 12;
   const ModalResult a = ModalSolver(build_linear_system(model), automatic).solve(0.0);
   const ModalResult d = solve_with(model, ModalOptions::Method::Dense, 0.0);
-  ASSERT_EQ(a.modes.size(), d.modes.size());
-  for (std::size_t i = 0; i < a.modes.size(); ++i)
-    EXPECT_EQ(a.modes[i].eigenvalue, d.modes[i].eigenvalue);
+  expect_same_modes(a, d);
   EXPECT_THROW(solve_with(model, ModalOptions::Method::Sparse, 0.0), SolverError);
 }
 

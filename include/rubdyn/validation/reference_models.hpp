@@ -1,5 +1,6 @@
 // The models of the published and closed-form verification cases, built in code: the Friswell
-// et al. (2010) §5.9 rotor from its reference case file, and the Jeffcott disk on springs.
+// et al. (2010) §5.9 rotor from its reference case file, the Jeffcott disk on springs, and the
+// reference rotor on a finer mesh.
 #pragma once
 
 #include <filesystem>
@@ -21,5 +22,11 @@ RotorModel friswell_rotor(const nlohmann::json& reference, int elements_per_segm
 /// A rigid disk (mass m, inertias ip, id) on grounded springs: the Jeffcott rotor in x, y (k, c),
 /// axial spring k, tilt and torsion springs kr. One node, SI units, no damping model.
 RotorModel disk_on_springs(double m, double ip, double id, double k, double c, double kr);
+
+/// The reference rotor (theory.md §8.1: hollow steel shaft 6/5 in, 40 in, the fan disk at node 1,
+/// the clamp's 1e10 lbf/in and 1e12 lbf·in/rad springs at the other end) with its shaft in
+/// `elements` equal Timoshenko elements (Cowper κ) and 2 % structural damping: nodes 1 … elements+1
+/// from the disk, 6·(elements+1) DOFs.
+RotorModel refined_reference_rotor(int elements);
 
 }  // namespace rubdyn::validation
