@@ -20,6 +20,7 @@ from ._rubdyn import (
     METRICS,
     CampbellResult,
     CriticalSpeed,
+    FrequencyResult,
     InputError,
     InteractionHistory,
     Interrupted,
@@ -38,7 +39,8 @@ from ._rubdyn import (
     load_study,
     model_from_dict,
 )
-from ._analyses import campbell, modes, run, static, sweep, unbalance_response
+from ._analyses import (campbell, frequency_response, modes, run, static, sweep,
+                        unbalance_response)
 from ._builders import (
     ModelBuilder,
     bladed_disk,
@@ -61,9 +63,9 @@ _plotting.attach()
 
 __all__ = [
     "METRICS", "CampbellResult", "CriticalSpeed", "InputError", "InteractionHistory",
-    "Interrupted", "Mode", "Model", "ModelBuilder", "ModelError", "ModesResult", "SolverError",
+    "FrequencyResult", "Interrupted", "Mode", "Model", "ModelBuilder", "ModelError", "ModesResult", "SolverError",
     "StaticResult", "Study", "SweepResult", "TransientResult", "UnbalanceResult", "__version__",
-    "bladed_disk", "campbell", "constant_speed", "gap_ring", "load", "load_model", "load_study",
+    "bladed_disk", "campbell", "constant_speed", "frequency_response", "gap_ring", "load", "load_model", "load_study",
     "model_from_dict", "modes", "nonlinear_spring", "plowing", "radial_gap", "run",
     "speed_table", "spin_down", "static", "study", "study_from_dict", "sweep", "transient",
     "unbalance", "unbalance_response",

@@ -81,6 +81,32 @@ def unbalance_response(model, unbalances, rpm=None, *, rad_s=None, probes=()):
     return _rubdyn.unbalance_response(model, listed, _speeds(rpm, rad_s), [int(p) for p in probes])
 
 
+def frequency_response(model, forces, frequencies_hz=None, *, frequencies_rad_s=None, rpm=0.0):
+    """Steady response to harmonic forces of fixed direction (a shaker; receptances and FRFs).
+
+    forces: tuples (node, dof, amplitude) with dof one of ux uy uz rx ry rz and a real or complex
+    amplitude (force or moment unit; its phase is the force's); frequencies_hz (or
+    frequencies_rad_s): the excitation frequencies; rpm: the spin speed, fixed (gyroscopic terms
+    at that speed). Returns a FrequencyResult: .amplitude(node) ((frequencies, 6) complex; with a
+    unit force, the receptances), .frequencies_hz, .plot(node, dof).
+    """
+    if (frequencies_hz is None) == (frequencies_rad_s is None):
+        raise input_error("frequencies_hz", "give exactly one of 'frequencies_hz' and "
+                          "'frequencies_rad_s'")
+    values = np.atleast_1d(np.asarray(frequencies_hz if frequencies_rad_s is None
+                                      else frequencies_rad_s, dtype=float))
+    if values.ndim != 1:
+        raise ValueError(f"frequencies: expected a one-dimensional sequence, got shape {values.shape}")
+    scale = 2.0 * math.pi if frequencies_rad_s is None else 1.0
+    listed = []
+    for i, f in enumerate(forces):
+        if len(f) != 3:
+            raise TypeError(f"forces[{i}]: expected (node, dof, amplitude)")
+        listed.append((int(f[0]), str(f[1]), complex(f[2])))
+    (spin,) = _speeds(rpm, None)
+    return _rubdyn.frequency_response(model, spin, listed, [float(v) * scale for v in values])
+
+
 def static(model, *, gravity=False, loads=()):
     """Static deflection of `model` under gravity and constant nodal loads.
 

@@ -99,6 +99,23 @@ def plot_unbalance(self, node=None, kind="bode"):
     return fig
 
 
+def plot_frequency_response(self, node, dof="ux"):
+    """Magnitude (log) and phase of one component at node id against frequency (Hz)."""
+    plt = _pyplot()
+    index = ("ux", "uy", "uz", "rx", "ry", "rz").index(dof)
+    q = self.amplitude(node)[:, index]
+    fig, (top, bottom) = plt.subplots(2, 1, sharex=True)
+    top.semilogy(self.frequencies_hz, np.abs(q))
+    top.set_ylabel(f"|{dof}| per force")
+    top.set_title(f"frequency response at node {node}, spinning at {self.spin_rpm:.0f} rpm")
+    top.grid(True, which="both")
+    bottom.plot(self.frequencies_hz, np.rad2deg(np.unwrap(np.angle(q))))
+    bottom.set_ylabel("phase (deg)")
+    bottom.set_xlabel("excitation frequency (Hz)")
+    bottom.grid(True)
+    return fig
+
+
 def plot_static(self, component="uy", ax=None):
     """One component (ux uy uz rx ry rz) of the static deflection against z."""
     ax = _axes(ax)
@@ -210,6 +227,7 @@ def attach():
     _rubdyn.ModesResult.plot = plot_modes
     _rubdyn.UnbalanceResult.plot = plot_unbalance
     _rubdyn.StaticResult.plot = plot_static
+    _rubdyn.FrequencyResult.plot = plot_frequency_response
     _rubdyn.TransientResult.plot = plot_transient
     _rubdyn.SweepResult.plot = plot_sweep
     _rubdyn.SweepResult.table = sweep_table

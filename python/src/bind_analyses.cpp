@@ -43,6 +43,11 @@ struct UnbalanceRecord {
   std::string reference_label;
 };
 
+struct FrequencyRecord {
+  std::shared_ptr<const RotorModel> model;
+  FrequencyResponse response;
+};
+
 struct StaticRecord {
   std::shared_ptr<const RotorModel> model;
   Vector q;
@@ -512,6 +517,59 @@ complex amplitudes per speed; phase lags (degrees) behind the reference unbalanc
       py::arg("model"), py::arg("unbalances"), py::arg("rad_s"), py::arg("probes"));
 }
 
+void bind_frequency_response(py::module_& m) {
+  py::class_<FrequencyRecord>(m, "FrequencyResult", R"(Steady response to harmonic forces of fixed
+direction at each excitation frequency, the rotor spinning at one speed: receptances / FRFs.)")
+      .def_property_readonly("model",
+                             [](const FrequencyRecord& r) { return mutable_handle(r.model); })
+      .def_property_readonly(
+          "spin_rpm", [](const FrequencyRecord& r) { return rad_s_to_rpm(r.response.spin_speed); })
+      .def_property_readonly(
+          "frequencies_rad_s",
+          [](const FrequencyRecord& r) { return to_numpy(r.response.frequencies); })
+      .def_property_readonly("frequencies_hz",
+                             [](const FrequencyRecord& r) {
+                               std::vector<double> hz;
+                               for (double w : r.response.frequencies) hz.push_back(rad_s_to_hz(w));
+                               return to_numpy(hz);
+                             })
+      .def(
+          "amplitude",
+          [](const FrequencyRecord& r, int node) {
+            const Index p = node_position(*r.model, node, "node");
+            Eigen::MatrixXcd out(static_cast<Index>(r.response.frequencies.size()), kDofsPerNode);
+            for (std::size_t k = 0; k < r.response.frequencies.size(); ++k)
+              out.row(static_cast<Index>(k)) =
+                  r.response.amplitudes[k].segment<6>(p * kDofsPerNode).transpose();
+            return out;
+          },
+          py::arg("node"),
+          "(frequencies, 6) complex amplitudes at node id: q(t) = Re(Q e^{iωt}); per unit force, "
+          "the "
+          "receptance (length/force, rad/moment …).");
+
+  m.def(
+      "frequency_response",
+      [](const std::shared_ptr<RotorModel>& model, double spin,
+         const std::vector<std::tuple<int, std::string, Complex>>& forces,
+         const std::vector<double>& frequencies) {
+        checked_speeds({spin}, "rpm");
+        checked_speeds(frequencies, "frequencies_hz");
+        std::vector<HarmonicForce> list;
+        for (std::size_t i = 0; i < forces.size(); ++i) {
+          const auto& [node, dof, amplitude] = forces[i];
+          const Index p = node_position(*model, node, fmt::format("forces[{}].node", i));
+          list.push_back({global_dof(p, static_cast<Dof>(dof_index(dof))), amplitude});
+        }
+        if (list.empty()) throw InputError({"<Python>", 0, 0}, "forces", "give at least one force");
+        FrequencyRecord out{model, {}};
+        py::gil_scoped_release release;
+        out.response = frequency_response(*model, spin, list, frequencies);
+        return out;
+      },
+      py::arg("model"), py::arg("spin_rad_s"), py::arg("forces"), py::arg("frequencies_rad_s"));
+}
+
 void bind_static(py::module_& m) {
   py::class_<StaticRecord>(m, "StaticResult", "A static deflection under gravity and nodal loads.")
       .def_property_readonly("model", [](const StaticRecord& r) { return mutable_handle(r.model); })
@@ -560,6 +618,7 @@ void bind_analyses(py::module_& m) {
   bind_modes(m);
   bind_campbell(m);
   bind_unbalance(m);
+  bind_frequency_response(m);
   bind_static(m);
 }
 

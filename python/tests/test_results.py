@@ -103,3 +103,18 @@ def test_written_files(blade_out, tmp_path):
     blade_out.write(str(tmp_path / "all"))
     for name in ("summary.json", "probes.csv", "supports.csv", "transient.h5"):
         assert (tmp_path / "all" / name).stat().st_size > 0
+
+
+def test_frequency_response_of_the_reference_rotor(rotor):
+    """A unit x force at the disk, at rest: the receptance at 0.01 Hz is the static compliance
+    (within 1e-6: (ω/ω_n)² ≈ 4e-8), and the response peaks at the first bending frequency."""
+    fr = rubdyn.frequency_response(rotor, [(1, "ux", 1.0)], np.linspace(0.01, 100, 2001))
+    assert fr.amplitude(1).shape == (2001, 6) and fr.frequencies_hz[0] == pytest.approx(0.01)
+    static = rubdyn.static(rotor, loads=[(1, "ux", 1.0)]).displacement[0, 0]
+    assert fr.amplitude(1)[0, 0].real == pytest.approx(static, rel=1e-6)
+    first = rubdyn.modes(rotor, rpm=0).modes[0].natural_frequency_hz
+    peak = fr.frequencies_hz[np.argmax(np.abs(fr.amplitude(1)[:, 0]))]
+    assert peak == pytest.approx(first, abs=0.05)  # the 0.05 Hz grid
+    assert len(fr.plot(1).axes) == 2
+    with pytest.raises(rubdyn.InputError, match="'forces'"):
+        rubdyn.frequency_response(rotor, [], [1.0])

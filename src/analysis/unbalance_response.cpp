@@ -4,6 +4,7 @@
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseLU>
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <stdexcept>
 
@@ -31,13 +32,84 @@ struct Block {
 
 ComplexSparseMatrix dynamic_stiffness(const ComplexSparseMatrix& k, const ComplexSparseMatrix& m,
                                       const ComplexSparseMatrix& c, const ComplexSparseMatrix& g,
-                                      double speed) {
+                                      double frequency, double spin) {
   // Eigen's sparse sum keeps the union of the patterns even where values cancel or a factor is
-  // zero, so the pattern does not depend on Ω.
-  ComplexSparseMatrix a = k + Complex(-speed * speed, 0.0) * m + Complex(0.0, speed) * c +
-                          Complex(0.0, speed * speed) * g;
+  // zero, so the pattern does not depend on ω or Ω.
+  ComplexSparseMatrix a = k + Complex(-frequency * frequency, 0.0) * m +
+                          Complex(0.0, frequency) * c + Complex(0.0, frequency * spin) * g;
   a.makeCompressed();
   return a;
+}
+
+// What a harmonic solve needs besides the system: at excitation frequency ω, the spin speed and
+// the force (the unbalance's grows as ω² and spins at ω; a fixed-direction force does neither).
+struct HarmonicLoad {
+  ComplexVector pattern;                // which DOFs are loaded, and how
+  std::function<double(double)> spin;   // Ω at ω
+  std::function<double(double)> scale;  // F = scale(ω) · pattern
+  const char* what;                     // names the analysis in errors
+};
+
+// (K − ω² M + iω (C + Ω G)) Q = F at each ω, by sparse complex LU on the DOF blocks that carry a
+// force (the others stay at rest); ω = 0 (or a zero force) gives Q = 0 only when scale(0) = 0.
+std::vector<ComplexVector> solve_harmonic(const LinearRotorSystem& system, const HarmonicLoad& load,
+                                          const std::vector<double>& frequencies) {
+  const Index n = system.size();
+  std::vector<std::vector<Index>> block_dofs = system.blocks;
+  if (block_dofs.empty()) {  // a system built by hand: one block of everything
+    block_dofs.emplace_back(static_cast<std::size_t>(n));
+    for (Index i = 0; i < n; ++i) block_dofs.back()[static_cast<std::size_t>(i)] = i;
+  }
+  std::vector<Block> blocks;
+  for (const auto& dofs : block_dofs) {
+    bool loaded = false;
+    for (Index d : dofs) loaded = loaded || load.pattern[d] != Complex(0.0);
+    if (!loaded) continue;
+    blocks.push_back({dofs, to_complex(extract_block(system.mass, dofs)),
+                      to_complex(extract_block(system.stiffness, dofs)),
+                      to_complex(extract_block(system.damping, dofs)),
+                      to_complex(extract_block(system.gyroscopic, dofs))});
+  }
+  std::vector<ComplexVector> out(frequencies.size(), ComplexVector::Zero(n));
+  for (const Block& b : blocks) {
+    Eigen::SparseLU<ComplexSparseMatrix, Eigen::COLAMDOrdering<int>> lu;
+    bool analysed = false;
+    const auto m = static_cast<Index>(b.dofs.size());
+    for (std::size_t k = 0; k < frequencies.size(); ++k) {
+      const double w = frequencies[k];
+      const double scale = load.scale(w);
+      if (scale == 0.0) continue;  // no force: the rotor is at rest
+      const ComplexSparseMatrix a =
+          dynamic_stiffness(b.stiffness, b.mass, b.damping, b.gyroscopic, w, load.spin(w));
+      if (!analysed) {
+        lu.analyzePattern(a);
+        analysed = true;
+      }
+      for (Index j = 0; j < a.nonZeros(); ++j)
+        if (!std::isfinite(a.valuePtr()[j].real()) || !std::isfinite(a.valuePtr()[j].imag()))
+          throw ModelError(fmt::format(
+              "{}: the dynamic stiffness at {:.6g} rad/s holds non-finite numbers (inf or NaN): "
+              "the frequency or an input is too large for double precision",
+              load.what, w));
+      lu.factorize(a);
+      if (lu.info() != Eigen::Success)
+        throw SolverError(fmt::format(
+            "{}: the dynamic stiffness K - w^2 M + iw(C + W G) is singular at {:.6g} rad/s "
+            "({:.6g} rpm), an undamped resonance; add damping or avoid that frequency",
+            load.what, w, rad_s_to_rpm(w)));
+      ComplexVector f(m);
+      for (Index i = 0; i < m; ++i)
+        f[i] = scale * load.pattern[b.dofs[static_cast<std::size_t>(i)]];
+      const ComplexVector q = lu.solve(f);
+      if (!q.allFinite())
+        throw SolverError(fmt::format(
+            "{}: the solve at {:.6g} rad/s gave non-finite amplitudes (undamped resonance); add "
+            "damping or avoid that frequency",
+            load.what, w));
+      for (Index i = 0; i < m; ++i) out[k][b.dofs[static_cast<std::size_t>(i)]] = q[i];
+    }
+  }
+  return out;
 }
 
 double wrap_degrees(double deg) {
@@ -67,74 +139,51 @@ ComplexVector unbalance_force_amplitude(Index size, const std::vector<Unbalance>
 
 ComplexSparseMatrix synchronous_dynamic_stiffness(const LinearRotorSystem& system, double speed) {
   return dynamic_stiffness(to_complex(system.stiffness), to_complex(system.mass),
-                           to_complex(system.damping), to_complex(system.gyroscopic), speed);
+                           to_complex(system.damping), to_complex(system.gyroscopic), speed, speed);
 }
 
 UnbalanceResponse unbalance_response(const LinearRotorSystem& system,
                                      const std::vector<Unbalance>& unbalances,
                                      const std::vector<double>& speeds) {
-  const Index n = system.size();
   for (double s : speeds)
     if (!(s >= 0.0) || !std::isfinite(s))
       throw ModelError(fmt::format("unbalance response: speed {} rad/s is not >= 0", s));
-  // The force pattern (which DOFs are loaded) is the same at every speed Ω > 0.
-  const ComplexVector pattern = unbalance_force_amplitude(n, unbalances, 1.0);
-
-  std::vector<std::vector<Index>> block_dofs = system.blocks;
-  if (block_dofs.empty()) {  // a system built by hand: one block of everything
-    block_dofs.emplace_back(static_cast<std::size_t>(n));
-    for (Index i = 0; i < n; ++i) block_dofs.back()[static_cast<std::size_t>(i)] = i;
-  }
-  std::vector<Block> blocks;
-  for (const auto& dofs : block_dofs) {
-    bool loaded = false;
-    for (Index d : dofs) loaded = loaded || pattern[d] != Complex(0.0);
-    if (!loaded) continue;
-    blocks.push_back({dofs, to_complex(extract_block(system.mass, dofs)),
-                      to_complex(extract_block(system.stiffness, dofs)),
-                      to_complex(extract_block(system.damping, dofs)),
-                      to_complex(extract_block(system.gyroscopic, dofs))});
-  }
-
+  // The force pattern (which DOFs are loaded) is the same at every speed Ω > 0; the force grows
+  // as Ω² and the rotor spins at the excitation frequency.
+  HarmonicLoad load{unbalance_force_amplitude(system.size(), unbalances, 1.0),
+                    [](double w) { return w; }, [](double w) { return w * w; },
+                    "unbalance response"};
   UnbalanceResponse out;
   out.speeds = speeds;
-  out.amplitudes.assign(speeds.size(), ComplexVector::Zero(n));
-  for (const Block& b : blocks) {
-    Eigen::SparseLU<ComplexSparseMatrix, Eigen::COLAMDOrdering<int>> lu;
-    bool analysed = false;
-    const auto m = static_cast<Index>(b.dofs.size());
-    for (std::size_t k = 0; k < speeds.size(); ++k) {
-      const double w = speeds[k];
-      if (w == 0.0) continue;  // F = U Ω² e^{iφ} = 0: the rotor is at rest
-      const ComplexSparseMatrix a =
-          dynamic_stiffness(b.stiffness, b.mass, b.damping, b.gyroscopic, w);
-      if (!analysed) {
-        lu.analyzePattern(a);
-        analysed = true;
-      }
-      for (Index j = 0; j < a.nonZeros(); ++j)
-        if (!std::isfinite(a.valuePtr()[j].real()) || !std::isfinite(a.valuePtr()[j].imag()))
-          throw ModelError(fmt::format(
-              "unbalance response: the dynamic stiffness at {:.6g} rpm holds non-finite numbers "
-              "(inf or NaN): the speed or an input is too large for double precision",
-              rad_s_to_rpm(w)));
-      lu.factorize(a);
-      if (lu.info() != Eigen::Success)
-        throw SolverError(fmt::format(
-            "unbalance response: the dynamic stiffness K - W^2 M + iW(C + W G) is singular at "
-            "{:.6g} rpm ({:.6g} rad/s), an undamped resonance; add damping or avoid that speed",
-            rad_s_to_rpm(w), w));
-      ComplexVector f(m);
-      for (Index i = 0; i < m; ++i) f[i] = w * w * pattern[b.dofs[static_cast<std::size_t>(i)]];
-      const ComplexVector q = lu.solve(f);
-      if (!q.allFinite())
-        throw SolverError(fmt::format(
-            "unbalance response: the solve at {:.6g} rpm gave non-finite amplitudes (undamped "
-            "resonance); add damping or avoid that speed",
-            rad_s_to_rpm(w)));
-      for (Index i = 0; i < m; ++i) out.amplitudes[k][b.dofs[static_cast<std::size_t>(i)]] = q[i];
-    }
+  out.amplitudes = solve_harmonic(system, load, speeds);
+  return out;
+}
+
+FrequencyResponse frequency_response(const LinearRotorSystem& system, double spin_speed,
+                                     const std::vector<HarmonicForce>& forces,
+                                     const std::vector<double>& frequencies) {
+  if (!(spin_speed >= 0.0) || !std::isfinite(spin_speed))
+    throw ModelError(
+        fmt::format("frequency response: spin speed {} rad/s is not >= 0", spin_speed));
+  for (double w : frequencies)
+    if (!(w >= 0.0) || !std::isfinite(w))
+      throw ModelError(fmt::format("frequency response: frequency {} rad/s is not >= 0", w));
+  if (forces.empty()) throw ModelError("frequency response: give at least one force");
+  ComplexVector pattern = ComplexVector::Zero(system.size());
+  for (const HarmonicForce& f : forces) {
+    if (f.dof < 0 || f.dof >= system.size())
+      throw ModelError(fmt::format("frequency response: DOF {} is not in the model ({} DOFs)",
+                                   f.dof, system.size()));
+    if (!std::isfinite(f.amplitude.real()) || !std::isfinite(f.amplitude.imag()))
+      throw ModelError("frequency response: a force amplitude is not finite");
+    pattern[f.dof] += f.amplitude;
   }
+  HarmonicLoad load{pattern, [spin_speed](double) { return spin_speed; },
+                    [](double) { return 1.0; }, "frequency response"};
+  FrequencyResponse out;
+  out.spin_speed = spin_speed;
+  out.frequencies = frequencies;
+  out.amplitudes = solve_harmonic(system, load, frequencies);
   return out;
 }
 

@@ -19,6 +19,12 @@ UnbalanceResponse unbalance(const RotorModel& model, const std::vector<Unbalance
   return unbalance_response(build_linear_system(model), unbalances, speeds);
 }
 
+FrequencyResponse frequency_response(const RotorModel& model, double spin_speed,
+                                     const std::vector<HarmonicForce>& forces,
+                                     const std::vector<double>& frequencies) {
+  return frequency_response(build_linear_system(model), spin_speed, forces, frequencies);
+}
+
 Vector static_deflection(const RotorModel& model, const LoadSet& loads) {
   if (!loads.unbalances.empty())
     throw ModelError("a static deflection takes gravity and nodal loads, not unbalances");

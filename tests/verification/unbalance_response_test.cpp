@@ -7,6 +7,8 @@
 // - the damped reference rotor (theory.md §8.1, modal ζ = 2 %) peaks at its first forward critical
 //   speed (not the backward one) and passes 90° of phase lag there;
 // - the sparse complex LU agrees with a dense solve of the same matrices;
+// - the frequency response to a fixed-direction force: the Jeffcott receptance 1/(k − mω² + icω)
+//   to 1e-9; the unbalance response is its synchronous case; at speed it peaks at both whirls;
 // - the load the Jeffcott rotor's support transmits is (k + iΩc) X, X the closed form's
 //   amplitude, to the same 1e-9; its force orbit is a forward circle of that radius.
 #include <fmt/format.h>
@@ -20,6 +22,7 @@
 #include <sstream>
 
 #include "rubdyn/analysis/campbell.hpp"
+#include "rubdyn/analysis/modal_analysis.hpp"
 #include "rubdyn/analysis/support_loads.hpp"
 #include "rubdyn/analysis/unbalance_response.hpp"
 #include "rubdyn/core/units.hpp"
@@ -279,6 +282,68 @@ TEST_F(UnbalanceReferenceRotor, SparseLuMatchesADenseSolve) {
   EXPECT_LE((r.amplitudes[0] - q).norm(), 1e-10 * q.norm());
   // The sparse dynamic stiffness is the same matrix.
   EXPECT_LE((ComplexMatrix(synchronous_dynamic_stiffness(sys, w)) - a).norm(), 1e-15 * a.norm());
+}
+
+TEST(FrequencyResponse, JeffcottReceptanceIsOneOverTheDynamicStiffness) {
+  // A unit force on ux: X = 1 / (k − m ω² + i c ω), the other DOFs at rest (uncoupled).
+  const double m = 10.0, k = 1e6, c = 316.0;
+  const RotorModel model = jeffcott_rotor(m, k, c);
+  const std::vector<double> w{0.0, 100.0, std::sqrt(k / m), 600.0};
+  const FrequencyResponse r = frequency_response(build_linear_system(model), 0.0,
+                                                 {{global_dof(0, Dof::Ux), Complex(1.0, 0.0)}}, w);
+  ASSERT_EQ(r.amplitudes.size(), w.size());
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    const Complex expected = 1.0 / Complex(k - m * w[i] * w[i], c * w[i]);
+    const Complex got = r.amplitudes[i][global_dof(0, Dof::Ux)];
+    EXPECT_LT(std::abs(got - expected), kJeffcottRelative * std::abs(expected)) << w[i];
+    EXPECT_EQ(r.amplitudes[i][global_dof(0, Dof::Uy)], Complex(0.0));
+  }
+}
+
+TEST_F(UnbalanceReferenceRotor, UnbalanceIsTheSynchronousFrequencyResponse) {
+  // The unbalance's force F_x = U Ω² e^{iφ}, F_y = −i U Ω² e^{iφ} applied as fixed-direction forces
+  // at ω = Ω gives the unbalance response: the same equations, so to round-off (1e-12 relative).
+  for (double rpm : {1000.0, 2900.0, 5000.0}) {
+    const double w = rpm_to_rad_s(rpm);
+    const Complex f = 0.2 * w * w;
+    const FrequencyResponse fr = frequency_response(
+        sys, w, {{global_dof(disk, Dof::Ux), f}, {global_dof(disk, Dof::Uy), Complex(0, -1) * f}},
+        {w});
+    const ComplexVector q = unbalance_response(sys, unbalance, {w}).amplitudes[0];
+    EXPECT_LT((fr.amplitudes[0] - q).norm(), 1e-12 * q.norm()) << rpm;
+  }
+}
+
+TEST_F(UnbalanceReferenceRotor, AFixedForceAtSpeedExcitesBothWhirlDirections) {
+  // Spinning at 6000 rpm, a force in the fixed x direction drives the forward and the backward
+  // first modes alike (a line is the sum of two opposite circles): the disk's response peaks
+  // at both whirl frequencies of that speed (~5 Hz apart). Within ±1 Hz of each, in 0.1 Hz steps,
+  // the peak is found within 0.2 Hz (the damped peak lies ζ² ≈ 4e-4 away from ωd, ~0.02 Hz).
+  const double spin = rpm_to_rad_s(6000.0);
+  const ModalResult modes = ModalSolver(sys, {}).solve(spin);
+  std::vector<double> whirl;  // the damped frequencies of 1B and 1F at 6000 rpm
+  for (const Mode& m : modes.modes)
+    if (m.kind == ModeKind::Lateral && (m.whirl == Whirl::Forward || m.whirl == Whirl::Backward) &&
+        whirl.size() < 2)
+      whirl.push_back(m.damped_frequency);
+  ASSERT_EQ(whirl.size(), 2u);
+  for (double wd : whirl) {
+    std::vector<double> w;
+    for (int j = -10; j <= 10; ++j) w.push_back(wd + 2 * std::numbers::pi * 0.1 * j);
+    const FrequencyResponse r =
+        frequency_response(sys, spin, {{global_dof(disk, Dof::Ux), Complex(1.0, 0.0)}}, w);
+    std::size_t best = 0;
+    for (std::size_t i = 0; i < w.size(); ++i)
+      if (std::abs(r.amplitudes[i][global_dof(disk, Dof::Ux)]) >
+          std::abs(r.amplitudes[best][global_dof(disk, Dof::Ux)]))
+        best = i;
+    EXPECT_GT(best, 0u);  // a peak inside the window, not its edge
+    EXPECT_LT(best, w.size() - 1);
+    EXPECT_NEAR(w[best], wd, 2 * std::numbers::pi * 0.2) << rad_s_to_hz(wd) << " Hz";
+  }
+  EXPECT_THROW(frequency_response(sys, -1.0, {{0, Complex(1.0)}}, {1.0}), ModelError);
+  EXPECT_THROW(frequency_response(sys, spin, {}, {1.0}), ModelError);
+  EXPECT_THROW(frequency_response(sys, spin, {{sys.size(), Complex(1.0)}}, {1.0}), ModelError);
 }
 
 TEST(UnbalanceSupportLoads, JeffcottSupportTransmitsItsSpringAndDamperForce) {

@@ -45,6 +45,29 @@ UnbalanceResponse unbalance_response(const LinearRotorSystem& system,
                                      const std::vector<Unbalance>& unbalances,
                                      const std::vector<double>& speeds);
 
+/// A harmonic force of fixed direction on one DOF: f(t) = Re(F e^{iωt}), F in the force (or
+/// moment) unit; its phase is arg F.
+struct HarmonicForce {
+  Index dof = 0;  ///< global DOF index (node position · 6 + component)
+  Complex amplitude{1.0, 0.0};
+};
+
+struct FrequencyResponse {
+  double spin_speed = 0;                  ///< Ω (rad/s), the same at every frequency
+  std::vector<double> frequencies;        ///< ω (rad/s), as given
+  std::vector<ComplexVector> amplitudes;  ///< Q at frequencies[k]: one per DOF
+};
+
+/// The steady response to harmonic forces of fixed direction (a shaker, a receptance or FRF: with
+/// a unit force, Q is the column of the receptance matrix) at each excitation frequency ω, the
+/// rotor spinning at Ω: (K − ω² M + iω (C + Ω G)) Q = F, solved as unbalance_response is. The
+/// unbalance response is its synchronous special case (ω = Ω, F growing as Ω²). Throws ModelError
+/// for a negative speed or frequency, no force, a DOF outside the model; SolverError at an
+/// undamped resonance hit exactly.
+FrequencyResponse frequency_response(const LinearRotorSystem& system, double spin_speed,
+                                     const std::vector<HarmonicForce>& forces,
+                                     const std::vector<double>& frequencies);
+
 /// The lateral response of one node, read from a full Q. x(t) = Re(X e^{iΩt}),
 /// y(t) = Re(Y e^{iΩt}).
 struct NodeOrbit {

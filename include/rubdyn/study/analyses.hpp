@@ -27,6 +27,13 @@ CampbellResult campbell(const RotorModel& model, const CampbellOptions& options,
 UnbalanceResponse unbalance(const RotorModel& model, const std::vector<Unbalance>& unbalances,
                             const std::vector<double>& speeds);
 
+/// Steady response to harmonic forces of fixed direction at each excitation frequency (rad/s),
+/// the rotor spinning at `spin_speed` (rad/s): receptances and FRFs (analysis/
+/// unbalance_response.hpp, frequency_response).
+FrequencyResponse frequency_response(const RotorModel& model, double spin_speed,
+                                     const std::vector<HarmonicForce>& forces,
+                                     const std::vector<double>& frequencies);
+
 /// Static deflection (full DOF vector) under the constant loads: gravity and nodal loads.
 /// Throws ModelError if the loads include unbalances (they are not static) or there is no load,
 /// and if the loaded part of the model is not restrained.
