@@ -132,6 +132,7 @@ int run_study(const RunArgs& args) {
     fmt::print("  node {}: max radial displacement {:.6g} {} at t = {:.6g} s\n", p.node_id,
                p.radial, u.length, p.time);
   if (!result.message.empty()) fmt::print("{}\n", result.message);
+  for (const std::string& w : result.warnings) fmt::print(stderr, "warning: {}\n", w);
   fmt::print("wrote {}/ (summary.json lists the run; pictures unless gnuplot failed)\n",
              dir.string());
   switch (result.status) {

@@ -117,6 +117,31 @@ TEST_F(RunCommand, WritesEveryOutputAndASummary) {
   EXPECT_EQ(std::string(sig + 1, 3), "HDF");
 }
 
+TEST_F(RunCommand, AContactClosedAtTheStartIsWarnedAbout) {
+  // The disk starts 0.05 in off centre in a 0.01 in radial gap: 0.04 in inside the casing.
+  const fs::path p = study(
+      "\n[[interaction]]\ntype = \"radial_gap\"\nname = \"casing\"\nnode = 1\n"
+      "clearance = 0.01\nstiffness = 1e5\n[[initial_state]]\nnode = 1\ndof = \"ux\"\nq = 0.05\n");
+  std::string text;
+  {
+    std::ifstream in(p);
+    std::stringstream b;
+    b << in.rdbuf();
+    text = b.str();
+  }
+  text.replace(text.find("[transient]\n"), 12, "[transient]\ninitial = \"given\"\n");
+  std::ofstream(p) << text;
+  const auto [status, output] = rubdyn("run " + p.string() + " -q -o " + (dir / "out").string());
+  ASSERT_EQ(status, 0) << output;
+  EXPECT_NE(output.find("warning: interaction \"casing\" (radial_gap) is in contact at t = 0 with "
+                        "a penetration of 0.04 in"),
+            std::string::npos)
+      << output;
+  const nlohmann::json s = summary();
+  ASSERT_EQ(s["warnings"].size(), 1u);
+  EXPECT_NE(s["warnings"][0].get<std::string>().find("inside its clearance"), std::string::npos);
+}
+
 TEST_F(RunCommand, DivergenceStopsWithADiagnosisAndKeepsWhatWasComputed) {
   const auto [status, output] = rubdyn("run " + study("displacement_limit = 0.05\n").string() +
                                        " -q -o " + (dir / "out").string());
