@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -38,6 +39,48 @@ std::string describe(Check check) {
       break;
   }
   return "a number";
+}
+
+// Levenshtein distance: insertions, deletions and substitutions.
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// The key a user most likely meant by `unknown`: a known key of this table within a third of its
+// length in edits (a typo, a singular for a plural), or the rubdyn name of a term other tools use.
+std::string closest_key(std::string_view unknown, const std::set<std::string, std::less<>>& known) {
+  static constexpr std::pair<std::string_view, std::string_view> kOtherNames[] = {
+      {"bearing", "support"},
+      {"bearings", "support"},
+      {"spring", "support"},
+      {"casing_node", "case_node"},
+      {"outer_radius", "outer_diameter"},
+      {"inner_radius", "inner_diameter"},
+      {"poisson", "nu"},
+      {"density", "rho"}};
+  for (const auto& [other, ours] : kOtherNames)
+    if (unknown == other && known.count(ours) != 0) return std::string(ours);
+  std::string best;
+  std::size_t best_distance = std::max<std::size_t>(1, unknown.size() / 3) + 1;
+  for (const std::string& k : known) {
+    const std::size_t d = edit_distance(unknown, k);
+    if (d < best_distance) {
+      best_distance = d;
+      best = k;
+    }
+  }
+  return best;
 }
 
 }  // namespace
@@ -263,8 +306,13 @@ std::vector<TableReader> TableReader::table_array(std::string_view key) {
 void TableReader::finish() const {
   for (auto&& [key, value] : *table_) {
     if (used_.count(key.str()) == 0) {
-      throw InputError(to_location(key.source(), file_), path(key.str()),
-                       "unknown key (see docs/input.md for the keys of this table)");
+      const std::string guess = closest_key(key.str(), used_);
+      throw InputError(
+          to_location(key.source(), file_), path(key.str()),
+          guess.empty() ? std::string("unknown key (see docs/input.md for the keys of this table)")
+                        : fmt::format("unknown key; did you mean '{}'? (see docs/input.md for "
+                                      "the keys of this table)",
+                                      guess));
     }
   }
 }

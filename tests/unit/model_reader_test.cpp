@@ -76,6 +76,18 @@ TEST(ModelReader, UnknownKeyIsAnErrorWithItsLine) {
   EXPECT_NE(e.detail().find("unknown key"), std::string::npos);
 }
 
+TEST(ModelReader, AnUnknownKeySuggestsTheKeyMeant) {
+  // A typo within a third of the key's length, and the names other tools use for ours.
+  const InputError typo = expect_error(replace(kValid, "mass = 10.0\n", "mass = 10.0\nmas = 3\n"));
+  EXPECT_NE(typo.detail().find("did you mean 'mass'?"), std::string::npos) << typo.what();
+  const InputError bearing = expect_error(replace(kValid, "[[support]]", "[[bearing]]"));
+  EXPECT_EQ(bearing.key(), "bearing");
+  EXPECT_NE(bearing.detail().find("did you mean 'support'?"), std::string::npos) << bearing.what();
+  const InputError far =
+      expect_error(replace(kValid, "mass = 10.0\n", "mass = 10.0\ncolour = 3\n"));
+  EXPECT_EQ(far.detail().find("did you mean"), std::string::npos) << far.what();
+}
+
 TEST(ModelReader, UnknownTopLevelTableIsAnError) {
   const InputError e = expect_error(kValid + "[bearing]\nk = 1\n");
   EXPECT_EQ(e.key(), "bearing");
