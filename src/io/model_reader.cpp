@@ -266,6 +266,11 @@ RotorModel read_model(TableReader& root) {
   read_disks(root, nodes, elements, massive);
   read_point_masses(root, nodes, elements);
   read_supports(root, nodes, elements);
+  // No default: an undamped model is a choice a loads analysis should state.
+  if (!root.has("damping"))
+    root.fail("damping",
+              "missing: give a [damping] table with model = \"none\", \"structural\" (g), "
+              "\"modal\" (zeta) or \"rayleigh\" (alpha, beta)");
   TableReader damping_table = root.table("damping");
   const DampingSpec damping = read_damping_from(damping_table);
   // Every DOF needs inertia for the equations of motion to be well posed: a node off the shaft

@@ -151,7 +151,12 @@ TEST(ModelReader, UnitSystemMustBeNamed) {
 }
 
 TEST(ModelReader, DampingMustBeExplicit) {
-  EXPECT_EQ(expect_error(replace(kValid, "[damping]\nmodel = \"none\"\n", "")).key(), "damping");
+  const InputError missing = expect_error(replace(kValid, "[damping]\nmodel = \"none\"\n", ""));
+  EXPECT_EQ(missing.key(), "damping");
+  EXPECT_NE(missing.detail().find("model = \"none\", \"structural\" (g), \"modal\" (zeta) or "
+                                  "\"rayleigh\""),
+            std::string::npos)
+      << missing.what();
   EXPECT_EQ(expect_error(replace(kValid, "model = \"none\"", "model = \"structural\"")).key(),
             "damping.g");
 }
