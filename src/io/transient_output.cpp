@@ -19,11 +19,15 @@ int node_id(const RotorModel& model, Index node) {
   return model.nodes()[static_cast<std::size_t>(node)].id;
 }
 
+// Every column names its unit, as in the other CSV files: `<quantity>_<unit>`.
 std::string probes_csv(const RotorModel& model, const TransientResult& r) {
+  const std::string L = unit_names(model.units()).length;
   std::string out = "time_s,speed_rpm";
   for (Index node : r.probe_nodes)
-    for (const char* c : {"ux", "uy", "uz", "rx", "ry", "rz", "radial"})
-      out += fmt::format(",node{}_{}", node_id(model, node), c);
+    for (const char* c : {"ux", "uy", "uz", "rx", "ry", "rz", "radial"}) {
+      const bool rotation = c[0] == 'r' && c[1] != 'a';
+      out += fmt::format(",node{}_{}_{}", node_id(model, node), c, rotation ? "rad" : L);
+    }
   out += "\n";
   for (std::size_t k = 0; k < r.time.size(); ++k) {
     out += fmt::format("{:.10g},{:.8g}", r.time[k], rad_s_to_rpm(r.speed[k]));
@@ -37,11 +41,12 @@ std::string probes_csv(const RotorModel& model, const TransientResult& r) {
   return out;
 }
 
-std::string supports_csv(const TransientResult& r) {
+std::string supports_csv(const RotorModel& model, const TransientResult& r) {
+  const UnitNames u = unit_names(model.units());
   std::string out = "time_s";
   for (const auto& s : r.supports)
     for (const char* c : {"fx", "fy", "fz", "mx", "my", "mz"})
-      out += fmt::format(",{}_{}", s.name, c);
+      out += fmt::format(",{}_{}_{}", s.name, c, c[0] == 'f' ? u.force : u.moment);
   out += "\n";
   for (std::size_t k = 0; k < r.time.size(); ++k) {
     out += fmt::format("{:.10g}", r.time[k]);
@@ -53,12 +58,27 @@ std::string supports_csv(const TransientResult& r) {
   return out;
 }
 
-std::string interactions_csv(const TransientResult& r) {
+std::string interactions_csv(const RotorModel& model, const TransientResult& r) {
+  const UnitNames u = unit_names(model.units());
+  const std::string F = u.force, M = u.moment, L = u.length;
+  const std::pair<const char*, std::string> columns[] = {{"fx", F},
+                                                         {"fy", F},
+                                                         {"fz", F},
+                                                         {"mx", M},
+                                                         {"my", M},
+                                                         {"mz", M},
+                                                         {"in_plane_force", F},
+                                                         {"contacts", ""},
+                                                         {"max_penetration", L},
+                                                         {"dissipated_power", F + "*" + L + "/s"},
+                                                         {"rub_work", F + "*" + L},
+                                                         {"gyro_mx", M},
+                                                         {"gyro_my", M}};
   std::string out = "time_s";
   for (const auto& h : r.interactions)
-    for (const char* c : {"fx", "fy", "fz", "mx", "my", "mz", "in_plane_force", "contacts",
-                          "max_penetration", "dissipated_power", "rub_work", "gyro_mx", "gyro_my"})
-      out += fmt::format(",{}_{}", h.name, c);
+    for (const auto& [c, unit] : columns)
+      out += unit.empty() ? fmt::format(",{}_{}", h.name, c)
+                          : fmt::format(",{}_{}_{}", h.name, c, unit);
   out += "\n";
   for (std::size_t k = 0; k < r.time.size(); ++k) {
     out += fmt::format("{:.10g}", r.time[k]);
@@ -294,8 +314,9 @@ void write_transient_pictures(const Study& study, const TransientResult& r, cons
 void write_transient_csv(const Study& study, const TransientResult& r, const fs::path& dir) {
   fs::create_directories(dir);
   write_file_atomically(dir / "probes.csv", probes_csv(*study.model, r));
-  write_file_atomically(dir / "supports.csv", supports_csv(r));
-  if (!r.interactions.empty()) write_file_atomically(dir / "interactions.csv", interactions_csv(r));
+  write_file_atomically(dir / "supports.csv", supports_csv(*study.model, r));
+  if (!r.interactions.empty())
+    write_file_atomically(dir / "interactions.csv", interactions_csv(*study.model, r));
 }
 
 bool write_transient_hdf5(const Study& study, const TransientResult& r, const fs::path& file) {

@@ -96,6 +96,18 @@ TEST_F(RunCommand, WritesEveryOutputAndASummary) {
   EXPECT_EQ(s["probes"].size(), 2u);
   EXPECT_GT(s["probes"][0]["max_radial_displacement"].get<double>(), 0.0);
   EXPECT_EQ(s["units"]["length"], "in");
+  // Every CSV column ends in its unit.
+  std::ifstream probes(dir / "out" / "probes.csv");
+  std::string header;
+  std::getline(probes, header);
+  EXPECT_EQ(header.substr(0, header.find(",node3")),
+            "time_s,speed_rpm,node1_ux_in,node1_uy_in,node1_uz_in,node1_rx_rad,node1_ry_rad,"
+            "node1_rz_rad,node1_radial_in");
+  std::ifstream supports(dir / "out" / "supports.csv");
+  std::getline(supports, header);
+  EXPECT_EQ(header,
+            "time_s,clamp_fx_lbf,clamp_fy_lbf,clamp_fz_lbf,clamp_mx_lbf*in,clamp_my_lbf*in,"
+            "clamp_mz_lbf*in");
   ASSERT_EQ(s["supports"].size(), 1u);
   // The clamp by its [[support]] name, with each peak of its load and when it occurs.
   const nlohmann::json& clamp = s["supports"][0];
