@@ -1,6 +1,7 @@
 #include "rubdyn/io/transient_output.hpp"
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -202,11 +203,23 @@ void plot_histories(const Study& study, const TransientResult& r, const fs::path
   const std::string status = r.status == TransientResult::Status::Completed
                                  ? ""
                                  : fmt::format(" ({})", to_string(r.status));
+  // A speed that changes (a spin-down) goes on a second axis: when the peak comes, at what speed.
+  std::string speed_axis;
+  const auto [slowest, fastest] = std::minmax_element(r.speed.begin(), r.speed.end());
+  if (slowest != r.speed.end() && *fastest > *slowest) {
+    std::vector<std::vector<double>> rows;
+    for (std::size_t k = 0; k < r.time.size(); k += stride)
+      rows.push_back({r.time[k], rad_s_to_rpm(r.speed[k])});
+    data += gnuplot_datablock("S", rows);
+    lines += ", $S using 1:2 axes x1y2 with lines lc rgb 'gray40' dt 4 lw 1.2 title 'speed (rpm)'";
+    speed_axis = "set y2label 'Speed (rpm)'\nset y2tics\nset ytics nomirror\nset y2range [0:*]\n";
+  }
   render_gnuplot(
-      data + fmt::format(
-                 "set title {}\nset xlabel 'Time (s)'\nset ylabel 'Radial displacement ({})'\n"
-                 "set grid\nset key top right\nplot {}\n",
-                 gnuplot_quote(study.title + ": displacement vs time" + status), u.length, lines),
+      data +
+          fmt::format("set title {}\nset xlabel 'Time (s)'\nset ylabel 'Radial displacement ({})'\n"
+                      "{}set grid\nset key top right\nplot {}\n",
+                      gnuplot_quote(study.title + ": displacement vs time" + status), u.length,
+                      speed_axis, lines),
       dir / "displacement", 1200, 800, style);
   render_gnuplot(
       data + fmt::format(
