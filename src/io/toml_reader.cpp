@@ -182,7 +182,11 @@ std::optional<double> TableReader::optional_number(std::string_view key, Check c
   if (n == nullptr) return std::nullopt;
   if (!n->is_number())
     fail(key, fmt::format("expected {}, got {}", describe(check), type_name(*n)));
-  const double v = n->value<double>().value();
+  // toml++ gives no double for an integer it cannot convert exactly (2^53 + 1; found by fuzzing).
+  const std::optional<double> read = n->value<double>();
+  if (!read)
+    fail(key, fmt::format("expected {}, got an integer beyond double precision", describe(check)));
+  const double v = *read;
   if (!std::isfinite(v)) fail(key, fmt::format("expected {}, got {}", describe(check), v));
   if ((check == Check::Positive && !(v > 0)) || (check == Check::NonNegative && !(v >= 0)))
     fail(key, fmt::format("expected {}, got {}", describe(check), v));

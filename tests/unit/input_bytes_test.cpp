@@ -141,6 +141,15 @@ TEST_F(InputFiles, AMissingStudyIsAnErrorAtTheSweepsLine) {
   EXPECT_NE(e.detail().find("cannot read the study"), std::string::npos) << e.what();
 }
 
+TEST(InputMessages, AnIntegerBeyondDoublePrecisionIsAnError) {
+  // It escaped as std::bad_optional_access (exit 3; found by fuzzing).
+  const InputError e = model_error(
+      "name = \"x\"\n[units]\nsystem = \"SI\"\n[[material]]\n"
+      "name = \"s\"\nE = 9007199254740993\n");
+  EXPECT_EQ(e.key(), "material[1].E");
+  EXPECT_NE(e.detail().find("an integer beyond double precision"), std::string::npos) << e.what();
+}
+
 TEST(InputMessages, TypeNamesTakeTheirArticle) {
   EXPECT_NE(model_error("name = 5\n").detail().find("expected a string, got an integer"),
             std::string::npos);
