@@ -11,7 +11,7 @@ namespace py = pybind11;
 BackgroundOutcome run_in_background(const std::function<void()>& work, std::atomic<bool>& cancel,
                                     const std::function<bool()>& poll) {
   BackgroundOutcome outcome;
-  std::exception_ptr failure;
+  std::exception_ptr failure, poll_failure;
   {
     py::gil_scoped_release release;
     std::promise<void> done;
@@ -34,10 +34,14 @@ BackgroundOutcome run_in_background(const std::function<void()>& work, std::atom
         outcome.interrupted = e.matches(PyExc_KeyboardInterrupt);
         outcome.error.emplace(std::move(e));
         cancel.store(true);
+      } catch (...) {  // e.g. a progress function returning what is not a bool
+        poll_failure = std::current_exception();
+        cancel.store(true);
       }
     }
-    worker.join();
+    worker.join();  // never left running: every exception above is caught until here
   }
+  if (poll_failure) std::rethrow_exception(poll_failure);
   if (failure) std::rethrow_exception(failure);
   return outcome;
 }

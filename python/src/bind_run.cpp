@@ -72,7 +72,7 @@ py::object run_study(const Study& study, const py::object& progress) {
   const std::function<bool()> poll = [&]() -> bool {
     if (progress.is_none()) return true;
     const py::object go = progress(time_reached.load(std::memory_order_relaxed));
-    return go.is_none() || go.cast<bool>();
+    return go.is_none() || py::bool_(go);  // falsy stops, as Python reads a condition
   };
   BackgroundOutcome outcome =
       run_in_background([&] { record.result = run(record.study, control); }, cancel, poll);

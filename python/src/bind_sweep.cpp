@@ -78,7 +78,7 @@ SweepRun run_study_sweep(const Study& base, const std::vector<std::string>& path
   const std::function<bool()> poll = [&]() -> bool {
     if (progress.is_none()) return true;
     const py::object go = progress(done.load(), cases.size());
-    return go.is_none() || go.cast<bool>();
+    return go.is_none() || py::bool_(go);  // falsy stops, as Python reads a condition
   };
   BackgroundOutcome outcome =
       run_in_background([&] { records = run_sweep(out.sweep, study_of, control); }, cancel, poll);

@@ -75,3 +75,10 @@ def test_exception_in_progress_stops_the_run_and_propagates():
 
     with pytest.raises(RuntimeError, match="from the callback"):
         rubdyn.run(long_study(), progress=progress)
+
+
+def test_a_progress_answer_without_a_truth_value_raises_and_the_run_stops():
+    # progress's answer is read as a condition (falsy stops); an array of two has no truth value.
+    import numpy as np
+    with pytest.raises(ValueError, match="truth value"):
+        rubdyn.run(long_study(), progress=lambda t: np.array([1, 2]))
