@@ -370,14 +370,16 @@ TEST(UnbalanceSupportLoads, JeffcottSupportTransmitsItsSpringAndDamperForce) {
   }
 }
 
-TEST(UnbalanceOutput, SupportCsvHasOneRowPerSpeedAndSupport) {
-  const RotorModel model = jeffcott_rotor(10.0, 1e6, 316.0);
-  const UnbalanceResponse r =
+// A Jeffcott rotor's response at rest, below and at resonance, reported at its one node.
+class UnbalanceOutput : public ::testing::Test {
+ protected:
+  RotorModel model = jeffcott_rotor(10.0, 1e6, 316.0);
+  UnbalanceResponse r =
       unbalance_response(build_linear_system(model), {{0, 1e-3, 0.0, 0.0}}, {0.0, 100.0, 316.0});
-  UnbalanceReport report;
-  report.model = &model;
-  report.response = &r;
-  report.probes = {0};
+  UnbalanceReport report{&model, &r, {0}, 0.0, {}, {}};
+};
+
+TEST_F(UnbalanceOutput, SupportCsvHasOneRowPerSpeedAndSupport) {
   const std::string csv = unbalance_supports_csv(report);
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "speed_rpm,speed_rad_s,support,node,fx_amplitude_N,fx_phase_lag_deg,fy_amplitude_N,"
@@ -387,14 +389,7 @@ TEST(UnbalanceOutput, SupportCsvHasOneRowPerSpeedAndSupport) {
   EXPECT_NE(csv.find("\n0,0,support_node_1,1,0,"), std::string::npos) << csv;  // at rest: no load
 }
 
-TEST(UnbalanceOutput, CsvHasOneRowPerSpeedAndProbe) {
-  const RotorModel model = jeffcott_rotor(10.0, 1e6, 316.0);
-  const UnbalanceResponse r =
-      unbalance_response(build_linear_system(model), {{0, 1e-3, 0.0, 0.0}}, {0.0, 100.0, 316.0});
-  UnbalanceReport report;
-  report.model = &model;
-  report.response = &r;
-  report.probes = {0};
+TEST_F(UnbalanceOutput, CsvHasOneRowPerSpeedAndProbe) {
   const std::string csv = unbalance_csv(report);
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "speed_rpm,speed_rad_s,node,ux_amplitude_m,ux_phase_lag_deg,uy_amplitude_m,"
