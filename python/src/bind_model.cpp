@@ -108,7 +108,8 @@ the model's consistent unit system (units: "in-lbf-s" or "SI"; see unit_names).)
       .def_property_readonly("element_count",
                              [](const RotorModel& r) { return r.elements().size(); })
       .def_property_readonly(
-          "standard_gravity", [](const RotorModel& r) { return rubdyn::standard_gravity(r.units()); },
+          "standard_gravity",
+          [](const RotorModel& r) { return rubdyn::standard_gravity(r.units()); },
           "9.80665 m/s² or 386.088 in/s², in the model's length unit per s².")
       .def("node_index", &RotorModel::node_index, py::arg("id"),
            "Position (0-based) of node `id` in the model; ModelError if there is none.")
