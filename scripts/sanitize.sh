@@ -23,4 +23,12 @@ cmake -S "$root" -B "$build_dir" -G Ninja "${launcher[@]}" -DCMAKE_BUILD_TYPE=De
 cmake --build "$build_dir" -j "$jobs"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
-ctest --test-dir "$build_dir" -j "$jobs" --output-on-failure
+# The sweep under mpirun runs with every check but the leak check: Open MPI leaves allocations of
+# plugins it has already unloaded at exit, which LeakSanitizer reports from unknown modules and
+# no suppression can name. Every other test runs with the leak check.
+mpi_tests='TwoMpiRanks'
+status=0
+ctest --test-dir "$build_dir" -j "$jobs" --output-on-failure -E "$mpi_tests" || status=$?
+ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}" \
+  ctest --test-dir "$build_dir" --output-on-failure -R "$mpi_tests" || status=$?
+exit "$status"
