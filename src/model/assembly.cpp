@@ -59,26 +59,36 @@ void check_element_matrices(const Element& element, const std::vector<Node>& nod
 }
 
 AssembledMatrices assemble(const RotorModel& model) {
-  Triplets m, k, ks, c, g, kst;
-  for (const auto& element : model.elements()) {
-    const Matrix mass = element->mass(), stiffness = element->stiffness();
-    const Matrix damping = element->damping(), gyroscopic = element->gyroscopic();
-    const Matrix spin_acceleration = element->spin_acceleration_stiffness();
-    check_matrix(*element, model.nodes(), mass, "mass");
-    check_matrix(*element, model.nodes(), stiffness, "stiffness");
-    check_matrix(*element, model.nodes(), damping, "damping");
-    check_matrix(*element, model.nodes(), gyroscopic, "gyroscopic");
-    check_matrix(*element, model.nodes(), spin_acceleration, "spin acceleration");
-    scatter(*element, mass, m);
-    scatter(*element, stiffness, k);
-    if (element->carries_structural_damping()) scatter(*element, stiffness, ks);
-    scatter(*element, damping, c);
-    scatter(*element, gyroscopic, g);
-    scatter(*element, spin_acceleration, kst);
-  }
   const Index n = model.dof_count();
-  return {to_sparse(n, m), to_sparse(n, k), to_sparse(n, ks),
-          to_sparse(n, c), to_sparse(n, g), to_sparse(n, kst)};
+  // One matrix at a time, so that a single list of entries is held (a shaft of 10⁶ elements has
+  // 4·10⁷ entries a matrix), reserved at its upper bound so that it never grows by copies.
+  std::size_t bound = 0;
+  for (const auto& element : model.elements()) {
+    const auto dofs = static_cast<std::size_t>(kDofsPerNode) * element->nodes().size();
+    bound += dofs * dofs;
+  }
+  Triplets entries;
+  const auto matrix = [&](const char* which, auto local, bool structural_only = false) {
+    entries.clear();
+    entries.reserve(bound);
+    for (const auto& element : model.elements()) {
+      if (structural_only && !element->carries_structural_damping()) continue;
+      const Matrix m = local(*element);
+      check_matrix(*element, model.nodes(), m, which);
+      scatter(*element, m, entries);
+    }
+    return to_sparse(n, entries);
+  };
+  AssembledMatrices a;
+  a.mass = matrix("mass", [](const Element& e) { return e.mass(); });
+  a.stiffness = matrix("stiffness", [](const Element& e) { return e.stiffness(); });
+  a.structural_stiffness = matrix(
+      "stiffness", [](const Element& e) { return e.stiffness(); }, true);
+  a.damping = matrix("damping", [](const Element& e) { return e.damping(); });
+  a.gyroscopic = matrix("gyroscopic", [](const Element& e) { return e.gyroscopic(); });
+  a.spin_acceleration =
+      matrix("spin acceleration", [](const Element& e) { return e.spin_acceleration_stiffness(); });
+  return a;
 }
 
 }  // namespace rubdyn
