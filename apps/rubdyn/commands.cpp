@@ -8,6 +8,7 @@
 
 #include "io/detail/atomic_file.hpp"
 #include "io/detail/gnuplot.hpp"
+#include "machine_limits.hpp"
 #include "output_folder.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/core/units.hpp"
@@ -16,11 +17,17 @@
 #include "rubdyn/io/model_reader.hpp"
 #include "rubdyn/io/static_output.hpp"
 #include "rubdyn/study/analyses.hpp"
+#include "rubdyn/study/run_size.hpp"
 #include "speed_list.hpp"
 
 namespace rubdyn::cli {
 namespace fs = std::filesystem;
 namespace {
+
+// Above these, `check` says what it is doing before the wait (a 40 MB model of 10⁶ nodes takes
+// most of a minute).
+constexpr std::uintmax_t kLargeInput = 8'000'000;  // bytes
+constexpr Index kLargeModelDofs = 100'000;
 
 OutputFolder output_dir(const std::string& given, const std::string& model, const char* what) {
   return claim_output_folder(
@@ -61,7 +68,18 @@ Dof parse_dof(const std::string& s) {
 }  // namespace
 
 int run_check(const std::string& path) {
+  // A large model takes a while to read and assemble: say what is going on, and how much memory
+  // it will take, before the wait.
+  std::error_code ec;
+  const auto file_size = fs::file_size(path, ec);
+  if (!ec && file_size > kLargeInput)
+    fmt::print(stderr, "note: reading {} ({})\n", path, bytes_text(static_cast<double>(file_size)));
   const RotorModel model = read_model_file(path);
+  if (model.dof_count() >= kLargeModelDofs)
+    fmt::print(stderr,
+               "note: {} nodes, {} DOFs: assembling the matrices (a run of it needs about {} for "
+               "its matrices and solver)\n",
+               model.nodes().size(), model.dof_count(), bytes_text(estimate_system_bytes(model)));
   const LinearRotorSystem sys = build_linear_system(model);
   const UnitNames u = unit_names(model.units());
   Vector ones = Vector::Zero(sys.size());

@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("-o,--output", run.output, "output folder (default STUDY-run)");
   run_cmd->add_flag("-q,--quiet", run.quiet, "no progress display");
   run_cmd->add_flag("--force", run.force,
-                    "run even if the recorded histories would not fit in this machine's memory");
+                    "run even if the run would not fit in this machine's memory or its outputs on "
+                    "the disk");
 
   SweepArgs sweep;
   auto* sweep_cmd = app.add_subcommand(
@@ -48,6 +49,9 @@ int main(int argc, char** argv) {
   sweep_cmd->add_flag("-q,--quiet", sweep.quiet, "no progress display");
   sweep_cmd->add_flag("--restart", sweep.restart,
                       "discard the results already in the output folder and start over");
+  sweep_cmd->add_flag("--force", sweep.force,
+                      "run even if the cases run at once would not fit in this machine's memory "
+                      "or the kept histories on its disk");
 
   StabilityArgs stability;
   auto* stability_cmd = app.add_subcommand(

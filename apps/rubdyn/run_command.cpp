@@ -2,11 +2,13 @@
 
 #include <fmt/format.h>
 #include <unistd.h>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
 
 #include "interrupt.hpp"
+#include "machine_limits.hpp"
 #include "output_folder.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/core/units.hpp"
@@ -20,30 +22,50 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string bytes_text(double bytes) {
-  if (bytes >= 1e9) return fmt::format("{:.3g} GB", bytes / 1e9);
-  return fmt::format("{:.3g} MB", bytes / 1e6);
+std::string duration_text(double seconds) {
+  if (seconds < 90) return fmt::format("{:.0f} s", seconds);
+  if (seconds < 5400) return fmt::format("{:.0f} min", seconds / 60);
+  return fmt::format("{:.1f} h", seconds / 3600);
 }
 
-// Progress on a terminal as a bar redrawn in place; otherwise a plain line every 10 %.
+// Progress on a terminal as a bar redrawn in place; otherwise a plain line every 10 %. Both give
+// the time left, extrapolated from the wall time so far, once the run has gone 2 s (before
+// that a step's cost is mostly the start: the factorizations, the first contacts).
 class Progress {
  public:
   Progress(double duration, bool quiet)
-      : duration_(duration), quiet_(quiet), terminal_(::isatty(STDOUT_FILENO) == 1) {}
+      : duration_(duration),
+        quiet_(quiet),
+        terminal_(::isatty(STDOUT_FILENO) == 1),
+        start_(std::chrono::steady_clock::now()) {}
   void update(double t) {
     if (quiet_) return;
     const double f = std::min(1.0, t / duration_);
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const bool estimate = elapsed >= 2.0 && f > 0 && f < 1;
+    const std::string left =
+        estimate ? fmt::format(", about {} left", duration_text(elapsed * (1 - f) / f)) : "";
     if (terminal_) {
       const int percent = static_cast<int>(100 * f);
-      if (percent == last_) return;
+      if (percent == last_ && (!estimate || estimated_)) return;
       last_ = percent;
+      estimated_ = estimate;
       const int filled = percent / 2;
-      fmt::print("\r  [{:<50}] {:3d}%  t = {:.4f} s",
-                 std::string(static_cast<std::size_t>(filled), '#'), percent, t);
+      fmt::print("\r  [{:<50}] {:3d}%  t = {:.4f} s{}   ",
+                 std::string(static_cast<std::size_t>(filled), '#'), percent, t, left);
       std::fflush(stdout);
-    } else if (static_cast<int>(10 * f) > last_) {
+      return;
+    }
+    if (estimate && !estimated_) {  // once, early: whether to wait or to stop and rethink
+      estimated_ = true;
+      fmt::print("  t = {:.6g} s after {}: about {} in all\n", t, duration_text(elapsed),
+                 duration_text(elapsed / f));
+      std::fflush(stdout);
+    }
+    if (static_cast<int>(10 * f) > last_) {
       last_ = static_cast<int>(10 * f);
-      fmt::print("  {:3d}% t = {:.6g} s\n", 10 * last_, t);
+      fmt::print("  {:3d}% t = {:.6g} s{}\n", 10 * last_, t, left);
       std::fflush(stdout);
     }
   }
@@ -54,7 +76,9 @@ class Progress {
  private:
   double duration_;
   bool quiet_, terminal_;
+  std::chrono::steady_clock::time_point start_;
   int last_ = -1;
+  bool estimated_ = false;
 };
 
 void describe(const Study& s) {
@@ -69,30 +93,47 @@ void describe(const Study& s) {
   fmt::print("  {} scheme, step {:.3g} s{}, {} steps nominal\n", s.transient.scheme.name,
              s.transient.control.time_step, s.transient.control.adaptive ? " (adaptive)" : "",
              static_cast<long>(std::ceil(s.transient.duration / s.transient.control.time_step)));
-  const RunSizeEstimate size = estimate_run_size(s);
-  fmt::print("  about {:.3g} recorded times of {:.0f} values: {} of histories in memory\n",
-             size.recorded_times, size.values_per_time, bytes_text(size.history_bytes));
+  // As `run` will hold it: the all-DOF history streamed to all_dofs.npy.
+  const RunSizeEstimate size = estimate_run_size(s, true);
+  fmt::print("  about {:.3g} recorded times of {:.0f} values{}\n", size.recorded_times,
+             size.values_per_time,
+             size.all_dofs_per_time > 0
+                 ? fmt::format(" and {:.0f} DOFs (these to all_dofs.npy)", size.all_dofs_per_time)
+                 : "");
+  fmt::print(
+      "  memory: about {} ({} of histories, {} of matrices and solver); output files: about {}\n",
+      bytes_text(size.memory_bytes()), bytes_text(size.history_bytes),
+      bytes_text(size.system_bytes), bytes_text(size.output_bytes));
 }
 
-// This machine's physical memory in bytes (0 if unknown).
-double physical_memory() {
-  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
-  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
-}
-
-// A run whose histories cannot fit in memory would fail (or swap) only after its hours of work:
-// it is refused before it starts, unless forced.
-void check_size(const Study& study, bool force) {
-  const RunSizeEstimate size = estimate_run_size(study);
+// A run that cannot fit in memory, or whose outputs cannot fit on the disk, would fail (or swap)
+// only after its hours of work: it is refused before it starts, unless forced.
+void check_size(const Study& study, const fs::path& dir, bool force) {
+  if (force) return;
+  const RunSizeEstimate size = estimate_run_size(study, true);
   const double memory = physical_memory();
-  if (force || memory == 0.0 || size.history_bytes <= memory) return;
-  throw InputError({study.path, 0, 0}, "output",
-                   fmt::format("the run would hold about {} of recorded histories ({:.3g} times of "
-                               "{:.0f} values), more than this machine's {} of memory: raise "
-                               "[output] every, record fewer probes or no all_dofs, or shorten "
-                               "the run; --force runs it anyway",
-                               bytes_text(size.history_bytes), size.recorded_times,
-                               size.values_per_time, bytes_text(memory)));
+  if (memory > 0 && size.memory_bytes() > memory)
+    throw InputError(
+        {study.path, 0, 0}, "output",
+        fmt::format("the run would need about {} of memory ({} of recorded histories: {:.3g} "
+                    "times of {:.0f} values; {} of matrices and solver), more than this "
+                    "machine's {}: raise [output] every, record fewer probes, or shorten the "
+                    "run; --force runs it anyway",
+                    bytes_text(size.memory_bytes()), bytes_text(size.history_bytes),
+                    size.recorded_times, size.values_per_time, bytes_text(size.system_bytes),
+                    bytes_text(memory)));
+  const double disk = free_disk(dir);
+  if (disk > 0 && size.output_bytes > disk)
+    throw InputError(
+        {study.path, 0, 0}, "output",
+        fmt::format("the output files would take about {} ({:.3g} recorded times{}), more than "
+                    "the {} free for {}: raise [output] every, record fewer probes or no "
+                    "all_dofs, shorten the run, or write elsewhere (-o); --force runs it anyway",
+                    bytes_text(size.output_bytes), size.recorded_times,
+                    size.all_dofs_per_time > 0
+                        ? fmt::format(", {:.0f} DOFs each in all_dofs.npy", size.all_dofs_per_time)
+                        : "",
+                    bytes_text(disk), dir.string()));
 }
 
 }  // namespace
@@ -107,14 +148,17 @@ int check_study(const std::string& path) {
 int run_study(const RunArgs& args) {
   const Study study = read_study_file(args.study);
   if (!args.quiet) describe(study);
-  check_size(study, args.force);
   const fs::path dir = args.output.empty() ? fs::path(fs::path(args.study).stem().string() + "-run")
                                            : fs::path(args.output);
+  check_size(study, dir, args.force);
   // A bad or busy output folder fails now, not after the run.
   const OutputFolder folder = claim_output_folder(dir);
+  // The all-DOF history streams into the folder as it is recorded.
+  TransientOutputFolder outputs(study, dir);
   std::optional<InterruptGuard> guard(std::in_place);
   Progress progress(study.transient.duration, args.quiet);
   RunControl control;
+  control.all_dofs = outputs.all_dofs();
   control.progress = [&](double t) {
     progress.update(t);
     return !interrupted();
@@ -123,7 +167,7 @@ int run_study(const RunArgs& args) {
   progress.done();
   guard.reset();  // a Ctrl-C while the outputs are written ends the program the usual way
 
-  write_transient_outputs(study, result, dir);
+  outputs.write(result);
   const UnitNames u = unit_names(study.model->units());
   fmt::print("{}: {} steps, {} Newton iterations, {} rejected, {:.3f} s wall\n",
              to_string(result.status), result.stats.steps, result.stats.newton_iterations,

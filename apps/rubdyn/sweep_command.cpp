@@ -12,12 +12,14 @@
 #include "io/detail/atomic_file.hpp"
 #include "io/detail/gnuplot.hpp"
 #include "io/detail/sweep_journal.hpp"
+#include "machine_limits.hpp"
 #include "mpi_context.hpp"
 #include "output_folder.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/io/sweep_output.hpp"
 #include "rubdyn/io/sweep_reader.hpp"
 #include "rubdyn/io/sweep_studies.hpp"
+#include "rubdyn/study/run_size.hpp"
 #include "sweep_progress.hpp"
 #include "sweep_runner.hpp"
 
@@ -64,6 +66,42 @@ void describe(const Prepared& p) {
     fmt::print("  {}: {} value(s) from {} to {}\n", s.parameters[k].path, distinct.size(),
                *distinct.begin(), *distinct.rbegin());
   }
+}
+
+// A sweep whose cases at once cannot fit in memory, or whose kept histories cannot fit on the
+// disk, would fail only after hours: it is refused before it starts, unless forced. Each case
+// holds its histories in memory (all DOFs too) while it runs; `threads` run at once per process.
+void check_size(const Prepared& p, const fs::path& dir, int threads, bool root) {
+  double largest = 0, kept = 0;
+  std::size_t largest_case = 0;
+  for (std::size_t c = 0; c < p.studies.size(); ++c) {
+    const RunSizeEstimate size = estimate_run_size(p.studies[c], false);
+    if (size.memory_bytes() > largest) {
+      largest = size.memory_bytes();
+      largest_case = c;
+    }
+    if (std::find(p.sweep.keep_histories.begin(), p.sweep.keep_histories.end(), c) !=
+        p.sweep.keep_histories.end())
+      kept += size.output_bytes;
+  }
+  const double at_once = largest * static_cast<double>(std::min<std::size_t>(
+                                       static_cast<std::size_t>(threads), p.studies.size()));
+  const double memory = physical_memory();
+  if (memory > 0 && at_once > memory)
+    throw InputError(
+        {p.sweep.path, 0, 0}, "output",
+        fmt::format("{} case(s) at once would need about {} of memory (case {}, the largest: {}), "
+                    "more than this machine's {}: run fewer at once (-j), raise the study's "
+                    "[output] every or record fewer probes or no all_dofs; --force runs it anyway",
+                    std::min<std::size_t>(static_cast<std::size_t>(threads), p.studies.size()),
+                    bytes_text(at_once), largest_case, bytes_text(largest), bytes_text(memory)));
+  const double disk = root ? free_disk(dir) : 0.0;
+  if (disk > 0 && kept > disk)
+    throw InputError({p.sweep.path, 0, 0}, "output.keep_histories",
+                     fmt::format("the kept cases' outputs would take about {}, more than the {} "
+                                 "free for {}: keep fewer cases or write elsewhere (-o); --force "
+                                 "runs it anyway",
+                                 bytes_text(kept), bytes_text(disk), dir.string()));
 }
 
 // Removes what an earlier run of this sweep wrote into `dir` (only the sweep's own files).
@@ -143,10 +181,18 @@ int run_sweep(const SweepArgs& args) {
   const auto start = std::chrono::steady_clock::now();
   MpiContext mpi;
   const bool root = mpi.rank() == 0;
+  const fs::path dir = args.output.empty()
+                           ? fs::path(fs::path(args.sweep).stem().string() + "-sweep")
+                           : fs::path(args.output);
+  const int threads =
+      args.jobs > 0
+          ? args.jobs
+          : (mpi.active() ? 1 : std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
   std::optional<Prepared> prepared;
   std::exception_ptr failure;
   try {
     prepared.emplace(prepare(args.sweep));
+    if (!args.force) check_size(*prepared, dir, threads, root);
   } catch (...) {
     if (!mpi.active()) throw;
     failure = std::current_exception();
@@ -165,9 +211,6 @@ int run_sweep(const SweepArgs& args) {
   }
   const Prepared& p = *prepared;
   const SweepDefinition& sweep = p.sweep;
-  const fs::path dir = args.output.empty()
-                           ? fs::path(fs::path(args.sweep).stem().string() + "-sweep")
-                           : fs::path(args.output);
 
   std::vector<long> shared;  // from rank 0: status, then the ids recorded before
   OutputFolder folder;       // rank 0 holds the folder's lock for the whole sweep
@@ -199,10 +242,6 @@ int run_sweep(const SweepArgs& args) {
       job.history_dir = dir / "cases" / fmt::format("case-{:04d}", c);
     jobs.push_back(std::move(job));
   }
-  const int threads =
-      args.jobs > 0
-          ? args.jobs
-          : (mpi.active() ? 1 : std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
   if (root && !args.quiet) {
     describe(p);
     fmt::print("  {} recorded before, {} to run on {} rank(s) x {} thread(s); results in {}/\n",

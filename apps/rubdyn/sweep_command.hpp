@@ -14,6 +14,7 @@ struct SweepArgs {
   int jobs = 0;        ///< worker threads per process; 0: every core (1 per rank under mpirun)
   bool quiet = false;
   bool restart = false;  ///< discard the results already in the output folder
+  bool force = false;    ///< run even if the cases at once would not fit in memory or on disk
 };
 
 int run_sweep(const SweepArgs& args);

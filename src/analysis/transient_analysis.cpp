@@ -121,7 +121,8 @@ Vector static_equilibrium(const RotorModel& model, const RotorTransientSystem& s
 
 TransientResult run_transient(const RotorModel& model, const RotorTransientSystem& system,
                               const TransientSettings& settings,
-                              const std::function<bool(double)>& progress) {
+                              const std::function<bool(double)>& progress,
+                              HistorySink* all_dofs_sink) {
   const auto start = std::chrono::steady_clock::now();
   if (system.full_size() != model.dof_count())
     throw ModelError(fmt::format(
@@ -189,6 +190,7 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
         node_gyroscopic[k] += e->gyroscopic();
   }
   double last_time = state.time;
+  std::optional<std::string> sink_failure;  // the all-DOF sink's error (a full disk)
   auto monitor = [&](const IntegratorState& s, bool first) {
     for (std::size_t k = 0; k < ni; ++k) {
       system.evaluate_force(k, s.time, s.q, s.v, current[k]);
@@ -244,8 +246,16 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
       const Vector load = sp.stiffness * ql + sp.damping * vl;
       for (int d = 0; d < kDofsPerNode; ++d) support_rows[k].push_back(load[d]);
     }
-    if (settings.record_all_dofs)
+    if (!settings.record_all_dofs || sink_failure) return;
+    if (all_dofs_sink == nullptr) {
       all_rows.insert(all_rows.end(), s.q.data(), s.q.data() + system.full_size());
+      return;
+    }
+    try {
+      all_dofs_sink->append(s.q);
+    } catch (const std::exception& e) {
+      sink_failure = e.what();  // the run stops after this step, as failed
+    }
   };
   monitor(state, true);
   record(state);
@@ -257,6 +267,7 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
     if (ni > 0) monitor(s, false);
     const bool keep = step % std::max(1, settings.record_every) == 0;
     if (keep) record(s);
+    if (sink_failure) return false;
     if (!s.q.allFinite()) {
       divergence = fmt::format("the solution became non-finite at t = {:.6g} s", s.time);
       return false;
@@ -285,7 +296,10 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
   result.stats = report.stats;
   result.final_state = {state.time, system.expand(state.q), system.expand(state.v),
                         system.expand(state.a)};
-  if (divergence) {
+  if (sink_failure) {
+    result.status = TransientResult::Status::Failed;
+    result.message = fmt::format("the all-DOF history could not be recorded: {}", *sink_failure);
+  } else if (divergence) {
     result.status = TransientResult::Status::Diverged;
     result.message = *divergence;
   } else if (report.status == IntegrationReport::Status::Stopped) {
@@ -310,7 +324,8 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
   for (std::size_t k = 0; k < supports.size(); ++k)
     result.supports.push_back(
         {supports[k].name, supports[k].node, to_matrix(support_rows[k], kDofsPerNode)});
-  if (settings.record_all_dofs) result.all_dofs = to_matrix(all_rows, system.full_size());
+  if (settings.record_all_dofs && all_dofs_sink == nullptr)
+    result.all_dofs = to_matrix(all_rows, system.full_size());
   for (std::size_t k = 0; k < ni; ++k) {
     const auto& e = system.forces()[k];
     result.interactions.push_back(

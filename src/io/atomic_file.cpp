@@ -68,6 +68,16 @@ void TemporaryFile::write(std::string_view content) {
   }
 }
 
+void TemporaryFile::write_at(std::size_t offset, std::string_view content) {
+  while (!content.empty()) {
+    const ssize_t n = ::pwrite(fd_, content.data(), content.size(), static_cast<off_t>(offset));
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw failure(target_, std::strerror(errno));
+    content.remove_prefix(static_cast<std::size_t>(n));
+    offset += static_cast<std::size_t>(n);
+  }
+}
+
 void TemporaryFile::commit() {
   // fsync and close report delayed write errors (a full disk on a network filesystem).
   if (::fsync(fd_) != 0) throw failure(target_, std::strerror(errno));

@@ -8,6 +8,7 @@
 #include "io/detail/atomic_file.hpp"
 #include "io/detail/gnuplot.hpp"
 #include "io/detail/hdf5_writer.hpp"
+#include "io/detail/npy_writer.hpp"
 #include "rubdyn/core/units.hpp"
 
 namespace rubdyn {
@@ -128,7 +129,19 @@ void plot_interactions(const Study& study, const TransientResult& r, const fs::p
       dir / "contact", 1200, 800, style);
 }
 
-void write_hdf5(const Study& study, const TransientResult& r, const fs::path& file) {
+constexpr const char* kAllDofsFile = "all_dofs.npy";
+
+// The all-DOF history's columns: 6 per node, in model order.
+std::string all_dofs_layout(const UnitNames& u) {
+  return fmt::format(
+      "rows: the recorded times of /time; columns: 6 per node (ux,uy,uz in {}, rx,ry,rz in rad) "
+      "in the order of the model's nodes",
+      u.length);
+}
+
+// `all_dofs`: the all-DOF history was written beside the file (all_dofs.npy), which the file
+// then describes: its layout and the node ids of its columns.
+void write_hdf5(const Study& study, const TransientResult& r, const fs::path& file, bool all_dofs) {
   const UnitNames u = unit_names(study.model->units());
   {
     Hdf5Writer h5(file);  // written only by commit(), atomically
@@ -162,8 +175,13 @@ void write_hdf5(const Study& study, const TransientResult& r, const fs::path& fi
                 fmt::format("{}; the node's disks, -Omega G qdot", u.moment), "mx,my");
       h5.attribute(g, "kind", h.kind);
     }
-    if (r.all_dofs.size() > 0)
-      h5.matrix("/all_dofs/displacement", r.all_dofs, disp + "; 6 columns per node in model order");
+    if (all_dofs) {
+      std::vector<double> ids;
+      for (const auto& node : study.model->nodes()) ids.push_back(node.id);
+      h5.vector("/all_dofs/node_ids", ids, "id");
+      h5.attribute("/all_dofs", "file", kAllDofsFile);
+      h5.attribute("/all_dofs", "layout", all_dofs_layout(u));
+    }
     h5.commit();
   }
 }
@@ -334,28 +352,61 @@ void write_transient_csv(const Study& study, const TransientResult& r, const fs:
 
 bool write_transient_hdf5(const Study& study, const TransientResult& r, const fs::path& file) {
   if (!hdf5_writer_available()) return false;
-  write_hdf5(study, r, file);
+  write_hdf5(study, r, file, false);
   return true;
 }
 
-void write_transient_outputs(const Study& study, const TransientResult& r, const fs::path& dir) {
-  fs::create_directories(dir);
+TransientOutputFolder::TransientOutputFolder(const Study& study, fs::path dir)
+    : study_(study), dir_(std::move(dir)) {
+  fs::create_directories(dir_);
   // Outputs of an earlier run must not mix with this one's: a stale summary would vouch for
   // partial files, stale pictures would show another run.
   for (const char* f : {"summary.json", "probes.csv", "supports.csv", "interactions.csv",
-                        "transient.h5", "displacement.png", "displacement.svg", "orbit.png",
-                        "orbit.svg", "contact.png", "contact.svg"})
-    fs::remove(dir / f);
+                        "transient.h5", kAllDofsFile, "displacement.png", "displacement.svg",
+                        "orbit.png", "orbit.svg", "contact.png", "contact.svg"})
+    fs::remove(dir_ / f);
+  if (study.transient.record_all_dofs)
+    all_dofs_ = std::make_unique<NpyRowWriter>(dir_ / kAllDofsFile, study.model->dof_count());
+}
+
+TransientOutputFolder::~TransientOutputFolder() = default;
+
+HistorySink* TransientOutputFolder::all_dofs() { return all_dofs_.get(); }
+
+void TransientOutputFolder::write(const TransientResult& r) {
+  // The history in memory (a run that was not given the stream) goes through the same file.
+  if (all_dofs_ && all_dofs_->rows() == 0)
+    for (Index k = 0; k < r.all_dofs.rows(); ++k) all_dofs_->append(r.all_dofs.row(k).transpose());
+  const Study& study = study_;
+  const fs::path& dir = dir_;
   write_transient_csv(study, r, dir);
-  const bool hdf5 = write_transient_hdf5(study, r, dir / "transient.h5");
+  // A stream cut short (a full disk) or a history of another length is not written: the file
+  // must hold the rows of /time.
+  const bool all_dofs = all_dofs_ && all_dofs_->rows() == static_cast<Index>(r.time.size());
+  if (all_dofs) all_dofs_->commit();
+  const bool hdf5 = hdf5_writer_available();
+  if (hdf5) write_hdf5(study, r, dir / "transient.h5", all_dofs);
   nlohmann::json summary = transient_summary(study, r);
   if (!hdf5) summary["hdf5_skipped"] = "transient.h5 not written: rubdyn was built without HDF5";
+  if (all_dofs)
+    summary["all_dofs"] = {{"file", kAllDofsFile},
+                           {"rows", all_dofs_->rows()},
+                           {"columns", all_dofs_->columns()},
+                           {"layout", all_dofs_layout(unit_names(study.model->units()))}};
+  else if (all_dofs_)
+    summary["all_dofs_error"] = fmt::format("{} not written: {} rows recorded for {} times",
+                                            kAllDofsFile, all_dofs_->rows(), r.time.size());
+  all_dofs_.reset();  // an uncommitted stream removes its temporary
   try {
     write_transient_pictures(study, r, dir);
   } catch (const std::exception& e) {
     summary["pictures_error"] = e.what();
   }
   write_file_atomically(dir / "summary.json", summary.dump(1));
+}
+
+void write_transient_outputs(const Study& study, const TransientResult& r, const fs::path& dir) {
+  TransientOutputFolder(study, dir).write(r);
 }
 
 }  // namespace rubdyn

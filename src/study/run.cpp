@@ -55,12 +55,13 @@ TransientResult run(const StudySystem& system, const TransientSettings& settings
                     const RunControl& control) {
   check_settings(settings, fmt::format("model \"{}\"", system.model->name()));
   if (!control.cancel)
-    return run_transient(*system.model, *system.transient, settings, control.progress);
+    return run_transient(*system.model, *system.transient, settings, control.progress,
+                         control.all_dofs);
   const auto progress = [&control](double t) {
     if (control.cancel->load(std::memory_order_relaxed)) return false;
     return !control.progress || control.progress(t);
   };
-  return run_transient(*system.model, *system.transient, settings, progress);
+  return run_transient(*system.model, *system.transient, settings, progress, control.all_dofs);
 }
 
 TransientResult run(const Study& study, const RunControl& control) {

@@ -64,7 +64,7 @@ struct TransientResult {
   std::vector<double> time, speed, angle;
   std::vector<Index> probe_nodes;
   std::vector<Matrix> probe_displacement, probe_velocity;  ///< per probe: rows = times, 6 columns
-  Matrix all_dofs;                                         ///< rows = times (if recorded)
+  Matrix all_dofs;  ///< rows = times (if recorded and not given to a HistorySink)
   std::vector<SupportLoadHistory> supports;
   std::vector<InteractionHistory> interactions;
   IntegrationStats stats;
@@ -74,11 +74,24 @@ struct TransientResult {
 
 std::string_view to_string(TransientResult::Status status);
 
+/// Takes the all-DOF history row by row as the run records it, in place of
+/// TransientResult::all_dofs: a long run of a large model records more than memory holds
+/// (1000 nodes, 10⁵ recorded times: 4.8 GB).
+class HistorySink {
+ public:
+  virtual ~HistorySink() = default;
+  /// One recorded time's displacements of every DOF, in model order. May throw std::exception
+  /// (a full disk): the run then stops as failed with its message, keeping the other histories.
+  virtual void append(const Vector& q) = 0;
+};
+
 /// Runs the transient. `progress(t)` is called after each accepted step; returning false
-/// interrupts the run cleanly (what was computed is kept).
+/// interrupts the run cleanly (what was computed is kept). With settings.record_all_dofs, the
+/// all-DOF history goes to `all_dofs` if given (result.all_dofs then stays empty).
 TransientResult run_transient(const RotorModel& model, const RotorTransientSystem& system,
                               const TransientSettings& settings,
-                              const std::function<bool(double)>& progress = {});
+                              const std::function<bool(double)>& progress = {},
+                              HistorySink* all_dofs = nullptr);
 
 /// Static equilibrium under the constant loads (gravity, nodal loads) and the nonlinear forces at
 /// t = 0, by Newton's method from q = 0.

@@ -1,9 +1,11 @@
 // Writes a transient run's results into a folder: probes.csv, supports.csv, transient.h5,
-// pictures (displacement vs time, orbits) and summary.json — the summary last, so a folder with a
-// summary is complete; every file goes through a temporary name.
+// all_dofs.npy (with [output] all_dofs), pictures (displacement vs time, orbits) and
+// summary.json — the summary last, so a folder with a summary is complete; every file goes
+// through a temporary name.
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "rubdyn/analysis/transient_analysis.hpp"
@@ -30,8 +32,36 @@ void write_transient_csv(const Study& study, const TransientResult& result,
 bool write_transient_hdf5(const Study& study, const TransientResult& result,
                           const std::filesystem::path& file);
 
-/// Writes all outputs; pictures are skipped (with the reason in the summary) if gnuplot fails,
-/// transient.h5 (the summary says so) if rubdyn was built without HDF5.
+class NpyRowWriter;
+
+/// A run's output folder, made ready before the run so that the all-DOF history can be
+/// streamed to all_dofs.npy as it is recorded (never held in memory) and the rest written at
+/// the end. The constructor removes an earlier run's outputs from `dir`.
+class TransientOutputFolder {
+ public:
+  /// Throws std::runtime_error if `dir` cannot be made or all_dofs.npy cannot be started.
+  /// `study` must outlive the folder object.
+  TransientOutputFolder(const Study& study, std::filesystem::path dir);
+  ~TransientOutputFolder();
+  TransientOutputFolder(const TransientOutputFolder&) = delete;
+  TransientOutputFolder& operator=(const TransientOutputFolder&) = delete;
+
+  /// For RunControl::all_dofs: all_dofs.npy's rows; nullptr if the study does not record all
+  /// DOFs.
+  HistorySink* all_dofs();
+
+  /// Writes all outputs; all_dofs.npy from the stream if the run used it, else from
+  /// result.all_dofs. Pictures are skipped (with the reason in the summary) if gnuplot fails,
+  /// transient.h5 (the summary says so) if rubdyn was built without HDF5. Once only.
+  void write(const TransientResult& result);
+
+ private:
+  const Study& study_;
+  std::filesystem::path dir_;
+  std::unique_ptr<NpyRowWriter> all_dofs_;
+};
+
+/// The same as TransientOutputFolder(study, dir).write(result).
 void write_transient_outputs(const Study& study, const TransientResult& result,
                              const std::filesystem::path& dir);
 

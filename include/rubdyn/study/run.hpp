@@ -41,6 +41,9 @@ struct RunControl {
   /// without a call): how another thread, a signal handler or an interpreter cancels a run
   /// without a callback on every step. The flag must outlive the run.
   const std::atomic<bool>* cancel = nullptr;
+  /// If given, the all-DOF history (with [output] all_dofs) goes here as it is recorded
+  /// instead of into TransientResult::all_dofs. It must outlive the run.
+  HistorySink* all_dofs = nullptr;
 };
 
 /// Builds and runs the study's transient. Never throws for a run that diverges or fails: the

@@ -29,6 +29,8 @@ class TemporaryFile {
   int descriptor() const { return fd_; }
   /// Appends all of `content`; throws std::runtime_error naming the target (e.g. a full disk).
   void write(std::string_view content);
+  /// Overwrites bytes from `offset` (a header whose content is known only at the end).
+  void write_at(std::size_t offset, std::string_view content);
   /// Flushes the data to the disk, closes and renames onto the target; throws on failure (the
   /// temporary is then removed).
   void commit();
