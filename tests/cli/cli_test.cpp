@@ -55,6 +55,28 @@ TEST_F(Cli, CheckAcceptsTheReferenceRotor) {
   EXPECT_NE(r.output.find("36 DOFs"), std::string::npos) << r.output;
 }
 
+TEST_F(Cli, CheckOfALargeModelSaysWhatItDoesBeforeTheWait) {
+  // 16 667 nodes: 100 002 DOFs, the size from which `check` notes the assembly and its memory.
+  std::ostringstream text;
+  text << "name = \"long\"\n[units]\nsystem = \"SI\"\n[[material]]\nname = \"steel\"\n"
+       << "E = 2.1e11\nnu = 0.3\nrho = 7800.0\n";
+  const int nodes = 16'667;
+  for (int n = 1; n <= nodes; ++n) text << "[[node]]\nid = " << n << "\nz = " << n * 1e-3 << "\n";
+  text << "[[shaft]]\nnodes = [";
+  for (int n = 1; n <= nodes; ++n) text << (n > 1 ? "," : "") << n;
+  text << "]\nmaterial = \"steel\"\nouter_diameter = 0.1\n[[support]]\nnode = 1\nkxx = 1e8\n"
+       << "kyy = 1e8\nkzz = 1e8\nkrx = 1e8\nkry = 1e8\nkrz = 1e8\n[damping]\nmodel = \"none\"\n";
+  std::ofstream(dir / "long.toml") << text.str();
+  const Outcome r = run("check " + (dir / "long.toml").string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  // 16 666 shaft elements of 12² entries and the support's 6², 80 bytes each, and 40 vectors.
+  EXPECT_NE(r.output.find("note: 16667 nodes, 100002 DOFs: assembling the matrices (a run of it "
+                          "needs about 224 MB for its matrices and solver)\n"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("is valid"), std::string::npos) << r.output;
+}
+
 TEST_F(Cli, BadModelFailsWithFileLineAndKey) {
   std::string text = read_text(rotor);
   text.replace(text.find("outer_diameter = 6.0"), 20, "outer_diameter = 6.0\ncolour = \"red\"");
