@@ -140,6 +140,12 @@ int run_campbell(const CampbellArgs& args) {
                to_string(r.branches[b].kind), to_string(r.branches[b].whirl),
                rad_s_to_hz(r.branches[b].points.front().damped_frequency),
                rad_s_to_hz(r.branches[b].points.back().damped_frequency));
+  if (r.untracked_steps > 0)
+    fmt::print(
+        "note: {} branch step(s) jumped to another mode (MAC below 0.1): crossings there are not "
+        "reported as critical speeds; use more speeds, or check for spurious modes (massless "
+        "DOFs)\n",
+        r.untracked_steps);
   if (r.critical_speeds.empty()) {
     fmt::print("no critical speeds in the range\n");
   } else {

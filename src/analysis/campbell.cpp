@@ -17,6 +17,15 @@ namespace {
 constexpr Index kTrackingMargin = 2;
 // Critical speeds are solved to this relative precision in speed (1e-9 of 3000 rpm is 3 µrpm).
 constexpr double kCriticalSpeedTolerance = 1e-9;
+// A step whose branch continues with a MAC below this did not follow one mode (a jump to an
+// unrelated mode, such as a spurious mode of a massless DOF): a crossing there is not a critical
+// speed of the branch, and is not reported.
+constexpr double kCriticalMinimumMac = 0.1;
+
+// The elastic modes: rigid-body modes have no frequency to track or to cross an excitation.
+void drop_rigid_body(ModalResult& r) {
+  std::erase_if(r.modes, [](const Mode& m) { return m.rigid_body; });
+}
 
 // Greedy assignment by descending MAC: each branch takes the best unclaimed candidate.
 std::vector<std::pair<Index, double>> match(const std::vector<Mode>& previous,
@@ -51,6 +60,7 @@ Mode without_shape(Mode m) {
 Mode follow(const ModalSolver& solver, double speed, Index count, const Mode& from) {
   if (auto m = solver.follow(from, speed)) return std::move(*m);
   ModalResult r = solver.solve(speed, count);
+  drop_rigid_body(r);
   Index best = 0;
   double best_mac = -1;
   for (std::size_t i = 0; i < r.modes.size(); ++i) {
@@ -113,6 +123,7 @@ CampbellResult campbell_diagram(const ModalSolver& solver, const CampbellOptions
   for (std::size_t k = 0; k < options.speeds.size(); ++k) {
     const double speed = options.speeds[k];
     ModalResult r = solver.solve(speed, k == 0 ? options.modes : candidates);
+    drop_rigid_body(r);
     if (k == 0) {
       for (std::size_t i = 0; i < r.modes.size(); ++i) {
         CampbellBranch b;
@@ -138,11 +149,11 @@ CampbellResult campbell_diagram(const ModalSolver& solver, const CampbellOptions
       // low MAC there says nothing about the tracking; it is not counted.
       if (before.whirl != Whirl::Undetermined)
         result.min_tracking_mac = std::min(result.min_tracking_mac, assigned[b].second);
+      const bool tracked =
+          before.whirl == Whirl::Undetermined || assigned[b].second >= kCriticalMinimumMac;
+      if (!tracked) ++result.untracked_steps;
       for (double n : options.harmonics) {
-        // Rigid-body "frequencies" are round-off: they must not make critical speeds near 0.
-        if (before.damped_frequency <= 0 || now.damped_frequency <= 0 || before.rigid_body ||
-            now.rigid_body)
-          continue;
+        if (before.damped_frequency <= 0 || now.damped_frequency <= 0 || !tracked) continue;
         const double s0 = options.speeds[k - 1];
         const double h0 = before.damped_frequency - n * s0;
         const double h1 = now.damped_frequency - n * speed;

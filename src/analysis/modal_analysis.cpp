@@ -87,6 +87,10 @@ bool arnoldi_pays(Index block_dofs, Index count) {
   return std::max<Index>(2 * eigenvalues, eigenvalues + 20) < 2 * block_dofs;
 }
 
+// Rigid-body motions a block can have beyond the modes asked for: the 6 of a free body (the
+// lateral block's 4, the axial and torsional blocks' 1 each).
+constexpr Index kMaxRigidBodyModes = 6;
+
 void scale_largest_to_one(ComplexVector& v) {
   Index imax = 0;
   v.cwiseAbs().maxCoeff(&imax);
@@ -203,12 +207,14 @@ std::vector<Mode> ModalSolver::solve_block(const Block& block, double speed, Ind
   const auto dense_solve = [&] {
     return solve_quadratic_eigen_dense(Matrix(block.mass), Matrix(d), Matrix(block.stiffness));
   };
+  // Rigid-body modes are reported but not counted: room for them as well.
+  const Index asked = count + kMaxRigidBodyModes;
   QuadraticEigenResult eig;
-  if (block.dense || !arnoldi_pays(n, count)) {
+  if (block.dense || !arnoldi_pays(n, asked)) {
     eig = dense_solve();
   } else {
     SparseEigenOptions so;
-    so.count = 2 * count + 2;  // conjugates count twice; +2 keeps a pair cut at the edge
+    so.count = 2 * asked + 2;  // conjugates count twice; +2 keeps a pair cut at the edge
     try {
       eig = solve_quadratic_eigen_sparse(block.mass, d, block.stiffness, so);
     } catch (const SolverError&) {
@@ -251,9 +257,13 @@ std::vector<Mode> ModalSolver::solve_block(const Block& block, double speed, Ind
   }
   std::sort(order.begin(), order.end(),
             [&](Index a, Index b) { return std::abs(eig.values[a]) < std::abs(eig.values[b]); });
-  if (static_cast<Index>(order.size()) > count) order.resize(static_cast<std::size_t>(count));
   std::vector<Mode> modes;
-  for (Index j : order) modes.push_back(describe(block, d, eig.values[j], eig.vectors.col(j)));
+  Index elastic = 0;
+  for (Index j : order) {
+    if (elastic == count) break;
+    modes.push_back(describe(block, d, eig.values[j], eig.vectors.col(j)));
+    elastic += !modes.back().rigid_body;
+  }
   return modes;
 }
 
@@ -285,10 +295,13 @@ ModalResult ModalSolver::solve(double speed, Index count) const {
   result.speed = speed;
   for (const Block& b : blocks_) {
     if (!b.speed_dependent && wanted <= cache_count_) {
-      result.modes.insert(
-          result.modes.end(), b.cached.begin(),
-          b.cached.begin() +
-              std::min<std::ptrdiff_t>(wanted, static_cast<std::ptrdiff_t>(b.cached.size())));
+      // The cached modes up to the `wanted`-th elastic one (rigid-body modes are not counted).
+      Index elastic = 0;
+      for (const Mode& m : b.cached) {
+        if (elastic == wanted) break;
+        result.modes.push_back(m);
+        elastic += !m.rigid_body;
+      }
     } else {
       std::vector<Mode> modes = solve_block(b, speed, wanted);
       std::move(modes.begin(), modes.end(), std::back_inserter(result.modes));
@@ -296,8 +309,18 @@ ModalResult ModalSolver::solve(double speed, Index count) const {
   }
   std::sort(result.modes.begin(), result.modes.end(),
             [](const Mode& a, const Mode& b) { return a.natural_frequency < b.natural_frequency; });
-  if (static_cast<Index>(result.modes.size()) > wanted)
-    result.modes.resize(static_cast<std::size_t>(wanted));
+  // Keeps every rigid-body mode and the first `n` elastic ones.
+  const auto keep_elastic = [&result](Index n) {
+    std::vector<Mode> kept;
+    Index elastic = 0;
+    for (Mode& m : result.modes) {
+      if (!m.rigid_body && elastic == n) continue;
+      elastic += !m.rigid_body;
+      kept.push_back(std::move(m));
+    }
+    result.modes = std::move(kept);
+  };
+  keep_elastic(wanted);
   // A repeated eigenvalue (an isotropic rotor at rest) has no definite whirl.
   for (std::size_t i = 0; i < result.modes.size(); ++i) {
     Mode& m = result.modes[i];
@@ -310,8 +333,7 @@ ModalResult ModalSolver::solve(double speed, Index count) const {
       }
     }
   }
-  if (static_cast<Index>(result.modes.size()) > count)
-    result.modes.resize(static_cast<std::size_t>(count));
+  keep_elastic(count);
   return result;
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rubdyn/analysis/linear_system.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/solvers/newton.hpp"
 #include "rubdyn/solvers/quadratic_eigen.hpp"
@@ -180,10 +181,18 @@ RubStability rub_stability(const LinearRotorSystem& linear, const LoadSet& loads
   std::sort(order.begin(), order.end(), [&](Index a, Index b) {
     return out.eigenvalues[a].real() > out.eigenvalues[b].real();
   });
-  auto growing = [](Complex l) { return l.real() > kNeutral * std::abs(l); };
+  // A free direction (no torsional or axial restraint, the way ROSS writes a rotor) is a
+  // rigid-body motion whose ±ε roots are round-off, not growth.
+  std::vector<bool> rigid(static_cast<std::size_t>(out.eigenvalues.size()));
+  for (Index i = 0; i < out.eigenvalues.size(); ++i)
+    rigid[static_cast<std::size_t>(i)] = is_rigid_body(ks, eig.vectors.col(i));
+  auto growing = [&](Index i) {
+    const Complex l = out.eigenvalues[i];
+    return !rigid[static_cast<std::size_t>(i)] && l.real() > kNeutral * std::abs(l);
+  };
   for (std::size_t k = 0; k < std::min<std::size_t>(order.size(), 12); ++k) {
     const Index i = order[k];
-    if (!growing(out.eigenvalues[i])) continue;
+    if (!growing(i)) continue;
     // Accepted only if it stays near the dense value (Ruhe's iteration may jump to a neighbour).
     if (const auto pair =
             refine_quadratic_eigenpair(ms, ds, ks, out.eigenvalues[i], eig.vectors.col(i));
@@ -193,14 +202,16 @@ RubStability rub_stability(const LinearRotorSystem& linear, const LoadSet& loads
   // The critical eigenvalue: the fastest-growing one beyond round-off, else the largest Re.
   Index worst = -1;
   for (Index i = 0; i < out.eigenvalues.size(); ++i)
-    if (growing(out.eigenvalues[i]) &&
-        (worst < 0 || out.eigenvalues[i].real() > out.eigenvalues[worst].real()))
+    if (growing(i) && (worst < 0 || out.eigenvalues[i].real() > out.eigenvalues[worst].real()))
       worst = i;
   out.unstable = worst >= 0;
   if (worst < 0) {
     worst = 0;
     for (Index i = 1; i < out.eigenvalues.size(); ++i)
-      if (out.eigenvalues[i].real() > out.eigenvalues[worst].real()) worst = i;
+      if (!rigid[static_cast<std::size_t>(i)] &&
+          (rigid[static_cast<std::size_t>(worst)] ||
+           out.eigenvalues[i].real() > out.eigenvalues[worst].real()))
+        worst = i;
   }
   out.critical = out.eigenvalues[worst];
   out.growth_rate = out.critical.real();

@@ -180,10 +180,15 @@ nlohmann::json campbell_json(const RotorModel& model, const CampbellResult& r) {
                         {"damping_ratio", c.damping_ratio},
                         {"refined", c.refined}});
   }
-  return {{"model", model.name()},       {"units", units_json(model)},
-          {"speeds_rpm", speeds_rpm},    {"speeds_rad_s", r.speeds},
-          {"harmonics", r.harmonics},    {"branches", branches},
-          {"critical_speeds", critical}, {"min_tracking_mac", r.min_tracking_mac}};
+  return {{"model", model.name()},
+          {"units", units_json(model)},
+          {"speeds_rpm", speeds_rpm},
+          {"speeds_rad_s", r.speeds},
+          {"harmonics", r.harmonics},
+          {"branches", branches},
+          {"critical_speeds", critical},
+          {"min_tracking_mac", r.min_tracking_mac},
+          {"untracked_steps", r.untracked_steps}};
 }
 
 }  // namespace rubdyn

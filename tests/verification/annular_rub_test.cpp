@@ -13,6 +13,8 @@
 
 #include "rubdyn/analysis/rub_stability.hpp"
 #include "rubdyn/core/error.hpp"
+#include "rubdyn/elements/rigid_disk.hpp"
+#include "rubdyn/elements/spring_damper.hpp"
 #include "rubdyn/interaction/gap_ring.hpp"
 #include "rubdyn/interaction/radial_gap.hpp"
 #include "rubdyn/validation/annular_rub.hpp"
@@ -90,6 +92,33 @@ TEST_F(FullAnnularRub, RubStabilityAnalysisMatchesTheClosedFormAndItsThreshold) 
   EXPECT_NEAR(m().threshold, m().closed_threshold, 1e-4);
   EXPECT_NEAR(m().threshold, 0.084, 0.001);  // the value quoted above
   expect_claim(1);
+}
+
+TEST(RubStabilityInput, FreeAxialAndTorsionalMotionsAreNotCalledGrowing) {
+  // The Jeffcott rub without friction (stable: the threshold is μ ≈ 0.084) on a disk held only
+  // laterally and in tilt, the way ROSS writes a rotor: nothing restrains uz or rz. Their
+  // rigid-body roots ±ε (+7e-6 1/s) used to make it "unstable"; they are not growth.
+  const validation::JeffcottRub p;
+  SupportCoefficients s;
+  s.stiffness(0, 0) = s.stiffness(1, 1) = p.k;
+  s.damping(0, 0) = s.damping(1, 1) = p.c;
+  s.stiffness(3, 3) = s.stiffness(4, 4) = p.k;
+  const RotorModel model("disk on lateral springs", UnitSystem::SI, {{1, 0.0}},
+                         {std::make_shared<RigidDisk>(0, DiskProperties{p.m, 0.02, 0.01}),
+                          std::make_shared<SpringDamper>(0, s)},
+                         NoDamping{});
+  const LinearRotorSystem linear = build_linear_system(model);
+  LoadSet loads;
+  loads.unbalances.push_back({0, p.u, 0.0, 0.0});
+  RadialGapParameters gp;
+  gp.clearance = p.g;
+  gp.stiffness = p.kc;
+  const RubStability r = rub_stability(
+      linear, loads, {std::make_shared<RadialGap>("casing", 0, std::nullopt, gp)}, 250.0);
+  EXPECT_EQ(r.contacts, 1);
+  EXPECT_TRUE(r.stable()) << r.critical;
+  // The critical root is an elastic one (the undamped tilt, Re λ ≈ 0), not a free motion's ±ε.
+  EXPECT_GT(std::abs(r.critical), 1.0) << r.critical;
 }
 
 TEST(RubStabilityInput, RefusesInteractionsThatDoNotTurnWithTheRotor) {

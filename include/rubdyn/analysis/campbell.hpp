@@ -40,6 +40,9 @@ struct CampbellResult {
   std::vector<CampbellBranch> branches;
   std::vector<CriticalSpeed> critical_speeds;  ///< ascending speed
   double min_tracking_mac = 1;                 ///< worst MAC met while tracking (quality)
+  /// Branch steps whose MAC was below 0.1 (the branch jumped to another mode): crossings on them
+  /// are not reported as critical speeds.
+  int untracked_steps = 0;
 };
 
 CampbellResult campbell_diagram(const ModalSolver& solver, const CampbellOptions& options);

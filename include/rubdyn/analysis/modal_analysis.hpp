@@ -34,7 +34,8 @@ struct Mode {
   Whirl whirl = Whirl::None;
   double whirl_ratio = 0;   ///< +1 circular forward … −1 circular backward
   Index whirl_node = -1;    ///< node position where the whirl was read
-  bool rigid_body = false;  ///< a shape without strain energy (is_rigid_body(), theory.md §4.1.5)
+  bool rigid_body = false;  ///< a shape without strain energy (is_rigid_body(), theory.md §4.1.5);
+                            ///< not counted in ModalOptions::count
   bool overdamped = false;  ///< real eigenvalue
   bool stable = true;       ///< Re λ ≤ 1e-7 |λ| (round-off below that), or rigid-body
   double residual = 0;      ///< ‖(λ²M + λD + K)q‖ relative to the matrices' norms
@@ -49,7 +50,9 @@ struct ModalResult {
 
 struct ModalOptions {
   enum class Method { Automatic, Dense, Sparse };
-  Index count = 12;  ///< modes to report (rigid-body modes included)
+  /// Elastic modes to report; the rigid-body modes below the last of them are reported as well,
+  /// labelled (Mode::rigid_body), and not counted.
+  Index count = 12;
   Method method = Method::Automatic;
   /// Blocks up to this many DOFs are solved densely (QZ on the whole state space); larger ones
   /// by shift-invert Arnoldi for the lowest modes only. Measured crossover (bench/modal_bench,

@@ -12,7 +12,9 @@ namespace rubdyn {
 /// consistent mass matrix because the shape functions contain rigid translation.
 Vector gravity_load(const LinearRotorSystem& system, const Eigen::Vector3d& acceleration);
 
-/// Solves K q = f; throws ModelError naming a DOF if the model is not restrained.
+/// Solves K q = f block by block (LinearRotorSystem::blocks); a block without load stays at
+/// q = 0 even if nothing restrains it (free axial or torsional motion). Throws ModelError naming
+/// a DOF if a loaded block is not restrained.
 Vector static_deflection(const RotorModel& model, const LinearRotorSystem& system,
                          const Vector& load);
 

@@ -1,0 +1,125 @@
+// A rotor written the way ROSS writes one: lateral bearings only, no axial or torsional
+// restraint. Its free axial and torsional motions are rigid-body modes: labelled, not counted
+// among the modes asked for, no Campbell branch or critical speed, and a static solve under
+// gravity (which does not load them) leaves them at rest. The Laval-type rotor: a 1 m steel shaft
+// of 25 mm in four elements, a 10 kg disk at mid-span, bearings of 1e7 N/m at the ends.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "rubdyn/analysis/static_analysis.hpp"
+#include "rubdyn/core/error.hpp"
+#include "rubdyn/core/units.hpp"
+#include "rubdyn/io/model_reader.hpp"
+#include "rubdyn/study/analyses.hpp"
+
+namespace rubdyn {
+namespace {
+
+RotorModel laval_rotor() {
+  std::string text = R"(name = "Laval rotor, lateral bearings only"
+[units]
+system = "SI"
+[[material]]
+name = "steel"
+E = 2.1e11
+nu = 0.3
+rho = 7800.0
+[[shaft]]
+nodes = [1, 2, 3, 4, 5]
+material = "steel"
+outer_diameter = 0.025
+[[disk]]
+node = 3
+mass = 10.0
+polar_inertia = 0.1
+diametral_inertia = 0.05
+[[support]]
+name = "left"
+node = 1
+kxx = 1.0e7
+kyy = 1.0e7
+[[support]]
+name = "right"
+node = 5
+kxx = 1.0e7
+kyy = 1.0e7
+[damping]
+model = "none"
+)";
+  for (int n = 1; n <= 5; ++n)
+    text +=
+        "[[node]]\nid = " + std::to_string(n) + "\nz = " + std::to_string(0.25 * (n - 1)) + "\n";
+  return read_model_string(text, "laval.toml");
+}
+
+TEST(FreeDirections, RigidBodyModesAreLabelledAndNotCounted) {
+  ModalOptions options;
+  options.count = 8;
+  const ModalResult r = modes(laval_rotor(), 0.0, options);
+  int rigid = 0, elastic = 0;
+  for (const Mode& m : r.modes) {
+    if (m.rigid_body) {
+      ++rigid;
+      EXPECT_TRUE(m.kind == ModeKind::Axial || m.kind == ModeKind::Torsional);
+      EXPECT_TRUE(m.stable);
+    } else {
+      ++elastic;
+      EXPECT_EQ(m.kind, ModeKind::Lateral);  // the first 8 elastic modes are 4 lateral pairs
+    }
+  }
+  EXPECT_EQ(rigid, 2);  // uz and rz, one each
+  EXPECT_EQ(elastic, 8);
+  // The rigid-body modes come first (lowest): 8 elastic ones still follow them.
+  EXPECT_TRUE(r.modes.front().rigid_body);
+  EXPECT_NEAR(rad_s_to_hz(r.modes.back().natural_frequency), 357.508, 1e-3);
+}
+
+TEST(FreeDirections, TheCampbellDiagramKeepsEveryBranchForElasticModes) {
+  CampbellOptions options;
+  for (int k = 0; k <= 40; ++k) options.speeds.push_back(rpm_to_rad_s(500.0 * k));
+  options.modes = 6;  // 3 forward, 3 backward: all of them lateral
+  const CampbellResult r = campbell(laval_rotor(), options, ModalOptions{});
+  ASSERT_EQ(r.branches.size(), 6u);
+  for (const CampbellBranch& b : r.branches) {
+    EXPECT_EQ(b.kind, ModeKind::Lateral);
+    EXPECT_FALSE(b.points.front().rigid_body);
+  }
+  // The third forward critical speed was lost when two of the 6 were spent on rigid-body modes.
+  const auto forward =
+      std::count_if(r.critical_speeds.begin(), r.critical_speeds.end(),
+                    [](const CriticalSpeed& c) { return c.whirl == Whirl::Forward; });
+  EXPECT_EQ(forward, 3);
+  for (const CriticalSpeed& c : r.critical_speeds) EXPECT_GT(rad_s_to_rpm(c.speed), 1000.0);
+}
+
+TEST(FreeDirections, GravityIsSolvedWithTheUnloadedFreeDirectionsAtRest) {
+  const RotorModel model = laval_rotor();
+  const LinearRotorSystem system = build_linear_system(model);
+  const Vector q =
+      static_deflection(model, system, gravity_load(system, Eigen::Vector3d(0, -9.80665, 0)));
+  const Index disk = model.node_index(3) * kDofsPerNode;
+  EXPECT_LT(q[disk + 1], 0.0);  // sags
+  // Symmetric about mid-span: the bearings share the weight, 10 kg and the shaft's 3.83 kg.
+  const double shaft = 7800.0 * 0.25 * 3.14159265358979 * 0.025 * 0.025 * 1.0;
+  const double sag_at_bearing = -0.5 * (10.0 + shaft) * 9.80665 / 1.0e7;
+  EXPECT_NEAR(q[model.node_index(1) * kDofsPerNode + 1], sag_at_bearing, 1e-9 * 1e-5);
+  for (Index n = 0; n < 5; ++n) {
+    EXPECT_EQ(q[n * kDofsPerNode + 2], 0.0);  // uz: free, unloaded
+    EXPECT_EQ(q[n * kDofsPerNode + 5], 0.0);  // rz: free, unloaded
+  }
+  // An axial load on the free axial motion has no static answer: an error naming the DOF.
+  Vector axial = Vector::Zero(system.size());
+  axial[disk + 2] = 100.0;
+  try {
+    static_deflection(model, system, axial);
+    FAIL() << "expected a ModelError";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("uz"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("can move freely and is loaded"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace rubdyn
