@@ -22,9 +22,11 @@ constexpr double kCriticalSpeedTolerance = 1e-9;
 // speed of the branch, and is not reported.
 constexpr double kCriticalMinimumMac = 0.1;
 
-// The elastic modes: rigid-body modes have no frequency to track or to cross an excitation.
+// The elastic modes that can be trusted: rigid-body modes have no frequency to track or to cross
+// an excitation, and spurious ones (nearly massless DOFs) would be jumped to and give false
+// critical speeds.
 void drop_rigid_body(ModalResult& r) {
-  std::erase_if(r.modes, [](const Mode& m) { return m.rigid_body; });
+  std::erase_if(r.modes, [](const Mode& m) { return m.rigid_body || m.spurious; });
 }
 
 // Greedy assignment by descending MAC: each branch takes the best unclaimed candidate.

@@ -23,6 +23,10 @@ constexpr double kNeutralDamping = 1e-7;
 constexpr Index kDenseFallbackLimit = 2000;
 // Residuals above this mark a mode as numerically unreliable.
 constexpr double kSpuriousResidual = 1e-6;
+// A residual this large a share of the mode's own terms, entry by entry, means the eigenpair does
+// not satisfy its equation at all: the modes of nearly massless DOFs come out at 0.6 … 1, genuine
+// ones at 1e-12 … 2e-4 (the reference rotor's first 20, the highest least accurate).
+constexpr double kMeaninglessResidual = 1e-2;
 
 struct WhirlReading {
   Whirl whirl = Whirl::None;
@@ -63,8 +67,20 @@ ModeKind classify_kind(const MotionShares& s) {
   return ModeKind::Coupled;
 }
 
-double relative_residual(const SparseMatrix& m, const SparseMatrix& d, const SparseMatrix& k,
-                         Complex lambda, const ComplexVector& q) {
+struct Residuals {
+  double of_matrices = 0;  ///< ‖R‖ / ((|λ|²‖M‖ + |λ|‖D‖ + ‖K‖) ‖q‖)
+  double of_terms = 0;     ///< ‖R‖ / ‖|λ|²|M||q| + |λ||D||q| + |K||q|‖ (componentwise)
+};
+
+// The residual R = (λ²M + λD + K) q against two scales. Against the matrices' norms it is the
+// backward error. Against the terms themselves, entry by entry (|M| |q|: the magnitudes that
+// each row's round-off is made of), it also catches a mode that lives on DOFs with next to no
+// mass (a light or massless shaft's nodes): there the matrices' norms, set by the heavy DOFs,
+// make the first measure call it exact while its eigenvalue is meaningless (1e7 Hz, ζ = ±0.5 in
+// an undamped model). A stiff clamp's rows cancel large terms in a genuine mode, which this
+// scale allows for.
+Residuals relative_residuals(const SparseMatrix& m, const SparseMatrix& d, const SparseMatrix& k,
+                             Complex lambda, const ComplexVector& q) {
   // Real matrices on the real and imaginary parts: no complex copies of the matrices.
   const Vector qr = q.real(), qi = q.imag();
   auto apply = [&](const SparseMatrix& a) {
@@ -73,10 +89,14 @@ double relative_residual(const SparseMatrix& m, const SparseMatrix& d, const Spa
     out.imag() = a * qi;
     return out;
   };
-  const ComplexVector r = (lambda * lambda) * apply(m) + lambda * apply(d) + apply(k);
-  const double scale =
+  const double r = ((lambda * lambda) * apply(m) + lambda * apply(d) + apply(k)).norm();
+  const double matrices =
       (std::norm(lambda) * m.norm() + std::abs(lambda) * d.norm() + k.norm()) * q.norm();
-  return scale > 0 ? r.norm() / scale : 0.0;
+  const Vector magnitude = q.cwiseAbs();
+  const double terms = (std::norm(lambda) * (m.cwiseAbs() * magnitude) +
+                        std::abs(lambda) * (d.cwiseAbs() * magnitude) + k.cwiseAbs() * magnitude)
+                           .norm();
+  return {matrices > 0 ? r / matrices : 0.0, terms > 0 ? r / terms : 0.0};
 }
 
 // The sparse solve asks Arnoldi for 2·count + 2 eigenvalues of the 2n-dimensional state space,
@@ -176,10 +196,17 @@ Mode ModalSolver::describe(const Block& block, const SparseMatrix& damping, Comp
     m.log_decrement = std::numeric_limits<double>::infinity();
   }
   m.overdamped = real && !m.rigid_body;
-  // A rigid-body motion is neutral: its ±ε roots say nothing about stability.
-  m.stable = m.rigid_body || lambda.real() <= kNeutralDamping * mag;
-  m.residual = relative_residual(block.mass, damping, block.stiffness, lambda, q);
-  m.spurious = m.residual > kSpuriousResidual;
+  const Residuals r = relative_residuals(block.mass, damping, block.stiffness, lambda, q);
+  m.residual = r.of_matrices;
+  // A rigid-body shape's terms are all round-off: only the first measure applies to it.
+  m.spurious =
+      r.of_matrices > kSpuriousResidual || (!m.rigid_body && r.of_terms > kMeaninglessResidual);
+  // A rigid-body motion is neutral: its ±ε roots say nothing about stability; a spurious mode's
+  // eigenvalue is not to be trusted either way.
+  // Growth must also exceed what the residual leaves uncertain in λ (the highest modes of a
+  // stiff or light model are the least accurate).
+  m.stable = m.rigid_body || m.spurious ||
+             lambda.real() <= std::max(kNeutralDamping, 10 * r.of_terms) * mag;
   m.shape = ComplexVector::Zero(system_.size());
   for (std::size_t i = 0; i < block.dofs.size(); ++i)
     m.shape[block.dofs[i]] = q[static_cast<Index>(i)];

@@ -2,7 +2,9 @@
 // restraint. Its free axial and torsional motions are rigid-body modes: labelled, not counted
 // among the modes asked for, no Campbell branch or critical speed, and a static solve under
 // gravity (which does not load them) leaves them at rest. The Laval-type rotor: a 1 m steel shaft
-// of 25 mm in four elements, a 10 kg disk at mid-span, bearings of 1e7 N/m at the ends.
+// of 25 mm in four elements, a 10 kg disk at mid-span, bearings of 1e7 N/m at the ends. Written
+// with a nearly massless shaft (the Laval rotor's idealisation), its shaft nodes have modes of
+// ~1e7 Hz whose eigenvalues mean nothing: they are flagged spurious.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,7 +18,7 @@
 namespace rubdyn {
 namespace {
 
-RotorModel laval_rotor() {
+RotorModel laval_rotor(double density = 7800.0) {
   std::string text = R"(name = "Laval rotor, lateral bearings only"
 [units]
 system = "SI"
@@ -24,7 +26,8 @@ system = "SI"
 name = "steel"
 E = 2.1e11
 nu = 0.3
-rho = 7800.0
+rho = )" + std::to_string(density) +
+                     R"(
 [[shaft]]
 nodes = [1, 2, 3, 4, 5]
 material = "steel"
@@ -119,6 +122,43 @@ TEST(FreeDirections, GravityIsSolvedWithTheUnloadedFreeDirectionsAtRest) {
     EXPECT_NE(std::string(e.what()).find("can move freely and is loaded"), std::string::npos)
         << e.what();
   }
+}
+
+TEST(FreeDirections, ModesOfANearlyMasslessShaftAreFlaggedSpuriousAndNeverUnstable) {
+  // rho = 7.8e-6 kg/m³ (1e-9 of steel's): the shaft's nodes weigh micrograms beside the 10 kg
+  // disk, and their modes come out at ~1e7 Hz with ζ = ±0.5 in an undamped model.
+  const RotorModel light = laval_rotor(7.8e-6);
+  ModalOptions options;
+  options.count = 12;
+  int genuine = 0, spurious = 0;
+  for (const Mode& m : modes(light, 0.0, options).modes) {
+    if (m.rigid_body) continue;
+    if (rad_s_to_hz(m.natural_frequency) < 1e3) {
+      ++genuine;  // the disk's bending and tilting modes
+      EXPECT_FALSE(m.spurious) << rad_s_to_hz(m.natural_frequency) << " Hz";
+    } else {
+      ++spurious;
+      EXPECT_TRUE(m.spurious) << rad_s_to_hz(m.natural_frequency) << " Hz";
+    }
+    EXPECT_TRUE(m.stable) << rad_s_to_hz(m.natural_frequency) << " Hz";
+  }
+  EXPECT_EQ(genuine, 4);
+  EXPECT_EQ(spurious, 8);
+  // The Campbell diagram tracks only the genuine modes (it used to jump to the spurious ones,
+  // worst MAC 0.002, and report false "refined" critical speeds).
+  CampbellOptions campbell;
+  for (int k = 0; k <= 20; ++k) campbell.speeds.push_back(rpm_to_rad_s(1000.0 * k));
+  campbell.modes = 8;
+  const CampbellResult c = rubdyn::campbell(light, campbell, ModalOptions{});
+  EXPECT_EQ(c.branches.size(), 4u);
+  EXPECT_GT(c.min_tracking_mac, 0.9);
+  EXPECT_EQ(c.untracked_steps, 0);
+  // 1e-6 of steel's density: the shaft's modes (~3e5 Hz) are genuine now, and their round-off
+  // (Re λ up to ~1e-6 |λ|) is not growth.
+  for (const Mode& m : modes(laval_rotor(7.8e-3), 0.0, options).modes)
+    EXPECT_TRUE(m.stable) << rad_s_to_hz(m.natural_frequency) << " Hz";
+  // The steel rotor's modes hold no spurious flag.
+  for (const Mode& m : modes(laval_rotor(), 0.0, options).modes) EXPECT_FALSE(m.spurious);
 }
 
 }  // namespace

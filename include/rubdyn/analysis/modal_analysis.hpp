@@ -37,10 +37,14 @@ struct Mode {
   bool rigid_body = false;  ///< a shape without strain energy (is_rigid_body(), theory.md §4.1.5);
                             ///< not counted in ModalOptions::count
   bool overdamped = false;  ///< real eigenvalue
-  bool stable = true;       ///< Re λ ≤ 1e-7 |λ| (round-off below that), or rigid-body
-  double residual = 0;      ///< ‖(λ²M + λD + K)q‖ relative to the matrices' norms
-  bool spurious = false;    ///< residual above 1e-6: numerically unreliable
-  ComplexVector shape;      ///< full DOF vector, largest entry scaled to 1
+  bool stable = true;   ///< Re λ ≤ 1e-7 |λ| (round-off below that), or rigid-body or spurious
+  double residual = 0;  ///< ‖(λ²M + λD + K)q‖ relative to the matrices' norms
+  /// Numerically unreliable: the residual above 1e-6 relative to the matrices' norms or (for an
+  /// elastic mode) above 1e-2 relative to its own terms ‖|λ|²|M||q| + |λ||D||q| + |K||q|‖, which
+  /// flags the modes of nearly massless DOFs (modal_analysis.cpp, relative_residuals). Not
+  /// counted in stability; no Campbell branch.
+  bool spurious = false;
+  ComplexVector shape;  ///< full DOF vector, largest entry scaled to 1
 };
 
 struct ModalResult {
