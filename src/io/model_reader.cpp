@@ -49,11 +49,11 @@ std::map<std::string, Material> read_materials(TableReader& root, UnitSystem uni
     if (has_rho == has_lbm)
       t.fail_here("give exactly one of 'rho' (consistent density unit) and 'rho_lbm_per_in3'");
     if (has_rho) {
-      m.density = t.number("rho", Check::Positive);
+      m.density = t.number("rho", Check::NonNegative);  // 0: a massless shaft (Laval, Jeffcott)
     } else {
       if (units != UnitSystem::InLbfS)
         t.fail("rho_lbm_per_in3", "lbm/in^3 is accepted only in an in-lbf-s model");
-      m.density = t.number("rho_lbm_per_in3", Check::Positive) / kGcInPerS2;
+      m.density = t.number("rho_lbm_per_in3", Check::NonNegative) / kGcInPerS2;
     }
     t.finish();
     out.emplace(m.name, m);

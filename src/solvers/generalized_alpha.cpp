@@ -8,8 +8,15 @@
 #include <limits>
 
 #include "rubdyn/core/error.hpp"
+#include "rubdyn/solvers/dof_partition.hpp"
 
 namespace rubdyn {
+
+// The accelerations at the start (and after breakpoints) are M⁻¹ (f − C v − K q) over the DOFs
+// with mass; M restricted to them must be regular.
+constexpr const char* kSingularMass =
+    "the mass matrix is singular over the DOFs that have mass (a mass matrix that couples them "
+    "without being positive definite)";
 
 TimeScheme TimeScheme::newmark_average_acceleration() { return {"newmark", 0.0, 0.0, 0.25, 0.5}; }
 
@@ -69,13 +76,28 @@ class GeneralizedAlphaIntegrator::Impl {
       // Worth it while p stays well below n; otherwise the full inverse is as cheap.
       low_rank = !low_rank_dofs.empty() && 3 * static_cast<Index>(low_rank_dofs.size()) <= n;
     }
-    // M is factorised once for the accelerations at the start and after breakpoints.
+    // M is factorised once for the accelerations at the start and after breakpoints, over the
+    // DOFs that have mass: a massless DOF (a shaft of density 0) is held by stiffness alone, its
+    // row is K q = f, and its acceleration is left at 0 (no M multiplies it; the scheme's own
+    // update gives it one from the next steps).
+    const Vector diagonal = s.mass().diagonal();
+    for (Index i = 0; i < n; ++i)
+      if (diagonal[i] != 0.0 || s.mass().col(i).norm() != 0.0) massive.push_back(i);
+    // Scaled to a unit diagonal (Jacobi), so that regularity is judged the same whether a DOF
+    // weighs a tonne or a microgram (a nearly massless shaft).
+    mass_scale.resize(static_cast<Index>(massive.size()));
+    for (std::size_t i = 0; i < massive.size(); ++i) {
+      const double mii = std::abs(diagonal[massive[i]]);
+      mass_scale[static_cast<Index>(i)] = mii > 0 ? 1.0 / std::sqrt(mii) : 1.0;
+    }
+    const SparseMatrix massive_mass =
+        mass_scale.asDiagonal() * extract_block(s.mass(), massive) * mass_scale.asDiagonal();
     if (dense) {
-      mass_lu.compute(m);
-      if (!(mass_lu.rcond() > 1e-14)) throw ModelError("the mass matrix is singular");
+      mass_lu.compute(Matrix(massive_mass));
+      if (!(mass_lu.rcond() > 1e-14)) throw ModelError(kSingularMass);
     } else {
-      mass_slu.compute(s.mass());
-      if (mass_slu.info() != Eigen::Success) throw ModelError("the mass matrix is singular");
+      mass_slu.compute(massive_mass);
+      if (mass_slu.info() != Eigen::Success) throw ModelError(kSingularMass);
     }
   }
 
@@ -110,7 +132,15 @@ class GeneralizedAlphaIntegrator::Impl {
   }
 
   Vector solve_mass(const Vector& rhs) const {
-    return dense ? Vector(mass_lu.solve(rhs)) : Vector(mass_slu.solve(rhs));
+    // M a = r as (D M D)(D⁻¹ a) = D r over the DOFs with mass.
+    Vector part(static_cast<Index>(massive.size()));
+    for (std::size_t i = 0; i < massive.size(); ++i)
+      part[static_cast<Index>(i)] = mass_scale[static_cast<Index>(i)] * rhs[massive[i]];
+    const Vector solved = dense ? Vector(mass_lu.solve(part)) : Vector(mass_slu.solve(part));
+    Vector out = Vector::Zero(rhs.size());
+    for (std::size_t i = 0; i < massive.size(); ++i)
+      out[massive[i]] = mass_scale[static_cast<Index>(i)] * solved[static_cast<Index>(i)];
+    return out;
   }
 
   struct Key {
@@ -217,6 +247,8 @@ class GeneralizedAlphaIntegrator::Impl {
   mutable double combined_c = std::numeric_limits<double>::quiet_NaN(), combined_k = 0;
   SparseMatrix pattern;
   Eigen::PartialPivLU<Matrix> lu, mass_lu;
+  std::vector<Index> massive;  // the DOFs with mass, over which mass_lu / mass_slu factorise M
+  Vector mass_scale;           // 1/√M_ii of each of them
   // Low-rank path (dense only): P, the position of each DOF in P (−1 outside), A_{:,P}, A_PP,
   // T and the LU of S; update_active while the last factorisation is A plus the update.
   std::vector<Index> low_rank_dofs, local_of;

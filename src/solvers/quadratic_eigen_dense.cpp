@@ -18,8 +18,8 @@ QuadraticEigenResult solve_quadratic_eigen_dense(const Matrix& mass, const Matri
     throw ModelError(
         "the matrices M, C + ΩG, K hold non-finite numbers (inf or NaN): a speed or an input is "
         "too large for double precision");
-  if (Eigen::LLT<Matrix>(mass).info() != Eigen::Success)
-    throw ModelError("the mass matrix is not positive definite: every DOF needs mass or inertia");
+  // M may be singular (a massless shaft): its DOFs then give infinite eigenvalues, μ = 0 below,
+  // which are dropped. A DOF with neither mass nor stiffness makes every shift singular.
   // Shift-and-invert in dense form. QR on the state matrix A itself has an absolute eigenvalue
   // error of about ε ω_max²/ω, so a stiff clamp or a very light DOF (ω_max ≈ 1e7…1e10) would
   // blur the low modes that matter. The inverse B = (A − σ𝔅)⁻¹𝔅 turns them into the largest
@@ -42,12 +42,22 @@ QuadraticEigenResult solve_quadratic_eigen_dense(const Matrix& mass, const Matri
   Eigen::EigenSolver<Matrix> solver(b, true);
   if (solver.info() != Eigen::Success)
     throw SolverError("dense eigenvalue solver did not converge");
+  // The infinite eigenvalues of a singular M come out as μ of round-off size (a Jordan block at
+  // 0 splits into ±√ε): far below every finite one's 1/|λ − σ|.
+  const ComplexVector mu = solver.eigenvalues();
+  const double largest = mu.cwiseAbs().maxCoeff();
+  std::vector<Index> kept;
+  for (Index j = 0; j < mu.size(); ++j)
+    if (std::abs(mu[j]) > 1e-12 * largest) kept.push_back(j);
   QuadraticEigenResult result;
-  result.values = (solver.eigenvalues().array().inverse() + sigma).matrix();
-  result.vectors = solver.eigenvectors().topRows(n);
-  for (Index j = 0; j < result.vectors.cols(); ++j) {
-    const double norm = result.vectors.col(j).norm();
-    if (norm > 0) result.vectors.col(j) /= norm;
+  result.values.resize(static_cast<Index>(kept.size()));
+  result.vectors.resize(n, static_cast<Index>(kept.size()));
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    const auto c = static_cast<Index>(k);
+    result.values[c] = 1.0 / mu[kept[k]] + sigma;
+    result.vectors.col(c) = solver.eigenvectors().col(kept[k]).topRows(n);
+    const double norm = result.vectors.col(c).norm();
+    if (norm > 0) result.vectors.col(c) /= norm;
   }
   return result;
 }

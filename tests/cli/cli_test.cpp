@@ -77,6 +77,36 @@ TEST_F(Cli, CheckOfALargeModelSaysWhatItDoesBeforeTheWait) {
   EXPECT_NE(r.output.find("is valid"), std::string::npos) << r.output;
 }
 
+TEST_F(Cli, AMasslessShaftRunsAsANearlyMasslessOneDoes) {
+  // The reference rotor with a shaft of density 0 and of 1e-9 of steel's: the transient takes
+  // the massless DOFs as held by stiffness alone, and the two agree (to the 1e-9 of mass).
+  const std::string text = read_text(rotor);
+  for (const auto& [name, density] : {std::pair{"massless", "0.0"}, {"light", "0.283e-9"}}) {
+    std::string model = text;
+    model.replace(model.find("rho_lbm_per_in3 = 0.283"), 23,
+                  std::string("rho_lbm_per_in3 = ") + density);
+    std::ofstream(dir / (std::string(name) + ".toml")) << model;
+    std::ofstream(dir / (std::string(name) + "-study.toml"))
+        << "title = \"" << name << "\"\n[model]\nfile = \"" << name << ".toml\"\n[speed]\n"
+        << "profile = \"constant\"\nrpm = 1000.0\n[[unbalance]]\nnode = 1\namount = 0.01\n"
+        << "[transient]\nduration = 0.05\ntime_step = 1e-5\n";
+  }
+  const Outcome modes =
+      run("modes " + (dir / "massless.toml").string() + " -o " + (dir / "modes").string());
+  EXPECT_EQ(modes.status, 0) << modes.output;
+  const Outcome a =
+      run("run " + (dir / "massless-study.toml").string() + " -o " + (dir / "a").string());
+  const Outcome b =
+      run("run " + (dir / "light-study.toml").string() + " -o " + (dir / "b").string());
+  ASSERT_EQ(a.status, 0) << a.output;
+  ASSERT_EQ(b.status, 0) << b.output;
+  const auto peak = [](const std::string& out) {
+    const std::string key = "max radial displacement ";
+    return std::stod(out.substr(out.find(key) + key.size()));
+  };
+  EXPECT_NEAR(peak(a.output), peak(b.output), 1e-6 * peak(b.output));
+}
+
 TEST_F(Cli, BadModelFailsWithFileLineAndKey) {
   std::string text = read_text(rotor);
   text.replace(text.find("outer_diameter = 6.0"), 20, "outer_diameter = 6.0\ncolour = \"red\"");

@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <iomanip>
+#include <sstream>
 
 #include "rubdyn/analysis/static_analysis.hpp"
 #include "rubdyn/core/error.hpp"
@@ -18,6 +20,14 @@
 namespace rubdyn {
 namespace {
 
+std::string number(double x) {
+  std::ostringstream out;
+  out << std::setprecision(17) << x;
+  std::string text = out.str();
+  if (text.find_first_of(".e") == std::string::npos) text += ".0";  // a TOML float
+  return text;
+}
+
 RotorModel laval_rotor(double density = 7800.0) {
   std::string text = R"(name = "Laval rotor, lateral bearings only"
 [units]
@@ -26,7 +36,7 @@ system = "SI"
 name = "steel"
 E = 2.1e11
 nu = 0.3
-rho = )" + std::to_string(density) +
+rho = )" + number(density) +
                      R"(
 [[shaft]]
 nodes = [1, 2, 3, 4, 5]
@@ -159,6 +169,26 @@ TEST(FreeDirections, ModesOfANearlyMasslessShaftAreFlaggedSpuriousAndNeverUnstab
     EXPECT_TRUE(m.stable) << rad_s_to_hz(m.natural_frequency) << " Hz";
   // The steel rotor's modes hold no spurious flag.
   for (const Mode& m : modes(laval_rotor(), 0.0, options).modes) EXPECT_FALSE(m.spurious);
+}
+
+TEST(FreeDirections, AMasslessShaftIsTakenByTheModalAndStaticAnalyses) {
+  // Density 0: the Laval rotor's own idealisation. Its genuine modes are the light shaft's (1e-9
+  // of steel's density moves them by ~1e-9); the massless DOFs' modes are flagged spurious.
+  ModalOptions options;
+  options.count = 4;
+  const ModalResult massless = modes(laval_rotor(0.0), 0.0, options);
+  const ModalResult light = modes(laval_rotor(7.8e-6), 0.0, options);
+  std::vector<double> a, b;
+  for (const Mode& m : massless.modes)
+    if (!m.rigid_body && !m.spurious) a.push_back(m.natural_frequency);
+  for (const Mode& m : light.modes)
+    if (!m.rigid_body && !m.spurious) b.push_back(m.natural_frequency);
+  ASSERT_EQ(a.size(), 4u);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], b[i], 1e-7 * b[i]);
+  const LinearRotorSystem system = build_linear_system(laval_rotor(0.0));
+  EXPECT_NO_THROW(static_deflection(laval_rotor(0.0), system,
+                                    gravity_load(system, Eigen::Vector3d(0, -9.80665, 0))));
 }
 
 }  // namespace
