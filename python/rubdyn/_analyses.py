@@ -33,7 +33,8 @@ def _speeds(rpm, rad_s, what="rpm"):
 def modes(model, rpm=None, *, rad_s=None, count=12, method="auto"):
     """Modes of `model` at one spin speed (rpm, or rad_s; default: at rest).
 
-    count: modes to report (rigid-body modes included); method: "auto", "dense" or "sparse".
+    count: elastic modes to report (rigid-body modes are listed as well, labelled, and not
+    counted); method: "auto", "dense" or "sparse".
     Returns a ModesResult: .modes (Mode: natural_frequency_hz, damping_ratio, whirl, kind,
     shape ...), .natural_frequencies_hz (numpy), .to_csv(path) (the CLI's modes.csv).
     """

@@ -1,5 +1,7 @@
 #include "rubdyn/analysis/linear_system.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 #include <cmath>
 
@@ -30,7 +32,7 @@ double first_bending_frequency(const SparseMatrix& mass, const SparseMatrix& sti
     const UndampedModes modes = undamped_block(m, k, 12);
     for (Index j = 0; j < modes.omega_squared.size(); ++j) {
       const double w = std::sqrt(std::max(0.0, modes.omega_squared[j]));
-      if (is_rigid_body(k, modes.shapes.col(j).cast<Complex>())) continue;
+      if (is_rigid_body(k, modes.shapes.col(j).cast<Complex>(), dofs)) continue;
       ComplexVector full = ComplexVector::Zero(mass.rows());
       for (std::size_t i = 0; i < dofs.size(); ++i) full[dofs[i]] = modes.shapes(i, j);
       if (motion_shares(mass, full).lateral > 0.5) {
@@ -62,7 +64,7 @@ SparseMatrix modal_damping(const SparseMatrix& mass, const SparseMatrix& stiffne
     Vector weights(n);
     for (Index j = 0; j < n; ++j) {
       const double w = std::sqrt(std::max(0.0, modes.omega_squared[j]));
-      const bool rigid = is_rigid_body(k, modes.shapes.col(j).cast<Complex>());
+      const bool rigid = is_rigid_body(k, modes.shapes.col(j).cast<Complex>(), dofs);
       weights[j] = rigid ? 0.0 : 2.0 * zeta * w;  // rigid-body modes stay undamped
     }
     const Matrix mphi = m * modes.shapes;
@@ -101,10 +103,28 @@ MotionShares motion_shares(const SparseMatrix& mass, const ComplexVector& shape)
   return s;
 }
 
-bool is_rigid_body(const SparseMatrix& stiffness, const ComplexVector& shape) {
-  const double kmax = stiffness.diagonal().cwiseAbs().maxCoeff();
-  const double strain = std::abs(shape.dot(stiffness.cast<Complex>() * shape));
-  return strain <= 1e-12 * kmax * shape.squaredNorm();
+bool is_rigid_body(const SparseMatrix& stiffness, const ComplexVector& shape,
+                   const std::vector<Index>& dofs) {
+  const Vector qr = shape.real(), qi = shape.imag();  // real products: no complex copy of K
+  const double strain = std::abs(qr.dot(stiffness * qr) + qi.dot(stiffness * qi));
+  // A DOF that no stiffness reaches (a lone disk's rz) is weighted by the median stiffness of
+  // its kind (translations, rotations), so that a motion along it still counts in the bound.
+  Vector weights = stiffness.diagonal().cwiseAbs();
+  const auto is_rotation = [&](Index i) {
+    const Index dof = dofs.empty() ? i : dofs[static_cast<std::size_t>(i)];
+    return dof % kDofsPerNode >= 3;
+  };
+  for (const bool rotation : {false, true}) {
+    std::vector<double> values;
+    for (Index i = 0; i < weights.size(); ++i)
+      if (is_rotation(i) == rotation && weights[i] > 0) values.push_back(weights[i]);
+    if (values.empty()) continue;
+    const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+    std::nth_element(values.begin(), middle, values.end());
+    for (Index i = 0; i < weights.size(); ++i)
+      if (is_rotation(i) == rotation && weights[i] == 0) weights[i] = *middle;
+  }
+  return strain <= 1e-12 * weights.dot(shape.cwiseAbs2());
 }
 
 // The undamped reference modes (for ω_ref and modal damping) come from the symmetric part of K:

@@ -188,7 +188,7 @@ Mode ModalSolver::describe(const Block& block, const SparseMatrix& damping, Comp
   m.damping_ratio = mag > 0 ? -lambda.real() / mag : 0.0;
   m.log_decrement = real ? std::numeric_limits<double>::infinity()
                          : -2.0 * std::numbers::pi * lambda.real() / lambda.imag();
-  m.rigid_body = is_rigid_body(block.stiffness, q);
+  m.rigid_body = is_rigid_body(block.stiffness, q, block.dofs);
   if (m.rigid_body) {
     // A rigid-body motion comes out as a pair ±ε (real or complex) of round-off: it has no
     // damping ratio or decrement to speak of, and reporting ζ = ±1 would mislead.
@@ -262,7 +262,7 @@ std::vector<Mode> ModalSolver::solve_block(const Block& block, double speed, Ind
   };
   std::vector<Index> rigid_real;  // real roots with a rigid-body shape
   for (Index j = 0; j < eig.values.size(); ++j)
-    if (is_real(eig.values[j]) && is_rigid_body(block.stiffness, eig.vectors.col(j)))
+    if (is_real(eig.values[j]) && is_rigid_body(block.stiffness, eig.vectors.col(j), block.dofs))
       rigid_real.push_back(j);
   const auto negative_twin = [&](Index j) {
     const double x = eig.values[j].real();

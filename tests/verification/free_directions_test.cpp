@@ -191,5 +191,66 @@ TEST(FreeDirections, AMasslessShaftIsTakenByTheModalAndStaticAnalyses) {
                                     gravity_load(system, Eigen::Vector3d(0, -9.80665, 0))));
 }
 
+// The same rotor in consistent units with lengths in m, mm or µm (forces in N, time in s: masses
+// in kg, t or 1e6 kg, moduli in Pa, MPa or N/µm²).
+RotorModel laval_rotor_in(double per_metre) {
+  const double s = per_metre, mass = 1.0 / s;
+  std::string text =
+      "name = \"Laval rotor\"\n[units]\nsystem = \"SI\"\n[[material]]\n"
+      "name = \"steel\"\nE = " +
+      number(2.1e11 / (s * s)) + "\nnu = 0.3\nrho = " + number(7800.0 * mass / (s * s * s)) +
+      "\n[[shaft]]\nnodes = [1, 2, 3, 4, 5]\nmaterial = \"steel\"\nouter_diameter = " +
+      number(0.025 * s) + "\n[[disk]]\nnode = 3\nmass = " + number(10.0 * mass) +
+      "\npolar_inertia = " + number(0.1 * mass * s * s) +
+      "\ndiametral_inertia = " + number(0.05 * mass * s * s) + "\n";
+  for (int n = 1; n <= 5; ++n)
+    text += "[[node]]\nid = " + std::to_string(n) + "\nz = " + number(0.25 * (n - 1) * s) + "\n";
+  for (int n : {1, 5})
+    text += "[[support]]\nnode = " + std::to_string(n) + "\nkxx = " + number(1e7 / s) +
+            "\nkyy = " + number(1e7 / s) + "\n";
+  return read_model_string(text + "[damping]\nmodel = \"none\"\n", "laval.toml");
+}
+
+TEST(FreeDirections, OneRotorInMetresMillimetresAndMicrometresGivesTheSameModes) {
+  // Kinds and rigid-body labels agree in all three (the rigid-body test's bound is unit-free),
+  // frequencies to 1e-8 in mm (2e-9 measured). In µm the dense solve, unscaled, keeps ~5 digits
+  // (6e-6 on the 357 Hz mode, 5e-7 on the 129 Hz pair, whose whirl at rest it then splits):
+  // frequencies are compared to 2e-5 there, whirl in m and mm only.
+  ModalOptions options;
+  options.count = 8;
+  const ModalResult m = modes(laval_rotor_in(1.0), 0.0, options);
+  for (const double s : {1e3, 1e6}) {
+    SCOPED_TRACE(::testing::Message() << s << " units per metre");
+    const ModalResult other = modes(laval_rotor_in(s), 0.0, options);
+    ASSERT_EQ(other.modes.size(), m.modes.size());
+    for (std::size_t i = 0; i < m.modes.size(); ++i) {
+      EXPECT_EQ(other.modes[i].rigid_body, m.modes[i].rigid_body) << i;
+      EXPECT_EQ(other.modes[i].kind, m.modes[i].kind) << i;
+      if (m.modes[i].rigid_body) continue;
+      const double tolerance = s == 1e3 ? 1e-8 : 2e-5;
+      EXPECT_NEAR(other.modes[i].natural_frequency, m.modes[i].natural_frequency,
+                  tolerance * m.modes[i].natural_frequency)
+          << i;
+      if (s == 1e3) {
+        EXPECT_EQ(other.modes[i].whirl, m.modes[i].whirl) << i;
+      }
+    }
+  }
+  CampbellOptions campbell;
+  for (int k = 0; k <= 40; ++k) campbell.speeds.push_back(rpm_to_rad_s(500.0 * k));
+  campbell.modes = 6;
+  const CampbellResult cm = rubdyn::campbell(laval_rotor_in(1.0), campbell, ModalOptions{});
+  for (const double s : {1e3, 1e6}) {
+    const CampbellResult c = rubdyn::campbell(laval_rotor_in(s), campbell, ModalOptions{});
+    ASSERT_EQ(c.critical_speeds.size(), cm.critical_speeds.size()) << s;
+    for (std::size_t i = 0; i < c.critical_speeds.size(); ++i) {
+      EXPECT_NEAR(c.critical_speeds[i].speed, cm.critical_speeds[i].speed,
+                  2e-5 * cm.critical_speeds[i].speed)
+          << s << " " << i;
+      EXPECT_EQ(c.critical_speeds[i].whirl, cm.critical_speeds[i].whirl) << s << " " << i;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace rubdyn

@@ -37,10 +37,16 @@ struct MotionShares {
 MotionShares motion_shares(const SparseMatrix& mass, const ComplexVector& shape);
 
 /// True if `shape` is a rigid-body motion as far as double precision can tell: its strain energy
-/// |qᴴKq| is below 1e-12 · max_i K_ii · ‖q‖². Round-off leaves about 1e-16 of that on a true
-/// rigid motion; an elastic mode needs ω² qᴴMq below it, i.e. a restraint a trillion times softer
-/// than the stiffest DOF. Judging the shape, not the frequency, keeps light DOFs (a massless
-/// shaft, a stiff clamp) from blurring the line.
-bool is_rigid_body(const SparseMatrix& stiffness, const ComplexVector& shape);
+/// |qᴴKq| is below 1e-12 · Σ_i k_i |q_i|², with k_i = |K_ii| (or, for a DOF no stiffness reaches,
+/// the median |K_jj| of its kind: translations or rotations). Both sides change alike when a
+/// DOF's unit does (a length in µm scales q_i and K_ii together), so the verdict is the same in
+/// any consistent units, which a bound max K_ii ‖q‖² (mixing translations and rotations) is not.
+/// Round-off leaves about 1e-17 of the bound on a true rigid motion; the lowest elastic mode of a
+/// span of N beam elements has about (4.7/N)⁴/12 of it (3.8e-4 for 20 elements), so the test
+/// holds up to some 2000 elements a span; a stiff clamp's diagonal does not enter it beyond the
+/// clamp's own small motion. `dofs` gives the model DOF of each entry (a block's), for the
+/// kinds; empty: the entries are model DOFs.
+bool is_rigid_body(const SparseMatrix& stiffness, const ComplexVector& shape,
+                   const std::vector<Index>& dofs = {});
 
 }  // namespace rubdyn
