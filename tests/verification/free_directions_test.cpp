@@ -116,6 +116,8 @@ TEST(FreeDirections, GravityIsSolvedWithTheUnloadedFreeDirectionsAtRest) {
   // Symmetric about mid-span: the bearings share the weight, 10 kg and the shaft's 3.83 kg.
   const double shaft = 7800.0 * 0.25 * 3.14159265358979 * 0.025 * 0.025 * 1.0;
   const double sag_at_bearing = -0.5 * (10.0 + shaft) * 9.80665 / 1.0e7;
+  // Exact by equilibrium (each bearing carries half the weight): 1e-9 of the 5e-6 m sag is
+  // round-off room only.
   EXPECT_NEAR(q[model.node_index(1) * kDofsPerNode + 1], sag_at_bearing, 1e-9 * 1e-5);
   for (Index n = 0; n < 5; ++n) {
     EXPECT_EQ(q[n * kDofsPerNode + 2], 0.0);  // uz: free, unloaded
