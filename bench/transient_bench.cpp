@@ -1,6 +1,7 @@
 // Transient benchmarks (issue goals): the reference rotor at a constant 6000 rpm for 0.5 s with
 // h = 1e-5 s (50 000 steps), U = 0.2 lbf·s², 2 % damping — goal under 40 ms; the same run on a
-// 1200-DOF rotor — goal under 10 s; and how the cost grows with the DOF count.
+// 1200-DOF rotor — goal under 10 s; how the cost grows with the DOF count; and the blade-out with
+// a free spin against the same run with its speed prescribed — goal under 1.3×.
 #include <benchmark/benchmark.h>
 
 #include "rubdyn/core/units.hpp"
@@ -8,6 +9,7 @@
 #include "rubdyn/elements/spring_damper.hpp"
 #include "rubdyn/elements/timoshenko_shaft.hpp"
 #include "rubdyn/io/model_reader.hpp"
+#include "rubdyn/io/study_reader.hpp"
 #include "rubdyn/study/run.hpp"
 #include "rubdyn/validation/reference_models.hpp"
 
@@ -58,6 +60,54 @@ BENCHMARK(RefinedRotor6000rpm50kSteps)
     ->Arg(199)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
+
+// The free-spin blade-out example for 0.5 s, and the same study with the speed prescribed as a
+// table through the free run's own Ω(t) (every 10 ms): the same speeds, contacts and steps, so
+// the ratio is the cost of integrating the spin.
+Study free_spin_blade_out() {
+  Study study =
+      read_study_file(std::string(RUBDYN_EXAMPLES_DIR) + "/blade_out/free_spin_6000rpm.toml");
+  study.transient.duration = 0.5;
+  return study;
+}
+
+Study prescribed_like(const Study& free) {
+  const TransientResult r = run(free);
+  std::vector<double> times, speeds;
+  for (std::size_t k = 0; k < r.time.size(); k += 100) {
+    times.push_back(r.time[k]);
+    speeds.push_back(r.speed[k]);
+  }
+  if (times.back() < r.time.back()) {
+    times.push_back(r.time.back());
+    speeds.push_back(r.speed.back());
+  }
+  Study prescribed = free;
+  prescribed.free_spin.reset();
+  prescribed.speed = SpeedProfile::table(times, speeds);
+  return prescribed;
+}
+
+void run_study(benchmark::State& state, const Study& study) {
+  const StudySystem system = build(study);
+  long steps = 0, iterations = 0;
+  for (auto _ : state) {
+    const TransientResult r = run(system, study.transient);
+    steps = r.stats.steps;
+    iterations = r.stats.newton_iterations;
+    benchmark::DoNotOptimize(r.final_state.q.data());
+  }
+  state.counters["steps"] = static_cast<double>(steps);
+  state.counters["newton_per_step"] = static_cast<double>(iterations) / static_cast<double>(steps);
+}
+
+void BladeOutFreeSpin(benchmark::State& state) { run_study(state, free_spin_blade_out()); }
+BENCHMARK(BladeOutFreeSpin)->Unit(benchmark::kMillisecond);
+
+void BladeOutPrescribedSpeed(benchmark::State& state) {
+  run_study(state, prescribed_like(free_spin_blade_out()));
+}
+BENCHMARK(BladeOutPrescribedSpeed)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace rubdyn

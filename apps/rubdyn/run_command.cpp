@@ -85,11 +85,15 @@ void describe(const Study& s) {
   const auto& m = *s.model;
   fmt::print("study \"{}\": model \"{}\" ({}, {} nodes, {} DOFs)\n", s.title, m.name(),
              to_string(m.units()), m.nodes().size(), m.dof_count());
-  fmt::print(
-      "  speed {:.6g} rpm at t = 0, {:.6g} rpm at t = {:.6g} s; {} unbalance(s), {} "
-      "interaction(s)\n",
-      rad_s_to_rpm(s.speed.speed(0)), rad_s_to_rpm(s.speed.speed(s.transient.duration)),
-      s.transient.duration, s.loads.unbalances.size(), s.interactions.size());
+  const std::string speed =
+      s.free_spin
+          ? fmt::format("free speed from {:.6g} rpm at t = 0 (from the torques)",
+                        rad_s_to_rpm(s.speed.speed(0)))
+          : fmt::format("speed {:.6g} rpm at t = 0, {:.6g} rpm at t = {:.6g} s",
+                        rad_s_to_rpm(s.speed.speed(0)),
+                        rad_s_to_rpm(s.speed.speed(s.transient.duration)), s.transient.duration);
+  fmt::print("  {}; {} unbalance(s), {} interaction(s)\n", speed, s.loads.unbalances.size(),
+             s.interactions.size());
   fmt::print("  {} scheme, step {:.3g} s{}, {} steps nominal\n", s.transient.scheme.name,
              s.transient.control.time_step, s.transient.control.adaptive ? " (adaptive)" : "",
              static_cast<long>(std::ceil(s.transient.duration / s.transient.control.time_step)));

@@ -15,16 +15,18 @@ namespace rubdyn {
 RotorTransientSystem::RotorTransientSystem(const LinearRotorSystem& linear, SpeedProfile speed,
                                            LoadSet loads,
                                            std::vector<std::shared_ptr<const ForceElement>> forces,
-                                           const std::vector<Index>& moving)
+                                           const std::vector<Index>& moving,
+                                           std::optional<FreeSpin> free_spin)
     : RotorTransientSystem(std::make_shared<const LinearRotorSystem>(linear), std::move(speed),
-                           std::move(loads), std::move(forces), moving) {}
+                           std::move(loads), std::move(forces), moving, std::move(free_spin)) {}
 
 RotorTransientSystem::RotorTransientSystem(std::shared_ptr<const LinearRotorSystem> linear,
                                            SpeedProfile speed, LoadSet loads,
                                            std::vector<std::shared_ptr<const ForceElement>> forces,
-                                           const std::vector<Index>& moving)
+                                           const std::vector<Index>& moving,
+                                           std::optional<FreeSpin> free_spin)
     : linear_(std::move(linear)),
-      speed_(std::move(speed)),
+      speed_(free_spin ? SpeedProfile::constant(free_spin->initial_speed) : std::move(speed)),
       loads_(std::move(loads)),
       forces_(std::move(forces)) {
   if (!linear_) throw ModelError("a transient system needs a linear system (got none)");
@@ -84,6 +86,22 @@ RotorTransientSystem::RotorTransientSystem(std::shared_ptr<const LinearRotorSyst
     for (Index d : e->dofs()) local.push_back(local_index(d));
     force_dofs_.push_back(std::move(local));
   }
+  if (free_spin) {
+    const Index node = !loads_.unbalances.empty() ? loads_.unbalances.front().node
+                       : !forces_.empty()         ? forces_.front()->dofs().front() / kDofsPerNode
+                                                  : 0;
+    std::vector<Index> spool =
+        spool_torsion_dofs(*linear_, node, fmt::format("the node at position {}", node));
+    std::vector<Index> spool_local;
+    for (Index d : spool) spool_local.push_back(local_index(d));
+    std::vector<std::pair<Index, Index>> unbalance_local;
+    for (const Unbalance& u : loads_.unbalances)
+      unbalance_local.emplace_back(local_index(global_dof(u.node, Dof::Ux)),
+                                   local_index(global_dof(u.node, Dof::Uy)));
+    spool_ = std::make_shared<FreeSpool>(*linear_, std::move(spool), std::move(spool_local),
+                                         loads_.unbalances, std::move(unbalance_local),
+                                         std::move(*free_spin));
+  }
 }
 
 namespace {
@@ -116,13 +134,15 @@ Vector RotorTransientSystem::restrict(const Vector& full) const {
 }
 
 KinematicState RotorTransientSystem::kinematics(double t) const {
+  if (spool_) return spool_->kinematics(t);
   return {t, speed_.angle(t), speed_.speed(t), speed_.acceleration(t)};
 }
 
 void RotorTransientSystem::external_force(double t, Vector& force) const {
   force = constant_;
   if (loads_.unbalances.empty()) return;
-  const double psi = speed_.angle(t), w = speed_.speed(t), wd = speed_.acceleration(t);
+  const KinematicState k = kinematics(t);
+  const double psi = k.angle, w = k.speed, wd = k.acceleration;
   for (const Unbalance& u : loads_.unbalances) {
     const Eigen::Vector2d f = unbalance_force(u, t, psi, w, wd);
     force[local_index(global_dof(u.node, Dof::Ux))] += f[0];
@@ -193,6 +213,10 @@ std::vector<std::pair<Index, Index>> RotorTransientSystem::nonlinear_pattern() c
 std::vector<double> RotorTransientSystem::breakpoints() const {
   std::vector<double> b = speed_.corners();
   for (const Unbalance& u : loads_.unbalances) b.push_back(u.onset);
+  if (spool_ && spool_->spin().torques.versus_time) {
+    const auto& knots = spool_->spin().torques.versus_time->knots();
+    b.insert(b.end(), knots.begin(), knots.end());
+  }
   std::sort(b.begin(), b.end());
   b.erase(std::unique(b.begin(), b.end()), b.end());
   return b;

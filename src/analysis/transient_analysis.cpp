@@ -19,7 +19,7 @@ namespace {
 // Names the likely cause of a divergence: a linear instability at the current speed if there is
 // one (small models only: a dense modal solve), else the nonlinear forces or the step.
 std::string diagnose(const RotorTransientSystem& system, double t) {
-  const double speed = system.speed().speed(t);
+  const double speed = system.kinematics(t).speed;
   if (system.full_size() <= 600) {
     try {
       // On the full model: mode kinds and whirl are read per node of 6 DOFs.
@@ -137,6 +137,9 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
           p, model.nodes().size()));
   TransientResult result;
   result.probe_nodes = settings.probe_nodes;
+  FreeSpool* const spool = system.free_spool();
+  if (spool) spool->reset();  // a system built once may be run again
+  if (spool) result.spin = SpinHistory{spool->polar_inertia(), {}, {}, {}, {}};
 
   Vector q0 = Vector::Zero(n), v0 = Vector::Zero(n);
   if (settings.initial == TransientSettings::Initial::Static)
@@ -219,7 +222,8 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
   auto record = [&](const IntegratorState& active) {
     record_interactions();
     const IntegratorState s{active.time, system.expand(active.q), system.expand(active.v), {}};
-    const double speed = system.speed().speed(s.time);
+    const KinematicState spin = system.kinematics(s.time);
+    const double speed = spin.speed;
     for (std::size_t k = 0; k < ni; ++k) {
       const Index base = system.forces()[k]->dofs().front() / kDofsPerNode * kDofsPerNode;
       const Vector moment = -speed * (node_gyroscopic[k] * s.v.segment(base, kDofsPerNode));
@@ -227,8 +231,15 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
       gyroscopic_rows[k].push_back(moment[static_cast<Index>(Dof::Ry)]);
     }
     result.time.push_back(s.time);
-    result.speed.push_back(system.speed().speed(s.time));
-    result.angle.push_back(system.speed().angle(s.time));
+    result.speed.push_back(speed);
+    result.angle.push_back(spin.angle);
+    if (spool) {
+      const SpoolState& a = spool->accepted();
+      result.spin->acceleration.push_back(a.acceleration);
+      result.spin->torque.push_back(a.torque);
+      result.spin->work.push_back(a.work);
+      result.spin->kinetic_energy.push_back(0.5 * spool->polar_inertia() * a.speed * a.speed);
+    }
     for (std::size_t p = 0; p < settings.probe_nodes.size(); ++p) {
       const Index base = settings.probe_nodes[p] * kDofsPerNode;
       for (int d = 0; d < kDofsPerNode; ++d) {
@@ -262,12 +273,18 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
 
   long step = 0;
   std::optional<std::string> divergence;
+  bool came_to_rest = false;  // a free spool's speed reached 0: the run ends there
   const auto observer = [&](const IntegratorState& s) {
     ++step;
     if (ni > 0) monitor(s, false);
     const bool keep = step % std::max(1, settings.record_every) == 0;
     if (keep) record(s);
     if (sink_failure) return false;
+    if (spool && !(spool->accepted().speed > 0) && spool->spin().initial_speed > 0) {
+      if (!keep) record(s);
+      came_to_rest = true;
+      return false;
+    }
     if (!s.q.allFinite()) {
       divergence = fmt::format("the solution became non-finite at t = {:.6g} s", s.time);
       return false;
@@ -281,7 +298,7 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
           divergence = fmt::format(
               "at t = {:.6g} s ({:.1f} rpm) node {} moved {:.4g} {} radially, beyond the limit "
               "{:.4g}; {}",
-              s.time, rad_s_to_rpm(system.speed().speed(s.time)), model.nodes()[node].id, r,
+              s.time, rad_s_to_rpm(system.kinematics(s.time).speed), model.nodes()[node].id, r,
               unit_names(model.units()).length, settings.displacement_limit,
               diagnose(system, s.time));
           return false;
@@ -302,6 +319,11 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
   } else if (divergence) {
     result.status = TransientResult::Status::Diverged;
     result.message = *divergence;
+  } else if (came_to_rest) {
+    result.warnings.push_back(fmt::format(
+        "the spool came to rest at t = {:.6g} s (the speed reached {:.4g} rad/s), before the end "
+        "of the run at {:.6g} s: the run ends there",
+        state.time, spool->accepted().speed, settings.duration));
   } else if (report.status == IntegrationReport::Status::Stopped) {
     result.status = TransientResult::Status::Interrupted;
     result.message = fmt::format("interrupted at t = {:.6g} s", state.time);

@@ -40,12 +40,64 @@ double speed_value(TableReader& t) {
              : t.number("rad_s", Check::NonNegative);
 }
 
-SpeedProfile read_speed(TableReader& root) {
+// A torque table y(x): `x_key` and `torque` lists of the same length (≥ 1), x ascending.
+PiecewiseLinear torque_table(TableReader& t, std::string_view x_key, std::vector<double> x) {
+  const std::vector<double> torque = t.number_list("torque");
+  if (torque.size() != x.size() || x.empty())
+    t.fail("torque", fmt::format("expected {} torques (one per {} value, at least 1), got {}",
+                                 x.size(), x_key, torque.size()));
+  for (std::size_t i = 1; i < x.size(); ++i)
+    if (!(x[i] > x[i - 1])) t.fail(x_key, "the values must be strictly ascending");
+  return PiecewiseLinear(std::move(x), torque);
+}
+
+SpoolTorques read_spool_torques(TableReader& speed) {
+  SpoolTorques out;
+  std::optional<TableReader> table = speed.optional_table("torque");
+  if (!table) return out;
+  TableReader& t = *table;
+  if (t.has("drag")) {
+    const std::vector<double> d = t.number_list("drag", Check::NonNegative);
+    if (d.empty() || d.size() > 3)
+      t.fail("drag", fmt::format("expected 1 to 3 coefficients [a, b, c] (drag a + b·Ω + c·Ω²), "
+                                 "got {}",
+                                 d.size()));
+    out.drag_constant = d[0];
+    out.drag_linear = d.size() > 1 ? d[1] : 0.0;
+    out.drag_quadratic = d.size() > 2 ? d[2] : 0.0;
+  }
+  if (std::optional<TableReader> v = t.optional_table("versus_speed")) {
+    const bool rpm = v->has("rpm");
+    if (rpm == v->has("rad_s"))
+      v->fail_here("give the speeds as exactly one of 'rpm' and 'rad_s' lists");
+    std::vector<double> speeds = v->number_list(rpm ? "rpm" : "rad_s", Check::NonNegative);
+    if (rpm)
+      for (double& w : speeds) w = rpm_to_rad_s(w);
+    out.versus_speed = torque_table(*v, rpm ? "rpm" : "rad_s", std::move(speeds));
+    v->finish();
+  }
+  if (std::optional<TableReader> v = t.optional_table("versus_time")) {
+    out.versus_time = torque_table(*v, "time", v->number_list("time", Check::NonNegative));
+    v->finish();
+  }
+  out.interactions = t.optional_boolean("interactions").value_or(true);
+  t.finish();
+  return out;
+}
+
+struct SpeedInput {
+  SpeedProfile profile = SpeedProfile::constant(0.0);
+  std::optional<SpoolTorques> free_spin;
+};
+
+SpeedInput read_speed(TableReader& root) {
   TableReader t = root.table("speed");
-  const std::string profile = t.choice("profile", {"constant", "spin-down", "table"});
-  SpeedProfile out = SpeedProfile::constant(0.0);
-  if (profile == "constant") {
+  const std::string profile = t.choice("profile", {"constant", "spin-down", "table", "free"});
+  SpeedInput input;
+  SpeedProfile& out = input.profile;
+  if (profile == "constant" || profile == "free") {
     out = SpeedProfile::constant(speed_value(t));
+    if (profile == "free") input.free_spin = read_spool_torques(t);
   } else if (profile == "spin-down") {
     const double w = speed_value(t);
     const double start = t.number("start", Check::NonNegative);
@@ -70,7 +122,7 @@ SpeedProfile read_speed(TableReader& root) {
     out = SpeedProfile::table(times, speeds);
   }
   t.finish();
-  return out;
+  return input;
 }
 
 Dof dof_named(TableReader& t, std::string_view key) {
@@ -412,7 +464,9 @@ Study read_study(TableReader& root, const std::string& path,
   study.title = root.optional_string("title").value_or(fs::path(path).stem().string());
   if (auto d = root.optional_table("damping")) study.damping = read_damping(*d);
   study.model = model;
-  study.speed = read_speed(root);
+  SpeedInput speed = read_speed(root);
+  study.speed = speed.profile;
+  study.free_spin = std::move(speed.free_spin);
   study.loads = read_loads(root, *model);
   study.interactions = read_interactions(root, *model);
   study.transient = read_transient(root, *model);

@@ -139,6 +139,77 @@ std::string all_dofs_layout(const UnitNames& u) {
       u.length);
 }
 
+// A free spin's history: speed, angle, acceleration, each torque on the spool and its work.
+constexpr const char* kTorqueTerms[] = {"interactions", "unbalance",   "drag",
+                                        "versus_speed", "versus_time", "total"};
+
+std::vector<double> torque_values(const SpoolTorqueTerms& t) {
+  return {t.interactions, t.unbalance, t.drag, t.versus_speed, t.versus_time, t.total()};
+}
+
+std::string spin_csv(const RotorModel& model, const TransientResult& r) {
+  const UnitNames u = unit_names(model.units());
+  const std::string energy = u.force + "*" + u.length;
+  std::string out = "time_s,speed_rpm,speed_rad_s,angle_rad,acceleration_rad_s2";
+  for (const char* c : kTorqueTerms) out += fmt::format(",torque_{}_{}", c, u.moment);
+  for (const char* c : kTorqueTerms) out += fmt::format(",work_{}_{}", c, energy);
+  out += fmt::format(",kinetic_energy_{}\n", energy);
+  const SpinHistory& h = *r.spin;
+  for (std::size_t k = 0; k < r.time.size(); ++k) {
+    out += fmt::format("{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}", r.time[k],
+                       rad_s_to_rpm(r.speed[k]), r.speed[k], r.angle[k], h.acceleration[k]);
+    for (double v : torque_values(h.torque[k])) out += fmt::format(",{:.10g}", v);
+    for (double v : torque_values(h.work[k])) out += fmt::format(",{:.10g}", v);
+    out += fmt::format(",{:.10g}\n", h.kinetic_energy[k]);
+  }
+  return out;
+}
+
+// Rows of one torque term (or its work) per recorded time, for HDF5: columns as kTorqueTerms.
+Matrix torque_matrix(const std::vector<SpoolTorqueTerms>& terms) {
+  Matrix m(static_cast<Index>(terms.size()), 6);
+  for (std::size_t k = 0; k < terms.size(); ++k) {
+    const std::vector<double> v = torque_values(terms[k]);
+    for (Index c = 0; c < 6; ++c) m(static_cast<Index>(k), c) = v[static_cast<std::size_t>(c)];
+  }
+  return m;
+}
+
+// The speed and the torques that change it, one above the other.
+void plot_spin(const Study& study, const TransientResult& r, const fs::path& dir,
+               PictureStyle style) {
+  if (!r.spin || r.time.empty()) return;
+  const UnitNames u = unit_names(study.model->units());
+  const std::size_t stride = std::max<std::size_t>(1, r.time.size() / 4000);
+  std::vector<std::vector<double>> rows;
+  for (std::size_t k = 0; k < r.time.size(); k += stride) {
+    std::vector<double> row = {r.time[k], rad_s_to_rpm(r.speed[k])};
+    for (double v : torque_values(r.spin->torque[k])) row.push_back(v);
+    rows.push_back(std::move(row));
+  }
+  std::string torques;
+  const char* titles[] = {"interactions", "unbalance reaction", "drag", "T(speed)", "T(time)",
+                          "total"};
+  for (int c = 0; c < 6; ++c) {
+    bool any = false;
+    for (const auto& row : rows) any = any || row[static_cast<std::size_t>(2 + c)] != 0.0;
+    if (!any && c != 5) continue;
+    torques += fmt::format("{}$W using 1:{} with lines lw {} title '{}'",
+                           torques.empty() ? "" : ", ", 3 + c, c == 5 ? 2.0 : 1.2, titles[c]);
+  }
+  const std::string status = r.status == TransientResult::Status::Completed
+                                 ? ""
+                                 : fmt::format(" ({})", to_string(r.status));
+  render_gnuplot(
+      gnuplot_datablock("W", rows) +
+          fmt::format("set multiplot layout 2,1 title {}\nset grid\nset xlabel 'Time (s)'\n"
+                      "set ylabel 'Speed (rpm)'\nset yrange [0:*]\nplot $W using 1:2 with lines "
+                      "lw 2 title 'speed'\nset yrange [*:*]\nset ylabel 'Torque on the spool "
+                      "({})'\nset key outside right\nplot {}\nunset multiplot\n",
+                      gnuplot_quote(study.title + ": free spin" + status), u.moment, torques),
+      dir / "spin", 1200, 1000, style);
+}
+
 // `all_dofs`: the all-DOF history was written beside the file (all_dofs.npy), which the file
 // then describes: its layout and the node ids of its columns.
 void write_hdf5(const Study& study, const TransientResult& r, const fs::path& file, bool all_dofs) {
@@ -174,6 +245,15 @@ void write_hdf5(const Study& study, const TransientResult& r, const fs::path& fi
       h5.matrix(g + "/gyroscopic_moment", h.gyroscopic_moment,
                 fmt::format("{}; the node's disks, -Omega G qdot", u.moment), "mx,my");
       h5.attribute(g, "kind", h.kind);
+    }
+    if (r.spin) {
+      h5.vector("/spin/polar_inertia", {r.spin->polar_inertia}, u.force + "*s^2*" + u.length);
+      h5.vector("/spin/acceleration", r.spin->acceleration, "rad/s^2");
+      h5.matrix("/spin/torque", torque_matrix(r.spin->torque), u.moment,
+                "interactions,unbalance,drag,versus_speed,versus_time,total");
+      h5.matrix("/spin/work", torque_matrix(r.spin->work), u.force + "*" + u.length,
+                "interactions,unbalance,drag,versus_speed,versus_time,total");
+      h5.vector("/spin/kinetic_energy", r.spin->kinetic_energy, u.force + "*" + u.length);
     }
     if (all_dofs) {
       std::vector<double> ids;
@@ -302,7 +382,21 @@ nlohmann::json transient_summary(const Study& study, const TransientResult& r) {
                             {"share_of_time_in_contact", peaks.share_of_rows_in_contact},
                             {"rub_work", peaks.rub_work}});
   }
-  return {
+  nlohmann::json spin = nullptr;
+  if (r.spin && !r.time.empty()) {
+    const SpinHistory& h = *r.spin;
+    nlohmann::json work;
+    const std::vector<double> w = torque_values(h.work.back());
+    for (std::size_t c = 0; c < w.size(); ++c) work[kTorqueTerms[c]] = w[c];
+    spin = {{"polar_inertia", h.polar_inertia},
+            {"polar_inertia_unit", u.force + "*s^2*" + u.length},
+            {"initial_speed_rpm", rad_s_to_rpm(r.speed.front())},
+            {"final_speed_rpm", rad_s_to_rpm(r.speed.back())},
+            {"kinetic_energy_change", h.kinetic_energy.back() - h.kinetic_energy.front()},
+            {"torque_work", work},
+            {"energy_unit", u.force + "*" + u.length}};
+  }
+  nlohmann::json summary = {
       {"interactions", interactions},
       {"title", study.title},
       {"study", study.path},
@@ -321,7 +415,8 @@ nlohmann::json transient_summary(const Study& study, const TransientResult& r) {
       {"adaptive", study.transient.control.adaptive},
       {"duration_s", study.transient.duration},
       {"final_time_s", r.final_state.time},
-      {"final_speed_rpm", rad_s_to_rpm(study.speed.speed(r.final_state.time))},
+      {"final_speed_rpm",
+       rad_s_to_rpm(r.speed.empty() ? study.speed.speed(r.final_state.time) : r.speed.back())},
       {"probes", probes},
       {"final_state", final_probes},
       {"supports", supports},
@@ -333,6 +428,8 @@ nlohmann::json transient_summary(const Study& study, const TransientResult& r) {
       {"recorded_times", r.time.size()},
       {"wall_time_s", r.wall_time},
   };
+  if (!spin.is_null()) summary["spin"] = spin;  // a free spin only
+  return summary;
 }
 
 void write_transient_pictures(const Study& study, const TransientResult& r, const fs::path& dir,
@@ -340,6 +437,7 @@ void write_transient_pictures(const Study& study, const TransientResult& r, cons
   fs::create_directories(dir);
   plot_histories(study, r, dir, style);
   plot_interactions(study, r, dir, style);
+  plot_spin(study, r, dir, style);
 }
 
 void write_transient_csv(const Study& study, const TransientResult& r, const fs::path& dir) {
@@ -348,6 +446,7 @@ void write_transient_csv(const Study& study, const TransientResult& r, const fs:
   write_file_atomically(dir / "supports.csv", supports_csv(*study.model, r));
   if (!r.interactions.empty())
     write_file_atomically(dir / "interactions.csv", interactions_csv(*study.model, r));
+  if (r.spin) write_file_atomically(dir / "spin.csv", spin_csv(*study.model, r));
 }
 
 bool write_transient_hdf5(const Study& study, const TransientResult& r, const fs::path& file) {
@@ -361,9 +460,10 @@ TransientOutputFolder::TransientOutputFolder(const Study& study, fs::path dir)
   fs::create_directories(dir_);
   // Outputs of an earlier run must not mix with this one's: a stale summary would vouch for
   // partial files, stale pictures would show another run.
-  for (const char* f : {"summary.json", "probes.csv", "supports.csv", "interactions.csv",
-                        "transient.h5", kAllDofsFile, "displacement.png", "displacement.svg",
-                        "orbit.png", "orbit.svg", "contact.png", "contact.svg"})
+  for (const char* f :
+       {"summary.json", "probes.csv", "supports.csv", "interactions.csv", "transient.h5",
+        kAllDofsFile, "displacement.png", "displacement.svg", "orbit.png", "orbit.svg",
+        "contact.png", "contact.svg", "spin.csv", "spin.png", "spin.svg"})
     fs::remove(dir_ / f);
   if (study.transient.record_all_dofs)
     all_dofs_ = std::make_unique<NpyRowWriter>(dir_ / kAllDofsFile, study.model->dof_count());

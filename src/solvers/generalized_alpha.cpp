@@ -18,6 +18,10 @@ constexpr const char* kSingularMass =
     "the mass matrix is singular over the DOFs that have mass (a mass matrix that couples them "
     "without being positive definite)";
 
+// A step with a coupled state has converged when its values moved by less than this (relative)
+// in the last iteration, besides the residual.
+constexpr double kCoupledStateTolerance = 1e-6;
+
 TimeScheme TimeScheme::newmark_average_acceleration() { return {"newmark", 0.0, 0.0, 0.25, 0.5}; }
 
 TimeScheme TimeScheme::hht(double alpha) {
@@ -278,9 +282,12 @@ IntegratorState GeneralizedAlphaIntegrator::initial_state(double t0, Vector q0, 
                                  system_.size(), q0.size(), v0.size()));
   IntegratorState s;
   s.time = t0;
-  Vector f(system_.size());
+  Vector f(system_.size()), g = Vector::Zero(system_.size());
+  system_.add_nonlinear_force(t0, q0, v0, g, nullptr);
+  if (CoupledState* coupled = system_.coupled_state())
+    coupled->settle(t0, q0, v0, Vector::Zero(system_.size()), g);
   system_.external_force(t0, f);
-  system_.add_nonlinear_force(t0, q0, v0, f, nullptr);
+  f += g;
   f -= impl_->internal(system_.damping_scale(t0), system_.stiffness_scale(t0), q0, v0);
   s.a = impl_->solve_mass(f);
   s.q = std::move(q0);
@@ -311,7 +318,9 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
   const double am = scheme_.alpha_m, af = scheme_.alpha_f, beta = scheme_.beta,
                gamma = scheme_.gamma;
   const Index n = system_.size();
-  const bool nonlinear = system_.nonlinear();
+  CoupledState* const coupled = system_.coupled_state();
+  // A coupled state makes every step iterate: the scales and forces follow it.
+  const bool nonlinear = system_.nonlinear() || coupled != nullptr;
 
   std::vector<double> breaks = system_.breakpoints();
   std::sort(breaks.begin(), breaks.end());
@@ -319,10 +328,11 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
   // Quantities carried from step to step: M a₀ and h₀ = C v₀ + K q₀ − f₀ − g₀ (the α-terms).
   Vector f(n), g(n), ma0, h0;
   auto restart = [&](IntegratorState& s) {
-    f.setZero();
-    system_.external_force(s.time, f);
     g.setZero();
     system_.add_nonlinear_force(s.time, s.q, s.v, g, nullptr);
+    if (coupled) coupled->settle(s.time, s.q, s.v, s.a, g);
+    f.setZero();
+    system_.external_force(s.time, f);
     h0 = im.internal(system_.damping_scale(s.time), system_.stiffness_scale(s.time), s.q, s.v) - f -
          g;
     s.a = im.solve_mass(-h0);
@@ -361,7 +371,11 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
     // the new values enter through the restart after it). The loads and profiles are right-sided,
     // so they are read a hair before t₁.
     const double te = lands && at_break ? t1 - 1e-12 * std::max(1.0, std::abs(t1)) : t1;
-    const double cs = system_.damping_scale(te), ks = system_.stiffness_scale(te);
+    if (coupled) coupled->predict(t0, t1);
+    double cs = system_.damping_scale(te), ks = system_.stiffness_scale(te);
+    // The iteration matrix keeps the scales of the step's start: a coupled state moves them by
+    // a little within the step, and Newton converges on the residual, which has them exact.
+    const double jacobian_c = cs, jacobian_k = ks;
     f.setZero();
     system_.external_force(te, f);
     // Predictor: constant acceleration.
@@ -375,6 +389,7 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
     for (int it = 0; it <= control_.max_newton_iterations; ++it) {
       g.setZero();
       tangent.clear();
+      double coupled_change = 0;
       if (nonlinear) {
         try {
           system_.add_nonlinear_force(te, q1, v1, g, &tangent);
@@ -382,6 +397,13 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
           recoverable = e.what();
           break;
         }
+      }
+      if (coupled) {
+        coupled_change = coupled->update(t0, t1, q1, v1, a1, g);
+        cs = system_.damping_scale(te);
+        ks = system_.stiffness_scale(te);
+        f.setZero();
+        system_.external_force(te, f);
       }
       im.internal(cs, ks, q1, v1, internal);
       internal -= f;
@@ -396,13 +418,16 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
         // A nonlinear step has converged when the residual is small against the forces in play.
         const double scale =
             std::max({max_abs(f), max_abs(g), max_abs(ma1), max_abs(internal + f + g), 1e-300});
-        if (max_abs(r) <= control_.newton_tolerance * scale) {
+        // The residual has the coupled state's latest values; only the forces g lag one
+        // iteration behind them, by a change that must have become small.
+        if (max_abs(r) <= control_.newton_tolerance * scale &&
+            coupled_change <= kCoupledStateTolerance) {
           converged = true;
           break;
         }
       }
       if (it == control_.max_newton_iterations) break;
-      if (!im.factorize({cm, cc, ck, cs, ks}, tangent, stats)) break;
+      if (!im.factorize({cm, cc, ck, jacobian_c, jacobian_k}, tangent, stats)) break;
       im.solve(r, dq);
       dq = -dq;
       ++stats.newton_iterations;
@@ -467,6 +492,7 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
     h0 = internal;
     peak = std::max(peak, max_abs(q1));
     ++stats.steps;
+    if (coupled) coupled->accept(t1);
     if (!control_.adaptive) h = std::min(control_.time_step, control_.max_step);
     if (lands && target < t_end) restart(state);  // f or the coefficients jump here
     if (!observer(state)) {

@@ -45,9 +45,27 @@ StudySystem build(const Study& study) {
     for (Index d = 0; d < n; ++d)
       if (t.q0[d] != 0.0 || t.v0[d] != 0.0) moving.push_back(d);
   }
+  std::optional<FreeSpin> free_spin;
+  if (study.free_spin) {
+    if (study.speed.kind() != SpeedProfile::Kind::Constant)
+      throw ModelError(fmt::format(
+          "study \"{}\": a free speed starts from a constant profile's speed (its Ω(0)), not "
+          "from a spin-down or a table",
+          study.title));
+    free_spin = FreeSpin{study.speed.speed(0.0), *study.free_spin};
+    // The spool is the torsion of the first unbalanced node, else the first interaction's node:
+    // checked here to name the node by its id.
+    const Index node = !study.loads.unbalances.empty() ? study.loads.unbalances.front().node
+                       : !out.interactions.empty()
+                           ? out.interactions.front()->dofs().front() / kDofsPerNode
+                           : 0;
+    spool_torsion_dofs(
+        *out.linear, node,
+        fmt::format("node {}", out.model->nodes()[static_cast<std::size_t>(node)].id));
+  }
   // The library's one composition of a transient: a RotorTransientSystem over the moving DOFs.
-  out.transient = std::make_shared<const RotorTransientSystem>(out.linear, study.speed, study.loads,
-                                                               out.interactions, moving);
+  out.transient = std::make_shared<const RotorTransientSystem>(
+      out.linear, study.speed, study.loads, out.interactions, moving, std::move(free_spin));
   return out;
 }
 

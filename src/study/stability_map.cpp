@@ -19,6 +19,10 @@ StabilityPoint solve(const Study& study, const Vector* guess) {
   StabilityPoint p;
   const double t_end = study.transient.duration;
   p.speed = study.speed.speed(0);
+  if (study.free_spin) {
+    p.message = "the speed is free: a steady rub needs a constant, prescribed speed";
+    return p;
+  }
   if (study.speed.speed(t_end) != p.speed || study.speed.acceleration(0) != 0) {
     p.message = "the speed is not constant: a steady rub needs a constant speed";
     return p;

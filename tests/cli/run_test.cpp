@@ -6,6 +6,7 @@
 
 #include <sys/wait.h>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -127,6 +128,54 @@ TEST_F(RunCommand, WritesEveryOutputAndASummary) {
   char sig[4] = {};
   h5.read(sig, 4);
   EXPECT_EQ(std::string(sig + 1, 3), "HDF");
+}
+
+TEST_F(RunCommand, AFreeSpinWritesItsSpeedTorquesAndWork) {
+  // The free-spin example shortened: the speed from the rub, windmilling and drag torques.
+  const fs::path p = dir / "free.toml";
+  std::ifstream example(fs::path(RUBDYN_EXAMPLES_DIR) / "blade_out" / "free_spin_6000rpm.toml");
+  std::stringstream text;
+  text << example.rdbuf();
+  std::string s = text.str();
+  const auto replace = [&s](const std::string& from, const std::string& to) {
+    const auto at = s.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    s.replace(at, from.size(), to);
+  };
+  replace("../reference_rotor/", std::string(RUBDYN_EXAMPLES_DIR) + "/reference_rotor/");
+  replace("duration = 2.0", "duration = 0.05");
+  std::ofstream(p) << s;
+  const auto [status, output] = rubdyn("run " + p.string() + " -o " + (dir / "out").string());
+  ASSERT_EQ(status, 0) << output;
+  EXPECT_NE(output.find("free speed from 6000 rpm at t = 0"), std::string::npos) << output;
+  for (const char* f : {"spin.csv", "spin.png", "spin.svg", "transient.h5"})
+    EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
+  std::ifstream csv(dir / "out" / "spin.csv");
+  std::string header, first, line, last;
+  std::getline(csv, header);
+  EXPECT_EQ(header,
+            "time_s,speed_rpm,speed_rad_s,angle_rad,acceleration_rad_s2,"
+            "torque_interactions_lbf*in,torque_unbalance_lbf*in,torque_drag_lbf*in,"
+            "torque_versus_speed_lbf*in,torque_versus_time_lbf*in,torque_total_lbf*in,"
+            "work_interactions_lbf*in,work_unbalance_lbf*in,work_drag_lbf*in,"
+            "work_versus_speed_lbf*in,work_versus_time_lbf*in,work_total_lbf*in,"
+            "kinetic_energy_lbf*in");
+  std::getline(csv, first);
+  while (std::getline(csv, line)) last = line;
+  EXPECT_EQ(first.substr(0, first.find(',', first.find(',') + 1)), "0,6000");
+  const nlohmann::json sum = summary();
+  const nlohmann::json& spin = sum["spin"];
+  // J: the disk's 16 and the shaft's rho (pi/32)(OD^4 - ID^4) L = 1.931 lbf*s^2*in, with
+  // rho = 0.283 lbm/in^3 / g_c (g_c = 9.80665 m/s^2 in in/s^2).
+  const double shaft = 0.283 / (9.80665 / 0.0254) * 3.14159265358979 / 32 * (1296.0 - 625.0) * 40.0;
+  EXPECT_NEAR(spin["polar_inertia"].get<double>(), 16.0 + shaft, 1e-9 * 18.0);
+  EXPECT_LT(spin["final_speed_rpm"].get<double>(), 6000.0);
+  EXPECT_DOUBLE_EQ(sum["final_speed_rpm"].get<double>(), spin["final_speed_rpm"].get<double>());
+  // The drag and the windmilling torque above its 1500 rpm slow the rotor; the energy closes.
+  EXPECT_LT(spin["torque_work"]["drag"].get<double>(), 0.0);
+  EXPECT_LT(spin["torque_work"]["versus_speed"].get<double>(), 0.0);
+  const double change = spin["kinetic_energy_change"];
+  EXPECT_NEAR(change, spin["torque_work"]["total"].get<double>(), 1e-9 * std::abs(change));
 }
 
 TEST_F(RunCommand, AContactClosedAtTheStartIsWarnedAbout) {

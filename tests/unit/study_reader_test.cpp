@@ -6,6 +6,7 @@
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/io/study_reader.hpp"
+#include "rubdyn/study/run.hpp"
 #include "rubdyn/study/study_parameters.hpp"
 
 namespace rubdyn {
@@ -179,6 +180,87 @@ TEST(StudyReader, SpeedTableNeedsOneSpeedPerTime) {
 TEST(StudyReader, ModelFileIsResolvedNextToTheStudy) {
   const InputError e = expect_error("[model]\nfile = \"missing.toml\"\n" + kRest);
   EXPECT_NE(std::string(e.what()).find("missing.toml"), std::string::npos) << e.what();
+}
+
+}  // namespace
+}  // namespace rubdyn
+
+namespace rubdyn {
+namespace {
+
+const std::string kFreeSpeed = R"(
+[speed]
+profile = "free"
+rpm = 6000.0
+[speed.torque]
+drag = [2.0, 0.01]
+versus_speed = { rpm = [0.0, 3000.0], torque = [5.0, -5.0] }
+versus_time = { time = [0.0, 0.2], torque = [0.0, -1.0] }
+interactions = false
+)";
+
+TEST(StudyReader, AFreeSpeedReadsItsTorquesInTheModelsUnits) {
+  const std::string rest = kRest.substr(kRest.find("[[unbalance]]"));
+  const Study s = read_study_string(kModel + kFreeSpeed + rest, "study.toml");
+  ASSERT_TRUE(s.free_spin);
+  EXPECT_DOUBLE_EQ(s.speed.speed(0.0), rpm_to_rad_s(6000.0));
+  EXPECT_EQ(s.speed.kind(), SpeedProfile::Kind::Constant);
+  const SpoolTorques& t = *s.free_spin;
+  EXPECT_EQ(t.drag_constant, 2.0);
+  EXPECT_EQ(t.drag_linear, 0.01);
+  EXPECT_EQ(t.drag_quadratic, 0.0);
+  ASSERT_TRUE(t.versus_speed && t.versus_time);
+  EXPECT_DOUBLE_EQ((*t.versus_speed)(rpm_to_rad_s(1500.0)), 0.0);  // speeds converted to rad/s
+  EXPECT_DOUBLE_EQ((*t.versus_time)(0.1), -0.5);
+  EXPECT_FALSE(t.interactions);
+  // Without a torque table the speed is free with no torque but the interactions'.
+  const Study bare = read_study_string(
+      kModel + "[speed]\nprofile = \"free\"\nrad_s = 100.0\n" + rest, "study.toml");
+  ASSERT_TRUE(bare.free_spin);
+  EXPECT_TRUE(bare.free_spin->interactions);
+  EXPECT_FALSE(bare.free_spin->versus_speed);
+}
+
+TEST(StudyReader, FreeSpeedErrorsNameTheKey) {
+  const std::string rest = kRest.substr(kRest.find("[[unbalance]]"));
+  EXPECT_EQ(
+      expect_error(kModel + replace(kFreeSpeed, "drag = [2.0, 0.01]", "drag = [1, 2, 3, 4]") + rest)
+          .key(),
+      "speed.torque.drag");
+  EXPECT_EQ(expect_error(kModel + replace(kFreeSpeed, "drag = [2.0, 0.01]", "drag = [-1.0]") + rest)
+                .key(),
+            "speed.torque.drag");
+  EXPECT_EQ(
+      expect_error(kModel + replace(kFreeSpeed, "torque = [5.0, -5.0]", "torque = [5.0]") + rest)
+          .key(),
+      "speed.torque.versus_speed.torque");
+  EXPECT_EQ(expect_error(kModel +
+                         replace(kFreeSpeed, "rpm = [0.0, 3000.0]", "rpm = [3000.0, 0.0]") + rest)
+                .key(),
+            "speed.torque.versus_speed.rpm");
+  EXPECT_EQ(
+      expect_error(kModel + replace(kFreeSpeed, "interactions = false", "inertia = 2.0") + rest)
+          .key(),
+      "speed.torque.inertia");
+  // A torque table belongs to a free speed only.
+  EXPECT_EQ(expect_error(kModel +
+                         replace(kFreeSpeed, "profile = \"free\"", "profile = \"constant\"") + rest)
+                .key(),
+            "speed.torque");
+}
+
+TEST(StudyReader, AFreeSpeedOnARotorHeldInTorsionIsRefusedNamingTheNode) {
+  // kModel's support has krz: the rotor cannot spin freely in it.
+  const std::string rest = kRest.substr(kRest.find("[[unbalance]]"));
+  const Study s = read_study_string(kModel + kFreeSpeed + rest, "study.toml");
+  try {
+    build(s);
+    FAIL() << "a free speed on a rotor held in torsion was accepted";
+  } catch (const ModelError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("node 2"), std::string::npos) << what;
+    EXPECT_NE(what.find("free in torsion"), std::string::npos) << what;
+  }
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // The rotor as a SecondOrderSystem for the time integrators: M q̈ + (C + Ω G) q̇ + (K + Ω̇ Kst) q
-// = f(t) + f_nl, with Ω(t) from a speed profile, unbalance and constant loads, and nonlinear
-// force elements (docs/theory.md §2).
+// = f(t) + f_nl, with Ω(t) from a speed profile or, for a free spin, from the torques on the
+// spool (analysis/free_spool.hpp), unbalance and constant loads, and nonlinear force elements
+// (docs/theory.md §2).
 //
 // Only the active DOFs are integrated: the independent blocks of the linear system that a load,
 // a force element or the initial state reaches (blocks coupled by a force element merge). The
@@ -10,8 +11,10 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
+#include "rubdyn/analysis/free_spool.hpp"
 #include "rubdyn/analysis/linear_system.hpp"
 #include "rubdyn/interaction/force_element.hpp"
 #include "rubdyn/model/loads.hpp"
@@ -23,15 +26,20 @@ namespace rubdyn {
 class RotorTransientSystem final : public SecondOrderSystem {
  public:
   /// `moving` lists further global DOFs that must be integrated (e.g. a given initial state).
-  /// The system shares `linear` (never null), so it stays valid however long it lives.
-  /// Throws ModelError if a force element, load or moving DOF lies outside the linear system.
+  /// With `free_spin` the speed follows from the torques (`speed` is then ignored): the spool is
+  /// the torsion of the first unbalanced node, else of the first force element's node, else of
+  /// node 0. The system shares `linear` (never null), so it stays valid however long it lives.
+  /// Throws ModelError if a force element, load or moving DOF lies outside the linear system,
+  /// or if a free spin's spool is held in torsion or has no polar inertia.
   RotorTransientSystem(std::shared_ptr<const LinearRotorSystem> linear, SpeedProfile speed,
                        LoadSet loads, std::vector<std::shared_ptr<const ForceElement>> forces,
-                       const std::vector<Index>& moving = {});
+                       const std::vector<Index>& moving = {},
+                       std::optional<FreeSpin> free_spin = std::nullopt);
   /// The same with a copy of `linear` (a temporary is safe).
   RotorTransientSystem(const LinearRotorSystem& linear, SpeedProfile speed, LoadSet loads,
                        std::vector<std::shared_ptr<const ForceElement>> forces,
-                       const std::vector<Index>& moving = {});
+                       const std::vector<Index>& moving = {},
+                       std::optional<FreeSpin> free_spin = std::nullopt);
 
   Index size() const override { return static_cast<Index>(active_.size()); }
   const SparseMatrix& mass() const override { return mass_; }
@@ -39,18 +47,25 @@ class RotorTransientSystem final : public SecondOrderSystem {
   const SparseMatrix& varying_damping() const override { return gyroscopic_; }
   const SparseMatrix& stiffness() const override { return stiffness_; }
   const SparseMatrix& varying_stiffness() const override { return spin_acceleration_; }
-  double damping_scale(double t) const override { return speed_.speed(t); }
-  double stiffness_scale(double t) const override { return speed_.acceleration(t); }
+  double damping_scale(double t) const override { return kinematics(t).speed; }
+  double stiffness_scale(double t) const override { return kinematics(t).acceleration; }
   void external_force(double t, Vector& force) const override;
   bool add_nonlinear_force(double t, const Vector& q, const Vector& qdot, Vector& force,
                            NonlinearTangent* tangent) const override;
   bool nonlinear() const override { return !forces_.empty(); }
   std::vector<std::pair<Index, Index>> nonlinear_pattern() const override;
   std::vector<double> breakpoints() const override;
+  CoupledState* coupled_state() const override { return spool_.get(); }
 
+  /// ψ, Ω and Ω̇ at t: from the profile, or a free spool's state (the accepted one, or the
+  /// trial during a step).
   KinematicState kinematics(double t) const;
+  /// The free spool, if the speed is free (its state changes as the system is integrated: one
+  /// run at a time); null for a prescribed speed.
+  FreeSpool* free_spool() const { return spool_.get(); }
   /// The full linear system (all DOFs), e.g. for a modal diagnosis.
   const LinearRotorSystem& linear() const { return *linear_; }
+  /// The prescribed profile (for a free spin: the constant initial speed).
   const SpeedProfile& speed() const { return speed_; }
   const LoadSet& loads() const { return loads_; }
   /// The constant part of f (gravity and nodal loads), on the active DOFs.
@@ -79,6 +94,7 @@ class RotorTransientSystem final : public SecondOrderSystem {
   std::vector<std::vector<Index>> force_dofs_;  // each force element's DOFs, active positions
   SparseMatrix mass_, damping_, gyroscopic_, stiffness_, spin_acceleration_;
   Vector constant_;
+  std::shared_ptr<FreeSpool> spool_;  // changes during a run; shared by copies of the system
 };
 
 }  // namespace rubdyn

@@ -54,6 +54,15 @@ struct InteractionHistory {
   std::vector<Eigen::Vector2d> clearance;
 };
 
+/// A free spin's history at the recorded times (the speed and angle are TransientResult's).
+struct SpinHistory {
+  double polar_inertia = 0;              ///< J (mass·length²)
+  std::vector<double> acceleration;      ///< Ω̇ (rad/s²)
+  std::vector<SpoolTorqueTerms> torque;  ///< each torque (force·length)
+  std::vector<SpoolTorqueTerms> work;    ///< each torque's work since t = 0 (force·length)
+  std::vector<double> kinetic_energy;    ///< ½ J Ω² (force·length)
+};
+
 struct TransientResult {
   enum class Status { Completed, Diverged, Interrupted, Failed };
   Status status = Status::Completed;
@@ -62,6 +71,7 @@ struct TransientResult {
   /// (the initial state starts inside its clearance), with the penetration.
   std::vector<std::string> warnings;
   std::vector<double> time, speed, angle;
+  std::optional<SpinHistory> spin;  ///< a free spin's torques and energy; none if prescribed
   std::vector<Index> probe_nodes;
   std::vector<Matrix> probe_displacement, probe_velocity;  ///< per probe: rows = times, 6 columns
   Matrix all_dofs;  ///< rows = times (if recorded and not given to a HistorySink)

@@ -19,6 +19,10 @@ class PiecewiseLinear {
   /// dy/dx (right-sided at the points; beyond the ends 0, or the last slope if extended).
   double slope(double x) const;
   bool is_constant() const { return x_.size() == 1; }
+  /// The x of the points (where the slope jumps).
+  const std::vector<double>& knots() const { return x_; }
+  /// The y of the points.
+  const std::vector<double>& values() const { return y_; }
   /// The smallest value at the points (a lower bound of the function: it is linear between them).
   double min_value() const;
 

@@ -25,6 +25,27 @@ struct NonlinearTangent {
   }
 };
 
+/// States a system integrates beside q by its own rule, coupled to each step (a free spool's spin
+/// ψ, Ω): the values the system reads at a trial time t₁ (its scales c, k and its forces) follow
+/// the trial state this object holds, which the integrator keeps in step with q.
+class CoupledState {
+ public:
+  virtual ~CoupledState() = default;
+  /// A new trial step from the accepted state at t₀ to t₁: predicts the trial state at t₁.
+  virtual void predict(double t0, double t1) = 0;
+  /// Re-evaluates the trial state at t₁ from the trial (q₁, q̇₁, q̈₁) and the nonlinear force g₁
+  /// evaluated there, which it may change (a free spool takes the rigid-body share of the
+  /// torques). Returns how much the values the system reads moved, relative to their size: the
+  /// step has converged only when this is below the Newton tolerance.
+  virtual double update(double t0, double t1, const Vector& q1, const Vector& v1, const Vector& a1,
+                        Vector& g1) = 0;
+  /// The same at an accepted state (the start, a restart after a breakpoint): evaluates its
+  /// rates there and may change g; `a` is the last known acceleration (zero at the start).
+  virtual void settle(double t, const Vector& q, const Vector& v, const Vector& a, Vector& g) = 0;
+  /// The trial state at t₁ becomes the accepted one.
+  virtual void accept(double t1) = 0;
+};
+
 class SecondOrderSystem {
  public:
   virtual ~SecondOrderSystem() = default;
@@ -50,6 +71,9 @@ class SecondOrderSystem {
   virtual std::vector<std::pair<Index, Index>> nonlinear_pattern() const = 0;
   /// Times where f or the coefficients jump (speed-profile corners, sudden loads).
   virtual std::vector<double> breakpoints() const = 0;
+  /// The state integrated beside q, if any. It is changed by the integration: a system that has
+  /// one serves one integration at a time.
+  virtual CoupledState* coupled_state() const { return nullptr; }
 };
 
 }  // namespace rubdyn

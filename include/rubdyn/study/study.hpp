@@ -21,6 +21,7 @@
 #include "rubdyn/model/loads.hpp"
 #include "rubdyn/model/rotor_model.hpp"
 #include "rubdyn/model/speed_profile.hpp"
+#include "rubdyn/model/spool_torques.hpp"
 
 namespace rubdyn {
 
@@ -50,6 +51,9 @@ struct Study {
   /// The study's damping model; replaces the model's own when given.
   std::optional<DampingSpec> damping;
   SpeedProfile speed = SpeedProfile::constant(0.0);
+  /// Given: the speed is free, starting at speed.speed(0) (a constant profile), and follows from
+  /// these torques on the spool (theory.md §2.10).
+  std::optional<SpoolTorques> free_spin;
   LoadSet loads;  ///< unbalances, nodal loads, gravity (node positions, as RotorModel::node_index)
   std::vector<InteractionSpec> interactions;
   /// Duration, scheme, step control, initial state and what to record (probe node positions;
