@@ -73,6 +73,7 @@ void FreeSpool::reset() {
   accepted_.speed = spin_.initial_speed;
   set_torques(accepted_, 0.0, 0.0);
   accepted_.acceleration = accepted_.torque.total() / polar_inertia_;
+  acceleration_before_settle_ = accepted_.acceleration;
   trial_ = accepted_;
   trial_active_ = false;
 }
@@ -82,7 +83,7 @@ KinematicState FreeSpool::kinematics(double t) const {
   return {t, s.angle, s.speed, s.acceleration};
 }
 
-double FreeSpool::take_rigid_share(Vector& g) const {
+double FreeSpool::remove_rigid_share(Vector& g) const {
   if (!spin_.torques.interactions) return 0.0;
   double torque = 0;
   for (Index p : local_)
@@ -134,7 +135,7 @@ double FreeSpool::update(double t0, double t1, const Vector& q1, const Vector& v
   (void)v1;
   const double h = t1 - accepted_.time;
   const SpoolState before = trial_;
-  const double interactions = take_rigid_share(g1);
+  const double interactions = remove_rigid_share(g1);
   const double unbalance = unbalance_torque(t1, trial_.angle, a1, false);
   // Ω₁ = Ω₀ + h/2 (Ω̇₀ + T(Ω₁)/J) by Newton's method in Ω₁ (the speed-dependent torques).
   const SpoolTorques& t = spin_.torques;
@@ -164,7 +165,8 @@ void FreeSpool::settle(double t, const Vector& q, const Vector& v, const Vector&
   (void)q;
   (void)v;
   accepted_.time = t;
-  set_torques(accepted_, take_rigid_share(g), unbalance_torque(t, accepted_.angle, a, true));
+  acceleration_before_settle_ = accepted_.acceleration;
+  set_torques(accepted_, remove_rigid_share(g), unbalance_torque(t, accepted_.angle, a, true));
   accepted_.acceleration = accepted_.torque.total() / polar_inertia_;
   trial_active_ = false;
 }
@@ -183,6 +185,7 @@ void FreeSpool::accept(double t1) {
   accepted_ = trial_;
   accepted_.time = t1;
   accepted_.work = work;
+  acceleration_before_settle_ = accepted_.acceleration;
   trial_active_ = false;
 }
 

@@ -139,10 +139,13 @@ KinematicState RotorTransientSystem::kinematics(double t) const {
 }
 
 void RotorTransientSystem::external_force(double t, Vector& force) const {
+  external_force(kinematics(t), force);
+}
+
+void RotorTransientSystem::external_force(const KinematicState& k, Vector& force) const {
   force = constant_;
   if (loads_.unbalances.empty()) return;
-  const KinematicState k = kinematics(t);
-  const double psi = k.angle, w = k.speed, wd = k.acceleration;
+  const double t = k.time, psi = k.angle, w = k.speed, wd = k.acceleration;
   for (const Unbalance& u : loads_.unbalances) {
     const Eigen::Vector2d f = unbalance_force(u, t, psi, w, wd);
     force[local_index(global_dof(u.node, Dof::Ux))] += f[0];

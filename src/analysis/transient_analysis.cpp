@@ -139,7 +139,7 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
   result.probe_nodes = settings.probe_nodes;
   FreeSpool* const spool = system.free_spool();
   if (spool) spool->reset();  // a system built once may be run again
-  if (spool) result.spin = SpinHistory{spool->polar_inertia(), {}, {}, {}, {}};
+  if (spool) result.spin = SpinHistory{spool->polar_inertia(), {}, {}, {}, {}, {}};
 
   Vector q0 = Vector::Zero(n), v0 = Vector::Zero(n);
   if (settings.initial == TransientSettings::Initial::Static)
@@ -161,6 +161,11 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
   }
   GeneralizedAlphaIntegrator integrator(system, settings.scheme, settings.control);
   IntegratorState state = integrator.initial_state(0.0, q0, v0);
+  std::optional<EnergyBudgetTracker> energy;
+  if (spool) {
+    energy.emplace(system);
+    energy->start(state);
+  }
 
   const std::vector<SupportLoadPath> supports = support_load_paths(model);
   std::vector<std::vector<double>> probe_rows(settings.probe_nodes.size()),
@@ -239,6 +244,7 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
       result.spin->torque.push_back(a.torque);
       result.spin->work.push_back(a.work);
       result.spin->kinetic_energy.push_back(0.5 * spool->polar_inertia() * a.speed * a.speed);
+      result.spin->energy.push_back(energy->current());
     }
     for (std::size_t p = 0; p < settings.probe_nodes.size(); ++p) {
       const Index base = settings.probe_nodes[p] * kDofsPerNode;
@@ -277,6 +283,7 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
   const auto observer = [&](const IntegratorState& s) {
     ++step;
     if (ni > 0) monitor(s, false);
+    if (energy) energy->step(s);
     const bool keep = step % std::max(1, settings.record_every) == 0;
     if (keep) record(s);
     if (sink_failure) return false;

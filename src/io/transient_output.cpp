@@ -165,6 +165,32 @@ std::string spin_csv(const RotorModel& model, const TransientResult& r) {
   return out;
 }
 
+// The energy budget's columns, in the order of budget_values.
+constexpr const char* kBudgetTerms[] = {
+    "kinetic",          "strain", "spin_kinetic", "loads",      "interactions",
+    "unbalance_torque", "drive",  "damping",      "gyroscopic", "spin_acceleration",
+    "residual"};
+
+std::vector<double> budget_values(const EnergyBudgetRow& e) {
+  return {e.kinetic,          e.strain, e.spin_kinetic, e.loads,      e.interactions,
+          e.unbalance_torque, e.drive,  e.damping,      e.gyroscopic, e.spin_acceleration,
+          e.residual};
+}
+
+std::string energy_csv(const RotorModel& model, const TransientResult& r) {
+  const UnitNames u = unit_names(model.units());
+  const std::string energy = u.force + "*" + u.length;
+  std::string out = "time_s";
+  for (const char* c : kBudgetTerms) out += fmt::format(",{}_{}", c, energy);
+  out += "\n";
+  for (std::size_t k = 0; k < r.time.size(); ++k) {
+    out += fmt::format("{:.10g}", r.time[k]);
+    for (double v : budget_values(r.spin->energy[k])) out += fmt::format(",{:.10g}", v);
+    out += "\n";
+  }
+  return out;
+}
+
 // Rows of one torque term (or its work) per recorded time, for HDF5: columns as kTorqueTerms.
 Matrix torque_matrix(const std::vector<SpoolTorqueTerms>& terms) {
   Matrix m(static_cast<Index>(terms.size()), 6);
@@ -254,6 +280,15 @@ void write_hdf5(const Study& study, const TransientResult& r, const fs::path& fi
       h5.matrix("/spin/work", torque_matrix(r.spin->work), u.force + "*" + u.length,
                 "interactions,unbalance,drag,versus_speed,versus_time,total");
       h5.vector("/spin/kinetic_energy", r.spin->kinetic_energy, u.force + "*" + u.length);
+      Matrix budget(static_cast<Index>(r.spin->energy.size()), 11);
+      for (std::size_t k = 0; k < r.spin->energy.size(); ++k) {
+        const std::vector<double> v = budget_values(r.spin->energy[k]);
+        for (Index c = 0; c < 11; ++c)
+          budget(static_cast<Index>(k), c) = v[static_cast<std::size_t>(c)];
+      }
+      std::string columns;
+      for (const char* c : kBudgetTerms) columns += (columns.empty() ? "" : ",") + std::string(c);
+      h5.matrix("/energy", budget, u.force + "*" + u.length, columns);
     }
     if (all_dofs) {
       std::vector<double> ids;
@@ -394,6 +429,12 @@ nlohmann::json transient_summary(const Study& study, const TransientResult& r) {
             {"final_speed_rpm", rad_s_to_rpm(r.speed.back())},
             {"kinetic_energy_change", h.kinetic_energy.back() - h.kinetic_energy.front()},
             {"torque_work", work},
+            {"energy_budget_largest_residual",
+             std::abs(std::max_element(h.energy.begin(), h.energy.end(),
+                                       [](const EnergyBudgetRow& a, const EnergyBudgetRow& b) {
+                                         return std::abs(a.residual) < std::abs(b.residual);
+                                       })
+                          ->residual)},
             {"energy_unit", u.force + "*" + u.length}};
   }
   nlohmann::json summary = {
@@ -446,7 +487,10 @@ void write_transient_csv(const Study& study, const TransientResult& r, const fs:
   write_file_atomically(dir / "supports.csv", supports_csv(*study.model, r));
   if (!r.interactions.empty())
     write_file_atomically(dir / "interactions.csv", interactions_csv(*study.model, r));
-  if (r.spin) write_file_atomically(dir / "spin.csv", spin_csv(*study.model, r));
+  if (r.spin) {
+    write_file_atomically(dir / "spin.csv", spin_csv(*study.model, r));
+    write_file_atomically(dir / "energy.csv", energy_csv(*study.model, r));
+  }
 }
 
 bool write_transient_hdf5(const Study& study, const TransientResult& r, const fs::path& file) {

@@ -148,7 +148,7 @@ TEST_F(RunCommand, AFreeSpinWritesItsSpeedTorquesAndWork) {
   const auto [status, output] = rubdyn("run " + p.string() + " -o " + (dir / "out").string());
   ASSERT_EQ(status, 0) << output;
   EXPECT_NE(output.find("free speed from 6000 rpm at t = 0"), std::string::npos) << output;
-  for (const char* f : {"spin.csv", "spin.png", "spin.svg", "transient.h5"})
+  for (const char* f : {"spin.csv", "energy.csv", "spin.png", "spin.svg", "transient.h5"})
     EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
   std::ifstream csv(dir / "out" / "spin.csv");
   std::string header, first, line, last;
@@ -176,6 +176,8 @@ TEST_F(RunCommand, AFreeSpinWritesItsSpeedTorquesAndWork) {
   EXPECT_LT(spin["torque_work"]["versus_speed"].get<double>(), 0.0);
   const double change = spin["kinetic_energy_change"];
   EXPECT_NEAR(change, spin["torque_work"]["total"].get<double>(), 1e-9 * std::abs(change));
+  // The whole budget, vibration and spin, closes for the example's average acceleration.
+  EXPECT_LT(spin["energy_budget_largest_residual"].get<double>(), 1e-9 * std::abs(change));
 }
 
 TEST_F(RunCommand, AContactClosedAtTheStartIsWarnedAbout) {

@@ -8,6 +8,7 @@
 
 #include "rubdyn/analysis/transient_analysis.hpp"
 #include "rubdyn/core/error.hpp"
+#include "rubdyn/elements/material.hpp"
 #include "rubdyn/elements/rigid_disk.hpp"
 #include "rubdyn/elements/spring_damper.hpp"
 #include "rubdyn/elements/timoshenko_shaft.hpp"
@@ -151,6 +152,84 @@ TEST(FreeSpin, TheSpinEnergyChangeEqualsTheTorquesWork) {
   settings.probe_nodes = {0};
   const TransientResult held = run_transient(model, prescribed, settings);
   EXPECT_GT(twist(held), 1e-3);
+}
+
+// Two disks on an elastic shaft free in torsion, on bearings at both ends: the rub torque at one
+// disk twists the shaft, and its rigid-body share slows the spin.
+RotorModel two_disks_on_a_shaft() {
+  const Material steel{"steel", 2.1e11, 8.1e10, 7800.0};
+  const ShaftSection section{0.04, 0.0};
+  std::vector<std::shared_ptr<const Element>> e;
+  for (int i = 0; i < 4; ++i)
+    e.push_back(std::make_shared<TimoshenkoShaft>(i, i + 1, 0.2, section, steel, 0.9));
+  e.push_back(std::make_shared<RigidDisk>(1, DiskProperties{kMass, 0.05, 0.025}));
+  e.push_back(std::make_shared<RigidDisk>(3, DiskProperties{kMass, 0.05, 0.025}));
+  SupportCoefficients bearing;
+  bearing.stiffness(0, 0) = bearing.stiffness(1, 1) = bearing.stiffness(2, 2) = 1e7;
+  bearing.damping(0, 0) = bearing.damping(1, 1) = 500.0;
+  e.push_back(std::make_shared<SpringDamper>(0, bearing));
+  e.push_back(std::make_shared<SpringDamper>(4, bearing));
+  return RotorModel("two disks", UnitSystem::SI, {{1, 0.0}, {2, 0.2}, {3, 0.4}, {4, 0.6}, {5, 0.8}},
+                    e, NoDamping{});
+}
+
+TransientResult rub_on_two_disks(TimeScheme scheme) {
+  const RotorModel model = two_disks_on_a_shaft();
+  LoadSet loads;
+  loads.unbalances.push_back({1, 2e-3, 0.0, 0.0});
+  loads.gravity = Eigen::Vector3d(0.0, -9.81, 0.0);
+  FreeSpin spin{300.0, {}};
+  spin.torques.drag_linear = 1e-3;
+  spin.torques.versus_time = PiecewiseLinear({0.0, 0.05}, {0.0, 2.0});  // a drive from 0.05 s on
+  RadialGapParameters p;
+  p.clearance = 5e-5;
+  p.stiffness = 2e7;
+  p.friction = PiecewiseLinear(0.15);
+  p.radius = 0.1;
+  const RotorTransientSystem system(build_linear_system(model), SpeedProfile::constant(0.0), loads,
+                                    {std::make_shared<RadialGap>("gap", 1, std::nullopt, p)}, {},
+                                    spin);
+  TransientSettings settings;
+  settings.duration = 0.1;
+  settings.control.time_step = 1e-5;
+  settings.scheme = std::move(scheme);
+  settings.probe_nodes = {1, 3};
+  return run_transient(model, system, settings);
+}
+
+TEST(FreeSpin, TheWholeEnergyBudgetClosesToRoundOffAtAverageAcceleration) {
+  // Vibration and spin energy against the work of the loads (unbalance, gravity), the rub's
+  // forces and torques, the unbalance's reaction, drag and drive, the dampers, and the Ω G and
+  // Ω̇ Kst terms, each summed as Δqᵀ (F₀ + F₁)/2: for Newmark's average acceleration an identity
+  // of the scheme, up to round-off and the Newton tolerance: 1e-12 of the spin energy allowed
+  // over 10⁴ steps (measured 1.0e-14: 4.7e-11 J of 4571 J). The rub takes energy out; the
+  // gyroscopic work is round-off (G skew); a kink of the drive table (a breakpoint) is stepped over
+  // without a jump in the residual.
+  const TransientResult r = rub_on_two_disks(TimeScheme::newmark_average_acceleration());
+  ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
+  const auto& rows = r.spin->energy;
+  const double scale = rows.front().spin_kinetic;
+  double worst = 0;
+  for (const EnergyBudgetRow& e : rows) worst = std::max(worst, std::abs(e.residual));
+  EXPECT_LT(worst, 1e-12 * scale);
+  const EnergyBudgetRow& end = rows.back();
+  EXPECT_LT(end.interactions, 0.0);
+  EXPECT_GT(end.damping, 0.0);
+  EXPECT_GT(end.drive, 0.0);  // 2 N·m for 0.05 s outweighs the drag
+  EXPECT_LT(std::abs(end.gyroscopic), 1e-9 * scale);
+  EXPECT_GT(end.kinetic + end.strain, 0.0);
+  ASSERT_GT(*std::max_element(r.interactions[0].contacts.begin(), r.interactions[0].contacts.end()),
+            0);
+}
+
+TEST(FreeSpin, AlgorithmicDampingShowsAsTheBudgetsResidual) {
+  // Generalized-α with ρ∞ = 0.6 dissipates the high frequencies: the same budget then leaves a
+  // residual below zero, the energy the scheme took: measured −1.3e-6 J (−2.9e-10 of the spin
+  // energy), 10⁴ times what average acceleration leaves; −1e-11 of it required.
+  const TransientResult r = rub_on_two_disks(TimeScheme::generalized_alpha(0.6));
+  ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
+  const double scale = r.spin->energy.front().spin_kinetic;
+  EXPECT_LT(r.spin->energy.back().residual, -1e-11 * scale);
 }
 
 TEST(FreeSpin, ASpoolHeldInTorsionIsRefused) {

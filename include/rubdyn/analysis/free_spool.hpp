@@ -59,6 +59,13 @@ class FreeSpool final : public CoupledState {
   KinematicState kinematics(double t) const;
   /// Back to t = 0 at Ω(0), before a run.
   void reset();
+  /// Takes the rigid-body share of the interaction torques out of the nonlinear forces g (on the
+  /// integrated DOFs) and returns their sum, the torque on the spin (0 with `interactions`
+  /// off, when g is left alone).
+  double remove_rigid_share(Vector& g) const;
+  /// Ω̇ at the accepted time as the step that ended there had it, before a restart at a
+  /// breakpoint re-evaluated it (rad/s²).
+  double acceleration_before_settle() const { return acceleration_before_settle_; }
 
   void predict(double t0, double t1) override;
   double update(double t0, double t1, const Vector& q1, const Vector& v1, const Vector& a1,
@@ -67,8 +74,6 @@ class FreeSpool final : public CoupledState {
   void accept(double t1) override;
 
  private:
-  // Takes the interaction torque out of g (its rigid-body share) and returns it.
-  double take_rigid_share(Vector& g) const;
   // At an accepted state (`at_state`) an unbalance is present from its onset on; in a trial step
   // ending on the onset it is not yet (the left limit).
   double unbalance_torque(double t, double angle, const Vector& a, bool at_state) const;
@@ -83,6 +88,7 @@ class FreeSpool final : public CoupledState {
   double polar_inertia_ = 0;
   SpoolState accepted_, trial_;
   bool trial_active_ = false;
+  double acceleration_before_settle_ = 0;
 };
 
 /// The torsional DOFs of the spool that holds node `node` (a node position): the rz DOFs of its

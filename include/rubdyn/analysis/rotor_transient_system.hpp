@@ -50,6 +50,8 @@ class RotorTransientSystem final : public SecondOrderSystem {
   double damping_scale(double t) const override { return kinematics(t).speed; }
   double stiffness_scale(double t) const override { return kinematics(t).acceleration; }
   void external_force(double t, Vector& force) const override;
+  /// f at the given time and spin state (the unbalances' onsets by k.time).
+  void external_force(const KinematicState& k, Vector& force) const;
   bool add_nonlinear_force(double t, const Vector& q, const Vector& qdot, Vector& force,
                            NonlinearTangent* tangent) const override;
   bool nonlinear() const override { return !forces_.empty(); }

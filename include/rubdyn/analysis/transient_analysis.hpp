@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "rubdyn/analysis/energy_budget.hpp"
 #include "rubdyn/analysis/rotor_transient_system.hpp"
 #include "rubdyn/model/rotor_model.hpp"
 #include "rubdyn/solvers/generalized_alpha.hpp"
@@ -61,6 +62,8 @@ struct SpinHistory {
   std::vector<SpoolTorqueTerms> torque;  ///< each torque (force·length)
   std::vector<SpoolTorqueTerms> work;    ///< each torque's work since t = 0 (force·length)
   std::vector<double> kinetic_energy;    ///< ½ J Ω² (force·length)
+  /// The energy budget of the whole rotor, vibration and spin (analysis/energy_budget.hpp).
+  std::vector<EnergyBudgetRow> energy;
 };
 
 struct TransientResult {

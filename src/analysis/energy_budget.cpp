@@ -1,0 +1,87 @@
+#include "rubdyn/analysis/energy_budget.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "rubdyn/core/error.hpp"
+
+namespace rubdyn {
+
+EnergyBudgetTracker::EnergyBudgetTracker(const RotorTransientSystem& system)
+    : system_(system), breakpoints_(system.breakpoints()) {
+  if (system_.free_spool() == nullptr)
+    throw ModelError("an energy budget needs a free spin: a prescribed speed's drive is unknown");
+}
+
+bool EnergyBudgetTracker::at_breakpoint(double t) const {
+  return std::any_of(breakpoints_.begin(), breakpoints_.end(), [t](double b) {
+    return t > 0 && std::abs(b - t) <= 1e-12 * std::max(1.0, std::abs(t));
+  });
+}
+
+EnergyBudgetTracker::Forces EnergyBudgetTracker::forces_at(const IntegratorState& s,
+                                                           bool left) const {
+  const FreeSpool& spool = *system_.free_spool();
+  KinematicState k = system_.kinematics(s.time);
+  double t = s.time;
+  if (left) {  // the values the step that ends here used: a hair before t, and Ω̇ before the
+    t -= 1e-12 * std::max(1.0, std::abs(t));  // restart there recomputed it
+    k.time = t;
+    k.acceleration = spool.acceleration_before_settle();
+  }
+  Forces out;
+  out.q = s.q;
+  out.v = s.v;
+  out.f = Vector::Zero(system_.size());
+  system_.external_force(k, out.f);
+  out.g = Vector::Zero(system_.size());
+  system_.add_nonlinear_force(t, s.q, s.v, out.g, nullptr);
+  spool.remove_rigid_share(out.g);
+  out.gyroscopic = k.speed * (system_.varying_damping() * s.v);
+  out.spin_acceleration = k.acceleration * (system_.varying_stiffness() * s.q);
+  out.damping = system_.damping() * s.v;
+  return out;
+}
+
+void EnergyBudgetTracker::start(const IntegratorState& state) {
+  last_ = forces_at(state, false);
+  sums_ = {};
+  kinetic_ = 0.5 * state.v.dot(system_.mass() * state.v);
+  strain_ = 0.5 * state.q.dot(system_.stiffness() * state.q);
+  const double w = system_.free_spool()->accepted().speed;
+  initial_energy_ = kinetic_ + strain_ + 0.5 * system_.free_spool()->polar_inertia() * w * w;
+}
+
+void EnergyBudgetTracker::step(const IntegratorState& state) {
+  // Δqᵀ (F₀ + F₁)/2 for each force F: with Newmark's average acceleration, Δq = h/2 (v₀ + v₁) and
+  // Δv = h/2 (a₀ + a₁) make Δ(½ vᵀMv + ½ qᵀKq) equal the sum of these exactly.
+  const Forces end = at_breakpoint(state.time) ? forces_at(state, true) : forces_at(state, false);
+  const Vector dq = state.q - last_.q;
+  const auto work = [&dq](const Vector& a, const Vector& b) { return 0.5 * dq.dot(a + b); };
+  sums_.loads += work(last_.f, end.f);
+  sums_.interactions += work(last_.g, end.g);
+  sums_.damping += work(last_.damping, end.damping);
+  sums_.gyroscopic -= work(last_.gyroscopic, end.gyroscopic);
+  sums_.spin_acceleration -= work(last_.spin_acceleration, end.spin_acceleration);
+  last_ = at_breakpoint(state.time) ? forces_at(state, false) : end;
+  kinetic_ = 0.5 * state.v.dot(system_.mass() * state.v);
+  strain_ = 0.5 * state.q.dot(system_.stiffness() * state.q);
+}
+
+EnergyBudgetRow EnergyBudgetTracker::current() const {
+  const FreeSpool& spool = *system_.free_spool();
+  const SpoolState& s = spool.accepted();
+  EnergyBudgetRow row = sums_;
+  row.kinetic = kinetic_;
+  row.strain = strain_;
+  row.spin_kinetic = 0.5 * spool.polar_inertia() * s.speed * s.speed;
+  row.interactions += s.work.interactions;
+  row.unbalance_torque = s.work.unbalance;
+  row.drive = s.work.drag + s.work.versus_speed + s.work.versus_time;
+  const double works = row.loads + row.interactions + row.unbalance_torque + row.drive -
+                       row.damping + row.gyroscopic + row.spin_acceleration;
+  row.residual = row.kinetic + row.strain + row.spin_kinetic - initial_energy_ - works;
+  return row;
+}
+
+}  // namespace rubdyn
