@@ -211,8 +211,15 @@ void plot_spin(const Study& study, const TransientResult& r, const fs::path& dir
   for (std::size_t k = 0; k < r.time.size(); k += stride) {
     std::vector<double> row = {r.time[k], rad_s_to_rpm(r.speed[k])};
     for (double v : torque_values(r.spin->torque[k])) row.push_back(v);
+    for (const Matrix& d : r.probe_displacement)
+      row.push_back(std::hypot(d(static_cast<Index>(k), 0), d(static_cast<Index>(k), 1)));
     rows.push_back(std::move(row));
   }
+  std::string radial;
+  for (std::size_t p = 0; p < r.probe_nodes.size(); ++p)
+    radial +=
+        fmt::format("{}$W using 1:{} with lines lw 1.2 title 'node {} radial'",
+                    radial.empty() ? "" : ", ", 9 + p, node_id(*study.model, r.probe_nodes[p]));
   std::string torques;
   const char* titles[] = {"interactions", "unbalance reaction", "drag", "T(speed)", "T(time)",
                           "total"};
@@ -220,20 +227,28 @@ void plot_spin(const Study& study, const TransientResult& r, const fs::path& dir
     bool any = false;
     for (const auto& row : rows) any = any || row[static_cast<std::size_t>(2 + c)] != 0.0;
     if (!any && c != 5) continue;
-    torques += fmt::format("{}$W using 1:{} with lines lw {} title '{}'",
-                           torques.empty() ? "" : ", ", 3 + c, c == 5 ? 2.0 : 1.2, titles[c]);
+    torques += fmt::format("{}$W using 1:{} with lines {} title '{}'", torques.empty() ? "" : ", ",
+                           3 + c, c == 5 ? "lc rgb 'black' lw 1.5" : "lw 1.2", titles[c]);
   }
   const std::string status = r.status == TransientResult::Status::Completed
                                  ? ""
                                  : fmt::format(" ({})", to_string(r.status));
+  // Speed, displacement and torques on one page, on the same time axis: when the rotor passes
+  // its critical speeds, what the orbit does there, and which torque decides it.
+  const std::string displacement =
+      radial.empty()
+          ? ""
+          : fmt::format("set ylabel 'Radial displacement ({})'\nplot {}\n", u.length, radial);
   render_gnuplot(
       gnuplot_datablock("W", rows) +
-          fmt::format("set multiplot layout 2,1 title {}\nset grid\nset xlabel 'Time (s)'\n"
+          fmt::format("set multiplot layout {},1 title {}\nset grid\nset xlabel 'Time (s)'\n"
+                      "set key outside right\nset lmargin 12\nset rmargin 28\n"
                       "set ylabel 'Speed (rpm)'\nset yrange [0:*]\nplot $W using 1:2 with lines "
-                      "lw 2 title 'speed'\nset yrange [*:*]\nset ylabel 'Torque on the spool "
-                      "({})'\nset key outside right\nplot {}\nunset multiplot\n",
-                      gnuplot_quote(study.title + ": free spin" + status), u.moment, torques),
-      dir / "spin", 1200, 1000, style);
+                      "lw 2 title 'speed'\nset yrange [*:*]\n{}set ylabel 'Torque on the spool "
+                      "({})'\nplot {}\nunset multiplot\n",
+                      radial.empty() ? 2 : 3, gnuplot_quote(study.title + ": free spin" + status),
+                      displacement, u.moment, torques),
+      dir / "spin", 1200, radial.empty() ? 1000 : 1400, style);
 }
 
 // `all_dofs`: the all-DOF history was written beside the file (all_dofs.npy), which the file
