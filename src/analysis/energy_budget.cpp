@@ -8,8 +8,8 @@
 namespace rubdyn {
 
 EnergyBudgetTracker::EnergyBudgetTracker(const RotorTransientSystem& system)
-    : system_(system), breakpoints_(system.breakpoints()) {
-  if (system_.free_spool() == nullptr)
+    : system_(&system), breakpoints_(system.breakpoints()) {
+  if (system_->free_spool() == nullptr)
     throw ModelError("an energy budget needs a free spin: a prescribed speed's drive is unknown");
 }
 
@@ -21,8 +21,8 @@ bool EnergyBudgetTracker::at_breakpoint(double t) const {
 
 EnergyBudgetTracker::Forces EnergyBudgetTracker::forces_at(const IntegratorState& s,
                                                            bool left) const {
-  const FreeSpool& spool = *system_.free_spool();
-  KinematicState k = system_.kinematics(s.time);
+  const FreeSpool& spool = *system_->free_spool();
+  KinematicState k = system_->kinematics(s.time);
   double t = s.time;
   if (left) {  // the values the step that ends here used: a hair before t, and Ω̇ before the
     t -= 1e-12 * std::max(1.0, std::abs(t));  // restart there recomputed it
@@ -32,24 +32,24 @@ EnergyBudgetTracker::Forces EnergyBudgetTracker::forces_at(const IntegratorState
   Forces out;
   out.q = s.q;
   out.v = s.v;
-  out.f = Vector::Zero(system_.size());
-  system_.external_force(k, out.f);
-  out.g = Vector::Zero(system_.size());
-  system_.add_nonlinear_force(t, s.q, s.v, out.g, nullptr);
+  out.f = Vector::Zero(system_->size());
+  system_->external_force(k, out.f);
+  out.g = Vector::Zero(system_->size());
+  system_->add_nonlinear_force(t, s.q, s.v, out.g, nullptr);
   spool.remove_rigid_share(out.g);
-  out.gyroscopic = k.speed * (system_.varying_damping() * s.v);
-  out.spin_acceleration = k.acceleration * (system_.varying_stiffness() * s.q);
-  out.damping = system_.damping() * s.v;
+  out.gyroscopic = k.speed * (system_->varying_damping() * s.v);
+  out.spin_acceleration = k.acceleration * (system_->varying_stiffness() * s.q);
+  out.damping = system_->damping() * s.v;
   return out;
 }
 
 void EnergyBudgetTracker::start(const IntegratorState& state) {
   last_ = forces_at(state, false);
   sums_ = {};
-  kinetic_ = 0.5 * state.v.dot(system_.mass() * state.v);
-  strain_ = 0.5 * state.q.dot(system_.stiffness() * state.q);
-  const double w = system_.free_spool()->accepted().speed;
-  initial_energy_ = kinetic_ + strain_ + 0.5 * system_.free_spool()->polar_inertia() * w * w;
+  kinetic_ = 0.5 * state.v.dot(system_->mass() * state.v);
+  strain_ = 0.5 * state.q.dot(system_->stiffness() * state.q);
+  const double w = system_->free_spool()->accepted().speed;
+  initial_energy_ = kinetic_ + strain_ + 0.5 * system_->free_spool()->polar_inertia() * w * w;
 }
 
 void EnergyBudgetTracker::step(const IntegratorState& state) {
@@ -64,12 +64,29 @@ void EnergyBudgetTracker::step(const IntegratorState& state) {
   sums_.gyroscopic -= work(last_.gyroscopic, end.gyroscopic);
   sums_.spin_acceleration -= work(last_.spin_acceleration, end.spin_acceleration);
   last_ = at_breakpoint(state.time) ? forces_at(state, false) : end;
-  kinetic_ = 0.5 * state.v.dot(system_.mass() * state.v);
-  strain_ = 0.5 * state.q.dot(system_.stiffness() * state.q);
+  kinetic_ = 0.5 * state.v.dot(system_->mass() * state.v);
+  strain_ = 0.5 * state.q.dot(system_->stiffness() * state.q);
+}
+
+void EnergyBudgetTracker::change_system(const RotorTransientSystem& before,
+                                        const RotorTransientSystem& after,
+                                        const IntegratorState& state) {
+  // The same q̇ and Ω on the changed mass and inertia: what the rotor lost of its kinetic energy
+  // the released part carries away. (The strain energy stays: K does not change.)
+  const double w = after.free_spool()->accepted().speed;
+  const double lost =
+      0.5 * state.v.dot((before.mass() - after.mass()) * state.v) +
+      0.5 * (before.free_spool()->polar_inertia() - after.free_spool()->polar_inertia()) * w * w;
+  sums_.released += lost;
+  system_ = &after;
+  breakpoints_ = after.breakpoints();
+  last_ = forces_at(state, false);
+  kinetic_ = 0.5 * state.v.dot(system_->mass() * state.v);
+  strain_ = 0.5 * state.q.dot(system_->stiffness() * state.q);
 }
 
 EnergyBudgetRow EnergyBudgetTracker::current() const {
-  const FreeSpool& spool = *system_.free_spool();
+  const FreeSpool& spool = *system_->free_spool();
   const SpoolState& s = spool.accepted();
   EnergyBudgetRow row = sums_;
   row.kinetic = kinetic_;
@@ -80,7 +97,8 @@ EnergyBudgetRow EnergyBudgetTracker::current() const {
   row.drive = s.work.drag + s.work.versus_speed + s.work.versus_time;
   const double works = row.loads + row.interactions + row.unbalance_torque + row.drive -
                        row.damping + row.gyroscopic + row.spin_acceleration;
-  row.residual = row.kinetic + row.strain + row.spin_kinetic - initial_energy_ - works;
+  row.residual =
+      row.kinetic + row.strain + row.spin_kinetic + row.released - initial_energy_ - works;
   return row;
 }
 

@@ -78,6 +78,13 @@ void FreeSpool::reset() {
   trial_active_ = false;
 }
 
+void FreeSpool::continue_from(const SpoolState& state) {
+  accepted_ = state;
+  trial_ = state;
+  trial_active_ = false;
+  acceleration_before_settle_ = state.acceleration;
+}
+
 KinematicState FreeSpool::kinematics(double t) const {
   const SpoolState& s = trial_active_ && t > accepted_.time ? trial_ : accepted_;
   return {t, s.angle, s.speed, s.acceleration};

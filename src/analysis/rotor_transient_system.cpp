@@ -87,9 +87,12 @@ RotorTransientSystem::RotorTransientSystem(std::shared_ptr<const LinearRotorSyst
     force_dofs_.push_back(std::move(local));
   }
   if (free_spin) {
-    const Index node = !loads_.unbalances.empty() ? loads_.unbalances.front().node
-                       : !forces_.empty()         ? forces_.front()->dofs().front() / kDofsPerNode
-                                                  : 0;
+    const Index node = free_spin->spool_node        ? static_cast<Index>(*free_spin->spool_node)
+                       : !loads_.unbalances.empty() ? loads_.unbalances.front().node
+                       : !forces_.empty()           ? forces_.front()->dofs().front() / kDofsPerNode
+                                                    : 0;
+    if (node < 0 || node >= n / kDofsPerNode)
+      throw ModelError(fmt::format("the free spool's node position {} is outside the model", node));
     std::vector<Index> spool =
         spool_torsion_dofs(*linear_, node, fmt::format("the node at position {}", node));
     std::vector<Index> spool_local;

@@ -119,16 +119,22 @@ Vector static_equilibrium(const RotorModel& model, const RotorTransientSystem& s
       options.max_steps, result.relative_residual));
 }
 
-TransientResult run_transient(const RotorModel& model, const RotorTransientSystem& system,
+TransientResult run_transient(const RotorModel& first_model,
+                              const RotorTransientSystem& first_system,
                               const TransientSettings& settings,
                               const std::function<bool(double)>& progress,
-                              HistorySink* all_dofs_sink) {
+                              HistorySink* all_dofs_sink,
+                              const std::vector<SystemChange>& changes) {
+  // The system and model integrated now: the first, then each change's from its time on.
+  const RotorTransientSystem* sys = &first_system;
+  const RotorModel* mod = &first_model;
+  const RotorModel& model = first_model;  // nodes, units and supports, which changes keep
   const auto start = std::chrono::steady_clock::now();
-  if (system.full_size() != model.dof_count())
+  if (sys->full_size() != model.dof_count())
     throw ModelError(fmt::format(
         "run_transient: the system has {} DOFs but the model \"{}\" has {}: not built from it",
-        system.full_size(), model.name(), model.dof_count()));
-  const Index n = system.size();
+        sys->full_size(), model.name(), model.dof_count()));
+  const Index n = sys->size();
   for (Index p : settings.probe_nodes)
     if (p < 0 || p >= model.dof_count() / kDofsPerNode)
       throw ModelError(fmt::format(
@@ -137,33 +143,40 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
           p, model.nodes().size()));
   TransientResult result;
   result.probe_nodes = settings.probe_nodes;
-  FreeSpool* const spool = system.free_spool();
+  FreeSpool* spool = sys->free_spool();
   if (spool) spool->reset();  // a system built once may be run again
+  for (const SystemChange& c : changes)
+    if (!c.system || !c.model || c.system->active_dofs() != first_system.active_dofs() ||
+        (c.system->free_spool() == nullptr) != (spool == nullptr))
+      throw ModelError(fmt::format(
+          "the change of the rotor at t = {} s ({}) must integrate the same DOFs, with a free "
+          "spin if the run has one",
+          c.time, c.description));
   if (spool) result.spin = SpinHistory{spool->polar_inertia(), {}, {}, {}, {}, {}};
 
   Vector q0 = Vector::Zero(n), v0 = Vector::Zero(n);
-  if (settings.initial == TransientSettings::Initial::Static)
-    q0 = static_equilibrium(model, system);
+  if (settings.initial == TransientSettings::Initial::Static) q0 = static_equilibrium(model, *sys);
   if (settings.initial == TransientSettings::Initial::Given) {
-    const Index full = system.full_size();
+    const Index full = sys->full_size();
     if (settings.q0.size() != full || settings.v0.size() != full)
       throw ModelError(
           fmt::format("the given initial state has {} and {} entries; the model has {} DOFs",
                       settings.q0.size(), settings.v0.size(), full));
     for (Index d = 0; d < full; ++d)
-      if (system.local_index(d) < 0 && (settings.q0[d] != 0.0 || settings.v0[d] != 0.0))
+      if (sys->local_index(d) < 0 && (settings.q0[d] != 0.0 || settings.v0[d] != 0.0))
         throw ModelError(fmt::format(
             "the given initial state moves {}, which no load or element reaches: build the "
             "transient system with it among the moving DOFs (rubdyn::build does)",
             model.describe_dof(d)));
-    q0 = system.restrict(settings.q0);
-    v0 = system.restrict(settings.v0);
+    q0 = sys->restrict(settings.q0);
+    v0 = sys->restrict(settings.v0);
   }
-  GeneralizedAlphaIntegrator integrator(system, settings.scheme, settings.control);
-  IntegratorState state = integrator.initial_state(0.0, q0, v0);
+  auto integrator =
+      std::make_unique<GeneralizedAlphaIntegrator>(*sys, settings.scheme, settings.control);
+  IntegratorState state = integrator->initial_state(0.0, q0, v0);
   std::optional<EnergyBudgetTracker> energy;
   if (spool) {
-    energy.emplace(system);
+    energy.emplace(*sys);
     energy->start(state);
   }
 
@@ -176,32 +189,36 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
     Index node, x, y;
   };
   std::vector<LateralPair> lateral;
-  for (Index node = 0; node < system.full_size() / kDofsPerNode; ++node) {
-    const Index x = system.local_index(global_dof(node, Dof::Ux)),
-                y = system.local_index(global_dof(node, Dof::Uy));
+  for (Index node = 0; node < sys->full_size() / kDofsPerNode; ++node) {
+    const Index x = sys->local_index(global_dof(node, Dof::Ux)),
+                y = sys->local_index(global_dof(node, Dof::Uy));
     if (x >= 0 && y >= 0) lateral.push_back({node, x, y});
   }
   // Interaction monitors: evaluated at every accepted step so that the rub work is integrated
   // with the step, recorded with the other histories.
-  const std::size_t ni = system.forces().size();
+  const std::size_t ni = sys->forces().size();
   std::vector<double> work(ni, 0.0), last_power(ni, 0.0), load_rows;
   std::vector<ForceContribution> current(ni);
   std::vector<std::vector<int>> contacts(ni);
   std::vector<std::vector<double>> penetration(ni), power(ni), work_rows(ni), interaction_load(ni);
   // Each interaction node's own gyroscopic matrix (its disks; shaft elements excluded).
-  std::vector<Matrix> node_gyroscopic(ni, Matrix::Zero(kDofsPerNode, kDofsPerNode));
+  std::vector<Matrix> node_gyroscopic(ni);
   std::vector<std::vector<double>> gyroscopic_rows(ni);
-  for (std::size_t k = 0; k < ni; ++k) {
-    const Index node = system.forces()[k]->dofs().front() / kDofsPerNode;
-    for (const auto& e : model.elements())
-      if (e->nodes().size() == 1 && e->nodes().front() == node)
-        node_gyroscopic[k] += e->gyroscopic();
-  }
+  const auto find_node_gyroscopic = [&] {
+    for (std::size_t k = 0; k < ni; ++k) {
+      node_gyroscopic[k] = Matrix::Zero(kDofsPerNode, kDofsPerNode);
+      const Index node = sys->forces()[k]->dofs().front() / kDofsPerNode;
+      for (const auto& e : mod->elements())
+        if (e->nodes().size() == 1 && e->nodes().front() == node)
+          node_gyroscopic[k] += e->gyroscopic();
+    }
+  };
+  find_node_gyroscopic();
   double last_time = state.time;
   std::optional<std::string> sink_failure;  // the all-DOF sink's error (a full disk)
   auto monitor = [&](const IntegratorState& s, bool first) {
     for (std::size_t k = 0; k < ni; ++k) {
-      system.evaluate_force(k, s.time, s.q, s.v, current[k]);
+      sys->evaluate_force(k, s.time, s.q, s.v, current[k]);
       const double p = current[k].dissipated_power;
       if (!first) work[k] += 0.5 * (p + last_power[k]) * (s.time - last_time);
       last_power[k] = p;
@@ -211,7 +228,7 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
   auto record_interactions = [&]() {
     for (std::size_t k = 0; k < ni; ++k) {
       const ForceContribution& c = current[k];
-      const auto& dofs = system.forces()[k]->dofs();
+      const auto& dofs = sys->forces()[k]->dofs();
       const Index node = dofs.front() / kDofsPerNode;
       double row[kDofsPerNode] = {0, 0, 0, 0, 0, 0};
       for (std::size_t i = 0; i < dofs.size(); ++i)
@@ -226,11 +243,11 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
   };
   auto record = [&](const IntegratorState& active) {
     record_interactions();
-    const IntegratorState s{active.time, system.expand(active.q), system.expand(active.v), {}};
-    const KinematicState spin = system.kinematics(s.time);
+    const IntegratorState s{active.time, sys->expand(active.q), sys->expand(active.v), {}};
+    const KinematicState spin = sys->kinematics(s.time);
     const double speed = spin.speed;
     for (std::size_t k = 0; k < ni; ++k) {
-      const Index base = system.forces()[k]->dofs().front() / kDofsPerNode * kDofsPerNode;
+      const Index base = sys->forces()[k]->dofs().front() / kDofsPerNode * kDofsPerNode;
       const Vector moment = -speed * (node_gyroscopic[k] * s.v.segment(base, kDofsPerNode));
       gyroscopic_rows[k].push_back(moment[static_cast<Index>(Dof::Rx)]);
       gyroscopic_rows[k].push_back(moment[static_cast<Index>(Dof::Ry)]);
@@ -265,7 +282,7 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
     }
     if (!settings.record_all_dofs || sink_failure) return;
     if (all_dofs_sink == nullptr) {
-      all_rows.insert(all_rows.end(), s.q.data(), s.q.data() + system.full_size());
+      all_rows.insert(all_rows.end(), s.q.data(), s.q.data() + sys->full_size());
       return;
     }
     try {
@@ -305,21 +322,51 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
           divergence = fmt::format(
               "at t = {:.6g} s ({:.1f} rpm) node {} moved {:.4g} {} radially, beyond the limit "
               "{:.4g}; {}",
-              s.time, rad_s_to_rpm(system.kinematics(s.time).speed), model.nodes()[node].id, r,
+              s.time, rad_s_to_rpm(sys->kinematics(s.time).speed), model.nodes()[node].id, r,
               unit_names(model.units()).length, settings.displacement_limit,
-              diagnose(system, s.time));
+              diagnose(*sys, s.time));
           return false;
         }
       }
     }
     return !progress || progress(s.time);
   };
-  const IntegrationReport report = integrator.integrate(state, settings.duration, observer);
+  // Integrates up to each change of the rotor, and from it on with the changed system: the state
+  // (q, q̇, the spin) is kept; the accelerations follow from the new matrices.
+  IntegrationReport report;
+  for (std::size_t next = 0;; ++next) {
+    const bool change = next < changes.size() && changes[next].time < settings.duration;
+    const double until = change ? std::max(changes[next].time, state.time) : settings.duration;
+    const IntegrationReport part = integrator->integrate(state, until, observer);
+    report.status = part.status;
+    report.message = part.message;
+    report.stats.steps += part.stats.steps;
+    report.stats.newton_iterations += part.stats.newton_iterations;
+    report.stats.rejected_steps += part.stats.rejected_steps;
+    report.stats.factorizations += part.stats.factorizations;
+    report.stats.low_rank_updates += part.stats.low_rank_updates;
+    if (!change || part.status != IntegrationReport::Status::Completed) break;
+    const SystemChange& c = changes[next];
+    const RotorTransientSystem& before = *sys;
+    const SpoolState spin = spool ? spool->accepted() : SpoolState{};
+    sys = c.system.get();
+    mod = c.model.get();
+    find_node_gyroscopic();
+    if (spool) {
+      spool = sys->free_spool();
+      spool->continue_from(spin);
+    }
+    integrator =
+        std::make_unique<GeneralizedAlphaIntegrator>(*sys, settings.scheme, settings.control);
+    state = integrator->initial_state(state.time, state.q, state.v);
+    if (energy) energy->change_system(before, *sys, state);
+    result.events.push_back({state.time, c.description});
+  }
   if (result.time.back() < state.time && state.q.allFinite()) record(state);  // always the last
 
   result.stats = report.stats;
-  result.final_state = {state.time, system.expand(state.q), system.expand(state.v),
-                        system.expand(state.a)};
+  result.final_state = {state.time, sys->expand(state.q), sys->expand(state.v),
+                        sys->expand(state.a)};
   if (sink_failure) {
     result.status = TransientResult::Status::Failed;
     result.message = fmt::format("the all-DOF history could not be recorded: {}", *sink_failure);
@@ -336,7 +383,7 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
     result.message = fmt::format("interrupted at t = {:.6g} s", state.time);
   } else if (report.status == IntegrationReport::Status::Failed) {
     result.status = TransientResult::Status::Failed;
-    result.message = report.message + "; " + diagnose(system, state.time);
+    result.message = report.message + "; " + diagnose(*sys, state.time);
   }
 
   const auto rows = static_cast<Index>(result.time.size());
@@ -354,9 +401,9 @@ TransientResult run_transient(const RotorModel& model, const RotorTransientSyste
     result.supports.push_back(
         {supports[k].name, supports[k].node, to_matrix(support_rows[k], kDofsPerNode)});
   if (settings.record_all_dofs && all_dofs_sink == nullptr)
-    result.all_dofs = to_matrix(all_rows, system.full_size());
+    result.all_dofs = to_matrix(all_rows, sys->full_size());
   for (std::size_t k = 0; k < ni; ++k) {
-    const auto& e = system.forces()[k];
+    const auto& e = sys->forces()[k];
     result.interactions.push_back(
         {e->name(), std::string(e->kind()), e->dofs().front() / kDofsPerNode, e->contact_points(),
          to_matrix(interaction_load[k], kDofsPerNode), contacts[k], penetration[k], power[k],

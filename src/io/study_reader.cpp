@@ -132,6 +132,28 @@ Dof dof_named(TableReader& t, std::string_view key) {
   return Dof::Ux;
 }
 
+std::vector<BladeRelease> read_blade_releases(TableReader& root, const RotorModel& model) {
+  std::vector<BladeRelease> out;
+  for (TableReader t : root.table_array("blade_release")) {
+    BladeRelease r;
+    r.node = node_position(t, "node", model);
+    r.time = t.number("time", Check::NonNegative);
+    r.mass = t.number("mass", Check::Positive);
+    r.radius = t.number("radius", Check::NonNegative);
+    r.angle = t.optional_number("angle_deg").value_or(0.0) * std::numbers::pi / 180.0;
+    r.polar_inertia = t.optional_number("polar_inertia", Check::NonNegative);
+    r.diametral_inertia = t.optional_number("diametral_inertia", Check::NonNegative);
+    try {
+      release_blade(model, r);  // the disk is there and holds more than the blade
+    } catch (const ModelError& e) {
+      t.fail_here(e.what());
+    }
+    t.finish();
+    out.push_back(r);
+  }
+  return out;
+}
+
 LoadSet read_loads(TableReader& root, const RotorModel& model) {
   LoadSet loads;
   for (TableReader t : root.table_array("unbalance")) {
@@ -468,6 +490,7 @@ Study read_study(TableReader& root, const std::string& path,
   study.speed = speed.profile;
   study.free_spin = std::move(speed.free_spin);
   study.loads = read_loads(root, *model);
+  study.blade_releases = read_blade_releases(root, *model);
   study.interactions = read_interactions(root, *model);
   study.transient = read_transient(root, *model);
   if (study.transient.probe_nodes.empty())
@@ -475,6 +498,11 @@ Study read_study(TableReader& root, const std::string& path,
       if (std::find(study.transient.probe_nodes.begin(), study.transient.probe_nodes.end(),
                     u.node) == study.transient.probe_nodes.end())
         study.transient.probe_nodes.push_back(u.node);
+  if (study.transient.probe_nodes.empty())
+    for (const BladeRelease& r : study.blade_releases)
+      if (std::find(study.transient.probe_nodes.begin(), study.transient.probe_nodes.end(),
+                    r.node) == study.transient.probe_nodes.end())
+        study.transient.probe_nodes.push_back(r.node);
   root.finish();
   return study;
 }

@@ -167,14 +167,12 @@ std::string spin_csv(const RotorModel& model, const TransientResult& r) {
 
 // The energy budget's columns, in the order of budget_values.
 constexpr const char* kBudgetTerms[] = {
-    "kinetic",          "strain", "spin_kinetic", "loads",      "interactions",
-    "unbalance_torque", "drive",  "damping",      "gyroscopic", "spin_acceleration",
-    "residual"};
+    "kinetic", "strain",  "spin_kinetic", "loads",    "interactions",      "unbalance_torque",
+    "drive",   "damping", "gyroscopic",   "released", "spin_acceleration", "residual"};
 
 std::vector<double> budget_values(const EnergyBudgetRow& e) {
-  return {e.kinetic,          e.strain, e.spin_kinetic, e.loads,      e.interactions,
-          e.unbalance_torque, e.drive,  e.damping,      e.gyroscopic, e.spin_acceleration,
-          e.residual};
+  return {e.kinetic, e.strain,  e.spin_kinetic, e.loads,    e.interactions,      e.unbalance_torque,
+          e.drive,   e.damping, e.gyroscopic,   e.released, e.spin_acceleration, e.residual};
 }
 
 std::string energy_csv(const RotorModel& model, const TransientResult& r) {
@@ -295,10 +293,11 @@ void write_hdf5(const Study& study, const TransientResult& r, const fs::path& fi
       h5.matrix("/spin/work", torque_matrix(r.spin->work), u.force + "*" + u.length,
                 "interactions,unbalance,drag,versus_speed,versus_time,total");
       h5.vector("/spin/kinetic_energy", r.spin->kinetic_energy, u.force + "*" + u.length);
-      Matrix budget(static_cast<Index>(r.spin->energy.size()), 11);
+      Matrix budget(static_cast<Index>(r.spin->energy.size()),
+                    static_cast<Index>(std::size(kBudgetTerms)));
       for (std::size_t k = 0; k < r.spin->energy.size(); ++k) {
         const std::vector<double> v = budget_values(r.spin->energy[k]);
-        for (Index c = 0; c < 11; ++c)
+        for (Index c = 0; c < budget.cols(); ++c)
           budget(static_cast<Index>(k), c) = v[static_cast<std::size_t>(c)];
       }
       std::string columns;
@@ -485,6 +484,10 @@ nlohmann::json transient_summary(const Study& study, const TransientResult& r) {
       {"wall_time_s", r.wall_time},
   };
   if (!spin.is_null()) summary["spin"] = spin;  // a free spin only
+  nlohmann::json events = nlohmann::json::array();
+  for (const TransientEvent& e : r.events)
+    events.push_back({{"time_s", e.time}, {"description", e.description}});
+  summary["events"] = events;
   return summary;
 }
 

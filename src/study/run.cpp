@@ -2,7 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <numbers>
+
 #include "rubdyn/core/error.hpp"
+#include "rubdyn/core/units.hpp"
 
 namespace rubdyn {
 
@@ -45,6 +49,21 @@ StudySystem build(const Study& study) {
     for (Index d = 0; d < n; ++d)
       if (t.q0[d] != 0.0 || t.v0[d] != 0.0) moving.push_back(d);
   }
+  // A released blade moves its disk from the start: every phase integrates the same DOFs.
+  std::vector<BladeRelease> releases = study.blade_releases;
+  std::stable_sort(releases.begin(), releases.end(),
+                   [](const BladeRelease& a, const BladeRelease& b) { return a.time < b.time; });
+  for (const BladeRelease& r : releases) {
+    if (r.node < 0 || r.node >= static_cast<Index>(out.model->nodes().size()))
+      throw ModelError(
+          fmt::format("study \"{}\": a blade release at node position {}, outside "
+                      "the model",
+                      study.title, r.node));
+    if (!(r.time >= 0))
+      throw ModelError(fmt::format("study \"{}\": a blade release at t = {} s (expected >= 0)",
+                                   study.title, r.time));
+    for (Dof d : {Dof::Ux, Dof::Uy, Dof::Rz}) moving.push_back(global_dof(r.node, d));
+  }
   std::optional<FreeSpin> free_spin;
   if (study.free_spin) {
     if (study.speed.kind() != SpeedProfile::Kind::Constant)
@@ -52,20 +71,40 @@ StudySystem build(const Study& study) {
           "study \"{}\": a free speed starts from a constant profile's speed (its Ω(0)), not "
           "from a spin-down or a table",
           study.title));
-    free_spin = FreeSpin{study.speed.speed(0.0), *study.free_spin};
+    free_spin = FreeSpin{study.speed.speed(0.0), *study.free_spin, std::nullopt};
     // The spool is the torsion of the first unbalanced node, else the first interaction's node:
     // checked here to name the node by its id.
-    const Index node = !study.loads.unbalances.empty() ? study.loads.unbalances.front().node
+    const Index node = !releases.empty()                 ? releases.front().node
+                       : !study.loads.unbalances.empty() ? study.loads.unbalances.front().node
                        : !out.interactions.empty()
                            ? out.interactions.front()->dofs().front() / kDofsPerNode
                            : 0;
+    free_spin->spool_node = node;  // the same spool before and after a blade release
     spool_torsion_dofs(
         *out.linear, node,
         fmt::format("node {}", out.model->nodes()[static_cast<std::size_t>(node)].id));
   }
   // The library's one composition of a transient: a RotorTransientSystem over the moving DOFs.
-  out.transient = std::make_shared<const RotorTransientSystem>(
-      out.linear, study.speed, study.loads, out.interactions, moving, std::move(free_spin));
+  out.transient = std::make_shared<const RotorTransientSystem>(out.linear, study.speed, study.loads,
+                                                               out.interactions, moving, free_spin);
+  // After each release: the disk without the blade, and the unbalance of the rest of it.
+  std::shared_ptr<const RotorModel> model = out.model;
+  LoadSet loads = study.loads;
+  const UnitNames u = unit_names(out.model->units());
+  for (const BladeRelease& r : releases) {
+    model = std::make_shared<const RotorModel>(release_blade(*model, r));
+    loads.unbalances.push_back(r.unbalance());
+    auto system = std::make_shared<const RotorTransientSystem>(
+        std::make_shared<const LinearRotorSystem>(build_linear_system(*model)), study.speed, loads,
+        out.interactions, moving, free_spin);
+    out.changes.push_back(
+        {r.time, model, std::move(system),
+         fmt::format("a blade of {:g} {} released from the disk at node {} (radius {:g} {}, angle "
+                     "{:g} deg): an unbalance of {:g} {} from then on",
+                     r.mass, u.mass, model->nodes()[static_cast<std::size_t>(r.node)].id, r.radius,
+                     u.length, r.angle * 180.0 / std::numbers::pi, r.unbalance().amount,
+                     model->units() == UnitSystem::InLbfS ? "lbf*s^2" : "kg*m")});
+  }
   return out;
 }
 
@@ -74,12 +113,13 @@ TransientResult run(const StudySystem& system, const TransientSettings& settings
   check_settings(settings, fmt::format("model \"{}\"", system.model->name()));
   if (!control.cancel)
     return run_transient(*system.model, *system.transient, settings, control.progress,
-                         control.all_dofs);
+                         control.all_dofs, system.changes);
   const auto progress = [&control](double t) {
     if (control.cancel->load(std::memory_order_relaxed)) return false;
     return !control.progress || control.progress(t);
   };
-  return run_transient(*system.model, *system.transient, settings, progress, control.all_dofs);
+  return run_transient(*system.model, *system.transient, settings, progress, control.all_dofs,
+                       system.changes);
 }
 
 TransientResult run(const Study& study, const RunControl& control) {

@@ -265,3 +265,43 @@ TEST(StudyReader, AFreeSpeedOnARotorHeldInTorsionIsRefusedNamingTheNode) {
 
 }  // namespace
 }  // namespace rubdyn
+
+namespace rubdyn {
+namespace {
+
+TEST(StudyReader, ABladeReleaseReadsInTheModelsUnitsAndDefaultsToAPointMass) {
+  const std::string release =
+      "[[blade_release]]\nnode = 2\ntime = 0.05\nmass = 0.5\nradius = 0.2\nangle_deg = 90.0\n";
+  const Study s = read_study_string(kModel + kRest + release, "study.toml");
+  ASSERT_EQ(s.blade_releases.size(), 1u);
+  const BladeRelease& r = s.blade_releases[0];
+  EXPECT_EQ(r.node, 1);  // node id 2 is the second node
+  EXPECT_EQ(r.time, 0.05);
+  EXPECT_DOUBLE_EQ(r.angle, std::numbers::pi / 2);
+  EXPECT_DOUBLE_EQ(r.released_polar_inertia(), 0.5 * 0.04);
+  EXPECT_DOUBLE_EQ(r.released_diametral_inertia(), 0.25 * 0.04);
+  EXPECT_DOUBLE_EQ(r.unbalance().amount, 0.1);
+  EXPECT_DOUBLE_EQ(r.unbalance().phase, 1.5 * std::numbers::pi);
+  // The rotor after it: the disk of 10 kg keeps 9.5 kg.
+  const StudySystem built = build(s);
+  ASSERT_EQ(built.changes.size(), 1u);
+  EXPECT_NEAR(built.linear->mass.coeff(6, 6) - built.changes[0].system->linear().mass.coeff(6, 6),
+              0.5, 1e-12);
+}
+
+TEST(StudyReader, ABladeReleaseTheDiskCannotLoseIsAnErrorAtItsTable) {
+  const std::string heavy = "[[blade_release]]\nnode = 2\ntime = 0.05\nmass = 12.0\nradius = 0.2\n";
+  const InputError e = expect_error(kModel + kRest + heavy);
+  EXPECT_EQ(e.key(), "blade_release[1]");
+  EXPECT_NE(std::string(e.what()).find("below the disk's"), std::string::npos) << e.what();
+  const std::string no_disk =
+      "[[blade_release]]\nnode = 1\ntime = 0.05\nmass = 1.0\nradius = 0.2\n";
+  EXPECT_NE(std::string(expect_error(kModel + kRest + no_disk).what()).find("has no disk"),
+            std::string::npos);
+  EXPECT_EQ(
+      expect_error(kModel + kRest + "[[blade_release]]\nnode = 2\ntime = 0.05\nmass = 1.0\n").key(),
+      "blade_release[1].radius");
+}
+
+}  // namespace
+}  // namespace rubdyn

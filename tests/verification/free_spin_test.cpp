@@ -54,7 +54,7 @@ TransientResult run_free(const RotorModel& model, const LoadSet& loads, FreeSpin
 TEST(FreeSpin, AConstantTorqueChangesTheSpeedLinearly) {
   // J Ω̇ = T: Ω(t) = Ω₀ + T t / J and ψ(t) = Ω₀ t + T t² / (2 J). The trapezoidal rule is exact
   // for a linear Ω, so both hold to round-off (1e-12 of Ω₀, of ψ at the end).
-  FreeSpin spin{250.0, {}};
+  FreeSpin spin{250.0, {}, std::nullopt};
   const double torque = -0.5;  // N·m
   spin.torques.versus_time = PiecewiseLinear(torque);
   const TransientResult r = run_free(disk_free_in_torsion(), side_load(), spin, 1.0, 1e-3);
@@ -72,7 +72,7 @@ TEST(FreeSpin, AConstantTorqueChangesTheSpeedLinearly) {
 
 // |Ω(h) − exact| at t = 0.5 s under a linear drag b Ω: Ω = Ω₀ exp(−b t / J).
 double linear_drag_error(double h) {
-  FreeSpin spin{250.0, {}};
+  FreeSpin spin{250.0, {}, std::nullopt};
   spin.torques.drag_linear = 0.02;  // N·m·s/rad: a time constant J / b = 1 s
   const TransientResult r = run_free(disk_free_in_torsion(), side_load(), spin, 0.5, h);
   EXPECT_EQ(r.status, TransientResult::Status::Completed) << r.message;
@@ -95,7 +95,7 @@ TEST(FreeSpin, AWindmillingTorqueSettlesAtItsZero) {
   // b = 0.01 N·m·s: k (100 − Ω) = b Ω, Ω_eq = 50 rad/s, approached as exp(−(k + b) t / J) with
   // J / (k + b) = 1 s. After 20 time constants it holds Ω_eq to 1e-7 (e^{-20} · 200 = 4e-7 rad/s
   // of transient left, plus the O(h²) error of a decaying exponential, 1e-7 at h = 1e-3 s).
-  FreeSpin spin{250.0, {}};
+  FreeSpin spin{250.0, {}, std::nullopt};
   spin.torques.versus_speed = PiecewiseLinear({0.0, 300.0}, {1.0, -2.0});  // 0.01 (100 − Ω)
   spin.torques.drag_linear = 0.01;
   const TransientResult r = run_free(disk_free_in_torsion(), side_load(), spin, 20.0, 1e-3);
@@ -125,7 +125,7 @@ TEST(FreeSpin, TheSpinEnergyChangeEqualsTheTorquesWork) {
   // The rub torque decelerates: its work is negative and the largest share.
   LoadSet loads;
   loads.unbalances.push_back({0, 1e-3, 0.0, 0.0});
-  FreeSpin spin{250.0, {}};
+  FreeSpin spin{250.0, {}, std::nullopt};
   spin.torques.drag_quadratic = 1e-6;
   const TransientResult r =
       run_free(disk_free_in_torsion(), loads, spin, 0.2, 1e-5, {rubbing_gap(0.05)});
@@ -178,7 +178,7 @@ TransientResult rub_on_two_disks(TimeScheme scheme) {
   LoadSet loads;
   loads.unbalances.push_back({1, 2e-3, 0.0, 0.0});
   loads.gravity = Eigen::Vector3d(0.0, -9.81, 0.0);
-  FreeSpin spin{300.0, {}};
+  FreeSpin spin{300.0, {}, std::nullopt};
   spin.torques.drag_linear = 1e-3;
   spin.torques.versus_time = PiecewiseLinear({0.0, 0.05}, {0.0, 2.0});  // a drive from 0.05 s on
   RadialGapParameters p;
@@ -233,7 +233,7 @@ TEST(FreeSpin, AlgorithmicDampingShowsAsTheBudgetsResidual) {
 }
 
 TEST(FreeSpin, ASpoolHeldInTorsionIsRefused) {
-  FreeSpin spin{250.0, {}};
+  FreeSpin spin{250.0, {}, std::nullopt};
   try {
     run_free(disk_free_in_torsion(1e5), side_load(), spin, 0.01, 1e-3);
     FAIL() << "a spool held in torsion was accepted";

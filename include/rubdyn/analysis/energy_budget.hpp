@@ -25,8 +25,11 @@ struct EnergyBudgetRow {
   double damping = 0;           ///< energy the dampers took (≥ 0)
   double gyroscopic = 0;  ///< work of −Ω G q̇: −Ω q̇ᵀ G q̇ = 0 (G skew); the step sum leaves O(h²)
   double spin_acceleration = 0;  ///< work of −Ω̇ Kst q
-  /// (kinetic + strain + spin_kinetic) − its value at t = 0 − the sum of the works above, with
-  /// the damping taken out.
+  /// The kinetic energy released parts carried away (a released blade: its share of the
+  /// vibration and spin energy at the release).
+  double released = 0;
+  /// (kinetic + strain + spin_kinetic + released) − its value at t = 0 − the sum of the works
+  /// above, with the damping taken out.
   double residual = 0;
 };
 
@@ -38,6 +41,9 @@ class EnergyBudgetTracker {
   void start(const IntegratorState& state);
   /// An accepted step's end state.
   void step(const IntegratorState& state);
+  /// The run goes on with `after` (a blade released) from `state`, the same q̇ and Ω.
+  void change_system(const RotorTransientSystem& before, const RotorTransientSystem& after,
+                     const IntegratorState& state);
   /// The budget at the last state given.
   EnergyBudgetRow current() const;
 
@@ -49,7 +55,7 @@ class EnergyBudgetTracker {
   Forces forces_at(const IntegratorState& state, bool left) const;
   bool at_breakpoint(double t) const;
 
-  const RotorTransientSystem& system_;
+  const RotorTransientSystem* system_;
   std::vector<double> breakpoints_;
   Forces last_;  // right-sided at the last state
   EnergyBudgetRow sums_;

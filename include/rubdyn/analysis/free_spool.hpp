@@ -59,6 +59,9 @@ class FreeSpool final : public CoupledState {
   KinematicState kinematics(double t) const;
   /// Back to t = 0 at Ω(0), before a run.
   void reset();
+  /// Goes on from another spool's accepted state (the same rotor after a change of its
+  /// inertia): ψ, Ω and the works are kept, Ω̇ follows at the next settle.
+  void continue_from(const SpoolState& state);
   /// Takes the rigid-body share of the interaction torques out of the nonlinear forces g (on the
   /// integrated DOFs) and returns their sum, the torque on the spin (0 with `interactions`
   /// off, when g is left alone).

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -66,6 +67,22 @@ struct SpinHistory {
   std::vector<EnergyBudgetRow> energy;
 };
 
+/// Something that happened during the run (a blade released), at its time.
+struct TransientEvent {
+  double time = 0;  ///< s
+  std::string description;
+};
+
+/// The rotor changes during the run (a blade released): from `time` (s) on, the run integrates
+/// `system`, built on `model`, from the state reached. It must integrate the same DOFs (build it
+/// with the changed node's DOFs among the moving ones) and have a free spin if the run has one.
+struct SystemChange {
+  double time = 0;
+  std::shared_ptr<const RotorModel> model;
+  std::shared_ptr<const RotorTransientSystem> system;
+  std::string description;  ///< what changed, for TransientResult::events
+};
+
 struct TransientResult {
   enum class Status { Completed, Diverged, Interrupted, Failed };
   Status status = Status::Completed;
@@ -73,6 +90,7 @@ struct TransientResult {
   /// What the run went on despite, each a sentence: an interaction already in contact at t = 0
   /// (the initial state starts inside its clearance), with the penetration.
   std::vector<std::string> warnings;
+  std::vector<TransientEvent> events;  ///< the changes of the rotor the run went through
   std::vector<double> time, speed, angle;
   std::optional<SpinHistory> spin;  ///< a free spin's torques and energy; none if prescribed
   std::vector<Index> probe_nodes;
@@ -100,11 +118,13 @@ class HistorySink {
 
 /// Runs the transient. `progress(t)` is called after each accepted step; returning false
 /// interrupts the run cleanly (what was computed is kept). With settings.record_all_dofs, the
-/// all-DOF history goes to `all_dofs` if given (result.all_dofs then stays empty).
+/// all-DOF history goes to `all_dofs` if given (result.all_dofs then stays empty). `changes`
+/// (ascending in time) switch the system during the run.
 TransientResult run_transient(const RotorModel& model, const RotorTransientSystem& system,
                               const TransientSettings& settings,
                               const std::function<bool(double)>& progress = {},
-                              HistorySink* all_dofs = nullptr);
+                              HistorySink* all_dofs = nullptr,
+                              const std::vector<SystemChange>& changes = {});
 
 /// Static equilibrium under the constant loads (gravity, nodal loads) and the nonlinear forces at
 /// t = 0, by Newton's method from q = 0.

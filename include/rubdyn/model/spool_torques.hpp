@@ -33,6 +33,9 @@ struct SpoolTorques {
 struct FreeSpin {
   double initial_speed = 0;
   SpoolTorques torques;
+  /// A node (position) on the spool, whose torsion block is the spool; default: the first
+  /// unbalanced node, else the first force element's node, else node 0.
+  std::optional<long> spool_node;
 };
 
 }  // namespace rubdyn

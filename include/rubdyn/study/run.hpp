@@ -23,6 +23,8 @@ struct StudySystem {
   std::vector<std::shared_ptr<const ForceElement>> interactions;
   /// Integrates the DOFs that a load, an interaction or the given initial state moves.
   std::shared_ptr<const RotorTransientSystem> transient;
+  /// The rotor after each blade release, from its time on (ascending).
+  std::vector<SystemChange> changes;
 };
 
 /// Checks what build() checks without assembling anything: the transient settings (duration,

@@ -17,6 +17,7 @@
 #include "rubdyn/interaction/gap_ring.hpp"
 #include "rubdyn/interaction/nonlinear_spring.hpp"
 #include "rubdyn/interaction/radial_gap.hpp"
+#include "rubdyn/model/blade_release.hpp"
 #include "rubdyn/model/damping_spec.hpp"
 #include "rubdyn/model/loads.hpp"
 #include "rubdyn/model/rotor_model.hpp"
@@ -55,6 +56,8 @@ struct Study {
   /// these torques on the spool (theory.md §2.10).
   std::optional<SpoolTorques> free_spin;
   LoadSet loads;  ///< unbalances, nodal loads, gravity (node positions, as RotorModel::node_index)
+  /// Blades released during the run (node positions), in any order.
+  std::vector<BladeRelease> blade_releases;
   std::vector<InteractionSpec> interactions;
   /// Duration, scheme, step control, initial state and what to record (probe node positions;
   /// empty probes means the unbalanced nodes).
