@@ -188,6 +188,64 @@ support loads, interaction histories, the command line's summary and files.)")
           },
           "(n, DOFs) with study.record_all_dofs, else None.")
       .def_property_readonly(
+          "events",
+          [](const RunRecord& r) {
+            py::list out;
+            for (const TransientEvent& e : r.result.events)
+              out.append(py::make_tuple(e.time, e.description));
+            return out;
+          },
+          "What the rotor went through (a blade released): (time in s, description) pairs.")
+      .def_property_readonly(
+          "spin",
+          [](const RunRecord& r) -> py::object {
+            if (!r.result.spin) return py::none();
+            const SpinHistory& h = *r.result.spin;
+            py::dict d;
+            d["polar_inertia"] = h.polar_inertia;
+            d["acceleration"] = to_numpy(h.acceleration);
+            d["kinetic_energy"] = to_numpy(h.kinetic_energy);
+            const auto column = [&](const std::vector<SpoolTorqueTerms>& rows, auto member) {
+              std::vector<double> v;
+              for (const SpoolTorqueTerms& t : rows) v.push_back(member(t));
+              return to_numpy(v);
+            };
+            for (const auto& [name, terms] :
+                 {std::pair{"torque", &h.torque}, std::pair{"work", &h.work}}) {
+              py::dict t;
+              t["interactions"] = column(*terms, [](const auto& x) { return x.interactions; });
+              t["unbalance"] = column(*terms, [](const auto& x) { return x.unbalance; });
+              t["drag"] = column(*terms, [](const auto& x) { return x.drag; });
+              t["versus_speed"] = column(*terms, [](const auto& x) { return x.versus_speed; });
+              t["versus_time"] = column(*terms, [](const auto& x) { return x.versus_time; });
+              t["total"] = column(*terms, [](const auto& x) { return x.total(); });
+              d[name] = t;
+            }
+            py::dict e;
+            const auto budget = [&](auto member) {
+              std::vector<double> v;
+              for (const EnergyBudgetRow& row : h.energy) v.push_back(member(row));
+              return to_numpy(v);
+            };
+            e["kinetic"] = budget([](const auto& x) { return x.kinetic; });
+            e["strain"] = budget([](const auto& x) { return x.strain; });
+            e["spin_kinetic"] = budget([](const auto& x) { return x.spin_kinetic; });
+            e["loads"] = budget([](const auto& x) { return x.loads; });
+            e["interactions"] = budget([](const auto& x) { return x.interactions; });
+            e["unbalance_torque"] = budget([](const auto& x) { return x.unbalance_torque; });
+            e["drive"] = budget([](const auto& x) { return x.drive; });
+            e["damping"] = budget([](const auto& x) { return x.damping; });
+            e["gyroscopic"] = budget([](const auto& x) { return x.gyroscopic; });
+            e["released"] = budget([](const auto& x) { return x.released; });
+            e["spin_acceleration"] = budget([](const auto& x) { return x.spin_acceleration; });
+            e["residual"] = budget([](const auto& x) { return x.residual; });
+            d["energy"] = e;
+            return d;
+          },
+          "A free spin's history (None for a prescribed speed): polar_inertia, acceleration "
+          "(rad/s²), kinetic_energy, torque and work (dicts of (n,) arrays by torque, "
+          "force·length) and energy (the budget of energy.csv).")
+      .def_property_readonly(
           "supports",
           [](const RunRecord& r) {
             py::dict d;

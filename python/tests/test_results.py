@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import rubdyn
-from conftest import BLADE_OUT, PLOWING, cli_speeds
+from conftest import BLADE_OUT, EXAMPLES, PLOWING, cli_speeds
 
 
 @pytest.fixture(scope="module")
@@ -118,3 +118,34 @@ def test_frequency_response_of_the_reference_rotor(rotor):
     assert len(fr.plot(1).axes) == 2
     with pytest.raises(rubdyn.InputError, match="'forces'"):
         rubdyn.frequency_response(rotor, [], [1.0])
+
+
+def test_a_free_spin_and_a_released_blade_from_a_dictionary(blade_out):
+    # The study file's keys in a dictionary: a free speed, its torques and a blade release.
+    model = rubdyn.load_model(str(EXAMPLES / "reference_rotor" / "rotor_free_torsion.toml"))
+    study = rubdyn.study_from_dict(model, {
+        "title": "free spin from Python",
+        "damping": {"model": "structural", "g": 0.02},
+        "speed": {"profile": "free", "rpm": 6000.0,
+                  "torque": {"drag": [200.0, 0.0, 0.0]}},
+        "blade_release": [{"node": 1, "time": 0.005, "mass": 0.028571, "radius": 7.0}],
+        "transient": {"duration": 0.02, "time_step": 2e-5},
+        "output": {"probes": [1]},
+    })
+    r = rubdyn.run(study)
+    assert r.completed, r.message
+    n = len(r.time)
+    assert [t for t, _ in r.events] == [pytest.approx(0.005)]
+    assert "released from the disk at node 1" in r.events[0][1]
+    spin = r.spin
+    assert spin["acceleration"].shape == (n,)
+    assert set(spin["torque"]) == {"interactions", "unbalance", "drag", "versus_speed",
+                                   "versus_time", "total"}
+    assert spin["torque"]["drag"][0] == pytest.approx(-200.0)
+    assert r.rpm[-1] < 6000.0
+    budget = spin["energy"]
+    assert budget["released"][-1] > 0  # the blade carried its share away
+    assert np.abs(budget["residual"]).max() < 1e-9 * budget["spin_kinetic"][0]
+    assert r.summary["events"][0]["time_s"] == pytest.approx(0.005)
+    # A prescribed speed has no spin history.
+    assert blade_out.spin is None and blade_out.events == []
