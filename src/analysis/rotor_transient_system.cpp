@@ -213,6 +213,8 @@ std::vector<std::pair<Index, Index>> RotorTransientSystem::nonlinear_pattern() c
   for (const auto& dofs : force_dofs_)
     for (Index i : dofs)
       for (Index j : dofs) p.emplace_back(i, j);
+  if (spool_)
+    for (const auto& ij : spool_->coupling_pattern()) p.push_back(ij);
   return p;
 }
 

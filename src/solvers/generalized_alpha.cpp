@@ -147,14 +147,16 @@ class GeneralizedAlphaIntegrator::Impl {
     return out;
   }
 
+  // J = c_M M + c_C C + c_K K − c_C ∂g/∂q̇ − c_K ∂g/∂q − c_A ∂g/∂q̈, c_A = c_K / (β h²).
   struct Key {
-    double cm, cc, ck, c, k;
+    double cm, cc, ck, ca, c, k;
     bool operator==(const Key&) const = default;
   };
 
   /// Factorises J unless the previous factorisation is still exact. Returns false if singular.
   bool factorize(const Key& key, const NonlinearTangent& tangent, IntegrationStats& stats) {
-    const bool has_tangent = !tangent.d_q.empty() || !tangent.d_qdot.empty();
+    const bool has_tangent =
+        !tangent.d_q.empty() || !tangent.d_qdot.empty() || !tangent.d_qddot.empty();
     if (low_rank) {
       if (!(factored && !last_had_tangent && key == last_key)) {
         if (!factorize_full(key, NonlinearTangent{}, stats)) return false;
@@ -187,7 +189,8 @@ class GeneralizedAlphaIntegrator::Impl {
       }
       return true;
     };
-    if (!add(tangent.d_q, key.ck) || !add(tangent.d_qdot, key.cc)) return false;
+    if (!add(tangent.d_q, key.ck) || !add(tangent.d_qdot, key.cc) || !add(tangent.d_qddot, key.ca))
+      return false;
     small_lu.compute(Matrix::Identity(p, p) + update * inverse_block);
     // A pivot test, not rcond(): the estimate's extra solves cost more than this p×p LU itself.
     const auto pivots = small_lu.matrixLU().diagonal().cwiseAbs();
@@ -195,7 +198,8 @@ class GeneralizedAlphaIntegrator::Impl {
   }
 
   bool factorize_full(const Key& key, const NonlinearTangent& tangent, IntegrationStats& stats) {
-    const bool has_tangent = !tangent.d_q.empty() || !tangent.d_qdot.empty();
+    const bool has_tangent =
+        !tangent.d_q.empty() || !tangent.d_qdot.empty() || !tangent.d_qddot.empty();
     ++stats.factorizations;
     update_active = false;
     if (dense) {
@@ -204,6 +208,7 @@ class GeneralizedAlphaIntegrator::Impl {
       if (key.k != 0) j += (key.ck * key.k) * k1;
       for (const auto& e : tangent.d_q) j(e.row(), e.col()) -= key.ck * e.value();
       for (const auto& e : tangent.d_qdot) j(e.row(), e.col()) -= key.cc * e.value();
+      for (const auto& e : tangent.d_qddot) j(e.row(), e.col()) -= key.ca * e.value();
       lu.compute(j);
       if (!(lu.rcond() > 1e-14)) return false;
       // Small dense systems: one matrix-vector product per solve beats two triangular solves
@@ -216,6 +221,7 @@ class GeneralizedAlphaIntegrator::Impl {
       if (key.k != 0) j += (key.ck * key.k) * sys.varying_stiffness();
       for (const auto& e : tangent.d_q) j.coeffRef(e.row(), e.col()) -= key.ck * e.value();
       for (const auto& e : tangent.d_qdot) j.coeffRef(e.row(), e.col()) -= key.cc * e.value();
+      for (const auto& e : tangent.d_qddot) j.coeffRef(e.row(), e.col()) -= key.ca * e.value();
       if (!analyzed) {
         slu.analyzePattern(j);
         analyzed = true;
@@ -399,7 +405,7 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
         }
       }
       if (coupled) {
-        coupled_change = coupled->update(t0, t1, q1, v1, a1, g);
+        coupled_change = coupled->update(t0, t1, q1, v1, a1, g, &tangent);
         cs = system_.damping_scale(te);
         ks = system_.stiffness_scale(te);
         f.setZero();
@@ -427,7 +433,9 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
         }
       }
       if (it == control_.max_newton_iterations) break;
-      if (!im.factorize({cm, cc, ck, jacobian_c, jacobian_k}, tangent, stats)) break;
+      if (!im.factorize({cm, cc, ck, ck / (beta * step * step), jacobian_c, jacobian_k}, tangent,
+                        stats))
+        break;
       im.solve(r, dq);
       dq = -dq;
       ++stats.newton_iterations;

@@ -72,7 +72,9 @@ class FreeSpool final : public CoupledState {
 
   void predict(double t0, double t1) override;
   double update(double t0, double t1, const Vector& q1, const Vector& v1, const Vector& a1,
-                Vector& g1) override;
+                Vector& g1, NonlinearTangent* tangent) override;
+  /// The DOF pairs whose ∂f/∂q̈ entries update() gives: the unbalanced nodes' ux, uy.
+  std::vector<std::pair<Index, Index>> coupling_pattern() const;
   void settle(double t, const Vector& q, const Vector& v, const Vector& a, Vector& g) override;
   void accept(double t1) override;
 
@@ -80,6 +82,8 @@ class FreeSpool final : public CoupledState {
   // At an accepted state (`at_state`) an unbalance is present from its onset on; in a trial step
   // ending on the onset it is not yet (the left limit).
   double unbalance_torque(double t, double angle, const Vector& a, bool at_state) const;
+  // Appends the forces' derivatives through the spin to `tangent` (see update()).
+  void add_coupling_tangent(double h, NonlinearTangent& tangent) const;
   // Sets the torques of `s` at its speed and time from the interaction and unbalance torques.
   void set_torques(SpoolState& s, double interactions, double unbalance) const;
 

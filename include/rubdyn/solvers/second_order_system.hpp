@@ -16,12 +16,14 @@
 
 namespace rubdyn {
 
-/// Entries of ∂g/∂q and ∂g/∂q̇ (global indices; repeated entries add up).
+/// Entries of ∂g/∂q, ∂g/∂q̇ and ∂g/∂q̈ (global indices; repeated entries add up). Only a coupled
+/// state gives ∂g/∂q̈: the forces that follow its rates (an unbalance on a free spin).
 struct NonlinearTangent {
-  std::vector<Eigen::Triplet<double>> d_q, d_qdot;
+  std::vector<Eigen::Triplet<double>> d_q, d_qdot, d_qddot;
   void clear() {
     d_q.clear();
     d_qdot.clear();
+    d_qddot.clear();
   }
 };
 
@@ -35,10 +37,11 @@ class CoupledState {
   virtual void predict(double t0, double t1) = 0;
   /// Re-evaluates the trial state at t₁ from the trial (q₁, q̇₁, q̈₁) and the nonlinear force g₁
   /// evaluated there, which it may change (a free spool takes the rigid-body share of the
-  /// torques). Returns how much the values the system reads moved, relative to their size: the
-  /// step has converged only when this is below the Newton tolerance.
+  /// torques). Appends to `tangent` (if given) the derivatives of the forces through the state
+  /// it holds, as far as it knows them. Returns how much the values the system reads moved,
+  /// relative to their size.
   virtual double update(double t0, double t1, const Vector& q1, const Vector& v1, const Vector& a1,
-                        Vector& g1) = 0;
+                        Vector& g1, NonlinearTangent* tangent) = 0;
   /// The same at an accepted state (the start, a restart after a breakpoint): evaluates its
   /// rates there and may change g; `a` is the last known acceleration (zero at the start).
   virtual void settle(double t, const Vector& q, const Vector& v, const Vector& a, Vector& g) = 0;
