@@ -19,8 +19,7 @@ bool EnergyBudgetTracker::at_breakpoint(double t) const {
   });
 }
 
-EnergyBudgetTracker::Forces EnergyBudgetTracker::forces_at(const IntegratorState& s,
-                                                           bool left) const {
+void EnergyBudgetTracker::forces_at(const IntegratorState& s, bool left, Forces& out) const {
   const FreeSpool& spool = *system_->free_spool();
   KinematicState k = system_->kinematics(s.time);
   double t = s.time;
@@ -29,22 +28,22 @@ EnergyBudgetTracker::Forces EnergyBudgetTracker::forces_at(const IntegratorState
     k.time = t;
     k.acceleration = spool.acceleration_before_settle();
   }
-  Forces out;
+  // Into the buffers of `out` (no allocation once they have their size: every step runs this).
   out.q = s.q;
   out.v = s.v;
-  out.f = Vector::Zero(system_->size());
   system_->external_force(k, out.f);
-  out.g = Vector::Zero(system_->size());
+  out.g.setZero(system_->size());
   system_->add_nonlinear_force(t, s.q, s.v, out.g, nullptr);
   spool.remove_rigid_share(out.g);
-  out.gyroscopic = k.speed * (system_->varying_damping() * s.v);
-  out.spin_acceleration = k.acceleration * (system_->varying_stiffness() * s.q);
-  out.damping = system_->damping() * s.v;
-  return out;
+  out.gyroscopic.noalias() = system_->varying_damping() * s.v;
+  out.gyroscopic *= k.speed;
+  out.spin_acceleration.noalias() = system_->varying_stiffness() * s.q;
+  out.spin_acceleration *= k.acceleration;
+  out.damping.noalias() = system_->damping() * s.v;
 }
 
 void EnergyBudgetTracker::start(const IntegratorState& state) {
-  last_ = forces_at(state, false);
+  forces_at(state, false, last_);
   sums_ = {};
   kinetic_ = 0.5 * state.v.dot(system_->mass() * state.v);
   strain_ = 0.5 * state.q.dot(system_->stiffness() * state.q);
@@ -55,15 +54,21 @@ void EnergyBudgetTracker::start(const IntegratorState& state) {
 void EnergyBudgetTracker::step(const IntegratorState& state) {
   // Δqᵀ (F₀ + F₁)/2 for each force F: with Newmark's average acceleration, Δq = h/2 (v₀ + v₁) and
   // Δv = h/2 (a₀ + a₁) make Δ(½ vᵀMv + ½ qᵀKq) equal the sum of these exactly.
-  const Forces end = at_breakpoint(state.time) ? forces_at(state, true) : forces_at(state, false);
-  const Vector dq = state.q - last_.q;
-  const auto work = [&dq](const Vector& a, const Vector& b) { return 0.5 * dq.dot(a + b); };
-  sums_.loads += work(last_.f, end.f);
-  sums_.interactions += work(last_.g, end.g);
-  sums_.damping += work(last_.damping, end.damping);
-  sums_.gyroscopic -= work(last_.gyroscopic, end.gyroscopic);
-  sums_.spin_acceleration -= work(last_.spin_acceleration, end.spin_acceleration);
-  last_ = at_breakpoint(state.time) ? forces_at(state, false) : end;
+  const bool breakpoint = at_breakpoint(state.time);
+  forces_at(state, breakpoint, end_);
+  dq_ = state.q - last_.q;
+  const auto work = [this](const Vector& a, const Vector& b) {
+    return 0.5 * (dq_.dot(a) + dq_.dot(b));
+  };
+  sums_.loads += work(last_.f, end_.f);
+  sums_.interactions += work(last_.g, end_.g);
+  sums_.damping += work(last_.damping, end_.damping);
+  sums_.gyroscopic -= work(last_.gyroscopic, end_.gyroscopic);
+  sums_.spin_acceleration -= work(last_.spin_acceleration, end_.spin_acceleration);
+  if (breakpoint)
+    forces_at(state, false, last_);
+  else
+    std::swap(last_, end_);
   kinetic_ = 0.5 * state.v.dot(system_->mass() * state.v);
   strain_ = 0.5 * state.q.dot(system_->stiffness() * state.q);
 }
@@ -80,7 +85,7 @@ void EnergyBudgetTracker::change_system(const RotorTransientSystem& before,
   sums_.released += lost;
   system_ = &after;
   breakpoints_ = after.breakpoints();
-  last_ = forces_at(state, false);
+  forces_at(state, false, last_);
   kinetic_ = 0.5 * state.v.dot(system_->mass() * state.v);
   strain_ = 0.5 * state.q.dot(system_->stiffness() * state.q);
 }

@@ -136,10 +136,8 @@ void FreeSpool::predict(double t0, double t1) {
 }
 
 double FreeSpool::update(double t0, double t1, const Vector& q1, const Vector& v1, const Vector& a1,
-                         Vector& g1, NonlinearTangent* tangent) {
+                         Vector& g1, const NonlinearTangent* tangent, CouplingBorder* border) {
   (void)t0;
-  (void)q1;
-  (void)v1;
   const double h = t1 - accepted_.time;
   const SpoolState before = trial_;
   const double interactions = remove_rigid_share(g1);
@@ -162,28 +160,26 @@ double FreeSpool::update(double t0, double t1, const Vector& q1, const Vector& v
   set_torques(trial_, interactions, unbalance);
   trial_.acceleration = trial_.torque.total() / j;
   trial_.angle = accepted_.angle + 0.5 * h * (w0 + w);
-  if (tangent != nullptr) add_coupling_tangent(h, *tangent);
+  if (border != nullptr)
+    fill_border(h, q1, v1, t.drag_slope(w) + (t.versus_speed ? t.versus_speed->slope(w) : 0.0),
+                tangent, *border);
   const double scale = std::max({std::abs(w0), std::abs(w), std::abs(h * wd0), 1e-300});
   return std::max(std::abs(trial_.speed - before.speed),
                   h * std::abs(trial_.acceleration - before.acceleration)) /
          scale;
 }
 
-void FreeSpool::add_coupling_tangent(double h, NonlinearTangent& tangent) const {
-  // An unbalance's force f = U (Ω² e_r − Ω̇ e_t) follows Ω̇₁ = T / J, and through the trapezoidal
-  // rule Ω₁ (by h/2 Ω̇₁) and ψ₁ (by h²/4 Ω̇₁):
-  //   ∂f/∂Ω̇₁ = −U ê,   ê = e_t − Ω h e_r − (Ω h)²/4 e_t − Ω̇ h²/4 e_r.
-  // T follows the accelerations through the unbalances' reaction, ∂T/∂ü_l = −U_l e_t,l, so
-  // ∂f_k/∂ü_l = (−U_k ê_k)(−U_l e_t,l)ᵀ / J: in the iteration matrix it lets Newton see the
-  // unbalance masses' share of the spin's inertia (measured: 4.0 Newton iterations a step of the
-  // free-spin blade-out without it, 2.9 with it). The other couplings through Ω (Ω̇ Kst q, Ω G q̇,
-  // the interaction torques) stay outside it; the spin's own equation too.
-  struct Sensitivity {
-    Index row;
-    double value;  // ∂f_row/∂Ω̇₁
-  };
-  std::vector<Sensitivity> force;
-  std::vector<Eigen::Triplet<double>> reaction;  // ∂T/∂ü as (0, column, value)
+void FreeSpool::fill_border(double h, const Vector& q1, const Vector& v1, double drive_slope,
+                            const NonlinearTangent* tangent, CouplingBorder& border) const {
+  // σ = Ω̇₁ moves Ω₁ by h/2 δσ and ψ₁ by h²/4 δσ (the trapezoidal rule), so the residual moves by
+  //   s = h/2 G q̇₁ + Kst q₁ + Σ U ê,   ê = e_t − Ω h e_r − (Ω h)²/4 e_t − Ω̇ h²/4 e_r,
+  // the last from the unbalance force U (Ω² e_r − Ω̇ e_t). And σ = T / J follows the reaction
+  // −U e_t · ü and the interaction torques (the spool rows of the tangent), through the
+  // speed-dependent torques' factor 1 / (1 − h T′(Ω) / 2J).
+  if (gyroscopic_.rows() != q1.size()) return;   // built without the matrices
+  border.s.noalias() = spin_acceleration_ * q1;  // into the caller's buffer, reused each step
+  border.s.noalias() += (0.5 * h) * (gyroscopic_ * v1);
+  const double j = polar_inertia_ * (1 - 0.5 * h * drive_slope / polar_inertia_);
   const double wh = trial_.speed * h, ah = trial_.acceleration * h * h / 4;
   for (std::size_t k = 0; k < unbalances_.size(); ++k) {
     const Unbalance& u = unbalances_[k];
@@ -193,25 +189,25 @@ void FreeSpool::add_coupling_tangent(double h, NonlinearTangent& tangent) const 
     const double et[2] = {-std::sin(a), std::cos(a)}, er[2] = {std::cos(a), std::sin(a)};
     const Index dofs[2] = {x, y};
     for (int i = 0; i < 2; ++i) {
-      const double e = (1 - wh * wh / 4) * et[i] - (wh + ah) * er[i];
-      force.push_back({dofs[i], -u.amount * e});
-      reaction.emplace_back(0, dofs[i], -u.amount * et[i]);
+      border.s[dofs[i]] += u.amount * ((1 - wh * wh / 4) * et[i] - (wh + ah) * er[i]);
+      border.c_a.emplace_back(dofs[i], -u.amount * et[i] / j);
     }
   }
-  const double j = polar_inertia_;
-  for (const Sensitivity& f : force)
-    for (const auto& t : reaction)
-      tangent.d_qddot.emplace_back(f.row, t.col(), f.value * t.value() / j);
+  if (tangent != nullptr && spin_.torques.interactions) {
+    const auto on_spool = [this](Index row) {
+      return std::find(local_.begin(), local_.end(), row) != local_.end();
+    };
+    for (const auto& e : tangent->d_q)
+      if (on_spool(e.row())) border.c_q.emplace_back(e.col(), e.value() / j);
+    for (const auto& e : tangent->d_qdot)
+      if (on_spool(e.row())) border.c_v.emplace_back(e.col(), e.value() / j);
+  }
+  border.active = !(border.c_q.empty() && border.c_v.empty() && border.c_a.empty());
 }
 
-std::vector<std::pair<Index, Index>> FreeSpool::coupling_pattern() const {
-  std::vector<Index> dofs;
-  for (const auto& [x, y] : unbalance_local_)
-    if (x >= 0 && y >= 0) dofs.insert(dofs.end(), {x, y});
-  std::vector<std::pair<Index, Index>> out;
-  for (Index i : dofs)
-    for (Index j : dofs) out.emplace_back(i, j);
-  return out;
+void FreeSpool::set_coupling_matrices(SparseMatrix gyroscopic, SparseMatrix spin_acceleration) {
+  gyroscopic_ = std::move(gyroscopic);
+  spin_acceleration_ = std::move(spin_acceleration);
 }
 
 void FreeSpool::settle(double t, const Vector& q, const Vector& v, const Vector& a, Vector& g) {

@@ -104,6 +104,7 @@ RotorTransientSystem::RotorTransientSystem(std::shared_ptr<const LinearRotorSyst
     spool_ = std::make_shared<FreeSpool>(*linear_, std::move(spool), std::move(spool_local),
                                          loads_.unbalances, std::move(unbalance_local),
                                          std::move(*free_spin));
+    spool_->set_coupling_matrices(gyroscopic_, spin_acceleration_);
   }
 }
 
@@ -213,8 +214,6 @@ std::vector<std::pair<Index, Index>> RotorTransientSystem::nonlinear_pattern() c
   for (const auto& dofs : force_dofs_)
     for (Index i : dofs)
       for (Index j : dofs) p.emplace_back(i, j);
-  if (spool_)
-    for (const auto& ij : spool_->coupling_pattern()) p.push_back(ij);
   return p;
 }
 

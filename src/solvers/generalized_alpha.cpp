@@ -147,16 +147,14 @@ class GeneralizedAlphaIntegrator::Impl {
     return out;
   }
 
-  // J = c_M M + c_C C + c_K K − c_C ∂g/∂q̇ − c_K ∂g/∂q − c_A ∂g/∂q̈, c_A = c_K / (β h²).
   struct Key {
-    double cm, cc, ck, ca, c, k;
+    double cm, cc, ck, c, k;
     bool operator==(const Key&) const = default;
   };
 
   /// Factorises J unless the previous factorisation is still exact. Returns false if singular.
   bool factorize(const Key& key, const NonlinearTangent& tangent, IntegrationStats& stats) {
-    const bool has_tangent =
-        !tangent.d_q.empty() || !tangent.d_qdot.empty() || !tangent.d_qddot.empty();
+    const bool has_tangent = !tangent.d_q.empty() || !tangent.d_qdot.empty();
     if (low_rank) {
       if (!(factored && !last_had_tangent && key == last_key)) {
         if (!factorize_full(key, NonlinearTangent{}, stats)) return false;
@@ -189,8 +187,7 @@ class GeneralizedAlphaIntegrator::Impl {
       }
       return true;
     };
-    if (!add(tangent.d_q, key.ck) || !add(tangent.d_qdot, key.cc) || !add(tangent.d_qddot, key.ca))
-      return false;
+    if (!add(tangent.d_q, key.ck) || !add(tangent.d_qdot, key.cc)) return false;
     small_lu.compute(Matrix::Identity(p, p) + update * inverse_block);
     // A pivot test, not rcond(): the estimate's extra solves cost more than this p×p LU itself.
     const auto pivots = small_lu.matrixLU().diagonal().cwiseAbs();
@@ -198,8 +195,7 @@ class GeneralizedAlphaIntegrator::Impl {
   }
 
   bool factorize_full(const Key& key, const NonlinearTangent& tangent, IntegrationStats& stats) {
-    const bool has_tangent =
-        !tangent.d_q.empty() || !tangent.d_qdot.empty() || !tangent.d_qddot.empty();
+    const bool has_tangent = !tangent.d_q.empty() || !tangent.d_qdot.empty();
     ++stats.factorizations;
     update_active = false;
     if (dense) {
@@ -208,7 +204,6 @@ class GeneralizedAlphaIntegrator::Impl {
       if (key.k != 0) j += (key.ck * key.k) * k1;
       for (const auto& e : tangent.d_q) j(e.row(), e.col()) -= key.ck * e.value();
       for (const auto& e : tangent.d_qdot) j(e.row(), e.col()) -= key.cc * e.value();
-      for (const auto& e : tangent.d_qddot) j(e.row(), e.col()) -= key.ca * e.value();
       lu.compute(j);
       if (!(lu.rcond() > 1e-14)) return false;
       // Small dense systems: one matrix-vector product per solve beats two triangular solves
@@ -221,7 +216,6 @@ class GeneralizedAlphaIntegrator::Impl {
       if (key.k != 0) j += (key.ck * key.k) * sys.varying_stiffness();
       for (const auto& e : tangent.d_q) j.coeffRef(e.row(), e.col()) -= key.ck * e.value();
       for (const auto& e : tangent.d_qdot) j.coeffRef(e.row(), e.col()) -= key.cc * e.value();
-      for (const auto& e : tangent.d_qddot) j.coeffRef(e.row(), e.col()) -= key.ca * e.value();
       if (!analyzed) {
         slu.analyzePattern(j);
         analyzed = true;
@@ -349,7 +343,8 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
   double h = std::min(control_.time_step, control_.max_step);
   double peak = max_abs(state.q);
   NonlinearTangent tangent;
-  Vector q1(n), v1(n), a1(n), r(n), internal(n), ma1(n), dq(n);
+  CouplingBorder border;
+  Vector q1(n), v1(n), a1(n), r(n), internal(n), ma1(n), dq(n), border_z(n);
   int halvings = 0, error_rejections = 0;
   std::string recoverable;  // why the force could not be evaluated at a trial state
 
@@ -405,7 +400,8 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
         }
       }
       if (coupled) {
-        coupled_change = coupled->update(t0, t1, q1, v1, a1, g, &tangent);
+        border.clear();
+        coupled_change = coupled->update(t0, t1, q1, v1, a1, g, &tangent, &border);
         cs = system_.damping_scale(te);
         ks = system_.stiffness_scale(te);
         f.setZero();
@@ -433,10 +429,22 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
         }
       }
       if (it == control_.max_newton_iterations) break;
-      if (!im.factorize({cm, cc, ck, ck / (beta * step * step), jacobian_c, jacobian_k}, tangent,
-                        stats))
-        break;
+      if (!im.factorize({cm, cc, ck, jacobian_c, jacobian_k}, tangent, stats)) break;
       im.solve(r, dq);
+      if (border.active) {
+        // (J + u cᵀ)⁻¹ r = x − z (cᵀx) / (1 + cᵀz), x = J⁻¹ r, z = J⁻¹ u, u = (1 − α_f) s.
+        border.s *= ck;
+        im.solve(border.s, border_z);
+        const auto dot = [&](const Vector& x) {
+          double sum = 0;
+          for (const auto& [i, c] : border.c_q) sum += c * x[i];
+          for (const auto& [i, c] : border.c_v) sum += gamma / (beta * step) * c * x[i];
+          for (const auto& [i, c] : border.c_a) sum += c / (beta * step * step) * x[i];
+          return sum;
+        };
+        const double denominator = 1 + dot(border_z);
+        if (std::abs(denominator) > 1e-12) dq -= (dot(dq) / denominator) * border_z;
+      }
       dq = -dq;
       ++stats.newton_iterations;
       q1 += dq;

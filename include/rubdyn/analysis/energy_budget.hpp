@@ -51,13 +51,15 @@ class EnergyBudgetTracker {
   struct Forces {
     Vector q, v, f, g, gyroscopic, spin_acceleration, damping;
   };
-  // The forces at `state`: left-sided (as the step that ends there used them) or right-sided.
-  Forces forces_at(const IntegratorState& state, bool left) const;
+  // The forces at `state` into `out`: left-sided (as the step that ends there used them) or
+  // right-sided.
+  void forces_at(const IntegratorState& state, bool left, Forces& out) const;
   bool at_breakpoint(double t) const;
 
   const RotorTransientSystem* system_;
   std::vector<double> breakpoints_;
-  Forces last_;  // right-sided at the last state
+  Forces last_, end_;  // right-sided at the last state; the step's end (a buffer)
+  Vector dq_;
   EnergyBudgetRow sums_;
   double initial_energy_ = 0;
   double kinetic_ = 0, strain_ = 0;

@@ -72,9 +72,10 @@ class FreeSpool final : public CoupledState {
 
   void predict(double t0, double t1) override;
   double update(double t0, double t1, const Vector& q1, const Vector& v1, const Vector& a1,
-                Vector& g1, NonlinearTangent* tangent) override;
-  /// The DOF pairs whose ∂f/∂q̈ entries update() gives: the unbalanced nodes' ux, uy.
-  std::vector<std::pair<Index, Index>> coupling_pattern() const;
+                Vector& g1, const NonlinearTangent* tangent, CouplingBorder* border) override;
+  /// For the Newton border (update()): the gyroscopic matrix G and Kst over the integrated
+  /// DOFs. Without them the spin still follows each iteration, only more slowly.
+  void set_coupling_matrices(SparseMatrix gyroscopic, SparseMatrix spin_acceleration);
   void settle(double t, const Vector& q, const Vector& v, const Vector& a, Vector& g) override;
   void accept(double t1) override;
 
@@ -82,8 +83,9 @@ class FreeSpool final : public CoupledState {
   // At an accepted state (`at_state`) an unbalance is present from its onset on; in a trial step
   // ending on the onset it is not yet (the left limit).
   double unbalance_torque(double t, double angle, const Vector& a, bool at_state) const;
-  // Appends the forces' derivatives through the spin to `tangent` (see update()).
-  void add_coupling_tangent(double h, NonlinearTangent& tangent) const;
+  // The residual's sensitivity to Ω̇₁ and Ω̇₁'s to the step (see update()).
+  void fill_border(double h, const Vector& q1, const Vector& v1, double drive_slope,
+                   const NonlinearTangent* tangent, CouplingBorder& border) const;
   // Sets the torques of `s` at its speed and time from the interaction and unbalance torques.
   void set_torques(SpoolState& s, double interactions, double unbalance) const;
 
@@ -93,6 +95,7 @@ class FreeSpool final : public CoupledState {
   std::vector<std::pair<Index, Index>> unbalance_local_;
   FreeSpin spin_;
   double polar_inertia_ = 0;
+  SparseMatrix gyroscopic_, spin_acceleration_;  // over the integrated DOFs, for the border
   SpoolState accepted_, trial_;
   bool trial_active_ = false;
   double acceleration_before_settle_ = 0;

@@ -16,14 +16,28 @@
 
 namespace rubdyn {
 
-/// Entries of ∂g/∂q, ∂g/∂q̇ and ∂g/∂q̈ (global indices; repeated entries add up). Only a coupled
-/// state gives ∂g/∂q̈: the forces that follow its rates (an unbalance on a free spin).
+/// Entries of ∂g/∂q and ∂g/∂q̇ (global indices; repeated entries add up).
 struct NonlinearTangent {
-  std::vector<Eigen::Triplet<double>> d_q, d_qdot, d_qddot;
+  std::vector<Eigen::Triplet<double>> d_q, d_qdot;
   void clear() {
     d_q.clear();
     d_qdot.clear();
-    d_qddot.clear();
+  }
+};
+
+/// How a coupled state with one rate σ (a free spin's Ω̇₁) enters the step's Newton iteration, a
+/// rank-one border of the iteration matrix: the residual moves by (1 − α_f) s δσ, and
+/// δσ = c_q·δq₁ + c_v·δq̇₁ + c_a·δq̈₁ (sparse rows: index, value), which the scheme turns into
+/// c·δq₁. The integrator solves with J + (1 − α_f) s cᵀ (Sherman–Morrison).
+struct CouplingBorder {
+  bool active = false;
+  Vector s;
+  std::vector<std::pair<Index, double>> c_q, c_v, c_a;
+  void clear() {
+    active = false;
+    c_q.clear();
+    c_v.clear();
+    c_a.clear();
   }
 };
 
@@ -36,12 +50,11 @@ class CoupledState {
   /// A new trial step from the accepted state at t₀ to t₁: predicts the trial state at t₁.
   virtual void predict(double t0, double t1) = 0;
   /// Re-evaluates the trial state at t₁ from the trial (q₁, q̇₁, q̈₁) and the nonlinear force g₁
-  /// evaluated there, which it may change (a free spool takes the rigid-body share of the
-  /// torques). Appends to `tangent` (if given) the derivatives of the forces through the state
-  /// it holds, as far as it knows them. Returns how much the values the system reads moved,
-  /// relative to their size.
+  /// evaluated there (with its tangent, if given), which it may change (a free spool takes the
+  /// rigid-body share of the torques). Fills `border` (if given) for the Newton step. Returns how
+  /// much the values the system reads moved, relative to their size.
   virtual double update(double t0, double t1, const Vector& q1, const Vector& v1, const Vector& a1,
-                        Vector& g1, NonlinearTangent* tangent) = 0;
+                        Vector& g1, const NonlinearTangent* tangent, CouplingBorder* border) = 0;
   /// The same at an accepted state (the start, a restart after a breakpoint): evaluates its
   /// rates there and may change g; `a` is the last known acceleration (zero at the start).
   virtual void settle(double t, const Vector& q, const Vector& v, const Vector& a, Vector& g) = 0;
