@@ -171,14 +171,27 @@ double FreeSpool::update(double t0, double t1, const Vector& q1, const Vector& v
 
 void FreeSpool::fill_border(double h, const Vector& q1, const Vector& v1, double drive_slope,
                             const NonlinearTangent* tangent, CouplingBorder& border) const {
-  // σ = Ω̇₁ moves Ω₁ by h/2 δσ and ψ₁ by h²/4 δσ (the trapezoidal rule), so the residual moves by
-  //   s = h/2 G q̇₁ + Kst q₁ + Σ U ê,   ê = e_t − Ω h e_r − (Ω h)²/4 e_t − Ω̇ h²/4 e_r,
-  // the last from the unbalance force U (Ω² e_r − Ω̇ e_t). And σ = T / J follows the reaction
-  // −U e_t · ü and the interaction torques (the spool rows of the tangent), through the
-  // speed-dependent torques' factor 1 / (1 − h T′(Ω) / 2J).
-  if (gyroscopic_.rows() != q1.size()) return;   // built without the matrices
-  border.s.noalias() = spin_acceleration_ * q1;  // into the caller's buffer, reused each step
-  border.s.noalias() += (0.5 * h) * (gyroscopic_ * v1);
+  if (gyroscopic_.rows() != q1.size()) return;  // built without the matrices
+  // The interaction torque's sensitivity to the step, Σ over the spool's rows of ∂g/∂q, ∂g/∂q̇.
+  torque_q_.clear();
+  torque_v_.clear();
+  if (tangent != nullptr && spin_.torques.interactions) {
+    const auto on_spool = [this](Index row) {
+      return std::find(local_.begin(), local_.end(), row) != local_.end();
+    };
+    for (const auto& e : tangent->d_q)
+      if (on_spool(e.row())) torque_q_.emplace_back(e.col(), e.value());
+    for (const auto& e : tangent->d_qdot)
+      if (on_spool(e.row())) torque_v_.emplace_back(e.col(), e.value());
+  }
+  // 1. The spin: σ = Ω̇₁ moves Ω₁ by h/2 δσ and ψ₁ by h²/4 δσ (the trapezoidal rule), so the
+  //    residual moves by s = h/2 G q̇₁ + Kst q₁ + Σ U ê, ê = e_t − Ω h e_r − (Ω h)²/4 e_t − Ω̇ h²/4
+  //    e_r (the last from the unbalance force U (Ω² e_r − Ω̇ e_t)); and σ = T / J follows the
+  //    reaction −U e_t · ü and the interaction torques, through the speed-dependent torques'
+  //    factor 1 / (1 − h T′(Ω) / 2J).
+  CouplingBorder::Term& spin = border.add();
+  spin.s.noalias() = spin_acceleration_ * q1;  // into the caller's buffer, reused each step
+  spin.s.noalias() += (0.5 * h) * (gyroscopic_ * v1);
   const double j = polar_inertia_ * (1 - 0.5 * h * drive_slope / polar_inertia_);
   const double wh = trial_.speed * h, ah = trial_.acceleration * h * h / 4;
   for (std::size_t k = 0; k < unbalances_.size(); ++k) {
@@ -189,20 +202,22 @@ void FreeSpool::fill_border(double h, const Vector& q1, const Vector& v1, double
     const double et[2] = {-std::sin(a), std::cos(a)}, er[2] = {std::cos(a), std::sin(a)};
     const Index dofs[2] = {x, y};
     for (int i = 0; i < 2; ++i) {
-      border.s[dofs[i]] += u.amount * ((1 - wh * wh / 4) * et[i] - (wh + ah) * er[i]);
-      border.c_a.emplace_back(dofs[i], -u.amount * et[i] / j);
+      spin.s[dofs[i]] += u.amount * ((1 - wh * wh / 4) * et[i] - (wh + ah) * er[i]);
+      spin.c_a.emplace_back(dofs[i], -u.amount * et[i] / j);
     }
   }
-  if (tangent != nullptr && spin_.torques.interactions) {
-    const auto on_spool = [this](Index row) {
-      return std::find(local_.begin(), local_.end(), row) != local_.end();
-    };
-    for (const auto& e : tangent->d_q)
-      if (on_spool(e.row())) border.c_q.emplace_back(e.col(), e.value() / j);
-    for (const auto& e : tangent->d_qdot)
-      if (on_spool(e.row())) border.c_v.emplace_back(e.col(), e.value() / j);
-  }
-  border.active = !(border.c_q.empty() && border.c_v.empty() && border.c_a.empty());
+  for (const auto& [col, value] : torque_q_) spin.c_q.emplace_back(col, value / j);
+  for (const auto& [col, value] : torque_v_) spin.c_v.emplace_back(col, value / j);
+  if (spin.c_q.empty() && spin.c_v.empty() && spin.c_a.empty()) border.count--;
+  // 2. The rigid-body share the spool takes, g_i − w_i T: the tangent of the force elements is
+  //    that of g, so the residual moves by w δT besides, with δT from the same spool rows.
+  if (torque_q_.empty() && torque_v_.empty()) return;
+  CouplingBorder::Term& share = border.add();
+  share.s.setZero(q1.size());
+  for (std::size_t i = 0; i < local_.size(); ++i)
+    if (local_[i] >= 0) share.s[local_[i]] = share_[i];
+  share.c_q = torque_q_;
+  share.c_v = torque_v_;
 }
 
 void FreeSpool::set_coupling_matrices(SparseMatrix gyroscopic, SparseMatrix spin_acceleration) {

@@ -344,7 +344,8 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
   double peak = max_abs(state.q);
   NonlinearTangent tangent;
   CouplingBorder border;
-  Vector q1(n), v1(n), a1(n), r(n), internal(n), ma1(n), dq(n), border_z(n);
+  Vector q1(n), v1(n), a1(n), r(n), internal(n), ma1(n), dq(n), border_column(n), border_solved(n);
+  Matrix border_z;
   int halvings = 0, error_rejections = 0;
   std::string recoverable;  // why the force could not be evaluated at a trial state
 
@@ -431,19 +432,31 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
       if (it == control_.max_newton_iterations) break;
       if (!im.factorize({cm, cc, ck, jacobian_c, jacobian_k}, tangent, stats)) break;
       im.solve(r, dq);
-      if (border.active) {
-        // (J + u cᵀ)⁻¹ r = x − z (cᵀx) / (1 + cᵀz), x = J⁻¹ r, z = J⁻¹ u, u = (1 − α_f) s.
-        border.s *= ck;
-        im.solve(border.s, border_z);
-        const auto dot = [&](const Vector& x) {
+      if (border.count > 0) {
+        // (J + U Cᵀ)⁻¹ r = x − Z (I + CᵀZ)⁻¹ Cᵀx, x = J⁻¹ r, Z = J⁻¹ U, U = (1 − α_f) [s_k].
+        const auto k = static_cast<Index>(border.count);
+        const auto dot = [&](const CouplingBorder::Term& t, const auto& x) {
           double sum = 0;
-          for (const auto& [i, c] : border.c_q) sum += c * x[i];
-          for (const auto& [i, c] : border.c_v) sum += gamma / (beta * step) * c * x[i];
-          for (const auto& [i, c] : border.c_a) sum += c / (beta * step * step) * x[i];
+          for (const auto& [i, c] : t.c_q) sum += c * x[i];
+          for (const auto& [i, c] : t.c_v) sum += gamma / (beta * step) * c * x[i];
+          for (const auto& [i, c] : t.c_a) sum += c / (beta * step * step) * x[i];
           return sum;
         };
-        const double denominator = 1 + dot(border_z);
-        if (std::abs(denominator) > 1e-12) dq -= (dot(dq) / denominator) * border_z;
+        border_z.resize(n, k);
+        for (Index c = 0; c < k; ++c) {
+          border_column = ck * border.terms[static_cast<std::size_t>(c)].s;
+          im.solve(border_column, border_solved);
+          border_z.col(c) = border_solved;
+        }
+        Matrix capacitance = Matrix::Identity(k, k);
+        Vector projected(k);
+        for (Index row = 0; row < k; ++row) {
+          const CouplingBorder::Term& t = border.terms[static_cast<std::size_t>(row)];
+          for (Index c = 0; c < k; ++c) capacitance(row, c) += dot(t, border_z.col(c));
+          projected[row] = dot(t, dq);
+        }
+        const Eigen::PartialPivLU<Matrix> small(capacitance);
+        if (std::abs(small.determinant()) > 1e-12) dq -= border_z * small.solve(projected);
       }
       dq = -dq;
       ++stats.newton_iterations;

@@ -96,6 +96,8 @@ class FreeSpool final : public CoupledState {
   FreeSpin spin_;
   double polar_inertia_ = 0;
   SparseMatrix gyroscopic_, spin_acceleration_;  // over the integrated DOFs, for the border
+  // fill_border's buffers: the spool rows' sums of the tangent (column, value).
+  mutable std::vector<std::pair<Index, double>> torque_q_, torque_v_;
   SpoolState accepted_, trial_;
   bool trial_active_ = false;
   double acceleration_before_settle_ = 0;

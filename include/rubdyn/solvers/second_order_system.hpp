@@ -25,22 +25,28 @@ struct NonlinearTangent {
   }
 };
 
-/// How a coupled state with one rate σ (a free spin's Ω̇₁) enters the step's Newton iteration, a
-/// rank-one border of the iteration matrix: the residual moves by (1 − α_f) s δσ, and
-/// δσ = c_q·δq₁ + c_v·δq̇₁ + c_a·δq̈₁ (sparse rows: index, value), which the scheme turns into
-/// c·δq₁. The integrator solves with J + (1 − α_f) s cᵀ (Sherman–Morrison).
+/// How a coupled state enters the step's Newton iteration: a few rank-one terms of the
+/// iteration matrix. Term k moves the residual by (1 − α_f) s_k δσ_k, with
+/// δσ_k = c_q·δq₁ + c_v·δq̇₁ + c_a·δq̈₁ (sparse rows: index, value), which the scheme turns into
+/// c_k·δq₁. The integrator solves with J + (1 − α_f) Σ s_k c_kᵀ (Woodbury).
 struct CouplingBorder {
-  bool active = false;
-  Vector s;
-  std::vector<std::pair<Index, double>> c_q, c_v, c_a;
-  void clear() {
-    active = false;
-    c_q.clear();
-    c_v.clear();
-    c_a.clear();
+  struct Term {
+    Vector s;
+    std::vector<std::pair<Index, double>> c_q, c_v, c_a;
+  };
+  std::vector<Term> terms;  ///< kept between steps as buffers; `count` are in use
+  std::size_t count = 0;
+  /// The next term, emptied (its s keeps its storage).
+  Term& add() {
+    if (count == terms.size()) terms.emplace_back();
+    Term& t = terms[count++];
+    t.c_q.clear();
+    t.c_v.clear();
+    t.c_a.clear();
+    return t;
   }
+  void clear() { count = 0; }
 };
-
 /// States a system integrates beside q by its own rule, coupled to each step (a free spool's spin
 /// ψ, Ω): the values the system reads at a trial time t₁ (its scales c, k and its forces) follow
 /// the trial state this object holds, which the integrator keeps in step with q.
