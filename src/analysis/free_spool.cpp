@@ -10,7 +10,13 @@
 namespace rubdyn {
 
 std::vector<Index> spool_torsion_dofs(const LinearRotorSystem& linear, Index node,
-                                      const std::string& node_name) {
+                                      const RotorModel* model) {
+  const std::string node_name =
+      model ? fmt::format("node {}", model->nodes().at(static_cast<std::size_t>(node)).id)
+            : fmt::format("the node at position {}", node);
+  const auto describe = [model](Index dof) {
+    return model ? model->describe_dof(dof) : fmt::format("DOF {}", dof);
+  };
   const Index rz = global_dof(node, Dof::Rz);
   std::vector<Index> dofs;
   for (const auto& block : linear.blocks)
@@ -35,9 +41,9 @@ std::vector<Index> spool_torsion_dofs(const LinearRotorSystem& linear, Index nod
       if (std::abs(held[i]) > 1e-9 * scale && std::abs(held[i]) > 0)
         throw ModelError(fmt::format(
             "a free spin needs the spool free in torsion, but the torsion of {} is held by a {} "
-            "at DOF {} (a torsional spring or damper to ground, or one coupling rz to other "
+            "at {} (a torsional spring or damper to ground, or one coupling rz to other "
             "motions): remove it, or prescribe the speed",
-            node_name, m == &linear.stiffness ? "stiffness" : "damping", i));
+            node_name, m == &linear.stiffness ? "stiffness" : "damping", describe(i)));
   }
   return dofs;
 }

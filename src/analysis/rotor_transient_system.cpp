@@ -93,8 +93,7 @@ RotorTransientSystem::RotorTransientSystem(std::shared_ptr<const LinearRotorSyst
                                                     : 0;
     if (node < 0 || node >= n / kDofsPerNode)
       throw ModelError(fmt::format("the free spool's node position {} is outside the model", node));
-    std::vector<Index> spool =
-        spool_torsion_dofs(*linear_, node, fmt::format("the node at position {}", node));
+    std::vector<Index> spool = spool_torsion_dofs(*linear_, node);
     std::vector<Index> spool_local;
     for (Index d : spool) spool_local.push_back(local_index(d));
     std::vector<std::pair<Index, Index>> unbalance_local;

@@ -80,9 +80,7 @@ StudySystem build(const Study& study) {
                            ? out.interactions.front()->dofs().front() / kDofsPerNode
                            : 0;
     free_spin->spool_node = node;  // the same spool before and after a blade release
-    spool_torsion_dofs(
-        *out.linear, node,
-        fmt::format("node {}", out.model->nodes()[static_cast<std::size_t>(node)].id));
+    spool_torsion_dofs(*out.linear, node, out.model.get());  // errors by node id
   }
   // The library's one composition of a transient: a RotorTransientSystem over the moving DOFs.
   out.transient = std::make_shared<const RotorTransientSystem>(out.linear, study.speed, study.loads,

@@ -260,6 +260,7 @@ TEST(StudyReader, AFreeSpeedOnARotorHeldInTorsionIsRefusedNamingTheNode) {
     const std::string what = e.what();
     EXPECT_NE(what.find("node 2"), std::string::npos) << what;
     EXPECT_NE(what.find("free in torsion"), std::string::npos) << what;
+    EXPECT_NE(what.find("at node 1 rz"), std::string::npos) << what;  // the support's krz
   }
 }
 

@@ -16,6 +16,7 @@
 #include "rubdyn/analysis/linear_system.hpp"
 #include "rubdyn/interaction/force_element.hpp"
 #include "rubdyn/model/loads.hpp"
+#include "rubdyn/model/rotor_model.hpp"
 #include "rubdyn/model/spool_torques.hpp"
 #include "rubdyn/solvers/second_order_system.hpp"
 
@@ -106,8 +107,8 @@ class FreeSpool final : public CoupledState {
 /// The torsional DOFs of the spool that holds node `node` (a node position): the rz DOFs of its
 /// independent block. Throws ModelError naming the node if the block has no polar inertia, or if
 /// it is held in torsion (K or C do not leave a rigid rotation free: a torsional spring or damper
-/// to ground), which a free spin cannot have.
+/// to ground), which a free spin cannot have. `model` (if given) names nodes and DOFs by id.
 std::vector<Index> spool_torsion_dofs(const LinearRotorSystem& linear, Index node,
-                                      const std::string& node_name);
+                                      const RotorModel* model = nullptr);
 
 }  // namespace rubdyn
