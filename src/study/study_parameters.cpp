@@ -230,6 +230,48 @@ Slot speed_slot(std::string_view path, Study& study, const std::vector<KeyPathSt
             "for a spin-down; speed.rpm[i], speed.rad_s[i], speed.time[i] for a table)");
 }
 
+// A free speed's drag coefficients: speed.torque.drag[1] = a, [2] = b, [3] = c.
+Slot torque_slot(std::string_view path, Study& study, const std::vector<KeyPathStep>& steps) {
+  if (!study.free_spin)
+    no_number(path, "the speed is prescribed: only a free speed (profile \"free\") has torques");
+  if (steps.size() == 3 && steps[2].key == "drag" && steps[2].index && *steps[2].index <= 3) {
+    SpoolTorques& t = *study.free_spin;
+    double* const coefficients[] = {&t.drag_constant, &t.drag_linear, &t.drag_quadratic};
+    double& c = *coefficients[*steps[2].index - 1];
+    return {[&c] { return c; },
+            [&c, path](double v) {
+              if (!(v >= 0)) no_number(path, fmt::format("a drag coefficient is >= 0, got {}", v));
+              c = v;
+            }};
+  }
+  no_number(path, "a free speed's torques have speed.torque.drag[1] (a), [2] (b) and [3] (c)");
+}
+
+// A blade release's numbers; each change is checked against the disk it leaves.
+Slot blade_release_slot(std::string_view path, Study& study, const KeyPathStep& head,
+                        const std::string& key) {
+  BladeRelease& r = study.blade_releases[entry(path, head, study.blade_releases.size())];
+  double* x = key == "mass"     ? &r.mass
+              : key == "radius" ? &r.radius
+              : key == "time"   ? &r.time
+                                : nullptr;
+  const double scale = key == "angle_deg" ? kDegree : 1.0;
+  if (key == "angle_deg") x = &r.angle;
+  if (x == nullptr) no_number(path, "a blade release has time, mass, radius and angle_deg");
+  return {[x, scale] { return *x / scale; },
+          [x, scale, &r, &study, path](double v) {
+            const double before = *x;
+            *x = v * scale;
+            try {
+              if (!(r.time >= 0)) throw ModelError("the release time must be >= 0 s");
+              if (study.model) release_blade(*study.model, r);
+            } catch (const ModelError& e) {
+              *x = before;
+              no_number(path, e.what());
+            }
+          }};
+}
+
 Slot damping_slot(std::string_view path, Study& study, const std::vector<KeyPathStep>& steps) {
   if (!study.damping && study.model) study.damping = study.model->damping();
   if (!study.damping || steps.size() != 2 || steps[1].index)
@@ -284,7 +326,10 @@ Slot resolve(Study& study, std::string_view path) {
   const KeyPathStep& head = steps.front();
   const std::string rest = rest_of(steps, 1);
   if (head.key == "interaction") return interaction_slot(path, study, steps);
+  if (head.key == "speed" && !head.index && steps.size() >= 2 && steps[1].key == "torque")
+    return torque_slot(path, study, steps);
   if (head.key == "speed" && !head.index) return speed_slot(path, study, steps);
+  if (head.key == "blade_release") return blade_release_slot(path, study, head, rest);
   if (head.key == "damping" && !head.index) return damping_slot(path, study, steps);
   if (head.key == "transient" && !head.index) return transient_slot(path, study, steps);
   if (head.key == "unbalance") {
@@ -322,8 +367,8 @@ Slot resolve(Study& study, std::string_view path) {
               "the model's numbers are not part of the study in code: give the study "
               "another model (a sweep file may vary them, as it re-reads the model)");
   no_number(path,
-            "the study has no such number (speed, damping, unbalance, load, gravity, "
-            "transient, output, interaction)");
+            "the study has no such number (speed, damping, unbalance, blade_release, load, "
+            "gravity, transient, output, interaction)");
 }
 
 }  // namespace

@@ -105,6 +105,35 @@ TEST(StudyValues, SpinDownAndTableSpeedsByTheirOwnKeys) {
   EXPECT_EQ(study_value(s, "speed.time[2]"), 1.0);
 }
 
+TEST(StudyValues, AFreeSpeedsDragAndABladeReleaseByTheirOwnKeys) {
+  // The inputs an uncertainty study varies: the drag, and the blade's mass and where it is.
+  Study s = read_study_file(kExamples + "/blade_out/free_spin_release_6000rpm.toml");
+  EXPECT_EQ(study_value(s, "speed.torque.drag[1]"), 200.0);
+  set_study_value(s, "speed.torque.drag[3]", 0.02);
+  EXPECT_EQ(s.free_spin->drag_quadratic, 0.02);
+  set_study_value(s, "speed.rpm", 5000.0);  // Ω(0) of the free speed
+  EXPECT_NEAR(s.speed.speed(0.0), 5000.0 * 2 * std::acos(-1.0) / 60, 1e-9);
+  set_study_value(s, "blade_release.mass", 0.02);  // the one release: its index may be left out
+  set_study_value(s, "blade_release[1].angle_deg", 90.0);
+  EXPECT_EQ(s.blade_releases[0].mass, 0.02);
+  EXPECT_NEAR(s.blade_releases[0].angle, std::acos(-1.0) / 2, 1e-15);
+  EXPECT_NEAR(study_value(s, "blade_release[1].angle_deg"), 90.0, 1e-12);
+  // Refused, naming the path: a negative drag, a blade heavier than its disk (0.4).
+  for (const auto& [path, value] :
+       {std::pair{"speed.torque.drag[2]", -1.0}, std::pair{"blade_release[1].mass", 0.5}}) {
+    try {
+      set_study_value(s, path, value);
+      ADD_FAILURE() << path << " = " << value << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.key(), path);
+    }
+  }
+  EXPECT_EQ(s.blade_releases[0].mass, 0.02);
+  // A prescribed speed has no torques.
+  Study prescribed = read_study_file(kExamples + "/blade_out/spin_down_6000rpm.toml");
+  EXPECT_THROW(study_value(prescribed, "speed.torque.drag[1]"), InputError);
+}
+
 TEST(StudyValues, MeanWhatTheSameKeyPathsMeanInTheSweepFile) {
   // Every case of the committed sweep, made by setting the study's numbers in code, runs exactly
   // as the case made by the sweep file (the base file with the values written in, re-read).

@@ -3,10 +3,11 @@
 // file uses. Values are in the study's model units, with the unit the key names where it names
 // one (`speed.rpm`, `*_deg`, `*_hz`).
 //
-// Paths: speed.rpm | speed.rad_s (constant or spin-down), speed.start, speed.stop,
-// speed.rpm[i] | speed.rad_s[i] | speed.time[i] (table); damping.g,
+// Paths: speed.rpm | speed.rad_s (constant, spin-down, or free: Ω(0)), speed.start, speed.stop,
+// speed.rpm[i] | speed.rad_s[i] | speed.time[i] (table), speed.torque.drag[1..3] (free); damping.g,
 // damping.reference_frequency_hz | _rad_s, damping.zeta, damping.alpha, damping.beta;
-// unbalance[i].amount | phase_deg | onset; load[i].value; gravity.vector[1..3];
+// unbalance[i].amount | phase_deg | onset; blade_release[i].time | mass | radius | angle_deg;
+// load[i].value; gravity.vector[1..3];
 // transient.duration | time_step | tolerance | max_step | alpha | rho_infinity;
 // output.every | displacement_limit; interaction[i].<key> (or interaction.<key> with one
 // interaction; the keys of its type in the study file: e.g. stiffness, clearance, friction,
