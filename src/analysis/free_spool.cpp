@@ -33,17 +33,23 @@ std::vector<Index> spool_torsion_dofs(const LinearRotorSystem& linear, Index nod
         "shaft a polar inertia, or a density)",
         node_name));
   // A rigid rotation must be free: K 1 = 0 and C 1 = 0 to round-off of the entries involved.
+  // C may hold a share of M (Rayleigh's α M): it damps only the twist, whose rigid-body motion
+  // the spool keeps at 0 (1ᵀ α M θ̇ = 0), not the spin.
+  const Vector mass_row = linear.mass * ones;
   for (const SparseMatrix* m : {&linear.stiffness, &linear.damping}) {
-    const Vector held = *m * ones;
+    Vector held = *m * ones;
+    if (m == &linear.damping && mass_row.squaredNorm() > 0)
+      held -= (mass_row.dot(held) / mass_row.squaredNorm()) * mass_row;
     double scale = 0;
     for (Index d : dofs) scale = std::max(scale, std::abs(m->coeff(d, d)));
-    for (Index i = 0; i < held.size(); ++i)
-      if (std::abs(held[i]) > 1e-9 * scale && std::abs(held[i]) > 0)
-        throw ModelError(fmt::format(
-            "a free spin needs the spool free in torsion, but the torsion of {} is held by a {} "
-            "at {} (a torsional spring or damper to ground, or one coupling rz to other "
-            "motions): remove it, or prescribe the speed",
-            node_name, m == &linear.stiffness ? "stiffness" : "damping", describe(i)));
+    Index worst = 0;  // the DOF that holds most: where the spring or damper is
+    const double largest = held.size() ? held.cwiseAbs().maxCoeff(&worst) : 0.0;
+    if (largest > 1e-9 * scale && largest > 0)
+      throw ModelError(fmt::format(
+          "a free spin needs the spool free in torsion, but the torsion of {} is held by a {} "
+          "at {} (a torsional spring or damper to ground, or one coupling rz to other "
+          "motions): remove it, or prescribe the speed",
+          node_name, m == &linear.stiffness ? "stiffness" : "damping", describe(worst)));
   }
   return dofs;
 }

@@ -232,6 +232,26 @@ TEST(FreeSpin, AlgorithmicDampingShowsAsTheBudgetsResidual) {
   EXPECT_LT(r.spin->energy.back().residual, -1e-11 * scale);
 }
 
+TEST(FreeSpin, RayleighDampingIsAllowedButATorsionalDamperToGroundIsNot) {
+  // α M damps the twist, whose rigid-body motion the spool keeps at 0; a damper on rz to ground
+  // would damp the spin itself, which the model leaves to the drag: refused, naming it.
+  const RotorModel shaft = two_disks_on_a_shaft();
+  const RotorModel rayleigh(shaft.name(), shaft.units(), shaft.nodes(), shaft.elements(),
+                            RayleighDamping{5.0, 1e-5});
+  EXPECT_NO_THROW(spool_torsion_dofs(build_linear_system(rayleigh), 1, &rayleigh));
+  SupportCoefficients torsional;
+  torsional.damping(5, 5) = 10.0;
+  std::vector<std::shared_ptr<const Element>> elements = shaft.elements();
+  elements.push_back(std::make_shared<SpringDamper>(4, torsional));
+  const RotorModel damped(shaft.name(), shaft.units(), shaft.nodes(), elements, NoDamping{});
+  try {
+    spool_torsion_dofs(build_linear_system(damped), 1, &damped);
+    FAIL() << "a torsional damper to ground was accepted";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("damping at node 5 rz"), std::string::npos) << e.what();
+  }
+}
+
 TEST(FreeSpin, ASpoolHeldInTorsionIsRefused) {
   FreeSpin spin{250.0, {}, std::nullopt};
   try {
