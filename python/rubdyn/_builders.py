@@ -122,6 +122,28 @@ def speed_table(time, rpm=None, *, rad_s=None):
                   rad_s=None if rad_s is None else list(rad_s))
 
 
+def free_speed(rpm=None, *, rad_s=None, drag=None, versus_speed=None, versus_time=None,
+               interactions=None):
+    """A free speed: Ω starts at rpm (or rad_s) and follows the torques on the rotor.
+
+    drag: [a, b, c], the drag a + bΩ + cΩ² against the spin (Ω in rad/s); versus_speed:
+    dict(rpm=[...] or rad_s=[...], torque=[...]), a torque T(Ω); versus_time: dict(time=[...],
+    torque=[...]), a torque T(t); interactions: False leaves the rub torques to the shaft's
+    twist. Torques in the model's force·length unit, positive along the spin.
+    """
+    torque = _table(drag=None if drag is None else [float(c) for c in drag],
+                    versus_speed=versus_speed, versus_time=versus_time, interactions=interactions)
+    return _table(profile="free", rpm=rpm, rad_s=rad_s, torque=torque or None)
+
+
+def blade_release(node, time, mass, radius, *, angle_deg=None, polar_inertia=None,
+                  diametral_inertia=None):
+    """A blade leaving the disk at node id at `time` (s): its mass, the radius of its centre of
+    gravity and its angle at ψ = 0; the rest of the disk becomes the unbalance mass · radius."""
+    return _table(node=node, time=time, mass=mass, radius=radius, angle_deg=angle_deg,
+                  polar_inertia=polar_inertia, diametral_inertia=diametral_inertia)
+
+
 def unbalance(node, amount, phase_deg=None, *, onset=None):
     """An unbalance (a lost blade): amount U = m·e (mass·length) at node id, at angle phase_deg
     at ψ = 0, present from `onset` (s)."""
@@ -208,22 +230,24 @@ def nonlinear_spring(node, k1, k3, *, name=None):
 
 
 def study(model, *, speed, transient, title=None, damping=None, unbalances=(), loads=(),
-          gravity=None, interactions=(), output=None, initial_state=()):
+          gravity=None, interactions=(), output=None, initial_state=(), blade_releases=()):
     """A transient study on `model`, with the tables of a study file.
 
-    speed: constant_speed(...), spin_down(...) or speed_table(...); transient:
+    speed: constant_speed(...), spin_down(...), speed_table(...) or free_speed(...); transient:
     rubdyn.transient(duration, time_step, ...) or a dict of the [transient] keys; damping: a
     dict of the [damping] keys (replaces the model's, e.g. dict(model="structural", g=0.02));
     unbalances: rubdyn.unbalance(...) items; loads: rubdyn.load(...) items; gravity: True
     (standard gravity along −y) or a vector [ax, ay, az] (length/s²); interactions:
     radial_gap / gap_ring / bladed_disk / nonlinear_spring items; output: dict(probes=[ids],
     every=n, displacement_limit=length, all_dofs=bool); initial_state: dicts (node, dof, q, v)
-    with transient initial="given".
+    with transient initial="given"; blade_releases: rubdyn.blade_release(...) items.
     """
     document = _table(title=title, speed=speed, transient=transient, damping=damping,
                       output=output)
     if unbalances:
         document["unbalance"] = list(unbalances)
+    if blade_releases:
+        document["blade_release"] = list(blade_releases)
     if loads:
         document["load"] = list(loads)
     if gravity is True:

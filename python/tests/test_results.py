@@ -149,3 +149,24 @@ def test_a_free_spin_and_a_released_blade_from_a_dictionary(blade_out):
     assert r.summary["events"][0]["time_s"] == pytest.approx(0.005)
     # A prescribed speed has no spin history.
     assert blade_out.spin is None and blade_out.events == []
+
+
+def test_the_free_speed_and_blade_release_helpers_build_the_same_study():
+    model = rubdyn.load_model(str(EXAMPLES / "reference_rotor" / "rotor_free_torsion.toml"))
+    common = dict(damping={"model": "structural", "g": 0.02},
+                  transient=rubdyn.transient(0.01, 2e-5), output={"probes": [1]})
+    helpers = rubdyn.study(model, speed=rubdyn.free_speed(rpm=6000.0, drag=[200.0, 0.0, 0.01]),
+                           blade_releases=[rubdyn.blade_release(1, 0.002, 0.028571, 7.0)],
+                           **common)
+    dictionary = rubdyn.study_from_dict(model, {
+        "speed": {"profile": "free", "rpm": 6000.0, "torque": {"drag": [200.0, 0.0, 0.01]}},
+        "blade_release": [{"node": 1, "time": 0.002, "mass": 0.028571, "radius": 7.0}],
+        "damping": common["damping"], "transient": common["transient"],
+        "output": common["output"]})
+    a, b = rubdyn.run(helpers), rubdyn.run(dictionary)
+    assert a.completed and b.completed
+    assert np.array_equal(a.speed, b.speed) and len(a.events) == 1
+    assert helpers["speed.torque.drag[3]"] == 0.01
+    assert helpers["blade_release.mass"] == pytest.approx(0.028571)
+    # Keys left at None are left out, as for every helper: no empty torque table.
+    assert rubdyn.free_speed(rpm=100.0) == {"profile": "free", "rpm": 100.0}
