@@ -42,11 +42,17 @@ void EnergyBudgetTracker::forces_at(const IntegratorState& s, bool left, Forces&
   out.damping.noalias() = system_->damping() * s.v;
 }
 
+void EnergyBudgetTracker::set_energies(const IntegratorState& state) {
+  product_.noalias() = system_->mass() * state.v;  // into a buffer: every step runs this
+  kinetic_ = 0.5 * state.v.dot(product_);
+  product_.noalias() = system_->stiffness() * state.q;
+  strain_ = 0.5 * state.q.dot(product_);
+}
+
 void EnergyBudgetTracker::start(const IntegratorState& state) {
   forces_at(state, false, last_);
   sums_ = {};
-  kinetic_ = 0.5 * state.v.dot(system_->mass() * state.v);
-  strain_ = 0.5 * state.q.dot(system_->stiffness() * state.q);
+  set_energies(state);
   const double w = system_->free_spool()->accepted().speed;
   initial_energy_ = kinetic_ + strain_ + 0.5 * system_->free_spool()->polar_inertia() * w * w;
 }
@@ -69,8 +75,7 @@ void EnergyBudgetTracker::step(const IntegratorState& state) {
     forces_at(state, false, last_);
   else
     std::swap(last_, end_);
-  kinetic_ = 0.5 * state.v.dot(system_->mass() * state.v);
-  strain_ = 0.5 * state.q.dot(system_->stiffness() * state.q);
+  set_energies(state);
 }
 
 void EnergyBudgetTracker::change_system(const RotorTransientSystem& before,
@@ -86,8 +91,7 @@ void EnergyBudgetTracker::change_system(const RotorTransientSystem& before,
   system_ = &after;
   breakpoints_ = after.breakpoints();
   forces_at(state, false, last_);
-  kinetic_ = 0.5 * state.v.dot(system_->mass() * state.v);
-  strain_ = 0.5 * state.q.dot(system_->stiffness() * state.q);
+  set_energies(state);
 }
 
 EnergyBudgetRow EnergyBudgetTracker::current() const {

@@ -77,6 +77,12 @@ FreeSpool::FreeSpool(const LinearRotorSystem& linear, std::vector<Index> spool,
   polar_inertia_ = ones.dot(row_sums);
   if (!(polar_inertia_ > 0)) throw ModelError("a free spin needs a spool with polar inertia");
   for (Index d : dofs_) share_.push_back(row_sums[d] / polar_inertia_);
+  for (Index p : local_)
+    if (p >= 0) {
+      if (p >= static_cast<Index>(on_spool_.size()))
+        on_spool_.resize(static_cast<std::size_t>(p) + 1);
+      on_spool_[static_cast<std::size_t>(p)] = true;
+    }
   reset();
 }
 
@@ -189,7 +195,7 @@ void FreeSpool::fill_border(double h, const Vector& q1, const Vector& v1, double
   torque_v_.clear();
   if (tangent != nullptr && spin_.torques.interactions) {
     const auto on_spool = [this](Index row) {
-      return std::find(local_.begin(), local_.end(), row) != local_.end();
+      return row < static_cast<Index>(on_spool_.size()) && on_spool_[static_cast<std::size_t>(row)];
     };
     for (const auto& e : tangent->d_q)
       if (on_spool(e.row())) torque_q_.emplace_back(e.col(), e.value());

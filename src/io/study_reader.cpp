@@ -134,6 +134,7 @@ Dof dof_named(TableReader& t, std::string_view key) {
 
 std::vector<BladeRelease> read_blade_releases(TableReader& root, const RotorModel& model) {
   std::vector<BladeRelease> out;
+  RotorModel left = model;  // the rotor the earlier releases left (their masses add up)
   for (TableReader t : root.table_array("blade_release")) {
     BladeRelease r;
     r.node = node_position(t, "node", model);
@@ -144,7 +145,7 @@ std::vector<BladeRelease> read_blade_releases(TableReader& root, const RotorMode
     r.polar_inertia = t.optional_number("polar_inertia", Check::NonNegative);
     r.diametral_inertia = t.optional_number("diametral_inertia", Check::NonNegative);
     try {
-      release_blade(model, r);  // the disk is there and holds more than the blade
+      left = release_blade(left, r);  // the disk is there and holds more than the blade
     } catch (const ModelError& e) {
       t.fail_here(e.what());
     }

@@ -48,8 +48,8 @@ RunSizeEstimate estimate_run_size(const Study& study, bool all_dofs_streamed) {
   const double probe_values = 12.0 * static_cast<double>(probes.size()),
                support_values = 6.0 * supports,
                interaction_values = 12.0 * static_cast<double>(study.interactions.size());
-  // A free spin: Ω̇, 6 torques, 6 works and the kinetic energy.
-  const double spin_values = study.free_spin ? 14.0 : 0.0;
+  // A free spin: Ω̇, 6 torques, 6 works and the kinetic energy; the energy budget's 12 columns.
+  const double spin_values = study.free_spin ? 26.0 : 0.0;
   e.values_per_time = 3.0 + probe_values + support_values + interaction_values + spin_values;
   e.all_dofs_per_time = t.record_all_dofs ? static_cast<double>(model.dof_count()) : 0.0;
   const double in_memory = e.values_per_time + (all_dofs_streamed ? 0.0 : e.all_dofs_per_time);
@@ -60,7 +60,8 @@ RunSizeEstimate estimate_run_size(const Study& study, bool all_dofs_streamed) {
   const double csv_values =
       2.0 + 7.0 / 12.0 * probe_values + 1.0 + support_values +
       (study.interactions.empty() ? 0.0 : 1.0 + 13.0 / 12.0 * interaction_values) +
-      (study.free_spin ? 4.0 + spin_values : 0.0);  // spin.csv: time, speed twice, angle
+      (study.free_spin ? 5.0 + spin_values : 0.0);  // spin.csv: time, speed twice, angle;
+                                                    // energy.csv: time
   e.output_bytes =
       e.recorded_times * (17.0 * csv_values + 8.0 * e.values_per_time + 8.0 * e.all_dofs_per_time);
   return e;

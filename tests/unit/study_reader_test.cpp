@@ -302,6 +302,11 @@ TEST(StudyReader, ABladeReleaseTheDiskCannotLoseIsAnErrorAtItsTable) {
   EXPECT_EQ(
       expect_error(kModel + kRest + "[[blade_release]]\nnode = 2\ntime = 0.05\nmass = 1.0\n").key(),
       "blade_release[1].radius");
+  // Two blades the disk could lose one at a time but not both: the second table is named.
+  const std::string twice =
+      "[[blade_release]]\nnode = 2\ntime = 0.05\nmass = 6.0\nradius = 0.01\n"
+      "[[blade_release]]\nnode = 2\ntime = 0.08\nmass = 6.0\nradius = 0.01\n";
+  EXPECT_EQ(expect_error(kModel + kRest + twice).key(), "blade_release[2]");
 }
 
 }  // namespace

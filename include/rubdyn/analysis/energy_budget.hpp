@@ -55,11 +55,13 @@ class EnergyBudgetTracker {
   // right-sided.
   void forces_at(const IntegratorState& state, bool left, Forces& out) const;
   bool at_breakpoint(double t) const;
+  // ½ q̇ᵀ M q̇ and ½ qᵀ K q at `state`.
+  void set_energies(const IntegratorState& state);
 
   const RotorTransientSystem* system_;
   std::vector<double> breakpoints_;
   Forces last_, end_;  // right-sided at the last state; the step's end (a buffer)
-  Vector dq_;
+  Vector dq_, product_;
   EnergyBudgetRow sums_;
   double initial_energy_ = 0;
   double kinetic_ = 0, strain_ = 0;

@@ -91,7 +91,8 @@ class FreeSpool final : public CoupledState {
   void set_torques(SpoolState& s, double interactions, double unbalance) const;
 
   std::vector<Index> dofs_, local_;
-  std::vector<double> share_;  // w_i = (M 1)_i / J, per spool DOF
+  std::vector<double> share_;   // w_i = (M 1)_i / J, per spool DOF
+  std::vector<bool> on_spool_;  // per integrated DOF: one of the spool's
   std::vector<Unbalance> unbalances_;
   std::vector<std::pair<Index, Index>> unbalance_local_;
   FreeSpin spin_;
