@@ -172,8 +172,16 @@ LinearRotorSystem build_linear_system(const RotorModel& model) {
   sys.spools = model.spools();
   sys.node_spools = model.node_spools();
   sys.spin_acceleration = std::move(a.spin_acceleration);
-  const std::vector<std::vector<Index>> blocks = coupled_blocks(
-      sys.size(), {&sys.mass, &sys.stiffness, &a.damping, &sys.gyroscopic, &sys.spin_acceleration});
+  // A fixed DOF is eliminated exactly: with its rows and columns zero it couples to nothing, and
+  // leaving it out of every block keeps every analysis from solving for it.
+  sys.fixed_dofs = model.fixed_dofs();
+  for (SparseMatrix* m : {&sys.mass, &sys.stiffness, &sys.gyroscopic, &sys.spin_acceleration,
+                          &a.damping, &a.structural_stiffness})
+    clear_dofs(*m, sys.fixed_dofs);
+  const std::vector<std::vector<Index>> blocks =
+      without_dofs(coupled_blocks(sys.size(), {&sys.mass, &sys.stiffness, &a.damping,
+                                               &sys.gyroscopic, &sys.spin_acceleration}),
+                   sys.fixed_dofs);
 
   SparseMatrix model_damping(sys.size(), sys.size());
   std::visit(
@@ -195,8 +203,10 @@ LinearRotorSystem build_linear_system(const RotorModel& model) {
       model.damping());
   sys.damping = a.damping + model_damping;
   sys.damping.makeCompressed();
-  sys.blocks = coupled_blocks(sys.size(), {&sys.mass, &sys.stiffness, &sys.damping, &sys.gyroscopic,
-                                           &sys.spin_acceleration});
+  clear_dofs(sys.damping, sys.fixed_dofs);  // Rayleigh's β K and α M are clear already
+  sys.blocks = without_dofs(coupled_blocks(sys.size(), {&sys.mass, &sys.stiffness, &sys.damping,
+                                                        &sys.gyroscopic, &sys.spin_acceleration}),
+                            sys.fixed_dofs);
   return sys;
 }
 

@@ -101,12 +101,21 @@ RotorTransientSystem::RotorTransientSystem(std::shared_ptr<const LinearRotorSyst
     for (Index d : linear_->blocks[b])
       block_of[static_cast<std::size_t>(d)] = static_cast<Index>(b);
   std::vector<bool> moves(linear_->blocks.size(), false);
+  const auto fixed = [&](Index dof) {
+    return std::binary_search(linear_->fixed_dofs.begin(), linear_->fixed_dofs.end(), dof);
+  };
   auto mark = [&](Index dof) {
+    if (fixed(dof))  // a load there goes straight into the constraint: it moves nothing
+      throw ModelError(fmt::format(
+          "DOF {} (node position {}, {}) is fixed: a load, unbalance or interaction there would "
+          "act on nothing",
+          dof, dof / kDofsPerNode, dof_name(static_cast<Dof>(dof % kDofsPerNode))));
     const Index b = block_of[static_cast<std::size_t>(dof)];
     if (b >= 0) moves[static_cast<std::size_t>(b)] = true;
   };
   for (Index d = 0; d < n; ++d)
-    if (constant[d] != 0.0) mark(d);
+    if (constant[d] != 0.0 && !fixed(d)) mark(d);  // gravity on a fixed DOF: its reaction
+  for (const NodalLoad& l : loads_.constant) mark(l.dof);
   for (const Unbalance& u : loads_.unbalances) {
     mark(global_dof(u.node, Dof::Ux));
     mark(global_dof(u.node, Dof::Uy));
@@ -119,7 +128,7 @@ RotorTransientSystem::RotorTransientSystem(std::shared_ptr<const LinearRotorSyst
   local_.assign(static_cast<std::size_t>(n), -1);
   for (Index d = 0; d < n; ++d) {
     const Index b = block_of[static_cast<std::size_t>(d)];
-    if (b < 0 || moves[static_cast<std::size_t>(b)]) {
+    if ((b < 0 && !fixed(d)) || (b >= 0 && moves[static_cast<std::size_t>(b)])) {
       local_[static_cast<std::size_t>(d)] = static_cast<Index>(active_.size());
       active_.push_back(d);
     }

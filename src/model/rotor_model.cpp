@@ -1,6 +1,7 @@
 #include "rubdyn/model/rotor_model.hpp"
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <cmath>
 
 #include "rubdyn/core/error.hpp"
@@ -36,13 +37,14 @@ std::string node_ids(const Element& element, const std::vector<Node>& nodes) {
 
 RotorModel::RotorModel(std::string name, UnitSystem units, std::vector<Node> nodes,
                        std::vector<std::shared_ptr<const Element>> elements, DampingSpec damping,
-                       std::vector<Spool> spools)
+                       std::vector<Spool> spools, std::vector<Index> fixed_dofs)
     : name_(std::move(name)),
       units_(units),
       nodes_(std::move(nodes)),
       elements_(std::move(elements)),
       damping_(damping),
-      spools_(std::move(spools)) {
+      spools_(std::move(spools)),
+      fixed_dofs_(std::move(fixed_dofs)) {
   if (nodes_.empty()) throw ModelError("a rotor model needs at least one node");
   check_damping(damping_);
   for (const auto& element : elements_) {
@@ -53,6 +55,25 @@ RotorModel::RotorModel(std::string name, UnitSystem units, std::vector<Node> nod
     }
   }
   assign_spools();
+  check_fixed_dofs();
+}
+
+void RotorModel::check_fixed_dofs() {
+  std::sort(fixed_dofs_.begin(), fixed_dofs_.end());
+  for (std::size_t i = 0; i < fixed_dofs_.size(); ++i) {
+    const Index dof = fixed_dofs_[i];
+    if (dof < 0 || dof >= dof_count())
+      throw ModelError(
+          fmt::format("fixed DOF {} is outside the model's {} DOFs", dof, dof_count()));
+    if (i > 0 && fixed_dofs_[i - 1] == dof)
+      throw ModelError(fmt::format("{} is fixed twice", describe_dof(dof)));
+  }
+  if (static_cast<Index>(fixed_dofs_.size()) == dof_count())
+    throw ModelError("every DOF of the model is fixed: nothing is left to move");
+}
+
+bool RotorModel::is_fixed(Index dof) const {
+  return std::binary_search(fixed_dofs_.begin(), fixed_dofs_.end(), dof);
 }
 
 void RotorModel::assign_spools() {
@@ -117,7 +138,7 @@ void RotorModel::assign_spools() {
 }
 
 RotorModel RotorModel::with_damping(DampingSpec damping) const {
-  return RotorModel(name_, units_, nodes_, elements_, damping, spools_);
+  return RotorModel(name_, units_, nodes_, elements_, damping, spools_, fixed_dofs_);
 }
 
 Index RotorModel::node_index(int id) const {

@@ -1,5 +1,6 @@
 #include "rubdyn/solvers/dof_partition.hpp"
 
+#include <algorithm>
 #include <map>
 #include <numeric>
 
@@ -36,6 +37,23 @@ std::vector<std::vector<Index>> coupled_blocks(Index size,
   blocks.reserve(groups.size());
   for (auto& [root, dofs] : groups) blocks.push_back(std::move(dofs));
   return blocks;
+}
+
+void clear_dofs(SparseMatrix& m, const std::vector<Index>& dofs) {
+  if (dofs.empty()) return;
+  const auto listed = [&](Index i) { return std::binary_search(dofs.begin(), dofs.end(), i); };
+  m.prune([&](Index row, Index col, double) { return !listed(row) && !listed(col); });
+}
+
+std::vector<std::vector<Index>> without_dofs(std::vector<std::vector<Index>> blocks,
+                                             const std::vector<Index>& dofs) {
+  if (dofs.empty()) return blocks;
+  std::vector<std::vector<Index>> out;
+  for (std::vector<Index>& block : blocks) {
+    std::erase_if(block, [&](Index d) { return std::binary_search(dofs.begin(), dofs.end(), d); });
+    if (!block.empty()) out.push_back(std::move(block));
+  }
+  return out;
 }
 
 SparseMatrix extract_block(const SparseMatrix& m, const std::vector<Index>& dofs) {

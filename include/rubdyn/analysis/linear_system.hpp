@@ -18,8 +18,11 @@ struct LinearRotorSystem {
   SparseMatrix spin_acceleration;  ///< Kst (multiplies Ω̇ q), likewise
   /// ω_ref used by structural damping (rad/s), when that model is chosen.
   std::optional<double> damping_reference_frequency;
-  /// Independent DOF blocks (see solvers/dof_partition.hpp).
+  /// Independent DOF blocks (see solvers/dof_partition.hpp); no fixed DOF is in any block.
   std::vector<std::vector<Index>> blocks;
+  /// The model's fixed DOFs, ascending: their rows and columns are zero in every matrix and no
+  /// analysis solves for them (they stay at zero).
+  std::vector<Index> fixed_dofs;
   /// The model's spools and each node position's spool (model/spool.hpp). Empty for a system
   /// built by hand: then every node turns at the reference speed.
   std::vector<Spool> spools;

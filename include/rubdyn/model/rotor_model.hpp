@@ -1,5 +1,6 @@
-// A rotor finite-element model: nodes on the z axis, elements, damping, spools and the unit
-// system. Immutable once built; all changing state (speed, displacements) lives elsewhere.
+// A finite-element model of rotor(s) and the structure around them: nodes, elements, damping,
+// spools, fixed DOFs and the unit system. Immutable once built; all changing state (speed,
+// displacements) lives elsewhere.
 #pragma once
 
 #include <memory>
@@ -14,9 +15,13 @@
 
 namespace rubdyn {
 
+/// A node's position in the global frame. The rotor axis is z: shafts and disks sit on lines
+/// parallel to it; the non-rotating structure's nodes may be anywhere.
 struct Node {
   int id = 0;      ///< the user's node number
   double z = 0.0;  ///< axial position (length unit)
+  double x = 0.0;  ///< lateral position (length unit)
+  double y = 0.0;  ///< lateral position (length unit)
 };
 
 class RotorModel {
@@ -24,9 +29,11 @@ class RotorModel {
   /// `spools` empty: the whole model is one spool, "rotor", turning at the reference speed.
   /// Otherwise every spinning element (shaft, disk) must have all its nodes on one spool or all
   /// on none (it does not turn); throws ModelError naming what breaks a rule of spool.hpp.
+  /// `fixed_dofs`: global DOFs held at zero (a clamp, NASTRAN's SPC), eliminated exactly: no
+  /// analysis solves for them; any order, each once.
   RotorModel(std::string name, UnitSystem units, std::vector<Node> nodes,
              std::vector<std::shared_ptr<const Element>> elements, DampingSpec damping,
-             std::vector<Spool> spools = {});
+             std::vector<Spool> spools = {}, std::vector<Index> fixed_dofs = {});
 
   const std::string& name() const { return name_; }
   UnitSystem units() const { return units_; }
@@ -40,8 +47,11 @@ class RotorModel {
   /// The spool element `k` of elements() turns with, or kNoSpool (it does not spin, or its
   /// nodes do not turn).
   int element_spool(std::size_t k) const { return element_spool_.at(k); }
+  /// The fixed DOFs, ascending.
+  const std::vector<Index>& fixed_dofs() const { return fixed_dofs_; }
+  bool is_fixed(Index dof) const;
 
-  /// The same model (nodes, elements, spools) with another damping model.
+  /// The same model (nodes, elements, spools, fixed DOFs) with another damping model.
   RotorModel with_damping(DampingSpec damping) const;
 
   Index dof_count() const { return static_cast<Index>(nodes_.size()) * kDofsPerNode; }
@@ -52,6 +62,7 @@ class RotorModel {
 
  private:
   void assign_spools();
+  void check_fixed_dofs();
 
   std::string name_;
   UnitSystem units_;
@@ -61,6 +72,7 @@ class RotorModel {
   std::vector<Spool> spools_;
   std::vector<int> node_spool_;
   std::vector<int> element_spool_;
+  std::vector<Index> fixed_dofs_;
 };
 
 }  // namespace rubdyn

@@ -13,6 +13,13 @@ namespace rubdyn {
 std::vector<std::vector<Index>> coupled_blocks(Index size,
                                                const std::vector<const SparseMatrix*>& matrices);
 
+/// `m` with the rows and columns of `dofs` (ascending) removed from its pattern: zero.
+void clear_dofs(SparseMatrix& m, const std::vector<Index>& dofs);
+
+/// `blocks` without the DOFs `dofs` (ascending); blocks left empty are dropped.
+std::vector<std::vector<Index>> without_dofs(std::vector<std::vector<Index>> blocks,
+                                             const std::vector<Index>& dofs);
+
 /// Rows and columns `dofs` of `m`, as a sparse matrix.
 SparseMatrix extract_block(const SparseMatrix& m, const std::vector<Index>& dofs);
 

@@ -1,0 +1,635 @@
+#include "rubdyn/io/nastran_import.hpp"
+
+#include <fmt/format.h>
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <numbers>
+#include <set>
+
+#include "io/detail/bulk_data.hpp"
+#include "rubdyn/elements/frame_beam.hpp"
+#include "rubdyn/elements/node_mass.hpp"
+#include "rubdyn/elements/scalar_spring.hpp"
+#include "rubdyn/elements/spring_damper.hpp"
+#include "rubdyn/model/assembly.hpp"
+
+namespace rubdyn {
+namespace {
+
+using bulk::Card;
+
+// Cards read only for their output or bookkeeping: listed in the notes, not used.
+const std::set<std::string> kIgnoredCards = {"MDLPRM", "EIGRL", "EIGR", "ENDDATA"};
+
+// Cards an importer of rotor system models should read, not read yet: their error says so.
+const std::set<std::string> kPlannedCards = {
+    "CORD2R", "CORD1R", "CORD2C",  "CORD2S",  "RBE2",   "RBE3",   "DMIG",    "ROTORG", "ROTORD",
+    "RSPINR", "RSPINT", "UNBALNC", "NLRGAP",  "CGAP",   "PGAP",   "TABLED1", "TLOAD1", "TLOAD2",
+    "DAREA",  "DLOAD",  "TSTEP",   "TSTEPNL", "PBARL",  "PBEAML", "SUPORT",  "OMIT1",  "ASET1",
+    "MPC",    "TIC",    "SPOINT",  "BAROR",   "BEAMOR", "GRAV",   "LOAD",    "PBUSHT", "CBEND"};
+
+struct GridEntry {
+  int id;
+  Vector3 position;
+  SourceLocation where;
+};
+
+struct Property {
+  const Card* card;
+  BeamSection section;
+  int material = 0;
+};
+
+class Importer {
+ public:
+  Importer(const bulk::Deck& deck, UnitSystem units) : deck_(deck), units_(units) {}
+
+  NastranImport run() {
+    collect();
+    read_parameters();
+    read_grids();
+    std::vector<std::shared_ptr<const Element>> elements;
+    for (const Card& c : deck_.cards) add_element(c, elements);
+    std::vector<Index> fixed = fixed_dofs();
+    std::vector<Node> nodes;
+    for (const GridEntry& g : grids_)
+      nodes.push_back({g.id, g.position.z(), g.position.x(), g.position.y()});
+    const std::string name = std::filesystem::path(deck_.path).stem().string();
+    if (autospc_) auto_constrain(nodes, elements, fixed);
+    NastranImport out{
+        RotorModel(name, units_, nodes, elements, NoDamping{}, {}, fixed), {}, {}, {}, {}};
+    out.notes = std::move(notes_);
+    out.solution = deck_.solution;
+    out.load_sets = read_loads();
+    out.load_set = selected_set("LOAD");
+    return out;
+  }
+
+ private:
+  void note(std::string s) { notes_.push_back(std::move(s)); }
+
+  // Indexes the cards by kind and id; refuses unknown cards and duplicate ids.
+  void collect() {
+    static const std::set<std::string> kElements = {"CBAR",   "CBEAM",  "CROD",   "CONROD",
+                                                    "CTUBE",  "CONM1",  "CONM2",  "CELAS1",
+                                                    "CELAS2", "CDAMP1", "CDAMP2", "CBUSH"};
+    static const std::set<std::string> kProperties = {"PBAR",  "PBEAM", "PROD", "PTUBE",
+                                                      "PBUSH", "PELAS", "PDAMP"};
+    static const std::set<std::string> kOther = {"GRID",   "MAT1",  "SPC",   "SPC1",
+                                                 "SPCADD", "PARAM", "FORCE", "MOMENT"};
+    std::map<std::string, int> ignored;
+    for (const Card& c : deck_.cards) {
+      const std::string& n = c.name();
+      if (kIgnoredCards.count(n)) {
+        ++ignored[n];
+        continue;
+      }
+      if (kPlannedCards.count(n))
+        c.fail(
+            fmt::format("the {} card is not supported by rubdyn's importer yet "
+                        "(docs/nastran.md lists the cards it reads)",
+                        n));
+      if (!kElements.count(n) && !kProperties.count(n) && !kOther.count(n))
+        c.fail(
+            fmt::format("unknown or unsupported card '{}' (docs/nastran.md lists the cards "
+                        "rubdyn reads)",
+                        n));
+      if (n == "GRID") {
+        unique(grid_cards_, c, "grid");
+      } else if (n == "MAT1") {
+        unique(materials_, c, "material");
+      } else if (kElements.count(n)) {
+        unique(element_ids_, c, "element");
+      } else if (n == "PELAS" || n == "PDAMP") {
+        // Several properties on one card: (PID, value, ...) groups.
+        const std::size_t group = n == "PELAS" ? 4 : 2;
+        for (std::size_t f = 1; f <= c.size(); f += group) {
+          if (c.blank(f)) continue;
+          const int id = c.integer(f, "PID");
+          if (!scalar_properties_.emplace(id, std::make_pair(&c, f)).second)
+            c.fail(f, "PID", fmt::format("property {} is defined twice", id));
+        }
+      } else if (kProperties.count(n)) {
+        unique(properties_, c, "property");
+      }
+    }
+    for (const auto& [n, count] : ignored)
+      if (n != "ENDDATA")
+        note(
+            fmt::format("{} card(s) {} not used (the command's options choose "
+                        "the analysis)",
+                        count, n));
+  }
+
+  template <class Map>
+  void unique(Map& map, const Card& c, std::string_view what) {
+    const int id = c.integer(1, "ID");
+    if (id <= 0) c.fail(1, "ID", fmt::format("expected a positive {} id, got {}", what, id));
+    const auto [it, added] = map.emplace(id, &c);
+    if (!added)
+      c.fail(1, "ID",
+             fmt::format("{} {} is defined twice (first at {}:{})", what, id,
+                         it->second->where().file, it->second->where().line));
+  }
+
+  void read_parameters() {
+    for (const Card& c : deck_.cards) {
+      if (c.name() != "PARAM") continue;
+      const std::string name = c.text(1);
+      if (name == "WTMASS") {
+        wtmass_ = c.real(2, "V1");
+        if (!(wtmass_ > 0)) c.fail(2, "V1", "WTMASS must be > 0");
+      } else if (name == "COUPMASS") {
+        coupled_mass_ = c.integer(2, "V1") > 0;
+      } else if (name == "AUTOSPC") {
+        const std::string v = c.text(2);
+        if (v != "YES" && v != "NO") c.fail(2, "V1", "expected YES or NO");
+        autospc_ = v == "YES";
+      } else {
+        note(fmt::format("PARAM {} {} not used", name, c.text(2)));
+      }
+    }
+    if (wtmass_ != 1.0)
+      note(fmt::format("PARAM WTMASS {:g} scales every mass and inertia", wtmass_));
+  }
+
+  void read_grids() {
+    for (const auto& [id, c] : grid_cards_) {
+      if (c->integer(2, "CP", 0) != 0)
+        c->fail(2, "CP",
+                "grid positions in a coordinate system other than the basic one (0) are "
+                "not supported yet");
+      if (c->integer(6, "CD", 0) != 0)
+        c->fail(6, "CD",
+                "displacement coordinate systems other than the basic one (0) are not "
+                "supported yet");
+      if (c->integer(8, "SEID", 0) != 0) c->fail(8, "SEID", "superelements are not supported");
+      grid_index_[id] = static_cast<Index>(grids_.size());
+      grids_.push_back(
+          {id, Vector3(c->real(3, "X1", 0.0), c->real(4, "X2", 0.0), c->real(5, "X3", 0.0)),
+           c->where()});
+      for (int d : c->components(7, "PS", true))
+        permanent_.push_back(global_dof(grid_index_[id], static_cast<Dof>(d)));
+    }
+    if (grids_.empty()) throw InputError({deck_.path, 0, 0}, "GRID", "the deck has no GRID cards");
+  }
+
+  Index grid(const Card& c, std::size_t field, std::string_view what) const {
+    const int id = c.integer(field, what);
+    const auto it = grid_index_.find(id);
+    if (it == grid_index_.end()) c.fail(field, what, fmt::format("there is no GRID {}", id));
+    return it->second;
+  }
+
+  Material material(const Card& c, std::size_t field) {
+    const int id = c.integer(field, "MID");
+    const auto it = materials_.find(id);
+    if (it == materials_.end()) c.fail(field, "MID", fmt::format("there is no MAT1 {}", id));
+    const Card& m = *it->second;
+    // NASTRAN's rules: any one of E, G, NU blank is found from E = 2(1 + NU) G; with two blank,
+    // both are 0. E and G may not both be blank.
+    std::optional<double> E = m.optional_real(2, "E"), G = m.optional_real(3, "G"),
+                          nu = m.optional_real(4, "NU");
+    if (!E && !G) m.fail(2, "E", "E and G may not both be blank");
+    if (E && G && !nu) nu = *E / (2 * *G) - 1;
+    if (E && nu && !G) G = *E / (2 * (1 + *nu));
+    if (G && nu && !E) E = 2 * (1 + *nu) * *G;
+    const double rho = m.real(5, "RHO", 0.0);
+    if (rho < 0) m.fail(5, "RHO", "the density must be >= 0");
+    if (m.real(8, "GE", 0.0) != 0.0)
+      noted("GE", fmt::format("MAT1 {} GE (structural damping) not used: give damping in the "
+                              "study",
+                              id));
+    return {fmt::format("MAT1 {}", id), E.value_or(0.0), G.value_or(0.0), rho * wtmass_};
+  }
+
+  void noted(const std::string& key, std::string message) {
+    if (noted_.insert(key + message).second) note(std::move(message));
+  }
+
+  const Card& property(const Card& element, std::size_t field, std::string_view kind) const {
+    const int id = element.integer(field, "PID", element.integer(1, "EID"));
+    const auto it = properties_.find(id);
+    if (it == properties_.end() || it->second->name() != kind)
+      element.fail(field, "PID", fmt::format("there is no {} {}", kind, id));
+    return *it->second;
+  }
+
+  // CBAR/CBEAM orientation: X1-X3 (a vector from GA) or G0 (towards a grid).
+  Vector3 orientation(const Card& c, Index a) const {
+    if (c.blank(5) && c.blank(6) && c.blank(7))
+      c.fail(5, "X1/G0", "the orientation vector is blank (BAROR and BEAMOR are not supported)");
+    if (c.is_integer(5) && c.blank(6) && c.blank(7)) {
+      const Index g0 = grid(c, 5, "G0");
+      return grids_[static_cast<std::size_t>(g0)].position -
+             grids_[static_cast<std::size_t>(a)].position;
+    }
+    return {c.real(5, "X1"), c.real(6, "X2", 0.0), c.real(7, "X3", 0.0)};
+  }
+
+  void refuse_offsets(const Card& c, std::size_t first_pin) const {
+    for (std::size_t f = first_pin; f < first_pin + 2; ++f)
+      if (!c.blank(f) && c.text(f) != "0")
+        c.fail(f, "PA/PB", "pin flags (released DOFs) are not supported yet");
+    for (std::size_t f = first_pin + 2; f < first_pin + 8; ++f)
+      if (c.real(f, "W", 0.0) != 0.0)
+        c.fail(f, "W", "offsets are not supported yet: place the grids on the beam's axis");
+  }
+
+  BeamMassOptions mass_options(bool torsional_inertia) const {
+    BeamMassOptions m;
+    m.kind = coupled_mass_ ? BeamMass::Consistent : BeamMass::Lumped;
+    m.rotary_inertia = false;  // NASTRAN's bars and beams: no bending rotary inertia
+    m.shear_in_mass = false;
+    m.torsional_inertia = torsional_inertia;
+    return m;
+  }
+
+  std::optional<double> shear_factor(double k) const {
+    if (k == 0.0) return std::nullopt;  // 0: rigid in shear
+    return k;
+  }
+
+  BeamSection bar_section(const Card& p) {
+    BeamSection s;
+    s.area = p.real(3, "A", 0.0);
+    s.i1 = p.real(4, "I1", 0.0);
+    s.i2 = p.real(5, "I2", 0.0);
+    s.torsion_constant = p.real(6, "J", 0.0);
+    s.nonstructural_mass = p.real(7, "NSM", 0.0) * wtmass_;
+    // K1, K2 blank: no shear flexibility (PBAR's default).
+    if (auto k = p.optional_real(17, "K1")) s.shear_factor1 = shear_factor(*k);
+    if (auto k = p.optional_real(18, "K2")) s.shear_factor2 = shear_factor(*k);
+    if (p.real(19, "I12", 0.0) != 0.0)
+      p.fail(19, "I12", "a product of inertia I12 != 0 is not supported (principal axes only)");
+    return s;
+  }
+
+  BeamSection beam_section(const Card& p) {
+    BeamSection s;
+    s.area = p.real(3, "A", 0.0);
+    s.i1 = p.real(4, "I1", 0.0);
+    s.i2 = p.real(5, "I2", 0.0);
+    if (p.real(6, "I12", 0.0) != 0.0)
+      p.fail(6, "I12", "a product of inertia I12 != 0 is not supported (principal axes only)");
+    s.torsion_constant = p.real(7, "J", 0.0);
+    s.nonstructural_mass = p.real(8, "NSM", 0.0) * wtmass_;
+    // Stations: after the A end's stress points (fields 9-16, unless field 9 already opens a
+    // station with SO), each station is SO X/XB A I1 I2 I12 J NSM, then 8 stress points if
+    // SO = YES. A constant beam repeats the A end's values (or leaves them blank).
+    std::size_t f = (p.text(9) == "YES" || p.text(9) == "YESA" || p.text(9) == "NO") ? 9 : 17;
+    while (p.text(f) == "YES" || p.text(f) == "YESA" || p.text(f) == "NO") {
+      const double values[] = {
+          s.area, s.i1, s.i2, 0.0, s.torsion_constant, s.nonstructural_mass / wtmass_};
+      for (std::size_t k = 0; k < 6; ++k) {
+        const auto v = p.optional_real(f + 2 + k, "station property");
+        if (v && std::abs(*v - values[k]) > 1e-12 * std::max(1.0, std::abs(values[k])))
+          p.fail(f + 2 + k, "station property",
+                 "a tapered PBEAM (properties that change along the beam) is not supported yet");
+      }
+      f += p.text(f) == "YES" ? 16 : 8;
+    }
+    // K1, K2 blank: 1.0 (PBEAM's default, shear area A); 0: rigid in shear.
+    s.shear_factor1 = shear_factor(p.real(f, "K1", 1.0));
+    s.shear_factor2 = shear_factor(p.real(f + 1, "K2", 1.0));
+    for (std::size_t k = f + 2; k < f + 8; ++k)
+      if (p.real(k, "S/NSI/CW", 0.0) != 0.0)
+        noted("PBEAM", fmt::format("PBEAM {}: shear relief, NSI and warping (S1, S2, NSI, CW) are "
+                                   "not used",
+                                   p.text(1)));
+    return s;
+  }
+
+  BeamSection rod_section(double area, double j, double nsm) const {
+    BeamSection s;
+    s.area = area;
+    s.torsion_constant = j;
+    s.nonstructural_mass = nsm * wtmass_;
+    return s;
+  }
+
+  BeamSection tube_section(const Card& p) const {
+    const double od = p.real(3, "OD");
+    const double t = p.real(4, "T", od / 2);
+    if (!(od > 0 && t > 0 && 2 * t <= od)) p.fail(4, "T", "expected OD > 0 and 0 < T <= OD/2");
+    if (!p.blank(6) && p.real(6, "OD2") != od)
+      p.fail(6, "OD2", "a tapered tube (OD2 != OD) is not supported");
+    const double id = od - 2 * t;
+    const double area = std::numbers::pi / 4 * (od * od - id * id);
+    const double j = std::numbers::pi / 32 * (std::pow(od, 4) - std::pow(id, 4));
+    return rod_section(area, j, p.real(5, "NSM", 0.0));
+  }
+
+  // Any vector away from the rod's axis: a rod has no bending planes.
+  Vector3 any_normal(Index a, Index b) const {
+    const Vector3 axis =
+        grids_[static_cast<std::size_t>(b)].position - grids_[static_cast<std::size_t>(a)].position;
+    Vector3 v = Vector3::UnitX();
+    if (std::abs(axis.normalized().x()) > 0.9) v = Vector3::UnitY();
+    return v;
+  }
+
+  std::shared_ptr<const Element> beam(const Card& c, Index a, Index b, const Vector3& v,
+                                      const BeamSection& s, const Material& m,
+                                      bool torsional_inertia) const {
+    try {
+      return std::make_shared<FrameBeam>(a, b, grids_[static_cast<std::size_t>(a)].position,
+                                         grids_[static_cast<std::size_t>(b)].position, v, s, m,
+                                         mass_options(torsional_inertia));
+    } catch (const ModelError& e) {
+      c.fail(e.what());
+    }
+  }
+
+  std::optional<ScalarDof> scalar_end(const Card& c, std::size_t g, std::size_t comp) const {
+    if (c.blank(g) || c.integer(g, "G") == 0) return std::nullopt;
+    const std::vector<int> d = c.components(comp, "C");
+    if (d.size() != 1) c.fail(comp, "C", "expected one component (1-6)");
+    return ScalarDof{grid(c, g, "G"), static_cast<Dof>(d[0])};
+  }
+
+  std::shared_ptr<const Element> scalar(const Card& c, std::size_t g1, double k, double b) const {
+    const std::optional<ScalarDof> a = scalar_end(c, g1, g1 + 1);
+    if (!a) c.fail(g1, "G1", "G1 must be a grid (scalar points are not supported)");
+    try {
+      return std::make_shared<ScalarSpring>(*a, scalar_end(c, g1 + 2, g1 + 3), k, b);
+    } catch (const ModelError& e) {
+      c.fail(e.what());
+    }
+  }
+
+  double scalar_property(const Card& c, std::string_view kind) {
+    const int id = c.integer(2, "PID", c.integer(1, "EID"));
+    const auto it = scalar_properties_.find(id);
+    if (it == scalar_properties_.end() || it->second.first->name() != kind)
+      c.fail(2, "PID", fmt::format("there is no {} {}", kind, id));
+    const Card& p = *it->second.first;
+    const std::size_t f = it->second.second;
+    if (kind == "PELAS" && p.real(f + 2, "GE", 0.0) != 0.0)
+      noted("GE", fmt::format("PELAS {} GE (structural damping) not used", id));
+    return p.real(f + 1, kind == "PELAS" ? "K" : "B");
+  }
+
+  std::shared_ptr<const Element> bushing(const Card& c) {
+    const Card& p = property(c, 2, "PBUSH");
+    const Index a = grid(c, 3, "GA");
+    const std::optional<Index> b =
+        c.blank(4) ? std::nullopt : std::optional<Index>(grid(c, 4, "GB"));
+    if (b && (grids_[static_cast<std::size_t>(*b)].position -
+              grids_[static_cast<std::size_t>(a)].position)
+                     .norm() > 0)
+      c.fail(4, "GB",
+             "a CBUSH between grids apart is not supported yet (coincident grids or "
+             "to ground)");
+    if (c.integer(8, "CID", 0) != 0)
+      c.fail(8, "CID", "only the basic coordinate system (CID 0) is supported for CBUSH");
+    SupportCoefficients k;
+    for (std::size_t group = 0; 8 * group + 2 <= p.size(); ++group) {
+      const std::size_t f = 8 * group + 2;
+      const std::string flag = p.text(f);
+      if (flag.empty()) continue;
+      if (flag != "K" && flag != "B") {
+        if (flag == "GE")
+          noted("GE", fmt::format("PBUSH {} GE not used", p.text(1)));
+        else
+          p.fail(f, "flag", fmt::format("PBUSH {} entries are not supported", flag));
+        continue;
+      }
+      for (int d = 0; d < 6; ++d) {
+        const double v = p.real(f + 1 + static_cast<std::size_t>(d), flag, 0.0);
+        (flag == "K" ? k.stiffness : k.damping)(d, d) = v;
+      }
+    }
+    const std::string name = fmt::format("CBUSH {}", c.text(1));
+    return b ? std::make_shared<SpringDamper>(a, *b, k, name)
+             : std::make_shared<SpringDamper>(a, k, name);
+  }
+
+  std::shared_ptr<const Element> node_mass(const Card& c) const {
+    const Index g = grid(c, 2, "G");
+    Matrix6 m;
+    if (c.name() == "CONM2") {
+      const int cid = c.integer(3, "CID", 0);
+      if (cid != 0 && cid != -1)
+        c.fail(3, "CID",
+               "only CID 0 (offset in the basic system) or -1 (CG position) is "
+               "supported");
+      Vector3 offset(c.real(5, "X1", 0.0), c.real(6, "X2", 0.0), c.real(7, "X3", 0.0));
+      if (cid == -1) offset -= grids_[static_cast<std::size_t>(g)].position;
+      Eigen::Matrix3d J;
+      const double i11 = c.real(9, "I11", 0.0), i21 = c.real(10, "I21", 0.0),
+                   i22 = c.real(11, "I22", 0.0), i31 = c.real(12, "I31", 0.0),
+                   i32 = c.real(13, "I32", 0.0), i33 = c.real(14, "I33", 0.0);
+      // NASTRAN's products of inertia enter the tensor with a minus sign.
+      J << i11, -i21, -i31, -i21, i22, -i32, -i31, -i32, i33;
+      m = rigid_body_mass(c.real(4, "M", 0.0), J, offset);
+    } else {  // CONM1: the lower triangle M11, M21, M22, ... M66 in fields 4-24
+      if (c.integer(3, "CID", 0) != 0) c.fail(3, "CID", "only CID 0 is supported");
+      std::size_t f = 4;
+      for (int i = 0; i < 6; ++i)
+        for (int j = 0; j <= i; ++j) m(i, j) = m(j, i) = c.real(f++, "Mij", 0.0);
+    }
+    try {
+      return std::make_shared<NodeMass>(g, m * wtmass_);
+    } catch (const ModelError& e) {
+      c.fail(e.what());
+    }
+  }
+
+  void add_element(const Card& c, std::vector<std::shared_ptr<const Element>>& out) {
+    const std::string& n = c.name();
+    if (n == "CBAR" || n == "CBEAM") {
+      const bool bar = n == "CBAR";
+      const Card& p = property(c, 2, bar ? "PBAR" : "PBEAM");
+      const Index a = grid(c, 3, "GA"), b = grid(c, 4, "GB");
+      refuse_offsets(c, 9);
+      const BeamSection s = bar ? bar_section(p) : beam_section(p);
+      // NASTRAN's CBAR has no torsional inertia; CBEAM has ρ (I1 + I2).
+      out.push_back(beam(c, a, b, orientation(c, a), s, material(p, 2), !bar));
+    } else if (n == "CROD" || n == "CTUBE") {
+      const Card& p = property(c, 2, n == "CROD" ? "PROD" : "PTUBE");
+      const Index a = grid(c, 3, "G1"), b = grid(c, 4, "G2");
+      const BeamSection s =
+          n == "CROD" ? rod_section(p.real(3, "A"), p.real(4, "J", 0.0), p.real(6, "NSM", 0.0))
+                      : tube_section(p);
+      out.push_back(beam(c, a, b, any_normal(a, b), s, material(p, 2), false));
+    } else if (n == "CONROD") {
+      const Index a = grid(c, 2, "G1"), b = grid(c, 3, "G2");
+      const BeamSection s = rod_section(c.real(5, "A"), c.real(6, "J", 0.0), c.real(8, "NSM", 0.0));
+      out.push_back(beam(c, a, b, any_normal(a, b), s, material(c, 4), false));
+    } else if (n == "CONM1" || n == "CONM2") {
+      out.push_back(node_mass(c));
+    } else if (n == "CELAS1") {
+      out.push_back(scalar(c, 3, scalar_property(c, "PELAS"), 0.0));
+    } else if (n == "CELAS2") {
+      if (c.real(7, "GE", 0.0) != 0.0) noted("GE", fmt::format("CELAS2 {} GE not used", c.text(1)));
+      out.push_back(scalar(c, 3, c.real(2, "K"), 0.0));
+    } else if (n == "CDAMP1") {
+      out.push_back(scalar(c, 3, 0.0, scalar_property(c, "PDAMP")));
+    } else if (n == "CDAMP2") {
+      out.push_back(scalar(c, 3, 0.0, c.real(2, "B")));
+    } else if (n == "CBUSH") {
+      out.push_back(bushing(c));
+    }
+  }
+
+  // The set the case control names for `key` (SPC, LOAD); one for the whole deck.
+  std::optional<int> selected_set(const std::string& key) const {
+    std::optional<int> chosen;
+    std::optional<SourceLocation> where;
+    for (const bulk::CaseEntry& e : deck_.case_control) {
+      if (e.key != key) continue;
+      const auto v = bulk::parse_integer(e.value);
+      if (!v)
+        throw InputError(e.where, key, fmt::format("expected {} = n, got '{}'", key, e.value));
+      if (chosen && *chosen != *v)
+        throw InputError(e.where, key,
+                         fmt::format("subcases choose different {} sets ({} and {}): rubdyn "
+                                     "imports one",
+                                     key, *chosen, *v));
+      chosen = static_cast<int>(*v);
+    }
+    return chosen;
+  }
+
+  std::vector<Index> fixed_dofs() {
+    std::map<int, std::vector<const Card*>> sets;
+    for (const Card& c : deck_.cards)
+      if (c.name() == "SPC" || c.name() == "SPC1" || c.name() == "SPCADD")
+        sets[c.integer(1, "SID")].push_back(&c);
+    std::set<Index> fixed(permanent_.begin(), permanent_.end());
+    const std::optional<int> chosen = selected_set("SPC");
+    if (!chosen) {
+      if (!sets.empty())
+        throw InputError(
+            sets.begin()->second.front()->where(), "SPC",
+            fmt::format("the deck defines SPC set {} but no case control SPC = n chooses one: "
+                        "give the deck with its case control (SOL, CEND, SPC = n, BEGIN BULK)",
+                        sets.begin()->first));
+      return {fixed.begin(), fixed.end()};
+    }
+    std::set<int> seen;
+    std::function<void(int, const SourceLocation&)> add = [&](int sid, const SourceLocation& at) {
+      if (!seen.insert(sid).second) return;
+      const auto it = sets.find(sid);
+      if (it == sets.end())
+        throw InputError(at, "SPC", fmt::format("there is no SPC, SPC1 or SPCADD set {}", sid));
+      for (const Card* c : it->second) add_constraint(*c, fixed, add);
+    };
+    add(*chosen, deck_.case_control.empty() ? SourceLocation{deck_.path, 0, 0}
+                                            : deck_.case_control.front().where);
+    return {fixed.begin(), fixed.end()};
+  }
+
+  void add_constraint(const Card& c, std::set<Index>& fixed,
+                      const std::function<void(int, const SourceLocation&)>& add) const {
+    if (c.name() == "SPCADD") {
+      for (std::size_t f = 2; f <= c.size(); ++f)
+        if (!c.blank(f)) add(c.integer(f, "S"), c.where());
+    } else if (c.name() == "SPC") {
+      for (std::size_t f = 2; f + 1 <= c.size(); f += 3) {
+        if (c.blank(f)) continue;
+        const Index g = grid(c, f, "G");
+        if (c.real(f + 2, "D", 0.0) != 0.0)
+          c.fail(f + 2, "D", "enforced displacements (D != 0) are not supported");
+        for (int d : c.components(f + 1, "C")) fixed.insert(global_dof(g, static_cast<Dof>(d)));
+      }
+    } else {  // SPC1: SID C G1 G2 ... or SID C G1 THRU G2
+      const std::vector<int> comps = c.components(2, "C");
+      std::vector<Index> grids;
+      if (c.text(4) == "THRU") {
+        const int from = c.integer(3, "G1"), to = c.integer(5, "G2");
+        if (to < from) c.fail(5, "G2", "expected G1 THRU G2 with G2 >= G1");
+        for (const auto& [id, index] : grid_index_)
+          if (id >= from && id <= to) grids.push_back(index);
+      } else {
+        for (std::size_t f = 3; f <= c.size(); ++f)
+          if (!c.blank(f)) grids.push_back(grid(c, f, "G"));
+      }
+      for (Index g : grids)
+        for (int d : comps) fixed.insert(global_dof(g, static_cast<Dof>(d)));
+    }
+  }
+
+  // NASTRAN's AUTOSPC, for the DOFs it always catches: a DOF that no stiffness reaches is
+  // held (a rod's grid rotations, a spring's unconnected directions).
+  void auto_constrain(const std::vector<Node>& nodes,
+                      const std::vector<std::shared_ptr<const Element>>& elements,
+                      std::vector<Index>& fixed) {
+    const RotorModel probe("probe", units_, nodes, elements, NoDamping{}, {}, {});
+    const SparseMatrix k = assemble(probe).stiffness;
+    std::vector<bool> reached(static_cast<std::size_t>(k.rows()), false);
+    for (Index col = 0; col < k.outerSize(); ++col)
+      for (SparseMatrix::InnerIterator it(k, col); it; ++it)
+        if (it.value() != 0.0) reached[static_cast<std::size_t>(it.row())] = true;
+    std::vector<std::string> held;
+    for (Index d = 0; d < k.rows(); ++d) {
+      if (reached[static_cast<std::size_t>(d)] || std::binary_search(fixed.begin(), fixed.end(), d))
+        continue;
+      fixed.insert(std::upper_bound(fixed.begin(), fixed.end(), d), d);
+      held.push_back(probe.describe_dof(d));
+    }
+    if (!held.empty())
+      note(fmt::format(
+          "AUTOSPC held {} DOF(s) that no stiffness reaches: {}{}", held.size(),
+          fmt::join(held.begin(), held.begin() + std::min<std::size_t>(held.size(), 8), ", "),
+          held.size() > 8 ? ", ..." : ""));
+  }
+
+  std::map<int, std::vector<NodalLoad>> read_loads() const {
+    std::map<int, std::vector<NodalLoad>> out;
+    for (const Card& c : deck_.cards) {
+      if (c.name() != "FORCE" && c.name() != "MOMENT") continue;
+      const int sid = c.integer(1, "SID");
+      const Index g = grid(c, 2, "G");
+      if (c.integer(3, "CID", 0) != 0)
+        c.fail(3, "CID", "only the basic coordinate system (CID 0) is supported");
+      // f = F N, N not normalised (NASTRAN's rule).
+      const double scale = c.real(4, "F");
+      const int first = c.name() == "FORCE" ? 0 : 3;
+      for (int k = 0; k < 3; ++k) {
+        const double v = scale * c.real(5 + static_cast<std::size_t>(k), "N", 0.0);
+        if (v != 0.0) out[sid].emplace_back(global_dof(g, static_cast<Dof>(first + k)), v);
+      }
+    }
+    return out;
+  }
+
+  const bulk::Deck& deck_;
+  UnitSystem units_;
+  std::vector<std::string> notes_;
+  std::set<std::string> noted_;
+  double wtmass_ = 1.0;
+  bool coupled_mass_ = false;
+  bool autospc_ = true;  // MSC's default
+  std::map<int, const Card*> grid_cards_, materials_, properties_, element_ids_;
+  std::map<int, std::pair<const Card*, std::size_t>> scalar_properties_;
+  std::vector<GridEntry> grids_;
+  std::map<int, Index> grid_index_;
+  std::vector<Index> permanent_;
+};
+
+}  // namespace
+
+bool is_nastran_deck(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".bdf" || ext == ".dat" || ext == ".nas" || ext == ".blk";
+}
+
+NastranImport import_nastran_deck(const std::string& path, UnitSystem units) {
+  const bulk::Deck deck = bulk::read_deck_file(path);
+  return Importer(deck, units).run();
+}
+
+NastranImport import_nastran_string(std::string_view text, const std::string& source_name,
+                                    UnitSystem units, const std::string& directory) {
+  const bulk::Deck deck = bulk::read_deck_string(text, source_name, directory);
+  return Importer(deck, units).run();
+}
+
+}  // namespace rubdyn

@@ -1,0 +1,122 @@
+// NASTRAN decks imported and run against NASTRAN's own printed results
+// (tests/data/nastran/*/expected.json, each with its SOURCE.md): the CoFE Svanberg cantilever
+// (MSC Nastran 2019, SOL 103 and 101, as CBEAM and as CBAR) and pyNastran's one-element
+// statics (MSC.Nastran 2005r2: CBUSH, CONROD, CROD, CELAS1, CELAS2).
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <algorithm>
+#include <fstream>
+#include <string>
+
+#include "rubdyn/analysis/modal_analysis.hpp"
+#include "rubdyn/analysis/static_analysis.hpp"
+#include "rubdyn/io/nastran_import.hpp"
+
+namespace rubdyn {
+namespace {
+
+const std::string kDir = std::string(RUBDYN_TEST_DATA_DIR) + "/nastran/";
+
+nlohmann::json expected(const std::string& c) {
+  std::ifstream in(kDir + c + "/expected.json");
+  return nlohmann::json::parse(in);
+}
+
+// The lowest `count` eigenvalues ω² (rad²/s²) of an imported deck.
+std::vector<double> eigenvalues(const RotorModel& model, Index count) {
+  ModalOptions options;
+  options.count = count;
+  const ModalResult r = ModalSolver(build_linear_system(model), options).solve(0.0);
+  std::vector<double> out;
+  for (const Mode& m : r.modes) {
+    EXPECT_FALSE(m.rigid_body);
+    EXPECT_FALSE(m.spurious) << m.natural_frequency;
+    out.push_back(m.natural_frequency * m.natural_frequency);
+  }
+  return out;
+}
+
+Vector static_solution(const NastranImport& deck) {
+  const LinearRotorSystem system = build_linear_system(deck.model);
+  Vector f = Vector::Zero(system.size());
+  EXPECT_TRUE(deck.load_set.has_value());
+  for (const NodalLoad& l : deck.load_sets.at(*deck.load_set)) f[l.dof] += l.value;
+  return static_deflection(deck.model, system, f);
+}
+
+// NASTRAN prints 7 significant digits: 1e-6 relative holds what it printed.
+constexpr double kPrinted = 1e-6;
+
+class SvanbergCantilever : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SvanbergCantilever, ModesAreNastransEigenvalues) {
+  // Lumped mass (no COUPMASS), K1 = K2 = 0: Euler–Bernoulli bending. The CBEAM carries
+  // torsional inertia ρ (I1 + I2) L/2 per end; the CBAR none, so it has no torsion mode.
+  const NastranImport deck =
+      import_nastran_deck(kDir + "cofe_svanberg_cantilever/" + GetParam() + "/modes.dat",
+                          UnitSystem::SI);
+  EXPECT_EQ(deck.solution, "103");
+  const nlohmann::json want = expected("cofe_svanberg_cantilever")["results"][GetParam()];
+  const std::vector<double> got = eigenvalues(deck.model, 10);
+  ASSERT_EQ(got.size(), 10u);
+  for (std::size_t i = 0; i < 10; ++i) {
+    const double w = want["real_eigenvalues"][i]["eigenvalue"].get<double>();
+    EXPECT_NEAR(got[i], w, kPrinted * w) << "mode " << i + 1 << " ("
+                                          << want["real_eigenvalues"][i]["shape"] << ")";
+  }
+}
+
+TEST_P(SvanbergCantilever, TipForceGivesNastransDisplacements) {
+  const NastranImport deck =
+      import_nastran_deck(kDir + "cofe_svanberg_cantilever/" + GetParam() + "/static.dat",
+                          UnitSystem::SI);
+  const Vector q = static_solution(deck);
+  const nlohmann::json want =
+      expected("cofe_svanberg_cantilever")["results"][GetParam()]["static_displacements_subcase1"];
+  for (const auto& [grid, values] : want.items()) {
+    const Index node = deck.model.node_index(std::stoi(grid));
+    for (int d = 0; d < 6; ++d) {
+      const double w = values[static_cast<std::size_t>(d)].get<double>();
+      // Printed to 7 digits: half a unit in the 7th of the value, or of the largest entry of
+      // its kind at that grid when it is 0.
+      EXPECT_NEAR(q[node * 6 + d], w, kPrinted * std::max(std::abs(w), 1e-9))
+          << "grid " << grid << " component " << d + 1;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AsCbeamAndAsCbar, SvanbergCantilever, ::testing::Values("cbeam", "cbar"));
+
+struct UnitCase {
+  std::string file;
+  std::string result;
+};
+
+class PyNastranStatics : public ::testing::TestWithParam<UnitCase> {};
+
+TEST_P(PyNastranStatics, DisplacementsAreNastrans) {
+  const NastranImport deck = import_nastran_deck(
+      kDir + "pynastran_unit_springs_rods/" + GetParam().file, UnitSystem::InLbfS);
+  const Vector q = static_solution(deck);
+  const nlohmann::json r = expected("pynastran_unit_springs_rods")["results"][GetParam().result];
+  const nlohmann::json want =
+      r.contains("displacement_grid2") ? r["displacement_grid2"] : r["displacement_grid2_from_pch"];
+  const Index node = deck.model.node_index(2);
+  for (int d = 0; d < 6; ++d) {
+    const double w = want[static_cast<std::size_t>(d)].get<double>();
+    EXPECT_NEAR(q[node * 6 + d], w, kPrinted * std::max(std::abs(w), 1e-12))
+        << GetParam().file << " component " << d + 1;
+  }
+  EXPECT_EQ(q.segment<6>(deck.model.node_index(1) * 6).norm(), 0.0) << "grid 1 is held";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    OneElementEach, PyNastranStatics,
+    ::testing::Values(UnitCase{"cbush/cbush.dat", "cbush"}, UnitCase{"conrod/conrod.bdf", "conrod"},
+                      UnitCase{"conrod/crod.bdf", "conrod"},
+                      UnitCase{"celas2/celas2.bdf", "celas2"},
+                      UnitCase{"celas2/celas1.bdf", "celas2"}));
+
+}  // namespace
+}  // namespace rubdyn
