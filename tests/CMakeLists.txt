@@ -35,6 +35,7 @@ target_link_libraries(rubdyn_cli_tests PRIVATE GTest::gtest_main nlohmann_json::
   rubdyn_warnings)
 target_compile_definitions(rubdyn_cli_tests PRIVATE RUBDYN_CLI="$<TARGET_FILE:rubdyn_cli>"
   RUBDYN_EXAMPLES_DIR="${RUBDYN_EXAMPLES_DIR}" RUBDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  RUBDYN_TEST_DATA_DIR="${RUBDYN_TEST_DATA_DIR}"
   RUBDYN_PROJECT_VERSION="${PROJECT_VERSION}")
 # The sweep's MPI test runs `mpiexec -n 2 rubdyn sweep …` (skipped if CMake found no mpiexec, or
 # the program is built without MPI).

@@ -11,6 +11,7 @@
 #include "io/detail/atomic_file.hpp"
 #include "io/detail/gnuplot.hpp"
 #include "machine_limits.hpp"
+#include "model_input.hpp"
 #include "output_folder.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/core/units.hpp"
@@ -76,14 +77,14 @@ Dof parse_dof(const std::string& s) {
 
 }  // namespace
 
-int run_check(const std::string& path) {
+int run_check(const std::string& path, const std::optional<std::string>& units) {
   // A large model takes a while to read and assemble: say what is going on, and how much memory
   // it will take, before the wait.
   std::error_code ec;
   const auto file_size = fs::file_size(path, ec);
   if (!ec && file_size > kLargeInput)
     fmt::print(stderr, "note: reading {} ({})\n", path, bytes_text(static_cast<double>(file_size)));
-  const RotorModel model = read_model_file(path);
+  const RotorModel model = read_command_model(path, units).model;
   if (model.dof_count() >= kLargeModelDofs)
     fmt::print(stderr,
                "note: {} nodes, {} DOFs: assembling the matrices (a run of it needs about {} for "
@@ -120,7 +121,7 @@ int run_modes(const ModesArgs& args) {
   const double speed = args.rpm ? rpm_to_rad_s(*args.rpm) : args.rad_s.value_or(0.0);
   if (!(speed >= 0) || !std::isfinite(speed))
     throw std::invalid_argument("the speed must be a finite number >= 0");
-  const RotorModel model = read_model_file(args.model);
+  const RotorModel model = read_command_model(args.model, args.units).model;
   ModalOptions options;
   options.count = args.count;
   options.method = parse_method(args.method);
@@ -146,7 +147,7 @@ int run_campbell(const CampbellArgs& args) {
     if (!(n > 0)) throw std::invalid_argument("--harmonics must be positive");
   options.modes = args.count;
   options.refine_critical_speeds = !args.no_refine;
-  const RotorModel model = read_model_file(args.model);
+  const RotorModel model = read_command_model(args.model, args.units).model;
   ModalOptions modal;
   modal.count = args.count;
   modal.method = parse_method(args.method);
@@ -207,8 +208,14 @@ int run_campbell(const CampbellArgs& args) {
 }
 
 int run_static(const StaticArgs& args) {
-  const RotorModel model = read_model_file(args.model);
+  ModelFile file = read_command_model(args.model, args.units);
+  const RotorModel& model = file.model;
   LoadSet loads;
+  // A deck's case control LOAD set is its static load, as NASTRAN's SOL 101 applies it.
+  loads.constant = std::move(file.static_loads);
+  if (!loads.constant.empty())
+    fmt::print("the deck's load set: {} nonzero force and moment component(s)\n",
+               loads.constant.size());
   if (args.gravity) loads.gravity = Eigen::Vector3d(0, -standard_gravity(model.units()), 0);
   for (const std::string& load : args.loads) {
     const auto c1 = load.find(','), c2 = load.rfind(',');
@@ -230,7 +237,10 @@ int run_static(const StaticArgs& args) {
   }
   bool loaded = !loads.gravity.isZero(0.0);
   for (const NodalLoad& l : loads.constant) loaded = loaded || l.value != 0.0;
-  if (!loaded) throw std::invalid_argument("give --gravity and/or --load: there is no load");
+  if (!loaded)
+    throw std::invalid_argument(
+        "give --gravity and/or --load (or a deck whose case control chooses a LOAD set): there "
+        "is no load");
   const Vector q = static_deflection(model, loads);
   fmt::print("Static deflection of \"{}\" ({}; rotations in rad)\n", model.name(),
              to_string(model.units()));

@@ -9,6 +9,7 @@ namespace rubdyn::cli {
 
 struct ModesArgs {
   std::string model;
+  std::optional<std::string> units;  ///< a NASTRAN deck's unit system
   std::optional<double> rpm, rad_s;
   int count = 12;
   std::string method = "auto";
@@ -17,7 +18,8 @@ struct ModesArgs {
 
 struct CampbellArgs {
   std::string model;
-  std::string rpm, rad_s;  ///< speed lists (see speed_list.hpp); exactly one is given
+  std::optional<std::string> units;  ///< a NASTRAN deck's unit system
+  std::string rpm, rad_s;            ///< speed lists (see speed_list.hpp); exactly one is given
   std::string harmonics = "1";
   int count = 8;
   std::string method = "auto";
@@ -27,12 +29,14 @@ struct CampbellArgs {
 
 struct StaticArgs {
   std::string model;
+  std::optional<std::string> units;  ///< a NASTRAN deck's unit system
   bool gravity = false;
   std::vector<std::string> loads;  ///< "NODE,DOF,VALUE"
   std::string output;
 };
 
-int run_check(const std::string& model);
+/// `units`: a NASTRAN deck's unit system (--units).
+int run_check(const std::string& model, const std::optional<std::string>& units);
 int run_modes(const ModesArgs& args);
 int run_campbell(const CampbellArgs& args);
 int run_static(const StaticArgs& args);

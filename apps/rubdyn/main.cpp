@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "rubdyn/core/error.hpp"
+#include "rubdyn/io/nastran_import.hpp"
 #include "rubdyn/io/study_reader.hpp"
 #include "rubdyn/io/sweep_reader.hpp"
 #include "rubdyn/version.hpp"
@@ -38,6 +39,14 @@ CLI::Validator one_speed(const char* option) {
       "SPEED");
 }
 
+// --units: the unit system of a NASTRAN deck's numbers (a TOML model states its own).
+void add_units_option(CLI::App* command, std::optional<std::string>& units) {
+  command
+      ->add_option("--units", units,
+                   "unit system of a NASTRAN deck's numbers: SI or in-lbf-s (decks carry none)")
+      ->check(CLI::IsMember({"SI", "in-lbf-s"}));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -50,7 +59,10 @@ int main(int argc, char** argv) {
   std::string check_model;
   auto* check =
       app.add_subcommand("check", "validate a model, study or sweep file and summarise it");
-  check->add_option("FILE", check_model, "model, study or sweep file (TOML)")->required();
+  check->add_option("FILE", check_model, "model, study or sweep file (TOML), or a NASTRAN deck")
+      ->required();
+  std::optional<std::string> check_units;
+  add_units_option(check, check_units);
 
   RunArgs run;
   auto* run_cmd = app.add_subcommand("run", "run a transient study (blade-out)");
@@ -95,7 +107,8 @@ int main(int argc, char** argv) {
 
   ModesArgs modes;
   auto* modes_cmd = app.add_subcommand("modes", "complex modes at one speed");
-  modes_cmd->add_option("MODEL", modes.model, "model file (TOML)")->required();
+  modes_cmd->add_option("MODEL", modes.model, "model file (TOML) or NASTRAN deck")->required();
+  add_units_option(modes_cmd, modes.units);
   auto* rpm = modes_cmd->add_option("--rpm", modes.rpm, "spin speed in rpm (default: at rest)")
                   ->check(one_speed("--rpm"));
   modes_cmd->add_option("--rad-s", modes.rad_s, "spin speed in rad/s")
@@ -108,7 +121,8 @@ int main(int argc, char** argv) {
 
   CampbellArgs camp;
   auto* camp_cmd = app.add_subcommand("campbell", "Campbell diagram and critical speeds");
-  camp_cmd->add_option("MODEL", camp.model, "model file (TOML)")->required();
+  camp_cmd->add_option("MODEL", camp.model, "model file (TOML) or NASTRAN deck")->required();
+  add_units_option(camp_cmd, camp.units);
   auto* crpm = camp_cmd->add_option("--rpm", camp.rpm, "speeds in rpm: start:stop:count or a,b,c");
   camp_cmd->add_option("--rad-s", camp.rad_s, "speeds in rad/s: start:stop:count or a,b,c")
       ->excludes(crpm);
@@ -125,14 +139,16 @@ int main(int argc, char** argv) {
 
   StaticArgs stat;
   auto* stat_cmd = app.add_subcommand("static", "static deflection under gravity and loads");
-  stat_cmd->add_option("MODEL", stat.model, "model file (TOML)")->required();
+  stat_cmd->add_option("MODEL", stat.model, "model file (TOML) or NASTRAN deck")->required();
+  add_units_option(stat_cmd, stat.units);
   stat_cmd->add_flag("--gravity", stat.gravity, "standard gravity along -y");
   stat_cmd->add_option("--load", stat.loads, "nodal load NODE,DOF,VALUE (model units), repeatable");
   stat_cmd->add_option("-o,--output", stat.output, "output folder (default MODEL-static)");
 
   UnbalanceArgs unb;
   auto* unb_cmd = app.add_subcommand("unbalance", "steady-state unbalance response (Bode, polar)");
-  unb_cmd->add_option("MODEL", unb.model, "model file (TOML)")->required();
+  unb_cmd->add_option("MODEL", unb.model, "model file (TOML) or NASTRAN deck")->required();
+  add_units_option(unb_cmd, unb.units);
   auto* urpm = unb_cmd->add_option("--rpm", unb.rpm, "speeds in rpm: start:stop:count or a,b,c");
   unb_cmd->add_option("--rad-s", unb.rad_s, "speeds in rad/s: start:stop:count or a,b,c")
       ->excludes(urpm);
@@ -167,8 +183,10 @@ int main(int argc, char** argv) {
   }
   try {
     if (*check) {
+      if (rubdyn::is_nastran_deck(check_model)) return run_check(check_model, check_units);
       if (rubdyn::is_sweep_file(check_model)) return check_sweep(check_model);
-      return rubdyn::is_study_file(check_model) ? check_study(check_model) : run_check(check_model);
+      return rubdyn::is_study_file(check_model) ? check_study(check_model)
+                                                : run_check(check_model, check_units);
     }
     if (*sweep_cmd) return run_sweep(sweep);
     if (*stability_cmd) return run_stability(stability);

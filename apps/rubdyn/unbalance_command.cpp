@@ -10,6 +10,7 @@
 
 #include "io/detail/atomic_file.hpp"
 #include "io/detail/gnuplot.hpp"
+#include "model_input.hpp"
 #include "output_folder.hpp"
 #include "rubdyn/analysis/linear_system.hpp"
 #include "rubdyn/analysis/support_loads.hpp"
@@ -78,7 +79,7 @@ int run_unbalance(const UnbalanceArgs& args) {
       if (!(c > 0)) throw std::invalid_argument("--critical-rpm: speeds must be > 0");
   }
 
-  const RotorModel model = read_model_file(args.model);
+  const RotorModel model = read_command_model(args.model, args.units).model;
   std::vector<Unbalance> unbalances;
   std::vector<Index> probes;
   const auto add_probe = [&](Index p) {

@@ -2,6 +2,7 @@
 // (analysis/unbalance_response.hpp), with a CSV table, a Bode and a polar picture.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,7 @@ namespace rubdyn::cli {
 
 struct UnbalanceArgs {
   std::string model;
+  std::optional<std::string> units;     ///< a NASTRAN deck's unit system
   std::string rpm, rad_s;               ///< speed lists (see speed_list.hpp); exactly one is given
   std::vector<std::string> unbalances;  ///< "NODE,AMOUNT,PHASE_DEG", at least one; AMOUNT = U in
                                         ///< the model's mass·length unit (lbf·s² or kg·m)

@@ -10,6 +10,7 @@
 #include "rubdyn/analysis/linear_system.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/core/units.hpp"
+#include "rubdyn/io/model_file.hpp"
 #include "rubdyn/io/model_reader.hpp"
 
 namespace rubdyn::python {
@@ -140,11 +141,20 @@ the model's consistent unit system (units: "in-lbf-s" or "SI"; see unit_names).)
 
   m.def(
       "load_model",
-      [](const std::string& path) {
+      [](const std::string& path, std::optional<std::string> units) {
+        std::optional<UnitSystem> system;
+        if (units) {
+          system = parse_unit_system(*units);
+          if (!system)
+            throw py::value_error(fmt::format("units '{}': expected 'SI' or 'in-lbf-s'", *units));
+        }
         py::gil_scoped_release release;
-        return std::make_shared<RotorModel>(read_model_file(path));
+        return std::make_shared<RotorModel>(read_model_or_deck(path, system).model);
       },
-      py::arg("path"), "Reads a model file (TOML). Errors name file, line, column and key.");
+      py::arg("path"), py::arg("units") = py::none(),
+      "Reads a model file (TOML) or a NASTRAN deck (.bdf, .dat, .nas, .blk), whose unit system "
+      "`units` ('SI' or 'in-lbf-s') must be given: decks carry none. Errors name file, line and "
+      "key (or card).");
   m.def("model_from_dict", &model_from_dict, py::arg("document"),
         "A model from a dictionary with the keys of a model file.");
 }

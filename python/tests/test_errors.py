@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import rubdyn
-from conftest import BLADE_OUT, ROTOR, reference_rotor_in_code
+from conftest import BLADE_OUT, ROTOR, SOURCE, reference_rotor_in_code
 
 
 def test_exception_classes():
@@ -118,3 +118,15 @@ def _short(study):
     s = study.copy()
     s["transient.duration"] = 0.01
     return s
+
+
+def test_a_nastran_deck_loads_with_its_units_and_refuses_without():
+    deck = SOURCE / "tests" / "data" / "nastran" / "cofe_svanberg_cantilever" / "cbeam" / "modes.dat"
+    model = rubdyn.load_model(str(deck), units="SI")
+    modes = rubdyn.modes(model, 0.0, count=3)
+    # MSC Nastran's first eigenvalue of this deck: 46.4644 Hz.
+    assert abs(modes.modes[0].natural_frequency_hz - 46.4644) < 1e-4
+    with pytest.raises(rubdyn.InputError, match="carries no units"):
+        rubdyn.load_model(str(deck))
+    with pytest.raises(ValueError, match="expected 'SI' or 'in-lbf-s'"):
+        rubdyn.load_model(str(deck), units="cgs")

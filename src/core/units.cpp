@@ -14,6 +14,12 @@ std::string_view to_string(UnitSystem system) {
   return system == UnitSystem::InLbfS ? "in-lbf-s" : "SI";
 }
 
+std::optional<UnitSystem> parse_unit_system(std::string_view name) {
+  if (name == "SI") return UnitSystem::SI;
+  if (name == "in-lbf-s") return UnitSystem::InLbfS;
+  return std::nullopt;
+}
+
 double standard_gravity(UnitSystem system) {
   return system == UnitSystem::InLbfS ? kGcInPerS2 : 9.80665;
 }

@@ -1,14 +1,19 @@
 #include "rubdyn/io/model_reader.hpp"
 
 #include <fmt/format.h>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
 
 #include "io/detail/model_tables.hpp"
 #include "rubdyn/core/units.hpp"
+#include "rubdyn/elements/frame_beam.hpp"
+#include "rubdyn/elements/node_mass.hpp"
 #include "rubdyn/elements/point_mass.hpp"
 #include "rubdyn/elements/rigid_disk.hpp"
+#include "rubdyn/elements/scalar_spring.hpp"
 #include "rubdyn/elements/spring_damper.hpp"
 #include "rubdyn/elements/timoshenko_shaft.hpp"
 #include "rubdyn/model/assembly.hpp"
@@ -73,9 +78,12 @@ NodeTable read_nodes(TableReader& root) {
   for (TableReader& t : items) {
     const int id = t.integer("id");
     const double z = t.number("z");
+    // x and y place a node of the structure off the rotor axis.
+    const double x = t.optional_number("x").value_or(0.0);
+    const double y = t.optional_number("y").value_or(0.0);
     if (table.index_of.count(id)) t.fail("id", fmt::format("node {} is defined twice", id));
     table.index_of[id] = static_cast<Index>(table.nodes.size());
-    table.nodes.push_back({id, z});
+    table.nodes.push_back({id, z, x, y});
     table.locations.push_back(t.location());
     t.finish();
   }
@@ -175,6 +183,10 @@ void read_shafts(TableReader& root, const NodeTable& nodes, const SpoolTable& sp
       const Index a = node_ref(t, "nodes", ids[i], nodes);
       const Index b = node_ref(t, "nodes", ids[i + 1], nodes);
       const double length = std::abs(nodes.nodes[b].z - nodes.nodes[a].z);
+      if (nodes.nodes[a].x != nodes.nodes[b].x || nodes.nodes[a].y != nodes.nodes[b].y)
+        t.fail("nodes", fmt::format("nodes {} and {} differ in x or y: a shaft runs along z (the "
+                                    "structure's beams in other directions are [[beam]])",
+                                    ids[i], ids[i + 1]));
       if (!(length > 0))
         t.fail("nodes", fmt::format("nodes {} and {} are at the same z: zero-length element",
                                     ids[i], ids[i + 1]));
@@ -283,6 +295,170 @@ void read_supports(TableReader& root, const NodeTable& nodes,
   }
 }
 
+Vector3 position(const Node& n) { return {n.x, n.y, n.z}; }
+
+Dof read_dof_name(TableReader& t, std::string_view key, const std::string& name) {
+  for (int d = 0; d < kDofsPerNode; ++d)
+    if (dof_name(static_cast<Dof>(d)) == name) return static_cast<Dof>(d);
+  t.fail(key, fmt::format("'{}' is not a DOF: expected ux, uy, uz, rx, ry or rz", name));
+}
+
+// The non-rotating structure's beams (theory.md §2.13): a chain of elements along `nodes`.
+void read_beams(TableReader& root, const NodeTable& nodes,
+                const std::map<std::string, Material>& materials,
+                std::vector<std::shared_ptr<const Element>>& out, std::set<Index>& on_beam) {
+  for (TableReader t : root.table_array("beam")) {
+    const std::vector<int> ids = t.integer_list("nodes");
+    if (ids.size() < 2) t.fail("nodes", "expected at least two nodes");
+    const std::string name = t.string("material");
+    const auto mat = materials.find(name);
+    if (mat == materials.end())
+      t.fail("material", fmt::format("material \"{}\" is not defined", name));
+    const std::vector<double> v = t.number_list("orientation");
+    if (v.size() != 3) t.fail("orientation", "expected [vx, vy, vz]");
+    BeamSection s;
+    const bool tube = t.has("outer_diameter");
+    if (tube) {
+      for (const char* key : {"area", "i1", "i2", "j"})
+        if (t.has(key))
+          t.fail(key,
+                 "give a tube (outer_diameter, inner_diameter) or a section (area, i1, i2, "
+                 "j), not both");
+      ShaftSection d;
+      d.outer_diameter = t.number("outer_diameter", Check::Positive);
+      d.inner_diameter = t.optional_number("inner_diameter", Check::NonNegative).value_or(0.0);
+      if (d.inner_diameter >= d.outer_diameter)
+        t.fail("inner_diameter", "expected inner_diameter < outer_diameter");
+      s.area = d.area();
+      s.i1 = s.i2 = d.second_moment();
+      s.torsion_constant = d.polar_moment();
+      if (!t.has("shear")) {
+        s.shear_factor1 = s.shear_factor2 =
+            cowper_shear_coefficient(d, mat->second.poisson_ratio());
+      }
+    } else {
+      s.area = t.number("area", Check::Positive);
+      s.i1 = t.number("i1", Check::NonNegative);
+      s.i2 = t.number("i2", Check::NonNegative);
+      s.torsion_constant = t.number("j", Check::NonNegative);
+    }
+    if (t.is_string("shear")) {
+      if (t.choice("shear", {"none"}) == "none") s.shear_factor1 = s.shear_factor2 = std::nullopt;
+    } else if (t.has("shear")) {
+      s.shear_factor1 = s.shear_factor2 = t.number("shear", Check::Positive);
+    }
+    s.nonstructural_mass =
+        t.optional_number("nonstructural_mass", Check::NonNegative).value_or(0.0);
+    BeamMassOptions mass;
+    if (t.has("mass") && t.choice("mass", {"consistent", "lumped"}) == "lumped")
+      mass.kind = BeamMass::Lumped;
+    mass.rotary_inertia = t.optional_boolean("rotary_inertia").value_or(true);
+    if (mass.kind == BeamMass::Lumped && t.has("rotary_inertia") && mass.rotary_inertia)
+      t.fail("rotary_inertia", "a lumped mass has no rotary inertia");
+    t.finish();
+    for (std::size_t i = 0; i + 1 < ids.size(); ++i) {
+      const Index a = node_ref(t, "nodes", ids[i], nodes);
+      const Index b = node_ref(t, "nodes", ids[i + 1], nodes);
+      try {
+        out.push_back(
+            std::make_shared<FrameBeam>(a, b, position(nodes.nodes[static_cast<std::size_t>(a)]),
+                                        position(nodes.nodes[static_cast<std::size_t>(b)]),
+                                        Vector3(v[0], v[1], v[2]), s, mat->second, mass));
+      } catch (const ModelError& e) {
+        t.fail("nodes", fmt::format("nodes {} and {}: {}", ids[i], ids[i + 1], e.what()));
+      }
+      check_element(t, *out.back(), nodes);
+      on_beam.insert(a);
+      on_beam.insert(b);
+    }
+  }
+}
+
+// Three numbers at `key`; zero when it is absent.
+Vector3 read_triple(TableReader& t, std::string_view key, Check check) {
+  if (!t.has(key)) return Vector3::Zero();
+  const std::vector<double> v = t.number_list(key, check);
+  if (v.size() != 3) t.fail(key, "expected three numbers");
+  return {v[0], v[1], v[2]};
+}
+
+void read_rigid_masses(TableReader& root, const NodeTable& nodes,
+                       std::vector<std::shared_ptr<const Element>>& out, std::set<Index>& massive) {
+  for (TableReader t : root.table_array("rigid_mass")) {
+    const Index n = node_ref(t, "node", t.integer("node"), nodes);
+    const double m = t.number("mass", Check::NonNegative);
+    const Vector3 diagonal = read_triple(t, "inertia", Check::NonNegative);
+    const Vector3 products = read_triple(t, "products", Check::Any);
+    const Vector3 offset = read_triple(t, "offset", Check::Any);
+    t.finish();
+    Eigen::Matrix3d J;
+    J << diagonal.x(), products.x(), products.y(),  //
+        products.x(), diagonal.y(), products.z(),   //
+        products.y(), products.z(), diagonal.z();
+    try {
+      out.push_back(std::make_shared<NodeMass>(n, rigid_body_mass(m, J, offset)));
+    } catch (const ModelError& e) {
+      t.fail_here(e.what());
+    }
+    check_element(t, *out.back(), nodes);
+    // Mass on every DOF: a mass and an inertia tensor without a zero direction.
+    if (m > 0 && Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(J).eigenvalues().minCoeff() > 0)
+      massive.insert(n);
+  }
+}
+
+void read_scalar_springs(TableReader& root, const NodeTable& nodes,
+                         std::vector<std::shared_ptr<const Element>>& out) {
+  for (TableReader t : root.table_array("scalar_spring")) {
+    const ScalarDof a{node_ref(t, "node", t.integer("node"), nodes),
+                      read_dof_name(t, "dof", t.string("dof"))};
+    std::optional<ScalarDof> b;
+    if (t.has("to_node")) {
+      b = ScalarDof{node_ref(t, "to_node", t.integer("to_node"), nodes), a.dof};
+      if (t.has("to_dof")) b->dof = read_dof_name(t, "to_dof", t.string("to_dof"));
+    } else if (t.has("to_dof")) {
+      t.fail("to_dof", "to_dof needs to_node (without it the spring goes to ground)");
+    }
+    if (!t.has("k") && !t.has("c")) t.fail_here("a scalar spring needs k and/or c");
+    const double k = t.optional_number("k").value_or(0.0);
+    const double c = t.optional_number("c").value_or(0.0);
+    t.finish();
+    try {
+      out.push_back(std::make_shared<ScalarSpring>(a, b, k, c));
+    } catch (const ModelError& e) {
+      t.fail_here(e.what());
+    }
+    check_element(t, *out.back(), nodes);
+  }
+}
+
+std::vector<Index> read_fixed(TableReader& root, const NodeTable& nodes) {
+  std::set<Index> fixed;
+  for (TableReader t : root.table_array("fixed")) {
+    const std::vector<int> ids = t.integer_list("nodes");
+    if (ids.empty()) t.fail("nodes", "expected at least one node");
+    const std::vector<std::string> names = t.string_list("dofs");
+    if (names.empty()) t.fail("dofs", "expected DOF names (ux, ..., rz) or [\"all\"]");
+    std::vector<Dof> dofs;
+    for (const std::string& name : names) {
+      if (name == "all") {
+        if (names.size() != 1) t.fail("dofs", "\"all\" stands alone");
+        for (int d = 0; d < kDofsPerNode; ++d) dofs.push_back(static_cast<Dof>(d));
+      } else {
+        dofs.push_back(read_dof_name(t, "dofs", name));
+      }
+    }
+    t.finish();
+    for (const int id : ids) {
+      const Index n = node_ref(t, "nodes", id, nodes);
+      for (const Dof d : dofs)
+        if (!fixed.insert(global_dof(n, d)).second)
+          t.fail("dofs", fmt::format("node {} {} is fixed twice", id, dof_name(d)));
+    }
+  }
+  return {fixed.begin(), fixed.end()};
+}
+
 DampingSpec read_damping_from(TableReader& t) {
   const std::string model = t.choice("model", {"none", "structural", "modal", "rayleigh"});
   DampingSpec spec = NoDamping{};
@@ -328,6 +504,11 @@ RotorModel read_model(TableReader& root) {
   read_disks(root, nodes, elements, massive);
   read_point_masses(root, nodes, elements);
   read_supports(root, nodes, elements);
+  std::set<Index> on_beam;
+  read_beams(root, nodes, materials, elements, on_beam);
+  read_rigid_masses(root, nodes, elements, massive);
+  read_scalar_springs(root, nodes, elements);
+  const std::vector<Index> fixed = read_fixed(root, nodes);
   // No default: an undamped model is a choice a loads analysis should state.
   if (!root.has("damping"))
     root.fail("damping",
@@ -335,18 +516,23 @@ RotorModel read_model(TableReader& root) {
               "\"modal\" (zeta) or \"rayleigh\" (alpha, beta)");
   TableReader damping_table = root.table("damping");
   const DampingSpec damping = read_damping_from(damping_table);
-  // Every DOF needs inertia for the equations of motion to be well posed: a node off the shaft
-  // needs a disk with mass and both inertias (a point mass alone leaves its rotations massless).
+  // Every DOF needs inertia for the equations of motion to be well posed: a node off the shafts
+  // and beams needs a disk or rigid mass with mass and inertias (a point mass alone leaves its
+  // rotations massless), unless it is fixed.
   for (std::size_t i = 0; i < nodes.nodes.size(); ++i) {
     const auto n = static_cast<Index>(i);
-    if (on_shaft.count(n) == 0 && massive.count(n) == 0)
+    const bool clamped = std::count_if(fixed.begin(), fixed.end(), [&](Index d) {
+                           return d / kDofsPerNode == n;
+                         }) == kDofsPerNode;
+    if (on_shaft.count(n) == 0 && on_beam.count(n) == 0 && massive.count(n) == 0 && !clamped)
       throw InputError(nodes.locations[i], fmt::format("node[{}]", i + 1),
-                       fmt::format("node {} is not on a shaft and has no disk with mass and "
-                                   "inertia: its DOFs would have no mass",
+                       fmt::format("node {} is not on a shaft or beam and has no disk or rigid "
+                                   "mass with mass and inertia (nor is it fixed): its DOFs would "
+                                   "have no mass",
                                    nodes.nodes[i].id));
   }
   return RotorModel(name, units, nodes.nodes, std::move(elements), damping,
-                    std::move(spools.spools));
+                    std::move(spools.spools), fixed);
 }
 
 RotorModel read_model_file(const std::string& path) {

@@ -50,6 +50,7 @@ class Importer {
   NastranImport run() {
     collect();
     read_parameters();
+    read_materials();
     read_grids();
     std::vector<std::shared_ptr<const Element>> elements;
     for (const Card& c : deck_.cards) add_element(c, elements);
@@ -116,12 +117,13 @@ class Importer {
         unique(properties_, c, "property");
       }
     }
-    for (const auto& [n, count] : ignored)
-      if (n != "ENDDATA")
-        note(
-            fmt::format("{} card(s) {} not used (the command's options choose "
-                        "the analysis)",
-                        count, n));
+    for (const auto& [n, count] : ignored) {
+      if (n == "ENDDATA") continue;
+      const bool eigen = n == "EIGRL" || n == "EIGR";
+      note(fmt::format("{} card(s) {} not used ({})", count, n,
+                       eigen ? "the command's options choose the modes"
+                             : "NASTRAN's output and solver settings"));
+    }
   }
 
   template <class Map>
@@ -184,26 +186,32 @@ class Importer {
     return it->second;
   }
 
-  Material material(const Card& c, std::size_t field) {
+  // Every MAT1, used or not, as NASTRAN checks them: with one of E, G, NU blank it is found
+  // from E = 2(1 + NU) G; with two blank, both are 0; E and G may not both be blank.
+  void read_materials() {
+    for (const auto& [id, card] : materials_) {
+      const Card& m = *card;
+      std::optional<double> E = m.optional_real(2, "E"), G = m.optional_real(3, "G"),
+                            nu = m.optional_real(4, "NU");
+      if (!E && !G) m.fail(2, "E", "E and G may not both be blank");
+      if (E && G && !nu) nu = *E / (2 * *G) - 1;
+      if (E && nu && !G) G = *E / (2 * (1 + *nu));
+      if (G && nu && !E) E = 2 * (1 + *nu) * *G;
+      const double rho = m.real(5, "RHO", 0.0);
+      if (rho < 0) m.fail(5, "RHO", "the density must be >= 0");
+      if (m.real(8, "GE", 0.0) != 0.0)
+        note(
+            fmt::format("MAT1 {} GE (structural damping) not used: give damping in the study", id));
+      material_values_[id] = {fmt::format("MAT1 {}", id), E.value_or(0.0), G.value_or(0.0),
+                              rho * wtmass_};
+    }
+  }
+
+  const Material& material(const Card& c, std::size_t field) const {
     const int id = c.integer(field, "MID");
-    const auto it = materials_.find(id);
-    if (it == materials_.end()) c.fail(field, "MID", fmt::format("there is no MAT1 {}", id));
-    const Card& m = *it->second;
-    // NASTRAN's rules: any one of E, G, NU blank is found from E = 2(1 + NU) G; with two blank,
-    // both are 0. E and G may not both be blank.
-    std::optional<double> E = m.optional_real(2, "E"), G = m.optional_real(3, "G"),
-                          nu = m.optional_real(4, "NU");
-    if (!E && !G) m.fail(2, "E", "E and G may not both be blank");
-    if (E && G && !nu) nu = *E / (2 * *G) - 1;
-    if (E && nu && !G) G = *E / (2 * (1 + *nu));
-    if (G && nu && !E) E = 2 * (1 + *nu) * *G;
-    const double rho = m.real(5, "RHO", 0.0);
-    if (rho < 0) m.fail(5, "RHO", "the density must be >= 0");
-    if (m.real(8, "GE", 0.0) != 0.0)
-      noted("GE", fmt::format("MAT1 {} GE (structural damping) not used: give damping in the "
-                              "study",
-                              id));
-    return {fmt::format("MAT1 {}", id), E.value_or(0.0), G.value_or(0.0), rho * wtmass_};
+    const auto it = material_values_.find(id);
+    if (it == material_values_.end()) c.fail(field, "MID", fmt::format("there is no MAT1 {}", id));
+    return it->second;
   }
 
   void noted(const std::string& key, std::string message) {
@@ -606,6 +614,7 @@ class Importer {
   bool coupled_mass_ = false;
   bool autospc_ = true;  // MSC's default
   std::map<int, const Card*> grid_cards_, materials_, properties_, element_ids_;
+  std::map<int, Material> material_values_;
   std::map<int, std::pair<const Card*, std::size_t>> scalar_properties_;
   std::vector<GridEntry> grids_;
   std::map<int, Index> grid_index_;

@@ -281,6 +281,22 @@ std::vector<double> TableReader::number_list(std::string_view key, Check check) 
   return out;
 }
 
+std::vector<std::string> TableReader::string_list(std::string_view key) {
+  const toml::node* n = lookup(key);
+  if (n == nullptr) fail(key, "missing: expected an array of strings");
+  const toml::array* a = n->as_array();
+  if (a == nullptr) fail(key, fmt::format("expected an array of strings, got {}", type_name(*n)));
+  std::vector<std::string> out;
+  for (const toml::node& item : *a) {
+    const auto v = item.value<std::string>();
+    if (!item.is_string() || !v)
+      throw InputError(to_location(item.source(), file_), path(key),
+                       "expected strings in the array");
+    out.push_back(*v);
+  }
+  return out;
+}
+
 std::optional<TableReader> TableReader::optional_table(std::string_view key) {
   const toml::node* n = lookup(key);
   if (n == nullptr) return std::nullopt;

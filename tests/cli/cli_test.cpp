@@ -234,6 +234,30 @@ TEST_F(Cli, StaticDeflectionUnderGravity) {
   EXPECT_EQ(run("static " + rotor + " --load 1,uy,10 -o " + dir.string()).status, 0);
 }
 
+// A NASTRAN deck in every command that takes a model: modes, static (with the deck's own LOAD
+// set) and check, with --units; without it, or with it on a TOML model, a clear error.
+TEST_F(Cli, ANastranDeckRunsWithItsUnitsStated) {
+  const std::string deck =
+      std::string(RUBDYN_TEST_DATA_DIR) + "/nastran/cofe_svanberg_cantilever/cbeam/";
+  const Outcome modes =
+      run("modes " + deck + "modes.dat --units SI --count 3 -o " + (dir / "m").string());
+  ASSERT_EQ(modes.status, 0) << modes.output;
+  EXPECT_NE(modes.output.find("46.46440"), std::string::npos) << modes.output;  // NASTRAN's
+  EXPECT_NE(modes.output.find("note: "), std::string::npos) << modes.output;    // EIGRL, PARAMs
+  const Outcome stat = run("static " + deck + "static.dat --units SI -o " + (dir / "s").string());
+  ASSERT_EQ(stat.status, 0) << stat.output;
+  EXPECT_NE(stat.output.find("the deck's load set: 3"), std::string::npos) << stat.output;
+  // NASTRAN's tip displacement T3 of grid 6: -0.01157407.
+  EXPECT_NE(read_text(dir / "s" / "static.csv").find("-0.01157407"), std::string::npos);
+  const Outcome no_units = run("modes " + deck + "modes.dat -o " + (dir / "m").string());
+  EXPECT_EQ(no_units.status, 1) << no_units.output;
+  EXPECT_NE(no_units.output.find("a NASTRAN deck carries no units"), std::string::npos)
+      << no_units.output;
+  EXPECT_EQ(run("check " + deck + "modes.dat --units SI").status, 0);
+  EXPECT_EQ(run("check " + rotor + " --units SI").status, 1);
+  EXPECT_EQ(run("check " + deck + "modes.dat --units furlongs").status, 2);
+}
+
 // Every committed example (model, study or sweep file) must stay valid as the input format
 // evolves: `rubdyn check` reads each one strictly (a sweep: every case's study).
 TEST(Examples, EveryCommittedInputFileChecks) {

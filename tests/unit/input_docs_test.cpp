@@ -124,6 +124,7 @@ const std::set<std::string> kReadingMethods = {
     "choice",
     "integer_list",
     "number_list",
+    "string_list",
     "optional_table",
     "table",
     "table_array",
@@ -138,6 +139,8 @@ const std::set<std::string> kNonReadingMethods = {
 // A key given to a reading method by a variable rather than a literal: what it is, by file.
 const std::map<std::pair<std::string, std::string>, std::string> kKeysNotLiteral = {
     {{"model_reader.cpp", "name"}, "the support coefficients k/c + kSupportKeys (read below)"},
+    {{"model_reader.cpp", "key"},
+     "a helper's key parameter, or a loop over literal keys that are also read by name"},
     {{"study_reader.cpp", "key"}, "a helper's key parameter (its callers' literals are read)"},
     {{"sweep_reader.cpp", "key"},
      "a helper's key parameter, or a loop over literal keys that are also read by name"},

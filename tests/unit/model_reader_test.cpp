@@ -321,3 +321,81 @@ TEST(ModelReader, MissingFileIsAnInputError) {
 
 }  // namespace
 }  // namespace rubdyn
+
+namespace rubdyn {
+namespace {
+
+// The structure's tables on the valid model: a strut from node 2 to a node 3 off the axis, a
+// rigid mass there, a scalar spring and a clamp.
+const std::string kStructure = R"(
+[[node]]
+id = 3
+z = 0.5
+x = 0.3
+[[beam]]
+nodes = [2, 3]
+material = "steel"
+orientation = [0.0, 0.0, 1.0]
+area = 1e-4
+i1 = 1e-9
+i2 = 2e-9
+j = 3e-9
+[[rigid_mass]]
+node = 3
+mass = 2.0
+inertia = [0.1, 0.1, 0.1]
+offset = [0.0, 0.05, 0.0]
+[[scalar_spring]]
+node = 3
+dof = "uy"
+k = 1e6
+[[fixed]]
+nodes = [1]
+dofs = ["uz", "rz"]
+)";
+
+TEST(ModelReader, ReadsTheStructuresTables) {
+  const RotorModel m = read_model_string(kValid + kStructure, "model.toml");
+  EXPECT_EQ(m.nodes().size(), 3u);
+  EXPECT_EQ(m.nodes()[2].x, 0.3);
+  EXPECT_EQ(m.elements().size(), 6u);
+  EXPECT_EQ(m.fixed_dofs(), (std::vector<Index>{2, 5}));
+}
+
+TEST(ModelReader, TheStructuresTablesReportTheirErrorsAtTheirKeys) {
+  const std::string s = kValid + kStructure;
+  const struct {
+    std::string from, to, key, detail;
+  } cases[] = {
+      {"orientation = [0.0, 0.0, 1.0]", "orientation = [0.3, 0.0, 0.0]", "beam[1].nodes",
+       "is along the beam's axis"},
+      {"orientation = [0.0, 0.0, 1.0]", "orientation = [1.0]", "beam[1].orientation",
+       "expected [vx, vy, vz]"},
+      {"area = 1e-4", "outer_diameter = 0.02\narea = 1e-4", "beam[1].area", "not both"},
+      {"dofs = [\"uz\", \"rz\"]", "dofs = [\"uz\", \"uz\"]", "fixed[1].dofs", "fixed twice"},
+      {"dofs = [\"uz\", \"rz\"]", "dofs = [\"w\"]", "fixed[1].dofs", "'w' is not a DOF"},
+      {"dofs = [\"uz\", \"rz\"]", "dofs = [\"all\", \"uz\"]", "fixed[1].dofs", "stands alone"},
+      {"dof = \"uy\"\nk = 1e6", "dof = \"uy\"", "scalar_spring[1]", "needs k and/or c"},
+      {"dof = \"uy\"\nk = 1e6", "dof = \"uy\"\nto_dof = \"ux\"\nk = 1.0", "scalar_spring[1].to_dof",
+       "needs to_node"},
+      {"inertia = [0.1, 0.1, 0.1]", "inertia = [0.1, 0.1, 0.1]\nproducts = [5.0, 0.0, 0.0]",
+       "rigid_mass[1]", "negative eigenvalue"},
+      {"x = 0.3", "x = 0.3\n[[shaft]]\nnodes = [2, 3]\nmaterial = \"steel\"\nouter_diameter = 0.05",
+       "shaft[2].nodes", "differ in x or y"},
+  };
+  for (const auto& c : cases) {
+    const InputError e = expect_error(replace(s, c.from, c.to));
+    EXPECT_EQ(e.key(), c.key) << e.what();
+    EXPECT_NE(e.detail().find(c.detail), std::string::npos) << e.what();
+  }
+  // A node off every shaft and beam, without a rigid mass, and not clamped, has no mass.
+  const InputError massless =
+      expect_error(replace(s, "mass = 2.0\ninertia = [0.1, 0.1, 0.1]", "mass = 2.0") +
+                   "[[node]]\nid = 9\nz = 1.0\n");
+  EXPECT_EQ(massless.key(), "node[4]") << massless.what();
+  EXPECT_NO_THROW(read_model_string(
+      s + "[[node]]\nid = 9\nz = 1.0\n[[fixed]]\nnodes = [9]\ndofs = [\"all\"]\n", "model.toml"));
+}
+
+}  // namespace
+}  // namespace rubdyn

@@ -4,14 +4,17 @@
 // statics (MSC.Nastran 2005r2: CBUSH, CONROD, CROD, CELAS1, CELAS2).
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
+#include <fmt/format.h>
 #include <algorithm>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "rubdyn/analysis/modal_analysis.hpp"
 #include "rubdyn/analysis/static_analysis.hpp"
+#include "rubdyn/io/model_reader.hpp"
 #include "rubdyn/io/nastran_import.hpp"
+#include "rubdyn/model/assembly.hpp"
 
 namespace rubdyn {
 namespace {
@@ -53,24 +56,22 @@ class SvanbergCantilever : public ::testing::TestWithParam<std::string> {};
 TEST_P(SvanbergCantilever, ModesAreNastransEigenvalues) {
   // Lumped mass (no COUPMASS), K1 = K2 = 0: Euler–Bernoulli bending. The CBEAM carries
   // torsional inertia ρ (I1 + I2) L/2 per end; the CBAR none, so it has no torsion mode.
-  const NastranImport deck =
-      import_nastran_deck(kDir + "cofe_svanberg_cantilever/" + GetParam() + "/modes.dat",
-                          UnitSystem::SI);
+  const NastranImport deck = import_nastran_deck(
+      kDir + "cofe_svanberg_cantilever/" + GetParam() + "/modes.dat", UnitSystem::SI);
   EXPECT_EQ(deck.solution, "103");
   const nlohmann::json want = expected("cofe_svanberg_cantilever")["results"][GetParam()];
   const std::vector<double> got = eigenvalues(deck.model, 10);
   ASSERT_EQ(got.size(), 10u);
   for (std::size_t i = 0; i < 10; ++i) {
     const double w = want["real_eigenvalues"][i]["eigenvalue"].get<double>();
-    EXPECT_NEAR(got[i], w, kPrinted * w) << "mode " << i + 1 << " ("
-                                          << want["real_eigenvalues"][i]["shape"] << ")";
+    EXPECT_NEAR(got[i], w, kPrinted * w)
+        << "mode " << i + 1 << " (" << want["real_eigenvalues"][i]["shape"] << ")";
   }
 }
 
 TEST_P(SvanbergCantilever, TipForceGivesNastransDisplacements) {
-  const NastranImport deck =
-      import_nastran_deck(kDir + "cofe_svanberg_cantilever/" + GetParam() + "/static.dat",
-                          UnitSystem::SI);
+  const NastranImport deck = import_nastran_deck(
+      kDir + "cofe_svanberg_cantilever/" + GetParam() + "/static.dat", UnitSystem::SI);
   const Vector q = static_solution(deck);
   const nlohmann::json want =
       expected("cofe_svanberg_cantilever")["results"][GetParam()]["static_displacements_subcase1"];
@@ -87,6 +88,45 @@ TEST_P(SvanbergCantilever, TipForceGivesNastransDisplacements) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AsCbeamAndAsCbar, SvanbergCantilever, ::testing::Values("cbeam", "cbar"));
+
+// The same cantilever written in rubdyn's own input: [[beam]] with a lumped mass (which carries
+// ρ (I1 + I2) in torsion, as CBEAM) and [[fixed]]: the same matrices as the imported CBEAM deck.
+TEST(SvanbergCantileverInToml, HasTheDecksMatrices) {
+  std::string toml = R"(name = "svanberg"
+[units]
+system = "SI"
+[[material]]
+name = "aluminium"
+E = 1440.0e6
+nu = 0.33
+rho = 5.37078819
+[[beam]]
+nodes = [1, 2, 3, 4, 5, 6]
+material = "aluminium"
+orientation = [0.0, 1.0, 0.0]
+area = 15000.0
+i1 = 2500.0
+i2 = 250.0
+j = 25000.0
+shear = "none"
+mass = "lumped"
+[[fixed]]
+nodes = [1]
+dofs = ["all"]
+[damping]
+model = "none"
+)";
+  for (int i = 1; i <= 6; ++i)
+    toml += fmt::format("[[node]]\nid = {}\nz = 0.0\nx = {}.0\n", i, i - 1);
+  const RotorModel own = read_model_string(toml, "svanberg.toml");
+  const NastranImport deck =
+      import_nastran_deck(kDir + "cofe_svanberg_cantilever/cbeam/modes.dat", UnitSystem::SI);
+  const AssembledMatrices a = assemble(own), b = assemble(deck.model);
+  EXPECT_EQ(own.fixed_dofs(), deck.model.fixed_dofs());
+  // The same arithmetic but for G = E/(2(1 + ν)) read both ways: round-off only.
+  EXPECT_LT((Matrix(a.stiffness) - Matrix(b.stiffness)).norm(), 1e-14 * Matrix(b.stiffness).norm());
+  EXPECT_LT((Matrix(a.mass) - Matrix(b.mass)).norm(), 1e-14 * Matrix(b.mass).norm());
+}
 
 struct UnitCase {
   std::string file;
@@ -111,12 +151,12 @@ TEST_P(PyNastranStatics, DisplacementsAreNastrans) {
   EXPECT_EQ(q.segment<6>(deck.model.node_index(1) * 6).norm(), 0.0) << "grid 1 is held";
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    OneElementEach, PyNastranStatics,
-    ::testing::Values(UnitCase{"cbush/cbush.dat", "cbush"}, UnitCase{"conrod/conrod.bdf", "conrod"},
-                      UnitCase{"conrod/crod.bdf", "conrod"},
-                      UnitCase{"celas2/celas2.bdf", "celas2"},
-                      UnitCase{"celas2/celas1.bdf", "celas2"}));
+INSTANTIATE_TEST_SUITE_P(OneElementEach, PyNastranStatics,
+                         ::testing::Values(UnitCase{"cbush/cbush.dat", "cbush"},
+                                           UnitCase{"conrod/conrod.bdf", "conrod"},
+                                           UnitCase{"conrod/crod.bdf", "conrod"},
+                                           UnitCase{"celas2/celas2.bdf", "celas2"},
+                                           UnitCase{"celas2/celas1.bdf", "celas2"}));
 
 }  // namespace
 }  // namespace rubdyn

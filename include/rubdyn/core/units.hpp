@@ -3,6 +3,7 @@
 #pragma once
 
 #include <numbers>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -21,6 +22,8 @@ struct UnitNames {
 
 UnitNames unit_names(UnitSystem system);
 std::string_view to_string(UnitSystem system);
+/// The system named "SI" or "in-lbf-s" (as to_string writes them); std::nullopt otherwise.
+std::optional<UnitSystem> parse_unit_system(std::string_view name);
 
 /// Standard gravity in the system's length unit per s² (386.088 in/s² or 9.80665 m/s²).
 double standard_gravity(UnitSystem system);

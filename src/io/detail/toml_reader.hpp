@@ -67,6 +67,7 @@ class TableReader {
   std::string choice(std::string_view key, const std::vector<std::string_view>& options);
   std::vector<int> integer_list(std::string_view key);
   std::vector<double> number_list(std::string_view key, Check check = Check::Any);
+  std::vector<std::string> string_list(std::string_view key);
   std::optional<TableReader> optional_table(std::string_view key);
   TableReader table(std::string_view key);
   /// An array of tables ([[key]]); empty if the key is absent.

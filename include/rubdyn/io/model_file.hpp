@@ -1,0 +1,28 @@
+// The one way every command and the Python module read a model file: a TOML model
+// (docs/input.md §2) or a NASTRAN deck (docs/nastran.md), told apart by the file's extension.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rubdyn/core/units.hpp"
+#include "rubdyn/model/loads.hpp"
+#include "rubdyn/model/rotor_model.hpp"
+
+namespace rubdyn {
+
+struct ModelFile {
+  RotorModel model;
+  /// A deck's import notes (what it ignored or assumed), one line each; none for TOML.
+  std::vector<std::string> notes;
+  /// A deck's static loads: the FORCE/MOMENT set its case control's LOAD = n chooses.
+  std::vector<NodalLoad> static_loads;
+};
+
+/// Reads `path`. A deck (.bdf, .dat, .nas, .blk) needs `deck_units`, the unit system its numbers
+/// are in (decks state none); a TOML model states its own, and `deck_units` given with one is an
+/// error (InputError at the file), as is a deck without it.
+ModelFile read_model_or_deck(const std::string& path, std::optional<UnitSystem> deck_units);
+
+}  // namespace rubdyn

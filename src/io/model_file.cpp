@@ -1,0 +1,36 @@
+#include "rubdyn/io/model_file.hpp"
+
+#include <fmt/format.h>
+
+#include "rubdyn/io/model_reader.hpp"
+#include "rubdyn/io/nastran_import.hpp"
+
+namespace rubdyn {
+
+ModelFile read_model_or_deck(const std::string& path, std::optional<UnitSystem> deck_units) {
+  if (!is_nastran_deck(path)) {
+    if (deck_units)
+      throw InputError({path, 0, 0}, "units",
+                       "a TOML model states its own units ([units] system); the unit system is "
+                       "given only for a NASTRAN deck (.bdf, .dat, .nas, .blk)");
+    return {read_model_file(path), {}, {}};
+  }
+  if (!deck_units)
+    throw InputError({path, 0, 0}, "units",
+                     "a NASTRAN deck carries no units: say which system its numbers are in "
+                     "(SI or in-lbf-s: --units on the command line, units= in Python)");
+  NastranImport deck = import_nastran_deck(path, *deck_units);
+  std::vector<NodalLoad> loads;
+  if (deck.load_set) {
+    const auto it = deck.load_sets.find(*deck.load_set);
+    if (it == deck.load_sets.end())
+      throw InputError({path, 0, 0}, "LOAD",
+                       fmt::format("the case control chooses LOAD = {}, but no FORCE or MOMENT "
+                                   "has that set id",
+                                   *deck.load_set));
+    loads = it->second;
+  }
+  return {std::move(deck.model), std::move(deck.notes), std::move(loads)};
+}
+
+}  // namespace rubdyn
