@@ -301,11 +301,6 @@ double degrees(TableReader& t, std::string_view key, double fallback) {
 
 void read_radial_gap(TableReader& t, InteractionSpec& spec, const RotorModel& model) {
   spec.node = node_id(t, "node", model);
-  if (t.has("case_node")) {
-    spec.case_node = node_id(t, "case_node", model);
-    if (*spec.case_node == spec.node)
-      t.fail("case_node", "the case node must differ from the rotor node");
-  }
   RadialGapParameters p;
   p.clearance = t.number("clearance", Check::NonNegative);
   const bool linear = t.has("stiffness"), table = t.has("penetration");
@@ -430,6 +425,13 @@ std::vector<InteractionSpec> read_interactions(TableReader& root, const RotorMod
       spec.node = node_id(t, "node", model);
       spec.parameters = NonlinearSpringParameters{t.number("k1", Check::NonNegative),
                                                   t.number("k3", Check::NonNegative)};
+    }
+    // A casing node of the structure, for every type: the interaction acts on the motion
+    // relative to it, and it takes the opposite load.
+    if (t.has("case_node")) {
+      spec.case_node = node_id(t, "case_node", model);
+      if (*spec.case_node == spec.node)
+        t.fail("case_node", "the case node must differ from the rotor node");
     }
     // The friction and plowing laws take a positive spin: not a counter-rotating spool's.
     const int spool = model.node_spools()[static_cast<std::size_t>(model.node_index(spec.node))];

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "rubdyn/core/error.hpp"
+#include "rubdyn/interaction/casing_coupled.hpp"
 
 namespace rubdyn {
 namespace {
@@ -14,6 +15,13 @@ struct Overloaded : F... {
 };
 template <class... F>
 Overloaded(F...) -> Overloaded<F...>;  // clang 14 does not deduce aggregates' arguments
+
+// An element against a rigid casing, made relative to a casing node when there is one.
+std::shared_ptr<const ForceElement> on_casing(std::shared_ptr<const ForceElement> element,
+                                              const std::optional<Index>& casing) {
+  if (!casing) return element;
+  return std::make_shared<CasingCoupled>(std::move(element), *casing);
+}
 
 }  // namespace
 
@@ -49,8 +57,6 @@ std::shared_ptr<const ForceElement> build_interaction(const InteractionSpec& spe
   const Index node = position(spec.node);
   if (spec.case_node && *spec.case_node == spec.node)
     throw ModelError(fmt::format("{}: the case node must differ from the rotor node", where()));
-  if (spec.case_node && !std::holds_alternative<RadialGapParameters>(spec.parameters))
-    throw ModelError(fmt::format("{}: only a radial gap takes a case node", where()));
   std::optional<Index> casing;
   if (spec.case_node) casing = position(*spec.case_node);
   try {
@@ -59,13 +65,14 @@ std::shared_ptr<const ForceElement> build_interaction(const InteractionSpec& spe
                      return std::make_shared<RadialGap>(spec.name, node, casing, p);
                    },
                    [&](const GapRingParameters& p) -> std::shared_ptr<const ForceElement> {
-                     return std::make_shared<GapRing>(spec.name, node, p);
+                     return on_casing(std::make_shared<GapRing>(spec.name, node, p), casing);
                    },
                    [&](const BladedDiskParameters& p) -> std::shared_ptr<const ForceElement> {
-                     return std::make_shared<BladedDisk>(spec.name, node, p);
+                     return on_casing(std::make_shared<BladedDisk>(spec.name, node, p), casing);
                    },
                    [&](const NonlinearSpringParameters& p) -> std::shared_ptr<const ForceElement> {
-                     return std::make_shared<NonlinearSpring>(spec.name, node, p.k1, p.k3);
+                     return on_casing(
+                         std::make_shared<NonlinearSpring>(spec.name, node, p.k1, p.k3), casing);
                    }},
         spec.parameters);
   } catch (const ModelError& e) {  // the element's own checks: say which interaction

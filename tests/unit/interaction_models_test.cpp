@@ -5,7 +5,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "rubdyn/core/error.hpp"
 #include "rubdyn/interaction/bladed_disk.hpp"
+#include "rubdyn/interaction/casing_coupled.hpp"
 #include "rubdyn/interaction/gap_ring.hpp"
 #include "rubdyn/interaction/radial_gap.hpp"
 
@@ -393,6 +395,50 @@ TEST(BladedDisk, TangentsMatchFiniteDifferencesWithPlowingAndFriction) {
     v << 2.0, -3.0, 0.1, 0.5, -0.7, 0.0;
     expect_tangents_match(disk, {0, 0.37, 900.0, 0}, q, v, 0.2, 1.0);
   }
+}
+
+// On a casing node: the rigid-casing force at the relative motion on the rotor, its negative on
+// the casing (action and reaction on each DOF), and tangents that match central differences.
+TEST(CasingCoupled, ActsOnTheRelativeMotionAndLoadsTheCasingOpposite) {
+  GapRingParameters ring;
+  ring.count = 8;
+  ring.start_angle = 0.1;
+  ring.opening = 0.2;
+  ring.closed_stiffness = 2e5;
+  ring.friction = 0.1;
+  BladedDiskParameters disk;
+  disk.blades = 16;
+  disk.tip_radius = 10.0;
+  disk.casing_radius = 10.2;
+  disk.stiffness = 5e5;
+  disk.friction = PiecewiseLinear(0.1);
+  const std::vector<std::shared_ptr<const ForceElement>> rigid = {
+      std::make_shared<GapRing>("ring", 0, ring), std::make_shared<BladedDisk>("disk", 0, disk)};
+  for (const auto& inner : rigid) {
+    const CasingCoupled coupled(inner, 3);
+    const Index n = static_cast<Index>(inner->dofs().size());
+    ASSERT_EQ(coupled.dofs().size(), 2 * inner->dofs().size());
+    for (Index i = 0; i < n; ++i)
+      EXPECT_EQ(coupled.dofs()[static_cast<std::size_t>(n + i)],
+                3 * kDofsPerNode + inner->dofs()[static_cast<std::size_t>(i)] % kDofsPerNode);
+    Vector q = Vector::Zero(2 * n), v = Vector::Zero(2 * n);
+    q[0] = 0.31;  // rotor
+    q[1] = 0.12;
+    q[n] = 0.05;  // casing
+    q[n + 1] = -0.02;
+    v[0] = 1.0;
+    v[n + 1] = 0.5;
+    const KinematicState state{0, 0.37, 900.0, 0};
+    ForceContribution c, alone;
+    coupled.evaluate(state, q, v, c);
+    inner->evaluate(state, q.head(n) - q.tail(n), v.head(n) - v.tail(n), alone);
+    ASSERT_TRUE(c.active) << inner->kind();
+    EXPECT_EQ((c.force.head(n) - alone.force).norm(), 0.0);
+    EXPECT_EQ((c.force.head(n) + c.force.tail(n)).norm(), 0.0) << "action and reaction";
+    EXPECT_EQ(c.dissipated_power, alone.dissipated_power);
+    expect_tangents_match(coupled, state, q, v, 0.2, 1.0);
+  }
+  EXPECT_THROW(CasingCoupled(rigid.front(), 0), ModelError);  // the casing is the rotor node
 }
 
 }  // namespace

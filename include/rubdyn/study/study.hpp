@@ -34,7 +34,7 @@ struct InteractionSpec {
   /// Letters, digits, '_' and '-' (it names CSV columns and HDF5 groups); unique in a study.
   std::string name;
   int node = 0;                  ///< the rotor node id the element acts on
-  std::optional<int> case_node;  ///< radial gap only: a casing node id (default: ground)
+  std::optional<int> case_node;  ///< a casing node id (default: ground, a rigid casing)
   Parameters parameters;
 };
 

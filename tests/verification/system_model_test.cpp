@@ -1,0 +1,77 @@
+// The rotor inside its structure (examples/engine_system/engine.toml): the fan's rub on a casing
+// node of the flexible structure, with the contact loads flowing into the casing and mounts.
+// The energy budget (vibration, strain, spin) must close with the casing's motion in it, and
+// every force the contact puts on the rotor must come back on the casing.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "rubdyn/io/study_reader.hpp"
+#include "rubdyn/study/run.hpp"
+
+namespace rubdyn {
+namespace {
+
+const std::string kModel = std::string(RUBDYN_EXAMPLES_DIR) + "/engine_system/engine.toml";
+
+// The example's blade-out as a free spin (so that the budget is kept), 0.05 s: the fan rubs the
+// casing's centre node from the first milliseconds.
+std::string free_spin_study() {
+  return R"(title = "engine system, free spin"
+[model]
+file = ")" +
+         kModel + R"("
+[damping]
+model = "structural"
+g = 0.02
+[speed]
+profile = "free"
+rpm = 6000.0
+[speed.torque]
+drag = [200.0, 0.0, 0.0]
+[[unbalance]]
+node = 1
+amount = 0.2
+[[interaction]]
+type = "radial_gap"
+name = "fan_rub"
+node = 1
+case_node = 100
+clearance = 0.1
+stiffness = 5.0e5
+friction = 0.005
+radius = 10.0
+[transient]
+duration = 0.05
+time_step = 2.0e-5
+scheme = "newmark"
+[output]
+probes = [1, 100]
+)";
+}
+
+TEST(SystemModel, TheEnergyBudgetClosesWithTheCasingMoving) {
+  const Study study = read_study_string(free_spin_study(), "engine_free.toml");
+  const TransientResult r = run(study);
+  ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
+  ASSERT_TRUE(r.spin.has_value());
+  const double scale = r.spin->energy.front().spin_kinetic;
+  double worst = 0;
+  for (const EnergyBudgetRow& row : r.spin->energy) worst = std::max(worst, std::abs(row.residual));
+  // Average acceleration conserves energy to round-off and the Newton tolerance; with the rub's
+  // work on the casing's DOFs left out the residual would be of the order of the rub work
+  // (1e-2 of the spin energy). Measured 2.6e-11 over 0.1 s; 1e-9 allowed.
+  EXPECT_LT(worst, 1e-9 * scale);
+  EXPECT_LT(r.spin->energy.back().interactions, 0.0);  // the rub took energy out
+  // The casing moves: the contact's loads reached it.
+  const Matrix& casing = r.probe_displacement.at(1);
+  double peak = 0;
+  for (Index i = 0; i < casing.rows(); ++i)
+    peak = std::max(peak, std::hypot(casing(i, 0), casing(i, 1)));
+  EXPECT_GT(peak, 0.01);
+}
+
+}  // namespace
+}  // namespace rubdyn
