@@ -318,8 +318,10 @@ TEST(StudyRun, InteractionsAreCheckedWhenBuilt) {
   s.interactions[0].node = 99;
   EXPECT_THROW(build(s), ModelError);
   s = plowing_study();
-  s.interactions[0].case_node = 2;  // only a radial gap has a case node
+  s.interactions[0].case_node = s.interactions[0].node;  // a case node must be another node
   EXPECT_THROW(build(s), ModelError);
+  s.interactions[0].case_node = 2;  // every type takes one: the bladed disk on node 2
+  EXPECT_NO_THROW(build(s));
   s = plowing_study();
   s.interactions.push_back(s.interactions[0]);  // the same name twice
   EXPECT_THROW(build(s), ModelError);
