@@ -8,6 +8,7 @@
 #include "io/detail/model_tables.hpp"
 #include "io/detail/study_document.hpp"
 #include "io/detail/toml_reader.hpp"
+#include "rubdyn/analysis/support_loads.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/interaction/bladed_disk.hpp"
 #include "rubdyn/interaction/gap_ring.hpp"
@@ -459,7 +460,35 @@ std::vector<InteractionSpec> read_interactions(TableReader& root, const RotorMod
   return out;
 }
 
-TransientSettings read_transient(TableReader& root, const RotorModel& model) {
+// The loads to export by name: a support's (support_load_paths' names) or an interaction's.
+void read_interface_loads(TableReader& o, const RotorModel& model,
+                          const std::vector<InteractionSpec>& interactions, Study& study) {
+  if (o.has("interface_loads")) {
+    const std::vector<SupportLoadPath> supports = support_load_paths(model);
+    for (const std::string& name : o.string_list("interface_loads")) {
+      const bool support = std::any_of(supports.begin(), supports.end(),
+                                       [&](const SupportLoadPath& p) { return p.name == name; });
+      const bool contact = std::any_of(interactions.begin(), interactions.end(),
+                                       [&](const InteractionSpec& i) { return i.name == name; });
+      if (!support && !contact)
+        o.fail("interface_loads",
+               fmt::format("\"{}\" is neither a support of the model nor an interaction", name));
+      if (std::count(study.interface_loads.begin(), study.interface_loads.end(), name) > 0)
+        o.fail("interface_loads", fmt::format("\"{}\" is listed twice", name));
+      study.interface_loads.push_back(name);
+    }
+  }
+  if (auto id = o.optional_integer("interface_loads_first_id")) {
+    // Ten ids a load: the last card's id must stay within NASTRAN's 8 digits.
+    if (*id < 1 || *id > 99999999 - 10 * static_cast<int>(study.interface_loads.size()) - 6)
+      o.fail("interface_loads_first_id", fmt::format("expected a positive id that leaves room for "
+                                                     "10 ids a load below 1e8, got {}",
+                                                     *id));
+    study.interface_loads_first_id = *id;
+  }
+}
+
+TransientSettings read_transient(TableReader& root, const RotorModel& model, Study& study) {
   TransientSettings s;
   TableReader t = root.table("transient");
   s.duration = t.number("duration", Check::Positive);
@@ -544,6 +573,7 @@ TransientSettings read_transient(TableReader& root, const RotorModel& model) {
       o->fail("every", fmt::format("about {:.3g} recorded times: more than 2e7 (raise 'every')",
                                    s.duration / s.control.time_step / every));
     s.displacement_limit = o->optional_number("displacement_limit", Check::Positive).value_or(0.0);
+    read_interface_loads(*o, model, study.interactions, study);
     o->finish();
   }
   return s;
@@ -585,7 +615,7 @@ Study read_study(TableReader& root, const std::string& path,
   study.blade_releases =
       read_blade_releases(root, *model, study.speed, study.free_spin.has_value());
   study.interactions = read_interactions(root, *model);
-  study.transient = read_transient(root, *model);
+  study.transient = read_transient(root, *model, study);
   if (study.transient.probe_nodes.empty())
     for (const Unbalance& u : study.loads.unbalances)
       if (std::find(study.transient.probe_nodes.begin(), study.transient.probe_nodes.end(),

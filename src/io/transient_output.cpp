@@ -10,6 +10,7 @@
 #include "io/detail/hdf5_writer.hpp"
 #include "io/detail/npy_writer.hpp"
 #include "rubdyn/core/units.hpp"
+#include "rubdyn/io/interface_loads.hpp"
 
 namespace rubdyn {
 namespace fs = std::filesystem;
@@ -121,18 +122,50 @@ void plot_interactions(const Study& study, const TransientResult& r, const fs::p
     }
     const std::string name = fmt::format("I{}", k);
     data += gnuplot_datablock(name, rows);
-    force += fmt::format("{}${} using 1:2 with lines lw 1.5 title {}", force.empty() ? "" : ", ",
-                         name, gnuplot_quote(h.name));
-    pen += fmt::format("{}${} using 1:3 with lines lw 1.5 title {}", pen.empty() ? "" : ", ", name,
-                       gnuplot_quote(h.name));
+    force += fmt::format("{}${} using 1:2 with lines lw 1.5 title {} noenhanced",
+                         force.empty() ? "" : ", ", name, gnuplot_quote(h.name));
+    pen += fmt::format("{}${} using 1:3 with lines lw 1.5 title {} noenhanced",
+                       pen.empty() ? "" : ", ", name, gnuplot_quote(h.name));
   }
   render_gnuplot(
-      data + fmt::format("set multiplot layout 2,1 title {}\nset grid\nset key top right\n"
-                         "set ylabel 'In-plane contact force ({})'\nplot {}\n"
-                         "set xlabel 'Time (s)'\nset ylabel 'Max penetration ({})'\nplot {}\n"
-                         "unset multiplot\n",
-                         gnuplot_quote(study.title + ": contact"), u.force, force, u.length, pen),
+      data +
+          fmt::format("set multiplot layout 2,1 title {} noenhanced\nset grid\nset key top right\n"
+                      "set ylabel 'In-plane contact force ({})'\nplot {}\n"
+                      "set xlabel 'Time (s)'\nset ylabel 'Max penetration ({})'\nplot {}\n"
+                      "unset multiplot\n",
+                      gnuplot_quote(study.title + ": contact"), u.force, force, u.length, pen),
       dir / "contact", 1200, 800, style);
+}
+
+// The supports' loads against time: radial force and axial force of each (bearings, mounts).
+void plot_support_loads(const Study& study, const TransientResult& r, const fs::path& dir,
+                        PictureStyle style) {
+  if (r.supports.empty() || r.time.empty()) return;
+  const UnitNames u = unit_names(study.model->units());
+  const std::size_t stride = std::max<std::size_t>(1, r.time.size() / 4000);
+  std::string data, radial, axial;
+  for (std::size_t k = 0; k < r.supports.size(); ++k) {
+    const SupportLoadHistory& h = r.supports[k];
+    std::vector<std::vector<double>> rows;
+    for (std::size_t i = 0; i < r.time.size(); i += stride) {
+      const auto row = static_cast<Index>(i);
+      rows.push_back({r.time[i], std::hypot(h.load(row, 0), h.load(row, 1)), h.load(row, 2)});
+    }
+    const std::string name = fmt::format("S{}", k);
+    data += gnuplot_datablock(name, rows);
+    radial += fmt::format("{}${} using 1:2 with lines lw 1.5 title {} noenhanced",
+                          radial.empty() ? "" : ", ", name, gnuplot_quote(h.name));
+    axial += fmt::format("{}${} using 1:3 with lines lw 1.5 title {} noenhanced",
+                         axial.empty() ? "" : ", ", name, gnuplot_quote(h.name));
+  }
+  render_gnuplot(
+      data + fmt::format(
+                 "set multiplot layout 2,1 title {} noenhanced\nset grid\nset key top right\n"
+                 "set ylabel 'Radial force ({})'\nplot {}\n"
+                 "set xlabel 'Time (s)'\nset ylabel 'Axial force ({})'\nplot {}\n"
+                 "unset multiplot\n",
+                 gnuplot_quote(study.title + ": support loads"), u.force, radial, u.force, axial),
+      dir / "supports", 1200, 800, style);
 }
 
 constexpr const char* kAllDofsFile = "all_dofs.npy";
@@ -354,8 +387,9 @@ void plot_histories(const Study& study, const TransientResult& r, const fs::path
     for (const Eigen::Vector2d& point : h.clearance) outline.push_back({point.x(), point.y()});
     const std::string name = fmt::format("C{}", k);
     data += gnuplot_datablock(name, outline);
-    orbits += fmt::format(", ${} using 1:2 with lines lc rgb 'black' dt 2 lw 1.5 title {}", name,
-                          gnuplot_quote(h.name + " clearance"));
+    orbits +=
+        fmt::format(", ${} using 1:2 with lines lc rgb 'black' dt 2 lw 1.5 title {} noenhanced",
+                    name, gnuplot_quote(h.name + " clearance"));
   }
   const std::string status = r.status == TransientResult::Status::Completed
                                  ? ""
@@ -531,6 +565,7 @@ void write_transient_pictures(const Study& study, const TransientResult& r, cons
   fs::create_directories(dir);
   plot_histories(study, r, dir, style);
   plot_interactions(study, r, dir, style);
+  plot_support_loads(study, r, dir, style);
   plot_spin(study, r, dir, style);
 }
 
@@ -560,7 +595,8 @@ TransientOutputFolder::TransientOutputFolder(const Study& study, fs::path dir)
   for (const char* f :
        {"summary.json", "probes.csv", "supports.csv", "interactions.csv", "transient.h5",
         kAllDofsFile, "displacement.png", "displacement.svg", "orbit.png", "orbit.svg",
-        "contact.png", "contact.svg", "spin.csv", "spin.png", "spin.svg"})
+        "contact.png", "contact.svg", "spin.csv", "spin.png", "spin.svg", "supports.png",
+        "supports.svg", "interface_loads.bdf"})
     fs::remove(dir_ / f);
   if (study.transient.record_all_dofs)
     all_dofs_ = std::make_unique<NpyRowWriter>(dir_ / kAllDofsFile, study.model->dof_count());
@@ -577,6 +613,8 @@ void TransientOutputFolder::write(const TransientResult& r) {
   const Study& study = study_;
   const fs::path& dir = dir_;
   write_transient_csv(study, r, dir);
+  if (!study.interface_loads.empty())
+    write_file_atomically(dir / "interface_loads.bdf", interface_loads_bulk(study, r));
   // A stream cut short (a full disk) or a history of another length is not written: the file
   // must hold the rows of /time.
   const bool all_dofs = all_dofs_ && all_dofs_->rows() == static_cast<Index>(r.time.size());

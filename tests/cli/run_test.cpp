@@ -10,12 +10,20 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 namespace {
 
 namespace fs = std::filesystem;
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 std::pair<int, std::string> rubdyn(const std::string& arguments) {
   const auto r = rubdyn::test::run_rubdyn(arguments);
@@ -161,6 +169,34 @@ TEST_F(RunCommand, ATwoSpoolBladeOutSlowsTheFanSpoolAndHoldsTheCoreSpool) {
   EXPECT_EQ(spools[1]["held"], true);
   EXPECT_DOUBLE_EQ(spools[1]["initial_speed_rpm"].get<double>(), 9000.0);
   EXPECT_DOUBLE_EQ(spools[1]["final_speed_rpm"].get<double>(), 9000.0);
+}
+
+TEST_F(RunCommand, TheEngineSystemBladeOutLoadsTheMountsAndWritesThemAsBulkData) {
+  // The committed engine-system blade-out (0.3 s, about 1 s of run): the fan rubs the flexible
+  // casing's centre node; the loads go through the spokes, ring and struts into the mounts, and
+  // interface_loads.bdf holds the three mounts' and the rub's loads for the airframe.
+  const fs::path study = fs::path(RUBDYN_EXAMPLES_DIR) / "engine_system" / "blade_out.toml";
+  const auto [status, output] = rubdyn("run " + study.string() + " -o " + (dir / "out").string());
+  ASSERT_EQ(status, 0) << output;
+  const nlohmann::json sum = summary();
+  EXPECT_EQ(sum["status"], "completed");
+  std::map<std::string, double> peak;
+  for (const nlohmann::json& s : sum["supports"])
+    peak[s["name"].get<std::string>()] = s["max_radial_force"].get<double>();
+  // The casing's mounts carry load only through the casing: the rub's and the frame's.
+  for (const char* mount : {"left_mount", "right_mount", "rear_mount"}) EXPECT_GT(peak[mount], 1e3);
+  // The casing (node 100) moves.
+  for (const nlohmann::json& p : sum["probes"])
+    if (p["node"] == 100) {
+      EXPECT_GT(p["max_radial_displacement"].get<double>(), 0.01);
+    }
+  const std::string bulk = read_text(dir / "out" / "interface_loads.bdf");
+  EXPECT_NE(bulk.find("DLOAD,1000,1.0,1.0,1001"), std::string::npos);
+  for (const char* grid : {"$ left_mount: at grid 101", "$ right_mount: at grid 105",
+                           "$ rear_mount: at grid 16", "$ fan_rub: at grid 100"})
+    EXPECT_NE(bulk.find(grid), std::string::npos) << grid;
+  for (const char* f : {"supports.png", "supports.svg", "contact.png"})
+    EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
 }
 
 TEST_F(RunCommand, AFreeSpinWritesItsSpeedTorquesAndWork) {

@@ -65,6 +65,10 @@ struct Study {
   /// Duration, scheme, step control, initial state and what to record (probe node positions;
   /// empty probes means the unbalanced nodes).
   TransientSettings transient;
+  /// Supports and interactions (by name) whose loads on the structure `rubdyn run` writes as
+  /// NASTRAN bulk data, interface_loads.bdf (io/interface_loads.hpp); the first id of its cards.
+  std::vector<std::string> interface_loads;
+  int interface_loads_first_id = 1000;
 };
 
 /// The model the study runs: its model with the study's damping, if the study gives one.
