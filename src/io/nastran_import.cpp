@@ -8,9 +8,11 @@
 #include <functional>
 #include <numbers>
 #include <set>
+#include <sstream>
 
 #include "io/detail/bulk_data.hpp"
 #include "rubdyn/elements/frame_beam.hpp"
+#include "rubdyn/elements/matrix_element.hpp"
 #include "rubdyn/elements/node_mass.hpp"
 #include "rubdyn/elements/scalar_spring.hpp"
 #include "rubdyn/elements/spring_damper.hpp"
@@ -26,10 +28,10 @@ const std::set<std::string> kIgnoredCards = {"MDLPRM", "EIGRL", "EIGR", "ENDDATA
 
 // Cards an importer of rotor system models should read, not read yet: their error says so.
 const std::set<std::string> kPlannedCards = {
-    "CORD2R", "CORD1R", "CORD2C",  "CORD2S",  "RBE2",   "RBE3",   "DMIG",    "ROTORG", "ROTORD",
-    "RSPINR", "RSPINT", "UNBALNC", "NLRGAP",  "CGAP",   "PGAP",   "TABLED1", "TLOAD1", "TLOAD2",
-    "DAREA",  "DLOAD",  "TSTEP",   "TSTEPNL", "PBARL",  "PBEAML", "SUPORT",  "OMIT1",  "ASET1",
-    "MPC",    "TIC",    "SPOINT",  "BAROR",   "BEAMOR", "GRAV",   "LOAD",    "PBUSHT", "CBEND"};
+    "CORD2R", "CORD1R",  "CORD2C",  "CORD2S", "RBE2",   "RBE3",    "ROTORG", "ROTORD", "RSPINR",
+    "RSPINT", "UNBALNC", "NLRGAP",  "CGAP",   "PGAP",   "TABLED1", "TLOAD1", "TLOAD2", "DAREA",
+    "DLOAD",  "TSTEP",   "TSTEPNL", "PBARL",  "PBEAML", "SUPORT",  "OMIT1",  "ASET1",  "MPC",
+    "TIC",    "SPOINT",  "BAROR",   "BEAMOR", "GRAV",   "LOAD",    "PBUSHT", "CBEND"};
 
 struct GridEntry {
   int id;
@@ -54,6 +56,7 @@ class Importer {
     read_grids();
     std::vector<std::shared_ptr<const Element>> elements;
     for (const Card& c : deck_.cards) add_element(c, elements);
+    add_direct_matrices(elements);
     std::vector<Index> fixed = fixed_dofs();
     std::vector<Node> nodes;
     for (const GridEntry& g : grids_)
@@ -79,8 +82,8 @@ class Importer {
                                                     "CELAS2", "CDAMP1", "CDAMP2", "CBUSH"};
     static const std::set<std::string> kProperties = {"PBAR",  "PBEAM", "PROD", "PTUBE",
                                                       "PBUSH", "PELAS", "PDAMP"};
-    static const std::set<std::string> kOther = {"GRID",   "MAT1",  "SPC",   "SPC1",
-                                                 "SPCADD", "PARAM", "FORCE", "MOMENT"};
+    static const std::set<std::string> kOther = {"GRID",  "MAT1",  "SPC",    "SPC1", "SPCADD",
+                                                 "PARAM", "FORCE", "MOMENT", "DMIG"};
     std::map<std::string, int> ignored;
     for (const Card& c : deck_.cards) {
       const std::string& n = c.name();
@@ -98,7 +101,9 @@ class Importer {
             fmt::format("unknown or unsupported card '{}' (docs/nastran.md lists the cards "
                         "rubdyn reads)",
                         n));
-      if (n == "GRID") {
+      if (n == "DMIG") {
+        dmig_[c.text(1)].push_back(&c);
+      } else if (n == "GRID") {
         unique(grid_cards_, c, "grid");
       } else if (n == "MAT1") {
         unique(materials_, c, "material");
@@ -146,6 +151,8 @@ class Importer {
         if (!(wtmass_ > 0)) c.fail(2, "V1", "WTMASS must be > 0");
       } else if (name == "COUPMASS") {
         coupled_mass_ = c.integer(2, "V1") > 0;
+      } else if (name == "CK2" || name == "CM2" || name == "CB2") {
+        dmig_scale_[name] = c.real(2, "V1");
       } else if (name == "AUTOSPC") {
         const std::string v = c.text(2);
         if (v != "YES" && v != "NO") c.fail(2, "V1", "expected YES or NO");
@@ -484,6 +491,94 @@ class Importer {
     }
   }
 
+  // The DMIG matrices the case control selects (K2GG, M2GG, B2GG = NAME, or a list of names),
+  // each added as a matrix element on its grids, scaled by PARAM CK2, CM2, CB2 (WTMASS does not
+  // apply to M2GG, as in NASTRAN).
+  void add_direct_matrices(std::vector<std::shared_ptr<const Element>>& out) {
+    std::set<std::string> used;
+    for (const char* key : {"K2GG", "M2GG", "B2GG"}) {
+      for (const bulk::CaseEntry& e : deck_.case_control) {
+        if (e.key != key) continue;
+        std::string list = e.value;
+        for (char& ch : list)
+          if (ch == ',') ch = ' ';
+        std::istringstream names(list);
+        for (std::string name; names >> name;) {
+          if (name.find_first_of("*=()") != std::string::npos)
+            throw InputError(e.where, key,
+                             fmt::format("'{}': only DMIG names are read (no scale factors; use "
+                                         "PARAM CK2, CM2 or CB2)",
+                                         name));
+          const auto it = dmig_.find(name);
+          if (it == dmig_.end())
+            throw InputError(e.where, key, fmt::format("there is no DMIG named {}", name));
+          out.push_back(direct_matrix(name, it->second, key));
+          used.insert(name);
+        }
+      }
+    }
+    for (const auto& [name, cards] : dmig_)
+      if (!used.count(name))
+        note(fmt::format("DMIG {} is not selected by K2GG, M2GG or B2GG: not used", name));
+  }
+
+  std::shared_ptr<const Element> direct_matrix(const std::string& name,
+                                               const std::vector<const Card*>& cards,
+                                               const std::string& key) {
+    const Card* header = nullptr;
+    for (const Card* c : cards)
+      if (c->text(2) == "0") {
+        if (header) c->fail(2, "0", fmt::format("DMIG {} has two headers", name));
+        header = c;
+      }
+    if (!header) cards.front()->fail(fmt::format("DMIG {} has no header (field 3 = 0)", name));
+    const int form = header->integer(3, "IFO");
+    if (form != 6 && form != 1)
+      header->fail(3, "IFO", "only symmetric (6) and square (1) matrices are supported");
+    const int type = header->integer(4, "TIN");
+    if (type != 1 && type != 2) header->fail(4, "TIN", "only real matrices (1, 2) are supported");
+    // Entries by (grid position, component), both ends.
+    std::map<std::pair<Index, Index>, double> entries;
+    std::vector<Index> nodes;
+    const auto local = [&](const Card& c, std::size_t g, std::size_t comp) {
+      const Index node = grid(c, g, "G");
+      const std::vector<int> d = c.components(comp, "C");
+      if (d.size() != 1) c.fail(comp, "C", "expected one component (1-6)");
+      auto at = std::find(nodes.begin(), nodes.end(), node);
+      if (at == nodes.end()) at = nodes.insert(nodes.end(), node);
+      return static_cast<Index>(at - nodes.begin()) * kDofsPerNode + d[0];
+    };
+    for (const Card* c : cards) {
+      if (c == header) continue;
+      const Index column = local(*c, 2, 3);
+      for (std::size_t f = 5; f <= c->size(); f += 4) {
+        if (c->blank(f)) continue;
+        const Index row = local(*c, f, f + 1);
+        const double a = c->real(f + 2, "A");
+        if (!c->blank(f + 3)) c->fail(f + 3, "B", "a real matrix has no imaginary part");
+        if (form == 6 && row != column && entries.count({column, row}))
+          c->fail(f, "G", "a symmetric DMIG gives one triangle: this term is given twice");
+        entries[{row, column}] += a;
+      }
+    }
+    const Index n = static_cast<Index>(nodes.size()) * kDofsPerNode;
+    Matrix m = Matrix::Zero(n, n);
+    for (const auto& [at, value] : entries) {
+      m(at.first, at.second) += value;
+      if (form == 6 && at.first != at.second) m(at.second, at.first) += value;
+    }
+    const std::string scale_key = key == "K2GG" ? "CK2" : key == "M2GG" ? "CM2" : "CB2";
+    const auto scale = dmig_scale_.find(scale_key);
+    if (scale != dmig_scale_.end()) m *= scale->second;
+    try {
+      return std::make_shared<MatrixElement>(
+          fmt::format("DMIG {}", name), nodes, key == "K2GG" ? m : Matrix(),
+          key == "M2GG" ? m : Matrix(), key == "B2GG" ? m : Matrix());
+    } catch (const ModelError& e) {
+      header->fail(e.what());
+    }
+  }
+
   // The set the case control names for `key` (SPC, LOAD); one for the whole deck.
   std::optional<int> selected_set(const std::string& key) const {
     std::optional<int> chosen;
@@ -615,6 +710,8 @@ class Importer {
   bool autospc_ = true;  // MSC's default
   std::map<int, const Card*> grid_cards_, materials_, properties_, element_ids_;
   std::map<int, Material> material_values_;
+  std::map<std::string, std::vector<const Card*>> dmig_;
+  std::map<std::string, double> dmig_scale_;
   std::map<int, std::pair<const Card*, std::size_t>> scalar_properties_;
   std::vector<GridEntry> grids_;
   std::map<int, Index> grid_index_;

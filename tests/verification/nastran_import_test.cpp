@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
+#include <Eigen/Dense>
 #include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -157,6 +158,104 @@ INSTANTIATE_TEST_SUITE_P(OneElementEach, PyNastranStatics,
                                            UnitCase{"conrod/crod.bdf", "conrod"},
                                            UnitCase{"celas2/celas2.bdf", "celas2"},
                                            UnitCase{"celas2/celas1.bdf", "celas2"}));
+
+// A DMIG superelement equals the model it was reduced from. The pylon: a clamped frame of
+// massless CBARs, its masses (CONM2) on grids 3 and 6 only, so that the Guyan reduction onto
+// those grids' 12 DOFs, which this test computes, is exact in dynamics too. The deck with the
+// beams replaced by that K2GG (symmetric, lower triangle) must give the same modes and static
+// deflections to round-off.
+const std::string kPylonGrids = R"(GRID,1,,0.,0.,0.
+GRID,2,,1.,0.,0.
+GRID,3,,2.,0.5,0.
+GRID,4,,3.,0.5,0.
+GRID,5,,4.,0.,0.3
+GRID,6,,5.,0.,0.3
+CONM2,61,3,,20.,0.,0.,0.
+,1.,0.,2.,0.,0.,3.
+CONM2,62,6,,35.,0.1,0.,0.
+,2.,0.,1.,0.,0.,4.
+FORCE,9,6,,1000.,0.3,-1.,0.5
+MOMENT,9,3,,500.,1.,0.,0.
+)";
+
+const std::string kPylonBeams = R"(CBAR,11,10,1,2,0.,0.,1.
+CBAR,12,10,2,3,0.,0.,1.
+CBAR,13,10,3,4,0.,0.,1.
+CBAR,14,10,4,5,0.,0.,1.
+CBAR,15,10,5,6,0.,0.,1.
+PBAR,10,20,0.01,8.3-6,2.1-6,1.-5
+MAT1,20,2.1+11,,.3,0.
+SPC1,1,123456,1
+)";
+
+std::string pylon_deck(const std::string& case_control, const std::string& bulk) {
+  return "SOL 103\nCEND\nSPC = 1\nLOAD = 9\n" + case_control + "BEGIN BULK\n" + kPylonGrids + bulk +
+         "ENDDATA\n";
+}
+
+TEST(DmigSuperelement, AGuyanReducedPylonEqualsTheFullOne) {
+  const NastranImport full =
+      import_nastran_string(pylon_deck("", kPylonBeams), "pylon.bdf", UnitSystem::SI);
+  // Guyan: K_red = K_bb − K_bi K_ii⁻¹ K_ib on the boundary b (grids 3 and 6), the free
+  // interior i (grids 2, 4, 5; grid 1 is clamped).
+  const Matrix K = Matrix(assemble(full.model).stiffness);
+  std::vector<Index> b, i;
+  for (int g : {3, 6})
+    for (int d = 0; d < 6; ++d) b.push_back(full.model.node_index(g) * 6 + d);
+  for (int g : {2, 4, 5})
+    for (int d = 0; d < 6; ++d) i.push_back(full.model.node_index(g) * 6 + d);
+  const auto block = [&](const std::vector<Index>& r, const std::vector<Index>& c) {
+    Matrix m(r.size(), c.size());
+    for (std::size_t x = 0; x < r.size(); ++x)
+      for (std::size_t y = 0; y < c.size(); ++y) m(x, y) = K(r[x], c[y]);
+    return m;
+  };
+  const Matrix reduced = block(b, b) - block(b, i) * block(i, i).ldlt().solve(block(i, b));
+  std::string dmig = "DMIG,PYLON,0,6,2,0,,,12\n";
+  for (std::size_t col = 0; col < b.size(); ++col) {
+    const int gj = col < 6 ? 3 : 6;
+    dmig += fmt::format("DMIG,PYLON,{},{}", gj, col % 6 + 1);
+    int in_line = 3;  // NAME, GJ, CJ on the first line; groups of 4 fields follow a blank
+    dmig += ",";
+    ++in_line;
+    for (std::size_t row = col; row < b.size(); ++row) {  // the lower triangle
+      if (reduced(row, col) == 0.0) continue;
+      for (const std::string& f : {std::to_string(row < 6 ? 3 : 6), std::to_string(row % 6 + 1),
+                                   fmt::format("{:.17g}", reduced(row, col)), std::string()}) {
+        if (in_line == 8) {
+          dmig += "\n";
+          in_line = 0;
+        }
+        dmig += "," + f;
+        ++in_line;
+      }
+    }
+    dmig += "\n";
+  }
+  // Grids 1, 2, 4 and 5 are unconnected in the reduced deck: 1 clamped by the SPC as before,
+  // the others held by AUTOSPC (no stiffness reaches them).
+  const NastranImport superelement = import_nastran_string(
+      pylon_deck("K2GG = PYLON\n", "SPC1,1,123456,1\n" + dmig), "pylon_dmig.bdf", UnitSystem::SI);
+  const std::vector<double> a = eigenvalues(full.model, 10),
+                            s = eigenvalues(superelement.model, 10);
+  ASSERT_EQ(a.size(), s.size());
+  // Exact but for round-off of the reduction (the 17 digits written) and the eigensolver: 1e-9.
+  for (std::size_t k = 0; k < a.size(); ++k)
+    EXPECT_NEAR(s[k], a[k], 1e-9 * a[k]) << "mode " << k + 1;
+  const Vector qa = static_solution(full), qs = static_solution(superelement);
+  for (int g : {3, 6})
+    for (int d = 0; d < 6; ++d) {
+      const Index ia = full.model.node_index(g) * 6 + d,
+                  is = superelement.model.node_index(g) * 6 + d;
+      EXPECT_NEAR(qs[is], qa[ia], 1e-9 * qa.cwiseAbs().maxCoeff()) << "grid " << g << " " << d + 1;
+    }
+  // Not selected, the DMIG is listed as unused and the pylon has no stiffness.
+  const NastranImport unused =
+      import_nastran_string(pylon_deck("", dmig + kPylonBeams), "pylon_unused.bdf", UnitSystem::SI);
+  EXPECT_NE(std::find(unused.notes.begin(), unused.notes.end(),
+                      "DMIG PYLON is not selected by K2GG, M2GG or B2GG: not used"),
+            unused.notes.end());
+}
 
 }  // namespace
 }  // namespace rubdyn
