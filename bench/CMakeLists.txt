@@ -24,3 +24,8 @@ add_dependencies(rubdyn_bench_sweep rubdyn_cli)
 # The C++ side of the Python-overhead benchmark (bench/python_overhead.py).
 add_executable(rubdyn_bench_run_study run_study_timer.cpp)
 target_link_libraries(rubdyn_bench_run_study PRIVATE rubdyn::rubdyn rubdyn::io rubdyn_warnings)
+
+# The system model: a NASTRAN deck's import and the modes of a rotor in its casing.
+add_executable(rubdyn_bench_system system_bench.cpp)
+target_link_libraries(rubdyn_bench_system PRIVATE rubdyn::rubdyn rubdyn::io benchmark::benchmark
+  fmt::fmt rubdyn_warnings)
