@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fuzzes the model, study and sweep readers with libFuzzer: configures a clang build with
+# Fuzzes the model, study and sweep readers and the NASTRAN importer with libFuzzer: configures a clang build with
 # AddressSanitizer, UndefinedBehaviorSanitizer and assertions on (toml++'s included), builds the
 # harnesses of tests/fuzz/ and runs each for SECONDS from the committed seed corpus.
 #

@@ -19,6 +19,8 @@
 #include "rubdyn/io/modal_output.hpp"
 #include "rubdyn/io/mode_shape_plot.hpp"
 #include "rubdyn/io/model_reader.hpp"
+#include "rubdyn/io/model_writer.hpp"
+#include "rubdyn/io/nastran_import.hpp"
 #include "rubdyn/io/static_output.hpp"
 #include "rubdyn/study/analyses.hpp"
 #include "rubdyn/study/run_size.hpp"
@@ -113,6 +115,25 @@ int run_check(const std::string& path, const std::optional<std::string>& units) 
   if (sys.damping_reference_frequency)
     fmt::print("  structural damping reference frequency {:.6g} Hz\n",
                rad_s_to_hz(*sys.damping_reference_frequency));
+  return 0;
+}
+
+int run_import(const ImportArgs& args) {
+  if (!is_nastran_deck(args.deck))
+    throw std::invalid_argument(
+        fmt::format("'{}' is not a NASTRAN deck (.bdf, .dat, .nas or .blk)", args.deck));
+  const ModelFile file = read_command_model(args.deck, args.units);
+  const fs::path out = args.output.empty() ? fs::path(fs::path(args.deck).stem().string() + ".toml")
+                                           : fs::path(args.output);
+  write_file_atomically(out, model_to_toml(file.model, fs::path(args.deck).filename().string()));
+  fmt::print("{}: {} nodes, {} elements, {} fixed DOFs; wrote {}\n", args.deck,
+             file.model.nodes().size(), file.model.elements().size(),
+             file.model.fixed_dofs().size(), out.string());
+  if (!file.static_loads.empty())
+    fmt::print(
+        "note: the deck's load set (LOAD) is not part of a model file: `rubdyn static {} "
+        "--units ...` applies it\n",
+        args.deck);
   return 0;
 }
 

@@ -35,6 +35,15 @@ struct StaticArgs {
   std::string output;
 };
 
+struct ImportArgs {
+  std::string deck;
+  std::optional<std::string> units;  ///< required: the deck's unit system
+  std::string output;                ///< default: the deck's name with .toml, here
+};
+
+/// `rubdyn import`: a NASTRAN deck written as a TOML model.
+int run_import(const ImportArgs& args);
+
 /// `units`: a NASTRAN deck's unit system (--units).
 int run_check(const std::string& model, const std::optional<std::string>& units);
 int run_modes(const ModesArgs& args);

@@ -105,6 +105,15 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 4096));
   stability_cmd->add_flag("-q,--quiet", stability.quiet, "no progress display");
 
+  ImportArgs import;
+  auto* import_cmd =
+      app.add_subcommand("import", "write a NASTRAN deck as a TOML model (docs/nastran.md)");
+  import_cmd->add_option("DECK", import.deck, "NASTRAN deck (.bdf, .dat, .nas, .blk)")->required();
+  add_units_option(import_cmd, import.units);
+  import_cmd->get_option("--units")->required();
+  import_cmd->add_option("-o,--output", import.output,
+                         "the TOML model to write (default DECK's name with .toml, here)");
+
   ModesArgs modes;
   auto* modes_cmd = app.add_subcommand("modes", "complex modes at one speed");
   modes_cmd->add_option("MODEL", modes.model, "model file (TOML) or NASTRAN deck")->required();
@@ -196,6 +205,7 @@ int main(int argc, char** argv) {
     if (*modes_cmd) return run_modes(modes);
     if (*camp_cmd) return run_campbell(camp);
     if (*stat_cmd) return run_static(stat);
+    if (*import_cmd) return run_import(import);
   } catch (const rubdyn::InputError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return 1;

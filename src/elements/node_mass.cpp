@@ -36,7 +36,7 @@ NodeMass::NodeMass(Index node, const Matrix6& mass) : Element({node}), mass_(mas
   if (eig.eigenvalues().minCoeff() < -1e-12 * scale)
     throw ModelError(fmt::format(
         "mass element: its mass matrix has a negative eigenvalue ({:g}): no rigid body has that "
-        "(check the products of inertia' signs)",
+        "(check the signs of the products of inertia)",
         eig.eigenvalues().minCoeff()));
 }
 

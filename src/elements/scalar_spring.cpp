@@ -17,7 +17,7 @@ std::vector<Index> spring_nodes(const ScalarDof& a, const std::optional<ScalarDo
 
 ScalarSpring::ScalarSpring(ScalarDof a, std::optional<ScalarDof> b, double stiffness,
                            double damping)
-    : Element(spring_nodes(a, b)), stiffness_(stiffness), damping_(damping) {
+    : Element(spring_nodes(a, b)), a_(a), b_(b), stiffness_(stiffness), damping_(damping) {
   if (!std::isfinite(stiffness_) || !std::isfinite(damping_))
     throw ModelError("scalar spring: its stiffness and damping must be finite");
   local_a_ = static_cast<int>(a.dof);

@@ -303,6 +303,15 @@ Dof read_dof_name(TableReader& t, std::string_view key, const std::string& name)
   t.fail(key, fmt::format("'{}' is not a DOF: expected ux, uy, uz, rx, ry or rz", name));
 }
 
+// A beam's shear area factor K at `key`: a number > 0, or "none" (no shear deformation).
+std::optional<double> read_shear_factor(TableReader& t, std::string_view key) {
+  if (t.is_string(key)) {
+    t.choice(key, {"none"});
+    return std::nullopt;
+  }
+  return t.number(key, Check::Positive);
+}
+
 // The non-rotating structure's beams (theory.md §2.13): a chain of elements along `nodes`.
 void read_beams(TableReader& root, const NodeTable& nodes,
                 const std::map<std::string, Material>& materials,
@@ -342,19 +351,22 @@ void read_beams(TableReader& root, const NodeTable& nodes,
       s.i2 = t.number("i2", Check::NonNegative);
       s.torsion_constant = t.number("j", Check::NonNegative);
     }
-    if (t.is_string("shear")) {
-      if (t.choice("shear", {"none"}) == "none") s.shear_factor1 = s.shear_factor2 = std::nullopt;
-    } else if (t.has("shear")) {
-      s.shear_factor1 = s.shear_factor2 = t.number("shear", Check::Positive);
-    }
+    if (t.has("shear") && (t.has("shear1") || t.has("shear2")))
+      t.fail("shear", "give 'shear' (both planes) or 'shear1' and 'shear2', not both");
+    if (t.has("shear")) s.shear_factor1 = s.shear_factor2 = read_shear_factor(t, "shear");
+    if (t.has("shear1")) s.shear_factor1 = read_shear_factor(t, "shear1");
+    if (t.has("shear2")) s.shear_factor2 = read_shear_factor(t, "shear2");
     s.nonstructural_mass =
         t.optional_number("nonstructural_mass", Check::NonNegative).value_or(0.0);
     BeamMassOptions mass;
     if (t.has("mass") && t.choice("mass", {"consistent", "lumped"}) == "lumped")
       mass.kind = BeamMass::Lumped;
     mass.rotary_inertia = t.optional_boolean("rotary_inertia").value_or(true);
-    if (mass.kind == BeamMass::Lumped && t.has("rotary_inertia") && mass.rotary_inertia)
-      t.fail("rotary_inertia", "a lumped mass has no rotary inertia");
+    mass.shear_in_mass = t.optional_boolean("shear_in_mass").value_or(true);
+    mass.torsional_inertia = t.optional_boolean("torsional_inertia").value_or(true);
+    if (mass.kind == BeamMass::Lumped)
+      for (const char* key : {"rotary_inertia", "shear_in_mass"})
+        if (t.has(key)) t.fail(key, "a lumped mass has no shape functions: a consistent mass key");
     t.finish();
     for (std::size_t i = 0; i + 1 < ids.size(); ++i) {
       const Index a = node_ref(t, "nodes", ids[i], nodes);
@@ -516,19 +528,29 @@ RotorModel read_model(TableReader& root) {
               "\"modal\" (zeta) or \"rayleigh\" (alpha, beta)");
   TableReader damping_table = root.table("damping");
   const DampingSpec damping = read_damping_from(damping_table);
-  // Every DOF needs inertia for the equations of motion to be well posed: a node off the shafts
-  // and beams needs a disk or rigid mass with mass and inertias (a point mass alone leaves its
-  // rotations massless), unless it is fixed.
+  // Every DOF needs inertia or stiffness for the equations of motion to be well posed: a node
+  // off the shafts and beams needs a disk or rigid mass with mass and inertias (a point mass
+  // alone leaves its rotations massless), unless each of its DOFs is fixed or held by a spring
+  // (a node of springs only, as a NASTRAN deck's scalar springs make: massless, like a massless
+  // shaft's nodes).
+  std::optional<AssembledMatrices> assembled;
   for (std::size_t i = 0; i < nodes.nodes.size(); ++i) {
     const auto n = static_cast<Index>(i);
-    const bool clamped = std::count_if(fixed.begin(), fixed.end(), [&](Index d) {
-                           return d / kDofsPerNode == n;
-                         }) == kDofsPerNode;
-    if (on_shaft.count(n) == 0 && on_beam.count(n) == 0 && massive.count(n) == 0 && !clamped)
+    if (on_shaft.count(n) > 0 || on_beam.count(n) > 0 || massive.count(n) > 0) continue;
+    if (!assembled)
+      assembled = assemble(RotorModel(name, units, nodes.nodes, elements, NoDamping{}, {}, fixed));
+    bool held = true;
+    for (int d = 0; d < kDofsPerNode; ++d) {
+      const Index dof = global_dof(n, static_cast<Dof>(d));
+      held = held && (std::binary_search(fixed.begin(), fixed.end(), dof) ||
+                      assembled->mass.coeff(dof, dof) > 0 ||
+                      assembled->stiffness.coeff(dof, dof) != 0);
+    }
+    if (!held)
       throw InputError(nodes.locations[i], fmt::format("node[{}]", i + 1),
                        fmt::format("node {} is not on a shaft or beam and has no disk or rigid "
-                                   "mass with mass and inertia (nor is it fixed): its DOFs would "
-                                   "have no mass",
+                                   "mass with mass and inertia (nor is each DOF fixed or held by "
+                                   "a spring): its DOFs would have no mass",
                                    nodes.nodes[i].id));
   }
   return RotorModel(name, units, nodes.nodes, std::move(elements), damping,

@@ -162,7 +162,8 @@ class Importer {
       }
     }
     if (wtmass_ != 1.0)
-      note(fmt::format("PARAM WTMASS {:g} scales every mass and inertia", wtmass_));
+      note(fmt::format("PARAM WTMASS {:g} scales every mass and inertia but M2GG (PARAM CM2 does)",
+                       wtmass_));
   }
 
   void read_grids() {
@@ -418,7 +419,7 @@ class Importer {
         (flag == "K" ? k.stiffness : k.damping)(d, d) = v;
       }
     }
-    const std::string name = fmt::format("CBUSH {}", c.text(1));
+    const std::string name = fmt::format("CBUSH_{}", c.text(1));  // a support name: no spaces
     return b ? std::make_shared<SpringDamper>(a, *b, k, name)
              : std::make_shared<SpringDamper>(a, k, name);
   }

@@ -256,6 +256,15 @@ TEST_F(Cli, ANastranDeckRunsWithItsUnitsStated) {
   EXPECT_EQ(run("check " + deck + "modes.dat --units SI").status, 0);
   EXPECT_EQ(run("check " + rotor + " --units SI").status, 1);
   EXPECT_EQ(run("check " + deck + "modes.dat --units furlongs").status, 2);
+  // `import` writes the deck as a TOML model, which reads and runs as the deck does.
+  const fs::path toml = dir / "svanberg.toml";
+  const Outcome imported = run("import " + deck + "modes.dat --units SI -o " + toml.string());
+  ASSERT_EQ(imported.status, 0) << imported.output;
+  const Outcome again = run("modes " + toml.string() + " --count 3 -o " + (dir / "t").string());
+  ASSERT_EQ(again.status, 0) << again.output;
+  EXPECT_NE(again.output.find("46.46440"), std::string::npos) << again.output;
+  EXPECT_EQ(run("import " + deck + "modes.dat -o " + toml.string()).status, 2);  // no --units
+  EXPECT_EQ(run("import " + rotor + " --units SI").status, 2);                   // not a deck
 }
 
 // Every committed example (model, study or sweep file) must stay valid as the input format

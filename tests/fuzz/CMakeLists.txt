@@ -1,4 +1,4 @@
-# libFuzzer harnesses for the model, study and sweep readers.
+# libFuzzer harnesses for the model, study and sweep readers and the NASTRAN importer.
 #
 # RUBDYN_FUZZ=ON (scripts/fuzz.sh configures such a build with clang) builds the harnesses, if the
 # compiler links -fsanitize=fuzzer, and makes each a CTest test (label fuzz) that fuzzes for
@@ -36,18 +36,22 @@ if(RUBDYN_FUZZ)
   set(artifacts ${CMAKE_CURRENT_BINARY_DIR}/artifacts)
   file(MAKE_DIRECTORY ${artifacts})
   math(EXPR timeout "${RUBDYN_FUZZ_SECONDS} + 120")
-  foreach(reader model study sweep)
+  foreach(reader model study sweep nastran)
     add_executable(rubdyn_fuzz_${reader} ${reader}_fuzz.cpp $<TARGET_OBJECTS:rubdyn_fuzz_toml>)
     target_link_libraries(rubdyn_fuzz_${reader} PRIVATE rubdyn::io rubdyn_warnings)
     target_compile_options(rubdyn_fuzz_${reader} PRIVATE ${instrument})
     target_link_options(rubdyn_fuzz_${reader} PRIVATE -fsanitize=fuzzer,address,undefined)
     # Inputs libFuzzer finds are kept here, for the next run of the same build.
     set(work ${CMAKE_CURRENT_BINARY_DIR}/corpus-${reader})
+    set(dict toml.dict)
+    if(reader STREQUAL "nastran")
+      set(dict nastran.dict)
+    endif()
     file(MAKE_DIRECTORY ${work})
     add_test(NAME Fuzz.${reader}
       COMMAND rubdyn_fuzz_${reader} -max_total_time=${RUBDYN_FUZZ_SECONDS} -timeout=10
         -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1
-        -dict=${CMAKE_CURRENT_SOURCE_DIR}/toml.dict -artifact_prefix=${artifacts}/${reader}-
+        -dict=${CMAKE_CURRENT_SOURCE_DIR}/${dict} -artifact_prefix=${artifacts}/${reader}-
         ${work} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${reader}
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(Fuzz.${reader} PROPERTIES LABELS fuzz TIMEOUT ${timeout}

@@ -14,6 +14,7 @@
 #include "rubdyn/analysis/modal_analysis.hpp"
 #include "rubdyn/analysis/static_analysis.hpp"
 #include "rubdyn/io/model_reader.hpp"
+#include "rubdyn/io/model_writer.hpp"
 #include "rubdyn/io/nastran_import.hpp"
 #include "rubdyn/model/assembly.hpp"
 
@@ -255,6 +256,35 @@ TEST(DmigSuperelement, AGuyanReducedPylonEqualsTheFullOne) {
   EXPECT_NE(std::find(unused.notes.begin(), unused.notes.end(),
                       "DMIG PYLON is not selected by K2GG, M2GG or B2GG: not used"),
             unused.notes.end());
+}
+
+// `rubdyn import`: a deck written as a TOML model reads back with the same matrices and fixed
+// DOFs (the numbers are written with 17 digits; the beam frames are rebuilt from their y axis,
+// which leaves round-off: 1e-13).
+TEST(ImportToToml, TheWrittenModelHasTheDecksMatrices) {
+  for (const std::string deck :
+       {"cofe_svanberg_cantilever/cbeam/modes.dat", "cofe_svanberg_cantilever/cbar/static.dat",
+        "pynastran_unit_springs_rods/cbush/cbush.dat",
+        "pynastran_unit_springs_rods/conrod/conrod.bdf",
+        "pynastran_unit_springs_rods/celas2/celas1.bdf"}) {
+    const NastranImport imported = import_nastran_deck(kDir + deck, UnitSystem::InLbfS);
+    const RotorModel written =
+        read_model_string(model_to_toml(imported.model, deck), deck + ".toml");
+    const AssembledMatrices a = assemble(imported.model), b = assemble(written);
+    EXPECT_EQ(written.fixed_dofs(), imported.model.fixed_dofs()) << deck;
+    EXPECT_EQ(written.units(), UnitSystem::InLbfS);
+    for (const auto& [x, y] : {std::pair{&a.stiffness, &b.stiffness}, std::pair{&a.mass, &b.mass},
+                               std::pair{&a.damping, &b.damping}}) {
+      const Matrix dx(*x), dy(*y);
+      EXPECT_LE((dx - dy).norm(), 1e-13 * std::max(dx.norm(), 1e-300)) << deck;
+    }
+  }
+  // The pylon's CONM2s (offsets, inertias) as rigid masses.
+  const NastranImport pylon =
+      import_nastran_string(pylon_deck("", kPylonBeams), "pylon.bdf", UnitSystem::SI);
+  const RotorModel written = read_model_string(model_to_toml(pylon.model, "pylon"), "pylon.toml");
+  const Matrix ma(assemble(pylon.model).mass), mb(assemble(written).mass);
+  EXPECT_LE((ma - mb).norm(), 1e-13 * ma.norm());
 }
 
 }  // namespace

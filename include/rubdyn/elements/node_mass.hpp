@@ -21,6 +21,7 @@ class NodeMass final : public Element {
   NodeMass(Index node, const Matrix6& mass);
   std::string_view kind() const override { return "mass"; }
   Matrix mass() const override { return mass_; }
+  const Matrix6& matrix() const { return mass_; }
 
  private:
   Matrix6 mass_;

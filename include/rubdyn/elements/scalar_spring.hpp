@@ -22,9 +22,15 @@ class ScalarSpring final : public Element {
   std::string_view kind() const override { return "scalar_spring"; }
   Matrix stiffness() const override { return expand(stiffness_); }
   Matrix damping() const override { return expand(damping_); }
+  const ScalarDof& end_a() const { return a_; }
+  const std::optional<ScalarDof>& end_b() const { return b_; }  ///< std::nullopt: ground
+  double spring_stiffness() const { return stiffness_; }
+  double spring_damping() const { return damping_; }
 
  private:
   Matrix expand(double k) const;
+  ScalarDof a_;
+  std::optional<ScalarDof> b_;
   int local_a_ = 0;
   int local_b_ = -1;  ///< -1: to ground
   double stiffness_;

@@ -1,0 +1,261 @@
+#include "rubdyn/io/model_writer.hpp"
+
+#include <fmt/format.h>
+#include <algorithm>
+#include <map>
+
+#include "rubdyn/core/error.hpp"
+#include "rubdyn/elements/frame_beam.hpp"
+#include "rubdyn/elements/node_mass.hpp"
+#include "rubdyn/elements/rigid_disk.hpp"
+#include "rubdyn/elements/scalar_spring.hpp"
+#include "rubdyn/elements/spring_damper.hpp"
+
+namespace rubdyn {
+namespace {
+
+// A TOML float that reads back as the same double: 17 digits, and a '.' or an exponent so that
+// it is not an integer.
+std::string number(double v) {
+  std::string s = fmt::format("{:.17g}", v);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string triple(const Eigen::Vector3d& v) {
+  return fmt::format("[{}, {}, {}]", number(v.x()), number(v.y()), number(v.z()));
+}
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+class Writer {
+ public:
+  explicit Writer(const RotorModel& model) : model_(model) {}
+
+  std::string run(const std::string& source) {
+    out_ =
+        fmt::format("# {} as a rubdyn model (docs/input.md), written by rubdyn import\n", source);
+    out_ += fmt::format("name = {}\n\n[units]\nsystem = \"{}\"\n", quoted(model_.name()),
+                        to_string(model_.units()));
+    materials();
+    for (const Node& n : model_.nodes()) {
+      out_ += fmt::format("\n[[node]]\nid = {}\nz = {}\n", n.id, number(n.z));
+      if (n.x != 0.0) out_ += fmt::format("x = {}\n", number(n.x));
+      if (n.y != 0.0) out_ += fmt::format("y = {}\n", number(n.y));
+    }
+    spools();
+    for (const auto& e : model_.elements()) element(*e);
+    fixed();
+    damping();
+    return out_;
+  }
+
+ private:
+  int id(Index node) const { return model_.nodes()[static_cast<std::size_t>(node)].id; }
+
+  // Each beam's material by name; two different materials of one name are named apart.
+  void materials() {
+    for (const auto& e : model_.elements()) {
+      const auto* beam = dynamic_cast<const FrameBeam*>(e.get());
+      if (beam == nullptr) continue;
+      const Material& m = beam->material();
+      std::string name = m.name.empty() ? "material" : m.name;
+      for (int k = 2;; ++k) {
+        const auto it = names_.find(name);
+        if (it == names_.end()) break;
+        const Material& o = it->second;
+        if (o.youngs_modulus == m.youngs_modulus && o.shear_modulus == m.shear_modulus &&
+            o.density == m.density)
+          break;
+        name = fmt::format("{} ({})", m.name, k);
+      }
+      if (names_.emplace(name, m).second)
+        out_ += fmt::format("\n[[material]]\nname = {}\nE = {}\nG = {}\nrho = {}\n", quoted(name),
+                            number(m.youngs_modulus), number(m.shear_modulus), number(m.density));
+      material_of_[beam] = name;
+    }
+  }
+
+  void spools() {
+    const auto& s = model_.spools();
+    const bool every_node = s.size() == 1 && s.front().name == "rotor" &&
+                            s.front().nodes.size() == model_.nodes().size();
+    if (every_node) return;  // the default: one spool of every node
+    for (const Spool& spool : s) {
+      out_ += fmt::format("\n[[spool]]\nname = {}\nnodes = [", quoted(spool.name));
+      for (std::size_t i = 0; i < spool.nodes.size(); ++i)
+        out_ += fmt::format("{}{}", i ? ", " : "", id(spool.nodes[i]));
+      out_ += "]\n";
+      if (&spool != &s.front())
+        out_ += fmt::format("speed_ratio = {}\n", number(spool.speed_ratio));
+    }
+  }
+
+  static std::string shear(const std::optional<double>& k) {
+    return k ? number(*k) : std::string("\"none\"");
+  }
+
+  void beam(const FrameBeam& b) {
+    const BeamSection& s = b.section();
+    const BeamMassOptions& m = b.mass_options();
+    // The local y axis is an orientation vector that gives the same frame.
+    const Eigen::Vector3d v = b.local_axes().row(1);
+    out_ += fmt::format(
+        "\n[[beam]]\nnodes = [{}, {}]\nmaterial = {}\norientation = {}\narea = {}\ni1 = {}\n"
+        "i2 = {}\nj = {}\n",
+        id(b.nodes()[0]), id(b.nodes()[1]), quoted(material_of_.at(&b)), triple(v), number(s.area),
+        number(s.i1), number(s.i2), number(s.torsion_constant));
+    if (s.shear_factor1 == s.shear_factor2)
+      out_ += fmt::format("shear = {}\n", shear(s.shear_factor1));
+    else
+      out_ +=
+          fmt::format("shear1 = {}\nshear2 = {}\n", shear(s.shear_factor1), shear(s.shear_factor2));
+    if (s.nonstructural_mass != 0.0)
+      out_ += fmt::format("nonstructural_mass = {}\n", number(s.nonstructural_mass));
+    if (m.kind == BeamMass::Lumped) {
+      out_ += "mass = \"lumped\"\n";
+    } else {
+      out_ += fmt::format("rotary_inertia = {}\nshear_in_mass = {}\n", m.rotary_inertia,
+                          m.shear_in_mass);
+    }
+    out_ += fmt::format("torsional_inertia = {}\n", m.torsional_inertia);
+  }
+
+  // A 6×6 mass as one rigid body's: m, the offset c from M_ur = −m S(c), J = M_rr + m S(c)².
+  void rigid_mass(const NodeMass& e) {
+    const Matrix6& M = e.matrix();
+    const double m = M(0, 0);
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    if (m > 0) {
+      const Eigen::Matrix3d s = -M.topRightCorner<3, 3>() / m;
+      c << s(2, 1), s(0, 2), s(1, 0);
+    }
+    Eigen::Matrix3d S;
+    S << 0, -c.z(), c.y(), c.z(), 0, -c.x(), -c.y(), c.x(), 0;
+    const Eigen::Matrix3d J = M.bottomRightCorner<3, 3>() + m * S * S;
+    const double scale = std::max(M.cwiseAbs().maxCoeff(), 1e-300);
+    if ((rigid_body_mass(m, J, c) - M).cwiseAbs().maxCoeff() > 1e-12 * scale)
+      throw ModelError(fmt::format(
+          "the mass at node {} is not one rigid body's (a CONM1's general 6x6 matrix): the model "
+          "file has no table for it",
+          id(e.nodes()[0])));
+    out_ += fmt::format("\n[[rigid_mass]]\nnode = {}\nmass = {}\ninertia = {}\n", id(e.nodes()[0]),
+                        number(m), triple(J.diagonal()));
+    const Eigen::Vector3d products(J(0, 1), J(0, 2), J(1, 2));
+    if (!products.isZero(0.0)) out_ += fmt::format("products = {}\n", triple(products));
+    if (!c.isZero(0.0)) out_ += fmt::format("offset = {}\n", triple(c));
+  }
+
+  void scalar_spring(const ScalarSpring& e) {
+    out_ += fmt::format("\n[[scalar_spring]]\nnode = {}\ndof = \"{}\"\n", id(e.end_a().node),
+                        dof_name(e.end_a().dof));
+    if (e.end_b())
+      out_ += fmt::format("to_node = {}\nto_dof = \"{}\"\n", id(e.end_b()->node),
+                          dof_name(e.end_b()->dof));
+    out_ +=
+        fmt::format("k = {}\nc = {}\n", number(e.spring_stiffness()), number(e.spring_damping()));
+  }
+
+  void support(const SpringDamper& e) {
+    // The coefficient keys of [[support]] (docs/input.md §2.9): (row, column) of the 6×6 block.
+    static constexpr struct {
+      const char* suffix;
+      int row, col;
+    } kKeys[] = {{"xx", 0, 0}, {"yy", 1, 1}, {"xy", 0, 1},  {"yx", 1, 0},  {"zz", 2, 2},
+                 {"rx", 3, 3}, {"ry", 4, 4}, {"rxy", 3, 4}, {"ryx", 4, 3}, {"rz", 5, 5}};
+    const SupportCoefficients& c = e.coefficients();
+    Eigen::Matrix<double, 6, 6> covered = Eigen::Matrix<double, 6, 6>::Zero();
+    out_ += "\n[[support]]\n";
+    if (!e.name().empty()) out_ += fmt::format("name = {}\n", quoted(std::string(e.name())));
+    if (e.grounded())
+      out_ += fmt::format("node = {}\n", id(e.nodes()[0]));
+    else
+      out_ += fmt::format("nodes = [{}, {}]\n", id(e.nodes()[0]), id(e.nodes()[1]));
+    bool any = false;
+    for (const auto& k : kKeys) {
+      covered(k.row, k.col) = 1;
+      for (const auto& [letter, m] : {std::pair{'k', &c.stiffness}, std::pair{'c', &c.damping}})
+        if ((*m)(k.row, k.col) != 0.0) {
+          out_ += fmt::format("{}{} = {}\n", letter, k.suffix, number((*m)(k.row, k.col)));
+          any = true;
+        }
+    }
+    if (!any) out_ += "kxx = 0.0\n";  // a support needs a coefficient; this one is all zero
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j)
+        if (covered(i, j) == 0 && (c.stiffness(i, j) != 0.0 || c.damping(i, j) != 0.0))
+          throw ModelError(
+              fmt::format("support at node {}: its coefficient ({}, {}) has no [[support]] key",
+                          id(e.nodes()[0]), i + 1, j + 1));
+  }
+
+  void element(const Element& e) {
+    if (const auto* b = dynamic_cast<const FrameBeam*>(&e)) return beam(*b);
+    if (const auto* m = dynamic_cast<const NodeMass*>(&e)) return rigid_mass(*m);
+    if (const auto* s = dynamic_cast<const ScalarSpring*>(&e)) return scalar_spring(*s);
+    if (const auto* s = dynamic_cast<const SpringDamper*>(&e)) return support(*s);
+    if (const auto* d = dynamic_cast<const RigidDisk*>(&e)) {
+      out_ += fmt::format(
+          "\n[[disk]]\nnode = {}\nmass = {}\npolar_inertia = {}\ndiametral_inertia = {}\n",
+          id(d->nodes()[0]), number(d->properties().mass), number(d->properties().polar_inertia),
+          number(d->properties().diametral_inertia));
+      return;
+    }
+    throw ModelError(fmt::format(
+        "the {} element at node {} has no table in the model file: it cannot be written as TOML",
+        e.kind(), id(e.nodes()[0])));
+  }
+
+  void fixed() {
+    std::map<Index, std::vector<std::string>> by_node;
+    for (Index d : model_.fixed_dofs())
+      by_node[d / kDofsPerNode].push_back(
+          fmt::format("\"{}\"", dof_name(static_cast<Dof>(d % kDofsPerNode))));
+    for (const auto& [node, dofs] : by_node)
+      out_ += fmt::format(
+          "\n[[fixed]]\nnodes = [{}]\ndofs = [{}]\n", id(node),
+          dofs.size() == kDofsPerNode ? "\"all\"" : fmt::format("{}", fmt::join(dofs, ", ")));
+  }
+
+  void damping() {
+    out_ += "\n[damping]\n";
+    std::visit(
+        [&](const auto& d) {
+          using T = std::decay_t<decltype(d)>;
+          if constexpr (std::is_same_v<T, NoDamping>) {
+            out_ += "model = \"none\"\n";
+          } else if constexpr (std::is_same_v<T, StructuralDamping>) {
+            out_ += fmt::format("model = \"structural\"\ng = {}\n", number(d.g));
+            if (d.reference_frequency)
+              out_ +=
+                  fmt::format("reference_frequency_rad_s = {}\n", number(*d.reference_frequency));
+          } else if constexpr (std::is_same_v<T, ModalDamping>) {
+            out_ += fmt::format("model = \"modal\"\nzeta = {}\n", number(d.zeta));
+          } else {
+            out_ += fmt::format("model = \"rayleigh\"\nalpha = {}\nbeta = {}\n", number(d.alpha),
+                                number(d.beta));
+          }
+        },
+        model_.damping());
+  }
+
+  const RotorModel& model_;
+  std::string out_;
+  std::map<std::string, Material> names_;
+  std::map<const FrameBeam*, std::string> material_of_;
+};
+
+}  // namespace
+
+std::string model_to_toml(const RotorModel& model, const std::string& source) {
+  return Writer(model).run(source);
+}
+
+}  // namespace rubdyn
