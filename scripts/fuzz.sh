@@ -36,7 +36,8 @@ if ! grep -q '^RUBDYN_HAVE_LIBFUZZER:INTERNAL=1' "$build_dir/CMakeCache.txt"; th
   echo "fuzz.sh: $cxx cannot link -fsanitize=fuzzer (Debian: libclang-rt-14-dev)" >&2
   exit 1
 fi
-cmake --build "$build_dir" -j "$jobs" --target rubdyn_fuzz_model rubdyn_fuzz_study rubdyn_fuzz_sweep
+cmake --build "$build_dir" -j "$jobs" --target rubdyn_fuzz_model rubdyn_fuzz_study rubdyn_fuzz_sweep \
+  rubdyn_fuzz_nastran
 status=0
 ctest --test-dir "$build_dir" -L fuzz -j "$jobs" --output-on-failure || status=$?
 # The executions of each harness (libFuzzer's final stats), for the record.

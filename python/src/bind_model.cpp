@@ -105,6 +105,25 @@ the model's consistent unit system (units: "in-lbf-s" or "SI"; see unit_names).)
           },
           "Axial position of each node (length unit), in model order.")
       .def_property_readonly(
+          "node_positions",
+          [](const RotorModel& r) {
+            Eigen::MatrixXd p(static_cast<Index>(r.nodes().size()), 3);
+            for (std::size_t i = 0; i < r.nodes().size(); ++i) {
+              const Node& n = r.nodes()[i];
+              p.row(static_cast<Index>(i)) << n.x, n.y, n.z;
+            }
+            return p;
+          },
+          "(n, 3) array of each node's x, y, z (length unit), in model order: the structure's "
+          "nodes may be off the rotor axis.")
+      .def_property_readonly(
+          "fixed_dofs",
+          [](const RotorModel& r) {
+            std::vector<Index> d = r.fixed_dofs();
+            return py::array_t<Index>(static_cast<py::ssize_t>(d.size()), d.data());
+          },
+          "Global indices of the fixed DOFs (6 per node in model order), eliminated exactly.")
+      .def_property_readonly(
           "spools",
           [](const RotorModel& r) {
             py::list out;

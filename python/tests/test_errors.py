@@ -126,6 +126,8 @@ def test_a_nastran_deck_loads_with_its_units_and_refuses_without():
     modes = rubdyn.modes(model, 0.0, count=3)
     # MSC Nastran's first eigenvalue of this deck: 46.4644 Hz.
     assert abs(modes.modes[0].natural_frequency_hz - 46.4644) < 1e-4
+    assert model.node_positions.shape == (6, 3) and model.node_positions[5, 0] == 5.0
+    assert list(model.fixed_dofs) == [0, 1, 2, 3, 4, 5]  # grid 1 clamped by SPC1
     with pytest.raises(rubdyn.InputError, match="carries no units"):
         rubdyn.load_model(str(deck))
     with pytest.raises(ValueError, match="expected 'SI' or 'in-lbf-s'"):

@@ -9,6 +9,8 @@ namespace rubdyn {
 MatrixElement::MatrixElement(std::string name, std::vector<Index> nodes, Matrix stiffness,
                              Matrix mass, Matrix damping)
     : Element(std::move(nodes)), name_(std::move(name)) {
+  if (this->nodes().empty())
+    throw ModelError(fmt::format("matrix element \"{}\": it has no nodes", name_));
   const Index n = local_size();
   const auto take = [&](Matrix m, const char* what) {
     if (m.size() == 0) return Matrix(Matrix::Zero(n, n));

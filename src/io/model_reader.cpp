@@ -150,6 +150,23 @@ void check_element(const TableReader& t, const Element& element, const NodeTable
   }
 }
 
+// The node ids of a [[shaft]] or [[beam]]: a chain of at least two.
+std::vector<int> read_chain(TableReader& t) {
+  std::vector<int> ids = t.integer_list("nodes");
+  if (ids.size() < 2) t.fail("nodes", "expected at least two nodes");
+  return ids;
+}
+
+// The material a [[shaft]] or [[beam]] names.
+std::map<std::string, Material>::const_iterator read_material_ref(
+    TableReader& t, const std::map<std::string, Material>& materials) {
+  const std::string name = t.string("material");
+  const auto mat = materials.find(name);
+  if (mat == materials.end())
+    t.fail("material", fmt::format("material \"{}\" is not defined", name));
+  return mat;
+}
+
 void read_shafts(TableReader& root, const NodeTable& nodes, const SpoolTable& spools,
                  const std::map<std::string, Material>& materials,
                  std::vector<std::shared_ptr<const Element>>& out, std::set<Index>& on_shaft) {
@@ -160,12 +177,8 @@ void read_shafts(TableReader& root, const NodeTable& nodes, const SpoolTable& sp
                : fmt::format("spool \"{}\"", spools.spools[static_cast<std::size_t>(s)].name);
   };
   for (TableReader t : root.table_array("shaft")) {
-    const std::vector<int> ids = t.integer_list("nodes");
-    if (ids.size() < 2) t.fail("nodes", "expected at least two nodes");
-    const std::string name = t.string("material");
-    const auto mat = materials.find(name);
-    if (mat == materials.end())
-      t.fail("material", fmt::format("material \"{}\" is not defined", name));
+    const std::vector<int> ids = read_chain(t);
+    const auto mat = read_material_ref(t, materials);
     ShaftSection s;
     s.outer_diameter = t.number("outer_diameter", Check::Positive);
     s.inner_diameter = t.optional_number("inner_diameter", Check::NonNegative).value_or(0.0);
@@ -317,12 +330,8 @@ void read_beams(TableReader& root, const NodeTable& nodes,
                 const std::map<std::string, Material>& materials,
                 std::vector<std::shared_ptr<const Element>>& out, std::set<Index>& on_beam) {
   for (TableReader t : root.table_array("beam")) {
-    const std::vector<int> ids = t.integer_list("nodes");
-    if (ids.size() < 2) t.fail("nodes", "expected at least two nodes");
-    const std::string name = t.string("material");
-    const auto mat = materials.find(name);
-    if (mat == materials.end())
-      t.fail("material", fmt::format("material \"{}\" is not defined", name));
+    const std::vector<int> ids = read_chain(t);
+    const auto mat = read_material_ref(t, materials);
     const std::vector<double> v = t.number_list("orientation");
     if (v.size() != 3) t.fail("orientation", "expected [vx, vy, vz]");
     BeamSection s;
@@ -542,9 +551,9 @@ RotorModel read_model(TableReader& root) {
     bool held = true;
     for (int d = 0; d < kDofsPerNode; ++d) {
       const Index dof = global_dof(n, static_cast<Dof>(d));
-      held = held && (std::binary_search(fixed.begin(), fixed.end(), dof) ||
-                      assembled->mass.coeff(dof, dof) > 0 ||
-                      assembled->stiffness.coeff(dof, dof) != 0);
+      held = held &&
+             (std::binary_search(fixed.begin(), fixed.end(), dof) ||
+              assembled->mass.coeff(dof, dof) > 0 || assembled->stiffness.coeff(dof, dof) != 0);
     }
     if (!held)
       throw InputError(nodes.locations[i], fmt::format("node[{}]", i + 1),

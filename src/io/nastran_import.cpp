@@ -10,6 +10,8 @@
 #include <set>
 #include <sstream>
 
+#include <Eigen/Geometry>
+
 #include "io/detail/bulk_data.hpp"
 #include "rubdyn/elements/frame_beam.hpp"
 #include "rubdyn/elements/matrix_element.hpp"
@@ -28,7 +30,7 @@ const std::set<std::string> kIgnoredCards = {"MDLPRM", "EIGRL", "EIGR", "ENDDATA
 
 // Cards an importer of rotor system models should read, not read yet: their error says so.
 const std::set<std::string> kPlannedCards = {
-    "CORD2R", "CORD1R",  "CORD2C",  "CORD2S", "RBE2",   "RBE3",    "ROTORG", "ROTORD", "RSPINR",
+    "CORD1C", "CORD1S",  "CORD2C",  "CORD2S", "RBE2",   "RBE3",    "ROTORG", "ROTORD", "RSPINR",
     "RSPINT", "UNBALNC", "NLRGAP",  "CGAP",   "PGAP",   "TABLED1", "TLOAD1", "TLOAD2", "DAREA",
     "DLOAD",  "TSTEP",   "TSTEPNL", "PBARL",  "PBEAML", "SUPORT",  "OMIT1",  "ASET1",  "MPC",
     "TIC",    "SPOINT",  "BAROR",   "BEAMOR", "GRAV",   "LOAD",    "PBUSHT", "CBEND"};
@@ -37,6 +39,14 @@ struct GridEntry {
   int id;
   Vector3 position;
   SourceLocation where;
+};
+
+// A rectangular coordinate system: basic = origin + axesᵀ local (axes: its x, y, z as rows).
+struct Frame {
+  Vector3 origin = Vector3::Zero();
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
+  Vector3 to_basic(const Vector3& local) const { return origin + axes.transpose() * local; }
+  Vector3 direction_to_basic(const Vector3& local) const { return axes.transpose() * local; }
 };
 
 struct Property {
@@ -82,8 +92,9 @@ class Importer {
                                                     "CELAS2", "CDAMP1", "CDAMP2", "CBUSH"};
     static const std::set<std::string> kProperties = {"PBAR",  "PBEAM", "PROD", "PTUBE",
                                                       "PBUSH", "PELAS", "PDAMP"};
-    static const std::set<std::string> kOther = {"GRID",  "MAT1",  "SPC",    "SPC1", "SPCADD",
-                                                 "PARAM", "FORCE", "MOMENT", "DMIG"};
+    static const std::set<std::string> kOther = {"GRID",   "MAT1",   "SPC",   "SPC1",
+                                                 "SPCADD", "PARAM",  "FORCE", "MOMENT",
+                                                 "DMIG",   "CORD2R", "CORD1R"};
     std::map<std::string, int> ignored;
     for (const Card& c : deck_.cards) {
       const std::string& n = c.name();
@@ -103,6 +114,12 @@ class Importer {
                         n));
       if (n == "DMIG") {
         dmig_[c.text(1)].push_back(&c);
+      } else if (n == "CORD2R") {
+        coordinate_system(c, 1);
+      } else if (n == "CORD1R") {
+        // One or two systems a card: CID G1 G2 G3 in fields 1-4 and 5-8.
+        coordinate_system(c, 1);
+        if (!c.blank(5)) coordinate_system(c, 5);
       } else if (n == "GRID") {
         unique(grid_cards_, c, "grid");
       } else if (n == "MAT1") {
@@ -166,25 +183,93 @@ class Importer {
                        wtmass_));
   }
 
+  void coordinate_system(const Card& c, std::size_t field) {
+    const int id = c.integer(field, "CID");
+    if (id <= 0) c.fail(field, "CID", fmt::format("expected a positive system id, got {}", id));
+    if (!coord_cards_.emplace(id, std::make_pair(&c, field)).second)
+      c.fail(field, "CID", fmt::format("coordinate system {} is defined twice", id));
+  }
+
+  // A rectangular system from its origin A, a point B on its z axis and a point C in its x-z
+  // plane, all in the basic system.
+  static std::optional<Frame> frame_from_points(const Vector3& a, const Vector3& b,
+                                                const Vector3& c) {
+    const Vector3 z = b - a, xz = c - a;
+    const Vector3 y = z.cross(xz);
+    if (!(z.norm() > 0) || !(y.norm() > 1e-12 * z.norm() * xz.norm())) return std::nullopt;
+    Frame f;
+    f.origin = a;
+    f.axes.row(2) = z.normalized();
+    f.axes.row(1) = y.normalized();
+    f.axes.row(0) = f.axes.row(1).cross(f.axes.row(2));
+    return f;
+  }
+
+  // System `id` in the basic one (0 is the basic system), resolved through its reference system
+  // (CORD2R's RID) or its grids (CORD1R's) as needed; a cycle is an error.
+  const Frame& frame(int id, const Card& user, std::size_t field, std::string_view what = "CID") {
+    static const Frame basic{};
+    if (id == 0) return basic;
+    if (const auto it = frames_.find(id); it != frames_.end()) return it->second;
+    const auto def = coord_cards_.find(id);
+    if (def == coord_cards_.end())
+      user.fail(field, what, fmt::format("there is no coordinate system {} (CORD2R, CORD1R)", id));
+    if (!resolving_.insert(fmt::format("C{}", id)).second)
+      user.fail(field, what, fmt::format("coordinate system {} is defined through itself", id));
+    const Card& c = *def->second.first;
+    const std::size_t f = def->second.second;
+    std::optional<Frame> made;
+    if (c.name() == "CORD2R") {
+      const Frame& ref = frame(c.integer(2, "RID", 0), c, 2, "RID");
+      const auto point = [&](std::size_t k) {
+        return ref.to_basic(Vector3(c.real(k, "A/B/C", 0.0), c.real(k + 1, "A/B/C", 0.0),
+                                    c.real(k + 2, "A/B/C", 0.0)));
+      };
+      made = frame_from_points(point(3), point(6), point(9));
+    } else {
+      made = frame_from_points(grid_position(c.integer(f + 1, "G1"), c, f + 1),
+                               grid_position(c.integer(f + 2, "G2"), c, f + 2),
+                               grid_position(c.integer(f + 3, "G3"), c, f + 3));
+    }
+    if (!made)
+      c.fail(f, "CID",
+             fmt::format("coordinate system {}: its three points do not define axes "
+                         "(coincident, or all on one line)",
+                         id));
+    resolving_.erase(fmt::format("C{}", id));
+    return frames_.emplace(id, *made).first->second;
+  }
+
+  // The basic position of GRID `id`, its CP system resolved.
+  Vector3 grid_position(int id, const Card& user, std::size_t field) {
+    const auto card = grid_cards_.find(id);
+    if (card == grid_cards_.end()) user.fail(field, "G", fmt::format("there is no GRID {}", id));
+    if (const auto done = grid_positions_.find(id); done != grid_positions_.end())
+      return done->second;
+    if (!resolving_.insert(fmt::format("G{}", id)).second)
+      user.fail(field, "G", fmt::format("GRID {} is placed through itself", id));
+    const Card& c = *card->second;
+    const Vector3 local(c.real(3, "X1", 0.0), c.real(4, "X2", 0.0), c.real(5, "X3", 0.0));
+    const Vector3 p = frame(c.integer(2, "CP", 0), c, 2, "CP").to_basic(local);
+    resolving_.erase(fmt::format("G{}", id));
+    return grid_positions_.emplace(id, p).first->second;
+  }
+
   void read_grids() {
     for (const auto& [id, c] : grid_cards_) {
-      if (c->integer(2, "CP", 0) != 0)
-        c->fail(2, "CP",
-                "grid positions in a coordinate system other than the basic one (0) are "
-                "not supported yet");
       if (c->integer(6, "CD", 0) != 0)
         c->fail(6, "CD",
                 "displacement coordinate systems other than the basic one (0) are not "
                 "supported yet");
       if (c->integer(8, "SEID", 0) != 0) c->fail(8, "SEID", "superelements are not supported");
       grid_index_[id] = static_cast<Index>(grids_.size());
-      grids_.push_back(
-          {id, Vector3(c->real(3, "X1", 0.0), c->real(4, "X2", 0.0), c->real(5, "X3", 0.0)),
-           c->where()});
+      grids_.push_back({id, grid_position(id, *c, 1), c->where()});
       for (int d : c->components(7, "PS", true))
         permanent_.push_back(global_dof(grid_index_[id], static_cast<Dof>(d)));
     }
     if (grids_.empty()) throw InputError({deck_.path, 0, 0}, "GRID", "the deck has no GRID cards");
+    // Every system is checked, used or not, as NASTRAN does.
+    for (const auto& [id, card] : coord_cards_) frame(id, *card.first, card.second);
   }
 
   Index grid(const Card& c, std::size_t field, std::string_view what) const {
@@ -562,6 +647,7 @@ class Importer {
         entries[{row, column}] += a;
       }
     }
+    if (entries.empty()) header->fail(fmt::format("DMIG {} has no entries", name));
     const Index n = static_cast<Index>(nodes.size()) * kDofsPerNode;
     Matrix m = Matrix::Zero(n, n);
     for (const auto& [at, value] : entries) {
@@ -683,21 +769,18 @@ class Importer {
           held.size() > 8 ? ", ..." : ""));
   }
 
-  std::map<int, std::vector<NodalLoad>> read_loads() const {
+  std::map<int, std::vector<NodalLoad>> read_loads() {
     std::map<int, std::vector<NodalLoad>> out;
     for (const Card& c : deck_.cards) {
       if (c.name() != "FORCE" && c.name() != "MOMENT") continue;
       const int sid = c.integer(1, "SID");
       const Index g = grid(c, 2, "G");
-      if (c.integer(3, "CID", 0) != 0)
-        c.fail(3, "CID", "only the basic coordinate system (CID 0) is supported");
-      // f = F N, N not normalised (NASTRAN's rule).
-      const double scale = c.real(4, "F");
+      // f = F N, N not normalised (NASTRAN's rule), in system CID.
+      const Vector3 n(c.real(5, "N1", 0.0), c.real(6, "N2", 0.0), c.real(7, "N3", 0.0));
+      const Vector3 f = frame(c.integer(3, "CID", 0), c, 3).direction_to_basic(c.real(4, "F") * n);
       const int first = c.name() == "FORCE" ? 0 : 3;
-      for (int k = 0; k < 3; ++k) {
-        const double v = scale * c.real(5 + static_cast<std::size_t>(k), "N", 0.0);
-        if (v != 0.0) out[sid].emplace_back(global_dof(g, static_cast<Dof>(first + k)), v);
-      }
+      for (int k = 0; k < 3; ++k)
+        if (f[k] != 0.0) out[sid].emplace_back(global_dof(g, static_cast<Dof>(first + k)), f[k]);
     }
     return out;
   }
@@ -712,6 +795,10 @@ class Importer {
   std::map<int, const Card*> grid_cards_, materials_, properties_, element_ids_;
   std::map<int, Material> material_values_;
   std::map<std::string, std::vector<const Card*>> dmig_;
+  std::map<int, std::pair<const Card*, std::size_t>> coord_cards_;  // the card, its CID field
+  std::map<int, Frame> frames_;
+  std::map<int, Vector3> grid_positions_;
+  std::set<std::string> resolving_;  // systems ("C5") and grids ("G12") being resolved
   std::map<std::string, double> dmig_scale_;
   std::map<int, std::pair<const Card*, std::size_t>> scalar_properties_;
   std::vector<GridEntry> grids_;

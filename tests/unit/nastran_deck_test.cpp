@@ -3,9 +3,13 @@
 // each kind of error a deck can hold.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
 
 #include "io/detail/bulk_data.hpp"
@@ -18,6 +22,8 @@
 
 namespace rubdyn {
 namespace {
+
+constexpr double kPi = std::numbers::pi;
 
 TEST(BulkNumbers, NastransRealFormsAreRead) {
   EXPECT_DOUBLE_EQ(*bulk::parse_real("7.4851-4"), 7.4851e-4);
@@ -156,14 +162,22 @@ TEST(BadDecks, EachErrorNamesFileLineAndCard) {
       {with_line("CELAS2,9,1.,3,7"),
        "'CELAS2 9 field 5 (C)': expected DOF components, digits "
        "1-6"},
-      {with_line("GRID,4,1,5.,0.,0."),
-       "'GRID 4 field 3 (CP)': grid positions in a coordinate "
-       "system other than the basic one"},
+      {with_line("GRID,4,1,5.,0.,0."), "'GRID 4 field 3 (CP)': there is no coordinate system 1"},
+      {with_line("CORD2R,1,,0.,0.,0.,0.,0.,1.\n,0.,0.,5."),
+       "'CORD2R 1 field 2 (CID)': coordinate system 1: its three points do not define axes"},
+      {with_line("CORD2R,1,2,0.,0.,0.,0.,0.,1.\n,1.,0.,0.\nCORD2R,2,1,0.,0.,0.,0.,0.,1.\n,1.,0.,"
+                 "0.\nGRID,4,1,5.,0.,0."),
+       "coordinate system 1 is defined through itself"},
   };
   for (const auto& c : cases) {
     const std::string message = import_error(c.deck);
     EXPECT_NE(message.find(c.expect), std::string::npos) << "got: " << message;
   }
+  // A selected DMIG with a header and no entries.
+  std::string empty_dmig = with_line("DMIG,KX,0,6,2,0,,,1");
+  empty_dmig.replace(empty_dmig.find("SPC = 1"), 7, "SPC = 1\nK2GG = KX");
+  EXPECT_NE(import_error(empty_dmig).find("'DMIG KX': DMIG KX has no entries"), std::string::npos)
+      << import_error(empty_dmig);
   // A case control's SPC set that does not exist, and SPC sets with no case control to choose.
   std::string deck = kFree;
   deck.replace(deck.find("SPC = 1"), 7, "SPC = 4");
@@ -250,6 +264,64 @@ TEST(ModelFiles, ADeckNeedsItsUnitsAndATomlModelStatesItsOwn) {
   std::ofstream(dir / "m.toml") << "[units]\nsystem = \"SI\"\n";
   EXPECT_THROW(read_model_or_deck((dir / "m.toml").string(), UnitSystem::SI), InputError);
   std::filesystem::remove_all(dir);
+}
+
+// Grids placed in a rectangular system: the cantilever of kFree in a system rotated by 30°
+// about y and shifted (CORD2R), and again in one defined by three grids (CORD1R), is the same
+// model turned: its frequencies are the same, and a FORCE given in the system turns with it.
+TEST(BulkModel, GridsInARotatedSystemMakeTheSameModelTurned) {
+  const double c = std::cos(kPi / 6), s = std::sin(kPi / 6);
+  // Local x = (c, 0, -s), local z = (s, 0, c) in basic; origin (1, 2, 3).
+  const std::string cord2r =
+      fmt::format("CORD2R,5,,1.,2.,3.,{},2.,{}\n,{},2.,{}\n", 1 + s, 3 + c, 1 + c, 3 - s);
+  std::string turned = kFree;
+  for (int g = 1; g <= 3; ++g) {
+    const std::string from = fmt::format("GRID,{},,", g);
+    turned.replace(turned.find(from), from.size(), fmt::format("GRID,{},5,", g));
+  }
+  turned.insert(turned.find("ENDDATA"), cord2r + "FORCE,9,3,5,10.,0.,0.,1.\n");
+  turned.replace(turned.find("SPC = 1"), 7, "SPC = 1\nLOAD = 9");
+  // The bars' orientation vector (0, 1, 0) is basic y, which the rotation about y keeps.
+  const NastranImport a = import_nastran_string(kFree, "a.bdf", UnitSystem::SI);
+  const NastranImport b = import_nastran_string(turned, "b.bdf", UnitSystem::SI);
+  EXPECT_NEAR(b.model.nodes()[2].x, 1 + 2 * c, 1e-14);
+  EXPECT_NEAR(b.model.nodes()[2].z, 3 - 2 * s, 1e-14);
+  const auto frequencies = [](const RotorModel& m) {
+    Eigen::GeneralizedSelfAdjointEigenSolver<Matrix> eig;
+    const Matrix k(assemble(m).stiffness), mass(assemble(m).mass);
+    // The clamped grid's DOFs (zero rows) and the CBARs' massless torsion left out.
+    std::vector<Index> keep;
+    for (Index i = 6; i < k.rows(); ++i)
+      if (mass(i, i) > 0) keep.push_back(i);
+    Matrix kk(keep.size(), keep.size()), mm(keep.size(), keep.size());
+    for (std::size_t x = 0; x < keep.size(); ++x)
+      for (std::size_t y = 0; y < keep.size(); ++y) {
+        kk(x, y) = k(keep[x], keep[y]);
+        mm(x, y) = mass(keep[x], keep[y]);
+      }
+    return Vector(Eigen::GeneralizedEigenSolver<Matrix>(kk, mm).eigenvalues().real());
+  };
+  Vector fa = frequencies(a.model), fb = frequencies(b.model);
+  std::sort(fa.begin(), fa.end());
+  std::sort(fb.begin(), fb.end());
+  EXPECT_LT((fa - fb).norm(), 1e-9 * fa.norm());
+  // FORCE along local z: basic (s, 0, c) × 10.
+  const std::vector<NodalLoad>& f = b.load_sets.at(9);
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_NEAR(f[0].value, 10 * s, 1e-12);
+  EXPECT_NEAR(f[1].value, 10 * c, 1e-12);
+  // The same system from three grids: origin, a point on z, a point in the x-z plane.
+  std::string by_grids = turned;
+  by_grids.replace(by_grids.find(cord2r), cord2r.size(),
+                   fmt::format("CORD1R,5,91,92,93\nGRID,91,,1.,2.,3.\nGRID,92,,{},2.,{}\n"
+                               "GRID,93,,{},2.,{}\nSPC1,1,123456,91,THRU,93\n",
+                               1 + s, 3 + c, 1 + c, 3 - s));
+  const NastranImport d = import_nastran_string(by_grids, "d.bdf", UnitSystem::SI);
+  for (int g = 1; g <= 3; ++g) {
+    const Node& p = b.model.nodes()[static_cast<std::size_t>(b.model.node_index(g))];
+    const Node& q = d.model.nodes()[static_cast<std::size_t>(d.model.node_index(g))];
+    EXPECT_NEAR(std::hypot(p.x - q.x, p.y - q.y, p.z - q.z), 0.0, 1e-14);
+  }
 }
 
 }  // namespace
