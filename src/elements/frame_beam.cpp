@@ -34,16 +34,19 @@ double shear_parameter(double E, double I, double G, double A, double L,
 
 FrameBeam::FrameBeam(Index node_a, Index node_b, const Vector3& position_a,
                      const Vector3& position_b, const Vector3& orientation, BeamSection section,
-                     Material material, BeamMassOptions mass_options)
+                     Material material, BeamMassOptions mass_options, BeamOffsets offsets)
     : Element({node_a, node_b}),
-      length_((position_b - position_a).norm()),
+      length_((position_b + offsets.b - position_a - offsets.a).norm()),
       section_(section),
       material_(std::move(material)),
-      mass_options_(mass_options) {
+      mass_options_(mass_options),
+      offsets_(offsets) {
+  if (!offsets_.a.allFinite() || !offsets_.b.allFinite())
+    throw ModelError("beam element: its offsets must be finite");
   if (!(length_ > 0) || !std::isfinite(length_))
     throw ModelError(
         fmt::format("beam element: its ends must be apart, got a length of {}", length_));
-  const Vector3 x = (position_b - position_a) / length_;
+  const Vector3 x = (position_b + offsets_.b - position_a - offsets_.a) / length_;
   const Vector3 normal = x.cross(orientation);
   // v within 1e-9 rad of the axis leaves the bending planes undefined.
   if (!(normal.norm() > 1e-9 * orientation.norm()))
@@ -120,9 +123,17 @@ Matrix FrameBeam::local_mass() const {
 }
 
 Matrix FrameBeam::to_global(const Matrix& local) const {
-  // u_local = R u_global on each of the four 3-vectors (translations and rotations per node).
+  // u_local = R u_end on each of the four 3-vectors (translations and rotations per end), and
+  // an end moves with its node through the rigid arm: u_end = u_node + θ × w = u_node − S(w) θ.
   Matrix t = Matrix::Zero(12, 12);
   for (int b = 0; b < 4; ++b) t.block<3, 3>(3 * b, 3 * b) = axes_;
+  const auto arm = [](const Vector3& w) {
+    Eigen::Matrix3d s;
+    s << 0, -w.z(), w.y(), w.z(), 0, -w.x(), -w.y(), w.x(), 0;
+    return s;
+  };
+  t.block<3, 3>(0, 3) = -axes_ * arm(offsets_.a);
+  t.block<3, 3>(6, 9) = -axes_ * arm(offsets_.b);
   return t.transpose() * local * t;
 }
 

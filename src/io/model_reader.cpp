@@ -316,6 +316,14 @@ Dof read_dof_name(TableReader& t, std::string_view key, const std::string& name)
   t.fail(key, fmt::format("'{}' is not a DOF: expected ux, uy, uz, rx, ry or rz", name));
 }
 
+// Three numbers at `key`; zero when it is absent.
+Vector3 read_triple(TableReader& t, std::string_view key, Check check) {
+  if (!t.has(key)) return Vector3::Zero();
+  const std::vector<double> v = t.number_list(key, check);
+  if (v.size() != 3) t.fail(key, "expected three numbers");
+  return {v[0], v[1], v[2]};
+}
+
 // A beam's shear area factor K at `key`: a number > 0, or "none" (no shear deformation).
 std::optional<double> read_shear_factor(TableReader& t, std::string_view key) {
   if (t.is_string(key)) {
@@ -376,6 +384,13 @@ void read_beams(TableReader& root, const NodeTable& nodes,
     if (mass.kind == BeamMass::Lumped)
       for (const char* key : {"rotary_inertia", "shear_in_mass"})
         if (t.has(key)) t.fail(key, "a lumped mass has no shape functions: a consistent mass key");
+    // Rigid offsets of the ends from the nodes: one element's, so only between two nodes.
+    BeamOffsets offsets;
+    if ((t.has("offset_a") || t.has("offset_b")) && ids.size() != 2)
+      t.fail(t.has("offset_a") ? "offset_a" : "offset_b",
+             "offsets belong to one element: give 'nodes' two nodes");
+    offsets.a = read_triple(t, "offset_a", Check::Any);
+    offsets.b = read_triple(t, "offset_b", Check::Any);
     t.finish();
     for (std::size_t i = 0; i + 1 < ids.size(); ++i) {
       const Index a = node_ref(t, "nodes", ids[i], nodes);
@@ -384,7 +399,7 @@ void read_beams(TableReader& root, const NodeTable& nodes,
         out.push_back(
             std::make_shared<FrameBeam>(a, b, position(nodes.nodes[static_cast<std::size_t>(a)]),
                                         position(nodes.nodes[static_cast<std::size_t>(b)]),
-                                        Vector3(v[0], v[1], v[2]), s, mat->second, mass));
+                                        Vector3(v[0], v[1], v[2]), s, mat->second, mass, offsets));
       } catch (const ModelError& e) {
         t.fail("nodes", fmt::format("nodes {} and {}: {}", ids[i], ids[i + 1], e.what()));
       }
@@ -393,14 +408,6 @@ void read_beams(TableReader& root, const NodeTable& nodes,
       on_beam.insert(b);
     }
   }
-}
-
-// Three numbers at `key`; zero when it is absent.
-Vector3 read_triple(TableReader& t, std::string_view key, Check check) {
-  if (!t.has(key)) return Vector3::Zero();
-  const std::vector<double> v = t.number_list(key, check);
-  if (v.size() != 3) t.fail(key, "expected three numbers");
-  return {v[0], v[1], v[2]};
 }
 
 void read_rigid_masses(TableReader& root, const NodeTable& nodes,

@@ -126,6 +126,8 @@ class Writer {
                           m.shear_in_mass);
     }
     out_ += fmt::format("torsional_inertia = {}\n", m.torsional_inertia);
+    if (!b.offsets().a.isZero(0.0)) out_ += fmt::format("offset_a = {}\n", triple(b.offsets().a));
+    if (!b.offsets().b.isZero(0.0)) out_ += fmt::format("offset_b = {}\n", triple(b.offsets().b));
   }
 
   // A 6×6 mass as one rigid body's: m, the offset c from M_ur = −m S(c), J = M_rr + m S(c)².

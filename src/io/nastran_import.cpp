@@ -331,13 +331,23 @@ class Importer {
     return {c.real(5, "X1"), c.real(6, "X2", 0.0), c.real(7, "X3", 0.0)};
   }
 
-  void refuse_offsets(const Card& c, std::size_t first_pin) const {
-    for (std::size_t f = first_pin; f < first_pin + 2; ++f)
+  // CBAR/CBEAM offsets W (fields 11-16) in the grids' displacement system, the basic one here
+  // (OFFT GGG, the default); pin flags are refused.
+  BeamOffsets read_offsets(const Card& c) const {
+    const std::string offt = c.text(8);
+    const bool bit = c.name() == "CBEAM" && bulk::parse_real(offt).has_value();  // CBEAM's BIT
+    if (!offt.empty() && offt != "GGG" && !bit)
+      c.fail(8, "OFFT",
+             fmt::format("offsets in the element system (OFFT {}) are not supported "
+                         "yet: give them in the grids' system (GGG)",
+                         offt));
+    for (std::size_t f = 9; f < 11; ++f)
       if (!c.blank(f) && c.text(f) != "0")
         c.fail(f, "PA/PB", "pin flags (released DOFs) are not supported yet");
-    for (std::size_t f = first_pin + 2; f < first_pin + 8; ++f)
-      if (c.real(f, "W", 0.0) != 0.0)
-        c.fail(f, "W", "offsets are not supported yet: place the grids on the beam's axis");
+    BeamOffsets o;
+    o.a = Vector3(c.real(11, "W1A", 0.0), c.real(12, "W2A", 0.0), c.real(13, "W3A", 0.0));
+    o.b = Vector3(c.real(14, "W1B", 0.0), c.real(15, "W2B", 0.0), c.real(16, "W3B", 0.0));
+    return o;
   }
 
   BeamMassOptions mass_options(bool torsional_inertia) const {
@@ -435,11 +445,11 @@ class Importer {
 
   std::shared_ptr<const Element> beam(const Card& c, Index a, Index b, const Vector3& v,
                                       const BeamSection& s, const Material& m,
-                                      bool torsional_inertia) const {
+                                      bool torsional_inertia, BeamOffsets offsets = {}) const {
     try {
       return std::make_shared<FrameBeam>(a, b, grids_[static_cast<std::size_t>(a)].position,
                                          grids_[static_cast<std::size_t>(b)].position, v, s, m,
-                                         mass_options(torsional_inertia));
+                                         mass_options(torsional_inertia), offsets);
     } catch (const ModelError& e) {
       c.fail(e.what());
     }
@@ -546,10 +556,10 @@ class Importer {
       const bool bar = n == "CBAR";
       const Card& p = property(c, 2, bar ? "PBAR" : "PBEAM");
       const Index a = grid(c, 3, "GA"), b = grid(c, 4, "GB");
-      refuse_offsets(c, 9);
+      const BeamOffsets offsets = read_offsets(c);
       const BeamSection s = bar ? bar_section(p) : beam_section(p);
       // NASTRAN's CBAR has no torsional inertia; CBEAM has ρ (I1 + I2).
-      out.push_back(beam(c, a, b, orientation(c, a), s, material(p, 2), !bar));
+      out.push_back(beam(c, a, b, orientation(c, a), s, material(p, 2), !bar, offsets));
     } else if (n == "CROD" || n == "CTUBE") {
       const Card& p = property(c, 2, n == "CROD" ? "PROD" : "PTUBE");
       const Index a = grid(c, 3, "G1"), b = grid(c, 4, "G2");

@@ -49,6 +49,12 @@ bool breaks_whitespace_test(char32_t c) {
   return (c > 0xA0 && c < 0x49A) || (c >= 0x2C5E && c < 0x3058) || (c >= 0xFB26 && c < 0xFEFF);
 }
 
+// The non-ASCII code points toml++ 3.3 counts as horizontal whitespace.
+bool is_non_ascii_whitespace(char32_t c) {
+  return c == 0xA0 || c == 0x1680 || c == 0x180E || (c >= 0x2000 && c <= 0x200B) || c == 0x202F ||
+         c == 0x205F || c == 0x2060 || c == 0x3000 || c == 0xFEFF;
+}
+
 enum class State { Normal, Comment, Basic, Literal, MultiBasic, MultiLiteral };
 
 bool is_bare_key_character(char c) {
@@ -226,7 +232,13 @@ void check_toml_bytes(std::string_view text, const std::string& source_name) {
           while (j < text.size() &&
                  std::string_view(" \t\r\n").find(text[j]) != std::string_view::npos)
             ++j;
-          const std::size_t n = j > i + 1 && j < text.size() ? utf8_length(text, j) : 0;
+          // toml++ goes on past the non-ASCII whitespace it knows (U+FEFF, U+3000, ...) too,
+          // testing the character after it (found by fuzzing).
+          std::size_t n = j > i + 1 && j < text.size() ? utf8_length(text, j) : 0;
+          while (n > 1 && is_non_ascii_whitespace(code_point(text, j, n))) {
+            j += n;
+            n = j < text.size() ? utf8_length(text, j) : 0;
+          }
           if (n > 1 && breaks_whitespace_test(code_point(text, j, n)))
             fail(fmt::format(
                 "U+{:04X} cannot follow a backslash and whitespace (toml++ cannot read it there): "

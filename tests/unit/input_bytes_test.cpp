@@ -62,6 +62,8 @@ TEST(InputBytes, BadBytesAreErrorsAtTheirLineAndColumn) {
       {"t = 1ial-09-52 4\n", 1, 16, "a date and a time are written"},
       {"s = \"\"\"\\\xcd\xbd\"\"\"", 1, 9, "invalid escape"},
       {"s = \"\"\"\\\n\xef\xbb\xbd\"\"\"", 1, 8, "U+FEFD cannot follow a backslash"},
+      // ... also after whitespace toml++ knows beyond ASCII (U+FEFF), which it skips too.
+      {"s = \"\"\"\\\n\xef\xbb\xbf\xef\xbb\xaf\"\"\"", 1, 8, "U+FEEF cannot follow a backslash"},
       {"s = \"\"\"\\\t\xcc\xbf\"\"\"", 1, 8, "U+033F cannot follow a backslash"},
       {"k = 1979-05-27t:", 1, 15, "expected the time"},
       {"d = [1, {a = [}]}", 1, 15, "unexpected '}': the innermost bracket open is '['"},

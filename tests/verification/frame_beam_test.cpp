@@ -178,6 +178,32 @@ TEST(FrameBeam, TipLoadDeflectionsAreTheCantileverFormulas) {
   EXPECT_EQ(q.head<6>().norm(), 0.0) << "the clamp is eliminated exactly";
 }
 
+TEST(FrameBeam, OffsetEndsCarryTheLoadThroughRigidArms) {
+  // A cantilever along x whose ends sit e above its nodes (offsets (0, 0, e), a clamp at node
+  // a). An axial force F at node b reaches the beam's end as F and the moment −w × F =
+  // (0, −eF, 0): u_x = FL/(EA) + e²FL/(EI2), u_z = eFL²/(2EI2), θ_y = −eFL/(EI2) at the node.
+  const BeamSection s = bar_section();
+  const double e = 0.05, F = 1000.0;
+  BeamOffsets offsets;
+  offsets.a = offsets.b = Vector3(0, 0, e);
+  std::vector<Node> nodes = {{1, 0.0, 0.0, 0.0}, {2, 0.0, kLength, 0.0}};
+  const auto beam =
+      std::make_shared<FrameBeam>(0, 1, Vector3::Zero(), Vector3(kLength, 0, 0), Vector3(0, 1, 0),
+                                  s, steel(), euler_bernoulli_mass(), offsets);
+  EXPECT_DOUBLE_EQ(beam->length(), kLength);
+  const RotorModel model("offset", UnitSystem::SI, nodes, {beam}, NoDamping{}, {},
+                         {0, 1, 2, 3, 4, 5});
+  const LinearRotorSystem system = build_linear_system(model);
+  Vector f = Vector::Zero(system.size());
+  f[6] = F;
+  const Vector q = static_deflection(model, system, f);
+  const double EA = kE * s.area, EI = kE * s.i2, L = kLength;
+  EXPECT_NEAR(q[6], F * L / EA + e * e * F * L / EI, 1e-9 * q[6]);
+  EXPECT_NEAR(q[8], e * F * L * L / (2 * EI), 1e-9 * q[8]);
+  EXPECT_NEAR(q[10], -e * F * L / EI, 1e-9 * std::abs(q[10]));
+  EXPECT_NEAR(q[7], 0.0, 1e-12 * q[6]);
+}
+
 TEST(NodeMass, AnOffsetMassIsARigidBodyAboutTheNode) {
   // m at offset c: its inertia about the node is J + m(|c|² I − c cᵀ), and a rotation θ moves
   // the centre by θ × c.

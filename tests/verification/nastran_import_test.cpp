@@ -13,6 +13,7 @@
 
 #include "rubdyn/analysis/modal_analysis.hpp"
 #include "rubdyn/analysis/static_analysis.hpp"
+#include "rubdyn/elements/frame_beam.hpp"
 #include "rubdyn/io/model_reader.hpp"
 #include "rubdyn/io/model_writer.hpp"
 #include "rubdyn/io/nastran_import.hpp"
@@ -279,12 +280,20 @@ TEST(ImportToToml, TheWrittenModelHasTheDecksMatrices) {
       EXPECT_LE((dx - dy).norm(), 1e-13 * std::max(dx.norm(), 1e-300)) << deck;
     }
   }
-  // The pylon's CONM2s (offsets, inertias) as rigid masses.
+  // The pylon's CONM2s (offsets, inertias) as rigid masses, and a CBAR with offset ends.
+  std::string beams = kPylonBeams;
+  const std::string bar = "CBAR,13,10,3,4,0.,0.,1.\n";
+  beams.replace(beams.find(bar), bar.size(), "CBAR,13,10,3,4,0.,0.,1.\n,,,0.,0.1,0.,0.,0.1,0.\n");
   const NastranImport pylon =
-      import_nastran_string(pylon_deck("", kPylonBeams), "pylon.bdf", UnitSystem::SI);
+      import_nastran_string(pylon_deck("", beams), "pylon.bdf", UnitSystem::SI);
   const RotorModel written = read_model_string(model_to_toml(pylon.model, "pylon"), "pylon.toml");
   const Matrix ma(assemble(pylon.model).mass), mb(assemble(written).mass);
   EXPECT_LE((ma - mb).norm(), 1e-13 * ma.norm());
+  const Matrix ka(assemble(pylon.model).stiffness), kb(assemble(written).stiffness);
+  EXPECT_LE((ka - kb).norm(), 1e-13 * ka.norm());
+  const auto* offset = dynamic_cast<const FrameBeam*>(written.elements()[2].get());
+  ASSERT_NE(offset, nullptr);
+  EXPECT_EQ(offset->offsets().b, Vector3(0.0, 0.1, 0.0));
 }
 
 }  // namespace

@@ -42,14 +42,22 @@ struct BeamMassOptions {
   bool torsional_inertia = true;
 };
 
+/// Rigid offsets of the beam's ends from its nodes (NASTRAN's CBAR/CBEAM W, in the global
+/// frame, length unit): end = node + offset, joined to the node by a rigid arm.
+struct BeamOffsets {
+  Vector3 a = Vector3::Zero();
+  Vector3 b = Vector3::Zero();
+};
+
 class FrameBeam final : public Element {
  public:
   /// Between nodes `node_a` and `node_b` at `position_a`, `position_b` (length unit, global
-  /// frame). Throws ModelError for coincident ends, an orientation vector along the axis, a
-  /// negative section property or a non-positive modulus.
+  /// frame); the beam runs between its ends, the positions plus `offsets`. Throws ModelError for
+  /// coincident ends, an orientation vector along the axis, a negative section property or a
+  /// non-positive modulus.
   FrameBeam(Index node_a, Index node_b, const Vector3& position_a, const Vector3& position_b,
             const Vector3& orientation, BeamSection section, Material material,
-            BeamMassOptions mass_options = {});
+            BeamMassOptions mass_options = {}, BeamOffsets offsets = {});
 
   std::string_view kind() const override { return "beam"; }
   Matrix mass() const override;
@@ -60,6 +68,7 @@ class FrameBeam final : public Element {
   const BeamSection& section() const { return section_; }
   const Material& material() const { return material_; }
   const BeamMassOptions& mass_options() const { return mass_options_; }
+  const BeamOffsets& offsets() const { return offsets_; }
   /// Rows: the local x, y, z axes in global components.
   const Eigen::Matrix3d& local_axes() const { return axes_; }
   /// Local matrices on (u, r) of node a then node b in the local frame.
@@ -74,6 +83,7 @@ class FrameBeam final : public Element {
   BeamSection section_;
   Material material_;
   BeamMassOptions mass_options_;
+  BeamOffsets offsets_;
   double phi1_ = 0.0;  ///< shear parameters 12 E I / (K G A L²) of planes 1 and 2
   double phi2_ = 0.0;
 };
