@@ -163,6 +163,29 @@ double LinearRotorSystem::speed_ratio(Index node) const {
   return spool == kNoSpool ? 0.0 : spools.at(static_cast<std::size_t>(spool)).speed_ratio;
 }
 
+Vector LinearRotorSystem::to_independent(const Vector& load) const {
+  if (constraint_map.size() == 0) return load;
+  return constraint_map.transpose() * load;
+}
+
+Vector LinearRotorSystem::expand(const Vector& q) const {
+  if (constraint_map.size() == 0) return q;
+  return constraint_map * q;
+}
+
+ComplexVector LinearRotorSystem::expand(const ComplexVector& q) const {
+  if (constraint_map.size() == 0) return q;
+  return constraint_map.cast<Complex>() * q;
+}
+
+std::vector<Index> LinearRotorSystem::eliminated_dofs() const {
+  std::vector<Index> out = fixed_dofs;
+  out.insert(out.end(), dependent_dofs.begin(), dependent_dofs.end());
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 LinearRotorSystem build_linear_system(const RotorModel& model) {
   AssembledMatrices a = assemble(model);
   LinearRotorSystem sys;
@@ -174,14 +197,23 @@ LinearRotorSystem build_linear_system(const RotorModel& model) {
   sys.spin_acceleration = std::move(a.spin_acceleration);
   // A fixed DOF is eliminated exactly: with its rows and columns zero it couples to nothing, and
   // leaving it out of every block keeps every analysis from solving for it.
+  // A rigid link's dependent DOFs likewise, once every matrix A is Pᵀ A P.
   sys.fixed_dofs = model.fixed_dofs();
+  sys.constraint_map = model.constraint_map();
+  sys.dependent_dofs = model.dependent_dofs();
+  const std::vector<Index> eliminated = sys.eliminated_dofs();
   for (SparseMatrix* m : {&sys.mass, &sys.stiffness, &sys.gyroscopic, &sys.spin_acceleration,
-                          &a.damping, &a.structural_stiffness})
-    clear_dofs(*m, sys.fixed_dofs);
+                          &a.damping, &a.structural_stiffness}) {
+    if (sys.constraint_map.size() > 0) {
+      *m = SparseMatrix(sys.constraint_map.transpose()) * (*m) * sys.constraint_map;
+      m->prune(0.0);
+    }
+    clear_dofs(*m, eliminated);
+  }
   const std::vector<std::vector<Index>> blocks =
       without_dofs(coupled_blocks(sys.size(), {&sys.mass, &sys.stiffness, &a.damping,
                                                &sys.gyroscopic, &sys.spin_acceleration}),
-                   sys.fixed_dofs);
+                   eliminated);
 
   SparseMatrix model_damping(sys.size(), sys.size());
   std::visit(
@@ -203,10 +235,10 @@ LinearRotorSystem build_linear_system(const RotorModel& model) {
       model.damping());
   sys.damping = a.damping + model_damping;
   sys.damping.makeCompressed();
-  clear_dofs(sys.damping, sys.fixed_dofs);  // Rayleigh's β K and α M are clear already
+  clear_dofs(sys.damping, eliminated);  // Rayleigh's β K and α M are clear already
   sys.blocks = without_dofs(coupled_blocks(sys.size(), {&sys.mass, &sys.stiffness, &sys.damping,
                                                         &sys.gyroscopic, &sys.spin_acceleration}),
-                            sys.fixed_dofs);
+                            eliminated);
   return sys;
 }
 

@@ -211,6 +211,7 @@ Mode ModalSolver::describe(const Block& block, const SparseMatrix& damping, Comp
   for (std::size_t i = 0; i < block.dofs.size(); ++i)
     m.shape[block.dofs[i]] = q[static_cast<Index>(i)];
   if (real) m.shape = m.shape.real().cast<Complex>().eval();
+  m.shape = system_.expand(m.shape);  // a rigid link's dependent DOFs follow their node
   scale_largest_to_one(m.shape);
   m.shares = motion_shares(system_.mass, m.shape);
   m.spool = dominant_spool(system_, m.shape);

@@ -101,21 +101,28 @@ RotorTransientSystem::RotorTransientSystem(std::shared_ptr<const LinearRotorSyst
     for (Index d : linear_->blocks[b])
       block_of[static_cast<std::size_t>(d)] = static_cast<Index>(b);
   std::vector<bool> moves(linear_->blocks.size(), false);
-  const auto fixed = [&](Index dof) {
-    return std::binary_search(linear_->fixed_dofs.begin(), linear_->fixed_dofs.end(), dof);
+  const std::vector<Index> eliminated = linear_->eliminated_dofs();
+  const auto fixed = [&](Index dof) {  // fixed, or a rigid link's dependent DOF
+    return std::binary_search(eliminated.begin(), eliminated.end(), dof);
   };
   auto mark = [&](Index dof) {
     if (fixed(dof))  // a load there goes straight into the constraint: it moves nothing
       throw ModelError(fmt::format(
-          "DOF {} (node position {}, {}) is fixed: a load, unbalance or interaction there would "
-          "act on nothing",
+          "DOF {} (node position {}, {}) is fixed or follows a rigid link: a time-varying load, "
+          "an unbalance or an interaction there is not taken (put it on the independent node)",
           dof, dof / kDofsPerNode, dof_name(static_cast<Dof>(dof % kDofsPerNode))));
     const Index b = block_of[static_cast<std::size_t>(dof)];
     if (b >= 0) moves[static_cast<std::size_t>(b)] = true;
   };
+  // A constant load on a rigid link's dependent DOF acts through the link (Pᵀ f); on a fixed
+  // DOF it is an error, gravity's excepted (its reaction).
+  for (const NodalLoad& l : loads_.constant)
+    if (l.history ||
+        std::binary_search(linear_->fixed_dofs.begin(), linear_->fixed_dofs.end(), l.dof))
+      mark(l.dof);
+  constant = linear_->to_independent(constant);
   for (Index d = 0; d < n; ++d)
-    if (constant[d] != 0.0 && !fixed(d)) mark(d);  // gravity on a fixed DOF: its reaction
-  for (const NodalLoad& l : loads_.constant) mark(l.dof);
+    if (constant[d] != 0.0 && !fixed(d)) mark(d);
   for (const Unbalance& u : loads_.unbalances) {
     mark(global_dof(u.node, Dof::Ux));
     mark(global_dof(u.node, Dof::Uy));
@@ -284,7 +291,7 @@ Vector RotorTransientSystem::expand(const Vector& active) const {
   require_size(active, size(), "RotorTransientSystem::expand (active DOFs)");
   Vector full = Vector::Zero(linear_->size());
   for (std::size_t i = 0; i < active_.size(); ++i) full[active_[i]] = active[static_cast<Index>(i)];
-  return full;
+  return linear_->expand(full);  // a rigid link's dependent DOFs follow their node
 }
 
 Vector RotorTransientSystem::restrict(const Vector& full) const {

@@ -72,7 +72,8 @@ Vector solve_block(const RotorModel& model, const SparseMatrix& k, const std::ve
 }  // namespace
 
 Vector static_deflection(const RotorModel& model, const LinearRotorSystem& system,
-                         const Vector& load) {
+                         const Vector& given) {
+  const Vector load = system.to_independent(given);  // through the rigid links
   Vector q = Vector::Zero(system.size());
   for (const std::vector<Index>& dofs : system.blocks) {
     Vector f(static_cast<Index>(dofs.size()));
@@ -85,7 +86,7 @@ Vector static_deflection(const RotorModel& model, const LinearRotorSystem& syste
     for (std::size_t i = 0; i < dofs.size(); ++i) q[dofs[i]] = block[static_cast<Index>(i)];
   }
   if (!q.allFinite()) throw SolverError("static solve failed");
-  return q;
+  return system.expand(q);
 }
 
 }  // namespace rubdyn

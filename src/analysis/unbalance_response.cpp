@@ -52,9 +52,14 @@ struct HarmonicLoad {
 
 // (K − ω² M + iω (C + Ω G)) Q = F at each ω, by sparse complex LU on the DOF blocks that carry a
 // force (the others stay at rest); ω = 0 (or a zero force) gives Q = 0 only when scale(0) = 0.
-std::vector<ComplexVector> solve_harmonic(const LinearRotorSystem& system, const HarmonicLoad& load,
+std::vector<ComplexVector> solve_harmonic(const LinearRotorSystem& system,
+                                          const HarmonicLoad& given,
                                           const std::vector<double>& frequencies) {
   const Index n = system.size();
+  // A force on a rigid link's dependent DOF acts through the link: Pᵀ F.
+  HarmonicLoad load = given;
+  if (system.constraint_map.size() > 0)
+    load.pattern = system.constraint_map.transpose().cast<Complex>() * given.pattern;
   std::vector<std::vector<Index>> block_dofs = system.blocks;
   if (block_dofs.empty()) {  // a system built by hand: one block of everything
     block_dofs.emplace_back(static_cast<std::size_t>(n));
@@ -109,6 +114,7 @@ std::vector<ComplexVector> solve_harmonic(const LinearRotorSystem& system, const
       for (Index i = 0; i < m; ++i) out[k][b.dofs[static_cast<std::size_t>(i)]] = q[i];
     }
   }
+  for (ComplexVector& q : out) q = system.expand(q);
   return out;
 }
 

@@ -460,22 +460,51 @@ void read_scalar_springs(TableReader& root, const NodeTable& nodes,
   }
 }
 
+// A table's `dofs`: DOF names, or ["all"].
+std::vector<Dof> read_dof_names(TableReader& t) {
+  const std::vector<std::string> names = t.string_list("dofs");
+  if (names.empty()) t.fail("dofs", "expected DOF names (ux, ..., rz) or [\"all\"]");
+  std::vector<Dof> dofs;
+  for (const std::string& name : names) {
+    if (name == "all") {
+      if (names.size() != 1) t.fail("dofs", "\"all\" stands alone");
+      for (int d = 0; d < kDofsPerNode; ++d) dofs.push_back(static_cast<Dof>(d));
+    } else {
+      const Dof d = read_dof_name(t, "dofs", name);
+      if (std::find(dofs.begin(), dofs.end(), d) != dofs.end())
+        t.fail("dofs", fmt::format("{} is listed twice", name));
+      dofs.push_back(d);
+    }
+  }
+  return dofs;
+}
+
+// Rigid links (NASTRAN's RBE2): `nodes` follow `node` rigidly on `dofs`.
+std::vector<RigidLink> read_rigid_links(TableReader& root, const NodeTable& nodes) {
+  std::vector<RigidLink> out;
+  for (TableReader t : root.table_array("rigid_link")) {
+    RigidLink link;
+    link.name = t.context();
+    link.independent = node_ref(t, "node", t.integer("node"), nodes);
+    for (const int id : t.integer_list("nodes")) {
+      const Index n = node_ref(t, "nodes", id, nodes);
+      if (n == link.independent) t.fail("nodes", fmt::format("node {} is the link's own node", id));
+      link.dependent.push_back(n);
+    }
+    if (link.dependent.empty()) t.fail("nodes", "expected at least one node");
+    link.components = read_dof_names(t);
+    t.finish();
+    out.push_back(std::move(link));
+  }
+  return out;
+}
+
 std::vector<Index> read_fixed(TableReader& root, const NodeTable& nodes) {
   std::set<Index> fixed;
   for (TableReader t : root.table_array("fixed")) {
     const std::vector<int> ids = t.integer_list("nodes");
     if (ids.empty()) t.fail("nodes", "expected at least one node");
-    const std::vector<std::string> names = t.string_list("dofs");
-    if (names.empty()) t.fail("dofs", "expected DOF names (ux, ..., rz) or [\"all\"]");
-    std::vector<Dof> dofs;
-    for (const std::string& name : names) {
-      if (name == "all") {
-        if (names.size() != 1) t.fail("dofs", "\"all\" stands alone");
-        for (int d = 0; d < kDofsPerNode; ++d) dofs.push_back(static_cast<Dof>(d));
-      } else {
-        dofs.push_back(read_dof_name(t, "dofs", name));
-      }
-    }
+    const std::vector<Dof> dofs = read_dof_names(t);
     t.finish();
     for (const int id : ids) {
       const Index n = node_ref(t, "nodes", id, nodes);
@@ -537,6 +566,7 @@ RotorModel read_model(TableReader& root) {
   read_rigid_masses(root, nodes, elements, massive);
   read_scalar_springs(root, nodes, elements);
   const std::vector<Index> fixed = read_fixed(root, nodes);
+  const std::vector<RigidLink> links = read_rigid_links(root, nodes);
   // No default: an undamped model is a choice a loads analysis should state.
   if (!root.has("damping"))
     root.fail("damping",
@@ -549,17 +579,38 @@ RotorModel read_model(TableReader& root) {
   // alone leaves its rotations massless), unless each of its DOFs is fixed or held by a spring
   // (a node of springs only, as a NASTRAN deck's scalar springs make: massless, like a massless
   // shaft's nodes).
+  // The model is made first: the rigid links' rules across tables (a fixed dependent DOF, a
+  // loop) are reported at [[rigid_link]].
+  const auto made = [&]() {
+    try {
+      return RotorModel(name, units, nodes.nodes, std::move(elements), damping,
+                        std::move(spools.spools), fixed, links);
+    } catch (const ModelError& e) {
+      if (links.empty()) throw;
+      root.fail("rigid_link", e.what());
+    }
+  }();
+  // A dependent DOF follows its link; the others see the mass and stiffness the links gather
+  // (Pᵀ M P, Pᵀ K P).
   std::optional<AssembledMatrices> assembled;
+  const std::vector<Index>& dependent = made.dependent_dofs();
   for (std::size_t i = 0; i < nodes.nodes.size(); ++i) {
     const auto n = static_cast<Index>(i);
     if (on_shaft.count(n) > 0 || on_beam.count(n) > 0 || massive.count(n) > 0) continue;
-    if (!assembled)
-      assembled = assemble(RotorModel(name, units, nodes.nodes, elements, NoDamping{}, {}, fixed));
+    if (!assembled) {
+      assembled = assemble(made);
+      if (!dependent.empty()) {
+        const SparseMatrix& p = made.constraint_map();
+        assembled->mass = SparseMatrix(p.transpose()) * assembled->mass * p;
+        assembled->stiffness = SparseMatrix(p.transpose()) * assembled->stiffness * p;
+      }
+    }
     bool held = true;
     for (int d = 0; d < kDofsPerNode; ++d) {
       const Index dof = global_dof(n, static_cast<Dof>(d));
       held = held &&
              (std::binary_search(fixed.begin(), fixed.end(), dof) ||
+              std::binary_search(dependent.begin(), dependent.end(), dof) ||
               assembled->mass.coeff(dof, dof) > 0 || assembled->stiffness.coeff(dof, dof) != 0);
     }
     if (!held)
@@ -569,8 +620,7 @@ RotorModel read_model(TableReader& root) {
                                    "a spring): its DOFs would have no mass",
                                    nodes.nodes[i].id));
   }
-  return RotorModel(name, units, nodes.nodes, std::move(elements), damping,
-                    std::move(spools.spools), fixed);
+  return made;
 }
 
 RotorModel read_model_file(const std::string& path) {

@@ -53,6 +53,7 @@ class Writer {
     spools();
     for (const auto& e : model_.elements()) element(*e);
     fixed();
+    rigid_links();
     damping();
     return out_;
   }
@@ -224,6 +225,16 @@ class Writer {
       out_ += fmt::format(
           "\n[[fixed]]\nnodes = [{}]\ndofs = [{}]\n", id(node),
           dofs.size() == kDofsPerNode ? "\"all\"" : fmt::format("{}", fmt::join(dofs, ", ")));
+  }
+
+  void rigid_links() {
+    for (const RigidLink& link : model_.rigid_links()) {
+      std::vector<std::string> ids, dofs;
+      for (Index d : link.dependent) ids.push_back(std::to_string(id(d)));
+      for (Dof c : link.components) dofs.push_back(fmt::format("\"{}\"", dof_name(c)));
+      out_ += fmt::format("\n[[rigid_link]]\nnode = {}\nnodes = [{}]\ndofs = [{}]\n",
+                          id(link.independent), fmt::join(ids, ", "), fmt::join(dofs, ", "));
+    }
   }
 
   void damping() {

@@ -30,10 +30,10 @@ const std::set<std::string> kIgnoredCards = {"MDLPRM", "EIGRL", "EIGR", "ENDDATA
 
 // Cards an importer of rotor system models should read, not read yet: their error says so.
 const std::set<std::string> kPlannedCards = {
-    "CORD1C", "CORD1S",  "CORD2C",  "CORD2S", "RBE2",   "RBE3",    "ROTORG", "ROTORD", "RSPINR",
-    "RSPINT", "UNBALNC", "NLRGAP",  "CGAP",   "PGAP",   "TABLED1", "TLOAD1", "TLOAD2", "DAREA",
-    "DLOAD",  "TSTEP",   "TSTEPNL", "PBARL",  "PBEAML", "SUPORT",  "OMIT1",  "ASET1",  "MPC",
-    "TIC",    "SPOINT",  "BAROR",   "BEAMOR", "GRAV",   "LOAD",    "PBUSHT", "CBEND"};
+    "CORD1C",  "CORD1S",  "CORD2C", "CORD2S", "RBE3",    "ROTORG", "ROTORD", "RSPINR", "RSPINT",
+    "UNBALNC", "NLRGAP",  "CGAP",   "PGAP",   "TABLED1", "TLOAD1", "TLOAD2", "DAREA",  "DLOAD",
+    "TSTEP",   "TSTEPNL", "PBARL",  "PBEAML", "SUPORT",  "OMIT1",  "ASET1",  "MPC",    "TIC",
+    "SPOINT",  "BAROR",   "BEAMOR", "GRAV",   "LOAD",    "PBUSHT", "CBEND"};
 
 struct GridEntry {
   int id;
@@ -72,9 +72,9 @@ class Importer {
     for (const GridEntry& g : grids_)
       nodes.push_back({g.id, g.position.z(), g.position.x(), g.position.y()});
     const std::string name = std::filesystem::path(deck_.path).stem().string();
-    if (autospc_) auto_constrain(nodes, elements, fixed);
-    NastranImport out{
-        RotorModel(name, units_, nodes, elements, NoDamping{}, {}, fixed), {}, {}, {}, {}};
+    std::vector<RigidLink> links = rigid_links();
+    if (autospc_) auto_constrain(nodes, elements, links, fixed);
+    NastranImport out{model(name, nodes, elements, fixed, links), {}, {}, {}, {}};
     out.notes = std::move(notes_);
     out.solution = deck_.solution;
     out.load_sets = read_loads();
@@ -85,6 +85,18 @@ class Importer {
  private:
   void note(std::string s) { notes_.push_back(std::move(s)); }
 
+  // The rules the cards cannot break one by one (an SPC on a grid an RBE2 moves, RBE2s in a
+  // loop) are checked as the model is made: an error at the deck.
+  RotorModel model(const std::string& name, const std::vector<Node>& nodes,
+                   const std::vector<std::shared_ptr<const Element>>& elements,
+                   const std::vector<Index>& fixed, const std::vector<RigidLink>& links) const {
+    try {
+      return RotorModel(name, units_, nodes, elements, NoDamping{}, {}, fixed, links);
+    } catch (const ModelError& e) {
+      throw InputError({deck_.path, 0, 0}, "", e.what());
+    }
+  }
+
   // Indexes the cards by kind and id; refuses unknown cards and duplicate ids.
   void collect() {
     static const std::set<std::string> kElements = {"CBAR",   "CBEAM",  "CROD",   "CONROD",
@@ -92,9 +104,9 @@ class Importer {
                                                     "CELAS2", "CDAMP1", "CDAMP2", "CBUSH"};
     static const std::set<std::string> kProperties = {"PBAR",  "PBEAM", "PROD", "PTUBE",
                                                       "PBUSH", "PELAS", "PDAMP"};
-    static const std::set<std::string> kOther = {"GRID",   "MAT1",   "SPC",   "SPC1",
-                                                 "SPCADD", "PARAM",  "FORCE", "MOMENT",
-                                                 "DMIG",   "CORD2R", "CORD1R"};
+    static const std::set<std::string> kOther = {"GRID",   "MAT1",   "SPC",    "SPC1",
+                                                 "SPCADD", "PARAM",  "FORCE",  "MOMENT",
+                                                 "DMIG",   "CORD2R", "CORD1R", "RBE2"};
     std::map<std::string, int> ignored;
     for (const Card& c : deck_.cards) {
       const std::string& n = c.name();
@@ -114,6 +126,8 @@ class Importer {
                         n));
       if (n == "DMIG") {
         dmig_[c.text(1)].push_back(&c);
+      } else if (n == "RBE2") {
+        unique(element_ids_, c, "element");
       } else if (n == "CORD2R") {
         coordinate_system(c, 1);
       } else if (n == "CORD1R") {
@@ -676,6 +690,32 @@ class Importer {
     }
   }
 
+  // RBE2: the GMi grids follow GN rigidly on components CM (the last field may be ALPHA, a
+  // real: thermal expansion, not used).
+  std::vector<RigidLink> rigid_links() const {
+    std::vector<RigidLink> out;
+    for (const Card& c : deck_.cards) {
+      if (c.name() != "RBE2") continue;
+      RigidLink link;
+      link.name = c.label();
+      link.independent = grid(c, 2, "GN");
+      for (int d : c.components(3, "CM")) link.components.push_back(static_cast<Dof>(d));
+      for (std::size_t f = 4; f <= c.size(); ++f) {
+        if (c.blank(f)) continue;
+        if (!c.is_integer(f)) {
+          bool last = true;
+          for (std::size_t g = f + 1; g <= c.size(); ++g) last = last && c.blank(g);
+          if (last && bulk::parse_real(c.text(f))) continue;  // ALPHA
+          c.fail(f, "GM", fmt::format("expected a grid id, got '{}'", c.text(f)));
+        }
+        link.dependent.push_back(grid(c, f, "GM"));
+      }
+      if (link.dependent.empty()) c.fail(4, "GM1", "an RBE2 needs at least one dependent grid");
+      out.push_back(std::move(link));
+    }
+    return out;
+  }
+
   // The set the case control names for `key` (SPC, LOAD); one for the whole deck.
   std::optional<int> selected_set(const std::string& key) const {
     std::optional<int> chosen;
@@ -758,16 +798,24 @@ class Importer {
   // held (a rod's grid rotations, a spring's unconnected directions).
   void auto_constrain(const std::vector<Node>& nodes,
                       const std::vector<std::shared_ptr<const Element>>& elements,
-                      std::vector<Index>& fixed) {
-    const RotorModel probe("probe", units_, nodes, elements, NoDamping{}, {}, {});
-    const SparseMatrix k = assemble(probe).stiffness;
+                      const std::vector<RigidLink>& links, std::vector<Index>& fixed) {
+    // The stiffness as the links leave it (Pᵀ K P): a node held only through an RBE2 is reached;
+    // a dependent DOF is never held (it follows its node).
+    const RotorModel probe("probe", units_, nodes, elements, NoDamping{}, {}, {}, links);
+    SparseMatrix k = assemble(probe).stiffness;
+    if (probe.constraint_map().size() > 0)
+      k = SparseMatrix(probe.constraint_map().transpose()) * k * probe.constraint_map();
+
     std::vector<bool> reached(static_cast<std::size_t>(k.rows()), false);
     for (Index col = 0; col < k.outerSize(); ++col)
       for (SparseMatrix::InnerIterator it(k, col); it; ++it)
         if (it.value() != 0.0) reached[static_cast<std::size_t>(it.row())] = true;
     std::vector<std::string> held;
+    const std::vector<Index>& dependent = probe.dependent_dofs();
     for (Index d = 0; d < k.rows(); ++d) {
-      if (reached[static_cast<std::size_t>(d)] || std::binary_search(fixed.begin(), fixed.end(), d))
+      if (reached[static_cast<std::size_t>(d)] ||
+          std::binary_search(fixed.begin(), fixed.end(), d) ||
+          std::binary_search(dependent.begin(), dependent.end(), d))
         continue;
       fixed.insert(std::upper_bound(fixed.begin(), fixed.end(), d), d);
       held.push_back(probe.describe_dof(d));

@@ -228,16 +228,16 @@ void check_toml_bytes(std::string_view text, const std::string& source_name) {
         if (c == '\\') {
           // A backslash before whitespace (a line-ending backslash, or an invalid escape):
           // toml++ tests the characters after it for whitespace up to the first that is not.
-          std::size_t j = i + 1;
-          while (j < text.size() &&
-                 std::string_view(" \t\r\n").find(text[j]) != std::string_view::npos)
-            ++j;
-          // toml++ goes on past the non-ASCII whitespace it knows (U+FEFF, U+3000, ...) too,
-          // testing the character after it (found by fuzzing).
-          std::size_t n = j > i + 1 && j < text.size() ? utf8_length(text, j) : 0;
-          while (n > 1 && is_non_ascii_whitespace(code_point(text, j, n))) {
+          // It goes on past the non-ASCII whitespace it knows (U+FEFF, U+3000, ...) too, mixed
+          // with the ASCII one, testing the character after all of it (found by fuzzing).
+          std::size_t j = i + 1, n = 0;
+          for (;;) {
+            while (j < text.size() &&
+                   std::string_view(" \t\r\n").find(text[j]) != std::string_view::npos)
+              ++j;
+            n = j > i + 1 && j < text.size() ? utf8_length(text, j) : 0;
+            if (!(n > 1 && is_non_ascii_whitespace(code_point(text, j, n)))) break;
             j += n;
-            n = j < text.size() ? utf8_length(text, j) : 0;
           }
           if (n > 1 && breaks_whitespace_test(code_point(text, j, n)))
             fail(fmt::format(

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "rubdyn/core/error.hpp"
 
@@ -37,14 +38,16 @@ std::string node_ids(const Element& element, const std::vector<Node>& nodes) {
 
 RotorModel::RotorModel(std::string name, UnitSystem units, std::vector<Node> nodes,
                        std::vector<std::shared_ptr<const Element>> elements, DampingSpec damping,
-                       std::vector<Spool> spools, std::vector<Index> fixed_dofs)
+                       std::vector<Spool> spools, std::vector<Index> fixed_dofs,
+                       std::vector<RigidLink> rigid_links)
     : name_(std::move(name)),
       units_(units),
       nodes_(std::move(nodes)),
       elements_(std::move(elements)),
       damping_(damping),
       spools_(std::move(spools)),
-      fixed_dofs_(std::move(fixed_dofs)) {
+      fixed_dofs_(std::move(fixed_dofs)),
+      rigid_links_(std::move(rigid_links)) {
   if (nodes_.empty()) throw ModelError("a rotor model needs at least one node");
   check_damping(damping_);
   for (const auto& element : elements_) {
@@ -56,6 +59,90 @@ RotorModel::RotorModel(std::string name, UnitSystem units, std::vector<Node> nod
   }
   assign_spools();
   check_fixed_dofs();
+  build_constraint_map();
+}
+
+void RotorModel::build_constraint_map() {
+  if (rigid_links_.empty()) return;
+  const auto node_count = static_cast<Index>(nodes_.size());
+  // Each dependent DOF's row: coefficients on the independent node's DOFs, u_d = u_i + θ_i × r
+  // and θ_d = θ_i, with r = x_d − x_i.
+  std::map<Index, std::vector<std::pair<Index, double>>> rows;
+  std::map<Index, std::string> owner;
+  for (const RigidLink& link : rigid_links_) {
+    if (link.independent < 0 || link.independent >= node_count)
+      throw ModelError(fmt::format("{}: its independent node position {} is outside the model",
+                                   link.name, link.independent));
+    if (link.dependent.empty() || link.components.empty())
+      throw ModelError(fmt::format("{}: it needs dependent nodes and components", link.name));
+    const Node& i = nodes_[static_cast<std::size_t>(link.independent)];
+    for (Index d : link.dependent) {
+      if (d < 0 || d >= node_count || d == link.independent)
+        throw ModelError(fmt::format(
+            "{}: a dependent node must be another node of the model (position {})", link.name, d));
+      const Node& n = nodes_[static_cast<std::size_t>(d)];
+      const Eigen::Vector3d r(n.x - i.x, n.y - i.y, n.z - i.z);
+      for (Dof c : link.components) {
+        const Index dof = global_dof(d, c);
+        if (is_fixed(dof))
+          throw ModelError(fmt::format("{}: {} is fixed; a dependent DOF cannot be", link.name,
+                                       describe_dof(dof)));
+        if (const auto it = owner.find(dof); it != owner.end())
+          throw ModelError(fmt::format("{} is dependent in both {} and {}", describe_dof(dof),
+                                       it->second, link.name));
+        owner[dof] = link.name;
+        const auto at = [&](Dof k) { return global_dof(link.independent, k); };
+        auto& row = rows[dof];
+        switch (c) {
+          case Dof::Ux:
+            row = {{at(Dof::Ux), 1.0}, {at(Dof::Ry), r.z()}, {at(Dof::Rz), -r.y()}};
+            break;
+          case Dof::Uy:
+            row = {{at(Dof::Uy), 1.0}, {at(Dof::Rz), r.x()}, {at(Dof::Rx), -r.z()}};
+            break;
+          case Dof::Uz:
+            row = {{at(Dof::Uz), 1.0}, {at(Dof::Rx), r.y()}, {at(Dof::Ry), -r.x()}};
+            break;
+          default:
+            row = {{at(c), 1.0}};
+        }
+      }
+    }
+  }
+  // Chains: a row that names a dependent DOF takes that DOF's row in its place, until none does
+  // (at most one pass per link; more means a loop).
+  for (std::size_t pass = 0;; ++pass) {
+    bool changed = false;
+    for (auto& [dof, row] : rows) {
+      std::map<Index, double> resolved;
+      for (const auto& [j, a] : row) {
+        const auto sub = rows.find(j);
+        if (sub == rows.end()) {
+          resolved[j] += a;
+          continue;
+        }
+        if (sub->first == dof)
+          throw ModelError(
+              fmt::format("the rigid links make {} depend on itself", describe_dof(dof)));
+        for (const auto& [k, b] : sub->second) resolved[k] += a * b;
+        changed = true;
+      }
+      row.assign(resolved.begin(), resolved.end());
+    }
+    if (!changed) break;
+    if (pass > rigid_links_.size())
+      throw ModelError("the rigid links form a loop: a node depends on itself");
+  }
+  std::vector<Eigen::Triplet<double>> t;
+  for (Index k = 0; k < dof_count(); ++k)
+    if (!rows.count(k)) t.emplace_back(k, k, 1.0);
+  for (const auto& [dof, row] : rows) {
+    dependent_dofs_.push_back(dof);
+    for (const auto& [j, a] : row)
+      if (a != 0.0) t.emplace_back(dof, j, a);
+  }
+  constraint_map_.resize(dof_count(), dof_count());
+  constraint_map_.setFromTriplets(t.begin(), t.end());
 }
 
 void RotorModel::check_fixed_dofs() {
@@ -138,7 +225,7 @@ void RotorModel::assign_spools() {
 }
 
 RotorModel RotorModel::with_damping(DampingSpec damping) const {
-  return RotorModel(name_, units_, nodes_, elements_, damping, spools_, fixed_dofs_);
+  return RotorModel(name_, units_, nodes_, elements_, damping, spools_, fixed_dofs_, rigid_links_);
 }
 
 Index RotorModel::node_index(int id) const {

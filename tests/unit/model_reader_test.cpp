@@ -372,7 +372,7 @@ TEST(ModelReader, TheStructuresTablesReportTheirErrorsAtTheirKeys) {
       {"orientation = [0.0, 0.0, 1.0]", "orientation = [1.0]", "beam[1].orientation",
        "expected [vx, vy, vz]"},
       {"area = 1e-4", "outer_diameter = 0.02\narea = 1e-4", "beam[1].area", "not both"},
-      {"dofs = [\"uz\", \"rz\"]", "dofs = [\"uz\", \"uz\"]", "fixed[1].dofs", "fixed twice"},
+      {"dofs = [\"uz\", \"rz\"]", "dofs = [\"uz\", \"uz\"]", "fixed[1].dofs", "listed twice"},
       {"dofs = [\"uz\", \"rz\"]", "dofs = [\"w\"]", "fixed[1].dofs", "'w' is not a DOF"},
       {"dofs = [\"uz\", \"rz\"]", "dofs = [\"all\", \"uz\"]", "fixed[1].dofs", "stands alone"},
       {"dof = \"uy\"\nk = 1e6", "dof = \"uy\"", "scalar_spring[1]", "needs k and/or c"},
@@ -388,6 +388,17 @@ TEST(ModelReader, TheStructuresTablesReportTheirErrorsAtTheirKeys) {
     EXPECT_EQ(e.key(), c.key) << e.what();
     EXPECT_NE(e.detail().find(c.detail), std::string::npos) << e.what();
   }
+  // A rigid link: its node and nodes, and a fixed dependent DOF reported at the links.
+  const RotorModel linked = read_model_string(
+      s + "[[rigid_link]]\nnode = 2\nnodes = [3]\ndofs = [\"all\"]\n", "model.toml");
+  EXPECT_EQ(linked.dependent_dofs().size(), 6u);
+  const InputError self =
+      expect_error(s + "[[rigid_link]]\nnode = 2\nnodes = [2]\ndofs = [\"ux\"]\n");
+  EXPECT_EQ(self.key(), "rigid_link[1].nodes") << self.what();
+  const InputError clamped =
+      expect_error(s + "[[rigid_link]]\nnode = 2\nnodes = [1]\ndofs = [\"uz\"]\n");
+  EXPECT_EQ(clamped.key(), "rigid_link") << clamped.what();
+  EXPECT_NE(clamped.detail().find("is fixed"), std::string::npos) << clamped.what();
   // A node off every shaft and beam, without a rigid mass, and not clamped, has no mass.
   const InputError massless =
       expect_error(replace(s, "mass = 2.0\ninertia = [0.1, 0.1, 0.1]", "mass = 2.0") +

@@ -9,10 +9,12 @@
 #include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "rubdyn/analysis/modal_analysis.hpp"
 #include "rubdyn/analysis/static_analysis.hpp"
+#include "rubdyn/core/error.hpp"
 #include "rubdyn/elements/frame_beam.hpp"
 #include "rubdyn/io/model_reader.hpp"
 #include "rubdyn/io/model_writer.hpp"
@@ -294,6 +296,62 @@ TEST(ImportToToml, TheWrittenModelHasTheDecksMatrices) {
   const auto* offset = dynamic_cast<const FrameBeam*>(written.elements()[2].get());
   ASSERT_NE(offset, nullptr);
   EXPECT_EQ(offset->offsets().b, Vector3(0.0, 0.1, 0.0));
+}
+
+// RBE2, eliminated exactly: a CONM2 on a grid 0.3 above the cantilever's tip, joined to it by
+// an RBE2 (123456), is the CONM2 on the tip with that offset: the same eigenvalues; a FORCE on
+// the dependent grid is that force and its moment on the tip; the dependent grid moves with the
+// tip as a rigid body.
+TEST(RigidLinks, AnRbe2IsARigidBodyExactly) {
+  std::ifstream in(kDir + "cofe_svanberg_cantilever/cbeam/svanberg.bdf");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string bulk = text.str();
+  bulk.erase(bulk.find("FORCE,1,6"),
+             bulk.find('\n', bulk.find("FORCE,1,6")) - bulk.find("FORCE,1,6"));
+  const auto deck = [&](const std::string& extra) {
+    return "SOL 103\nCEND\nSPC = 1\nLOAD = 2\nBEGIN BULK\n" + bulk + "\n" + extra + "ENDDATA\n";
+  };
+  const std::string linked =
+      "GRID,7,,5.,0.,0.3\nCONM2,71,7,,2.,0.,0.,0.\n,3.,0.,2.,0.,0.,1.\nRBE2,72,6,123456,7\n"
+      "FORCE,2,7,,100.,1.,0.5,0.\n";
+  // The same force at the tip, with its moment r × F, r = (0, 0, 0.3): (−15, 30, 0).
+  const std::string offset =
+      "CONM2,71,6,,2.,0.,0.,0.3\n,3.,0.,2.,0.,0.,1.\nFORCE,2,6,,100.,1.,0.5,0.\n"
+      "MOMENT,2,6,,1.,-15.,30.,0.\n";
+  const NastranImport a = import_nastran_string(deck(linked), "linked.bdf", UnitSystem::SI);
+  const NastranImport b = import_nastran_string(deck(offset), "offset.bdf", UnitSystem::SI);
+  EXPECT_EQ(a.model.dependent_dofs().size(), 6u);
+  const std::vector<double> ea = eigenvalues(a.model, 10), eb = eigenvalues(b.model, 10);
+  ASSERT_EQ(ea.size(), eb.size());
+  // Both are exact rigid bodies; only round-off of the P^T M P products separates them: 1e-10.
+  for (std::size_t k = 0; k < ea.size(); ++k) EXPECT_NEAR(ea[k], eb[k], 1e-10 * eb[k]) << k + 1;
+  const Vector qa = static_solution(a), qb = static_solution(b);
+  const Index tip_a = a.model.node_index(6) * 6, tip_b = b.model.node_index(6) * 6;
+  const double scale = qb.cwiseAbs().maxCoeff();
+  for (int d = 0; d < 6; ++d) EXPECT_NEAR(qa[tip_a + d], qb[tip_b + d], 1e-10 * scale) << d + 1;
+  // Grid 7: u_7 = u_6 + θ_6 × r, θ_7 = θ_6.
+  const Eigen::Vector3d u6 = qa.segment<3>(tip_a), t6 = qa.segment<3>(tip_a + 3);
+  const Index g7 = a.model.node_index(7) * 6;
+  EXPECT_LT((qa.segment<3>(g7) - (u6 + t6.cross(Eigen::Vector3d(0, 0, 0.3)))).norm(),
+            1e-12 * scale);
+  EXPECT_LT((qa.segment<3>(g7 + 3) - t6).norm(), 1e-12 * scale);
+  // Its modes carry the dependent grid along too.
+  ModalOptions options;
+  options.count = 3;
+  const ModalResult modes = ModalSolver(build_linear_system(a.model), options).solve(0.0);
+  for (const Mode& m : modes.modes) {
+    const Eigen::Vector3cd u = m.shape.segment<3>(tip_a), t = m.shape.segment<3>(tip_a + 3);
+    const Eigen::Vector3cd r(0, 0, 0.3);
+    EXPECT_LT((m.shape.segment<3>(g7) - (u + t.cross(r))).norm(), 1e-12);
+  }
+  // Written as TOML ([[rigid_link]]), the same matrices and links.
+  const RotorModel written = read_model_string(model_to_toml(a.model, "linked"), "linked.toml");
+  EXPECT_EQ(written.dependent_dofs(), a.model.dependent_dofs());
+  EXPECT_LE((Matrix(written.constraint_map()) - Matrix(a.model.constraint_map())).norm(), 1e-14);
+  // An SPC on the dependent grid is an error at the deck.
+  EXPECT_THROW(import_nastran_string(deck(linked + "SPC1,1,1,7\n"), "bad.bdf", UnitSystem::SI),
+               InputError);
 }
 
 }  // namespace

@@ -23,12 +23,24 @@ struct LinearRotorSystem {
   /// The model's fixed DOFs, ascending: their rows and columns are zero in every matrix and no
   /// analysis solves for them (they stay at zero).
   std::vector<Index> fixed_dofs;
+  /// The rigid links' map q = P q (RotorModel::constraint_map; empty without links): every
+  /// matrix above is Pᵀ A P, so the dependent DOFs' rows and columns are zero and, like the
+  /// fixed ones, they are in no block; their values follow from the others by expand().
+  SparseMatrix constraint_map;
+  std::vector<Index> dependent_dofs;
   /// The model's spools and each node position's spool (model/spool.hpp). Empty for a system
   /// built by hand: then every node turns at the reference speed.
   std::vector<Spool> spools;
   std::vector<int> node_spools;
 
   Index size() const { return mass.rows(); }
+  /// Pᵀ f: a load on a dependent DOF carried to the DOFs it follows (a rigid link transmits it).
+  Vector to_independent(const Vector& load) const;
+  /// P q: the dependent DOFs set from the others (a full DOF vector; no change without links).
+  Vector expand(const Vector& q) const;
+  ComplexVector expand(const ComplexVector& q) const;
+  /// The fixed and the dependent DOFs, ascending: those no analysis solves for.
+  std::vector<Index> eliminated_dofs() const;
   /// Ω_spool / Ω at node position `node`: its spool's speed ratio, 0 if it does not turn, 1 if
   /// the system holds no spools.
   double speed_ratio(Index node) const;

@@ -11,6 +11,7 @@
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/elements/element.hpp"
 #include "rubdyn/model/damping_spec.hpp"
+#include "rubdyn/model/rigid_link.hpp"
 #include "rubdyn/model/spool.hpp"
 
 namespace rubdyn {
@@ -30,10 +31,14 @@ class RotorModel {
   /// Otherwise every spinning element (shaft, disk) must have all its nodes on one spool or all
   /// on none (it does not turn); throws ModelError naming what breaks a rule of spool.hpp.
   /// `fixed_dofs`: global DOFs held at zero (a clamp, NASTRAN's SPC), eliminated exactly: no
-  /// analysis solves for them; any order, each once.
+  /// analysis solves for them; any order, each once. `rigid_links`: dependent DOFs that follow
+  /// an independent node rigidly (model/rigid_link.hpp); a DOF is dependent in one link at most
+  /// and is not fixed; links may chain (an independent node dependent in another link), not
+  /// loop.
   RotorModel(std::string name, UnitSystem units, std::vector<Node> nodes,
              std::vector<std::shared_ptr<const Element>> elements, DampingSpec damping,
-             std::vector<Spool> spools = {}, std::vector<Index> fixed_dofs = {});
+             std::vector<Spool> spools = {}, std::vector<Index> fixed_dofs = {},
+             std::vector<RigidLink> rigid_links = {});
 
   const std::string& name() const { return name_; }
   UnitSystem units() const { return units_; }
@@ -50,6 +55,12 @@ class RotorModel {
   /// The fixed DOFs, ascending.
   const std::vector<Index>& fixed_dofs() const { return fixed_dofs_; }
   bool is_fixed(Index dof) const;
+  const std::vector<RigidLink>& rigid_links() const { return rigid_links_; }
+  /// q = P q over every DOF: the identity but on the rigid links' dependent DOFs, whose rows hold
+  /// their rigid-body map onto independent DOFs (chains resolved; P² = P). Empty without links.
+  const SparseMatrix& constraint_map() const { return constraint_map_; }
+  /// The rigid links' dependent DOFs, ascending.
+  const std::vector<Index>& dependent_dofs() const { return dependent_dofs_; }
 
   /// The same model (nodes, elements, spools, fixed DOFs) with another damping model.
   RotorModel with_damping(DampingSpec damping) const;
@@ -63,6 +74,7 @@ class RotorModel {
  private:
   void assign_spools();
   void check_fixed_dofs();
+  void build_constraint_map();
 
   std::string name_;
   UnitSystem units_;
@@ -73,6 +85,9 @@ class RotorModel {
   std::vector<int> node_spool_;
   std::vector<int> element_spool_;
   std::vector<Index> fixed_dofs_;
+  std::vector<RigidLink> rigid_links_;
+  SparseMatrix constraint_map_;
+  std::vector<Index> dependent_dofs_;
 };
 
 }  // namespace rubdyn
