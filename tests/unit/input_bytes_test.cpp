@@ -64,6 +64,8 @@ TEST(InputBytes, BadBytesAreErrorsAtTheirLineAndColumn) {
       {"s = \"\"\"\\\n\xef\xbb\xbd\"\"\"", 1, 8, "U+FEFD cannot follow a backslash"},
       // ... also after whitespace toml++ knows beyond ASCII (U+FEFF), which it skips too.
       {"s = \"\"\"\\\n\xef\xbb\xbf\xef\xbb\xaf\"\"\"", 1, 8, "U+FEEF cannot follow a backslash"},
+      // ... and through ASCII and non-ASCII whitespace mixed.
+      {"s = \"\"\"\\\n\xef\xbb\xbf\n\xef\xbb\x83\"\"\"", 1, 8, "U+FEC3 cannot follow a backslash"},
       {"s = \"\"\"\\\t\xcc\xbf\"\"\"", 1, 8, "U+033F cannot follow a backslash"},
       {"k = 1979-05-27t:", 1, 15, "expected the time"},
       {"d = [1, {a = [}]}", 1, 15, "unexpected '}': the innermost bracket open is '['"},
