@@ -5,6 +5,7 @@
 #include "run_cli.hpp"
 
 #include <sys/wait.h>
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -265,6 +266,25 @@ TEST_F(Cli, ANastranDeckRunsWithItsUnitsStated) {
   EXPECT_NE(again.output.find("46.46440"), std::string::npos) << again.output;
   EXPECT_EQ(run("import " + deck + "modes.dat -o " + toml.string()).status, 2);  // no --units
   EXPECT_EQ(run("import " + rotor + " --units SI").status, 2);                   // not a deck
+}
+
+// The rotor in its structure (examples/engine_system/engine.toml) through the linear analyses:
+// its two lateral criticals below 6000 rpm, the backward one first (the structure's supports are
+// isotropic, so the 1x line crosses 1B then 1F), and the mounts' loads in the unbalance response.
+TEST_F(Cli, TheEngineSystemRunsTheLinearAnalyses) {
+  const std::string engine = std::string(RUBDYN_EXAMPLES_DIR) + "/engine_system/engine.toml";
+  const Outcome camp =
+      run("campbell " + engine + " --rpm 0:6000:13 --count 8 -o " + (dir / "c").string());
+  ASSERT_EQ(camp.status, 0) << camp.output;
+  const std::string criticals = read_text(dir / "c" / "critical_speeds.csv");
+  EXPECT_EQ(std::count(criticals.begin(), criticals.end(), '\n'), 3) << criticals;  // header + 2
+  EXPECT_LT(criticals.find(",backward,"), criticals.find(",forward,")) << criticals;
+  const Outcome unb = run("unbalance " + engine + " --rpm 500:6000:12 --unbalance 1,0.2,0 -o " +
+                          (dir / "u").string());
+  ASSERT_EQ(unb.status, 0) << unb.output;
+  const std::string supports = read_text(dir / "u" / "unbalance_supports.csv");
+  for (const char* mount : {"left_mount", "right_mount", "rear_mount"})
+    EXPECT_NE(supports.find(mount), std::string::npos) << mount;
 }
 
 // Every committed example (model, study or sweep file) must stay valid as the input format
