@@ -49,12 +49,6 @@ struct Frame {
   Vector3 direction_to_basic(const Vector3& local) const { return axes.transpose() * local; }
 };
 
-struct Property {
-  const Card* card;
-  BeamSection section;
-  int material = 0;
-};
-
 class Importer {
  public:
   Importer(const bulk::Deck& deck, UnitSystem units) : deck_(deck), units_(units) {}
