@@ -62,8 +62,7 @@ std::string interface_loads_bulk(const Study& study, const TransientResult& r) {
       "$ The loads the engine puts on the structure, in the global frame: forces in {}, moments\n"
       "$ in {}, time in s. DLOAD {} sums them; INCLUDE this file and select DLOAD = {}.\n",
       study.title, u.force, u.moment, first, first);
-  std::string dload;
-  int terms = 0;
+  std::vector<int> terms;  // the TLOAD1 ids the DLOAD sums
   const std::vector<InterfaceLoad> loads = collect(study, r);
   for (std::size_t k = 0; k < loads.size(); ++k) {
     const InterfaceLoad& l = loads[k];
@@ -85,29 +84,23 @@ std::string interface_loads_bulk(const Study& study, const TransientResult& r) {
         for (std::size_t j = f; j < std::min(f + 4, fields.size()); ++j) line += fields[j];
         out += line + "\n";
       }
-      dload += fmt::format(",1.0,{}", id);
-      ++terms;
+      terms.push_back(id);
     }
   }
-  if (terms == 0) out += "$ every named load is zero over the run: no DLOAD\n";
-  // Free field: the DLOAD's list may be long, and free-field continuations take any length.
-  if (terms > 0) {
-    std::string card = fmt::format("DLOAD,{},1.0", first);
-    std::size_t in_line = 2;
-    std::size_t pos = 0;
-    while (pos < dload.size()) {
-      const std::size_t next = dload.find(',', pos + 1);
-      const std::size_t end = next == std::string::npos ? dload.size() : next;
-      if (in_line == 8) {
-        card += "\n";
-        in_line = 0;
-      }
-      card += dload.substr(pos, end - pos);
-      ++in_line;
-      pos = end;
-    }
-    out += card + "\n";
+  if (terms.empty()) {
+    out += "$ every named load is zero over the run: no DLOAD\n";
+    return out;
   }
+  // Free field, 8 data fields a line: SID and S, then the (scale, TLOAD1) pairs.
+  std::vector<std::string> fields = {std::to_string(first), "1.0"};
+  for (int id : terms) {
+    fields.push_back("1.0");
+    fields.push_back(std::to_string(id));
+  }
+  out += "DLOAD";
+  for (std::size_t f = 0; f < fields.size(); ++f)
+    out += (f > 0 && f % 8 == 0 ? "\n," : ",") + fields[f];
+  out += "\n";
   return out;
 }
 
