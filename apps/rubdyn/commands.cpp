@@ -47,27 +47,28 @@ ModalOptions::Method parse_method(const std::string& m) {
   return ModalOptions::Method::Automatic;
 }
 
-void print_modes(const RotorModel& model, const ModalResult& r) {
-  fmt::print("Modes of \"{}\" at {:.6g} rpm ({:.6g} rad/s)\n", model.name(), rad_s_to_rpm(r.speed),
-             r.speed);
+void print_modes(const Screen& screen, const RotorModel& model, const ModalResult& r) {
+  screen.print("Modes of \"{}\" at {:.6g} rpm ({:.6g} rad/s)\n", model.name(),
+               rad_s_to_rpm(r.speed), r.speed);
   // The spool column only where there is a choice: a model of several spools.
   const bool spools = model.spools().size() > 1;
-  fmt::print("{:>4} {:>12} {:>12} {:>9} {:>9} {:<10} {:<12} {}{}\n", "#", "f_n (Hz)", "f_d (Hz)",
-             "zeta", "log dec", "kind", "whirl", spools ? "spool      " : "", "note");
+  screen.print("{:>4} {:>12} {:>12} {:>9} {:>9} {:<10} {:<12} {}{}\n", "#", "f_n (Hz)", "f_d (Hz)",
+               "zeta", "log dec", "kind", "whirl", spools ? "spool      " : "", "note");
   for (std::size_t i = 0; i < r.modes.size(); ++i) {
     const Mode& m = r.modes[i];
     // Shown to 5 decimals; round-off of order 1e-10 would otherwise print as "-0.00000".
     const double zeta = std::abs(m.damping_ratio) < 5e-6 ? 0.0 : m.damping_ratio;
-    fmt::print("{:>4} {:>12.5f} {:>12.5f} {:>9.5f} {:>9} {:<10} {:<12} {}{}\n", i + 1,
-               rad_s_to_hz(m.natural_frequency), rad_s_to_hz(m.damped_frequency), zeta,
-               std::isfinite(m.log_decrement)
-                   ? fmt::format("{:.4f}", std::abs(m.log_decrement) < 5e-5 ? 0.0 : m.log_decrement)
-                   : "-",
-               to_string(m.kind), to_string(m.whirl),
-               spools ? fmt::format("{:<6} {:>3.0f}% ", spool_name(r.spool_names, m.spool.spool),
-                                    100 * m.spool.share)
-                      : "",
-               mode_flags(m, ", "));
+    screen.print(
+        "{:>4} {:>12.5f} {:>12.5f} {:>9.5f} {:>9} {:<10} {:<12} {}{}\n", i + 1,
+        rad_s_to_hz(m.natural_frequency), rad_s_to_hz(m.damped_frequency), zeta,
+        std::isfinite(m.log_decrement)
+            ? fmt::format("{:.4f}", std::abs(m.log_decrement) < 5e-5 ? 0.0 : m.log_decrement)
+            : "-",
+        to_string(m.kind), to_string(m.whirl),
+        spools ? fmt::format("{:<6} {:>3.0f}% ", spool_name(r.spool_names, m.spool.spool),
+                             100 * m.spool.share)
+               : "",
+        mode_flags(m, ", "));
   }
 }
 
@@ -79,7 +80,8 @@ Dof parse_dof(const std::string& s) {
 
 }  // namespace
 
-int run_check(const std::string& path, const std::optional<std::string>& units) {
+int run_check(const std::string& path, const std::optional<std::string>& units, bool quiet) {
+  const Screen screen(quiet);
   // A large model takes a while to read and assemble: say what is going on, and how much memory
   // it will take, before the wait.
   std::error_code ec;
@@ -96,11 +98,11 @@ int run_check(const std::string& path, const std::optional<std::string>& units) 
   const UnitNames u = unit_names(model.units());
   Vector ones = Vector::Zero(sys.size());
   for (Index i = 0; i < sys.size(); i += kDofsPerNode) ones[i] = 1.0;
-  fmt::print("{}: \"{}\" is valid\n", path, model.name());
-  fmt::print("  units {}; {} nodes, {} elements, {} DOFs in {} independent blocks\n",
-             to_string(model.units()), model.nodes().size(), model.elements().size(), sys.size(),
-             sys.blocks.size());
-  fmt::print("  total mass {:.6g} {}\n", ones.dot(sys.mass * ones), u.mass);
+  screen.print("{}: \"{}\" is valid\n", path, model.name());
+  screen.print("  units {}; {} nodes, {} elements, {} DOFs in {} independent blocks\n",
+               to_string(model.units()), model.nodes().size(), model.elements().size(), sys.size(),
+               sys.blocks.size());
+  screen.print("  total mass {:.6g} {}\n", ones.dot(sys.mass * ones), u.mass);
   // Spools only where the model names them: one spool of every node is the default.
   const std::size_t still = static_cast<std::size_t>(
       std::count(model.node_spools().begin(), model.node_spools().end(), kNoSpool));
@@ -109,16 +111,17 @@ int run_check(const std::string& path, const std::optional<std::string>& units) 
     for (const Spool& s : model.spools())
       list += fmt::format("{}{} ({} nodes, speed ratio {:g})", list.empty() ? "" : ", ", s.name,
                           s.nodes.size(), s.speed_ratio);
-    fmt::print("  spools: {}; the reference is {}; {} node(s) on no spool (not turning)\n", list,
-               model.spools().front().name, still);
+    screen.print("  spools: {}; the reference is {}; {} node(s) on no spool (not turning)\n", list,
+                 model.spools().front().name, still);
   }
   if (sys.damping_reference_frequency)
-    fmt::print("  structural damping reference frequency {:.6g} Hz\n",
-               rad_s_to_hz(*sys.damping_reference_frequency));
+    screen.print("  structural damping reference frequency {:.6g} Hz\n",
+                 rad_s_to_hz(*sys.damping_reference_frequency));
   return 0;
 }
 
 int run_import(const ImportArgs& args) {
+  const Screen screen(args.screen.quiet);
   if (!is_nastran_deck(args.deck))
     throw std::invalid_argument(
         fmt::format("'{}' is not a NASTRAN deck (.bdf, .dat, .nas or .blk)", args.deck));
@@ -126,11 +129,11 @@ int run_import(const ImportArgs& args) {
   const fs::path out = args.output.empty() ? fs::path(fs::path(args.deck).stem().string() + ".toml")
                                            : fs::path(args.output);
   write_file_atomically(out, model_to_toml(file.model, fs::path(args.deck).filename().string()));
-  fmt::print("{}: {} nodes, {} elements, {} fixed DOFs; wrote {}\n", args.deck,
-             file.model.nodes().size(), file.model.elements().size(),
-             file.model.fixed_dofs().size(), out.string());
+  screen.print("{}: {} nodes, {} elements, {} fixed DOFs; wrote {}\n", args.deck,
+               file.model.nodes().size(), file.model.elements().size(),
+               file.model.fixed_dofs().size(), out.string());
   if (!file.static_loads.empty())
-    fmt::print(
+    screen.print(
         "note: the deck's load set (LOAD) is not part of a model file: `rubdyn static {} "
         "--units ...` applies it\n",
         args.deck);
@@ -138,6 +141,7 @@ int run_import(const ImportArgs& args) {
 }
 
 int run_modes(const ModesArgs& args) {
+  const Screen screen(args.screen.quiet);
   if (args.rpm && args.rad_s) throw std::invalid_argument("give --rpm or --rad-s, not both");
   const double speed = args.rpm ? rpm_to_rad_s(*args.rpm) : args.rad_s.value_or(0.0);
   if (!(speed >= 0) || !std::isfinite(speed))
@@ -147,20 +151,23 @@ int run_modes(const ModesArgs& args) {
   options.count = args.count;
   options.method = parse_method(args.method);
   const ModalResult r = modes(model, speed, options);
-  print_modes(model, r);
+  print_modes(screen, model, r);
   const OutputFolder folder = output_dir(args.output, args.model, "modes");
   const fs::path& dir = folder.dir;
   write_file_atomically(dir / "modes.csv", modes_csv(r));
   write_file_atomically(dir / "modes.json", modes_json(model, r).dump(1));
   remove_pictures(dir / "mode_shapes");
-  plot_mode_shapes(
-      model, r, fmt::format("Mode shapes of {} at {:.6g} rpm", model.name(), rad_s_to_rpm(speed)),
-      dir / "mode_shapes");
-  fmt::print("wrote {}/modes.csv, modes.json, mode_shapes.png, mode_shapes.svg\n", dir.string());
+  if (!args.screen.no_pictures)
+    plot_mode_shapes(
+        model, r, fmt::format("Mode shapes of {} at {:.6g} rpm", model.name(), rad_s_to_rpm(speed)),
+        dir / "mode_shapes");
+  screen.print("wrote {}/modes.csv, modes.json{}\n", dir.string(),
+               args.screen.no_pictures ? "" : ", mode_shapes.png, mode_shapes.svg");
   return 0;
 }
 
 int run_campbell(const CampbellArgs& args) {
+  const Screen screen(args.screen.quiet);
   CampbellOptions options;
   options.speeds = speeds_rad_s(args.rpm, args.rad_s);
   options.harmonics = parse_number_list(args.harmonics);
@@ -175,32 +182,32 @@ int run_campbell(const CampbellArgs& args) {
   const CampbellResult r = campbell(model, options, modal);
 
   const auto labels = branch_labels(r);
-  fmt::print(
+  screen.print(
       "Campbell diagram of \"{}\": {} speeds from {:.6g} to {:.6g} rpm, {} modes tracked "
       "(worst tracking MAC {:.3f})\n",
       model.name(), r.speeds.size(), rad_s_to_rpm(r.speeds.front()), rad_s_to_rpm(r.speeds.back()),
       r.branches.size(), r.min_tracking_mac);
-  fmt::print("{:>6} {:<10} {:<10} {:>14} {:>14}\n", "branch", "kind", "whirl", "f at start (Hz)",
-             "f at end (Hz)");
+  screen.print("{:>6} {:<10} {:<10} {:>14} {:>14}\n", "branch", "kind", "whirl", "f at start (Hz)",
+               "f at end (Hz)");
   for (std::size_t b = 0; b < r.branches.size(); ++b)
-    fmt::print("{:>6} {:<10} {:<10} {:>14.4f} {:>14.4f}\n", labels[b],
-               to_string(r.branches[b].kind), to_string(r.branches[b].whirl),
-               rad_s_to_hz(r.branches[b].points.front().damped_frequency),
-               rad_s_to_hz(r.branches[b].points.back().damped_frequency));
+    screen.print("{:>6} {:<10} {:<10} {:>14.4f} {:>14.4f}\n", labels[b],
+                 to_string(r.branches[b].kind), to_string(r.branches[b].whirl),
+                 rad_s_to_hz(r.branches[b].points.front().damped_frequency),
+                 rad_s_to_hz(r.branches[b].points.back().damped_frequency));
   if (r.untracked_steps > 0)
-    fmt::print(
+    screen.print(
         "note: {} branch step(s) jumped to another mode (MAC below 0.1): crossings there are not "
         "reported as critical speeds; use more speeds, or check for spurious modes (massless "
         "DOFs)\n",
         r.untracked_steps);
   if (r.critical_speeds.empty()) {
-    fmt::print("no critical speeds in the range\n");
+    screen.print("no critical speeds in the range\n");
   } else {
-    fmt::print("critical speeds:\n");
+    screen.print("critical speeds:\n");
     const bool spools = r.spools.size() > 1;
     for (const CriticalSpeed& c : r.critical_speeds) {
       const Spool& spool = r.spools.at(static_cast<std::size_t>(c.spool));
-      fmt::print(
+      screen.print(
           "  {:>10.2f} rpm  {:g}x{}  {:<4} {:<9} zeta {:.4f}{}{}\n", rad_s_to_rpm(c.speed),
           c.harmonic, spools ? " " + spool.name : "/rev",
           labels[static_cast<std::size_t>(c.branch)], to_string(c.whirl),
@@ -218,25 +225,28 @@ int run_campbell(const CampbellArgs& args) {
   write_file_atomically(dir / "critical_speeds.csv", critical_speeds_csv(r));
   write_file_atomically(dir / "campbell.json", campbell_json(model, r).dump(1));
   remove_pictures(dir / "log_decrement");
-  plot_campbell(r, fmt::format("Campbell diagram: {}", model.name()), dir / "campbell");
-  plot_log_decrement(r, fmt::format("Logarithmic decrement: {}", model.name()),
-                     dir / "log_decrement");
-  fmt::print(
-      "wrote {}/campbell.csv, critical_speeds.csv, campbell.json, campbell.png, "
-      "campbell.svg, log_decrement.png, log_decrement.svg\n",
-      dir.string());
+  if (!args.screen.no_pictures) {
+    plot_campbell(r, fmt::format("Campbell diagram: {}", model.name()), dir / "campbell");
+    plot_log_decrement(r, fmt::format("Logarithmic decrement: {}", model.name()),
+                       dir / "log_decrement");
+  }
+  screen.print("wrote {}/campbell.csv, critical_speeds.csv, campbell.json{}\n", dir.string(),
+               args.screen.no_pictures
+                   ? ""
+                   : ", campbell.png, campbell.svg, log_decrement.png, log_decrement.svg");
   return 0;
 }
 
 int run_static(const StaticArgs& args) {
+  const Screen screen(args.screen.quiet);
   ModelFile file = read_command_model(args.model, args.units);
   const RotorModel& model = file.model;
   LoadSet loads;
   // A deck's case control LOAD set is its static load, as NASTRAN's SOL 101 applies it.
   loads.constant = std::move(file.static_loads);
   if (!loads.constant.empty())
-    fmt::print("the deck's load set: {} nonzero force and moment component(s)\n",
-               loads.constant.size());
+    screen.print("the deck's load set: {} nonzero force and moment component(s)\n",
+                 loads.constant.size());
   if (args.gravity) loads.gravity = Eigen::Vector3d(0, -standard_gravity(model.units()), 0);
   for (const std::string& load : args.loads) {
     const auto c1 = load.find(','), c2 = load.rfind(',');
@@ -263,20 +273,20 @@ int run_static(const StaticArgs& args) {
         "give --gravity and/or --load (or a deck whose case control chooses a LOAD set): there "
         "is no load");
   const Vector q = static_deflection(model, loads);
-  fmt::print("Static deflection of \"{}\" ({}; rotations in rad)\n", model.name(),
-             to_string(model.units()));
-  fmt::print("{:>6} {:>10} {:>13} {:>13} {:>13} {:>13} {:>13} {:>13}\n", "node", "z", "ux", "uy",
-             "uz", "rx", "ry", "rz");
+  screen.print("Static deflection of \"{}\" ({}; rotations in rad)\n", model.name(),
+               to_string(model.units()));
+  screen.print("{:>6} {:>10} {:>13} {:>13} {:>13} {:>13} {:>13} {:>13}\n", "node", "z", "ux", "uy",
+               "uz", "rx", "ry", "rz");
   for (std::size_t i = 0; i < model.nodes().size(); ++i) {
     const auto n = static_cast<Index>(i);
     const auto s = q.segment<6>(n * kDofsPerNode);
-    fmt::print("{:>6} {:>10.4g} {:>13.5e} {:>13.5e} {:>13.5e} {:>13.5e} {:>13.5e} {:>13.5e}\n",
-               model.nodes()[i].id, model.nodes()[i].z, s[0], s[1], s[2], s[3], s[4], s[5]);
+    screen.print("{:>6} {:>10.4g} {:>13.5e} {:>13.5e} {:>13.5e} {:>13.5e} {:>13.5e} {:>13.5e}\n",
+                 model.nodes()[i].id, model.nodes()[i].z, s[0], s[1], s[2], s[3], s[4], s[5]);
   }
   const OutputFolder folder = output_dir(args.output, args.model, "static");
   const fs::path& dir = folder.dir;
   write_file_atomically(dir / "static.csv", static_csv(model, q));
-  fmt::print("wrote {}/static.csv\n", dir.string());
+  screen.print("wrote {}/static.csv\n", dir.string());
   return 0;
 }
 

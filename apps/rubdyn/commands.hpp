@@ -1,6 +1,8 @@
 // The rubdyn subcommands: each reads its input, runs one analysis and writes its outputs.
 #pragma once
 
+#include "screen.hpp"
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -8,6 +10,7 @@
 namespace rubdyn::cli {
 
 struct ModesArgs {
+  ScreenOptions screen;
   std::string model;
   std::optional<std::string> units;  ///< a NASTRAN deck's unit system
   std::optional<double> rpm, rad_s;
@@ -17,6 +20,7 @@ struct ModesArgs {
 };
 
 struct CampbellArgs {
+  ScreenOptions screen;
   std::string model;
   std::optional<std::string> units;  ///< a NASTRAN deck's unit system
   std::string rpm, rad_s;            ///< speed lists (see speed_list.hpp); exactly one is given
@@ -28,6 +32,7 @@ struct CampbellArgs {
 };
 
 struct StaticArgs {
+  ScreenOptions screen;
   std::string model;
   std::optional<std::string> units;  ///< a NASTRAN deck's unit system
   bool gravity = false;
@@ -36,6 +41,7 @@ struct StaticArgs {
 };
 
 struct ImportArgs {
+  ScreenOptions screen;
   std::string deck;
   std::optional<std::string> units;  ///< required: the deck's unit system
   std::string output;                ///< default: the deck's name with .toml, here
@@ -45,7 +51,7 @@ struct ImportArgs {
 int run_import(const ImportArgs& args);
 
 /// `units`: a NASTRAN deck's unit system (--units).
-int run_check(const std::string& model, const std::optional<std::string>& units);
+int run_check(const std::string& model, const std::optional<std::string>& units, bool quiet);
 int run_modes(const ModesArgs& args);
 int run_campbell(const CampbellArgs& args);
 int run_static(const StaticArgs& args);

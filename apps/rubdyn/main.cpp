@@ -47,6 +47,15 @@ void add_units_option(CLI::App* command, std::optional<std::string>& units) {
       ->check(CLI::IsMember({"SI", "in-lbf-s"}));
 }
 
+// -q on every command, --no-pictures on those that draw.
+void add_screen_options(CLI::App* command, rubdyn::cli::ScreenOptions& screen, bool draws) {
+  command->add_flag("-q,--quiet", screen.quiet,
+                    "print nothing but warnings and errors (the exit code tells the outcome)");
+  if (draws)
+    command->add_flag("--no-pictures", screen.no_pictures,
+                      "write the tables and data, draw no pictures (no gnuplot run)");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -63,12 +72,14 @@ int main(int argc, char** argv) {
       ->required();
   std::optional<std::string> check_units;
   add_units_option(check, check_units);
+  rubdyn::cli::ScreenOptions check_screen;
+  add_screen_options(check, check_screen, false);
 
   RunArgs run;
   auto* run_cmd = app.add_subcommand("run", "run a transient study (blade-out)");
   run_cmd->add_option("STUDY", run.study, "study file (TOML)")->required();
   run_cmd->add_option("-o,--output", run.output, "output folder (default STUDY-run)");
-  run_cmd->add_flag("-q,--quiet", run.quiet, "no progress display");
+  add_screen_options(run_cmd, run.screen, true);
   run_cmd->add_flag("--force", run.force,
                     "run even if the run would not fit in this machine's memory or its outputs on "
                     "the disk");
@@ -82,7 +93,7 @@ int main(int argc, char** argv) {
       ->add_option("-j,--jobs", sweep.jobs,
                    "cases run at once per process (default: every core; 1 per rank under mpirun)")
       ->check(CLI::Range(1, 4096));
-  sweep_cmd->add_flag("-q,--quiet", sweep.quiet, "no progress display");
+  add_screen_options(sweep_cmd, sweep.screen, true);
   sweep_cmd->add_flag("--restart", sweep.restart,
                       "discard the results already in the output folder and start over");
   sweep_cmd->add_flag("--force", sweep.force,
@@ -103,7 +114,7 @@ int main(int argc, char** argv) {
       ->add_option("-j,--jobs", stability.jobs,
                    "curves computed at once (default: every core; the map does not depend on it)")
       ->check(CLI::Range(1, 4096));
-  stability_cmd->add_flag("-q,--quiet", stability.quiet, "no progress display");
+  add_screen_options(stability_cmd, stability.screen, true);
 
   ImportArgs import;
   auto* import_cmd =
@@ -113,6 +124,7 @@ int main(int argc, char** argv) {
   import_cmd->get_option("--units")->required();
   import_cmd->add_option("-o,--output", import.output,
                          "the TOML model to write (default DECK's name with .toml, here)");
+  add_screen_options(import_cmd, import.screen, false);
 
   ModesArgs modes;
   auto* modes_cmd = app.add_subcommand("modes", "complex modes at one speed");
@@ -127,6 +139,7 @@ int main(int argc, char** argv) {
   modes_cmd->add_option("--method", modes.method, "eigen-solver")
       ->check(CLI::IsMember({"auto", "dense", "sparse"}));
   modes_cmd->add_option("-o,--output", modes.output, "output folder (default MODEL-modes)");
+  add_screen_options(modes_cmd, modes.screen, true);
 
   CampbellArgs camp;
   auto* camp_cmd = app.add_subcommand("campbell", "Campbell diagram and critical speeds");
@@ -145,6 +158,7 @@ int main(int argc, char** argv) {
   camp_cmd->add_flag("--no-refine", camp.no_refine,
                      "interpolate critical speeds instead of solving for them");
   camp_cmd->add_option("-o,--output", camp.output, "output folder (default MODEL-campbell)");
+  add_screen_options(camp_cmd, camp.screen, true);
 
   StaticArgs stat;
   auto* stat_cmd = app.add_subcommand("static", "static deflection under gravity and loads");
@@ -153,6 +167,7 @@ int main(int argc, char** argv) {
   stat_cmd->add_flag("--gravity", stat.gravity, "standard gravity along -y");
   stat_cmd->add_option("--load", stat.loads, "nodal load NODE,DOF,VALUE (model units), repeatable");
   stat_cmd->add_option("-o,--output", stat.output, "output folder (default MODEL-static)");
+  add_screen_options(stat_cmd, stat.screen, false);
 
   UnbalanceArgs unb;
   auto* unb_cmd = app.add_subcommand("unbalance", "steady-state unbalance response (Bode, polar)");
@@ -170,6 +185,7 @@ int main(int argc, char** argv) {
   unb_cmd->add_option("--critical-rpm", unb.critical_rpm,
                       "critical speeds to mark, e.g. 2874,3013");
   unb_cmd->add_option("-o,--output", unb.output, "output folder (default MODEL-unbalance)");
+  add_screen_options(unb_cmd, unb.screen, true);
 
   ValidateArgs validate;
   auto* validate_cmd = app.add_subcommand(
@@ -184,6 +200,7 @@ int main(int argc, char** argv) {
   validate_cmd->add_option("-j,--jobs", validate.jobs, "claim groups run at once")
       ->check(CLI::Range(1, 4096))
       ->capture_default_str();
+  add_screen_options(validate_cmd, validate.screen, false);
 
   try {
     app.parse(argc, argv);
@@ -192,10 +209,11 @@ int main(int argc, char** argv) {
   }
   try {
     if (*check) {
-      if (rubdyn::is_nastran_deck(check_model)) return run_check(check_model, check_units);
-      if (rubdyn::is_sweep_file(check_model)) return check_sweep(check_model);
-      return rubdyn::is_study_file(check_model) ? check_study(check_model)
-                                                : run_check(check_model, check_units);
+      const bool quiet = check_screen.quiet;
+      if (rubdyn::is_nastran_deck(check_model)) return run_check(check_model, check_units, quiet);
+      if (rubdyn::is_sweep_file(check_model)) return check_sweep(check_model, quiet);
+      return rubdyn::is_study_file(check_model) ? check_study(check_model, quiet)
+                                                : run_check(check_model, check_units, quiet);
     }
     if (*sweep_cmd) return run_sweep(sweep);
     if (*stability_cmd) return run_stability(stability);

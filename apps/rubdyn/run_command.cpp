@@ -83,10 +83,10 @@ class Progress {
   bool estimated_ = false;
 };
 
-void describe(const Study& s) {
+void describe(const Screen& screen, const Study& s) {
   const auto& m = *s.model;
-  fmt::print("study \"{}\": model \"{}\" ({}, {} nodes, {} DOFs)\n", s.title, m.name(),
-             to_string(m.units()), m.nodes().size(), m.dof_count());
+  screen.print("study \"{}\": model \"{}\" ({}, {} nodes, {} DOFs)\n", s.title, m.name(),
+               to_string(m.units()), m.nodes().size(), m.dof_count());
   const std::string speed =
       s.free_spin
           ? fmt::format("free speed from {:.6g} rpm at t = 0 (from the torques)",
@@ -94,31 +94,31 @@ void describe(const Study& s) {
           : fmt::format("speed {:.6g} rpm at t = 0, {:.6g} rpm at t = {:.6g} s",
                         rad_s_to_rpm(s.speed.speed(0)),
                         rad_s_to_rpm(s.speed.speed(s.transient.duration)), s.transient.duration);
-  fmt::print("  {}; {} unbalance(s), {} interaction(s)\n", speed, s.loads.unbalances.size(),
-             s.interactions.size());
+  screen.print("  {}; {} unbalance(s), {} interaction(s)\n", speed, s.loads.unbalances.size(),
+               s.interactions.size());
   // With several spools: the speed above is the reference's; say how each other one turns.
   const auto& spools = m.spools();
   for (std::size_t k = 1; k < spools.size(); ++k) {
     const auto held =
         std::find_if(s.held_spools.begin(), s.held_spools.end(),
                      [k](const HeldSpool& h) { return h.spool == static_cast<int>(k); });
-    fmt::print("  spool \"{}\": {}\n", spools[k].name,
-               held != s.held_spools.end()
-                   ? fmt::format("held at {:.6g} rpm", rad_s_to_rpm(held->speed))
-                   : fmt::format("at {:g} times the speed of \"{}\"", spools[k].speed_ratio,
-                                 spools[0].name));
+    screen.print("  spool \"{}\": {}\n", spools[k].name,
+                 held != s.held_spools.end()
+                     ? fmt::format("held at {:.6g} rpm", rad_s_to_rpm(held->speed))
+                     : fmt::format("at {:g} times the speed of \"{}\"", spools[k].speed_ratio,
+                                   spools[0].name));
   }
-  fmt::print("  {} scheme, step {:.3g} s{}, {} steps nominal\n", s.transient.scheme.name,
-             s.transient.control.time_step, s.transient.control.adaptive ? " (adaptive)" : "",
-             static_cast<long>(std::ceil(s.transient.duration / s.transient.control.time_step)));
+  screen.print("  {} scheme, step {:.3g} s{}, {} steps nominal\n", s.transient.scheme.name,
+               s.transient.control.time_step, s.transient.control.adaptive ? " (adaptive)" : "",
+               static_cast<long>(std::ceil(s.transient.duration / s.transient.control.time_step)));
   // As `run` will hold it: the all-DOF history streamed to all_dofs.npy.
   const RunSizeEstimate size = estimate_run_size(s, true);
-  fmt::print("  about {:.3g} recorded times of {:.0f} values{}\n", size.recorded_times,
-             size.values_per_time,
-             size.all_dofs_per_time > 0
-                 ? fmt::format(" and {:.0f} DOFs (these to all_dofs.npy)", size.all_dofs_per_time)
-                 : "");
-  fmt::print(
+  screen.print("  about {:.3g} recorded times of {:.0f} values{}\n", size.recorded_times,
+               size.values_per_time,
+               size.all_dofs_per_time > 0
+                   ? fmt::format(" and {:.0f} DOFs (these to all_dofs.npy)", size.all_dofs_per_time)
+                   : "");
+  screen.print(
       "  memory: about {} ({} of histories, {} of matrices and solver); output files: about {}\n",
       bytes_text(size.memory_bytes()), bytes_text(size.history_bytes),
       bytes_text(size.system_bytes), bytes_text(size.output_bytes));
@@ -156,16 +156,18 @@ void check_size(const Study& study, const fs::path& dir, bool force) {
 
 }  // namespace
 
-int check_study(const std::string& path) {
+int check_study(const std::string& path, bool quiet) {
+  const Screen screen(quiet);
   const Study s = read_study_file(path);
-  fmt::print("{}: valid study\n", path);
-  describe(s);
+  screen.print("{}: valid study\n", path);
+  describe(screen, s);
   return 0;
 }
 
 int run_study(const RunArgs& args) {
+  const Screen screen(args.screen.quiet);
   const Study study = read_study_file(args.study);
-  if (!args.quiet) describe(study);
+  describe(screen, study);
   const fs::path dir = args.output.empty() ? fs::path(fs::path(args.study).stem().string() + "-run")
                                            : fs::path(args.output);
   check_size(study, dir, args.force);
@@ -174,7 +176,7 @@ int run_study(const RunArgs& args) {
   // The all-DOF history streams into the folder as it is recorded.
   TransientOutputFolder outputs(study, dir);
   std::optional<InterruptGuard> guard(std::in_place);
-  Progress progress(study.transient.duration, args.quiet);
+  Progress progress(study.transient.duration, args.screen.quiet);
   RunControl control;
   control.all_dofs = outputs.all_dofs();
   control.progress = [&](double t) {
@@ -185,18 +187,25 @@ int run_study(const RunArgs& args) {
   progress.done();
   guard.reset();  // a Ctrl-C while the outputs are written ends the program the usual way
 
-  outputs.write(result);
+  outputs.write(result, {.pictures = !args.screen.no_pictures});
   const UnitNames u = unit_names(study.model->units());
-  fmt::print("{}: {} steps, {} Newton iterations, {} rejected, {:.3f} s wall\n",
-             to_string(result.status), result.stats.steps, result.stats.newton_iterations,
-             result.stats.rejected_steps, result.wall_time);
+  screen.print("{}: {} steps, {} Newton iterations, {} rejected, {:.3f} s wall\n",
+               to_string(result.status), result.stats.steps, result.stats.newton_iterations,
+               result.stats.rejected_steps, result.wall_time);
   for (const ProbePeak& p : probe_peaks(*study.model, result))
-    fmt::print("  node {}: max radial displacement {:.6g} {} at t = {:.6g} s\n", p.node_id,
-               p.radial, u.length, p.time);
-  if (!result.message.empty()) fmt::print("{}\n", result.message);
+    screen.print("  node {}: max radial displacement {:.6g} {} at t = {:.6g} s\n", p.node_id,
+                 p.radial, u.length, p.time);
+  // Why a run stopped early reaches the user even with -q.
+  const bool completed = result.status == TransientResult::Status::Completed;
+  if (!result.message.empty()) {
+    if (completed)
+      screen.print("{}\n", result.message);
+    else
+      fmt::print(screen.quiet() ? stderr : stdout, "{}\n", result.message);
+  }
   for (const std::string& w : result.warnings) fmt::print(stderr, "warning: {}\n", w);
-  fmt::print("wrote {}/ (summary.json lists the run; pictures unless gnuplot failed)\n",
-             dir.string());
+  screen.print("wrote {}/ (summary.json lists the run{})\n", dir.string(),
+               args.screen.no_pictures ? "; no pictures" : "; pictures unless gnuplot failed");
   switch (result.status) {
     case TransientResult::Status::Completed:
       return 0;

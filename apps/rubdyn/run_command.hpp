@@ -2,6 +2,8 @@
 // and what was computed is written.
 #pragma once
 
+#include "screen.hpp"
+
 #include <string>
 
 namespace rubdyn::cli {
@@ -9,12 +11,12 @@ namespace rubdyn::cli {
 struct RunArgs {
   std::string study;
   std::string output;  ///< default: STUDY-stem next to the working directory
-  bool quiet = false;
+  ScreenOptions screen;
   bool force = false;  ///< run even if the histories would not fit in the machine's memory
 };
 
 int run_study(const RunArgs& args);
 /// `rubdyn check STUDY`: validates a study file and prints what it would run.
-int check_study(const std::string& path);
+int check_study(const std::string& path, bool quiet);
 
 }  // namespace rubdyn::cli

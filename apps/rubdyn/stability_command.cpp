@@ -13,6 +13,7 @@
 namespace rubdyn::cli {
 
 int run_stability(const StabilityArgs& args) {
+  const Screen screen(args.screen.quiet);
   namespace fs = std::filesystem;
   const SweepDefinition sweep = read_sweep_file(args.sweep);
   const fs::path dir = args.output.empty()
@@ -20,8 +21,7 @@ int run_stability(const StabilityArgs& args) {
                            : fs::path(args.output);
   // A bad or busy output folder fails now, not after the work.
   const OutputFolder folder = claim_output_folder(dir);
-  if (!args.quiet)
-    fmt::print("stability map \"{}\": {} points along {}\n", sweep.title, sweep.cases.size(),
+  screen.print("stability map \"{}\": {} points along {}\n", sweep.title, sweep.cases.size(),
                sweep.parameters.front().path);
   const CaseStudy study_of = file_case_study(sweep, read_sweep_inputs(sweep));
   const int threads = args.jobs > 0
@@ -30,11 +30,11 @@ int run_stability(const StabilityArgs& args) {
   const StabilityMap map = stability_map(
       sweep, study_of,
       [&](std::size_t done, std::size_t total) {
-        if (!args.quiet && (done == total || done % std::max<std::size_t>(1, total / 10) == 0))
-          fmt::print("  {}/{} points\n", done, total);
+        if ((done == total || done % std::max<std::size_t>(1, total / 10) == 0))
+          screen.print("  {}/{} points\n", done, total);
       },
       threads);
-  write_stability_outputs(sweep, map, dir.string());
+  write_stability_outputs(sweep, map, dir.string(), !args.screen.no_pictures);
 
   int failed = 0;
   for (const StabilityPoint& p : map.points) failed += p.solved ? 0 : 1;
@@ -45,15 +45,19 @@ int run_stability(const StabilityArgs& args) {
                            table_number(c.values[j]));
     if (label.empty()) label = "onset";
     if (c.onset)
-      fmt::print("{}: unstable from {} = {:.4g} (between grid points {} and {})\n", label,
-                 sweep.parameters.front().path, *c.onset, table_number(c.bracket_low),
-                 table_number(c.bracket_high));
+      screen.print("{}: unstable from {} = {:.4g} (between grid points {} and {})\n", label,
+                   sweep.parameters.front().path, *c.onset, table_number(c.bracket_low),
+                   table_number(c.bracket_high));
     else
-      fmt::print("{}: {}\n", label,
-                 c.unstable_from_start ? "unstable from the first point" : "stable over the range");
+      screen.print(
+          "{}: {}\n", label,
+          c.unstable_from_start ? "unstable from the first point" : "stable over the range");
   }
-  if (failed > 0) fmt::print("{} point(s) without a steady rub: see stability.csv\n", failed);
-  fmt::print("wrote {}/ (stability.csv, onset.csv, growth_rate.png, summary.json)\n", dir.string());
+  if (failed > 0)  // exit code 3: said even with -q
+    fmt::print(screen.quiet() ? stderr : stdout,
+               "{} point(s) without a steady rub: see stability.csv\n", failed);
+  screen.print("wrote {}/ (stability.csv, onset.csv, {}summary.json)\n", dir.string(),
+               args.screen.no_pictures ? "" : "growth_rate.png, ");
   return failed > 0 ? 3 : 0;
 }
 

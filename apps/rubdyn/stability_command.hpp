@@ -3,6 +3,8 @@
 // value of the others (study/stability_map.hpp). Outputs: docs/input.md §7.8 (the maps: §5).
 #pragma once
 
+#include "screen.hpp"
+
 #include <string>
 
 namespace rubdyn::cli {
@@ -11,7 +13,7 @@ struct StabilityArgs {
   std::string sweep;
   std::string output;  ///< default: SWEEP-stem + "-stability"
   int jobs = 0;        ///< curves at once; 0: every core
-  bool quiet = false;
+  ScreenOptions screen;
 };
 
 int run_stability(const StabilityArgs& args);

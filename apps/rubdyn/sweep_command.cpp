@@ -56,15 +56,15 @@ std::string design_text(const SweepDefinition& s) {
              : fmt::format("combine = \"{}\"", to_string(s.design));
 }
 
-void describe(const Prepared& p) {
+void describe(const Screen& screen, const Prepared& p) {
   const SweepDefinition& s = p.sweep;
-  fmt::print("sweep \"{}\": {} cases ({}) of study {}\n", s.title, s.cases.size(), design_text(s),
-             s.study_path);
+  screen.print("sweep \"{}\": {} cases ({}) of study {}\n", s.title, s.cases.size(), design_text(s),
+               s.study_path);
   for (std::size_t k = 0; k < s.parameters.size(); ++k) {
     std::set<double> distinct;
     for (const auto& row : s.cases) distinct.insert(row[k]);
-    fmt::print("  {}: {} value(s) from {} to {}\n", s.parameters[k].path, distinct.size(),
-               *distinct.begin(), *distinct.rbegin());
+    screen.print("  {}: {} value(s) from {} to {}\n", s.parameters[k].path, distinct.size(),
+                 *distinct.begin(), *distinct.rbegin());
   }
 }
 
@@ -122,7 +122,7 @@ std::vector<long> prepare_folder(const fs::path& dir, const Prepared& p, bool re
   // the earlier sweep's files, summary.json included, as they were.
   const JournalContents journals = read_journals(dir, p.fingerprint, p.sweep);
   fs::remove(dir / "summary.json");  // the folder is complete again only when it is rewritten
-  for (const std::string& note : journals.notes) fmt::print("note: {}\n", note);
+  for (const std::string& note : journals.notes) fmt::print(stderr, "note: {}\n", note);
   write_cases_csv(dir, {&p.sweep, p.fingerprint, p.units, 0.0});
   std::vector<long> out{0};
   for (const auto& [id, r] : journals.records) out.push_back(static_cast<long>(id));
@@ -130,14 +130,17 @@ std::vector<long> prepare_folder(const fs::path& dir, const Prepared& p, bool re
 }
 
 // Rank 0, at the end: merges the journals into the final files. Returns the exit code.
-int finish(const fs::path& dir, const Prepared& p, bool stopped, double wall_time) {
+int finish(const Screen& screen, const fs::path& dir, const Prepared& p, bool stopped,
+           bool pictures, double wall_time) {
   const JournalContents all = read_journals(dir, p.fingerprint, p.sweep);
   const SweepOutputContext context{&p.sweep, p.fingerprint, p.units, wall_time};
   std::map<std::string, std::size_t> counts;
   for (const auto& [id, r] : all.records) ++counts[r.status];
   const std::size_t total = p.sweep.cases.size();
   if (all.records.size() < total) {
-    fmt::print("{}: {} of {} cases recorded in {}; rerun the same command to run the rest\n",
+    // Why the sweep ended early reaches the user even with -q.
+    fmt::print(screen.quiet() ? stderr : stdout,
+               "{}: {} of {} cases recorded in {}; rerun the same command to run the rest\n",
                stopped ? "interrupted" : "stopped", all.records.size(), total, dir.string());
     return stopped ? 130 : 3;
   }
@@ -147,30 +150,37 @@ int finish(const fs::path& dir, const Prepared& p, bool stopped, double wall_tim
   const bool h5 = write_results_h5(dir, context, all.records);
   nlohmann::json summary = sweep_summary(context, all.records);
   if (!h5) summary["hdf5_skipped"] = "results.h5 not written: rubdyn was built without HDF5";
-  const auto plot_errors = write_sweep_plots(dir, context, all.records);
+  std::map<std::string, std::string> plot_errors;
+  if (pictures)
+    plot_errors = write_sweep_plots(dir, context, all.records);
+  else
+    summary["pictures"] = "not drawn: pictures were not asked for (--no-pictures)";
   if (!plot_errors.empty()) summary["pictures_error"] = plot_errors;
   write_file_atomically(dir / "summary.json", summary.dump(1));
 
-  fmt::print("{} cases: {} completed, {} diverged, {} failed\n", total, counts["completed"],
-             counts["diverged"], counts["failed"]);
+  screen.print("{} cases: {} completed, {} diverged, {} failed\n", total, counts["completed"],
+               counts["diverged"], counts["failed"]);
+  // Cases that did not complete and pictures not made are said even with -q.
+  FILE* problems = screen.quiet() ? stderr : stdout;
   std::size_t shown = 0;
   for (const auto& [id, r] : all.records)
     if (r.status != "completed" && shown++ < 5)
-      fmt::print("  case {} {}: {}\n", id, r.status, r.message);
+      fmt::print(problems, "  case {} {}: {}\n", id, r.status, r.message);
   for (const auto& [name, error] : plot_errors)
-    fmt::print("  picture {} not made: {}\n", name, error);
-  fmt::print("wrote {}/ (results.csv, {}{} picture(s), summary.json)\n", dir.string(),
-             h5 ? "results.h5, " : "", p.sweep.plots.size() - plot_errors.size());
+    fmt::print(problems, "  picture {} not made: {}\n", name, error);
+  screen.print("wrote {}/ (results.csv, {}{} picture(s), summary.json)\n", dir.string(),
+               h5 ? "results.h5, " : "", pictures ? p.sweep.plots.size() - plot_errors.size() : 0);
   return counts["completed"] == total ? 0 : 4;
 }
 
 }  // namespace
 
-int check_sweep(const std::string& path) {
+int check_sweep(const std::string& path, bool quiet) {
+  const Screen screen(quiet);
   const Prepared p = prepare(path);
-  fmt::print("{}: valid sweep\n", path);
-  describe(p);
-  fmt::print(
+  screen.print("{}: valid sweep\n", path);
+  describe(screen, p);
+  screen.print(
       "  every case's study reads without error; {} picture(s), {} case(s) keep full "
       "histories\n",
       p.sweep.plots.size(), p.sweep.keep_histories.size());
@@ -178,6 +188,7 @@ int check_sweep(const std::string& path) {
 }
 
 int run_sweep(const SweepArgs& args) {
+  const Screen screen(args.screen.quiet);
   const auto start = std::chrono::steady_clock::now();
   MpiContext mpi;
   const bool root = mpi.rank() == 0;
@@ -236,16 +247,16 @@ int run_sweep(const SweepArgs& args) {
   for (std::size_t i = static_cast<std::size_t>(mpi.rank()); i < remaining.size();
        i += static_cast<std::size_t>(mpi.size())) {
     const std::size_t c = remaining[i];
-    CaseJob job{c, &p.studies[c], &sweep.cases[c], std::nullopt};
+    CaseJob job{c, &p.studies[c], &sweep.cases[c], std::nullopt, !args.screen.no_pictures};
     if (std::find(sweep.keep_histories.begin(), sweep.keep_histories.end(), c) !=
         sweep.keep_histories.end())
       job.history_dir = dir / "cases" / fmt::format("case-{:04d}", c);
     jobs.push_back(std::move(job));
   }
-  if (root && !args.quiet) {
-    describe(p);
-    fmt::print("  {} recorded before, {} to run on {} rank(s) x {} thread(s); results in {}/\n",
-               earlier.size(), remaining.size(), mpi.size(), threads, dir.string());
+  if (root) {
+    describe(screen, p);
+    screen.print("  {} recorded before, {} to run on {} rank(s) x {} thread(s); results in {}/\n",
+                 earlier.size(), remaining.size(), mpi.size(), threads, dir.string());
   }
 
   int local_state = 0;  // 0 done, 1 interrupted, 2 error
@@ -257,7 +268,7 @@ int run_sweep(const SweepArgs& args) {
     SweepJournal journal(journal_path(dir, mpi.rank(), mpi.size()),
                          table_preamble(p.fingerprint, p.units), sweep_csv_header(paths));
     const InterruptGuard guard;
-    SweepProgress progress(sweep.cases.size(), earlier.size(), args.quiet || !root);
+    SweepProgress progress(sweep.cases.size(), earlier.size(), args.screen.quiet || !root);
     SweepCases pool(
         std::move(jobs), threads, [] { return interrupted(); },
         [&journal](const SweepRecord& r) { journal.append(sweep_csv_line(r)); });
@@ -312,7 +323,7 @@ int run_sweep(const SweepArgs& args) {
     try {
       const double wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      code[0] = finish(dir, p, local_state == 1, wall);
+      code[0] = finish(screen, dir, p, local_state == 1, !args.screen.no_pictures, wall);
       if (local_state == 2 && code[0] == 0) code[0] = 3;
     } catch (const std::exception& e) {
       if (!mpi.active()) throw;

@@ -23,7 +23,8 @@ bool SweepCases::run(std::size_t k, const std::function<bool()>& stop) {
         if (!job.history_dir) return;
         try {
           const std::lock_guard<std::mutex> lock(outputs_);
-          write_transient_outputs(*job.study, result, *job.history_dir);
+          TransientOutputFolder(*job.study, *job.history_dir)
+              .write(result, {.pictures = job.pictures});
         } catch (const std::exception& e) {
           write_error = e.what();
         }

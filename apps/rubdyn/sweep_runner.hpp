@@ -21,6 +21,7 @@ struct CaseJob {
   const Study* study = nullptr;
   const std::vector<double>* values = nullptr;
   std::optional<std::filesystem::path> history_dir;  ///< write the full run outputs here
+  bool pictures = true;                              ///< with history_dir: draw its pictures
 };
 
 /// `finished(record)` is called on the worker's thread for each recorded case and must be

@@ -66,6 +66,7 @@ Index node_position(const RotorModel& model, int id, const std::string& what) {
 }  // namespace
 
 int run_unbalance(const UnbalanceArgs& args) {
+  const Screen screen(args.screen.quiet);
   // Everything that does not need the model is checked before it is read.
   const std::vector<double> speeds = speeds_rad_s(args.rpm, args.rad_s);
   if (args.unbalances.empty())
@@ -116,35 +117,36 @@ int run_unbalance(const UnbalanceArgs& args) {
           : fmt::format("the first unbalance (node {}, {:g} deg)", first.node_id, first.phase_deg);
   report.critical_speeds_rpm = critical_rpm;
 
-  fmt::print("Unbalance response of \"{}\": {} speeds from {:.6g} to {:.6g} rpm\n", model.name(),
-             speeds.size(), rad_s_to_rpm(speeds.front()), rad_s_to_rpm(speeds.back()));
+  screen.print("Unbalance response of \"{}\": {} speeds from {:.6g} to {:.6g} rpm\n", model.name(),
+               speeds.size(), rad_s_to_rpm(speeds.front()), rad_s_to_rpm(speeds.back()));
   if (model.spools().size() > 1)
-    fmt::print(
+    screen.print(
         "  speeds of spool \"{}\"; the unbalances turn with spool \"{}\" at {:g} times them\n",
         model.spools().front().name, model.spools()[static_cast<std::size_t>(spool)].name, ratio);
   for (const UnbalanceInput& in : inputs)
-    fmt::print("  unbalance at node {}: U = {:g} {} at {:g} deg\n", in.node_id, in.amount,
-               model.units() == UnitSystem::InLbfS ? "lbf*s^2" : "kg*m", in.phase_deg);
+    screen.print("  unbalance at node {}: U = {:g} {} at {:g} deg\n", in.node_id, in.amount,
+                 model.units() == UnitSystem::InLbfS ? "lbf*s^2" : "kg*m", in.phase_deg);
   if (sys.damping.norm() == 0.0)
-    fmt::print(
+    screen.print(
         "  note: the model is undamped; amplitudes grow without bound at the critical speeds\n");
-  fmt::print("{:>6} {:>16} {:>12} {:>14} {:>12}\n", "probe",
-             fmt::format("peak orbit ({})", units.length), "at rpm", "ux lag (deg)", "whirl ratio");
+  screen.print("{:>6} {:>16} {:>12} {:>14} {:>12}\n", "probe",
+               fmt::format("peak orbit ({})", units.length), "at rpm", "ux lag (deg)",
+               "whirl ratio");
   for (Index p : probes) {
     const ResponsePeak peak = peak_response(response, p);
     const NodeOrbit o = node_orbit(response.amplitudes[peak.index], p, report.reference_angle);
     const bool edge = peak.index == 0 || peak.index + 1 == speeds.size();
-    fmt::print("{:>6} {:>16.5e} {:>12.2f} {:>14.2f} {:>12.4f}{}\n",
-               model.nodes()[static_cast<std::size_t>(p)].id, peak.major_semi_axis,
-               rad_s_to_rpm(peak.speed), o.phase_lag_x_deg, o.whirl_ratio,
-               edge && speeds.size() > 1 ? "  (at the end of the speed range)" : "");
+    screen.print("{:>6} {:>16.5e} {:>12.2f} {:>14.2f} {:>12.4f}{}\n",
+                 model.nodes()[static_cast<std::size_t>(p)].id, peak.major_semi_axis,
+                 rad_s_to_rpm(peak.speed), o.phase_lag_x_deg, o.whirl_ratio,
+                 edge && speeds.size() > 1 ? "  (at the end of the speed range)" : "");
   }
 
   // The largest radial force each support transmits over the speeds, and where.
   const std::vector<SupportLoadPath> supports = support_load_paths(model);
   if (!supports.empty())
-    fmt::print("{:>16} {:>22} {:>12}\n", "support",
-               fmt::format("peak radial force ({})", units.force), "at rpm");
+    screen.print("{:>16} {:>22} {:>12}\n", "support",
+                 fmt::format("peak radial force ({})", units.force), "at rpm");
   for (const SupportLoadPath& s : supports) {
     double peak = 0, at = 0;
     for (std::size_t k = 0; k < speeds.size(); ++k) {
@@ -157,7 +159,7 @@ int run_unbalance(const UnbalanceArgs& args) {
         at = speeds[k];
       }
     }
-    fmt::print("{:>16} {:>22.5e} {:>12.2f}\n", s.name, peak, rad_s_to_rpm(at));
+    screen.print("{:>16} {:>22.5e} {:>12.2f}\n", s.name, peak, rad_s_to_rpm(at));
   }
 
   const fs::path dir =
@@ -170,17 +172,19 @@ int run_unbalance(const UnbalanceArgs& args) {
   remove_pictures(dir / "unbalance_bode");
   remove_pictures(dir / "unbalance_polar");
   remove_pictures(dir / "unbalance_supports");
-  plot_unbalance_bode(report, fmt::format("Unbalance response: {}", model.name()),
-                      dir / "unbalance_bode");
-  plot_unbalance_polar(report, probes.front(),
-                       fmt::format("Unbalance response, polar: {}", model.name()),
-                       dir / "unbalance_polar");
-  plot_unbalance_supports(report, fmt::format("Support loads under unbalance: {}", model.name()),
-                          dir / "unbalance_supports");
-  fmt::print(
-      "wrote {}/unbalance.csv, unbalance_supports.csv, unbalance_bode.png/.svg, "
-      "unbalance_polar.png/.svg, unbalance_supports.png/.svg\n",
-      dir.string());
+  if (!args.screen.no_pictures) {
+    plot_unbalance_bode(report, fmt::format("Unbalance response: {}", model.name()),
+                        dir / "unbalance_bode");
+    plot_unbalance_polar(report, probes.front(),
+                         fmt::format("Unbalance response, polar: {}", model.name()),
+                         dir / "unbalance_polar");
+    plot_unbalance_supports(report, fmt::format("Support loads under unbalance: {}", model.name()),
+                            dir / "unbalance_supports");
+  }
+  screen.print("wrote {}/unbalance.csv, unbalance_supports.csv{}\n", dir.string(),
+               args.screen.no_pictures ? ""
+                                       : ", unbalance_bode.png/.svg, unbalance_polar.png/.svg, "
+                                         "unbalance_supports.png/.svg");
   return 0;
 }
 

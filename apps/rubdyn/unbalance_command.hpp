@@ -2,6 +2,8 @@
 // (analysis/unbalance_response.hpp), with a CSV table, a Bode and a polar picture.
 #pragma once
 
+#include "screen.hpp"
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -9,6 +11,7 @@
 namespace rubdyn::cli {
 
 struct UnbalanceArgs {
+  ScreenOptions screen;
   std::string model;
   std::optional<std::string> units;     ///< a NASTRAN deck's unit system
   std::string rpm, rad_s;               ///< speed lists (see speed_list.hpp); exactly one is given

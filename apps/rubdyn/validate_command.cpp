@@ -81,8 +81,9 @@ int run_validate(const ValidateArgs& args) {
   const OutputFolder folder = claim_output_folder(dir);
   fs::remove(dir / "report.md");
   fs::remove_all(dir / "figures");
-  fmt::print("validating {} claim group(s){} with {} thread(s)\n", groups.size(),
-             args.fast ? " (fast subset)" : "", args.jobs);
+  const Screen screen(args.screen.quiet);
+  screen.print("validating {} claim group(s){} with {} thread(s)\n", groups.size(),
+               args.fast ? " (fast subset)" : "", args.jobs);
   std::fflush(stdout);
 
   std::vector<std::vector<ClaimResult>> results(groups.size());
@@ -99,9 +100,9 @@ int run_validate(const ValidateArgs& args) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const std::lock_guard lock(print);
     for (const ClaimResult& c : results[k])
-      if (wanted(args, g, c))
-        fmt::print("{:<38} {:<15} {:6.1f} s  {}\n", c.id, validation::verdict(c), seconds,
-                   c.passed ? c.ours : c.note);
+      if (wanted(args, g, c) && !(c.passed && screen.quiet()))  // -q still shows a failure
+        fmt::print(screen.quiet() ? stderr : stdout, "{:<38} {:<15} {:6.1f} s  {}\n", c.id,
+                   validation::verdict(c), seconds, c.passed ? c.ours : c.note);
     std::fflush(stdout);
     return true;
   });
@@ -118,8 +119,8 @@ int run_validate(const ValidateArgs& args) {
   validation::write_report(dir, claims, {command, args.fast, wall});
   const auto failed =
       std::count_if(claims.begin(), claims.end(), [](const ClaimResult& c) { return !c.passed; });
-  fmt::print("{} claims, {} FAILED check(s), {:.1f} s; wrote {}\n", claims.size(), failed, wall,
-             (dir / "report.md").string());
+  screen.print("{} claims, {} FAILED check(s), {:.1f} s; wrote {}\n", claims.size(), failed, wall,
+               (dir / "report.md").string());
   return failed == 0 ? 0 : kCheckFailed;
 }
 

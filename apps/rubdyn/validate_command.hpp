@@ -3,12 +3,15 @@
 // DIR/figures/. Exit code 0 if every check passes, 5 if one fails (docs/input.md §6.10).
 #pragma once
 
+#include "screen.hpp"
+
 #include <string>
 #include <vector>
 
 namespace rubdyn::cli {
 
 struct ValidateArgs {
+  ScreenOptions screen;
   std::string output = "validation-report";
   std::string root = ".";  ///< the source tree: examples/ and tests/data/reference_cases/
   bool fast = false;

@@ -15,7 +15,7 @@ namespace rubdyn {
 namespace fs = std::filesystem;
 
 void write_stability_outputs(const SweepDefinition& sweep, const StabilityMap& map,
-                             const std::string& dir_name) {
+                             const std::string& dir_name, bool pictures) {
   const fs::path dir(dir_name);
   std::string csv = "case";
   for (const auto& p : sweep.parameters) csv += fmt::format(",{}", p.path);
@@ -80,7 +80,7 @@ void write_stability_outputs(const SweepDefinition& sweep, const StabilityMap& m
         fmt::format("{}$C{} using 1:2 with linespoints lw 1.5 pt 7 ps 0.8 title {} noenhanced",
                     series.empty() ? "" : ", ", k, gnuplot_quote(title));
   }
-  if (!series.empty()) {
+  if (pictures && !series.empty()) {
     std::string body = data;
     body += fmt::format(
         "set title {} noenhanced\nset xlabel {} noenhanced\nset ylabel 'largest Re(lambda) (1/s)'\n"

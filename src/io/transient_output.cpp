@@ -606,7 +606,7 @@ TransientOutputFolder::~TransientOutputFolder() = default;
 
 HistorySink* TransientOutputFolder::all_dofs() { return all_dofs_.get(); }
 
-void TransientOutputFolder::write(const TransientResult& r) {
+void TransientOutputFolder::write(const TransientResult& r, WriteOptions options) {
   // The history in memory (a run that was not given the stream) goes through the same file.
   if (all_dofs_ && all_dofs_->rows() == 0)
     for (Index k = 0; k < r.all_dofs.rows(); ++k) all_dofs_->append(r.all_dofs.row(k).transpose());
@@ -632,10 +632,14 @@ void TransientOutputFolder::write(const TransientResult& r) {
     summary["all_dofs_error"] = fmt::format("{} not written: {} rows recorded for {} times",
                                             kAllDofsFile, all_dofs_->rows(), r.time.size());
   all_dofs_.reset();  // an uncommitted stream removes its temporary
-  try {
-    write_transient_pictures(study, r, dir);
-  } catch (const std::exception& e) {
-    summary["pictures_error"] = e.what();
+  if (!options.pictures) {
+    summary["pictures"] = "not drawn: pictures were not asked for (--no-pictures)";
+  } else {
+    try {
+      write_transient_pictures(study, r, dir);
+    } catch (const std::exception& e) {
+      summary["pictures_error"] = e.what();
+    }
   }
   write_file_atomically(dir / "summary.json", summary.dump(1));
 }

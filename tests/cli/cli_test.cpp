@@ -301,3 +301,63 @@ TEST(Examples, EveryCommittedInputFileChecks) {
 }
 
 }  // namespace
+
+// -q on every command: nothing on standard output, the same files written. --no-pictures on
+// every command that draws: its tables and no picture.
+TEST_F(Cli, EveryCommandTakesQuietAndTheDrawingOnesNoPictures) {
+  const std::string examples = RUBDYN_EXAMPLES_DIR;
+  const std::string deck =
+      std::string(RUBDYN_TEST_DATA_DIR) + "/nastran/cofe_svanberg_cantilever/cbeam/modes.dat";
+  std::ofstream(dir / "study.toml")
+      << "title = \"short run\"\n[model]\nfile = \"" << rotor
+      << "\"\n[damping]\nmodel = \"structural\"\ng = 0.02\n[speed]\nprofile = \"constant\"\n"
+      << "rpm = 4000.0\n[[unbalance]]\nnode = 1\namount = 0.2\n[transient]\nduration = 0.01\n"
+      << "time_step = 1e-5\n[output]\nprobes = [1]\n";
+  struct Command {
+    std::string arguments;  // before -q / --no-pictures and -o
+    bool draws;
+    std::string table;  // a file the command writes, with or without pictures
+  };
+  const std::vector<Command> commands = {
+      {"check " + rotor, false, ""},
+      {"check " + (dir / "study.toml").string(), false, ""},
+      {"check " + examples + "/paper/fig11_sweep.toml", false, ""},
+      {"modes " + rotor + " --rpm 3000", true, "modes.csv"},
+      {"campbell " + rotor + " --rpm 0:6000:5", true, "campbell.csv"},
+      {"static " + rotor + " --gravity", false, "static.csv"},
+      {"unbalance " + rotor + " --rpm 1000:6000:6 --unbalance 1,0.2,0", true, "unbalance.csv"},
+      {"run " + (dir / "study.toml").string(), true, "probes.csv"},
+      {"import " + deck + " --units SI", false, ""},
+  };
+  int k = 0;
+  for (const Command& c : commands) {
+    const fs::path out = dir / ("out" + std::to_string(k++));
+    const std::string to = c.arguments.starts_with("check")    ? ""
+                           : c.arguments.starts_with("import") ? " -o " + (out.string() + ".toml")
+                                                               : " -o " + out.string();
+    // Standard output only: notes and warnings (a deck's ignored cards) go to standard error.
+    const Outcome quiet = rubdyn::test::run_shell(std::string("{ ") + RUBDYN_CLI + " " +
+                                                  c.arguments + " -q" + to + " 2>/dev/null; }");
+    EXPECT_EQ(quiet.status, 0) << c.arguments << ": " << quiet.output;
+    EXPECT_EQ(quiet.output, "") << c.arguments;
+    if (!c.table.empty()) {
+      EXPECT_TRUE(fs::exists(out / c.table)) << c.arguments;
+    }
+    if (!c.draws) {
+      // The others do not take it: a usage error, not a silent no-op.
+      EXPECT_EQ(run(c.arguments + " --no-pictures" + to).status, 2) << c.arguments;
+      continue;
+    }
+    fs::remove_all(out);
+    const Outcome plain = run(c.arguments + " --no-pictures" + to);
+    EXPECT_EQ(plain.status, 0) << c.arguments << ": " << plain.output;
+    EXPECT_TRUE(fs::exists(out / c.table)) << c.arguments;
+    for (const auto& entry : fs::directory_iterator(out)) {
+      EXPECT_NE(entry.path().extension(), ".png") << c.arguments << ": " << entry.path();
+      EXPECT_NE(entry.path().extension(), ".svg") << c.arguments << ": " << entry.path();
+    }
+  }
+  const auto summary =
+      nlohmann::json::parse(read_text(dir / "out7" / "summary.json"));  // the run's
+  EXPECT_TRUE(summary.contains("pictures")) << summary.dump();
+}

@@ -30,7 +30,7 @@ TEST(StabilityCommand, MapsTheFig12And13SweepWithOnsetsPerDamping) {
       fs::temp_directory_path() / ("rubdyn_stability_fig12_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   const Outcome r = run_rubdyn(std::string("stability ") + RUBDYN_EXAMPLES_DIR +
-                               "/paper/fig12_13_sweep.toml -q -o " + dir.string());
+                               "/paper/fig12_13_sweep.toml -o " + dir.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("damping.g = 0.03: unstable from interaction.plowing.coefficient = "
                           "5.97"),

@@ -69,7 +69,7 @@ std::vector<std::string> comparable(const fs::path& table) {
 // `count` rows (at most 10 s), sends it SIG`signal` and waits for it: its status is rubdyn's.
 std::string signal_after_rows(const std::string& arguments, const fs::path& journal, int count,
                               const std::string& signal) {
-  return std::string(RUBDYN_CLI) + " " + arguments + " & pid=$!; for i in $(seq 1 1000); do " +
+  return std::string(RUBDYN_CLI) + " " + arguments + " 2>&1 & pid=$!; for i in $(seq 1 1000); do " +
          "n=$(grep -c '^[0-9]' " + journal.string() + " 2>/dev/null); [ \"${n:-0}\" -ge " +
          std::to_string(count) + " ] && break; sleep 0.01; done; kill -" + signal +
          " $pid; wait $pid";
@@ -284,3 +284,16 @@ TEST_F(SweepCommand, TwoMpiRanksGiveTheSameTableAsOneThread) {
 }
 
 }  // namespace
+
+TEST_F(SweepCommand, NoPicturesWritesTheTablesAndNoPictureAnywhere) {
+  sweep();
+  const auto r = rubdyn::test::run_rubdyn(run("-j 2 --no-pictures -o " + (dir / "out").string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(rows(dir / "out" / "results.csv").size(), 6u);
+  EXPECT_TRUE(fs::exists(dir / "out" / "cases" / "case-0004" / "probes.csv"));
+  for (const auto& entry : fs::recursive_directory_iterator(dir / "out"))
+    EXPECT_TRUE(entry.path().extension() != ".png" && entry.path().extension() != ".svg")
+        << entry.path();
+  const auto summary = nlohmann::json::parse(read_file(dir / "out" / "summary.json"));
+  EXPECT_TRUE(summary.contains("pictures")) << summary.dump();
+}

@@ -9,7 +9,8 @@
 
 namespace rubdyn {
 
+/// `pictures` false: no gnuplot run (the tables only).
 void write_stability_outputs(const SweepDefinition& sweep, const StabilityMap& map,
-                             const std::string& dir);
+                             const std::string& dir, bool pictures = true);
 
 }  // namespace rubdyn

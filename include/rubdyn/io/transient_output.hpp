@@ -50,10 +50,15 @@ class TransientOutputFolder {
   /// DOFs.
   HistorySink* all_dofs();
 
+  struct WriteOptions {
+    bool pictures = true;  ///< false: no gnuplot run (the summary says the pictures were not asked)
+  };
+
   /// Writes all outputs; all_dofs.npy from the stream if the run used it, else from
   /// result.all_dofs. Pictures are skipped (with the reason in the summary) if gnuplot fails,
   /// transient.h5 (the summary says so) if rubdyn was built without HDF5. Once only.
-  void write(const TransientResult& result);
+  void write(const TransientResult& result, WriteOptions options);
+  void write(const TransientResult& result) { write(result, WriteOptions{}); }
 
  private:
   const Study& study_;
