@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include <fmt/format.h>
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
@@ -12,6 +11,7 @@
 #include "io/detail/gnuplot.hpp"
 #include "machine_limits.hpp"
 #include "model_input.hpp"
+#include "node_arguments.hpp"
 #include "output_folder.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/core/units.hpp"
@@ -70,12 +70,6 @@ void print_modes(const Screen& screen, const RotorModel& model, const ModalResul
                : "",
         mode_flags(m, ", "));
   }
-}
-
-Dof parse_dof(const std::string& s) {
-  for (int d = 0; d < kDofsPerNode; ++d)
-    if (dof_name(static_cast<Dof>(d)) == s) return static_cast<Dof>(d);
-  throw std::invalid_argument(fmt::format("'{}' is not a DOF (ux, uy, uz, rx, ry, rz)", s));
 }
 
 }  // namespace
@@ -252,19 +246,11 @@ int run_static(const StaticArgs& args) {
     const auto c1 = load.find(','), c2 = load.rfind(',');
     if (c1 == std::string::npos || c1 == c2)
       throw std::invalid_argument(fmt::format("--load '{}': expected NODE,DOF,VALUE", load));
-    const std::string id = load.substr(0, c1);
-    int node = 0;
-    const auto [end, ec] = std::from_chars(id.data(), id.data() + id.size(), node);
-    if (ec != std::errc() || end != id.data() + id.size())
-      throw std::invalid_argument(fmt::format("--load '{}': '{}' is not a node number", load, id));
-    const Dof dof = parse_dof(load.substr(c1 + 1, c2 - c1 - 1));
+    const std::string what = fmt::format("--load '{}'", load);
+    const int node = parse_node_id(load.substr(0, c1), what);
+    const Dof dof = parse_dof(load.substr(c1 + 1, c2 - c1 - 1), what);
     const double value = parse_number_list(load.substr(c2 + 1)).at(0);
-    Index index = -1;
-    for (std::size_t i = 0; i < model.nodes().size(); ++i)
-      if (model.nodes()[i].id == node) index = static_cast<Index>(i);
-    if (index < 0)
-      throw std::invalid_argument(fmt::format("--load '{}': the model has no node {}", load, node));
-    loads.constant.push_back({global_dof(index, dof), value});
+    loads.constant.push_back({global_dof(node_position(model, node, what), dof), value});
   }
   bool loaded = !loads.gravity.isZero(0.0);
   for (const NodalLoad& l : loads.constant) loaded = loaded || l.value != 0.0;

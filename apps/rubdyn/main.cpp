@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "frf_command.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/io/nastran_import.hpp"
 #include "rubdyn/io/study_reader.hpp"
@@ -19,11 +20,11 @@
 
 namespace {
 
-// `modes` takes one speed: a list (as `campbell` takes) gets a message that says so, not CLI11's
-// "Could not convert".
-CLI::Validator one_speed(const char* option) {
+// `modes` and `frf` take one speed: a list (as `campbell` takes) gets a message that says so,
+// not CLI11's "Could not convert". `list_option`: campbell's option for a list, or null.
+CLI::Validator one_speed(const char* option, const char* list_option) {
   return CLI::Validator(
-      [option](std::string& text) -> std::string {
+      [option, list_option](std::string& text) -> std::string {
         std::size_t used = 0;
         try {
           (void)std::stod(text, &used);
@@ -31,10 +32,12 @@ CLI::Validator one_speed(const char* option) {
           used = 0;
         }
         if (used == text.size() && !text.empty()) return {};
+        if (list_option == nullptr)
+          return fmt::format("{} takes one speed (a number), got '{}'", option, text);
         return fmt::format(
             "takes one speed (a number), got '{}'; for a list of speeds use `rubdyn campbell "
             "MODEL {} {}`",
-            text, option, text);
+            text, list_option, text);
       },
       "SPEED");
 }
@@ -131,10 +134,10 @@ int main(int argc, char** argv) {
   modes_cmd->add_option("MODEL", modes.model, "model file (TOML) or NASTRAN deck")->required();
   add_units_option(modes_cmd, modes.units);
   auto* rpm = modes_cmd->add_option("--rpm", modes.rpm, "spin speed in rpm (default: at rest)")
-                  ->check(one_speed("--rpm"));
+                  ->check(one_speed("--rpm", "--rpm"));
   modes_cmd->add_option("--rad-s", modes.rad_s, "spin speed in rad/s")
       ->excludes(rpm)
-      ->check(one_speed("--rad-s"));
+      ->check(one_speed("--rad-s", "--rad-s"));
   modes_cmd->add_option("--count", modes.count, "modes to report")->check(CLI::Range(1, 100000));
   modes_cmd->add_option("--method", modes.method, "eigen-solver")
       ->check(CLI::IsMember({"auto", "dense", "sparse"}));
@@ -187,6 +190,30 @@ int main(int argc, char** argv) {
   unb_cmd->add_option("-o,--output", unb.output, "output folder (default MODEL-unbalance)");
   add_screen_options(unb_cmd, unb.screen, true);
 
+  FrfArgs frf;
+  auto* frf_cmd = app.add_subcommand(
+      "frf", "frequency response to harmonic forces of fixed direction (receptances, Bode)");
+  frf_cmd->add_option("MODEL", frf.model, "model file (TOML) or NASTRAN deck")->required();
+  add_units_option(frf_cmd, frf.units);
+  frf_cmd
+      ->add_option("--force", frf.forces,
+                   "NODE,DOF[,AMPLITUDE[,PHASE_DEG]]: a harmonic force (ux, uy, uz) or moment "
+                   "(rx, ry, rz), amplitude 1 by default (model units), repeatable")
+      ->required();
+  auto* fhz = frf_cmd->add_option("--hz", frf.hz,
+                                  "excitation frequencies in Hz: start:stop:count or a,b,c");
+  frf_cmd->add_option("--rad-s", frf.rad_s, "excitation frequencies in rad/s")->excludes(fhz);
+  auto* spin_rpm =
+      frf_cmd->add_option("--spin-rpm", frf.spin_rpm, "spin speed in rpm (default: at rest)")
+          ->check(one_speed("--spin-rpm", nullptr));
+  frf_cmd->add_option("--spin-rad-s", frf.spin_rad_s, "spin speed in rad/s")
+      ->excludes(spin_rpm)
+      ->check(one_speed("--spin-rad-s", nullptr));
+  frf_cmd->add_option("--response", frf.responses,
+                      "NODE,DOF to report, repeatable (default: the forced DOFs)");
+  frf_cmd->add_option("-o,--output", frf.output, "output folder (default MODEL-frf)");
+  add_screen_options(frf_cmd, frf.screen, true);
+
   ValidateArgs validate;
   auto* validate_cmd = app.add_subcommand(
       "validate", "run the paper's claims and the verification cases; write report.md");
@@ -220,6 +247,7 @@ int main(int argc, char** argv) {
     if (*validate_cmd) return run_validate(validate);
     if (*run_cmd) return run_study(run);
     if (*unb_cmd) return run_unbalance(unb);
+    if (*frf_cmd) return run_frf(frf);
     if (*modes_cmd) return run_modes(modes);
     if (*camp_cmd) return run_campbell(camp);
     if (*stat_cmd) return run_static(stat);

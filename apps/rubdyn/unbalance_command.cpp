@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -11,6 +10,7 @@
 #include "io/detail/atomic_file.hpp"
 #include "io/detail/gnuplot.hpp"
 #include "model_input.hpp"
+#include "node_arguments.hpp"
 #include "output_folder.hpp"
 #include "rubdyn/analysis/linear_system.hpp"
 #include "rubdyn/analysis/support_loads.hpp"
@@ -32,35 +32,18 @@ struct UnbalanceInput {
 };
 
 UnbalanceInput parse_unbalance(const std::string& text) {
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t p = text.find(',', start);
-    parts.push_back(text.substr(start, p - start));
-    if (p == std::string::npos) break;
-    start = p + 1;
-  }
+  const std::vector<std::string> parts = split_fields(text);
   if (parts.size() != 3)
     throw std::invalid_argument(
         fmt::format("--unbalance '{}': expected NODE,AMOUNT,PHASE_DEG (e.g. 1,0.2,0)", text));
   UnbalanceInput u;
-  const std::string& id = parts[0];
-  const auto [end, ec] = std::from_chars(id.data(), id.data() + id.size(), u.node_id);
-  if (id.empty() || ec != std::errc() || end != id.data() + id.size())
-    throw std::invalid_argument(
-        fmt::format("--unbalance '{}': '{}' is not a node number", text, id));
+  u.node_id = parse_node_id(parts[0], fmt::format("--unbalance '{}'", text));
   u.amount = parse_number_list(parts[1]).at(0);
   u.phase_deg = parse_number_list(parts[2]).at(0);
   if (!(u.amount > 0))
     throw std::invalid_argument(fmt::format(
         "--unbalance '{}': the amount must be > 0 (turn the phase by 180 deg instead)", text));
   return u;
-}
-
-Index node_position(const RotorModel& model, int id, const std::string& what) {
-  for (std::size_t i = 0; i < model.nodes().size(); ++i)
-    if (model.nodes()[i].id == id) return static_cast<Index>(i);
-  throw std::invalid_argument(fmt::format("{}: the model has no node {}", what, id));
 }
 
 }  // namespace

@@ -5,16 +5,13 @@
 #include <cmath>
 
 #include "io/detail/gnuplot.hpp"
+#include "io/detail/plot_series.hpp"
 #include "rubdyn/analysis/support_loads.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/core/units.hpp"
 
 namespace rubdyn {
 namespace {
-
-const char* const kColours[] = {"#1f5fbf", "#c0392b", "#2e8b57", "#8e44ad", "#d35400", "#16a085"};
-
-const char* colour(std::size_t i) { return kColours[i % (sizeof kColours / sizeof *kColours)]; }
 
 void check(const UnbalanceReport& r) {
   if (r.model == nullptr || r.response == nullptr)
@@ -32,25 +29,6 @@ void check(const UnbalanceReport& r) {
 
 int node_id(const UnbalanceReport& r, Index p) {
   return r.model->nodes()[static_cast<std::size_t>(p)].id;
-}
-
-// Removes the ±360° jumps of a sequence of wrapped phases (degrees).
-std::vector<double> unwrap_degrees(const std::vector<double>& wrapped) {
-  std::vector<double> out = wrapped;
-  for (std::size_t k = 1; k < out.size(); ++k) {
-    double d = wrapped[k] - wrapped[k - 1];
-    // Into (−180, 180]: a jump of exactly 180° (an undamped resonance) counts as a growing lag,
-    // the limit of light damping.
-    d -= 360.0 * std::ceil((d - 180.0) / 360.0);
-    out[k] = out[k - 1] + d;
-  }
-  return out;
-}
-
-std::string join_plots(const std::vector<std::string>& plots) {
-  std::string s = "plot ";
-  for (std::size_t i = 0; i < plots.size(); ++i) s += (i ? ", \\\n  " : "") + plots[i];
-  return s + "\n";
 }
 
 std::string critical_speed_marks(const UnbalanceReport& r, double lo, double hi) {
@@ -143,8 +121,8 @@ void plot_unbalance_supports(const UnbalanceReport& r, const std::string& title,
                          const std::vector<std::vector<double>>& rows) {
       if (rows.empty()) return;
       script += gnuplot_datablock(name, rows);
-      plots.push_back(fmt::format("${} with lines lc rgb '{}' lw 2 title {}", name, colour(i),
-                                  gnuplot_quote(supports[i].name)));
+      plots.push_back(fmt::format("${} with lines lc rgb '{}' lw 2 title {}", name,
+                                  series_colour(i), gnuplot_quote(supports[i].name)));
     };
     add(force_plots, fmt::format("F{}", i), force);
     add(moment_plots, fmt::format("M{}", i), moment);
@@ -227,7 +205,7 @@ void plot_unbalance_bode(const UnbalanceReport& r, const std::string& title,
       ph_y.push_back({rpm, uy[j]});
     }
     const int id = node_id(r, p);
-    const std::string c = colour(i);
+    const std::string c = series_colour(i);
     const auto add = [&](std::vector<std::string>& plots, const std::string& name,
                          const std::vector<std::vector<double>>& rows, const char* dash,
                          const std::string& label) {
@@ -296,7 +274,7 @@ void plot_unbalance_polar(const UnbalanceReport& r, Index probe, const std::stri
 
   std::string script = gnuplot_datablock("NYQ", curve);
   std::vector<std::string> plots{
-      fmt::format("$NYQ with lines lc rgb '{}' lw 2 title {}", colour(0),
+      fmt::format("$NYQ with lines lc rgb '{}' lw 2 title {}", series_colour(0),
                   gnuplot_quote(fmt::format("node {} ux", node_id(r, probe))))};
 
   // Speeds labelled at about nine points evenly spaced along the curve (not along the speed
@@ -329,7 +307,8 @@ void plot_unbalance_polar(const UnbalanceReport& r, Index probe, const std::stri
           v.real(), v.imag());
     }
     script += gnuplot_datablock("MARKS", rows);
-    plots.push_back(fmt::format("$MARKS with points pt 6 ps 1.2 lc rgb '{}' notitle", colour(0)));
+    plots.push_back(
+        fmt::format("$MARKS with points pt 6 ps 1.2 lc rgb '{}' notitle", series_colour(0)));
   }
 
   // Critical speeds, interpolated linearly between the neighbouring solved speeds.

@@ -326,6 +326,7 @@ TEST_F(Cli, EveryCommandTakesQuietAndTheDrawingOnesNoPictures) {
       {"campbell " + rotor + " --rpm 0:6000:5", true, "campbell.csv"},
       {"static " + rotor + " --gravity", false, "static.csv"},
       {"unbalance " + rotor + " --rpm 1000:6000:6 --unbalance 1,0.2,0", true, "unbalance.csv"},
+      {"frf " + rotor + " --force 1,ux --hz 1:100:5", true, "frf.csv"},
       {"run " + (dir / "study.toml").string(), true, "probes.csv"},
       {"import " + deck + " --units SI", false, ""},
   };
@@ -358,6 +359,75 @@ TEST_F(Cli, EveryCommandTakesQuietAndTheDrawingOnesNoPictures) {
     }
   }
   const auto summary =
-      nlohmann::json::parse(read_text(dir / "out7" / "summary.json"));  // the run's
+      nlohmann::json::parse(read_text(dir / "out8" / "summary.json"));  // the run's
   EXPECT_TRUE(summary.contains("pictures")) << summary.dump();
+}
+
+// `frf` at ω = 0 and Ω = 0 is the static compliance: its column of receptances equals the static
+// deflection under a unit load, to the 10 digits both tables are written with. A spinning rotor
+// couples ux to uy (gyroscopic), and bad arguments name the option.
+TEST_F(Cli, FrequencyResponseAtZeroFrequencyIsTheStaticCompliance) {
+  const Outcome stat = run("static " + rotor + " --load 3,uy,1 -q -o " + (dir / "s").string());
+  ASSERT_EQ(stat.status, 0) << stat.output;
+  const Outcome frf = run("frf " + rotor +
+                          " --force 3,uy --response 1,uy --response 3,uy --response 1,rx "
+                          "--hz 0,5,50 -o " +
+                          (dir / "f").string());
+  ASSERT_EQ(frf.status, 0) << frf.output;
+  EXPECT_NE(frf.output.find("peak amplitude"), std::string::npos) << frf.output;
+  for (const char* f : {"frf.csv", "frf.png", "frf.svg"}) EXPECT_TRUE(fs::exists(dir / "f" / f));
+  std::istringstream table(read_text(dir / "f" / "frf.csv"));
+  std::string header, zero;
+  std::getline(table, header);
+  std::getline(table, zero);
+  EXPECT_TRUE(
+      header.starts_with("frequency_hz,frequency_rad_s,n1_uy_amplitude_in,n1_uy_phase_deg,"
+                         "n1_uy_real_in,n1_uy_imag_in,n3_uy_amplitude_in,"))
+      << header;
+  EXPECT_NE(header.find(",n1_rx_amplitude_rad,"), std::string::npos) << header;
+  const auto fields = [](const std::string& row) {
+    std::vector<double> v;
+    std::istringstream s(row);
+    for (std::string f; std::getline(s, f, ',');) v.push_back(std::stod(f));
+    return v;
+  };
+  const std::vector<double> f0 = fields(zero);
+  ASSERT_EQ(f0.size(), 2u + 3 * 4);
+  // static.csv rows: node, z, ux, uy, uz, rx, ry, rz, x, y; nodes 1 and 3 are rows 1 and 3.
+  std::istringstream s(read_text(dir / "s" / "static.csv"));
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  std::getline(s, line);
+  while (std::getline(s, line)) rows.push_back(fields(line));
+  EXPECT_NEAR(f0[4], rows[0][3], 1e-9 * std::abs(rows[0][3]));   // n1 uy real part
+  EXPECT_NEAR(f0[8], rows[2][3], 1e-9 * std::abs(rows[2][3]));   // n3 uy
+  EXPECT_NEAR(f0[12], rows[0][5], 1e-9 * std::abs(rows[0][5]));  // n1 rx
+  EXPECT_GT(std::abs(rows[0][5]), 0.0);
+
+  // At 6000 rpm a force along y moves node 3 along x too (gyroscopic coupling); at rest it does
+  // not (the rotor is axisymmetric).
+  const auto ux_of_uy_force = [&](const std::string& spin) {
+    const Outcome r = run("frf " + rotor + " --force 3,uy --response 3,ux --hz 20 --spin-rpm " +
+                          spin + " -q --no-pictures -o " + (dir / "g").string());
+    EXPECT_EQ(r.status, 0) << r.output;
+    std::istringstream t(read_text(dir / "g" / "frf.csv"));
+    std::string h, row;
+    std::getline(t, h);
+    std::getline(t, row);
+    return fields(row).at(2);
+  };
+  EXPECT_EQ(ux_of_uy_force("0"), 0.0);
+  EXPECT_GT(ux_of_uy_force("6000"), 1e-8);
+
+  for (const auto& [arguments, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--force 3,qy --hz 1", "--force '3,qy': 'qy' is not a DOF"},
+           {"--force 99,uy --hz 1", "--force '99,uy': the model has no node 99"},
+           {"--force 3,uy,0 --hz 1", "the amplitude must be > 0"},
+           {"--force 3,uy", "exactly one of --hz and --rad-s"},
+           {"--force 3,uy --hz 1 --response 3", "--response '3': expected NODE,DOF"},
+           {"--force 3,uy --hz 1 --spin-rpm 0:10:3", "--spin-rpm takes one speed"}}) {
+    const Outcome bad = run("frf " + rotor + " " + arguments + " -o " + (dir / "bad").string());
+    EXPECT_NE(bad.status, 0) << arguments;
+    EXPECT_NE(bad.output.find(message), std::string::npos) << arguments << ": " << bad.output;
+  }
 }

@@ -1,0 +1,21 @@
+// Pieces the response pictures share: the colour of the i-th curve, a plot command of several
+// curves, and phases unwrapped along a curve.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace rubdyn {
+
+/// The i-th of six colours that stay apart in print, cycled.
+const char* series_colour(std::size_t i);
+
+/// `plot A, \ B, \ C` and a newline.
+std::string join_plots(const std::vector<std::string>& plots);
+
+/// Removes the ±360° jumps of a sequence of wrapped phases (degrees). A jump of exactly 180° (an
+/// undamped resonance) counts as a growing lag, the limit of light damping.
+std::vector<double> unwrap_degrees(const std::vector<double>& wrapped);
+
+}  // namespace rubdyn

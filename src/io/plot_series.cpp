@@ -1,0 +1,29 @@
+#include "io/detail/plot_series.hpp"
+
+#include <cmath>
+
+namespace rubdyn {
+
+const char* series_colour(std::size_t i) {
+  static const char* const colours[] = {"#1f5fbf", "#c0392b", "#2e8b57",
+                                        "#8e44ad", "#d35400", "#16a085"};
+  return colours[i % (sizeof colours / sizeof *colours)];
+}
+
+std::string join_plots(const std::vector<std::string>& plots) {
+  std::string s = "plot ";
+  for (std::size_t i = 0; i < plots.size(); ++i) s += (i ? ", \\\n  " : "") + plots[i];
+  return s + "\n";
+}
+
+std::vector<double> unwrap_degrees(const std::vector<double>& wrapped) {
+  std::vector<double> out = wrapped;
+  for (std::size_t k = 1; k < out.size(); ++k) {
+    double d = wrapped[k] - wrapped[k - 1];
+    d -= 360.0 * std::ceil((d - 180.0) / 360.0);  // into (−180, 180]
+    out[k] = out[k - 1] + d;
+  }
+  return out;
+}
+
+}  // namespace rubdyn
