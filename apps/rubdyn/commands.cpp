@@ -21,6 +21,7 @@
 #include "rubdyn/io/model_reader.hpp"
 #include "rubdyn/io/model_writer.hpp"
 #include "rubdyn/io/nastran_import.hpp"
+#include "rubdyn/io/section_forces_output.hpp"
 #include "rubdyn/io/static_output.hpp"
 #include "rubdyn/study/analyses.hpp"
 #include "rubdyn/study/run_size.hpp"
@@ -272,7 +273,21 @@ int run_static(const StaticArgs& args) {
   const OutputFolder folder = output_dir(args.output, args.model, "static");
   const fs::path& dir = folder.dir;
   write_file_atomically(dir / "static.csv", static_csv(model, q));
-  screen.print("wrote {}/static.csv\n", dir.string());
+  // The shear and bending moment along the shafts (a model without shafts has none).
+  const auto sections = static_section_forces(model, q, loads.gravity);
+  remove_pictures(dir / "section_forces");
+  fs::remove(dir / "section_forces.csv");
+  if (!sections.empty()) {
+    write_file_atomically(dir / "section_forces.csv", static_section_forces_csv(model, sections));
+    if (!args.screen.no_pictures)
+      plot_static_section_forces(model, sections,
+                                 fmt::format("Section forces along the shafts: {}", model.name()),
+                                 dir / "section_forces");
+  }
+  screen.print("wrote {}/static.csv{}\n", dir.string(),
+               sections.empty()          ? ""
+               : args.screen.no_pictures ? ", section_forces.csv"
+                                         : ", section_forces.csv, section_forces.png/.svg");
   return 0;
 }
 

@@ -170,7 +170,7 @@ int main(int argc, char** argv) {
   stat_cmd->add_flag("--gravity", stat.gravity, "standard gravity along -y");
   stat_cmd->add_option("--load", stat.loads, "nodal load NODE,DOF,VALUE (model units), repeatable");
   stat_cmd->add_option("-o,--output", stat.output, "output folder (default MODEL-static)");
-  add_screen_options(stat_cmd, stat.screen, false);
+  add_screen_options(stat_cmd, stat.screen, true);
 
   UnbalanceArgs unb;
   auto* unb_cmd = app.add_subcommand("unbalance", "steady-state unbalance response (Bode, polar)");

@@ -17,6 +17,7 @@
 #include "rubdyn/analysis/unbalance_response.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/io/model_reader.hpp"
+#include "rubdyn/io/section_forces_output.hpp"
 #include "rubdyn/io/unbalance_output.hpp"
 #include "rubdyn/study/analyses.hpp"
 #include "speed_list.hpp"
@@ -152,6 +153,17 @@ int run_unbalance(const UnbalanceArgs& args) {
   const OutputFolder folder = claim_output_folder(dir);
   write_file_atomically(dir / "unbalance.csv", unbalance_csv(report));
   write_file_atomically(dir / "unbalance_supports.csv", unbalance_supports_csv(report));
+  const UnbalanceSectionForces sections = unbalance_section_forces(report, sys);
+  const bool shafts = !sections.per_speed.empty() && !sections.per_speed.front().elements.empty();
+  fs::remove(dir / "unbalance_section_forces.csv");
+  remove_pictures(dir / "unbalance_section_forces");
+  if (shafts)
+    write_file_atomically(dir / "unbalance_section_forces.csv",
+                          unbalance_section_forces_csv(report, sections));
+  if (sections.modal_damping_left_out)
+    fmt::print(stderr,
+               "note: the section forces leave out the modal damping's forces (modal damping "
+               "belongs to the whole model, not to one element)\n");
   remove_pictures(dir / "unbalance_bode");
   remove_pictures(dir / "unbalance_polar");
   remove_pictures(dir / "unbalance_supports");
@@ -163,11 +175,18 @@ int run_unbalance(const UnbalanceArgs& args) {
                          dir / "unbalance_polar");
     plot_unbalance_supports(report, fmt::format("Support loads under unbalance: {}", model.name()),
                             dir / "unbalance_supports");
+    if (shafts)
+      plot_unbalance_section_forces(report, sections,
+                                    fmt::format("Section forces under unbalance: {}", model.name()),
+                                    dir / "unbalance_section_forces");
   }
-  screen.print("wrote {}/unbalance.csv, unbalance_supports.csv{}\n", dir.string(),
-               args.screen.no_pictures ? ""
-                                       : ", unbalance_bode.png/.svg, unbalance_polar.png/.svg, "
-                                         "unbalance_supports.png/.svg");
+  screen.print("wrote {}/unbalance.csv, unbalance_supports.csv{}{}\n", dir.string(),
+               shafts ? ", unbalance_section_forces.csv" : "",
+               args.screen.no_pictures
+                   ? ""
+                   : fmt::format(", unbalance_bode.png/.svg, unbalance_polar.png/.svg, "
+                                 "unbalance_supports.png/.svg{}",
+                                 shafts ? ", unbalance_section_forces.png/.svg" : ""));
   return 0;
 }
 

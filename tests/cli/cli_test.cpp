@@ -229,6 +229,17 @@ TEST_F(Cli, StaticDeflectionUnderGravity) {
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string csv = read_text(dir / "static.csv");
   EXPECT_NE(csv.find("node,z_in,ux_in,uy_in"), std::string::npos) << csv;
+  // The section at the clamp (node 6, z = 0) carries the whole rotor's weight, m g = 0.653304
+  // lbf s²/in (rubdyn check's total mass) times 386.088 in/s² = 252.233 lbf, downward.
+  std::istringstream sections(read_text(dir / "section_forces.csv"));
+  std::string header, first;
+  std::getline(sections, header);
+  std::getline(sections, first);
+  EXPECT_EQ(header,
+            "element,node,z_in,side,shear_x_lbf,shear_y_lbf,axial_force_lbf,moment_x_lbf*in,"
+            "moment_y_lbf*in,torque_lbf*in,shear_lbf,bending_moment_lbf*in");
+  EXPECT_TRUE(first.starts_with("1,6,0,start,0,-252.233")) << first;
+  EXPECT_TRUE(fs::exists(dir / "section_forces.png"));
   EXPECT_EQ(run("static " + rotor + " -o " + dir.string()).status, 2);  // no load given
   EXPECT_EQ(run("static " + rotor + " --load 9,uy,1 -o " + dir.string()).status, 2);
   EXPECT_EQ(run("static " + rotor + " --load 2x,uy,1 -o " + dir.string()).status, 2);
@@ -324,7 +335,7 @@ TEST_F(Cli, EveryCommandTakesQuietAndTheDrawingOnesNoPictures) {
       {"check " + examples + "/paper/fig11_sweep.toml", false, ""},
       {"modes " + rotor + " --rpm 3000", true, "modes.csv"},
       {"campbell " + rotor + " --rpm 0:6000:5", true, "campbell.csv"},
-      {"static " + rotor + " --gravity", false, "static.csv"},
+      {"static " + rotor + " --gravity", true, "static.csv"},
       {"unbalance " + rotor + " --rpm 1000:6000:6 --unbalance 1,0.2,0", true, "unbalance.csv"},
       {"frf " + rotor + " --force 1,ux --hz 1:100:5", true, "frf.csv"},
       {"run " + (dir / "study.toml").string(), true, "probes.csv"},
@@ -361,6 +372,9 @@ TEST_F(Cli, EveryCommandTakesQuietAndTheDrawingOnesNoPictures) {
   const auto summary =
       nlohmann::json::parse(read_text(dir / "out8" / "summary.json"));  // the run's
   EXPECT_TRUE(summary.contains("pictures")) << summary.dump();
+  // The section forces come with the static and unbalance tables, pictures or not.
+  EXPECT_TRUE(fs::exists(dir / "out5" / "section_forces.csv"));
+  EXPECT_TRUE(fs::exists(dir / "out6" / "unbalance_section_forces.csv"));
 }
 
 // `frf` at ω = 0 and Ω = 0 is the static compliance: its column of receptances equals the static

@@ -1,0 +1,164 @@
+#include "rubdyn/io/section_forces_output.hpp"
+
+#include <fmt/format.h>
+#include <algorithm>
+
+#include "io/detail/gnuplot.hpp"
+#include "io/detail/plot_series.hpp"
+#include "rubdyn/core/units.hpp"
+
+namespace rubdyn {
+namespace {
+
+const Node& node(const RotorModel& m, Index position) {
+  return m.nodes()[static_cast<std::size_t>(position)];
+}
+
+// Each element end: its node, the element's number and its side.
+template <class Resultant, class Row>
+void for_each_end(const std::vector<ShaftSectionForces<Resultant>>& s, Row row) {
+  for (const auto& e : s) {
+    row(e, e.start, "start", e.at_start);
+    row(e, e.end, "end", e.at_end);
+  }
+}
+
+// Segments along z, one per element: each element's start and end values of component(r), a
+// blank line between elements (gnuplot breaks the line there).
+template <class Resultant, class Value>
+std::string segments(const RotorModel& model, const std::vector<ShaftSectionForces<Resultant>>& s,
+                     Value value) {
+  std::string rows;
+  for (const auto& e : s)
+    rows += fmt::format("{:.10g} {:.10g}\n{:.10g} {:.10g}\n\n", node(model, e.start).z,
+                        value(e, true), node(model, e.end).z, value(e, false));
+  return rows;
+}
+
+std::string block(const std::string& name, const std::string& rows) {
+  return fmt::format("${} << EOD\n{}EOD\n", name, rows);
+}
+
+void two_panels(const std::string& data, const std::string& top, const std::string& top_label,
+                const std::string& bottom, const std::string& bottom_label,
+                const std::string& length_unit, const std::string& title,
+                const std::filesystem::path& base) {
+  std::string script = data;
+  script += fmt::format("set multiplot layout 2,1 title {} font ',13'\n", gnuplot_quote(title));
+  script += "set grid\nset lmargin 14\nset rmargin 4\nset key top right box opaque noenhanced\n";
+  script += fmt::format("set xzeroaxis lt -1\nunset xlabel\nset ylabel {}\nplot {}\n",
+                        gnuplot_quote(top_label), top);
+  script += fmt::format("set xlabel 'z ({})'\nset ylabel {}\nplot {}\nunset multiplot\n",
+                        length_unit, gnuplot_quote(bottom_label), bottom);
+  render_gnuplot(script, base, 1200, 900);
+}
+
+}  // namespace
+
+std::string static_section_forces_csv(const RotorModel& model,
+                                      const std::vector<ShaftSectionForces<SectionResultant>>& s) {
+  const UnitNames u = unit_names(model.units());
+  std::string csv = fmt::format(
+      "element,node,z_{0},side,shear_x_{1},shear_y_{1},axial_force_{1},moment_x_{2},moment_y_{2},"
+      "torque_{2},shear_{1},bending_moment_{2}\n",
+      u.length, u.force, u.moment);
+  for_each_end(s, [&](const auto& e, Index n, const char* side, const SectionResultant& r) {
+    csv +=
+        fmt::format("{},{},{:.10g},{}", e.element + 1, node(model, n).id, node(model, n).z, side);
+    for (int c = 0; c < 6; ++c) csv += fmt::format(",{:.10g}", r[c] + 0.0);
+    csv += fmt::format(",{:.10g},{:.10g}\n", r.head<2>().norm(), r.segment<2>(3).norm());
+  });
+  return csv;
+}
+
+void plot_static_section_forces(const RotorModel& model,
+                                const std::vector<ShaftSectionForces<SectionResultant>>& s,
+                                const std::string& title, const std::filesystem::path& base) {
+  const UnitNames u = unit_names(model.units());
+  const auto component = [](int c) {
+    return [c](const ShaftSectionForces<SectionResultant>& e, bool start) {
+      return (start ? e.at_start : e.at_end)[c];
+    };
+  };
+  const std::string data = block("SX", segments(model, s, component(0))) +
+                           block("SY", segments(model, s, component(1))) +
+                           block("MX", segments(model, s, component(3))) +
+                           block("MY", segments(model, s, component(4)));
+  const auto curve = [](const char* name, int colour, const char* label) {
+    return fmt::format("${} with linespoints lc rgb '{}' lw 2 pt 7 ps 0.5 title '{}'", name,
+                       series_colour(static_cast<std::size_t>(colour)), label);
+  };
+  two_panels(data, curve("SX", 0, "shear x") + ", " + curve("SY", 1, "shear y"),
+             fmt::format("Shear force ({})", u.force),
+             curve("MX", 0, "moment about x") + ", " + curve("MY", 1, "moment about y"),
+             fmt::format("Bending moment ({})", u.moment), u.length, title, base);
+}
+
+UnbalanceSectionForces unbalance_section_forces(const UnbalanceReport& report,
+                                                const LinearRotorSystem& system) {
+  UnbalanceSectionForces out;
+  const UnbalanceResponse& r = *report.response;
+  for (std::size_t k = 0; k < r.speeds.size(); ++k) {
+    out.per_speed.push_back(harmonic_section_forces(*report.model, system, r.amplitudes[k],
+                                                    r.frequency(k), r.speeds[k]));
+    out.modal_damping_left_out = out.per_speed.back().modal_damping_left_out;
+  }
+  return out;
+}
+
+std::string unbalance_section_forces_csv(const UnbalanceReport& report,
+                                         const UnbalanceSectionForces& forces) {
+  const RotorModel& model = *report.model;
+  const UnitNames u = unit_names(model.units());
+  std::string csv = fmt::format(
+      "speed_rpm,speed_rad_s,element,node,z_{0},side,shear_major_{1},bending_moment_major_{2},"
+      "axial_force_amplitude_{1},torque_amplitude_{2}\n",
+      u.length, u.force, u.moment);
+  for (std::size_t k = 0; k < forces.per_speed.size(); ++k) {
+    const double w = report.response->speeds[k];
+    for_each_end(forces.per_speed[k].elements,
+                 [&](const auto& e, Index n, const char* side, const HarmonicSectionResultant& r) {
+                   const SupportLoadOrbits o = support_load_orbits(r, report.reference_angle);
+                   csv += fmt::format(
+                       "{:.10g},{:.10g},{},{},{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g}\n",
+                       rad_s_to_rpm(w), w, e.element + 1, node(model, n).id, node(model, n).z, side,
+                       o.force.major_semi_axis, o.moment.major_semi_axis, o.axial_force, o.torque);
+                 });
+  }
+  return csv;
+}
+
+void plot_unbalance_section_forces(const UnbalanceReport& report,
+                                   const UnbalanceSectionForces& forces, const std::string& title,
+                                   const std::filesystem::path& base) {
+  if (forces.per_speed.empty()) return;
+  const RotorModel& model = *report.model;
+  const UnitNames u = unit_names(model.units());
+  // The envelope: at each element end, the largest semi-axis over the speeds.
+  const auto envelope = [&](bool moment) {
+    return [&, moment](const ShaftSectionForces<HarmonicSectionResultant>& e, bool start) {
+      double largest = 0;
+      for (const auto& speed : forces.per_speed) {
+        const auto& same = *std::find_if(speed.elements.begin(), speed.elements.end(),
+                                         [&](const auto& x) { return x.element == e.element; });
+        const SupportLoadOrbits o =
+            support_load_orbits(start ? same.at_start : same.at_end, report.reference_angle);
+        largest = std::max(largest, moment ? o.moment.major_semi_axis : o.force.major_semi_axis);
+      }
+      return largest;
+    };
+  };
+  const auto& elements = forces.per_speed.front().elements;
+  const std::string data = block("V", segments(model, elements, envelope(false))) +
+                           block("M", segments(model, elements, envelope(true)));
+  const auto curve = [](const char* name) {
+    return fmt::format(
+        "${} with linespoints lc rgb '{}' lw 2 pt 7 ps 0.5 title 'largest over the "
+        "speeds'",
+        name, series_colour(0));
+  };
+  two_panels(data, curve("V"), fmt::format("Shear force amplitude ({})", u.force), curve("M"),
+             fmt::format("Bending moment amplitude ({})", u.moment), u.length, title, base);
+}
+
+}  // namespace rubdyn
