@@ -67,13 +67,16 @@ class ModelBuilder:
         return self
 
     def shaft(self, nodes, material, outer_diameter, inner_diameter=None, *, shear=None,
-              rotary_inertia=None):
+              rotary_inertia=None, damping=None):
         """Timoshenko shaft elements between consecutive node ids (diameters in length).
         shear: "cowper" (default), "none" (Euler–Bernoulli) or a shear coefficient κ;
-        rotary_inertia: False drops the sections' rotary inertia."""
+        rotary_inertia: False drops the sections' rotary inertia;
+        damping: this shaft's own damping, added to the model's, as a dict
+        {"model": "rayleigh", "alpha": 1/s, "beta": s} or {"model": "structural", "g": g}."""
         self._document["shaft"].append(_table(
             nodes=list(nodes), material=material, outer_diameter=outer_diameter,
-            inner_diameter=inner_diameter, shear=shear, rotary_inertia=rotary_inertia))
+            inner_diameter=inner_diameter, shear=shear, rotary_inertia=rotary_inertia,
+            damping=None if damping is None else dict(damping)))
         return self
 
     def disk(self, node, mass, polar_inertia, diametral_inertia):

@@ -183,3 +183,26 @@ def test_a_held_core_spool_runs_beside_a_fan_spin_down():
     with pytest.raises(rubdyn.InputError, match="no spool"):
         rubdyn.study(model, speed=rubdyn.constant_speed(100.0, spools=[rubdyn.held_spool("IP", 1.0)]),
                      transient=rubdyn.transient(0.01, 1e-4))
+
+
+def test_a_shafts_own_rayleigh_damping_is_its_elements_alpha_m_plus_beta_k():
+    def rotor(damping):
+        b = rubdyn.ModelBuilder("reference rotor", units="in-lbf-s")
+        b.material("steel", E=30.0e6, nu=0.3, rho_lbm_per_in3=0.283)
+        b.nodes([1, 2, 3, 4, 5, 6], z=[40.0, 32.0, 24.0, 16.0, 8.0, 0.0])
+        b.shaft([6, 5, 4, 3, 2, 1], "steel", outer_diameter=6.0, inner_diameter=5.0,
+                damping=damping)
+        b.disk(1, mass=0.4, polar_inertia=16.0, diametral_inertia=8.0)
+        b.support(6, name="clamp", kxx=1.0e10, kyy=1.0e10, kzz=1.0e10, krx=1.0e12, kry=1.0e12,
+                  krz=1.0e12)
+        b.damping("none")
+        return b.build()
+
+    bare = rotor(None).matrices()
+    damped = rotor({"model": "rayleigh", "alpha": 0.0, "beta": 1e-5}).matrices()
+    # β K of the shafts only: the clamp's springs and the disk are not in it.
+    shaft_k = bare["K"].copy()
+    shaft_k[-6:, -6:] -= np.diag([1.0e10, 1.0e10, 1.0e10, 1.0e12, 1.0e12, 1.0e12])
+    assert np.allclose(damped["C"], 1e-5 * shaft_k, rtol=0, atol=1e-12 * np.abs(shaft_k).max())
+    with pytest.raises(rubdyn.InputError, match="damping.beta"):
+        rotor({"model": "rayleigh", "alpha": 1.0})

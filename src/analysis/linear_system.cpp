@@ -203,7 +203,7 @@ LinearRotorSystem build_linear_system(const RotorModel& model) {
   sys.dependent_dofs = model.dependent_dofs();
   const std::vector<Index> eliminated = sys.eliminated_dofs();
   for (SparseMatrix* m : {&sys.mass, &sys.stiffness, &sys.gyroscopic, &sys.spin_acceleration,
-                          &a.damping, &a.structural_stiffness}) {
+                          &a.damping, &a.structural_stiffness, &a.loss_factor_stiffness}) {
     if (sys.constraint_map.size() > 0) {
       *m = SparseMatrix(sys.constraint_map.transpose()) * (*m) * sys.constraint_map;
       m->prune(0.0);
@@ -215,21 +215,26 @@ LinearRotorSystem build_linear_system(const RotorModel& model) {
                                                &sys.gyroscopic, &sys.spin_acceleration}),
                    eliminated);
 
+  // One reference frequency for the model's structural damping and the elements' own loss
+  // factors: the one [damping] gives, else the first elastic bending mode's.
+  const auto* structural = std::get_if<StructuralDamping>(&model.damping());
+  const bool loss_factors = a.loss_factor_stiffness.nonZeros() > 0;
+  if (structural != nullptr || loss_factors)
+    sys.damping_reference_frequency =
+        structural != nullptr && structural->reference_frequency
+            ? *structural->reference_frequency
+            : first_bending_frequency(sys.mass, symmetric_part(sys.stiffness), blocks);
   SparseMatrix model_damping(sys.size(), sys.size());
+  if (loss_factors) model_damping = a.loss_factor_stiffness / *sys.damping_reference_frequency;
   std::visit(
       [&](const auto& d) {
         using T = std::decay_t<decltype(d)>;
         if constexpr (std::is_same_v<T, StructuralDamping>) {
-          const double w =
-              d.reference_frequency
-                  ? *d.reference_frequency
-                  : first_bending_frequency(sys.mass, symmetric_part(sys.stiffness), blocks);
-          sys.damping_reference_frequency = w;
-          model_damping = (d.g / w) * a.structural_stiffness;
+          model_damping += (d.g / *sys.damping_reference_frequency) * a.structural_stiffness;
         } else if constexpr (std::is_same_v<T, ModalDamping>) {
-          model_damping = modal_damping(sys.mass, symmetric_part(sys.stiffness), blocks, d.zeta);
+          model_damping += modal_damping(sys.mass, symmetric_part(sys.stiffness), blocks, d.zeta);
         } else if constexpr (std::is_same_v<T, RayleighDamping>) {
-          model_damping = d.alpha * sys.mass + d.beta * sys.stiffness;
+          model_damping += d.alpha * sys.mass + d.beta * sys.stiffness;
         }
       },
       model.damping());

@@ -79,9 +79,12 @@ HarmonicSectionForcesResult harmonic_section_forces(const RotorModel& model,
     const Matrix m = e.mass(), kk = e.stiffness();
     Matrix c = e.damping();
     if (const auto* r = std::get_if<RayleighDamping>(&damping)) c += r->alpha * m + r->beta * kk;
-    if (const auto* s = std::get_if<StructuralDamping>(&damping);
-        s != nullptr && e.carries_structural_damping() && system.damping_reference_frequency)
-      c += (s->g / *system.damping_reference_frequency) * kk;
+    if (system.damping_reference_frequency) {
+      const auto* s = std::get_if<StructuralDamping>(&damping);
+      const double g =
+          e.loss_factor() + (s != nullptr && e.carries_structural_damping() ? s->g : 0);
+      c += (g / *system.damping_reference_frequency) * kk;
+    }
     const int spool = model.element_spool(k);
     if (spool != kNoSpool && e.spins())
       c +=

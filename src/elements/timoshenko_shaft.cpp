@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <array>
+#include <cmath>
 #include <numbers>
 
 #include "beam_matrices.hpp"
@@ -46,13 +47,20 @@ double cowper_shear_coefficient(const ShaftSection& section, double nu) {
 
 TimoshenkoShaft::TimoshenkoShaft(Index node_a, Index node_b, double length, ShaftSection section,
                                  Material material, std::optional<double> shear_coefficient,
-                                 bool rotary_inertia)
+                                 bool rotary_inertia, ShaftDamping damping)
     : Element({node_a, node_b}),
       length_(length),
       section_(section),
       material_(std::move(material)),
       phi_(0.0),
-      rotary_inertia_(rotary_inertia) {
+      rotary_inertia_(rotary_inertia),
+      damping_(damping) {
+  for (const auto& [name, value] :
+       {std::pair{"alpha", damping_.alpha}, std::pair{"beta", damping_.beta},
+        std::pair{"loss factor", damping_.loss_factor}})
+    if (!(value >= 0) || !std::isfinite(value))
+      throw ModelError(fmt::format(
+          "shaft element: the damping's {} must be finite and >= 0, got {}", name, value));
   // Always checked: a model built in code (or from Python) reaches here without a reader.
   if (!(length_ > 0))
     throw ModelError(fmt::format("shaft element: the length must be > 0, got {}", length_));
@@ -75,6 +83,11 @@ Matrix TimoshenkoShaft::stiffness() const {
   add_rod(k, 2, 8, E * section_.area() / length_);
   add_rod(k, 5, 11, material_.shear_modulus * section_.polar_moment() / length_);
   return k;
+}
+
+Matrix TimoshenkoShaft::damping() const {
+  if (damping_.alpha == 0 && damping_.beta == 0) return zero();
+  return damping_.alpha * mass() + damping_.beta * stiffness();
 }
 
 Matrix TimoshenkoShaft::mass() const {

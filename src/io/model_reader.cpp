@@ -167,6 +167,22 @@ std::map<std::string, Material>::const_iterator read_material_ref(
   return mat;
 }
 
+// A [[shaft]]'s own damping, beyond the model's [damping]: `damping = { model = "rayleigh",
+// alpha, beta }` or `{ model = "structural", g }` (the model's reference frequency).
+ShaftDamping read_shaft_damping(TableReader& shaft) {
+  ShaftDamping d;
+  std::optional<TableReader> t = shaft.optional_table("damping");
+  if (!t) return d;
+  if (t->choice("model", {"rayleigh", "structural"}) == "rayleigh") {
+    d.alpha = t->number("alpha", Check::NonNegative);
+    d.beta = t->number("beta", Check::NonNegative);
+  } else {
+    d.loss_factor = t->number("g", Check::NonNegative);
+  }
+  t->finish();
+  return d;
+}
+
 void read_shafts(TableReader& root, const NodeTable& nodes, const SpoolTable& spools,
                  const std::map<std::string, Material>& materials,
                  std::vector<std::shared_ptr<const Element>>& out, std::set<Index>& on_shaft) {
@@ -192,6 +208,7 @@ void read_shafts(TableReader& root, const NodeTable& nodes, const SpoolTable& sp
       kappa = t.number("shear", Check::Positive);
     }
     const bool rotary_inertia = t.optional_boolean("rotary_inertia").value_or(true);
+    const ShaftDamping damping = read_shaft_damping(t);
     for (std::size_t i = 0; i + 1 < ids.size(); ++i) {
       const Index a = node_ref(t, "nodes", ids[i], nodes);
       const Index b = node_ref(t, "nodes", ids[i + 1], nodes);
@@ -212,7 +229,7 @@ void read_shafts(TableReader& root, const NodeTable& nodes, const SpoolTable& sp
       // Elements run from the lower to the higher z so that the local axis is +z.
       const bool forward = nodes.nodes[b].z > nodes.nodes[a].z;
       out.push_back(std::make_shared<TimoshenkoShaft>(forward ? a : b, forward ? b : a, length, s,
-                                                      mat->second, kappa, rotary_inertia));
+                                                      mat->second, kappa, rotary_inertia, damping));
       check_element(t, *out.back(), nodes);
       on_shaft.insert(a);
       on_shaft.insert(b);

@@ -70,7 +70,7 @@ AssembledMatrices assemble(const RotorModel& model) {
   Triplets entries;
   // The gyroscopic terms of a spinning element turn with its spool: Ω_spool G = (r Ω) G, so they
   // enter at r times the reference speed's matrix (0 for an element that does not turn).
-  enum class Scale { None, StructuralOnly, SpoolSpeed };
+  enum class Scale { None, StructuralOnly, SpoolSpeed, LossFactor };
   const auto matrix = [&](const char* which, auto local, Scale scale = Scale::None) {
     entries.clear();
     entries.reserve(bound);
@@ -78,7 +78,8 @@ AssembledMatrices assemble(const RotorModel& model) {
     for (std::size_t k = 0; k < elements.size(); ++k) {
       const Element& element = *elements[k];
       if (scale == Scale::StructuralOnly && !element.carries_structural_damping()) continue;
-      double factor = 1.0;
+      if (scale == Scale::LossFactor && element.loss_factor() == 0) continue;
+      double factor = scale == Scale::LossFactor ? element.loss_factor() : 1.0;
       if (scale == Scale::SpoolSpeed) {
         const int spool = model.element_spool(k);
         if (spool == kNoSpool) continue;
@@ -97,6 +98,8 @@ AssembledMatrices assemble(const RotorModel& model) {
   a.structural_stiffness = matrix(
       "stiffness", [](const Element& e) { return e.stiffness(); }, Scale::StructuralOnly);
   a.damping = matrix("damping", [](const Element& e) { return e.damping(); });
+  a.loss_factor_stiffness = matrix(
+      "stiffness", [](const Element& e) { return e.stiffness(); }, Scale::LossFactor);
   a.gyroscopic = matrix(
       "gyroscopic", [](const Element& e) { return e.gyroscopic(); }, Scale::SpoolSpeed);
   a.spin_acceleration = matrix(

@@ -23,7 +23,8 @@ RotorModel uniform_beam(const UniformBeam& beam) {
   for (int i = 0; i <= beam.elements; ++i) nodes.push_back({i, i * l});
   for (int i = 0; i < beam.elements; ++i)
     elements.push_back(std::make_shared<TimoshenkoShaft>(
-        i, i + 1, l, section, beam.material, beam.shear_coefficient, beam.rotary_inertia));
+        i, i + 1, l, section, beam.material, beam.shear_coefficient, beam.rotary_inertia,
+        i < beam.damped_elements ? beam.element_damping : ShaftDamping{}));
   const EndSprings springs = end_springs(beam);
   const double kb = springs.lateral, kr = springs.rotational, ka = springs.axial,
                kt = springs.torsional;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "rubdyn/elements/material.hpp"
+#include "rubdyn/elements/timoshenko_shaft.hpp"
 #include "rubdyn/model/rotor_model.hpp"
 #include "rubdyn/validation/reference_models.hpp"
 
@@ -21,6 +22,8 @@ struct UniformBeam {
   std::optional<double> shear_coefficient;  ///< nullopt = no shear deformation
   bool rotary_inertia = true;               ///< false with no shear = classical Euler–Bernoulli
   BeamEnds ends = BeamEnds::Cantilever;
+  ShaftDamping element_damping;   ///< the shafts' own damping (TimoshenkoShaft)
+  int damped_elements = 1 << 30;  ///< element_damping on the first this many elements
 };
 
 /// A uniform shaft with node 0 at z = 0. Cantilever: node 0 clamped (all 6 DOF); pinned: lateral

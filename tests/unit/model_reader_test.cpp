@@ -5,6 +5,7 @@
 #include <string>
 
 #include "rubdyn/core/error.hpp"
+#include "rubdyn/elements/timoshenko_shaft.hpp"
 #include "rubdyn/io/model_reader.hpp"
 
 namespace rubdyn {
@@ -406,6 +407,36 @@ TEST(ModelReader, TheStructuresTablesReportTheirErrorsAtTheirKeys) {
   EXPECT_EQ(massless.key(), "node[4]") << massless.what();
   EXPECT_NO_THROW(read_model_string(
       s + "[[node]]\nid = 9\nz = 1.0\n[[fixed]]\nnodes = [9]\ndofs = [\"all\"]\n", "model.toml"));
+}
+
+}  // namespace
+}  // namespace rubdyn
+
+namespace rubdyn {
+namespace {
+
+TEST(ModelReader, AShaftsOwnDampingIsReadAndItsErrorsNameTheirKey) {
+  const auto shaft_with = [](const std::string& damping) {
+    return replace(kValid, "outer_diameter = 0.05", "outer_diameter = 0.05\ndamping = " + damping);
+  };
+  const RotorModel rayleigh = read_model_string(
+      shaft_with("{ model = \"rayleigh\", alpha = 1.5, beta = 2e-5 }"), "model.toml");
+  const auto& shaft = dynamic_cast<const TimoshenkoShaft&>(*rayleigh.elements().front());
+  EXPECT_EQ(shaft.own_damping().alpha, 1.5);
+  EXPECT_EQ(shaft.own_damping().beta, 2e-5);
+  EXPECT_TRUE(shaft.damping().isApprox(1.5 * shaft.mass() + 2e-5 * shaft.stiffness()));
+  const RotorModel structural =
+      read_model_string(shaft_with("{ model = \"structural\", g = 0.03 }"), "model.toml");
+  EXPECT_EQ(structural.elements().front()->loss_factor(), 0.03);
+  struct Case {
+    std::string damping, key;
+  };
+  for (const Case& c : {Case{"{ model = \"rayleigh\", alpha = 1.0 }", "shaft[1].damping.beta"},
+                        Case{"{ model = \"modal\", zeta = 0.1 }", "shaft[1].damping.model"},
+                        Case{"{ model = \"structural\", g = -0.1 }", "shaft[1].damping.g"},
+                        Case{"{ model = \"structural\", g = 0.1, reference_frequency_hz = 50 }",
+                             "shaft[1].damping.reference_frequency_hz"}})
+    EXPECT_EQ(expect_error(shaft_with(c.damping)).key(), c.key) << c.damping;
 }
 
 }  // namespace

@@ -3,6 +3,9 @@
 // closed form. The eigen-solve resolves ζ to ~1e-9, so 1e-7 absolute is asked.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <set>
+
 #include "rubdyn/analysis/modal_analysis.hpp"
 #include "support/test_models.hpp"
 
@@ -80,6 +83,74 @@ TEST(DampedModes, LogDecrementMatchesDampingRatio) {
     EXPECT_NEAR(m.damped_frequency, m.natural_frequency * std::sqrt(1 - z * z),
                 1e-9 * m.natural_frequency);
   }
+}
+
+// Damping of a shaft's own (`[[shaft]] damping`, theory.md §3.5). On every element of the beam it
+// is the model's damping exactly; on some elements it damps each mode by the share of its strain
+// energy (β) those elements hold.
+RotorModel beam_with_element_damping(ShaftDamping damping, int damped_elements = 1 << 30) {
+  test::UniformBeam b;
+  b.ends = test::BeamEnds::FreeFree;
+  b.elements = 20;
+  b.element_damping = damping;
+  b.damped_elements = damped_elements;
+  return test::uniform_beam(b);  // [damping] none
+}
+
+double relative_difference(const SparseMatrix& a, const SparseMatrix& b) {
+  return (Matrix(a) - Matrix(b)).norm() / Matrix(b).norm();
+}
+
+TEST(ElementDamping, RayleighOnEveryShaftIsTheModelsRayleigh) {
+  const LinearRotorSystem own = build_linear_system(beam_with_element_damping({2.0, 1e-5, 0.0}));
+  const LinearRotorSystem model = build_linear_system(beam_with(RayleighDamping{2.0, 1e-5}));
+  EXPECT_LT(relative_difference(own.damping, model.damping), 1e-14);
+  EXPECT_FALSE(own.damping_reference_frequency.has_value());
+}
+
+TEST(ElementDamping, ALossFactorOnEveryShaftIsTheModelsStructuralDamping) {
+  const LinearRotorSystem own = build_linear_system(beam_with_element_damping({0, 0, 0.04}));
+  const LinearRotorSystem model = build_linear_system(beam_with(StructuralDamping{0.04, {}}));
+  ASSERT_TRUE(own.damping_reference_frequency && model.damping_reference_frequency);
+  EXPECT_EQ(*own.damping_reference_frequency, *model.damping_reference_frequency);
+  EXPECT_LT(relative_difference(own.damping, model.damping), 1e-14);
+  // Both together add: the model's g and the elements' g_e on the same K.
+  const RotorModel both =
+      RotorModel("both", beam_with(NoDamping{}).units(), beam_with(NoDamping{}).nodes(),
+                 beam_with_element_damping({0, 0, 0.04}).elements(), StructuralDamping{0.01, {}});
+  const LinearRotorSystem sum = build_linear_system(both);
+  EXPECT_LT(relative_difference(sum.damping, 1.25 * model.damping), 1e-14);
+}
+
+TEST(ElementDamping, BetaOnPartOfTheShaftDampsEachModeByItsStrainEnergyThere) {
+  // First-order perturbation of the undamped modes φ: ζ = (β ω / 2) φᵀ K_d φ / φᵀ K φ, with K_d
+  // the damped elements' stiffness. The neglected terms are O(ζ) relative, ζ ≤ 1e-3 here: 1 %.
+  const double beta = 1e-6;
+  // The first 6 of 20 elements: each mode holds another share of its strain energy there.
+  const RotorModel half = beam_with_element_damping({0.0, beta, 0.0}, 6);
+  const LinearRotorSystem sys = build_linear_system(half);
+  const Matrix k = Matrix(sys.stiffness), kd = Matrix(sys.damping) / beta;
+  const std::vector<Mode> undamped = elastic_modes(beam_with(NoDamping{}), 8);
+  const std::vector<Mode> damped = elastic_modes(half, 8);
+  ASSERT_EQ(undamped.size(), damped.size());
+  int checked = 0;
+  std::set<double> shares;
+  for (std::size_t i = 0; i < damped.size(); ++i) {
+    const Mode& m = undamped[i];
+    if (m.kind != ModeKind::Lateral) continue;
+    Index peak = 0;
+    m.shape.cwiseAbs().maxCoeff(&peak);
+    const Vector phi = (m.shape * std::polar(1.0, -std::arg(m.shape[peak]))).real();
+    const double share = phi.dot(kd * phi) / phi.dot(k * phi);
+    const double expected = beta * m.natural_frequency / 2 * share;
+    EXPECT_NEAR(damped[i].damping_ratio, expected, 1e-2 * expected) << i << " share " << share;
+    EXPECT_GT(share, 0.01);  // the damped end holds part of each mode's strain energy,
+    EXPECT_LT(share, 0.5);   // less than the other 14 elements
+    shares.insert(std::round(share * 1000));
+    ++checked;
+  }
+  EXPECT_GE(checked, 4);
+  EXPECT_GE(shares.size(), 2u);  // not one ratio for all: the share differs from mode to mode
 }
 
 }  // namespace

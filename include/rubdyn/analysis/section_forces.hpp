@@ -39,8 +39,9 @@ std::vector<ShaftSectionForces<SectionResultant>> static_section_forces(
 
 /// The amplitudes of the section forces under the harmonic response q(t) = Re(Q e^{iωt}), the
 /// reference spool at Ω: f_e = (K_e − ω² M_e + iω (C_e + Ω r_e G_e)) Q_e, with r_e the element's
-/// spool ratio. C_e is the element's share of the model's damping: Rayleigh α M_e + β K_e, or
-/// structural (g / ω_ref) K_e (ω_ref: `system`'s reference frequency). Modal damping is a property
+/// spool ratio. C_e is the element's own damping (its Rayleigh terms, its loss factor g_e) and its
+/// share of the model's: Rayleigh α M_e + β K_e, or structural (g / ω_ref) K_e (ω_ref: `system`'s
+/// reference frequency). Modal damping is a property
 /// of the whole model, not of an element: its forces are left out (`modal_damping_left_out`).
 struct HarmonicSectionForcesResult {
   std::vector<ShaftSectionForces<HarmonicSectionResultant>> elements;

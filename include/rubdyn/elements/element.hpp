@@ -47,6 +47,10 @@ class Element {
   /// True if structural damping g (docs/theory.md §3.1) applies to this element's stiffness.
   virtual bool carries_structural_damping() const { return false; }
 
+  /// The element's own structural loss factor g_e, beyond the model's damping: it adds
+  /// (g_e / ω_ref) K_e to C, with the model's reference frequency ω_ref (docs/theory.md §3.5).
+  virtual double loss_factor() const { return 0.0; }
+
  protected:
   explicit Element(std::vector<Index> nodes) : nodes_(std::move(nodes)) {}
   Matrix zero() const { return Matrix::Zero(local_size(), local_size()); }

@@ -23,21 +23,33 @@ struct ShaftSection {
 /// κ = 6(1+ν)(1+r²)² / [(7+6ν)(1+r²)² + (20+12ν) r²], r = ID/OD.
 double cowper_shear_coefficient(const ShaftSection& section, double poisson_ratio);
 
+/// Damping of one shaft element of its own, beyond the model's [damping] (docs/theory.md §3.5):
+/// Rayleigh C_e = α M_e + β K_e, and a structural loss factor g_e that adds (g_e / ω_ref) K_e.
+struct ShaftDamping {
+  double alpha = 0.0;        ///< 1/s
+  double beta = 0.0;         ///< s
+  double loss_factor = 0.0;  ///< g_e
+};
+
 class TimoshenkoShaft final : public Element {
  public:
   /// `shear_coefficient` κ; std::nullopt gives the Euler–Bernoulli element (no shear).
   /// `rotary_inertia` false drops the sections' rotary inertia from M (the classical
-  /// Euler–Bernoulli beam); the gyroscopic matrix is kept either way.
+  /// Euler–Bernoulli beam); the gyroscopic matrix is kept either way. Throws ModelError for a
+  /// negative or non-finite damping coefficient.
   TimoshenkoShaft(Index node_a, Index node_b, double length, ShaftSection section,
                   Material material, std::optional<double> shear_coefficient,
-                  bool rotary_inertia = true);
+                  bool rotary_inertia = true, ShaftDamping damping = {});
 
   std::string_view kind() const override { return "shaft"; }
   Matrix mass() const override;
   Matrix stiffness() const override;
+  Matrix damping() const override;  ///< α M_e + β K_e (zero without element damping)
   Matrix gyroscopic() const override;
   bool spins() const override { return true; }
   bool carries_structural_damping() const override { return true; }
+  double loss_factor() const override { return damping_.loss_factor; }
+  const ShaftDamping& own_damping() const { return damping_; }
 
   double length() const { return length_; }
   const ShaftSection& section() const { return section_; }
@@ -51,6 +63,7 @@ class TimoshenkoShaft final : public Element {
   Material material_;
   double phi_;
   bool rotary_inertia_;
+  ShaftDamping damping_;
 };
 
 }  // namespace rubdyn

@@ -13,7 +13,10 @@ struct AssembledMatrices {
   SparseMatrix mass;                  ///< M
   SparseMatrix stiffness;             ///< K (all elements)
   SparseMatrix structural_stiffness;  ///< the part of K that structural damping g acts on (shafts)
-  SparseMatrix damping;               ///< C of the discrete dampers (supports)
+  SparseMatrix damping;               ///< C of the elements (supports, shafts' own Rayleigh)
+  /// Σ g_e K_e of the elements with a loss factor of their own (Element::loss_factor): C gains
+  /// it divided by the reference frequency.
+  SparseMatrix loss_factor_stiffness;
   /// G (multiplies the reference speed's Ω q̇): each spinning element's matrix times its spool's
   /// speed ratio, so that Ω G = Σ Ω_spool G_spool (model/spool.hpp).
   SparseMatrix gyroscopic;
