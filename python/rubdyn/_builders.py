@@ -79,11 +79,15 @@ class ModelBuilder:
             damping=None if damping is None else dict(damping)))
         return self
 
-    def disk(self, node, mass, polar_inertia, diametral_inertia):
+    def disk(self, node, mass=None, polar_inertia=None, diametral_inertia=None, *, material=None,
+             width=None, outer_diameter=None, inner_diameter=None):
         """A rigid disk at a node: mass (mass unit), polar and diametral inertia
-        (mass·length²)."""
-        self._document["disk"].append({"node": node, "mass": mass, "polar_inertia": polar_inertia,
-                                       "diametral_inertia": diametral_inertia})
+        (mass·length²); or, instead, its geometry: a material's density, the width along the
+        axis and the diameters (length), from which the reader computes them."""
+        self._document["disk"].append(_table(
+            node=node, mass=mass, polar_inertia=polar_inertia,
+            diametral_inertia=diametral_inertia, material=material, width=width,
+            outer_diameter=outer_diameter, inner_diameter=inner_diameter))
         return self
 
     def point_mass(self, node, mass=None, *, mass_x=None, mass_y=None, mass_z=None):

@@ -206,3 +206,23 @@ def test_a_shafts_own_rayleigh_damping_is_its_elements_alpha_m_plus_beta_k():
     assert np.allclose(damped["C"], 1e-5 * shaft_k, rtol=0, atol=1e-12 * np.abs(shaft_k).max())
     with pytest.raises(rubdyn.InputError, match="damping.beta"):
         rotor({"model": "rayleigh", "alpha": 1.0})
+
+
+def test_a_disk_from_geometry_has_the_inertias_of_its_annulus():
+    b = rubdyn.ModelBuilder("two disks", units="SI")
+    b.material("steel", E=211e9, G=81.2e9, rho=7810.0)
+    b.nodes([1, 2], z=[0.0, 0.5])
+    b.shaft([1, 2], "steel", outer_diameter=0.05)
+    b.disk(2, material="steel", width=0.07, inner_diameter=0.05, outer_diameter=0.28)
+    b.support(1, kxx=1e8, kyy=1e8, kzz=1e8, krx=1e8, kry=1e8, krz=1e8)
+    b.damping("none")
+    with_geometry = b.build().matrices()["M"]
+    c = rubdyn.ModelBuilder("two disks", units="SI")
+    c.material("steel", E=211e9, G=81.2e9, rho=7810.0)
+    c.nodes([1, 2], z=[0.0, 0.5])
+    c.shaft([1, 2], "steel", outer_diameter=0.05)
+    c.disk(2, mass=32.58972765, polar_inertia=0.32956362, diametral_inertia=0.17808928)
+    c.support(1, kxx=1e8, kyy=1e8, kzz=1e8, krx=1e8, kry=1e8, krz=1e8)
+    c.damping("none")
+    # ROSS's tutorial disk, to the 8 decimals ROSS prints.
+    assert np.allclose(with_geometry, c.build().matrices()["M"], rtol=0, atol=5e-9)

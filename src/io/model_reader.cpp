@@ -238,14 +238,39 @@ void read_shafts(TableReader& root, const NodeTable& nodes, const SpoolTable& sp
   }
 }
 
-void read_disks(TableReader& root, const NodeTable& nodes,
-                std::vector<std::shared_ptr<const Element>>& out, std::set<Index>& massive) {
-  for (TableReader t : root.table_array("disk")) {
-    const Index n = node_ref(t, "node", t.integer("node"), nodes);
-    DiskProperties p;
+// A disk's mass and inertias, or its geometry (material, width, diameters) to compute them from.
+DiskProperties read_disk_properties(TableReader& t,
+                                    const std::map<std::string, Material>& materials) {
+  const bool inertias = t.has("mass") || t.has("polar_inertia") || t.has("diametral_inertia");
+  const bool geometry =
+      t.has("material") || t.has("width") || t.has("outer_diameter") || t.has("inner_diameter");
+  if (inertias && geometry)
+    t.fail(t.has("material") ? "material" : "width",
+           "give the disk's mass, polar_inertia and diametral_inertia, or its material, width "
+           "and diameters, not both");
+  DiskProperties p;
+  if (!geometry) {
     p.mass = t.number("mass", Check::NonNegative);
     p.polar_inertia = t.number("polar_inertia", Check::NonNegative);
     p.diametral_inertia = t.number("diametral_inertia", Check::NonNegative);
+    return p;
+  }
+  const auto mat = read_material_ref(t, materials);
+  const double width = t.number("width", Check::Positive);
+  const double outer = t.number("outer_diameter", Check::Positive);
+  const double inner = t.optional_number("inner_diameter", Check::NonNegative).value_or(0.0);
+  if (inner >= outer)
+    t.fail("inner_diameter",
+           fmt::format("expected inner_diameter < outer_diameter ({}), got {}", outer, inner));
+  return disk_from_geometry(mat->second.density, width, outer, inner);
+}
+
+void read_disks(TableReader& root, const NodeTable& nodes,
+                const std::map<std::string, Material>& materials,
+                std::vector<std::shared_ptr<const Element>>& out, std::set<Index>& massive) {
+  for (TableReader t : root.table_array("disk")) {
+    const Index n = node_ref(t, "node", t.integer("node"), nodes);
+    const DiskProperties p = read_disk_properties(t, materials);
     t.finish();
     out.push_back(std::make_shared<RigidDisk>(n, p));
     check_element(t, *out.back(), nodes);
@@ -575,7 +600,7 @@ RotorModel read_model(TableReader& root) {
   std::vector<std::shared_ptr<const Element>> elements;
   std::set<Index> on_shaft, massive;
   read_shafts(root, nodes, spools, materials, elements, on_shaft);
-  read_disks(root, nodes, elements, massive);
+  read_disks(root, nodes, materials, elements, massive);
   read_point_masses(root, nodes, elements);
   read_supports(root, nodes, elements);
   std::set<Index> on_beam;

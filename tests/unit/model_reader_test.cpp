@@ -5,6 +5,7 @@
 #include <string>
 
 #include "rubdyn/core/error.hpp"
+#include "rubdyn/elements/rigid_disk.hpp"
 #include "rubdyn/elements/timoshenko_shaft.hpp"
 #include "rubdyn/io/model_reader.hpp"
 
@@ -437,6 +438,40 @@ TEST(ModelReader, AShaftsOwnDampingIsReadAndItsErrorsNameTheirKey) {
                         Case{"{ model = \"structural\", g = 0.1, reference_frequency_hz = 50 }",
                              "shaft[1].damping.reference_frequency_hz"}})
     EXPECT_EQ(expect_error(shaft_with(c.damping)).key(), c.key) << c.damping;
+}
+
+}  // namespace
+}  // namespace rubdyn
+
+namespace rubdyn {
+namespace {
+
+// ROSS's tutorial disk, DiskElement.from_geometry(material=steel (ρ = 7810 kg/m³), width=0.07,
+// i_d=0.05, o_d=0.28), which ROSS prints as m = 32.58972765, Id = 0.17808928, Ip = 0.32956362:
+// the same to the half unit of its last printed digit.
+TEST(ModelReader, ADiskFromGeometryHasTheInertiasRossGivesIt) {
+  const std::string geometry =
+      "[[disk]]\nnode = 2\nmaterial = \"ross_steel\"\nwidth = 0.07\ninner_diameter = 0.05\n"
+      "outer_diameter = 0.28\n";
+  const std::string material =
+      "[[material]]\nname = \"ross_steel\"\nE = 211e9\nG = 81.2e9\nrho = 7810.0\n[[node]]";
+  std::string text = replace(kValid, "[[node]]", material);
+  text = replace(text,
+                 "[[disk]]\nnode = 2\nmass = 10.0\npolar_inertia = 0.1\ndiametral_inertia = 0.05\n",
+                 geometry);
+  const RotorModel m = read_model_string(text, "model.toml");
+  const auto& disk = dynamic_cast<const RigidDisk&>(*m.elements()[1]);
+  EXPECT_NEAR(disk.properties().mass, 32.58972765, 5e-9);
+  EXPECT_NEAR(disk.properties().diametral_inertia, 0.17808928, 5e-9);
+  EXPECT_NEAR(disk.properties().polar_inertia, 0.32956362, 5e-9);
+  // Both forms at once, or a hole wider than the disk, are errors at their keys.
+  EXPECT_EQ(expect_error(replace(text, "width = 0.07\n", "width = 0.07\nmass = 3.0\n")).key(),
+            "disk[1].material");
+  EXPECT_EQ(expect_error(replace(text, "inner_diameter = 0.05", "inner_diameter = 0.3")).key(),
+            "disk[1].inner_diameter");
+  EXPECT_EQ(expect_error(replace(text, "width = 0.07\n", "")).key(), "disk[1].width");
+  EXPECT_EQ(expect_error(replace(text, "\"ross_steel\"\nwidth", "\"brass\"\nwidth")).key(),
+            "disk[1].material");
 }
 
 }  // namespace

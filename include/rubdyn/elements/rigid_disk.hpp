@@ -13,6 +13,14 @@ struct DiskProperties {
   double diametral_inertia = 0.0;  ///< Id about a diameter (mass·length²)
 };
 
+/// A uniform annular disk of `width` along the axis (thickness) and diameters `inner_diameter`
+/// < `outer_diameter` (length unit), of `density` (mass/length³), as ROSS's
+/// DiskElement.from_geometry: m = ρ π w (D² − d²) / 4, Ip = m (D² + d²) / 8,
+/// Id = Ip / 2 + m w² / 12 (about a diameter through its centre). Throws ModelError unless
+/// width > 0, 0 <= d < D and density >= 0, all finite.
+DiskProperties disk_from_geometry(double density, double width, double outer_diameter,
+                                  double inner_diameter);
+
 class RigidDisk final : public Element {
  public:
   RigidDisk(Index node, DiskProperties properties);
