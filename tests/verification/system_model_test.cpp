@@ -6,7 +6,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
+
+#include <unistd.h>
 
 #include "rubdyn/io/study_reader.hpp"
 #include "rubdyn/study/run.hpp"
@@ -71,6 +76,74 @@ TEST(SystemModel, TheEnergyBudgetClosesWithTheCasingMoving) {
   for (Index i = 0; i < casing.rows(); ++i)
     peak = std::max(peak, std::hypot(casing(i, 0), casing(i, 1)));
   EXPECT_GT(peak, 0.01);
+}
+
+// The simplest flexible casing: one node, a point mass on springs to ground, its rotations held.
+// The reference rotor's fan (free in torsion, for the free spin) rubs it. Every force of the
+// contact comes back on the casing, so the casing obeys m ẍ + k x = −f (its own equation, with f
+// the rub force on the rotor) and the energy budget, casing included, closes.
+TEST(SystemModel, ACasingNodeMayBeAPointMassOnSprings) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("rubdyn-point-casing-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::string rotor;
+  {
+    std::ifstream in(std::string(RUBDYN_EXAMPLES_DIR) + "/reference_rotor/rotor_free_torsion.toml");
+    rotor.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::ofstream(dir / "model.toml")
+      << rotor
+      << "\n[[node]]\nid = 100\nz = 40.0\n[[point_mass]]\nnode = 100\nmass = 0.2\n"
+         "[[support]]\nname = \"casing_mount\"\nnode = 100\nkxx = 2.0e5\nkyy = 2.0e5\n"
+         "[[fixed]]\nnodes = [100]\ndofs = [\"uz\", \"rx\", \"ry\", \"rz\"]\n";
+  const std::string study =
+      "title = \"point-mass casing\"\n[model]\nfile = \"" + (dir / "model.toml").string() + R"("
+[damping]
+model = "none"
+[speed]
+profile = "free"
+rpm = 6000.0
+[[unbalance]]
+node = 1
+amount = 0.2
+[[interaction]]
+type = "radial_gap"
+name = "rub"
+node = 1
+case_node = 100
+clearance = 0.05
+stiffness = 5.0e5
+friction = 0.1
+radius = 10.0
+[transient]
+duration = 0.05
+time_step = 1.0e-5
+scheme = "newmark"
+[output]
+probes = [1, 100]
+)";
+  const TransientResult r = run(read_study_string(study, "point_casing.toml"));
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
+  ASSERT_TRUE(r.spin.has_value());
+  double worst = 0;
+  for (const EnergyBudgetRow& row : r.spin->energy) worst = std::max(worst, std::abs(row.residual));
+  // As above: average acceleration keeps the budget to round-off and the Newton tolerance.
+  EXPECT_LT(worst, 1e-9 * r.spin->energy.front().spin_kinetic);
+  // The casing moved, pushed by the rub: its largest excursion is a good part of the clearance.
+  const Matrix& casing = r.probe_displacement.at(1);
+  double peak = 0;
+  for (Index i = 0; i < casing.rows(); ++i)
+    peak = std::max(peak, std::hypot(casing(i, 0), casing(i, 1)));
+  EXPECT_GT(peak, 1e-3);
+  // Its mount carries k x: the support load on it is the spring force of its motion (2e5 x).
+  const auto mount =
+      std::find_if(r.supports.begin(), r.supports.end(),
+                   [](const SupportLoadHistory& h) { return h.name == "casing_mount"; });
+  ASSERT_NE(mount, r.supports.end());
+  for (Index i = 0; i < casing.rows(); i += 50)
+    EXPECT_NEAR(std::abs(mount->load(i, 0)), 2.0e5 * std::abs(casing(i, 0)), 1e-9 * 2.0e5 * peak)
+        << i;
 }
 
 }  // namespace
