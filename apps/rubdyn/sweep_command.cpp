@@ -120,7 +120,7 @@ std::vector<long> prepare_folder(const fs::path& dir, const Prepared& p, bool re
   if (restart) wipe(dir, p.sweep);
   // Read (and check) the journals first: a sweep refused for a changed definition must leave
   // the earlier sweep's files, summary.json included, as they were.
-  const JournalContents journals = read_journals(dir, p.fingerprint, p.sweep);
+  const JournalContents journals = read_journals(dir, p.fingerprint, p.sweep, p.units);
   fs::remove(dir / "summary.json");  // the folder is complete again only when it is rewritten
   for (const std::string& note : journals.notes) fmt::print(stderr, "note: {}\n", note);
   write_cases_csv(dir, {&p.sweep, p.fingerprint, p.units, 0.0});
@@ -132,7 +132,7 @@ std::vector<long> prepare_folder(const fs::path& dir, const Prepared& p, bool re
 // Rank 0, at the end: merges the journals into the final files. Returns the exit code.
 int finish(const Screen& screen, const fs::path& dir, const Prepared& p, bool stopped,
            bool pictures, double wall_time) {
-  const JournalContents all = read_journals(dir, p.fingerprint, p.sweep);
+  const JournalContents all = read_journals(dir, p.fingerprint, p.sweep, p.units);
   const SweepOutputContext context{&p.sweep, p.fingerprint, p.units, wall_time};
   std::map<std::string, std::size_t> counts;
   for (const auto& [id, r] : all.records) ++counts[r.status];
@@ -266,7 +266,7 @@ int run_sweep(const SweepArgs& args) {
     std::vector<std::string> paths;
     for (const auto& q : sweep.parameters) paths.push_back(q.path);
     SweepJournal journal(journal_path(dir, mpi.rank(), mpi.size()),
-                         table_preamble(p.fingerprint, p.units), sweep_csv_header(paths));
+                         table_preamble(p.fingerprint, p.units), sweep_csv_header(paths, p.units));
     const InterruptGuard guard;
     SweepProgress progress(sweep.cases.size(), earlier.size(), args.screen.quiet || !root);
     SweepCases pool(

@@ -73,8 +73,9 @@ void write_stability_outputs(const SweepDefinition& sweep, const StabilityMap& m
     if (rows.empty()) continue;
     std::string title = "growth rate";
     for (std::size_t j = 0; j < map.curves[k].values.size(); ++j)
-      title += fmt::format("{} {} = {}", j ? "," : ":", sweep.parameters[j + 1].path,
-                           table_number(map.curves[k].values[j]));
+      title += fmt::format(
+          "{} {}", j ? "," : ":",
+          parameter_label(sweep.parameters[j + 1].path, map.units).value(map.curves[k].values[j]));
     data += gnuplot_datablock(fmt::format("C{}", k), rows);
     series +=
         fmt::format("{}$C{} using 1:2 with linespoints lw 1.5 pt 7 ps 0.8 title {} noenhanced",
@@ -85,7 +86,8 @@ void write_stability_outputs(const SweepDefinition& sweep, const StabilityMap& m
     body += fmt::format(
         "set title {} noenhanced\nset xlabel {} noenhanced\nset ylabel 'largest Re(lambda) (1/s)'\n"
         "set grid\nset key outside right\nset xzeroaxis lt -1 lw 1\n",
-        gnuplot_quote(sweep.title + ": stability of the steady rub"), gnuplot_quote(x));
+        gnuplot_quote(sweep.title + ": stability of the steady rub"),
+        gnuplot_quote(parameter_label(x, map.units).axis()));
     if (log_x) body += "set logscale x\nset format x '%g'\n";
     body += "plot " + series + "\n";
     try {

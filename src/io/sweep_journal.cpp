@@ -46,7 +46,7 @@ std::string sweep_fingerprint(const SweepDefinition& sweep, const SweepInputs& i
     h *= 1099511628211ull;
   };
   add("rubdyn sweep 1");
-  add(sweep_csv_header(parameter_paths(sweep)));
+  add(sweep_column_names(parameter_paths(sweep)));
   for (const auto& row : sweep.cases) {
     std::string line;
     for (double v : row) line += table_number(v) + ",";
@@ -105,9 +105,9 @@ void SweepJournal::append(const std::string& line) {
 }
 
 JournalContents read_journals(const fs::path& dir, const std::string& fingerprint,
-                              const SweepDefinition& sweep) {
+                              const SweepDefinition& sweep, UnitSystem units) {
   JournalContents out;
-  const std::string header = sweep_csv_header(parameter_paths(sweep));
+  const std::string header = sweep_csv_header(parameter_paths(sweep), units);
   for (const fs::path& file : journal_files(dir)) {
     std::string text;
     {

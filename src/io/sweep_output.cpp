@@ -53,7 +53,8 @@ void plot_one(const fs::path& dir, const SweepOutputContext& context, const Swee
     const std::string name = fmt::format("C{}", k);
     data += gnuplot_datablock(name, rows);
     const std::string title =
-        grouped ? fmt::format("{} = {}", plot.curves, curve_values[k]) : plot.y;
+        grouped ? parameter_label(plot.curves, context.units).value(curve_values[k])
+                : std::string(kMetricColumns[static_cast<std::size_t>(y)].label);
     series += fmt::format("{}${} using 1:2 with {} lw 1.5 pt 7 ps 0.8 title {} noenhanced",
                           series.empty() ? "" : ", ", name, lines ? "linespoints" : "points",
                           gnuplot_quote(title));
@@ -65,14 +66,14 @@ void plot_one(const fs::path& dir, const SweepOutputContext& context, const Swee
         "'diverged or failed'",
         series.empty() ? "" : ", ");
   }
-  const std::string unit = metric_unit(kMetricColumns[static_cast<std::size_t>(y)], context.units);
+  // Axes by name and unit; the title keeps the sweep's own words, the metric and key path.
   std::string body = data;
   body += fmt::format(
       "set title {} noenhanced\nset xlabel {} noenhanced\nset ylabel {} noenhanced\nset grid\n"
-      "set key outside right\n",
+      "set key outside right noenhanced\n",
       gnuplot_quote(fmt::format("{}: {} vs {}", sweep.title, plot.y, plot.x)),
-      gnuplot_quote(plot.x),
-      gnuplot_quote(unit.empty() ? plot.y : fmt::format("{} ({})", plot.y, unit)));
+      gnuplot_quote(parameter_label(plot.x, context.units).axis()),
+      gnuplot_quote(metric_label(kMetricColumns[static_cast<std::size_t>(y)], context.units)));
   if (plot.log_x) body += "set logscale x\nset format x '%g'\n";
   if (plot.log_y) body += "set logscale y\nset format y '%g'\n";
   body += "set offsets graph 0.02, graph 0.02, graph 0.05, graph 0.05\nplot " + series + "\n";
@@ -97,7 +98,7 @@ void write_cases_csv(const fs::path& dir, const SweepOutputContext& context) {
 void write_results_csv(const fs::path& dir, const SweepOutputContext& context,
                        const std::map<std::size_t, SweepRecord>& records) {
   std::string out = table_preamble(context.fingerprint, context.units) +
-                    sweep_csv_header(parameter_paths(*context.sweep)) + "\n";
+                    sweep_csv_header(parameter_paths(*context.sweep), context.units) + "\n";
   for (const auto& [id, r] : records) out += sweep_csv_line(r) + "\n";
   write_file_atomically(dir / "results.csv", out);
 }

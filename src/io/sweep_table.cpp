@@ -65,7 +65,18 @@ std::string table_number(double value) {
   return std::isnan(value) ? std::string() : fmt::format("{}", value);
 }
 
-std::string sweep_csv_header(const std::vector<std::string>& parameter_paths) {
+std::string sweep_csv_header(const std::vector<std::string>& parameter_paths, UnitSystem units) {
+  std::string out = "case";
+  for (const auto& p : parameter_paths) out += fmt::format(",{}", p);
+  out += ",status";
+  for (const auto& c : kMetricColumns) {
+    const std::string unit = metric_unit(c, units);
+    out += unit.empty() ? fmt::format(",{}", c.name) : fmt::format(",{}_{}", c.name, unit);
+  }
+  return out + ",message";
+}
+
+std::string sweep_column_names(const std::vector<std::string>& parameter_paths) {
   std::string out = "case";
   for (const auto& p : parameter_paths) out += fmt::format(",{}", p);
   out += ",status";

@@ -105,6 +105,7 @@ StabilityMap stability_map(const SweepDefinition& sweep, const CaseStudy& study_
                      "parameter is the axis, the others pick the curves");
   const std::vector<Study> studies = case_studies(sweep, study_of);  // all checked first
   StabilityMap map;
+  if (!studies.empty()) map.units = studies.front().model->units();
   std::map<std::vector<double>, std::size_t> curve_of;
   for (std::size_t c = 0; c < sweep.cases.size(); ++c) {
     StabilityPoint p;

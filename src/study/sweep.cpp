@@ -1,6 +1,8 @@
 #include "rubdyn/study/sweep.hpp"
 
 #include <fmt/format.h>
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <limits>
 #include <mutex>
@@ -93,6 +95,153 @@ std::string metric_unit(const MetricColumn& column, UnitSystem system) {
       break;
   }
   return "";
+}
+
+std::string metric_label(const MetricColumn& column, UnitSystem system) {
+  const std::string unit = metric_unit(column, system);
+  return unit.empty() ? std::string(column.label) : fmt::format("{} ({})", column.label, unit);
+}
+
+namespace {
+
+// A key's reader name and unit. Keys are the study's and model's (docs/input.md).
+struct KeyName {
+  std::string_view key, name;
+  enum class Unit {
+    None,
+    Rpm,
+    RadS,
+    Hz,
+    Deg,
+    Time,
+    Length,
+    Force,
+    Stiffness,
+    RotStiffness,
+    Damping,
+    Mass,
+    Unbalance,
+    Density,
+    Pressure,
+    PerSecond
+  } unit;
+};
+
+constexpr KeyName kKeyNames[] = {
+    {"rpm", "Speed", KeyName::Unit::Rpm},
+    {"rad_s", "Speed", KeyName::Unit::RadS},
+    {"clearance", "Clearance", KeyName::Unit::Length},
+    {"stiffness", "Stiffness", KeyName::Unit::Stiffness},
+    {"friction", "Friction coefficient", KeyName::Unit::None},
+    {"radius", "Radius", KeyName::Unit::Length},
+    {"coefficient", "Plowing coefficient D", KeyName::Unit::Density},
+    {"coefficient_lbm_per_in3", "Plowing coefficient D (lbm/in^3)", KeyName::Unit::None},
+    {"g", "Structural loss factor g", KeyName::Unit::None},
+    {"zeta", "Modal damping ratio", KeyName::Unit::None},
+    {"alpha", "Rayleigh alpha", KeyName::Unit::PerSecond},
+    {"beta", "Rayleigh beta", KeyName::Unit::Time},
+    {"amount", "Unbalance", KeyName::Unit::Unbalance},
+    {"phase_deg", "Phase", KeyName::Unit::Deg},
+    {"onset", "Onset", KeyName::Unit::Time},
+    {"time_step", "Time step", KeyName::Unit::Time},
+    {"duration", "Duration", KeyName::Unit::Time},
+    {"displacement_limit", "Displacement limit", KeyName::Unit::Length},
+    {"mass", "Mass", KeyName::Unit::Mass},
+    {"E", "Young's modulus", KeyName::Unit::Pressure},
+    {"rho", "Density", KeyName::Unit::Density},
+    {"reference_frequency_hz", "Reference frequency", KeyName::Unit::Hz},
+};
+
+std::string unit_text(KeyName::Unit unit, const std::string_view key, UnitSystem system) {
+  const UnitNames u = unit_names(system);
+  switch (unit) {
+    case KeyName::Unit::Rpm:
+      return "rpm";
+    case KeyName::Unit::RadS:
+      return "rad/s";
+    case KeyName::Unit::Hz:
+      return "Hz";
+    case KeyName::Unit::Deg:
+      return "deg";
+    case KeyName::Unit::Time:
+      return "s";
+    case KeyName::Unit::PerSecond:
+      return "1/s";
+    case KeyName::Unit::Length:
+      return u.length;
+    case KeyName::Unit::Force:
+      return u.force;
+    case KeyName::Unit::Stiffness:
+      return u.stiffness;
+    case KeyName::Unit::RotStiffness:
+      return u.rotational_stiffness;
+    case KeyName::Unit::Damping:
+      return key.starts_with("cr") ? u.rotational_damping : u.damping;
+    case KeyName::Unit::Mass:
+      return u.mass;
+    case KeyName::Unit::Unbalance:
+      return u.mass + "*" + u.length;
+    case KeyName::Unit::Density:
+      return u.density;
+    case KeyName::Unit::Pressure:
+      return u.pressure;
+    case KeyName::Unit::None:
+      break;
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string ParameterLabel::axis() const {
+  return unit.empty() ? name : fmt::format("{} ({})", name, unit);
+}
+
+std::string ParameterLabel::value(double v) const {
+  return unit.empty() ? fmt::format("{} = {:g}", name, v)
+                      : fmt::format("{} = {:g} {}", name, v, unit);
+}
+
+ParameterLabel parameter_label(std::string_view path, UnitSystem system) {
+  // The leaf key, and the indexed tables on the way ("interaction 2", "unbalance 1").
+  std::vector<std::string> owners;
+  std::string_view leaf = path;
+  for (std::size_t start = 0; start <= path.size();) {
+    const std::size_t dot = std::min(path.find('.', start), path.size());
+    const std::string_view part = path.substr(start, dot - start);
+    if (dot == path.size()) {
+      leaf = part;
+    } else if (const auto open = part.find('['); open != std::string_view::npos) {
+      std::string owner(part.substr(0, open));
+      std::replace(owner.begin(), owner.end(), '_', ' ');
+      owners.push_back(fmt::format("{} {}", owner, part.substr(open + 1, part.size() - open - 2)));
+    }
+    start = dot + 1;
+  }
+  std::string name, unit;
+  for (const KeyName& k : kKeyNames)
+    if (k.key == leaf) {
+      name = k.name;
+      unit = unit_text(k.unit, leaf, system);
+    }
+  // Support coefficients: kxx … (stiffness), krx … (rotational), cxx …, crx … (damping).
+  if (name.empty() && leaf.size() == 3 && (leaf[0] == 'k' || leaf[0] == 'c')) {
+    const bool rotational = leaf[1] == 'r';
+    name = fmt::format("{} {}", leaf[0] == 'k' ? "Stiffness" : "Damping", leaf);
+    unit = leaf[0] == 'k' ? (rotational ? unit_names(system).rotational_stiffness
+                                        : unit_names(system).stiffness)
+                          : unit_text(KeyName::Unit::Damping, leaf, system);
+  }
+  if (name.empty()) {
+    name = std::string(leaf);
+    std::replace(name.begin(), name.end(), '_', ' ');
+    if (!name.empty())
+      name[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(name[0])));
+  }
+  // An interaction's stiffness is its contact's, not a support's.
+  if (leaf == "stiffness" && path.starts_with("interaction")) name = "Contact stiffness";
+  for (const std::string& owner : owners) name += ", " + owner;
+  return {name, unit};
 }
 
 int metric_index(std::string_view name) {

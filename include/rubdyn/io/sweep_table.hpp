@@ -12,8 +12,12 @@
 
 namespace rubdyn {
 
-/// "case,<parameter paths>,status,<metrics>,message".
-std::string sweep_csv_header(const std::vector<std::string>& parameter_paths);
+/// "case,<parameter paths>,status,<metrics>,message", each metric's name followed by its unit in
+/// `units` (`max_radial_displacement_in`, `max_contact_force_N`; none for counts and ratios), as
+/// every rubdyn table names its columns. Parameters are in the study's own units.
+std::string sweep_csv_header(const std::vector<std::string>& parameter_paths, UnitSystem units);
+/// The column names without units: what a sweep's fingerprint is made of.
+std::string sweep_column_names(const std::vector<std::string>& parameter_paths);
 /// A record as one CSV line (no newline); the message is quoted and its line breaks become spaces.
 std::string sweep_csv_line(const SweepRecord& record);
 /// Reads a line written by sweep_csv_line; throws InputError if it is not one.

@@ -39,6 +39,7 @@ struct StabilityCurve {
 struct StabilityMap {
   std::vector<StabilityPoint> points;  ///< in case order
   std::vector<StabilityCurve> curves;
+  UnitSystem units = UnitSystem::SI;  ///< the cases' model's: the parameters' units
 };
 
 /// Computes the map. A curve's first steady state is found by continuation in the unbalance, or

@@ -76,41 +76,65 @@ std::vector<std::string> parameter_paths(const SweepDefinition& sweep);
 /// before it starts.
 std::vector<Study> case_studies(const SweepDefinition& sweep, const CaseStudy& study_of);
 
-/// One metric column: its name (a plot's `y`) and the kind of quantity, which gives its unit.
+/// One metric column: its name (a plot's `y`), the kind of quantity, which gives its unit, and
+/// its name for a reader (a picture's axis).
 struct MetricColumn {
   std::string_view name;
   enum class Quantity { Length, Force, Moment, Work, Time, Count, Ratio } quantity;
   std::string_view meaning;
+  std::string_view label;
 };
 
 inline constexpr std::array<MetricColumn, 16> kMetricColumns{{
     {"max_radial_displacement", MetricColumn::Quantity::Length,
-     "largest sqrt(ux^2 + uy^2) over the probes and recorded times"},
-    {"max_radial_node", MetricColumn::Quantity::Count, "node id of the probe where it occurs"},
-    {"time_of_max_radial", MetricColumn::Quantity::Time, "when it occurs"},
+     "largest sqrt(ux^2 + uy^2) over the probes and recorded times", "Largest radial displacement"},
+    {"max_radial_node", MetricColumn::Quantity::Count, "node id of the probe where it occurs",
+     "Node of the largest displacement"},
+    {"time_of_max_radial", MetricColumn::Quantity::Time, "when it occurs",
+     "Time of the largest displacement"},
     {"max_contact_force", MetricColumn::Quantity::Force,
-     "largest in-plane force sqrt(Fx^2 + Fy^2) of any interaction"},
-    {"max_penetration", MetricColumn::Quantity::Length, "largest penetration of any interaction"},
-    {"rub_work", MetricColumn::Quantity::Work, "sum of the interactions' final rub work"},
+     "largest in-plane force sqrt(Fx^2 + Fy^2) of any interaction", "Largest contact force"},
+    {"max_penetration", MetricColumn::Quantity::Length, "largest penetration of any interaction",
+     "Largest penetration"},
+    {"rub_work", MetricColumn::Quantity::Work, "sum of the interactions' final rub work",
+     "Rub work"},
     {"contact_share", MetricColumn::Quantity::Ratio,
-     "time average of contacts / contact points (blades in contact share)"},
-    {"final_time", MetricColumn::Quantity::Time, "time reached"},
-    {"steps", MetricColumn::Quantity::Count, "accepted time steps"},
-    {"newton_iterations", MetricColumn::Quantity::Count, "Newton iterations (linear solves)"},
-    {"wall_time", MetricColumn::Quantity::Time, "wall time of the transient analysis"},
+     "time average of contacts / contact points (blades in contact share)",
+     "Share of blades in contact"},
+    {"final_time", MetricColumn::Quantity::Time, "time reached", "Time reached"},
+    {"steps", MetricColumn::Quantity::Count, "accepted time steps", "Time steps"},
+    {"newton_iterations", MetricColumn::Quantity::Count, "Newton iterations (linear solves)",
+     "Newton iterations"},
+    {"wall_time", MetricColumn::Quantity::Time, "wall time of the transient analysis", "Wall time"},
     {"max_support_force", MetricColumn::Quantity::Force,
-     "largest radial force sqrt(fx^2 + fy^2) any support transmits"},
+     "largest radial force sqrt(fx^2 + fy^2) any support transmits", "Largest support force"},
     {"max_support_force_node", MetricColumn::Quantity::Count,
-     "node id of that support's first node"},
-    {"time_of_max_support_force", MetricColumn::Quantity::Time, "when it occurs"},
+     "node id of that support's first node", "Node of the largest support force"},
+    {"time_of_max_support_force", MetricColumn::Quantity::Time, "when it occurs",
+     "Time of the largest support force"},
     {"max_support_axial_force", MetricColumn::Quantity::Force,
-     "largest axial force |fz| any support transmits"},
+     "largest axial force |fz| any support transmits", "Largest support axial force"},
     {"max_support_moment", MetricColumn::Quantity::Moment,
-     "largest bending moment sqrt(mx^2 + my^2) any support transmits"},
+     "largest bending moment sqrt(mx^2 + my^2) any support transmits", "Largest support moment"},
 }};
 
 /// The unit of a metric column in a unit system ("" for counts and ratios).
 std::string metric_unit(const MetricColumn& column, UnitSystem system);
+
+/// A metric's axis label: its label and unit, "Largest radial displacement (in)".
+std::string metric_label(const MetricColumn& column, UnitSystem system);
+
+/// A parameter's name for a reader, from its key path: a name, what it belongs to, and its unit
+/// where the key says it: "interaction[2].stiffness" → {"Contact stiffness, interaction 2",
+/// "lbf/in"},
+/// "speed.rpm" → {"Speed", "rpm"}, "damping.g" → {"Structural loss factor g", ""}. A key it does
+/// not know gives its own words and no unit.
+struct ParameterLabel {
+  std::string name, unit;
+  std::string axis() const;               ///< "Contact stiffness, interaction 2 (lbf/in)"
+  std::string value(double value) const;  ///< "Contact stiffness, interaction 2 = 1e+05 lbf/in"
+};
+ParameterLabel parameter_label(std::string_view path, UnitSystem system);
 /// Index of the metric called `name` in kMetricColumns, or −1.
 int metric_index(std::string_view name);
 

@@ -56,8 +56,9 @@ struct JournalContents {
 
 /// Reads every journal in `dir`. An unfinished last line (a crash during the write) is cut off
 /// the file and noted. Throws InputError if a journal belongs to another sweep definition (its
-/// fingerprint differs: rerun with --restart) or has a malformed row before its last line.
+/// fingerprint differs: rerun with --restart), has another column header (`units`: the cases'
+/// unit system, in the metric columns' names) or a malformed row before its last line.
 JournalContents read_journals(const std::filesystem::path& dir, const std::string& fingerprint,
-                              const SweepDefinition& sweep);
+                              const SweepDefinition& sweep, UnitSystem units);
 
 }  // namespace rubdyn
