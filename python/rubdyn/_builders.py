@@ -138,10 +138,11 @@ def constant_speed(rpm=None, *, rad_s=None, spools=None):
     return _table(profile="constant", rpm=rpm, rad_s=rad_s, spool=_spools(spools))
 
 
-def spin_down(rpm=None, *, rad_s=None, start, stop, spools=None):
-    """Constant speed until `start` (s), then linearly to rest at `stop` (s)."""
+def spin_down(rpm=None, *, rad_s=None, start, stop, spools=None, spin_acceleration_form=None):
+    """Constant speed until `start` (s), then linearly to rest at `stop` (s).
+    spin_acceleration_form: "fixed_axis" (default) or "lalanne_ferraris", the Ω̇ q term."""
     return _table(profile="spin-down", rpm=rpm, rad_s=rad_s, start=start, stop=stop,
-                  spool=_spools(spools))
+                  spool=_spools(spools), spin_acceleration_form=spin_acceleration_form)
 
 
 def speed_table(time, rpm=None, *, rad_s=None, spools=None):

@@ -226,3 +226,22 @@ def test_a_disk_from_geometry_has_the_inertias_of_its_annulus():
     c.damping("none")
     # ROSS's tutorial disk, to the 8 decimals ROSS prints.
     assert np.allclose(with_geometry, c.build().matrices()["M"], rtol=0, atol=5e-9)
+
+
+def test_the_lalanne_ferraris_form_changes_a_spin_down_a_little():
+    model = reference_rotor_in_code()
+
+    def peak(form):
+        study = rubdyn.study(
+            model, title="spin-down", damping=dict(model="structural", g=0.02),
+            speed=rubdyn.spin_down(6000.0, start=0.0, stop=0.2, spin_acceleration_form=form),
+            unbalances=[rubdyn.unbalance(1, 0.2, phase_deg=0.0, onset=0.0)],
+            transient=rubdyn.transient(0.2, 2.0e-5, scheme="newmark"),
+            output=dict(probes=[1]))
+        return np.abs(rubdyn.run(study).probe(1)[:, 0]).max()
+
+    fixed, lalanne = peak(None), peak("lalanne_ferraris")
+    assert fixed != lalanne
+    assert abs(lalanne / fixed - 1) < 0.05  # Ip Ω̇ against the tilt stiffness: a small change
+    with pytest.raises(rubdyn.InputError, match="spin_acceleration_form"):
+        peak("lalanne")

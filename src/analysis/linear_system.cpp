@@ -186,8 +186,26 @@ std::vector<Index> LinearRotorSystem::eliminated_dofs() const {
   return out;
 }
 
-LinearRotorSystem build_linear_system(const RotorModel& model) {
+SparseMatrix lalanne_ferraris_spin_acceleration(const SparseMatrix& gyroscopic) {
+  // G = A − Aᵀ with A = ∫ ρI N_rxᵀ N_ry dz (rx read from the y–z plane's DOFs, ry from the
+  // x–z plane's): A is G's block of y–z rows and x–z columns.
+  const auto in_yz = [](Index i) {
+    const auto d = static_cast<Dof>(i % kDofsPerNode);
+    return d == Dof::Uy || d == Dof::Rx;
+  };
+  const auto in_xz = [](Index i) {
+    const auto d = static_cast<Dof>(i % kDofsPerNode);
+    return d == Dof::Ux || d == Dof::Ry;
+  };
+  SparseMatrix a = gyroscopic;
+  a.prune([&](Index row, Index col, double) { return in_yz(row) && in_xz(col); });
+  return a;
+}
+
+LinearRotorSystem build_linear_system(const RotorModel& model, LinearSystemOptions options) {
   AssembledMatrices a = assemble(model);
+  if (options.spin_acceleration == SpinAccelerationForm::LalanneFerraris)
+    a.spin_acceleration = lalanne_ferraris_spin_acceleration(a.gyroscopic);
   LinearRotorSystem sys;
   sys.mass = std::move(a.mass);
   sys.stiffness = std::move(a.stiffness);

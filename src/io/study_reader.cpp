@@ -105,6 +105,7 @@ SpoolTorques read_spool_torques(TableReader& speed) {
 
 struct SpeedInput {
   SpeedProfile profile = SpeedProfile::constant(0.0);
+  SpinAccelerationForm spin_acceleration = SpinAccelerationForm::FixedAxis;
   std::optional<SpoolTorques> free_spin;
   std::vector<HeldSpool> held_spools;
 };
@@ -167,6 +168,9 @@ SpeedInput read_speed(TableReader& root, const RotorModel& model) {
     out = SpeedProfile::table(times, speeds);
   }
   input.held_spools = read_held_spools(t, model);
+  if (t.has("spin_acceleration_form") &&
+      t.choice("spin_acceleration_form", {"fixed_axis", "lalanne_ferraris"}) == "lalanne_ferraris")
+    input.spin_acceleration = SpinAccelerationForm::LalanneFerraris;
   t.finish();
   return input;
 }
@@ -611,6 +615,7 @@ Study read_study(TableReader& root, const std::string& path,
   study.speed = speed.profile;
   study.free_spin = std::move(speed.free_spin);
   study.held_spools = std::move(speed.held_spools);
+  study.spin_acceleration_form = speed.spin_acceleration;
   study.loads = read_loads(root, *model);
   study.blade_releases =
       read_blade_releases(root, *model, study.speed, study.free_spin.has_value());

@@ -35,7 +35,8 @@ StudySystem build(const Study& study) {
   check_settings(study.transient, fmt::format("study \"{}\"", study.title));
   StudySystem out;
   out.model = effective_model(study);
-  out.linear = std::make_shared<const LinearRotorSystem>(build_linear_system(*out.model));
+  out.linear = std::make_shared<const LinearRotorSystem>(
+      build_linear_system(*out.model, {study.spin_acceleration_form}));
   out.interactions = build_interactions(study, *out.model);
   // DOFs a given initial state moves are integrated even if no load or element reaches them.
   const TransientSettings& t = study.transient;
@@ -102,8 +103,9 @@ StudySystem build(const Study& study) {
     model = std::make_shared<const RotorModel>(release_blade(*model, r));
     loads.unbalances.push_back(r.unbalance());
     auto system = std::make_shared<const RotorTransientSystem>(
-        std::make_shared<const LinearRotorSystem>(build_linear_system(*model)), study.speed, loads,
-        out.interactions, moving, free_spin, study.held_spools);
+        std::make_shared<const LinearRotorSystem>(
+            build_linear_system(*model, {study.spin_acceleration_form})),
+        study.speed, loads, out.interactions, moving, free_spin, study.held_spools);
     out.changes.push_back(
         {r.time, model, std::move(system),
          fmt::format("a blade of {:g} {} released from the disk at node {} (radius {:g} {}, angle "

@@ -123,6 +123,10 @@ TEST(TransientReferenceRotor, StaysOnTheHarmonicUnbalanceResponse) {
 struct RigidDiskReference {
   double m, mu, e, ip, id, k, kr;
   std::function<double(double)> speed, acceleration;
+  // false: the drive torque acts along e_x × e2, the axis normal to the two tilt axes, so that it
+  // works on φ alone: Lagrange's equations with φ prescribed and no force on the tilts, the
+  // Lalanne–Ferraris form (theory.md §2.3).
+  bool drive_about_fixed_axis = true;
 
   // State: x, y, ẋ, ẏ, α, β, α̇, β̇, ψ.
   using State = Eigen::Matrix<double, 9, 1>;
@@ -155,7 +159,8 @@ struct RigidDiskReference {
     Eigen::Matrix3d lhs;
     lhs.col(0) = inertia * ex;
     lhs.col(1) = inertia * e2;
-    lhs.col(2) = -Eigen::Vector3d::UnitZ();
+    lhs.col(2) = drive_about_fixed_axis ? Eigen::Vector3d(-Eigen::Vector3d::UnitZ())
+                                        : Eigen::Vector3d(-ex.cross(e2).normalized());
     const Eigen::Vector3d sol = lhs.partialPivLu().solve(rhs);
     d[4] = ad;
     d[5] = bd;
@@ -225,6 +230,57 @@ TEST(TransientSpinDown, OmegaDotTermsMatchAnIndependentRigidBodyIntegration) {
                                      tilt);
   const Vector q2 = run_transient(model, system2, s).final_state.q;
   EXPECT_GT(std::hypot(q2[3] - want[4], q2[4] - want[5]), 100 * 1e-4 * tilt_scale);
+}
+
+// The Lalanne–Ferraris form (Kst = A, the rx rows' part of G) against the same rigid body driven
+// by a torque that works on the spin angle alone, the Lagrangian setting of that form. Same
+// case, steps and tolerances as above. The fixed-axis form misses this reference by far more:
+// the two are different physics, each exact for its own drive.
+TEST(TransientSpinDown, TheLalanneFerrarisFormMatchesTheRigidBodyDrivenOnItsSpinAngle) {
+  const double m = 20.0, mu = 0.05, e = 0.1, ip = 0.35, id = 0.2, k = 2e6, kr = 5000;
+  const double w0 = 600, t1 = 0.2;
+  auto speed = [=](double t) { return t < t1 ? w0 * (1 - t / t1) : 0.0; };
+  auto accel = [=](double t) { return t < t1 ? -w0 / t1 : 0.0; };
+  const RigidDiskReference reference{m, mu, e, ip, id, k, kr, speed, accel, false};
+  RigidDiskReference::State s0 = RigidDiskReference::State::Zero();
+  s0[4] = 1e-5;
+  const double t_end = 0.25;
+  const RigidDiskReference::State want = reference.integrate(s0, t_end, 1e-6);
+
+  const RotorModel model = disk_on_springs(m + mu, ip, id, k, 0.0, kr);
+  LoadSet loads;
+  loads.unbalances.push_back({0, mu * e, 0.0, 0.0});
+  TransientSettings s;
+  s.duration = t_end;
+  s.control.time_step = 5e-6;
+  s.initial = TransientSettings::Initial::Given;
+  s.q0 = Vector::Zero(6);
+  s.q0[3] = 1e-5;
+  s.v0 = Vector::Zero(6);
+  s.probe_nodes = {0};
+  const std::vector<Index> tilt = {3, 4};
+  const auto final_state = [&](SpinAccelerationForm form) {
+    const LinearRotorSystem linear = build_linear_system(model, {form});
+    const RotorTransientSystem system(linear, SpeedProfile::spin_down(w0, 0.0, t1), loads, {},
+                                      tilt);
+    const TransientResult got = run_transient(model, system, s);
+    EXPECT_EQ(got.status, TransientResult::Status::Completed);
+    return got.final_state.q;
+  };
+  const Vector q = final_state(SpinAccelerationForm::LalanneFerraris);
+  const double lateral_scale = std::max(std::abs(want[0]), std::abs(want[1]));
+  EXPECT_NEAR(q[0], want[0], 1e-4 * lateral_scale);
+  EXPECT_NEAR(q[1], want[1], 1e-4 * lateral_scale);
+  const double tilt_scale = 1e-5;
+  EXPECT_NEAR(q[3], want[4], 1e-4 * tilt_scale);
+  EXPECT_NEAR(q[4], want[5], 1e-4 * tilt_scale);
+  const Vector fixed = final_state(SpinAccelerationForm::FixedAxis);
+  EXPECT_GT(std::hypot(fixed[3] - want[4], fixed[4] - want[5]), 100 * 1e-4 * tilt_scale);
+  // The disk's Kst: Ip in the rx row and ry column only.
+  const Matrix kst =
+      Matrix(build_linear_system(model, {SpinAccelerationForm::LalanneFerraris}).spin_acceleration);
+  EXPECT_EQ(kst(3, 4), ip);
+  EXPECT_EQ(kst.cwiseAbs().sum(), ip);
 }
 
 }  // namespace

@@ -46,9 +46,27 @@ struct LinearRotorSystem {
   double speed_ratio(Index node) const;
 };
 
+/// Which matrix multiplies Ω̇ q (theory.md §2.3): how the torque that changes the spin acts.
+enum class SpinAccelerationForm {
+  /// Kst = G: the torque acts about the fixed z axis (dH/dt = M of theory.md §2.2). The default.
+  FixedAxis,
+  /// Kst = A, the part of G = A − Aᵀ that couples the x–z plane's DOFs (ux, ry) into the y–z
+  /// plane's rows (uy, rx): Lagrange's equations with the spin as the third of the angles rx,
+  /// ry, φ, prescribed, as Lalanne and Ferraris write them (and ROSS and others after them).
+  LalanneFerraris,
+};
+
+struct LinearSystemOptions {
+  SpinAccelerationForm spin_acceleration = SpinAccelerationForm::FixedAxis;
+};
+
 /// Assembles the model and forms its damping. Structural damping without a given ω_ref, and
 /// modal damping, solve the undamped modes at rest first.
-LinearRotorSystem build_linear_system(const RotorModel& model);
+LinearRotorSystem build_linear_system(const RotorModel& model, LinearSystemOptions options = {});
+
+/// The Lalanne–Ferraris Ω̇ matrix of a gyroscopic matrix (SpinAccelerationForm): the entries of G
+/// in the rows of uy, rx and the columns of ux, ry; zero elsewhere.
+SparseMatrix lalanne_ferraris_spin_acceleration(const SparseMatrix& gyroscopic);
 
 /// Kinetic-energy shares of a DOF vector by motion type, weighted by the diagonal of M.
 struct MotionShares {

@@ -58,6 +58,8 @@ struct Study {
   /// Spools held at a constant speed of their own in the transient (the others turn at their
   /// speed ratio of the reference's profile or free speed; model/spool.hpp).
   std::vector<HeldSpool> held_spools;
+  /// How the torque that changes the spin acts, which sets the Ω̇ q term (theory.md §2.3).
+  SpinAccelerationForm spin_acceleration_form = SpinAccelerationForm::FixedAxis;
   LoadSet loads;  ///< unbalances, nodal loads, gravity (node positions, as RotorModel::node_index)
   /// Blades released during the run (node positions), in any order.
   std::vector<BladeRelease> blade_releases;
