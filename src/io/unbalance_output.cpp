@@ -332,13 +332,26 @@ void plot_unbalance_polar(const UnbalanceReport& r, Index probe, const std::stri
   }
   if (!r.reference_label.empty())
     script += fmt::format(
-        "set label {} at graph 0.01, graph 0.02 left font ',9' tc rgb '#555555'\n",
+        "set label {} at screen 0.02, screen 0.02 left font ',9' tc rgb '#555555'\n",
         gnuplot_quote(fmt::format("phase reference: {}; a lag turns the point clockwise",
                                   r.reference_label)));
+  // A square window about the curve, equal scales: a response with little imaginary part (an
+  // undamped rotor's is real) stays a line inside the square instead of squashing the picture.
+  double lo_x = 0, hi_x = 0, lo_y = 0, hi_y = 0;
+  for (const auto& p : curve) {
+    lo_x = std::min(lo_x, p[0]);
+    hi_x = std::max(hi_x, p[0]);
+    lo_y = std::min(lo_y, p[1]);
+    hi_y = std::max(hi_y, p[1]);
+  }
+  const double half = 0.55 * std::max({hi_x - lo_x, hi_y - lo_y, 1e-300});
+  const double cx = (lo_x + hi_x) / 2, cy = (lo_y + hi_y) / 2;
   script += fmt::format(
       "set title {}\nset xlabel 'Re ux ({})'\nset ylabel 'Im ux ({})'\nset size ratio -1\n"
-      "set grid\nset xzeroaxis lt -1\nset yzeroaxis lt -1\nset key top right box opaque\n",
-      gnuplot_quote(title), L, L);
+      "set xrange [{:.10g}:{:.10g}]\nset yrange [{:.10g}:{:.10g}]\n"
+      "set grid\nset xzeroaxis lt -1\nset yzeroaxis lt -1\n"
+      "set key top left box opaque\nset bmargin 5\n",
+      gnuplot_quote(title), L, L, cx - half, cx + half, cy - half, cy + half);
   script += join_plots(plots);
   render_gnuplot(script, base, 1000, 1000);
 }
