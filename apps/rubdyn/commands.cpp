@@ -221,9 +221,12 @@ int run_campbell(const CampbellArgs& args) {
   write_file_atomically(dir / "campbell.json", campbell_json(model, r).dump(1));
   remove_pictures(dir / "log_decrement");
   if (!args.screen.no_pictures) {
-    plot_campbell(r, fmt::format("Campbell diagram: {}", model.name()), dir / "campbell");
+    // The pictures' axes in the unit the speeds were given in.
+    PictureStyle style;
+    style.speeds = args.rad_s.empty() ? SpeedUnit::Rpm : SpeedUnit::RadS;
+    plot_campbell(r, fmt::format("Campbell diagram: {}", model.name()), dir / "campbell", style);
     plot_log_decrement(r, fmt::format("Logarithmic decrement: {}", model.name()),
-                       dir / "log_decrement");
+                       dir / "log_decrement", style);
   }
   screen.print("wrote {}/campbell.csv, critical_speeds.csv, campbell.json{}\n", dir.string(),
                args.screen.no_pictures

@@ -97,7 +97,8 @@ int run_frf(const FrfArgs& args) {
     for (const HarmonicForce& f : forces) add_response(f.dof);
 
   const FrequencyResponse response = frequency_response(model, spin, forces, frequencies);
-  const FrequencyResponseReport report{&model, &response, responses};
+  const FrequencyResponseReport report{&model, &response, responses,
+                                       args.hz.empty() ? SpeedUnit::RadS : SpeedUnit::Rpm};
 
   const UnitNames u = unit_names(model.units());
   screen.print(

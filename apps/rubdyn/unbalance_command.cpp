@@ -100,6 +100,7 @@ int run_unbalance(const UnbalanceArgs& args) {
           ? fmt::format("the unbalance at node {}", first.node_id)
           : fmt::format("the first unbalance (node {}, {:g} deg)", first.node_id, first.phase_deg);
   report.critical_speeds_rpm = critical_rpm;
+  report.speed_unit = args.rad_s.empty() ? SpeedUnit::Rpm : SpeedUnit::RadS;
 
   screen.print("Unbalance response of \"{}\": {} speeds from {:.6g} to {:.6g} rpm\n", model.name(),
                speeds.size(), rad_s_to_rpm(speeds.front()), rad_s_to_rpm(speeds.back()));

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "io/detail/gnuplot.hpp"
+#include "io/detail/plot_series.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/io/modal_output.hpp"
 
@@ -38,13 +39,14 @@ std::vector<std::string> branch_styles(const CampbellResult& r) {
 
 // Frame the range the n×/rev lines sweep (plus a margin), but always show the lowest elastic
 // branch whole.
-double frame_top_hz(const CampbellResult& r) {
+double frame_top(const CampbellResult& r, SpeedUnit unit) {
   double hmax = 0;
   for (const ExcitationLine& l : r.lines) hmax = std::max(hmax, l.slope);
-  double top = 1.25 * hmax * rad_s_to_rpm(r.speeds.back()) / 60.0;
+  double top = 1.25 * hmax * frequency_in(unit, r.speeds.back());
   for (const CampbellBranch& br : r.branches) {
     if (br.points.front().rigid_body) continue;
-    for (const Mode& m : br.points) top = std::max(top, 1.1 * rad_s_to_hz(m.damped_frequency));
+    for (const Mode& m : br.points)
+      top = std::max(top, 1.1 * frequency_in(unit, m.damped_frequency));
     break;
   }
   return std::max(top, 1e-9);
@@ -55,7 +57,8 @@ double frame_top_hz(const CampbellResult& r) {
 void plot_campbell(const CampbellResult& r, const std::string& title,
                    const std::filesystem::path& base, PictureStyle style) {
   const auto labels = branch_labels(r);
-  const double fmax = frame_top_hz(r);
+  const SpeedUnit unit = style.speeds;
+  const double fmax = frame_top(r, unit);
   std::string script;
   std::vector<std::string> plots;
   int hidden = 0;  // branches wholly above the frame: left out of the picture, not of the data
@@ -69,8 +72,8 @@ void plot_campbell(const CampbellResult& r, const std::string& title,
     std::vector<std::vector<double>> rows;
     double lowest = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < r.speeds.size(); ++k) {
-      const double hz = rad_s_to_hz(br.points[k].damped_frequency);
-      rows.push_back({rad_s_to_rpm(r.speeds[k]), hz});
+      const double hz = frequency_in(unit, br.points[k].damped_frequency);
+      rows.push_back({speed_in(unit, r.speeds[k]), hz});
       lowest = std::min(lowest, hz);
     }
     if (lowest > fmax) {
@@ -87,22 +90,23 @@ void plot_campbell(const CampbellResult& r, const std::string& title,
   }
   for (const ExcitationLine& l : r.lines) {
     const std::string& spool = r.spools.at(static_cast<std::size_t>(l.spool)).name;
-    plots.push_back(fmt::format("x*{:.10g}/60.0 with lines lc rgb 'black' dt 3 lw 1 title {}",
-                                l.slope,
+    // n × the speed: in Hz against rpm, n x/60; in rad/s against rad/s, n x.
+    plots.push_back(fmt::format("x*{:.10g} with lines lc rgb 'black' dt 3 lw 1 title {}",
+                                l.slope * frequency_in(unit, 1.0) / speed_in(unit, 1.0),
                                 gnuplot_quote(several ? fmt::format("{:g}x {}", l.harmonic, spool)
                                                       : fmt::format("{:g}x/rev", l.harmonic))));
   }
   if (!r.critical_speeds.empty()) {
     std::vector<std::vector<double>> rows;
     for (const CriticalSpeed& c : r.critical_speeds) {
-      const double rpm = rad_s_to_rpm(c.speed);
+      const double rpm = speed_in(unit, c.speed);  // the axis unit
       const double ratio = r.spools.at(static_cast<std::size_t>(c.spool)).speed_ratio;
-      const double hz = c.harmonic * std::abs(ratio) * rpm / 60.0;
+      const double hz = c.harmonic * std::abs(ratio) * frequency_in(unit, c.speed);
       rows.push_back({rpm, hz});
       // Forward crossings labelled above-left, backward ones below-right: pairs stay legible.
       const bool above = c.whirl != Whirl::Backward;
       script += fmt::format("set label {} at {:.10g},{:.10g} {} offset {} font ',9'\n",
-                            gnuplot_quote(fmt::format("{:.0f} rpm", rpm)), rpm, hz,
+                            gnuplot_quote(speed_text(unit, c.speed)), rpm, hz,
                             above ? "right" : "left", above ? "-0.8,1.2" : "0.8,-1.2");
     }
     script += gnuplot_datablock("CRIT", rows);
@@ -114,12 +118,13 @@ void plot_campbell(const CampbellResult& r, const std::string& title,
         gnuplot_quote(fmt::format(
             "{} higher tracked modes are above the frame (see the data files)", hidden)));
   const std::string axis =
-      several ? fmt::format("{} speed (rpm)", r.spools.front().name) : "Rotor speed (rpm)";
+      several ? fmt::format("{} speed ({})", r.spools.front().name, speed_unit_name(unit))
+              : fmt::format("Rotor speed ({})", speed_unit_name(unit));
   script += fmt::format(
-      "set title {}\nset xlabel {}\nset ylabel 'Damped natural frequency (Hz)'\n"
+      "set title {}\nset xlabel {}\nset ylabel 'Damped natural frequency ({})'\n"
       "set grid\nset key outside right top\nset xrange [{:.10g}:{:.10g}]\nset yrange [0:{:.10g}]\n",
-      gnuplot_quote(title), gnuplot_quote(axis), rad_s_to_rpm(r.speeds.front()),
-      rad_s_to_rpm(r.speeds.back()), fmax);
+      gnuplot_quote(title), gnuplot_quote(axis), frequency_unit_name(unit),
+      speed_in(unit, r.speeds.front()), speed_in(unit, r.speeds.back()), fmax);
   script += "plot ";
   for (std::size_t i = 0; i < plots.size(); ++i) script += (i ? ", \\\n  " : "") + plots[i];
   script += "\n";
@@ -139,7 +144,7 @@ void plot_log_decrement(const CampbellResult& r, const std::string& title,
     std::vector<std::vector<double>> rows;
     for (std::size_t k = 0; k < r.speeds.size(); ++k)
       if (std::isfinite(br.points[k].log_decrement))  // a real eigenvalue has none
-        rows.push_back({rad_s_to_rpm(r.speeds[k]), br.points[k].log_decrement});
+        rows.push_back({speed_in(style.speeds, r.speeds[k]), br.points[k].log_decrement});
     if (rows.empty()) continue;
     const std::string name = fmt::format("D{}", b);
     script += gnuplot_datablock(name, rows);
@@ -148,14 +153,15 @@ void plot_log_decrement(const CampbellResult& r, const std::string& title,
                     gnuplot_quote(fmt::format("{} ({}, {})", labels[b], to_string(br.kind),
                                               to_string(br.whirl)))));
   }
+  const char* unit = speed_unit_name(style.speeds);
   const std::string axis = r.spools.size() > 1
-                               ? fmt::format("{} speed (rpm)", r.spools.front().name)
-                               : "Rotor speed (rpm)";
+                               ? fmt::format("{} speed ({})", r.spools.front().name, unit)
+                               : fmt::format("Rotor speed ({})", unit);
   script += fmt::format(
       "set title {}\nset xlabel {}\nset ylabel 'Logarithmic decrement'\nset grid\n"
       "set key outside right top\nset xrange [{:.10g}:{:.10g}]\n",
-      gnuplot_quote(title), gnuplot_quote(axis), rad_s_to_rpm(r.speeds.front()),
-      rad_s_to_rpm(r.speeds.back()));
+      gnuplot_quote(title), gnuplot_quote(axis), speed_in(style.speeds, r.speeds.front()),
+      speed_in(style.speeds, r.speeds.back()));
   script += "plot ";
   for (std::size_t i = 0; i < plots.size(); ++i) script += (i ? ", \\\n  " : "") + plots[i];
   script += "\n";

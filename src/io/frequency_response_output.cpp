@@ -77,13 +77,13 @@ void plot_frequency_response(const FrequencyResponseReport& r, const std::string
     std::vector<std::vector<double>> amplitude, phase;
     for (std::size_t k = 0; k < f.frequencies.size(); ++k) {
       const Complex q = f.amplitudes[k][d];
-      const double hz = rad_s_to_hz(f.frequencies[k]);
+      const double hz = frequency_in(r.frequency_unit, f.frequencies[k]);
       if (std::abs(q) > 0) amplitude.push_back({hz, std::abs(q)});  // a log axis shows no zero
       wrapped.push_back(-phase_deg(q));  // unwrapped as a lag: a resonance turns the phase down
     }
     const std::vector<double> lag = unwrap_degrees(wrapped);
     for (std::size_t k = 0; k < f.frequencies.size(); ++k)
-      phase.push_back({rad_s_to_hz(f.frequencies[k]), -lag[k]});
+      phase.push_back({frequency_in(r.frequency_unit, f.frequencies[k]), -lag[k]});
     const std::string label = gnuplot_quote(dof_label(*r.model, d, " "));
     // Rotations on the right-hand axis when displacements share the picture.
     const char* axes = rotations && translations && is_rotation(d) ? "x1y2" : "x1y1";
@@ -113,8 +113,11 @@ void plot_frequency_response(const FrequencyResponseReport& r, const std::string
     script += join_plots(amplitude_plots);
   script +=
       "unset logscale y\nunset logscale y2\nunset y2tics\nunset y2label\nset autoscale y\n"
-      "set format y '%g'\nunset key\nset xlabel 'Excitation frequency (Hz)'\n"
-      "set ylabel 'Phase of the response (deg)'\nset ytics 45\n";
+      "set format y '%g'\nunset key\n";
+  script += fmt::format(
+      "set xlabel 'Excitation frequency ({})'\nset ylabel 'Phase of the response (deg)'\n"
+      "set ytics 45\n",
+      frequency_unit_name(r.frequency_unit));
   script += join_plots(phase_plots);
   script += "unset multiplot\n";
   render_gnuplot(script, base, 1200, 1000);

@@ -31,9 +31,16 @@ int node_id(const UnbalanceReport& r, Index p) {
   return r.model->nodes()[static_cast<std::size_t>(p)].id;
 }
 
+// The critical speeds given (rpm), in the pictures' speed unit.
+std::vector<double> critical_speeds_on_axis(const UnbalanceReport& r) {
+  std::vector<double> out;
+  for (double rpm : r.critical_speeds_rpm) out.push_back(speed_in(r.speed_unit, rpm_to_rad_s(rpm)));
+  return out;
+}
+
 std::string critical_speed_marks(const UnbalanceReport& r, double lo, double hi) {
   std::string s;
-  for (double rpm : r.critical_speeds_rpm) {
+  for (double rpm : critical_speeds_on_axis(r)) {
     if (rpm < lo || rpm > hi) continue;
     s += fmt::format(
         "set arrow from {0:.10g}, graph 0 to {0:.10g}, graph 1 nohead dt 3 lw 1.2 "
@@ -46,11 +53,12 @@ std::string critical_speed_marks(const UnbalanceReport& r, double lo, double hi)
 std::string critical_speed_labels(const UnbalanceReport& r, double lo, double hi) {
   std::string s;
   for (double rpm : r.critical_speeds_rpm) {
-    if (rpm < lo || rpm > hi) continue;
+    const double at = speed_in(r.speed_unit, rpm_to_rad_s(rpm));
+    if (at < lo || at > hi) continue;
     // Rotated along its line, on the left of it: close pairs (1B, 1F) stay legible.
     s += fmt::format(
         "set label {} at {:.10g}, graph 0.03 left rotate by 90 offset -0.6,0 font ',9'\n",
-        gnuplot_quote(fmt::format("critical {:.0f} rpm", rpm)), rpm);
+        gnuplot_quote("critical " + speed_text(r.speed_unit, rpm_to_rad_s(rpm))), at);
   }
   return s;
 }
@@ -113,9 +121,9 @@ void plot_unbalance_supports(const UnbalanceReport& r, const std::string& title,
           support_load_amplitude(supports[i], response.amplitudes[k], response.frequency(k)),
           r.reference_angle);
       // A log axis cannot show zero: such points are left out.
-      if (o.force.major_semi_axis > 0) force.push_back({rad_s_to_rpm(w), o.force.major_semi_axis});
-      if (o.moment.major_semi_axis > 0)
-        moment.push_back({rad_s_to_rpm(w), o.moment.major_semi_axis});
+      const double x = speed_in(r.speed_unit, w);
+      if (o.force.major_semi_axis > 0) force.push_back({x, o.force.major_semi_axis});
+      if (o.moment.major_semi_axis > 0) moment.push_back({x, o.moment.major_semi_axis});
     }
     const auto add = [&](std::vector<std::string>& plots, const std::string& name,
                          const std::vector<std::vector<double>>& rows) {
@@ -130,8 +138,8 @@ void plot_unbalance_supports(const UnbalanceReport& r, const std::string& title,
   double lo = 0, hi = 1;
   for (double w : response.speeds)
     if (w > 0) {
-      hi = std::max(hi, rad_s_to_rpm(w));
-      lo = lo > 0 ? std::min(lo, rad_s_to_rpm(w)) : rad_s_to_rpm(w);
+      hi = std::max(hi, speed_in(r.speed_unit, w));
+      lo = lo > 0 ? std::min(lo, speed_in(r.speed_unit, w)) : speed_in(r.speed_unit, w);
     }
   script += fmt::format("set multiplot layout 2,1 title {} font ',13'\n", gnuplot_quote(title));
   script += "set grid\nset lmargin 14\nset rmargin 4\nset format y '%.0e'\n";
@@ -148,7 +156,8 @@ void plot_unbalance_supports(const UnbalanceReport& r, const std::string& title,
   };
   script += "unset xlabel\n";
   panel(force_plots, fmt::format("Radial force, orbit major semi-axis ({})", u.force));
-  script += "unset label\nset xlabel 'Rotor speed (rpm)'\n";
+  script +=
+      fmt::format("unset label\nset xlabel 'Rotor speed ({})'\n", speed_unit_name(r.speed_unit));
   panel(moment_plots, fmt::format("Bending moment, major semi-axis ({})", u.moment));
   script += "unset multiplot\n";
   render_gnuplot(script, base, 1200, 1000);
@@ -190,7 +199,7 @@ void plot_unbalance_bode(const UnbalanceReport& r, const std::string& title,
     std::vector<std::vector<double>> amp_x, amp_y;
     for (std::size_t k : ks) {
       const NodeOrbit o = node_orbit(u.amplitudes[k], p, r.reference_angle);
-      const double rpm = rad_s_to_rpm(u.speeds[k]);
+      const double rpm = speed_in(r.speed_unit, u.speeds[k]);
       lag_x.push_back(o.phase_lag_x_deg);
       lag_y.push_back(o.phase_lag_y_deg);
       // A log axis cannot show zero: such points are left out.
@@ -200,7 +209,7 @@ void plot_unbalance_bode(const UnbalanceReport& r, const std::string& title,
     const std::vector<double> ux = unwrap_degrees(lag_x), uy = unwrap_degrees(lag_y);
     std::vector<std::vector<double>> ph_x, ph_y;
     for (std::size_t j = 0; j < ks.size(); ++j) {
-      const double rpm = rad_s_to_rpm(u.speeds[ks[j]]);
+      const double rpm = speed_in(r.speed_unit, u.speeds[ks[j]]);
       ph_x.push_back({rpm, ux[j]});
       ph_y.push_back({rpm, uy[j]});
     }
@@ -220,8 +229,8 @@ void plot_unbalance_bode(const UnbalanceReport& r, const std::string& title,
     add(phase_plots, fmt::format("PY{}", i), ph_y, "2", fmt::format("node {} uy", id));
   }
 
-  const double lo = ks.empty() ? 0.0 : rad_s_to_rpm(u.speeds[ks.front()]);
-  const double hi = ks.empty() ? 1.0 : rad_s_to_rpm(u.speeds[ks.back()]);
+  const double lo = ks.empty() ? 0.0 : speed_in(r.speed_unit, u.speeds[ks.front()]);
+  const double hi = ks.empty() ? 1.0 : speed_in(r.speed_unit, u.speeds[ks.back()]);
   script += fmt::format("set multiplot layout 2,1 title {} font ',13'\n", gnuplot_quote(title));
   script += "set grid\nset lmargin 14\nset rmargin 4\n";
   if (hi > lo) script += fmt::format("set xrange [{:.10g}:{:.10g}]\n", lo, hi);
@@ -241,7 +250,9 @@ void plot_unbalance_bode(const UnbalanceReport& r, const std::string& title,
     script += "set logscale y\n" + join_plots(amp_plots) + "unset logscale y\n";
   }
   // Bottom: phase lag.
-  script += "unset label\nset format y '%g'\nunset key\nset xlabel 'Rotor speed (rpm)'\n";
+  script +=
+      fmt::format("unset label\nset format y '%g'\nunset key\nset xlabel 'Rotor speed ({})'\n",
+                  speed_unit_name(r.speed_unit));
   script +=
       fmt::format("set ylabel {}\n",
                   gnuplot_quote(r.reference_label.empty()
@@ -301,10 +312,9 @@ void plot_unbalance_polar(const UnbalanceReport& r, Index probe, const std::stri
       if (crowded && j > 0) continue;
       placed.push_back(v);
       rows.push_back({v.real(), v.imag()});
-      script += fmt::format(
-          "set label {} at {:.10g},{:.10g} left offset 0.7,0.7 font ',9'\n",
-          gnuplot_quote(fmt::format("{:.0f} rpm", rad_s_to_rpm(u.speeds[std::min(k, n - 1)]))),
-          v.real(), v.imag());
+      script += fmt::format("set label {} at {:.10g},{:.10g} left offset 0.7,0.7 font ',9'\n",
+                            gnuplot_quote(speed_text(r.speed_unit, u.speeds[std::min(k, n - 1)])),
+                            v.real(), v.imag());
     }
     script += gnuplot_datablock("MARKS", rows);
     plots.push_back(
@@ -322,7 +332,7 @@ void plot_unbalance_polar(const UnbalanceReport& r, Index probe, const std::stri
       crit.push_back({v.real(), v.imag()});
       script +=
           fmt::format("set label {} at {:.10g},{:.10g} right offset -0.8,-0.8 font ',9'\n",
-                      gnuplot_quote(fmt::format("critical {:.0f} rpm", rpm)), v.real(), v.imag());
+                      gnuplot_quote("critical " + speed_text(r.speed_unit, w)), v.real(), v.imag());
       break;
     }
   }

@@ -445,3 +445,34 @@ TEST_F(Cli, FrequencyResponseAtZeroFrequencyIsTheStaticCompliance) {
     EXPECT_NE(bad.output.find(message), std::string::npos) << arguments << ": " << bad.output;
   }
 }
+
+// Speeds given in rad/s give pictures in rad/s (frequencies too); in rpm, rpm and Hz. Read from
+// the SVGs' axis labels.
+TEST_F(Cli, PicturesFollowTheSpeedUnitGiven) {
+  const auto svg = [&](const std::string& arguments, const std::string& file) {
+    const Outcome r = run(arguments + " -q -o " + (dir / "p").string());
+    EXPECT_EQ(r.status, 0) << arguments << ": " << r.output;
+    return read_text(dir / "p" / file);
+  };
+  const std::string radians = svg("campbell " + rotor + " --rad-s 0:1000:11", "campbell.svg");
+  EXPECT_NE(radians.find("Rotor speed (rad/s)"), std::string::npos);
+  EXPECT_NE(radians.find("Damped natural frequency (rad/s)"), std::string::npos);
+  EXPECT_NE(radians.find("315.5 rad/s"), std::string::npos);  // the 1F critical, 3013 rpm
+  const std::string rpm = svg("campbell " + rotor + " --rpm 0:9000:11", "campbell.svg");
+  EXPECT_NE(rpm.find("Rotor speed (rpm)"), std::string::npos);
+  EXPECT_NE(rpm.find("Damped natural frequency (Hz)"), std::string::npos);
+  EXPECT_NE(svg("campbell " + rotor + " --rad-s 0:1000:11", "log_decrement.svg")
+                .find("Rotor speed (rad/s)"),
+            std::string::npos);
+  for (const char* file : {"unbalance_bode.svg", "unbalance_supports.svg"})
+    EXPECT_NE(svg("unbalance " + rotor + " --rad-s 50:600:12 --unbalance 1,0.2,0", file)
+                  .find("Rotor speed (rad/s)"),
+              std::string::npos)
+        << file;
+  EXPECT_NE(svg("frf " + rotor + " --force 1,ux --rad-s 10:600:12", "frf.svg")
+                .find("Excitation frequency (rad/s)"),
+            std::string::npos);
+  EXPECT_NE(svg("frf " + rotor + " --force 1,ux --hz 1:100:12", "frf.svg")
+                .find("Excitation frequency (Hz)"),
+            std::string::npos);
+}

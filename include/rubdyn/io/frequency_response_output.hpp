@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "rubdyn/analysis/unbalance_response.hpp"
+#include "rubdyn/io/picture_style.hpp"
 #include "rubdyn/model/rotor_model.hpp"
 
 namespace rubdyn {
@@ -16,6 +17,7 @@ struct FrequencyResponseReport {
   const RotorModel* model = nullptr;  ///< for node ids and unit names
   const FrequencyResponse* response = nullptr;
   std::vector<Index> responses;  ///< global DOFs (node position · 6 + component) to report
+  SpeedUnit frequency_unit = SpeedUnit::Rpm;  ///< the picture's axis: Hz (Rpm) or rad/s (RadS)
 };
 
 /// The unit of a response at `dof`: the model's length unit for ux, uy, uz; rad for rx, ry, rz.

@@ -4,11 +4,16 @@
 
 namespace rubdyn {
 
+/// The unit of the pictures' speed axes and labels: rpm (frequencies then in Hz), or rad/s
+/// (frequencies in rad/s too), as the user gave the speeds.
+enum class SpeedUnit { Rpm, RadS };
+
 /// How a picture is rendered: `scale` multiplies its size in pixels; reports that embed
 /// pictures need small PNGs only (the committed report stays a few MB).
 struct PictureStyle {
   bool svg = true;
   double scale = 1.0;
+  SpeedUnit speeds = SpeedUnit::Rpm;
 };
 inline constexpr PictureStyle kReportPicture{false, 0.5};
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "rubdyn/analysis/unbalance_response.hpp"
+#include "rubdyn/io/picture_style.hpp"
 #include "rubdyn/model/rotor_model.hpp"
 
 namespace rubdyn {
@@ -18,6 +19,7 @@ struct UnbalanceReport {
   double reference_angle = 0;   ///< φ_ref (rad): the phase lags are read against Ωt + φ_ref
   std::string reference_label;  ///< what φ_ref is, for the pictures ("unbalance at node 1")
   std::vector<double> critical_speeds_rpm;  ///< marked on the pictures; may be empty
+  SpeedUnit speed_unit = SpeedUnit::Rpm;    ///< the pictures' speed axes (the user's unit)
 };
 
 /// One row per (speed, probe): speed_rpm, speed_rad_s, node (the user's id), ux_amplitude_<L>,
