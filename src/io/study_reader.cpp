@@ -106,6 +106,7 @@ SpoolTorques read_spool_torques(TableReader& speed) {
 struct SpeedInput {
   SpeedProfile profile = SpeedProfile::constant(0.0);
   SpinAccelerationForm spin_acceleration = SpinAccelerationForm::FixedAxis;
+  SpeedUnit unit = SpeedUnit::Rpm;  ///< rad/s when the speeds were given as rad_s
   std::optional<SpoolTorques> free_spin;
   std::vector<HeldSpool> held_spools;
 };
@@ -140,6 +141,7 @@ SpeedInput read_speed(TableReader& root, const RotorModel& model) {
   TableReader t = root.table("speed");
   const std::string profile = t.choice("profile", {"constant", "spin-down", "table", "free"});
   SpeedInput input;
+  if (t.has("rad_s")) input.unit = SpeedUnit::RadS;
   SpeedProfile& out = input.profile;
   if (profile == "constant" || profile == "free") {
     out = SpeedProfile::constant(speed_value(t));
@@ -616,6 +618,7 @@ Study read_study(TableReader& root, const std::string& path,
   study.free_spin = std::move(speed.free_spin);
   study.held_spools = std::move(speed.held_spools);
   study.spin_acceleration_form = speed.spin_acceleration;
+  study.speed_unit = speed.unit;
   study.loads = read_loads(root, *model);
   study.blade_releases =
       read_blade_releases(root, *model, study.speed, study.free_spin.has_value());

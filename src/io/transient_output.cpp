@@ -9,6 +9,7 @@
 #include "io/detail/gnuplot.hpp"
 #include "io/detail/hdf5_writer.hpp"
 #include "io/detail/npy_writer.hpp"
+#include "io/detail/plot_series.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/io/interface_loads.hpp"
 
@@ -17,9 +18,12 @@ namespace fs = std::filesystem;
 namespace {
 
 // The speed a picture draws is the reference spool's: named so when the model has several.
+// In the unit the study gives its speed in.
 std::string speed_label(const Study& study) {
   const auto& spools = study.model->spools();
-  return spools.size() > 1 ? fmt::format("{} speed (rpm)", spools.front().name) : "Speed (rpm)";
+  const char* unit = speed_unit_name(study.speed_unit);
+  return spools.size() > 1 ? fmt::format("{} speed ({})", spools.front().name, unit)
+                           : fmt::format("Speed ({})", unit);
 }
 
 const char* kComponents = "ux,uy,uz,rx,ry,rz";
@@ -246,7 +250,7 @@ void plot_spin(const Study& study, const TransientResult& r, const fs::path& dir
   const std::size_t stride = std::max<std::size_t>(1, r.time.size() / 4000);
   std::vector<std::vector<double>> rows;
   for (std::size_t k = 0; k < r.time.size(); k += stride) {
-    std::vector<double> row = {r.time[k], rad_s_to_rpm(r.speed[k])};
+    std::vector<double> row = {r.time[k], speed_in(study.speed_unit, r.speed[k])};
     for (double v : torque_values(r.spin->torque[k])) row.push_back(v);
     for (const Matrix& d : r.probe_displacement)
       row.push_back(std::hypot(d(static_cast<Index>(k), 0), d(static_cast<Index>(k), 1)));
@@ -400,7 +404,7 @@ void plot_histories(const Study& study, const TransientResult& r, const fs::path
   if (slowest != r.speed.end() && *fastest > *slowest) {
     std::vector<std::vector<double>> rows;
     for (std::size_t k = 0; k < r.time.size(); k += stride)
-      rows.push_back({r.time[k], rad_s_to_rpm(r.speed[k])});
+      rows.push_back({r.time[k], speed_in(study.speed_unit, r.speed[k])});
     data += gnuplot_datablock("S", rows);
     lines += fmt::format(", $S using 1:2 axes x1y2 with lines lc rgb 'gray40' dt 4 lw 1.2 title {}",
                          gnuplot_quote(speed_label(study)));

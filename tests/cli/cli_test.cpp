@@ -475,4 +475,12 @@ TEST_F(Cli, PicturesFollowTheSpeedUnitGiven) {
   EXPECT_NE(svg("frf " + rotor + " --force 1,ux --hz 1:100:12", "frf.svg")
                 .find("Excitation frequency (Hz)"),
             std::string::npos);
+  // A study whose speed is given in rad/s: the displacement picture's speed axis follows.
+  std::ofstream(dir / "study.toml")
+      << "title = \"rad/s spin-down\"\n[model]\nfile = \"" << rotor
+      << "\"\n[damping]\nmodel = \"structural\"\ng = 0.02\n[speed]\nprofile = \"spin-down\"\n"
+      << "rad_s = 628.0\nstart = 0.0\nstop = 0.02\n[[unbalance]]\nnode = 1\namount = 0.2\n"
+      << "[transient]\nduration = 0.02\ntime_step = 2e-5\n[output]\nprobes = [1]\n";
+  EXPECT_NE(svg("run " + (dir / "study.toml").string(), "displacement.svg").find("Speed (rad/s)"),
+            std::string::npos);
 }

@@ -21,6 +21,10 @@ struct UnitNames {
 };
 
 UnitNames unit_names(UnitSystem system);
+
+/// The unit speeds were given in, which the pictures' speed axes follow: rpm (frequencies then
+/// in Hz), or rad/s (frequencies in rad/s too).
+enum class SpeedUnit { Rpm, RadS };
 std::string_view to_string(UnitSystem system);
 /// The system named "SI" or "in-lbf-s" (as to_string writes them); std::nullopt otherwise.
 std::optional<UnitSystem> parse_unit_system(std::string_view name);

@@ -2,11 +2,9 @@
 // which files it writes and how large.
 #pragma once
 
-namespace rubdyn {
+#include "rubdyn/core/units.hpp"  // SpeedUnit
 
-/// The unit of the pictures' speed axes and labels: rpm (frequencies then in Hz), or rad/s
-/// (frequencies in rad/s too), as the user gave the speeds.
-enum class SpeedUnit { Rpm, RadS };
+namespace rubdyn {
 
 /// How a picture is rendered: `scale` multiplies its size in pixels; reports that embed
 /// pictures need small PNGs only (the committed report stays a few MB).

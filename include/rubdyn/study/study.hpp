@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "rubdyn/analysis/transient_analysis.hpp"
+#include "rubdyn/core/units.hpp"
 #include "rubdyn/interaction/bladed_disk.hpp"
 #include "rubdyn/interaction/force_element.hpp"
 #include "rubdyn/interaction/gap_ring.hpp"
@@ -58,6 +59,8 @@ struct Study {
   /// Spools held at a constant speed of their own in the transient (the others turn at their
   /// speed ratio of the reference's profile or free speed; model/spool.hpp).
   std::vector<HeldSpool> held_spools;
+  /// The unit the speed was given in: the transient pictures' speed axes follow it.
+  SpeedUnit speed_unit = SpeedUnit::Rpm;
   /// How the torque that changes the spin acts, which sets the Ω̇ q term (theory.md §2.3).
   SpinAccelerationForm spin_acceleration_form = SpinAccelerationForm::FixedAxis;
   LoadSet loads;  ///< unbalances, nodal loads, gravity (node positions, as RotorModel::node_index)
