@@ -96,19 +96,50 @@ void plot_campbell(const CampbellResult& r, const std::string& title,
                                 gnuplot_quote(several ? fmt::format("{:g}x {}", l.harmonic, spool)
                                                       : fmt::format("{:g}x/rev", l.harmonic))));
   }
+  int unlabelled = 0;
   if (!r.critical_speeds.empty()) {
     std::vector<std::vector<double>> rows;
+    // Labels are placed one by one, each on the side its whirl prefers, else on the other; one
+    // that would cover a label already placed (boxes in fractions of the frame) is left out.
+    const double x0 = speed_in(unit, r.speeds.front()), x1 = speed_in(unit, r.speeds.back());
+    const double width = std::max(x1 - x0, 1e-300);
+    struct Box {
+      double x, y;  // the label's centre, in fractions of the frame
+    };
+    std::vector<Box> placed;
+    const auto free = [&](Box b) {
+      for (const Box& p : placed)
+        if (std::abs(p.x - b.x) < 0.075 && std::abs(p.y - b.y) < 0.03) return false;
+      return true;
+    };
     for (const CriticalSpeed& c : r.critical_speeds) {
       const double rpm = speed_in(unit, c.speed);  // the axis unit
       const double ratio = r.spools.at(static_cast<std::size_t>(c.spool)).speed_ratio;
       const double hz = c.harmonic * std::abs(ratio) * frequency_in(unit, c.speed);
       rows.push_back({rpm, hz});
-      // Forward crossings labelled above-left, backward ones below-right: pairs stay legible.
-      const bool above = c.whirl != Whirl::Backward;
+      if (hz > fmax) continue;
+      // Forward crossings prefer above-left, backward ones below-right: pairs stay legible.
+      const double fx = (rpm - x0) / width, fy = hz / fmax;
+      const Box above{fx - 0.04, fy + 0.025}, below{fx + 0.04, fy - 0.025};
+      const bool prefer_above = c.whirl != Whirl::Backward;
+      const Box first = prefer_above ? above : below, second = prefer_above ? below : above;
+      const bool use_first = free(first);
+      if (!use_first && !free(second)) {
+        ++unlabelled;
+        continue;
+      }
+      const bool up = use_first ? prefer_above : !prefer_above;
+      placed.push_back(up ? above : below);
       script += fmt::format("set label {} at {:.10g},{:.10g} {} offset {} font ',9'\n",
                             gnuplot_quote(speed_text(unit, c.speed)), rpm, hz,
-                            above ? "right" : "left", above ? "-0.8,1.2" : "0.8,-1.2");
+                            up ? "right" : "left", up ? "-0.8,1.2" : "0.8,-1.2");
     }
+    if (unlabelled > 0)
+      script += fmt::format(
+          "set label {} at graph 0.99, graph 0.92 right font ',9' tc rgb '#555555' noenhanced\n",
+          gnuplot_quote(fmt::format("{} critical speed(s) not labelled for room: see "
+                                    "critical_speeds.csv",
+                                    unlabelled)));
     script += gnuplot_datablock("CRIT", rows);
     plots.push_back("$CRIT with points pt 7 ps 1.4 lc rgb 'black' title 'critical speeds'");
   }

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -483,4 +484,45 @@ TEST_F(Cli, PicturesFollowTheSpeedUnitGiven) {
       << "[transient]\nduration = 0.02\ntime_step = 2e-5\n[output]\nprobes = [1]\n";
   EXPECT_NE(svg("run " + (dir / "study.toml").string(), "displacement.svg").find("Speed (rad/s)"),
             std::string::npos);
+}
+
+// The two-spool Campbell diagram has 16 crossings in its first 150 Hz: their labels must not
+// crowd each other (boxes read from the SVG: 9-point text, 5.5 px a character, as gnuplot's
+// DejaVu Sans at that size, 4 px apart at least), and every crossing is labelled or counted as
+// not labelled.
+TEST_F(Cli, CampbellCriticalSpeedLabelsDoNotCoverEachOther) {
+  const std::string model = std::string(RUBDYN_EXAMPLES_DIR) + "/two_spool/two_spool.toml";
+  const Outcome r = run("campbell " + model + " --rpm 0:12000:41 -q -o " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string svg = read_text(dir / "campbell.svg");
+  struct Box {
+    double left, right, bottom, top;
+  };
+  std::vector<Box> boxes;
+  const std::regex label(
+      "<g transform=\"translate\\(([0-9.]+),([0-9.]+)\\)\"[^>]*font-size=\"9\\.00\"\\s*"
+      "text-anchor=\"(start|end)\">\\s*<text><tspan[^>]*>([0-9.]+ rpm)</tspan>");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), label); it != std::sregex_iterator();
+       ++it) {
+    const double x = std::stod((*it)[1]), y = std::stod((*it)[2]);
+    const double w = 5.5 * static_cast<double>((*it)[4].length());
+    boxes.push_back((*it)[3] == "start" ? Box{x, x + w, y, y - 9} : Box{x - w, x, y, y - 9});
+  }
+  ASSERT_GT(boxes.size(), 8u);
+  for (std::size_t i = 0; i < boxes.size(); ++i)
+    for (std::size_t j = i + 1; j < boxes.size(); ++j) {
+      // At least 4 px of white between two labels, for legibility.
+      constexpr double gap = 4;
+      const bool apart =
+          boxes[i].right + gap <= boxes[j].left || boxes[j].right + gap <= boxes[i].left ||
+          boxes[i].bottom + gap <= boxes[j].top || boxes[j].bottom + gap <= boxes[i].top;
+      EXPECT_TRUE(apart) << "labels " << i << " and " << j << " overlap";
+    }
+  const std::string crit = read_text(dir / "critical_speeds.csv");
+  const auto crossings = static_cast<std::size_t>(std::count(crit.begin(), crit.end(), '\n') - 1);
+  std::smatch note;
+  std::size_t unlabelled = 0;
+  if (std::regex_search(svg, note, std::regex("([0-9]+) critical speed\\(s\\) not labelled")))
+    unlabelled = std::stoul(note[1]);
+  EXPECT_EQ(boxes.size() + unlabelled, crossings);
 }
