@@ -15,8 +15,10 @@
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/io/campbell_plot.hpp"
+#include "rubdyn/io/frequency_response_output.hpp"
 #include "rubdyn/io/modal_output.hpp"
 #include "rubdyn/io/mode_shape_plot.hpp"
+#include "rubdyn/io/section_forces_output.hpp"
 #include "rubdyn/io/static_output.hpp"
 #include "rubdyn/io/unbalance_output.hpp"
 #include "rubdyn/study/analyses.hpp"
@@ -52,7 +54,38 @@ struct FrequencyRecord {
 struct StaticRecord {
   std::shared_ptr<const RotorModel> model;
   Vector q;
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< the load's (for the section forces)
 };
+
+// Section forces as numpy: per shaft element its number (from 1), the start and end node ids
+// and z, and (elements, 2, 6) resultants at its start and end.
+template <class Resultant>
+py::dict section_forces_dict(const RotorModel& model,
+                             const std::vector<ShaftSectionForces<Resultant>>& s) {
+  std::vector<int> element, start, end;
+  std::vector<double> z_start, z_end;
+  using Scalar = typename Resultant::Scalar;
+  Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> values(
+      static_cast<Index>(s.size()), 12);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    element.push_back(static_cast<int>(s[i].element) + 1);
+    start.push_back(model.nodes()[static_cast<std::size_t>(s[i].start)].id);
+    end.push_back(model.nodes()[static_cast<std::size_t>(s[i].end)].id);
+    z_start.push_back(model.nodes()[static_cast<std::size_t>(s[i].start)].z);
+    z_end.push_back(model.nodes()[static_cast<std::size_t>(s[i].end)].z);
+    values.row(static_cast<Index>(i)) << s[i].at_start.transpose(), s[i].at_end.transpose();
+  }
+  py::dict d;
+  d["element"] = element;
+  d["start_node"] = start;
+  d["end_node"] = end;
+  d["z_start"] = to_numpy(z_start);
+  d["z_end"] = to_numpy(z_end);
+  py::array_t<Scalar> a({static_cast<py::ssize_t>(s.size()), py::ssize_t{2}, py::ssize_t{6}});
+  std::copy(values.data(), values.data() + values.size(), a.mutable_data());
+  d["resultants"] = a;
+  return d;
+}
 
 ModalOptions::Method method_named(const std::string& name) {
   if (name == "auto") return ModalOptions::Method::Automatic;
@@ -481,6 +514,28 @@ complex amplitudes per speed; phase lags (degrees) behind the reference unbalanc
           "supports_csv",
           [](const UnbalanceRecord& r) { return unbalance_supports_csv(report_of(r)); },
           "unbalance_supports.csv of the command line, as text.")
+      .def(
+          "section_forces",
+          [](const UnbalanceRecord& r) {
+            const LinearRotorSystem system = build_linear_system(*r.model);
+            py::list out;
+            for (std::size_t k = 0; k < r.response.speeds.size(); ++k)
+              out.append(section_forces_dict(
+                  *r.model, harmonic_section_forces(*r.model, system, r.response.amplitudes[k],
+                                                    r.response.frequency(k), r.response.speeds[k])
+                                .elements));
+            return out;
+          },
+          "Per speed, the section forces' complex amplitudes along the shafts, as "
+          "StaticResult.section_forces gives them (modal damping's forces left out).")
+      .def(
+          "section_forces_csv",
+          [](const UnbalanceRecord& r) {
+            const UnbalanceReport report = report_of(r);
+            return unbalance_section_forces_csv(
+                report, unbalance_section_forces(report, build_linear_system(*r.model)));
+          },
+          "unbalance_section_forces.csv of the command line, as text.")
       .def("csv", [](const UnbalanceRecord& r) { return unbalance_csv(report_of(r)); })
       .def(
           "to_csv",
@@ -559,6 +614,19 @@ complex amplitudes per speed; phase lags (degrees) behind the reference unbalanc
       py::arg("model"), py::arg("unbalances"), py::arg("rad_s"), py::arg("probes"));
 }
 
+FrequencyResponseReport frequency_report(
+    const FrequencyRecord& r, const std::vector<std::tuple<int, std::string>>& responses) {
+  FrequencyResponseReport report{r.model.get(), &r.response, {}};
+  for (std::size_t i = 0; i < responses.size(); ++i) {
+    const auto& [node, dof] = responses[i];
+    const Index p = node_position(*r.model, node, fmt::format("responses[{}].node", i));
+    report.responses.push_back(global_dof(p, static_cast<Dof>(dof_index(dof))));
+  }
+  if (report.responses.empty())
+    throw InputError({"<Python>", 0, 0}, "responses", "give at least one (node, dof)");
+  return report;
+}
+
 void bind_frequency_response(py::module_& m) {
   py::class_<FrequencyRecord>(m, "FrequencyResult", R"(Steady response to harmonic forces of fixed
 direction at each excitation frequency, the rotor spinning at one speed: receptances / FRFs.)")
@@ -588,7 +656,29 @@ direction at each excitation frequency, the rotor spinning at one speed: recepta
           py::arg("node"),
           "(frequencies, 6) complex amplitudes at node id: q(t) = Re(Q e^{iωt}); per unit force, "
           "the "
-          "receptance (length/force, rad/moment …).");
+          "receptance (length/force, rad/moment …).")
+      .def(
+          "csv",
+          [](const FrequencyRecord& r, const std::vector<std::tuple<int, std::string>>& responses) {
+            return frequency_response_csv(frequency_report(r, responses));
+          },
+          py::arg("responses"),
+          "frf.csv of the command line for the (node id, dof) responses, as text.")
+      .def(
+          "save_picture",
+          [](const FrequencyRecord& r, const std::vector<std::tuple<int, std::string>>& responses,
+             const std::string& dir) {
+            fs::create_directories(dir);
+            const FrequencyResponseReport report = frequency_report(r, responses);
+            py::gil_scoped_release release;
+            plot_frequency_response(
+                report,
+                fmt::format("Frequency response of {} at {:.6g} rpm", r.model->name(),
+                            rad_s_to_rpm(r.response.spin_speed)),
+                fs::path(dir) / "frf");
+          },
+          py::arg("responses"), py::arg("dir"),
+          "The command line's Bode picture of the responses, frf.png and frf.svg, into `dir`.");
 
   m.def(
       "frequency_response",
@@ -626,6 +716,22 @@ void bind_static(py::module_& m) {
           "(nodes, 6): ux uy uz (length unit), rx ry rz (rad), in model node order.")
       .def_property_readonly(
           "q", [](const StaticRecord& r) { return r.q; }, "The full DOF vector.")
+      .def(
+          "section_forces",
+          [](const StaticRecord& r) {
+            return section_forces_dict(*r.model, static_section_forces(*r.model, r.q, r.gravity));
+          },
+          "The shear, bending moment, axial force and torque along the shafts (theory.md "
+          "§4.6): a dict of element, start_node, end_node, z_start, z_end and resultants "
+          "(elements, 2, 6): at each element's start and end, Sx Sy N (force unit) Mx My T "
+          "(moment unit), what the part beyond exerts on the part before.")
+      .def(
+          "section_forces_csv",
+          [](const StaticRecord& r) {
+            return static_section_forces_csv(*r.model,
+                                             static_section_forces(*r.model, r.q, r.gravity));
+          },
+          "section_forces.csv of the command line, as text.")
       .def("csv", [](const StaticRecord& r) { return static_csv(*r.model, r.q); })
       .def(
           "to_csv",
@@ -645,7 +751,7 @@ void bind_static(py::module_& m) {
           const Index p = node_position(*model, node, fmt::format("loads[{}].node", i));
           set.constant.push_back({global_dof(p, static_cast<Dof>(dof_index(dof))), value});
         }
-        StaticRecord out{model, {}};
+        StaticRecord out{model, {}, gravity};
         py::gil_scoped_release release;
         out.q = static_deflection(*model, set);
         return out;

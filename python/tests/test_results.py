@@ -118,6 +118,13 @@ def test_frequency_response_of_the_reference_rotor(rotor):
     assert len(fr.plot(1).axes) == 2
     with pytest.raises(rubdyn.InputError, match="'forces'"):
         rubdyn.frequency_response(rotor, [], [1.0])
+    # The command line's table: frequency, then amplitude, phase, real and imaginary parts.
+    table = fr.csv([(1, "ux"), (1, "ry")]).splitlines()
+    assert table[0].startswith("frequency_hz,frequency_rad_s,n1_ux_amplitude_in,n1_ux_phase_deg,")
+    assert ",n1_ry_amplitude_rad," in table[0] and len(table) == 2002
+    assert float(table[1].split(",")[4]) == pytest.approx(static, rel=1e-6)
+    with pytest.raises(rubdyn.InputError, match="'responses'"):
+        fr.csv([])
 
 
 def test_a_free_spin_and_a_released_blade_from_a_dictionary(blade_out):
@@ -170,3 +177,21 @@ def test_the_free_speed_and_blade_release_helpers_build_the_same_study():
     assert helpers["blade_release.mass"] == pytest.approx(0.028571)
     # Keys left at None are left out, as for every helper: no empty torque table.
     assert rubdyn.free_speed(rpm=100.0) == {"profile": "free", "rpm": 100.0}
+
+
+def test_section_forces_of_the_static_deflection_and_the_unbalance_response(rotor):
+    s = rubdyn.static(rotor, gravity=True).section_forces()
+    assert s["resultants"].shape == (5, 2, 6)
+    # The clamp (node 6, z = 0) carries the rotor's weight, downward: m g = 0.653304 × 386.088.
+    first = list(s["start_node"]).index(6)
+    assert s["z_start"][first] == 0.0
+    assert s["resultants"][first, 0, 1] == pytest.approx(-0.653304 * 386.088, rel=1e-5)
+    assert rubdyn.static(rotor, gravity=True).section_forces_csv().startswith("element,node,z_in")
+    u = rubdyn.unbalance_response(rotor, [rubdyn.unbalance(1, 0.2)], rpm=[1000.0, 2000.0])
+    per_speed = u.section_forces()
+    assert len(per_speed) == 2
+    assert per_speed[0]["resultants"].dtype == np.complex128
+    # The shear at the clamp grows with the speed (the unbalance force U Ω² and the response).
+    clamp = list(per_speed[0]["start_node"]).index(6)
+    assert abs(per_speed[1]["resultants"][clamp, 0, 0]) > abs(per_speed[0]["resultants"][clamp, 0, 0])
+    assert u.section_forces_csv().startswith("speed_rpm,speed_rad_s,element,node,z_in,side,")
