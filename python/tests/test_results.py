@@ -72,8 +72,9 @@ def test_linear_analysis_arrays(rotor):
     speeds = cli_speeds(0.0, 10000.0, 11)
     c = rubdyn.campbell(rotor, rpm=speeds, modes=4)
     assert c.rpm.shape == (11,) and c.rad_s[-1] == pytest.approx(10000 * np.pi / 30)
-    assert c.damped_frequencies_hz.shape == c.tracking_mac.shape == (11, 4)
-    assert len(c.labels) == len(c.whirl) == 4
+    # The 4th mode at rest is half of the 2nd bending pair: its partner is tracked too.
+    assert c.damped_frequencies_hz.shape == c.tracking_mac.shape == (11, 5)
+    assert len(c.labels) == len(c.whirl) == 5
 
     u = rubdyn.unbalance_response(rotor, [dict(node=1, amount=0.2)], rpm=speeds, probes=[1, 3])
     assert u.amplitude(1).shape == (11, 6) and u.amplitude(1).dtype == np.complex128

@@ -153,9 +153,18 @@ CampbellResult campbell_diagram(const ModalSolver& solver, const CampbellOptions
   std::vector<Mode> previous;  // each branch's mode (with shape) at the previous speed
   for (std::size_t k = 0; k < options.speeds.size(); ++k) {
     const double speed = options.speeds[k];
-    ModalResult r = solver.solve(speed, k == 0 ? options.modes : candidates);
+    ModalResult r = solver.solve(speed, candidates);
     drop_rigid_body(r);
     if (k == 0) {
+      // The first `modes`, and the partner of the last one if it is half of a repeated pair
+      // (an isotropic rotor at rest): which half the solver lists first is round-off, so a cut
+      // there would track either whirl by chance.
+      std::size_t keep = std::min(r.modes.size(), static_cast<std::size_t>(options.modes));
+      while (keep > 0 && keep < r.modes.size() &&
+             std::abs(r.modes[keep].natural_frequency - r.modes[keep - 1].natural_frequency) <=
+                 1e-6 * r.modes[keep - 1].natural_frequency)
+        ++keep;
+      r.modes.resize(keep);
       for (std::size_t i = 0; i < r.modes.size(); ++i) {
         CampbellBranch b;
         b.id = static_cast<Index>(i);

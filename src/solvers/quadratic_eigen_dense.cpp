@@ -10,14 +10,37 @@
 
 namespace rubdyn {
 
-QuadraticEigenResult solve_quadratic_eigen_dense(const Matrix& mass, const Matrix& damping,
-                                                 const Matrix& stiffness) {
-  const Index n = mass.rows();
+namespace {
+
+// Powers of two s_i that bring every DOF's K_ii + M_ii near 1. The same rotor in m, mm or µm has
+// translations and rotations whose entries differ by the length unit squared; unscaled, the QR
+// iteration below (which does not balance) keeps only ~5 digits in µm. Powers of two make
+// W M W, W C W, W K W exact (W = diag(s)), and the state matrix is similar to the unscaled one.
+Vector unit_scaling(const Matrix& mass, const Matrix& stiffness) {
+  Vector s(mass.rows());
+  for (Index i = 0; i < s.size(); ++i) {
+    const double d = std::abs(stiffness(i, i)) + std::abs(mass(i, i));
+    s[i] = d > 0 && std::isfinite(d) ? std::exp2(std::round(-0.5 * std::log2(d))) : 1.0;
+  }
+  return s;
+}
+
+}  // namespace
+
+QuadraticEigenResult solve_quadratic_eigen_dense(const Matrix& mass_in, const Matrix& damping_in,
+                                                 const Matrix& stiffness_in) {
+  const Index n = mass_in.rows();
   // NaN or inf (an overflowing speed times G) would be reported below as "singular".
-  if (!mass.allFinite() || !damping.allFinite() || !stiffness.allFinite())
+  if (!mass_in.allFinite() || !damping_in.allFinite() || !stiffness_in.allFinite())
     throw ModelError(
         "the matrices M, C + ΩG, K hold non-finite numbers (inf or NaN): a speed or an input is "
         "too large for double precision");
+  const Vector s = unit_scaling(mass_in, stiffness_in);
+  const auto scaled = [&](const Matrix& a) -> Matrix {
+    return s.asDiagonal() * a * s.asDiagonal();
+  };
+  const Matrix mass = scaled(mass_in), damping = scaled(damping_in),
+               stiffness = scaled(stiffness_in);
   // M may be singular (a massless shaft): its DOFs then give infinite eigenvalues, μ = 0 below,
   // which are dropped. A DOF with neither mass nor stiffness makes every shift singular.
   // Shift-and-invert in dense form. QR on the state matrix A itself has an absolute eigenvalue
@@ -55,7 +78,7 @@ QuadraticEigenResult solve_quadratic_eigen_dense(const Matrix& mass, const Matri
   for (std::size_t k = 0; k < kept.size(); ++k) {
     const auto c = static_cast<Index>(k);
     result.values[c] = 1.0 / mu[kept[k]] + sigma;
-    result.vectors.col(c) = solver.eigenvectors().col(kept[k]).topRows(n);
+    result.vectors.col(c) = s.asDiagonal() * solver.eigenvectors().col(kept[k]).topRows(n);
     const double norm = result.vectors.col(c).norm();
     if (norm > 0) result.vectors.col(c) /= norm;
   }

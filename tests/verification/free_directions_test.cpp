@@ -214,10 +214,10 @@ RotorModel laval_rotor_in(double per_metre) {
 }
 
 TEST(FreeDirections, OneRotorInMetresMillimetresAndMicrometresGivesTheSameModes) {
-  // Kinds and rigid-body labels agree in all three (the rigid-body test's bound is unit-free),
-  // frequencies to 1e-8 in mm (2e-9 measured). In µm the dense solve, unscaled, keeps ~5 digits
-  // (6e-6 on the 357 Hz mode, 5e-7 on the 129 Hz pair, whose whirl at rest it then splits):
-  // frequencies are compared to 2e-5 there, whirl in m and mm only.
+  // Kinds, rigid-body labels and whirl agree in all three (the rigid-body test's bound is
+  // unit-free), and frequencies and critical speeds to 1e-8. Before the dense solve scaled each
+  // DOF to K_ii + M_ii ≈ 1, µm kept ~5 digits (6e-6 on the 357 Hz mode) and split the whirl of
+  // the 129 Hz pair at rest.
   ModalOptions options;
   options.count = 8;
   const ModalResult m = modes(laval_rotor_in(1.0), 0.0, options);
@@ -229,13 +229,11 @@ TEST(FreeDirections, OneRotorInMetresMillimetresAndMicrometresGivesTheSameModes)
       EXPECT_EQ(other.modes[i].rigid_body, m.modes[i].rigid_body) << i;
       EXPECT_EQ(other.modes[i].kind, m.modes[i].kind) << i;
       if (m.modes[i].rigid_body) continue;
-      const double tolerance = s == 1e3 ? 1e-8 : 2e-5;
+      const double tolerance = 1e-8;
       EXPECT_NEAR(other.modes[i].natural_frequency, m.modes[i].natural_frequency,
                   tolerance * m.modes[i].natural_frequency)
           << i;
-      if (s == 1e3) {
-        EXPECT_EQ(other.modes[i].whirl, m.modes[i].whirl) << i;
-      }
+      EXPECT_EQ(other.modes[i].whirl, m.modes[i].whirl) << i;
     }
   }
   CampbellOptions campbell;
@@ -247,7 +245,7 @@ TEST(FreeDirections, OneRotorInMetresMillimetresAndMicrometresGivesTheSameModes)
     ASSERT_EQ(c.critical_speeds.size(), cm.critical_speeds.size()) << s;
     for (std::size_t i = 0; i < c.critical_speeds.size(); ++i) {
       EXPECT_NEAR(c.critical_speeds[i].speed, cm.critical_speeds[i].speed,
-                  2e-5 * cm.critical_speeds[i].speed)
+                  1e-8 * cm.critical_speeds[i].speed)
           << s << " " << i;
       EXPECT_EQ(c.critical_speeds[i].whirl, cm.critical_speeds[i].whirl) << s << " " << i;
     }
