@@ -21,6 +21,20 @@ namespace {
 
 const std::string kModel = std::string(RUBDYN_EXAMPLES_DIR) + "/engine_system/engine.toml";
 
+// The largest |residual| of a free spin's energy budget, and the largest radial excursion
+// √(ux² + uy²) of a probe's history.
+double worst_residual(const TransientResult& r) {
+  double worst = 0;
+  for (const EnergyBudgetRow& row : r.spin->energy) worst = std::max(worst, std::abs(row.residual));
+  return worst;
+}
+double radial_peak(const Matrix& history) {
+  double peak = 0;
+  for (Index i = 0; i < history.rows(); ++i)
+    peak = std::max(peak, std::hypot(history(i, 0), history(i, 1)));
+  return peak;
+}
+
 // The example's blade-out as a free spin (so that the budget is kept), 0.05 s: the fan rubs the
 // casing's centre node from the first milliseconds.
 std::string free_spin_study() {
@@ -63,19 +77,14 @@ TEST(SystemModel, TheEnergyBudgetClosesWithTheCasingMoving) {
   ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
   ASSERT_TRUE(r.spin.has_value());
   const double scale = r.spin->energy.front().spin_kinetic;
-  double worst = 0;
-  for (const EnergyBudgetRow& row : r.spin->energy) worst = std::max(worst, std::abs(row.residual));
+  const double worst = worst_residual(r);
   // Average acceleration conserves energy to round-off and the Newton tolerance; with the rub's
   // work on the casing's DOFs left out the residual would be of the order of the rub work
   // (1e-2 of the spin energy). Measured 2.6e-11 over 0.1 s; 1e-9 allowed.
   EXPECT_LT(worst, 1e-9 * scale);
   EXPECT_LT(r.spin->energy.back().interactions, 0.0);  // the rub took energy out
   // The casing moves: the contact's loads reached it.
-  const Matrix& casing = r.probe_displacement.at(1);
-  double peak = 0;
-  for (Index i = 0; i < casing.rows(); ++i)
-    peak = std::max(peak, std::hypot(casing(i, 0), casing(i, 1)));
-  EXPECT_GT(peak, 0.01);
+  EXPECT_GT(radial_peak(r.probe_displacement.at(1)), 0.01);
 }
 
 // The simplest flexible casing: one node, a point mass on springs to ground, its rotations held.
@@ -126,15 +135,11 @@ probes = [1, 100]
   std::filesystem::remove_all(dir);
   ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
   ASSERT_TRUE(r.spin.has_value());
-  double worst = 0;
-  for (const EnergyBudgetRow& row : r.spin->energy) worst = std::max(worst, std::abs(row.residual));
   // As above: average acceleration keeps the budget to round-off and the Newton tolerance.
-  EXPECT_LT(worst, 1e-9 * r.spin->energy.front().spin_kinetic);
+  EXPECT_LT(worst_residual(r), 1e-9 * r.spin->energy.front().spin_kinetic);
   // The casing moved, pushed by the rub: its largest excursion is a good part of the clearance.
   const Matrix& casing = r.probe_displacement.at(1);
-  double peak = 0;
-  for (Index i = 0; i < casing.rows(); ++i)
-    peak = std::max(peak, std::hypot(casing(i, 0), casing(i, 1)));
+  const double peak = radial_peak(casing);
   EXPECT_GT(peak, 1e-3);
   // Its mount carries k x: the support load on it is the spring force of its motion (2e5 x).
   const auto mount =

@@ -182,105 +182,90 @@ struct RigidDiskReference {
   }
 };
 
-TEST(TransientSpinDown, OmegaDotTermsMatchAnIndependentRigidBodyIntegration) {
-  // Ω from 600 rad/s to 0 in 0.2 s (Ω̇ = −3000 rad/s²): Ip Ω̇ is 20 % of the tilt stiffness kr,
-  // and the unbalance's Ω̇ part is 1.7 % of UΩ² at the start and dominant near rest. Tilt started
-  // at 1e-5 rad so that the rigid-body equations are linear to 1e-5. Newmark at h = 5e-6 s vs RK4
-  // at 1e-6 s: (ωh)²/12 ≤ 1e-6 per radian over ~60 rad; tolerance 1e-4 of the peak amplitudes.
-  // Dropping Kst (the Ip Ω̇ term) would change the tilt by far more (checked below).
-  const double m = 20.0, mu = 0.05, e = 0.1, ip = 0.35, id = 0.2, k = 2e6, kr = 5000;
-  const double w0 = 600, t1 = 0.2;
-  auto speed = [=](double t) { return t < t1 ? w0 * (1 - t / t1) : 0.0; };
-  auto accel = [=](double t) { return t < t1 ? -w0 / t1 : 0.0; };
-  const RigidDiskReference reference{m, mu, e, ip, id, k, kr, speed, accel};
-  RigidDiskReference::State s0 = RigidDiskReference::State::Zero();
-  s0[4] = 1e-5;
-  const double t_end = 0.25;  // past the corner at t1 = 0.2 s where Ω̇ jumps to 0
-  const RigidDiskReference::State want = reference.integrate(s0, t_end, 1e-6);
+// The spin-down both rigid-body references integrate: Ω from 600 rad/s to 0 in 0.2 s
+// (Ω̇ = −3000 rad/s²): Ip Ω̇ is 20 % of the tilt stiffness kr, and the unbalance's Ω̇ part is 1.7 %
+// of UΩ² at the start and dominant near rest. Tilt started at 1e-5 rad so that the rigid-body
+// equations are linear to 1e-5. Newmark at h = 5e-6 s vs RK4 at 1e-6 s: (ωh)²/12 ≤ 1e-6 per
+// radian over ~60 rad; tolerance 1e-4 of the peak amplitudes. To t = 0.25 s, past the corner at
+// t1 = 0.2 s where Ω̇ jumps to 0.
+struct SpinDownCase {
+  double m = 20.0, mu = 0.05, e = 0.1, ip = 0.35, id = 0.2, k = 2e6, kr = 5000;
+  double w0 = 600, t1 = 0.2, t_end = 0.25;
 
-  const RotorModel model = disk_on_springs(m + mu, ip, id, k, 0.0, kr);
-  const LinearRotorSystem linear = build_linear_system(model);
-  LoadSet loads;
-  loads.unbalances.push_back({0, mu * e, 0.0, 0.0});
-  TransientSettings s;
-  s.duration = t_end;
-  s.control.time_step = 5e-6;
-  s.initial = TransientSettings::Initial::Given;
-  s.q0 = Vector::Zero(6);
-  s.q0[3] = 1e-5;
-  s.v0 = Vector::Zero(6);
-  s.probe_nodes = {0};
-  // On one node the tilt is a block of its own that no load reaches: it must be declared moving.
-  const std::vector<Index> tilt = {3, 4};
-  const RotorTransientSystem system(linear, SpeedProfile::spin_down(w0, 0.0, t1), loads, {}, tilt);
-  const TransientResult got = run_transient(model, system, s);
-  ASSERT_EQ(got.status, TransientResult::Status::Completed);
-  const Vector q = got.final_state.q;
+  // The reference's state at t_end, its drive torque about the fixed z axis or on φ alone.
+  RigidDiskReference::State reference_final(bool drive_about_fixed_axis) const {
+    const double w = w0, stop = t1;
+    auto speed = [=](double t) { return t < stop ? w * (1 - t / stop) : 0.0; };
+    auto accel = [=](double t) { return t < stop ? -w / stop : 0.0; };
+    const RigidDiskReference reference{m, mu, e,     ip,    id,
+                                       k, kr, speed, accel, drive_about_fixed_axis};
+    RigidDiskReference::State s0 = RigidDiskReference::State::Zero();
+    s0[4] = 1e-5;
+    return reference.integrate(s0, t_end, 1e-6);
+  }
+  RotorModel model() const { return disk_on_springs(m + mu, ip, id, k, 0.0, kr); }
+  // rubdyn's final state with these matrices.
+  Vector final_state(const LinearRotorSystem& linear) const {
+    LoadSet loads;
+    loads.unbalances.push_back({0, mu * e, 0.0, 0.0});
+    TransientSettings s;
+    s.duration = t_end;
+    s.control.time_step = 5e-6;
+    s.initial = TransientSettings::Initial::Given;
+    s.q0 = Vector::Zero(6);
+    s.q0[3] = 1e-5;
+    s.v0 = Vector::Zero(6);
+    s.probe_nodes = {0};
+    // On one node the tilt is a block of its own that no load reaches: it must be declared moving.
+    const std::vector<Index> tilt = {3, 4};
+    const RotorTransientSystem system(linear, SpeedProfile::spin_down(w0, 0.0, t1), loads, {},
+                                      tilt);
+    const TransientResult got = run_transient(model(), system, s);
+    EXPECT_EQ(got.status, TransientResult::Status::Completed);
+    return got.final_state.q;
+  }
+};
+
+// rubdyn's final state against the reference's, to 1e-4 of the peaks (1e-5 rad on the tilt).
+void expect_matches(const Vector& q, const RigidDiskReference::State& want) {
   const double lateral_scale = std::max(std::abs(want[0]), std::abs(want[1]));
   EXPECT_NEAR(q[0], want[0], 1e-4 * lateral_scale);
   EXPECT_NEAR(q[1], want[1], 1e-4 * lateral_scale);
   const double tilt_scale = 1e-5;
   EXPECT_NEAR(q[3], want[4], 1e-4 * tilt_scale);  // rx = α
   EXPECT_NEAR(q[4], want[5], 1e-4 * tilt_scale);  // ry = β
+}
 
+double tilt_miss(const Vector& q, const RigidDiskReference::State& want) {
+  return std::hypot(q[3] - want[4], q[4] - want[5]);
+}
+
+TEST(TransientSpinDown, OmegaDotTermsMatchAnIndependentRigidBodyIntegration) {
+  const SpinDownCase c;
+  const RigidDiskReference::State want = c.reference_final(true);
+  const LinearRotorSystem linear = build_linear_system(c.model());
+  expect_matches(c.final_state(linear), want);
   // The same run without the Ω̇ Kst term must miss the reference by much more than the tolerance.
   LinearRotorSystem without = linear;
   without.spin_acceleration.setZero();
-  const RotorTransientSystem system2(without, SpeedProfile::spin_down(w0, 0.0, t1), loads, {},
-                                     tilt);
-  const Vector q2 = run_transient(model, system2, s).final_state.q;
-  EXPECT_GT(std::hypot(q2[3] - want[4], q2[4] - want[5]), 100 * 1e-4 * tilt_scale);
+  EXPECT_GT(tilt_miss(c.final_state(without), want), 100 * 1e-4 * 1e-5);
 }
 
 // The Lalanne–Ferraris form (Kst = A, the rx rows' part of G) against the same rigid body driven
 // by a torque that works on the spin angle alone, the Lagrangian setting of that form. Same
-// case, steps and tolerances as above. The fixed-axis form misses this reference by far more:
-// the two are different physics, each exact for its own drive.
+// case, steps and tolerances. The fixed-axis form misses this reference by far more: the two are
+// different physics, each exact for its own drive.
 TEST(TransientSpinDown, TheLalanneFerrarisFormMatchesTheRigidBodyDrivenOnItsSpinAngle) {
-  const double m = 20.0, mu = 0.05, e = 0.1, ip = 0.35, id = 0.2, k = 2e6, kr = 5000;
-  const double w0 = 600, t1 = 0.2;
-  auto speed = [=](double t) { return t < t1 ? w0 * (1 - t / t1) : 0.0; };
-  auto accel = [=](double t) { return t < t1 ? -w0 / t1 : 0.0; };
-  const RigidDiskReference reference{m, mu, e, ip, id, k, kr, speed, accel, false};
-  RigidDiskReference::State s0 = RigidDiskReference::State::Zero();
-  s0[4] = 1e-5;
-  const double t_end = 0.25;
-  const RigidDiskReference::State want = reference.integrate(s0, t_end, 1e-6);
-
-  const RotorModel model = disk_on_springs(m + mu, ip, id, k, 0.0, kr);
-  LoadSet loads;
-  loads.unbalances.push_back({0, mu * e, 0.0, 0.0});
-  TransientSettings s;
-  s.duration = t_end;
-  s.control.time_step = 5e-6;
-  s.initial = TransientSettings::Initial::Given;
-  s.q0 = Vector::Zero(6);
-  s.q0[3] = 1e-5;
-  s.v0 = Vector::Zero(6);
-  s.probe_nodes = {0};
-  const std::vector<Index> tilt = {3, 4};
-  const auto final_state = [&](SpinAccelerationForm form) {
-    const LinearRotorSystem linear = build_linear_system(model, {form});
-    const RotorTransientSystem system(linear, SpeedProfile::spin_down(w0, 0.0, t1), loads, {},
-                                      tilt);
-    const TransientResult got = run_transient(model, system, s);
-    EXPECT_EQ(got.status, TransientResult::Status::Completed);
-    return got.final_state.q;
-  };
-  const Vector q = final_state(SpinAccelerationForm::LalanneFerraris);
-  const double lateral_scale = std::max(std::abs(want[0]), std::abs(want[1]));
-  EXPECT_NEAR(q[0], want[0], 1e-4 * lateral_scale);
-  EXPECT_NEAR(q[1], want[1], 1e-4 * lateral_scale);
-  const double tilt_scale = 1e-5;
-  EXPECT_NEAR(q[3], want[4], 1e-4 * tilt_scale);
-  EXPECT_NEAR(q[4], want[5], 1e-4 * tilt_scale);
-  const Vector fixed = final_state(SpinAccelerationForm::FixedAxis);
-  EXPECT_GT(std::hypot(fixed[3] - want[4], fixed[4] - want[5]), 100 * 1e-4 * tilt_scale);
+  const SpinDownCase c;
+  const RigidDiskReference::State want = c.reference_final(false);
+  const LinearRotorSystem lalanne =
+      build_linear_system(c.model(), {SpinAccelerationForm::LalanneFerraris});
+  expect_matches(c.final_state(lalanne), want);
+  EXPECT_GT(tilt_miss(c.final_state(build_linear_system(c.model())), want), 100 * 1e-4 * 1e-5);
   // The disk's Kst: Ip in the rx row and ry column only.
-  const Matrix kst =
-      Matrix(build_linear_system(model, {SpinAccelerationForm::LalanneFerraris}).spin_acceleration);
-  EXPECT_EQ(kst(3, 4), ip);
-  EXPECT_EQ(kst.cwiseAbs().sum(), ip);
+  const Matrix kst = Matrix(lalanne.spin_acceleration);
+  EXPECT_EQ(kst(3, 4), c.ip);
+  EXPECT_EQ(kst.cwiseAbs().sum(), c.ip);
 }
 
 }  // namespace
