@@ -45,22 +45,13 @@ ForceInput parse_force(const std::string& text) {
   return f;
 }
 
-// The excitation frequencies, rad/s, from exactly one of --hz and --rad-s.
-std::vector<double> frequencies_rad_s(const std::string& hz, const std::string& rad_s) {
-  if (hz.empty() == rad_s.empty())
-    throw std::invalid_argument("give the frequencies with exactly one of --hz and --rad-s");
-  std::vector<double> w = parse_speed_list(hz.empty() ? rad_s : hz);
-  if (!hz.empty())
-    for (double& v : w) v *= 2 * std::numbers::pi;
-  return w;
-}
-
 }  // namespace
 
 int run_frf(const FrfArgs& args) {
   const Screen screen(args.screen.quiet);
   // Everything that does not need the model is checked before it is read.
-  const std::vector<double> frequencies = frequencies_rad_s(args.hz, args.rad_s);
+  const std::vector<double> frequencies =
+      list_in_rad_s(args.hz, "--hz", 2 * std::numbers::pi, args.rad_s);
   if (args.spin_rpm && args.spin_rad_s)
     throw std::invalid_argument("give --spin-rpm or --spin-rad-s, not both");
   const double spin = args.spin_rpm ? rpm_to_rad_s(*args.spin_rpm) : args.spin_rad_s.value_or(0.0);

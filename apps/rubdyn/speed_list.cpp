@@ -64,13 +64,20 @@ std::vector<double> parse_speed_list(const std::string& text) {
   return out;
 }
 
-std::vector<double> speeds_rad_s(const std::string& rpm, const std::string& rad_s) {
-  if (rpm.empty() == rad_s.empty())
-    throw std::invalid_argument("give the speeds with exactly one of --rpm and --rad-s");
-  std::vector<double> v = parse_speed_list(rpm.empty() ? rad_s : rpm);
-  if (!rpm.empty())
-    for (double& s : v) s = rpm_to_rad_s(s);
+std::vector<double> list_in_rad_s(const std::string& given, const char* name, double per_unit,
+                                  const std::string& rad_s) {
+  if (given.empty() == rad_s.empty())
+    throw std::invalid_argument(
+        fmt::format("give the {} with exactly one of {} and --rad-s",
+                    std::string_view(name) == "--rpm" ? "speeds" : "frequencies", name));
+  std::vector<double> v = parse_speed_list(given.empty() ? rad_s : given);
+  if (!given.empty())
+    for (double& s : v) s *= per_unit;
   return v;
+}
+
+std::vector<double> speeds_rad_s(const std::string& rpm, const std::string& rad_s) {
+  return list_in_rad_s(rpm, "--rpm", rpm_to_rad_s(1.0), rad_s);
 }
 
 }  // namespace rubdyn::cli
