@@ -128,10 +128,10 @@ int run_import(const ImportArgs& args) {
                file.model.nodes().size(), file.model.elements().size(),
                file.model.fixed_dofs().size(), out.string());
   if (!file.static_loads.empty())
-    screen.print(
-        "note: the deck's load set (LOAD) is not part of a model file: `rubdyn static {} "
-        "--units ...` applies it\n",
-        args.deck);
+    fmt::print(stderr,
+               "note: the deck's load set (LOAD) is not part of a model file: `rubdyn static {} "
+               "--units ...` applies it\n",
+               args.deck);
   return 0;
 }
 
@@ -190,11 +190,11 @@ int run_campbell(const CampbellArgs& args) {
                  rad_s_to_hz(r.branches[b].points.front().damped_frequency),
                  rad_s_to_hz(r.branches[b].points.back().damped_frequency));
   if (r.untracked_steps > 0)
-    screen.print(
-        "note: {} branch step(s) jumped to another mode (MAC below 0.1): crossings there are not "
-        "reported as critical speeds; use more speeds, or check for spurious modes (massless "
-        "DOFs)\n",
-        r.untracked_steps);
+    fmt::print(stderr,
+               "note: {} branch step(s) jumped to another mode (MAC below 0.1): crossings there "
+               "are not reported as critical speeds; use more speeds, or check for spurious modes "
+               "(massless DOFs)\n",
+               r.untracked_steps);
   if (r.critical_speeds.empty()) {
     screen.print("no critical speeds in the range\n");
   } else {

@@ -68,8 +68,11 @@ int run_frf(const FrfArgs& args) {
     const ForceInput& in = inputs[i];
     const Index node =
         node_position(model, in.node_id, fmt::format("--force '{}'", args.forces[i]));
-    forces.push_back({global_dof(node, in.dof),
-                      std::polar(in.amplitude, in.phase_deg * std::numbers::pi / 180.0)});
+    const Index dof = global_dof(node, in.dof);
+    if (model.is_fixed(dof))
+      fmt::print(stderr, "warning: --force '{}': node {} {} is fixed: the force does nothing\n",
+                 args.forces[i], in.node_id, dof_name(in.dof));
+    forces.push_back({dof, std::polar(in.amplitude, in.phase_deg * std::numbers::pi / 180.0)});
   }
   std::vector<Index> responses;
   const auto add_response = [&](Index dof) {

@@ -10,7 +10,7 @@ OutputFolder claim_output_folder(const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
   OutputFolder folder{dir, std::make_unique<FolderLock>(dir)};
   if (const std::size_t n = remove_stale_temporaries(dir); n > 0)
-    fmt::print("note: removed {} temporary file(s) an interrupted run left in {}\n", n,
+    fmt::print(stderr, "note: removed {} temporary file(s) an interrupted run left in {}\n", n,
                dir.string());
   return folder;
 }

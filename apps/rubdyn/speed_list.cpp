@@ -57,10 +57,10 @@ std::vector<double> parse_speed_list(const std::string& text) {
     out = parse_number_list(text);
   }
   for (double v : out)
-    if (v < 0) throw std::invalid_argument(fmt::format("'{}': speeds must be >= 0", text));
+    if (v < 0) throw std::invalid_argument(fmt::format("'{}': the values must be >= 0", text));
   if (!std::is_sorted(out.begin(), out.end()) ||
       std::adjacent_find(out.begin(), out.end()) != out.end())
-    throw std::invalid_argument(fmt::format("'{}': speeds must be strictly ascending", text));
+    throw std::invalid_argument(fmt::format("'{}': the values must be strictly ascending", text));
   return out;
 }
 

@@ -112,8 +112,9 @@ int run_unbalance(const UnbalanceArgs& args) {
     screen.print("  unbalance at node {}: U = {:g} {} at {:g} deg\n", in.node_id, in.amount,
                  model.units() == UnitSystem::InLbfS ? "lbf*s^2" : "kg*m", in.phase_deg);
   if (sys.damping.norm() == 0.0)
-    screen.print(
-        "  note: the model is undamped; amplitudes grow without bound at the critical speeds\n");
+    fmt::print(stderr,
+               "note: the model is undamped; amplitudes grow without bound at the critical "
+               "speeds\n");
   screen.print("{:>6} {:>16} {:>12} {:>14} {:>12}\n", "probe",
                fmt::format("peak orbit ({})", units.length), "at rpm", "ux lag (deg)",
                "whirl ratio");

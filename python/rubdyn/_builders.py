@@ -145,25 +145,28 @@ def spin_down(rpm=None, *, rad_s=None, start, stop, spools=None, spin_accelerati
                   spool=_spools(spools), spin_acceleration_form=spin_acceleration_form)
 
 
-def speed_table(time, rpm=None, *, rad_s=None, spools=None):
-    """Piecewise linear speed through (time[i] in s, rpm[i] or rad_s[i])."""
+def speed_table(time, rpm=None, *, rad_s=None, spools=None, spin_acceleration_form=None):
+    """Piecewise linear speed through (time[i] in s, rpm[i] or rad_s[i]).
+    spin_acceleration_form: "fixed_axis" (default) or "lalanne_ferraris", the Ω̇ q term."""
     return _table(profile="table", time=list(time), rpm=None if rpm is None else list(rpm),
-                  rad_s=None if rad_s is None else list(rad_s), spool=_spools(spools))
+                  rad_s=None if rad_s is None else list(rad_s), spool=_spools(spools),
+                  spin_acceleration_form=spin_acceleration_form)
 
 
 def free_speed(rpm=None, *, rad_s=None, drag=None, versus_speed=None, versus_time=None,
-               interactions=None, spools=None):
+               interactions=None, spools=None, spin_acceleration_form=None):
     """A free speed: Ω starts at rpm (or rad_s) and follows the torques on the rotor.
 
     drag: [a, b, c], the drag a + bΩ + cΩ² against the spin (Ω in rad/s); versus_speed:
     dict(rpm=[...] or rad_s=[...], torque=[...]), a torque T(Ω); versus_time: dict(time=[...],
     torque=[...]), a torque T(t); interactions: False leaves the rub torques to the shaft's
     twist. Torques in the model's force·length unit, positive along the spin.
+    spin_acceleration_form: "fixed_axis" (default) or "lalanne_ferraris", the Ω̇ q term.
     """
     torque = _table(drag=None if drag is None else [float(c) for c in drag],
                     versus_speed=versus_speed, versus_time=versus_time, interactions=interactions)
     return _table(profile="free", rpm=rpm, rad_s=rad_s, torque=torque or None,
-                  spool=_spools(spools))
+                  spool=_spools(spools), spin_acceleration_form=spin_acceleration_form)
 
 
 def blade_release(node, time, mass, radius, *, rpm=None, rad_s=None, angle_deg=None,

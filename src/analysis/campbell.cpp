@@ -148,7 +148,8 @@ CampbellResult campbell_diagram(const ModalSolver& solver, const CampbellOptions
   result.spools = solver.system().spools;
   if (result.spools.empty()) result.spools.push_back({"rotor", 1.0, {}});
   result.lines = excitation_lines(result.spools, options.harmonics);
-  const Index candidates = options.modes + kTrackingMargin;
+  // Candidates beyond the branches leave room for a crossing pair at the top of the list.
+  Index candidates = options.modes + kTrackingMargin;
 
   std::vector<Mode> previous;  // each branch's mode (with shape) at the previous speed
   for (std::size_t k = 0; k < options.speeds.size(); ++k) {
@@ -165,6 +166,7 @@ CampbellResult campbell_diagram(const ModalSolver& solver, const CampbellOptions
                  1e-6 * r.modes[keep - 1].natural_frequency)
         ++keep;
       r.modes.resize(keep);
+      candidates = static_cast<Index>(keep) + kTrackingMargin;
       for (std::size_t i = 0; i < r.modes.size(); ++i) {
         CampbellBranch b;
         b.id = static_cast<Index>(i);

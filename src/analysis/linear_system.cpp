@@ -43,8 +43,9 @@ double first_bending_frequency(const SparseMatrix& mass, const SparseMatrix& sti
   }
   if (!std::isfinite(best))
     throw ModelError(
-        "structural damping needs a reference frequency: the model has no elastic bending mode; "
-        "give damping.reference_frequency_hz");
+        "structural damping (the model's, or a shaft's own loss factor) needs a reference "
+        "frequency: the model has no elastic bending mode; give [damping] model = "
+        "\"structural\" with reference_frequency_hz (g = 0 leaves only the shafts' own)");
   return best;
 }
 

@@ -137,10 +137,11 @@ void plot_unbalance_section_forces(const UnbalanceReport& report,
   // The envelope: at each element end, the largest semi-axis over the speeds.
   const auto envelope = [&](bool moment) {
     return [&, moment](const ShaftSectionForces<HarmonicSectionResultant>& e, bool start) {
+      // Every speed lists the same elements in the same order: e's position is its position.
+      const auto position = static_cast<std::size_t>(&e - forces.per_speed.front().elements.data());
       double largest = 0;
       for (const auto& speed : forces.per_speed) {
-        const auto& same = *std::find_if(speed.elements.begin(), speed.elements.end(),
-                                         [&](const auto& x) { return x.element == e.element; });
+        const auto& same = speed.elements.at(position);
         const SupportLoadOrbits o =
             support_load_orbits(start ? same.at_start : same.at_end, report.reference_angle);
         largest = std::max(largest, moment ? o.moment.major_semi_axis : o.force.major_semi_axis);

@@ -81,6 +81,7 @@ void write_stability_outputs(const SweepDefinition& sweep, const StabilityMap& m
         fmt::format("{}$C{} using 1:2 with linespoints lw 1.5 pt 7 ps 0.8 title {} noenhanced",
                     series.empty() ? "" : ", ", k, gnuplot_quote(title));
   }
+  remove_pictures(dir / "growth_rate");  // an earlier run's must not pass for this one's
   if (pictures && !series.empty()) {
     std::string body = data;
     body += fmt::format(
@@ -97,11 +98,12 @@ void write_stability_outputs(const SweepDefinition& sweep, const StabilityMap& m
       curves.push_back({{"picture_error", "gnuplot failed"}});
     }
   }
-  const nlohmann::json summary = {{"title", sweep.title},
-                                  {"sweep", sweep.path},
-                                  {"parameter", x},
-                                  {"points", map.points.size()},
-                                  {"curves", curves}};
+  nlohmann::json summary = {{"title", sweep.title},
+                            {"sweep", sweep.path},
+                            {"parameter", x},
+                            {"points", map.points.size()},
+                            {"curves", curves}};
+  if (!pictures) summary["pictures"] = "not drawn: pictures were not asked for (--no-pictures)";
   write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
 }
 

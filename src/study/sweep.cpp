@@ -180,7 +180,7 @@ std::string unit_text(KeyName::Unit unit, const std::string_view key, UnitSystem
     case KeyName::Unit::Mass:
       return u.mass;
     case KeyName::Unit::Unbalance:
-      return u.mass + "*" + u.length;
+      return system == UnitSystem::InLbfS ? "lbf*s^2" : "kg*m";  // mass · length, simplified
     case KeyName::Unit::Density:
       return u.density;
     case KeyName::Unit::Pressure:

@@ -341,6 +341,8 @@ TEST_F(Cli, EveryCommandTakesQuietAndTheDrawingOnesNoPictures) {
       {"frf " + rotor + " --force 1,ux --hz 1:100:5", true, "frf.csv"},
       {"run " + (dir / "study.toml").string(), true, "probes.csv"},
       {"import " + deck + " --units SI", false, ""},
+      {"stability " + examples + "/paper/fig12_13_sweep.toml", true, "stability.csv"},
+      {"sweep " + examples + "/sweeps/radial_gap_stiffness_speed.toml -j 2", true, "results.csv"},
   };
   int k = 0;
   for (const Command& c : commands) {

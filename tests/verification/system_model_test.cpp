@@ -147,8 +147,7 @@ probes = [1, 100]
                    [](const SupportLoadHistory& h) { return h.name == "casing_mount"; });
   ASSERT_NE(mount, r.supports.end());
   for (Index i = 0; i < casing.rows(); i += 50)
-    EXPECT_NEAR(std::abs(mount->load(i, 0)), 2.0e5 * std::abs(casing(i, 0)), 1e-9 * 2.0e5 * peak)
-        << i;
+    EXPECT_NEAR(mount->load(i, 0), 2.0e5 * casing(i, 0), 1e-9 * 2.0e5 * peak) << i;
 }
 
 }  // namespace
