@@ -517,13 +517,11 @@ complex amplitudes per speed; phase lags (degrees) behind the reference unbalanc
       .def(
           "section_forces",
           [](const UnbalanceRecord& r) {
-            const LinearRotorSystem system = build_linear_system(*r.model);
+            const UnbalanceSectionForces all =
+                unbalance_section_forces(report_of(r), build_linear_system(*r.model));
             py::list out;
-            for (std::size_t k = 0; k < r.response.speeds.size(); ++k)
-              out.append(section_forces_dict(
-                  *r.model, harmonic_section_forces(*r.model, system, r.response.amplitudes[k],
-                                                    r.response.frequency(k), r.response.speeds[k])
-                                .elements));
+            for (const HarmonicSectionForcesResult& speed : all.per_speed)
+              out.append(section_forces_dict(*r.model, speed.elements));
             return out;
           },
           "Per speed, the section forces' complex amplitudes along the shafts, as "

@@ -62,38 +62,65 @@ std::vector<ShaftSectionForces<SectionResultant>> static_section_forces(
   return out;
 }
 
+std::vector<HarmonicSectionForcesResult> harmonic_section_forces(
+    const RotorModel& model, const LinearRotorSystem& system,
+    const std::vector<ComplexVector>& amplitudes, const std::vector<double>& frequencies,
+    const std::vector<double>& spin_speeds) {
+  if (frequencies.size() != amplitudes.size() || spin_speeds.size() != amplitudes.size())
+    throw ModelError("section forces: one frequency and one spin speed per response are needed");
+  for (const ComplexVector& q : amplitudes)
+    if (q.size() != model.dof_count())
+      throw ModelError(fmt::format("section forces: {} amplitudes for a model of {} DOFs", q.size(),
+                                   model.dof_count()));
+  // Each shaft element's matrices, formed once for every response: K, M, C without the
+  // gyroscopic part, and G times its spool's ratio.
+  struct ShaftMatrices {
+    std::size_t element;
+    std::vector<Index> dofs;
+    Matrix k, m, c, g;
+  };
+  const DampingSpec& damping = model.damping();
+  const auto* structural = std::get_if<StructuralDamping>(&damping);
+  std::vector<ShaftMatrices> shafts;
+  for (std::size_t k = 0; k < model.elements().size(); ++k) {
+    const Element& e = *model.elements()[k];
+    if (!is_shaft(e)) continue;
+    ShaftMatrices s{k, element_dofs(e), e.stiffness(), e.mass(), e.damping(), Matrix()};
+    if (const auto* r = std::get_if<RayleighDamping>(&damping))
+      s.c += r->alpha * s.m + r->beta * s.k;
+    if (system.damping_reference_frequency) {
+      const double g =
+          e.loss_factor() +
+          (structural != nullptr && e.carries_structural_damping() ? structural->g : 0);
+      s.c += (g / *system.damping_reference_frequency) * s.k;
+    }
+    const int spool = model.element_spool(k);
+    s.g = spool != kNoSpool && e.spins()
+              ? Matrix(model.spools()[static_cast<std::size_t>(spool)].speed_ratio * e.gyroscopic())
+              : Matrix::Zero(e.local_size(), e.local_size());
+    shafts.push_back(std::move(s));
+  }
+  std::vector<HarmonicSectionForcesResult> out(amplitudes.size());
+  for (std::size_t j = 0; j < amplitudes.size(); ++j) {
+    out[j].modal_damping_left_out = std::holds_alternative<ModalDamping>(damping);
+    const double w = frequencies[j];
+    for (const ShaftMatrices& s : shafts) {
+      const Eigen::MatrixXcd dynamic =
+          (s.k - w * w * s.m).cast<Complex>() + Complex(0.0, w) * (s.c + spin_speeds[j] * s.g);
+      const ComplexVector f = dynamic * gather(amplitudes[j], s.dofs);
+      out[j].elements.push_back(sections<HarmonicSectionResultant>(model, s.element, f));
+    }
+  }
+  return out;
+}
+
 HarmonicSectionForcesResult harmonic_section_forces(const RotorModel& model,
                                                     const LinearRotorSystem& system,
                                                     const ComplexVector& amplitudes,
                                                     double frequency, double spin_speed) {
-  if (amplitudes.size() != model.dof_count())
-    throw ModelError(fmt::format("section forces: {} amplitudes for a model of {} DOFs",
-                                 amplitudes.size(), model.dof_count()));
-  HarmonicSectionForcesResult out;
-  const DampingSpec& damping = model.damping();
-  out.modal_damping_left_out = std::holds_alternative<ModalDamping>(damping);
-  const Complex iw(0.0, frequency);
-  for (std::size_t k = 0; k < model.elements().size(); ++k) {
-    const Element& e = *model.elements()[k];
-    if (!is_shaft(e)) continue;
-    const Matrix m = e.mass(), kk = e.stiffness();
-    Matrix c = e.damping();
-    if (const auto* r = std::get_if<RayleighDamping>(&damping)) c += r->alpha * m + r->beta * kk;
-    if (system.damping_reference_frequency) {
-      const auto* s = std::get_if<StructuralDamping>(&damping);
-      const double g =
-          e.loss_factor() + (s != nullptr && e.carries_structural_damping() ? s->g : 0);
-      c += (g / *system.damping_reference_frequency) * kk;
-    }
-    const int spool = model.element_spool(k);
-    if (spool != kNoSpool && e.spins())
-      c +=
-          spin_speed * model.spools()[static_cast<std::size_t>(spool)].speed_ratio * e.gyroscopic();
-    const Eigen::MatrixXcd dynamic = (kk - frequency * frequency * m).cast<Complex>() + iw * c;
-    const ComplexVector f = dynamic * gather(amplitudes, element_dofs(e));
-    out.elements.push_back(sections<HarmonicSectionResultant>(model, k, f));
-  }
-  return out;
+  return harmonic_section_forces(model, system, std::vector<ComplexVector>{amplitudes},
+                                 std::vector<double>{frequency}, std::vector<double>{spin_speed})
+      .front();
 }
 
 }  // namespace rubdyn

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <algorithm>
+#include <array>
 
 #include "io/detail/gnuplot.hpp"
 #include "io/detail/plot_series.hpp"
@@ -23,15 +24,15 @@ void for_each_end(const std::vector<ShaftSectionForces<Resultant>>& s, Row row) 
   }
 }
 
-// Segments along z, one per element: each element's start and end values of component(r), a
-// blank line between elements (gnuplot breaks the line there).
+// Segments along z, one per element: value(i, start) of the i-th element at its start and end,
+// a blank line between elements (gnuplot breaks the line there).
 template <class Resultant, class Value>
 std::string segments(const RotorModel& model, const std::vector<ShaftSectionForces<Resultant>>& s,
                      Value value) {
   std::string rows;
-  for (const auto& e : s)
-    rows += fmt::format("{:.10g} {:.10g}\n{:.10g} {:.10g}\n\n", node(model, e.start).z,
-                        value(e, true), node(model, e.end).z, value(e, false));
+  for (std::size_t i = 0; i < s.size(); ++i)
+    rows += fmt::format("{:.10g} {:.10g}\n{:.10g} {:.10g}\n\n", node(model, s[i].start).z,
+                        value(i, true), node(model, s[i].end).z, value(i, false));
   return rows;
 }
 
@@ -75,10 +76,8 @@ void plot_static_section_forces(const RotorModel& model,
                                 const std::vector<ShaftSectionForces<SectionResultant>>& s,
                                 const std::string& title, const std::filesystem::path& base) {
   const UnitNames u = unit_names(model.units());
-  const auto component = [](int c) {
-    return [c](const ShaftSectionForces<SectionResultant>& e, bool start) {
-      return (start ? e.at_start : e.at_end)[c];
-    };
+  const auto component = [&s](int c) {
+    return [&s, c](std::size_t i, bool start) { return (start ? s[i].at_start : s[i].at_end)[c]; };
   };
   const std::string data = block("SX", segments(model, s, component(0))) +
                            block("SY", segments(model, s, component(1))) +
@@ -98,11 +97,11 @@ UnbalanceSectionForces unbalance_section_forces(const UnbalanceReport& report,
                                                 const LinearRotorSystem& system) {
   UnbalanceSectionForces out;
   const UnbalanceResponse& r = *report.response;
-  for (std::size_t k = 0; k < r.speeds.size(); ++k) {
-    out.per_speed.push_back(harmonic_section_forces(*report.model, system, r.amplitudes[k],
-                                                    r.frequency(k), r.speeds[k]));
-    out.modal_damping_left_out = out.per_speed.back().modal_damping_left_out;
-  }
+  std::vector<double> frequencies;
+  for (std::size_t k = 0; k < r.speeds.size(); ++k) frequencies.push_back(r.frequency(k));
+  out.per_speed =
+      harmonic_section_forces(*report.model, system, r.amplitudes, frequencies, r.speeds);
+  out.modal_damping_left_out = std::holds_alternative<ModalDamping>(report.model->damping());
   return out;
 }
 
@@ -134,24 +133,24 @@ void plot_unbalance_section_forces(const UnbalanceReport& report,
   if (forces.per_speed.empty()) return;
   const RotorModel& model = *report.model;
   const UnitNames u = unit_names(model.units());
-  // The envelope: at each element end, the largest semi-axis over the speeds.
-  const auto envelope = [&](bool moment) {
-    return [&, moment](const ShaftSectionForces<HarmonicSectionResultant>& e, bool start) {
-      // Every speed lists the same elements in the same order: e's position is its position.
-      const auto position = static_cast<std::size_t>(&e - forces.per_speed.front().elements.data());
-      double largest = 0;
-      for (const auto& speed : forces.per_speed) {
-        const auto& same = speed.elements.at(position);
-        const SupportLoadOrbits o =
-            support_load_orbits(start ? same.at_start : same.at_end, report.reference_angle);
-        largest = std::max(largest, moment ? o.moment.major_semi_axis : o.force.major_semi_axis);
-      }
-      return largest;
-    };
-  };
+  // The envelope: at each element end, the largest semi-axes over the speeds (every speed lists
+  // the same elements in the same order). [i][0] at the start, [i][1] at the end.
   const auto& elements = forces.per_speed.front().elements;
-  const std::string data = block("V", segments(model, elements, envelope(false))) +
-                           block("M", segments(model, elements, envelope(true)));
+  std::vector<std::array<double, 2>> shear(elements.size()), moment(elements.size());
+  for (const auto& speed : forces.per_speed)
+    for (std::size_t i = 0; i < elements.size(); ++i)
+      for (int side = 0; side < 2; ++side) {
+        const auto& e = speed.elements.at(i);
+        const SupportLoadOrbits o =
+            support_load_orbits(side == 0 ? e.at_start : e.at_end, report.reference_angle);
+        shear[i][side] = std::max(shear[i][side], o.force.major_semi_axis);
+        moment[i][side] = std::max(moment[i][side], o.moment.major_semi_axis);
+      }
+  const auto of = [](const std::vector<std::array<double, 2>>& v) {
+    return [&v](std::size_t i, bool start) { return v[i][start ? 0 : 1]; };
+  };
+  const std::string data = block("V", segments(model, elements, of(shear))) +
+                           block("M", segments(model, elements, of(moment)));
   const auto curve = [](const char* name) {
     return fmt::format(
         "${} with linespoints lc rgb '{}' lw 2 pt 7 ps 0.5 title 'largest over the "

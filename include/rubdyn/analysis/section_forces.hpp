@@ -52,4 +52,12 @@ HarmonicSectionForcesResult harmonic_section_forces(const RotorModel& model,
                                                     const ComplexVector& amplitudes,
                                                     double frequency, double spin_speed);
 
+/// The same for several responses (amplitudes[j] at frequencies[j] and spin_speeds[j], e.g. an
+/// unbalance response's speeds), the element matrices formed once for all. Throws ModelError
+/// unless the three lists have one length.
+std::vector<HarmonicSectionForcesResult> harmonic_section_forces(
+    const RotorModel& model, const LinearRotorSystem& system,
+    const std::vector<ComplexVector>& amplitudes, const std::vector<double>& frequencies,
+    const std::vector<double>& spin_speeds);
+
 }  // namespace rubdyn
