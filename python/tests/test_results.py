@@ -186,6 +186,7 @@ def test_section_forces_of_the_static_deflection_and_the_unbalance_response(roto
     # The clamp (node 6, z = 0) carries the rotor's weight, downward: m g = 0.653304 × 386.088.
     first = list(s["start_node"]).index(6)
     assert s["z_start"][first] == 0.0
+    # rel 1e-5: the mass is rubdyn check's, printed to 6 digits.
     assert s["resultants"][first, 0, 1] == pytest.approx(-0.653304 * 386.088, rel=1e-5)
     assert rubdyn.static(rotor, gravity=True).section_forces_csv().startswith("element,node,z_in")
     u = rubdyn.unbalance_response(rotor, [rubdyn.unbalance(1, 0.2)], rpm=[1000.0, 2000.0])

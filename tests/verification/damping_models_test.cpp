@@ -97,6 +97,8 @@ RotorModel beam_with_element_damping(ShaftDamping damping, int damped_elements =
   return test::uniform_beam(b);  // [damping] none
 }
 
+// The matrices compared below are the same element matrices summed in another order: they
+// agree to round-off, so 1e-14 relative is asked.
 double relative_difference(const SparseMatrix& a, const SparseMatrix& b) {
   return (Matrix(a) - Matrix(b)).norm() / Matrix(b).norm();
 }

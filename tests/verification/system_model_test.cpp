@@ -146,6 +146,7 @@ probes = [1, 100]
       std::find_if(r.supports.begin(), r.supports.end(),
                    [](const SupportLoadHistory& h) { return h.name == "casing_mount"; });
   ASSERT_NE(mount, r.supports.end());
+  // The support load is K_e q of the same recorded displacement: equal up to round-off, 1e-9.
   for (Index i = 0; i < casing.rows(); i += 50)
     EXPECT_NEAR(mount->load(i, 0), 2.0e5 * casing(i, 0), 1e-9 * 2.0e5 * peak) << i;
 }
