@@ -201,7 +201,7 @@ int run_study(const RunArgs& args) {
     if (completed)
       screen.print("{}\n", result.message);
     else
-      fmt::print(screen.quiet() ? stderr : stdout, "{}\n", result.message);
+      screen.problem("{}\n", result.message);
   }
   for (const std::string& w : result.warnings) fmt::print(stderr, "warning: {}\n", w);
   screen.print("wrote {}/ (summary.json lists the run{})\n", dir.string(),

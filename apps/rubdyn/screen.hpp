@@ -3,6 +3,7 @@
 #pragma once
 
 #include <fmt/format.h>
+#include <cstdio>
 #include <utility>
 
 namespace rubdyn::cli {
@@ -20,6 +21,12 @@ class Screen {
   template <class... Args>
   void print(fmt::format_string<Args...> format, Args&&... args) const {
     if (!quiet_) fmt::print(format, std::forward<Args>(args)...);
+  }
+  /// What the user must hear even with -q (why a run ended early, a failed check): on standard
+  /// output as usual, on standard error with -q.
+  template <class... Args>
+  void problem(fmt::format_string<Args...> format, Args&&... args) const {
+    fmt::print(quiet_ ? stderr : stdout, format, std::forward<Args>(args)...);
   }
   bool quiet() const { return quiet_; }
 

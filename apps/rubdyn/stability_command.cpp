@@ -54,8 +54,7 @@ int run_stability(const StabilityArgs& args) {
           c.unstable_from_start ? "unstable from the first point" : "stable over the range");
   }
   if (failed > 0)  // exit code 3: said even with -q
-    fmt::print(screen.quiet() ? stderr : stdout,
-               "{} point(s) without a steady rub: see stability.csv\n", failed);
+    screen.problem("{} point(s) without a steady rub: see stability.csv\n", failed);
   screen.print("wrote {}/ (stability.csv, onset.csv, {}summary.json)\n", dir.string(),
                args.screen.no_pictures ? "" : "growth_rate.png, ");
   return failed > 0 ? 3 : 0;

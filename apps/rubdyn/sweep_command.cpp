@@ -139,9 +139,8 @@ int finish(const Screen& screen, const fs::path& dir, const Prepared& p, bool st
   const std::size_t total = p.sweep.cases.size();
   if (all.records.size() < total) {
     // Why the sweep ended early reaches the user even with -q.
-    fmt::print(screen.quiet() ? stderr : stdout,
-               "{}: {} of {} cases recorded in {}; rerun the same command to run the rest\n",
-               stopped ? "interrupted" : "stopped", all.records.size(), total, dir.string());
+    screen.problem("{}: {} of {} cases recorded in {}; rerun the same command to run the rest\n",
+                   stopped ? "interrupted" : "stopped", all.records.size(), total, dir.string());
     return stopped ? 130 : 3;
   }
   write_results_csv(dir, context, all.records);
@@ -161,13 +160,12 @@ int finish(const Screen& screen, const fs::path& dir, const Prepared& p, bool st
   screen.print("{} cases: {} completed, {} diverged, {} failed\n", total, counts["completed"],
                counts["diverged"], counts["failed"]);
   // Cases that did not complete and pictures not made are said even with -q.
-  FILE* problems = screen.quiet() ? stderr : stdout;
   std::size_t shown = 0;
   for (const auto& [id, r] : all.records)
     if (r.status != "completed" && shown++ < 5)
-      fmt::print(problems, "  case {} {}: {}\n", id, r.status, r.message);
+      screen.problem("  case {} {}: {}\n", id, r.status, r.message);
   for (const auto& [name, error] : plot_errors)
-    fmt::print(problems, "  picture {} not made: {}\n", name, error);
+    screen.problem("  picture {} not made: {}\n", name, error);
   screen.print("wrote {}/ (results.csv, {}{} picture(s), summary.json)\n", dir.string(),
                h5 ? "results.h5, " : "", pictures ? p.sweep.plots.size() - plot_errors.size() : 0);
   return counts["completed"] == total ? 0 : 4;

@@ -99,10 +99,15 @@ int run_validate(const ValidateArgs& args) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const std::lock_guard lock(print);
-    for (const ClaimResult& c : results[k])
-      if (wanted(args, g, c) && !(c.passed && screen.quiet()))  // -q still shows a failure
-        fmt::print(screen.quiet() ? stderr : stdout, "{:<38} {:<15} {:6.1f} s  {}\n", c.id,
-                   validation::verdict(c), seconds, c.passed ? c.ours : c.note);
+    for (const ClaimResult& c : results[k]) {
+      if (!wanted(args, g, c)) continue;
+      if (c.passed)
+        screen.print("{:<38} {:<15} {:6.1f} s  {}\n", c.id, validation::verdict(c), seconds,
+                     c.ours);
+      else  // said even with -q
+        screen.problem("{:<38} {:<15} {:6.1f} s  {}\n", c.id, validation::verdict(c), seconds,
+                       c.note);
+    }
     std::fflush(stdout);
     return true;
   });
