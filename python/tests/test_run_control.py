@@ -15,7 +15,8 @@ from conftest import BLADE_OUT
 def long_study():
     study = rubdyn.load_study(str(BLADE_OUT))
     study["transient.duration"] = 1.0
-    study["transient.time_step"] = 2.0e-6  # 500k steps: several seconds
+    study["transient.time_step"] = 4.0e-7  # 2.5M steps: about 3 s
+    study["output.every"] = 50
     return study
 
 

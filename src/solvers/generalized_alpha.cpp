@@ -18,6 +18,23 @@ constexpr const char* kSingularMass =
     "the mass matrix is singular over the DOFs that have mass (a mass matrix that couples them "
     "without being positive definite)";
 
+// The speed correction of a solve (Impl::solve) is summed until its last term is this small
+// against the solution, in at most kSeriesMaxTerms terms each at most kSeriesMaxContraction of
+// the one before; past kSeriesTermsBeforeRefresh terms the next step factorises afresh. Three
+// terms reach rounding while the speed has moved by about 1e-5 of M/(βh²) against G/(βh).
+constexpr double kSeriesTolerance = 1e-15, kSeriesMaxContraction = 0.05;
+constexpr int kSeriesMaxTerms = 8, kSeriesTermsBeforeRefresh = 3;
+
+namespace {
+
+// An Eigen expression is reduced in place: no temporary vector (a malloc per Newton iteration).
+template <class Expression>
+double max_abs(const Eigen::MatrixBase<Expression>& v) {
+  return v.size() ? v.cwiseAbs().maxCoeff() : 0.0;
+}
+
+}  // namespace
+
 // A step with a coupled state has converged when its values moved by less than this (relative)
 // in the last iteration, besides the residual.
 constexpr double kCoupledStateTolerance = 1e-6;
@@ -152,25 +169,40 @@ class GeneralizedAlphaIntegrator::Impl {
     bool operator==(const Key&) const = default;
   };
 
-  /// Factorises J unless the previous factorisation is still exact. Returns false if singular.
-  bool factorize(const Key& key, const NonlinearTangent& tangent, IntegrationStats& stats) {
+  /// Makes J solvable, reusing the last factorisation while it stays exact or, when only the
+  /// scales (c, k) moved, correcting for them in `solve`. `reuse` false factorises afresh.
+  /// Returns false if J is singular. `tangent` and `stats` must outlive the solves that follow.
+  bool factorize(const Key& key, const NonlinearTangent& tangent, IntegrationStats& stats,
+                 bool reuse = true) {
+    pending = {key, &tangent, &stats};
     const bool has_tangent = !tangent.d_q.empty() || !tangent.d_qdot.empty();
+    // Same scheme coefficients (step size): the scales alone moved, by D = ΔcC C₁ + ΔkK K₁.
+    const bool drift_ok = reuse && factored && !refresh && key.cm == last_key.cm &&
+                          key.cc == last_key.cc && key.ck == last_key.ck;
     if (low_rank) {
-      if (!(factored && !last_had_tangent && key == last_key)) {
+      if (!(factored && !last_had_tangent && (key == last_key || drift_ok))) {
         if (!factorize_full(key, NonlinearTangent{}, stats)) return false;
         inverse_columns = inverse(Eigen::all, low_rank_dofs);
         inverse_block = inverse(low_rank_dofs, low_rank_dofs);
       }
+      set_drift(key);
       update_active = has_tangent && update_low_rank(key, tangent);
       if (update_active || !has_tangent) {
         if (update_active) ++stats.low_rank_updates;
         return true;
       }
       // The p×p matrix is singular or the tangent left P: factorise J as a whole.
-    } else if (factored && !has_tangent && !last_had_tangent && key == last_key) {
+    } else if (factored && !has_tangent && !last_had_tangent && (key == last_key || drift_ok)) {
+      set_drift(key);
       return true;
     }
     return factorize_full(key, tangent, stats);
+  }
+
+  /// J − (the factorised matrix) = drift_c C₁ + drift_k K₁ for the scales of `key`.
+  void set_drift(const Key& key) {
+    drift_c = key.cc * (key.c - last_key.c);
+    drift_k = key.ck * (key.k - last_key.k);
   }
 
   /// T = −c_K ∂g/∂q − c_C ∂g/∂q̇ on P and the LU of S = I + T A_PP; false if S is singular or
@@ -198,6 +230,8 @@ class GeneralizedAlphaIntegrator::Impl {
     const bool has_tangent = !tangent.d_q.empty() || !tangent.d_qdot.empty();
     ++stats.factorizations;
     update_active = false;
+    refresh = false;
+    drift_c = drift_k = 0;
     if (dense) {
       Matrix j = key.cm * m + key.cc * c0 + key.ck * k0;
       if (key.c != 0) j += (key.cc * key.c) * c1;
@@ -229,7 +263,44 @@ class GeneralizedAlphaIntegrator::Impl {
     return true;
   }
 
-  void solve(const Vector& rhs, Vector& out) {
+  /// out = J⁻¹ rhs for the J of the last `factorize`. Returns false if J is singular.
+  ///
+  /// While the speed changes, J = B + D with B factorised at an earlier speed and
+  /// D = drift_c C₁ + drift_k K₁ small against B (which M/(βh²) dominates): then
+  /// J⁻¹ = Σ (−B⁻¹D)ᵏ B⁻¹, summed to rounding, costs a few products where a new factorisation
+  /// of a spin-down's every step cost n³. A series that needs many terms asks for a new
+  /// factorisation at the next step; one that converges slowly is replaced by it now.
+  bool solve(const Vector& rhs, Vector& out) {
+    solve_factorised(rhs, out);
+    if (drift_c == 0 && drift_k == 0) return true;
+    neumann_term = out;
+    double previous = max_abs(neumann_term);
+    for (int terms = 1;; ++terms) {
+      if (dense) {
+        neumann_product.noalias() = drift_c * (c1 * neumann_term);
+        if (drift_k != 0) neumann_product.noalias() += drift_k * (k1 * neumann_term);
+      } else {
+        neumann_product = drift_c * (sys.varying_damping() * neumann_term);
+        if (drift_k != 0) neumann_product += drift_k * (sys.varying_stiffness() * neumann_term);
+      }
+      solve_factorised(neumann_product, neumann_term);
+      out -= neumann_term;
+      neumann_term = -neumann_term;
+      const double size = max_abs(neumann_term);
+      if (size <= kSeriesTolerance * max_abs(out)) {
+        if (terms > kSeriesTermsBeforeRefresh) refresh = true;
+        return true;
+      }
+      if (size > kSeriesMaxContraction * previous || terms == kSeriesMaxTerms) break;
+      previous = size;
+    }
+    if (!factorize(pending.key, *pending.tangent, *pending.stats, false)) return false;
+    solve_factorised(rhs, out);
+    return true;
+  }
+
+  /// out = B⁻¹ rhs for the factorised matrix B (with the low-rank update, if active).
+  void solve_factorised(const Vector& rhs, Vector& out) {
     if (!dense) {
       out = slu.solve(rhs);
       return;
@@ -263,6 +334,16 @@ class GeneralizedAlphaIntegrator::Impl {
   Eigen::SparseLU<SparseMatrix> slu, mass_slu;
   bool analyzed = false, factored = false, last_had_tangent = false;
   Key last_key{};
+  // The speed correction of `solve`: J − B = drift_c C₁ + drift_k K₁; refresh asks for a new
+  // factorisation at the next `factorize`; `pending` is what the last one was asked for.
+  double drift_c = 0, drift_k = 0;
+  bool refresh = false;
+  Vector neumann_term, neumann_product;
+  struct Request {
+    Key key{};
+    const NonlinearTangent* tangent = nullptr;
+    IntegrationStats* stats = nullptr;
+  } pending;
 };
 
 GeneralizedAlphaIntegrator::GeneralizedAlphaIntegrator(const SecondOrderSystem& system,
@@ -294,16 +375,6 @@ IntegratorState GeneralizedAlphaIntegrator::initial_state(double t0, Vector q0, 
   s.v = std::move(v0);
   return s;
 }
-
-namespace {
-
-// An Eigen expression is reduced in place: no temporary vector (a malloc per Newton iteration).
-template <class Expression>
-double max_abs(const Eigen::MatrixBase<Expression>& v) {
-  return v.size() ? v.cwiseAbs().maxCoeff() : 0.0;
-}
-
-}  // namespace
 
 IntegrationReport GeneralizedAlphaIntegrator::integrate(
     IntegratorState& state, double t_end,
@@ -431,7 +502,7 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
       }
       if (it == control_.max_newton_iterations) break;
       if (!im.factorize({cm, cc, ck, jacobian_c, jacobian_k}, tangent, stats)) break;
-      im.solve(r, dq);
+      if (!im.solve(r, dq)) break;
       if (border.count > 0) {
         // (J + U Cᵀ)⁻¹ r = x − Z (I + CᵀZ)⁻¹ Cᵀx, x = J⁻¹ r, Z = J⁻¹ U, U = (1 − α_f) [s_k].
         const auto k = static_cast<Index>(border.count);
@@ -443,11 +514,13 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
           return sum;
         };
         border_z.resize(n, k);
-        for (Index c = 0; c < k; ++c) {
+        bool solved = true;
+        for (Index c = 0; c < k && solved; ++c) {
           border_column = ck * border.terms[static_cast<std::size_t>(c)].s;
-          im.solve(border_column, border_solved);
+          solved = im.solve(border_column, border_solved);
           border_z.col(c) = border_solved;
         }
+        if (!solved) break;
         Matrix capacitance = Matrix::Identity(k, k);
         Vector projected(k);
         for (Index row = 0; row < k; ++row) {

@@ -7,9 +7,18 @@ MatrixSystem::MatrixSystem(Matrix m, Matrix c, Matrix k, std::function<void(doub
     : m_(m.sparseView()),
       c_(c.sparseView()),
       k_(k.sparseView()),
-      zero_(m.rows(), m.cols()),
+      c1_(m.rows(), m.cols()),
+      k1_(m.rows(), m.cols()),
       force_(std::move(force)),
       k3_(k3) {}
+
+void MatrixSystem::vary(const Matrix& c1, std::function<double(double)> c_scale, const Matrix& k1,
+                        std::function<double(double)> k_scale) {
+  c1_ = c1.sparseView();
+  k1_ = k1.sparseView();
+  c_scale_ = std::move(c_scale);
+  k_scale_ = std::move(k_scale);
+}
 
 void MatrixSystem::external_force(double t, Vector& f) const {
   f.setZero(size());

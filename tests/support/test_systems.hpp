@@ -7,19 +7,22 @@
 
 namespace rubdyn::test {
 
-/// M q̈ + C q̇ + K q = f(t) + g(q), constant matrices, optional Duffing term g_i = −k₃ q_i³.
+/// M q̈ + C q̇ + K q = f(t) + g(q), constant matrices, optional Duffing term g_i = −k₃ q_i³;
+/// with `vary`, C = C₀ + c(t) C₁ and K = K₀ + k(t) K₁ (a rotor's Ω G and Ω̇ Kst).
 class MatrixSystem final : public SecondOrderSystem {
  public:
   MatrixSystem(Matrix m, Matrix c, Matrix k, std::function<void(double, Vector&)> force = {},
                double k3 = 0.0);
+  void vary(const Matrix& c1, std::function<double(double)> c_scale, const Matrix& k1,
+            std::function<double(double)> k_scale);
   Index size() const override { return m_.rows(); }
   const SparseMatrix& mass() const override { return m_; }
   const SparseMatrix& damping() const override { return c_; }
-  const SparseMatrix& varying_damping() const override { return zero_; }
+  const SparseMatrix& varying_damping() const override { return c1_; }
   const SparseMatrix& stiffness() const override { return k_; }
-  const SparseMatrix& varying_stiffness() const override { return zero_; }
-  double damping_scale(double) const override { return 0.0; }
-  double stiffness_scale(double) const override { return 0.0; }
+  const SparseMatrix& varying_stiffness() const override { return k1_; }
+  double damping_scale(double t) const override { return c_scale_ ? c_scale_(t) : 0.0; }
+  double stiffness_scale(double t) const override { return k_scale_ ? k_scale_(t) : 0.0; }
   void external_force(double t, Vector& f) const override;
   bool add_nonlinear_force(double t, const Vector& q, const Vector& qdot, Vector& f,
                            NonlinearTangent* tangent) const override;
@@ -28,8 +31,9 @@ class MatrixSystem final : public SecondOrderSystem {
   std::vector<double> breakpoints() const override { return {}; }
 
  private:
-  SparseMatrix m_, c_, k_, zero_;
+  SparseMatrix m_, c_, k_, c1_, k1_;
   std::function<void(double, Vector&)> force_;
+  std::function<double(double)> c_scale_, k_scale_;
   double k3_;
 };
 

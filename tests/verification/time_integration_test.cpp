@@ -1,8 +1,10 @@
 // Time integrators: convergence order on a problem with a known solution, energy conservation of
 // the average-acceleration rule, high-frequency dissipation of HHT-α and generalized-α, Newton on a
-// nonlinear (Duffing) problem, and adaptive stepping. The same checks run for every scheme.
+// nonlinear (Duffing) problem, adaptive stepping, and a speed that changes at every step solved
+// as exactly as with a new factorisation per step. The same checks run for every scheme.
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
 #include <cmath>
 
 #include "rubdyn/solvers/generalized_alpha.hpp"
@@ -190,6 +192,69 @@ TEST(Integrator, ObserverCanStopTheRunAndKeepsTheState) {
   EXPECT_EQ(rep.status, IntegrationReport::Status::Stopped);
   EXPECT_NEAR(s.time, 0.5, 1e-9);
   EXPECT_EQ(rep.stats.steps, 50);
+}
+
+// Two disks on a shaft, in x and y each, spinning down: M q̈ + (C₀ + Ω G) q̇ + (K + Ω̇ Kst) q = f
+// with Ω = 600 − 500 t rad/s and an unbalance force turning with the rotor. The integrator keeps
+// one factorisation across many speeds and corrects its solves by a series; Newmark's average
+// acceleration solved with a new LU at every step is the reference. Both are the same
+// arithmetic up to rounding: 1e-11 of the largest displacement over 2000 steps.
+TEST(Integrator, ASpeedChangingAtEveryStepIsSolvedAsWithANewFactorisationPerStep) {
+  const double ip = 0.08, h = 1e-4, duration = 0.2;
+  const Matrix m = Eigen::Vector4d(2.0, 2.0, 1.5, 1.5).asDiagonal();
+  Matrix k(4, 4), g = Matrix::Zero(4, 4), kst = Matrix::Zero(4, 4);
+  k << 3e5, 0, -1e5, 0, 0, 3e5, 0, -1e5, -1e5, 0, 2e5, 0, 0, -1e5, 0, 2e5;
+  const Matrix c0 = 1e-4 * k;
+  for (int d = 0; d < 2; ++d) {  // G and Kst of each disk, skew in (x, y)
+    g(2 * d, 2 * d + 1) = ip;
+    g(2 * d + 1, 2 * d) = -ip;
+    kst(2 * d, 2 * d + 1) = 0.5 * ip;
+    kst(2 * d + 1, 2 * d) = -0.5 * ip;
+  }
+  const auto speed = [](double t) { return 600.0 - 500.0 * t; };
+  const auto force = [&](double t, Vector& f) {
+    const double phase = 600.0 * t - 250.0 * t * t, w = speed(t);
+    f[0] = 1e-3 * w * w * std::cos(phase);
+    f[1] = 1e-3 * w * w * std::sin(phase);
+  };
+  test::MatrixSystem sys(m, c0, k, force);
+  sys.vary(g, speed, kst, [](double) { return -500.0; });
+
+  // The reference: a1 from (M + γh C₁ + βh² K₁) a₁ = f₁ − C₁ ṽ − K₁ q̃ at every step.
+  const double beta = 0.25, gamma = 0.5;
+  Vector q = Vector::Zero(4), v = Vector::Zero(4), f = Vector::Zero(4);
+  force(0.0, f);
+  Vector a = m.inverse() * f;
+  const long steps = std::lround(duration / h);
+  for (long i = 1; i <= steps; ++i) {
+    const double t = static_cast<double>(i) * h;
+    const Matrix c = c0 + speed(t) * g, kt = k - 500.0 * kst;
+    const Vector qp = q + h * v + (0.5 - beta) * h * h * a, vp = v + (1 - gamma) * h * a;
+    force(t, f);
+    a = Eigen::PartialPivLU<Matrix>(m + gamma * h * c + beta * h * h * kt)
+            .solve(f - c * vp - kt * qp);
+    q = qp + beta * h * h * a;
+    v = vp + gamma * h * a;
+  }
+
+  for (Index dense_limit : {Index{60}, Index{0}}) {  // dense inverse, sparse LU
+    StepControl control;
+    control.time_step = h;
+    control.dense_limit = dense_limit;
+    GeneralizedAlphaIntegrator integrator(sys, TimeScheme::newmark_average_acceleration(), control);
+    IntegratorState s = integrator.initial_state(0.0, Vector::Zero(4), Vector::Zero(4));
+    double peak = 0;
+    const IntegrationReport rep = integrator.integrate(s, duration, [&](const IntegratorState& st) {
+      peak = std::max(peak, st.q.cwiseAbs().maxCoeff());
+      return true;
+    });
+    ASSERT_EQ(rep.status, IntegrationReport::Status::Completed);
+    EXPECT_EQ(rep.stats.steps, steps);
+    EXPECT_LT((s.q - q).cwiseAbs().maxCoeff(), 1e-11 * peak) << "dense_limit " << dense_limit;
+    EXPECT_LT((s.v - v).cwiseAbs().maxCoeff(), 1e-11 * peak / h) << "dense_limit " << dense_limit;
+    // The point of the series: far fewer factorisations than steps.
+    EXPECT_LT(rep.stats.factorizations, steps / 10) << "dense_limit " << dense_limit;
+  }
 }
 
 }  // namespace
