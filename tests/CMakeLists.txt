@@ -27,6 +27,11 @@ file(GLOB UNIT_TESTS CONFIGURE_DEPENDS unit/*.cpp)
 file(GLOB VERIFICATION_TESTS CONFIGURE_DEPENDS verification/*.cpp)
 rubdyn_test_suite(rubdyn_unit_tests ${UNIT_TESTS})
 target_link_libraries(rubdyn_unit_tests PRIVATE tomlplusplus::tomlplusplus)  # input_docs_test
+if(RUBDYN_WITH_HDF5)
+  target_link_libraries(rubdyn_unit_tests PRIVATE hdf5::hdf5)  # hdf5_writer_test reads back
+else()
+  set_source_files_properties(unit/hdf5_writer_test.cpp PROPERTIES HEADER_FILE_ONLY ON)
+endif()
 rubdyn_test_suite(rubdyn_verification_tests ${VERIFICATION_TESTS})
 
 add_executable(rubdyn_cli_tests cli/cli_test.cpp cli/run_test.cpp cli/sweep_test.cpp

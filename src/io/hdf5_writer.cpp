@@ -43,7 +43,11 @@ long long Hdf5Writer::check_id(long long id, const std::string& what) const {
 
 bool hdf5_writer_available() { return true; }
 
-Hdf5Writer::Hdf5Writer(const std::filesystem::path& path) : path_(path) {
+Hdf5Writer::Hdf5Writer(const std::filesystem::path& path, int deflate_level)
+    : path_(path), deflate_level_(deflate_level) {
+  if (deflate_level < 0 || deflate_level > 9)
+    throw std::invalid_argument(
+        fmt::format("HDF5 deflate level {}: expected 0 (none) to 9", deflate_level));
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by exceptions instead
   // In memory, grown 1 MiB at a time, never backed by a file of HDF5's own; a strong close
   // closes whatever a failed call left open in it.
@@ -81,8 +85,10 @@ void Hdf5Writer::matrix(const std::string& path, const Matrix& data, const std::
     // Chunks under HDF5's default 1 MiB chunk cache: ≤ 2048 rows.
     const hsize_t chunk[2] = {std::min<hsize_t>(dims[0], 2048), dims[1]};
     H5Pset_chunk(dcpl.get(), 2, chunk);
-    H5Pset_shuffle(dcpl.get());
-    H5Pset_deflate(dcpl.get(), 4);
+    if (deflate_level_ > 0) {
+      H5Pset_shuffle(dcpl.get());
+      H5Pset_deflate(dcpl.get(), static_cast<unsigned>(deflate_level_));
+    }
   }
   const Owned lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
   H5Pset_create_intermediate_group(lcpl.get(), 1);

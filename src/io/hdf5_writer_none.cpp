@@ -8,7 +8,7 @@ namespace rubdyn {
 
 bool hdf5_writer_available() { return false; }
 
-Hdf5Writer::Hdf5Writer(const std::filesystem::path& path) {
+Hdf5Writer::Hdf5Writer(const std::filesystem::path& path, int) {
   throw std::runtime_error("cannot write " + path.string() +
                            ": rubdyn was built without HDF5 (RUBDYN_WITH_HDF5=OFF)");
 }

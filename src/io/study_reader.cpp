@@ -579,6 +579,10 @@ TransientSettings read_transient(TableReader& root, const RotorModel& model, Stu
       o->fail("every", fmt::format("about {:.3g} recorded times: more than 2e7 (raise 'every')",
                                    s.duration / s.control.time_step / every));
     s.displacement_limit = o->optional_number("displacement_limit", Check::Positive).value_or(0.0);
+    study.hdf5_compression = o->optional_integer("compression").value_or(0);
+    if (study.hdf5_compression < 0 || study.hdf5_compression > 9)
+      o->fail("compression", fmt::format("expected a deflate level from 0 (none) to 9, got {}",
+                                         study.hdf5_compression));
     read_interface_loads(*o, model, study.interactions, study);
     o->finish();
   }

@@ -298,7 +298,7 @@ void write_hdf5(const Study& study, const TransientResult& r, const fs::path& fi
   const UnitNames u = unit_names(study.model->units());
   const std::string energy = fmt::format("{}*{}", u.force, u.length);  // force·length
   {
-    Hdf5Writer h5(file);  // written only by commit(), atomically
+    Hdf5Writer h5(file, study.hdf5_compression);  // written only by commit(), atomically
     h5.attribute("/", "title", study.title);
     h5.attribute("/", "unit_system", std::string(to_string(study.model->units())));
     h5.attribute("/", "status", std::string(to_string(r.status)));

@@ -82,9 +82,11 @@ TEST_F(Outputs, AFullDiskFailsCleanlyNamingTheFile) {
 TEST_F(Outputs, AFullDiskDuringTheRunStopsItAsFailedAndKeepsTheRest) {
   // 0.2 s of all DOFs is 5.8 MB; with files limited to 1.5 MB the stream's second 1 MiB write
   // fails mid-run. The run stops there as failed (exit 4), and the other outputs, with the
-  // histories up to that time, are written with the diagnosis.
+  // histories up to that time, are written with the diagnosis (transient.h5 compressed, to fit
+  // in the 1.5 MB: 2.2 MB as it is).
   std::string text = read_file(dir / "study.toml");
   text.replace(text.find("duration = 0.02"), 15, "duration = 0.2");
+  text += "compression = 4\n";
   std::ofstream(dir / "study.toml") << text;
   const fs::path out = dir / "out";
   const auto r = rubdyn::test::run_rubdyn_limited({"run", study(), "-q", "-o", out.string()},

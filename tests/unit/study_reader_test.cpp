@@ -99,6 +99,7 @@ TEST(StudyReader, MapsAValidStudyOntoTheRunSettings) {
   EXPECT_EQ(s.transient.scheme.name, "hht");
   EXPECT_NEAR(s.transient.scheme.alpha_f, 0.1, 1e-15);
   EXPECT_EQ(s.transient.record_every, 4);
+  EXPECT_EQ(s.hdf5_compression, 0);  // none unless asked
   EXPECT_EQ(s.transient.probe_nodes, std::vector<Index>{1});
   EXPECT_EQ(s.transient.displacement_limit, 0.01);
 }
@@ -125,6 +126,8 @@ TEST(StudyReader, ErrorsNameTheKey) {
   EXPECT_EQ(expect_error(kModel + replace(kRest, "time_step = 1e-4", "time_step = 1.0")).key(),
             "transient.time_step");
   EXPECT_EQ(expect_error(kModel + replace(kRest, "every = 4", "every = 0")).key(), "output.every");
+  EXPECT_EQ(expect_error(kModel + replace(kRest, "every = 4", "every = 4\ncompression = 10")).key(),
+            "output.compression");
   EXPECT_EQ(expect_error(kModel + replace(kRest, "probes = [2]", "probes = [7]")).key(),
             "output.probes");
   EXPECT_EQ(expect_error(kModel + kRest + "[transient2]\n").key(), "transient2");

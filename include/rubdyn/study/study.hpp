@@ -74,6 +74,9 @@ struct Study {
   /// NASTRAN bulk data, interface_loads.bdf (io/interface_loads.hpp); the first id of its cards.
   std::vector<std::string> interface_loads;
   int interface_loads_first_id = 1000;
+  /// Deflate level of transient.h5 ([output] compression): 0 stores the data as it is (the
+  /// default: the fastest to write), 1-9 shuffle + deflate, smaller and slower.
+  int hdf5_compression = 0;
 };
 
 /// The model the study runs: its model with the study's damping, if the study gives one.
