@@ -1,6 +1,7 @@
 #include "io/detail/plot_series.hpp"
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <cmath>
 
 #include "rubdyn/core/units.hpp"
@@ -40,6 +41,43 @@ std::vector<double> unwrap_degrees(const std::vector<double>& wrapped) {
     out[k] = out[k - 1] + d;
   }
   return out;
+}
+
+std::vector<std::size_t> envelope_rows(
+    std::size_t count, std::size_t buckets,
+    const std::vector<std::function<double(std::size_t)>>& curves) {
+  std::vector<std::size_t> rows;
+  if (count <= 3 * buckets || buckets == 0) {
+    for (std::size_t k = 0; k < count; ++k) rows.push_back(k);
+    return rows;
+  }
+  for (std::size_t b = 0; b < buckets; ++b) {
+    const std::size_t first = b * count / buckets, end = (b + 1) * count / buckets;
+    std::vector<std::size_t> kept{first};
+    for (const auto& value : curves) {
+      std::size_t low = first, high = first;
+      for (std::size_t k = first + 1; k < end; ++k) {
+        const double v = value(k);
+        if (v < value(low)) low = k;
+        if (v > value(high)) high = k;
+      }
+      kept.push_back(low);
+      kept.push_back(high);
+    }
+    std::sort(kept.begin(), kept.end());
+    kept.erase(std::unique(kept.begin(), kept.end()), kept.end());
+    rows.insert(rows.end(), kept.begin(), kept.end());
+  }
+  if (rows.back() != count - 1) rows.push_back(count - 1);
+  return rows;
+}
+
+std::vector<std::size_t> strided_rows(std::size_t count, std::size_t most) {
+  std::vector<std::size_t> rows;
+  const std::size_t stride = std::max<std::size_t>(1, count / std::max<std::size_t>(most, 1));
+  for (std::size_t k = 0; k < count; k += stride) rows.push_back(k);
+  if (count > 0 && rows.back() != count - 1) rows.push_back(count - 1);
+  return rows;
 }
 
 }  // namespace rubdyn

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "io/detail/append_format.hpp"
 #include "io/detail/atomic_file.hpp"
 #include "io/detail/gnuplot.hpp"
 #include "io/detail/hdf5_writer.hpp"
@@ -39,15 +40,15 @@ std::string probes_csv(const RotorModel& model, const TransientResult& r) {
   for (Index node : r.probe_nodes)
     for (const char* c : {"ux", "uy", "uz", "rx", "ry", "rz", "radial"}) {
       const bool rotation = c[0] == 'r' && c[1] != 'a';
-      out += fmt::format(",node{}_{}_{}", node_id(model, node), c, rotation ? "rad" : L);
+      append_format(out, ",node{}_{}_{}", node_id(model, node), c, rotation ? "rad" : L);
     }
   out += "\n";
   for (std::size_t k = 0; k < r.time.size(); ++k) {
-    out += fmt::format("{:.10g},{:.8g}", r.time[k], rad_s_to_rpm(r.speed[k]));
+    append_format(out, "{:.10g},{:.8g}", r.time[k], rad_s_to_rpm(r.speed[k]));
     for (const Matrix& d : r.probe_displacement) {
       const auto row = static_cast<Index>(k);
-      for (int c = 0; c < kDofsPerNode; ++c) out += fmt::format(",{:.10g}", d(row, c));
-      out += fmt::format(",{:.10g}", std::hypot(d(row, 0), d(row, 1)));
+      for (int c = 0; c < kDofsPerNode; ++c) append_format(out, ",{:.10g}", d(row, c));
+      append_format(out, ",{:.10g}", std::hypot(d(row, 0), d(row, 1)));
     }
     out += "\n";
   }
@@ -59,13 +60,13 @@ std::string supports_csv(const RotorModel& model, const TransientResult& r) {
   std::string out = "time_s";
   for (const auto& s : r.supports)
     for (const char* c : {"fx", "fy", "fz", "mx", "my", "mz"})
-      out += fmt::format(",{}_{}_{}", s.name, c, c[0] == 'f' ? u.force : u.moment);
+      append_format(out, ",{}_{}_{}", s.name, c, c[0] == 'f' ? u.force : u.moment);
   out += "\n";
   for (std::size_t k = 0; k < r.time.size(); ++k) {
-    out += fmt::format("{:.10g}", r.time[k]);
+    append_format(out, "{:.10g}", r.time[k]);
     for (const auto& s : r.supports)
       for (int c = 0; c < kDofsPerNode; ++c)
-        out += fmt::format(",{:.10g}", s.load(static_cast<Index>(k), c));
+        append_format(out, ",{:.10g}", s.load(static_cast<Index>(k), c));
     out += "\n";
   }
   return out;
@@ -94,32 +95,40 @@ std::string interactions_csv(const RotorModel& model, const TransientResult& r) 
                           : fmt::format(",{}_{}_{}", h.name, c, unit);
   out += "\n";
   for (std::size_t k = 0; k < r.time.size(); ++k) {
-    out += fmt::format("{:.10g}", r.time[k]);
+    append_format(out, "{:.10g}", r.time[k]);
     const auto row = static_cast<Index>(k);
     for (const auto& h : r.interactions) {
-      for (int c = 0; c < kDofsPerNode; ++c) out += fmt::format(",{:.10g}", h.load(row, c));
-      out += fmt::format(",{:.10g},{},{:.10g},{:.10g},{:.10g}",
-                         std::hypot(h.load(row, 0), h.load(row, 1)), h.contacts[k],
-                         h.max_penetration[k], h.dissipated_power[k], h.work[k]);
+      for (int c = 0; c < kDofsPerNode; ++c) append_format(out, ",{:.10g}", h.load(row, c));
+      append_format(out, ",{:.10g},{},{:.10g},{:.10g},{:.10g}",
+                    std::hypot(h.load(row, 0), h.load(row, 1)), h.contacts[k], h.max_penetration[k],
+                    h.dissipated_power[k], h.work[k]);
       const bool gyro = row < h.gyroscopic_moment.rows();  // hand-built histories may lack it
-      out += fmt::format(",{:.10g},{:.10g}", gyro ? h.gyroscopic_moment(row, 0) : 0.0,
-                         gyro ? h.gyroscopic_moment(row, 1) : 0.0);
+      append_format(out, ",{:.10g},{:.10g}", gyro ? h.gyroscopic_moment(row, 0) : 0.0,
+                    gyro ? h.gyroscopic_moment(row, 1) : 0.0);
     }
     out += "\n";
   }
   return out;
 }
 
+// Curves against time keep their envelope over this many runs of rows (at most three rows a
+// run: about 2.5 points a pixel of a 1200-pixel picture); orbits keep every n-th row, at most
+// about this many.
+constexpr std::size_t kPlotBuckets = 1000, kOrbitRows = 3000;
+
 void plot_interactions(const Study& study, const TransientResult& r, const fs::path& dir,
-                       PictureStyle style) {
+                       PictureStyle style, PictureBatch& pictures) {
   if (r.interactions.empty()) return;
   const UnitNames u = unit_names(study.model->units());
-  const std::size_t stride = std::max<std::size_t>(1, r.time.size() / 4000);
   std::string data, force, pen;
   for (std::size_t k = 0; k < r.interactions.size(); ++k) {
     const auto& h = r.interactions[k];
+    const auto in_plane = [&h](std::size_t i) {
+      return std::hypot(h.load(static_cast<Index>(i), 0), h.load(static_cast<Index>(i), 1));
+    };
+    const auto penetration = [&h](std::size_t i) { return h.max_penetration[i]; };
     std::vector<std::vector<double>> rows;
-    for (std::size_t i = 0; i < r.time.size(); i += stride) {
+    for (std::size_t i : envelope_rows(r.time.size(), kPlotBuckets, {in_plane, penetration})) {
       const auto row = static_cast<Index>(i);
       rows.push_back({r.time[i], std::hypot(h.load(row, 0), h.load(row, 1)), h.max_penetration[i],
                       static_cast<double>(h.contacts[i])});
@@ -131,7 +140,7 @@ void plot_interactions(const Study& study, const TransientResult& r, const fs::p
     pen += fmt::format("{}${} using 1:3 with lines lw 1.5 title {} noenhanced",
                        pen.empty() ? "" : ", ", name, gnuplot_quote(h.name));
   }
-  render_gnuplot(
+  pictures.add(
       data +
           fmt::format("set multiplot layout 2,1 title {} noenhanced\nset grid\nset key top right\n"
                       "set ylabel 'In-plane contact force ({})'\nplot {}\n"
@@ -143,15 +152,18 @@ void plot_interactions(const Study& study, const TransientResult& r, const fs::p
 
 // The supports' loads against time: radial force and axial force of each (bearings, mounts).
 void plot_support_loads(const Study& study, const TransientResult& r, const fs::path& dir,
-                        PictureStyle style) {
+                        PictureStyle style, PictureBatch& pictures) {
   if (r.supports.empty() || r.time.empty()) return;
   const UnitNames u = unit_names(study.model->units());
-  const std::size_t stride = std::max<std::size_t>(1, r.time.size() / 4000);
   std::string data, radial, axial;
   for (std::size_t k = 0; k < r.supports.size(); ++k) {
     const SupportLoadHistory& h = r.supports[k];
+    const auto radial_force = [&h](std::size_t i) {
+      return std::hypot(h.load(static_cast<Index>(i), 0), h.load(static_cast<Index>(i), 1));
+    };
+    const auto axial_force = [&h](std::size_t i) { return h.load(static_cast<Index>(i), 2); };
     std::vector<std::vector<double>> rows;
-    for (std::size_t i = 0; i < r.time.size(); i += stride) {
+    for (std::size_t i : envelope_rows(r.time.size(), kPlotBuckets, {radial_force, axial_force})) {
       const auto row = static_cast<Index>(i);
       rows.push_back({r.time[i], std::hypot(h.load(row, 0), h.load(row, 1)), h.load(row, 2)});
     }
@@ -162,7 +174,7 @@ void plot_support_loads(const Study& study, const TransientResult& r, const fs::
     axial += fmt::format("{}${} using 1:3 with lines lw 1.5 title {} noenhanced",
                          axial.empty() ? "" : ", ", name, gnuplot_quote(h.name));
   }
-  render_gnuplot(
+  pictures.add(
       data + fmt::format(
                  "set multiplot layout 2,1 title {} noenhanced\nset grid\nset key top right\n"
                  "set ylabel 'Radial force ({})'\nplot {}\n"
@@ -194,16 +206,16 @@ std::string spin_csv(const RotorModel& model, const TransientResult& r) {
   const UnitNames u = unit_names(model.units());
   const std::string energy = u.force + "*" + u.length;
   std::string out = "time_s,speed_rpm,speed_rad_s,angle_rad,acceleration_rad_s2";
-  for (const char* c : kTorqueTerms) out += fmt::format(",torque_{}_{}", c, u.moment);
-  for (const char* c : kTorqueTerms) out += fmt::format(",work_{}_{}", c, energy);
-  out += fmt::format(",kinetic_energy_{}\n", energy);
+  for (const char* c : kTorqueTerms) append_format(out, ",torque_{}_{}", c, u.moment);
+  for (const char* c : kTorqueTerms) append_format(out, ",work_{}_{}", c, energy);
+  append_format(out, ",kinetic_energy_{}\n", energy);
   const SpinHistory& h = *r.spin;
   for (std::size_t k = 0; k < r.time.size(); ++k) {
-    out += fmt::format("{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}", r.time[k],
-                       rad_s_to_rpm(r.speed[k]), r.speed[k], r.angle[k], h.acceleration[k]);
-    for (double v : torque_values(h.torque[k])) out += fmt::format(",{:.10g}", v);
-    for (double v : torque_values(h.work[k])) out += fmt::format(",{:.10g}", v);
-    out += fmt::format(",{:.10g}\n", h.kinetic_energy[k]);
+    append_format(out, "{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}", r.time[k],
+                  rad_s_to_rpm(r.speed[k]), r.speed[k], r.angle[k], h.acceleration[k]);
+    for (double v : torque_values(h.torque[k])) append_format(out, ",{:.10g}", v);
+    for (double v : torque_values(h.work[k])) append_format(out, ",{:.10g}", v);
+    append_format(out, ",{:.10g}\n", h.kinetic_energy[k]);
   }
   return out;
 }
@@ -222,11 +234,11 @@ std::string energy_csv(const RotorModel& model, const TransientResult& r) {
   const UnitNames u = unit_names(model.units());
   const std::string energy = u.force + "*" + u.length;
   std::string out = "time_s";
-  for (const char* c : kBudgetTerms) out += fmt::format(",{}_{}", c, energy);
+  for (const char* c : kBudgetTerms) append_format(out, ",{}_{}", c, energy);
   out += "\n";
   for (std::size_t k = 0; k < r.time.size(); ++k) {
-    out += fmt::format("{:.10g}", r.time[k]);
-    for (double v : budget_values(r.spin->energy[k])) out += fmt::format(",{:.10g}", v);
+    append_format(out, "{:.10g}", r.time[k]);
+    for (double v : budget_values(r.spin->energy[k])) append_format(out, ",{:.10g}", v);
     out += "\n";
   }
   return out;
@@ -244,12 +256,19 @@ Matrix torque_matrix(const std::vector<SpoolTorqueTerms>& terms) {
 
 // The speed and the torques that change it, one above the other.
 void plot_spin(const Study& study, const TransientResult& r, const fs::path& dir,
-               PictureStyle style) {
+               PictureStyle style, PictureBatch& pictures) {
   if (!r.spin || r.time.empty()) return;
   const UnitNames u = unit_names(study.model->units());
-  const std::size_t stride = std::max<std::size_t>(1, r.time.size() / 4000);
+  // The envelope of the displacements and of the rub's torque (contacts make both spiky); the
+  // speed and the other torques are smooth.
+  std::vector<std::function<double(std::size_t)>> curves{
+      [&r](std::size_t k) { return r.spin->torque[k].interactions; }};
+  for (const Matrix& d : r.probe_displacement)
+    curves.push_back([&d](std::size_t k) {
+      return std::hypot(d(static_cast<Index>(k), 0), d(static_cast<Index>(k), 1));
+    });
   std::vector<std::vector<double>> rows;
-  for (std::size_t k = 0; k < r.time.size(); k += stride) {
+  for (std::size_t k : envelope_rows(r.time.size(), kPlotBuckets, curves)) {
     std::vector<double> row = {r.time[k], speed_in(study.speed_unit, r.speed[k])};
     for (double v : torque_values(r.spin->torque[k])) row.push_back(v);
     for (const Matrix& d : r.probe_displacement)
@@ -280,7 +299,7 @@ void plot_spin(const Study& study, const TransientResult& r, const fs::path& dir
       radial.empty()
           ? ""
           : fmt::format("set ylabel 'Radial displacement ({})'\nplot {}\n", u.length, radial);
-  render_gnuplot(
+  pictures.add(
       gnuplot_datablock("W", rows) +
           fmt::format("set multiplot layout {},1 title {}\nset grid\nset xlabel 'Time (s)'\n"
                       "set key outside right\nset lmargin 12\nset rmargin 28\n"
@@ -363,25 +382,28 @@ void write_hdf5(const Study& study, const TransientResult& r, const fs::path& fi
 }
 
 void plot_histories(const Study& study, const TransientResult& r, const fs::path& dir,
-                    PictureStyle style) {
+                    PictureStyle style, PictureBatch& pictures) {
   const UnitNames u = unit_names(study.model->units());
-  std::string data, lines, orbits;
-  // Keep pictures light: at most ~4000 points per curve.
-  const std::size_t stride = std::max<std::size_t>(1, r.time.size() / 4000);
+  std::string in_time, in_plane, lines, orbits;
+  const std::vector<std::size_t> orbit_rows = strided_rows(r.time.size(), kOrbitRows);
   for (std::size_t p = 0; p < r.probe_nodes.size(); ++p) {
-    std::vector<std::vector<double>> rows;
-    for (std::size_t k = 0; k < r.time.size(); k += stride) {
+    const Matrix& d = r.probe_displacement[p];
+    const auto radial = [&d](std::size_t k) {
       const auto i = static_cast<Index>(k);
-      const Matrix& d = r.probe_displacement[p];
-      rows.push_back({r.time[k], d(i, 0), d(i, 1), std::hypot(d(i, 0), d(i, 1))});
-    }
-    const std::string name = fmt::format("P{}", p);
-    data += gnuplot_datablock(name, rows);
+      return std::hypot(d(i, 0), d(i, 1));
+    };
+    std::vector<std::vector<double>> rows, points;
+    for (std::size_t k : envelope_rows(r.time.size(), kPlotBuckets, {radial}))
+      rows.push_back({r.time[k], radial(k)});
+    for (std::size_t k : orbit_rows)
+      points.push_back({d(static_cast<Index>(k), 0), d(static_cast<Index>(k), 1)});
+    in_time += gnuplot_datablock(fmt::format("P{}", p), rows);
+    in_plane += gnuplot_datablock(fmt::format("O{}", p), points);
     const int id = node_id(*study.model, r.probe_nodes[p]);
-    lines += fmt::format("{}${} using 1:4 with lines lw 1.5 title 'node {} radial'",
-                         lines.empty() ? "" : ", ", name, id);
-    orbits += fmt::format("{}${} using 2:3 with lines lw 1 title 'node {}'",
-                          orbits.empty() ? "" : ", ", name, id);
+    lines += fmt::format("{}$P{} using 1:2 with lines lw 1.5 title 'node {} radial'",
+                         lines.empty() ? "" : ", ", p, id);
+    orbits += fmt::format("{}$O{} using 1:2 with lines lw 1 title 'node {}'",
+                          orbits.empty() ? "" : ", ", p, id);
   }
   if (lines.empty()) return;
   for (std::size_t k = 0; k < r.interactions.size(); ++k) {
@@ -390,7 +412,7 @@ void plot_histories(const Study& study, const TransientResult& r, const fs::path
     std::vector<std::vector<double>> outline;
     for (const Eigen::Vector2d& point : h.clearance) outline.push_back({point.x(), point.y()});
     const std::string name = fmt::format("C{}", k);
-    data += gnuplot_datablock(name, outline);
+    in_plane += gnuplot_datablock(name, outline);
     orbits +=
         fmt::format(", ${} using 1:2 with lines lc rgb 'black' dt 2 lw 1.5 title {} noenhanced",
                     name, gnuplot_quote(h.name + " clearance"));
@@ -403,26 +425,27 @@ void plot_histories(const Study& study, const TransientResult& r, const fs::path
   const auto [slowest, fastest] = std::minmax_element(r.speed.begin(), r.speed.end());
   if (slowest != r.speed.end() && *fastest > *slowest) {
     std::vector<std::vector<double>> rows;
-    for (std::size_t k = 0; k < r.time.size(); k += stride)
+    for (std::size_t k : strided_rows(r.time.size(), kPlotBuckets))
       rows.push_back({r.time[k], speed_in(study.speed_unit, r.speed[k])});
-    data += gnuplot_datablock("S", rows);
+    in_time += gnuplot_datablock("S", rows);
     lines += fmt::format(", $S using 1:2 axes x1y2 with lines lc rgb 'gray40' dt 4 lw 1.2 title {}",
                          gnuplot_quote(speed_label(study)));
     speed_axis = fmt::format("set y2label {}\nset y2tics\nset ytics nomirror\nset y2range [0:*]\n",
                              gnuplot_quote(speed_label(study)));
   }
-  render_gnuplot(
-      data +
+  pictures.add(
+      in_time +
           fmt::format("set title {}\nset xlabel 'Time (s)'\nset ylabel 'Radial displacement ({})'\n"
                       "{}set grid\nset key top right\nplot {}\n",
                       gnuplot_quote(study.title + ": displacement vs time" + status), u.length,
                       speed_axis, lines),
       dir / "displacement", 1200, 800, style);
-  render_gnuplot(
-      data + fmt::format(
-                 "set title {0}\nset xlabel 'ux ({1})'\nset ylabel 'uy ({1})'\nset size ratio -1\n"
-                 "set grid\nset key top right\nplot {2}\n",
-                 gnuplot_quote(study.title + ": orbits" + status), u.length, orbits),
+  pictures.add(
+      in_plane +
+          fmt::format(
+              "set title {0}\nset xlabel 'ux ({1})'\nset ylabel 'uy ({1})'\nset size ratio -1\n"
+              "set grid\nset key top right\nplot {2}\n",
+              gnuplot_quote(study.title + ": orbits" + status), u.length, orbits),
       dir / "orbit", 900, 900, style);
 }
 
@@ -564,13 +587,24 @@ nlohmann::json transient_summary(const Study& study, const TransientResult& r) {
   return summary;
 }
 
+namespace {
+
+void add_transient_pictures(const Study& study, const TransientResult& r, const fs::path& dir,
+                            PictureStyle style, PictureBatch& pictures) {
+  fs::create_directories(dir);
+  plot_histories(study, r, dir, style, pictures);
+  plot_interactions(study, r, dir, style, pictures);
+  plot_support_loads(study, r, dir, style, pictures);
+  plot_spin(study, r, dir, style, pictures);
+}
+
+}  // namespace
+
 void write_transient_pictures(const Study& study, const TransientResult& r, const fs::path& dir,
                               PictureStyle style) {
-  fs::create_directories(dir);
-  plot_histories(study, r, dir, style);
-  plot_interactions(study, r, dir, style);
-  plot_support_loads(study, r, dir, style);
-  plot_spin(study, r, dir, style);
+  PictureBatch pictures;
+  add_transient_pictures(study, r, dir, style, pictures);
+  pictures.finish();
 }
 
 void write_transient_csv(const Study& study, const TransientResult& r, const fs::path& dir) {
@@ -616,6 +650,15 @@ void TransientOutputFolder::write(const TransientResult& r, WriteOptions options
     for (Index k = 0; k < r.all_dofs.rows(); ++k) all_dofs_->append(r.all_dofs.row(k).transpose());
   const Study& study = study_;
   const fs::path& dir = dir_;
+  // gnuplot draws while the tables and the HDF5 file are written.
+  PictureBatch pictures;
+  std::string pictures_error;
+  if (options.pictures) try {
+      add_transient_pictures(study, r, dir, {}, pictures);
+      pictures.start();
+    } catch (const std::exception& e) {
+      pictures_error = e.what();
+    }
   write_transient_csv(study, r, dir);
   if (!study.interface_loads.empty())
     write_file_atomically(dir / "interface_loads.bdf", interface_loads_bulk(study, r));
@@ -639,11 +682,12 @@ void TransientOutputFolder::write(const TransientResult& r, WriteOptions options
   if (!options.pictures) {
     summary["pictures"] = "not drawn: pictures were not asked for (--no-pictures)";
   } else {
-    try {
-      write_transient_pictures(study, r, dir);
-    } catch (const std::exception& e) {
-      summary["pictures_error"] = e.what();
-    }
+    if (pictures_error.empty()) try {
+        pictures.finish();
+      } catch (const std::exception& e) {
+        pictures_error = e.what();
+      }
+    if (!pictures_error.empty()) summary["pictures_error"] = pictures_error;
   }
   write_file_atomically(dir / "summary.json", summary.dump(1));
 }
