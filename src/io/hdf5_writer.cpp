@@ -81,14 +81,13 @@ void Hdf5Writer::matrix(const std::string& path, const Matrix& data, const std::
   const hsize_t dims[2] = {static_cast<hsize_t>(data.rows()), static_cast<hsize_t>(data.cols())};
   const Owned space(check_id(H5Screate_simple(2, dims, nullptr), "dataspace " + path), H5Sclose);
   const Owned dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-  if (data.rows() > 0 && data.cols() > 0) {
-    // Chunks under HDF5's default 1 MiB chunk cache: ≤ 2048 rows.
+  // Compressed data is chunked, under HDF5's default 1 MiB chunk cache (≤ 2048 rows); data
+  // as it is stays contiguous, one copy into the file.
+  if (deflate_level_ > 0 && data.rows() > 0 && data.cols() > 0) {
     const hsize_t chunk[2] = {std::min<hsize_t>(dims[0], 2048), dims[1]};
     H5Pset_chunk(dcpl.get(), 2, chunk);
-    if (deflate_level_ > 0) {
-      H5Pset_shuffle(dcpl.get());
-      H5Pset_deflate(dcpl.get(), static_cast<unsigned>(deflate_level_));
-    }
+    H5Pset_shuffle(dcpl.get());
+    H5Pset_deflate(dcpl.get(), static_cast<unsigned>(deflate_level_));
   }
   const Owned lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
   H5Pset_create_intermediate_group(lcpl.get(), 1);
