@@ -322,10 +322,12 @@ TransientResult run_transient(const RotorModel& first_model,
       return false;
     }
     if (settings.displacement_limit > 0) {
+      const double limit_squared = settings.displacement_limit * settings.displacement_limit;
       for (const LateralPair& p : lateral) {
         const Index node = p.node;
-        const double r = std::hypot(s.q[p.x], s.q[p.y]);
-        if (r > settings.displacement_limit) {
+        // Squares at every step (no hypot: a tenth of a step's cost); the radius on crossing.
+        if (s.q[p.x] * s.q[p.x] + s.q[p.y] * s.q[p.y] > limit_squared) {
+          const double r = std::hypot(s.q[p.x], s.q[p.y]);
           if (!keep) record(s);
           divergence = fmt::format(
               "at t = {:.6g} s ({:.1f} rpm) node {} moved {:.4g} {} radially, beyond the limit "
