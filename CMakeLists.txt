@@ -17,6 +17,13 @@ option(RUBDYN_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(RUBDYN_BUILD_EXAMPLES "Build the example programs of examples/cpp" ${PROJECT_IS_TOP_LEVEL})
 option(RUBDYN_WITH_MPI "Build the rubdyn program with MPI (rubdyn sweep under mpirun)" ON)
 option(RUBDYN_WITH_HDF5 "Write HDF5 result files (transient.h5, results.h5)" ON)
+# Opt-in: code for this machine's processor only (AVX-512 where it has it). The default build
+# runs on any x86-64; a native one is faster per time step (bench/, docs/theory.md §5.4) and
+# must not be copied to another machine.
+option(RUBDYN_NATIVE "Compile for this machine's processor (-march=native)" OFF)
+if(RUBDYN_NATIVE)
+  add_compile_options(-march=native)
+endif()
 
 # The Python module: on when pybind11 and the interpreter's headers are found. Debian's
 # /usr/bin/python3 is preferred to another python3 on the PATH (its numpy and matplotlib are the

@@ -29,3 +29,10 @@ target_link_libraries(rubdyn_bench_run_study PRIVATE rubdyn::rubdyn rubdyn::io r
 add_executable(rubdyn_bench_system system_bench.cpp)
 target_link_libraries(rubdyn_bench_system PRIVATE rubdyn::rubdyn rubdyn::io benchmark::benchmark
   fmt::fmt rubdyn_warnings)
+
+# The whole `rubdyn run` command of the README's blade-out, as a process.
+add_executable(rubdyn_bench_cli cli_bench.cpp)
+target_link_libraries(rubdyn_bench_cli PRIVATE benchmark::benchmark rubdyn_warnings)
+target_compile_definitions(rubdyn_bench_cli PRIVATE RUBDYN_CLI="$<TARGET_FILE:rubdyn_cli>"
+  RUBDYN_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+add_dependencies(rubdyn_bench_cli rubdyn_cli)
