@@ -23,6 +23,11 @@ option(RUBDYN_WITH_HDF5 "Write HDF5 result files (transient.h5, results.h5)" ON)
 option(RUBDYN_NATIVE "Compile for this machine's processor (-march=native)" OFF)
 if(RUBDYN_NATIVE)
   add_compile_options(-march=native)
+  # GCC 12 warns of an uninitialised variable inside its own avx512fintrin.h when Eigen uses
+  # AVX-512 (a false report in the compiler's header, not in our code).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 # The Python module: on when pybind11 and the interpreter's headers are found. Debian's

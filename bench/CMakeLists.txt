@@ -20,6 +20,9 @@ target_link_libraries(rubdyn_bench_sweep PRIVATE benchmark::benchmark rubdyn_war
 target_compile_definitions(rubdyn_bench_sweep PRIVATE RUBDYN_CLI="$<TARGET_FILE:rubdyn_cli>"
   RUBDYN_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 add_dependencies(rubdyn_bench_sweep rubdyn_cli)
+if(RUBDYN_WITH_MPI AND MPIEXEC_EXECUTABLE)
+  target_compile_definitions(rubdyn_bench_sweep PRIVATE RUBDYN_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 
 # The C++ side of the Python-overhead benchmark (bench/python_overhead.py).
 add_executable(rubdyn_bench_run_study run_study_timer.cpp)
