@@ -1,7 +1,8 @@
 // Transient benchmarks (issue goals): the reference rotor at a constant 6000 rpm for 0.5 s with
 // h = 1e-5 s (50 000 steps), U = 0.2 lbf·s², 2 % damping — goal under 40 ms; the same run on a
-// 1200-DOF rotor — goal under 10 s; how the cost grows with the DOF count; and the blade-out with
-// a free spin against the same run with its speed prescribed — goal under 1.3×.
+// 1200-DOF rotor — goal under 10 s; how the cost grows with the DOF count; a rub on 1200- and
+// 6000-DOF rotors; and the blade-out with a free spin against the same run with its speed
+// prescribed — goal under 1.3×.
 #include <benchmark/benchmark.h>
 
 #include "rubdyn/core/units.hpp"
@@ -58,6 +59,42 @@ BENCHMARK(RefinedRotor6000rpm50kSteps)
     ->Arg(20)
     ->Arg(50)
     ->Arg(199)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+// A rub on a large model (performance issue, large models): the radial gap with friction of
+// Figs. 7-8 (0.2 in, 5e5 lbf/in, mu = 0.1) at 6000 rpm on the reference rotor refined to
+// `elements` shaft elements (6·(elements + 1) DOFs, sparse path), 0.05 s at h = 1e-5 s, with the
+// contact's low-rank update of the sparse factorisation (1) or J factorised whole at every
+// rubbing Newton iteration (0).
+void RefinedRotorRadialGapRub(benchmark::State& state) {
+  Study study = read_study_file(std::string(RUBDYN_EXAMPLES_DIR) +
+                                "/paper/fig7_radial_gap_6000rpm.toml");
+  study.model = std::make_shared<const RotorModel>(
+      validation::refined_reference_rotor(static_cast<int>(state.range(0))));
+  study.damping.reset();
+  study.transient.duration = 0.05;
+  study.transient.control.low_rank_updates = state.range(1) != 0;
+  const StudySystem system = build(study);
+  long steps = 0, factorizations = 0;
+  for (auto _ : state) {
+    const TransientResult r = run(system, study.transient);
+    if (r.status != TransientResult::Status::Completed) state.SkipWithError("the run failed");
+    steps = r.stats.steps;
+    factorizations = r.stats.factorizations;
+    benchmark::DoNotOptimize(r.final_state.q.data());
+  }
+  state.counters["dofs"] = static_cast<double>(study.model->dof_count());
+  state.counters["factorizations"] = static_cast<double>(factorizations);
+  state.counters["us_per_step"] = benchmark::Counter(
+      static_cast<double>(steps) * 1e-6,
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(RefinedRotorRadialGapRub)
+    ->Args({199, 1})
+    ->Args({199, 0})
+    ->Args({999, 1})
+    ->Args({999, 0})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 

@@ -22,6 +22,9 @@ constexpr const char* kSingularMass =
 // against the solution, in at most kSeriesMaxTerms terms each at most kSeriesMaxContraction of
 // the one before; past kSeriesTermsBeforeRefresh terms the next step factorises afresh. Three
 // terms reach rounding while the speed has moved by about 1e-5 of M/(βh²) against G/(βh).
+// The sparse path's low-rank update keeps J⁻¹ E_P (n × p): up to this many DOFs P.
+constexpr Index kSparseLowRankMost = 64;
+
 constexpr double kSeriesTolerance = 1e-15, kSeriesMaxContraction = 0.05;
 constexpr int kSeriesMaxTerms = 8, kSeriesTermsBeforeRefresh = 3;
 
@@ -58,14 +61,15 @@ TimeScheme TimeScheme::generalized_alpha(double rho) {
 // ones, with the iteration matrix J = c_M M + c_C C(t) + c_K K(t) − c_C ∂g/∂q̇ − c_K ∂g/∂q and
 // its factorisation, reused while its coefficients are unchanged and g has no tangent.
 //
-// Dense path with a nonlinear tangent on few DOFs P (a contact on one node touches 6 of them):
-// J = J_lin + E_P T E_Pᵀ, so the inverse A of the linear part is kept while the coefficients stay
-// and each Newton iteration only factorises the p×p matrix S = I + T A_PP (Woodbury):
-// J⁻¹ r = A r − A_P S⁻¹ T (A r)_P. A rubbing step then costs O(n² + p³), not O(n³).
+// A nonlinear tangent on few DOFs P (a contact on one node touches 6 of them): J = J_lin +
+// E_P T E_Pᵀ, so the factorisation of the linear part (A = J_lin⁻¹, dense: its inverse) and
+// A_{:,P} are kept while the coefficients stay, and each Newton iteration only factorises the
+// p×p matrix S = I + T A_PP (Woodbury): J⁻¹ r = A r − A_P S⁻¹ T (A r)_P. A rubbing step then
+// costs a solve and O(n p + p³) (dense O(n²)), not a factorisation of J.
 class GeneralizedAlphaIntegrator::Impl {
  public:
-  Impl(const SecondOrderSystem& s, Index dense_limit)
-      : sys(s), n(s.size()), dense(n <= dense_limit) {
+  Impl(const SecondOrderSystem& s, const StepControl& control)
+      : sys(s), n(s.size()), dense(n <= control.dense_limit) {
     if (dense) {
       m = Matrix(s.mass());
       c0 = Matrix(s.damping());
@@ -86,17 +90,18 @@ class GeneralizedAlphaIntegrator::Impl {
       pattern.setFromTriplets(t.begin(), t.end());
       pattern.makeCompressed();
     }
-    if (dense) {
-      local_of.assign(static_cast<std::size_t>(n), -1);
-      for (auto [i, j] : s.nonlinear_pattern())
-        for (Index d : {i, j})
-          if (local_of[static_cast<std::size_t>(d)] < 0) {
-            local_of[static_cast<std::size_t>(d)] = static_cast<Index>(low_rank_dofs.size());
-            low_rank_dofs.push_back(d);
-          }
-      // Worth it while p stays well below n; otherwise the full inverse is as cheap.
-      low_rank = !low_rank_dofs.empty() && 3 * static_cast<Index>(low_rank_dofs.size()) <= n;
-    }
+    local_of.assign(static_cast<std::size_t>(n), -1);
+    for (auto [i, j] : s.nonlinear_pattern())
+      for (Index d : {i, j})
+        if (local_of[static_cast<std::size_t>(d)] < 0) {
+          local_of[static_cast<std::size_t>(d)] = static_cast<Index>(low_rank_dofs.size());
+          low_rank_dofs.push_back(d);
+        }
+    // Worth it while p stays well below n (dense: otherwise the full inverse is as cheap; sparse:
+    // each factorisation of the linear part costs p more solves for J⁻¹ E_P).
+    const auto p = static_cast<Index>(low_rank_dofs.size());
+    low_rank =
+        control.low_rank_updates && p > 0 && 3 * p <= n && (dense || p <= kSparseLowRankMost);
     // M is factorised once for the accelerations at the start and after breakpoints, over the
     // DOFs that have mass: a massless DOF (a shaft of density 0) is held by stiffness alone, its
     // row is K q = f, and its acceleration is left at 0 (no M multiplies it; the scheme's own
@@ -182,8 +187,15 @@ class GeneralizedAlphaIntegrator::Impl {
     if (low_rank) {
       if (!(factored && !last_had_tangent && (key == last_key || drift_ok))) {
         if (!factorize_full(key, NonlinearTangent{}, stats)) return false;
-        inverse_columns = inverse(Eigen::all, low_rank_dofs);
-        inverse_block = inverse(low_rank_dofs, low_rank_dofs);
+        if (dense) {
+          inverse_columns = inverse(Eigen::all, low_rank_dofs);
+        } else {
+          Matrix unit = Matrix::Zero(n, static_cast<Index>(low_rank_dofs.size()));
+          for (std::size_t c = 0; c < low_rank_dofs.size(); ++c)
+            unit(low_rank_dofs[c], static_cast<Index>(c)) = 1.0;
+          inverse_columns = slu.solve(unit);  // J⁻¹ E_P
+        }
+        inverse_block = inverse_columns(low_rank_dofs, Eigen::all);
       }
       set_drift(key);
       update_active = has_tangent && update_low_rank(key, tangent);
@@ -301,11 +313,10 @@ class GeneralizedAlphaIntegrator::Impl {
 
   /// out = B⁻¹ rhs for the factorised matrix B (with the low-rank update, if active).
   void solve_factorised(const Vector& rhs, Vector& out) {
-    if (!dense) {
+    if (dense)
+      out.noalias() = inverse * rhs;
+    else
       out = slu.solve(rhs);
-      return;
-    }
-    out.noalias() = inverse * rhs;
     if (!update_active) return;
     gathered.noalias() = update * out(low_rank_dofs);
     correction = small_lu.solve(gathered);
@@ -324,7 +335,7 @@ class GeneralizedAlphaIntegrator::Impl {
   Eigen::PartialPivLU<Matrix> lu, mass_lu;
   std::vector<Index> massive;  // the DOFs with mass, over which mass_lu / mass_slu factorise M
   Vector mass_scale;           // 1/√M_ii of each of them
-  // Low-rank path (dense only): P, the position of each DOF in P (−1 outside), A_{:,P}, A_PP,
+  // Low-rank path: P, the position of each DOF in P (−1 outside), A_{:,P}, A_PP,
   // T and the LU of S; update_active while the last factorisation is A plus the update.
   std::vector<Index> low_rank_dofs, local_of;
   bool low_rank = false, update_active = false;
@@ -351,7 +362,7 @@ GeneralizedAlphaIntegrator::GeneralizedAlphaIntegrator(const SecondOrderSystem& 
     : system_(system),
       scheme_(std::move(scheme)),
       control_(control),
-      impl_(std::make_unique<Impl>(system, control.dense_limit)) {
+      impl_(std::make_unique<Impl>(system, control)) {
   if (!(control_.time_step > 0)) throw InputError({}, "", "the time step must be > 0");
 }
 

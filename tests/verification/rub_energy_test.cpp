@@ -125,29 +125,39 @@ TEST(RubIntegrator, DenseAndSparsePathsAgreeWithContact) {
 }
 
 TEST(RubIntegrator, LowRankUpdateAgreesWithSparseLuOnTheReferenceRotor) {
-  // The dense path factorises only the contact's p×p block per Newton iteration (Woodbury) when
-  // the tangent touches few DOFs: 16 plowing blades on the disk node (6 of 36 active DOFs).
-  // Sparse LU of the whole iteration matrix is an independent solve; the two must agree to
-  // round-off amplified over the run: 1e-8 of the peak.
+  // The low-rank update factorises only the contact's p×p block per Newton iteration (Woodbury)
+  // when the tangent touches few DOFs: 16 plowing blades on the disk node (6 of 36 active DOFs),
+  // on the dense path (explicit inverse) and on the sparse one (sparse LU and J⁻¹ E_P). Sparse
+  // LU of the whole iteration matrix at every iteration is an independent solve; all three must
+  // agree to round-off amplified over the run: 1e-8 of the peak.
   const Study study =
       read_study_file(std::string(RUBDYN_EXAMPLES_DIR) + "/paper/fig11_plowing_base.toml");
   const StudySystem system = build(study);
-  auto run_with = [&](Index dense_limit) {
+  auto run_with = [&](Index dense_limit, bool low_rank) {
     TransientSettings settings = study.transient;
     settings.duration = 0.03;
     settings.control.dense_limit = dense_limit;
+    settings.control.low_rank_updates = low_rank;
     return run(system, settings);
   };
-  const TransientResult dense = run_with(1000), sparse = run_with(0);
+  const TransientResult dense = run_with(1000, true), sparse = run_with(0, false),
+                        sparse_low_rank = run_with(0, true);
   ASSERT_EQ(dense.status, TransientResult::Status::Completed);
   ASSERT_EQ(sparse.status, TransientResult::Status::Completed);
+  ASSERT_EQ(sparse_low_rank.status, TransientResult::Status::Completed);
   EXPECT_GT(dense.stats.low_rank_updates, 100);  // the low-rank path ran
+  EXPECT_GT(sparse_low_rank.stats.low_rank_updates, 100);
   EXPECT_EQ(sparse.stats.low_rank_updates, 0);
+  // The update replaces the factorisations of the rubbing iterations.
+  EXPECT_LT(sparse_low_rank.stats.factorizations * 10, sparse.stats.factorizations);
   const auto& contacts = dense.interactions[0].contacts;
   EXPECT_GT(*std::max_element(contacts.begin(), contacts.end()), 0);  // the blades rub
   const double peak = dense.probe_displacement[0].leftCols(2).cwiseAbs().maxCoeff();
   EXPECT_LT((dense.probe_displacement[0] - sparse.probe_displacement[0]).cwiseAbs().maxCoeff(),
             1e-8 * peak);
+  EXPECT_LT(
+      (sparse_low_rank.probe_displacement[0] - sparse.probe_displacement[0]).cwiseAbs().maxCoeff(),
+      1e-8 * peak);
 }
 
 }  // namespace

@@ -37,6 +37,10 @@ struct StepControl {
   /// Systems up to this many DOFs use dense matrices (an explicit inverse of the iteration
   /// matrix); larger ones sparse LU. Measured crossover on this machine: about 60-80 DOFs.
   Index dense_limit = 60;
+  /// While a force element's tangent touches few DOFs P, each Newton iteration updates the
+  /// linear part's factorisation by a p×p matrix (Woodbury) instead of factorising J whole
+  /// (dense and sparse paths). False factorises J whole: slower, the same solution.
+  bool low_rank_updates = true;
 };
 
 struct IntegratorState {
