@@ -48,6 +48,8 @@ BladedDisk::BladedDisk(std::string name, Index node, BladedDiskParameters parame
     const double a = p_.blade_phase + 2.0 * std::numbers::pi * j / p_.blades;
     offsets_.emplace_back(std::cos(a), std::sin(a));
   }
+  sin_incidence_ = std::sin(p_.plow.incidence);
+  cos_incidence_ = p_.plow.axial_force ? std::cos(p_.plow.incidence) : 0.0;
 }
 
 Eigen::Vector2d BladedDisk::blade_direction(double cos_psi, double sin_psi, int j) const {
@@ -126,8 +128,7 @@ void BladedDisk::do_evaluate(const KinematicState& state, const Vector& q, const
       const double fp = scale * gamma * rp;
       const Vec2 dfp_du = scale * gamma * er;
       const Vec2 dfp_drd = scale * rp * dgamma;
-      const double sg = std::sin(p_.plow.incidence),
-                   cg = p_.plow.axial_force ? std::cos(p_.plow.incidence) : 0.0;
+      const double sg = sin_incidence_, cg = cos_incidence_;
       // Circumferential part against rotation: (f_x, f_y) = f sin γ₀ (sin β, −cos β) = −f sin γ₀
       // e_β.
       f += -fp * sg * eb;
