@@ -10,6 +10,7 @@
 
 #include "interrupt.hpp"
 #include "io/detail/atomic_file.hpp"
+#include "io/detail/case_claims.hpp"
 #include "io/detail/gnuplot.hpp"
 #include "io/detail/sweep_journal.hpp"
 #include "machine_limits.hpp"
@@ -130,8 +131,9 @@ std::vector<long> prepare_folder(const fs::path& dir, const Prepared& p, bool re
 }
 
 // Rank 0, at the end: merges the journals into the final files. Returns the exit code.
+// `per_rank`: the cases each process recorded in this run (rank order).
 int finish(const Screen& screen, const fs::path& dir, const Prepared& p, bool stopped,
-           bool pictures, double wall_time) {
+           bool pictures, double wall_time, const std::vector<long>& per_rank) {
   const JournalContents all = read_journals(dir, p.fingerprint, p.sweep, p.units);
   const SweepOutputContext context{&p.sweep, p.fingerprint, p.units, wall_time};
   std::map<std::string, std::size_t> counts;
@@ -149,6 +151,7 @@ int finish(const Screen& screen, const fs::path& dir, const Prepared& p, bool st
   const bool h5 = write_results_h5(dir, context, all.records);
   nlohmann::json summary = sweep_summary(context, all.records);
   if (!h5) summary["hdf5_skipped"] = "results.h5 not written: rubdyn was built without HDF5";
+  summary["cases_per_rank"] = per_rank;
   std::map<std::string, std::string> plot_errors;
   if (pictures)
     plot_errors = write_sweep_plots(dir, context, all.records);
@@ -226,6 +229,7 @@ int run_sweep(const SweepArgs& args) {
   if (root) {
     try {
       shared = prepare_folder(dir, p, args.restart, folder);
+      if (mpi.size() > 1 && shared.front() == 0) start_claims(dir);
     } catch (const std::exception& e) {
       if (!mpi.active()) throw;
       fmt::print(stderr, "error: {}\n", e.what());
@@ -236,15 +240,22 @@ int run_sweep(const SweepArgs& args) {
   if (shared.front() != 0) return static_cast<int>(shared.front());
   const std::set<std::size_t> earlier(shared.begin() + 1, shared.end());
 
-  // Rank r takes every size-th of the cases still to run: the split depends only on what is
-  // recorded, so a restart with another rank count works as well.
+  // Every rank goes through all the cases still to run, each from its own share of the list on,
+  // and runs those it claims first (io/detail/case_claims.hpp): a rank done early takes the
+  // others' cases. What runs depends only on what is recorded, so a restart with another rank
+  // count works as well.
   std::vector<std::size_t> remaining;
   for (std::size_t c = 0; c < sweep.cases.size(); ++c)
     if (earlier.count(c) == 0) remaining.push_back(c);
+  std::rotate(remaining.begin(),
+              remaining.begin() + static_cast<std::ptrdiff_t>(remaining.size() *
+                                                              static_cast<std::size_t>(mpi.rank()) /
+                                                              static_cast<std::size_t>(mpi.size())),
+              remaining.end());
+  std::optional<CaseClaims> claims;
+  if (mpi.size() > 1) claims.emplace(dir / kClaimsFolderName);
   std::vector<CaseJob> jobs;
-  for (std::size_t i = static_cast<std::size_t>(mpi.rank()); i < remaining.size();
-       i += static_cast<std::size_t>(mpi.size())) {
-    const std::size_t c = remaining[i];
+  for (const std::size_t c : remaining) {
     CaseJob job{c, &p.studies[c], &sweep.cases[c], std::nullopt, !args.screen.no_pictures};
     if (std::find(sweep.keep_histories.begin(), sweep.keep_histories.end(), c) !=
         sweep.keep_histories.end())
@@ -257,7 +268,8 @@ int run_sweep(const SweepArgs& args) {
                  earlier.size(), remaining.size(), mpi.size(), threads, dir.string());
   }
 
-  int local_state = 0;  // 0 done, 1 interrupted, 2 error
+  int local_state = 0;         // 0 done, 1 interrupted, 2 error
+  std::vector<long> per_rank;  // on rank 0: the cases each rank recorded in this run
   std::map<int, long> remote_recorded, remote_failures;
   int ranks_done = 0;
   try {
@@ -269,7 +281,10 @@ int run_sweep(const SweepArgs& args) {
     SweepProgress progress(sweep.cases.size(), earlier.size(), args.screen.quiet || !root);
     SweepCases pool(
         std::move(jobs), threads, [] { return interrupted(); },
-        [&journal](const SweepRecord& r) { journal.append(sweep_csv_line(r)); });
+        [&journal](const SweepRecord& r) { journal.append(sweep_csv_line(r)); },
+        claims ? std::function<bool(std::size_t)>(
+                     [&claims](std::size_t id) { return claims->claim(id); })
+               : std::function<bool(std::size_t)>());
     long sent_recorded = 0, sent_failures = 0;
     auto exchange = [&]() {
       if (root) {
@@ -307,6 +322,12 @@ int run_sweep(const SweepArgs& args) {
       exchange();
     }
     progress.finish();
+    if (root) {
+      per_rank.assign(static_cast<std::size_t>(mpi.size()), 0);
+      per_rank[0] = static_cast<long>(pool.recorded());
+      for (const auto& [rank, n] : remote_recorded) per_rank[static_cast<std::size_t>(rank)] = n;
+      if (claims) remove_claims(dir);
+    }
     // The journal is closed here, before rank 0 rewrites results.csv.
   } catch (const std::exception& e) {
     // Outside a case (journal, threads): the other ranks would wait for this one's messages for
@@ -321,7 +342,7 @@ int run_sweep(const SweepArgs& args) {
     try {
       const double wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      code[0] = finish(screen, dir, p, local_state == 1, !args.screen.no_pictures, wall);
+      code[0] = finish(screen, dir, p, local_state == 1, !args.screen.no_pictures, wall, per_rank);
       if (local_state == 2 && code[0] == 0) code[0] = 3;
     } catch (const std::exception& e) {
       if (!mpi.active()) throw;

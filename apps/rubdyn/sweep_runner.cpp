@@ -7,9 +7,11 @@
 namespace rubdyn::cli {
 
 SweepCases::SweepCases(std::vector<CaseJob> jobs, int threads, std::function<bool()> stop,
-                       std::function<void(const SweepRecord&)> finished)
+                       std::function<void(const SweepRecord&)> finished,
+                       std::function<bool(std::size_t)> claim)
     : jobs_(std::move(jobs)),
       finished_(std::move(finished)),
+      claim_(std::move(claim)),
       runner_(
           jobs_.size(), threads,
           [this](std::size_t k, const std::function<bool()>& s) { return run(k, s); },
@@ -17,6 +19,7 @@ SweepCases::SweepCases(std::vector<CaseJob> jobs, int threads, std::function<boo
 
 bool SweepCases::run(std::size_t k, const std::function<bool()>& stop) {
   const CaseJob& job = jobs_[k];
+  if (claim_ && !claim_(job.id)) return true;  // another process runs it: on to the next
   std::string write_error;
   std::optional<SweepRecord> record =
       run_case(job.id, *job.values, *job.study, stop, [&](const TransientResult& result) {
@@ -37,6 +40,7 @@ bool SweepCases::run(std::size_t k, const std::function<bool()>& stop) {
                                    record->message.empty() ? "" : "; ", write_error);
   }
   finished_(*record);
+  ++recorded_;
   if (record->status != "completed") ++failures_;
   return true;
 }

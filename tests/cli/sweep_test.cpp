@@ -265,6 +265,12 @@ TEST_F(SweepCommand, TwoMpiRanksGiveTheSameTableAsOneThread) {
   EXPECT_FALSE(fs::exists(dir / "mpi" / "results.rank-0.csv"));  // merged into results.csv
   EXPECT_FALSE(fs::exists(dir / "mpi" / "results.rank-1.csv"));
   EXPECT_TRUE(fs::exists(dir / "mpi" / "summary.json"));
+  // The two ranks shared the six cases by claiming them; the claims are gone at the end.
+  const auto summary = nlohmann::json::parse(read_file(dir / "mpi" / "summary.json"));
+  ASSERT_EQ(summary["cases_per_rank"].size(), 2u) << summary.dump();
+  EXPECT_EQ(summary["cases_per_rank"][0].get<long>() + summary["cases_per_rank"][1].get<long>(), 6)
+      << summary.dump();
+  EXPECT_FALSE(fs::exists(dir / "mpi" / ".claims"));
 
   // Resuming under another process count: keep three rows of the one-process journal, then let
   // two ranks run the other three.
