@@ -120,6 +120,7 @@ BENCHMARK(ModesAutomatic)
     ->Arg(67)
     ->Arg(100)
     ->Arg(1000)
+    ->Arg(10000)  // 60 000 DOFs (performance issue goal: under 2 s)
     ->Unit(benchmark::kMillisecond);
 
 // A 600-DOF rotor's Campbell diagram, 41 speeds, 8 modes (issue goal: under 1 s).
