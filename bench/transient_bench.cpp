@@ -62,41 +62,64 @@ BENCHMARK(RefinedRotor6000rpm50kSteps)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 
-// A rub on a large model (performance issue, large models): the radial gap with friction of
-// Figs. 7-8 (0.2 in, 5e5 lbf/in, mu = 0.1) at 6000 rpm on the reference rotor refined to
-// `elements` shaft elements (6·(elements + 1) DOFs, sparse path), 0.05 s at h = 1e-5 s, with the
-// contact's low-rank update of the sparse factorisation (1) or J factorised whole at every
-// rubbing Newton iteration (0).
-void RefinedRotorRadialGapRub(benchmark::State& state) {
-  Study study = read_study_file(std::string(RUBDYN_EXAMPLES_DIR) +
-                                "/paper/fig7_radial_gap_6000rpm.toml");
-  study.model = std::make_shared<const RotorModel>(
-      validation::refined_reference_rotor(static_cast<int>(state.range(0))));
+// A rub on a large model (performance issue, large models): a radial gap at the fan (0.2 in,
+// 5e5 lbf/in) at 6000 rpm on the reference rotor refined to `elements` shaft elements
+// (6·(elements + 1) DOFs, sparse path) at h = 1e-5 s, integrated whole (modes = 0; `low_rank`:
+// the contact's update of the sparse factorisation, or J factorised whole at every rubbing
+// Newton iteration) or by the Craig–Bampton reduction with `modes` interior modes (the time
+// includes building it). The peak counter compares the reduced runs with the full one.
+void radial_gap_rub(benchmark::State& state, const char* study_file, int elements, bool low_rank,
+                    int modes, double duration) {
+  Study study = read_study_file(std::string(RUBDYN_EXAMPLES_DIR) + "/paper/" + study_file);
+  study.model = std::make_shared<const RotorModel>(validation::refined_reference_rotor(elements));
   study.damping.reset();
-  study.transient.duration = 0.05;
-  study.transient.control.low_rank_updates = state.range(1) != 0;
+  study.transient.duration = duration;
+  study.transient.control.low_rank_updates = low_rank;
+  study.transient.reduced_modes = modes;
   const StudySystem system = build(study);
   long steps = 0, factorizations = 0;
+  double peak = 0;
   for (auto _ : state) {
     const TransientResult r = run(system, study.transient);
-    if (r.status != TransientResult::Status::Completed) state.SkipWithError("the run failed");
+    if (r.status != TransientResult::Status::Completed) state.SkipWithError(r.message.c_str());
     steps = r.stats.steps;
     factorizations = r.stats.factorizations;
+    peak = r.probe_displacement[0].leftCols(2).rowwise().norm().maxCoeff();
     benchmark::DoNotOptimize(r.final_state.q.data());
   }
+  state.counters["peak_in"] = peak;
   state.counters["dofs"] = static_cast<double>(study.model->dof_count());
   state.counters["factorizations"] = static_cast<double>(factorizations);
   state.counters["us_per_step"] = benchmark::Counter(
       static_cast<double>(steps) * 1e-6,
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
+
+// With the friction of Figs. 7-8 (mu = 0.1), 50 ms: arguments elements, low_rank, modes.
+void RefinedRotorRadialGapRub(benchmark::State& state) {
+  radial_gap_rub(state, "fig7_radial_gap_6000rpm.toml", static_cast<int>(state.range(0)),
+                 state.range(1) != 0, static_cast<int>(state.range(2)), 0.05);
+}
 BENCHMARK(RefinedRotorRadialGapRub)
-    ->Args({199, 1})
-    ->Args({199, 0})
-    ->Args({999, 1})
-    ->Args({999, 0})
+    ->Args({199, 1, 0})
+    ->Args({199, 0, 0})
+    ->Args({199, 1, 20})
+    ->Args({199, 1, 40})
+    ->Args({999, 1, 0})
+    ->Args({999, 0, 0})
+    ->Args({999, 1, 20})
+    ->Args({999, 1, 40})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
+
+// The issue's goal: 1 s of rub on the 6000-DOF rotor (Fig. 6's gap without friction: with
+// mu = 0.1 the whirl grows past 20 in at 0.126 s, full and reduced alike), whole (about 24 s)
+// and reduced to 20 modes; argument: modes.
+void BladeOut6000DofsRub1s(benchmark::State& state) {
+  radial_gap_rub(state, "fig6_radial_gap_6000rpm.toml", 999, true, static_cast<int>(state.range(0)),
+                 1.0);
+}
+BENCHMARK(BladeOut6000DofsRub1s)->Arg(20)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // The free-spin blade-out example for 0.5 s, and the same study with the speed prescribed as a
 // table through the free run's own Ω(t) (every 10 ms): the same speeds, contacts and steps, so

@@ -323,6 +323,21 @@ Vector RotorTransientSystem::nodal_force(double t) const {
 
 void RotorTransientSystem::external_force(const KinematicState& k, Vector& force) const {
   force = constant_;
+  add_varying_force(k, force);
+}
+
+std::vector<Index> RotorTransientSystem::varying_force_dofs() const {
+  std::vector<Index> dofs;
+  for (const NodalLoad& l : loads_.constant)
+    if (l.history) dofs.push_back(local_index(l.dof));
+  for (const Unbalance& u : loads_.unbalances)
+    for (Dof d : {Dof::Ux, Dof::Uy}) dofs.push_back(local_index(global_dof(u.node, d)));
+  std::sort(dofs.begin(), dofs.end());
+  dofs.erase(std::unique(dofs.begin(), dofs.end()), dofs.end());
+  return dofs;
+}
+
+void RotorTransientSystem::add_varying_force(const KinematicState& k, Vector& force) const {
   add_load_histories(k.time, force);
   if (loads_.unbalances.empty()) return;
   const double t = k.time;

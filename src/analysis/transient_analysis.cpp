@@ -7,6 +7,7 @@
 #include <map>
 
 #include "rubdyn/analysis/modal_analysis.hpp"
+#include "rubdyn/analysis/reduced_system.hpp"
 #include "rubdyn/analysis/static_analysis.hpp"
 #include "rubdyn/analysis/support_loads.hpp"
 #include "rubdyn/core/error.hpp"
@@ -177,8 +178,30 @@ TransientResult run_transient(const RotorModel& first_model,
     q0 = sys->restrict(settings.q0);
     v0 = sys->restrict(settings.v0);
   }
+  // With a modal reduction the integrator's state is z (analysis/reduced_system.hpp); the
+  // monitors and records below read the active DOFs they need from it (`physical`).
+  std::unique_ptr<ReducedTransientSystem> reduced;
+  StepControl control = settings.control;
+  if (settings.reduced_modes > 0) {
+    if (!changes.empty())
+      throw ModelError("modal reduction: not with a blade release (the rotor changes in the run)");
+    if (settings.initial != TransientSettings::Initial::Rest)
+      throw ModelError("modal reduction: the run must start at rest");
+    // The supports stay physical: their loads (the interface loads) are the run's point, and a
+    // stiff support's deflection lies in modes far above any kept.
+    std::vector<Index> support_dofs;
+    for (const SupportLoadPath& sp : support_load_paths(model))
+      for (Index d : sp.dofs)
+        if (sys->local_index(d) >= 0) support_dofs.push_back(sys->local_index(d));
+    reduced = std::make_unique<ReducedTransientSystem>(*sys, settings.reduced_modes, support_dofs);
+    control.dense_limit = std::max(control.dense_limit, reduced->size());
+    q0 = Vector::Zero(reduced->size());
+    v0 = Vector::Zero(reduced->size());
+  }
+  const SecondOrderSystem& integrated =
+      reduced ? static_cast<const SecondOrderSystem&>(*reduced) : *sys;
   auto integrator =
-      std::make_unique<GeneralizedAlphaIntegrator>(*sys, settings.scheme, settings.control);
+      std::make_unique<GeneralizedAlphaIntegrator>(integrated, settings.scheme, control);
   IntegratorState state = integrator->initial_state(0.0, q0, v0);
   std::optional<EnergyBudgetTracker> energy;
   if (spool) {
@@ -249,18 +272,28 @@ TransientResult run_transient(const RotorModel& first_model,
   };
   auto record = [&](const IntegratorState& active) {
     record_interactions();
-    const IntegratorState s{active.time, sys->expand(active.q), sys->expand(active.v), {}};
-    const KinematicState spin = sys->kinematics(s.time);
+    // Values of a global DOF, read on the active ones (0 at rest): no full-size copy a record.
+    const auto q_at = [&](Index global) {
+      const Index local = sys->local_index(global);
+      return local >= 0 ? active.q[local] : 0.0;
+    };
+    const auto v_at = [&](Index global) {
+      const Index local = sys->local_index(global);
+      return local >= 0 ? active.v[local] : 0.0;
+    };
+    const KinematicState spin = sys->kinematics(active.time);
     const double speed = spin.speed;
     for (std::size_t k = 0; k < ni; ++k) {
       const Index base = sys->forces()[k]->dofs().front() / kDofsPerNode * kDofsPerNode;
       // At the speed of the interaction's own spool (0 where its node does not turn).
       const double own = sys->force_kinematics(k, spin).speed;
-      const Vector moment = -own * (node_gyroscopic[k] * s.v.segment(base, kDofsPerNode));
+      Vector node_velocity(kDofsPerNode);
+      for (int d = 0; d < kDofsPerNode; ++d) node_velocity[d] = v_at(base + d);
+      const Vector moment = -own * (node_gyroscopic[k] * node_velocity);
       gyroscopic_rows[k].push_back(moment[static_cast<Index>(Dof::Rx)]);
       gyroscopic_rows[k].push_back(moment[static_cast<Index>(Dof::Ry)]);
     }
-    result.time.push_back(s.time);
+    result.time.push_back(active.time);
     result.speed.push_back(speed);
     result.angle.push_back(spin.angle);
     if (spool) {
@@ -274,38 +307,72 @@ TransientResult run_transient(const RotorModel& first_model,
     for (std::size_t p = 0; p < settings.probe_nodes.size(); ++p) {
       const Index base = settings.probe_nodes[p] * kDofsPerNode;
       for (int d = 0; d < kDofsPerNode; ++d) {
-        probe_rows[p].push_back(s.q[base + d]);
-        velocity_rows[p].push_back(s.v[base + d]);
+        probe_rows[p].push_back(q_at(base + d));
+        velocity_rows[p].push_back(v_at(base + d));
       }
     }
     for (std::size_t k = 0; k < supports.size(); ++k) {
       const SupportLoadPath& sp = supports[k];
       Vector ql(static_cast<Index>(sp.dofs.size())), vl(ql.size());
       for (std::size_t i = 0; i < sp.dofs.size(); ++i) {
-        ql[static_cast<Index>(i)] = s.q[sp.dofs[i]];
-        vl[static_cast<Index>(i)] = s.v[sp.dofs[i]];
+        ql[static_cast<Index>(i)] = q_at(sp.dofs[i]);
+        vl[static_cast<Index>(i)] = v_at(sp.dofs[i]);
       }
       const Vector load = sp.stiffness * ql + sp.damping * vl;
       for (int d = 0; d < kDofsPerNode; ++d) support_rows[k].push_back(load[d]);
     }
     if (!settings.record_all_dofs || sink_failure) return;
+    const Vector all = sys->expand(active.q);
     if (all_dofs_sink == nullptr) {
-      all_rows.insert(all_rows.end(), s.q.data(), s.q.data() + sys->full_size());
+      all_rows.insert(all_rows.end(), all.data(), all.data() + sys->full_size());
       return;
     }
     try {
-      all_dofs_sink->append(s.q);
+      all_dofs_sink->append(all);
     } catch (const std::exception& e) {
       sink_failure = e.what();  // the run stops after this step, as failed
     }
   };
-  monitor(state, true);
-  record(state);
+  // The active DOFs a reduced run expands at each step: those kept physical, the probes', the
+  // supports' and the interaction nodes' (all of them if every DOF is recorded).
+  std::vector<Index> view_rows;
+  if (reduced) {
+    std::vector<bool> wanted(static_cast<std::size_t>(n), settings.record_all_dofs);
+    for (Index d : reduced->boundary()) wanted[static_cast<std::size_t>(d)] = true;
+    const auto want_global = [&](Index global) {
+      const Index local = sys->local_index(global);
+      if (local >= 0) wanted[static_cast<std::size_t>(local)] = true;
+    };
+    for (Index node : settings.probe_nodes)
+      for (int d = 0; d < kDofsPerNode; ++d) want_global(node * kDofsPerNode + d);
+    for (const SupportLoadPath& sp : supports)
+      for (Index d : sp.dofs) want_global(d);
+    for (const auto& e : sys->forces())
+      for (int d = 0; d < kDofsPerNode; ++d)
+        want_global(e->dofs().front() / kDofsPerNode * kDofsPerNode + d);
+    for (Index d = 0; d < n; ++d)
+      if (wanted[static_cast<std::size_t>(d)]) view_rows.push_back(d);
+    // The displacement limit is watched where the state is expanded.
+    std::erase_if(lateral, [&](const LateralPair& p) {
+      return !wanted[static_cast<std::size_t>(p.x)] || !wanted[static_cast<std::size_t>(p.y)];
+    });
+  }
+  IntegratorState view{0.0, Vector::Zero(n), Vector::Zero(n), {}};
+  const auto physical = [&](const IntegratorState& s) -> const IntegratorState& {
+    if (!reduced) return s;
+    view.time = s.time;
+    reduced->expand_rows(s.q, view_rows, view.q);
+    reduced->expand_rows(s.v, view_rows, view.v);
+    return view;
+  };
+  monitor(physical(state), true);
+  record(physical(state));
 
   long step = 0;
   std::optional<std::string> divergence;
   bool came_to_rest = false;  // a free spool's speed reached 0: the run ends there
-  const auto observer = [&](const IntegratorState& s) {
+  const auto observer = [&](const IntegratorState& integrated_state) {
+    const IntegratorState& s = physical(integrated_state);
     ++step;
     if (ni > 0) monitor(s, false);
     if (energy) energy->step(s);
@@ -317,7 +384,7 @@ TransientResult run_transient(const RotorModel& first_model,
       came_to_rest = true;
       return false;
     }
-    if (!s.q.allFinite()) {
+    if (!integrated_state.q.allFinite()) {  // the integrated coordinates: r of them, reduced
       divergence = fmt::format("the solution became non-finite at t = {:.6g} s", s.time);
       return false;
     }
@@ -372,11 +439,17 @@ TransientResult run_transient(const RotorModel& first_model,
     if (energy) energy->change_system(before, *sys, state);
     result.events.push_back({state.time, c.description});
   }
-  if (result.time.back() < state.time && state.q.allFinite()) record(state);  // always the last
+  if (result.time.back() < state.time && state.q.allFinite())
+    record(physical(state));  // always the last
 
   result.stats = report.stats;
-  result.final_state = {state.time, sys->expand(state.q), sys->expand(state.v),
-                        sys->expand(state.a)};
+  if (reduced)
+    result.final_state = {state.time, sys->expand(reduced->expand(state.q)),
+                          sys->expand(reduced->expand(state.v)),
+                          sys->expand(reduced->expand(state.a))};
+  else
+    result.final_state = {state.time, sys->expand(state.q), sys->expand(state.v),
+                          sys->expand(state.a)};
   if (sink_failure) {
     result.status = TransientResult::Status::Failed;
     result.message = fmt::format("the all-DOF history could not be recorded: {}", *sink_failure);

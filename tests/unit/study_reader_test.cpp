@@ -128,6 +128,20 @@ TEST(StudyReader, ErrorsNameTheKey) {
   EXPECT_EQ(expect_error(kModel + replace(kRest, "every = 4", "every = 0")).key(), "output.every");
   EXPECT_EQ(expect_error(kModel + replace(kRest, "every = 4", "every = 4\ncompression = 10")).key(),
             "output.compression");
+  EXPECT_EQ(expect_error(kModel +
+                         replace(kRest, "time_step = 1e-4", "time_step = 1e-4\nreduced_modes = 0"))
+                .key(),
+            "transient.reduced_modes");
+  EXPECT_EQ(
+      expect_error(kModel + replace(kRest, "time_step = 1e-4",
+                                    "time_step = 1e-4\nreduced_modes = 8\ninitial = \"static\""))
+          .key(),
+      "transient.reduced_modes");
+  EXPECT_EQ(
+      read_study_string(
+          kModel + replace(kRest, "time_step = 1e-4", "time_step = 1e-4\nreduced_modes = 8"), "s")
+          .transient.reduced_modes,
+      8);
   EXPECT_EQ(expect_error(kModel + replace(kRest, "probes = [2]", "probes = [7]")).key(),
             "output.probes");
   EXPECT_EQ(expect_error(kModel + kRest + "[transient2]\n").key(), "transient2");

@@ -94,6 +94,11 @@ class RotorTransientSystem final : public SecondOrderSystem {
   const Vector& constant_force() const { return constant_; }
   /// Gravity and every nodal load at time t (the tables' values then), without the unbalances.
   Vector nodal_force(double t) const;
+  /// Adds the part of f that changes in time (the loads that follow a table, the unbalances) to
+  /// an active-DOF force: f(t) = constant_force() + this. It writes only varying_force_dofs().
+  void add_varying_force(const KinematicState& k, Vector& force) const;
+  /// The active DOFs where f changes in time (ascending, each once).
+  std::vector<Index> varying_force_dofs() const;
   /// Global DOF index of each active DOF (ascending).
   const std::vector<Index>& active_dofs() const { return active_; }
   /// Active position of global DOF `dof`, or −1 if it is not integrated (it stays at rest).

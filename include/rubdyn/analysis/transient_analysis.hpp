@@ -27,6 +27,10 @@ struct TransientSettings {
   bool record_all_dofs = false;
   int record_every = 1;           ///< keep every n-th accepted step (and the last)
   double displacement_limit = 0;  ///< |lateral displacement| beyond this stops the run (0: off)
+  /// > 0: integrate the Craig–Bampton reduction with this many interior modes
+  /// (analysis/reduced_system.hpp): prescribed speed, from rest, no blade release; the
+  /// displacement limit is then watched at the probes, supports and contact nodes.
+  int reduced_modes = 0;
 };
 
 /// One support's load history: the force and moment it transmits to ground (or, node-to-node,
