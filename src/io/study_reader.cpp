@@ -539,13 +539,15 @@ TransientSettings read_transient(TableReader& root, const RotorModel& model, Stu
               : initial == "given" ? TransientSettings::Initial::Given
                                    : TransientSettings::Initial::Rest;
   if (auto modes = t.optional_integer("reduced_modes")) {
-    if (*modes < 1) t.fail("reduced_modes", fmt::format("expected an integer >= 1, got {}", *modes));
+    if (*modes < 1)
+      t.fail("reduced_modes", fmt::format("expected an integer >= 1, got {}", *modes));
     if (initial != "rest")
       t.fail("reduced_modes", "a reduced run starts at rest: leave out 'initial' or give \"rest\"");
     if (study.free_spin)
       t.fail("reduced_modes", "a reduced run needs a prescribed speed (not free = true)");
     if (!study.blade_releases.empty())
-      t.fail("reduced_modes", "a reduced run cannot release a blade (the rotor changes in the run)");
+      t.fail("reduced_modes",
+             "a reduced run cannot release a blade (the rotor changes in the run)");
     s.reduced_modes = static_cast<int>(*modes);
   }
   std::vector<TableReader> given = root.table_array("initial_state");
