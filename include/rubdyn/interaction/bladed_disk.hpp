@@ -62,7 +62,7 @@ class BladedDisk final : public ForceElement {
   /// (one sincos per evaluation instead of N).
   Eigen::Vector2d blade_direction(double cos_psi, double sin_psi, int j) const;
   BladedDiskParameters p_;
-  std::vector<Eigen::Vector2d> offsets_;  ///< (cos, sin) of β₀ + 2πj/N
+  std::vector<Eigen::Vector2d> offsets_;          ///< (cos, sin) of β₀ + 2πj/N
   double sin_incidence_ = 0, cos_incidence_ = 0;  ///< of γ₀ (cos 0 without the axial force)
 };
 
