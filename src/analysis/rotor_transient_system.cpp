@@ -357,9 +357,12 @@ bool RotorTransientSystem::add_nonlinear_force(double t, const Vector& q, const 
   require_size(qdot, size(), "RotorTransientSystem: qdot");
   require_size(force, size(), "RotorTransientSystem: force");
   const KinematicState reference = kinematics(t);
-  ForceContribution c;
+  // Work buffers kept from call to call (a rubbing step evaluates the forces twice or more; new
+  // ones each time were five allocations a call, a tenth of the step): one set per thread, so a
+  // system stays usable from several threads at once.
+  thread_local ForceContribution c;
+  thread_local Vector ql, vl;
   bool any = false;
-  Vector ql, vl;
   for (std::size_t k = 0; k < forces_.size(); ++k) {
     const auto& e = forces_[k];
     const auto& dofs = force_dofs_[k];
@@ -394,7 +397,9 @@ void RotorTransientSystem::evaluate_force(std::size_t k, double t, const Vector&
   require_size(qdot, size(), "RotorTransientSystem::evaluate_force: qdot");
   const auto& dofs = force_dofs_[k];
   const auto n = static_cast<Index>(dofs.size());
-  Vector ql(n), vl(n);
+  thread_local Vector ql, vl;  // as in add_nonlinear_force: no allocation a step
+  ql.resize(n);
+  vl.resize(n);
   for (Index i = 0; i < n; ++i) {
     ql[i] = q[dofs[i]];
     vl[i] = qdot[dofs[i]];

@@ -597,13 +597,14 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
     halvings = 0;
     error_rejections = 0;
     // Accept: the converged residual gives the α-terms of the next step.
+    // Swapped, not copied: the trial vectors are all overwritten before they are read again.
     state.time = t1;
-    state.q = q1;
-    state.v = v1;
-    state.a = a1;
-    ma0 = ma1;
-    h0 = internal;
-    peak = std::max(peak, max_abs(q1));
+    state.q.swap(q1);
+    state.v.swap(v1);
+    state.a.swap(a1);
+    ma0.swap(ma1);
+    h0.swap(internal);
+    peak = std::max(peak, max_abs(state.q));
     ++stats.steps;
     if (coupled) coupled->accept(t1);
     if (!control_.adaptive) h = std::min(control_.time_step, control_.max_step);
