@@ -244,6 +244,7 @@ class GeneralizedAlphaIntegrator::Impl {
     update_active = false;
     refresh = false;
     drift_c = drift_k = 0;
+    inverse_times_c1_ready = false;
     if (dense) {
       Matrix j = key.cm * m + key.cc * c0 + key.ck * k0;
       if (key.c != 0) j += (key.cc * key.c) * c1;
@@ -285,19 +286,32 @@ class GeneralizedAlphaIntegrator::Impl {
   bool solve(const Vector& rhs, Vector& out) {
     solve_factorised(rhs, out);
     if (drift_c == 0 && drift_k == 0) return true;
+    // Dense, only Ω moved (a prescribed spin-down: Ω̇ constant) and no contact update: B⁻¹G is
+    // formed once per factorisation, and a term costs one product instead of two.
+    const bool premultiplied = dense && !update_active && drift_k == 0;
+    if (premultiplied && !inverse_times_c1_ready) {
+      inverse_times_c1.noalias() = inverse * c1;
+      inverse_times_c1_ready = true;
+    }
     neumann_term = out;
     double previous = max_abs(neumann_term);
     for (int terms = 1;; ++terms) {
-      if (dense) {
-        neumann_product.noalias() = drift_c * (c1 * neumann_term);
-        if (drift_k != 0) neumann_product.noalias() += drift_k * (k1 * neumann_term);
+      if (premultiplied) {
+        neumann_product.noalias() = inverse_times_c1 * neumann_term;
+        neumann_term = -drift_c * neumann_product;
+        out += neumann_term;
       } else {
-        neumann_product = drift_c * (sys.varying_damping() * neumann_term);
-        if (drift_k != 0) neumann_product += drift_k * (sys.varying_stiffness() * neumann_term);
+        if (dense) {
+          neumann_product.noalias() = drift_c * (c1 * neumann_term);
+          if (drift_k != 0) neumann_product.noalias() += drift_k * (k1 * neumann_term);
+        } else {
+          neumann_product = drift_c * (sys.varying_damping() * neumann_term);
+          if (drift_k != 0) neumann_product += drift_k * (sys.varying_stiffness() * neumann_term);
+        }
+        solve_factorised(neumann_product, neumann_term);
+        out -= neumann_term;
+        neumann_term = -neumann_term;
       }
-      solve_factorised(neumann_product, neumann_term);
-      out -= neumann_term;
-      neumann_term = -neumann_term;
       const double size = max_abs(neumann_term);
       if (size <= kSeriesTolerance * max_abs(out)) {
         if (terms > kSeriesTermsBeforeRefresh) refresh = true;
@@ -349,6 +363,8 @@ class GeneralizedAlphaIntegrator::Impl {
   // factorisation at the next `factorize`; `pending` is what the last one was asked for.
   double drift_c = 0, drift_k = 0;
   bool refresh = false;
+  Matrix inverse_times_c1;  // B⁻¹ C₁ (dense), formed at the first series after a factorisation
+  bool inverse_times_c1_ready = false;
   Vector neumann_term, neumann_product;
   struct Request {
     Key key{};

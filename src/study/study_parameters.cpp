@@ -334,8 +334,18 @@ Slot transient_slot(std::string_view path, Study& study, const std::vector<KeyPa
   if (key == "rho_infinity" && t.scheme.name == "generalized-alpha")
     return {[&t] { return t.scheme.alpha_f / (1 - t.scheme.alpha_f); },
             [&t](double v) { t.scheme = TimeScheme::generalized_alpha(v); }};
-  no_number(path, fmt::format("the {} transient has duration, time_step{}{}", t.scheme.name,
-                              t.control.adaptive ? ", tolerance, max_step" : "",
+  // The reduction's mode count (0: the full model); its other conditions are checked by the run.
+  if (key == "reduced_modes")
+    return {[&t] { return double(t.reduced_modes); },
+            [&t, path](double v) {
+              if (!(v >= 0 && v == std::trunc(v) && v <= 1e6))
+                no_number(path,
+                          fmt::format(
+                              "expected a whole number from 0 (the full model) to 1e6, got {}", v));
+              t.reduced_modes = static_cast<int>(v);
+            }};
+  no_number(path, fmt::format("the {} transient has duration, time_step, reduced_modes{}{}",
+                              t.scheme.name, t.control.adaptive ? ", tolerance, max_step" : "",
                               t.scheme.name == "hht"                 ? ", alpha"
                               : t.scheme.name == "generalized-alpha" ? ", rho_infinity"
                                                                      : ""));
