@@ -175,6 +175,7 @@ int run_study(const RunArgs& args) {
   const OutputFolder folder = claim_output_folder(dir);
   // The all-DOF history streams into the folder as it is recorded.
   TransientOutputFolder outputs(study, dir);
+  if (!args.screen.no_pictures) outputs.start_pictures();  // gnuplot starts during the run
   std::optional<InterruptGuard> guard(std::in_place);
   Progress progress(study.transient.duration, args.screen.quiet);
   RunControl control;

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <spawn.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <cctype>
@@ -38,17 +39,74 @@ std::string failure_text(const std::filesystem::path& log, int status) {
 }  // namespace
 
 // One gnuplot process drawing several pictures. It is started directly (no shell: nothing of
-// the input is ever a command line) on a script file; picture k is written to the inherited
-// descriptor `first_descriptor + k` (/dev/fd/N: the script names no path of the user's), its
-// messages to a log. A file, not a pipe, carries the script: a gnuplot that exits early must
-// not kill rubdyn with SIGPIPE. Script, log and pictures are temporaries, removed unless the
-// process succeeds.
+// the input is ever a command line), its messages going to a log; script, log and pictures are
+// temporaries, removed unless the process succeeds. Two ways:
+// - on a script file written first, picture k going to the inherited descriptor
+//   `first_descriptor + k` (/dev/fd/N: the script names no path of the user's). A file, not a
+//   pipe, carries the script: a gnuplot that exits early must not kill rubdyn with SIGPIPE;
+// - opened early in the pictures' folder, reading commands from a socket (sent with
+//   MSG_NOSIGNAL: a gnuplot gone is an error, not a signal): it starts and loads its fonts
+//   while the run computes, and later loads the script, which names its outputs by the
+//   temporaries' own file names (rubdyn's, in that folder).
 struct PictureBatch::Process {
   std::vector<std::unique_ptr<TemporaryFile>> pictures;
   std::unique_ptr<TemporaryFile> script, log;
   pid_t pid = -1;
+  int commands = -1;  // an opened process's socket
 
-  // Starts gnuplot on `bodies[k]` (each with its terminal line) into `targets[k]`.
+  ~Process() {
+    close_commands();
+    if (pid > 0) {
+      int status = 0;
+      while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+      }
+    }
+  }
+
+  // Starts gnuplot with `argument` (a script, or none: commands on stdin from `input`), in
+  // `folder` if given, with the descriptor pairs (from, to) of `duplicates`.
+  void spawn(const std::string& argument, int input, const std::filesystem::path& folder,
+             const std::vector<std::pair<int, int>>& duplicates) {
+    posix_spawn_file_actions_t files;
+    posix_spawn_file_actions_init(&files);
+    struct Actions {
+      posix_spawn_file_actions_t* a;
+      ~Actions() { posix_spawn_file_actions_destroy(a); }
+    } actions{&files};
+    if (input >= 0)
+      posix_spawn_file_actions_adddup2(&files, input, STDIN_FILENO);
+    else
+      posix_spawn_file_actions_addopen(&files, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_adddup2(&files, log->descriptor(), STDOUT_FILENO);
+    posix_spawn_file_actions_adddup2(&files, log->descriptor(), STDERR_FILENO);
+    for (const auto& [from, to] : duplicates) posix_spawn_file_actions_adddup2(&files, from, to);
+    if (!folder.empty()) posix_spawn_file_actions_addchdir_np(&files, folder.c_str());
+    std::string program = "gnuplot", arg = argument;
+    char* with_argument[] = {program.data(), arg.data(), nullptr};
+    char* without[] = {program.data(), nullptr};
+    const int spawned = posix_spawnp(&pid, "gnuplot", &files, nullptr,
+                                     argument.empty() ? without : with_argument, environ);
+    if (spawned != 0) pid = -1;
+    if (spawned == ENOENT)
+      throw std::runtime_error("gnuplot is not installed (Debian package gnuplot-nox)");
+    if (spawned != 0)
+      throw std::runtime_error(fmt::format("cannot start gnuplot: {}", std::strerror(spawned)));
+  }
+
+  // The script of `bodies[k]` (each with its terminal line) into the files `outputs[k]`
+  // (quoted).
+  static std::string script_text(const std::vector<std::string>& terminals,
+                                 const std::vector<std::string>& bodies,
+                                 const std::vector<std::string>& outputs) {
+    std::string text;
+    for (std::size_t k = 0; k < bodies.size(); ++k)
+      // `reset session` forgets the last picture's settings, variables and datablocks.
+      text += fmt::format("reset session\n{}\nset output {}\n{}\nunset output\n", terminals[k],
+                          outputs[k], bodies[k]);
+    return text;
+  }
+
+  // Starts gnuplot on `bodies[k]` into `targets[k]`, on a script file.
   Process(const std::vector<std::string>& terminals, const std::vector<std::string>& bodies,
           const std::vector<std::filesystem::path>& targets) {
     for (const auto& target : targets) pictures.push_back(std::make_unique<TemporaryFile>(target));
@@ -61,35 +119,71 @@ struct PictureBatch::Process {
     int first = std::max(script->descriptor(), log->descriptor());
     for (const auto& p : pictures) first = std::max(first, p->descriptor());
     ++first;
-    std::string text;
-    for (std::size_t k = 0; k < bodies.size(); ++k)
-      // `reset session` forgets the last picture's settings, variables and datablocks.
-      text += fmt::format("reset session\n{}\nset output '/dev/fd/{}'\n{}\nunset output\n",
-                          terminals[k], first + static_cast<int>(k), bodies[k]);
-    script->write(text);
-    posix_spawn_file_actions_t files;
-    posix_spawn_file_actions_init(&files);
-    struct Actions {
-      posix_spawn_file_actions_t* a;
-      ~Actions() { posix_spawn_file_actions_destroy(a); }
-    } actions{&files};
-    posix_spawn_file_actions_addopen(&files, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_adddup2(&files, log->descriptor(), STDOUT_FILENO);
-    posix_spawn_file_actions_adddup2(&files, log->descriptor(), STDERR_FILENO);
-    for (std::size_t k = 0; k < pictures.size(); ++k)
-      posix_spawn_file_actions_adddup2(&files, pictures[k]->descriptor(),
-                                       first + static_cast<int>(k));
-    std::string program = "gnuplot", script_arg = script->path().string();
-    char* argv[] = {program.data(), script_arg.data(), nullptr};
-    const int spawned = posix_spawnp(&pid, "gnuplot", &files, nullptr, argv, environ);
-    if (spawned == ENOENT)
-      throw std::runtime_error("gnuplot is not installed (Debian package gnuplot-nox)");
-    if (spawned != 0)
-      throw std::runtime_error(fmt::format("cannot start gnuplot: {}", std::strerror(spawned)));
+    std::vector<std::string> outputs;
+    std::vector<std::pair<int, int>> duplicates;
+    for (std::size_t k = 0; k < pictures.size(); ++k) {
+      outputs.push_back(fmt::format("'/dev/fd/{}'", first + static_cast<int>(k)));
+      duplicates.emplace_back(pictures[k]->descriptor(), first + static_cast<int>(k));
+    }
+    script->write(script_text(terminals, bodies, outputs));
+    spawn(script->path().string(), -1, {}, duplicates);
+  }
+
+  // Starts gnuplot in `folder`, reading commands, and sends it `warm_up`.
+  Process(const std::filesystem::path& folder, const std::string& name,
+          const std::string& warm_up) {
+    log = std::make_unique<TemporaryFile>(folder / (name + ".log"));
+    int ends[2];
+    if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, ends) != 0)
+      throw std::runtime_error(fmt::format("cannot start gnuplot: {}", std::strerror(errno)));
+    commands = ends[0];
+    try {
+      spawn("", ends[1], folder, {});
+    } catch (...) {
+      ::close(ends[1]);
+      throw;
+    }
+    ::close(ends[1]);
+    send(warm_up);
+  }
+
+  // Sends commands to an opened process; false if it has gone (its log then says why).
+  bool send(std::string_view text) {
+    while (!text.empty() && commands >= 0) {
+      const ssize_t n = ::send(commands, text.data(), text.size(), MSG_NOSIGNAL);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) return false;
+      text.remove_prefix(static_cast<std::size_t>(n));
+    }
+    return true;
+  }
+
+  // An opened process draws `bodies[k]` into `targets[k]` (all in its folder), then ends.
+  void draw(const std::filesystem::path& folder, const std::string& name,
+            const std::vector<std::string>& terminals, const std::vector<std::string>& bodies,
+            const std::vector<std::filesystem::path>& targets) {
+    std::vector<std::string> outputs;
+    for (const auto& target : targets) {
+      if (target.parent_path() != folder)
+        throw std::logic_error("PictureBatch: a picture outside the folder it was opened in");
+      pictures.push_back(std::make_unique<TemporaryFile>(target));
+      outputs.push_back(gnuplot_quote(pictures.back()->path().filename().string()));
+    }
+    script = std::make_unique<TemporaryFile>(folder / (name + ".gp"));
+    script->write(script_text(terminals, bodies, outputs));
+    send(fmt::format("load {}\n", gnuplot_quote(script->path().filename().string())));
+    close_commands();  // the end of its input: gnuplot ends after the script
+  }
+
+  void close_commands() {
+    if (commands < 0) return;
+    ::close(commands);
+    commands = -1;
   }
 
   // Waits for gnuplot; returns its exit status.
   int wait() {
+    close_commands();
     int status = 0;
     while (waitpid(pid, &status, 0) < 0)
       if (errno != EINTR) {
@@ -99,14 +193,6 @@ struct PictureBatch::Process {
     pid = -1;
     return status;
   }
-
-  ~Process() {
-    if (pid > 0) {
-      int status = 0;
-      while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-      }
-    }
-  }
 };
 
 PictureBatch::PictureBatch() = default;
@@ -114,12 +200,31 @@ PictureBatch::~PictureBatch() = default;
 
 void PictureBatch::add(std::string body, std::filesystem::path base, int width, int height,
                        PictureStyle style) {
-  if (!processes_.empty()) throw std::logic_error("PictureBatch::add after start");
+  if (started_) throw std::logic_error("PictureBatch::add after start");
   pictures_.push_back({std::move(body), std::move(base), width, height, style});
 }
 
+void PictureBatch::open(const std::filesystem::path& dir) {
+  if (started_ || !processes_.empty()) throw std::logic_error("PictureBatch::open twice");
+  folder_ = dir;
+  try {
+    // pngcairo's start (its fonts) is what takes time: it is made to draw once, to nowhere.
+    processes_.push_back(std::make_unique<Process>(
+        dir, "gnuplot-png",
+        "set terminal pngcairo size 64,64 enhanced font 'DejaVu Sans,11'\nset output "
+        "'/dev/null'\nunset key\nplot 0\nunset output\n"));
+    processes_.push_back(std::make_unique<Process>(dir, "gnuplot-svg", ""));
+  } catch (const std::exception& e) {
+    open_error_ = e.what();  // reported by start, as a batch not opened would
+    processes_.clear();
+  }
+}
+
 void PictureBatch::start() {
-  if (!processes_.empty()) throw std::logic_error("PictureBatch::start twice");
+  if (started_) throw std::logic_error("PictureBatch::start twice");
+  started_ = true;
+  if (!open_error_.empty()) throw std::runtime_error(open_error_);
+  const bool opened = !processes_.empty();
   // PNGs in one process, SVGs in another, side by side. pngcairo's start (its fonts) costs
   // about as much as a picture, once per process.
   for (const bool svg : {false, true}) {
@@ -140,13 +245,20 @@ void PictureBatch::start() {
       file += svg ? ".svg" : ".png";
       targets.push_back(std::move(file));
     }
-    if (!targets.empty())
+    if (opened) {
+      Process& process = *processes_[svg ? 1 : 0];
+      if (targets.empty())
+        process.close_commands();
+      else
+        process.draw(folder_, svg ? "gnuplot-svg" : "gnuplot-png", terminals, bodies, targets);
+    } else if (!targets.empty()) {
       processes_.push_back(std::make_unique<Process>(terminals, bodies, targets));
+    }
   }
 }
 
 void PictureBatch::finish() {
-  if (processes_.empty() && !pictures_.empty()) start();
+  if (!started_) start();
   std::string failure;
   for (const auto& process : processes_) {
     const int status = process->wait();
@@ -156,7 +268,7 @@ void PictureBatch::finish() {
       std::string names;
       for (const auto& picture : process->pictures)
         names += (names.empty() ? "" : ", ") + picture->target().string();
-      failure = fmt::format("gnuplot failed on {}: {}", names,
+      failure = fmt::format("gnuplot failed on {}: {}", names.empty() ? "its start" : names,
                             failure_text(process->log->path(), status));
     }
   }

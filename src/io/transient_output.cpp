@@ -111,10 +111,12 @@ std::string interactions_csv(const RotorModel& model, const TransientResult& r) 
   return out;
 }
 
+
 // Curves against time keep their envelope over this many runs of rows (at most three rows a
-// run: about 2.5 points a pixel of a 1200-pixel picture); orbits keep every n-th row, at most
-// about this many.
-constexpr std::size_t kPlotBuckets = 1000, kOrbitRows = 3000;
+// run: about 1.2 points a pixel of a 1200-pixel picture, every peak kept); orbits keep every
+// n-th row, at most about this many (fewer show the polygon of a fast whirl). pngcairo's time
+// grows with the points drawn: most of a run's picture time.
+constexpr std::size_t kPlotBuckets = 500, kOrbitRows = 3000;
 
 void plot_interactions(const Study& study, const TransientResult& r, const fs::path& dir,
                        PictureStyle style, PictureBatch& pictures) {
@@ -644,6 +646,11 @@ TransientOutputFolder::~TransientOutputFolder() = default;
 
 HistorySink* TransientOutputFolder::all_dofs() { return all_dofs_.get(); }
 
+void TransientOutputFolder::start_pictures() {
+  if (!pictures_) pictures_ = std::make_unique<PictureBatch>();
+  pictures_->open(dir_);
+}
+
 void TransientOutputFolder::write(const TransientResult& r, WriteOptions options) {
   // The history in memory (a run that was not given the stream) goes through the same file.
   if (all_dofs_ && all_dofs_->rows() == 0)
@@ -651,7 +658,8 @@ void TransientOutputFolder::write(const TransientResult& r, WriteOptions options
   const Study& study = study_;
   const fs::path& dir = dir_;
   // gnuplot draws while the tables and the HDF5 file are written.
-  PictureBatch pictures;
+  if (!pictures_) pictures_ = std::make_unique<PictureBatch>();
+  PictureBatch& pictures = *pictures_;
   std::string pictures_error;
   if (options.pictures) try {
       add_transient_pictures(study, r, dir, {}, pictures);
@@ -689,6 +697,7 @@ void TransientOutputFolder::write(const TransientResult& r, WriteOptions options
       }
     if (!pictures_error.empty()) summary["pictures_error"] = pictures_error;
   }
+  pictures_.reset();  // gnuplot ended, its temporaries removed (also when not asked for)
   write_file_atomically(dir / "summary.json", summary.dump(1));
 }
 

@@ -1,6 +1,6 @@
-// Pictures: several drawn by one batch of gnuplot processes land under their own names, a
-// failing script leaves no picture and no temporary and says why, and the rows kept to draw a
-// long history keep its every peak and trough.
+// Pictures: several drawn by one batch of gnuplot processes (started with them, or opened
+// before them) land under their own names, a failing script leaves no picture and no temporary
+// and says why, and the rows kept to draw a long history keep its every peak and trough.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -73,6 +73,41 @@ TEST_F(Pictures, AFailingScriptLeavesNoPictureAndSaysWhy) {
   EXPECT_FALSE(fs::exists(dir / "good.png"));
   for (const auto& entry : fs::directory_iterator(dir))
     EXPECT_EQ(entry.path().extension(), ".svg") << entry.path();  // none is a temporary
+}
+
+TEST_F(Pictures, ABatchOpenedEarlyDrawsTheSameAndCleansUp) {
+  // Opened before the pictures are known (gnuplot starts during a run), then handed them.
+  PictureBatch batch;
+  batch.open(dir);
+  batch.add("set title 'one'\nplot sin(x)\n", dir / "one", 400, 300);
+  batch.add("plot cos(x)\n", dir / "two", 300, 300, {.svg = false});
+  batch.finish();
+  EXPECT_EQ(head(dir / "one.png", 4), "\x89PNG");
+  EXPECT_EQ(head(dir / "two.png", 4), "\x89PNG");
+  EXPECT_NE(head(dir / "one.svg", 200).find("<svg"), std::string::npos);
+  EXPECT_EQ(files(), 3u);  // no script, log or temporary left
+
+  PictureBatch failing;
+  failing.open(dir);
+  failing.add("plot $Missing with lines\n", dir / "bad");
+  try {
+    failing.finish();
+    FAIL() << "expected gnuplot to fail";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find((dir / "bad.png").string()), std::string::npos) << what;
+    EXPECT_NE(what.find("Missing"), std::string::npos) << what;
+  }
+  EXPECT_FALSE(fs::exists(dir / "bad.png"));
+  EXPECT_FALSE(fs::exists(dir / "bad.svg"));  // the SVG process fails on it too
+  EXPECT_EQ(files(), 3u);                     // the three above, no temporary
+
+  // Opened and never used (a run that draws nothing): gnuplot ends, nothing is left.
+  {
+    PictureBatch unused;
+    unused.open(dir);
+  }
+  EXPECT_EQ(files(), 3u);
 }
 
 TEST(PlotRows, ShortHistoriesAreDrawnWhole) {

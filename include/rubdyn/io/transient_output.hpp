@@ -33,6 +33,7 @@ bool write_transient_hdf5(const Study& study, const TransientResult& result,
                           const std::filesystem::path& file);
 
 class NpyRowWriter;
+class PictureBatch;
 
 /// A run's output folder, made ready before the run so that the all-DOF history can be
 /// streamed to all_dofs.npy as it is recorded (never held in memory) and the rest written at
@@ -49,6 +50,9 @@ class TransientOutputFolder {
   /// For RunControl::all_dofs: all_dofs.npy's rows; nullptr if the study does not record all
   /// DOFs.
   HistorySink* all_dofs();
+  /// Starts gnuplot now, before the run, so that its start (about 60 ms for pngcairo's fonts)
+  /// overlaps the run; write() then hands it the pictures. Optional.
+  void start_pictures();
 
   struct WriteOptions {
     bool pictures = true;  ///< false: no gnuplot run (the summary says the pictures were not asked)
@@ -64,6 +68,7 @@ class TransientOutputFolder {
   const Study& study_;
   std::filesystem::path dir_;
   std::unique_ptr<NpyRowWriter> all_dofs_;
+  std::unique_ptr<PictureBatch> pictures_;  // started early by start_pictures()
 };
 
 /// The same as TransientOutputFolder(study, dir).write(result).

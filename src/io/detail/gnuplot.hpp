@@ -39,7 +39,12 @@ class PictureBatch {
   /// ".svg" unless style.svg is false). Before start only.
   void add(std::string body, std::filesystem::path base, int width = 1200, int height = 800,
            PictureStyle style = {});
-  /// Starts gnuplot. Throws std::runtime_error if it is missing or cannot be started.
+  /// Starts gnuplot now, in `dir`, for pictures that will all be in `dir`: the processes start
+  /// and load their fonts while the caller computes what to draw. Optional; a failure to start
+  /// is thrown by start().
+  void open(const std::filesystem::path& dir);
+  /// Starts gnuplot (or, opened, hands it the pictures). Throws std::runtime_error if it is
+  /// missing or cannot be started.
   void start();
   /// Waits for gnuplot (starting it first if needed) and writes the pictures of each process
   /// that succeeded. Throws std::runtime_error with gnuplot's message for one that failed.
@@ -54,7 +59,10 @@ class PictureBatch {
   };
   struct Process;
   std::vector<Picture> pictures_;
-  std::vector<std::unique_ptr<Process>> processes_;
+  std::vector<std::unique_ptr<Process>> processes_;  // opened: [0] draws the PNGs, [1] the SVGs
+  std::filesystem::path folder_;                     // where it was opened
+  std::string open_error_;
+  bool started_ = false;
 };
 
 /// Runs `body` (everything after terminal and output) once per file of `base` + ".png" / ".svg".
