@@ -15,6 +15,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
+#include <system_error>
 #include <vector>
 
 #include "io/detail/append_format.hpp"
@@ -164,8 +165,12 @@ struct PictureBatch::Process {
             const std::vector<std::filesystem::path>& targets) {
     std::vector<std::string> outputs;
     for (const auto& target : targets) {
-      if (target.parent_path() != folder)
-        throw std::logic_error("PictureBatch: a picture outside the folder it was opened in");
+      // The same folder however it is spelt ("out/" and "out", a relative and an absolute path).
+      std::error_code ec;
+      if (!std::filesystem::equivalent(target.parent_path(), folder, ec))
+        throw std::logic_error(
+            fmt::format("PictureBatch: {} is outside the folder {} it was opened in",
+                        target.string(), folder.string()));
       pictures.push_back(std::make_unique<TemporaryFile>(target));
       outputs.push_back(gnuplot_quote(pictures.back()->path().filename().string()));
     }

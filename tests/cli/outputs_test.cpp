@@ -330,4 +330,19 @@ TEST_F(Outputs, AnApostropheInTheFolderNameKeepsThePictures) {
   EXPECT_FALSE(s.contains("pictures_error")) << s.dump();
 }
 
+TEST_F(Outputs, AFolderGivenWithATrailingSlashOrRelativeKeepsThePictures) {
+  // gnuplot, started before the run in the folder, is handed pictures named "DIR/x" for a
+  // folder given as "DIR/": the same folder, however it is spelt.
+  for (const std::string& folder : {(dir / "slash").string() + "/", std::string("relative-out")}) {
+    const fs::path out = folder.back() == '/' ? fs::path(folder) : fs::current_path() / folder;
+    const auto r = rubdyn::test::run_rubdyn("run " + study() + " -q -o " + folder);
+    ASSERT_EQ(r.status, 0) << r.output;
+    for (const char* f : {"displacement.png", "orbit.png", "displacement.svg", "orbit.svg"})
+      EXPECT_TRUE(fs::exists(out / f)) << folder << " " << f;
+    const auto s = nlohmann::json::parse(read_file(out / "summary.json"));
+    EXPECT_FALSE(s.contains("pictures_error")) << s.dump();
+    if (folder.back() != '/') fs::remove_all(out);
+  }
+}
+
 }  // namespace
