@@ -82,10 +82,24 @@ struct PictureBatch::Process {
     posix_spawn_file_actions_adddup2(&files, log->descriptor(), STDERR_FILENO);
     for (const auto& [from, to] : duplicates) posix_spawn_file_actions_adddup2(&files, from, to);
     if (!folder.empty()) posix_spawn_file_actions_addchdir_np(&files, folder.c_str());
+    // An opened gnuplot waits through the run in a process group of its own: a Ctrl-C at the
+    // terminal interrupts the run, which then writes what it computed, pictures included, and
+    // must not kill the gnuplot that draws them. (If rubdyn dies, its socket closes: gnuplot
+    // reads the end of its input and ends too.)
+    posix_spawnattr_t attributes;
+    posix_spawnattr_init(&attributes);
+    struct Attributes {
+      posix_spawnattr_t* a;
+      ~Attributes() { posix_spawnattr_destroy(a); }
+    } attributes_owner{&attributes};
+    if (input >= 0) {
+      posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+      posix_spawnattr_setpgroup(&attributes, 0);
+    }
     std::string program = "gnuplot", arg = argument;
     char* with_argument[] = {program.data(), arg.data(), nullptr};
     char* without[] = {program.data(), nullptr};
-    const int spawned = posix_spawnp(&pid, "gnuplot", &files, nullptr,
+    const int spawned = posix_spawnp(&pid, "gnuplot", &files, &attributes,
                                      argument.empty() ? without : with_argument, environ);
     if (spawned != 0) pid = -1;
     if (spawned == ENOENT)
