@@ -68,6 +68,11 @@ ReducedTransientSystem::ReducedTransientSystem(const RotorTransientSystem& full,
   for (Index d = 0; d < n; ++d)
     if (!on_boundary[static_cast<std::size_t>(d)]) interior.push_back(d);
   const auto ni = static_cast<Index>(interior.size()), nb = static_cast<Index>(b.size());
+  if (ni < 2)
+    throw ModelError(fmt::format(
+        "modal reduction: nothing to reduce: all but {} of the {} moving DOFs are kept physical "
+        "(interactions, changing loads, supports)",
+        ni, n));
   if (modes < 1 || modes >= ni)
     throw ModelError(fmt::format(
         "modal reduction: {} modes asked, but the interior (the DOFs not kept physical) has {} "
