@@ -261,10 +261,13 @@ void plot_spin(const Study& study, const TransientResult& r, const fs::path& dir
                PictureStyle style, PictureBatch& pictures) {
   if (!r.spin || r.time.empty()) return;
   const UnitNames u = unit_names(study.model->units());
-  // The envelope of the displacements and of the rub's torque (contacts make both spiky); the
-  // speed and the other torques are smooth.
+  // The envelope of the displacements and of the torques that swing once a turn or spike with
+  // the contacts (the rub's, the unbalance's reaction, their total); the speed, the drag and a
+  // torque of the speed are smooth.
   std::vector<std::function<double(std::size_t)>> curves{
-      [&r](std::size_t k) { return r.spin->torque[k].interactions; }};
+      [&r](std::size_t k) { return r.spin->torque[k].interactions; },
+      [&r](std::size_t k) { return r.spin->torque[k].unbalance; },
+      [&r](std::size_t k) { return r.spin->torque[k].total(); }};
   for (const Matrix& d : r.probe_displacement)
     curves.push_back([&d](std::size_t k) {
       return std::hypot(d(static_cast<Index>(k), 0), d(static_cast<Index>(k), 1));
