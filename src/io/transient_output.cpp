@@ -111,7 +111,6 @@ std::string interactions_csv(const RotorModel& model, const TransientResult& r) 
   return out;
 }
 
-
 // Curves against time keep their envelope over this many runs of rows (at most three rows a
 // run: about 1.2 points a pixel of a 1200-pixel picture, every peak kept); orbits keep every
 // n-th row, at most about this many (fewer show the polygon of a fast whirl). pngcairo's time
