@@ -56,10 +56,17 @@ std::vector<std::size_t> envelope_rows(
     std::vector<std::size_t> kept{first};
     for (const auto& value : curves) {
       std::size_t low = first, high = first;
+      double least = value(first), largest = least;  // each row's value computed once
       for (std::size_t k = first + 1; k < end; ++k) {
         const double v = value(k);
-        if (v < value(low)) low = k;
-        if (v > value(high)) high = k;
+        if (v < least) {
+          least = v;
+          low = k;
+        }
+        if (v > largest) {
+          largest = v;
+          high = k;
+        }
       }
       kept.push_back(low);
       kept.push_back(high);
