@@ -178,6 +178,7 @@ TransientResult run_transient(const RotorModel& first_model,
     q0 = sys->restrict(settings.q0);
     v0 = sys->restrict(settings.v0);
   }
+  const std::vector<SupportLoadPath> supports = support_load_paths(model);
   // With a modal reduction the integrator's state is z (analysis/reduced_system.hpp); the
   // monitors and records below read the active DOFs they need from it (`physical`).
   std::unique_ptr<ReducedTransientSystem> reduced;
@@ -190,7 +191,7 @@ TransientResult run_transient(const RotorModel& first_model,
     // The supports stay physical: their loads (the interface loads) are the run's point, and a
     // stiff support's deflection lies in modes far above any kept.
     std::vector<Index> support_dofs;
-    for (const SupportLoadPath& sp : support_load_paths(model))
+    for (const SupportLoadPath& sp : supports)
       for (Index d : sp.dofs)
         if (sys->local_index(d) >= 0) support_dofs.push_back(sys->local_index(d));
     reduced = std::make_unique<ReducedTransientSystem>(*sys, settings.reduced_modes, support_dofs);
@@ -209,7 +210,6 @@ TransientResult run_transient(const RotorModel& first_model,
     energy->start(state);
   }
 
-  const std::vector<SupportLoadPath> supports = support_load_paths(model);
   std::vector<std::vector<double>> probe_rows(settings.probe_nodes.size()),
       velocity_rows(settings.probe_nodes.size()), support_rows(supports.size());
   std::vector<double> all_rows;
