@@ -162,15 +162,15 @@ struct PictureBatch::Process {
     send(warm_up);
   }
 
-  // Sends commands to an opened process; false if it has gone (its log then says why).
-  bool send(std::string_view text) {
+  // Sends commands to an opened process. One that has gone is not an error here: its exit
+  // status and log report it when it is waited for.
+  void send(std::string_view text) {
     while (!text.empty() && commands >= 0) {
       const ssize_t n = ::send(commands, text.data(), text.size(), MSG_NOSIGNAL);
       if (n < 0 && errno == EINTR) continue;
-      if (n < 0) return false;
+      if (n < 0) return;
       text.remove_prefix(static_cast<std::size_t>(n));
     }
-    return true;
   }
 
   // An opened process draws `bodies[k]` into `targets[k]` (all in its folder), then ends.
