@@ -1,8 +1,9 @@
 #include "rubdyn/analysis/rotor_transient_system.hpp"
 
 #include <algorithm>
-
 #include <cmath>
+#include <memory>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -11,6 +12,50 @@
 #include "rubdyn/solvers/dof_partition.hpp"
 
 namespace rubdyn {
+
+namespace {
+
+// The last evaluation of a force element on this thread, inputs with output. A force element
+// is a pure function of its inputs, so a monitor that asks again for the state the integrator
+// has just converged on (the last one it evaluated) gets the same contribution without the
+// work: a third of a plowing step's force evaluations. The element is named by ownership (a
+// weak_ptr), so one built later at the same address is never taken for it.
+struct LastEvaluation {
+  std::weak_ptr<const ForceElement> element;
+  KinematicState state;
+  Vector q, qdot;
+  ForceContribution out;
+  bool valid = false;
+
+  bool holds(const KinematicState& s, const Vector& ql, const Vector& vl) const {
+    return valid && s.time == state.time && s.angle == state.angle && s.speed == state.speed &&
+           s.acceleration == state.acceleration && ql == q && vl == qdot;
+  }
+};
+
+// A few systems' elements at a time (a sweep's thread goes from case to case): past this many
+// entries, an expired one or the oldest is taken.
+constexpr std::size_t kLastEvaluationsKept = 32;
+
+LastEvaluation& last_evaluation_of(const std::shared_ptr<const ForceElement>& element) {
+  thread_local std::vector<LastEvaluation> kept;
+  thread_local std::size_t next_replaced = 0;
+  const auto same = [&](const LastEvaluation& e) {
+    return !e.element.owner_before(element) && !element.owner_before(e.element);
+  };
+  if (auto it = std::find_if(kept.begin(), kept.end(), same); it != kept.end()) return *it;
+  auto slot = std::find_if(kept.begin(), kept.end(),
+                           [](const LastEvaluation& e) { return e.element.expired(); });
+  if (slot == kept.end() && kept.size() < kLastEvaluationsKept)
+    slot = kept.insert(kept.end(), LastEvaluation{});
+  if (slot == kept.end())
+    slot = kept.begin() + static_cast<std::ptrdiff_t>(next_replaced++ % kept.size());
+  slot->element = element;
+  slot->valid = false;
+  return *slot;
+}
+
+}  // namespace
 
 RotorTransientSystem::RotorTransientSystem(const LinearRotorSystem& linear, SpeedProfile speed,
                                            LoadSet loads,
@@ -357,23 +402,25 @@ bool RotorTransientSystem::add_nonlinear_force(double t, const Vector& q, const 
   require_size(qdot, size(), "RotorTransientSystem: qdot");
   require_size(force, size(), "RotorTransientSystem: force");
   const KinematicState reference = kinematics(t);
-  // Work buffers kept from call to call (a rubbing step evaluates the forces twice or more; new
-  // ones each time were five allocations a call, a tenth of the step): one set per thread, so a
-  // system stays usable from several threads at once.
-  thread_local ForceContribution c;
-  thread_local Vector ql, vl;
+  // Each element is evaluated into its thread's last evaluation (LastEvaluation): buffers kept
+  // from call to call (new ones each time were five allocations a call, a tenth of a rubbing
+  // step), one set per thread, so a system stays usable from several threads at once.
   bool any = false;
   for (std::size_t k = 0; k < forces_.size(); ++k) {
-    const auto& e = forces_[k];
     const auto& dofs = force_dofs_[k];
     const auto n = static_cast<Index>(dofs.size());
-    ql.resize(n);
-    vl.resize(n);
+    LastEvaluation& last = last_evaluation_of(forces_[k]);
+    last.valid = false;  // until evaluate() has returned
+    last.q.resize(n);
+    last.qdot.resize(n);
     for (Index i = 0; i < n; ++i) {
-      ql[i] = q[dofs[i]];
-      vl[i] = qdot[dofs[i]];
+      last.q[i] = q[dofs[i]];
+      last.qdot[i] = qdot[dofs[i]];
     }
-    e->evaluate(force_motion_[k].at(reference), ql, vl, c);
+    last.state = force_motion_[k].at(reference);
+    forces_[k]->evaluate(last.state, last.q, last.qdot, last.out);
+    last.valid = true;
+    const ForceContribution& c = last.out;
     if (!c.active) continue;
     any = true;
     for (Index i = 0; i < n; ++i) force[dofs[i]] += c.force[i];
@@ -404,7 +451,12 @@ void RotorTransientSystem::evaluate_force(std::size_t k, double t, const Vector&
     ql[i] = q[dofs[i]];
     vl[i] = qdot[dofs[i]];
   }
-  forces_[k]->evaluate(force_motion_[k].at(kinematics(t)), ql, vl, out);
+  const KinematicState state = force_motion_[k].at(kinematics(t));
+  const LastEvaluation& last = last_evaluation_of(forces_[k]);
+  if (last.holds(state, ql, vl))
+    out = last.out;
+  else
+    forces_[k]->evaluate(state, ql, vl, out);
 }
 
 std::vector<std::pair<Index, Index>> RotorTransientSystem::nonlinear_pattern() const {

@@ -384,7 +384,8 @@ TransientResult run_transient(const RotorModel& first_model,
       came_to_rest = true;
       return false;
     }
-    if (!integrated_state.q.allFinite()) {  // the integrated coordinates: r of them, reduced
+    // The integrated coordinates (r of them, reduced); a sum is non-finite with any entry.
+    if (!std::isfinite(integrated_state.q.sum())) {
       divergence = fmt::format("the solution became non-finite at t = {:.6g} s", s.time);
       return false;
     }

@@ -36,6 +36,13 @@ double max_abs(const Eigen::MatrixBase<Expression>& v) {
   return v.size() ? v.cwiseAbs().maxCoeff() : 0.0;
 }
 
+// Every entry finite, in one pass: a sum is NaN or ±∞ as soon as one entry is (allFinite() makes
+// two passes, a step's third largest cost on small models).
+template <class Expression>
+bool all_finite(const Eigen::MatrixBase<Expression>& v) {
+  return std::isfinite(v.sum());
+}
+
 }  // namespace
 
 // A step with a coupled state has converged when its values moved by less than this (relative)
@@ -332,7 +339,8 @@ class GeneralizedAlphaIntegrator::Impl {
     else
       out = slu.solve(rhs);
     if (!update_active) return;
-    gathered.noalias() = update * out(low_rank_dofs);
+    picked = out(low_rank_dofs);  // gathered first: a product of a picked view allocates
+    gathered.noalias() = update * picked;
     correction = small_lu.solve(gathered);
     out.noalias() -= inverse_columns * correction;
   }
@@ -355,7 +363,7 @@ class GeneralizedAlphaIntegrator::Impl {
   bool low_rank = false, update_active = false;
   Matrix inverse_columns, inverse_block, update;
   Eigen::PartialPivLU<Matrix> small_lu;
-  Vector gathered, correction;
+  Vector picked, gathered, correction;
   Eigen::SparseLU<SparseMatrix> slu, mass_slu;
   bool analyzed = false, factored = false, last_had_tangent = false;
   Key last_key{};
@@ -419,6 +427,9 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
   CoupledState* const coupled = system_.coupled_state();
   // A coupled state makes every step iterate: the scales and forces follow it.
   const bool nonlinear = system_.nonlinear() || coupled != nullptr;
+  // A linear system under Newmark (α_m = α_f = 0) is stepped for a₁ directly; its residual has
+  // no α-terms, so M a₀ and h₀ are then neither read nor kept up to date.
+  const bool acceleration_form = !nonlinear && am == 0 && af == 0;
 
   std::vector<double> breaks = system_.breakpoints();
   std::sort(breaks.begin(), breaks.end());
@@ -478,15 +489,31 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
     const double jacobian_c = cs, jacobian_k = ks;
     f.setZero();
     system_.external_force(te, f);
-    // Predictor: constant acceleration.
-    q1 = state.q + step * state.v + (0.5 * step * step) * state.a;
-    v1 = state.v + step * state.a;
-    a1 = state.a;
     const double cm = (1 - am) / (beta * step * step), cc = (1 - af) * gamma / (beta * step),
                  ck = 1 - af;
     bool converged = false;
     recoverable.clear();
-    for (int it = 0; it <= control_.max_newton_iterations; ++it) {
+    if (acceleration_form) {
+      // (M + γh C + βh² K) a₁ = f₁ − C ṽ − K q̃ with Newmark's predictors q̃, ṽ: βh² J a₁, so
+      // βh² a₁ = J⁻¹ r. Three products a step (C ṽ, K q̃, J⁻¹ r); Newmark needs no M a₁.
+      q1 = state.q + step * state.v + ((0.5 - beta) * step * step) * state.a;
+      v1 = state.v + ((1 - gamma) * step) * state.a;
+      im.internal(cs, ks, q1, v1, internal);
+      r = f - internal;
+      if (im.factorize({cm, cc, ck, jacobian_c, jacobian_k}, tangent, stats) && im.solve(r, dq)) {
+        ++stats.newton_iterations;
+        q1 += dq;
+        v1 += (gamma / (beta * step)) * dq;
+        a1 = (1.0 / (beta * step * step)) * dq;
+        converged = all_finite(q1);
+      }
+    } else {
+      // Predictor: constant acceleration; Newton's iterations below correct it.
+      q1 = state.q + step * state.v + (0.5 * step * step) * state.a;
+      v1 = state.v + step * state.a;
+      a1 = state.a;
+    }
+    for (int it = 0; !acceleration_form && it <= control_.max_newton_iterations; ++it) {
       g.setZero();
       tangent.clear();
       double coupled_change = 0;
@@ -514,7 +541,7 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
       else
         im.mass_times(a1, ma1);
       r = (1 - am) * ma1 + am * ma0 + (1 - af) * internal + af * h0;
-      if (!r.allFinite()) break;
+      if (!all_finite(r)) break;
       if (it > 0) {
         // A nonlinear step has converged when the residual is small against the forces in play.
         const double scale =
@@ -563,7 +590,7 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
       q1 += dq;
       v1 += (gamma / (beta * step)) * dq;
       a1 += (1.0 / (beta * step * step)) * dq;
-      if (!q1.allFinite()) break;
+      if (!all_finite(q1)) break;
       if (!nonlinear) {
         // A linear residual is zeroed by one exact Newton step. The α-terms of the next step
         // follow from r = 0 with one product: (1−α_f) h₁ = −[(1−α_m) M a₁ + α_m M a₀ + α_f h₀].

@@ -434,3 +434,62 @@ TEST(StudyStabilityMap, CurvesOnThreadsGiveTheSameMap) {
 
 }  // namespace
 }  // namespace rubdyn
+
+namespace rubdyn {
+namespace {
+
+// The monitors ask for the force at the state the integrator converged on, which it has just
+// evaluated: that evaluation is kept, inputs with output, and given back only for exactly the
+// same inputs. Checked against the element evaluated directly, bit for bit, also after another
+// state and another system (with their own elements) were evaluated in between.
+TEST(StudyRun, AMonitorsForceIsTheElementsOwnAtItsExactState) {
+  const StudySystem first = build(plowing_study()), second = build(plowing_study());
+  const RotorTransientSystem& sys = *first.transient;
+  const Index n = sys.size();
+  const std::vector<Index>& dofs = sys.forces()[0]->dofs();
+  const auto state_with = [&](double ux) {  // the fan pushed into the casing by ux (in)
+    Vector q = Vector::Zero(n), v = Vector::Constant(n, 0.3);
+    q[sys.local_index(dofs[0])] = ux;  // the interaction's first DOF is its node's ux
+    return std::pair{q, v};
+  };
+  const auto direct = [&](const StudySystem& s, double t, const Vector& q, const Vector& v) {
+    Vector ql(static_cast<Index>(dofs.size())), vl(ql.size());
+    for (std::size_t i = 0; i < dofs.size(); ++i) {
+      ql[static_cast<Index>(i)] = q[s.transient->local_index(dofs[i])];
+      vl[static_cast<Index>(i)] = v[s.transient->local_index(dofs[i])];
+    }
+    ForceContribution c;
+    s.transient->forces()[0]->evaluate(s.transient->kinematics(t), ql, vl, c);
+    return c;
+  };
+  const auto [qa, va] = state_with(0.5);
+  const auto [qb, vb] = state_with(0.7);
+  const double t = 0.01;
+  Vector g = Vector::Zero(n);
+  NonlinearTangent tangent;
+  sys.add_nonlinear_force(t, qa, va, g, &tangent);
+  const ForceContribution expected_a = direct(first, t, qa, va);
+  ASSERT_TRUE(expected_a.active);
+  ASSERT_GT(expected_a.dissipated_power, 0.0);
+  ForceContribution out;
+  sys.evaluate_force(0, t, qa, va, out);  // the state just evaluated
+  EXPECT_EQ(out.force, expected_a.force);
+  EXPECT_EQ(out.dissipated_power, expected_a.dissipated_power);
+  EXPECT_EQ(out.contacts, expected_a.contacts);
+
+  sys.evaluate_force(0, t, qb, vb, out);  // another state: evaluated afresh
+  const ForceContribution expected_b = direct(first, t, qb, vb);
+  EXPECT_EQ(out.force, expected_b.force);
+  EXPECT_NE(out.force, expected_a.force);
+  sys.evaluate_force(0, 2 * t, qa, va, out);  // the same q at another time: afresh too
+  EXPECT_EQ(out.force, direct(first, 2 * t, qa, va).force);
+
+  g.setZero();
+  second.transient->add_nonlinear_force(t, qb, vb, g, nullptr);  // another system's element
+  sys.evaluate_force(0, t, qa, va, out);
+  EXPECT_EQ(out.force, expected_a.force);
+  EXPECT_EQ(out.dissipated_power, expected_a.dissipated_power);
+}
+
+}  // namespace
+}  // namespace rubdyn

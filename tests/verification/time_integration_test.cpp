@@ -97,6 +97,42 @@ TEST_P(EveryScheme, NonlinearDuffingConvergesSecondOrderWithNewton) {
   EXPECT_GT(stats.newton_iterations, 1.5 * stats.steps);
 }
 
+TEST(AverageAcceleration, ALinearStepForTheAccelerationEqualsNewtonsStepOnTheDisplacement) {
+  // A linear system under Newmark is stepped for a₁ directly (three products a step); any other
+  // system by Newton on q₁ from the constant-acceleration predictor. The same oscillator made
+  // "nonlinear" by a cubic term of 1e-300 (below rounding at |q| < 1) takes Newton's path; both
+  // are one exact solve of the same linear equations, so they agree to rounding: 1e-12 of the
+  // amplitude after 200 steps (each step's rounding, ~1e-16, carried by a neutrally stable rule).
+  const ForcedOscillator osc;
+  auto run = [&](double k3) {
+    const double F0 = osc.F, w0 = osc.w;
+    const test::MatrixSystem sys(
+        Matrix::Constant(1, 1, osc.m), Matrix::Constant(1, 1, osc.c), Matrix::Constant(1, 1, osc.k),
+        [F0, w0](double t, Vector& f) { f[0] = F0 * std::cos(w0 * t); }, k3);
+    StepControl control;
+    control.time_step = 0.01;
+    GeneralizedAlphaIntegrator integrator(sys, TimeScheme::newmark_average_acceleration(), control);
+    IntegratorState s = integrator.initial_state(0.0, Vector::Zero(1), Vector::Zero(1));
+    std::vector<double> q;
+    const IntegrationReport rep = integrator.integrate(s, 2.0, [&](const IntegratorState& x) {
+      q.push_back(x.q[0]);
+      return true;
+    });
+    EXPECT_EQ(rep.status, IntegrationReport::Status::Completed);
+    EXPECT_EQ(rep.stats.newton_iterations, rep.stats.steps);  // one solve a step on both paths
+    return q;
+  };
+  const std::vector<double> direct = run(0.0), newton = run(1e-300);
+  ASSERT_EQ(direct.size(), newton.size());
+  double amplitude = 0, difference = 0;
+  for (std::size_t i = 0; i < direct.size(); ++i) {
+    amplitude = std::max(amplitude, std::abs(direct[i]));
+    difference = std::max(difference, std::abs(direct[i] - newton[i]));
+  }
+  EXPECT_GT(amplitude, 0.01);
+  EXPECT_LT(difference, 1e-12 * amplitude);
+}
+
 INSTANTIATE_TEST_SUITE_P(Schemes, EveryScheme,
                          ::testing::Values(TimeScheme::newmark_average_acceleration(),
                                            TimeScheme::hht(-0.1),
