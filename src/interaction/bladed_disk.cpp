@@ -21,7 +21,9 @@ std::vector<Index> node_dofs(Index node) {
 }  // namespace
 
 BladedDisk::BladedDisk(std::string name, Index node, BladedDiskParameters parameters)
-    : ForceElement(std::move(name), node_dofs(node)), p_(std::move(parameters)) {
+    : ForceElement(std::move(name), node_dofs(node)),
+      p_(std::move(parameters)),
+      law_{p_.stiffness, p_.exponent, p_.force_table, p_.contact_damping} {
   // The same rules as the study reader's, for parameters set in code.
   if (p_.blades < 1 || p_.blades > 100000)
     throw ModelError(fmt::format("bladed disk: expected 1 to 100000 blades, got {}", p_.blades));
@@ -36,7 +38,7 @@ BladedDisk::BladedDisk(std::string name, Index node, BladedDiskParameters parame
     throw ModelError(
         "bladed disk: the casing offset exceeds the clearance: the blades would start inside the "
         "casing");
-  if (!(p_.stiffness > 0)) throw ModelError("bladed disk: stiffness must be > 0");
+  law_.check("bladed disk");
   if (!(p_.friction.min_value() >= 0)) throw ModelError("bladed disk: friction must be >= 0");
   if (p_.plowing && (!(p_.plow.coefficient >= 0) || !(p_.plow.chord > 0)))
     throw ModelError("bladed disk: plowing needs D >= 0 and a chord > 0");
@@ -98,23 +100,36 @@ void BladedDisk::do_evaluate(const KinematicState& state, const Vector& q, const
     const double dist = tip.norm();
     const double rp = dist - rc;
     if (!(rp > 0)) continue;
-    ++out.contacts;
-    out.active = true;
-    out.max_penetration = std::max(out.max_penetration, rp);
-
     const Vec2 er = tip / dist, et = J * er;
     const Mat2 der = (Mat2::Identity() - er * er.transpose()) / dist;  // ∂e_r/∂u
     const Vec2 eb(-sb, cb);  // the blade's direction of motion
-    // In-plane force on the blade tip and its derivatives (∂/∂u; ∂/∂(ṙx, ṙy) for plowing).
-    Vec2 f = -p_.stiffness * rp * er;
-    Mat2 df_du = -p_.stiffness * (er * er.transpose() + rp * der);
+    // The tip's velocity u̇ + (Ω + ṙz) R_b e_β and its radial speed into the casing ṙ_p.
+    const Vec2 tip_velocity = ud + (w + qdot[kRz]) * rb * eb;
+    const ContactLaw::Value law = law_.at(rp, er.dot(tip_velocity));
+    const double n = law.force;
+    if (!(n > 0)) continue;  // separating faster than the contact follows: no force
+    ++out.contacts;
+    out.active = true;
+    out.max_penetration = std::max(out.max_penetration, rp);
+    // ∂N/∂u, ∂N/∂u̇ and ∂N/∂ṙz (∂ṙ_p/∂u = (∂e_r/∂u) ṗ, ∂ṙ_p/∂u̇ = e_r, ∂ṙ_p/∂ṙz = R_b e_r·e_β).
+    const Vec2 dn_du = law.d_penetration * er + law.d_rate * (der * tip_velocity);
+    const Vec2 dn_dud = law.d_rate * er;
+    const double dn_dwz = law.d_rate * rb * er.dot(eb);
+    // In-plane force on the blade tip and its derivatives (∂/∂u; ∂/∂(u̇x, u̇y) and ∂/∂ṙz for
+    // the contact's damping; ∂/∂(ṙx, ṙy) for plowing).
+    Vec2 f = -n * er;
+    Mat2 df_du = -er * dn_du.transpose() - n * der;
+    Mat2 df_dud = -er * dn_dud.transpose();
+    Vec2 df_dwz = -dn_dwz * er;
     Mat2 df_drd = Mat2::Zero();  // columns: ∂/∂ṙx, ∂/∂ṙy
+    out.dissipated_power += law.dissipated_power;
     if (mu != 0) {
-      f += -mu * p_.stiffness * rp * et;
-      df_du += -mu * p_.stiffness * (et * er.transpose() + rp * J * der);
-      // Power of friction: μ k r_p times the tip's slip speed along e_t, tip velocity
-      // u̇ + (Ω + ṙz) R_b e_β.
-      out.dissipated_power += mu * p_.stiffness * rp * et.dot(ud + (w + qdot[kRz]) * rb * eb);
+      f += -mu * n * et;
+      df_du += -mu * (et * dn_du.transpose() + n * J * der);
+      df_dud += -mu * et * dn_dud.transpose();
+      df_dwz += -mu * dn_dwz * et;
+      // Power of friction: μ N times the tip's slip speed along e_t.
+      out.dissipated_power += mu * n * et.dot(tip_velocity);
     }
     if (p_.plowing) {
       const double v = w * rb;
@@ -162,6 +177,16 @@ void BladedDisk::do_evaluate(const KinematicState& state, const Vector& q, const
       out.d_force_d_qdot(kX, kRx + k) += df_drd(0, k);
       out.d_force_d_qdot(kY, kRx + k) += df_drd(1, k);
       out.d_force_d_qdot(kRz, kRx + k) += rb * (cb * df_drd(1, k) - sb * df_drd(0, k));
+    }
+    if (law.d_rate != 0) {
+      for (int k = 0; k < 2; ++k) {
+        out.d_force_d_qdot(kX, k) += df_dud(0, k);
+        out.d_force_d_qdot(kY, k) += df_dud(1, k);
+        out.d_force_d_qdot(kRz, k) += rb * (cb * df_dud(1, k) - sb * df_dud(0, k));
+      }
+      out.d_force_d_qdot(kX, kRz) += df_dwz.x();
+      out.d_force_d_qdot(kY, kRz) += df_dwz.y();
+      out.d_force_d_qdot(kRz, kRz) += rb * (cb * df_dwz.y() - sb * df_dwz.x());
     }
   }
 }

@@ -9,11 +9,12 @@ namespace rubdyn {
 
 GapRing::GapRing(std::string name, Index node, GapRingParameters parameters)
     : ForceElement(std::move(name), {global_dof(node, Dof::Ux), global_dof(node, Dof::Uy)}),
-      p_(parameters) {
+      p_(std::move(parameters)),
+      law_{p_.closed_stiffness, p_.exponent, p_.force_table, p_.contact_damping} {
   if (p_.count < 1 || p_.count > 100000)
     throw ModelError("gap ring: expected 1 to 100000 gap elements");
   if (!(p_.friction >= 0)) throw ModelError("gap ring: friction must be >= 0");
-  if (!(p_.closed_stiffness > 0)) throw ModelError("gap ring: KA must be > 0");
+  law_.check("gap ring");
   if (!(p_.open_stiffness >= 0) || !(p_.opening >= 0))
     throw ModelError("gap ring: KB and U0 must be >= 0");
   if (!p_.casing_offset.allFinite()) throw ModelError("gap ring: the casing offset must be finite");
@@ -29,11 +30,14 @@ void GapRing::do_evaluate(const KinematicState& state, const Vector& q, const Ve
     const Eigen::Vector2d n(std::cos(theta), std::sin(theta)), t(-n.y(), n.x());
     const double du = u.dot(n);
     if (du > p_.opening) {
-      // Closed: F = KA (δ_u − U0) + KB U0 in compression, friction −μ F t.
-      const double f = p_.closed_stiffness * (du - p_.opening) + p_.open_stiffness * p_.opening;
+      // Closed: F = N(δ_u − U0, δ̇_u) + KB U0 in compression (KA (δ_u − U0) + KB U0 for the
+      // linear law), friction −μ F t.
+      const ContactLaw::Value law = law_.at(du - p_.opening, ud.dot(n));
+      const double f = law.force + p_.open_stiffness * p_.opening;
       out.force += -f * n - mu * f * t;
-      out.d_force_d_q += -p_.closed_stiffness * (n + mu * t) * n.transpose();
-      out.dissipated_power += mu * f * t.dot(ud);
+      out.d_force_d_q += -law.d_penetration * (n + mu * t) * n.transpose();
+      out.d_force_d_qdot += -law.d_rate * (n + mu * t) * n.transpose();
+      out.dissipated_power += mu * f * t.dot(ud) + law.dissipated_power;
       out.active = true;
       ++out.contacts;
       out.max_penetration = std::max(out.max_penetration, du - p_.opening);

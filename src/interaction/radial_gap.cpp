@@ -23,6 +23,7 @@ RadialGap::RadialGap(std::string name, Index rotor_node, std::optional<Index> ca
                      RadialGapParameters parameters)
     : ForceElement(std::move(name), gap_dofs(rotor_node, case_node, parameters.radius > 0)),
       p_(std::move(parameters)),
+      law_{p_.stiffness, p_.exponent, p_.force_table, p_.contact_damping},
       has_case_(case_node.has_value()),
       has_torque_(p_.radius > 0) {
   if (!(p_.clearance >= 0)) throw ModelError("radial gap: clearance must be >= 0");
@@ -30,8 +31,7 @@ RadialGap::RadialGap(std::string name, Index rotor_node, std::optional<Index> ca
   if (!(p_.radius >= 0)) throw ModelError("radial gap: the radius must be >= 0");
   if (!p_.casing_offset.allFinite())
     throw ModelError("radial gap: the casing offset must be finite");
-  if (!p_.force_table && !(p_.stiffness > 0))
-    throw ModelError("radial gap: give a stiffness > 0 or a force table");
+  law_.check("radial gap");
   if (p_.slip == RadialGapParameters::Slip::Surface && !(p_.regularization_velocity > 0))
     throw ModelError("radial gap: slip = surface needs a regularization velocity > 0");
 }
@@ -55,8 +55,12 @@ void RadialGap::do_evaluate(const KinematicState& state, const Vector& q, const 
   const Mat2 J = (Mat2() << 0, -1, 1, 0).finished();
   const Mat2 der = (Mat2::Identity() - er * er.transpose()) / r;  // ∂e_r/∂u
   const Mat2 det = J * der;                                       // ∂e_t/∂u
-  const double n = p_.force_table ? (*p_.force_table)(delta) : p_.stiffness * delta;
-  const double dn = p_.force_table ? p_.force_table->slope(delta) : p_.stiffness;
+  // N(δ, δ̇) with δ̇ = e_r·u̇, and its gradients: ∂δ̇/∂u = (∂e_r/∂u) u̇, ∂δ̇/∂u̇ = e_r.
+  const ContactLaw::Value law = law_.at(delta, er.dot(ud));
+  const double n = law.force;
+  if (!(n > 0)) return;  // separating faster than the contact follows: no force
+  const Vec2 dn_du = law.d_penetration * er + law.d_rate * (der * ud);
+  const Vec2 dn_dv = law.d_rate * er;
   // Friction "against spin" needs spin: at rest (Ω = 0, e.g. a static start) there is none.
   const double mu = p_.slip == RadialGapParameters::Slip::Spin && !(state.speed > 0)
                         ? 0.0
@@ -64,8 +68,8 @@ void RadialGap::do_evaluate(const KinematicState& state, const Vector& q, const 
 
   // Normal part: F = −N e_r.
   Vec2 f = -n * er;
-  Mat2 dfdu = -dn * er * er.transpose() - n * der;
-  Mat2 dfdv = Mat2::Zero();
+  Mat2 dfdu = -er * dn_du.transpose() - n * der;
+  Mat2 dfdv = -er * dn_dv.transpose();
   Vec2 dtorque_du = Vec2::Zero(), dtorque_dv = Vec2::Zero(), df_dtwist = Vec2::Zero();
   double torque = 0, dtorque_dtwist = 0;
 
@@ -87,18 +91,19 @@ void RadialGap::do_evaluate(const KinematicState& state, const Vector& q, const 
       ds_dtwist = sp * p_.radius;
     }
     f += -mu * n * s * et;
-    dfdu += -mu * (s * dn * et * er.transpose() + n * et * ds_du.transpose() + n * s * det);
-    dfdv += -mu * n * et * ds_dv.transpose();
+    dfdu += -mu * (s * et * dn_du.transpose() + n * et * ds_du.transpose() + n * s * det);
+    dfdv += -mu * et * (s * dn_dv + n * ds_dv).transpose();
     if (has_torque_) {
       df_dtwist = -mu * n * et * ds_dtwist;
       // The tangential force at radius R brakes the spin: M_z = −μ N s R.
       torque = -mu * n * s * p_.radius;
-      dtorque_du = -mu * p_.radius * (s * dn * er + n * ds_du);
-      dtorque_dv = -mu * p_.radius * n * ds_dv;
+      dtorque_du = -mu * p_.radius * (s * dn_du + n * ds_du);
+      dtorque_dv = -mu * p_.radius * (s * dn_dv + n * ds_dv);
       dtorque_dtwist = -mu * p_.radius * n * ds_dtwist;
     }
     out.dissipated_power = mu * n * s * v_slip;
   }
+  out.dissipated_power += law.dissipated_power;
 
   out.active = true;
   out.contacts = 1;

@@ -7,7 +7,10 @@
 // M_ry = −f_a R_b cos β (P12–P17). Tip forces are summed at the disk node as forces and moments.
 #pragma once
 
+#include <optional>
 #include "rubdyn/core/piecewise_linear.hpp"
+
+#include "rubdyn/interaction/contact_law.hpp"
 #include "rubdyn/interaction/force_element.hpp"
 
 namespace rubdyn {
@@ -24,10 +27,15 @@ struct PlowingParameters {
 
 struct BladedDiskParameters {
   int blades = 16;
-  double blade_phase = 0;                                   ///< β₀ (rad)
-  double tip_radius = 0;                                    ///< R_b (length)
-  double casing_radius = 0;                                 ///< R_c (length); clearance R_c − R_b
-  double stiffness = 0;                                     ///< k per blade (force/length)
+  double blade_phase = 0;    ///< β₀ (rad)
+  double tip_radius = 0;     ///< R_b (length)
+  double casing_radius = 0;  ///< R_c (length); clearance R_c − R_b
+  double stiffness = 0;      ///< k per blade (force/lengthᵉ)
+  /// Each tip's radial law (contact_law.hpp): k r_pᵉ or a table of force vs r_p, plus c ṙ_p
+  /// (ṙ_p: the tip's radial speed into the casing), floored at 0.
+  double exponent = 1;  ///< e ≥ 1 (1: the paper's linear k r_p)
+  std::optional<PiecewiseLinear> force_table;
+  double contact_damping = 0;                               ///< c per blade (force·s/length)
   PiecewiseLinear friction{0.0};                            ///< μ, constant or vs time
   Eigen::Vector2d casing_offset = Eigen::Vector2d::Zero();  ///< casing centre (length)
   bool plowing = false;
@@ -62,6 +70,7 @@ class BladedDisk final : public ForceElement {
   /// (one sincos per evaluation instead of N).
   Eigen::Vector2d blade_direction(double cos_psi, double sin_psi, int j) const;
   BladedDiskParameters p_;
+  ContactLaw law_;
   std::vector<Eigen::Vector2d> offsets_;          ///< (cos, sin) of β₀ + 2πj/N
   double sin_incidence_ = 0, cos_incidence_ = 0;  ///< of γ₀ (cos 0 without the axial force)
 };

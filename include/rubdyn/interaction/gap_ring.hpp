@@ -4,6 +4,9 @@
 // a closed element adds friction −μ F t_i, t_i = (−sin θ_i, cos θ_i).
 #pragma once
 
+#include <optional>
+
+#include "rubdyn/interaction/contact_law.hpp"
 #include "rubdyn/interaction/force_element.hpp"
 
 namespace rubdyn {
@@ -12,9 +15,14 @@ struct GapRingParameters {
   int count = 8;                ///< N
   double start_angle = 0;       ///< θ₀ (rad)
   double opening = 0;           ///< U0 (length)
-  double closed_stiffness = 0;  ///< KA per element (force/length)
-  double open_stiffness = 0;    ///< KB per element (force/length)
-  double friction = 0;          ///< μ
+  double closed_stiffness = 0;  ///< KA per element (force/lengthᵉ)
+  /// A closed element's law beyond U0 (contact_law.hpp): KA (δ_u − U0)ᵉ or a table of force vs
+  /// δ_u − U0, plus c δ̇_u, floored at 0; then + KB U0.
+  double exponent = 1;  ///< e ≥ 1 (1: CGAP's linear KA)
+  std::optional<PiecewiseLinear> force_table;
+  double contact_damping = 0;  ///< c per element (force·s/length), on δ̇_u = u̇·n_i
+  double open_stiffness = 0;   ///< KB per element (force/length)
+  double friction = 0;         ///< μ
   /// The ring's centre relative to the rotor axis at rest (length): element i reads
   /// (u − offset)·n_i.
   Eigen::Vector2d casing_offset = Eigen::Vector2d::Zero();
@@ -40,6 +48,7 @@ class GapRing final : public ForceElement {
   void do_evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
                    ForceContribution& out) const override;
   GapRingParameters p_;
+  ContactLaw law_;
 };
 
 }  // namespace rubdyn

@@ -7,15 +7,19 @@
 #include <optional>
 
 #include "rubdyn/core/piecewise_linear.hpp"
+#include "rubdyn/interaction/contact_law.hpp"
 #include "rubdyn/interaction/force_element.hpp"
 
 namespace rubdyn {
 
 struct RadialGapParameters {
   double clearance = 0;  ///< g (length)
-  /// N(δ): linear k δ, or a table of force (force unit) vs penetration (length) starting at 0.
-  double stiffness = 0;  ///< k (force/length), used when `force_table` is empty
+  /// N(δ, δ̇) = k δᵉ, or a table of force (force unit) vs penetration (length) starting at 0,
+  /// plus c δ̇, floored at 0 (contact_law.hpp).
+  double stiffness = 0;  ///< k (force/lengthᵉ), used when `force_table` is empty
+  double exponent = 1;   ///< e ≥ 1 (1: linear)
   std::optional<PiecewiseLinear> force_table;
+  double contact_damping = 0;     ///< c (force·s/length), on the radial rate δ̇ = e_r·u̇
   PiecewiseLinear friction{0.0};  ///< μ, constant or vs time (s)
   enum class Slip { Spin, Surface };
   /// Spin: friction always opposes the rotation (NASTRAN, the paper). Surface: it opposes the
@@ -44,6 +48,7 @@ class RadialGap final : public ForceElement {
   void do_evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
                    ForceContribution& out) const override;
   RadialGapParameters p_;
+  ContactLaw law_;
   bool has_case_;
   bool has_torque_;
 };

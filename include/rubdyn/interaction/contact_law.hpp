@@ -1,0 +1,35 @@
+// The normal force law of a contact (theory.md §6.1): the force N a contact exerts against its
+// penetration δ > 0 (length) and the penetration's rate δ̇ (length/s). An elastic part, k δᵉ
+// (e = 1: linear, today's law; e = 3/2: Hertz) or a force–penetration table (as NLRGAP's
+// TABK < 0), plus a viscous part c δ̇ (Kelvin–Voigt). The sum is floored at 0: a contact pushes
+// and never pulls, so a contact separating fast enough that c δ̇ < −(elastic part) exerts none.
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+#include "rubdyn/core/piecewise_linear.hpp"
+
+namespace rubdyn {
+
+struct ContactLaw {
+  double stiffness = 0;                  ///< k (force/lengthᵉ), used without a table
+  double exponent = 1;                   ///< e ≥ 1: N_e = k δᵉ
+  std::optional<PiecewiseLinear> table;  ///< N_e(δ), force vs penetration from (0, 0)
+  double damping = 0;                    ///< c (force·s/length)
+
+  struct Value {
+    double force = 0;          ///< N ≥ 0 (force)
+    double elastic = 0;        ///< N_e, its elastic part (force)
+    double d_penetration = 0;  ///< ∂N/∂δ (force/length)
+    double d_rate = 0;         ///< ∂N/∂δ̇ (force·s/length)
+    /// Power the viscous part takes from the motion, (N − N_e) δ̇ ≥ 0 (force·length/s).
+    double dissipated_power = 0;
+  };
+  /// N at a penetration δ > 0 and rate δ̇.
+  Value at(double penetration, double rate) const;
+  /// ModelError naming `element` unless k > 0 (or a table), e ≥ 1 and c ≥ 0 are finite.
+  void check(std::string_view element) const;
+};
+
+}  // namespace rubdyn
