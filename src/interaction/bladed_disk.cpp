@@ -107,7 +107,10 @@ void BladedDisk::do_evaluate(const KinematicState& state, const Vector& q, const
     const Vec2 tip_velocity = ud + (w + qdot[kRz]) * rb * eb;
     const ContactLaw::Value law = law_.at(rp, er.dot(tip_velocity));
     const double n = law.force;
-    if (!(n > 0)) continue;  // separating faster than the contact follows: no force
+    if (!(n > 0)) {  // separating faster than the contact follows: no force
+      out.dissipated_power += law.dissipated_power;
+      continue;
+    }
     ++out.contacts;
     out.active = true;
     out.max_penetration = std::max(out.max_penetration, rp);

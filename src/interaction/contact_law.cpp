@@ -22,7 +22,9 @@ ContactLaw::Value ContactLaw::at(double penetration, double rate) const {
     slope = exponent * stiffness * power;
   }
   const double total = v.elastic + damping * rate;
-  if (!(total > 0)) return {0, v.elastic, 0, 0, 0};  // separating faster than it can follow
+  // Separating faster than the law can follow (c δ̇ < −N_e < 0): no force, and the elastic
+  // energy it would have given back is lost to the motion at the rate −N_e δ̇.
+  if (!(total > 0)) return {0, v.elastic, 0, 0, -v.elastic * rate};
   v.force = total;
   v.d_penetration = slope;
   v.d_rate = damping;

@@ -58,7 +58,10 @@ void RadialGap::do_evaluate(const KinematicState& state, const Vector& q, const 
   // N(δ, δ̇) with δ̇ = e_r·u̇, and its gradients: ∂δ̇/∂u = (∂e_r/∂u) u̇, ∂δ̇/∂u̇ = e_r.
   const ContactLaw::Value law = law_.at(delta, er.dot(ud));
   const double n = law.force;
-  if (!(n > 0)) return;  // separating faster than the contact follows: no force
+  if (!(n > 0)) {  // separating faster than the contact follows: no force
+    out.dissipated_power = law.dissipated_power;
+    return;
+  }
   const Vec2 dn_du = law.d_penetration * er + law.d_rate * (der * ud);
   const Vec2 dn_dv = law.d_rate * er;
   // Friction "against spin" needs spin: at rest (Ω = 0, e.g. a static start) there is none.

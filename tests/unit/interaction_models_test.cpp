@@ -8,6 +8,7 @@
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/interaction/bladed_disk.hpp"
 #include "rubdyn/interaction/casing_coupled.hpp"
+#include "rubdyn/interaction/contact_law.hpp"
 #include "rubdyn/interaction/gap_ring.hpp"
 #include "rubdyn/interaction/radial_gap.hpp"
 
@@ -394,6 +395,98 @@ TEST(BladedDisk, TangentsMatchFiniteDifferencesWithPlowingAndFriction) {
     q << 0.21, 0.17, 0.001, 0.002, -0.001, 0.0;
     v << 2.0, -3.0, 0.1, 0.5, -0.7, 0.0;
     expect_tangents_match(disk, {0, 0.37, 900.0, 0}, q, v, 0.2, 1.0);
+  }
+}
+
+// The contact laws beyond the linear one (contact_law.hpp): a power law and Kelvin–Voigt damping
+// on the penetration rate, in each element, with friction, and the gap ring's KB too. The states
+// are in contact with N well above the floor (the law is smooth there).
+TEST(ContactLaws, PowerLawAndContactDampingTangentsMatchFiniteDifferences) {
+  for (auto slip : {RadialGapParameters::Slip::Spin, RadialGapParameters::Slip::Surface}) {
+    RadialGapParameters p;
+    p.clearance = 0.2;
+    p.stiffness = 2e6;  // lbf/in^1.5
+    p.exponent = 1.5;
+    p.contact_damping = 400.0;
+    p.friction = PiecewiseLinear(0.1);
+    p.slip = slip;
+    p.radius = 10.0;
+    p.regularization_velocity = 50.0;
+    const RadialGap gap("gap", 0, Index{1}, p);
+    Vector q(5), v(5);  // rotor ux, uy, rz, case ux, uy: relative (0.20, −0.13), δ ≈ 0.039
+    q << 0.21, -0.12, 0.0, 0.01, 0.01;
+    v << 3.0, 7.0, 0.8, -0.5, 0.2;
+    expect_tangents_match(gap, {0, 0.3, 5.0, 0}, q, v, 0.2, 10.0);
+  }
+  GapRingParameters r;
+  r.count = 7;
+  r.opening = 0.05;
+  r.closed_stiffness = 1e6;
+  r.exponent = 2.0;
+  r.contact_damping = 300.0;
+  r.open_stiffness = 1e3;
+  r.friction = 0.2;
+  const GapRing ring("ring", 0, r);
+  Vector q(2), v(2);
+  q << 0.09, 0.04;
+  v << 2.0, -1.0;
+  expect_tangents_match(ring, {0, 0, 100.0, 0}, q, v, 0.1, 2.0);
+  for (bool plowing : {false, true}) {
+    BladedDiskParameters b;
+    b.blades = 16;
+    b.blade_phase = 0.05;
+    b.tip_radius = 10.0;
+    b.casing_radius = 10.2;
+    b.stiffness = 3e6;
+    b.exponent = 1.5;
+    b.contact_damping = 200.0;
+    b.casing_offset = Eigen::Vector2d(0.01, -0.02);
+    if (plowing) {
+      b.plowing = true;
+      b.plow = {1e-4, 2.0, kPi / 6, true};
+    } else {
+      b.friction = PiecewiseLinear(0.1);
+    }
+    const BladedDisk disk("disk", 0, b);
+    Vector qd(6), vd(6);
+    qd << 0.21, 0.17, 0.001, 0.002, -0.001, 0.0;
+    vd << 2.0, -3.0, 0.1, 0.5, -0.7, 0.4;
+    expect_tangents_match(disk, {0, 0.37, 900.0, 0}, qd, vd, 0.2, 1.0);
+  }
+}
+
+TEST(ContactLaws, ValuesByHandTheFloorAndTheDissipatedPower) {
+  ContactLaw hertz{2e6, 1.5, std::nullopt, 0.0};
+  ContactLaw::Value v = hertz.at(0.01, 5.0);
+  EXPECT_NEAR(v.force, 2e6 * std::pow(0.01, 1.5), 1e-9);
+  EXPECT_NEAR(v.d_penetration, 1.5 * 2e6 * std::sqrt(0.01), 1e-9);
+  EXPECT_EQ(v.d_rate, 0.0);
+  EXPECT_EQ(v.dissipated_power, 0.0);
+  const ContactLaw damped{1e5, 1.0, std::nullopt, 50.0};
+  v = damped.at(0.02, -10.0);  // 2000 − 500 lbf: still pushing
+  EXPECT_DOUBLE_EQ(v.force, 1500.0);
+  EXPECT_DOUBLE_EQ(v.elastic, 2000.0);
+  EXPECT_DOUBLE_EQ(v.d_rate, 50.0);
+  EXPECT_DOUBLE_EQ(v.dissipated_power, 50.0 * 100.0);  // c δ̇², taken from the motion
+  v = damped.at(0.02, -50.0);  // 2000 − 2500 lbf: it would pull, so it exerts nothing
+  EXPECT_EQ(v.force, 0.0);
+  EXPECT_EQ(v.d_penetration, 0.0);
+  EXPECT_EQ(v.d_rate, 0.0);
+  EXPECT_DOUBLE_EQ(v.dissipated_power, 2000.0 * 50.0);  // −N_e δ̇: never given back
+  const ContactLaw table{
+      0, 1.0, PiecewiseLinear({0.0, 0.1}, {0.0, 1e3}, PiecewiseLinear::Beyond::ExtendLast), 10.0};
+  EXPECT_DOUBLE_EQ(table.at(0.05, 1.0).force, 510.0);
+  EXPECT_DOUBLE_EQ(table.at(0.05, 1.0).d_penetration, 1e4);
+  // Laws that cannot be used are refused, naming the element.
+  EXPECT_THROW((ContactLaw{1e5, 0.5, std::nullopt, 0}.check("radial gap")), ModelError);
+  EXPECT_THROW((ContactLaw{1e5, 1.0, std::nullopt, -1}.check("radial gap")), ModelError);
+  EXPECT_THROW((ContactLaw{0, 1.0, std::nullopt, 0}.check("radial gap")), ModelError);
+  EXPECT_THROW((ContactLaw{0, 2.0, table.table, 0}.check("radial gap")), ModelError);
+  try {
+    ContactLaw{1e5, 0.5, std::nullopt, 0}.check("gap ring");
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("gap ring: the force exponent must be >= 1"),
+              std::string::npos);
   }
 }
 

@@ -23,7 +23,9 @@ struct ContactLaw {
     double elastic = 0;        ///< N_e, its elastic part (force)
     double d_penetration = 0;  ///< ∂N/∂δ (force/length)
     double d_rate = 0;         ///< ∂N/∂δ̇ (force·s/length)
-    /// Power the viscous part takes from the motion, (N − N_e) δ̇ ≥ 0 (force·length/s).
+    /// Power the law takes from the motion beyond the elastic part's, (N − N_e) δ̇ ≥ 0
+    /// (force·length/s): c δ̇² while it pushes, −N_e δ̇ while floored (the elastic energy left
+    /// in the contact when it lets go, which it never gives back).
     double dissipated_power = 0;
   };
   /// N at a penetration δ > 0 and rate δ̇.

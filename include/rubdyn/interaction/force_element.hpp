@@ -26,7 +26,8 @@ struct ForceContribution {
   Matrix d_force_d_qdot;  ///< ∂f/∂q̇
   /// Power dissipated by friction or plowing at the contact: force × slip velocity (≥ 0 while
   /// the contact slips in the direction the law assumes; the spin drive supplies the part due to
-  /// Ω R). Normal contact forces are conservative and dissipate nothing.
+  /// Ω R), plus the normal law's beyond its elastic part (contact damping, and the elastic energy
+  /// a floored law lets go: contact_law.hpp). An elastic normal law dissipates nothing.
   double dissipated_power = 0;
   bool active = false;         ///< false when the element exerts no force (e.g. an open gap)
   int contacts = 0;            ///< blades or gap elements in contact
