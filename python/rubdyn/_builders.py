@@ -213,33 +213,42 @@ def _friction(friction, friction_time, friction_values):
                 friction_values=None if friction_values is None else list(friction_values))
 
 
-def radial_gap(node, clearance, *, stiffness=None, penetration=None, force=None, friction=None,
-               friction_time=None, friction_values=None, slip=None, radius=None,
-               regularization_velocity=None, case_node=None, casing_offset=None, name=None):
-    """A nonlinear radial gap (NLRGAP-like) at node id: clearance (length), stiffness
-    (force/length) or a force table (penetration, force); friction μ (or friction_time,
-    friction_values); slip "spin" or "surface" (with radius and regularization_velocity);
-    case_node: a casing node id (default ground); casing_offset [x, y]: the casing centre at rest
-    (length)."""
+def _normal_law(penetration, force, force_exponent, contact_damping):
+    return dict(penetration=None if penetration is None else list(penetration),
+                force=None if force is None else list(force),
+                force_exponent=force_exponent, contact_damping=contact_damping)
+
+
+def radial_gap(node, clearance, *, stiffness=None, penetration=None, force=None,
+               force_exponent=None, contact_damping=None, friction=None, friction_time=None,
+               friction_values=None, slip=None, radius=None, regularization_velocity=None,
+               case_node=None, casing_offset=None, name=None):
+    """A nonlinear radial gap (NLRGAP-like) at node id: clearance (length), stiffness k
+    (N = k δ^force_exponent: force/length^e) or a force table (penetration, force), and
+    contact_damping c (force·s/length); friction μ (or friction_time, friction_values); slip
+    "spin" or "surface" (with radius and regularization_velocity); case_node: a casing node id
+    (default ground); casing_offset [x, y]: the casing centre at rest (length)."""
     return _table(type="radial_gap", name=name, node=node, case_node=case_node,
                   casing_offset=None if casing_offset is None else list(casing_offset),
                   clearance=clearance, stiffness=stiffness,
-                  penetration=None if penetration is None else list(penetration),
-                  force=None if force is None else list(force),
+                  **_normal_law(penetration, force, force_exponent, contact_damping),
                   slip=slip, radius=radius, regularization_velocity=regularization_velocity,
                   **_friction(friction, friction_time, friction_values))
 
 
 def gap_ring(node, count, opening, *, closed_stiffness=None, radial_stiffness=None,
+             penetration=None, force=None, force_exponent=None, contact_damping=None,
              open_stiffness=None, friction=None, start_angle_deg=None, casing_offset=None,
              name=None):
     """A ring of `count` 1-D gap elements (CGAP-like) at node id: opening U0 (length),
-    closed_stiffness KA per element or radial_stiffness k (KA = 4k/N), open_stiffness KB
-    (force/length), friction μ, start_angle_deg, casing_offset [x, y]: the ring's centre
-    (length)."""
+    closed_stiffness KA per element (with force_exponent e: KA (δ − U0)^e), radial_stiffness k
+    (KA = 4k/N) or a force table beyond U0 (penetration, force), contact_damping c per element
+    (force·s/length), open_stiffness KB (force/length), friction μ, start_angle_deg,
+    casing_offset [x, y]: the ring's centre (length)."""
     return _table(type="gap_ring", name=name, node=node, count=count, opening=opening,
                   casing_offset=None if casing_offset is None else list(casing_offset),
                   closed_stiffness=closed_stiffness, radial_stiffness=radial_stiffness,
+                  **_normal_law(penetration, force, force_exponent, contact_damping),
                   open_stiffness=open_stiffness, friction=friction,
                   start_angle_deg=start_angle_deg)
 
@@ -253,15 +262,19 @@ def plowing(chord, incidence_deg, *, coefficient=None, coefficient_lbm_per_in3=N
                   vibratory_incidence=vibratory_incidence, axial_force=axial_force)
 
 
-def bladed_disk(node, blades, tip_radius, stiffness, *, clearance=None, casing_radius=None,
+def bladed_disk(node, blades, tip_radius, stiffness=None, *, clearance=None, casing_radius=None,
+                penetration=None, force=None, force_exponent=None, contact_damping=None,
                 friction=None, friction_time=None, friction_values=None, blade_phase_deg=None,
                 casing_offset=None, plowing=None, name=None):
     """A rigid bladed disk rubbing a casing at node id: blades, tip_radius and casing_radius
-    (or clearance) in length, stiffness per blade (force/length), friction μ or plowing
-    (rubdyn.plowing(...)), blade_phase_deg, casing_offset [x, y] (length)."""
+    (or clearance) in length, stiffness k per blade (k r_p^force_exponent: force/length^e) or a
+    force table (penetration, force), contact_damping c per blade (force·s/length), friction μ
+    or plowing (rubdyn.plowing(...)), blade_phase_deg, casing_offset [x, y] (length)."""
     return _table(type="bladed_disk", name=name, node=node, blades=blades,
                   tip_radius=tip_radius, casing_radius=casing_radius, clearance=clearance,
-                  stiffness=stiffness, blade_phase_deg=blade_phase_deg,
+                  stiffness=stiffness,
+                  **_normal_law(penetration, force, force_exponent, contact_damping),
+                  blade_phase_deg=blade_phase_deg,
                   casing_offset=None if casing_offset is None else list(casing_offset),
                   plowing=plowing, **_friction(friction, friction_time, friction_values))
 

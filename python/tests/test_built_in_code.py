@@ -245,3 +245,35 @@ def test_the_lalanne_ferraris_form_changes_a_spin_down_a_little():
     assert abs(lalanne / fixed - 1) < 0.05  # Ip Ω̇ against the tilt stiffness: a small change
     with pytest.raises(rubdyn.InputError, match="spin_acceleration_form"):
         peak("lalanne")
+
+
+def test_contact_laws_built_in_code_are_read_and_swept_by_their_keys():
+    """A Hertz-like bladed disk with contact damping: the keys reach the study; k δ^1.5, softer
+    than k δ below 1 in, lets the blades in deeper; the linear law as a table runs as it does."""
+    model = reference_rotor_in_code()
+
+    def fan(**law):
+        return rubdyn.study(
+            model, damping=dict(model="structural", g=0.05), speed=rubdyn.constant_speed(9000.0),
+            unbalances=[rubdyn.unbalance(1, 0.2)],
+            interactions=[rubdyn.bladed_disk(1, 16, 10.0, clearance=0.2, name="fan",
+                                             **law)],
+            transient=rubdyn.transient(0.03, 5.0e-5))
+
+    hertz = fan(stiffness=5e6, force_exponent=1.5, contact_damping=20.0)
+    assert hertz["interaction.force_exponent"] == 1.5
+    assert hertz["interaction.contact_damping"] == 20.0
+    linear = fan(stiffness=5e6)
+    assert linear["interaction.force_exponent"] == 1.0
+    a, b = rubdyn.run(hertz), rubdyn.run(linear)
+    assert a.status == b.status == "completed"
+    deepest = [r.interaction("fan").max_penetration.max() for r in (a, b)]
+    assert deepest[1] > 0  # the linear law's blades do reach the casing
+    # k δ^1.5 < k δ for δ < 1 in: the Hertz law is the softer one at these depths.
+    assert deepest[0] > deepest[1]
+    table = fan(penetration=[0.0, 0.1], force=[0.0, 5e5])  # the linear law as a table
+    c = rubdyn.run(table)
+    assert np.allclose(c.interaction("fan").max_penetration, b.interaction("fan").max_penetration,
+                       rtol=1e-9, atol=1e-12)
+    with pytest.raises(rubdyn.InputError, match="force_exponent"):
+        fan(stiffness=1.25e5, force_exponent=0.5)

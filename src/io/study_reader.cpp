@@ -306,24 +306,49 @@ double degrees(TableReader& t, std::string_view key, double fallback) {
   return t.optional_number(key).value_or(fallback) * std::numbers::pi / 180.0;
 }
 
-void read_radial_gap(TableReader& t, InteractionSpec& spec, const RotorModel& model) {
-  spec.node = node_id(t, "node", model);
-  RadialGapParameters p;
-  p.clearance = t.number("clearance", Check::NonNegative);
-  const bool linear = t.has("stiffness"), table = t.has("penetration");
-  if (linear == table)
-    t.fail_here("give 'stiffness' or 'penetration' + 'force' (a table), exactly one");
-  if (linear) {
-    p.stiffness = t.number("stiffness", Check::Positive);
-  } else {
+// The normal law of a contact (interaction/contact_law.hpp) besides its stiffness: the table
+// `penetration` + `force` (in place of the stiffness keys, `stiffness_keys` in messages),
+// `force_exponent` e (N = k δᵉ, with a stiffness only) and `contact_damping` c.
+struct NormalLaw {
+  std::optional<PiecewiseLinear> table;
+  double exponent = 1, damping = 0;
+};
+
+NormalLaw read_normal_law(TableReader& t, bool has_stiffness, std::string_view stiffness_keys) {
+  NormalLaw law;
+  const bool table = t.has("penetration");
+  if (has_stiffness == table)
+    t.fail_here(
+        fmt::format("give {} or 'penetration' + 'force' (a table), exactly one", stiffness_keys));
+  if (table) {
     std::vector<double> pen = t.number_list("penetration", Check::NonNegative);
     std::vector<double> force = t.number_list("force", Check::NonNegative);
     if (pen.size() != force.size() || pen.size() < 2 || pen.front() != 0.0 || force.front() != 0.0)
       t.fail("force", "expected a table starting at (0, 0) with one force per penetration");
     for (std::size_t i = 1; i < pen.size(); ++i)
       if (!(pen[i] > pen[i - 1])) t.fail("penetration", "penetrations must be strictly ascending");
-    p.force_table = PiecewiseLinear(pen, force, PiecewiseLinear::Beyond::ExtendLast);
+    law.table = PiecewiseLinear(pen, force, PiecewiseLinear::Beyond::ExtendLast);
+    if (t.has("force_exponent"))
+      t.fail("force_exponent", "belongs to a stiffness: a force table gives the law itself");
   }
+  law.exponent = t.optional_number("force_exponent").value_or(1.0);
+  if (!(law.exponent >= 1))
+    t.fail("force_exponent",
+           fmt::format("expected a number >= 1 (1: linear, 1.5: Hertz), got {}", law.exponent));
+  law.damping = t.optional_number("contact_damping", Check::NonNegative).value_or(0.0);
+  return law;
+}
+
+void read_radial_gap(TableReader& t, InteractionSpec& spec, const RotorModel& model) {
+  spec.node = node_id(t, "node", model);
+  RadialGapParameters p;
+  p.clearance = t.number("clearance", Check::NonNegative);
+  const bool linear = t.has("stiffness");
+  NormalLaw law = read_normal_law(t, linear, "'stiffness'");
+  if (linear) p.stiffness = t.number("stiffness", Check::Positive);
+  p.force_table = std::move(law.table);
+  p.exponent = law.exponent;
+  p.contact_damping = law.damping;
   p.friction = read_friction(t);
   const std::string slip =
       t.optional_string("slip").has_value() ? t.choice("slip", {"spin", "surface"}) : "spin";
@@ -349,12 +374,21 @@ void read_gap_ring(TableReader& t, InteractionSpec& spec, const RotorModel& mode
   p.start_angle = degrees(t, "start_angle_deg", 0.0);
   p.opening = t.number("opening", Check::NonNegative);
   const bool per = t.has("closed_stiffness"), radial = t.has("radial_stiffness");
-  if (per == radial)
+  if (per && radial)
     t.fail_here(
-        "give 'closed_stiffness' (KA per element) or 'radial_stiffness' (KA = 4k/N), exactly one");
-  p.closed_stiffness = per ? t.number("closed_stiffness", Check::Positive)
-                           : GapRingParameters::closed_stiffness_for_radial(
-                                 t.number("radial_stiffness", Check::Positive), p.count);
+        "give 'closed_stiffness' (KA per element) or 'radial_stiffness' (KA = 4k/N), not both");
+  NormalLaw law = read_normal_law(t, per || radial, "'closed_stiffness' or 'radial_stiffness'");
+  if (radial && law.exponent != 1)
+    t.fail("force_exponent",
+           "'radial_stiffness' converts a linear law (KA = 4k/N): give 'closed_stiffness' with "
+           "a force exponent");
+  if (per || radial)
+    p.closed_stiffness = per ? t.number("closed_stiffness", Check::Positive)
+                             : GapRingParameters::closed_stiffness_for_radial(
+                                   t.number("radial_stiffness", Check::Positive), p.count);
+  p.force_table = std::move(law.table);
+  p.exponent = law.exponent;
+  p.contact_damping = law.damping;
   p.open_stiffness = t.optional_number("open_stiffness", Check::NonNegative).value_or(0.0);
   p.friction = t.optional_number("friction", Check::NonNegative).value_or(0.0);
   p.casing_offset = casing_offset(t, p.opening);
@@ -379,7 +413,12 @@ void read_bladed_disk(TableReader& t, InteractionSpec& spec, const RotorModel& m
         fmt::format("the casing radius ({}) is below the blade tip radius ({}): the blades would "
                     "start inside the casing",
                     p.casing_radius, p.tip_radius));
-  p.stiffness = t.number("stiffness", Check::Positive);
+  const bool linear = t.has("stiffness");
+  NormalLaw law = read_normal_law(t, linear, "'stiffness'");
+  if (linear) p.stiffness = t.number("stiffness", Check::Positive);
+  p.force_table = std::move(law.table);
+  p.exponent = law.exponent;
+  p.contact_damping = law.damping;
   p.friction = read_friction(t);
   p.casing_offset = casing_offset(t, p.casing_radius - p.tip_radius);
   if (auto plow = t.optional_table("plowing")) {

@@ -270,6 +270,44 @@ TEST(StudyReader, EveryInteractionTakesACasingOffsetWithinItsClearance) {
   }
 }
 
+TEST(StudyReader, EveryContactTypeTakesAForceExponentATableAndContactDamping) {
+  const std::string gap = "[[interaction]]\ntype = \"radial_gap\"\nnode = 2\nclearance = 0.001\n";
+  const std::string ring =
+      "[[interaction]]\ntype = \"gap_ring\"\nnode = 2\ncount = 8\nopening = 0.001\n";
+  const std::string disk =
+      "[[interaction]]\ntype = \"bladed_disk\"\nnode = 2\nblades = 4\ntip_radius = 0.2\n"
+      "clearance = 0.001\n";
+  const std::string power = "force_exponent = 1.5\ncontact_damping = 30.0\n";
+  const std::string table = "penetration = [0.0, 1e-3]\nforce = [0.0, 1e4]\n";
+  for (const auto& [base, stiffness] : {std::pair{gap, std::string("stiffness = 1e9\n")},
+                                        std::pair{ring, std::string("closed_stiffness = 1e9\n")},
+                                        std::pair{disk, std::string("stiffness = 1e9\n")}}) {
+    Study s = read_study_string(kModel + kRest + base + stiffness + power, "s");
+    EXPECT_EQ(study_value(s, "interaction.force_exponent"), 1.5) << base;
+    EXPECT_EQ(study_value(s, "interaction.contact_damping"), 30.0) << base;
+    set_study_value(s, "interaction.force_exponent", 2.0);
+    EXPECT_EQ(study_value(s, "interaction.force_exponent"), 2.0);
+    EXPECT_NO_THROW(build(s));
+    EXPECT_NO_THROW(
+        read_study_string(kModel + kRest + base + table + "contact_damping = 5.0\n", "s"));
+    // The laws' errors, at their keys.
+    InputError e = expect_error(kModel + kRest + base + stiffness + "force_exponent = 0.5\n");
+    EXPECT_EQ(e.key(), "interaction[1].force_exponent");
+    EXPECT_NE(e.detail().find("expected a number >= 1"), std::string::npos) << e.what();
+    e = expect_error(kModel + kRest + base + table + "force_exponent = 1.5\n");
+    EXPECT_EQ(e.key(), "interaction[1].force_exponent");
+    EXPECT_NE(e.detail().find("a force table gives the law itself"), std::string::npos);
+    EXPECT_EQ(expect_error(kModel + kRest + base + stiffness + table).key(), "interaction[1]");
+    EXPECT_EQ(expect_error(kModel + kRest + base).key(), "interaction[1]");
+    EXPECT_EQ(expect_error(kModel + kRest + base + stiffness + "contact_damping = -1.0\n").key(),
+              "interaction[1].contact_damping");
+  }
+  const InputError e =
+      expect_error(kModel + kRest + ring + "radial_stiffness = 1e7\nforce_exponent = 2.0\n");
+  EXPECT_EQ(e.key(), "interaction[1].force_exponent");
+  EXPECT_NE(e.detail().find("converts a linear law"), std::string::npos) << e.what();
+}
+
 TEST(StudyReader, GivenInitialState) {
   const std::string given = replace(kRest, "alpha = -0.1", "alpha = -0.1\ninitial = \"given\"") +
                             "[[initial_state]]\nnode = 2\ndof = \"rx\"\nq = 1e-3\nv = 0.5\n";
