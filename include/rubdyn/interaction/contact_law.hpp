@@ -5,6 +5,7 @@
 // and never pulls, so a contact separating fast enough that c δ̇ < −(elastic part) exerts none.
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <string_view>
 
@@ -33,5 +34,31 @@ struct ContactLaw {
   /// ModelError naming `element` unless k > 0 (or a table), e ≥ 1 and c ≥ 0 are finite.
   void check(std::string_view element) const;
 };
+
+// Inline: evaluated for every blade tip in contact at every Newton iteration.
+inline ContactLaw::Value ContactLaw::at(double penetration, double rate) const {
+  Value v;
+  double slope = 0;
+  if (table) {
+    v.elastic = (*table)(penetration);
+    slope = table->slope(penetration);
+  } else if (exponent == 1) {  // the linear law exactly, without a pow
+    v.elastic = stiffness * penetration;
+    slope = stiffness;
+  } else {
+    const double power = std::pow(penetration, exponent - 1);
+    v.elastic = stiffness * power * penetration;
+    slope = exponent * stiffness * power;
+  }
+  const double total = v.elastic + damping * rate;
+  // Separating faster than the law can follow (c δ̇ < −N_e < 0): no force, and the elastic
+  // energy it would have given back is lost to the motion at the rate −N_e δ̇.
+  if (!(total > 0)) return {0, v.elastic, 0, 0, -v.elastic * rate};
+  v.force = total;
+  v.d_penetration = slope;
+  v.d_rate = damping;
+  v.dissipated_power = damping * rate * rate;
+  return v;
+}
 
 }  // namespace rubdyn
