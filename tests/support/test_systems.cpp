@@ -41,4 +41,36 @@ std::vector<std::pair<Index, Index>> MatrixSystem::nonlinear_pattern() const {
   return p;
 }
 
+ElementOnPointMass::ElementOnPointMass(double m, const ForceElement& element, double k,
+                                       std::function<void(double, Vector&)> force)
+    : element_(element),
+      mass_(Matrix(m * Matrix::Identity(2, 2)).sparseView()),
+      stiffness_(Matrix(k * Matrix::Identity(2, 2)).sparseView()),
+      zero_(2, 2),
+      force_(std::move(force)) {}
+
+void ElementOnPointMass::external_force(double t, Vector& f) const {
+  f.setZero(2);
+  if (force_) force_(t, f);
+}
+
+ForceContribution ElementOnPointMass::evaluate(double t, const Vector& q, const Vector& v) const {
+  ForceContribution c;
+  element_.evaluate({t, 0, 0, 0}, q, v, c);
+  return c;
+}
+
+bool ElementOnPointMass::add_nonlinear_force(double t, const Vector& q, const Vector& v, Vector& f,
+                                             NonlinearTangent* tangent) const {
+  const ForceContribution c = evaluate(t, q, v);
+  f += c.force.head(2);
+  if (tangent)
+    for (Index i = 0; i < 2; ++i)
+      for (Index j = 0; j < 2; ++j) {
+        tangent->d_q.emplace_back(i, j, c.d_force_d_q(i, j));
+        tangent->d_qdot.emplace_back(i, j, c.d_force_d_qdot(i, j));
+      }
+  return c.active;
+}
+
 }  // namespace rubdyn::test

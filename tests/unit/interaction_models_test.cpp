@@ -11,6 +11,7 @@
 #include "rubdyn/interaction/contact_law.hpp"
 #include "rubdyn/interaction/gap_ring.hpp"
 #include "rubdyn/interaction/radial_gap.hpp"
+#include "rubdyn/interaction/squeeze_film_damper.hpp"
 
 namespace rubdyn {
 namespace {
@@ -488,6 +489,80 @@ TEST(ContactLaws, ValuesByHandTheFloorAndTheDissipatedPower) {
     EXPECT_NE(std::string(e.what()).find("gap ring: the force exponent must be >= 1"),
               std::string::npos);
   }
+}
+
+// Squeeze-film damper (theory.md §6.8): on a circular centred orbit of radius e = ε c at whirl
+// speed ω, the short-bearing film gives in closed form (Vance, Rotordynamics of Turbomachinery,
+// §5) a radial force F_r and a tangential force F_t (against the whirl), with s = μ R L³ ω / c²:
+//   π film:  F_r = −s 2ε²/(1−ε²)²,  F_t = −s π ε / (2 (1−ε²)^(3/2));
+//   2π film: F_r = 0,               F_t = −s π ε / (1−ε²)^(3/2).
+// Checked at four angles of the orbit to 1e-11 (the quadrature reaches rounding up to ε = 0.95).
+TEST(SqueezeFilmDamper, ACircularCentredOrbitGivesTheShortBearingForces) {
+  SqueezeFilmDamperParameters p;
+  p.radius = 2.5;        // in
+  p.length = 0.8;        // in
+  p.clearance = 0.01;    // in
+  p.viscosity = 2.5e-6;  // reyn (lbf·s/in²)
+  const double w = 800.0;
+  for (auto film :
+       {SqueezeFilmDamperParameters::Film::Cavitated, SqueezeFilmDamperParameters::Film::Full}) {
+    p.film = film;
+    const SqueezeFilmDamper sfd("sfd", 0, p);
+    for (double eps : {0.1, 0.5, 0.8, 0.95}) {
+      const double s =
+          p.viscosity * p.radius * std::pow(p.length, 3) * w / (p.clearance * p.clearance);
+      const double root = 1 - eps * eps;
+      const bool pi = film == SqueezeFilmDamperParameters::Film::Cavitated;
+      const double fr = pi ? -s * 2 * eps * eps / (root * root) : 0.0;
+      const double ft = -s * (pi ? 0.5 : 1.0) * kPi * eps / std::pow(root, 1.5);
+      for (double angle : {0.0, 1.0, 2.5, -2.0}) {
+        const Eigen::Vector2d er(std::cos(angle), std::sin(angle)), et(-er.y(), er.x());
+        const double e = eps * p.clearance;
+        const Vector q = e * er, v = e * w * et;
+        ForceContribution c;
+        sfd.evaluate({}, q, v, c);
+        const Eigen::Vector2d f = c.force.head<2>();
+        const double scale = std::hypot(fr, ft);
+        EXPECT_NEAR(f.dot(er), fr, 1e-11 * scale) << "eps " << eps << " angle " << angle;
+        EXPECT_NEAR(f.dot(et), ft, 1e-11 * scale) << "eps " << eps << " angle " << angle;
+        EXPECT_NEAR(c.dissipated_power, -ft * e * w, 1e-11 * scale * e * w);
+      }
+    }
+  }
+}
+
+TEST(SqueezeFilmDamper, TangentsMatchFiniteDifferencesAndTheHousingIsAHardLimit) {
+  SqueezeFilmDamperParameters p{2.5, 0.8, 0.01, 2.5e-6};
+  Vector q(2), v(2);
+  q << 0.004, -0.005;  // ε = 0.64, off the squeezed half's centre
+  v << 3.0, 1.5;
+  for (auto film :
+       {SqueezeFilmDamperParameters::Film::Cavitated, SqueezeFilmDamperParameters::Film::Full}) {
+    p.film = film;
+    const SqueezeFilmDamper sfd("sfd", 0, p);
+    expect_tangents_match(sfd, {}, q, v, 0.01, 3.0);
+    // On a case node: the relative motion, and the housing takes the opposite force.
+    const CasingCoupled coupled(std::make_shared<SqueezeFilmDamper>("sfd", 0, p), 1);
+    Vector qc(4), vc(4);
+    qc << q[0] + 0.001, q[1], 0.001, 0.0;
+    vc << v[0] - 0.5, v[1], -0.5, 0.0;
+    expect_tangents_match(coupled, {}, qc, vc, 0.01, 3.0);
+  }
+  // At rest the π film has no squeezed half: no force, and for Newton's first step the tangent
+  // is the mean over the whirl's directions, half the full film's.
+  p.film = SqueezeFilmDamperParameters::Film::Cavitated;
+  ForceContribution rest, full;
+  SqueezeFilmDamper("sfd", 0, p).evaluate({}, q, Vector::Zero(2), rest);
+  p.film = SqueezeFilmDamperParameters::Film::Full;
+  SqueezeFilmDamper("sfd", 0, p).evaluate({}, q, Vector::Zero(2), full);
+  EXPECT_TRUE(rest.force.isZero());
+  EXPECT_TRUE(rest.d_force_d_qdot.isApprox(0.5 * full.d_force_d_qdot, 1e-14));
+  // The journal at the housing: a recoverable error (a shorter step may stay inside).
+  ForceContribution c;
+  const SqueezeFilmDamper sfd("sfd", 0, p);
+  EXPECT_THROW(sfd.evaluate({}, Eigen::Vector2d(0.0, 0.00999), v, c), RecoverableError);
+  EXPECT_THROW(SqueezeFilmDamper("sfd", 0, {2.5, 0.8, 0.0, 2.5e-6}), ModelError);
+  EXPECT_THROW(SqueezeFilmDamper("sfd", 0, {2.5, -0.8, 0.01, 2.5e-6}), ModelError);
 }
 
 // On a casing node: the rigid-casing force at the relative motion on the rotor, its negative on

@@ -15,56 +15,10 @@
 
 #include "rubdyn/interaction/radial_gap.hpp"
 #include "rubdyn/solvers/generalized_alpha.hpp"
+#include "support/test_systems.hpp"
 
 namespace rubdyn {
 namespace {
-
-// m ẍ = g(x, ẋ) in the plane: the element's node 0 (ux, uy) are the two DOFs; no spin.
-class PointMassOn final : public SecondOrderSystem {
- public:
-  PointMassOn(double m, const ForceElement& e) : element_(e) {
-    mass_ = SparseMatrix(2, 2);
-    mass_.insert(0, 0) = m;
-    mass_.insert(1, 1) = m;
-    zero_ = SparseMatrix(2, 2);
-  }
-  Index size() const override { return 2; }
-  const SparseMatrix& mass() const override { return mass_; }
-  const SparseMatrix& damping() const override { return zero_; }
-  const SparseMatrix& varying_damping() const override { return zero_; }
-  const SparseMatrix& stiffness() const override { return zero_; }
-  const SparseMatrix& varying_stiffness() const override { return zero_; }
-  double damping_scale(double) const override { return 0; }
-  double stiffness_scale(double) const override { return 0; }
-  void external_force(double, Vector& f) const override { f.setZero(); }
-  bool add_nonlinear_force(double t, const Vector& q, const Vector& v, Vector& f,
-                           NonlinearTangent* tangent) const override {
-    ForceContribution c;
-    element_.evaluate({t, 0, 0, 0}, q, v, c);
-    f += c.force;
-    if (tangent)
-      for (Index i = 0; i < 2; ++i)
-        for (Index j = 0; j < 2; ++j) {
-          tangent->d_q.emplace_back(i, j, c.d_force_d_q(i, j));
-          tangent->d_qdot.emplace_back(i, j, c.d_force_d_qdot(i, j));
-        }
-    return c.active;
-  }
-  bool nonlinear() const override { return true; }
-  std::vector<std::pair<Index, Index>> nonlinear_pattern() const override {
-    return {{0, 0}, {0, 1}, {1, 0}, {1, 1}};
-  }
-  std::vector<double> breakpoints() const override { return {}; }
-  double power(double t, const Vector& q, const Vector& v) const {
-    ForceContribution c;
-    element_.evaluate({t, 0, 0, 0}, q, v, c);
-    return c.dissipated_power;
-  }
-
- private:
-  const ForceElement& element_;
-  SparseMatrix mass_, zero_;
-};
 
 struct Impact {
   double deepest = 0;              // largest penetration (in)
@@ -76,7 +30,7 @@ struct Impact {
 // The mass starts at the centre with speed v₀ along x; the gap closes at x = clearance.
 Impact fly_into(const RadialGapParameters& p, double m, double v0, double h, double duration) {
   const RadialGap gap("gap", 0, std::nullopt, p);
-  const PointMassOn sys(m, gap);
+  const test::ElementOnPointMass sys(m, gap);
   StepControl control;
   control.time_step = h;
   control.newton_tolerance = 1e-12;
@@ -87,7 +41,7 @@ Impact fly_into(const RadialGapParameters& p, double m, double v0, double h, dou
   integrator.integrate(s, duration, [&](const IntegratorState& x) {
     const double delta = x.q.norm() - p.clearance;
     out.deepest = std::max(out.deepest, delta);
-    const double power = sys.power(x.time, x.q, x.v);
+    const double power = sys.evaluate(x.time, x.q, x.v).dissipated_power;
     out.dissipated += 0.5 * (power + last_power) * (x.time - last_t);
     if (last_delta <= 0 && delta > 0)
       out.onset = last_t + (x.time - last_t) * (-last_delta) / (delta - last_delta);
