@@ -55,6 +55,7 @@ from ._builders import (
     radial_gap,
     speed_table,
     spin_down,
+    squeeze_film_damper,
     study,
     study_from_dict,
     transient,
@@ -70,6 +71,6 @@ __all__ = [
     "StaticResult", "Study", "SweepResult", "TransientResult", "UnbalanceResult", "__version__",
     "blade_release", "bladed_disk", "campbell", "constant_speed", "free_speed", "frequency_response", "gap_ring", "held_spool", "load", "load_model", "load_study",
     "model_from_dict", "modes", "nonlinear_spring", "plowing", "radial_gap", "run",
-    "speed_table", "spin_down", "static", "study", "study_from_dict", "sweep", "transient",
+    "speed_table", "spin_down", "squeeze_film_damper", "static", "study", "study_from_dict", "sweep", "transient",
     "unbalance", "unbalance_response",
 ]

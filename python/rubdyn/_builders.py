@@ -279,6 +279,17 @@ def bladed_disk(node, blades, tip_radius, stiffness=None, *, clearance=None, cas
                   plowing=plowing, **_friction(friction, friction_time, friction_values))
 
 
+def squeeze_film_damper(node, radius, length, clearance, viscosity, *, film=None, case_node=None,
+                        name=None):
+    """A squeeze-film damper at node id (the journal): land radius R, length L and radial
+    clearance c (length), oil viscosity μ (force·s/length²); film "cavitated" (π film, the
+    default) or "full"; case_node: the housing's node id (default ground). A centring spring is
+    a support beside it."""
+    return _table(type="squeeze_film_damper", name=name, node=node, case_node=case_node,
+                  radius=radius, length=length, clearance=clearance, viscosity=viscosity,
+                  film=film)
+
+
 def nonlinear_spring(node, k1, k3, *, name=None):
     """A cubic spring to ground at node id: k1 (force/length), k3 (force/length³)."""
     return _table(type="nonlinear_spring", name=name, node=node, k1=k1, k3=k3)
@@ -293,8 +304,9 @@ def study(model, *, speed, transient, title=None, damping=None, unbalances=(), l
     dict of the [damping] keys (replaces the model's, e.g. dict(model="structural", g=0.02));
     unbalances: rubdyn.unbalance(...) items; loads: rubdyn.load(...) items; gravity: True
     (standard gravity along −y) or a vector [ax, ay, az] (length/s²); interactions:
-    radial_gap / gap_ring / bladed_disk / nonlinear_spring items; output: dict(probes=[ids],
-    every=n, displacement_limit=length, all_dofs=bool); initial_state: dicts (node, dof, q, v)
+    radial_gap / gap_ring / bladed_disk / nonlinear_spring / squeeze_film_damper items; output:
+    dict(probes=[ids], every=n, displacement_limit=length, all_dofs=bool); initial_state: dicts
+    (node, dof, q, v)
     with transient initial="given"; blade_releases: rubdyn.blade_release(...) items.
     """
     document = _table(title=title, speed=speed, transient=transient, damping=damping,

@@ -277,3 +277,33 @@ def test_contact_laws_built_in_code_are_read_and_swept_by_their_keys():
                        rtol=1e-9, atol=1e-12)
     with pytest.raises(rubdyn.InputError, match="force_exponent"):
         fan(stiffness=1.25e5, force_exponent=0.5)
+
+
+def test_a_squeeze_film_damper_built_in_code_runs_and_dissipates():
+    """A cavitated damper at the reference rotor's front bearing (node 2), on ground."""
+    model = reference_rotor_in_code()
+    study = rubdyn.study(
+        model, speed=rubdyn.constant_speed(6000.0), unbalances=[rubdyn.unbalance(1, 0.02)],
+        interactions=[rubdyn.squeeze_film_damper(2, 2.5, 0.8, 0.2, 2.5e-6, name="sfd")],
+        transient=rubdyn.transient(0.05, 2e-5))
+    assert study["interaction.viscosity"] == 2.5e-6
+    result = rubdyn.run(study)
+    assert result.status == "completed"
+    assert result.interaction("sfd").work[-1] > 0
+    with pytest.raises(rubdyn.InputError, match="film"):
+        rubdyn.study(model, speed=rubdyn.constant_speed(6000.0),
+                     interactions=[rubdyn.squeeze_film_damper(2, 2.5, 0.8, 0.05, 2.5e-6,
+                                                              film="half")],
+                     transient=rubdyn.transient(0.05, 2e-5))
+
+
+def test_a_squeeze_film_damper_too_tight_for_the_whirl_stops_with_its_diagnosis():
+    model = reference_rotor_in_code()
+    study = rubdyn.study(
+        model, speed=rubdyn.constant_speed(6000.0), unbalances=[rubdyn.unbalance(1, 0.02)],
+        interactions=[rubdyn.squeeze_film_damper(2, 2.5, 0.8, 0.05, 2.5e-6, name="sfd")],
+        transient=rubdyn.transient(0.05, 2e-5))
+    result = rubdyn.run(study)
+    assert result.status == "failed"
+    assert "the journal reaches the housing" in result.message
+    assert result.time[-1] > 0  # what it computed before is kept

@@ -445,11 +445,25 @@ void read_bladed_disk(TableReader& t, InteractionSpec& spec, const RotorModel& m
   spec.parameters = p;
 }
 
+void read_squeeze_film_damper(TableReader& t, InteractionSpec& spec, const RotorModel& model) {
+  spec.node = node_id(t, "node", model);
+  SqueezeFilmDamperParameters p;
+  p.radius = t.number("radius", Check::Positive);
+  p.length = t.number("length", Check::Positive);
+  p.clearance = t.number("clearance", Check::Positive);
+  p.viscosity = t.number("viscosity", Check::Positive);
+  const std::string film =
+      t.optional_string("film").has_value() ? t.choice("film", {"cavitated", "full"}) : "cavitated";
+  p.film = film == "full" ? SqueezeFilmDamperParameters::Film::Full
+                          : SqueezeFilmDamperParameters::Film::Cavitated;
+  spec.parameters = p;
+}
+
 std::vector<InteractionSpec> read_interactions(TableReader& root, const RotorModel& model) {
   std::vector<InteractionSpec> out;
   for (TableReader t : root.table_array("interaction")) {
-    const std::string type =
-        t.choice("type", {"radial_gap", "gap_ring", "bladed_disk", "nonlinear_spring"});
+    const std::string type = t.choice("type", {"radial_gap", "gap_ring", "bladed_disk",
+                                               "nonlinear_spring", "squeeze_film_damper"});
     const std::string name =
         t.optional_string("name").value_or(fmt::format("{}_{}", type, out.size() + 1));
     // Names become CSV columns and HDF5 groups: letters, digits, '_' and '-' only.
@@ -467,6 +481,8 @@ std::vector<InteractionSpec> read_interactions(TableReader& root, const RotorMod
       read_gap_ring(t, spec, model);
     } else if (type == "bladed_disk") {
       read_bladed_disk(t, spec, model);
+    } else if (type == "squeeze_film_damper") {
+      read_squeeze_film_damper(t, spec, model);
     } else {
       spec.node = node_id(t, "node", model);
       spec.parameters = NonlinearSpringParameters{t.number("k1", Check::NonNegative),

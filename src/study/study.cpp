@@ -26,11 +26,13 @@ std::shared_ptr<const ForceElement> on_casing(std::shared_ptr<const ForceElement
 }  // namespace
 
 std::string_view interaction_type(const InteractionSpec::Parameters& parameters) {
-  return std::visit(Overloaded{[](const RadialGapParameters&) { return "radial_gap"; },
-                               [](const GapRingParameters&) { return "gap_ring"; },
-                               [](const BladedDiskParameters&) { return "bladed_disk"; },
-                               [](const NonlinearSpringParameters&) { return "nonlinear_spring"; }},
-                    parameters);
+  return std::visit(
+      Overloaded{[](const RadialGapParameters&) { return "radial_gap"; },
+                 [](const GapRingParameters&) { return "gap_ring"; },
+                 [](const BladedDiskParameters&) { return "bladed_disk"; },
+                 [](const NonlinearSpringParameters&) { return "nonlinear_spring"; },
+                 [](const SqueezeFilmDamperParameters&) { return "squeeze_film_damper"; }},
+      parameters);
 }
 
 std::shared_ptr<const RotorModel> effective_model(const Study& study) {
@@ -61,19 +63,23 @@ std::shared_ptr<const ForceElement> build_interaction(const InteractionSpec& spe
   if (spec.case_node) casing = position(*spec.case_node);
   try {
     return std::visit(
-        Overloaded{[&](const RadialGapParameters& p) -> std::shared_ptr<const ForceElement> {
-                     return std::make_shared<RadialGap>(spec.name, node, casing, p);
-                   },
-                   [&](const GapRingParameters& p) -> std::shared_ptr<const ForceElement> {
-                     return on_casing(std::make_shared<GapRing>(spec.name, node, p), casing);
-                   },
-                   [&](const BladedDiskParameters& p) -> std::shared_ptr<const ForceElement> {
-                     return on_casing(std::make_shared<BladedDisk>(spec.name, node, p), casing);
-                   },
-                   [&](const NonlinearSpringParameters& p) -> std::shared_ptr<const ForceElement> {
-                     return on_casing(
-                         std::make_shared<NonlinearSpring>(spec.name, node, p.k1, p.k3), casing);
-                   }},
+        Overloaded{
+            [&](const RadialGapParameters& p) -> std::shared_ptr<const ForceElement> {
+              return std::make_shared<RadialGap>(spec.name, node, casing, p);
+            },
+            [&](const GapRingParameters& p) -> std::shared_ptr<const ForceElement> {
+              return on_casing(std::make_shared<GapRing>(spec.name, node, p), casing);
+            },
+            [&](const BladedDiskParameters& p) -> std::shared_ptr<const ForceElement> {
+              return on_casing(std::make_shared<BladedDisk>(spec.name, node, p), casing);
+            },
+            [&](const NonlinearSpringParameters& p) -> std::shared_ptr<const ForceElement> {
+              return on_casing(std::make_shared<NonlinearSpring>(spec.name, node, p.k1, p.k3),
+                               casing);
+            },
+            [&](const SqueezeFilmDamperParameters& p) -> std::shared_ptr<const ForceElement> {
+              return on_casing(std::make_shared<SqueezeFilmDamper>(spec.name, node, p), casing);
+            }},
         spec.parameters);
   } catch (const ModelError& e) {  // the element's own checks: say which interaction
     throw ModelError(fmt::format("{}: {}", where(), e.what()));

@@ -117,6 +117,15 @@ const Field<NonlinearSpringParameters> kNonlinearSpring[] = {
     {"k3", [](const auto& p) { return p.k3; }, [](auto& p, double v) { p.k3 = v; }},
 };
 
+const Field<SqueezeFilmDamperParameters> kSqueezeFilmDamper[] = {
+    {"radius", [](const auto& p) { return p.radius; }, [](auto& p, double v) { p.radius = v; }},
+    {"length", [](const auto& p) { return p.length; }, [](auto& p, double v) { p.length = v; }},
+    {"clearance", [](const auto& p) { return p.clearance; },
+     [](auto& p, double v) { p.clearance = v; }},
+    {"viscosity", [](const auto& p) { return p.viscosity; },
+     [](auto& p, double v) { p.viscosity = v; }},
+};
+
 std::string step_text(const KeyPathStep& s) {
   return s.index ? fmt::format("{}[{}]", s.key, *s.index) : s.key;
 }
@@ -191,6 +200,8 @@ Slot interaction_slot(std::string_view path, Study& study, const std::vector<Key
           return field_slot(path, p, kBladedDisk, key, type);
         if constexpr (std::is_same_v<P, NonlinearSpringParameters>)
           return field_slot(path, p, kNonlinearSpring, key, type);
+        if constexpr (std::is_same_v<P, SqueezeFilmDamperParameters>)
+          return field_slot(path, p, kSqueezeFilmDamper, key, type);
       },
       spec.parameters);
 }

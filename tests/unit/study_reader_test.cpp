@@ -308,6 +308,33 @@ TEST(StudyReader, EveryContactTypeTakesAForceExponentATableAndContactDamping) {
   EXPECT_NE(e.detail().find("converts a linear law"), std::string::npos) << e.what();
 }
 
+TEST(StudyReader, ASqueezeFilmDamperReadsRunsAndDissipates) {
+  // At the supported node 1 of the inline model (SI): a 10 mil-like damper (0.2 mm), 0.03 Pa·s.
+  const std::string sfd =
+      "[[interaction]]\ntype = \"squeeze_film_damper\"\nname = \"sfd\"\nnode = 1\n"
+      "radius = 0.06\nlength = 0.02\nclearance = 2e-4\nviscosity = 0.03\n";
+  Study s = read_study_string(kModel + kRest + sfd, "s");
+  EXPECT_EQ(interaction_type(s.interactions.at(0).parameters), "squeeze_film_damper");
+  EXPECT_EQ(study_value(s, "interaction.viscosity"), 0.03);
+  set_study_value(s, "interaction.clearance", 3e-4);
+  const auto& p = std::get<SqueezeFilmDamperParameters>(s.interactions[0].parameters);
+  EXPECT_EQ(p.clearance, 3e-4);
+  EXPECT_EQ(p.film, SqueezeFilmDamperParameters::Film::Cavitated);
+  s.transient.duration = 0.2;
+  const TransientResult r = run(build(s), s.transient);
+  ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
+  ASSERT_EQ(r.interactions.size(), 1u);
+  EXPECT_GT(r.interactions[0].work.back(), 0.0);  // the film takes energy from the whirl
+  EXPECT_EQ(read_study_string(kModel + kRest + sfd + "film = \"full\"\n", "s")
+                .interactions[0]
+                .parameters.index(),
+            s.interactions[0].parameters.index());
+  EXPECT_EQ(expect_error(kModel + kRest + sfd + "film = \"half\"\n").key(), "interaction[1].film");
+  EXPECT_EQ(
+      expect_error(replace(kModel + kRest + sfd, "viscosity = 0.03", "viscosity = 0.0")).key(),
+      "interaction[1].viscosity");
+}
+
 TEST(StudyReader, GivenInitialState) {
   const std::string given = replace(kRest, "alpha = -0.1", "alpha = -0.1\ninitial = \"given\"") +
                             "[[initial_state]]\nnode = 2\ndof = \"rx\"\nq = 1e-3\nv = 0.5\n";

@@ -18,6 +18,7 @@
 #include "rubdyn/interaction/gap_ring.hpp"
 #include "rubdyn/interaction/nonlinear_spring.hpp"
 #include "rubdyn/interaction/radial_gap.hpp"
+#include "rubdyn/interaction/squeeze_film_damper.hpp"
 #include "rubdyn/model/blade_release.hpp"
 #include "rubdyn/model/damping_spec.hpp"
 #include "rubdyn/model/loads.hpp"
@@ -31,7 +32,7 @@ namespace rubdyn {
 /// where it acts, by the user's node ids.
 struct InteractionSpec {
   using Parameters = std::variant<RadialGapParameters, GapRingParameters, BladedDiskParameters,
-                                  NonlinearSpringParameters>;
+                                  NonlinearSpringParameters, SqueezeFilmDamperParameters>;
   /// Letters, digits, '_' and '-' (it names CSV columns and HDF5 groups); unique in a study.
   std::string name;
   int node = 0;                  ///< the rotor node id the element acts on
@@ -39,8 +40,8 @@ struct InteractionSpec {
   Parameters parameters;
 };
 
-/// The element type's name as in study files: "radial_gap", "gap_ring", "bladed_disk" or
-/// "nonlinear_spring".
+/// The element type's name as in study files: "radial_gap", "gap_ring", "bladed_disk",
+/// "nonlinear_spring" or "squeeze_film_damper".
 std::string_view interaction_type(const InteractionSpec::Parameters& parameters);
 
 struct Study {
