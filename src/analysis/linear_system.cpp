@@ -229,10 +229,36 @@ LinearRotorSystem build_linear_system(const RotorModel& model, LinearSystemOptio
     }
     clear_dofs(*m, eliminated);
   }
-  const std::vector<std::vector<Index>> blocks =
-      without_dofs(coupled_blocks(sys.size(), {&sys.mass, &sys.stiffness, &a.damping,
-                                               &sys.gyroscopic, &sys.spin_acceleration}),
-                   eliminated);
+  // Speed tables: their changes from rest, per table speed, as the matrices above are made.
+  SparseMatrix speed_pattern(sys.size(), sys.size());  // where they reach: for the blocks
+  for (const auto& element : model.elements()) {
+    const auto* support = dynamic_cast<const SpringDamper*>(element.get());
+    if (support == nullptr || !support->speed_dependent()) continue;
+    LinearRotorSystem::SpeedDependentSupport s;
+    s.name = std::string(support->name());
+    s.table = support->speed_table();
+    SparseMatrix reach(sys.size(), sys.size());
+    for (double speed : s.table.speeds)
+      for (const bool stiff : {true, false}) {
+        const Matrix local = stiff ? Matrix(support->stiffness_at(speed) - support->stiffness())
+                                   : Matrix(support->damping_at(speed) - support->damping());
+        SparseMatrix m = assemble_element_matrix(sys.size(), *support, local);
+        if (sys.constraint_map.size() > 0)
+          m = SparseMatrix(sys.constraint_map.transpose()) * m * sys.constraint_map;
+        clear_dofs(m, eliminated);
+        m.prune(0.0);
+        reach += m.cwiseAbs();
+        (stiff ? s.stiffness : s.damping).push_back(std::move(m));
+      }
+    for (Index c = 0; c < reach.outerSize(); ++c)
+      if (reach.col(c).nonZeros() > 0) s.dofs.push_back(c);
+    speed_pattern += reach;
+    sys.speed_dependent_supports.push_back(std::move(s));
+  }
+  const std::vector<std::vector<Index>> blocks = without_dofs(
+      coupled_blocks(sys.size(), {&sys.mass, &sys.stiffness, &a.damping, &sys.gyroscopic,
+                                  &sys.spin_acceleration, &speed_pattern}),
+      eliminated);
 
   // One reference frequency for the model's structural damping and the elements' own loss
   // factors: the one [damping] gives, else the first elastic bending mode's.
@@ -260,10 +286,37 @@ LinearRotorSystem build_linear_system(const RotorModel& model, LinearSystemOptio
   sys.damping = a.damping + model_damping;
   sys.damping.makeCompressed();
   clear_dofs(sys.damping, eliminated);  // Rayleigh's β K and α M are clear already
-  sys.blocks = without_dofs(coupled_blocks(sys.size(), {&sys.mass, &sys.stiffness, &sys.damping,
-                                                        &sys.gyroscopic, &sys.spin_acceleration}),
-                            eliminated);
+  sys.blocks = without_dofs(
+      coupled_blocks(sys.size(), {&sys.mass, &sys.stiffness, &sys.damping, &sys.gyroscopic,
+                                  &sys.spin_acceleration, &speed_pattern}),
+      eliminated);
   return sys;
+}
+
+namespace {
+
+// Σ over the speed-dependent supports of their change at Ω: ΔK (stiffness) or ΔC.
+SparseMatrix speed_change(const LinearRotorSystem& sys, double speed, bool stiffness) {
+  SparseMatrix out(sys.size(), sys.size());
+  for (const auto& s : sys.speed_dependent_supports) {
+    const auto [i, w] = s.table.bracket(speed);
+    const std::vector<SparseMatrix>& m = stiffness ? s.stiffness : s.damping;
+    out += (1 - w) * m[i];
+    if (w != 0) out += w * m[i + 1];
+  }
+  return out;
+}
+
+}  // namespace
+
+SparseMatrix LinearRotorSystem::stiffness_at(double speed) const {
+  if (speed_dependent_supports.empty()) return stiffness;
+  return stiffness + speed_change(*this, speed, true);
+}
+
+SparseMatrix LinearRotorSystem::damping_at(double speed) const {
+  if (speed_dependent_supports.empty()) return damping;
+  return damping + speed_change(*this, speed, false);
 }
 
 }  // namespace rubdyn

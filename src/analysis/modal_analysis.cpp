@@ -163,7 +163,10 @@ ModalSolver::ModalSolver(LinearRotorSystem system, ModalOptions options)
     b.stiffness = extract_block(system_.stiffness, dofs);
     b.damping = extract_block(system_.damping, dofs);
     b.gyroscopic = extract_block(system_.gyroscopic, dofs);
-    b.speed_dependent = b.gyroscopic.nonZeros() > 0;
+    for (const auto& support : system_.speed_dependent_supports)
+      for (Index d : support.dofs)
+        b.speed_tables = b.speed_tables || std::binary_search(dofs.begin(), dofs.end(), d);
+    b.speed_dependent = b.gyroscopic.nonZeros() > 0 || b.speed_tables;
     const auto n = static_cast<Index>(dofs.size());
     // A dense damping matrix (modal damping: C = M Φ diag(2ζω) Φᵀ M couples every DOF) takes
     // away what Arnoldi gains from sparsity, and its modes came out to only ~1e-6: dense too.
@@ -177,7 +180,8 @@ ModalSolver::ModalSolver(LinearRotorSystem system, ModalOptions options)
   }
 }
 
-Mode ModalSolver::describe(const Block& block, const SparseMatrix& damping, Complex lambda,
+Mode ModalSolver::describe(const Block& block, const SparseMatrix& damping,
+                           const SparseMatrix& stiffness, Complex lambda,
                            const ComplexVector& q) const {
   const double mag = std::abs(lambda);
   const bool real = std::abs(lambda.imag()) <= kRealTolerance * std::max(mag, 1e-300);
@@ -188,7 +192,7 @@ Mode ModalSolver::describe(const Block& block, const SparseMatrix& damping, Comp
   m.damping_ratio = mag > 0 ? -lambda.real() / mag : 0.0;
   m.log_decrement = real ? std::numeric_limits<double>::infinity()
                          : -2.0 * std::numbers::pi * lambda.real() / lambda.imag();
-  m.rigid_body = is_rigid_body(block.stiffness, q, block.dofs);
+  m.rigid_body = is_rigid_body(stiffness, q, block.dofs);
   if (m.rigid_body) {
     // A rigid-body motion comes out as a pair ±ε (real or complex) of round-off: it has no
     // damping ratio or decrement to speak of, and reporting ζ = ±1 would mislead.
@@ -196,7 +200,7 @@ Mode ModalSolver::describe(const Block& block, const SparseMatrix& damping, Comp
     m.log_decrement = std::numeric_limits<double>::infinity();
   }
   m.overdamped = real && !m.rigid_body;
-  const Residuals r = relative_residuals(block.mass, damping, block.stiffness, lambda, q);
+  const Residuals r = relative_residuals(block.mass, damping, stiffness, lambda, q);
   m.residual = r.of_matrices;
   // A rigid-body shape's terms are all round-off: only the first measure applies to it.
   m.spurious =
@@ -226,15 +230,22 @@ Mode ModalSolver::describe(const Block& block, const SparseMatrix& damping, Comp
 }
 
 SparseMatrix ModalSolver::damping_at(const Block& block, double speed) const {
-  return block.speed_dependent ? SparseMatrix(block.damping + speed * block.gyroscopic)
-                               : block.damping;
+  if (!block.speed_dependent) return block.damping;
+  const SparseMatrix c =
+      block.speed_tables ? extract_block(system_.damping_at(speed), block.dofs) : block.damping;
+  return SparseMatrix(c + speed * block.gyroscopic);
+}
+
+SparseMatrix ModalSolver::stiffness_at(const Block& block, double speed) const {
+  return block.speed_tables ? extract_block(system_.stiffness_at(speed), block.dofs)
+                            : block.stiffness;
 }
 
 std::vector<Mode> ModalSolver::solve_block(const Block& block, double speed, Index count) const {
-  const SparseMatrix d = damping_at(block, speed);
+  const SparseMatrix d = damping_at(block, speed), k = stiffness_at(block, speed);
   const auto n = static_cast<Index>(block.dofs.size());
   const auto dense_solve = [&] {
-    return solve_quadratic_eigen_dense(Matrix(block.mass), Matrix(d), Matrix(block.stiffness));
+    return solve_quadratic_eigen_dense(Matrix(block.mass), Matrix(d), Matrix(k));
   };
   // Rigid-body modes are reported but not counted: room for them as well.
   const Index asked = count + kMaxRigidBodyModes;
@@ -245,7 +256,7 @@ std::vector<Mode> ModalSolver::solve_block(const Block& block, double speed, Ind
     SparseEigenOptions so;
     so.count = 2 * asked + 2;  // conjugates count twice; +2 keeps a pair cut at the edge
     try {
-      eig = solve_quadratic_eigen_sparse(block.mass, d, block.stiffness, so);
+      eig = solve_quadratic_eigen_sparse(block.mass, d, k, so);
     } catch (const SolverError&) {
       // The shift-invert LU fails when the shift is an eigenvalue, and Arnoldi may not converge
       // in its restarts: the dense solve has neither weakness, so a block small enough for it is
@@ -264,7 +275,7 @@ std::vector<Mode> ModalSolver::solve_block(const Block& block, double speed, Ind
   };
   std::vector<Index> rigid_real;  // real roots with a rigid-body shape
   for (Index j = 0; j < eig.values.size(); ++j)
-    if (is_real(eig.values[j]) && is_rigid_body(block.stiffness, eig.vectors.col(j), block.dofs))
+    if (is_real(eig.values[j]) && is_rigid_body(k, eig.vectors.col(j), block.dofs))
       rigid_real.push_back(j);
   const auto negative_twin = [&](Index j) {
     const double x = eig.values[j].real();
@@ -290,7 +301,7 @@ std::vector<Mode> ModalSolver::solve_block(const Block& block, double speed, Ind
   Index elastic = 0;
   for (Index j : order) {
     if (elastic == count) break;
-    modes.push_back(describe(block, d, eig.values[j], eig.vectors.col(j)));
+    modes.push_back(describe(block, d, k, eig.values[j], eig.vectors.col(j)));
     elastic += !modes.back().rigid_body;
   }
   return modes;
@@ -305,10 +316,10 @@ std::optional<Mode> ModalSolver::follow(const Mode& guess, double speed) const {
     ComplexVector q0(static_cast<Index>(b.dofs.size()));
     for (std::size_t i = 0; i < b.dofs.size(); ++i)
       q0[static_cast<Index>(i)] = guess.shape[b.dofs[i]];
-    const SparseMatrix d = damping_at(b, speed);
-    const auto pair = refine_quadratic_eigenpair(b.mass, d, b.stiffness, guess.eigenvalue, q0);
+    const SparseMatrix d = damping_at(b, speed), k = stiffness_at(b, speed);
+    const auto pair = refine_quadratic_eigenpair(b.mass, d, k, guess.eigenvalue, q0);
     if (!pair) return std::nullopt;
-    Mode m = describe(b, d, pair->value, pair->vector);
+    Mode m = describe(b, d, k, pair->value, pair->vector);
     // Converging to another mode would silently switch branches: demand the same shape.
     if (modal_assurance(m.shape, guess.shape) < 0.8) return std::nullopt;
     return m;

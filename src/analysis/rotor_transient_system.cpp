@@ -197,6 +197,23 @@ RotorTransientSystem::RotorTransientSystem(std::shared_ptr<const LinearRotorSyst
     for (Index d : e->dofs()) local.push_back(local_index(d));
     force_dofs_.push_back(std::move(local));
   }
+  // A speed table on a block at rest exerts nothing (q = 0 there); its DOFs share one block.
+  for (const auto& support : linear_->speed_dependent_supports) {
+    SpeedTerm term;
+    term.table = support.table;
+    std::vector<Index> global;
+    for (Index d : support.dofs)
+      if (local_index(d) >= 0) {
+        global.push_back(d);
+        term.dofs.push_back(local_index(d));
+      }
+    if (global.empty()) continue;
+    for (std::size_t i = 0; i < support.stiffness.size(); ++i) {
+      term.stiffness.push_back(Matrix(extract_block(support.stiffness[i], global)));
+      term.damping.push_back(Matrix(extract_block(support.damping[i], global)));
+    }
+    speed_terms_.push_back(std::move(term));
+  }
   if (free_spin) {
     // The spool's torsion is found through a node of the reference spool: the given one, else
     // the first unbalanced or interaction node on it.
@@ -395,17 +412,52 @@ void RotorTransientSystem::add_varying_force(const KinematicState& k, Vector& fo
   }
 }
 
+void RotorTransientSystem::add_speed_terms(double speed, const Vector& q, const Vector& qdot,
+                                           Vector& force, NonlinearTangent* tangent) const {
+  thread_local Vector ql, vl, f;
+  thread_local Matrix k, c;
+  for (const SpeedTerm& term : speed_terms_) {
+    const auto n = static_cast<Index>(term.dofs.size());
+    const auto [i, w] = term.table.bracket(speed);
+    k = (1 - w) * term.stiffness[i];
+    c = (1 - w) * term.damping[i];
+    if (w != 0) {
+      k += w * term.stiffness[i + 1];
+      c += w * term.damping[i + 1];
+    }
+    ql.resize(n);
+    vl.resize(n);
+    for (Index a = 0; a < n; ++a) {
+      ql[a] = q[term.dofs[static_cast<std::size_t>(a)]];
+      vl[a] = qdot[term.dofs[static_cast<std::size_t>(a)]];
+    }
+    f.noalias() = -(k * ql);
+    f.noalias() -= c * vl;
+    for (Index a = 0; a < n; ++a) force[term.dofs[static_cast<std::size_t>(a)]] += f[a];
+    if (tangent == nullptr) continue;
+    for (Index a = 0; a < n; ++a)
+      for (Index b = 0; b < n; ++b) {
+        const Index ga = term.dofs[static_cast<std::size_t>(a)],
+                    gb = term.dofs[static_cast<std::size_t>(b)];
+        if (k(a, b) != 0) tangent->d_q.emplace_back(ga, gb, -k(a, b));
+        if (c(a, b) != 0) tangent->d_qdot.emplace_back(ga, gb, -c(a, b));
+      }
+  }
+}
+
 bool RotorTransientSystem::add_nonlinear_force(double t, const Vector& q, const Vector& qdot,
                                                Vector& force, NonlinearTangent* tangent) const {
-  if (forces_.empty()) return false;
+  if (forces_.empty() && speed_terms_.empty()) return false;
   require_size(q, size(), "RotorTransientSystem: q");
   require_size(qdot, size(), "RotorTransientSystem: qdot");
   require_size(force, size(), "RotorTransientSystem: force");
   const KinematicState reference = kinematics(t);
+  // The supports' speed tables follow the reference spool's speed.
+  add_speed_terms(reference.speed, q, qdot, force, tangent);
   // Each element is evaluated into its thread's last evaluation (LastEvaluation): buffers kept
   // from call to call (new ones each time were five allocations a call, a tenth of a rubbing
   // step), one set per thread, so a system stays usable from several threads at once.
-  bool any = false;
+  bool any = !speed_terms_.empty();
   for (std::size_t k = 0; k < forces_.size(); ++k) {
     const auto& dofs = force_dofs_[k];
     const auto n = static_cast<Index>(dofs.size());
@@ -464,6 +516,9 @@ std::vector<std::pair<Index, Index>> RotorTransientSystem::nonlinear_pattern() c
   for (const auto& dofs : force_dofs_)
     for (Index i : dofs)
       for (Index j : dofs) p.emplace_back(i, j);
+  for (const SpeedTerm& term : speed_terms_)
+    for (Index i : term.dofs)
+      for (Index j : term.dofs) p.emplace_back(i, j);
   return p;
 }
 

@@ -318,7 +318,9 @@ TransientResult run_transient(const RotorModel& first_model,
         ql[static_cast<Index>(i)] = q_at(sp.dofs[i]);
         vl[static_cast<Index>(i)] = v_at(sp.dofs[i]);
       }
-      const Vector load = sp.stiffness * ql + sp.damping * vl;
+      const Vector load = sp.speed_table
+                              ? Vector(sp.stiffness_at(speed) * ql + sp.damping_at(speed) * vl)
+                              : Vector(sp.stiffness * ql + sp.damping * vl);
       for (int d = 0; d < kDofsPerNode; ++d) support_rows[k].push_back(load[d]);
     }
     if (!settings.record_all_dofs || sink_failure) return;

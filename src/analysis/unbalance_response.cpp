@@ -28,6 +28,7 @@ ComplexSparseMatrix to_complex(const SparseMatrix& m) {
 struct Block {
   std::vector<Index> dofs;
   ComplexSparseMatrix mass, stiffness, damping, gyroscopic;
+  bool speed_tables = false;  // a support's coefficients follow the speed here
 };
 
 ComplexSparseMatrix dynamic_stiffness(const ComplexSparseMatrix& k, const ComplexSparseMatrix& m,
@@ -74,6 +75,10 @@ std::vector<ComplexVector> solve_harmonic(const LinearRotorSystem& system,
                       to_complex(extract_block(system.stiffness, dofs)),
                       to_complex(extract_block(system.damping, dofs)),
                       to_complex(extract_block(system.gyroscopic, dofs))});
+    for (const auto& support : system.speed_dependent_supports)
+      for (Index d : support.dofs)
+        blocks.back().speed_tables =
+            blocks.back().speed_tables || std::find(dofs.begin(), dofs.end(), d) != dofs.end();
   }
   std::vector<ComplexVector> out(frequencies.size(), ComplexVector::Zero(n));
   for (const Block& b : blocks) {
@@ -84,9 +89,15 @@ std::vector<ComplexVector> solve_harmonic(const LinearRotorSystem& system,
       const double w = frequencies[k];
       const double scale = load.scale(w);
       if (scale == 0.0) continue;  // no force: the rotor is at rest
+      const double spin = load.spin(w);
+      // Speed tables: K and C at this spin speed; their pattern may change with it.
       const ComplexSparseMatrix a =
-          dynamic_stiffness(b.stiffness, b.mass, b.damping, b.gyroscopic, w, load.spin(w));
-      if (!analysed) {
+          b.speed_tables ? dynamic_stiffness(
+                               to_complex(extract_block(system.stiffness_at(spin), b.dofs)), b.mass,
+                               to_complex(extract_block(system.damping_at(spin), b.dofs)),
+                               b.gyroscopic, w, spin)
+                         : dynamic_stiffness(b.stiffness, b.mass, b.damping, b.gyroscopic, w, spin);
+      if (!analysed || b.speed_tables) {
         lu.analyzePattern(a);
         analysed = true;
       }
@@ -156,8 +167,9 @@ ComplexVector unbalance_force_amplitude(Index size, const std::vector<Unbalance>
 }
 
 ComplexSparseMatrix synchronous_dynamic_stiffness(const LinearRotorSystem& system, double speed) {
-  return dynamic_stiffness(to_complex(system.stiffness), to_complex(system.mass),
-                           to_complex(system.damping), to_complex(system.gyroscopic), speed, speed);
+  return dynamic_stiffness(to_complex(system.stiffness_at(speed)), to_complex(system.mass),
+                           to_complex(system.damping_at(speed)), to_complex(system.gyroscopic),
+                           speed, speed);
 }
 
 UnbalanceResponse unbalance_response(const LinearRotorSystem& system,

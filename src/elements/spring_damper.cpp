@@ -1,5 +1,11 @@
 #include "rubdyn/elements/spring_damper.hpp"
 
+#include <fmt/format.h>
+#include <algorithm>
+#include <cmath>
+
+#include "rubdyn/core/error.hpp"
+
 namespace rubdyn {
 
 SpringDamper::SpringDamper(Index node, SupportCoefficients coefficients, std::string name)
@@ -8,6 +14,45 @@ SpringDamper::SpringDamper(Index node, SupportCoefficients coefficients, std::st
 SpringDamper::SpringDamper(Index node_a, Index node_b, SupportCoefficients coefficients,
                            std::string name)
     : Element({node_a, node_b}), coefficients_(coefficients), name_(std::move(name)) {}
+
+std::pair<std::size_t, double> SupportSpeedTable::bracket(double speed) const {
+  if (speeds.size() == 1 || speed <= speeds.front()) return {0, 0.0};
+  if (speed >= speeds.back()) return {speeds.size() - 1, 0.0};
+  const auto upper = std::upper_bound(speeds.begin(), speeds.end(), speed);
+  const auto i = static_cast<std::size_t>(upper - speeds.begin()) - 1;
+  return {i, (speed - speeds[i]) / (speeds[i + 1] - speeds[i])};
+}
+
+SupportCoefficients SupportSpeedTable::at(double speed) const {
+  const auto [i, w] = bracket(speed);
+  if (w == 0) return coefficients[i];
+  const SupportCoefficients &a = coefficients[i], &b = coefficients[i + 1];
+  return {(1 - w) * a.stiffness + w * b.stiffness, (1 - w) * a.damping + w * b.damping};
+}
+
+SpringDamper::SpringDamper(std::vector<Index> nodes, SupportSpeedTable table, std::string name)
+    : Element(std::move(nodes)), table_(std::move(table)), name_(std::move(name)) {
+  if (this->nodes().size() != 1 && this->nodes().size() != 2)
+    throw ModelError("a support joins one node to ground or two nodes");
+  if (table_.speeds.empty() || table_.speeds.size() != table_.coefficients.size())
+    throw ModelError(
+        fmt::format("a support's speed table needs one set of coefficients per "
+                    "speed (got {} speeds and {} sets)",
+                    table_.speeds.size(), table_.coefficients.size()));
+  for (std::size_t i = 0; i < table_.speeds.size(); ++i)
+    if (!(table_.speeds[i] >= 0 && std::isfinite(table_.speeds[i])) ||
+        (i > 0 && !(table_.speeds[i] > table_.speeds[i - 1])))
+      throw ModelError("a support's table speeds must be >= 0 and strictly ascending");
+  coefficients_ = table_.at(0.0);
+}
+
+Matrix SpringDamper::stiffness_at(double speed) const {
+  return speed_dependent() ? expand(table_.at(speed).stiffness) : stiffness();
+}
+
+Matrix SpringDamper::damping_at(double speed) const {
+  return speed_dependent() ? expand(table_.at(speed).damping) : damping();
+}
 
 Matrix SpringDamper::expand(const Eigen::Matrix<double, 6, 6>& k) const {
   if (grounded()) return k;

@@ -319,16 +319,39 @@ void read_supports(TableReader& root, const NodeTable& nodes,
       t.fail("name", fmt::format("\"{}\": use letters, digits, '_' and '-' only", name));
     if (!name.empty() && !names.insert(name).second)
       t.fail("name", fmt::format("support \"{}\" is defined twice", name));
-    SupportCoefficients c;
+    // With `speed_rpm`, a coefficient is one number for every speed or an array of one per
+    // speed (a bearing's tables, as ROSS takes them).
+    SupportSpeedTable table;
+    if (t.has("speed_rpm")) {
+      for (double rpm : t.number_list("speed_rpm", Check::NonNegative))
+        table.speeds.push_back(rpm_to_rad_s(rpm));
+      for (std::size_t i = 1; i < table.speeds.size(); ++i)
+        if (!(table.speeds[i] > table.speeds[i - 1]))
+          t.fail("speed_rpm", "speeds must be strictly ascending");
+      if (table.speeds.empty()) t.fail("speed_rpm", "expected at least one speed");
+    }
+    const std::size_t speeds = std::max<std::size_t>(1, table.speeds.size());
+    table.coefficients.assign(speeds, SupportCoefficients{});
     bool any = false;
     for (const auto& key : kSupportKeys) {
       for (const char kind : {'k', 'c'}) {
         const std::string name = fmt::format("{}{}", kind, key.suffix);
-        if (auto v = t.optional_number(name)) {
-          (kind == 'k' ? c.stiffness : c.damping)(key.row, key.col) = *v;
+        std::vector<double> values;
+        if (t.is_array(name)) {
+          if (table.speeds.empty())
+            t.fail(name, "one value per speed needs the speeds: give 'speed_rpm' too");
+          values = t.number_list(name);
+          if (values.size() != speeds)
+            t.fail(name, fmt::format("expected {} values, one per speed in 'speed_rpm'", speeds));
+        } else if (auto v = t.optional_number(name)) {
+          values.assign(speeds, *v);
+        }
+        for (std::size_t i = 0; i < values.size(); ++i) {
+          SupportCoefficients& c = table.coefficients[i];
+          (kind == 'k' ? c.stiffness : c.damping)(key.row, key.col) = values[i];
           any = true;
-          const bool diagonal = key.row == key.col;
-          if (diagonal && *v < 0) t.fail(name, fmt::format("expected a number >= 0, got {}", *v));
+          if (key.row == key.col && values[i] < 0)
+            t.fail(name, fmt::format("expected a number >= 0, got {}", values[i]));
         }
       }
     }
@@ -336,15 +359,20 @@ void read_supports(TableReader& root, const NodeTable& nodes,
     const bool has_node = t.has("node"), has_nodes = t.has("nodes");
     if (has_node == has_nodes)
       t.fail_here("give 'node' (support to ground) or 'nodes' = [a, b] (between two nodes)");
+    std::vector<Index> ends;
     if (has_node) {
-      out.push_back(
-          std::make_shared<SpringDamper>(node_ref(t, "node", t.integer("node"), nodes), c, name));
+      ends.push_back(node_ref(t, "node", t.integer("node"), nodes));
     } else {
       const std::vector<int> ids = t.integer_list("nodes");
       if (ids.size() != 2 || ids[0] == ids[1]) t.fail("nodes", "expected two different nodes");
-      out.push_back(std::make_shared<SpringDamper>(node_ref(t, "nodes", ids[0], nodes),
-                                                   node_ref(t, "nodes", ids[1], nodes), c, name));
+      ends = {node_ref(t, "nodes", ids[0], nodes), node_ref(t, "nodes", ids[1], nodes)};
     }
+    if (!table.speeds.empty())
+      out.push_back(std::make_shared<SpringDamper>(ends, std::move(table), name));
+    else if (ends.size() == 1)
+      out.push_back(std::make_shared<SpringDamper>(ends[0], table.coefficients[0], name));
+    else
+      out.push_back(std::make_shared<SpringDamper>(ends[0], ends[1], table.coefficients[0], name));
     check_element(t, *out.back(), nodes);
     t.finish();
   }

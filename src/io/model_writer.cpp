@@ -5,6 +5,7 @@
 #include <map>
 
 #include "rubdyn/core/error.hpp"
+#include "rubdyn/core/units.hpp"
 #include "rubdyn/elements/frame_beam.hpp"
 #include "rubdyn/elements/node_mass.hpp"
 #include "rubdyn/elements/rigid_disk.hpp"
@@ -182,18 +183,49 @@ class Writer {
     else
       out_ += fmt::format("nodes = [{}, {}]\n", id(e.nodes()[0]), id(e.nodes()[1]));
     bool any = false;
+    // A speed table: `speed_rpm`, then each coefficient as one value per speed.
+    const SupportSpeedTable& table = e.speed_table();
+    if (e.speed_dependent()) {
+      std::string speeds;
+      for (double w : table.speeds) {
+        if (!speeds.empty()) speeds += ", ";
+        speeds += number(rad_s_to_rpm(w));
+      }
+      out_ += fmt::format("speed_rpm = [{}]\n", speeds);
+    }
     for (const auto& k : kKeys) {
       covered(k.row, k.col) = 1;
-      for (const auto& [letter, m] : {std::pair{'k', &c.stiffness}, std::pair{'c', &c.damping}})
-        if ((*m)(k.row, k.col) != 0.0) {
-          out_ += fmt::format("{}{} = {}\n", letter, k.suffix, number((*m)(k.row, k.col)));
+      for (const char letter : {'k', 'c'}) {
+        const auto entry = [&](const SupportCoefficients& set) {
+          return (letter == 'k' ? set.stiffness : set.damping)(k.row, k.col);
+        };
+        if (!e.speed_dependent()) {
+          if (entry(c) == 0.0) continue;
+          out_ += fmt::format("{}{} = {}\n", letter, k.suffix, number(entry(c)));
           any = true;
+          continue;
         }
+        std::string values;
+        bool nonzero = false;
+        for (const SupportCoefficients& set : table.coefficients) {
+          if (!values.empty()) values += ", ";
+          values += number(entry(set));
+          nonzero = nonzero || entry(set) != 0.0;
+        }
+        if (!nonzero) continue;
+        out_ += fmt::format("{}{} = [{}]\n", letter, k.suffix, values);
+        any = true;
+      }
     }
     if (!any) out_ += "kxx = 0.0\n";  // a support needs a coefficient; this one is all zero
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j)
-        if (covered(i, j) == 0 && (c.stiffness(i, j) != 0.0 || c.damping(i, j) != 0.0))
+        if (covered(i, j) == 0 && (c.stiffness(i, j) != 0.0 || c.damping(i, j) != 0.0 ||
+                                   std::any_of(table.coefficients.begin(), table.coefficients.end(),
+                                               [&](const SupportCoefficients& set) {
+                                                 return set.stiffness(i, j) != 0.0 ||
+                                                        set.damping(i, j) != 0.0;
+                                               })))
           throw ModelError(
               fmt::format("support at node {}: its coefficient ({}, {}) has no [[support]] key",
                           id(e.nodes()[0]), i + 1, j + 1));

@@ -153,6 +153,11 @@ bool TableReader::is_string(std::string_view key) const {
   return n != nullptr && n->is_string();
 }
 
+bool TableReader::is_array(std::string_view key) const {
+  const toml::node* n = table_->get(key);
+  return n != nullptr && n->is_array();
+}
+
 const toml::node* TableReader::lookup(std::string_view key) {
   used_.emplace(key);
   return table_->get(key);

@@ -50,6 +50,12 @@ SparseMatrix to_sparse(Index n, const Triplets& triplets) {
 
 }  // namespace
 
+SparseMatrix assemble_element_matrix(Index dof_count, const Element& element, const Matrix& local) {
+  Triplets entries;
+  scatter(element, local, entries);
+  return to_sparse(dof_count, entries);
+}
+
 void check_element_matrices(const Element& element, const std::vector<Node>& nodes) {
   check_matrix(element, nodes, element.mass(), "mass");
   check_matrix(element, nodes, element.stiffness(), "stiffness");

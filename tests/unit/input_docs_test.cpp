@@ -114,6 +114,7 @@ std::string trimmed(std::string s) {
 const std::set<std::string> kReadingMethods = {
     "has",
     "is_string",
+    "is_array",
     "number",
     "optional_number",
     "integer",

@@ -4,10 +4,14 @@
 
 #include <string>
 
+#include "rubdyn/analysis/linear_system.hpp"
 #include "rubdyn/core/error.hpp"
+#include "rubdyn/core/units.hpp"
 #include "rubdyn/elements/rigid_disk.hpp"
+#include "rubdyn/elements/spring_damper.hpp"
 #include "rubdyn/elements/timoshenko_shaft.hpp"
 #include "rubdyn/io/model_reader.hpp"
+#include "rubdyn/io/model_writer.hpp"
 
 namespace rubdyn {
 namespace {
@@ -472,6 +476,79 @@ TEST(ModelReader, ADiskFromGeometryHasTheInertiasRossGivesIt) {
   EXPECT_EQ(expect_error(replace(text, "width = 0.07\n", "")).key(), "disk[1].width");
   EXPECT_EQ(expect_error(replace(text, "\"ross_steel\"\nwidth", "\"brass\"\nwidth")).key(),
             "disk[1].material");
+}
+
+}  // namespace
+}  // namespace rubdyn
+
+namespace rubdyn {
+namespace {
+
+// A support with coefficients per speed: arrays with `speed_rpm`, numbers for every speed; the
+// table is read, errors name the key, and the model written back reads to the same matrices.
+TEST(ModelReader, ASupportsCoefficientsMayFollowTheSpeed) {
+  const std::string table = replace(kValid, "kxx = 1e8\nkyy = 1e8\n",
+                                    "speed_rpm = [0.0, 3000.0]\nkxx = [1e8, 3e8]\nkyy = 1e8\n"
+                                    "kxy = [0.0, 2e7]\ncxx = [100.0, 50.0]\n");
+  const RotorModel m = read_model_string(table, "model.toml");
+  const SpringDamper* s = nullptr;
+  for (const auto& e : m.elements())
+    if (auto* d = dynamic_cast<const SpringDamper*>(e.get())) s = d;
+  ASSERT_NE(s, nullptr);
+  ASSERT_TRUE(s->speed_dependent());
+  const double mid = rpm_to_rad_s(1500.0);
+  EXPECT_DOUBLE_EQ(s->stiffness_at(mid)(0, 0), 2e8);
+  EXPECT_DOUBLE_EQ(s->stiffness_at(mid)(1, 1), 1e8);
+  EXPECT_DOUBLE_EQ(s->stiffness_at(mid)(0, 1), 1e7);
+  EXPECT_DOUBLE_EQ(s->damping_at(mid)(0, 0), 75.0);
+  EXPECT_DOUBLE_EQ(s->stiffness_at(rpm_to_rad_s(9000.0))(0, 0), 3e8);  // held beyond the table
+  EXPECT_DOUBLE_EQ(s->stiffness()(0, 0), 1e8);                         // at rest
+  // Written back (the writer takes structure models: a disk on the bearing): the same table.
+  const RotorModel disk = read_model_string(R"(name = "disk"
+[units]
+system = "SI"
+[[node]]
+id = 1
+z = 0.0
+[[disk]]
+node = 1
+mass = 10.0
+polar_inertia = 0.1
+diametral_inertia = 0.05
+[[support]]
+node = 1
+speed_rpm = [0.0, 3000.0]
+kxx = [1e8, 3e8]
+kyy = 1e8
+kxy = [0.0, 2e7]
+cxx = [100.0, 50.0]
+kzz = 1e8
+krx = 1e6
+kry = 1e6
+krz = 1e6
+[damping]
+model = "none"
+)",
+                                            "disk.toml");
+  const RotorModel again = read_model_string(model_to_toml(disk, "disk.toml"), "again.toml");
+  const LinearRotorSystem a = build_linear_system(disk), b = build_linear_system(again);
+  for (double rpm : {0.0, 1000.0, 2500.0, 4000.0}) {
+    EXPECT_EQ(Matrix(a.stiffness_at(rpm_to_rad_s(rpm))), Matrix(b.stiffness_at(rpm_to_rad_s(rpm))))
+        << rpm;
+    EXPECT_EQ(Matrix(a.damping_at(rpm_to_rad_s(rpm))), Matrix(b.damping_at(rpm_to_rad_s(rpm))))
+        << rpm;
+  }
+
+  InputError e = expect_error(replace(table, "kxx = [1e8, 3e8]", "kxx = [1e8, 2e8, 3e8]"));
+  EXPECT_EQ(e.key(), "support[1].kxx");
+  EXPECT_NE(e.detail().find("expected 2 values, one per speed"), std::string::npos) << e.what();
+  e = expect_error(replace(kValid, "kxx = 1e8", "kxx = [1e8, 3e8]"));
+  EXPECT_EQ(e.key(), "support[1].kxx");
+  EXPECT_NE(e.detail().find("give 'speed_rpm' too"), std::string::npos) << e.what();
+  e = expect_error(replace(table, "speed_rpm = [0.0, 3000.0]", "speed_rpm = [3000.0, 0.0]"));
+  EXPECT_EQ(e.key(), "support[1].speed_rpm");
+  e = expect_error(replace(table, "kxx = [1e8, 3e8]", "kxx = [1e8, -3e8]"));
+  EXPECT_EQ(e.key(), "support[1].kxx");
 }
 
 }  // namespace

@@ -3,9 +3,11 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "rubdyn/core/types.hpp"
+#include "rubdyn/elements/spring_damper.hpp"
 #include "rubdyn/model/rotor_model.hpp"
 
 namespace rubdyn {
@@ -33,7 +35,24 @@ struct LinearRotorSystem {
   std::vector<Spool> spools;
   std::vector<int> node_spools;
 
+  /// A support whose coefficients follow the speed (SpringDamper with a speed table). The
+  /// matrices above hold it at rest; at the speed Ω it adds (1 − w) ΔK_i + w ΔK_{i+1} (and the
+  /// same of ΔC), with ΔK_i its stiffness at the table's i-th speed less that at rest, assembled
+  /// as the matrices above are (Pᵀ·P, the eliminated DOFs cleared), and {i, w} the table's
+  /// bracket of Ω.
+  struct SpeedDependentSupport {
+    std::string name;
+    SupportSpeedTable table;
+    std::vector<SparseMatrix> stiffness, damping;  ///< ΔK_i, ΔC_i, one per table speed
+    std::vector<Index> dofs;                       ///< the DOFs they reach, ascending
+  };
+  std::vector<SpeedDependentSupport> speed_dependent_supports;
+
   Index size() const { return mass.rows(); }
+  /// K and C at the reference spool's speed Ω (rad/s): those above plus every speed-dependent
+  /// support's change (the same matrices without such supports).
+  SparseMatrix stiffness_at(double speed) const;
+  SparseMatrix damping_at(double speed) const;
   /// Pᵀ f: a load on a dependent DOF carried to the DOFs it follows (a rigid link transmits it).
   Vector to_independent(const Vector& load) const;
   /// P q: the dependent DOFs set from the others (a full DOF vector; no change without links).

@@ -92,14 +92,16 @@ class ModalSolver {
   struct Block {
     std::vector<Index> dofs;
     SparseMatrix mass, stiffness, damping, gyroscopic;
+    bool speed_tables = false;  // a support's coefficients follow the speed here
     bool speed_dependent = false;
     bool dense = true;
     std::vector<Mode> cached;  // for speed-independent blocks
   };
   std::vector<Mode> solve_block(const Block& block, double speed, Index count) const;
   SparseMatrix damping_at(const Block& block, double speed) const;
-  Mode describe(const Block& block, const SparseMatrix& damping, Complex lambda,
-                const ComplexVector& q) const;
+  SparseMatrix stiffness_at(const Block& block, double speed) const;
+  Mode describe(const Block& block, const SparseMatrix& damping, const SparseMatrix& stiffness,
+                Complex lambda, const ComplexVector& q) const;
 
   LinearRotorSystem system_;
   ModalOptions options_;

@@ -60,7 +60,7 @@ class RotorTransientSystem final : public SecondOrderSystem {
   void external_force(const KinematicState& k, Vector& force) const;
   bool add_nonlinear_force(double t, const Vector& q, const Vector& qdot, Vector& force,
                            NonlinearTangent* tangent) const override;
-  bool nonlinear() const override { return !forces_.empty(); }
+  bool nonlinear() const override { return !forces_.empty() || !speed_terms_.empty(); }
   std::vector<std::pair<Index, Index>> nonlinear_pattern() const override;
   std::vector<double> breakpoints() const override;
   CoupledState* coupled_state() const override { return spool_.get(); }
@@ -129,6 +129,16 @@ class RotorTransientSystem final : public SecondOrderSystem {
   bool holds_spools_ = false;
   std::vector<SpoolMotion> unbalance_motion_;  // how each unbalance's spool turns
   std::vector<SpoolMotion> force_motion_;      // each force element's, from its first node
+  // The speed tables of supports (LinearRotorSystem::SpeedDependentSupport) on moving DOFs:
+  // g = −ΔK(Ω) q − ΔC(Ω) q̇ on their active DOFs, ΔK_i and ΔC_i dense per table speed.
+  struct SpeedTerm {
+    SupportSpeedTable table;
+    std::vector<Index> dofs;  // active positions
+    std::vector<Matrix> stiffness, damping;
+  };
+  std::vector<SpeedTerm> speed_terms_;
+  void add_speed_terms(double speed, const Vector& q, const Vector& qdot, Vector& force,
+                       NonlinearTangent* tangent) const;
   SparseMatrix mass_, damping_, gyroscopic_, stiffness_, spin_acceleration_;
   Vector constant_;
   std::shared_ptr<FreeSpool> spool_;  // changes during a run; shared by copies of the system

@@ -3,10 +3,12 @@
 // transient histories and the unbalance response alike.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "rubdyn/core/types.hpp"
+#include "rubdyn/elements/spring_damper.hpp"
 #include "rubdyn/model/rotor_model.hpp"
 
 namespace rubdyn {
@@ -17,7 +19,12 @@ struct SupportLoadPath {
   std::string name;
   Index node = 0;             ///< its first node (position)
   std::vector<Index> dofs;    ///< the global DOFs of its nodes, 6 per node
-  Matrix stiffness, damping;  ///< the element's K_e and C_e on those DOFs
+  Matrix stiffness, damping;  ///< the element's K_e and C_e on those DOFs (at rest)
+  /// A support whose coefficients follow the speed (else null): K_e and C_e at a speed.
+  std::shared_ptr<const SpringDamper> speed_table;
+  /// K_e and C_e at the reference speed Ω (rad/s): `stiffness`, `damping` without a table.
+  Matrix stiffness_at(double speed) const;
+  Matrix damping_at(double speed) const;
 };
 
 /// Every element of the model that transmits a support load, in model order.
@@ -25,7 +32,8 @@ std::vector<SupportLoadPath> support_load_paths(const RotorModel& model);
 
 /// The steady load amplitude a support transmits at speed Ω (rad/s) under the response
 /// q(t) = Re(Q e^{iΩt}) (`amplitudes`: one complex amplitude per DOF of the model):
-/// (K_e + iΩ C_e) Q_e at its first node, on fx, fy, fz (force unit), mx, my, mz (moment unit).
+/// (K_e(Ω) + iΩ C_e(Ω)) Q_e at its first node, on fx, fy, fz (force unit), mx, my, mz (moment
+/// unit).
 Eigen::Matrix<Complex, 6, 1> support_load_amplitude(const SupportLoadPath& support,
                                                     const ComplexVector& amplitudes, double speed);
 

@@ -5,6 +5,8 @@
 
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "rubdyn/elements/element.hpp"
 
@@ -17,24 +19,48 @@ struct SupportCoefficients {
   Eigen::Matrix<double, 6, 6> damping = Eigen::Matrix<double, 6, 6>::Zero();
 };
 
+/// Coefficients that follow the spin speed Ω of the reference spool (a fluid-film bearing's, as
+/// ROSS's bearing elements take them): linear in Ω between the table's speeds, held beyond its
+/// ends.
+struct SupportSpeedTable {
+  std::vector<double> speeds;                     ///< Ω (rad/s), ≥ 0, strictly ascending
+  std::vector<SupportCoefficients> coefficients;  ///< one set per speed
+  /// The coefficients at Ω (rad/s).
+  SupportCoefficients at(double speed) const;
+  /// Where Ω falls: the coefficients at Ω are (1 − w) set[i] + w set[i + 1] (w = 0 and i the
+  /// first or last set outside the speeds). Returns {i, w}.
+  std::pair<std::size_t, double> bracket(double speed) const;
+};
+
 class SpringDamper final : public Element {
  public:
   /// Between `node` and ground. `name` (optional) names its load history in outputs.
   SpringDamper(Index node, SupportCoefficients coefficients, std::string name = {});
   /// Between `node_a` and `node_b`: the force depends on q_a − q_b.
   SpringDamper(Index node_a, Index node_b, SupportCoefficients coefficients, std::string name = {});
+  /// Coefficients that follow the speed: stiffness() and damping() are then those at rest
+  /// (Ω = 0); the analyses at a speed add the change (stiffness_at, damping_at). Throws
+  /// ModelError for a table without speeds, of unequal sizes or with speeds not ascending ≥ 0.
+  SpringDamper(std::vector<Index> nodes, SupportSpeedTable table, std::string name = {});
 
   std::string_view kind() const override { return "support"; }
   bool transmits_support_load() const override { return true; }
   Matrix stiffness() const override;
   Matrix damping() const override;
+  /// The coefficients (at rest, for a speed table).
   const SupportCoefficients& coefficients() const { return coefficients_; }
+  bool speed_dependent() const { return !table_.speeds.empty(); }
+  const SupportSpeedTable& speed_table() const { return table_; }
+  /// K_e and C_e at the speed Ω (rad/s); those of stiffness() and damping() without a table.
+  Matrix stiffness_at(double speed) const;
+  Matrix damping_at(double speed) const;
   bool grounded() const { return nodes().size() == 1; }
   std::string_view name() const override { return name_; }
 
  private:
   Matrix expand(const Eigen::Matrix<double, 6, 6>& k) const;
   SupportCoefficients coefficients_;
+  SupportSpeedTable table_;
   std::string name_;
 };
 

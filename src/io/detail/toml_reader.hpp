@@ -74,6 +74,8 @@ class TableReader {
   std::vector<TableReader> table_array(std::string_view key);
   /// True if the key holds a string (for values that may be a number or a keyword).
   bool is_string(std::string_view key) const;
+  /// True if `key` holds an array (of any items); does not mark the key as used.
+  bool is_array(std::string_view key) const;
 
   /// Throws for the first key that was never read: unknown keys are errors.
   void finish() const;
