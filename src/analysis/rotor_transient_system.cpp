@@ -522,8 +522,30 @@ std::vector<std::pair<Index, Index>> RotorTransientSystem::nonlinear_pattern() c
   return p;
 }
 
+std::shared_ptr<const RotorTransientSystem> RotorTransientSystem::with_force(
+    std::shared_ptr<const ForceElement> element) const {
+  if (!element) throw ModelError("a transient system was given a null force element");
+  auto copy = std::make_shared<RotorTransientSystem>(*this);
+  std::vector<Index> local;
+  for (Index d : element->dofs()) {
+    if (d < 0 || d >= full_size() || local_index(d) < 0)
+      throw ModelError(fmt::format(
+          "force element \"{}\" acts on DOF {}, which this transient does not integrate",
+          element->name(), d));
+    local.push_back(local_index(d));
+  }
+  copy->force_dofs_.push_back(std::move(local));
+  copy->force_motion_.push_back(SpoolMotion{0.0, std::nullopt});  // it reads the time only
+  copy->forces_.push_back(std::move(element));
+  return copy;
+}
+
 std::vector<double> RotorTransientSystem::breakpoints() const {
   std::vector<double> b = speed_.corners();
+  for (const auto& e : forces_) {
+    const std::vector<double> own = e->breakpoints();
+    b.insert(b.end(), own.begin(), own.end());
+  }
   for (const Unbalance& u : loads_.unbalances) b.push_back(u.onset);
   for (const NodalLoad& l : loads_.constant)
     if (l.history) b.insert(b.end(), l.history->knots().begin(), l.history->knots().end());

@@ -9,6 +9,7 @@
 #include "rubdyn/analysis/modal_analysis.hpp"
 #include "rubdyn/analysis/reduced_system.hpp"
 #include "rubdyn/analysis/static_analysis.hpp"
+#include "rubdyn/analysis/support_fuse.hpp"
 #include "rubdyn/analysis/support_loads.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/core/units.hpp"
@@ -199,6 +200,32 @@ TransientResult run_transient(const RotorModel& first_model,
     q0 = Vector::Zero(reduced->size());
     v0 = Vector::Zero(reduced->size());
   }
+  // Support fuses (elements/spring_damper.hpp): watched at every accepted step until they fail;
+  // a failed one's drop joins the system (SupportFuseDrop) and scales its recorded load.
+  struct FuseWatch {
+    std::size_t support;  // into `supports`
+    std::shared_ptr<const SpringDamper> element;
+    double last_time = 0, last_load = 0;
+    std::shared_ptr<const SupportFuseDrop> drop;  // once failed
+  };
+  std::vector<FuseWatch> fuses;
+  std::vector<const SupportFuseDrop*> drop_of_support(supports.size(), nullptr);
+  std::size_t path = 0;  // support_load_paths lists the load-carrying elements in model order
+  for (const auto& e : model.elements()) {
+    if (!e->transmits_support_load()) continue;
+    if (auto d = std::dynamic_pointer_cast<const SpringDamper>(e); d && d->fuse()) {
+      FuseWatch w;
+      w.support = path;
+      w.element = std::move(d);
+      fuses.push_back(std::move(w));
+    }
+    ++path;
+  }
+  if (!fuses.empty() && reduced)
+    throw ModelError("modal reduction: not with a support fuse (the supports change in the run)");
+  std::vector<std::shared_ptr<const RotorTransientSystem>> fused_systems;  // kept for the run
+  std::optional<std::size_t> tripped;  // the fuse that failed at the last accepted step
+
   const SecondOrderSystem& integrated =
       reduced ? static_cast<const SecondOrderSystem&>(*reduced) : *sys;
   auto integrator =
@@ -318,9 +345,9 @@ TransientResult run_transient(const RotorModel& first_model,
         ql[static_cast<Index>(i)] = q_at(sp.dofs[i]);
         vl[static_cast<Index>(i)] = v_at(sp.dofs[i]);
       }
-      const Vector load = sp.speed_table
-                              ? Vector(sp.stiffness_at(speed) * ql + sp.damping_at(speed) * vl)
-                              : Vector(sp.stiffness * ql + sp.damping * vl);
+      Vector load = sp.speed_table ? Vector(sp.stiffness_at(speed) * ql + sp.damping_at(speed) * vl)
+                                   : Vector(sp.stiffness * ql + sp.damping * vl);
+      if (drop_of_support[k]) load *= drop_of_support[k]->remaining(active.time);
       for (int d = 0; d < kDofsPerNode; ++d) support_rows[k].push_back(load[d]);
     }
     if (!settings.record_all_dofs || sink_failure) return;
@@ -386,6 +413,37 @@ TransientResult run_transient(const RotorModel& first_model,
       came_to_rest = true;
       return false;
     }
+    for (std::size_t f = 0; f < fuses.size(); ++f) {
+      FuseWatch& w = fuses[f];
+      if (w.drop) continue;
+      const SupportLoadPath& sp = supports[w.support];
+      double fx = 0, fy = 0;  // K_s q + C_s q̇ at its first node, x and y
+      for (std::size_t j = 0; j < sp.dofs.size(); ++j) {
+        const Index local = sys->local_index(sp.dofs[j]);
+        if (local < 0) continue;
+        const auto c = static_cast<Index>(j);
+        fx += sp.stiffness(0, c) * s.q[local] + sp.damping(0, c) * s.v[local];
+        fy += sp.stiffness(1, c) * s.q[local] + sp.damping(1, c) * s.v[local];
+      }
+      const double radial = std::hypot(fx, fy), threshold = w.element->fuse()->load;
+      if (radial >= threshold) {
+        // Reached within this step: the crossing, interpolated, for the report; the drop starts
+        // at the step's end, where the run resumes.
+        const double crossing = radial > w.last_load ? w.last_time + (threshold - w.last_load) /
+                                                                         (radial - w.last_load) *
+                                                                         (s.time - w.last_time)
+                                                     : s.time;
+        result.events.push_back(
+            {s.time, fmt::format("support \"{}\" fuse failed: its radial load reached {:.6g} "
+                                 "(the fuse's {:.6g}) at t = {:.9g} s",
+                                 sp.name, radial, threshold, crossing)});
+        if (!keep) record(s);
+        tripped = f;
+        return false;
+      }
+      w.last_time = s.time;
+      w.last_load = radial;
+    }
     // The integrated coordinates (r of them, reduced); a sum is non-finite with any entry.
     if (!std::isfinite(integrated_state.q.sum())) {
       divergence = fmt::format("the solution became non-finite at t = {:.6g} s", s.time);
@@ -413,10 +471,21 @@ TransientResult run_transient(const RotorModel& first_model,
   };
   // Integrates up to each change of the rotor, and from it on with the changed system: the state
   // (q, q̇, the spin) is kept; the accelerations follow from the new matrices.
+  // A system with the drops of the fuses failed so far.
+  const auto with_drops = [&](const RotorTransientSystem& base) {
+    const RotorTransientSystem* out = &base;
+    for (const FuseWatch& w : fuses)
+      if (w.drop) {
+        fused_systems.push_back(out->with_force(w.drop));
+        out = fused_systems.back().get();
+      }
+    return out;
+  };
   IntegrationReport report;
-  for (std::size_t next = 0;; ++next) {
+  for (std::size_t next = 0;;) {
     const bool change = next < changes.size() && changes[next].time < settings.duration;
     const double until = change ? std::max(changes[next].time, state.time) : settings.duration;
+    tripped.reset();
     const IntegrationReport part = integrator->integrate(state, until, observer);
     report.status = part.status;
     report.message = part.message;
@@ -425,13 +494,25 @@ TransientResult run_transient(const RotorModel& first_model,
     report.stats.rejected_steps += part.stats.rejected_steps;
     report.stats.factorizations += part.stats.factorizations;
     report.stats.low_rank_updates += part.stats.low_rank_updates;
-    if (!change || part.status != IntegrationReport::Status::Completed) break;
-    const SystemChange& c = changes[next];
+    const bool fuse_failed = tripped && part.status == IntegrationReport::Status::Stopped;
+    if (!fuse_failed && (!change || part.status != IntegrationReport::Status::Completed)) break;
     const RotorTransientSystem& before = *sys;
     const SpoolState spin = spool ? spool->accepted() : SpoolState{};
-    sys = c.system.get();
-    mod = c.model.get();
-    find_node_gyroscopic();
+    if (fuse_failed) {
+      // The failed fuse's drop joins the system from now on; the run resumes where it stopped.
+      FuseWatch& w = fuses[*tripped];
+      w.drop = std::make_shared<SupportFuseDrop>(supports[w.support].name + "_fuse", *w.element,
+                                                 state.time, sys->linear().eliminated_dofs());
+      drop_of_support[w.support] = w.drop.get();
+      fused_systems.push_back(sys->with_force(w.drop));
+      sys = fused_systems.back().get();
+    } else {
+      const SystemChange& c = changes[next++];
+      sys = with_drops(*c.system);
+      mod = c.model.get();
+      find_node_gyroscopic();
+      result.events.push_back({state.time, c.description});
+    }
     if (spool) {
       spool = sys->free_spool();
       spool->continue_from(spin);
@@ -440,7 +521,6 @@ TransientResult run_transient(const RotorModel& first_model,
         std::make_unique<GeneralizedAlphaIntegrator>(*sys, settings.scheme, settings.control);
     state = integrator->initial_state(state.time, state.q, state.v);
     if (energy) energy->change_system(before, *sys, state);
-    result.events.push_back({state.time, c.description});
   }
   if (result.time.back() < state.time && state.q.allFinite())
     record(physical(state));  // always the last

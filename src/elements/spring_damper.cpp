@@ -46,6 +46,21 @@ SpringDamper::SpringDamper(std::vector<Index> nodes, SupportSpeedTable table, st
   coefficients_ = table_.at(0.0);
 }
 
+void SpringDamper::set_fuse(SupportFuse fuse) {
+  if (speed_dependent())
+    throw ModelError(
+        "a fuse on a support whose coefficients follow the speed is not taken: give the fuse to "
+        "a support of constant coefficients (a bearing in two [[support]] entries)");
+  if (!(fuse.load > 0 && std::isfinite(fuse.load)))
+    throw ModelError(fmt::format("a support fuse's load must be > 0, got {}", fuse.load));
+  if (!(fuse.residual >= 0 && fuse.residual < 1))
+    throw ModelError(
+        fmt::format("a support fuse's residual share must be in [0, 1), got {}", fuse.residual));
+  if (!(fuse.time >= 0 && std::isfinite(fuse.time)))
+    throw ModelError(fmt::format("a support fuse's drop time must be >= 0, got {}", fuse.time));
+  fuse_ = fuse;
+}
+
 Matrix SpringDamper::stiffness_at(double speed) const {
   return speed_dependent() ? expand(table_.at(speed).stiffness) : stiffness();
 }

@@ -367,12 +367,29 @@ void read_supports(TableReader& root, const NodeTable& nodes,
       if (ids.size() != 2 || ids[0] == ids[1]) t.fail("nodes", "expected two different nodes");
       ends = {node_ref(t, "nodes", ids[0], nodes), node_ref(t, "nodes", ids[1], nodes)};
     }
-    if (!table.speeds.empty())
-      out.push_back(std::make_shared<SpringDamper>(ends, std::move(table), name));
-    else if (ends.size() == 1)
-      out.push_back(std::make_shared<SpringDamper>(ends[0], table.coefficients[0], name));
-    else
-      out.push_back(std::make_shared<SpringDamper>(ends[0], ends[1], table.coefficients[0], name));
+    std::shared_ptr<SpringDamper> support =
+        !table.speeds.empty() ? std::make_shared<SpringDamper>(ends, std::move(table), name)
+        : ends.size() == 1
+            ? std::make_shared<SpringDamper>(ends[0], table.coefficients[0], name)
+            : std::make_shared<SpringDamper>(ends[0], ends[1], table.coefficients[0], name);
+    // A load-reduction device: `fuse_load`, with `fuse_residual` and `fuse_time`.
+    if (t.has("fuse_load")) {
+      SupportFuse fuse;
+      fuse.load = t.number("fuse_load", Check::Positive);
+      fuse.residual = t.optional_number("fuse_residual", Check::NonNegative).value_or(0.0);
+      if (!(fuse.residual < 1))
+        t.fail("fuse_residual", fmt::format("expected a share below 1, got {}", fuse.residual));
+      fuse.time = t.optional_number("fuse_time", Check::NonNegative).value_or(0.0);
+      try {
+        support->set_fuse(fuse);
+      } catch (const ModelError& e) {
+        t.fail("fuse_load", e.what());
+      }
+    } else {
+      for (const char* key : {"fuse_residual", "fuse_time"})
+        if (t.has(key)) t.fail(key, "belongs to a fuse: give 'fuse_load' too");
+    }
+    out.push_back(std::move(support));
     check_element(t, *out.back(), nodes);
     t.finish();
   }

@@ -218,6 +218,9 @@ class Writer {
       }
     }
     if (!any) out_ += "kxx = 0.0\n";  // a support needs a coefficient; this one is all zero
+    if (const auto& fuse = e.fuse())
+      out_ += fmt::format("fuse_load = {}\nfuse_residual = {}\nfuse_time = {}\n",
+                          number(fuse->load), number(fuse->residual), number(fuse->time));
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j)
         if (covered(i, j) == 0 && (c.stiffness(i, j) != 0.0 || c.damping(i, j) != 0.0 ||

@@ -553,3 +553,34 @@ model = "none"
 
 }  // namespace
 }  // namespace rubdyn
+
+namespace rubdyn {
+namespace {
+
+TEST(ModelReader, ASupportFuseIsReadWithItsRules) {
+  const std::string fused = replace(kValid, "kxx = 1e8\nkyy = 1e8\n",
+                                    "kxx = 1e8\nkyy = 1e8\nfuse_load = 5e4\nfuse_residual = 0.1\n"
+                                    "fuse_time = 0.002\n");
+  const RotorModel m = read_model_string(fused, "model.toml");
+  const SpringDamper* s = nullptr;
+  for (const auto& e : m.elements())
+    if (auto* d = dynamic_cast<const SpringDamper*>(e.get())) s = d;
+  ASSERT_TRUE(s && s->fuse());
+  EXPECT_EQ(s->fuse()->load, 5e4);
+  EXPECT_EQ(s->fuse()->residual, 0.1);
+  EXPECT_EQ(s->fuse()->time, 0.002);
+  EXPECT_EQ(expect_error(replace(fused, "fuse_load = 5e4", "fuse_load = 0.0")).key(),
+            "support[1].fuse_load");
+  EXPECT_EQ(expect_error(replace(fused, "fuse_residual = 0.1", "fuse_residual = 1.0")).key(),
+            "support[1].fuse_residual");
+  EXPECT_EQ(expect_error(replace(fused, "fuse_time = 0.002", "fuse_time = -1.0")).key(),
+            "support[1].fuse_time");
+  const InputError e = expect_error(replace(fused, "fuse_load = 5e4\n", ""));
+  EXPECT_EQ(e.key(), "support[1].fuse_residual");
+  EXPECT_NE(e.detail().find("give 'fuse_load' too"), std::string::npos) << e.what();
+  EXPECT_EQ(expect_error(replace(fused, "kxx = 1e8\n", "speed_rpm = [0.0]\nkxx = [1e8]\n")).key(),
+            "support[1].fuse_load");
+}
+
+}  // namespace
+}  // namespace rubdyn

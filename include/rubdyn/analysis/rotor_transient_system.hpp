@@ -109,6 +109,10 @@ class RotorTransientSystem final : public SecondOrderSystem {
   /// The active part of a full DOF vector.
   Vector restrict(const Vector& full) const;
   const std::vector<std::shared_ptr<const ForceElement>>& forces() const { return forces_; }
+  /// A copy with one more force element, after the others (a support fuse's drop, once it has
+  /// failed): every DOF of it must be integrated here. The copy shares the free spool.
+  std::shared_ptr<const RotorTransientSystem> with_force(
+      std::shared_ptr<const ForceElement> element) const;
   /// Evaluates force element `k` at an active-DOF state (for monitoring, not for the solve).
   void evaluate_force(std::size_t k, double t, const Vector& q, const Vector& qdot,
                       ForceContribution& out) const;

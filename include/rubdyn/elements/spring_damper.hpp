@@ -32,6 +32,15 @@ struct SupportSpeedTable {
   std::pair<std::size_t, double> bracket(double speed) const;
 };
 
+/// A load-reduction device (a "fuse"): in a transient, once the support's radial load
+/// √(fx² + fy²) at its first node reaches `load`, its coefficients drop to `residual` of
+/// themselves over `time` (linearly; at once for 0). The linear analyses see it intact.
+struct SupportFuse {
+  double load = 0;      ///< the radial load that breaks it (force), > 0
+  double residual = 0;  ///< the share of K and C left after the failure, in [0, 1)
+  double time = 0;      ///< how long the drop takes (s), ≥ 0
+};
+
 class SpringDamper final : public Element {
  public:
   /// Between `node` and ground. `name` (optional) names its load history in outputs.
@@ -50,6 +59,10 @@ class SpringDamper final : public Element {
   /// The coefficients (at rest, for a speed table).
   const SupportCoefficients& coefficients() const { return coefficients_; }
   bool speed_dependent() const { return !table_.speeds.empty(); }
+  /// The fuse, if it has one (set_fuse). Throws ModelError for a load ≤ 0, a residual outside
+  /// [0, 1) or a time < 0.
+  const std::optional<SupportFuse>& fuse() const { return fuse_; }
+  void set_fuse(SupportFuse fuse);
   const SupportSpeedTable& speed_table() const { return table_; }
   /// K_e and C_e at the speed Ω (rad/s); those of stiffness() and damping() without a table.
   Matrix stiffness_at(double speed) const;
@@ -61,6 +74,7 @@ class SpringDamper final : public Element {
   Matrix expand(const Eigen::Matrix<double, 6, 6>& k) const;
   SupportCoefficients coefficients_;
   SupportSpeedTable table_;
+  std::optional<SupportFuse> fuse_;
   std::string name_;
 };
 

@@ -48,6 +48,8 @@ class ForceElement {
   /// The clearance boundary the rotor node meets, in the x–y plane (length): a closed polyline,
   /// first point repeated last, for pictures of the orbit. Empty if the element has none.
   virtual std::vector<Eigen::Vector2d> clearance_outline() const { return {}; }
+  /// Times (s) where the element's law changes abruptly, for the integrator to land on.
+  virtual std::vector<double> breakpoints() const { return {}; }
   const std::string& name() const { return name_; }
   /// Global DOF indices the element reads and loads.
   const std::vector<Index>& dofs() const { return dofs_; }
