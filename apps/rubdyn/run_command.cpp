@@ -205,6 +205,9 @@ int run_study(const RunArgs& args) {
       screen.problem("{}\n", result.message);
   }
   for (const std::string& w : result.warnings) fmt::print(stderr, "warning: {}\n", w);
+  // What the rotor went through: a blade release, a fuse that failed.
+  for (const TransientEvent& e : result.events)
+    screen.print("  t = {:.6g} s: {}\n", e.time, e.description);
   screen.print("wrote {}/ (summary.json lists the run{})\n", dir.string(),
                args.screen.no_pictures ? "; no pictures" : "; pictures unless gnuplot failed");
   switch (result.status) {

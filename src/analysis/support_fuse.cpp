@@ -1,21 +1,23 @@
 #include "rubdyn/analysis/support_fuse.hpp"
 
 #include <algorithm>
+#include <functional>
 
 #include "rubdyn/core/error.hpp"
 
 namespace rubdyn {
 namespace {
 
-// The support's global DOFs (6 per node) that are not eliminated, and their local positions.
-std::vector<Index> kept_dofs(const SpringDamper& support, const std::vector<Index>& eliminated,
+// The support's global DOFs (6 per node) that are integrated, and their local positions.
+std::vector<Index> kept_dofs(const SpringDamper& support,
+                             const std::function<bool(Index)>& integrated,
                              std::vector<Index>* positions = nullptr) {
   std::vector<Index> out;
   Index local = 0;
   for (Index node : support.nodes())
     for (int d = 0; d < kDofsPerNode; ++d, ++local) {
       const Index dof = node * kDofsPerNode + d;
-      if (std::binary_search(eliminated.begin(), eliminated.end(), dof)) continue;
+      if (!integrated(dof)) continue;
       out.push_back(dof);
       if (positions) positions->push_back(local);
     }
@@ -25,14 +27,14 @@ std::vector<Index> kept_dofs(const SpringDamper& support, const std::vector<Inde
 }  // namespace
 
 SupportFuseDrop::SupportFuseDrop(std::string name, const SpringDamper& support, double failure,
-                                 const std::vector<Index>& eliminated)
-    : ForceElement(std::move(name), kept_dofs(support, eliminated)),
+                                 const std::function<bool(Index)>& integrated)
+    : ForceElement(std::move(name), kept_dofs(support, integrated)),
       failure_(failure),
       time_(support.fuse() ? support.fuse()->time : 0.0),
       lost_(support.fuse() ? 1 - support.fuse()->residual : 0.0) {
   if (!support.fuse()) throw ModelError("a fuse's drop needs a support with a fuse");
   std::vector<Index> positions;
-  kept_dofs(support, eliminated, &positions);
+  kept_dofs(support, integrated, &positions);
   stiffness_ = support.stiffness()(positions, positions);
   damping_ = support.damping()(positions, positions);
 }

@@ -501,8 +501,10 @@ TransientResult run_transient(const RotorModel& first_model,
     if (fuse_failed) {
       // The failed fuse's drop joins the system from now on; the run resumes where it stopped.
       FuseWatch& w = fuses[*tripped];
-      w.drop = std::make_shared<SupportFuseDrop>(supports[w.support].name + "_fuse", *w.element,
-                                                 state.time, sys->linear().eliminated_dofs());
+      const RotorTransientSystem& current = *sys;
+      w.drop = std::make_shared<SupportFuseDrop>(
+          supports[w.support].name + "_fuse", *w.element, state.time,
+          [&current](Index dof) { return current.local_index(dof) >= 0; });
       drop_of_support[w.support] = w.drop.get();
       fused_systems.push_back(sys->with_force(w.drop));
       sys = fused_systems.back().get();

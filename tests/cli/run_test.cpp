@@ -199,6 +199,30 @@ TEST_F(RunCommand, TheEngineSystemBladeOutLoadsTheMountsAndWritesThemAsBulkData)
     EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
 }
 
+TEST_F(RunCommand, TheFusedBearingExampleFailsItsFuseAndRunsOnThroughIt) {
+  // examples/engine_physics/: a blade-out whose front bearing fails at 6e4 lbf, beside a
+  // squeeze-film damper, with a Hertz-like rub on a sprung casing.
+  const fs::path study = fs::path(RUBDYN_EXAMPLES_DIR) / "engine_physics" / "blade_out.toml";
+  const auto [status, output] = rubdyn("run " + study.string() + " -o " + (dir / "out").string());
+  ASSERT_EQ(status, 0) << output;
+  EXPECT_NE(output.find("support \"front_bearing\" fuse failed"), std::string::npos) << output;
+  const nlohmann::json sum = summary();
+  EXPECT_EQ(sum["status"], "completed");
+  ASSERT_EQ(sum["events"].size(), 1u);
+  const double failed = sum["events"][0]["time_s"].get<double>();
+  EXPECT_GT(failed, 0.0);
+  EXPECT_LT(failed, 0.01);  // within the first turn of the whirl's build-up
+  std::map<std::string, double> peak;
+  for (const nlohmann::json& s : sum["supports"])
+    peak[s["name"].get<std::string>()] = s["max_radial_force"].get<double>();
+  // The fuse took at most its load plus one step's growth; the rear bearing took over.
+  EXPECT_GE(peak["front_bearing"], 6e4);
+  EXPECT_LT(peak["front_bearing"], 6.2e4);
+  EXPECT_GT(peak["rear_bearing"], peak["front_bearing"] / 2);
+  for (const char* f : {"supports.png", "orbit.png", "contact.png"})
+    EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
+}
+
 TEST_F(RunCommand, AFreeSpinWritesItsSpeedTorquesAndWork) {
   // The free-spin example shortened: the speed from the rub, windmilling and drag torques.
   const fs::path p = dir / "free.toml";

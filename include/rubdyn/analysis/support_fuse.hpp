@@ -6,6 +6,7 @@
 // so that the support carries 1 − (1 − r) ρ(t) of K_s q + C_s q̇: from all of it to r of it.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -16,10 +17,10 @@ namespace rubdyn {
 
 class SupportFuseDrop final : public ForceElement {
  public:
-  /// `support` must have a fuse; `failure` is t_f (s). Its DOFs in `eliminated` (fixed, or
-  /// following a rigid link: they never move) are left out.
+  /// `support` must have a fuse; `failure` is t_f (s). Only the support's DOFs for which
+  /// `integrated` is true are kept (a fixed DOF, or a block at rest, never moves).
   SupportFuseDrop(std::string name, const SpringDamper& support, double failure,
-                  const std::vector<Index>& eliminated);
+                  const std::function<bool(Index)>& integrated);
   std::string_view kind() const override { return "support_fuse"; }
   int contact_points() const override { return 0; }
   std::vector<double> breakpoints() const override;
