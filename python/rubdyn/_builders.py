@@ -222,17 +222,20 @@ def _normal_law(penetration, force, force_exponent, contact_damping):
 def radial_gap(node, clearance, *, stiffness=None, penetration=None, force=None,
                force_exponent=None, contact_damping=None, friction=None, friction_time=None,
                friction_values=None, slip=None, radius=None, regularization_velocity=None,
-               case_node=None, casing_offset=None, name=None):
+               static_friction=None, stribeck_velocity=None, case_node=None, casing_offset=None,
+               name=None):
     """A nonlinear radial gap (NLRGAP-like) at node id: clearance (length), stiffness k
     (N = k δ^force_exponent: force/length^e) or a force table (penetration, force), and
     contact_damping c (force·s/length); friction μ (or friction_time, friction_values); slip
-    "spin" or "surface" (with radius and regularization_velocity); case_node: a casing node id
-    (default ground); casing_offset [x, y]: the casing centre at rest (length)."""
+    "spin" or "surface" (with radius and regularization_velocity, and for stick–slip
+    static_friction μ_s with stribeck_velocity v_s); case_node: a casing node id (default
+    ground); casing_offset [x, y]: the casing centre at rest (length)."""
     return _table(type="radial_gap", name=name, node=node, case_node=case_node,
                   casing_offset=None if casing_offset is None else list(casing_offset),
                   clearance=clearance, stiffness=stiffness,
                   **_normal_law(penetration, force, force_exponent, contact_damping),
                   slip=slip, radius=radius, regularization_velocity=regularization_velocity,
+                  static_friction=static_friction, stribeck_velocity=stribeck_velocity,
                   **_friction(friction, friction_time, friction_values))
 
 

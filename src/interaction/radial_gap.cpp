@@ -1,11 +1,18 @@
 #include "rubdyn/interaction/radial_gap.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "rubdyn/core/error.hpp"
 
 namespace rubdyn {
 namespace {
+
+double max_value(const PiecewiseLinear& f) {  // the largest value: it is linear between points
+  double m = f.values().front();
+  for (double v : f.values()) m = std::max(m, v);
+  return m;
+}
 
 std::vector<Index> gap_dofs(Index rotor, std::optional<Index> casing, bool torque) {
   std::vector<Index> d = {global_dof(rotor, Dof::Ux), global_dof(rotor, Dof::Uy)};
@@ -34,6 +41,15 @@ RadialGap::RadialGap(std::string name, Index rotor_node, std::optional<Index> ca
   law_.check("radial gap");
   if (p_.slip == RadialGapParameters::Slip::Surface && !(p_.regularization_velocity > 0))
     throw ModelError("radial gap: slip = surface needs a regularization velocity > 0");
+  if (p_.static_friction != 0) {
+    if (p_.slip != RadialGapParameters::Slip::Surface || !(p_.stribeck_velocity > 0))
+      throw ModelError(
+          "radial gap: static friction needs slip = surface and a Stribeck velocity > 0");
+    if (!(p_.friction.min_value() > 0) || !(p_.static_friction >= max_value(p_.friction)))
+      throw ModelError(
+          "radial gap: static friction needs a friction > 0 at all times and at most the static "
+          "one");
+  }
 }
 
 void RadialGap::do_evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
@@ -86,8 +102,17 @@ void RadialGap::do_evaluate(const KinematicState& state, const Vector& q, const 
     Vec2 ds_du = Vec2::Zero(), ds_dv = Vec2::Zero();
     double ds_dtwist = 0;
     if (p_.slip == RadialGapParameters::Slip::Surface) {
-      s = std::tanh(v_slip / p_.regularization_velocity);
-      const double sp = (1 - s * s) / p_.regularization_velocity;
+      const double t = std::tanh(v_slip / p_.regularization_velocity);
+      s = t;
+      double sp = (1 - t * t) / p_.regularization_velocity;
+      if (p_.static_friction > 0) {
+        // Stick–slip: μ(v) = μ + (μ_s − μ) exp(−(v/v_s)²), so s = (1 + a e) tanh(v/v_reg) with
+        // a = μ_s/μ − 1 and e = exp(−(v/v_s)²), smooth through v = 0.
+        const double a = p_.static_friction / mu - 1, x = v_slip / p_.stribeck_velocity;
+        const double e = std::exp(-x * x);
+        s = (1 + a * e) * t;
+        sp = (1 + a * e) * sp - 2 * a * e * x / p_.stribeck_velocity * t;
+      }
       const double w = u.x() * ud.y() - u.y() * ud.x();
       ds_du = sp * (Vec2(ud.y(), -ud.x()) / r - (w / (r * r)) * er);  // ∂(e_t·u̇)/∂u
       ds_dv = sp * et;

@@ -359,8 +359,21 @@ void read_radial_gap(TableReader& t, InteractionSpec& spec, const RotorModel& mo
     p.regularization_velocity = t.number("regularization_velocity", Check::Positive);
     if (!(p.radius > 0))
       t.fail("radius", "slip = \"surface\" needs the rotor radius at the contact");
-  } else if (t.has("regularization_velocity")) {
-    t.fail("regularization_velocity", "belongs to slip = \"surface\"");
+    // Stick–slip: the friction at rest and the slip speed over which it falls to `friction`.
+    if (t.has("static_friction") || t.has("stribeck_velocity")) {
+      p.static_friction = t.number("static_friction", Check::Positive);
+      p.stribeck_velocity = t.number("stribeck_velocity", Check::Positive);
+      if (!(p.friction.min_value() > 0))
+        t.fail("static_friction", "needs a friction > 0 (the sliding one) at all times");
+      for (double mu : p.friction.values())
+        if (mu > p.static_friction)
+          t.fail("static_friction",
+                 fmt::format("the static friction ({}) is below the sliding one ({})",
+                             p.static_friction, mu));
+    }
+  } else {
+    for (const char* key : {"regularization_velocity", "static_friction", "stribeck_velocity"})
+      if (t.has(key)) t.fail(key, "belongs to slip = \"surface\"");
   }
   spec.parameters = p;
 }

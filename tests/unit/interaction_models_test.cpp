@@ -456,6 +456,52 @@ TEST(ContactLaws, PowerLawAndContactDampingTangentsMatchFiniteDifferences) {
   }
 }
 
+// The regularised stick–slip law of the radial gap (slip = "surface" with static friction): the
+// friction coefficient μ(v) tanh(v/v_reg), μ(v) = μ + (μ_s − μ) exp(−(v/v_s)²).
+TEST(StickSlip, TheFrictionPeaksAtTheStaticValueAndFallsToTheSlidingOne) {
+  RadialGapParameters p;
+  p.clearance = 0.1;
+  p.stiffness = 5e5;
+  p.friction = PiecewiseLinear(0.1);
+  p.static_friction = 0.3;
+  p.stribeck_velocity = 2.0;
+  p.slip = RadialGapParameters::Slip::Surface;
+  p.radius = 10.0;
+  p.regularization_velocity = 0.01;  // v_reg ≪ v_s: the law reaches μ_s within 1e-4
+  const RadialGap gap("gap", 0, std::nullopt, p);
+  // δ = 0.02 at rest in the x direction; the slip speed is Ω R + e_t·u̇ = Ω R (u̇ = 0).
+  Vector q(3), v(3);
+  q << 0.12, 0.0, 0.0;
+  v << 0.0, 0.0, 0.0;
+  const double n = 5e5 * 0.02;
+  const auto coefficient = [&](double slip) {  // |F_t| / N at a slip speed
+    ForceContribution c;
+    gap.evaluate({0, 0, slip / 10.0, 0}, q, v, c);
+    return std::abs(c.force[1]) / n;
+  };
+  double peak = 0;
+  for (int i = 1; i <= 400; ++i) peak = std::max(peak, coefficient(0.001 * i));
+  EXPECT_NEAR(peak, 0.3, 3e-4);  // breakaway at μ_s (tanh and the Stribeck fall overlap there)
+  EXPECT_NEAR(coefficient(20.0), 0.1, 1e-12);  // ten v_s on: the sliding μ (e^−100)
+  // By hand at v = v_s: μ(v_s) = 0.1 + 0.2/e, tanh(200) = 1.
+  EXPECT_NEAR(coefficient(2.0), 0.1 + 0.2 * std::exp(-1.0), 1e-12);
+  // Tangents where the fall is steepest (v = v_s/√2), with whirl, twist rate and a case node.
+  RadialGapParameters pc = p;
+  pc.regularization_velocity = 0.5;
+  const RadialGap coupled("gap", 0, Index{1}, pc);
+  Vector qc(5), vc(5);
+  qc << 0.09, 0.08, 0.0, 0.01, -0.02;
+  vc << 0.3, -0.2, 0.01, 0.1, 0.05;
+  expect_tangents_match(coupled, {0, 0, 0.14, 0}, qc, vc, 0.1, 1.0);
+  // Refused: static friction below the sliding one, or without the surface slip.
+  RadialGapParameters bad = p;
+  bad.static_friction = 0.05;
+  EXPECT_THROW(RadialGap("gap", 0, std::nullopt, bad), ModelError);
+  bad = p;
+  bad.slip = RadialGapParameters::Slip::Spin;
+  EXPECT_THROW(RadialGap("gap", 0, std::nullopt, bad), ModelError);
+}
+
 TEST(ContactLaws, ValuesByHandTheFloorAndTheDissipatedPower) {
   ContactLaw hertz{2e6, 1.5, std::nullopt, 0.0};
   ContactLaw::Value v = hertz.at(0.01, 5.0);

@@ -335,6 +335,28 @@ TEST(StudyReader, ASqueezeFilmDamperReadsRunsAndDissipates) {
       "interaction[1].viscosity");
 }
 
+TEST(StudyReader, AStickSlipLawNeedsTheSurfaceSlipAndAStaticFrictionAboveTheSliding) {
+  const std::string gap =
+      "[[interaction]]\ntype = \"radial_gap\"\nnode = 2\nclearance = 0.001\nstiffness = 1e7\n"
+      "friction = 0.1\nslip = \"surface\"\nradius = 0.05\nregularization_velocity = 0.01\n";
+  Study s = read_study_string(
+      kModel + kRest + gap + "static_friction = 0.3\nstribeck_velocity = 0.5\n", "s");
+  EXPECT_EQ(study_value(s, "interaction.static_friction"), 0.3);
+  EXPECT_EQ(study_value(s, "interaction.stribeck_velocity"), 0.5);
+  EXPECT_EQ(expect_error(kModel + kRest + gap + "static_friction = 0.3\n").key(),
+            "interaction[1].stribeck_velocity");
+  InputError e =
+      expect_error(kModel + kRest + gap + "static_friction = 0.05\nstribeck_velocity = 0.5\n");
+  EXPECT_EQ(e.key(), "interaction[1].static_friction");
+  EXPECT_NE(e.detail().find("below the sliding one"), std::string::npos) << e.what();
+  e = expect_error(
+      kModel + kRest +
+      replace(gap, "slip = \"surface\"\nradius = 0.05\nregularization_velocity = 0.01\n", "") +
+      "static_friction = 0.3\n");
+  EXPECT_EQ(e.key(), "interaction[1].static_friction");
+  EXPECT_NE(e.detail().find("belongs to slip = \"surface\""), std::string::npos) << e.what();
+}
+
 TEST(StudyReader, GivenInitialState) {
   const std::string given = replace(kRest, "alpha = -0.1", "alpha = -0.1\ninitial = \"given\"") +
                             "[[initial_state]]\nnode = 2\ndof = \"rx\"\nq = 1e-3\nv = 0.5\n";

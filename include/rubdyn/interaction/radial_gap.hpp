@@ -27,6 +27,11 @@ struct RadialGapParameters {
   Slip slip = Slip::Spin;
   double radius = 0;                   ///< R: rotor radius at the contact (length); 0 = none
   double regularization_velocity = 0;  ///< v_reg (length/s), Surface only
+  /// Stick–slip (Surface only; 0: none): μ_s ≥ μ, the friction at rest, falling to μ over the
+  /// slip speed v_s as μ(v) = μ + (μ_s − μ) exp(−(v/v_s)²) (a Stribeck curve), so the force is
+  /// μ(v) N tanh(v/v_reg).
+  double static_friction = 0;    ///< μ_s
+  double stribeck_velocity = 0;  ///< v_s (length/s)
   /// The casing centre relative to the rotor axis (or to the case node) at rest (length): the
   /// gap closes where |u − u_case − offset| = clearance.
   Eigen::Vector2d casing_offset = Eigen::Vector2d::Zero();
