@@ -223,15 +223,19 @@ def radial_gap(node, clearance, *, stiffness=None, penetration=None, force=None,
                force_exponent=None, contact_damping=None, friction=None, friction_time=None,
                friction_values=None, slip=None, radius=None, regularization_velocity=None,
                static_friction=None, stribeck_velocity=None, case_node=None, casing_offset=None,
-               name=None):
+               casing_profile_deg=None, casing_profile=None, name=None):
     """A nonlinear radial gap (NLRGAP-like) at node id: clearance (length), stiffness k
     (N = k δ^force_exponent: force/length^e) or a force table (penetration, force), and
     contact_damping c (force·s/length); friction μ (or friction_time, friction_values); slip
     "spin" or "surface" (with radius and regularization_velocity, and for stick–slip
     static_friction μ_s with stribeck_velocity v_s); case_node: a casing node id (default
-    ground); casing_offset [x, y]: the casing centre at rest (length)."""
+    ground); casing_offset [x, y]: the casing centre at rest (length); casing_profile_deg and
+    casing_profile: an out-of-round casing, the clearance's change (length) at angles (deg)."""
     return _table(type="radial_gap", name=name, node=node, case_node=case_node,
                   casing_offset=None if casing_offset is None else list(casing_offset),
+                  casing_profile_deg=None if casing_profile_deg is None
+                  else list(casing_profile_deg),
+                  casing_profile=None if casing_profile is None else list(casing_profile),
                   clearance=clearance, stiffness=stiffness,
                   **_normal_law(penetration, force, force_exponent, contact_damping),
                   slip=slip, radius=radius, regularization_velocity=regularization_velocity,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "rubdyn/core/error.hpp"
 
@@ -39,6 +40,8 @@ RadialGap::RadialGap(std::string name, Index rotor_node, std::optional<Index> ca
   if (!p_.casing_offset.allFinite())
     throw ModelError("radial gap: the casing offset must be finite");
   law_.check("radial gap");
+  if (!(p_.clearance + p_.profile.min_change() >= 0))
+    throw ModelError("radial gap: the casing profile closes the clearance somewhere (g + Δ < 0)");
   if (p_.slip == RadialGapParameters::Slip::Surface && !(p_.regularization_velocity > 0))
     throw ModelError("radial gap: slip = surface needs a regularization velocity > 0");
   if (p_.static_friction != 0) {
@@ -64,31 +67,40 @@ void RadialGap::do_evaluate(const KinematicState& state, const Vector& q, const 
   }
   u -= p_.casing_offset;  // a constant shift: the tangents below are those of u
   const double r = u.norm();
-  const double delta = r - p_.clearance;
-  if (!(delta > 0) || r == 0) return;
-
+  if (r == 0) return;
   const Vec2 er = u / r, et(-er.y(), er.x());  // e_t: the direction of spin at the contact
+  // An out-of-round casing: δ = r − g − Δ(θ), θ the angle of u, so ∂δ/∂u = e_r − (Δ′/r) e_t =: ν
+  // (the casing's normal there, not of unit length). A round one has ν = e_r.
+  const CasingProfile::Value shape = p_.profile.at(std::atan2(u.y(), u.x()));
+  const double delta = r - p_.clearance - shape.change;
+  if (!(delta > 0)) return;
+
   const Mat2 J = (Mat2() << 0, -1, 1, 0).finished();
   const Mat2 der = (Mat2::Identity() - er * er.transpose()) / r;  // ∂e_r/∂u
   const Mat2 det = J * der;                                       // ∂e_t/∂u
-  // N(δ, δ̇) with δ̇ = e_r·u̇, and its gradients: ∂δ̇/∂u = (∂e_r/∂u) u̇, ∂δ̇/∂u̇ = e_r.
-  const ContactLaw::Value law = law_.at(delta, er.dot(ud));
+  const double lean = shape.slope / r;                            // Δ′/r
+  const Vec2 nu = er - lean * et;
+  // ∂ν/∂u = ∂e_r/∂u − e_t ∂(Δ′/r)/∂uᵀ − (Δ′/r) ∂e_t/∂u, with ∂(Δ′/r)/∂u = −(Δ′/r²) e_r
+  // (Δ″ = 0 between the profile's points).
+  const Mat2 dnu = der + (lean / r) * et * er.transpose() - lean * det;
+  // N(δ, δ̇) with δ̇ = ν·u̇, and its gradients: ∂δ̇/∂u = (∂ν/∂u)ᵀ u̇, ∂δ̇/∂u̇ = ν.
+  const ContactLaw::Value law = law_.at(delta, nu.dot(ud));
   const double n = law.force;
   if (!(n > 0)) {  // separating faster than the contact follows: no force
     out.dissipated_power = law.dissipated_power;
     return;
   }
-  const Vec2 dn_du = law.d_penetration * er + law.d_rate * (der * ud);
-  const Vec2 dn_dv = law.d_rate * er;
+  const Vec2 dn_du = law.d_penetration * nu + law.d_rate * (dnu.transpose() * ud);
+  const Vec2 dn_dv = law.d_rate * nu;
   // Friction "against spin" needs spin: at rest (Ω = 0, e.g. a static start) there is none.
   const double mu = p_.slip == RadialGapParameters::Slip::Spin && !(state.speed > 0)
                         ? 0.0
                         : p_.friction(state.time);
 
-  // Normal part: F = −N e_r.
-  Vec2 f = -n * er;
-  Mat2 dfdu = -er * dn_du.transpose() - n * der;
-  Mat2 dfdv = -er * dn_dv.transpose();
+  // Normal part: F = −N ν (−N e_r for a round casing), the gradient of the contact's potential.
+  Vec2 f = -n * nu;
+  Mat2 dfdu = -nu * dn_du.transpose() - n * dnu;
+  Mat2 dfdv = -nu * dn_dv.transpose();
   Vec2 dtorque_du = Vec2::Zero(), dtorque_dv = Vec2::Zero(), df_dtwist = Vec2::Zero();
   double torque = 0, dtorque_dtwist = 0;
 
@@ -164,7 +176,14 @@ void RadialGap::do_evaluate(const KinematicState& state, const Vector& q, const 
 }
 
 std::vector<Eigen::Vector2d> RadialGap::clearance_outline() const {
-  return circle_outline(p_.clearance, p_.casing_offset);
+  if (p_.profile.round()) return circle_outline(p_.clearance, p_.casing_offset);
+  std::vector<Eigen::Vector2d> points;  // a point a degree, the first repeated last
+  for (int k = 0; k <= 360; ++k) {
+    const double a = k * std::numbers::pi / 180;
+    const double radius = p_.clearance + p_.profile.at(a).change;
+    points.push_back(p_.casing_offset + radius * Eigen::Vector2d(std::cos(a), std::sin(a)));
+  }
+  return points;
 }
 
 }  // namespace rubdyn

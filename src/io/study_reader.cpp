@@ -354,7 +354,29 @@ void read_radial_gap(TableReader& t, InteractionSpec& spec, const RotorModel& mo
       t.optional_string("slip").has_value() ? t.choice("slip", {"spin", "surface"}) : "spin";
   p.slip = slip == "surface" ? RadialGapParameters::Slip::Surface : RadialGapParameters::Slip::Spin;
   p.radius = t.optional_number("radius", Check::NonNegative).value_or(0.0);
-  p.casing_offset = casing_offset(t, p.clearance);
+  // An out-of-round casing: the clearance's change at angles around it (measured).
+  if (t.has("casing_profile_deg") || t.has("casing_profile")) {
+    std::vector<double> angles = t.number_list("casing_profile_deg");
+    const std::vector<double> changes = t.number_list("casing_profile");
+    if (angles.size() != changes.size() || angles.size() < 2)
+      t.fail("casing_profile",
+             fmt::format("expected one change per angle of 'casing_profile_deg', at least 2 "
+                         "(got {} and {})",
+                         changes.size(), angles.size()));
+    for (std::size_t i = 0; i < angles.size(); ++i) {
+      if (i > 0 && !(angles[i] > angles[i - 1]))
+        t.fail("casing_profile_deg", "angles must be strictly ascending");
+      angles[i] *= std::numbers::pi / 180.0;
+    }
+    if (!(angles.back() - angles.front() < 2 * std::numbers::pi))
+      t.fail("casing_profile_deg", "the angles must lie within one turn (a span below 360)");
+    p.profile = CasingProfile(angles, changes);
+    if (!(p.clearance + p.profile.min_change() >= 0))
+      t.fail("casing_profile",
+             fmt::format("the clearance {} plus the smallest change {} closes the casing",
+                         p.clearance, p.profile.min_change()));
+  }
+  p.casing_offset = casing_offset(t, p.clearance + p.profile.min_change());
   if (p.slip == RadialGapParameters::Slip::Surface) {
     p.regularization_velocity = t.number("regularization_velocity", Check::Positive);
     if (!(p.radius > 0))

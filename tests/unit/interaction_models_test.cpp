@@ -502,6 +502,64 @@ TEST(StickSlip, TheFrictionPeaksAtTheStaticValueAndFallsToTheSlidingOne) {
   EXPECT_THROW(RadialGap("gap", 0, std::nullopt, bad), ModelError);
 }
 
+// An out-of-round casing (casing_profile.hpp): the clearance g + Δ(θ), Δ linear in θ between
+// measured points. The force is −N ν, ν = ∂δ/∂u = e_r − (Δ′/r) e_t: the casing's normal.
+TEST(CasingProfile, AnOutOfRoundRadialGapPushesAlongTheCasingsNormal) {
+  using std::numbers::pi;
+  const CasingProfile profile({0.0, pi / 2, pi, 3 * pi / 2}, {0.0, 0.02, -0.01, 0.01});
+  EXPECT_NEAR(profile.at(pi / 4).change, 0.01, 1e-15);
+  EXPECT_NEAR(profile.at(pi / 4).slope, 0.02 / (pi / 2), 1e-15);
+  EXPECT_NEAR(profile.at(-pi / 4).change, 0.005, 1e-15);  // the closing segment, 270° to 360°
+  EXPECT_NEAR(profile.at(2 * pi + pi / 4).change, 0.01, 1e-15);
+  RadialGapParameters p;
+  p.clearance = 0.1;
+  p.stiffness = 5e5;
+  p.profile = profile;
+  const RadialGap gap("gap", 0, std::nullopt, p);
+  // At θ = 30°: clearance 0.1 + 0.02·(30/90), the rotor at r = 0.12.
+  const double theta = pi / 6, r = 0.12, clearance = 0.1 + 0.02 / 3;
+  Vector q(2), v(2);
+  q << r * std::cos(theta), r * std::sin(theta);
+  v << 0.0, 0.0;
+  ForceContribution c;
+  gap.evaluate({}, q, v, c);
+  const Eigen::Vector2d er(std::cos(theta), std::sin(theta)), et(-er.y(), er.x());
+  const Eigen::Vector2d nu = er - (0.02 / (pi / 2)) / r * et;
+  EXPECT_NEAR((c.force.head<2>() + 5e5 * (r - clearance) * nu).norm(), 0.0, 1e-9);
+  // The force is normal to the casing curve ρ(θ) = g + Δ(θ) (tangent ρ′ e_r + ρ e_t) where the
+  // rotor meets it: at r = ρ, ν · (ρ′ e_r + ρ e_t) = ρ′ − ρ′ ρ/r = 0.
+  q << clearance * std::cos(theta) * 1.0001, clearance * std::sin(theta) * 1.0001;
+  gap.evaluate({}, q, v, c);
+  const Eigen::Vector2d tangent = (0.02 / (pi / 2)) * er + clearance * et;
+  EXPECT_NEAR(c.force.head<2>().normalized().dot(tangent.normalized()), 0.0, 1e-4);
+  // Tangents with friction, damping and a case node, inside a segment.
+  RadialGapParameters pc = p;
+  pc.friction = PiecewiseLinear(0.1);
+  pc.contact_damping = 300.0;
+  const RadialGap coupled("gap", 0, Index{1}, pc);
+  Vector qc(4), vc(4);
+  qc << 0.12, 0.07, 0.01, -0.01;
+  vc << 1.0, -2.0, 0.5, 0.3;
+  expect_tangents_match(coupled, {0, 0, 300.0, 0}, qc, vc, 0.1, 1.0);
+  // A profile of zeros is the round casing, to the bit.
+  RadialGapParameters zero = pc, round = pc;
+  zero.profile = CasingProfile({0.0, pi}, {0.0, 0.0});
+  round.profile = CasingProfile();
+  ForceContribution a, b;
+  RadialGap("gap", 0, Index{1}, zero).evaluate({0, 0, 300.0, 0}, qc, vc, a);
+  RadialGap("gap", 0, Index{1}, round).evaluate({0, 0, 300.0, 0}, qc, vc, b);
+  EXPECT_EQ(a.force, b.force);
+  EXPECT_EQ(a.d_force_d_q, b.d_force_d_q);
+  // The outline follows the profile; a profile that closes the clearance is refused.
+  const auto outline = gap.clearance_outline();
+  EXPECT_NEAR(outline[90].norm(), 0.12, 1e-12);  // at 90°: 0.1 + 0.02
+  EXPECT_NEAR(outline[180].norm(), 0.09, 1e-12);
+  RadialGapParameters closed = p;
+  closed.profile = CasingProfile({0.0, pi}, {0.0, -0.2});
+  EXPECT_THROW(RadialGap("gap", 0, std::nullopt, closed), ModelError);
+  EXPECT_THROW(CasingProfile({0.0, 7.0}, {0.0, 0.0}), ModelError);  // more than a turn
+}
+
 TEST(ContactLaws, ValuesByHandTheFloorAndTheDissipatedPower) {
   ContactLaw hertz{2e6, 1.5, std::nullopt, 0.0};
   ContactLaw::Value v = hertz.at(0.01, 5.0);

@@ -357,6 +357,32 @@ TEST(StudyReader, AStickSlipLawNeedsTheSurfaceSlipAndAStaticFrictionAboveTheSlid
   EXPECT_NE(e.detail().find("belongs to slip = \"surface\""), std::string::npos) << e.what();
 }
 
+TEST(StudyReader, AnOutOfRoundCasingIsReadWithItsRules) {
+  const std::string gap =
+      "[[interaction]]\ntype = \"radial_gap\"\nnode = 2\nclearance = 0.001\nstiffness = 1e7\n";
+  const Study s = read_study_string(kModel + kRest + gap +
+                                        "casing_profile_deg = [0.0, 120.0, 240.0]\n"
+                                        "casing_profile = [0.0, 2e-4, -1e-4]\n",
+                                    "s");
+  const auto& p = std::get<RadialGapParameters>(s.interactions[0].parameters);
+  EXPECT_NEAR(p.profile.at(std::numbers::pi / 3).change, 1e-4, 1e-15);
+  EXPECT_EQ(expect_error(kModel + kRest + gap +
+                         "casing_profile_deg = [0.0, 120.0]\n"
+                         "casing_profile = [0.0, 2e-4, -1e-4]\n")
+                .key(),
+            "interaction[1].casing_profile");
+  EXPECT_EQ(expect_error(kModel + kRest + gap +
+                         "casing_profile_deg = [0.0, 360.0]\n"
+                         "casing_profile = [0.0, 2e-4]\n")
+                .key(),
+            "interaction[1].casing_profile_deg");
+  EXPECT_EQ(expect_error(kModel + kRest + gap +
+                         "casing_profile_deg = [0.0, 180.0]\n"
+                         "casing_profile = [0.0, -2e-3]\n")
+                .key(),
+            "interaction[1].casing_profile");
+}
+
 TEST(StudyReader, GivenInitialState) {
   const std::string given = replace(kRest, "alpha = -0.1", "alpha = -0.1\ninitial = \"given\"") +
                             "[[initial_state]]\nnode = 2\ndof = \"rx\"\nq = 1e-3\nv = 0.5\n";

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "rubdyn/interaction/casing_profile.hpp"
 #include "rubdyn/interaction/radial_gap.hpp"
 #include "rubdyn/solvers/generalized_alpha.hpp"
 #include "support/test_systems.hpp"
@@ -100,6 +101,57 @@ TEST(ContactImpact, KelvinVoigtDampingRestitutesAsTheDampedOscillatorLeavingAtZe
     EXPECT_NEAR(r.dissipated / (0.5 * m * v0 * v0 * (1 - e * e)), 1.0, 1e-7) << "zeta = " << zeta;
     EXPECT_LT(e, 1.0);
   }
+}
+
+// A point mass bouncing inside an out-of-round casing without friction or damping: the force is
+// the gradient of the contact's potential ½ k δ², δ = r − g − Δ(θ), so the energy
+// ½ m |v|² + ½ k δ₊² is conserved (to the scheme's error), while the angular momentum about the
+// centre changes at every bounce off the leaning wall; a round casing keeps both (a central
+// force). Newmark's average acceleration rule conserves a linear system's energy and a central
+// force's angular momentum only to O(h²) through the contact's onset and release: with 2000
+// steps a contact, over some 20 bounces, the energy drifts by 1.0e-5 (out of round) and 5.5e-6
+// (round), the round casing's angular momentum by 1e-7, while the out-of-round wall changes it by
+// 2.6 times itself. Tolerances 1e-4, 1e-5 and 0.1.
+TEST(ContactImpact, AnOutOfRoundCasingKeepsTheEnergyAndTurnsTheOrbit) {
+  using std::numbers::pi;
+  const double m = 1.0, k = 1e6;
+  const auto bounce_around = [&](const CasingProfile& profile) {
+    RadialGapParameters p;
+    p.clearance = 0.05;
+    p.stiffness = k;
+    p.profile = profile;
+    const RadialGap gap("gap", 0, std::nullopt, p);
+    const test::ElementOnPointMass sys(m, gap);
+    StepControl control;
+    control.time_step = std::numbers::pi * std::sqrt(m / k) / 2000;  // contact time / 2000
+    control.newton_tolerance = 1e-13;
+    GeneralizedAlphaIntegrator integrator(sys, TimeScheme::newmark_average_acceleration(), control);
+    IntegratorState s =
+        integrator.initial_state(0.0, Eigen::Vector2d(0.0, 0.02), Eigen::Vector2d(10.0, 3.0));
+    const auto energy = [&](const IntegratorState& x) {
+      const double theta = std::atan2(x.q[1], x.q[0]);
+      const double delta = x.q.norm() - p.clearance - profile.at(theta).change;
+      return 0.5 * m * x.v.squaredNorm() + (delta > 0 ? 0.5 * k * delta * delta : 0.0);
+    };
+    const auto momentum = [&](const IntegratorState& x) {
+      return m * (x.q[0] * x.v[1] - x.q[1] * x.v[0]);
+    };
+    const double e0 = energy(s), l0 = momentum(s);
+    double drift = 0, turned = 0;
+    integrator.integrate(s, 0.2, [&](const IntegratorState& x) {
+      drift = std::max(drift, std::abs(energy(x) / e0 - 1));
+      turned = std::max(turned, std::abs(momentum(x) - l0) / std::abs(l0));
+      return true;
+    });
+    return std::pair{drift, turned};
+  };
+  const auto [drift, turned] =
+      bounce_around(CasingProfile({0.0, pi / 2, pi, 3 * pi / 2}, {0.0, 0.01, -0.005, 0.01}));
+  EXPECT_LT(drift, 1e-4);
+  EXPECT_GT(turned, 0.1);  // the leaning wall turns the orbit
+  const auto [round_drift, round_turned] = bounce_around(CasingProfile());
+  EXPECT_LT(round_drift, 1e-4);
+  EXPECT_LT(round_turned, 1e-5);  // a central force keeps m (x v_y − y v_x)
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "rubdyn/core/piecewise_linear.hpp"
+#include "rubdyn/interaction/casing_profile.hpp"
 #include "rubdyn/interaction/contact_law.hpp"
 #include "rubdyn/interaction/force_element.hpp"
 
@@ -35,6 +36,9 @@ struct RadialGapParameters {
   /// The casing centre relative to the rotor axis (or to the case node) at rest (length): the
   /// gap closes where |u − u_case − offset| = clearance.
   Eigen::Vector2d casing_offset = Eigen::Vector2d::Zero();
+  /// An out-of-round casing: the clearance is g + Δ(θ) at the angle θ of the contact (of
+  /// u − u_case − offset); round when empty (casing_profile.hpp).
+  CasingProfile profile;
 };
 
 class RadialGap final : public ForceElement {
