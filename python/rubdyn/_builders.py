@@ -272,16 +272,21 @@ def plowing(chord, incidence_deg, *, coefficient=None, coefficient_lbm_per_in3=N
 def bladed_disk(node, blades, tip_radius, stiffness=None, *, clearance=None, casing_radius=None,
                 penetration=None, force=None, force_exponent=None, contact_damping=None,
                 friction=None, friction_time=None, friction_values=None, blade_phase_deg=None,
-                casing_offset=None, plowing=None, name=None):
+                casing_offset=None, casing_profile_deg=None, casing_profile=None, plowing=None,
+                name=None):
     """A rigid bladed disk rubbing a casing at node id: blades, tip_radius and casing_radius
     (or clearance) in length, stiffness k per blade (k r_p^force_exponent: force/length^e) or a
     force table (penetration, force), contact_damping c per blade (force·s/length), friction μ
-    or plowing (rubdyn.plowing(...)), blade_phase_deg, casing_offset [x, y] (length)."""
+    or plowing (rubdyn.plowing(...)), blade_phase_deg, casing_offset [x, y] (length),
+    casing_profile_deg and casing_profile: an out-of-round casing's radius change (length)."""
     return _table(type="bladed_disk", name=name, node=node, blades=blades,
                   tip_radius=tip_radius, casing_radius=casing_radius, clearance=clearance,
                   stiffness=stiffness,
                   **_normal_law(penetration, force, force_exponent, contact_damping),
                   blade_phase_deg=blade_phase_deg,
+                  casing_profile_deg=None if casing_profile_deg is None
+                  else list(casing_profile_deg),
+                  casing_profile=None if casing_profile is None else list(casing_profile),
                   casing_offset=None if casing_offset is None else list(casing_offset),
                   plowing=plowing, **_friction(friction, friction_time, friction_values))
 

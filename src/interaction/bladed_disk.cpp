@@ -29,12 +29,12 @@ BladedDisk::BladedDisk(std::string name, Index node, BladedDiskParameters parame
     throw ModelError(fmt::format("bladed disk: expected 1 to 100000 blades, got {}", p_.blades));
   if (!(p_.tip_radius > 0) || !(p_.casing_radius > 0))
     throw ModelError("bladed disk: tip and casing radii must be > 0");
-  if (p_.casing_radius < p_.tip_radius)
+  if (p_.casing_radius + p_.profile.min_change() < p_.tip_radius)
     throw ModelError(fmt::format(
         "bladed disk: the casing radius ({}) is below the blade tip radius ({}): the blades would "
         "start inside the casing",
-        p_.casing_radius, p_.tip_radius));
-  if (!(p_.casing_offset.norm() <= p_.casing_radius - p_.tip_radius))
+        p_.casing_radius + p_.profile.min_change(), p_.tip_radius));
+  if (!(p_.casing_offset.norm() <= p_.casing_radius + p_.profile.min_change() - p_.tip_radius))
     throw ModelError(
         "bladed disk: the casing offset exceeds the clearance: the blades would start inside the "
         "casing");
@@ -70,7 +70,8 @@ std::vector<BladedDisk::BladeContact> BladedDisk::blade_contacts(const Kinematic
     c.angle = state.angle + p_.blade_phase + 2.0 * std::numbers::pi * j / p_.blades;
     const Eigen::Vector2d dir = blade_direction(cp, sp, j);
     const Eigen::Vector2d tip = u + p_.tip_radius * dir - p_.casing_offset;
-    c.penetration = tip.norm() - p_.casing_radius;
+    c.penetration =
+        tip.norm() - p_.casing_radius - p_.profile.at(std::atan2(tip.y(), tip.x())).change;
     if (c.penetration > 0 && p_.plowing) {
       const double v = state.speed * p_.tip_radius;
       double gamma = p_.plow.incidence;
@@ -92,20 +93,28 @@ void BladedDisk::do_evaluate(const KinematicState& state, const Vector& q, const
   const double mu = state.speed > 0 ? p_.friction(state.time) : 0.0;  // against spin: needs spin
   const double rb = p_.tip_radius, w = state.speed, rc = p_.casing_radius;
   const double cp = std::cos(state.angle), sp = std::sin(state.angle);
+  const double nearest = rc + p_.profile.min_change();  // no tip inside this radius touches
   for (int j = 0; j < p_.blades; ++j) {
     const Vec2 dir = blade_direction(cp, sp, j);
     const double cb = dir.x(), sb = dir.y();
     const Vec2 tip = u + rb * dir - p_.casing_offset;
-    if (!(tip.squaredNorm() > rc * rc)) continue;  // most blades are clear: no square root
+    if (!(tip.squaredNorm() > nearest * nearest)) continue;  // most blades are clear: no root
     const double dist = tip.norm();
-    const double rp = dist - rc;
+    // An out-of-round casing: r_p = |p| − R_c − Δ(θ) and ν = ∂r_p/∂u = e_r − (Δ′/|p|) e_t (the
+    // radial gap's, theory.md §6.1); round: ν = e_r.
+    const CasingProfile::Value shape =
+        p_.profile.round() ? CasingProfile::Value{} : p_.profile.at(std::atan2(tip.y(), tip.x()));
+    const double rp = dist - rc - shape.change;
     if (!(rp > 0)) continue;
     const Vec2 er = tip / dist, et = J * er;
     const Mat2 der = (Mat2::Identity() - er * er.transpose()) / dist;  // ∂e_r/∂u
+    const double lean = shape.slope / dist;
+    const Vec2 nu = er - lean * et;
+    const Mat2 dnu = der + (lean / dist) * et * er.transpose() - lean * J * der;  // ∂ν/∂u
     const Vec2 eb(-sb, cb);  // the blade's direction of motion
     // The tip's velocity u̇ + (Ω + ṙz) R_b e_β and its radial speed into the casing ṙ_p.
     const Vec2 tip_velocity = ud + (w + qdot[kRz]) * rb * eb;
-    const ContactLaw::Value law = law_.at(rp, er.dot(tip_velocity));
+    const ContactLaw::Value law = law_.at(rp, nu.dot(tip_velocity));
     const double n = law.force;
     if (!(n > 0)) {  // separating faster than the contact follows: no force
       out.dissipated_power += law.dissipated_power;
@@ -114,16 +123,16 @@ void BladedDisk::do_evaluate(const KinematicState& state, const Vector& q, const
     ++out.contacts;
     out.active = true;
     out.max_penetration = std::max(out.max_penetration, rp);
-    // ∂N/∂u, ∂N/∂u̇ and ∂N/∂ṙz (∂ṙ_p/∂u = (∂e_r/∂u) ṗ, ∂ṙ_p/∂u̇ = e_r, ∂ṙ_p/∂ṙz = R_b e_r·e_β).
-    const Vec2 dn_du = law.d_penetration * er + law.d_rate * (der * tip_velocity);
-    const Vec2 dn_dud = law.d_rate * er;
-    const double dn_dwz = law.d_rate * rb * er.dot(eb);
+    // ∂N/∂u, ∂N/∂u̇ and ∂N/∂ṙz (∂ṙ_p/∂u = (∂ν/∂u)ᵀ ṗ, ∂ṙ_p/∂u̇ = ν, ∂ṙ_p/∂ṙz = R_b ν·e_β).
+    const Vec2 dn_du = law.d_penetration * nu + law.d_rate * (dnu.transpose() * tip_velocity);
+    const Vec2 dn_dud = law.d_rate * nu;
+    const double dn_dwz = law.d_rate * rb * nu.dot(eb);
     // In-plane force on the blade tip and its derivatives (∂/∂u; ∂/∂(u̇x, u̇y) and ∂/∂ṙz for
     // the contact's damping; ∂/∂(ṙx, ṙy) for plowing).
-    Vec2 f = -n * er;
-    Mat2 df_du = -er * dn_du.transpose() - n * der;
-    Mat2 df_dud = -er * dn_dud.transpose();
-    Vec2 df_dwz = -dn_dwz * er;
+    Vec2 f = -n * nu;
+    Mat2 df_du = -nu * dn_du.transpose() - n * dnu;
+    Mat2 df_dud = -nu * dn_dud.transpose();
+    Vec2 df_dwz = -dn_dwz * nu;
     Mat2 df_drd = Mat2::Zero();  // columns: ∂/∂ṙx, ∂/∂ṙy
     out.dissipated_power += law.dissipated_power;
     if (mu != 0) {
@@ -144,7 +153,7 @@ void BladedDisk::do_evaluate(const KinematicState& state, const Vector& q, const
       }
       const double scale = p_.plow.coefficient * v * v * p_.plow.chord;  // f = scale γ r_p
       const double fp = scale * gamma * rp;
-      const Vec2 dfp_du = scale * gamma * er;
+      const Vec2 dfp_du = scale * gamma * nu;  // ∂r_p/∂u = ν
       const Vec2 dfp_drd = scale * rp * dgamma;
       const double sg = sin_incidence_, cg = cos_incidence_;
       // Circumferential part against rotation: (f_x, f_y) = f sin γ₀ (sin β, −cos β) = −f sin γ₀
@@ -195,8 +204,16 @@ void BladedDisk::do_evaluate(const KinematicState& state, const Vector& q, const
 }
 
 std::vector<Eigen::Vector2d> BladedDisk::clearance_outline() const {
-  // The disk centre meets the casing when a tip does: a circle of radius R_c − R_b about c.
-  return circle_outline(p_.casing_radius - p_.tip_radius, p_.casing_offset);
+  // The disk centre meets the casing when a tip does: a circle of radius R_c − R_b about c, or,
+  // out of round, R_c + Δ(θ) − R_b at each angle (the tip nearest the wall, approximately).
+  if (p_.profile.round()) return circle_outline(p_.casing_radius - p_.tip_radius, p_.casing_offset);
+  std::vector<Eigen::Vector2d> points;
+  for (int k = 0; k <= 360; ++k) {
+    const double a = k * std::numbers::pi / 180;
+    const double radius = p_.casing_radius + p_.profile.at(a).change - p_.tip_radius;
+    points.push_back(p_.casing_offset + radius * Eigen::Vector2d(std::cos(a), std::sin(a)));
+  }
+  return points;
 }
 
 }  // namespace rubdyn

@@ -339,6 +339,32 @@ NormalLaw read_normal_law(TableReader& t, bool has_stiffness, std::string_view s
   return law;
 }
 
+// An out-of-round casing: the clearance's change at angles around it (measured), or a round
+// casing without the keys. `clearance` is the one the changes add to: it must stay ≥ 0.
+CasingProfile read_casing_profile(TableReader& t, double clearance) {
+  if (!t.has("casing_profile_deg") && !t.has("casing_profile")) return {};
+  std::vector<double> angles = t.number_list("casing_profile_deg");
+  const std::vector<double> changes = t.number_list("casing_profile");
+  if (angles.size() != changes.size() || angles.size() < 2)
+    t.fail("casing_profile",
+           fmt::format("expected one change per angle of 'casing_profile_deg', at least 2 (got "
+                       "{} and {})",
+                       changes.size(), angles.size()));
+  for (std::size_t i = 0; i < angles.size(); ++i) {
+    if (i > 0 && !(angles[i] > angles[i - 1]))
+      t.fail("casing_profile_deg", "angles must be strictly ascending");
+    angles[i] *= std::numbers::pi / 180.0;
+  }
+  if (!(angles.back() - angles.front() < 2 * std::numbers::pi))
+    t.fail("casing_profile_deg", "the angles must lie within one turn (a span below 360)");
+  CasingProfile profile(angles, changes);
+  if (!(clearance + profile.min_change() >= 0))
+    t.fail("casing_profile", fmt::format("the clearance {} plus the smallest change {} closes "
+                                         "the casing",
+                                         clearance, profile.min_change()));
+  return profile;
+}
+
 void read_radial_gap(TableReader& t, InteractionSpec& spec, const RotorModel& model) {
   spec.node = node_id(t, "node", model);
   RadialGapParameters p;
@@ -354,28 +380,7 @@ void read_radial_gap(TableReader& t, InteractionSpec& spec, const RotorModel& mo
       t.optional_string("slip").has_value() ? t.choice("slip", {"spin", "surface"}) : "spin";
   p.slip = slip == "surface" ? RadialGapParameters::Slip::Surface : RadialGapParameters::Slip::Spin;
   p.radius = t.optional_number("radius", Check::NonNegative).value_or(0.0);
-  // An out-of-round casing: the clearance's change at angles around it (measured).
-  if (t.has("casing_profile_deg") || t.has("casing_profile")) {
-    std::vector<double> angles = t.number_list("casing_profile_deg");
-    const std::vector<double> changes = t.number_list("casing_profile");
-    if (angles.size() != changes.size() || angles.size() < 2)
-      t.fail("casing_profile",
-             fmt::format("expected one change per angle of 'casing_profile_deg', at least 2 "
-                         "(got {} and {})",
-                         changes.size(), angles.size()));
-    for (std::size_t i = 0; i < angles.size(); ++i) {
-      if (i > 0 && !(angles[i] > angles[i - 1]))
-        t.fail("casing_profile_deg", "angles must be strictly ascending");
-      angles[i] *= std::numbers::pi / 180.0;
-    }
-    if (!(angles.back() - angles.front() < 2 * std::numbers::pi))
-      t.fail("casing_profile_deg", "the angles must lie within one turn (a span below 360)");
-    p.profile = CasingProfile(angles, changes);
-    if (!(p.clearance + p.profile.min_change() >= 0))
-      t.fail("casing_profile",
-             fmt::format("the clearance {} plus the smallest change {} closes the casing",
-                         p.clearance, p.profile.min_change()));
-  }
+  p.profile = read_casing_profile(t, p.clearance);
   p.casing_offset = casing_offset(t, p.clearance + p.profile.min_change());
   if (p.slip == RadialGapParameters::Slip::Surface) {
     p.regularization_velocity = t.number("regularization_velocity", Check::Positive);
@@ -455,7 +460,8 @@ void read_bladed_disk(TableReader& t, InteractionSpec& spec, const RotorModel& m
   p.exponent = law.exponent;
   p.contact_damping = law.damping;
   p.friction = read_friction(t);
-  p.casing_offset = casing_offset(t, p.casing_radius - p.tip_radius);
+  p.profile = read_casing_profile(t, p.casing_radius - p.tip_radius);
+  p.casing_offset = casing_offset(t, p.casing_radius + p.profile.min_change() - p.tip_radius);
   if (auto plow = t.optional_table("plowing")) {
     p.plowing = true;
     const bool consistent = plow->has("coefficient"), lbm = plow->has("coefficient_lbm_per_in3");

@@ -560,6 +560,47 @@ TEST(CasingProfile, AnOutOfRoundRadialGapPushesAlongTheCasingsNormal) {
   EXPECT_THROW(CasingProfile({0.0, 7.0}, {0.0, 0.0}), ModelError);  // more than a turn
 }
 
+TEST(CasingProfile, ABladedDiskInAnOutOfRoundCasingHasMatchingTangentsAndARoundLimit) {
+  using std::numbers::pi;
+  for (bool plowing : {false, true}) {
+    BladedDiskParameters b;
+    b.blades = 16;
+    b.blade_phase = 0.05;
+    b.tip_radius = 10.0;
+    b.casing_radius = 10.2;
+    b.stiffness = 5e5;
+    b.contact_damping = 100.0;
+    b.profile = CasingProfile({0.1, 1.7, 3.3, 4.9}, {0.02, -0.03, 0.01, 0.0});
+    if (plowing) {
+      b.plowing = true;
+      b.plow = {1e-4, 2.0, kPi / 6, true};
+    } else {
+      b.friction = PiecewiseLinear(0.1);
+    }
+    const BladedDisk disk("disk", 0, b);
+    Vector q(6), v(6);
+    q << 0.21, 0.17, 0.001, 0.002, -0.001, 0.0;
+    v << 2.0, -3.0, 0.1, 0.5, -0.7, 0.4;
+    expect_tangents_match(disk, {0, 0.37, 900.0, 0}, q, v, 0.2, 1.0);
+    // The outputs' penetrations use the same profile.
+    ForceContribution c;
+    disk.evaluate({0, 0.37, 900.0, 0}, q, v, c);
+    double deepest = 0;
+    for (const auto& blade : disk.blade_contacts({0, 0.37, 900.0, 0}, q, v))
+      deepest = std::max(deepest, blade.penetration);
+    EXPECT_NEAR(deepest, c.max_penetration, 1e-15);
+    // A profile of zeros is the round casing, to the bit.
+    BladedDiskParameters zero = b, round = b;
+    zero.profile = CasingProfile({0.0, pi}, {0.0, 0.0});
+    round.profile = CasingProfile();
+    ForceContribution a, r;
+    BladedDisk("disk", 0, zero).evaluate({0, 0.37, 900.0, 0}, q, v, a);
+    BladedDisk("disk", 0, round).evaluate({0, 0.37, 900.0, 0}, q, v, r);
+    EXPECT_EQ(a.force, r.force);
+    EXPECT_EQ(a.d_force_d_q, r.d_force_d_q);
+  }
+}
+
 TEST(ContactLaws, ValuesByHandTheFloorAndTheDissipatedPower) {
   ContactLaw hertz{2e6, 1.5, std::nullopt, 0.0};
   ContactLaw::Value v = hertz.at(0.01, 5.0);

@@ -10,6 +10,7 @@
 #include <optional>
 #include "rubdyn/core/piecewise_linear.hpp"
 
+#include "rubdyn/interaction/casing_profile.hpp"
 #include "rubdyn/interaction/contact_law.hpp"
 #include "rubdyn/interaction/force_element.hpp"
 
@@ -38,6 +39,9 @@ struct BladedDiskParameters {
   double contact_damping = 0;                               ///< c per blade (force·s/length)
   PiecewiseLinear friction{0.0};                            ///< μ, constant or vs time
   Eigen::Vector2d casing_offset = Eigen::Vector2d::Zero();  ///< casing centre (length)
+  /// An out-of-round casing: the casing radius is R_c + Δ(θ) at a tip's angle θ about the
+  /// casing centre (casing_profile.hpp); round when empty.
+  CasingProfile profile;
   bool plowing = false;
   PlowingParameters plow;
 };
