@@ -109,8 +109,9 @@ void BladedDisk::do_evaluate(const KinematicState& state, const Vector& q, const
     const Vec2 er = tip / dist, et = J * er;
     const Mat2 der = (Mat2::Identity() - er * er.transpose()) / dist;  // ∂e_r/∂u
     const double lean = shape.slope / dist;
-    const Vec2 nu = er - lean * et;
-    const Mat2 dnu = der + (lean / dist) * et * er.transpose() - lean * J * der;  // ∂ν/∂u
+    const Vec2 nu = lean == 0 ? er : Vec2(er - lean * et);
+    const Mat2 dnu =
+        lean == 0 ? der : Mat2(der + (lean / dist) * et * er.transpose() - lean * J * der);
     const Vec2 eb(-sb, cb);  // the blade's direction of motion
     // The tip's velocity u̇ + (Ω + ṙz) R_b e_β and its radial speed into the casing ṙ_p.
     const Vec2 tip_velocity = ud + (w + qdot[kRz]) * rb * eb;

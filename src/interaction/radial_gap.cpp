@@ -71,7 +71,8 @@ void RadialGap::do_evaluate(const KinematicState& state, const Vector& q, const 
   const Vec2 er = u / r, et(-er.y(), er.x());  // e_t: the direction of spin at the contact
   // An out-of-round casing: δ = r − g − Δ(θ), θ the angle of u, so ∂δ/∂u = e_r − (Δ′/r) e_t =: ν
   // (the casing's normal there, not of unit length). A round one has ν = e_r.
-  const CasingProfile::Value shape = p_.profile.at(std::atan2(u.y(), u.x()));
+  const CasingProfile::Value shape =
+      p_.profile.round() ? CasingProfile::Value{} : p_.profile.at(std::atan2(u.y(), u.x()));
   const double delta = r - p_.clearance - shape.change;
   if (!(delta > 0)) return;
 
@@ -79,10 +80,10 @@ void RadialGap::do_evaluate(const KinematicState& state, const Vector& q, const 
   const Mat2 der = (Mat2::Identity() - er * er.transpose()) / r;  // ∂e_r/∂u
   const Mat2 det = J * der;                                       // ∂e_t/∂u
   const double lean = shape.slope / r;                            // Δ′/r
-  const Vec2 nu = er - lean * et;
+  const Vec2 nu = lean == 0 ? er : Vec2(er - lean * et);
   // ∂ν/∂u = ∂e_r/∂u − e_t ∂(Δ′/r)/∂uᵀ − (Δ′/r) ∂e_t/∂u, with ∂(Δ′/r)/∂u = −(Δ′/r²) e_r
   // (Δ″ = 0 between the profile's points).
-  const Mat2 dnu = der + (lean / r) * et * er.transpose() - lean * det;
+  const Mat2 dnu = lean == 0 ? der : Mat2(der + (lean / r) * et * er.transpose() - lean * det);
   // N(δ, δ̇) with δ̇ = ν·u̇, and its gradients: ∂δ̇/∂u = (∂ν/∂u)ᵀ u̇, ∂δ̇/∂u̇ = ν.
   const ContactLaw::Value law = law_.at(delta, nu.dot(ud));
   const double n = law.force;
