@@ -246,7 +246,7 @@ def radial_gap(node, clearance, *, stiffness=None, penetration=None, force=None,
 def gap_ring(node, count, opening, *, closed_stiffness=None, radial_stiffness=None,
              penetration=None, force=None, force_exponent=None, contact_damping=None,
              open_stiffness=None, friction=None, start_angle_deg=None, casing_offset=None,
-             name=None):
+             casing_profile_deg=None, casing_profile=None, name=None):
     """A ring of `count` 1-D gap elements (CGAP-like) at node id: opening U0 (length),
     closed_stiffness KA per element (with force_exponent e: KA (δ − U0)^e), radial_stiffness k
     (KA = 4k/N) or a force table beyond U0 (penetration, force), contact_damping c per element
@@ -257,7 +257,10 @@ def gap_ring(node, count, opening, *, closed_stiffness=None, radial_stiffness=No
                   closed_stiffness=closed_stiffness, radial_stiffness=radial_stiffness,
                   **_normal_law(penetration, force, force_exponent, contact_damping),
                   open_stiffness=open_stiffness, friction=friction,
-                  start_angle_deg=start_angle_deg)
+                  start_angle_deg=start_angle_deg,
+                  casing_profile_deg=None if casing_profile_deg is None
+                  else list(casing_profile_deg),
+                  casing_profile=None if casing_profile is None else list(casing_profile))
 
 
 def plowing(chord, incidence_deg, *, coefficient=None, coefficient_lbm_per_in3=None,

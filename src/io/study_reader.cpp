@@ -431,7 +431,8 @@ void read_gap_ring(TableReader& t, InteractionSpec& spec, const RotorModel& mode
   p.contact_damping = law.damping;
   p.open_stiffness = t.optional_number("open_stiffness", Check::NonNegative).value_or(0.0);
   p.friction = t.optional_number("friction", Check::NonNegative).value_or(0.0);
-  p.casing_offset = casing_offset(t, p.opening);
+  p.profile = read_casing_profile(t, p.opening);
+  p.casing_offset = casing_offset(t, p.opening + p.profile.min_change());
   spec.parameters = p;
 }
 

@@ -601,6 +601,30 @@ TEST(CasingProfile, ABladedDiskInAnOutOfRoundCasingHasMatchingTangentsAndARoundL
   }
 }
 
+TEST(CasingProfile, AGapRingsElementsOpenAtTheProfilesClearance) {
+  using std::numbers::pi;
+  GapRingParameters p;
+  p.count = 4;
+  p.opening = 0.1;
+  p.closed_stiffness = 1e5;
+  p.profile = CasingProfile({0.0, pi / 2, pi, 3 * pi / 2}, {0.02, 0.0, -0.01, 0.0});
+  const GapRing ring("ring", 0, p);
+  // Element 0 (along +x) opens at 0.12, element 2 (along −x) at 0.09.
+  Vector q(2), v = Vector::Zero(2);
+  q << 0.125, 0.0;
+  ForceContribution c;
+  ring.evaluate({}, q, v, c);
+  EXPECT_NEAR(c.force[0], -1e5 * 0.005, 1e-9);
+  q << -0.095, 0.0;
+  ring.evaluate({}, q, v, c);
+  EXPECT_NEAR(c.force[0], 1e5 * 0.005, 1e-9);
+  // The outline's corner between elements 0 and 1 is where x = 0.12 and y = 0.1 meet.
+  const auto outline = ring.clearance_outline();
+  EXPECT_NEAR((outline[0] - Eigen::Vector2d(0.12, 0.1)).norm(), 0.0, 1e-12);
+  p.profile = CasingProfile({0.0, 1.0}, {0.0, -0.2});
+  EXPECT_THROW(GapRing("ring", 0, p), ModelError);
+}
+
 TEST(ContactLaws, ValuesByHandTheFloorAndTheDissipatedPower) {
   ContactLaw hertz{2e6, 1.5, std::nullopt, 0.0};
   ContactLaw::Value v = hertz.at(0.01, 5.0);

@@ -5,7 +5,9 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
+#include "rubdyn/interaction/casing_profile.hpp"
 #include "rubdyn/interaction/contact_law.hpp"
 #include "rubdyn/interaction/force_element.hpp"
 
@@ -26,6 +28,9 @@ struct GapRingParameters {
   /// The ring's centre relative to the rotor axis at rest (length): element i reads
   /// (u − offset)·n_i.
   Eigen::Vector2d casing_offset = Eigen::Vector2d::Zero();
+  /// An out-of-round casing: element i opens at U0 + Δ(θ_i) (casing_profile.hpp); round when
+  /// empty.
+  CasingProfile profile;
 
   /// KA from an equivalent radial stiffness k, the paper's "zero gap" match: with zero opening
   /// only the elements in compression act, whose radial stiffness Σ KA cos² = N KA / 4, so
@@ -49,6 +54,7 @@ class GapRing final : public ForceElement {
                    ForceContribution& out) const override;
   GapRingParameters p_;
   ContactLaw law_;
+  std::vector<double> openings_;  ///< U0 + Δ(θ_i) of each element (length)
 };
 
 }  // namespace rubdyn
