@@ -365,16 +365,28 @@ CasingProfile read_casing_profile(TableReader& t, double clearance) {
   return profile;
 }
 
+// The normal law's fields of a contact's parameters (RadialGapParameters and the others).
+template <class Parameters>
+void set_normal_law(Parameters& p, NormalLaw law) {
+  p.force_table = std::move(law.table);
+  p.exponent = law.exponent;
+  p.contact_damping = law.damping;
+}
+
+// `stiffness` k or the table, with the law's other keys (radial gap, bladed disk).
+template <class Parameters>
+void read_stiffness_and_law(TableReader& t, Parameters& p) {
+  const bool linear = t.has("stiffness");
+  NormalLaw law = read_normal_law(t, linear, "'stiffness'");
+  if (linear) p.stiffness = t.number("stiffness", Check::Positive);
+  set_normal_law(p, std::move(law));
+}
+
 void read_radial_gap(TableReader& t, InteractionSpec& spec, const RotorModel& model) {
   spec.node = node_id(t, "node", model);
   RadialGapParameters p;
   p.clearance = t.number("clearance", Check::NonNegative);
-  const bool linear = t.has("stiffness");
-  NormalLaw law = read_normal_law(t, linear, "'stiffness'");
-  if (linear) p.stiffness = t.number("stiffness", Check::Positive);
-  p.force_table = std::move(law.table);
-  p.exponent = law.exponent;
-  p.contact_damping = law.damping;
+  read_stiffness_and_law(t, p);
   p.friction = read_friction(t);
   const std::string slip =
       t.optional_string("slip").has_value() ? t.choice("slip", {"spin", "surface"}) : "spin";
@@ -426,9 +438,7 @@ void read_gap_ring(TableReader& t, InteractionSpec& spec, const RotorModel& mode
     p.closed_stiffness = per ? t.number("closed_stiffness", Check::Positive)
                              : GapRingParameters::closed_stiffness_for_radial(
                                    t.number("radial_stiffness", Check::Positive), p.count);
-  p.force_table = std::move(law.table);
-  p.exponent = law.exponent;
-  p.contact_damping = law.damping;
+  set_normal_law(p, std::move(law));
   p.open_stiffness = t.optional_number("open_stiffness", Check::NonNegative).value_or(0.0);
   p.friction = t.optional_number("friction", Check::NonNegative).value_or(0.0);
   p.profile = read_casing_profile(t, p.opening);
@@ -454,12 +464,7 @@ void read_bladed_disk(TableReader& t, InteractionSpec& spec, const RotorModel& m
         fmt::format("the casing radius ({}) is below the blade tip radius ({}): the blades would "
                     "start inside the casing",
                     p.casing_radius, p.tip_radius));
-  const bool linear = t.has("stiffness");
-  NormalLaw law = read_normal_law(t, linear, "'stiffness'");
-  if (linear) p.stiffness = t.number("stiffness", Check::Positive);
-  p.force_table = std::move(law.table);
-  p.exponent = law.exponent;
-  p.contact_damping = law.damping;
+  read_stiffness_and_law(t, p);
   p.friction = read_friction(t);
   p.profile = read_casing_profile(t, p.casing_radius - p.tip_radius);
   p.casing_offset = casing_offset(t, p.casing_radius + p.profile.min_change() - p.tip_radius);

@@ -73,4 +73,29 @@ model = "none"
 )";
 }
 
+std::string jeffcott_model(const std::string& bearing) {
+  return R"(name = "Jeffcott rotor"
+[units]
+system = "SI"
+[[node]]
+id = 1
+z = 0.0
+[[disk]]
+node = 1
+mass = 10.0
+polar_inertia = 0.05
+diametral_inertia = 0.025
+[[support]]
+name = "bearing"
+node = 1
+)" + bearing +
+         R"(
+[[fixed]]
+nodes = [1]
+dofs = ["uz", "rx", "ry", "rz"]
+[damping]
+model = "none"
+)";
+}
+
 }  // namespace rubdyn::test

@@ -38,6 +38,11 @@ using validation::disk_on_springs;
 /// node 1 on grounded springs of 1e6 N/m and 1e5 N·m/rad in every direction, SI, no damping.
 std::string disk_on_springs_model_table();
 
+/// A model file (TOML): a 10-kg disk (Ip 0.05, Id 0.025 kg·m²) at node 1, its uz, rx, ry and rz
+/// fixed, on one grounded `[[support]]` named "bearing" whose keys are `bearing` (lines of
+/// TOML), SI, no damping: a Jeffcott rotor whose bearing is the test's.
+std::string jeffcott_model(const std::string& bearing);
+
 /// The end springs uniform_beam() uses (N/m and N·m/rad): lateral, rotational, axial, torsional.
 struct EndSprings {
   double lateral, rotational, axial, torsional;

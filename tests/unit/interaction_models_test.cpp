@@ -53,6 +53,33 @@ void expect_tangents_match(const ForceElement& e, const KinematicState& s, const
   }
 }
 
+// The tangent checks' 16-blade disk: R_b = 10, R_c = 10.2, k = 5e5 per blade, an offset casing,
+// with the 30° plowing force or friction 0.1; and the state they take it at (blades in contact).
+BladedDiskParameters sixteen_blades(bool plowing) {
+  BladedDiskParameters p;
+  p.blades = 16;
+  p.blade_phase = 0.05;
+  p.tip_radius = 10.0;
+  p.casing_radius = 10.2;
+  p.stiffness = 5e5;
+  p.casing_offset = Eigen::Vector2d(0.01, -0.02);
+  if (plowing) {
+    p.plowing = true;
+    p.plow = {1e-4, 2.0, kPi / 6, true};  // γ₀ = 30°: both the axial and circumferential parts
+  } else {
+    p.friction = PiecewiseLinear(0.1);
+  }
+  return p;
+}
+
+void expect_disk_tangents_match(const BladedDiskParameters& p, double twist_rate) {
+  const BladedDisk disk("disk", 0, p);
+  Vector q(6), v(6);
+  q << 0.21, 0.17, 0.001, 0.002, -0.001, 0.0;
+  v << 2.0, -3.0, 0.1, 0.5, -0.7, twist_rate;
+  expect_tangents_match(disk, {0, 0.37, 900.0, 0}, q, v, 0.2, 1.0);
+}
+
 TEST(RadialGap, ForceByHandAndFrictionAgainstSpin) {
   RadialGapParameters p;
   p.clearance = 0.2;
@@ -377,26 +404,7 @@ TEST(BladedDisk, WithoutTheAxialPartOnlyTheCircumferentialPlowingForceRemains) {
 }
 
 TEST(BladedDisk, TangentsMatchFiniteDifferencesWithPlowingAndFriction) {
-  for (bool plowing : {false, true}) {
-    BladedDiskParameters p;
-    p.blades = 16;
-    p.blade_phase = 0.05;
-    p.tip_radius = 10.0;
-    p.casing_radius = 10.2;
-    p.stiffness = 5e5;
-    p.casing_offset = Eigen::Vector2d(0.01, -0.02);
-    if (plowing) {
-      p.plowing = true;
-      p.plow = {1e-4, 2.0, kPi / 6, true};  // γ₀ = 30°: both the axial and circumferential parts
-    } else {
-      p.friction = PiecewiseLinear(0.1);
-    }
-    const BladedDisk disk("disk", 0, p);
-    Vector q(6), v(6);
-    q << 0.21, 0.17, 0.001, 0.002, -0.001, 0.0;
-    v << 2.0, -3.0, 0.1, 0.5, -0.7, 0.0;
-    expect_tangents_match(disk, {0, 0.37, 900.0, 0}, q, v, 0.2, 1.0);
-  }
+  for (bool plowing : {false, true}) expect_disk_tangents_match(sixteen_blades(plowing), 0.0);
 }
 
 // The contact laws beyond the linear one (contact_law.hpp): a power law and Kelvin–Voigt damping
@@ -433,26 +441,11 @@ TEST(ContactLaws, PowerLawAndContactDampingTangentsMatchFiniteDifferences) {
   v << 2.0, -1.0;
   expect_tangents_match(ring, {0, 0, 100.0, 0}, q, v, 0.1, 2.0);
   for (bool plowing : {false, true}) {
-    BladedDiskParameters b;
-    b.blades = 16;
-    b.blade_phase = 0.05;
-    b.tip_radius = 10.0;
-    b.casing_radius = 10.2;
-    b.stiffness = 3e6;
+    BladedDiskParameters b = sixteen_blades(plowing);
+    b.stiffness = 3e6;  // lbf/in^1.5
     b.exponent = 1.5;
     b.contact_damping = 200.0;
-    b.casing_offset = Eigen::Vector2d(0.01, -0.02);
-    if (plowing) {
-      b.plowing = true;
-      b.plow = {1e-4, 2.0, kPi / 6, true};
-    } else {
-      b.friction = PiecewiseLinear(0.1);
-    }
-    const BladedDisk disk("disk", 0, b);
-    Vector qd(6), vd(6);
-    qd << 0.21, 0.17, 0.001, 0.002, -0.001, 0.0;
-    vd << 2.0, -3.0, 0.1, 0.5, -0.7, 0.4;
-    expect_tangents_match(disk, {0, 0.37, 900.0, 0}, qd, vd, 0.2, 1.0);
+    expect_disk_tangents_match(b, 0.4);
   }
 }
 
@@ -563,25 +556,15 @@ TEST(CasingProfile, AnOutOfRoundRadialGapPushesAlongTheCasingsNormal) {
 TEST(CasingProfile, ABladedDiskInAnOutOfRoundCasingHasMatchingTangentsAndARoundLimit) {
   using std::numbers::pi;
   for (bool plowing : {false, true}) {
-    BladedDiskParameters b;
-    b.blades = 16;
-    b.blade_phase = 0.05;
-    b.tip_radius = 10.0;
-    b.casing_radius = 10.2;
-    b.stiffness = 5e5;
+    BladedDiskParameters b = sixteen_blades(plowing);
+    b.casing_offset = Eigen::Vector2d::Zero();
     b.contact_damping = 100.0;
     b.profile = CasingProfile({0.1, 1.7, 3.3, 4.9}, {0.02, -0.03, 0.01, 0.0});
-    if (plowing) {
-      b.plowing = true;
-      b.plow = {1e-4, 2.0, kPi / 6, true};
-    } else {
-      b.friction = PiecewiseLinear(0.1);
-    }
+    expect_disk_tangents_match(b, 0.4);
     const BladedDisk disk("disk", 0, b);
     Vector q(6), v(6);
     q << 0.21, 0.17, 0.001, 0.002, -0.001, 0.0;
     v << 2.0, -3.0, 0.1, 0.5, -0.7, 0.4;
-    expect_tangents_match(disk, {0, 0.37, 900.0, 0}, q, v, 0.2, 1.0);
     // The outputs' penetrations use the same profile.
     ForceContribution c;
     disk.evaluate({0, 0.37, 900.0, 0}, q, v, c);

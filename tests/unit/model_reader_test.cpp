@@ -12,6 +12,7 @@
 #include "rubdyn/elements/timoshenko_shaft.hpp"
 #include "rubdyn/io/model_reader.hpp"
 #include "rubdyn/io/model_writer.hpp"
+#include "support/test_models.hpp"
 
 namespace rubdyn {
 namespace {
@@ -504,32 +505,10 @@ TEST(ModelReader, ASupportsCoefficientsMayFollowTheSpeed) {
   EXPECT_DOUBLE_EQ(s->stiffness_at(rpm_to_rad_s(9000.0))(0, 0), 3e8);  // held beyond the table
   EXPECT_DOUBLE_EQ(s->stiffness()(0, 0), 1e8);                         // at rest
   // Written back (the writer takes structure models: a disk on the bearing): the same table.
-  const RotorModel disk = read_model_string(R"(name = "disk"
-[units]
-system = "SI"
-[[node]]
-id = 1
-z = 0.0
-[[disk]]
-node = 1
-mass = 10.0
-polar_inertia = 0.1
-diametral_inertia = 0.05
-[[support]]
-node = 1
-speed_rpm = [0.0, 3000.0]
-kxx = [1e8, 3e8]
-kyy = 1e8
-kxy = [0.0, 2e7]
-cxx = [100.0, 50.0]
-kzz = 1e8
-krx = 1e6
-kry = 1e6
-krz = 1e6
-[damping]
-model = "none"
-)",
-                                            "disk.toml");
+  const RotorModel disk = read_model_string(
+      test::jeffcott_model("speed_rpm = [0.0, 3000.0]\nkxx = [1e8, 3e8]\nkyy = 1e8\n"
+                           "kxy = [0.0, 2e7]\ncxx = [100.0, 50.0]\n"),
+      "disk.toml");
   const RotorModel again = read_model_string(model_to_toml(disk, "disk.toml"), "again.toml");
   const LinearRotorSystem a = build_linear_system(disk), b = build_linear_system(again);
   for (double rpm : {0.0, 1000.0, 2500.0, 4000.0}) {

@@ -19,6 +19,7 @@
 #include "rubdyn/io/study_reader.hpp"
 #include "rubdyn/study/analyses.hpp"
 #include "rubdyn/study/run.hpp"
+#include "support/test_models.hpp"
 
 namespace rubdyn {
 namespace {
@@ -27,31 +28,9 @@ namespace {
 constexpr double kMass = 10.0, kSlowRpm = 0.0, kFastRpm = 6000.0;
 constexpr double kKxxSlow = 1e6, kKxxFast = 3e6, kCxxSlow = 200.0, kCxxFast = 600.0;
 
-const std::string kModel = R"(name = "Jeffcott on a speed-dependent bearing"
-[units]
-system = "SI"
-[[node]]
-id = 1
-z = 0.0
-[[disk]]
-node = 1
-mass = 10.0
-polar_inertia = 0.05
-diametral_inertia = 0.025
-[[support]]
-name = "bearing"
-node = 1
-speed_rpm = [0.0, 6000.0]
-kxx = [1e6, 3e6]
-kyy = [2e6, 6e6]
-cxx = [200.0, 600.0]
-cyy = [400.0, 1200.0]
-[[fixed]]
-nodes = [1]
-dofs = ["uz", "rx", "ry", "rz"]
-[damping]
-model = "none"
-)";
+const std::string kModel = test::jeffcott_model(
+    "speed_rpm = [0.0, 6000.0]\nkxx = [1e6, 3e6]\nkyy = [2e6, 6e6]\ncxx = [200.0, 600.0]\n"
+    "cyy = [400.0, 1200.0]\n");
 
 double kxx(double speed) {  // linear in Ω between the table's speeds
   const double s = speed / rpm_to_rad_s(kFastRpm - kSlowRpm);

@@ -18,39 +18,17 @@
 #include "rubdyn/io/model_reader.hpp"
 #include "rubdyn/study/analyses.hpp"
 #include "rubdyn/study/run.hpp"
+#include "support/test_models.hpp"
 
 namespace rubdyn {
 namespace {
 
-std::string jeffcott(const std::string& bearing) {
-  return R"(name = "Jeffcott with a fused bearing"
-[units]
-system = "SI"
-[[node]]
-id = 1
-z = 0.0
-[[disk]]
-node = 1
-mass = 10.0
-polar_inertia = 0.05
-diametral_inertia = 0.025
-[[support]]
-name = "bearing"
-node = 1
-)" + bearing +
-         R"(
-[[fixed]]
-nodes = [1]
-dofs = ["uz", "rx", "ry", "rz"]
-[damping]
-model = "none"
-)";
-}
+using test::jeffcott_model;
 
 TEST(SupportFuse, FailsAtItsLoadAndTheWhirlBecomesTheWeakenedRotorsResponse) {
   const RotorModel model = read_model_string(
-      jeffcott("kxx = 1e6\nkyy = 1e6\ncxx = 2000.0\ncyy = 2000.0\nfuse_load = 40.0\n"
-               "fuse_residual = 0.25\nfuse_time = 0.01\n"),
+      jeffcott_model("kxx = 1e6\nkyy = 1e6\ncxx = 2000.0\ncyy = 2000.0\nfuse_load = 40.0\n"
+                     "fuse_residual = 0.25\nfuse_time = 0.01\n"),
       "fused.toml");
   const double m = 10.0, speed = 200.0, U = 1e-3, k = 0.25e6, c = 500.0;
   Study study;
@@ -94,7 +72,7 @@ TEST(SupportFuse, FailsAtItsLoadAndTheWhirlBecomesTheWeakenedRotorsResponse) {
       U * speed * speed / std::abs(std::complex<double>(k - m * speed * speed, speed * c));
   EXPECT_NEAR(largest / expected, 1.0, 1e-4);
   const RotorModel weakened = read_model_string(
-      jeffcott("kxx = 0.25e6\nkyy = 0.25e6\ncxx = 500.0\ncyy = 500.0\n"), "weakened.toml");
+      jeffcott_model("kxx = 0.25e6\nkyy = 0.25e6\ncxx = 500.0\ncyy = 500.0\n"), "weakened.toml");
   const UnbalanceResponse u = unbalance(weakened, {{weakened.node_index(1), U, 0.0, 0.0}}, {speed});
   EXPECT_NEAR(std::abs(u.amplitudes[0][global_dof(weakened.node_index(1), Dof::Ux)]) / expected,
               1.0, 1e-12);
@@ -102,7 +80,7 @@ TEST(SupportFuse, FailsAtItsLoadAndTheWhirlBecomesTheWeakenedRotorsResponse) {
 
 TEST(SupportFuse, AFuseBelowItsLoadNeverFails) {
   const RotorModel model = read_model_string(
-      jeffcott("kxx = 1e6\nkyy = 1e6\ncxx = 2000.0\ncyy = 2000.0\nfuse_load = 1000.0\n"),
+      jeffcott_model("kxx = 1e6\nkyy = 1e6\ncxx = 2000.0\ncyy = 2000.0\nfuse_load = 1000.0\n"),
       "fused.toml");
   Study study;
   study.model = std::make_shared<const RotorModel>(model);
