@@ -8,19 +8,23 @@
 namespace rubdyn {
 namespace {
 
-// The support's global DOFs (6 per node) that are integrated, and their local positions.
-std::vector<Index> kept_dofs(const SpringDamper& support,
-                             const std::function<bool(Index)>& integrated,
-                             std::vector<Index>* positions = nullptr) {
+// The positions, among the support's DOFs (6 per node), of those that are integrated.
+std::vector<Index> kept_positions(const SpringDamper& support,
+                                  const std::function<bool(Index)>& integrated) {
   std::vector<Index> out;
-  Index local = 0;
-  for (Index node : support.nodes())
-    for (int d = 0; d < kDofsPerNode; ++d, ++local) {
-      const Index dof = node * kDofsPerNode + d;
-      if (!integrated(dof)) continue;
-      out.push_back(dof);
-      if (positions) positions->push_back(local);
-    }
+  for (std::size_t n = 0; n < support.nodes().size(); ++n)
+    for (int d = 0; d < kDofsPerNode; ++d)
+      if (integrated(support.nodes()[n] * kDofsPerNode + d))
+        out.push_back(static_cast<Index>(n) * kDofsPerNode + d);
+  return out;
+}
+
+// Their global DOFs.
+std::vector<Index> global_dofs(const SpringDamper& support, const std::vector<Index>& positions) {
+  std::vector<Index> out;
+  for (Index p : positions)
+    out.push_back(support.nodes()[static_cast<std::size_t>(p / kDofsPerNode)] * kDofsPerNode +
+                  p % kDofsPerNode);
   return out;
 }
 
@@ -28,15 +32,17 @@ std::vector<Index> kept_dofs(const SpringDamper& support,
 
 SupportFuseDrop::SupportFuseDrop(std::string name, const SpringDamper& support, double failure,
                                  const std::function<bool(Index)>& integrated)
-    : ForceElement(std::move(name), kept_dofs(support, integrated)),
+    : SupportFuseDrop(std::move(name), support, failure, kept_positions(support, integrated)) {}
+
+SupportFuseDrop::SupportFuseDrop(std::string name, const SpringDamper& support, double failure,
+                                 const std::vector<Index>& positions)
+    : ForceElement(std::move(name), global_dofs(support, positions)),
+      stiffness_(support.stiffness()(positions, positions)),
+      damping_(support.damping()(positions, positions)),
       failure_(failure),
       time_(support.fuse() ? support.fuse()->time : 0.0),
       lost_(support.fuse() ? 1 - support.fuse()->residual : 0.0) {
   if (!support.fuse()) throw ModelError("a fuse's drop needs a support with a fuse");
-  std::vector<Index> positions;
-  kept_dofs(support, integrated, &positions);
-  stiffness_ = support.stiffness()(positions, positions);
-  damping_ = support.damping()(positions, positions);
 }
 
 std::vector<double> SupportFuseDrop::breakpoints() const {

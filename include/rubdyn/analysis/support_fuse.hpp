@@ -29,6 +29,9 @@ class SupportFuseDrop final : public ForceElement {
   double failure_time() const { return failure_; }
 
  private:
+  // `positions`: the kept DOFs among the support's own (6 per node).
+  SupportFuseDrop(std::string name, const SpringDamper& support, double failure,
+                  const std::vector<Index>& positions);
   void do_evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
                    ForceContribution& out) const override;
   Matrix stiffness_, damping_;    // K_s, C_s on the kept DOFs
