@@ -1,5 +1,8 @@
 #include "support/test_models.hpp"
 
+#include <memory>
+#include <numbers>
+
 #include "rubdyn/elements/rigid_disk.hpp"
 #include "rubdyn/elements/spring_damper.hpp"
 #include "rubdyn/elements/timoshenko_shaft.hpp"
@@ -96,6 +99,18 @@ dofs = ["uz", "rx", "ry", "rz"]
 [damping]
 model = "none"
 )";
+}
+
+Study unbalanced_at_constant_speed(const RotorModel& model, double speed, double amount,
+                                   double duration, int steps_per_turn) {
+  Study study;
+  study.model = std::make_shared<const RotorModel>(model);
+  study.speed = SpeedProfile::constant(speed);
+  study.loads.unbalances.push_back({model.node_index(1), amount, 0.0, 0.0});
+  study.transient.duration = duration;
+  study.transient.control.time_step = 2 * std::numbers::pi / speed / steps_per_turn;
+  study.transient.probe_nodes = {model.node_index(1)};
+  return study;
 }
 
 }  // namespace rubdyn::test

@@ -7,6 +7,7 @@
 #include "rubdyn/elements/material.hpp"
 #include "rubdyn/elements/timoshenko_shaft.hpp"
 #include "rubdyn/model/rotor_model.hpp"
+#include "rubdyn/study/study.hpp"
 #include "rubdyn/validation/reference_models.hpp"
 
 namespace rubdyn::test {
@@ -42,6 +43,11 @@ std::string disk_on_springs_model_table();
 /// fixed, on one grounded `[[support]]` named "bearing" whose keys are `bearing` (lines of
 /// TOML), SI, no damping: a Jeffcott rotor whose bearing is the test's.
 std::string jeffcott_model(const std::string& bearing);
+
+/// A transient study of `model` at a constant speed Ω (rad/s) for `duration` (s), driven by an
+/// unbalance of `amount` (mass·length) at node id 1, probed there, `steps_per_turn` steps a turn.
+Study unbalanced_at_constant_speed(const RotorModel& model, double speed, double amount,
+                                   double duration, int steps_per_turn);
 
 /// The end springs uniform_beam() uses (N/m and N·m/rad): lateral, rotational, axial, torsional.
 struct EndSprings {

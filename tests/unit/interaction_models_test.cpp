@@ -635,12 +635,14 @@ TEST(ContactLaws, ValuesByHandTheFloorAndTheDissipatedPower) {
   EXPECT_THROW((ContactLaw{1e5, 1.0, std::nullopt, -1}.check("radial gap")), ModelError);
   EXPECT_THROW((ContactLaw{0, 1.0, std::nullopt, 0}.check("radial gap")), ModelError);
   EXPECT_THROW((ContactLaw{0, 2.0, table.table, 0}.check("radial gap")), ModelError);
+  std::string message;
   try {
     ContactLaw{1e5, 0.5, std::nullopt, 0}.check("gap ring");
   } catch (const ModelError& e) {
-    EXPECT_NE(std::string(e.what()).find("gap ring: the force exponent must be >= 1"),
-              std::string::npos);
+    message = e.what();
   }
+  EXPECT_NE(message.find("gap ring: the force exponent must be >= 1"), std::string::npos)
+      << message;
 }
 
 // Squeeze-film damper (theory.md §6.8): on a circular centred orbit of radius e = ε c at whirl

@@ -99,18 +99,12 @@ TEST(BearingTables, TheTransientSettlesOnTheOrbitOfTheCoefficientsAtItsSpeed) {
   // 2000 rpm (209 rad/s), well below the x mode (408 rad/s there): kxx = 1.67e6 N/m, cxx = 333
   // N·s/m, decay time 2m/c = 0.06 s, so 1.2 s is 20 of them. Newmark at 400 steps a turn,
   // (ωh)²/12 = 2e-5, and the sampled peak, 1 − cos(π/400) = 3e-5: tolerance 1e-4 (measured
-  // 4e-6). (Near the
-  // resonance, at 5000 rpm, the same run is off by 1.3e-4: the scheme's period error is
-  // amplified there.) The bearing's recorded load in x is kxx(Ω) x + cxx(Ω) ẋ at that speed.
+  // 4e-6). Near the resonance, at 5000 rpm, the same run is off by 1.3e-4: the scheme's period
+  // error is amplified there. The bearing's recorded load in x is kxx(Ω) x + cxx(Ω) ẋ at that
+  // speed.
   const RotorModel model = read_model_string(kModel, "jeffcott.toml");
   const double speed = rpm_to_rad_s(2000), U = 1e-3;
-  Study study;
-  study.model = std::make_shared<const RotorModel>(model);
-  study.speed = SpeedProfile::constant(speed);
-  study.loads.unbalances.push_back({model.node_index(1), U, 0.0, 0.0});
-  study.transient.duration = 1.2;
-  study.transient.control.time_step = 2 * std::numbers::pi / speed / 400;
-  study.transient.probe_nodes = {model.node_index(1)};
+  const Study study = test::unbalanced_at_constant_speed(model, speed, U, 1.2, 400);
   const TransientResult r = run(build(study), study.transient);
   ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
   const Matrix& probe = r.probe_displacement[0];

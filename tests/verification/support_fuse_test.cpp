@@ -31,13 +31,7 @@ TEST(SupportFuse, FailsAtItsLoadAndTheWhirlBecomesTheWeakenedRotorsResponse) {
                      "fuse_residual = 0.25\nfuse_time = 0.01\n"),
       "fused.toml");
   const double m = 10.0, speed = 200.0, U = 1e-3, k = 0.25e6, c = 500.0;
-  Study study;
-  study.model = std::make_shared<const RotorModel>(model);
-  study.speed = SpeedProfile::constant(speed);
-  study.loads.unbalances.push_back({model.node_index(1), U, 0.0, 0.0});
-  study.transient.duration = 1.2;
-  study.transient.control.time_step = 2 * std::numbers::pi / speed / 800;
-  study.transient.probe_nodes = {model.node_index(1)};
+  const Study study = test::unbalanced_at_constant_speed(model, speed, U, 1.2, 800);
   const TransientResult r = run(build(study), study.transient);
   ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
 
@@ -82,12 +76,7 @@ TEST(SupportFuse, AFuseBelowItsLoadNeverFails) {
   const RotorModel model = read_model_string(
       jeffcott_model("kxx = 1e6\nkyy = 1e6\ncxx = 2000.0\ncyy = 2000.0\nfuse_load = 1000.0\n"),
       "fused.toml");
-  Study study;
-  study.model = std::make_shared<const RotorModel>(model);
-  study.speed = SpeedProfile::constant(200.0);
-  study.loads.unbalances.push_back({model.node_index(1), 1e-3, 0.0, 0.0});
-  study.transient.duration = 0.2;
-  study.transient.control.time_step = 1e-4;
+  const Study study = test::unbalanced_at_constant_speed(model, 200.0, 1e-3, 0.2, 400);
   const TransientResult r = run(build(study), study.transient);
   ASSERT_EQ(r.status, TransientResult::Status::Completed);
   EXPECT_TRUE(r.events.empty());
