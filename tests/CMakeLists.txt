@@ -5,7 +5,7 @@ set(RUBDYN_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(RUBDYN_EXAMPLES_DIR ${PROJECT_SOURCE_DIR}/examples)
 
 add_library(rubdyn_test_support STATIC support/reference_case.cpp support/test_models.cpp
-  support/test_systems.cpp)
+  support/test_systems.cpp support/tangent_check.cpp)
 target_include_directories(rubdyn_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rubdyn_test_support PUBLIC rubdyn::rubdyn rubdyn::io rubdyn::validation
   nlohmann_json::nlohmann_json fmt::fmt

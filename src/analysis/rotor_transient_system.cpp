@@ -475,15 +475,23 @@ bool RotorTransientSystem::add_nonlinear_force(double t, const Vector& q, const 
     const ForceContribution& c = last.out;
     if (!c.active) continue;
     any = true;
+    const auto add_entries = [&](Index i, Index j) {
+      if (c.d_force_d_q(i, j) != 0)
+        tangent->d_q.emplace_back(dofs[i], dofs[j], c.d_force_d_q(i, j));
+      if (c.d_force_d_qdot(i, j) != 0)
+        tangent->d_qdot.emplace_back(dofs[i], dofs[j], c.d_force_d_qdot(i, j));
+    };
+    if (!c.touched.empty()) {  // zero outside its touched DOFs (force_element.hpp)
+      for (Index i : c.touched) force[dofs[i]] += c.force[i];
+      if (tangent == nullptr) continue;
+      for (Index i : c.touched)
+        for (Index j : c.touched) add_entries(i, j);
+      continue;
+    }
     for (Index i = 0; i < n; ++i) force[dofs[i]] += c.force[i];
     if (tangent == nullptr) continue;
     for (Index i = 0; i < n; ++i)
-      for (Index j = 0; j < n; ++j) {
-        if (c.d_force_d_q(i, j) != 0)
-          tangent->d_q.emplace_back(dofs[i], dofs[j], c.d_force_d_q(i, j));
-        if (c.d_force_d_qdot(i, j) != 0)
-          tangent->d_qdot.emplace_back(dofs[i], dofs[j], c.d_force_d_qdot(i, j));
-      }
+      for (Index j = 0; j < n; ++j) add_entries(i, j);
   }
   return any;
 }

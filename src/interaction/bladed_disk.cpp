@@ -1,6 +1,8 @@
 #include "rubdyn/interaction/bladed_disk.hpp"
 
 #include <fmt/format.h>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -12,18 +14,34 @@ namespace {
 // Local DOF order: the disk node's ux, uy, uz, rx, ry, rz.
 constexpr int kX = 0, kY = 1, kZ = 2, kRx = 3, kRy = 4, kRz = 5;
 
-std::vector<Index> node_dofs(Index node) {
+// The disk node's six DOFs, then each ring node's ux, uy, uz (kRingBase on).
+constexpr Index kRingBase = 6;
+std::vector<Index> disk_dofs(Index node, const std::optional<CasingRing>& ring) {
   std::vector<Index> d;
   for (int i = 0; i < kDofsPerNode; ++i) d.push_back(node * kDofsPerNode + i);
+  if (ring)
+    for (Index r : ring->nodes()) {
+      if (r == node)
+        throw ModelError(fmt::format("the casing ring holds the disk node (position {})", node));
+      for (Dof k : {Dof::Ux, Dof::Uy, Dof::Uz}) d.push_back(global_dof(r, k));
+    }
   return d;
 }
 
 }  // namespace
 
-BladedDisk::BladedDisk(std::string name, Index node, BladedDiskParameters parameters)
-    : ForceElement(std::move(name), node_dofs(node)),
+BladedDisk::BladedDisk(std::string name, Index node, BladedDiskParameters parameters,
+                       std::optional<CasingRing> ring)
+    : ForceElement(std::move(name), disk_dofs(node, ring)),
       p_(std::move(parameters)),
-      law_{p_.stiffness, p_.exponent, p_.force_table, p_.contact_damping} {
+      law_{p_.stiffness, p_.exponent, p_.force_table, p_.contact_damping},
+      ring_(std::move(ring)) {
+  if (ring_) {
+    for (double a : ring_->angles()) {
+      ring_change_.push_back(p_.profile.round() ? 0.0 : p_.profile.at(a).change);
+      ring_least_change_ = std::min(ring_least_change_, ring_change_.back());
+    }
+  }
   // The same rules as the study reader's, for parameters set in code.
   if (p_.blades < 1 || p_.blades > 100000)
     throw ModelError(fmt::format("bladed disk: expected 1 to 100000 blades, got {}", p_.blades));
@@ -59,19 +77,37 @@ Eigen::Vector2d BladedDisk::blade_direction(double cos_psi, double sin_psi, int 
   return {cos_psi * o.x() - sin_psi * o.y(), sin_psi * o.x() + cos_psi * o.y()};
 }
 
+BladedDisk::TipOnCasing BladedDisk::tip_on_casing(const Vector& q, const Vector& qdot,
+                                                  const Eigen::Vector2d& dir) const {
+  TipOnCasing t;
+  t.tip = Eigen::Vector2d(q[kX], q[kY]) + p_.tip_radius * dir - p_.casing_offset;
+  t.velocity = Eigen::Vector2d(qdot[kX], qdot[kY]);
+  if (ring_) {
+    // The casing under the tip moves with the ring's chord at the blade's angle β.
+    t.share = ring_->at(std::atan2(dir.y(), dir.x()));
+    const Index a = kRingBase + 3 * static_cast<Index>(t.share.a);
+    const Index b = kRingBase + 3 * static_cast<Index>(t.share.b);
+    const double s = t.share.s;
+    t.tip -= (1 - s) * q.segment<2>(a) + s * q.segment<2>(b);
+    t.velocity -= (1 - s) * qdot.segment<2>(a) + s * qdot.segment<2>(b);
+    t.shape.change = (1 - s) * ring_change_[t.share.a] + s * ring_change_[t.share.b];
+  } else if (!p_.profile.round()) {
+    t.shape = p_.profile.at(std::atan2(t.tip.y(), t.tip.x()));
+  }
+  return t;
+}
+
 std::vector<BladedDisk::BladeContact> BladedDisk::blade_contacts(const KinematicState& state,
                                                                  const Vector& q,
                                                                  const Vector& qdot) const {
   std::vector<BladeContact> out;
-  const Eigen::Vector2d u(q[kX], q[kY]);
   const double cp = std::cos(state.angle), sp = std::sin(state.angle);
   for (int j = 0; j < p_.blades; ++j) {
     BladeContact c;
     c.angle = state.angle + p_.blade_phase + 2.0 * std::numbers::pi * j / p_.blades;
     const Eigen::Vector2d dir = blade_direction(cp, sp, j);
-    const Eigen::Vector2d tip = u + p_.tip_radius * dir - p_.casing_offset;
-    c.penetration =
-        tip.norm() - p_.casing_radius - p_.profile.at(std::atan2(tip.y(), tip.x())).change;
+    const TipOnCasing on = tip_on_casing(q, qdot, dir);
+    c.penetration = on.tip.norm() - p_.casing_radius - on.shape.change;
     if (c.penetration > 0 && p_.plowing) {
       const double v = state.speed * p_.tip_radius;
       double gamma = p_.plow.incidence;
@@ -84,26 +120,102 @@ std::vector<BladedDisk::BladeContact> BladedDisk::blade_contacts(const Kinematic
   return out;
 }
 
+namespace {
+
+// One blade's load on the disk node (ux, uy, uz, rx, ry, rz) and its derivatives with respect
+// to the tip's in-plane motion relative to the casing (u, u̇), the disk's tilt rates (ṙx, ṙy)
+// and its twist rate ṙz.
+struct BladeLoad {
+  Eigen::Matrix<double, 6, 1> force;
+  Eigen::Matrix<double, 6, 2> du, dud, drd;
+  Eigen::Matrix<double, 6, 1> dwz;
+  void clear() {
+    force.setZero();
+    du.setZero();
+    dud.setZero();
+    drd.setZero();
+    dwz.setZero();
+  }
+};
+
+// Adds a blade's load to the disk node's rows and columns and, on a casing ring, the reaction
+// −w F on the translations of the ring nodes under the tip (weights w: 1 − s and s) with the
+// ring's motion entering as −w u.
+void scatter(const BladeLoad& l, const CasingRing::Share* share, Index ring_base,
+             ForceContribution& out) {
+  for (int r = 0; r < 6; ++r) {
+    out.force[r] += l.force[r];
+    for (int k = 0; k < 2; ++k) {
+      out.d_force_d_q(r, k) += l.du(r, k);
+      out.d_force_d_qdot(r, k) += l.dud(r, k);
+      out.d_force_d_qdot(r, 3 + k) += l.drd(r, k);
+    }
+    out.d_force_d_qdot(r, 5) += l.dwz[r];
+  }
+  if (share == nullptr) return;
+  const std::array<std::pair<Index, double>, 2> nodes = {
+      std::pair{ring_base + 3 * static_cast<Index>(share->a), 1 - share->s},
+      std::pair{ring_base + 3 * static_cast<Index>(share->b), share->s}};
+  for (const auto& [at, w] : nodes) {
+    for (int r = 0; r < 6; ++r)
+      for (int k = 0; k < 2; ++k) {
+        out.d_force_d_q(r, at + k) -= w * l.du(r, k);
+        out.d_force_d_qdot(r, at + k) -= w * l.dud(r, k);
+      }
+    for (int c = 0; c < 3; ++c) {
+      out.force[at + c] -= w * l.force[c];
+      for (int k = 0; k < 2; ++k) {
+        out.d_force_d_q(at + c, k) -= w * l.du(c, k);
+        out.d_force_d_qdot(at + c, k) -= w * l.dud(c, k);
+        out.d_force_d_qdot(at + c, 3 + k) -= w * l.drd(c, k);
+      }
+      out.d_force_d_qdot(at + c, 5) -= w * l.dwz[c];
+      for (const auto& [other, wo] : nodes)
+        for (int k = 0; k < 2; ++k) {
+          out.d_force_d_q(at + c, other + k) += w * wo * l.du(c, k);
+          out.d_force_d_qdot(at + c, other + k) += w * wo * l.dud(c, k);
+        }
+    }
+    for (int c = 0; c < 3; ++c)
+      if (std::find(out.touched.begin(), out.touched.end(), at + c) == out.touched.end())
+        out.touched.push_back(at + c);
+  }
+}
+
+}  // namespace
+
 void BladedDisk::do_evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
                              ForceContribution& out) const {
   using Vec2 = Eigen::Vector2d;
   using Mat2 = Eigen::Matrix2d;
   const Mat2 J = (Mat2() << 0, -1, 1, 0).finished();
-  const Vec2 u(q[kX], q[kY]), ud(qdot[kX], qdot[kY]);
+  const Vec2 u(q[kX], q[kY]);
   const double mu = state.speed > 0 ? p_.friction(state.time) : 0.0;  // against spin: needs spin
   const double rb = p_.tip_radius, w = state.speed, rc = p_.casing_radius;
   const double cp = std::cos(state.angle), sp = std::sin(state.angle);
-  const double nearest = rc + p_.profile.min_change();  // no tip inside this radius touches
+  double nearest = rc + p_.profile.min_change();  // no tip inside this radius touches
+  if (ring_) {
+    // A tip touches only beyond R_c + min Δ − max |u_ring|: the ring may come closer.
+    double reach = 0;
+    for (std::size_t i = 0; i < ring_->size(); ++i)
+      reach = std::max(reach, q.segment<2>(kRingBase + 3 * static_cast<Index>(i)).squaredNorm());
+    nearest = std::max(0.0, rc + ring_least_change_ - std::sqrt(reach));
+    for (Index i = 0; i < 6; ++i) out.touched.push_back(i);
+  }
+  BladeLoad load;
   for (int j = 0; j < p_.blades; ++j) {
     const Vec2 dir = blade_direction(cp, sp, j);
     const double cb = dir.x(), sb = dir.y();
-    const Vec2 tip = u + rb * dir - p_.casing_offset;
+    Vec2 tip = u + rb * dir - p_.casing_offset;
     if (!(tip.squaredNorm() > nearest * nearest)) continue;  // most blades are clear: no root
+    const TipOnCasing on = tip_on_casing(q, qdot, dir);
+    tip = on.tip;
+    const CasingRing::Share& share = on.share;
+    const CasingProfile::Value& shape = on.shape;
+    const Vec2 tip_velocity = on.velocity + (w + qdot[kRz]) * rb * Vec2(-sb, cb);
     const double dist = tip.norm();
     // An out-of-round casing: r_p = |p| − R_c − Δ(θ) and ν = ∂r_p/∂u = e_r − (Δ′/|p|) e_t (the
-    // radial gap's, theory.md §6.1); round: ν = e_r.
-    const CasingProfile::Value shape =
-        p_.profile.round() ? CasingProfile::Value{} : p_.profile.at(std::atan2(tip.y(), tip.x()));
+    // radial gap's, theory.md §6.1); round, or on a ring (Δ at β, not at p's angle): ν = e_r.
     const double rp = dist - rc - shape.change;
     if (!(rp > 0)) continue;
     const Vec2 er = tip / dist, et = J * er;
@@ -113,8 +225,8 @@ void BladedDisk::do_evaluate(const KinematicState& state, const Vector& q, const
     const Mat2 dnu =
         lean == 0 ? der : Mat2(der + (lean / dist) * et * er.transpose() - lean * J * der);
     const Vec2 eb(-sb, cb);  // the blade's direction of motion
-    // The tip's velocity u̇ + (Ω + ṙz) R_b e_β and its radial speed into the casing ṙ_p.
-    const Vec2 tip_velocity = ud + (w + qdot[kRz]) * rb * eb;
+    // The tip's velocity u̇ + (Ω + ṙz) R_b e_β (relative to the casing) and its radial speed
+    // into the casing ṙ_p.
     const ContactLaw::Value law = law_.at(rp, nu.dot(tip_velocity));
     const double n = law.force;
     if (!(n > 0)) {  // separating faster than the contact follows: no force
@@ -135,6 +247,7 @@ void BladedDisk::do_evaluate(const KinematicState& state, const Vector& q, const
     Mat2 df_dud = -nu * dn_dud.transpose();
     Vec2 df_dwz = -dn_dwz * nu;
     Mat2 df_drd = Mat2::Zero();  // columns: ∂/∂ṙx, ∂/∂ṙy
+    load.clear();
     out.dissipated_power += law.dissipated_power;
     if (mu != 0) {
       f += -mu * n * et;
@@ -164,43 +277,37 @@ void BladedDisk::do_evaluate(const KinematicState& state, const Vector& q, const
       df_drd += -sg * eb * dfp_drd.transpose();
       // Axial part along +z and its moments about x and y (P12, P16, P17).
       const double fa = fp * cg;
-      out.force[kZ] += fa;
-      out.force[kRx] += fa * rb * sb;
-      out.force[kRy] += -fa * rb * cb;
+      load.force[kZ] = fa;
+      load.force[kRx] = fa * rb * sb;
+      load.force[kRy] = -fa * rb * cb;
       for (int k = 0; k < 2; ++k) {
         const double dq = cg * dfp_du[k], dv = cg * dfp_drd[k];
-        out.d_force_d_q(kZ, k) += dq;
-        out.d_force_d_q(kRx, k) += dq * rb * sb;
-        out.d_force_d_q(kRy, k) += -dq * rb * cb;
-        out.d_force_d_qdot(kZ, kRx + k) += dv;
-        out.d_force_d_qdot(kRx, kRx + k) += dv * rb * sb;
-        out.d_force_d_qdot(kRy, kRx + k) += -dv * rb * cb;
+        load.du(kZ, k) = dq;
+        load.du(kRx, k) = dq * rb * sb;
+        load.du(kRy, k) = -dq * rb * cb;
+        load.drd(kZ, k) = dv;
+        load.drd(kRx, k) = dv * rb * sb;
+        load.drd(kRy, k) = -dv * rb * cb;
       }
-      out.dissipated_power += fp * sg * ((w + qdot[kRz]) * rb + eb.dot(ud));
+      out.dissipated_power += fp * sg * eb.dot(tip_velocity);  // (Ω + ṙz) R_b + e_β·u̇
     }
     // Tip forces act at R_b (cos β, sin β) from the disk centre: torque M_z = R_b (cos β f_y − sin
     // β f_x).
-    out.force[kX] += f.x();
-    out.force[kY] += f.y();
-    out.force[kRz] += rb * (cb * f.y() - sb * f.x());
-    for (int k = 0; k < 2; ++k) {
-      out.d_force_d_q(kX, k) += df_du(0, k);
-      out.d_force_d_q(kY, k) += df_du(1, k);
-      out.d_force_d_q(kRz, k) += rb * (cb * df_du(1, k) - sb * df_du(0, k));
-      out.d_force_d_qdot(kX, kRx + k) += df_drd(0, k);
-      out.d_force_d_qdot(kY, kRx + k) += df_drd(1, k);
-      out.d_force_d_qdot(kRz, kRx + k) += rb * (cb * df_drd(1, k) - sb * df_drd(0, k));
-    }
+    const Eigen::RowVector2d arm(-rb * sb, rb * cb);  // M_z = arm · f
+    load.force[kX] = f.x();
+    load.force[kY] = f.y();
+    load.force[kRz] = arm * f;
+    load.du.topRows<2>() = df_du;
+    load.du.row(kRz) = arm * df_du;
+    load.drd.topRows<2>() = df_drd;
+    load.drd.row(kRz) = arm * df_drd;
     if (law.d_rate != 0) {
-      for (int k = 0; k < 2; ++k) {
-        out.d_force_d_qdot(kX, k) += df_dud(0, k);
-        out.d_force_d_qdot(kY, k) += df_dud(1, k);
-        out.d_force_d_qdot(kRz, k) += rb * (cb * df_dud(1, k) - sb * df_dud(0, k));
-      }
-      out.d_force_d_qdot(kX, kRz) += df_dwz.x();
-      out.d_force_d_qdot(kY, kRz) += df_dwz.y();
-      out.d_force_d_qdot(kRz, kRz) += rb * (cb * df_dwz.y() - sb * df_dwz.x());
+      load.dud.topRows<2>() = df_dud;
+      load.dud.row(kRz) = arm * df_dud;
+      load.dwz.head<2>() = df_dwz;
+      load.dwz[kRz] = arm * df_dwz;
     }
+    scatter(load, ring_ ? &share : nullptr, kRingBase, out);
   }
 }
 

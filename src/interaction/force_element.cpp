@@ -14,9 +14,22 @@ void ForceElement::evaluate(const KinematicState& state, const Vector& q, const 
   // A mis-sized vector (e.g. from a binding) must never read past the end.
   if (q.size() != n || qdot.size() != n) [[unlikely]]
     throw_wrong_size(q.size(), qdot.size());
-  out.force.setZero(n);
-  out.d_force_d_q.setZero(n, n);
-  out.d_force_d_qdot.setZero(n, n);
+  if (!out.touched.empty() && out.force.size() == n && out.d_force_d_q.rows() == n &&
+      out.d_force_d_q.cols() == n && out.d_force_d_qdot.rows() == n &&
+      out.d_force_d_qdot.cols() == n) {
+    // Zero elsewhere already: clearing what the last evaluation touched is enough (a ring of
+    // 64 nodes has 17 000 entries, a contact on it touches 49).
+    for (Index i : out.touched) {
+      out.force[i] = 0;
+      for (Index j : out.touched) out.d_force_d_q(i, j) = out.d_force_d_qdot(i, j) = 0;
+    }
+    out.touched.clear();
+  } else {
+    out.force.setZero(n);
+    out.d_force_d_q.setZero(n, n);
+    out.d_force_d_qdot.setZero(n, n);
+    out.touched.clear();
+  }
   out.dissipated_power = 0;
   out.active = false;
   out.contacts = 0;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <fmt/format.h>
+
 #include "rubdyn/core/error.hpp"
 
 namespace rubdyn {
@@ -27,6 +29,42 @@ std::vector<Index> gap_dofs(Index rotor, std::optional<Index> casing, bool torqu
 
 }  // namespace
 
+void check_radial_gap(const RadialGapParameters& p, std::string_view element) {
+  const auto fail = [&](std::string_view what) {
+    throw ModelError(fmt::format("{}: {}", element, what));
+  };
+  if (!(p.clearance >= 0)) fail("clearance must be >= 0");
+  if (!(p.friction.min_value() >= 0)) fail("friction must be >= 0");
+  if (!(p.radius >= 0)) fail("the radius must be >= 0");
+  if (!p.casing_offset.allFinite()) fail("the casing offset must be finite");
+  ContactLaw{p.stiffness, p.exponent, p.force_table, p.contact_damping}.check(element);
+  if (!(p.clearance + p.profile.min_change() >= 0))
+    fail("the casing profile closes the clearance somewhere (g + Δ < 0)");
+  if (p.slip == RadialGapParameters::Slip::Surface && !(p.regularization_velocity > 0))
+    fail("slip = surface needs a regularization velocity > 0");
+  if (p.static_friction != 0) {
+    if (p.slip != RadialGapParameters::Slip::Surface || !(p.stribeck_velocity > 0))
+      fail("static friction needs slip = surface and a Stribeck velocity > 0");
+    if (!(p.friction.min_value() > 0) || !(p.static_friction >= max_value(p.friction)))
+      fail("static friction needs a friction > 0 at all times and at most the static one");
+  }
+}
+
+SlipFactor slip_factor(const RadialGapParameters& p, double mu, double v_slip) {
+  if (p.slip != RadialGapParameters::Slip::Surface) return {};
+  const double t = std::tanh(v_slip / p.regularization_velocity);
+  SlipFactor f{t, (1 - t * t) / p.regularization_velocity};
+  if (p.static_friction > 0) {
+    // Stick–slip: μ(v) = μ + (μ_s − μ) exp(−(v/v_s)²), so σ = (1 + a e) tanh(v/v_reg) with
+    // a = μ_s/μ − 1 and e = exp(−(v/v_s)²), smooth through v = 0.
+    const double a = p.static_friction / mu - 1, x = v_slip / p.stribeck_velocity;
+    const double e = std::exp(-x * x);
+    f.value = (1 + a * e) * t;
+    f.slope = (1 + a * e) * f.slope - 2 * a * e * x / p.stribeck_velocity * t;
+  }
+  return f;
+}
+
 RadialGap::RadialGap(std::string name, Index rotor_node, std::optional<Index> case_node,
                      RadialGapParameters parameters)
     : ForceElement(std::move(name), gap_dofs(rotor_node, case_node, parameters.radius > 0)),
@@ -34,25 +72,7 @@ RadialGap::RadialGap(std::string name, Index rotor_node, std::optional<Index> ca
       law_{p_.stiffness, p_.exponent, p_.force_table, p_.contact_damping},
       has_case_(case_node.has_value()),
       has_torque_(p_.radius > 0) {
-  if (!(p_.clearance >= 0)) throw ModelError("radial gap: clearance must be >= 0");
-  if (!(p_.friction.min_value() >= 0)) throw ModelError("radial gap: friction must be >= 0");
-  if (!(p_.radius >= 0)) throw ModelError("radial gap: the radius must be >= 0");
-  if (!p_.casing_offset.allFinite())
-    throw ModelError("radial gap: the casing offset must be finite");
-  law_.check("radial gap");
-  if (!(p_.clearance + p_.profile.min_change() >= 0))
-    throw ModelError("radial gap: the casing profile closes the clearance somewhere (g + Δ < 0)");
-  if (p_.slip == RadialGapParameters::Slip::Surface && !(p_.regularization_velocity > 0))
-    throw ModelError("radial gap: slip = surface needs a regularization velocity > 0");
-  if (p_.static_friction != 0) {
-    if (p_.slip != RadialGapParameters::Slip::Surface || !(p_.stribeck_velocity > 0))
-      throw ModelError(
-          "radial gap: static friction needs slip = surface and a Stribeck velocity > 0");
-    if (!(p_.friction.min_value() > 0) || !(p_.static_friction >= max_value(p_.friction)))
-      throw ModelError(
-          "radial gap: static friction needs a friction > 0 at all times and at most the static "
-          "one");
-  }
+  check_radial_gap(p_, "radial gap");
 }
 
 void RadialGap::do_evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
@@ -115,17 +135,9 @@ void RadialGap::do_evaluate(const KinematicState& state, const Vector& q, const 
     Vec2 ds_du = Vec2::Zero(), ds_dv = Vec2::Zero();
     double ds_dtwist = 0;
     if (p_.slip == RadialGapParameters::Slip::Surface) {
-      const double t = std::tanh(v_slip / p_.regularization_velocity);
-      s = t;
-      double sp = (1 - t * t) / p_.regularization_velocity;
-      if (p_.static_friction > 0) {
-        // Stick–slip: μ(v) = μ + (μ_s − μ) exp(−(v/v_s)²), so s = (1 + a e) tanh(v/v_reg) with
-        // a = μ_s/μ − 1 and e = exp(−(v/v_s)²), smooth through v = 0.
-        const double a = p_.static_friction / mu - 1, x = v_slip / p_.stribeck_velocity;
-        const double e = std::exp(-x * x);
-        s = (1 + a * e) * t;
-        sp = (1 + a * e) * sp - 2 * a * e * x / p_.stribeck_velocity * t;
-      }
+      const SlipFactor slip = slip_factor(p_, mu, v_slip);
+      s = slip.value;
+      const double sp = slip.slope;
       const double w = u.x() * ud.y() - u.y() * ud.x();
       ds_du = sp * (Vec2(ud.y(), -ud.x()) / r - (w / (r * r)) * er);  // ∂(e_t·u̇)/∂u
       ds_dv = sp * et;

@@ -542,6 +542,19 @@ std::vector<InteractionSpec> read_interactions(TableReader& root, const RotorMod
       if (*spec.case_node == spec.node)
         t.fail("case_node", "the case node must differ from the rotor node");
     }
+    // Or a flexible casing ring of the structure, for a radial gap or a bladed disk.
+    if (t.has("casing_ring")) {
+      if (spec.case_node) t.fail("casing_ring", "give 'case_node' or 'casing_ring', not both");
+      if (type != "radial_gap" && type != "bladed_disk")
+        t.fail("casing_ring", "a casing ring is for a radial gap or a bladed disk");
+      spec.casing_ring = t.integer_list("casing_ring");
+      for (int id : spec.casing_ring) {
+        if (std::none_of(model.nodes().begin(), model.nodes().end(),
+                         [&](const Node& n) { return n.id == id; }))
+          t.fail("casing_ring", fmt::format("the model has no node {}", id));
+        if (id == spec.node) t.fail("casing_ring", fmt::format("node {} is the rotor node", id));
+      }
+    }
     // The friction and plowing laws take a positive spin: not a counter-rotating spool's.
     const int spool = model.node_spools()[static_cast<std::size_t>(model.node_index(spec.node))];
     if (spool != kNoSpool && model.spools()[static_cast<std::size_t>(spool)].speed_ratio < 0)
@@ -581,6 +594,13 @@ void read_interface_loads(TableReader& o, const RotorModel& model,
       if (!support && !contact)
         o.fail("interface_loads",
                fmt::format("\"{}\" is neither a support of the model nor an interaction", name));
+      if (std::any_of(interactions.begin(), interactions.end(), [&](const InteractionSpec& i) {
+            return i.name == name && !i.casing_ring.empty();
+          }))
+        o.fail("interface_loads",
+               fmt::format("\"{}\" loads a casing ring, shared between nodes as it turns: name "
+                           "the supports or mounts the ring's load reaches instead",
+                           name));
       if (std::count(study.interface_loads.begin(), study.interface_loads.end(), name) > 0)
         o.fail("interface_loads", fmt::format("\"{}\" is listed twice", name));
       study.interface_loads.push_back(name);

@@ -22,8 +22,9 @@ constexpr const char* kSingularMass =
 // against the solution, in at most kSeriesMaxTerms terms each at most kSeriesMaxContraction of
 // the one before; past kSeriesTermsBeforeRefresh terms the next step factorises afresh. Three
 // terms reach rounding while the speed has moved by about 1e-5 of M/(βh²) against G/(βh).
-// The sparse path's low-rank update keeps J⁻¹ E_P (n × p): up to this many DOFs P.
-constexpr Index kSparseLowRankMost = 64;
+// The sparse path's low-rank update keeps J⁻¹ E_P (n × p), p solves at each factorisation of
+// the linear part: up to this many DOFs P (a bladed disk in a casing ring of 64 nodes has 198).
+constexpr Index kSparseLowRankMost = 256;
 
 constexpr double kSeriesTolerance = 1e-15, kSeriesMaxContraction = 0.05;
 constexpr int kSeriesMaxTerms = 8, kSeriesTermsBeforeRefresh = 3;
@@ -104,11 +105,12 @@ class GeneralizedAlphaIntegrator::Impl {
           local_of[static_cast<std::size_t>(d)] = static_cast<Index>(low_rank_dofs.size());
           low_rank_dofs.push_back(d);
         }
-    // Worth it while p stays well below n (dense: otherwise the full inverse is as cheap; sparse:
-    // each factorisation of the linear part costs p more solves for J⁻¹ E_P).
+    // Worth it while p stays well below n (dense: otherwise the full inverse is as cheap) or,
+    // sparse, while p is moderate: each factorisation of the linear part costs p more solves for
+    // J⁻¹ E_P. An update uses only the DOFs of P its tangent touches, which must stay few.
     const auto p = static_cast<Index>(low_rank_dofs.size());
-    low_rank =
-        control.low_rank_updates && p > 0 && 3 * p <= n && (dense || p <= kSparseLowRankMost);
+    low_rank = control.low_rank_updates && p > 0 && (dense ? 3 * p <= n : p <= kSparseLowRankMost);
+    touched_of.assign(static_cast<std::size_t>(p), -1);
     // M is factorised once for the accelerations at the start and after breakpoints, over the
     // DOFs that have mass: a massless DOF (a shaft of density 0) is held by stiffness alone, its
     // row is K q = f, and its acceleration is left at 0 (no M multiplies it; the scheme's own
@@ -224,25 +226,62 @@ class GeneralizedAlphaIntegrator::Impl {
     drift_k = key.ck * (key.k - last_key.k);
   }
 
-  /// T = −c_K ∂g/∂q − c_C ∂g/∂q̇ on P and the LU of S = I + T A_PP; false if S is singular or
-  /// an entry lies outside P.
+  /// T = −c_K ∂g/∂q − c_C ∂g/∂q̇ on the DOFs of P it touches (Q: a contact on a casing ring
+  /// touches a few of the ring's many DOFs) and the LU of S = I + T A_QQ; false if S is
+  /// singular, an entry lies outside P, or Q is too large a share of J for the update to pay.
   bool update_low_rank(const Key& key, const NonlinearTangent& tangent) {
     const Index p = static_cast<Index>(low_rank_dofs.size());
-    update.setZero(p, p);
-    auto add = [&](const std::vector<Eigen::Triplet<double>>& entries, double scale) {
-      for (const auto& e : entries) {
-        const Index i = local_of[static_cast<std::size_t>(e.row())];
-        const Index j = local_of[static_cast<std::size_t>(e.col())];
-        if (i < 0 || j < 0) return false;
-        update(i, j) -= scale * e.value();
-      }
-      return true;
-    };
-    if (!add(tangent.d_q, key.ck) || !add(tangent.d_qdot, key.cc)) return false;
-    small_lu.compute(Matrix::Identity(p, p) + update * inverse_block);
+    touched.clear();
+    for (const auto* entries : {&tangent.d_q, &tangent.d_qdot})
+      for (const auto& e : *entries)
+        for (Index d : {e.row(), e.col()}) {
+          const Index i = local_of[static_cast<std::size_t>(d)];
+          if (i < 0) {
+            clear_touched();
+            return false;
+          }
+          if (touched_of[static_cast<std::size_t>(i)] < 0) {
+            touched_of[static_cast<std::size_t>(i)] = static_cast<Index>(touched.size());
+            touched.push_back(i);
+          }
+        }
+    const auto q = static_cast<Index>(touched.size());
+    // All of P (a contact on one node): A_PP and A_{:,P} as kept, in P's order.
+    all_touched = q == p;
+    if (all_touched)
+      for (Index i = 0; i < p; ++i) touched_of[static_cast<std::size_t>(i)] = i;
+    if (!all_touched && 3 * q > n) {
+      clear_touched();
+      return false;
+    }
+    update.setZero(q, q);
+    for (const auto* entries : {&tangent.d_q, &tangent.d_qdot}) {
+      const double scale = entries == &tangent.d_q ? key.ck : key.cc;
+      for (const auto& e : *entries)
+        update(touched_of[static_cast<std::size_t>(local_of[static_cast<std::size_t>(e.row())])],
+               touched_of[static_cast<std::size_t>(local_of[static_cast<std::size_t>(e.col())])]) -=
+            scale * e.value();
+    }
+    if (all_touched) {
+      small_lu.compute(Matrix::Identity(p, p) + update * inverse_block);
+    } else {
+      touched_dofs.resize(static_cast<std::size_t>(q));
+      for (Index k = 0; k < q; ++k)
+        touched_dofs[static_cast<std::size_t>(k)] =
+            low_rank_dofs[static_cast<std::size_t>(touched[static_cast<std::size_t>(k)])];
+      touched_columns = inverse_columns(Eigen::all, touched);
+      small_lu.compute(Matrix::Identity(q, q) + update * inverse_block(touched, touched));
+    }
+    clear_touched();
     // A pivot test, not rcond(): the estimate's extra solves cost more than this p×p LU itself.
     const auto pivots = small_lu.matrixLU().diagonal().cwiseAbs();
     return pivots.minCoeff() > 1e-14 * pivots.maxCoeff();
+  }
+  void clear_touched() {
+    if (all_touched)
+      std::fill(touched_of.begin(), touched_of.end(), -1);
+    else
+      for (Index i : touched) touched_of[static_cast<std::size_t>(i)] = -1;
   }
 
   bool factorize_full(const Key& key, const NonlinearTangent& tangent, IntegrationStats& stats) {
@@ -339,10 +378,11 @@ class GeneralizedAlphaIntegrator::Impl {
     else
       out = slu.solve(rhs);
     if (!update_active) return;
-    picked = out(low_rank_dofs);  // gathered first: a product of a picked view allocates
+    // Gathered first: a product of a picked view allocates.
+    picked = all_touched ? out(low_rank_dofs) : out(touched_dofs);
     gathered.noalias() = update * picked;
     correction = small_lu.solve(gathered);
-    out.noalias() -= inverse_columns * correction;
+    out.noalias() -= (all_touched ? inverse_columns : touched_columns) * correction;
   }
 
   const SecondOrderSystem& sys;
@@ -362,6 +402,11 @@ class GeneralizedAlphaIntegrator::Impl {
   std::vector<Index> low_rank_dofs, local_of;
   bool low_rank = false, update_active = false;
   Matrix inverse_columns, inverse_block, update;
+  // The part Q of P the last update touched: positions in P, each one's position in Q (−1
+  // outside, kept so between updates), its DOFs, A_{:,Q}; all_touched: Q is P, in P's order.
+  std::vector<Index> touched, touched_of, touched_dofs;
+  Matrix touched_columns;
+  bool all_touched = true;
   Eigen::PartialPivLU<Matrix> small_lu;
   Vector picked, gathered, correction;
   Eigen::SparseLU<SparseMatrix> slu, mass_slu;

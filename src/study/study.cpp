@@ -5,6 +5,7 @@
 
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/interaction/casing_coupled.hpp"
+#include "rubdyn/interaction/ring_radial_gap.hpp"
 
 namespace rubdyn {
 namespace {
@@ -61,16 +62,40 @@ std::shared_ptr<const ForceElement> build_interaction(const InteractionSpec& spe
     throw ModelError(fmt::format("{}: the case node must differ from the rotor node", where()));
   std::optional<Index> casing;
   if (spec.case_node) casing = position(*spec.case_node);
+  // A casing ring: its nodes and their rest positions about the rotor node's axis.
+  std::vector<Index> ring_nodes;
+  std::vector<Eigen::Vector2d> ring_positions;
+  if (!spec.casing_ring.empty()) {
+    if (spec.case_node)
+      throw ModelError(fmt::format("{}: give a case node or a casing ring, not both", where()));
+    if (!std::holds_alternative<RadialGapParameters>(spec.parameters) &&
+        !std::holds_alternative<BladedDiskParameters>(spec.parameters))
+      throw ModelError(fmt::format(
+          "{}: a casing ring is for a radial gap or a bladed disk; give a case node", where()));
+    const Node& axis = model.nodes()[static_cast<std::size_t>(node)];
+    for (int id : spec.casing_ring) {
+      const Index at = position(id);
+      if (at == node)
+        throw ModelError(fmt::format("{}: the casing ring holds the rotor node {}", where(), id));
+      const Node& n = model.nodes()[static_cast<std::size_t>(at)];
+      ring_nodes.push_back(at);
+      ring_positions.emplace_back(n.x - axis.x, n.y - axis.y);
+    }
+  }
   try {
+    std::optional<CasingRing> ring;
+    if (!ring_nodes.empty()) ring.emplace(ring_nodes, ring_positions, spec.casing_ring);
     return std::visit(
         Overloaded{
             [&](const RadialGapParameters& p) -> std::shared_ptr<const ForceElement> {
+              if (ring) return std::make_shared<RingRadialGap>(spec.name, node, *ring, p);
               return std::make_shared<RadialGap>(spec.name, node, casing, p);
             },
             [&](const GapRingParameters& p) -> std::shared_ptr<const ForceElement> {
               return on_casing(std::make_shared<GapRing>(spec.name, node, p), casing);
             },
             [&](const BladedDiskParameters& p) -> std::shared_ptr<const ForceElement> {
+              if (ring) return std::make_shared<BladedDisk>(spec.name, node, p, *ring);
               return on_casing(std::make_shared<BladedDisk>(spec.name, node, p), casing);
             },
             [&](const NonlinearSpringParameters& p) -> std::shared_ptr<const ForceElement> {

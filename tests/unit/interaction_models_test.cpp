@@ -12,46 +12,14 @@
 #include "rubdyn/interaction/gap_ring.hpp"
 #include "rubdyn/interaction/radial_gap.hpp"
 #include "rubdyn/interaction/squeeze_film_damper.hpp"
+#include "support/tangent_check.hpp"
 
 namespace rubdyn {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test::expect_tangents_match;
 
-// Central differences of the element force: the error is O(h²) ≈ 1e-10 relative at h = 1e-5 of
-// the state scale. Each entry must agree to 1e-6 of itself plus 1e-9 of the largest force over
-// the state scale (so small rows, such as the axial plowing terms, are checked too; the laws are
-// smooth away from contact onset, where these states are kept).
-void expect_tangents_match(const ForceElement& e, const KinematicState& s, const Vector& q,
-                           const Vector& v, double scale_q, double scale_v) {
-  ForceContribution c, cp, cm;
-  e.evaluate(s, q, v, c);
-  ASSERT_TRUE(c.active);
-  const Index n = q.size();
-  const double fscale = std::max(c.force.cwiseAbs().maxCoeff(), 1e-300);
-  for (Index j = 0; j < n; ++j) {
-    for (int which = 0; which < 2; ++which) {
-      const double h = 1e-5 * (which == 0 ? scale_q : scale_v);
-      Vector qp = q, qm = q, vp = v, vm = v;
-      if (which == 0) {
-        qp[j] += h;
-        qm[j] -= h;
-      } else {
-        vp[j] += h;
-        vm[j] -= h;
-      }
-      e.evaluate(s, qp, vp, cp);
-      e.evaluate(s, qm, vm, cm);
-      const Vector fd = (cp.force - cm.force) / (2 * h);
-      const Vector an = which == 0 ? Vector(c.d_force_d_q.col(j)) : Vector(c.d_force_d_qdot.col(j));
-      const double dscale = fscale / (which == 0 ? scale_q : scale_v);
-      const Vector allowed = 1e-6 * an.cwiseAbs().array() + 1e-9 * dscale;
-      EXPECT_TRUE(((fd - an).cwiseAbs().array() <= allowed.array()).all())
-          << e.kind() << (which == 0 ? " d/dq" : " d/dqdot") << " column " << j << "\nfd "
-          << fd.transpose() << "\nan " << an.transpose();
-    }
-  }
-}
+constexpr double kPi = std::numbers::pi;
 
 // The tangent checks' 16-blade disk: R_b = 10, R_c = 10.2, k = 5e5 per blade, an offset casing,
 // with the 30° plowing force or friction 0.1; and the state they take it at (blades in contact).

@@ -11,6 +11,7 @@
 #include "rubdyn/core/piecewise_linear.hpp"
 
 #include "rubdyn/interaction/casing_profile.hpp"
+#include "rubdyn/interaction/casing_ring.hpp"
 #include "rubdyn/interaction/contact_law.hpp"
 #include "rubdyn/interaction/force_element.hpp"
 
@@ -48,13 +49,20 @@ struct BladedDiskParameters {
 
 class BladedDisk final : public ForceElement {
  public:
-  BladedDisk(std::string name, Index node, BladedDiskParameters parameters);
+  /// `node` is the disk's node position. On a flexible casing `ring` (casing_ring.hpp,
+  /// theory.md §6.9) each tip meets the ring's chord at the blade's angle β_j, whose motion
+  /// (1 − s) u_a + s u_b it reads, and the two nodes take the reaction with the same weights on
+  /// ux, uy and uz; the profile is then taken at the ring's node angles.
+  BladedDisk(std::string name, Index node, BladedDiskParameters parameters,
+             std::optional<CasingRing> ring = std::nullopt);
   std::string_view kind() const override { return "bladed_disk"; }
   int contact_points() const override { return p_.blades; }
   /// A centred casing and constant friction (the blades turn with ψ).
   bool axisymmetric() const override {
-    return p_.casing_offset.isZero() && p_.friction.is_constant();
+    return !ring_ && p_.casing_offset.isZero() && p_.friction.is_constant();
   }
+  /// The flexible casing ring, if the blades rub one.
+  const std::optional<CasingRing>& ring() const { return ring_; }
   std::vector<Eigen::Vector2d> clearance_outline() const override;
   const BladedDiskParameters& parameters() const { return p_; }
 
@@ -73,8 +81,20 @@ class BladedDisk final : public ForceElement {
   /// cos and sin of β_j = ψ + β₀ + 2πj/N by rotating the blade's fixed offset β₀ + 2πj/N by ψ
   /// (one sincos per evaluation instead of N).
   Eigen::Vector2d blade_direction(double cos_psi, double sin_psi, int j) const;
+  /// A tip (blade direction `dir`) relative to the casing under it: its position from the
+  /// casing centre and its in-plane velocity without the spin's R_b (Ω + ṙz) e_β (length,
+  /// length/s), the ring's chord there (on a ring) and the profile's change Δ there.
+  struct TipOnCasing {
+    Eigen::Vector2d tip, velocity;
+    CasingRing::Share share;
+    CasingProfile::Value shape;
+  };
+  TipOnCasing tip_on_casing(const Vector& q, const Vector& qdot, const Eigen::Vector2d& dir) const;
   BladedDiskParameters p_;
   ContactLaw law_;
+  std::optional<CasingRing> ring_;
+  std::vector<double> ring_change_;               ///< Δ at each ring node (length)
+  double ring_least_change_ = 0;                  ///< min(0, min Δ at the ring nodes)
   std::vector<Eigen::Vector2d> offsets_;          ///< (cos, sin) of β₀ + 2πj/N
   double sin_incidence_ = 0, cos_incidence_ = 0;  ///< of γ₀ (cos 0 without the axial force)
 };

@@ -32,6 +32,11 @@ struct ForceContribution {
   bool active = false;         ///< false when the element exerts no force (e.g. an open gap)
   int contacts = 0;            ///< blades or gap elements in contact
   double max_penetration = 0;  ///< largest penetration among the contacts (length unit)
+  /// Set by an element on many DOFs that loads few of them at a time (a contact on a casing
+  /// ring touches two of its nodes): the local DOFs (positions in dofs(), each once) that this
+  /// evaluation's force and tangents use. Every entry outside them is zero, so an assembly
+  /// need only read these rows and columns. Empty: any entry may be non-zero.
+  std::vector<Index> touched;
 };
 
 class ForceElement {
@@ -56,7 +61,8 @@ class ForceElement {
 
   /// Evaluates the element at local displacements q and velocities qdot (on dofs()).
   /// Checks the sizes (always, also in release builds: ModelError naming the element),
-  /// then calls do_evaluate(); `out` is resized and zeroed first.
+  /// then calls do_evaluate(); `out` is resized and zeroed first (only its touched entries, if
+  /// it lists them and has the sizes already: it is then zero elsewhere).
   void evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
                 ForceContribution& out) const;
 

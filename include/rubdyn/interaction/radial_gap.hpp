@@ -5,6 +5,7 @@
 #pragma once
 
 #include <optional>
+#include <string_view>
 
 #include "rubdyn/core/piecewise_linear.hpp"
 #include "rubdyn/interaction/casing_profile.hpp"
@@ -40,6 +41,17 @@ struct RadialGapParameters {
   /// u − u_case − offset); round when empty (casing_profile.hpp).
   CasingProfile profile;
 };
+
+/// The friction's direction factor σ and dσ/dv at the slip speed v (length/s), for friction
+/// −μ N σ e_t: 1 against spin; against the surface slip tanh(v/v_reg), times the Stribeck rise
+/// (1 + (μ_s/μ − 1) exp(−(v/v_s)²)) with stick–slip (μ > 0 then).
+struct SlipFactor {
+  double value = 1, slope = 0;
+};
+SlipFactor slip_factor(const RadialGapParameters& p, double mu, double v_slip);
+/// ModelError unless the parameters are consistent (the clearance, friction, contact law,
+/// slip and stick–slip rules), naming `element`.
+void check_radial_gap(const RadialGapParameters& p, std::string_view element);
 
 class RadialGap final : public ForceElement {
  public:

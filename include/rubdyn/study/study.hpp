@@ -38,6 +38,10 @@ struct InteractionSpec {
   int node = 0;                  ///< the rotor node id the element acts on
   std::optional<int> case_node;  ///< a casing node id (default: ground, a rigid casing)
   Parameters parameters;
+  /// A flexible casing ring's node ids, in any order around the rotor axis (casing_ring.hpp):
+  /// the contact meets the ring's chords and loads its nodes. Excludes case_node; radial gap
+  /// and bladed disk only.
+  std::vector<int> casing_ring = {};
 };
 
 /// The element type's name as in study files: "radial_gap", "gap_ring", "bladed_disk",
