@@ -168,7 +168,7 @@ TEST(FlexibleCasing, TheEnergyBudgetClosesWithTheRingsMotionInIt) {
   for (const EnergyBudgetRow& row : r.spin->energy) worst = std::max(worst, std::abs(row.residual));
   // Average acceleration keeps the budget to the Newton tolerance: a contact force that were not
   // the gradient of its potential on the ring's nodes, or a reaction missing from them, would
-  // leave a residual of the order of the rub work. Measured 3e-12 of the spin energy.
+  // leave a residual of the order of the rub work. Measured 7e-13 of the spin energy.
   EXPECT_LT(worst, 1e-9 * r.spin->energy.front().spin_kinetic);
   EXPECT_LT(r.spin->energy.back().interactions, 0.0);  // the rub took energy out
   // The ring's nodes move under the contact, not only its centre.
