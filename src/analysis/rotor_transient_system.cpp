@@ -260,6 +260,89 @@ RotorTransientSystem::RotorTransientSystem(std::shared_ptr<const LinearRotorSyst
                                          std::move(*free_spin));
     spool_->set_coupling_matrices(gyroscopic_, spin_acceleration_);
   }
+  bool stateful = false;
+  force_states_ = std::make_shared<ForceStates>();
+  for (const auto& e : forces_) {
+    force_states_->accepted.push_back(e->initial_state());
+    stateful = stateful || e->state_size() > 0;
+  }
+  force_states_->trial = force_states_->accepted;
+  if (stateful) make_stepper();
+}
+
+// Advances the force elements' states beside the step (the element's own rule from the accepted
+// state to the trial's end, force_element.hpp) and forwards the step to the free spool. The
+// forces over a trial step read the accepted states, so a trial's state moves nothing the
+// Newton iteration reads.
+class RotorTransientSystem::ForceStateStepper final : public CoupledState {
+ public:
+  explicit ForceStateStepper(const RotorTransientSystem& system) : system_(system) {}
+  void predict(double t0, double t1) override {
+    if (system_.spool_) system_.spool_->predict(t0, t1);
+  }
+  double update(double t0, double t1, const Vector& q1, const Vector& v1, const Vector& a1,
+                Vector& g1, const NonlinearTangent* tangent, CouplingBorder* border) override {
+    const double change =
+        system_.spool_ ? system_.spool_->update(t0, t1, q1, v1, a1, g1, tangent, border) : 0.0;
+    ForceStates& states = *system_.force_states_;
+    const KinematicState reference = system_.kinematics(t1);
+    for (std::size_t k = 0; k < system_.forces_.size(); ++k) {
+      const ForceElement& e = *system_.forces_[k];
+      if (e.state_size() == 0) continue;
+      const auto& dofs = system_.force_dofs_[k];
+      const auto n = static_cast<Index>(dofs.size());
+      q_.resize(n);
+      v_.resize(n);
+      for (Index i = 0; i < n; ++i) {
+        q_[i] = q1[dofs[i]];
+        v_[i] = v1[dofs[i]];
+      }
+      e.advance_state(system_.force_motion_[k].at(reference), q_, v_, t1 - t0, states.accepted[k],
+                      states.trial[k]);
+    }
+    return change;
+  }
+  void settle(double t, const Vector& q, const Vector& v, const Vector& a, Vector& g) override {
+    if (system_.spool_) system_.spool_->settle(t, q, v, a, g);
+  }
+  void accept(double t1) override {
+    if (system_.spool_) system_.spool_->accept(t1);
+    ForceStates& states = *system_.force_states_;
+    for (std::size_t k = 0; k < states.accepted.size(); ++k)
+      if (states.accepted[k].size() > 0) states.accepted[k] = states.trial[k];
+  }
+
+ private:
+  const RotorTransientSystem& system_;
+  Vector q_, v_;
+};
+
+void RotorTransientSystem::make_stepper() { stepper_ = std::make_shared<ForceStateStepper>(*this); }
+
+CoupledState* RotorTransientSystem::coupled_state() const {
+  if (stepper_) return stepper_.get();
+  return spool_.get();
+}
+
+void RotorTransientSystem::reset_force_states() const {
+  for (std::size_t k = 0; k < forces_.size(); ++k)
+    force_states_->accepted[k] = force_states_->trial[k] = forces_[k]->initial_state();
+}
+
+void RotorTransientSystem::continue_force_states(const RotorTransientSystem& from) const {
+  if (from.force_states_ == force_states_) return;  // shared already (a fuse's copy)
+  for (std::size_t k = 0; k < forces_.size(); ++k)
+    for (std::size_t j = 0; j < from.forces_.size(); ++j)
+      if (from.forces_[j] == forces_[k] && forces_[k]->state_size() > 0) {
+        force_states_->accepted[k] = from.force_states_->accepted[j];
+        force_states_->trial[k] = from.force_states_->accepted[j];
+      }
+}
+
+const Vector& RotorTransientSystem::force_state(std::size_t k) const {
+  if (k >= forces_.size())
+    throw ModelError(fmt::format("force element {} of {}: no such element", k, forces_.size()));
+  return force_states_->accepted[k];
 }
 
 namespace {
@@ -470,8 +553,13 @@ bool RotorTransientSystem::add_nonlinear_force(double t, const Vector& q, const 
       last.qdot[i] = qdot[dofs[i]];
     }
     last.state = force_motion_[k].at(reference);
-    forces_[k]->evaluate(last.state, last.q, last.qdot, last.out);
-    last.valid = true;
+    const Vector& own = force_states_->accepted[k];
+    if (own.size() > 0) {
+      forces_[k]->evaluate(last.state, last.q, last.qdot, own, last.out);
+    } else {
+      forces_[k]->evaluate(last.state, last.q, last.qdot, last.out);
+      last.valid = true;  // a stateless element's output is a function of these inputs
+    }
     const ForceContribution& c = last.out;
     if (!c.active) continue;
     any = true;
@@ -512,6 +600,11 @@ void RotorTransientSystem::evaluate_force(std::size_t k, double t, const Vector&
     vl[i] = qdot[dofs[i]];
   }
   const KinematicState state = force_motion_[k].at(kinematics(t));
+  const Vector& own = force_states_->accepted[k];
+  if (own.size() > 0) {
+    forces_[k]->evaluate(state, ql, vl, own, out);
+    return;
+  }
   const LastEvaluation& last = last_evaluation_of(forces_[k]);
   if (last.holds(state, ql, vl))
     out = last.out;
@@ -544,7 +637,15 @@ std::shared_ptr<const RotorTransientSystem> RotorTransientSystem::with_force(
   }
   copy->force_dofs_.push_back(std::move(local));
   copy->force_motion_.push_back(SpoolMotion{0.0, std::nullopt});  // it reads the time only
+  if (element->state_size() > 0)
+    throw ModelError(
+        fmt::format("force element \"{}\" keeps a state: it cannot join a run", element->name()));
+  // The states go on from where the run is, in the copy's own; the new element has none.
+  copy->force_states_ = std::make_shared<ForceStates>(*force_states_);
+  copy->force_states_->accepted.emplace_back();
+  copy->force_states_->trial.emplace_back();
   copy->forces_.push_back(std::move(element));
+  if (copy->stepper_) copy->make_stepper();
   return copy;
 }
 

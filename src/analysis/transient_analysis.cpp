@@ -13,6 +13,7 @@
 #include "rubdyn/analysis/support_loads.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/core/units.hpp"
+#include "rubdyn/interaction/rub_strip.hpp"
 #include "rubdyn/solvers/newton.hpp"
 
 namespace rubdyn {
@@ -153,6 +154,7 @@ TransientResult run_transient(const RotorModel& first_model,
   result.probe_nodes = settings.probe_nodes;
   FreeSpool* spool = sys->free_spool();
   if (spool) spool->reset();  // a system built once may be run again
+  sys->reset_force_states();  // likewise: an unworn rub strip at the start
   for (const SystemChange& c : changes)
     if (!c.system || !c.model || c.system->active_dofs() != first_system.active_dofs() ||
         (c.system->free_spool() == nullptr) != (spool == nullptr))
@@ -256,7 +258,8 @@ TransientResult run_transient(const RotorModel& first_model,
   std::vector<double> work(ni, 0.0), last_power(ni, 0.0), load_rows;
   std::vector<ForceContribution> current(ni);
   std::vector<std::vector<int>> contacts(ni);
-  std::vector<std::vector<double>> penetration(ni), power(ni), work_rows(ni), interaction_load(ni);
+  std::vector<std::vector<double>> penetration(ni), power(ni), work_rows(ni), interaction_load(ni),
+      state_rows(ni);
   // Each interaction node's own gyroscopic matrix (its disks; shaft elements excluded).
   std::vector<Matrix> node_gyroscopic(ni);
   std::vector<std::vector<double>> gyroscopic_rows(ni);
@@ -295,6 +298,8 @@ TransientResult run_transient(const RotorModel& first_model,
       penetration[k].push_back(c.max_penetration);
       power[k].push_back(c.dissipated_power);
       work_rows[k].push_back(work[k]);
+      const Vector& own = sys->force_state(k);
+      state_rows[k].insert(state_rows[k].end(), own.data(), own.data() + own.size());
     }
   };
   auto record = [&](const IntegratorState& active) {
@@ -519,6 +524,7 @@ TransientResult run_transient(const RotorModel& first_model,
       spool = sys->free_spool();
       spool->continue_from(spin);
     }
+    sys->continue_force_states(before);  // a rub strip stays worn through a release
     integrator =
         std::make_unique<GeneralizedAlphaIntegrator>(*sys, settings.scheme, settings.control);
     state = integrator->initial_state(state.time, state.q, state.v);
@@ -575,7 +581,9 @@ TransientResult run_transient(const RotorModel& first_model,
     result.interactions.push_back(
         {e->name(), std::string(e->kind()), e->dofs().front() / kDofsPerNode, e->contact_points(),
          to_matrix(interaction_load[k], kDofsPerNode), contacts[k], penetration[k], power[k],
-         work_rows[k], to_matrix(gyroscopic_rows[k], 2), e->clearance_outline()});
+         work_rows[k], to_matrix(gyroscopic_rows[k], 2), e->clearance_outline(),
+         to_matrix(state_rows[k], e->state_size()),
+         e->rub_strip() ? e->rub_strip()->angles() : std::vector<double>{}});
   }
   // A contact closed at t = 0 (a clearance below the static sag, a given state inside the
   // casing) is not an error, but the run then begins with a rub the user may not have meant.

@@ -36,6 +36,9 @@ BladedDisk::BladedDisk(std::string name, Index node, BladedDiskParameters parame
       p_(std::move(parameters)),
       law_{p_.stiffness, p_.exponent, p_.force_table, p_.contact_damping},
       ring_(std::move(ring)) {
+  RubStripParameters wear = p_.wear;
+  if (wear.radius == 0) wear.radius = p_.casing_radius;
+  strip_ = RubStrip(wear, "bladed disk");
   if (ring_) {
     for (double a : ring_->angles()) {
       ring_change_.push_back(p_.profile.round() ? 0.0 : p_.profile.at(a).change);
@@ -78,7 +81,8 @@ Eigen::Vector2d BladedDisk::blade_direction(double cos_psi, double sin_psi, int 
 }
 
 BladedDisk::TipOnCasing BladedDisk::tip_on_casing(const Vector& q, const Vector& qdot,
-                                                  const Eigen::Vector2d& dir) const {
+                                                  const Eigen::Vector2d& dir,
+                                                  const Vector* wear) const {
   TipOnCasing t;
   t.tip = Eigen::Vector2d(q[kX], q[kY]) + p_.tip_radius * dir - p_.casing_offset;
   t.velocity = Eigen::Vector2d(qdot[kX], qdot[kY]);
@@ -94,6 +98,10 @@ BladedDisk::TipOnCasing BladedDisk::tip_on_casing(const Vector& q, const Vector&
   } else if (!p_.profile.round()) {
     t.shape = p_.profile.at(std::atan2(t.tip.y(), t.tip.x()));
   }
+  if (wear) {  // the strip's depth at β (it does not move with q), or all of it (immediate)
+    t.worn = strip_.force_depth(*wear, std::atan2(dir.y(), dir.x()));
+    t.shape.change += t.worn;
+  }
   return t;
 }
 
@@ -106,7 +114,7 @@ std::vector<BladedDisk::BladeContact> BladedDisk::blade_contacts(const Kinematic
     BladeContact c;
     c.angle = state.angle + p_.blade_phase + 2.0 * std::numbers::pi * j / p_.blades;
     const Eigen::Vector2d dir = blade_direction(cp, sp, j);
-    const TipOnCasing on = tip_on_casing(q, qdot, dir);
+    const TipOnCasing on = tip_on_casing(q, qdot, dir, nullptr);
     c.penetration = on.tip.norm() - p_.casing_radius - on.shape.change;
     if (c.penetration > 0 && p_.plowing) {
       const double v = state.speed * p_.tip_radius;
@@ -186,6 +194,49 @@ void scatter(const BladeLoad& l, const CasingRing::Share* share, Index ring_base
 
 void BladedDisk::do_evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
                              ForceContribution& out) const {
+  evaluate_blades(state, q, qdot, nullptr, out);
+}
+
+void BladedDisk::do_evaluate_in_state(const KinematicState& state, const Vector& q,
+                                      const Vector& qdot, const Vector& element_state,
+                                      ForceContribution& out) const {
+  evaluate_blades(state, q, qdot, strip_.wears() ? &element_state : nullptr, out);
+}
+
+void BladedDisk::advance_state(const KinematicState& state, const Vector& q, const Vector& qdot,
+                               double h, const Vector& accepted, Vector& next) const {
+  next = accepted;
+  if (!strip_.wears()) return;
+  // Each tip in contact at the step's end wears the strip at its angle; the wear's work is the
+  // elastic energy of the penetration it removed, from the accepted depths to the new ones.
+  const double cp = std::cos(state.angle), sp = std::sin(state.angle);
+  struct Touch {
+    double angle, raw;
+  };
+  std::vector<Touch> touches;
+  for (int j = 0; j < p_.blades; ++j) {
+    const Eigen::Vector2d dir = blade_direction(cp, sp, j);
+    const TipOnCasing on = tip_on_casing(q, qdot, dir, &accepted);
+    const double rp = on.tip.norm() - p_.casing_radius - on.shape.change;
+    const double raw = rp + on.worn;  // into the unworn strip
+    if (!(raw > strip_.depth(accepted, std::atan2(dir.y(), dir.x())))) continue;  // no new wear
+    const Eigen::Vector2d er = on.tip.normalized(), et(-er.y(), er.x());
+    const Eigen::Vector2d tip_velocity = on.velocity + (state.speed + qdot[kRz]) * p_.tip_radius *
+                                                           Eigen::Vector2d(-dir.y(), dir.x());
+    const double n = rp > 0 ? law_.at(rp, er.dot(tip_velocity)).force : 0.0;
+    const double angle = std::atan2(dir.y(), dir.x());
+    strip_.wear(angle, raw, n, et.dot(tip_velocity), h, next);
+    touches.push_back({angle, raw});
+  }
+  double work = 0;
+  for (const Touch& t : touches)
+    work += law_.potential(t.raw - strip_.force_depth(accepted, t.angle)) -
+            law_.potential(t.raw - strip_.force_depth(next, t.angle));
+  next[next.size() - 1] += work;
+}
+
+void BladedDisk::evaluate_blades(const KinematicState& state, const Vector& q, const Vector& qdot,
+                                 const Vector* wear, ForceContribution& out) const {
   using Vec2 = Eigen::Vector2d;
   using Mat2 = Eigen::Matrix2d;
   const Mat2 J = (Mat2() << 0, -1, 1, 0).finished();
@@ -208,7 +259,7 @@ void BladedDisk::do_evaluate(const KinematicState& state, const Vector& q, const
     const double cb = dir.x(), sb = dir.y();
     Vec2 tip = u + rb * dir - p_.casing_offset;
     if (!(tip.squaredNorm() > nearest * nearest)) continue;  // most blades are clear: no root
-    const TipOnCasing on = tip_on_casing(q, qdot, dir);
+    const TipOnCasing on = tip_on_casing(q, qdot, dir, wear);
     tip = on.tip;
     const CasingRing::Share& share = on.share;
     const CasingProfile::Value& shape = on.shape;

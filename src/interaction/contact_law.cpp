@@ -19,4 +19,19 @@ void ContactLaw::check(std::string_view element) const {
     throw ModelError(fmt::format("{}: the contact damping must be >= 0, got {}", element, damping));
 }
 
+double ContactLaw::potential(double penetration) const {
+  if (!(penetration > 0)) return 0;
+  if (!table) return stiffness * std::pow(penetration, exponent + 1) / (exponent + 1);
+  // The table's trapezoids up to δ (it is linear between its points and held beyond its last).
+  const std::vector<double>& x = table->knots();
+  double energy = 0, from = 0;
+  for (std::size_t i = 1; i < x.size() && from < penetration; ++i) {
+    const double to = std::min(x[i], penetration);
+    energy += 0.5 * ((*table)(from) + (*table)(to)) * (to - from);
+    from = to;
+  }
+  if (penetration > from) energy += (*table)(from) * (penetration - from);
+  return energy;
+}
+
 }  // namespace rubdyn

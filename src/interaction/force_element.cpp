@@ -8,8 +8,7 @@
 
 namespace rubdyn {
 
-void ForceElement::evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
-                            ForceContribution& out) const {
+void ForceElement::prepare(const Vector& q, const Vector& qdot, ForceContribution& out) const {
   const auto n = static_cast<Index>(dofs_.size());
   // A mis-sized vector (e.g. from a binding) must never read past the end.
   if (q.size() != n || qdot.size() != n) [[unlikely]]
@@ -34,7 +33,26 @@ void ForceElement::evaluate(const KinematicState& state, const Vector& q, const 
   out.active = false;
   out.contacts = 0;
   out.max_penetration = 0;
+}
+
+void ForceElement::evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
+                            ForceContribution& out) const {
+  prepare(q, qdot, out);
   do_evaluate(state, q, qdot, out);
+}
+
+void ForceElement::evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
+                            const Vector& element_state, ForceContribution& out) const {
+  if (element_state.size() != state_size()) [[unlikely]]
+    throw ModelError(fmt::format("{} \"{}\": expected a state of size {}, got {}", kind(), name_,
+                                 state_size(), element_state.size()));
+  prepare(q, qdot, out);
+  do_evaluate_in_state(state, q, qdot, element_state, out);
+}
+
+void ForceElement::advance_state(const KinematicState&, const Vector&, const Vector&, double,
+                                 const Vector& accepted, Vector& next) const {
+  next = accepted;
 }
 
 void ForceElement::throw_wrong_size(Index q, Index qdot) const {

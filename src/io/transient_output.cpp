@@ -111,6 +111,72 @@ std::string interactions_csv(const RotorModel& model, const TransientResult& r) 
   return out;
 }
 
+// The worn rub strips: each wearing interaction's depth at each of its angles, and the wear's
+// work, against time.
+bool wears(const InteractionHistory& h) { return !h.wear_angles.empty(); }
+
+std::string wear_csv(const RotorModel& model, const TransientResult& r) {
+  const UnitNames u = unit_names(model.units());
+  std::string out = "time_s";
+  for (const auto& h : r.interactions) {
+    if (!wears(h)) continue;
+    for (double a : h.wear_angles)
+      append_format(out, ",{}_depth_at_{:.6g}deg_{}", h.name, a * 180 / std::numbers::pi, u.length);
+    append_format(out, ",{}_wear_work_{}*{}", h.name, u.force, u.length);
+  }
+  out += "\n";
+  for (std::size_t k = 0; k < r.time.size(); ++k) {
+    append_format(out, "{:.10g}", r.time[k]);
+    for (const auto& h : r.interactions)
+      if (wears(h))
+        for (Index c = 0; c < h.state.cols(); ++c)
+          append_format(out, ",{:.10g}", h.state(static_cast<Index>(k), c));
+    out += "\n";
+  }
+  return out;
+}
+
+// The worn depth against the angle around the casing at six times of the run (the last among
+// them), one panel a wearing interaction.
+void plot_wear(const Study& study, const TransientResult& r, const fs::path& dir,
+               PictureStyle style, PictureBatch& pictures) {
+  std::vector<const InteractionHistory*> worn;
+  for (const auto& h : r.interactions)
+    if (wears(h) && h.state.rows() > 0) worn.push_back(&h);
+  if (worn.empty()) return;
+  const UnitNames u = unit_names(study.model->units());
+  std::string data, panels;
+  for (std::size_t w = 0; w < worn.size(); ++w) {
+    const InteractionHistory& h = *worn[w];
+    const Index rows = h.state.rows();
+    std::string curves;
+    for (int j = 1; j <= 6; ++j) {
+      const Index row = (rows - 1) * j / 6;
+      std::vector<std::vector<double>> points;
+      const auto sectors = static_cast<Index>(h.wear_angles.size());
+      for (Index c = 0; c <= sectors; ++c)  // the first angle again at 360°
+        points.push_back({c == sectors
+                              ? 360.0
+                              : h.wear_angles[static_cast<std::size_t>(c)] * 180 / std::numbers::pi,
+                          h.state(row, c % sectors)});
+      const std::string name = fmt::format("W{}_{}", w, j);
+      data += gnuplot_datablock(name, points);
+      curves +=
+          fmt::format("{}${} using 1:2 with lines lw 1.5 title 't = {:.4g} s'",
+                      curves.empty() ? "" : ", ", name, r.time[static_cast<std::size_t>(row)]);
+    }
+    panels += fmt::format("set title {} noenhanced\nplot {}\n", gnuplot_quote(h.name), curves);
+  }
+  pictures.add(
+      data + fmt::format("set multiplot layout {},1 title {} noenhanced\nset grid\n"
+                         "set key outside right\nset xrange [0:360]\nset xtics 45\n"
+                         "set xlabel 'Angle around the casing (deg)'\n"
+                         "set ylabel 'Worn depth of the rub strip ({})'\n{}unset multiplot\n",
+                         worn.size(), gnuplot_quote(study.title + ": worn rub strip"), u.length,
+                         panels),
+      dir / "wear", 1200, 500 * static_cast<int>(worn.size()), style);
+}
+
 // Curves against time keep their envelope over this many runs of rows (at most three rows a
 // run: about 1.2 points a pixel of a 1200-pixel picture, every peak kept); orbits keep every
 // n-th row, at most about this many (fewer show the polygon of a fast whirl). pngcairo's time
@@ -351,6 +417,15 @@ void write_hdf5(const Study& study, const TransientResult& r, const fs::path& fi
       h5.matrix(g + "/gyroscopic_moment", h.gyroscopic_moment,
                 fmt::format("{}; the node's disks, -Omega G qdot", u.moment), "mx,my");
       h5.attribute(g, "kind", h.kind);
+      if (wears(h)) {
+        const Index sectors = static_cast<Index>(h.wear_angles.size());
+        h5.vector(g + "/wear_angles", h.wear_angles, "rad");
+        h5.matrix(g + "/worn_depth", h.state.leftCols(sectors), u.length,
+                  "one column per angle of wear_angles");
+        const Vector work = h.state.col(sectors);
+        h5.vector(g + "/wear_work", std::vector<double>(work.data(), work.data() + work.size()),
+                  energy);
+      }
     }
     if (r.spin) {
       h5.vector("/spin/polar_inertia", {r.spin->polar_inertia}, u.force + "*s^2*" + u.length);
@@ -507,6 +582,12 @@ nlohmann::json transient_summary(const Study& study, const TransientResult& r) {
                             {"max_contacts", peaks.max_contacts},
                             {"share_of_time_in_contact", peaks.share_of_rows_in_contact},
                             {"rub_work", peaks.rub_work}});
+    if (wears(h) && h.state.rows() > 0) {
+      const auto sectors = static_cast<Index>(h.wear_angles.size());
+      const Index last = h.state.rows() - 1;
+      interactions.back()["max_worn_depth"] = h.state.row(last).head(sectors).maxCoeff();
+      interactions.back()["wear_work"] = h.state(last, sectors);
+    }
   }
   nlohmann::json spin = nullptr;
   if (r.spin && !r.time.empty()) {
@@ -600,6 +681,7 @@ void add_transient_pictures(const Study& study, const TransientResult& r, const 
   plot_interactions(study, r, dir, style, pictures);
   plot_support_loads(study, r, dir, style, pictures);
   plot_spin(study, r, dir, style, pictures);
+  plot_wear(study, r, dir, style, pictures);
 }
 
 }  // namespace
@@ -617,6 +699,8 @@ void write_transient_csv(const Study& study, const TransientResult& r, const fs:
   write_file_atomically(dir / "supports.csv", supports_csv(*study.model, r));
   if (!r.interactions.empty())
     write_file_atomically(dir / "interactions.csv", interactions_csv(*study.model, r));
+  if (std::any_of(r.interactions.begin(), r.interactions.end(), wears))
+    write_file_atomically(dir / "wear.csv", wear_csv(*study.model, r));
   if (r.spin) {
     write_file_atomically(dir / "spin.csv", spin_csv(*study.model, r));
     write_file_atomically(dir / "energy.csv", energy_csv(*study.model, r));
@@ -634,11 +718,13 @@ TransientOutputFolder::TransientOutputFolder(const Study& study, fs::path dir)
   fs::create_directories(dir_);
   // Outputs of an earlier run must not mix with this one's: a stale summary would vouch for
   // partial files, stale pictures would show another run.
-  for (const char* f :
-       {"summary.json", "probes.csv", "supports.csv", "interactions.csv", "transient.h5",
-        kAllDofsFile, "displacement.png", "displacement.svg", "orbit.png", "orbit.svg",
-        "contact.png", "contact.svg", "spin.csv", "spin.png", "spin.svg", "supports.png",
-        "supports.svg", "interface_loads.bdf"})
+  for (const char* f : {"summary.json",     "probes.csv",       "supports.csv",
+                        "interactions.csv", "transient.h5",     kAllDofsFile,
+                        "displacement.png", "displacement.svg", "orbit.png",
+                        "orbit.svg",        "contact.png",      "contact.svg",
+                        "spin.csv",         "spin.png",         "spin.svg",
+                        "supports.png",     "supports.svg",     "interface_loads.bdf",
+                        "wear.csv",         "wear.png",         "wear.svg"})
     fs::remove(dir_ / f);
   if (study.transient.record_all_dofs)
     all_dofs_ = std::make_unique<NpyRowWriter>(dir_ / kAllDofsFile, study.model->dof_count());

@@ -63,7 +63,9 @@ class RotorTransientSystem final : public SecondOrderSystem {
   bool nonlinear() const override { return !forces_.empty() || !speed_terms_.empty(); }
   std::vector<std::pair<Index, Index>> nonlinear_pattern() const override;
   std::vector<double> breakpoints() const override;
-  CoupledState* coupled_state() const override { return spool_.get(); }
+  /// The free spool and the force elements' own states (a rub strip's wear), integrated
+  /// beside q; null when there are neither.
+  CoupledState* coupled_state() const override;
 
   /// ψ, Ω and Ω̇ of the reference spool at t: from the profile, or a free spool's state (the
   /// accepted one, or the trial during a step).
@@ -113,7 +115,17 @@ class RotorTransientSystem final : public SecondOrderSystem {
   /// failed): every DOF of it must be integrated here. The copy shares the free spool.
   std::shared_ptr<const RotorTransientSystem> with_force(
       std::shared_ptr<const ForceElement> element) const;
-  /// Evaluates force element `k` at an active-DOF state (for monitoring, not for the solve).
+  /// Force element `k`'s own state (force_element.hpp) at the last accepted step (or the
+  /// start); empty for an element without one. A copy made by with_force() starts from it.
+  const Vector& force_state(std::size_t k) const;
+  /// The force elements' states back to their initial ones (a run's start).
+  void reset_force_states() const;
+  /// Takes the accepted states of the force elements this system shares with `from` (the same
+  /// elements, a run going on with a changed rotor). It changes the run's state, as the free
+  /// spool's does: one run at a time.
+  void continue_force_states(const RotorTransientSystem& from) const;
+  /// Evaluates force element `k` at an active-DOF state (for monitoring, not for the solve),
+  /// in its accepted state.
   void evaluate_force(std::size_t k, double t, const Vector& q, const Vector& qdot,
                       ForceContribution& out) const;
 
@@ -146,6 +158,16 @@ class RotorTransientSystem final : public SecondOrderSystem {
   SparseMatrix mass_, damping_, gyroscopic_, stiffness_, spin_acceleration_;
   Vector constant_;
   std::shared_ptr<FreeSpool> spool_;  // changes during a run; shared by copies of the system
+  // The force elements' states, accepted and trial (one vector per element, empty without),
+  // and the coupled state that advances them (forwarding to the free spool), which reads this
+  // system (a copy makes its own).
+  struct ForceStates {
+    std::vector<Vector> accepted, trial;
+  };
+  class ForceStateStepper;
+  std::shared_ptr<ForceStates> force_states_;
+  std::shared_ptr<ForceStateStepper> stepper_;
+  void make_stepper();
 };
 
 }  // namespace rubdyn

@@ -58,6 +58,12 @@ struct InteractionHistory {
   Matrix gyroscopic_moment;
   /// The element's clearance boundary (ForceElement::clearance_outline), for the orbit picture.
   std::vector<Eigen::Vector2d> clearance;
+  /// The element's own state at the recorded times (rows; ForceElement::state_size() columns,
+  /// none for most): a rub strip's worn depths at its angles, then the wear's work.
+  Matrix state;
+  /// A rub strip's angles (rad), whose worn depths (length) are the first columns of `state`
+  /// and the wear's work (force·length) the next; empty without a strip.
+  std::vector<double> wear_angles;
 };
 
 /// A free spin's history at the recorded times (the speed and angle are TransientResult's).

@@ -14,6 +14,7 @@
 #include "rubdyn/interaction/casing_ring.hpp"
 #include "rubdyn/interaction/contact_law.hpp"
 #include "rubdyn/interaction/force_element.hpp"
+#include "rubdyn/interaction/rub_strip.hpp"
 
 namespace rubdyn {
 
@@ -45,6 +46,9 @@ struct BladedDiskParameters {
   CasingProfile profile;
   bool plowing = false;
   PlowingParameters plow;
+  /// An abradable rub strip that the tips wear (rub_strip.hpp), at the blades' angles β_j; its
+  /// radius defaults to R_c.
+  RubStripParameters wear;
 };
 
 class BladedDisk final : public ForceElement {
@@ -74,24 +78,39 @@ class BladedDisk final : public ForceElement {
   };
   std::vector<BladeContact> blade_contacts(const KinematicState& state, const Vector& q,
                                            const Vector& qdot) const;
+  /// The rub strip's worn depths and the wear's work (rub_strip.hpp), when it wears.
+  Index state_size() const override { return strip_.state_size(); }
+  Vector initial_state() const override { return strip_.initial_state(); }
+  void advance_state(const KinematicState& state, const Vector& q, const Vector& qdot, double h,
+                     const Vector& accepted, Vector& next) const override;
+  const RubStrip* rub_strip() const override { return strip_.wears() ? &strip_ : nullptr; }
 
  private:
   void do_evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
                    ForceContribution& out) const override;
+  void do_evaluate_in_state(const KinematicState& state, const Vector& q, const Vector& qdot,
+                            const Vector& element_state, ForceContribution& out) const override;
+  /// The blades' loads, on a strip worn as `wear` (null: unworn).
+  void evaluate_blades(const KinematicState& state, const Vector& q, const Vector& qdot,
+                       const Vector* wear, ForceContribution& out) const;
   /// cos and sin of β_j = ψ + β₀ + 2πj/N by rotating the blade's fixed offset β₀ + 2πj/N by ψ
   /// (one sincos per evaluation instead of N).
   Eigen::Vector2d blade_direction(double cos_psi, double sin_psi, int j) const;
   /// A tip (blade direction `dir`) relative to the casing under it: its position from the
   /// casing centre and its in-plane velocity without the spin's R_b (Ω + ṙz) e_β (length,
-  /// length/s), the ring's chord there (on a ring) and the profile's change Δ there.
+  /// length/s), the ring's chord there (on a ring) and the casing's change there: the
+  /// profile's Δ plus the strip's worn depth (`worn`, at β; `wear` null: unworn).
   struct TipOnCasing {
     Eigen::Vector2d tip, velocity;
     CasingRing::Share share;
     CasingProfile::Value shape;
+    double worn = 0;
   };
-  TipOnCasing tip_on_casing(const Vector& q, const Vector& qdot, const Eigen::Vector2d& dir) const;
+  TipOnCasing tip_on_casing(const Vector& q, const Vector& qdot, const Eigen::Vector2d& dir,
+                            const Vector* wear) const;
   BladedDiskParameters p_;
   ContactLaw law_;
+  RubStrip strip_;
   std::optional<CasingRing> ring_;
   std::vector<double> ring_change_;               ///< Δ at each ring node (length)
   double ring_least_change_ = 0;                  ///< min(0, min Δ at the ring nodes)

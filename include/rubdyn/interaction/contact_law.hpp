@@ -31,6 +31,8 @@ struct ContactLaw {
   };
   /// N at a penetration δ > 0 and rate δ̇.
   Value at(double penetration, double rate) const;
+  /// The elastic part's energy ∫₀^δ N_e (force·length) at δ ≥ 0 (0 for δ ≤ 0).
+  double potential(double penetration) const;
   /// ModelError naming `element` unless k > 0 (or a table), e ≥ 1 and c ≥ 0 are finite.
   void check(std::string_view element) const;
 };

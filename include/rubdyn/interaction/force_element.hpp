@@ -11,6 +11,8 @@
 
 namespace rubdyn {
 
+class RubStrip;
+
 /// Everything besides q and q̇ that a force element may depend on at one instant.
 struct KinematicState {
   double time = 0;          ///< t (s)
@@ -59,21 +61,47 @@ class ForceElement {
   /// Global DOF indices the element reads and loads.
   const std::vector<Index>& dofs() const { return dofs_; }
 
+  /// The size of the element's own state (a rub strip's worn depths, rub_strip.hpp), kept by
+  /// the integration beside q: each trial step advances it from the last accepted state with
+  /// advance_state(), an accepted step keeps it and a rejected one drops it. 0: none.
+  virtual Index state_size() const { return 0; }
+  /// A rub strip the element wears, whose depths are the state's first entries (null: none).
+  virtual const RubStrip* rub_strip() const { return nullptr; }
+  /// The state at the start of a run (size state_size()).
+  virtual Vector initial_state() const { return Vector(); }
+  /// The state at the end of a step of h (s) from `accepted`, the step ending at the kinematic
+  /// state and the local (q, q̇) given: the element's own rule. The force over the step reads
+  /// `accepted` (the rule is explicit in the state).
+  virtual void advance_state(const KinematicState& state, const Vector& q, const Vector& qdot,
+                             double h, const Vector& accepted, Vector& next) const;
+
   /// Evaluates the element at local displacements q and velocities qdot (on dofs()).
   /// Checks the sizes (always, also in release builds: ModelError naming the element),
   /// then calls do_evaluate(); `out` is resized and zeroed first (only its touched entries, if
   /// it lists them and has the sizes already: it is then zero elsewhere).
   void evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
                 ForceContribution& out) const;
+  /// The same in the element's own state `element_state` (size state_size(); evaluate()
+  /// without it takes initial_state()). ModelError for a state of the wrong size.
+  void evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
+                const Vector& element_state, ForceContribution& out) const;
 
  protected:
   ForceElement(std::string name, std::vector<Index> dofs)
       : name_(std::move(name)), dofs_(std::move(dofs)) {}
   virtual void do_evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
                            ForceContribution& out) const = 0;
+  /// An element with a state evaluates in it here (the default ignores it).
+  virtual void do_evaluate_in_state(const KinematicState& state, const Vector& q,
+                                    const Vector& qdot, const Vector& element_state,
+                                    ForceContribution& out) const {
+    (void)element_state;
+    do_evaluate(state, q, qdot, out);
+  }
 
  private:
   [[noreturn, gnu::cold, gnu::noinline]] void throw_wrong_size(Index q, Index qdot) const;
+  void prepare(const Vector& q, const Vector& qdot, ForceContribution& out) const;
   std::string name_;
   std::vector<Index> dofs_;
 };

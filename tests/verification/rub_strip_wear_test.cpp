@@ -1,0 +1,244 @@
+// Rub-strip wear (theory.md §6.10): a 16-blade disk whirling on its steady unbalance orbit wears
+// the strip lining the casing. Immediate wear leaves the envelope of the tips (the stable
+// clearance) and stops at the strip's depth; Archard wear removes the area the friction work
+// implies (k N v = (k/μ) × friction power); a steady rub wears down to the stable clearance and
+// stops rubbing. The wear survives rejected steps (it is the run's state) and blade releases.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "rubdyn/study/run.hpp"
+#include "support/test_models.hpp"
+
+namespace rubdyn {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+// A 10-kg disk on 1e6 N/m at 200 rad/s (below its 316 rad/s), whirling on e = 1 mm: the
+// unbalance U = e (k − mΩ²)/Ω². Blade tips at 0.3 m, 0.5 mm from the casing.
+constexpr double kMass = 10, kStiffness = 1e6, kSpeed = 200, kOrbit = 1e-3;
+constexpr double kTip = 0.3, kClearance = 5e-4;
+
+// With damping c (N·s/m) the orbit lags the unbalance by φ = atan(cΩ/(k − mΩ²)) and the
+// unbalance is U = e |k − mΩ² + i cΩ|/Ω².
+Study whirling_disk(const RubStripParameters& strip, double friction, double duration,
+                    double damping = 0) {
+  const RotorModel model = test::disk_on_springs(kMass, 0.1, 0.05, kStiffness, damping, 1e5);
+  const double dynamic = kStiffness - kMass * kSpeed * kSpeed;
+  const double unbalance = kOrbit * std::hypot(dynamic, damping * kSpeed) / (kSpeed * kSpeed);
+  const double lag = std::atan2(damping * kSpeed, dynamic);
+  Study study = test::unbalanced_at_constant_speed(model, kSpeed, unbalance, duration, 200);
+  // The steady orbit from the start: x = e cos(Ωt − φ), y = e sin(Ωt − φ).
+  const Index node = model.node_index(1);
+  study.transient.initial = TransientSettings::Initial::Given;
+  study.transient.q0 = Vector::Zero(model.dof_count());
+  study.transient.v0 = Vector::Zero(model.dof_count());
+  study.transient.q0[global_dof(node, Dof::Ux)] = kOrbit * std::cos(lag);
+  study.transient.q0[global_dof(node, Dof::Uy)] = -kOrbit * std::sin(lag);
+  study.transient.v0[global_dof(node, Dof::Ux)] = kOrbit * kSpeed * std::sin(lag);
+  study.transient.v0[global_dof(node, Dof::Uy)] = kOrbit * kSpeed * std::cos(lag);
+  BladedDiskParameters p;
+  p.blades = 16;
+  p.tip_radius = kTip;
+  p.casing_radius = kTip + kClearance;
+  p.stiffness = 1e6;
+  p.friction = PiecewiseLinear(friction);
+  p.wear = strip;
+  study.interactions.push_back({"fan", 1, std::nullopt, p});
+  return study;
+}
+
+RubStripParameters immediate(double depth) {
+  RubStripParameters s;
+  s.law = RubStripParameters::Law::Immediate;
+  s.sectors = 64;
+  s.depth = depth;
+  return s;
+}
+
+TEST(RubStripWear, ImmediateWearLeavesTheEnvelopeOfTheTipsAndNoForce) {
+  // Two turns. Blade 0 sweeps the casing at R_b + e, so every angle is worn to e − g after the
+  // first turn; the strip never pushes back, so the orbit stays the free one.
+  const TransientResult r = run(whirling_disk(immediate(1e-3), 0.1, 2 * 2 * kPi / kSpeed));
+  ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
+  const InteractionHistory& h = r.interactions.front();
+  ASSERT_EQ(h.wear_angles.size(), 64u);
+  ASSERT_EQ(h.state.cols(), 65);
+  for (int c : h.contacts) EXPECT_EQ(c, 0);
+  // What the tips' history implies: each angle takes the deepest penetration into the unworn
+  // strip of a tip on either chord beside it, over the recorded (every) step.
+  Vector implied = Vector::Zero(64);
+  const Matrix& orbit = r.probe_displacement.front();
+  for (std::size_t i = 0; i < r.time.size(); ++i)
+    for (int j = 0; j < 16; ++j) {
+      const double beta = r.angle[i] + 2 * kPi * j / 16;
+      const Eigen::Vector2d tip = orbit.row(static_cast<Index>(i)).head<2>().transpose() +
+                                  kTip * Eigen::Vector2d(std::cos(beta), std::sin(beta));
+      const double raw = tip.norm() - kTip - kClearance;
+      if (!(raw > 0)) continue;
+      double x = std::atan2(std::sin(beta), std::cos(beta)) / (2 * kPi) * 64;
+      x -= 64 * std::floor(x / 64);
+      const auto a = static_cast<Index>(std::floor(x)) % 64;
+      implied[a] = std::max(implied[a], raw);
+      implied[(a + 1) % 64] = std::max(implied[(a + 1) % 64], raw);
+    }
+  const Vector last = h.state.row(h.state.rows() - 1).transpose();
+  for (Index k = 0; k < 64; ++k) {
+    // To the rounding of a tip's angle right at a node, which may put it on either chord.
+    EXPECT_NEAR(last[k], implied[k], 1e-8) << k;
+    // And that is e − g, but for Newmark's orbit: within (ω h)² ≈ 2.5e-3 of e (measured 4e-4).
+    EXPECT_NEAR(last[k], kOrbit - kClearance, 1e-3 * kOrbit) << k;
+  }
+  EXPECT_EQ(last[64], 0.0);  // no elastic energy was ever in the strip
+  // Halfway through the first turn blades 0 and ±1 (whose tips reach e cos 22.5° − g beyond the
+  // strip, more than half of e − g) have worn beyond half the depth over 180° + 2 × 22.5°: 40 of
+  // the 64 angles, give or take the chords at the ends.
+  const Index half = h.state.rows() / 4;
+  Index worn = 0;
+  for (Index k = 0; k < 64; ++k) worn += h.state(half, k) > 0.5 * (kOrbit - kClearance);
+  EXPECT_GE(worn, 37);
+  EXPECT_LE(worn, 43);
+}
+
+TEST(RubStripWear, ImmediateWearStopsAtTheStripsDepthWhereTheCasingTakesOver) {
+  // A strip of 0.2 mm: worn through everywhere, and the casing behind it carries the tips.
+  const TransientResult r = run(whirling_disk(immediate(2e-4), 0.0, 2 * 2 * kPi / kSpeed));
+  ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
+  const InteractionHistory& h = r.interactions.front();
+  const Vector last = h.state.row(h.state.rows() - 1).transpose();
+  // The casing pushes the disk off its free orbit, so not every angle is reached; none is worn
+  // beyond the strip, and most are worn through.
+  Index through = 0;
+  for (Index k = 0; k < 64; ++k) {
+    EXPECT_LE(last[k], 2e-4) << k;
+    through += last[k] == 2e-4;
+  }
+  EXPECT_GT(through, 32);
+  int most = 0;
+  for (int c : h.contacts) most = std::max(most, c);
+  EXPECT_GE(most, 1);  // the tips rubbed the casing behind the strip
+}
+
+TEST(RubStripWear, ArchardWearRemovesTheAreaTheFrictionWorkImplies) {
+  // With friction μ and no damping, a tip's friction power is μ N v and Archard's area rate
+  // k N v: the strip's worn area Σ w_k 2πR/S must be (k/μ) × the rub work.
+  RubStripParameters s;
+  s.law = RubStripParameters::Law::Archard;
+  s.sectors = 64;
+  // k = 3e-10 m/N: a step wears h k K v/(2πR/S) = 1e-4 of a penetration (the wear is explicit:
+  // the force over a step meets the depths at its start; k 300 times larger wore about 2 %
+  // more than the friction work implies).
+  s.coefficient = 3e-10;
+  const double mu = 0.1;
+  const TransientResult r = run(whirling_disk(s, mu, 0.05));
+  ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
+  const InteractionHistory& h = r.interactions.front();
+  const Index last = h.state.rows() - 1;
+  const double arc = 2 * kPi * (kTip + kClearance) / 64;
+  const double area = h.state.row(last).head(64).sum() * arc;
+  // The wear is the right-hand rectangle rule of k N v over the steps (the force at each step's
+  // end): from the recorded friction power, every step recorded.
+  double rectangles = 0;
+  for (std::size_t i = 1; i < r.time.size(); ++i)
+    rectangles += (r.time[i] - r.time[i - 1]) * h.dissipated_power[i];
+  const double implied = s.coefficient / mu * rectangles;
+  ASSERT_GT(area, 0);
+  // A step's wear meets the depths at its start, the recorded power those at its end: they
+  // differ by a step's wear over the penetration, h k K v/(2πR/S) = 1e-4 (measured 6e-5).
+  EXPECT_NEAR(area, implied, 2e-4 * implied);
+  // The rub work is the trapezoid rule: the two differ by h (P(T) − P(0))/2 (the run starts in
+  // contact).
+  const double ends = 0.5 * (r.time[1] - r.time[0]) *
+                      std::abs(h.dissipated_power.back() - h.dissipated_power.front());
+  EXPECT_NEAR(area, s.coefficient / mu * h.work.back(), s.coefficient / mu * ends + 2e-4 * implied);
+  // The wear took elastic energy out of the contacts.
+  EXPECT_GT(h.state(last, 64), 0.0);
+}
+
+TEST(RubStripWear, ASteadyRubWearsToAStableClearanceAndStopsRubbing) {
+  // A damped whirl (5 %: c = 2ζ√(km)) that lags its unbalance by φ = 6.0°, so blade 0's tip
+  // reaches e cos φ − g = 4.945e-4 m beyond the strip, the deepest of the 16. Archard wear wears
+  // it down: the rub lightens as it goes (the worn depth approaches the envelope, the rub
+  // pushing the orbit in less and less) and fades out.
+  RubStripParameters s;
+  s.law = RubStripParameters::Law::Archard;
+  s.sectors = 64;
+  s.coefficient = 3e-7;
+  const double damping = 0.1 * std::sqrt(kStiffness * kMass);
+  const TransientResult r = run(whirling_disk(s, 0.1, 1.0, damping));
+  ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
+  const InteractionHistory& h = r.interactions.front();
+  const double lag = std::atan2(damping * kSpeed, kStiffness - kMass * kSpeed * kSpeed);
+  const double envelope =
+      std::sqrt(kOrbit * kOrbit + kTip * kTip + 2 * kOrbit * kTip * std::cos(lag)) - kTip -
+      kClearance;
+  EXPECT_NEAR(h.max_penetration.front(), envelope, 1e-12);
+  // Over the last tenth (3 turns), the deepest touch is below 2 % of the first interference
+  // (measured 1.1 %), and the worn depth is the envelope all round to 2 % (measured 0.2–0.8 %
+  // below it).
+  const std::size_t rows = h.max_penetration.size();
+  double late = 0;
+  for (std::size_t i = rows - rows / 10; i < rows; ++i) late = std::max(late, h.max_penetration[i]);
+  EXPECT_LT(late, 0.02 * envelope);
+  const Vector last = h.state.row(h.state.rows() - 1).transpose();
+  EXPECT_GT(last.head(64).minCoeff(), 0.98 * envelope);
+  EXPECT_LE(last.head(64).maxCoeff(), envelope);
+}
+
+TEST(RubStripWear, TheWearIsTheRunsStateKeptByAcceptedStepsOnly) {
+  // The integrator's protocol on the system's coupled state: a trial step's wear is dropped
+  // unless the step is accepted, and a blade release keeps the strip as worn.
+  RubStripParameters s;
+  s.law = RubStripParameters::Law::Archard;
+  s.sectors = 64;
+  s.coefficient = 3e-7;
+  Study study = whirling_disk(s, 0.1, 0.02);
+  const StudySystem built = build(study);
+  const RotorTransientSystem& system = *built.transient;
+  CoupledState* stepper = system.coupled_state();
+  ASSERT_NE(stepper, nullptr);
+  Vector q = system.restrict(study.transient.q0), v = system.restrict(study.transient.v0);
+  const Vector a = Vector::Zero(system.size());
+  Vector g = Vector::Zero(system.size());
+  const Vector before = system.force_state(0);
+  stepper->predict(0.0, 1e-4);
+  stepper->update(0.0, 1e-4, q, v, a, g, nullptr, nullptr);
+  EXPECT_EQ(system.force_state(0), before);  // a trial only
+  stepper->predict(0.0, 1e-4);               // rejected: tried again from the same state
+  stepper->update(0.0, 1e-4, q, v, a, g, nullptr, nullptr);
+  stepper->accept(1e-4);
+  const Vector after = system.force_state(0);
+  EXPECT_GT(after.head(64).sum(), 0.0);
+  // Once, not twice: the rejected trial left nothing.
+  const auto local = [&](const Vector& x) {  // element 0's DOFs of an active-DOF vector
+    const auto& dofs = system.forces()[0]->dofs();
+    Vector l(static_cast<Index>(dofs.size()));
+    for (std::size_t i = 0; i < dofs.size(); ++i)
+      l[static_cast<Index>(i)] = x[system.local_index(dofs[i])];
+    return l;
+  };
+  Vector single = before;
+  system.forces()[0]->advance_state(system.force_kinematics(0, system.kinematics(1e-4)), local(q),
+                                    local(v), 1e-4, before, single);
+  EXPECT_EQ(after, single);
+
+  // A run through a blade release: the worn depths never fall back.
+  BladeRelease release;
+  release.node = study.model->node_index(1);
+  release.time = 0.01;
+  release.mass = 0.05;
+  release.radius = 0.25;
+  study.blade_releases.push_back(release);
+  study.transient.duration = 0.02;
+  const TransientResult r = run(study);
+  ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
+  ASSERT_EQ(r.events.size(), 1u);
+  const Matrix& worn = r.interactions.front().state;
+  for (Index i = 1; i < worn.rows(); ++i)
+    for (Index k = 0; k < 64; ++k) ASSERT_GE(worn(i, k), worn(i - 1, k)) << i << " " << k;
+}
+
+}  // namespace
+}  // namespace rubdyn
