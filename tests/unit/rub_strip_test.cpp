@@ -1,0 +1,205 @@
+// The rub strip (theory.md §6.10) and the contact law's potential: the wear laws' rules at one
+// contact, and the study reader's keys and errors for a rub strip and a casing ring.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "rubdyn/core/error.hpp"
+#include "rubdyn/interaction/contact_law.hpp"
+#include "rubdyn/interaction/rub_strip.hpp"
+#include "rubdyn/io/study_reader.hpp"
+
+namespace rubdyn {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+RubStrip strip(RubStripParameters::Law law, double depth = 1.0) {
+  RubStripParameters p;
+  p.law = law;
+  p.sectors = 8;
+  p.depth = depth;
+  p.coefficient = law == RubStripParameters::Law::Archard ? 2e-9 : 0.0;
+  p.radius = 0.5;
+  return RubStrip(p, "test");
+}
+
+TEST(RubStrip, ImmediateWearTakesTheDeepestPenetrationAtBothAnglesAroundTheContact) {
+  const RubStrip s = strip(RubStripParameters::Law::Immediate, 3e-4);
+  Vector w = s.initial_state();
+  ASSERT_EQ(w.size(), 9);
+  const double theta = 2 * kPi * 3.25 / 8;  // between angles 3 and 4
+  s.wear(theta, 1e-4, 0, 0, 1e-3, w);
+  EXPECT_EQ(w[3], 1e-4);
+  EXPECT_EQ(w[4], 1e-4);
+  s.wear(theta, 0.5e-4, 0, 0, 1e-3, w);  // shallower: nothing more
+  EXPECT_EQ(w[3], 1e-4);
+  s.wear(theta, 9e-4, 0, 0, 1e-3, w);  // through the strip: to its depth
+  EXPECT_EQ(w[3], 3e-4);
+  EXPECT_EQ(w[4], 3e-4);
+  EXPECT_EQ(w.head(3).norm() + w.segment(5, 3).norm(), 0.0);
+  EXPECT_NEAR(s.depth(w, theta), 3e-4, 1e-18);
+  EXPECT_EQ(s.force_depth(w, 0.0), 3e-4);  // the force meets the casing behind the strip
+  // Angles wrap: −π/4 is angle 7.
+  s.wear(-kPi / 4, 2e-4, 0, 0, 1e-3, w);
+  EXPECT_EQ(w[7], 2e-4);
+  EXPECT_EQ(w[0], 2e-4);
+}
+
+TEST(RubStrip, ArchardWearRemovesTheAreaKNvhSharedByTheWeights) {
+  const RubStrip s = strip(RubStripParameters::Law::Archard);
+  Vector w = s.initial_state();
+  const double theta = 2 * kPi * 5.3 / 8, h = 1e-4, n = 200, v = 40;
+  s.wear(theta, 1e-4, n, -v, h, w);  // the sliding direction does not matter
+  const double arc = 2 * kPi * 0.5 / 8;
+  EXPECT_NEAR(w.head(8).sum() * arc, h * 2e-9 * n * v, 1e-22);
+  EXPECT_NEAR(w[6] / w[5], 0.3 / 0.7, 1e-12);
+  EXPECT_NEAR(s.depth(w, theta), 0.7 * w[5] + 0.3 * w[6], 1e-22);
+  EXPECT_EQ(s.force_depth(w, theta), s.depth(w, theta));
+}
+
+TEST(RubStrip, BadStripsAreRefused) {
+  RubStripParameters p;
+  p.law = RubStripParameters::Law::Archard;
+  p.radius = 1;
+  EXPECT_THROW(RubStrip(p, "disk"), ModelError);  // no coefficient
+  p.coefficient = 1e-9;
+  p.sectors = 2;
+  EXPECT_THROW(RubStrip(p, "disk"), ModelError);
+  p.sectors = 8;
+  p.depth = 0;
+  EXPECT_THROW(RubStrip(p, "disk"), ModelError);
+  EXPECT_FALSE(RubStrip().wears());
+  EXPECT_EQ(RubStrip().state_size(), 0);
+}
+
+TEST(ContactLaw, ThePotentialIsTheElasticForcesIntegral) {
+  ContactLaw linear{2e6, 1.0, std::nullopt, 0};
+  EXPECT_NEAR(linear.potential(1e-3), 0.5 * 2e6 * 1e-6, 1e-15);
+  EXPECT_EQ(linear.potential(-1e-3), 0.0);
+  ContactLaw hertz{3e8, 1.5, std::nullopt, 0};
+  EXPECT_NEAR(hertz.potential(4e-4), 3e8 * std::pow(4e-4, 2.5) / 2.5, 1e-15);
+  // A table, beyond its last point too (held): against the midpoint rule on 1e5 pieces.
+  ContactLaw table{0, 1.0, PiecewiseLinear({0, 1e-4, 3e-4}, {0, 50, 400}), 0};
+  for (double d : {5e-5, 2e-4, 5e-4}) {
+    double sum = 0;
+    const int n = 100000;
+    for (int i = 0; i < n; ++i) sum += table.at((i + 0.5) * d / n, 0).elastic * d / n;
+    EXPECT_NEAR(table.potential(d), sum, 1e-9 * sum) << d;
+  }
+}
+
+// A study on a 10-kg disk (node 2) in a casing ring of four massive, sprung nodes around it.
+std::string ring_study(const std::string& interaction) {
+  std::string text = R"(title = "ring"
+[model]
+name = "disk in a ring"
+[model.units]
+system = "SI"
+[model.damping]
+model = "none"
+[[model.node]]
+id = 2
+z = 0.5
+[[model.disk]]
+node = 2
+mass = 10.0
+polar_inertia = 0.1
+diametral_inertia = 0.05
+[[model.support]]
+node = 2
+kxx = 1e6
+kyy = 1e6
+kzz = 1e6
+krx = 1e5
+kry = 1e5
+krz = 1e5
+)";
+  const double x[] = {0.4, 0, -0.4, 0}, y[] = {0, 0.4, 0, -0.4};
+  for (int k = 0; k < 4; ++k)
+    text += "[[model.node]]\nid = " + std::to_string(101 + k) +
+            "\nz = 0.5\nx = " + std::to_string(x[k]) + "\ny = " + std::to_string(y[k]) +
+            "\n[[model.point_mass]]\nnode = " + std::to_string(101 + k) +
+            "\nmass = 1.0\n[[model.support]]\nnode = " + std::to_string(101 + k) +
+            "\nkxx = 1e7\nkyy = 1e7\nkzz = 1e7\n[[model.fixed]]\nnodes = [" +
+            std::to_string(101 + k) + "]\ndofs = [\"rx\", \"ry\", \"rz\"]\n";
+  return text + R"(
+[speed]
+profile = "constant"
+rpm = 3000.0
+[transient]
+duration = 0.01
+time_step = 1e-4
+)" + interaction;
+}
+
+const char* const kDisk = R"([[interaction]]
+type = "bladed_disk"
+name = "fan"
+node = 2
+blades = 8
+tip_radius = 0.3
+clearance = 5e-4
+stiffness = 1e6
+)";
+
+InputError expect_error(const std::string& text) {
+  try {
+    read_study_string(text, "study.toml");
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no InputError";
+  return InputError({}, "", "");
+}
+
+TEST(StudyReader, ReadsARubStripAndACasingRing) {
+  const Study s = read_study_string(
+      ring_study(std::string(kDisk) +
+                 "casing_ring = [104, 101, 102, 103]\n[interaction.rub_strip]\nwear = "
+                 "\"archard\"\nsectors = 32\ndepth = 1e-3\ncoefficient = 2e-9\n"),
+      "study.toml");
+  const InteractionSpec& i = s.interactions.front();
+  EXPECT_EQ(i.casing_ring, (std::vector<int>{104, 101, 102, 103}));
+  const auto& p = std::get<BladedDiskParameters>(i.parameters);
+  EXPECT_EQ(p.wear.law, RubStripParameters::Law::Archard);
+  EXPECT_EQ(p.wear.sectors, 32);
+  EXPECT_EQ(p.wear.depth, 1e-3);
+  EXPECT_EQ(p.wear.coefficient, 2e-9);
+  const auto element = build_interaction(i, *s.model);
+  EXPECT_EQ(element->state_size(), 33);
+  EXPECT_EQ(element->dofs().size(), 6u + 3 * 4);
+}
+
+TEST(StudyReader, RubStripAndCasingRingErrorsNameTheKey) {
+  const std::string disk(kDisk);
+  const auto check = [](const InputError& e, const std::string& key, const std::string& words) {
+    EXPECT_EQ(e.key(), key) << e.what();
+    EXPECT_NE(e.detail().find(words), std::string::npos) << e.what();
+  };
+  check(expect_error(ring_study(disk + "[interaction.rub_strip]\nwear = \"immediate\"\nsectors "
+                                       "= 2\n")),
+        "interaction[1].rub_strip.sectors", "expected 3 to 100000 angles, got 2");
+  check(expect_error(ring_study(disk + "[interaction.rub_strip]\nwear = \"immediate\"\n"
+                                       "coefficient = 1e-9\n")),
+        "interaction[1].rub_strip.coefficient", "belongs to wear = \"archard\"");
+  check(expect_error(ring_study(disk + "[interaction.rub_strip]\nwear = \"archard\"\n")),
+        "interaction[1].rub_strip.coefficient", "");
+  check(expect_error(ring_study(disk + "casing_ring = [101, 102, 109]\n")),
+        "interaction[1].casing_ring", "the model has no node 109");
+  check(expect_error(ring_study(disk + "casing_ring = [101, 2, 103]\n")),
+        "interaction[1].casing_ring", "node 2 is the rotor node");
+  check(expect_error(ring_study(disk + "case_node = 101\ncasing_ring = [101, 102, 103]\n")),
+        "interaction[1].casing_ring", "not both");
+  // Three nodes of four leave a gap of 180 degrees: the ring does not go around the axis.
+  check(expect_error(ring_study(disk + "casing_ring = [101, 102, 103]\n")), "interaction[1]",
+        "node 103 and node 101 are 180.0 degrees apart");
+  check(expect_error(ring_study("[[interaction]]\ntype = \"nonlinear_spring\"\nnode = 2\nk1 = "
+                                "1.0\nk3 = 0.0\ncasing_ring = [101, 102, 103, 104]\n")),
+        "interaction[1].casing_ring", "a casing ring is for a radial gap or a bladed disk");
+}
+
+}  // namespace
+}  // namespace rubdyn
