@@ -223,6 +223,39 @@ TEST_F(RunCommand, TheFusedBearingExampleFailsItsFuseAndRunsOnThroughIt) {
     EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
 }
 
+TEST_F(RunCommand, TheWearingCasingExampleWearsItsStripWhereTheMountsStiffenTheRing) {
+  // examples/wearing_casing/: a blade-out whose fan tips rub a casing ring of 32 beams on four
+  // mounts through an abradable strip worn by Archard's law, with a fused front bearing.
+  const fs::path study = fs::path(RUBDYN_EXAMPLES_DIR) / "wearing_casing" / "blade_out.toml";
+  const auto [status, output] = rubdyn("run " + study.string() + " -o " + (dir / "out").string());
+  ASSERT_EQ(status, 0) << output;
+  EXPECT_NE(output.find("support \"front_bearing\" fuse failed"), std::string::npos) << output;
+  const nlohmann::json sum = summary();
+  EXPECT_EQ(sum["status"], "completed");
+  const nlohmann::json& rub = sum["interactions"][0];
+  const double worn = rub["max_worn_depth"].get<double>();
+  EXPECT_GT(worn, 0.0);
+  EXPECT_LT(worn, 0.1);  // not worn through the 0.1-in strip
+  EXPECT_GT(rub["wear_work"].get<double>(), 0.0);
+  EXPECT_LT(rub["wear_work"].get<double>(), rub["rub_work"].get<double>());
+  // The last row of wear.csv: the ring is stiffest at its mounts (0°, 90°, 180°, 270°), where
+  // the tips wear deepest; midway between them it gives way and wears less.
+  std::ifstream csv(dir / "out" / "wear.csv");
+  std::string line, last;
+  std::getline(csv, line);
+  EXPECT_NE(line.find("fan_rub_depth_at_90deg_in"), std::string::npos) << line.substr(0, 200);
+  while (std::getline(csv, line))
+    if (!line.empty()) last = line;
+  std::vector<double> row;
+  std::stringstream cells(last);
+  for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
+  ASSERT_EQ(row.size(), 1u + 64 + 1);
+  const auto depth = [&](int sector) { return row[1 + static_cast<std::size_t>(sector)]; };
+  for (int mount : {0, 16, 32, 48}) EXPECT_GT(depth(mount), depth(mount + 8)) << mount;
+  for (const char* f : {"wear.png", "orbit.png", "supports.png"})
+    EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
+}
+
 TEST_F(RunCommand, AFreeSpinWritesItsSpeedTorquesAndWork) {
   // The free-spin example shortened: the speed from the rub, windmilling and drag torques.
   const fs::path p = dir / "free.toml";
