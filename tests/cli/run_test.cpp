@@ -224,7 +224,7 @@ TEST_F(RunCommand, TheFusedBearingExampleFailsItsFuseAndRunsOnThroughIt) {
 }
 
 TEST_F(RunCommand, TheWearingCasingExampleWearsItsStripWhereTheMountsStiffenTheRing) {
-  // examples/wearing_casing/: a blade-out whose fan tips rub a casing ring of 32 beams on four
+  // examples/wearing_casing/: a blade-out whose fan tips rub a casing ring of 64 beams on four
   // mounts through an abradable strip worn by Archard's law, with a fused front bearing.
   const fs::path study = fs::path(RUBDYN_EXAMPLES_DIR) / "wearing_casing" / "blade_out.toml";
   const auto [status, output] = rubdyn("run " + study.string() + " -o " + (dir / "out").string());
