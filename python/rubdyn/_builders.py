@@ -222,16 +222,18 @@ def _normal_law(penetration, force, force_exponent, contact_damping):
 def radial_gap(node, clearance, *, stiffness=None, penetration=None, force=None,
                force_exponent=None, contact_damping=None, friction=None, friction_time=None,
                friction_values=None, slip=None, radius=None, regularization_velocity=None,
-               static_friction=None, stribeck_velocity=None, case_node=None, casing_offset=None,
-               casing_profile_deg=None, casing_profile=None, name=None):
+               static_friction=None, stribeck_velocity=None, case_node=None, casing_ring=None,
+               casing_offset=None, casing_profile_deg=None, casing_profile=None, name=None):
     """A nonlinear radial gap (NLRGAP-like) at node id: clearance (length), stiffness k
     (N = k δ^force_exponent: force/length^e) or a force table (penetration, force), and
     contact_damping c (force·s/length); friction μ (or friction_time, friction_values); slip
     "spin" or "surface" (with radius and regularization_velocity, and for stick–slip
     static_friction μ_s with stribeck_velocity v_s); case_node: a casing node id (default
-    ground); casing_offset [x, y]: the casing centre at rest (length); casing_profile_deg and
+    ground), or casing_ring: the node ids of a flexible casing ring around the axis;
+    casing_offset [x, y]: the casing centre at rest (length); casing_profile_deg and
     casing_profile: an out-of-round casing, the clearance's change (length) at angles (deg)."""
     return _table(type="radial_gap", name=name, node=node, case_node=case_node,
+                  casing_ring=None if casing_ring is None else list(casing_ring),
                   casing_offset=None if casing_offset is None else list(casing_offset),
                   casing_profile_deg=None if casing_profile_deg is None
                   else list(casing_profile_deg),
@@ -272,17 +274,28 @@ def plowing(chord, incidence_deg, *, coefficient=None, coefficient_lbm_per_in3=N
                   vibratory_incidence=vibratory_incidence, axial_force=axial_force)
 
 
+def rub_strip(wear, *, sectors=None, depth=None, coefficient=None):
+    """An abradable rub strip a bladed disk's tips wear: wear "immediate" (the envelope of the
+    tips, no force from the strip) or "archard" (with coefficient k, length/force), at `sectors`
+    angles, up to its depth (length)."""
+    return _table(wear=wear, sectors=sectors, depth=depth, coefficient=coefficient)
+
+
 def bladed_disk(node, blades, tip_radius, stiffness=None, *, clearance=None, casing_radius=None,
                 penetration=None, force=None, force_exponent=None, contact_damping=None,
                 friction=None, friction_time=None, friction_values=None, blade_phase_deg=None,
                 casing_offset=None, casing_profile_deg=None, casing_profile=None, plowing=None,
-                name=None):
+                case_node=None, casing_ring=None, rub_strip=None, name=None):
     """A rigid bladed disk rubbing a casing at node id: blades, tip_radius and casing_radius
     (or clearance) in length, stiffness k per blade (k r_p^force_exponent: force/length^e) or a
     force table (penetration, force), contact_damping c per blade (force·s/length), friction μ
     or plowing (rubdyn.plowing(...)), blade_phase_deg, casing_offset [x, y] (length),
-    casing_profile_deg and casing_profile: an out-of-round casing's radius change (length)."""
-    return _table(type="bladed_disk", name=name, node=node, blades=blades,
+    casing_profile_deg and casing_profile: an out-of-round casing's radius change (length);
+    case_node (a casing node id) or casing_ring (the node ids of a flexible casing ring);
+    rub_strip (rubdyn.rub_strip(...)): an abradable strip the tips wear."""
+    return _table(type="bladed_disk", name=name, node=node, case_node=case_node,
+                  casing_ring=None if casing_ring is None else list(casing_ring),
+                  rub_strip=rub_strip, blades=blades,
                   tip_radius=tip_radius, casing_radius=casing_radius, clearance=clearance,
                   stiffness=stiffness,
                   **_normal_law(penetration, force, force_exponent, contact_damping),

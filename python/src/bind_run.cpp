@@ -127,7 +127,24 @@ void bind_interaction_history(py::module_& m) {
       .def_readonly("gyroscopic_moment", &InteractionHistory::gyroscopic_moment,
                     "(times, 2): −Ω G q̇ of the node's disk(s) on rx, ry (moment unit).")
       .def_property_readonly("clearance", &interaction_outline,
-                             "(points, 2): the clearance boundary x, y (length unit).");
+                             "(points, 2): the clearance boundary x, y (length unit).")
+      .def_property_readonly(
+          "wear_angles", [](const InteractionHistory& h) { return to_numpy(h.wear_angles); },
+          "A rub strip's angles (rad); empty without one.")
+      .def_property_readonly(
+          "worn_depth",
+          [](const InteractionHistory& h) {
+            return Matrix(h.state.leftCols(static_cast<Index>(h.wear_angles.size())));
+          },
+          "(times, angles): the rub strip's worn depth at each of wear_angles (length unit).")
+      .def_property_readonly(
+          "wear_work",
+          [](const InteractionHistory& h) {
+            if (h.wear_angles.empty()) return to_numpy(std::vector<double>{});
+            const Vector w = h.state.col(static_cast<Index>(h.wear_angles.size()));
+            return to_numpy(std::vector<double>(w.data(), w.data() + w.size()));
+          },
+          "The elastic energy the strip's wear removed so far (force·length); empty without one.");
 }
 
 void bind_result(py::module_& m) {

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import rubdyn
-from conftest import BLADE_OUT, PLOWING, reference_rotor_in_code
+from conftest import BLADE_OUT, EXAMPLES, PLOWING, reference_rotor_in_code
 
 
 def test_model_built_in_code_equals_the_file(rotor):
@@ -307,3 +307,29 @@ def test_a_squeeze_film_damper_too_tight_for_the_whirl_stops_with_its_diagnosis(
     assert result.status == "failed"
     assert "the journal reaches the housing" in result.message
     assert result.time[-1] > 0  # what it computed before is kept
+
+
+def test_the_wearing_casing_example_runs_as_built_in_code():
+    """examples/wearing_casing/ with its bladed disk given in code: a flexible casing ring and a
+    rub strip worn by Archard's law, shortened to 0.01 s; the same worn profile as the file."""
+    from_file = rubdyn.load_study(str(EXAMPLES / "wearing_casing" / "blade_out.toml"))
+    study = rubdyn.study(
+        rubdyn.load_model(str(EXAMPLES / "wearing_casing" / "rotor.toml")),
+        title=from_file.title,
+        speed=rubdyn.spin_down(6000.0, start=0.0, stop=1.0),
+        unbalances=[rubdyn.unbalance(1, 0.2, phase_deg=0.0)],
+        interactions=[rubdyn.bladed_disk(
+            1, 16, 10.0, 2.0e5, clearance=0.1, friction=0.02, name="fan_rub",
+            casing_ring=range(201, 265),
+            rub_strip=rubdyn.rub_strip("archard", sectors=64, depth=0.1, coefficient=2.0e-8))],
+        transient=rubdyn.transient(0.01, 2.0e-5),
+        output=dict(probes=[1, 2, 201], every=5, displacement_limit=50.0))
+    from_file["transient.duration"] = 0.01
+    a, b = rubdyn.run(study), rubdyn.run(from_file)
+    assert a.status == b.status == "completed"
+    fa, fb = a.interaction("fan_rub"), b.interaction("fan_rub")
+    assert fa.worn_depth.shape == (len(a.time), 64)
+    assert len(fa.wear_angles) == 64
+    assert np.array_equal(fa.worn_depth, fb.worn_depth)
+    assert fa.worn_depth[-1].max() > 0
+    assert np.all(np.diff(fa.wear_work) >= 0)
