@@ -1,11 +1,14 @@
 #include "support/test_models.hpp"
 
+#include <gtest/gtest.h>
+
 #include <memory>
 #include <numbers>
 
 #include "rubdyn/elements/rigid_disk.hpp"
 #include "rubdyn/elements/spring_damper.hpp"
 #include "rubdyn/elements/timoshenko_shaft.hpp"
+#include "rubdyn/io/study_reader.hpp"
 
 namespace rubdyn::test {
 
@@ -49,6 +52,16 @@ RotorModel uniform_beam(const UniformBeam& beam) {
   }
   return RotorModel("uniform beam", UnitSystem::SI, std::move(nodes), std::move(elements),
                     NoDamping{});
+}
+
+InputError expect_study_error(const std::string& text) {
+  try {
+    read_study_string(text, "study.toml");
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no InputError";
+  return InputError({}, "", "");
 }
 
 std::string disk_on_springs_model_table() {

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "rubdyn/core/error.hpp"
 #include "rubdyn/elements/material.hpp"
 #include "rubdyn/elements/timoshenko_shaft.hpp"
 #include "rubdyn/model/rotor_model.hpp"
@@ -48,6 +49,9 @@ std::string jeffcott_model(const std::string& bearing);
 /// unbalance of `amount` (mass·length) at node id 1, probed there, `steps_per_turn` steps a turn.
 Study unbalanced_at_constant_speed(const RotorModel& model, double speed, double amount,
                                    double duration, int steps_per_turn);
+
+/// The InputError that reading the study `text` throws (a test failure if it reads).
+InputError expect_study_error(const std::string& text);
 
 /// The end springs uniform_beam() uses (N/m and N·m/rad): lateral, rotational, axial, torsional.
 struct EndSprings {

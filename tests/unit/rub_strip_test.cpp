@@ -10,6 +10,7 @@
 #include "rubdyn/interaction/contact_law.hpp"
 #include "rubdyn/interaction/rub_strip.hpp"
 #include "rubdyn/io/study_reader.hpp"
+#include "support/test_models.hpp"
 
 namespace rubdyn {
 namespace {
@@ -91,36 +92,14 @@ TEST(ContactLaw, ThePotentialIsTheElasticForcesIntegral) {
   }
 }
 
-// A study on a 10-kg disk (node 2) in a casing ring of four massive, sprung nodes around it.
+// A study on the 10-kg disk on springs (node 1) in a casing ring of four massive, sprung nodes
+// around it.
 std::string ring_study(const std::string& interaction) {
-  std::string text = R"(title = "ring"
-[model]
-name = "disk in a ring"
-[model.units]
-system = "SI"
-[model.damping]
-model = "none"
-[[model.node]]
-id = 2
-z = 0.5
-[[model.disk]]
-node = 2
-mass = 10.0
-polar_inertia = 0.1
-diametral_inertia = 0.05
-[[model.support]]
-node = 2
-kxx = 1e6
-kyy = 1e6
-kzz = 1e6
-krx = 1e5
-kry = 1e5
-krz = 1e5
-)";
+  std::string text = "title = \"ring\"\n" + test::disk_on_springs_model_table();
   const double x[] = {0.4, 0, -0.4, 0}, y[] = {0, 0.4, 0, -0.4};
   for (int k = 0; k < 4; ++k)
     text += "[[model.node]]\nid = " + std::to_string(101 + k) +
-            "\nz = 0.5\nx = " + std::to_string(x[k]) + "\ny = " + std::to_string(y[k]) +
+            "\nz = 0.0\nx = " + std::to_string(x[k]) + "\ny = " + std::to_string(y[k]) +
             "\n[[model.point_mass]]\nnode = " + std::to_string(101 + k) +
             "\nmass = 1.0\n[[model.support]]\nnode = " + std::to_string(101 + k) +
             "\nkxx = 1e7\nkyy = 1e7\nkzz = 1e7\n[[model.fixed]]\nnodes = [" +
@@ -138,22 +117,14 @@ time_step = 1e-4
 const char* const kDisk = R"([[interaction]]
 type = "bladed_disk"
 name = "fan"
-node = 2
+node = 1
 blades = 8
 tip_radius = 0.3
 clearance = 5e-4
 stiffness = 1e6
 )";
 
-InputError expect_error(const std::string& text) {
-  try {
-    read_study_string(text, "study.toml");
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError";
-  return InputError({}, "", "");
-}
+using test::expect_study_error;
 
 TEST(StudyReader, ReadsARubStripAndACasingRing) {
   const Study s = read_study_string(
@@ -179,26 +150,28 @@ TEST(StudyReader, RubStripAndCasingRingErrorsNameTheKey) {
     EXPECT_EQ(e.key(), key) << e.what();
     EXPECT_NE(e.detail().find(words), std::string::npos) << e.what();
   };
-  check(expect_error(ring_study(disk + "[interaction.rub_strip]\nwear = \"immediate\"\nsectors "
-                                       "= 2\n")),
-        "interaction[1].rub_strip.sectors", "expected 3 to 100000 angles, got 2");
-  check(expect_error(ring_study(disk + "[interaction.rub_strip]\nwear = \"immediate\"\n"
-                                       "coefficient = 1e-9\n")),
+  check(
+      expect_study_error(ring_study(disk + "[interaction.rub_strip]\nwear = \"immediate\"\nsectors "
+                                           "= 2\n")),
+      "interaction[1].rub_strip.sectors", "expected 3 to 100000 angles, got 2");
+  check(expect_study_error(ring_study(disk + "[interaction.rub_strip]\nwear = \"immediate\"\n"
+                                             "coefficient = 1e-9\n")),
         "interaction[1].rub_strip.coefficient", "belongs to wear = \"archard\"");
-  check(expect_error(ring_study(disk + "[interaction.rub_strip]\nwear = \"archard\"\n")),
+  check(expect_study_error(ring_study(disk + "[interaction.rub_strip]\nwear = \"archard\"\n")),
         "interaction[1].rub_strip.coefficient", "");
-  check(expect_error(ring_study(disk + "casing_ring = [101, 102, 109]\n")),
+  check(expect_study_error(ring_study(disk + "casing_ring = [101, 102, 109]\n")),
         "interaction[1].casing_ring", "the model has no node 109");
-  check(expect_error(ring_study(disk + "casing_ring = [101, 2, 103]\n")),
-        "interaction[1].casing_ring", "node 2 is the rotor node");
-  check(expect_error(ring_study(disk + "case_node = 101\ncasing_ring = [101, 102, 103]\n")),
+  check(expect_study_error(ring_study(disk + "casing_ring = [101, 1, 103]\n")),
+        "interaction[1].casing_ring", "node 1 is the rotor node");
+  check(expect_study_error(ring_study(disk + "case_node = 101\ncasing_ring = [101, 102, 103]\n")),
         "interaction[1].casing_ring", "not both");
   // Three nodes of four leave a gap of 180 degrees: the ring does not go around the axis.
-  check(expect_error(ring_study(disk + "casing_ring = [101, 102, 103]\n")), "interaction[1]",
+  check(expect_study_error(ring_study(disk + "casing_ring = [101, 102, 103]\n")), "interaction[1]",
         "node 103 and node 101 are 180.0 degrees apart");
-  check(expect_error(ring_study("[[interaction]]\ntype = \"nonlinear_spring\"\nnode = 2\nk1 = "
-                                "1.0\nk3 = 0.0\ncasing_ring = [101, 102, 103, 104]\n")),
-        "interaction[1].casing_ring", "a casing ring is for a radial gap or a bladed disk");
+  check(
+      expect_study_error(ring_study("[[interaction]]\ntype = \"nonlinear_spring\"\nnode = 1\nk1 = "
+                                    "1.0\nk3 = 0.0\ncasing_ring = [101, 102, 103, 104]\n")),
+      "interaction[1].casing_ring", "a casing ring is for a radial gap or a bladed disk");
 }
 
 }  // namespace

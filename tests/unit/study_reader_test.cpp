@@ -8,6 +8,7 @@
 #include "rubdyn/io/study_reader.hpp"
 #include "rubdyn/study/run.hpp"
 #include "rubdyn/study/study_parameters.hpp"
+#include "support/test_models.hpp"
 
 namespace rubdyn {
 namespace {
@@ -71,15 +72,7 @@ every = 4
 displacement_limit = 0.01
 )";
 
-InputError expect_error(const std::string& text) {
-  try {
-    read_study_string(text, "study.toml");
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError";
-  return InputError({}, "", "");
-}
+InputError expect_error(const std::string& text) { return test::expect_study_error(text); }
 
 std::string replace(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);
