@@ -1,6 +1,10 @@
 #include "rubdyn/interaction/gap_ring.hpp"
 
+#include <fmt/format.h>
 #include <Eigen/LU>
+
+#include <algorithm>
+#include <array>
 
 #include <cmath>
 #include <numbers>
@@ -9,10 +13,29 @@
 
 namespace rubdyn {
 
-GapRing::GapRing(std::string name, Index node, GapRingParameters parameters)
-    : ForceElement(std::move(name), {global_dof(node, Dof::Ux), global_dof(node, Dof::Uy)}),
+namespace {
+
+// The rotor node's ux, uy, then each ring node's.
+std::vector<Index> ring_dofs(Index node, const std::optional<CasingRing>& ring) {
+  std::vector<Index> d = {global_dof(node, Dof::Ux), global_dof(node, Dof::Uy)};
+  if (ring)
+    for (Index r : ring->nodes()) {
+      if (r == node)
+        throw ModelError(fmt::format("the casing ring holds the rotor node (position {})", node));
+      d.push_back(global_dof(r, Dof::Ux));
+      d.push_back(global_dof(r, Dof::Uy));
+    }
+  return d;
+}
+
+}  // namespace
+
+GapRing::GapRing(std::string name, Index node, GapRingParameters parameters,
+                 std::optional<CasingRing> ring)
+    : ForceElement(std::move(name), ring_dofs(node, ring)),
       p_(std::move(parameters)),
-      law_{p_.closed_stiffness, p_.exponent, p_.force_table, p_.contact_damping} {
+      law_{p_.closed_stiffness, p_.exponent, p_.force_table, p_.contact_damping},
+      ring_(std::move(ring)) {
   if (p_.count < 1 || p_.count > 100000)
     throw ModelError("gap ring: expected 1 to 100000 gap elements");
   if (!(p_.friction >= 0)) throw ModelError("gap ring: friction must be >= 0");
@@ -25,6 +48,7 @@ GapRing::GapRing(std::string name, Index node, GapRingParameters parameters)
     openings_.push_back(p_.opening + p_.profile.at(theta).change);
     if (!(openings_.back() >= 0))
       throw ModelError("gap ring: the casing profile closes an element's opening (U0 + Δ < 0)");
+    if (ring_) shares_.push_back(ring_->at(theta));
   }
 }
 
@@ -32,27 +56,63 @@ void GapRing::do_evaluate(const KinematicState& state, const Vector& q, const Ve
                           ForceContribution& out) const {
   const double mu = state.speed > 0 ? p_.friction : 0.0;  // against spin: needs spin
   // Relative to the ring's centre: a constant shift leaves every tangent as it is.
-  const Eigen::Vector2d u = Eigen::Vector2d(q[0], q[1]) - p_.casing_offset, ud(qdot[0], qdot[1]);
+  const Eigen::Vector2d u0 = Eigen::Vector2d(q[0], q[1]) - p_.casing_offset;
+  const Eigen::Vector2d ud0(qdot[0], qdot[1]);
+  if (ring_) out.touched = {0, 1};
   for (int i = 0; i < p_.count; ++i) {
     const double theta = p_.start_angle + 2.0 * std::numbers::pi * i / p_.count;
     const Eigen::Vector2d n(std::cos(theta), std::sin(theta)), t(-n.y(), n.x());
+    // On a ring: relative to the chord at θ_i, its nodes at local a and b with weights w.
+    Eigen::Vector2d u = u0, ud = ud0;
+    std::array<std::pair<Index, double>, 2> nodes{};
+    if (ring_) {
+      const CasingRing::Share& sh = shares_[static_cast<std::size_t>(i)];
+      nodes = {std::pair{2 + 2 * static_cast<Index>(sh.a), 1 - sh.s},
+               std::pair{2 + 2 * static_cast<Index>(sh.b), sh.s}};
+      for (const auto& [at, w] : nodes) {
+        u -= w * q.segment<2>(at);
+        ud -= w * qdot.segment<2>(at);
+      }
+    }
     const double du = u.dot(n), opening = openings_[static_cast<std::size_t>(i)];
+    Eigen::Vector2d f;
+    Eigen::Matrix2d dq, dv = Eigen::Matrix2d::Zero();
     if (du > opening) {
       // Closed: F = N(δ_u − U0, δ̇_u) + KB U0 in compression (KA (δ_u − U0) + KB U0 for the
       // linear law), friction −μ F t.
       const ContactLaw::Value law = law_.at(du - opening, ud.dot(n));
-      const double f = law.force + p_.open_stiffness * opening;
-      out.force += -f * n - mu * f * t;
-      out.d_force_d_q += -law.d_penetration * (n + mu * t) * n.transpose();
-      out.d_force_d_qdot += -law.d_rate * (n + mu * t) * n.transpose();
-      out.dissipated_power += mu * f * t.dot(ud) + law.dissipated_power;
-      out.active = true;
+      const double force = law.force + p_.open_stiffness * opening;
+      f = -force * n - mu * force * t;
+      dq = -law.d_penetration * (n + mu * t) * n.transpose();
+      dv = -law.d_rate * (n + mu * t) * n.transpose();
+      out.dissipated_power += mu * force * t.dot(ud) + law.dissipated_power;
       ++out.contacts;
       out.max_penetration = std::max(out.max_penetration, du - opening);
     } else if (p_.open_stiffness > 0) {
-      out.force += -p_.open_stiffness * du * n;
-      out.d_force_d_q += -p_.open_stiffness * n * n.transpose();
-      out.active = true;
+      f = -p_.open_stiffness * du * n;
+      dq = -p_.open_stiffness * n * n.transpose();
+    } else {
+      continue;
+    }
+    out.active = true;
+    out.force.head<2>() += f;
+    out.d_force_d_q.topLeftCorner<2, 2>() += dq;
+    out.d_force_d_qdot.topLeftCorner<2, 2>() += dv;
+    if (!ring_) continue;
+    // The reaction −w f on each node; the ring's motion enters as −w u.
+    for (const auto& [at, w] : nodes) {
+      out.force.segment<2>(at) -= w * f;
+      out.d_force_d_q.block<2, 2>(0, at) -= w * dq;
+      out.d_force_d_qdot.block<2, 2>(0, at) -= w * dv;
+      out.d_force_d_q.block<2, 2>(at, 0) -= w * dq;
+      out.d_force_d_qdot.block<2, 2>(at, 0) -= w * dv;
+      for (const auto& [other, wo] : nodes) {
+        out.d_force_d_q.block<2, 2>(at, other) += w * wo * dq;
+        out.d_force_d_qdot.block<2, 2>(at, other) += w * wo * dv;
+      }
+      for (Index c : {at, at + 1})
+        if (std::find(out.touched.begin(), out.touched.end(), c) == out.touched.end())
+          out.touched.push_back(c);
     }
   }
 }

@@ -565,11 +565,11 @@ std::vector<InteractionSpec> read_interactions(TableReader& root, const RotorMod
       if (*spec.case_node == spec.node)
         t.fail("case_node", "the case node must differ from the rotor node");
     }
-    // Or a flexible casing ring of the structure, for a radial gap or a bladed disk.
+    // Or a flexible casing ring of the structure, for a radial gap, gap ring or bladed disk.
     if (t.has("casing_ring")) {
       if (spec.case_node) t.fail("casing_ring", "give 'case_node' or 'casing_ring', not both");
-      if (type != "radial_gap" && type != "bladed_disk")
-        t.fail("casing_ring", "a casing ring is for a radial gap or a bladed disk");
+      if (type != "radial_gap" && type != "gap_ring" && type != "bladed_disk")
+        t.fail("casing_ring", "a casing ring is for a radial gap, a gap ring or a bladed disk");
       spec.casing_ring = t.integer_list("casing_ring");
       for (int id : spec.casing_ring) {
         if (std::none_of(model.nodes().begin(), model.nodes().end(),

@@ -69,9 +69,11 @@ std::shared_ptr<const ForceElement> build_interaction(const InteractionSpec& spe
     if (spec.case_node)
       throw ModelError(fmt::format("{}: give a case node or a casing ring, not both", where()));
     if (!std::holds_alternative<RadialGapParameters>(spec.parameters) &&
+        !std::holds_alternative<GapRingParameters>(spec.parameters) &&
         !std::holds_alternative<BladedDiskParameters>(spec.parameters))
       throw ModelError(fmt::format(
-          "{}: a casing ring is for a radial gap or a bladed disk; give a case node", where()));
+          "{}: a casing ring is for a radial gap, a gap ring or a bladed disk; give a case node",
+          where()));
     const Node& axis = model.nodes()[static_cast<std::size_t>(node)];
     for (int id : spec.casing_ring) {
       const Index at = position(id);
@@ -92,6 +94,7 @@ std::shared_ptr<const ForceElement> build_interaction(const InteractionSpec& spe
               return std::make_shared<RadialGap>(spec.name, node, casing, p);
             },
             [&](const GapRingParameters& p) -> std::shared_ptr<const ForceElement> {
+              if (ring) return std::make_shared<GapRing>(spec.name, node, p, *ring);
               return on_casing(std::make_shared<GapRing>(spec.name, node, p), casing);
             },
             [&](const BladedDiskParameters& p) -> std::shared_ptr<const ForceElement> {

@@ -11,6 +11,7 @@
 #include "rubdyn/interaction/bladed_disk.hpp"
 #include "rubdyn/interaction/casing_coupled.hpp"
 #include "rubdyn/interaction/casing_ring.hpp"
+#include "rubdyn/interaction/gap_ring.hpp"
 #include "rubdyn/interaction/radial_gap.hpp"
 #include "rubdyn/interaction/ring_radial_gap.hpp"
 #include "support/tangent_check.hpp"
@@ -351,6 +352,63 @@ TEST(RingBladedDisk, TangentsMatchFiniteDifferencesOnADeformedRing) {
       }
     }
   }
+}
+
+// Twelve gap elements (U0 = 0.1 mm, KA = 2e6 with the Hertz exponent, KB = 1e3, damping,
+// friction 0.15) in a ring of 10 nodes whose angles do not match the elements'.
+GapRingParameters ring_gaps() {
+  GapRingParameters p;
+  p.count = 12;
+  p.start_angle = 0.05;
+  p.opening = 1e-4;
+  p.closed_stiffness = 3e8;
+  p.exponent = 1.5;
+  p.contact_damping = 200;
+  p.open_stiffness = 1e3;
+  p.friction = 0.15;
+  return p;
+}
+
+TEST(RingGapRing, ARingMovingRigidlyIsTheCaseNodesGapRing) {
+  const GapRingParameters p = ring_gaps();
+  const GapRing ring("gaps", 0, p, round_ring(10, 0.5));
+  const CasingCoupled rigid(std::make_shared<GapRing>("gaps", 0, p), 1);
+  const Vec2 u(0.5e-3, -0.3e-3), uc(1e-4, 0.5e-4), ud(0.2, 0.1), ucd(-0.05, 0.02);
+  Vector q = Vector::Zero(22), v = q;
+  q.head<2>() = u;
+  v.head<2>() = ud;
+  for (Index i = 0; i < 10; ++i) {
+    q.segment<2>(2 + 2 * i) = uc;
+    v.segment<2>(2 + 2 * i) = ucd;
+  }
+  Vector qr(4), vr(4);
+  qr << u, uc;
+  vr << ud, ucd;
+  ForceContribution a, b;
+  ring.evaluate({0, 0, 300, 0}, q, v, a);
+  rigid.evaluate({0, 0, 300, 0}, qr, vr, b);
+  ASSERT_GE(a.contacts, 2);
+  const double tol = 1e-12 * b.force.cwiseAbs().maxCoeff();
+  for (int i = 0; i < 2; ++i) EXPECT_NEAR(a.force[i], b.force[i], tol);
+  Vec2 reaction = Vec2::Zero();
+  for (Index i = 0; i < 10; ++i) reaction += a.force.segment<2>(2 + 2 * i);
+  EXPECT_NEAR(reaction.x(), b.force[2], tol);
+  EXPECT_NEAR(reaction.y(), b.force[3], tol);
+  EXPECT_NEAR(a.dissipated_power, b.dissipated_power, 1e-12 * std::abs(b.dissipated_power));
+}
+
+TEST(RingGapRing, TangentsMatchFiniteDifferencesOnADeformedRing) {
+  const GapRing ring("gaps", 0, ring_gaps(), round_ring(10, 0.5));
+  Vector q = Vector::Zero(22), v = Vector::LinSpaced(22, -0.2, 0.3);
+  q.head<2>() << 0.45e-3, 0.3e-3;
+  for (Index i = 0; i < 10; ++i) {
+    const double a = 0.3 * static_cast<double>(i);
+    q.segment<2>(2 + 2 * i) = 5e-5 * Vec2(std::cos(2 * a), std::sin(3 * a));
+  }
+  ForceContribution c;
+  ring.evaluate({0, 0, 300, 0}, q, v, c);
+  ASSERT_GE(c.contacts, 1);
+  expect_tangents_match(ring, {0, 0, 300, 0}, q, v, 1e-4, 1.0);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "rubdyn/interaction/casing_profile.hpp"
+#include "rubdyn/interaction/casing_ring.hpp"
 #include "rubdyn/interaction/contact_law.hpp"
 #include "rubdyn/interaction/force_element.hpp"
 
@@ -42,7 +43,11 @@ struct GapRingParameters {
 
 class GapRing final : public ForceElement {
  public:
-  GapRing(std::string name, Index node, GapRingParameters parameters);
+  /// `node` is the rotor node's position. On a flexible casing `ring` (casing_ring.hpp,
+  /// theory.md §6.9) element i reads the rotor's motion relative to the ring's chord at θ_i,
+  /// (1 − s_i) u_a + s_i u_b, and the two nodes take its reaction with the same weights.
+  GapRing(std::string name, Index node, GapRingParameters parameters,
+          std::optional<CasingRing> ring = std::nullopt);
   std::string_view kind() const override { return "gap_ring"; }
   int contact_points() const override { return p_.count; }
   std::vector<Eigen::Vector2d> clearance_outline() const override;
@@ -55,6 +60,8 @@ class GapRing final : public ForceElement {
   GapRingParameters p_;
   ContactLaw law_;
   std::vector<double> openings_;  ///< U0 + Δ(θ_i) of each element (length)
+  std::optional<CasingRing> ring_;
+  std::vector<CasingRing::Share> shares_;  ///< each element's chord on the ring
 };
 
 }  // namespace rubdyn

@@ -39,8 +39,8 @@ struct InteractionSpec {
   std::optional<int> case_node;  ///< a casing node id (default: ground, a rigid casing)
   Parameters parameters;
   /// A flexible casing ring's node ids, in any order around the rotor axis (casing_ring.hpp):
-  /// the contact meets the ring's chords and loads its nodes. Excludes case_node; radial gap
-  /// and bladed disk only.
+  /// the contact meets the ring's chords and loads its nodes. Excludes case_node; radial gap,
+  /// gap ring and bladed disk only.
   std::vector<int> casing_ring = {};
 };
 
