@@ -191,6 +191,12 @@ TransientResult run_transient(const RotorModel& first_model,
       throw ModelError("modal reduction: not with a blade release (the rotor changes in the run)");
     if (settings.initial != TransientSettings::Initial::Rest)
       throw ModelError("modal reduction: the run must start at rest");
+    for (const auto& e : sys->forces())
+      if (e->state_size() > 0)
+        throw ModelError(fmt::format(
+            "modal reduction: not with interaction \"{}\", which keeps a state of its own (a "
+            "wearing rub strip)",
+            e->name()));
     // The supports stay physical: their loads (the interface loads) are the run's point, and a
     // stiff support's deflection lies in modes far above any kept.
     std::vector<Index> support_dofs;

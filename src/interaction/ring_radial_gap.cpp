@@ -126,6 +126,10 @@ RingRadialGap::Contact RingRadialGap::contact(const Vector& q) const {
 
 void RingRadialGap::do_evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
                                 ForceContribution& out) const {
+  // Listed even without contact: the next evaluation then clears these entries, not the whole
+  // matrices (2N + 3 squared).
+  out.touched = {0, 1};
+  if (has_torque_) out.touched.push_back(2);
   // No contact possible: φ ≤ |D| + max |u_i| − min Δ_i (most evaluations).
   const Vec2 d = Vec2(q[0], q[1]) - p_.casing_offset;
   double reach = 0, least_change = 0;
@@ -217,7 +221,7 @@ void RingRadialGap::do_evaluate(const KinematicState& state, const Vector& q, co
       out.d_force_d_qdot(li, lj) = df_dv(i, j);
     }
   }
-  out.touched.assign(local.begin(), local.end());
+  out.touched.insert(out.touched.end(), local.begin() + 2, local.end());
   if (has_torque_) {
     out.force[2] = torque;
     for (int i = 0; i < 6; ++i) {
@@ -227,7 +231,6 @@ void RingRadialGap::do_evaluate(const KinematicState& state, const Vector& q, co
       out.d_force_d_qdot(li, 2) = df_dtwist[i];
     }
     out.d_force_d_qdot(2, 2) = dt_dtwist;
-    out.touched.push_back(2);
   }
 }
 

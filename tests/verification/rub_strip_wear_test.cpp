@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 
+#include "rubdyn/core/error.hpp"
 #include "rubdyn/study/run.hpp"
 #include "support/test_models.hpp"
 
@@ -238,6 +240,20 @@ TEST(RubStripWear, TheWearIsTheRunsStateKeptByAcceptedStepsOnly) {
   const Matrix& worn = r.interactions.front().state;
   for (Index i = 1; i < worn.rows(); ++i)
     for (Index k = 0; k < 64; ++k) ASSERT_GE(worn(i, k), worn(i - 1, k)) << i << " " << k;
+}
+
+TEST(RubStripWear, AModalReductionRefusesAWearingStrip) {
+  // The reduced system has no slot for the strip's state: refused, not run unworn.
+  Study study = whirling_disk(immediate(1e-3), 0.0, 0.01);
+  study.transient.initial = TransientSettings::Initial::Rest;
+  study.transient.reduced_modes = 4;
+  try {
+    run(study);
+    ADD_FAILURE() << "a reduced run took a wearing strip";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("keeps a state of its own"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -61,9 +61,9 @@ class BladedDisk final : public ForceElement {
              std::optional<CasingRing> ring = std::nullopt);
   std::string_view kind() const override { return "bladed_disk"; }
   int contact_points() const override { return p_.blades; }
-  /// A centred casing and constant friction (the blades turn with ψ).
+  /// A centred, rigid casing that does not wear, and constant friction (the blades turn with ψ).
   bool axisymmetric() const override {
-    return !ring_ && p_.casing_offset.isZero() && p_.friction.is_constant();
+    return !ring_ && !strip_.wears() && p_.casing_offset.isZero() && p_.friction.is_constant();
   }
   /// The flexible casing ring, if the blades rub one.
   const std::optional<CasingRing>& ring() const { return ring_; }
