@@ -19,7 +19,8 @@ bool EnergyBudgetTracker::at_breakpoint(double t) const {
   });
 }
 
-void EnergyBudgetTracker::forces_at(const IntegratorState& s, bool left, Forces& out) const {
+void EnergyBudgetTracker::forces_at(const IntegratorState& s, bool left, Forces& out,
+                                    bool before_accept) const {
   const FreeSpool& spool = *system_->free_spool();
   KinematicState k = system_->kinematics(s.time);
   double t = s.time;
@@ -33,7 +34,10 @@ void EnergyBudgetTracker::forces_at(const IntegratorState& s, bool left, Forces&
   out.v = s.v;
   system_->external_force(k, out.f);
   out.g.setZero(system_->size());
-  system_->add_nonlinear_force(t, s.q, s.v, out.g, nullptr);
+  if (before_accept)
+    system_->add_nonlinear_force_before_accept(t, s.q, s.v, out.g);
+  else
+    system_->add_nonlinear_force(t, s.q, s.v, out.g, nullptr);
   spool.remove_rigid_share(out.g);
   out.gyroscopic.noalias() = system_->varying_damping() * s.v;
   out.gyroscopic *= k.speed;
@@ -61,7 +65,11 @@ void EnergyBudgetTracker::step(const IntegratorState& state) {
   // Δqᵀ (F₀ + F₁)/2 for each force F: with Newmark's average acceleration, Δq = h/2 (v₀ + v₁) and
   // Δv = h/2 (a₀ + a₁) make Δ(½ vᵀMv + ½ qᵀKq) equal the sum of these exactly.
   const bool breakpoint = at_breakpoint(state.time);
-  forces_at(state, breakpoint, end_);
+  // A force element's state (a strip's wear) changes at the accept: the step met the forces in
+  // the state before it, and so does the next step's start, through the acceleration the step
+  // ended with (no restart follows a state's change).
+  const bool states = system_->has_force_states();
+  forces_at(state, breakpoint, end_, states);
   dq_ = state.q - last_.q;
   const auto work = [this](const Vector& a, const Vector& b) {
     return 0.5 * (dq_.dot(a) + dq_.dot(b));

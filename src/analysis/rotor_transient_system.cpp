@@ -266,7 +266,7 @@ RotorTransientSystem::RotorTransientSystem(std::shared_ptr<const LinearRotorSyst
     force_states_->accepted.push_back(e->initial_state());
     stateful = stateful || e->state_size() > 0;
   }
-  force_states_->trial = force_states_->accepted;
+  force_states_->trial = force_states_->previous = force_states_->accepted;
   if (stateful) make_stepper();
 }
 
@@ -309,7 +309,10 @@ class RotorTransientSystem::ForceStateStepper final : public CoupledState {
     if (system_.spool_) system_.spool_->accept(t1);
     ForceStates& states = *system_.force_states_;
     for (std::size_t k = 0; k < states.accepted.size(); ++k)
-      if (states.accepted[k].size() > 0) states.accepted[k] = states.trial[k];
+      if (states.accepted[k].size() > 0) {
+        states.previous[k].swap(states.accepted[k]);
+        states.accepted[k] = states.trial[k];
+      }
   }
 
  private:
@@ -326,7 +329,8 @@ CoupledState* RotorTransientSystem::coupled_state() const {
 
 void RotorTransientSystem::reset_force_states() const {
   for (std::size_t k = 0; k < forces_.size(); ++k)
-    force_states_->accepted[k] = force_states_->trial[k] = forces_[k]->initial_state();
+    force_states_->accepted[k] = force_states_->trial[k] = force_states_->previous[k] =
+        forces_[k]->initial_state();
 }
 
 void RotorTransientSystem::continue_force_states(const RotorTransientSystem& from) const {
@@ -334,8 +338,8 @@ void RotorTransientSystem::continue_force_states(const RotorTransientSystem& fro
   for (std::size_t k = 0; k < forces_.size(); ++k)
     for (std::size_t j = 0; j < from.forces_.size(); ++j)
       if (from.forces_[j] == forces_[k] && forces_[k]->state_size() > 0) {
-        force_states_->accepted[k] = from.force_states_->accepted[j];
-        force_states_->trial[k] = from.force_states_->accepted[j];
+        force_states_->accepted[k] = force_states_->trial[k] = force_states_->previous[k] =
+            from.force_states_->accepted[j];
       }
 }
 
@@ -530,6 +534,18 @@ void RotorTransientSystem::add_speed_terms(double speed, const Vector& q, const 
 
 bool RotorTransientSystem::add_nonlinear_force(double t, const Vector& q, const Vector& qdot,
                                                Vector& force, NonlinearTangent* tangent) const {
+  return add_forces(t, q, qdot, force, tangent, force_states_->accepted);
+}
+
+bool RotorTransientSystem::add_nonlinear_force_before_accept(double t, const Vector& q,
+                                                             const Vector& qdot,
+                                                             Vector& force) const {
+  return add_forces(t, q, qdot, force, nullptr, force_states_->previous);
+}
+
+bool RotorTransientSystem::add_forces(double t, const Vector& q, const Vector& qdot, Vector& force,
+                                      NonlinearTangent* tangent,
+                                      const std::vector<Vector>& states) const {
   if (forces_.empty() && speed_terms_.empty()) return false;
   require_size(q, size(), "RotorTransientSystem: q");
   require_size(qdot, size(), "RotorTransientSystem: qdot");
@@ -553,7 +569,7 @@ bool RotorTransientSystem::add_nonlinear_force(double t, const Vector& q, const 
       last.qdot[i] = qdot[dofs[i]];
     }
     last.state = force_motion_[k].at(reference);
-    const Vector& own = force_states_->accepted[k];
+    const Vector& own = states[k];
     if (own.size() > 0) {
       forces_[k]->evaluate(last.state, last.q, last.qdot, own, last.out);
     } else {
@@ -644,6 +660,7 @@ std::shared_ptr<const RotorTransientSystem> RotorTransientSystem::with_force(
   copy->force_states_ = std::make_shared<ForceStates>(*force_states_);
   copy->force_states_->accepted.emplace_back();
   copy->force_states_->trial.emplace_back();
+  copy->force_states_->previous.emplace_back();
   copy->forces_.push_back(std::move(element));
   if (copy->stepper_) copy->make_stepper();
   return copy;

@@ -213,5 +213,57 @@ TEST(FlexibleCasing, AStifferRingTendsToTheRigidCasingAtItsCentre) {
   EXPECT_LT(differences[2], 1e-4);
 }
 
+TEST(FlexibleCasing, TheBudgetClosesWithBladesWearingTheRingsStrip) {
+  // The fan as 16 blades rubbing the ring through an Archard strip, free spin, 0.03 s. A step
+  // meets the forces in the depths at its start, up to its end, and the next step starts from
+  // them too (through the acceleration it ends with): the budget takes its works with those
+  // (EnergyBudgetTracker, RotorTransientSystem::add_nonlinear_force_before_accept). Taken with
+  // the worn depths at the step's end the residual was 5e-6 of the spin energy, a fifth of
+  // a percent of the wear's work; now 2e-12 (measured; 1e-9 required), as without wear.
+  const Study study = read_study_string(fmt::format(R"(title = "engine system, wearing ring"
+[model]
+file = "{}"
+[damping]
+model = "structural"
+g = 0.02
+[speed]
+profile = "free"
+rpm = 6000.0
+[[unbalance]]
+node = 1
+amount = 0.2
+[[interaction]]
+type = "bladed_disk"
+name = "fan_rub"
+node = 1
+blades = 16
+tip_radius = 10.0
+clearance = 0.1
+stiffness = 1.0e5
+friction = 0.05
+{}
+[interaction.rub_strip]
+wear = "archard"
+coefficient = 2.0e-8
+[transient]
+duration = 0.03
+time_step = 2.0e-5
+scheme = "newmark"
+)",
+                                                    engine_model(1.0), kOnTheRing),
+                                        "engine_wear.toml");
+  const TransientResult r = run(study);
+  ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
+  double worst = 0;
+  for (const EnergyBudgetRow& row : r.spin->energy) worst = std::max(worst, std::abs(row.residual));
+  const InteractionHistory& h = r.interactions.front();
+  const double wear = h.state(h.state.rows() - 1, h.state.cols() - 1);
+  EXPECT_LT(worst, 1e-9 * r.spin->energy.front().spin_kinetic);
+  // The rub's work on the structure splits into friction, wear and the energy left in the
+  // contacts: the wear took a part of it.
+  EXPECT_GT(wear, 0.0);
+  EXPECT_LT(wear + h.work.back(), -r.spin->energy.back().interactions);
+}
+
 }  // namespace
 }  // namespace rubdyn

@@ -52,8 +52,9 @@ class EnergyBudgetTracker {
     Vector q, v, f, g, gyroscopic, spin_acceleration, damping;
   };
   // The forces at `state` into `out`: left-sided (as the step that ends there used them) or
-  // right-sided.
-  void forces_at(const IntegratorState& state, bool left, Forces& out) const;
+  // right-sided; with `before_accept`, the force elements in their states before the accept.
+  void forces_at(const IntegratorState& state, bool left, Forces& out,
+                 bool before_accept = false) const;
   bool at_breakpoint(double t) const;
   // ½ q̇ᵀ M q̇ and ½ qᵀ K q at `state`.
   void set_energies(const IntegratorState& state);

@@ -118,6 +118,13 @@ class RotorTransientSystem final : public SecondOrderSystem {
   /// Force element `k`'s own state (force_element.hpp) at the last accepted step (or the
   /// start); empty for an element without one. A copy made by with_force() starts from it.
   const Vector& force_state(std::size_t k) const;
+  /// True if a force element keeps a state of its own (force_element.hpp).
+  bool has_force_states() const { return stepper_ != nullptr; }
+  /// add_nonlinear_force() in the force elements' states as they were before the last accepted
+  /// step: the forces that step met at its end (an element's state changes at the accept, so
+  /// an energy budget takes the step's work with these and the next step's with the new ones).
+  bool add_nonlinear_force_before_accept(double t, const Vector& q, const Vector& qdot,
+                                         Vector& force) const;
   /// The force elements' states back to their initial ones (a run's start).
   void reset_force_states() const;
   /// Takes the accepted states of the force elements this system shares with `from` (the same
@@ -163,7 +170,10 @@ class RotorTransientSystem final : public SecondOrderSystem {
   // system (a copy makes its own).
   struct ForceStates {
     std::vector<Vector> accepted, trial;
+    std::vector<Vector> previous;  // accepted before the last accepted step
   };
+  bool add_forces(double t, const Vector& q, const Vector& qdot, Vector& force,
+                  NonlinearTangent* tangent, const std::vector<Vector>& states) const;
   class ForceStateStepper;
   std::shared_ptr<ForceStates> force_states_;
   std::shared_ptr<ForceStateStepper> stepper_;
