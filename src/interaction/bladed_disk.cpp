@@ -151,15 +151,11 @@ struct BladeLoad {
 // ring's motion entering as −w u.
 void scatter(const BladeLoad& l, const CasingRing::Share* share, Index ring_base,
              ForceContribution& out) {
-  for (int r = 0; r < 6; ++r) {
-    out.force[r] += l.force[r];
-    for (int k = 0; k < 2; ++k) {
-      out.d_force_d_q(r, k) += l.du(r, k);
-      out.d_force_d_qdot(r, k) += l.dud(r, k);
-      out.d_force_d_qdot(r, 3 + k) += l.drd(r, k);
-    }
-    out.d_force_d_qdot(r, 5) += l.dwz[r];
-  }
+  out.force.head<6>() += l.force;
+  out.d_force_d_q.block<6, 2>(0, 0) += l.du;
+  out.d_force_d_qdot.block<6, 2>(0, 0) += l.dud;
+  out.d_force_d_qdot.block<6, 2>(0, 3) += l.drd;
+  out.d_force_d_qdot.block<6, 1>(0, 5) += l.dwz;
   if (share == nullptr) return;
   const std::array<std::pair<Index, double>, 2> nodes = {
       std::pair{ring_base + 3 * static_cast<Index>(share->a), 1 - share->s},

@@ -25,6 +25,8 @@ constexpr const char* kSingularMass =
 // The sparse path's low-rank update keeps J⁻¹ E_P (n × p), p solves at each factorisation of
 // the linear part: up to this many DOFs P (a bladed disk in a casing ring of 64 nodes has 198).
 constexpr Index kSparseLowRankMost = 256;
+// Up to this many DOFs P an update takes P whole; beyond, only the part its tangent touches.
+constexpr Index kLowRankWhole = 24;
 
 constexpr double kSeriesTolerance = 1e-15, kSeriesMaxContraction = 0.05;
 constexpr int kSeriesMaxTerms = 8, kSeriesTermsBeforeRefresh = 3;
@@ -231,6 +233,9 @@ class GeneralizedAlphaIntegrator::Impl {
   /// singular, an entry lies outside P, or Q is too large a share of J for the update to pay.
   bool update_low_rank(const Key& key, const NonlinearTangent& tangent) {
     const Index p = static_cast<Index>(low_rank_dofs.size());
+    // A small P (a contact on one node) is taken whole, without finding what the tangent
+    // touches: its rows and columns that it does not touch are zero in T.
+    if (p <= kLowRankWhole) return update_whole(key, tangent);
     touched.clear();
     for (const auto* entries : {&tangent.d_q, &tangent.d_qdot})
       for (const auto& e : *entries)
@@ -274,6 +279,25 @@ class GeneralizedAlphaIntegrator::Impl {
     }
     clear_touched();
     // A pivot test, not rcond(): the estimate's extra solves cost more than this p×p LU itself.
+    const auto pivots = small_lu.matrixLU().diagonal().cwiseAbs();
+    return pivots.minCoeff() > 1e-14 * pivots.maxCoeff();
+  }
+  // T on all of P and the LU of S = I + T A_PP.
+  bool update_whole(const Key& key, const NonlinearTangent& tangent) {
+    const Index p = static_cast<Index>(low_rank_dofs.size());
+    all_touched = true;
+    update.setZero(p, p);
+    auto add = [&](const std::vector<Eigen::Triplet<double>>& entries, double scale) {
+      for (const auto& e : entries) {
+        const Index i = local_of[static_cast<std::size_t>(e.row())];
+        const Index j = local_of[static_cast<std::size_t>(e.col())];
+        if (i < 0 || j < 0) return false;
+        update(i, j) -= scale * e.value();
+      }
+      return true;
+    };
+    if (!add(tangent.d_q, key.ck) || !add(tangent.d_qdot, key.cc)) return false;
+    small_lu.compute(Matrix::Identity(p, p) + update * inverse_block);
     const auto pivots = small_lu.matrixLU().diagonal().cwiseAbs();
     return pivots.minCoeff() > 1e-14 * pivots.maxCoeff();
   }
