@@ -171,7 +171,8 @@ TEST(StudyReader, RubStripAndCasingRingErrorsNameTheKey) {
   check(
       expect_study_error(ring_study("[[interaction]]\ntype = \"nonlinear_spring\"\nnode = 1\nk1 = "
                                     "1.0\nk3 = 0.0\ncasing_ring = [101, 102, 103, 104]\n")),
-      "interaction[1].casing_ring", "a casing ring is for a radial gap, a gap ring or a bladed disk");
+      "interaction[1].casing_ring",
+      "a casing ring is for a radial gap, a gap ring or a bladed disk");
 }
 
 }  // namespace
