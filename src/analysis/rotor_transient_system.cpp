@@ -334,7 +334,7 @@ void RotorTransientSystem::reset_force_states() const {
 }
 
 void RotorTransientSystem::continue_force_states(const RotorTransientSystem& from) const {
-  if (from.force_states_ == force_states_) return;  // shared already (a fuse's copy)
+  if (from.force_states_ == force_states_) return;  // the same states already
   for (std::size_t k = 0; k < forces_.size(); ++k)
     for (std::size_t j = 0; j < from.forces_.size(); ++j)
       if (from.forces_[j] == forces_[k] && forces_[k]->state_size() > 0) {
