@@ -223,7 +223,8 @@ def radial_gap(node, clearance, *, stiffness=None, penetration=None, force=None,
                force_exponent=None, contact_damping=None, friction=None, friction_time=None,
                friction_values=None, slip=None, radius=None, regularization_velocity=None,
                static_friction=None, stribeck_velocity=None, case_node=None, casing_ring=None,
-               casing_offset=None, casing_profile_deg=None, casing_profile=None, name=None):
+               casing_offset=None, casing_profile_deg=None, casing_profile=None, rub_strip=None,
+               name=None):
     """A nonlinear radial gap (NLRGAP-like) at node id: clearance (length), stiffness k
     (N = k δ^force_exponent: force/length^e) or a force table (penetration, force), and
     contact_damping c (force·s/length); friction μ (or friction_time, friction_values); slip
@@ -231,8 +232,10 @@ def radial_gap(node, clearance, *, stiffness=None, penetration=None, force=None,
     static_friction μ_s with stribeck_velocity v_s); case_node: a casing node id (default
     ground), or casing_ring: the node ids of a flexible casing ring around the axis;
     casing_offset [x, y]: the casing centre at rest (length); casing_profile_deg and
-    casing_profile: an out-of-round casing, the clearance's change (length) at angles (deg)."""
+    casing_profile: an out-of-round casing, the clearance's change (length) at angles (deg);
+    rub_strip (rubdyn.rub_strip(...)): an abradable strip the node wears."""
     return _table(type="radial_gap", name=name, node=node, case_node=case_node,
+                  rub_strip=rub_strip,
                   casing_ring=None if casing_ring is None else list(casing_ring),
                   casing_offset=None if casing_offset is None else list(casing_offset),
                   casing_profile_deg=None if casing_profile_deg is None
@@ -275,7 +278,7 @@ def plowing(chord, incidence_deg, *, coefficient=None, coefficient_lbm_per_in3=N
 
 
 def rub_strip(wear, *, sectors=None, depth=None, coefficient=None):
-    """An abradable rub strip a bladed disk's tips wear: wear "immediate" (the envelope of the
+    """An abradable rub strip a bladed disk's tips (or a radial gap's node) wear: wear "immediate" (the envelope of the
     tips, no force from the strip) or "archard" (with coefficient k, length/force), at `sectors`
     angles, up to its depth (length)."""
     return _table(wear=wear, sectors=sectors, depth=depth, coefficient=coefficient)

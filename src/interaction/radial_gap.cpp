@@ -73,10 +73,53 @@ RadialGap::RadialGap(std::string name, Index rotor_node, std::optional<Index> ca
       has_case_(case_node.has_value()),
       has_torque_(p_.radius > 0) {
   check_radial_gap(p_, "radial gap");
+  RubStripParameters wear = p_.wear;
+  if (wear.radius == 0) wear.radius = p_.radius;
+  if (wear.law == RubStripParameters::Law::Archard && !(wear.radius > 0))
+    throw ModelError("radial gap: Archard wear needs the rotor's radius at the contact (radius)");
+  strip_ = RubStrip(wear, "radial gap");
 }
 
 void RadialGap::do_evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
                             ForceContribution& out) const {
+  evaluate_gap(state, q, qdot, nullptr, out);
+}
+
+void RadialGap::do_evaluate_in_state(const KinematicState& state, const Vector& q,
+                                     const Vector& qdot, const Vector& element_state,
+                                     ForceContribution& out) const {
+  evaluate_gap(state, q, qdot, strip_.wears() ? &element_state : nullptr, out);
+}
+
+void RadialGap::advance_state(const KinematicState& state, const Vector& q, const Vector& qdot,
+                              double h, const Vector& accepted, Vector& next) const {
+  next = accepted;
+  if (!strip_.wears()) return;
+  // The contact at the step's end wears the strip at its angle θ (of u − u_case − offset); the
+  // wear's work is the elastic energy of the penetration it removed.
+  const Index cx = p_.radius > 0 ? 3 : 2;
+  Eigen::Vector2d u(q[0], q[1]), ud(qdot[0], qdot[1]);
+  if (dofs().size() > static_cast<std::size_t>(cx)) {
+    u -= Eigen::Vector2d(q[cx], q[cx + 1]);
+    ud -= Eigen::Vector2d(qdot[cx], qdot[cx + 1]);
+  }
+  u -= p_.casing_offset;
+  const double r = u.norm();
+  if (r == 0) return;
+  const double theta = std::atan2(u.y(), u.x());
+  const double raw = r - p_.clearance - (p_.profile.round() ? 0.0 : p_.profile.at(theta).change);
+  if (!(raw > strip_.depth(accepted, theta))) return;  // no new wear
+  const double delta = raw - strip_.force_depth(accepted, theta);
+  const Eigen::Vector2d er = u / r, et(-er.y(), er.x());
+  const double n = delta > 0 ? law_.at(delta, er.dot(ud)).force : 0.0;
+  const double twist_rate = p_.radius > 0 ? qdot[2] : 0.0;
+  strip_.wear(theta, raw, n, (state.speed + twist_rate) * p_.radius + et.dot(ud), h, next);
+  next[next.size() - 1] += law_.potential(raw - strip_.force_depth(accepted, theta)) -
+                           law_.potential(raw - strip_.force_depth(next, theta));
+}
+
+void RadialGap::evaluate_gap(const KinematicState& state, const Vector& q, const Vector& qdot,
+                             const Vector* wear, ForceContribution& out) const {
   using Vec2 = Eigen::Vector2d;
   using Mat2 = Eigen::Matrix2d;
   const Index cx = has_torque_ ? 3 : 2;  // position of the case DOFs, if any
@@ -91,8 +134,15 @@ void RadialGap::do_evaluate(const KinematicState& state, const Vector& q, const 
   const Vec2 er = u / r, et(-er.y(), er.x());  // e_t: the direction of spin at the contact
   // An out-of-round casing: δ = r − g − Δ(θ), θ the angle of u, so ∂δ/∂u = e_r − (Δ′/r) e_t =: ν
   // (the casing's normal there, not of unit length). A round one has ν = e_r.
-  const CasingProfile::Value shape =
-      p_.profile.round() ? CasingProfile::Value{} : p_.profile.at(std::atan2(u.y(), u.x()));
+  CasingProfile::Value shape;
+  if (!p_.profile.round() || wear) {
+    const double theta = std::atan2(u.y(), u.x());
+    if (!p_.profile.round()) shape = p_.profile.at(theta);
+    if (wear) {  // the worn strip adds to the casing's change like a profile
+      shape.change += strip_.force_depth(*wear, theta);
+      shape.slope += strip_.force_depth_slope(*wear, theta);
+    }
+  }
   const double delta = r - p_.clearance - shape.change;
   if (!(delta > 0)) return;
 

@@ -54,6 +54,10 @@ RingRadialGap::RingRadialGap(std::string name, Index rotor_node, CasingRing ring
       has_torque_(p_.radius > 0),
       ring_base_(p_.radius > 0 ? 3 : 2) {
   check_radial_gap(p_, "radial gap");
+  if (p_.wear.law != RubStripParameters::Law::None)
+    throw ModelError(
+        "radial gap: a rub strip wears on a rigid casing (or a case node) only, not on a casing "
+        "ring");
   for (double a : ring_.angles())
     node_change_.push_back(p_.profile.round() ? 0.0 : p_.profile.at(a).change);
   for (double c : node_change_)

@@ -46,6 +46,12 @@ double RubStrip::depth(const Vector& state, double theta) const {
   return (1 - s.t) * state[s.a] + s.t * state[s.b];
 }
 
+double RubStrip::force_depth_slope(const Vector& state, double theta) const {
+  if (p_.law != RubStripParameters::Law::Archard) return 0;
+  const Share s = at(theta);
+  return (state[s.b] - state[s.a]) * p_.sectors / (2 * std::numbers::pi);
+}
+
 void RubStrip::wear(double theta, double raw, double normal_force, double slip_speed, double h,
                     Vector& next) const {
   if (!wears() || !(raw > 0)) return;

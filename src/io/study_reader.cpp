@@ -382,6 +382,28 @@ void read_stiffness_and_law(TableReader& t, Parameters& p) {
   set_normal_law(p, std::move(law));
 }
 
+// [interaction.rub_strip]: an abradable strip the contact wears (rub_strip.hpp).
+RubStripParameters read_rub_strip(TableReader& t) {
+  RubStripParameters p;
+  auto strip = t.optional_table("rub_strip");
+  if (!strip) return p;
+  const std::string law = strip->choice("wear", {"immediate", "archard"});
+  p.law =
+      law == "immediate" ? RubStripParameters::Law::Immediate : RubStripParameters::Law::Archard;
+  if (auto sectors = strip->optional_integer("sectors")) {
+    if (*sectors < 3 || *sectors > 100000)
+      strip->fail("sectors", fmt::format("expected 3 to 100000 angles, got {}", *sectors));
+    p.sectors = *sectors;
+  }
+  if (auto depth = strip->optional_number("depth", Check::Positive)) p.depth = *depth;
+  if (p.law == RubStripParameters::Law::Archard)
+    p.coefficient = strip->number("coefficient", Check::Positive);
+  else if (strip->has("coefficient"))
+    strip->fail("coefficient", "belongs to wear = \"archard\": immediate wear has none");
+  strip->finish();
+  return p;
+}
+
 void read_radial_gap(TableReader& t, InteractionSpec& spec, const RotorModel& model) {
   spec.node = node_id(t, "node", model);
   RadialGapParameters p;
@@ -414,6 +436,7 @@ void read_radial_gap(TableReader& t, InteractionSpec& spec, const RotorModel& mo
     for (const char* key : {"regularization_velocity", "static_friction", "stribeck_velocity"})
       if (t.has(key)) t.fail(key, "belongs to slip = \"surface\"");
   }
+  p.wear = read_rub_strip(t);
   spec.parameters = p;
 }
 
@@ -444,28 +467,6 @@ void read_gap_ring(TableReader& t, InteractionSpec& spec, const RotorModel& mode
   p.profile = read_casing_profile(t, p.opening);
   p.casing_offset = casing_offset(t, p.opening + p.profile.min_change());
   spec.parameters = p;
-}
-
-// [interaction.rub_strip]: an abradable strip the contact wears (rub_strip.hpp).
-RubStripParameters read_rub_strip(TableReader& t) {
-  RubStripParameters p;
-  auto strip = t.optional_table("rub_strip");
-  if (!strip) return p;
-  const std::string law = strip->choice("wear", {"immediate", "archard"});
-  p.law =
-      law == "immediate" ? RubStripParameters::Law::Immediate : RubStripParameters::Law::Archard;
-  if (auto sectors = strip->optional_integer("sectors")) {
-    if (*sectors < 3 || *sectors > 100000)
-      strip->fail("sectors", fmt::format("expected 3 to 100000 angles, got {}", *sectors));
-    p.sectors = *sectors;
-  }
-  if (auto depth = strip->optional_number("depth", Check::Positive)) p.depth = *depth;
-  if (p.law == RubStripParameters::Law::Archard)
-    p.coefficient = strip->number("coefficient", Check::Positive);
-  else if (strip->has("coefficient"))
-    strip->fail("coefficient", "belongs to wear = \"archard\": immediate wear has none");
-  strip->finish();
-  return p;
 }
 
 void read_bladed_disk(TableReader& t, InteractionSpec& spec, const RotorModel& model) {

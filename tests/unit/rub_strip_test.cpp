@@ -175,5 +175,19 @@ TEST(StudyReader, RubStripAndCasingRingErrorsNameTheKey) {
       "a casing ring is for a radial gap, a gap ring or a bladed disk");
 }
 
+TEST(StudyReader, ARadialGapTakesARubStripOnARigidCasingOnly) {
+  const std::string gap =
+      "[[interaction]]\ntype = \"radial_gap\"\nname = \"rub\"\nnode = 1\nclearance = "
+      "5e-4\nstiffness = 1e7\nradius = 0.3\n";
+  const std::string strip = "[interaction.rub_strip]\nwear = \"archard\"\ncoefficient = 1e-9\n";
+  const Study s = read_study_string(ring_study(gap + strip), "study.toml");
+  EXPECT_EQ(std::get<RadialGapParameters>(s.interactions.front().parameters).wear.law,
+            RubStripParameters::Law::Archard);
+  EXPECT_EQ(build_interaction(s.interactions.front(), *s.model)->state_size(), 65);
+  const InputError e =
+      expect_study_error(ring_study(gap + "casing_ring = [101, 102, 103, 104]\n" + strip));
+  EXPECT_NE(e.detail().find("not on a casing ring"), std::string::npos) << e.what();
+}
+
 }  // namespace
 }  // namespace rubdyn

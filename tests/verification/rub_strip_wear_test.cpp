@@ -11,7 +11,9 @@
 #include <string>
 
 #include "rubdyn/core/error.hpp"
+#include "rubdyn/interaction/radial_gap.hpp"
 #include "rubdyn/study/run.hpp"
+#include "support/tangent_check.hpp"
 #include "support/test_models.hpp"
 
 namespace rubdyn {
@@ -254,6 +256,81 @@ TEST(RubStripWear, AModalReductionRefusesAWearingStrip) {
     EXPECT_NE(std::string(e.what()).find("keeps a state of its own"), std::string::npos)
         << e.what();
   }
+}
+
+// The same whirl in a radial gap of 0.5 mm (the rotor node itself rubs; rotor radius 0.3 m).
+Study whirling_in_a_gap(const RubStripParameters& strip, double friction, double duration) {
+  Study study = whirling_disk(strip, friction, duration);
+  RadialGapParameters p;
+  p.clearance = kClearance;
+  p.stiffness = 1e7;
+  p.friction = PiecewiseLinear(friction);
+  p.radius = kTip;
+  p.wear = strip;
+  study.interactions = {{"rub", 1, std::nullopt, p}};
+  return study;
+}
+
+TEST(RubStripWear, ARadialGapWearsTheStripToItsOrbitAndTheFrictionWorkImpliesTheArea) {
+  // Immediate: one turn of the whirl wears every angle to e − g (the node sweeps them at e).
+  const TransientResult a = run(whirling_in_a_gap(immediate(1e-3), 0.1, 2 * 2 * kPi / kSpeed));
+  ASSERT_EQ(a.status, TransientResult::Status::Completed) << a.message;
+  const InteractionHistory& h = a.interactions.front();
+  const Vector last = h.state.row(h.state.rows() - 1).transpose();
+  for (Index k = 0; k < 64; ++k) EXPECT_NEAR(last[k], kOrbit - kClearance, 1e-3 * kOrbit) << k;
+  for (int c : h.contacts) EXPECT_EQ(c, 0);
+  // Archard: the area is (k/μ) × the rectangle sum of the friction power, as for the blades.
+  RubStripParameters s;
+  s.law = RubStripParameters::Law::Archard;
+  s.sectors = 64;
+  s.coefficient = 3e-11;
+  const double mu = 0.1;
+  const TransientResult b = run(whirling_in_a_gap(s, mu, 0.05));
+  ASSERT_EQ(b.status, TransientResult::Status::Completed) << b.message;
+  const InteractionHistory& g = b.interactions.front();
+  const double area = g.state.row(g.state.rows() - 1).head(64).sum() * 2 * kPi * kTip / 64;
+  double rectangles = 0;
+  for (std::size_t i = 1; i < b.time.size(); ++i)
+    rectangles += (b.time[i] - b.time[i - 1]) * g.dissipated_power[i];
+  ASSERT_GT(area, 0);
+  EXPECT_NEAR(area, s.coefficient / mu * rectangles, 2e-4 * s.coefficient / mu * rectangles);
+}
+
+// A force element in a fixed state of another's (for its tangents against central differences).
+class InState final : public ForceElement {
+ public:
+  InState(const ForceElement& e, Vector state)
+      : ForceElement(e.name(), e.dofs()), e_(e), state_(std::move(state)) {}
+  std::string_view kind() const override { return e_.kind(); }
+  int contact_points() const override { return 1; }
+
+ private:
+  void do_evaluate(const KinematicState& k, const Vector& q, const Vector& v,
+                   ForceContribution& out) const override {
+    e_.evaluate(k, q, v, state_, out);
+  }
+  const ForceElement& e_;
+  Vector state_;
+};
+
+TEST(RubStripWear, AWornRadialGapsTangentsMatchFiniteDifferences) {
+  // A worn profile is a profile: its slope between the strip's angles enters ν.
+  RadialGapParameters p;
+  p.clearance = 0.2;
+  p.stiffness = 5e5;
+  p.friction = PiecewiseLinear(0.1);
+  p.radius = 10.0;
+  p.wear.law = RubStripParameters::Law::Archard;
+  p.wear.sectors = 16;
+  p.wear.coefficient = 1e-9;
+  const RadialGap gap("gap", 0, std::nullopt, p);
+  Vector worn = Vector::Zero(17);
+  for (Index k = 0; k < 16; ++k) worn[k] = 0.01 * (1 + std::sin(0.7 * static_cast<double>(k)));
+  const InState e(gap, worn);
+  Vector q(3), v(3);
+  q << 0.19, -0.13, 0.0;
+  v << 3.0, 7.0, 0.5;
+  test::expect_tangents_match(e, {0, 0.3, 5.0, 0}, q, v, 0.2, 10.0);
 }
 
 }  // namespace

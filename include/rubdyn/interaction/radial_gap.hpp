@@ -11,6 +11,7 @@
 #include "rubdyn/interaction/casing_profile.hpp"
 #include "rubdyn/interaction/contact_law.hpp"
 #include "rubdyn/interaction/force_element.hpp"
+#include "rubdyn/interaction/rub_strip.hpp"
 
 namespace rubdyn {
 
@@ -40,6 +41,9 @@ struct RadialGapParameters {
   /// An out-of-round casing: the clearance is g + Δ(θ) at the angle θ of the contact (of
   /// u − u_case − offset); round when empty (casing_profile.hpp).
   CasingProfile profile;
+  /// An abradable rub strip the rotor wears at the contact's angle (rub_strip.hpp), the rigid
+  /// casing's only; its radius defaults to `radius`.
+  RubStripParameters wear;
 };
 
 /// The friction's direction factor σ and dσ/dv at the slip speed v (length/s), for friction
@@ -61,14 +65,25 @@ class RadialGap final : public ForceElement {
             RadialGapParameters parameters);
   std::string_view kind() const override { return "radial_gap"; }
   int contact_points() const override { return 1; }
-  bool axisymmetric() const override { return p_.friction.is_constant(); }
+  bool axisymmetric() const override { return p_.friction.is_constant() && !strip_.wears(); }
   std::vector<Eigen::Vector2d> clearance_outline() const override;
   const RadialGapParameters& parameters() const { return p_; }
+  /// The rub strip's worn depths and the wear's work, when it wears.
+  Index state_size() const override { return strip_.state_size(); }
+  Vector initial_state() const override { return strip_.initial_state(); }
+  void advance_state(const KinematicState& state, const Vector& q, const Vector& qdot, double h,
+                     const Vector& accepted, Vector& next) const override;
+  const RubStrip* rub_strip() const override { return strip_.wears() ? &strip_ : nullptr; }
 
  private:
   void do_evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
                    ForceContribution& out) const override;
+  void do_evaluate_in_state(const KinematicState& state, const Vector& q, const Vector& qdot,
+                            const Vector& element_state, ForceContribution& out) const override;
+  void evaluate_gap(const KinematicState& state, const Vector& q, const Vector& qdot,
+                    const Vector* wear, ForceContribution& out) const;
   RadialGapParameters p_;
+  RubStrip strip_;
   ContactLaw law_;
   bool has_case_;
   bool has_torque_;

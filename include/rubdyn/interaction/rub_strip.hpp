@@ -51,6 +51,8 @@ class RubStrip {
   double force_depth(const Vector& state, double theta) const {
     return p_.law == RubStripParameters::Law::Immediate ? p_.depth : depth(state, theta);
   }
+  /// d/dθ of force_depth() at θ (length/rad): the worn profile's slope between its angles.
+  double force_depth_slope(const Vector& state, double theta) const;
   /// A contact at θ whose penetration into the unworn strip is `raw` (length) with normal force
   /// N and sliding speed v, over a step of h (s): wears `next` (depths only).
   void wear(double theta, double raw, double normal_force, double slip_speed, double h,
