@@ -116,9 +116,9 @@ std::string engine_model(double stiffer) {
   return path.string();
 }
 
-// The engine's fan blade-out as a free spin (its energy budget is kept), 0.03 s, the fan rubbing
-// the casing ring of 8 beams through its chords, or the ring's centre node (`where`).
-Study engine_rub(const std::string& model, const std::string& where, double duration = 0.03) {
+// The engine's fan blade-out as a free spin (its energy budget is kept), the fan rubbing the
+// casing through `interaction` (the rest of an [[interaction]] table after its node).
+Study engine_free_spin(const std::string& model, const std::string& interaction, double duration) {
   return read_study_string(fmt::format(R"(title = "engine system, rub on the casing ring"
 [model]
 file = "{}"
@@ -132,14 +132,9 @@ rpm = 6000.0
 node = 1
 amount = 0.2
 [[interaction]]
-type = "radial_gap"
 name = "fan_rub"
 node = 1
 {}
-clearance = 0.1
-stiffness = 5.0e5
-friction = 0.05
-radius = 10.0
 [transient]
 duration = {}
 time_step = 2.0e-5
@@ -147,8 +142,18 @@ scheme = "newmark"
 [output]
 probes = [1, 100, 101, 103]
 )",
-                                       model, where, duration),
+                                       model, interaction, duration),
                            "engine_ring.toml");
+}
+
+// The same as a radial gap of 0.1 in, 0.03 s unless shorter: on the casing ring of 8 beams
+// through its chords, or on the ring's centre node (`where`).
+Study engine_rub(const std::string& model, const std::string& where, double duration = 0.03) {
+  return engine_free_spin(model,
+                          "type = \"radial_gap\"\n" + where +
+                              "\nclearance = 0.1\nstiffness = 5.0e5\nfriction = 0.05\nradius "
+                              "= 10.0",
+                          duration);
 }
 
 const char* const kOnTheRing = "casing_ring = [101, 102, 103, 104, 105, 106, 107, 108]";
@@ -220,38 +225,12 @@ TEST(FlexibleCasing, TheBudgetClosesWithBladesWearingTheRingsStrip) {
   // (EnergyBudgetTracker, RotorTransientSystem::add_nonlinear_force_before_accept). Taken with
   // the worn depths at the step's end the residual was 5e-6 of the spin energy, a fifth of
   // a percent of the wear's work; now 2e-12 (measured; 1e-9 required), as without wear.
-  const Study study = read_study_string(fmt::format(R"(title = "engine system, wearing ring"
-[model]
-file = "{}"
-[damping]
-model = "structural"
-g = 0.02
-[speed]
-profile = "free"
-rpm = 6000.0
-[[unbalance]]
-node = 1
-amount = 0.2
-[[interaction]]
-type = "bladed_disk"
-name = "fan_rub"
-node = 1
-blades = 16
-tip_radius = 10.0
-clearance = 0.1
-stiffness = 1.0e5
-friction = 0.05
-{}
-[interaction.rub_strip]
-wear = "archard"
-coefficient = 2.0e-8
-[transient]
-duration = 0.03
-time_step = 2.0e-5
-scheme = "newmark"
-)",
-                                                    engine_model(1.0), kOnTheRing),
-                                        "engine_wear.toml");
+  const Study study = engine_free_spin(
+      engine_model(1.0),
+      std::string("type = \"bladed_disk\"\nblades = 16\ntip_radius = 10.0\nclearance = 0.1\n"
+                  "stiffness = 1.0e5\nfriction = 0.05\n") +
+          kOnTheRing + "\n[interaction.rub_strip]\nwear = \"archard\"\ncoefficient = 2.0e-8",
+      0.03);
   const TransientResult r = run(study);
   ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
   double worst = 0;

@@ -62,6 +62,23 @@ RubStripParameters immediate(double depth) {
   return s;
 }
 
+RubStripParameters archard(double coefficient) {
+  RubStripParameters s;
+  s.law = RubStripParameters::Law::Archard;
+  s.sectors = 64;
+  s.coefficient = coefficient;
+  return s;
+}
+
+// The right-hand rectangle rule of an interaction's recorded friction power (every step
+// recorded): the sum Archard's wear takes of k N v, over k/μ.
+double power_rectangles(const TransientResult& r, const InteractionHistory& h) {
+  double sum = 0;
+  for (std::size_t i = 1; i < r.time.size(); ++i)
+    sum += (r.time[i] - r.time[i - 1]) * h.dissipated_power[i];
+  return sum;
+}
+
 TEST(RubStripWear, ImmediateWearLeavesTheEnvelopeOfTheTipsAndNoForce) {
   // Two turns. Blade 0 sweeps the casing at R_b + e, so every angle is worn to e − g after the
   // first turn; the strip never pushes back, so the orbit stays the free one.
@@ -128,13 +145,10 @@ TEST(RubStripWear, ImmediateWearStopsAtTheStripsDepthWhereTheCasingTakesOver) {
 TEST(RubStripWear, ArchardWearRemovesTheAreaTheFrictionWorkImplies) {
   // With friction μ and no damping, a tip's friction power is μ N v and Archard's area rate
   // k N v: the strip's worn area Σ w_k 2πR/S must be (k/μ) × the rub work.
-  RubStripParameters s;
-  s.law = RubStripParameters::Law::Archard;
-  s.sectors = 64;
   // k = 3e-10 m/N: a step wears h k K v/(2πR/S) = 1e-4 of a penetration (the wear is explicit:
   // the force over a step meets the depths at its start; k 300 times larger wore about 2 %
   // more than the friction work implies).
-  s.coefficient = 3e-10;
+  const RubStripParameters s = archard(3e-10);
   const double mu = 0.1;
   const TransientResult r = run(whirling_disk(s, mu, 0.05));
   ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
@@ -144,10 +158,7 @@ TEST(RubStripWear, ArchardWearRemovesTheAreaTheFrictionWorkImplies) {
   const double area = h.state.row(last).head(64).sum() * arc;
   // The wear is the right-hand rectangle rule of k N v over the steps (the force at each step's
   // end): from the recorded friction power, every step recorded.
-  double rectangles = 0;
-  for (std::size_t i = 1; i < r.time.size(); ++i)
-    rectangles += (r.time[i] - r.time[i - 1]) * h.dissipated_power[i];
-  const double implied = s.coefficient / mu * rectangles;
+  const double implied = s.coefficient / mu * power_rectangles(r, h);
   ASSERT_GT(area, 0);
   // A step's wear meets the depths at its start, the recorded power those at its end: they
   // differ by a step's wear over the penetration, h k K v/(2πR/S) = 1e-4 (measured 6e-5).
@@ -166,10 +177,7 @@ TEST(RubStripWear, ASteadyRubWearsToAStableClearanceAndStopsRubbing) {
   // reaches e cos φ − g = 4.945e-4 m beyond the strip, the deepest of the 16. Archard wear wears
   // it down: the rub lightens as it goes (the worn depth approaches the envelope, the rub
   // pushing the orbit in less and less) and fades out.
-  RubStripParameters s;
-  s.law = RubStripParameters::Law::Archard;
-  s.sectors = 64;
-  s.coefficient = 3e-7;
+  const RubStripParameters s = archard(3e-7);
   const double damping = 0.1 * std::sqrt(kStiffness * kMass);
   const TransientResult r = run(whirling_disk(s, 0.1, 1.0, damping));
   ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
@@ -194,11 +202,7 @@ TEST(RubStripWear, ASteadyRubWearsToAStableClearanceAndStopsRubbing) {
 TEST(RubStripWear, TheWearIsTheRunsStateKeptByAcceptedStepsOnly) {
   // The integrator's protocol on the system's coupled state: a trial step's wear is dropped
   // unless the step is accepted, and a blade release keeps the strip as worn.
-  RubStripParameters s;
-  s.law = RubStripParameters::Law::Archard;
-  s.sectors = 64;
-  s.coefficient = 3e-7;
-  Study study = whirling_disk(s, 0.1, 0.02);
+  Study study = whirling_disk(archard(3e-7), 0.1, 0.02);
   const StudySystem built = build(study);
   const RotorTransientSystem& system = *built.transient;
   CoupledState* stepper = system.coupled_state();
@@ -280,20 +284,15 @@ TEST(RubStripWear, ARadialGapWearsTheStripToItsOrbitAndTheFrictionWorkImpliesThe
   for (Index k = 0; k < 64; ++k) EXPECT_NEAR(last[k], kOrbit - kClearance, 1e-3 * kOrbit) << k;
   for (int c : h.contacts) EXPECT_EQ(c, 0);
   // Archard: the area is (k/μ) × the rectangle sum of the friction power, as for the blades.
-  RubStripParameters s;
-  s.law = RubStripParameters::Law::Archard;
-  s.sectors = 64;
-  s.coefficient = 3e-11;
+  const RubStripParameters s = archard(3e-11);
   const double mu = 0.1;
   const TransientResult b = run(whirling_in_a_gap(s, mu, 0.05));
   ASSERT_EQ(b.status, TransientResult::Status::Completed) << b.message;
   const InteractionHistory& g = b.interactions.front();
   const double area = g.state.row(g.state.rows() - 1).head(64).sum() * 2 * kPi * kTip / 64;
-  double rectangles = 0;
-  for (std::size_t i = 1; i < b.time.size(); ++i)
-    rectangles += (b.time[i] - b.time[i - 1]) * g.dissipated_power[i];
+  const double implied = s.coefficient / mu * power_rectangles(b, g);
   ASSERT_GT(area, 0);
-  EXPECT_NEAR(area, s.coefficient / mu * rectangles, 2e-4 * s.coefficient / mu * rectangles);
+  EXPECT_NEAR(area, implied, 2e-4 * implied);
 }
 
 // A force element in a fixed state of another's (for its tangents against central differences).
