@@ -30,6 +30,9 @@ std::vector<double> RubStrip::angles() const {
 }
 
 RubStrip::Share RubStrip::at(double theta) const {
+  // A diverged trial state gives no angle: angle 0, never an index from a NaN (its step is
+  // rejected for its non-finite force).
+  if (!std::isfinite(theta)) return {0, 1 % p_.sectors, 0.0};
   const double x = theta / (2 * std::numbers::pi) * p_.sectors;
   const double f = std::floor(x);
   Share s;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -59,6 +60,11 @@ TEST(RubStrip, ArchardWearRemovesTheAreaKNvhSharedByTheWeights) {
   EXPECT_NEAR(w[6] / w[5], 0.3 / 0.7, 1e-12);
   EXPECT_NEAR(s.depth(w, theta), 0.7 * w[5] + 0.3 * w[6], 1e-22);
   EXPECT_EQ(s.force_depth(w, theta), s.depth(w, theta));
+  // A non-finite angle (a diverged trial) reads and wears angle 0, never an index out of range.
+  EXPECT_EQ(s.depth(w, std::nan("")), w[0]);
+  Vector copy = w;
+  s.wear(std::numeric_limits<double>::infinity(), 1e-4, n, v, h, copy);
+  EXPECT_TRUE(copy.allFinite());
 }
 
 TEST(RubStrip, BadStripsAreRefused) {
