@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <Eigen/Cholesky>
 
 #include "rubdyn/analysis/static_analysis.hpp"
 #include "rubdyn/core/error.hpp"
@@ -190,13 +191,18 @@ RotorTransientSystem::RotorTransientSystem(std::shared_ptr<const LinearRotorSyst
   gyroscopic_ = extract_block(linear_->gyroscopic, active_);
   stiffness_ = extract_block(linear_->stiffness, active_);
   spin_acceleration_ = extract_block(linear_->spin_acceleration, active_);
-  hold_spools(motions);
-  constant_ = restrict(constant);
   for (const auto& e : forces_) {
     std::vector<Index> local;
     for (Index d : e->dofs()) local.push_back(local_index(d));
+    const Index first = size();  // an element's own DOFs follow those before it
+    own_dof_position_.push_back(e->own_dof_count() > 0 ? first : -1);
+    for (Index i = 0; i < e->own_dof_count(); ++i) local.push_back(first + i);
+    own_dof_count_ += e->own_dof_count();
     force_dofs_.push_back(std::move(local));
   }
+  add_own_dofs();
+  hold_spools(motions);
+  constant_ = restrict(constant);
   // A speed table on a block at rest exerts nothing (q = 0 there); its DOFs share one block.
   for (const auto& support : linear_->speed_dependent_supports) {
     SpeedTerm term;
@@ -436,6 +442,47 @@ void RotorTransientSystem::hold_spools(const std::vector<SpoolMotion>& motions) 
   damping_ = build(damping);
 }
 
+void RotorTransientSystem::add_own_dofs() {
+  if (own_dof_count_ == 0) return;
+  const Index n = size();
+  std::vector<Eigen::Triplet<double>> mass;
+  for (Index c = 0; c < mass_.outerSize(); ++c)
+    for (SparseMatrix::InnerIterator it(mass_, c); it; ++it)
+      mass.emplace_back(it.row(), it.col(), it.value());
+  for (std::size_t k = 0; k < forces_.size(); ++k)
+    for (const Eigen::Triplet<double>& t : forces_[k]->own_mass()) {
+      const auto& dofs = force_dofs_[k];
+      const auto i = static_cast<std::size_t>(t.row()), j = static_cast<std::size_t>(t.col());
+      if (i >= dofs.size() || j >= dofs.size() || dofs[i] < 0 || dofs[j] < 0)
+        throw ModelError(fmt::format("force element \"{}\": its own mass is outside its DOFs",
+                                     forces_[k]->name()));
+      mass.emplace_back(dofs[i], dofs[j], t.value());
+    }
+  mass_.resize(n, n);
+  mass_.setFromTriplets(mass.begin(), mass.end());
+  mass_.makeCompressed();
+  // A blade's modal mass is part of its disk's: the disk must hold it. The mass on the DOFs an
+  // element's own mass couples must stay positive definite.
+  for (std::size_t k = 0; k < forces_.size(); ++k) {
+    std::vector<Index> coupled;
+    for (const Eigen::Triplet<double>& t : forces_[k]->own_mass())
+      for (Index i : {t.row(), t.col()})
+        coupled.push_back(force_dofs_[k][static_cast<std::size_t>(i)]);
+    std::sort(coupled.begin(), coupled.end());
+    coupled.erase(std::unique(coupled.begin(), coupled.end()), coupled.end());
+    if (coupled.empty()) continue;
+    const Matrix block(extract_block(mass_, coupled));
+    if (Eigen::LLT<Matrix>(block).info() != Eigen::Success)
+      throw ModelError(fmt::format(
+          "force element \"{}\": the mass on its DOFs with its own (flexible blades' modal "
+          "masses) is not positive definite: a blade's modal mass is part of its disk's, so the "
+          "disk node's mass must exceed the sum of its blades' modal masses",
+          forces_[k]->name()));
+  }
+  for (SparseMatrix* m : {&damping_, &gyroscopic_, &stiffness_, &spin_acceleration_})
+    m->conservativeResize(n, n);
+}
+
 Vector RotorTransientSystem::expand(const Vector& active) const {
   require_size(active, size(), "RotorTransientSystem::expand (active DOFs)");
   Vector full = Vector::Zero(linear_->size());
@@ -445,7 +492,7 @@ Vector RotorTransientSystem::expand(const Vector& active) const {
 
 Vector RotorTransientSystem::restrict(const Vector& full) const {
   require_size(full, full_size(), "RotorTransientSystem::restrict (all DOFs)");
-  Vector out(static_cast<Index>(active_.size()));
+  Vector out = Vector::Zero(size());
   for (std::size_t i = 0; i < active_.size(); ++i) out[static_cast<Index>(i)] = full[active_[i]];
   return out;
 }
@@ -652,10 +699,12 @@ std::shared_ptr<const RotorTransientSystem> RotorTransientSystem::with_force(
     local.push_back(local_index(d));
   }
   copy->force_dofs_.push_back(std::move(local));
+  copy->own_dof_position_.push_back(-1);
   copy->force_motion_.push_back(SpoolMotion{0.0, std::nullopt});  // it reads the time only
-  if (element->state_size() > 0)
+  if (element->state_size() > 0 || element->own_dof_count() > 0)
     throw ModelError(
-        fmt::format("force element \"{}\" keeps a state: it cannot join a run", element->name()));
+        fmt::format("force element \"{}\" keeps a state or DOFs of its own: it cannot join a run",
+                    element->name()));
   // The states go on from where the run is, in the copy's own; the new element has none.
   copy->force_states_ = std::make_shared<ForceStates>(*force_states_);
   copy->force_states_->accepted.emplace_back();

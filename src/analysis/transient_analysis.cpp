@@ -192,10 +192,10 @@ TransientResult run_transient(const RotorModel& first_model,
     if (settings.initial != TransientSettings::Initial::Rest)
       throw ModelError("modal reduction: the run must start at rest");
     for (const auto& e : sys->forces())
-      if (e->state_size() > 0)
+      if (e->state_size() > 0 || e->own_dof_count() > 0)
         throw ModelError(fmt::format(
-            "modal reduction: not with interaction \"{}\", which keeps a state of its own (a "
-            "wearing rub strip)",
+            "modal reduction: not with interaction \"{}\", which keeps a state or DOFs of its "
+            "own (a wearing rub strip, flexible blades)",
             e->name()));
     // The supports stay physical: their loads (the interface loads) are the run's point, and a
     // stiff support's deflection lies in modes far above any kept.

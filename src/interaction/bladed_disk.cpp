@@ -71,6 +71,7 @@ BladedDisk::BladedDisk(std::string name, Index node, BladedDiskParameters parame
     const double a = p_.blade_phase + 2.0 * std::numbers::pi * j / p_.blades;
     offsets_.emplace_back(std::cos(a), std::sin(a));
   }
+  if (p_.flexible) p_.flexible->check(0.0);
   sin_incidence_ = std::sin(p_.plow.incidence);
   cos_incidence_ = p_.plow.axial_force ? std::cos(p_.plow.incidence) : 0.0;
 }
@@ -80,12 +81,30 @@ Eigen::Vector2d BladedDisk::blade_direction(double cos_psi, double sin_psi, int 
   return {cos_psi * o.x() - sin_psi * o.y(), sin_psi * o.x() + cos_psi * o.y()};
 }
 
+std::vector<Eigen::Triplet<double>> BladedDisk::own_mass() const {
+  std::vector<Eigen::Triplet<double>> m;
+  if (!p_.flexible) return m;
+  const double mass = p_.flexible->modal_mass;
+  for (int j = 0; j < p_.blades; ++j)
+    for (int k = 0; k < 2; ++k) {
+      const Index own = first_own_dof() + 2 * j + k;
+      m.emplace_back(own, own, mass);
+      m.emplace_back(own, kX + k, mass);
+      m.emplace_back(kX + k, own, mass);
+    }
+  return m;
+}
+
 BladedDisk::TipOnCasing BladedDisk::tip_on_casing(const Vector& q, const Vector& qdot,
-                                                  const Eigen::Vector2d& dir,
+                                                  const Eigen::Vector2d& dir, int j,
                                                   const Vector* wear) const {
   TipOnCasing t;
   t.tip = Eigen::Vector2d(q[kX], q[kY]) + p_.tip_radius * dir - p_.casing_offset;
   t.velocity = Eigen::Vector2d(qdot[kX], qdot[kY]);
+  if (p_.flexible) {  // the tip's deflection from where a rigid blade's would be
+    t.tip += q.segment<2>(first_own_dof() + 2 * j);
+    t.velocity += qdot.segment<2>(first_own_dof() + 2 * j);
+  }
   if (ring_) {
     // The casing under the tip moves with the ring's chord at the blade's angle β.
     t.share = ring_->at(std::atan2(dir.y(), dir.x()));
@@ -114,7 +133,7 @@ std::vector<BladedDisk::BladeContact> BladedDisk::blade_contacts(const Kinematic
     BladeContact c;
     c.angle = state.angle + p_.blade_phase + 2.0 * std::numbers::pi * j / p_.blades;
     const Eigen::Vector2d dir = blade_direction(cp, sp, j);
-    const TipOnCasing on = tip_on_casing(q, qdot, dir, nullptr);
+    const TipOnCasing on = tip_on_casing(q, qdot, dir, j, nullptr);
     c.penetration = on.tip.norm() - p_.casing_radius - on.shape.change;
     if (c.penetration > 0 && p_.plowing) {
       const double v = state.speed * p_.tip_radius;
@@ -132,57 +151,69 @@ namespace {
 
 // One blade's load on the disk node (ux, uy, uz, rx, ry, rz) and its derivatives with respect
 // to the tip's in-plane motion relative to the casing (u, u̇), the disk's tilt rates (ṙx, ṙy)
-// and its twist rate ṙz.
+// and its twist rate ṙz; for a flexible blade, also with respect to its own deflection and rate
+// beyond the tip's motion (d, ḋ: the plowing speed and incidence) and the disk's tilts (rx, ry).
 struct BladeLoad {
   Eigen::Matrix<double, 6, 1> force;
-  Eigen::Matrix<double, 6, 2> du, dud, drd;
+  Eigen::Matrix<double, 6, 2> du, dud, drd, dd, ddd, dtilt;
   Eigen::Matrix<double, 6, 1> dwz;
   void clear() {
     force.setZero();
-    du.setZero();
-    dud.setZero();
-    drd.setZero();
+    for (auto* m : {&du, &dud, &drd, &dd, &ddd, &dtilt}) m->setZero();
     dwz.setZero();
   }
 };
 
-// Adds a blade's load to the disk node's rows and columns and, on a casing ring, the reaction
-// −w F on the translations of the ring nodes under the tip (weights w: 1 − s and s) with the
-// ring's motion entering as −w u.
-void scatter(const BladeLoad& l, const CasingRing::Share* share, Index ring_base,
+// Adds a blade's load: on the disk node's rows; on a flexible blade's own rows (`own`, −1 for
+// a rigid blade), which take the in-plane tip force; and, on a casing ring, the reaction −w F
+// on the translations of the ring nodes under the tip (weights w: 1 − s and s). The tip moves
+// with u, with its own d and with −w u of the ring nodes.
+void scatter(const BladeLoad& l, const CasingRing::Share* share, Index ring_base, Index own,
              ForceContribution& out) {
-  out.force.head<6>() += l.force;
-  out.d_force_d_q.block<6, 2>(0, 0) += l.du;
-  out.d_force_d_qdot.block<6, 2>(0, 0) += l.dud;
-  out.d_force_d_qdot.block<6, 2>(0, 3) += l.drd;
-  out.d_force_d_qdot.block<6, 1>(0, 5) += l.dwz;
-  if (share == nullptr) return;
-  const std::array<std::pair<Index, double>, 2> nodes = {
-      std::pair{ring_base + 3 * static_cast<Index>(share->a), 1 - share->s},
-      std::pair{ring_base + 3 * static_cast<Index>(share->b), share->s}};
-  for (const auto& [at, w] : nodes) {
-    for (int r = 0; r < 6; ++r)
-      for (int k = 0; k < 2; ++k) {
-        out.d_force_d_q(r, at + k) -= w * l.du(r, k);
-        out.d_force_d_qdot(r, at + k) -= w * l.dud(r, k);
-      }
-    for (int c = 0; c < 3; ++c) {
-      out.force[at + c] -= w * l.force[c];
-      for (int k = 0; k < 2; ++k) {
-        out.d_force_d_q(at + c, k) -= w * l.du(c, k);
-        out.d_force_d_qdot(at + c, k) -= w * l.dud(c, k);
-        out.d_force_d_qdot(at + c, 3 + k) -= w * l.drd(c, k);
-      }
-      out.d_force_d_qdot(at + c, 5) -= w * l.dwz[c];
-      for (const auto& [other, wo] : nodes)
-        for (int k = 0; k < 2; ++k) {
-          out.d_force_d_q(at + c, other + k) += w * wo * l.du(c, k);
-          out.d_force_d_qdot(at + c, other + k) += w * wo * l.dud(c, k);
-        }
+  struct Entry {
+    Index local;  // row or column position in the element's DOFs
+    int load;     // the load's row, or the tip's direction (x, y)
+    double weight;
+  };
+  std::array<Entry, 14> rows{};
+  std::array<Entry, 8> tip{};  // where the tip's position and velocity come from
+  std::size_t nr = 0, nt = 0;
+  for (int r = 0; r < 6; ++r) rows[nr++] = {r, r, 1.0};
+  for (int k = 0; k < 2; ++k) tip[nt++] = {kX + k, k, 1.0};
+  if (own >= 0)
+    for (int k = 0; k < 2; ++k) {
+      rows[nr++] = {own + k, k, 1.0};
+      tip[nt++] = {own + k, k, 1.0};
     }
-    for (int c = 0; c < 3; ++c)
-      if (std::find(out.touched.begin(), out.touched.end(), at + c) == out.touched.end())
-        out.touched.push_back(at + c);
+  if (share != nullptr) {
+    const std::array<std::pair<Index, double>, 2> nodes = {
+        std::pair{ring_base + 3 * static_cast<Index>(share->a), 1 - share->s},
+        std::pair{ring_base + 3 * static_cast<Index>(share->b), share->s}};
+    for (const auto& [at, w] : nodes) {
+      for (int c = 0; c < 3; ++c) {
+        rows[nr++] = {at + c, c, -w};
+        if (std::find(out.touched.begin(), out.touched.end(), at + c) == out.touched.end())
+          out.touched.push_back(at + c);
+      }
+      for (int k = 0; k < 2; ++k) tip[nt++] = {at + k, k, -w};
+    }
+  }
+  for (std::size_t i = 0; i < nr; ++i) {
+    const auto [row, r, wr] = rows[i];
+    out.force[row] += wr * l.force[r];
+    for (std::size_t j = 0; j < nt; ++j) {
+      const auto [col, k, wc] = tip[j];
+      out.d_force_d_q(row, col) += wr * wc * l.du(r, k);
+      out.d_force_d_qdot(row, col) += wr * wc * l.dud(r, k);
+    }
+    for (int k = 0; k < 2; ++k) {
+      out.d_force_d_qdot(row, kRx + k) += wr * l.drd(r, k);
+      if (own < 0) continue;
+      out.d_force_d_q(row, own + k) += wr * l.dd(r, k);
+      out.d_force_d_qdot(row, own + k) += wr * l.ddd(r, k);
+      out.d_force_d_q(row, kRx + k) += wr * l.dtilt(r, k);
+    }
+    out.d_force_d_qdot(row, kRz) += wr * l.dwz[r];
   }
 }
 
@@ -212,7 +243,7 @@ void BladedDisk::advance_state(const KinematicState& state, const Vector& q, con
   std::vector<Touch> touches;
   for (int j = 0; j < p_.blades; ++j) {
     const Eigen::Vector2d dir = blade_direction(cp, sp, j);
-    const TipOnCasing on = tip_on_casing(q, qdot, dir, &accepted);
+    const TipOnCasing on = tip_on_casing(q, qdot, dir, j, &accepted);
     const double rp = on.tip.norm() - p_.casing_radius - on.shape.change;
     const double raw = rp + on.worn;  // into the unworn strip
     if (!(raw > strip_.depth(accepted, std::atan2(dir.y(), dir.x())))) continue;  // no new wear
@@ -247,15 +278,19 @@ void BladedDisk::evaluate_blades(const KinematicState& state, const Vector& q, c
     for (std::size_t i = 0; i < ring_->size(); ++i)
       reach = std::max(reach, q.segment<2>(kRingBase + 3 * static_cast<Index>(i)).squaredNorm());
     nearest = std::max(0.0, rc + ring_least_change_ - std::sqrt(reach));
-    for (Index i = 0; i < 6; ++i) out.touched.push_back(i);
   }
+  if (ring_ || p_.flexible)
+    for (Index i = 0; i < 6; ++i) out.touched.push_back(i);
+  if (p_.flexible) add_blade_springs(state, q, qdot, out);
   BladeLoad load;
   for (int j = 0; j < p_.blades; ++j) {
     const Vec2 dir = blade_direction(cp, sp, j);
     const double cb = dir.x(), sb = dir.y();
+    const Index own = p_.flexible ? first_own_dof() + 2 * j : -1;
     Vec2 tip = u + rb * dir - p_.casing_offset;
+    if (own >= 0) tip += q.segment<2>(own);
     if (!(tip.squaredNorm() > nearest * nearest)) continue;  // most blades are clear: no root
-    const TipOnCasing on = tip_on_casing(q, qdot, dir, wear);
+    const TipOnCasing on = tip_on_casing(q, qdot, dir, j, wear);
     tip = on.tip;
     const CasingRing::Share& share = on.share;
     const CasingProfile::Value& shape = on.shape;
@@ -304,39 +339,62 @@ void BladedDisk::evaluate_blades(const KinematicState& state, const Vector& q, c
       // Power of friction: μ N times the tip's slip speed along e_t.
       out.dissipated_power += mu * n * et.dot(tip_velocity);
     }
-    if (p_.plowing) {
-      const double v = w * rb;
-      double gamma = p_.plow.incidence;
+    Mat2 df_dd = Mat2::Zero(), df_ddd = Mat2::Zero(), df_dtilt = Mat2::Zero();  // flexible
+    if (p_.plowing && w > 0) {
+      // A flexible blade passes at β̇ = Ω + η̇/R_b, η̇ = ḋ·e_β − Ω d·e_r its tangential rate in
+      // the rotating frame: the tip speed V = Ω R_b + η̇, and the paper's eq. (9) adds
+      // −(ry sin β + rx cos β) η̇ / (Ω R_b) to the incidence.
+      double eta_rate = 0, tilt = 0;
+      if (own >= 0) {
+        eta_rate = qdot.segment<2>(own).dot(eb) - w * q.segment<2>(own).dot(dir);
+        tilt = q[kRy] * sb + q[kRx] * cb;
+      }
+      const double v = w * rb + eta_rate;
+      double gamma = p_.plow.incidence, dgamma_deta = 0;
       Vec2 dgamma = Vec2::Zero();  // ∂γ_t/∂(ṙx, ṙy)
-      if (p_.plow.vibratory_incidence && w > 0) {
+      Vec2 dgamma_dtilt = Vec2::Zero();
+      if (p_.plow.vibratory_incidence) {
         gamma -= (qdot[kRy] * cb - qdot[kRx] * sb) / w;
         dgamma = Vec2(sb / w, -cb / w);
+        gamma -= tilt * eta_rate / (rb * w);
+        dgamma_deta = -tilt / (rb * w);
+        dgamma_dtilt = -eta_rate / (rb * w) * Vec2(cb, sb);
       }
-      const double scale = p_.plow.coefficient * v * v * p_.plow.chord;  // f = scale γ r_p
+      const double base = p_.plow.coefficient * p_.plow.chord;
+      const double scale = base * v * v;  // f = scale γ r_p
       const double fp = scale * gamma * rp;
       const Vec2 dfp_du = scale * gamma * nu;  // ∂r_p/∂u = ν
       const Vec2 dfp_drd = scale * rp * dgamma;
+      const double dfp_deta = base * rp * (2 * v * gamma + v * v * dgamma_deta);
+      const Vec2 dfp_dd = -w * dfp_deta * dir, dfp_ddd = dfp_deta * eb;
+      const Vec2 dfp_dtilt = scale * rp * dgamma_dtilt;
       const double sg = sin_incidence_, cg = cos_incidence_;
       // Circumferential part against rotation: (f_x, f_y) = f sin γ₀ (sin β, −cos β) = −f sin γ₀
       // e_β.
       f += -fp * sg * eb;
       df_du += -sg * eb * dfp_du.transpose();
       df_drd += -sg * eb * dfp_drd.transpose();
+      df_dd = -sg * eb * dfp_dd.transpose();
+      df_ddd = -sg * eb * dfp_ddd.transpose();
+      df_dtilt = -sg * eb * dfp_dtilt.transpose();
       // Axial part along +z and its moments about x and y (P12, P16, P17).
       const double fa = fp * cg;
       load.force[kZ] = fa;
       load.force[kRx] = fa * rb * sb;
       load.force[kRy] = -fa * rb * cb;
-      for (int k = 0; k < 2; ++k) {
-        const double dq = cg * dfp_du[k], dv = cg * dfp_drd[k];
-        load.du(kZ, k) = dq;
-        load.du(kRx, k) = dq * rb * sb;
-        load.du(kRy, k) = -dq * rb * cb;
-        load.drd(kZ, k) = dv;
-        load.drd(kRx, k) = dv * rb * sb;
-        load.drd(kRy, k) = -dv * rb * cb;
-      }
-      out.dissipated_power += fp * sg * eb.dot(tip_velocity);  // (Ω + ṙz) R_b + e_β·u̇
+      const auto axial = [&](Eigen::Matrix<double, 6, 2>& m, const Vec2& dfp) {
+        for (int k = 0; k < 2; ++k) {
+          m(kZ, k) = cg * dfp[k];
+          m(kRx, k) = cg * dfp[k] * rb * sb;
+          m(kRy, k) = -cg * dfp[k] * rb * cb;
+        }
+      };
+      axial(load.du, dfp_du);
+      axial(load.drd, dfp_drd);
+      axial(load.dd, dfp_dd);
+      axial(load.ddd, dfp_ddd);
+      axial(load.dtilt, dfp_dtilt);
+      out.dissipated_power += fp * sg * eb.dot(tip_velocity);  // (Ω + ṙz) R_b + e_β·(u̇ + ḋ)
     }
     // Tip forces act at R_b (cos β, sin β) from the disk centre: torque M_z = R_b (cos β f_y − sin
     // β f_x).
@@ -348,14 +406,55 @@ void BladedDisk::evaluate_blades(const KinematicState& state, const Vector& q, c
     load.du.row(kRz) = arm * df_du;
     load.drd.topRows<2>() = df_drd;
     load.drd.row(kRz) = arm * df_drd;
+    if (own >= 0) {
+      load.dd.topRows<2>() = df_dd;
+      load.dd.row(kRz) = arm * df_dd;
+      load.ddd.topRows<2>() = df_ddd;
+      load.ddd.row(kRz) = arm * df_ddd;
+      load.dtilt.topRows<2>() = df_dtilt;
+      load.dtilt.row(kRz) = arm * df_dtilt;
+    }
     if (law.d_rate != 0) {
       load.dud.topRows<2>() = df_dud;
       load.dud.row(kRz) = arm * df_dud;
       load.dwz.head<2>() = df_dwz;
       load.dwz[kRz] = arm * df_dwz;
     }
-    scatter(load, ring_ ? &share : nullptr, kRingBase, out);
+    scatter(load, ring_ ? &share : nullptr, kRingBase, own, out);
   }
+}
+
+void BladedDisk::add_blade_springs(const KinematicState& state, const Vector& q, const Vector& qdot,
+                                   ForceContribution& out) const {
+  using Vec2 = Eigen::Vector2d;
+  using Mat2 = Eigen::Matrix2d;
+  const FlexibleBlade& blade = *p_.flexible;
+  const double w = state.speed;
+  if (!(blade.radial_stiffness > 100 * blade.modal_mass * w * w))
+    throw ModelError(fmt::format(
+        "bladed disk \"{}\": at {} rad/s the flexible blades' radial stiffness {} is not well "
+        "above m Ω² = {} (100 times is needed): the blades would stretch under their spin",
+        name(), w, blade.radial_stiffness, blade.modal_mass * w * w));
+  // In the rotating frame the tip's deflection is η = d·e_β along the blade's motion and
+  // ξ = d·e_r along its span, with the rates η̇ = ḋ·e_β − Ω ξ and ξ̇ = ḋ·e_r + Ω η; the
+  // spring −k_t η e_β − k_r ξ e_r and the damping −c η̇ e_β act on d.
+  const double kt = blade.tangential_stiffness(w), kr = blade.radial_stiffness;
+  const double c = 2 * blade.damping_ratio * blade.modal_mass * blade.frequency_at(w);
+  const double cp = std::cos(state.angle), sp = std::sin(state.angle);
+  for (int j = 0; j < p_.blades; ++j) {
+    const Index own = first_own_dof() + 2 * j;
+    const Vec2 er = blade_direction(cp, sp, j), eb(-er.y(), er.x());
+    const Vec2 d = q.segment<2>(own), v = qdot.segment<2>(own);
+    const double eta = d.dot(eb), xi = d.dot(er), eta_rate = v.dot(eb) - w * xi;
+    out.force.segment<2>(own) += -kt * eta * eb - kr * xi * er - c * eta_rate * eb;
+    const Mat2 stiffness =
+        -kt * eb * eb.transpose() - kr * er * er.transpose() + c * w * eb * er.transpose();
+    out.d_force_d_q.block<2, 2>(own, own) += stiffness;
+    out.d_force_d_qdot.block<2, 2>(own, own) += -c * eb * eb.transpose();
+    out.touched.push_back(own);
+    out.touched.push_back(own + 1);
+  }
+  out.active = true;  // the springs act whenever a blade is deflected
 }
 
 std::vector<Eigen::Vector2d> BladedDisk::clearance_outline() const {

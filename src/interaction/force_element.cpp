@@ -9,7 +9,7 @@
 namespace rubdyn {
 
 void ForceElement::prepare(const Vector& q, const Vector& qdot, ForceContribution& out) const {
-  const auto n = static_cast<Index>(dofs_.size());
+  const Index n = local_size();
   // A mis-sized vector (e.g. from a binding) must never read past the end.
   if (q.size() != n || qdot.size() != n) [[unlikely]]
     throw_wrong_size(q.size(), qdot.size());
@@ -57,7 +57,7 @@ void ForceElement::advance_state(const KinematicState&, const Vector&, const Vec
 
 void ForceElement::throw_wrong_size(Index q, Index qdot) const {
   throw ModelError(fmt::format("{} \"{}\": expected q and qdot of size {}, got {} and {}", kind(),
-                               name_, dofs_.size(), q, qdot));
+                               name_, local_size(), q, qdot));
 }
 
 std::vector<Eigen::Vector2d> circle_outline(double radius, const Eigen::Vector2d& centre) {

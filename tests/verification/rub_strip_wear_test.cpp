@@ -257,7 +257,7 @@ TEST(RubStripWear, AModalReductionRefusesAWearingStrip) {
     run(study);
     ADD_FAILURE() << "a reduced run took a wearing strip";
   } catch (const ModelError& e) {
-    EXPECT_NE(std::string(e.what()).find("keeps a state of its own"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("keeps a state or DOFs of its"), std::string::npos)
         << e.what();
   }
 }

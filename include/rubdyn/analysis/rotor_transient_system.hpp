@@ -47,7 +47,8 @@ class RotorTransientSystem final : public SecondOrderSystem {
                        std::optional<FreeSpin> free_spin = std::nullopt,
                        std::vector<HeldSpool> held = {});
 
-  Index size() const override { return static_cast<Index>(active_.size()); }
+  /// The active DOFs, then the force elements' own DOFs (force_element.hpp), element by element.
+  Index size() const override { return static_cast<Index>(active_.size()) + own_dof_count_; }
   const SparseMatrix& mass() const override { return mass_; }
   const SparseMatrix& damping() const override { return damping_; }
   const SparseMatrix& varying_damping() const override { return gyroscopic_; }
@@ -101,14 +102,17 @@ class RotorTransientSystem final : public SecondOrderSystem {
   void add_varying_force(const KinematicState& k, Vector& force) const;
   /// The active DOFs where f changes in time (ascending, each once).
   std::vector<Index> varying_force_dofs() const;
+  /// The position of force element `k`'s first own DOF in the state vectors (its others
+  /// follow), or −1 if it has none.
+  Index own_dof_position(std::size_t k) const { return own_dof_position_.at(k); }
   /// Global DOF index of each active DOF (ascending).
   const std::vector<Index>& active_dofs() const { return active_; }
   /// Active position of global DOF `dof`, or −1 if it is not integrated (it stays at rest).
   Index local_index(Index dof) const { return local_[static_cast<std::size_t>(dof)]; }
   Index full_size() const { return linear_->size(); }
-  /// The full DOF vector of an active-DOF vector (zeros elsewhere).
+  /// The full DOF vector of a state vector (zeros elsewhere; the own DOFs are not the model's).
   Vector expand(const Vector& active) const;
-  /// The active part of a full DOF vector.
+  /// The state vector of a full DOF vector (the own DOFs at 0).
   Vector restrict(const Vector& full) const;
   const std::vector<std::shared_ptr<const ForceElement>>& forces() const { return forces_; }
   /// A copy with one more force element, after the others (a support fuse's drop, once it has
@@ -149,6 +153,10 @@ class RotorTransientSystem final : public SecondOrderSystem {
   std::vector<Index> active_;
   std::vector<Index> local_;                    // global → active position, −1 if at rest
   std::vector<std::vector<Index>> force_dofs_;  // each force element's DOFs, active positions
+  Index own_dof_count_ = 0;                     // the force elements' own DOFs, after active_
+  std::vector<Index> own_dof_position_;         // each element's first own DOF, or −1
+  // Appends the own DOFs to the matrices (their mass to M) and checks M stays positive.
+  void add_own_dofs();
   bool holds_spools_ = false;
   std::vector<SpoolMotion> unbalance_motion_;  // how each unbalance's spool turns
   std::vector<SpoolMotion> force_motion_;      // each force element's, from its first node

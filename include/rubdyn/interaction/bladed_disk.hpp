@@ -13,6 +13,7 @@
 #include "rubdyn/interaction/casing_profile.hpp"
 #include "rubdyn/interaction/casing_ring.hpp"
 #include "rubdyn/interaction/contact_law.hpp"
+#include "rubdyn/interaction/flexible_blade.hpp"
 #include "rubdyn/interaction/force_element.hpp"
 #include "rubdyn/interaction/rub_strip.hpp"
 
@@ -49,6 +50,10 @@ struct BladedDiskParameters {
   /// An abradable rub strip that the tips wear (rub_strip.hpp), at the blades' angles β_j; its
   /// radius defaults to R_c.
   RubStripParameters wear;
+  /// Flexible blades (flexible_blade.hpp, theory.md §6.11): each tip deflects in the plane of
+  /// rotation by d_j (two own DOFs, inertial components) from where a rigid blade's would be;
+  /// rigid when empty.
+  std::optional<FlexibleBlade> flexible = {};
 };
 
 class BladedDisk final : public ForceElement {
@@ -61,10 +66,20 @@ class BladedDisk final : public ForceElement {
              std::optional<CasingRing> ring = std::nullopt);
   std::string_view kind() const override { return "bladed_disk"; }
   int contact_points() const override { return p_.blades; }
-  /// A centred, rigid casing that does not wear, and constant friction (the blades turn with ψ).
+  /// A centred, rigid casing that does not wear, constant friction (the blades turn with ψ) and
+  /// rigid blades.
   bool axisymmetric() const override {
-    return !ring_ && !strip_.wears() && p_.casing_offset.isZero() && p_.friction.is_constant();
+    return !ring_ && !strip_.wears() && !p_.flexible && p_.casing_offset.isZero() &&
+           p_.friction.is_constant();
   }
+  /// Flexible blades: each tip's in-plane deflection d_j = (d_x, d_y), blade by blade, after
+  /// the disk's and ring's DOFs (length).
+  Index own_dof_count() const override { return p_.flexible ? 2 * p_.blades : 0; }
+  /// The tips' modal masses m, coupled to the disk's ux, uy: the kinetic energy of a blade is
+  /// ½ m |u̇ + ḋ_j|², within the disk node's mass.
+  std::vector<Eigen::Triplet<double>> own_mass() const override;
+  /// The first own DOF's local position (the tip deflections follow blade by blade).
+  Index first_own_dof() const { return static_cast<Index>(dofs().size()); }
   /// The flexible casing ring, if the blades rub one.
   const std::optional<CasingRing>& ring() const { return ring_; }
   std::vector<Eigen::Vector2d> clearance_outline() const override;
@@ -106,8 +121,12 @@ class BladedDisk final : public ForceElement {
     CasingProfile::Value shape;
     double worn = 0;
   };
-  TipOnCasing tip_on_casing(const Vector& q, const Vector& qdot, const Eigen::Vector2d& dir,
+  /// Blade j's tip deflection is added for flexible blades.
+  TipOnCasing tip_on_casing(const Vector& q, const Vector& qdot, const Eigen::Vector2d& dir, int j,
                             const Vector* wear) const;
+  /// The flexible blades' springs and damping on their own DOFs (theory.md §6.11).
+  void add_blade_springs(const KinematicState& state, const Vector& q, const Vector& qdot,
+                         ForceContribution& out) const;
   BladedDiskParameters p_;
   ContactLaw law_;
   RubStrip strip_;

@@ -60,6 +60,15 @@ class ForceElement {
   const std::string& name() const { return name_; }
   /// Global DOF indices the element reads and loads.
   const std::vector<Index>& dofs() const { return dofs_; }
+  /// DOFs of the element's own that no model node holds (flexible blades' tip deflections),
+  /// integrated with the model's in a transient run: the local vectors hold them after dofs().
+  /// Linear analyses do not see them. 0: none.
+  virtual Index own_dof_count() const { return 0; }
+  /// The mass the own DOFs bring (local indices, positions in dofs() then the own DOFs, both
+  /// ways for an off-diagonal entry): constant, added to the system's mass matrix.
+  virtual std::vector<Eigen::Triplet<double>> own_mass() const { return {}; }
+  /// dofs().size() + own_dof_count(): the size of the local q, q̇ and force.
+  Index local_size() const { return static_cast<Index>(dofs_.size()) + own_dof_count(); }
 
   /// The size of the element's own state (a rub strip's worn depths, rub_strip.hpp), kept by
   /// the integration beside q: each trial step advances it from the last accepted state with
@@ -75,7 +84,8 @@ class ForceElement {
   virtual void advance_state(const KinematicState& state, const Vector& q, const Vector& qdot,
                              double h, const Vector& accepted, Vector& next) const;
 
-  /// Evaluates the element at local displacements q and velocities qdot (on dofs()).
+  /// Evaluates the element at local displacements q and velocities qdot (on dofs(), then the
+  /// own DOFs: local_size()).
   /// Checks the sizes (always, also in release builds: ModelError naming the element),
   /// then calls do_evaluate(); `out` is resized and zeroed first (only its touched entries, if
   /// it lists them and has the sizes already: it is then zero elsewhere).
