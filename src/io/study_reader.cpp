@@ -469,6 +469,48 @@ void read_gap_ring(TableReader& t, InteractionSpec& spec, const RotorModel& mode
   spec.parameters = p;
 }
 
+// [interaction.blades]: flexible blades (flexible_blade.hpp), by their tangential mode or as a
+// uniform beam from the hub at R_b − length to the tip.
+std::optional<FlexibleBlade> read_flexible_blades(TableReader& t, double tip_radius) {
+  auto b = t.optional_table("blades");
+  if (!b) return std::nullopt;
+  const bool modal = b->has("modal_mass") || b->has("frequency_hz"), beam = b->has("length");
+  if (modal == beam)
+    b->fail_here(
+        "give the tangential mode ('modal_mass', 'frequency_hz', 'southwell', "
+        "'radial_stiffness') or a uniform beam ('length', 'E', 'density', 'area', 'inertia'), "
+        "exactly one");
+  const double damping = b->optional_number("damping_ratio", Check::NonNegative).value_or(0.0);
+  FlexibleBlade blade;
+  if (modal) {
+    blade.modal_mass = b->number("modal_mass", Check::Positive);
+    blade.frequency = 2 * std::numbers::pi * b->number("frequency_hz", Check::Positive);
+    blade.southwell = b->number("southwell");
+    blade.radial_stiffness = b->number("radial_stiffness", Check::Positive);
+    blade.damping_ratio = damping;
+  } else {
+    BladeBeam beam;
+    beam.length = b->number("length", Check::Positive);
+    if (beam.length > tip_radius)
+      b->fail("length", fmt::format("the blade ({}) is longer than the tip radius ({}): its hub "
+                                    "would be beyond the axis",
+                                    beam.length, tip_radius));
+    beam.hub_radius = tip_radius - beam.length;
+    beam.youngs_modulus = b->number("E", Check::Positive);
+    beam.density = b->number("density", Check::Positive);
+    beam.area = b->number("area", Check::Positive);
+    beam.inertia = b->number("inertia", Check::Positive);
+    if (auto n = b->optional_integer("elements")) {
+      if (*n < 1 || *n > 10000)
+        b->fail("elements", fmt::format("expected 1 to 10000 beam elements, got {}", *n));
+      beam.elements = static_cast<int>(*n);
+    }
+    blade = flexible_blade_from_beam(beam, damping);
+  }
+  b->finish();
+  return blade;
+}
+
 void read_bladed_disk(TableReader& t, InteractionSpec& spec, const RotorModel& model) {
   spec.node = node_id(t, "node", model);
   BladedDiskParameters p;
@@ -513,6 +555,7 @@ void read_bladed_disk(TableReader& t, InteractionSpec& spec, const RotorModel& m
              "the tangential force is friction or plowing, not both (docs/theory.md §6.5)");
   }
   p.wear = read_rub_strip(t);
+  p.flexible = read_flexible_blades(t, p.tip_radius);
   spec.parameters = p;
 }
 
