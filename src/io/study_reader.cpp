@@ -469,10 +469,10 @@ void read_gap_ring(TableReader& t, InteractionSpec& spec, const RotorModel& mode
   spec.parameters = p;
 }
 
-// [interaction.blades]: flexible blades (flexible_blade.hpp), by their tangential mode or as a
+// [interaction.flexible_blades]: flexible blades (flexible_blade.hpp), by their tangential mode or as a
 // uniform beam from the hub at R_b − length to the tip.
 std::optional<FlexibleBlade> read_flexible_blades(TableReader& t, double tip_radius) {
-  auto b = t.optional_table("blades");
+  auto b = t.optional_table("flexible_blades");
   if (!b) return std::nullopt;
   const bool modal = b->has("modal_mass") || b->has("frequency_hz"), beam = b->has("length");
   if (modal == beam)

@@ -11,7 +11,10 @@
 #include "rubdyn/interaction/bladed_disk.hpp"
 #include "rubdyn/interaction/casing_ring.hpp"
 #include "rubdyn/interaction/flexible_blade.hpp"
+#include "rubdyn/io/study_reader.hpp"
+#include "rubdyn/study/study.hpp"
 #include "support/tangent_check.hpp"
+#include "support/test_models.hpp"
 
 namespace rubdyn {
 namespace {
@@ -259,6 +262,83 @@ TEST(FlexibleBladedDisk, TheSpringsHoldTheTipsInTheRotatingFrame) {
   EXPECT_TRUE(c.force.tail(22).isZero());
   // Spinning too fast for the radial stiffness: refused, with the numbers.
   EXPECT_THROW(disk.evaluate({0, psi, 1e4, 0}, q, v, c), ModelError);
+}
+
+// A study of the 10-kg disk on springs with 8 blades at R_b = 0.3 m and `blades` after them.
+std::string blade_study(const std::string& blades) {
+  return "title = \"blades\"\n" + test::disk_on_springs_model_table() + R"(
+[speed]
+profile = "constant"
+rpm = 3000.0
+[transient]
+duration = 0.01
+time_step = 1e-4
+[[interaction]]
+type = "bladed_disk"
+name = "fan"
+node = 1
+blades = 8
+tip_radius = 0.3
+clearance = 5e-4
+stiffness = 1e6
+[interaction.flexible_blades]
+)" + blades;
+}
+
+TEST(StudyReader, ReadsFlexibleBladesAsAModeOrAsABeam) {
+  const Study mode = read_study_string(
+      blade_study("modal_mass = 0.02\nfrequency_hz = 150.0\nsouthwell = 0.4\nradial_stiffness = "
+                  "1e8\ndamping_ratio = 0.01\n"),
+      "study.toml");
+  const auto& p = std::get<BladedDiskParameters>(mode.interactions.front().parameters);
+  ASSERT_TRUE(p.flexible.has_value());
+  EXPECT_EQ(p.flexible->modal_mass, 0.02);
+  EXPECT_NEAR(p.flexible->frequency, 2 * kPi * 150, 1e-12);
+  EXPECT_EQ(p.flexible->southwell, 0.4);
+  EXPECT_EQ(p.flexible->radial_stiffness, 1e8);
+  EXPECT_EQ(p.flexible->damping_ratio, 0.01);
+  const auto element = build_interaction(mode.interactions.front(), *mode.model);
+  EXPECT_EQ(element->own_dof_count(), 16);
+  // A titanium blade of 0.2 m, 40 × 4 mm: hub at 0.1 m; the beam's mode as the blade.
+  const Study beam = read_study_string(
+      blade_study("length = 0.2\nE = 1.1e11\ndensity = 4430.0\narea = 1.6e-4\ninertia = "
+                  "2.133e-9\nelements = 16\n"),
+      "study.toml");
+  const auto& b = std::get<BladedDiskParameters>(beam.interactions.front().parameters);
+  BladeBeam expected{0.3 - 0.2, 0.2, 1.1e11, 4430.0, 1.6e-4, 2.133e-9, 16};
+  const FlexibleBlade from = flexible_blade_from_beam(expected, 0.0);
+  ASSERT_TRUE(b.flexible.has_value());
+  EXPECT_EQ(b.flexible->frequency, from.frequency);
+  EXPECT_EQ(b.flexible->southwell, from.southwell);
+  EXPECT_EQ(b.flexible->modal_mass, from.modal_mass);
+  // ~ (1.875)² √(EI/(ρA L⁴)) = 3.516 · 26.3 / 2π ≈ 82 Hz, a quarter of the blade's 28 g at the tip.
+  EXPECT_NEAR(from.frequency / (2 * kPi), 3.516 * std::sqrt(1.1e11 * 2.133e-9 / (4430 * 1.6e-4 *
+                                                                                 std::pow(0.2, 4))) /
+                                              (2 * kPi),
+              0.01);
+  EXPECT_NEAR(from.modal_mass, 0.25 * 4430 * 1.6e-4 * 0.2, 1e-6 * from.modal_mass);
+  EXPECT_GT(from.southwell, 0.5);  // 0.98 on a hub of half the blade's length (0.19 on none)
+}
+
+TEST(StudyReader, FlexibleBladeErrorsNameTheKey) {
+  const auto check = [](const std::string& blades, const std::string& key,
+                        const std::string& words) {
+    const InputError e = test::expect_study_error(blade_study(blades));
+    EXPECT_EQ(e.key(), key) << e.what();
+    EXPECT_NE(e.detail().find(words), std::string::npos) << e.what();
+  };
+  check("modal_mass = 0.02\nlength = 0.2\n", "interaction[1].flexible_blades", "exactly one");
+  check("damping_ratio = 0.1\n", "interaction[1].flexible_blades", "exactly one");
+  check("modal_mass = 0.02\nfrequency_hz = 150.0\nsouthwell = 0.4\n",
+        "interaction[1].flexible_blades.radial_stiffness", "");
+  check("length = 0.5\nE = 1e11\ndensity = 4430.0\narea = 1e-4\ninertia = 1e-9\n",
+        "interaction[1].flexible_blades.length", "longer than the tip radius");
+  check("length = 0.2\nE = 1e11\ndensity = 4430.0\narea = 1e-4\ninertia = 1e-9\nelements = "
+        "0\n",
+        "interaction[1].flexible_blades.elements", "expected 1 to 10000");
+  check("modal_mass = 0.02\nfrequency_hz = 150.0\nsouthwell = 0.4\nradial_stiffness = 1e8\n"
+        "stiffness = 1.0\n",
+        "interaction[1].flexible_blades.stiffness", "");
 }
 
 }  // namespace
