@@ -100,7 +100,7 @@ TEST(FlexibleBlades, ATipVibratesAtItsRotatingFrequencyAndSouthwellsWhenStiffAlo
 // A 16-blade disk whirling on the unbalance's orbit of about 1 mm at 300 rad/s inside a 0.5 mm
 // clearance with friction 0.1, 4 turns: rigid blades, or flexible ones of 20 g at `hz`, stiff
 // along the span in proportion (1e9 N/m at 300 Hz).
-TransientResult whirl_rub(std::optional<double> hz) {
+TransientResult whirl_rub(std::optional<double> hz, double rho_infinity = 1.0) {
   const RotorModel model = disk_on_springs(1e6, false, 50.0);
   LoadSet loads;
   const double speed = 300;
@@ -117,8 +117,17 @@ TransientResult whirl_rub(std::optional<double> hz) {
   TransientSettings settings;
   settings.duration = 4 * 2 * kPi / speed;
   settings.control.time_step = 2 * kPi / speed / 400;
+  if (rho_infinity < 1) settings.scheme = TimeScheme::generalized_alpha(rho_infinity);
   settings.probe_nodes = {0};
   return run_transient(model, system, settings);
+}
+
+// The largest |Δu| of the disk between two runs, over the rigid one's largest |u| (ux, uy).
+double orbit_difference(const TransientResult& r, const TransientResult& rigid) {
+  const Matrix& a = r.probe_displacement[0];
+  const Matrix& b = rigid.probe_displacement[0];
+  return (a.leftCols<2>() - b.leftCols<2>()).cwiseAbs().maxCoeff() /
+         b.leftCols<2>().cwiseAbs().maxCoeff();
 }
 
 TEST(FlexibleBlades, StifferBladesTendToTheRigidBladedDisk) {
@@ -134,10 +143,7 @@ TEST(FlexibleBlades, StifferBladesTendToTheRigidBladedDisk) {
     const TransientResult r = whirl_rub(hz);
     ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
     ASSERT_EQ(r.time.size(), rigid.time.size());
-    const Matrix& a = r.probe_displacement[0];
-    const Matrix& b = rigid.probe_displacement[0];
-    differences.push_back((a.leftCols<2>() - b.leftCols<2>()).cwiseAbs().maxCoeff() /
-                          b.leftCols<2>().cwiseAbs().maxCoeff());
+    differences.push_back(orbit_difference(r, rigid));
   }
   // Each tenfold ω₀² (and k_r): a tenth of the difference. Measured 9.9e-3, 1.02e-3 and
   // 1.03e-4 of the orbit at 300, 949 and 3000 Hz. Required: below a fifth at each step, and
@@ -145,6 +151,24 @@ TEST(FlexibleBlades, StifferBladesTendToTheRigidBladedDisk) {
   EXPECT_LT(differences[1], differences[0] / 5);
   EXPECT_LT(differences[2], differences[1] / 5);
   EXPECT_LT(differences[2], 2e-4);
+}
+
+TEST(FlexibleBlades, AVerySpanStiffBladeNeedsNumericalDampingAndIsWarnedOf) {
+  // 30 kHz blades with k_r = 1e13 N/m: √(k_r/m) h = 1165. Under average acceleration the
+  // rotating span spring grew by the end of the 4 turns (a difference of the order of the orbit,
+  // measured); generalized-α with ρ∞ = 0.9 damps it, and the run tends to the rigid blades'
+  // (measured 5e-6 of the orbit). The undamped run is warned of, naming the remedy.
+  const TransientResult rigid = whirl_rub(std::nullopt);
+  const TransientResult undamped = whirl_rub(30000);
+  ASSERT_EQ(undamped.warnings.size(), 1u);
+  EXPECT_NE(undamped.warnings[0].find("generalized-alpha"), std::string::npos)
+      << undamped.warnings[0];
+  const TransientResult damped = whirl_rub(30000, 0.9);
+  ASSERT_EQ(damped.status, TransientResult::Status::Completed) << damped.message;
+  EXPECT_TRUE(damped.warnings.empty());
+  const TransientResult rigid_damped = whirl_rub(std::nullopt, 0.9);
+  EXPECT_LT(orbit_difference(damped, rigid_damped), 1e-4);
+  EXPECT_GT(orbit_difference(undamped, rigid), 0.1);
 }
 
 TEST(FlexibleBlades, TheEnergyBudgetClosesWithTheBladesMotionInIt) {

@@ -7,6 +7,7 @@
 // M_ry = −f_a R_b cos β (P12–P17). Tip forces are summed at the disk node as forces and moments.
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include "rubdyn/core/piecewise_linear.hpp"
 
@@ -78,6 +79,10 @@ class BladedDisk final : public ForceElement {
   /// The tips' modal masses m, coupled to the disk's ux, uy: the kinetic energy of a blade is
   /// ½ m |u̇ + ḋ_j|², within the disk node's mass.
   std::vector<Eigen::Triplet<double>> own_mass() const override;
+  /// √(k_r / m): the blades' stretch along their span, their stiffest mode.
+  double own_frequency_bound() const override {
+    return p_.flexible ? std::sqrt(p_.flexible->radial_stiffness / p_.flexible->modal_mass) : 0.0;
+  }
   /// The first own DOF's local position (the tip deflections follow blade by blade).
   Index first_own_dof() const { return static_cast<Index>(dofs().size()); }
   /// The flexible casing ring, if the blades rub one.

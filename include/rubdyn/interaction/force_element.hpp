@@ -67,6 +67,9 @@ class ForceElement {
   /// The mass the own DOFs bring (local indices, positions in dofs() then the own DOFs, both
   /// ways for an off-diagonal entry): constant, added to the system's mass matrix.
   virtual std::vector<Eigen::Triplet<double>> own_mass() const { return {}; }
+  /// The highest natural frequency of the own DOFs on their own (rad/s; 0 without): for a
+  /// warning when a time step leaves it far unresolved.
+  virtual double own_frequency_bound() const { return 0; }
   /// dofs().size() + own_dof_count(): the size of the local q, q̇ and force.
   Index local_size() const { return static_cast<Index>(dofs_.size()) + own_dof_count(); }
 
