@@ -46,6 +46,7 @@ from ._builders import (
     blade_release,
     bladed_disk,
     constant_speed,
+    flexible_blades,
     free_speed,
     gap_ring,
     held_spool,
@@ -71,7 +72,7 @@ __all__ = [
     "FrequencyResult", "Interrupted", "Mode", "Model", "ModelBuilder", "ModelError", "ModesResult", "SolverError",
     "StaticResult", "Study", "SweepResult", "TransientResult", "UnbalanceResult", "__version__",
     "blade_release", "bladed_disk", "campbell", "constant_speed", "free_speed", "frequency_response", "gap_ring", "held_spool", "load", "load_model", "load_study",
-    "model_from_dict", "modes", "nonlinear_spring", "plowing", "radial_gap", "rub_strip", "run",
+    "flexible_blades", "model_from_dict", "modes", "nonlinear_spring", "plowing", "radial_gap", "rub_strip", "run",
     "speed_table", "spin_down", "squeeze_film_damper", "static", "study", "study_from_dict", "sweep", "transient",
     "unbalance", "unbalance_response",
 ]

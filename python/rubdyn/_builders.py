@@ -284,21 +284,36 @@ def rub_strip(wear, *, sectors=None, depth=None, coefficient=None):
     return _table(wear=wear, sectors=sectors, depth=depth, coefficient=coefficient)
 
 
+def flexible_blades(*, modal_mass=None, frequency_hz=None, southwell=None, radial_stiffness=None,
+                    length=None, E=None, density=None, area=None, inertia=None, elements=None,
+                    damping_ratio=None):
+    """Flexible blades of a bladed disk, each tip a modal oscillator of the blade's first
+    tangential mode: by the mode (modal_mass at the tip, frequency_hz at rest, the Southwell
+    coefficient S of ω² = ω₀² + S Ω², radial_stiffness along the span) or as a uniform beam
+    from the hub at tip_radius − length (length, E, density, area, inertia for bending in the
+    plane of rotation, elements); damping_ratio ζ of the mode."""
+    return _table(modal_mass=modal_mass, frequency_hz=frequency_hz, southwell=southwell,
+                  radial_stiffness=radial_stiffness, length=length, E=E, density=density,
+                  area=area, inertia=inertia, elements=elements, damping_ratio=damping_ratio)
+
+
 def bladed_disk(node, blades, tip_radius, stiffness=None, *, clearance=None, casing_radius=None,
                 penetration=None, force=None, force_exponent=None, contact_damping=None,
                 friction=None, friction_time=None, friction_values=None, blade_phase_deg=None,
                 casing_offset=None, casing_profile_deg=None, casing_profile=None, plowing=None,
-                case_node=None, casing_ring=None, rub_strip=None, name=None):
-    """A rigid bladed disk rubbing a casing at node id: blades, tip_radius and casing_radius
+                case_node=None, casing_ring=None, rub_strip=None, flexible_blades=None,
+                name=None):
+    """A bladed disk rubbing a casing at node id: blades, tip_radius and casing_radius
     (or clearance) in length, stiffness k per blade (k r_p^force_exponent: force/length^e) or a
     force table (penetration, force), contact_damping c per blade (force·s/length), friction μ
     or plowing (rubdyn.plowing(...)), blade_phase_deg, casing_offset [x, y] (length),
     casing_profile_deg and casing_profile: an out-of-round casing's radius change (length);
     case_node (a casing node id) or casing_ring (the node ids of a flexible casing ring);
-    rub_strip (rubdyn.rub_strip(...)): an abradable strip the tips wear."""
+    rub_strip (rubdyn.rub_strip(...)): an abradable strip the tips wear; flexible_blades
+    (rubdyn.flexible_blades(...)): blades that deflect (rigid by default)."""
     return _table(type="bladed_disk", name=name, node=node, case_node=case_node,
                   casing_ring=None if casing_ring is None else list(casing_ring),
-                  rub_strip=rub_strip, blades=blades,
+                  rub_strip=rub_strip, flexible_blades=flexible_blades, blades=blades,
                   tip_radius=tip_radius, casing_radius=casing_radius, clearance=clearance,
                   stiffness=stiffness,
                   **_normal_law(penetration, force, force_exponent, contact_damping),

@@ -144,7 +144,10 @@ void bind_interaction_history(py::module_& m) {
             const Vector w = h.state.col(static_cast<Index>(h.wear_angles.size()));
             return to_numpy(std::vector<double>(w.data(), w.data() + w.size()));
           },
-          "The elastic energy the strip's wear removed so far (force·length); empty without one.");
+          "The elastic energy the strip's wear removed so far (force·length); empty without one.")
+      .def_readonly("blade_deflection", &InteractionHistory::blade_deflection,
+                    "(times, blades): flexible blades' tip deflections along their motion in the "
+                    "rotating frame (length unit); no columns for rigid blades.");
 }
 
 void bind_result(py::module_& m) {

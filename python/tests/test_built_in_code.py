@@ -310,8 +310,9 @@ def test_a_squeeze_film_damper_too_tight_for_the_whirl_stops_with_its_diagnosis(
 
 
 def test_the_wearing_casing_example_runs_as_built_in_code():
-    """examples/wearing_casing/ with its bladed disk given in code: a flexible casing ring and a
-    rub strip worn by Archard's law, shortened to 0.01 s; the same worn profile as the file."""
+    """examples/wearing_casing/ with its bladed disk given in code: a flexible casing ring, a
+    rub strip worn by Archard's law and flexible blades, shortened to 0.01 s; the same worn
+    profile and blade deflections as the file."""
     from_file = rubdyn.load_study(str(EXAMPLES / "wearing_casing" / "blade_out.toml"))
     study = rubdyn.study(
         rubdyn.load_model(str(EXAMPLES / "wearing_casing" / "rotor.toml")),
@@ -321,7 +322,9 @@ def test_the_wearing_casing_example_runs_as_built_in_code():
         interactions=[rubdyn.bladed_disk(
             1, 16, 10.0, 2.0e5, clearance=0.1, friction=0.02, name="fan_rub",
             casing_ring=range(201, 265),
-            rub_strip=rubdyn.rub_strip("archard", sectors=64, depth=0.1, coefficient=2.0e-8))],
+            rub_strip=rubdyn.rub_strip("archard", sectors=64, depth=0.1, coefficient=2.0e-8),
+            flexible_blades=rubdyn.flexible_blades(length=6.0, E=16.5e6, density=4.14e-4,
+                                                   area=2.0, inertia=0.05, damping_ratio=0.01))],
         transient=rubdyn.transient(0.01, 2.0e-5),
         output=dict(probes=[1, 2, 201], every=5, displacement_limit=50.0))
     from_file["transient.duration"] = 0.01
@@ -331,5 +334,37 @@ def test_the_wearing_casing_example_runs_as_built_in_code():
     assert fa.worn_depth.shape == (len(a.time), 64)
     assert len(fa.wear_angles) == 64
     assert np.array_equal(fa.worn_depth, fb.worn_depth)
+    assert np.array_equal(fa.blade_deflection, fb.blade_deflection)
+    assert fa.blade_deflection.shape == (len(a.time), 16)
     assert fa.worn_depth[-1].max() > 0
     assert np.all(np.diff(fa.wear_work) >= 0)
+
+
+def test_flexible_blades_deflect_in_a_rub_and_are_recorded_per_blade():
+    """The reference rotor's 16-blade fan as flexible titanium blades (a 6-in beam of 2 in² and
+    0.05 in⁴: 490 Hz) rubbing with friction 0.1 after a blade-out: each tip's deflection is
+    recorded, the friction bends the blades back against the rotation more than they spring
+    forward, and the rub's depth stays near the rigid blades' (the blades give way along the
+    motion, not along the span)."""
+    model = reference_rotor_in_code()
+    beam = rubdyn.flexible_blades(length=6.0, E=16.5e6, density=4.14e-4, area=2.0, inertia=0.05,
+                                  damping_ratio=0.01)
+
+    def rub(blades):
+        return rubdyn.run(rubdyn.study(
+            model, speed=rubdyn.constant_speed(6000.0), unbalances=[rubdyn.unbalance(1, 0.02)],
+            interactions=[rubdyn.bladed_disk(1, 16, 10.0, 2.0e5, clearance=0.05, friction=0.1,
+                                             flexible_blades=blades, name="fan")],
+            transient=rubdyn.transient(0.02, 2e-5, scheme="generalized-alpha")))
+
+    result = rub(beam)
+    assert result.status == "completed"
+    fan = result.interaction("fan")
+    eta = fan.blade_deflection
+    assert eta.shape == (len(result.time), 16)
+    assert eta.min() < 0 and -eta.min() > eta.max() > 0  # measured -0.133 and 0.067 in
+    rigid = rub(None).interaction("fan")
+    assert rigid.blade_deflection.shape[1] == 0
+    assert fan.max_penetration.max() == pytest.approx(rigid.max_penetration.max(), rel=0.05)
+    with pytest.raises(rubdyn.InputError, match="exactly one"):
+        rub(rubdyn.flexible_blades(modal_mass=1e-4, length=6.0))

@@ -303,7 +303,9 @@ TransientResult run_transient(const RotorModel& first_model,
     }
     last_time = s.time;
   };
-  auto record_interactions = [&]() {
+  std::vector<std::vector<double>> own_rows(ni);
+  std::vector<Index> own_columns(ni, 0);
+  auto record_interactions = [&](const IntegratorState& active, const KinematicState& spin) {
     for (std::size_t k = 0; k < ni; ++k) {
       const ForceContribution& c = current[k];
       const auto& dofs = sys->forces()[k]->dofs();
@@ -319,10 +321,17 @@ TransientResult run_transient(const RotorModel& first_model,
       work_rows[k].push_back(work[k]);
       const Vector& own = sys->force_state(k);
       state_rows[k].insert(state_rows[k].end(), own.data(), own.data() + own.size());
+      const ForceElement& e = *sys->forces()[k];
+      if (const Index at = sys->own_dof_position(k); at >= 0) {
+        const Vector report = e.own_dof_report(sys->force_kinematics(k, spin),
+                                               active.q.segment(at, e.own_dof_count()));
+        own_columns[k] = report.size();
+        own_rows[k].insert(own_rows[k].end(), report.data(), report.data() + report.size());
+      }
     }
   };
   auto record = [&](const IntegratorState& active) {
-    record_interactions();
+    record_interactions(active, sys->kinematics(active.time));
     // Values of a global DOF, read on the active ones (0 at rest): no full-size copy a record.
     const auto q_at = [&](Index global) {
       const Index local = sys->local_index(global);
@@ -602,7 +611,8 @@ TransientResult run_transient(const RotorModel& first_model,
          to_matrix(interaction_load[k], kDofsPerNode), contacts[k], penetration[k], power[k],
          work_rows[k], to_matrix(gyroscopic_rows[k], 2), e->clearance_outline(),
          to_matrix(state_rows[k], e->state_size()),
-         e->rub_strip() ? e->rub_strip()->angles() : std::vector<double>{}});
+         e->rub_strip() ? e->rub_strip()->angles() : std::vector<double>{},
+         to_matrix(own_rows[k], own_columns[k])});
   }
   // A contact closed at t = 0 (a clearance below the static sag, a given state inside the
   // casing) is not an error, but the run then begins with a rub the user may not have meant.

@@ -95,6 +95,20 @@ std::vector<Eigen::Triplet<double>> BladedDisk::own_mass() const {
   return m;
 }
 
+Vector BladedDisk::own_dof_report(const KinematicState& state, const Vector& own) const {
+  if (own.size() != own_dof_count())
+    throw ModelError(fmt::format("bladed disk \"{}\": expected {} tip deflections, got {}", name(),
+                                 own_dof_count(), own.size()));
+  if (!p_.flexible) return Vector();
+  Vector eta(p_.blades);
+  const double cp = std::cos(state.angle), sp = std::sin(state.angle);
+  for (int j = 0; j < p_.blades; ++j) {
+    const Eigen::Vector2d dir = blade_direction(cp, sp, j);
+    eta[j] = own.segment<2>(2 * j).dot(Eigen::Vector2d(-dir.y(), dir.x()));
+  }
+  return eta;
+}
+
 BladedDisk::TipOnCasing BladedDisk::tip_on_casing(const Vector& q, const Vector& qdot,
                                                   const Eigen::Vector2d& dir, int j,
                                                   const Vector* wear) const {

@@ -469,8 +469,8 @@ void read_gap_ring(TableReader& t, InteractionSpec& spec, const RotorModel& mode
   spec.parameters = p;
 }
 
-// [interaction.flexible_blades]: flexible blades (flexible_blade.hpp), by their tangential mode or as a
-// uniform beam from the hub at R_b − length to the tip.
+// [interaction.flexible_blades]: flexible blades (flexible_blade.hpp), by their tangential mode or
+// as a uniform beam from the hub at R_b − length to the tip.
 std::optional<FlexibleBlade> read_flexible_blades(TableReader& t, double tip_radius) {
   auto b = t.optional_table("flexible_blades");
   if (!b) return std::nullopt;

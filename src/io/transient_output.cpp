@@ -136,6 +136,28 @@ std::string wear_csv(const RotorModel& model, const TransientResult& r) {
   return out;
 }
 
+// Flexible blades' tip deflections along their motion, each blade against time.
+bool has_flexible_blades(const InteractionHistory& h) { return h.blade_deflection.size() > 0; }
+
+std::string blades_csv(const RotorModel& model, const TransientResult& r) {
+  const UnitNames u = unit_names(model.units());
+  std::string out = "time_s";
+  for (const auto& h : r.interactions)
+    if (has_flexible_blades(h))
+      for (Index j = 0; j < h.blade_deflection.cols(); ++j)
+        append_format(out, ",{}_blade_{}_deflection_{}", h.name, j, u.length);
+  out += "\n";
+  for (std::size_t k = 0; k < r.time.size(); ++k) {
+    append_format(out, "{:.10g}", r.time[k]);
+    for (const auto& h : r.interactions)
+      if (has_flexible_blades(h))
+        for (Index j = 0; j < h.blade_deflection.cols(); ++j)
+          append_format(out, ",{:.10g}", h.blade_deflection(static_cast<Index>(k), j));
+    out += "\n";
+  }
+  return out;
+}
+
 // The worn depth against the angle around the casing at six times of the run (the last among
 // them), one panel a wearing interaction.
 void plot_wear(const Study& study, const TransientResult& r, const fs::path& dir,
@@ -215,6 +237,40 @@ void plot_interactions(const Study& study, const TransientResult& r, const fs::p
                       "unset multiplot\n",
                       gnuplot_quote(study.title + ": contact"), u.force, force, u.length, pen),
       dir / "contact", 1200, 800, style);
+}
+
+// Flexible blades: the largest and the least tip deflection over the blades, and blade 0's,
+// against time, one panel an interaction.
+void plot_blades(const Study& study, const TransientResult& r, const fs::path& dir,
+                 PictureStyle style, PictureBatch& pictures) {
+  std::vector<const InteractionHistory*> flexible;
+  for (const auto& h : r.interactions)
+    if (has_flexible_blades(h) && h.blade_deflection.rows() == static_cast<Index>(r.time.size()))
+      flexible.push_back(&h);
+  if (flexible.empty() || r.time.empty()) return;
+  const UnitNames u = unit_names(study.model->units());
+  std::string data, panels;
+  for (std::size_t f = 0; f < flexible.size(); ++f) {
+    const Matrix& eta = flexible[f]->blade_deflection;
+    const auto most = [&eta](std::size_t i) { return eta.row(static_cast<Index>(i)).maxCoeff(); };
+    const auto least = [&eta](std::size_t i) { return eta.row(static_cast<Index>(i)).minCoeff(); };
+    std::vector<std::vector<double>> rows;
+    for (std::size_t i : envelope_rows(r.time.size(), kPlotBuckets, {most, least}))
+      rows.push_back({r.time[i], most(i), least(i), eta(static_cast<Index>(i), 0)});
+    const std::string name = fmt::format("B{}", f);
+    data += gnuplot_datablock(name, rows);
+    panels += fmt::format(
+        "set title {} noenhanced\nplot ${} using 1:2 with lines lw 1.5 title 'largest', ${} using "
+        "1:3 with lines lw 1.5 title 'least', ${} using 1:4 with lines lw 1 title 'blade 0'\n",
+        gnuplot_quote(flexible[f]->name), name, name, name);
+  }
+  pictures.add(data + fmt::format("set multiplot layout {},1 title {} noenhanced\nset grid\n"
+                                  "set key outside right\nset xlabel 'Time (s)'\n"
+                                  "set ylabel 'Tip deflection along the motion ({})'\n{}"
+                                  "unset multiplot\n",
+                                  flexible.size(), gnuplot_quote(study.title + ": flexible blades"),
+                                  u.length, panels),
+               dir / "blades", 1200, 500 * static_cast<int>(flexible.size()), style);
 }
 
 // The supports' loads against time: radial force and axial force of each (bearings, mounts).
@@ -417,6 +473,9 @@ void write_hdf5(const Study& study, const TransientResult& r, const fs::path& fi
       h5.matrix(g + "/gyroscopic_moment", h.gyroscopic_moment,
                 fmt::format("{}; the node's disks, -Omega G qdot", u.moment), "mx,my");
       h5.attribute(g, "kind", h.kind);
+      if (has_flexible_blades(h))
+        h5.matrix(g + "/blade_deflection", h.blade_deflection, u.length,
+                  "one column per blade: the tip's deflection along its motion");
       if (wears(h)) {
         const Index sectors = static_cast<Index>(h.wear_angles.size());
         h5.vector(g + "/wear_angles", h.wear_angles, "rad");
@@ -582,6 +641,8 @@ nlohmann::json transient_summary(const Study& study, const TransientResult& r) {
                             {"max_contacts", peaks.max_contacts},
                             {"share_of_time_in_contact", peaks.share_of_rows_in_contact},
                             {"rub_work", peaks.rub_work}});
+    if (has_flexible_blades(h))
+      interactions.back()["max_blade_deflection"] = h.blade_deflection.cwiseAbs().maxCoeff();
     if (wears(h) && h.state.rows() > 0) {
       const auto sectors = static_cast<Index>(h.wear_angles.size());
       const Index last = h.state.rows() - 1;
@@ -682,6 +743,7 @@ void add_transient_pictures(const Study& study, const TransientResult& r, const 
   plot_support_loads(study, r, dir, style, pictures);
   plot_spin(study, r, dir, style, pictures);
   plot_wear(study, r, dir, style, pictures);
+  plot_blades(study, r, dir, style, pictures);
 }
 
 }  // namespace
@@ -701,6 +763,8 @@ void write_transient_csv(const Study& study, const TransientResult& r, const fs:
     write_file_atomically(dir / "interactions.csv", interactions_csv(*study.model, r));
   if (std::any_of(r.interactions.begin(), r.interactions.end(), wears))
     write_file_atomically(dir / "wear.csv", wear_csv(*study.model, r));
+  if (std::any_of(r.interactions.begin(), r.interactions.end(), has_flexible_blades))
+    write_file_atomically(dir / "blades.csv", blades_csv(*study.model, r));
   if (r.spin) {
     write_file_atomically(dir / "spin.csv", spin_csv(*study.model, r));
     write_file_atomically(dir / "energy.csv", energy_csv(*study.model, r));

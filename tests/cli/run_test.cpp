@@ -224,8 +224,8 @@ TEST_F(RunCommand, TheFusedBearingExampleFailsItsFuseAndRunsOnThroughIt) {
 }
 
 TEST_F(RunCommand, TheWearingCasingExampleWearsItsStripWhereTheMountsStiffenTheRing) {
-  // examples/wearing_casing/: a blade-out whose fan tips rub a casing ring of 64 beams on four
-  // mounts through an abradable strip worn by Archard's law, with a fused front bearing.
+  // examples/wearing_casing/: a blade-out whose flexible fan blades rub a casing ring of 64 beams
+  // on four mounts through an abradable strip worn by Archard's law, with a fused front bearing.
   const fs::path study = fs::path(RUBDYN_EXAMPLES_DIR) / "wearing_casing" / "blade_out.toml";
   const auto [status, output] = rubdyn("run " + study.string() + " -o " + (dir / "out").string());
   ASSERT_EQ(status, 0) << output;
@@ -252,8 +252,13 @@ TEST_F(RunCommand, TheWearingCasingExampleWearsItsStripWhereTheMountsStiffenTheR
   ASSERT_EQ(row.size(), 1u + 64 + 1);
   const auto depth = [&](int sector) { return row[1 + static_cast<std::size_t>(sector)]; };
   for (int mount : {0, 16, 32, 48}) EXPECT_GT(depth(mount), depth(mount + 8)) << mount;
-  for (const char* f : {"wear.png", "orbit.png", "supports.png"})
+  for (const char* f : {"wear.png", "orbit.png", "supports.png", "blades.png", "blades.csv"})
     EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
+  // The blades bend under the rub and the whirl, by a fraction of the 0.1-in clearance's order
+  // (measured 0.21 in at most, on a 6-in blade).
+  const double bent = rub["max_blade_deflection"].get<double>();
+  EXPECT_GT(bent, 0.01);
+  EXPECT_LT(bent, 1.0);
 }
 
 TEST_F(RunCommand, AFreeSpinWritesItsSpeedTorquesAndWork) {

@@ -312,9 +312,8 @@ TEST(StudyReader, ReadsFlexibleBladesAsAModeOrAsABeam) {
   EXPECT_EQ(b.flexible->southwell, from.southwell);
   EXPECT_EQ(b.flexible->modal_mass, from.modal_mass);
   // ~ (1.875)² √(EI/(ρA L⁴)) = 3.516 · 26.3 / 2π ≈ 82 Hz, a quarter of the blade's 28 g at the tip.
-  EXPECT_NEAR(from.frequency / (2 * kPi), 3.516 * std::sqrt(1.1e11 * 2.133e-9 / (4430 * 1.6e-4 *
-                                                                                 std::pow(0.2, 4))) /
-                                              (2 * kPi),
+  EXPECT_NEAR(from.frequency / (2 * kPi),
+              3.516 * std::sqrt(1.1e11 * 2.133e-9 / (4430 * 1.6e-4 * std::pow(0.2, 4))) / (2 * kPi),
               0.01);
   EXPECT_NEAR(from.modal_mass, 0.25 * 4430 * 1.6e-4 * 0.2, 1e-6 * from.modal_mass);
   EXPECT_GT(from.southwell, 0.5);  // 0.98 on a hub of half the blade's length (0.19 on none)
@@ -333,12 +332,14 @@ TEST(StudyReader, FlexibleBladeErrorsNameTheKey) {
         "interaction[1].flexible_blades.radial_stiffness", "");
   check("length = 0.5\nE = 1e11\ndensity = 4430.0\narea = 1e-4\ninertia = 1e-9\n",
         "interaction[1].flexible_blades.length", "longer than the tip radius");
-  check("length = 0.2\nE = 1e11\ndensity = 4430.0\narea = 1e-4\ninertia = 1e-9\nelements = "
-        "0\n",
-        "interaction[1].flexible_blades.elements", "expected 1 to 10000");
-  check("modal_mass = 0.02\nfrequency_hz = 150.0\nsouthwell = 0.4\nradial_stiffness = 1e8\n"
-        "stiffness = 1.0\n",
-        "interaction[1].flexible_blades.stiffness", "");
+  check(
+      "length = 0.2\nE = 1e11\ndensity = 4430.0\narea = 1e-4\ninertia = 1e-9\nelements = "
+      "0\n",
+      "interaction[1].flexible_blades.elements", "expected 1 to 10000");
+  check(
+      "modal_mass = 0.02\nfrequency_hz = 150.0\nsouthwell = 0.4\nradial_stiffness = 1e8\n"
+      "stiffness = 1.0\n",
+      "interaction[1].flexible_blades.stiffness", "");
 }
 
 }  // namespace

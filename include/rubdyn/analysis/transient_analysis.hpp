@@ -64,6 +64,9 @@ struct InteractionHistory {
   /// A rub strip's angles (rad), whose worn depths (length) are the first columns of `state`
   /// and the wear's work (force·length) the next; empty without a strip.
   std::vector<double> wear_angles;
+  /// Flexible blades: each tip's deflection along its motion in the rotating frame, η_j
+  /// (length; rows: recorded times, a column per blade); empty for rigid blades.
+  Matrix blade_deflection = {};
 };
 
 /// A free spin's history at the recorded times (the speed and angle are TransientResult's).

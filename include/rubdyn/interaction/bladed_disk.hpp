@@ -83,6 +83,8 @@ class BladedDisk final : public ForceElement {
   double own_frequency_bound() const override {
     return p_.flexible ? std::sqrt(p_.flexible->radial_stiffness / p_.flexible->modal_mass) : 0.0;
   }
+  /// η_j = d_j · e_β at blade j's angle β_j (length): the tips' deflections along their motion.
+  Vector own_dof_report(const KinematicState& state, const Vector& own) const override;
   /// The first own DOF's local position (the tip deflections follow blade by blade).
   Index first_own_dof() const { return static_cast<Index>(dofs().size()); }
   /// The flexible casing ring, if the blades rub one.

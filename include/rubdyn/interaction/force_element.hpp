@@ -70,6 +70,12 @@ class ForceElement {
   /// The highest natural frequency of the own DOFs on their own (rad/s; 0 without): for a
   /// warning when a time step leaves it far unresolved.
   virtual double own_frequency_bound() const { return 0; }
+  /// What a run records of the own DOFs `own` (own_dof_count() values) at a state: for
+  /// flexible blades, each tip's deflection along its motion in the rotating frame (length).
+  virtual Vector own_dof_report(const KinematicState& state, const Vector& own) const {
+    (void)state;
+    return own;
+  }
   /// dofs().size() + own_dof_count(): the size of the local q, q̇ and force.
   Index local_size() const { return static_cast<Index>(dofs_.size()) + own_dof_count(); }
 
