@@ -170,6 +170,7 @@ TransientResult run_transient(const RotorModel& first_model,
   sys->reset_force_states();  // likewise: an unworn rub strip at the start
   for (const SystemChange& c : changes)
     if (!c.system || !c.model || c.system->active_dofs() != first_system.active_dofs() ||
+        c.system->size() != first_system.size() ||
         (c.system->free_spool() == nullptr) != (spool == nullptr))
       throw ModelError(fmt::format(
           "the change of the rotor at t = {} s ({}) must integrate the same DOFs, with a free "

@@ -97,6 +97,18 @@ TEST(FlexibleBlades, ATipVibratesAtItsRotatingFrequencyAndSouthwellsWhenStiffAlo
   }
 }
 
+// 16 blades at R_b = 0.3 m, a casing `clearance` (m) away, 1e6 N/m per blade and friction 0.1.
+BladedDiskParameters rubbing_blades(double clearance, std::optional<FlexibleBlade> flexible) {
+  BladedDiskParameters p;
+  p.blades = 16;
+  p.tip_radius = 0.3;
+  p.casing_radius = 0.3 + clearance;
+  p.stiffness = 1e6;
+  p.friction = PiecewiseLinear(0.1);
+  p.flexible = flexible;
+  return p;
+}
+
 // A 16-blade disk whirling on the unbalance's orbit of about 1 mm at 300 rad/s inside a 0.5 mm
 // clearance with friction 0.1, 4 turns: rigid blades, or flexible ones of 20 g at `hz`, stiff
 // along the span in proportion (1e9 N/m at 300 Hz).
@@ -105,13 +117,9 @@ TransientResult whirl_rub(std::optional<double> hz, double rho_infinity = 1.0) {
   LoadSet loads;
   const double speed = 300;
   loads.unbalances.push_back({0, 1e-3 * (1e6 - kMass * speed * speed) / (speed * speed), 0, 0});
-  BladedDiskParameters p;
-  p.blades = 16;
-  p.tip_radius = 0.3;
-  p.casing_radius = 0.3005;
-  p.stiffness = 1e6;
-  p.friction = PiecewiseLinear(0.1);
-  if (hz) p.flexible = FlexibleBlade{0.02, 2 * kPi * *hz, 1.2, 1e9 * std::pow(*hz / 300, 2), 0.02};
+  std::optional<FlexibleBlade> flexible;
+  if (hz) flexible = FlexibleBlade{0.02, 2 * kPi * *hz, 1.2, 1e9 * std::pow(*hz / 300, 2), 0.02};
+  const BladedDiskParameters p = rubbing_blades(5e-4, flexible);
   const RotorTransientSystem system(build_linear_system(model), SpeedProfile::constant(speed),
                                     loads, {std::make_shared<BladedDisk>("fan", 0, p)});
   TransientSettings settings;
@@ -180,13 +188,8 @@ TEST(FlexibleBlades, TheEnergyBudgetClosesWithTheBladesMotionInIt) {
   const RotorModel model = disk_on_springs(1e6, true, 50.0);
   LoadSet loads;
   loads.unbalances.push_back({0, 1e-3, 0, 0});
-  BladedDiskParameters p;
-  p.blades = 16;
-  p.tip_radius = 0.3;
-  p.casing_radius = 0.3003;
-  p.stiffness = 1e6;
-  p.friction = PiecewiseLinear(0.1);
-  p.flexible = FlexibleBlade{0.02, 2 * kPi * 500, 1.2, 1e9, 0.02};
+  const BladedDiskParameters p =
+      rubbing_blades(3e-4, FlexibleBlade{0.02, 2 * kPi * 500, 1.2, 1e9, 0.02});
   const RotorTransientSystem system(build_linear_system(model), SpeedProfile::constant(0.0), loads,
                                     {std::make_shared<BladedDisk>("fan", 0, p)}, {},
                                     FreeSpin{300.0, {}, std::nullopt});
