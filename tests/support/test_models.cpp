@@ -64,6 +64,17 @@ InputError expect_study_error(const std::string& text) {
   return InputError({}, "", "");
 }
 
+RotorModel sprung_disk(double stiffness, double torsion, double damping) {
+  SupportCoefficients s;
+  for (int d = 0; d < 5; ++d) s.stiffness(d, d) = stiffness;
+  s.stiffness(5, 5) = torsion;
+  s.damping(0, 0) = s.damping(1, 1) = damping;
+  return RotorModel("disk", UnitSystem::SI, {{1, 0.0}},
+                    {std::make_shared<RigidDisk>(0, DiskProperties{10.0, 0.2, 0.1}),
+                     std::make_shared<SpringDamper>(0, s)},
+                    NoDamping{});
+}
+
 std::string disk_on_springs_model_table() {
   return R"([model]
 [model.units]

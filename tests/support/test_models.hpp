@@ -36,6 +36,11 @@ RotorModel uniform_beam(const UniformBeam& beam);
 /// The Jeffcott disk on springs is the validation library's (reference_models.hpp).
 using validation::disk_on_springs;
 
+/// A 10-kg disk (Ip 0.2, Id 0.1 kg·m²) at node id 1 (position 0) on grounded springs of
+/// `stiffness` (N/m, N·m/rad) in ux … ry and `torsion` in rz (0: free, a free spin's spool), with
+/// `damping` (N·s/m) on ux and uy; SI.
+RotorModel sprung_disk(double stiffness, double torsion, double damping = 0);
+
 /// A study's inline `[model]` table (TOML, 21 lines): a 10-kg disk (Ip 0.1, Id 0.05 kg·m²) at
 /// node 1 on grounded springs of 1e6 N/m and 1e5 N·m/rad in every direction, SI, no damping.
 std::string disk_on_springs_model_table();

@@ -10,28 +10,15 @@
 #include "rubdyn/analysis/linear_system.hpp"
 #include "rubdyn/analysis/rotor_transient_system.hpp"
 #include "rubdyn/analysis/transient_analysis.hpp"
-#include "rubdyn/elements/rigid_disk.hpp"
-#include "rubdyn/elements/spring_damper.hpp"
 #include "rubdyn/interaction/bladed_disk.hpp"
 #include "rubdyn/solvers/generalized_alpha.hpp"
+#include "support/test_models.hpp"
 
 namespace rubdyn {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kMass = 10.0, kPolar = 0.2, kDiametral = 0.1;  // kg, kg·m²
-
-// A disk on springs of `stiffness` (N/m, N·m/rad) in every direction, torsion free if `free`.
-RotorModel disk_on_springs(double stiffness, bool free = false, double damping = 0) {
-  SupportCoefficients s;
-  for (int d = 0; d < 6; ++d) s.stiffness(d, d) = stiffness;
-  if (free) s.stiffness(5, 5) = 0;
-  s.damping(0, 0) = s.damping(1, 1) = damping;
-  return RotorModel("disk", UnitSystem::SI, {{1, 0.0}},
-                    {std::make_shared<RigidDisk>(0, DiskProperties{kMass, kPolar, kDiametral}),
-                     std::make_shared<SpringDamper>(0, s)},
-                    NoDamping{});
-}
+constexpr double kMass = 10.0;  // kg, test::sprung_disk's
 
 // Blades of 50 g modal mass at R_b = 0.5 m, 200 Hz at rest, S = 1.5, far from the casing.
 BladedDiskParameters far_blades(double radial_stiffness) {
@@ -50,7 +37,7 @@ BladedDiskParameters far_blades(double radial_stiffness) {
 double measured_blade_frequency(double radial_stiffness) {
   const double speed = 600;
   const auto disk = std::make_shared<BladedDisk>("fan", 0, far_blades(radial_stiffness));
-  const RotorTransientSystem system(build_linear_system(disk_on_springs(1e12)),
+  const RotorTransientSystem system(build_linear_system(test::sprung_disk(1e12, 1e12)),
                                     SpeedProfile::constant(speed), LoadSet{}, {disk});
   const Index own = system.own_dof_position(0);
   EXPECT_EQ(own, system.size() - 8);
@@ -113,7 +100,7 @@ BladedDiskParameters rubbing_blades(double clearance, std::optional<FlexibleBlad
 // clearance with friction 0.1, 4 turns: rigid blades, or flexible ones of 20 g at `hz`, stiff
 // along the span in proportion (1e9 N/m at 300 Hz).
 TransientResult whirl_rub(std::optional<double> hz, double rho_infinity = 1.0) {
-  const RotorModel model = disk_on_springs(1e6, false, 50.0);
+  const RotorModel model = test::sprung_disk(1e6, 1e6, 50.0);
   LoadSet loads;
   const double speed = 300;
   loads.unbalances.push_back({0, 1e-3 * (1e6 - kMass * speed * speed) / (speed * speed), 0, 0});
@@ -185,7 +172,7 @@ TEST(FlexibleBlades, TheEnergyBudgetClosesWithTheBladesMotionInIt) {
   // modal masses coupled to the disk) and their springs' and damping's work in the
   // interaction's: average acceleration closes the budget to the Newton tolerance (1e-9 of the
   // spin energy required).
-  const RotorModel model = disk_on_springs(1e6, true, 50.0);
+  const RotorModel model = test::sprung_disk(1e6, 0.0, 50.0);
   LoadSet loads;
   loads.unbalances.push_back({0, 1e-3, 0, 0});
   const BladedDiskParameters p =

@@ -10,6 +10,8 @@
 #include <numbers>
 #include <string>
 
+#include "rubdyn/analysis/linear_system.hpp"
+#include "rubdyn/analysis/rotor_transient_system.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/interaction/radial_gap.hpp"
 #include "rubdyn/study/run.hpp"
@@ -330,6 +332,50 @@ TEST(RubStripWear, AWornRadialGapsTangentsMatchFiniteDifferences) {
   q << 0.19, -0.13, 0.0;
   v << 3.0, 7.0, 0.5;
   test::expect_tangents_match(e, {0, 0.3, 5.0, 0}, q, v, 0.2, 10.0);
+}
+
+TEST(RubStripWear, TheRubsWorkSplitsIntoFrictionAndWearOnceTheTipsLeave) {
+  // A free spin at 300 rad/s: the damped disk (ζ = 0.3) thrown at 0.3 m/s into 16 tips at
+  // 0.3 mm clearance, friction 0.1, an Archard strip (k = 1e-7). The disk bounces, rubs a few
+  // times and settles inside the clearance. Once no tip touches, the work of the contacts on the
+  // rotor and its spin (the energy budget's, closed to 1e-9 of the spin energy) has all gone
+  // into friction and wear, W = ∫ μ N v dt + the wear's work, with no elastic energy left in
+  // the contacts. Measured: W = 15.79 J, friction 15.74 J, wear 0.050 J (0.3 % of W), the split
+  // off by 5.4e-5 of W: 1.7 % of the wear's work. That is the explicit wear step: the wear's work
+  // is the elastic energy its new depths remove at the step's end, while the scheme meets them
+  // from the next step on (h k K v S/(2πR) = 3e-3 here; 1e-6 left 46 %). Required: within a
+  // tenth of the wear's work, which is more than a thousandth of W.
+  const RotorModel model = test::sprung_disk(1e6, 0.0, 2000.0);
+  BladedDiskParameters p;
+  p.blades = 16;
+  p.tip_radius = kTip;
+  p.casing_radius = kTip + 3e-4;
+  p.stiffness = 1e6;
+  p.friction = PiecewiseLinear(0.1);
+  p.wear = archard(1e-7);
+  const RotorTransientSystem system(build_linear_system(model), SpeedProfile::constant(0.0),
+                                    LoadSet{}, {std::make_shared<BladedDisk>("fan", 0, p)}, {},
+                                    FreeSpin{300.0, {}, std::nullopt});
+  TransientSettings settings;
+  settings.duration = 0.1;
+  settings.control.time_step = 1e-5;
+  settings.initial = TransientSettings::Initial::Given;
+  settings.q0 = Vector::Zero(model.dof_count());
+  settings.v0 = settings.q0;
+  settings.v0[global_dof(0, Dof::Ux)] = 0.3;
+  const TransientResult r = run_transient(model, system, settings);
+  ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
+  const InteractionHistory& h = r.interactions.front();
+  ASSERT_GT(*std::max_element(h.contacts.begin(), h.contacts.end()), 0);
+  ASSERT_EQ(h.contacts.back(), 0);
+  const double rub = -r.spin->energy.back().interactions;
+  const double friction = h.work.back(), wear = h.state(h.state.rows() - 1, h.state.cols() - 1);
+  EXPECT_GT(wear, 1e-3 * rub);
+  EXPECT_GT(friction, 0.0);
+  EXPECT_NEAR(friction + wear, rub, 0.1 * wear) << friction << " " << wear;
+  double worst = 0;
+  for (const EnergyBudgetRow& row : r.spin->energy) worst = std::max(worst, std::abs(row.residual));
+  EXPECT_LT(worst, 1e-9 * r.spin->energy.front().spin_kinetic);
 }
 
 }  // namespace
