@@ -153,21 +153,20 @@ TransientResult run_transient(const RotorModel& first_model,
           p, model.nodes().size()));
   TransientResult result;
   result.probe_nodes = settings.probe_nodes;
-  // Average acceleration has no numerical damping: a stiff spring turning with the rotor (a
-  // flexible blade's span, far beyond the step) can grow under it (theory.md §6.11).
-  const TimeScheme& scheme = settings.scheme;
-  const bool undamped = scheme.alpha_m == 0 && scheme.alpha_f == 0 && scheme.gamma == 0.5;
-  for (const auto& e : sys->forces())
-    if (const double w = e->own_frequency_bound(); undamped && w * settings.control.time_step > 100)
-      result.warnings.push_back(fmt::format(
-          "interaction \"{}\" ({}): its own DOFs' stiffest mode ({:.4g} Hz, the flexible blades' "
-          "span) is {:.0f} times the step's rate: with scheme = \"newmark\" a stiff spring "
-          "turning with the rotor can grow; use scheme = \"generalized-alpha\" (rho_infinity <= "
-          "0.9) or a softer radial_stiffness",
-          e->name(), e->kind(), w / (2 * std::numbers::pi), w * settings.control.time_step));
   FreeSpool* spool = sys->free_spool();
   if (spool) spool->reset();  // a system built once may be run again
   sys->reset_force_states();  // likewise: an unworn rub strip at the start
+  // What the elements warn of for this step (a coarse wear step, a stiff own DOF under a
+  // scheme without numerical damping), at the run's start.
+  {
+    const TimeScheme& scheme = settings.scheme;
+    const bool undamped = scheme.alpha_m == 0 && scheme.alpha_f == 0 && scheme.gamma == 0.5;
+    const KinematicState start = sys->kinematics(0.0);
+    for (std::size_t k = 0; k < sys->forces().size(); ++k)
+      for (std::string& w : sys->forces()[k]->step_warnings(sys->force_kinematics(k, start),
+                                                            settings.control.time_step, undamped))
+        result.warnings.push_back(std::move(w));
+  }
   for (const SystemChange& c : changes)
     if (!c.system || !c.model || c.system->active_dofs() != first_system.active_dofs() ||
         c.system->size() != first_system.size() ||

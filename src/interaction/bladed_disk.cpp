@@ -95,6 +95,30 @@ std::vector<Eigen::Triplet<double>> BladedDisk::own_mass() const {
   return m;
 }
 
+std::vector<std::string> BladedDisk::step_warnings(const KinematicState& start, double h,
+                                                   bool undamped_scheme) const {
+  std::vector<std::string> out;
+  const bool linear = !p_.force_table && p_.exponent == 1;
+  if (linear)
+    if (std::string w = strip_.step_warning(fmt::format("bladed disk \"{}\"'s rub strip", name()),
+                                            h, p_.stiffness, start.speed * p_.tip_radius);
+        !w.empty())
+      out.push_back(std::move(w));
+  if (p_.flexible && undamped_scheme) {
+    // Average acceleration has no numerical damping: a stiff spring turning with the rotor, far
+    // beyond the step, can grow under it (theory.md §6.11).
+    const double span = std::sqrt(p_.flexible->radial_stiffness / p_.flexible->modal_mass);
+    if (span * h > 100)
+      out.push_back(fmt::format(
+          "bladed disk \"{}\": its flexible blades' span mode ({:.4g} Hz) is {:.0f} times the "
+          "step's rate: with scheme = \"newmark\" a stiff spring turning with the rotor can "
+          "grow; use scheme = \"generalized-alpha\" (rho_infinity <= 0.9) or a softer "
+          "radial_stiffness",
+          name(), span / (2 * std::numbers::pi), span * h));
+  }
+  return out;
+}
+
 Vector BladedDisk::own_dof_report(const KinematicState& state, const Vector& own) const {
   if (own.size() != own_dof_count())
     throw ModelError(fmt::format("bladed disk \"{}\": expected {} tip deflections, got {}", name(),

@@ -91,6 +91,16 @@ void RadialGap::do_evaluate_in_state(const KinematicState& state, const Vector& 
   evaluate_gap(state, q, qdot, strip_.wears() ? &element_state : nullptr, out);
 }
 
+std::vector<std::string> RadialGap::step_warnings(const KinematicState& start, double h,
+                                                  bool undamped_scheme) const {
+  (void)undamped_scheme;
+  if (p_.force_table || p_.exponent != 1) return {};
+  std::string w = strip_.step_warning(fmt::format("radial gap \"{}\"'s rub strip", name()), h,
+                                      p_.stiffness, start.speed * strip_.parameters().radius);
+  if (w.empty()) return {};
+  return {std::move(w)};
+}
+
 void RadialGap::advance_state(const KinematicState& state, const Vector& q, const Vector& qdot,
                               double h, const Vector& accepted, Vector& next) const {
   next = accepted;

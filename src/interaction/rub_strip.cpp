@@ -72,4 +72,21 @@ void RubStrip::wear(double theta, double raw, double normal_force, double slip_s
   next[s.b] = std::min(p_.depth, next[s.b] + s.t * removed);
 }
 
+double RubStrip::step_share(double h, double contact_stiffness, double slip_speed) const {
+  if (p_.law != RubStripParameters::Law::Archard) return 0;
+  return h * p_.coefficient * contact_stiffness * std::abs(slip_speed) * p_.sectors /
+         (2 * std::numbers::pi * p_.radius);
+}
+
+std::string RubStrip::step_warning(std::string_view element, double h, double contact_stiffness,
+                                   double slip_speed) const {
+  const double share = step_share(h, contact_stiffness, slip_speed);
+  if (!(share > 0.01)) return {};
+  return fmt::format(
+      "{}: a step wears {:.3g} of a penetration (h k K v S/(2 pi R) at the start's speed): the "
+      "wear is explicit in the step and its work is then off by several per cent of itself or "
+      "more; shorten the time step or use fewer sectors",
+      element, share);
+}
+
 }  // namespace rubdyn

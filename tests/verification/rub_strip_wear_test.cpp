@@ -346,25 +346,34 @@ TEST(RubStripWear, TheRubsWorkSplitsIntoFrictionAndWearOnceTheTipsLeave) {
   // from the next step on (h k K v S/(2πR) = 3e-3 here; 1e-6 left 46 %). Required: within a
   // tenth of the wear's work, which is more than a thousandth of W.
   const RotorModel model = test::sprung_disk(1e6, 0.0, 2000.0);
-  BladedDiskParameters p;
-  p.blades = 16;
-  p.tip_radius = kTip;
-  p.casing_radius = kTip + 3e-4;
-  p.stiffness = 1e6;
-  p.friction = PiecewiseLinear(0.1);
-  p.wear = archard(1e-7);
-  const RotorTransientSystem system(build_linear_system(model), SpeedProfile::constant(0.0),
-                                    LoadSet{}, {std::make_shared<BladedDisk>("fan", 0, p)}, {},
-                                    FreeSpin{300.0, {}, std::nullopt});
-  TransientSettings settings;
-  settings.duration = 0.1;
-  settings.control.time_step = 1e-5;
-  settings.initial = TransientSettings::Initial::Given;
-  settings.q0 = Vector::Zero(model.dof_count());
-  settings.v0 = settings.q0;
-  settings.v0[global_dof(0, Dof::Ux)] = 0.3;
-  const TransientResult r = run_transient(model, system, settings);
+  const auto thrown = [&](double coefficient) {
+    BladedDiskParameters p;
+    p.blades = 16;
+    p.tip_radius = kTip;
+    p.casing_radius = kTip + 3e-4;
+    p.stiffness = 1e6;
+    p.friction = PiecewiseLinear(0.1);
+    p.wear = archard(coefficient);
+    const RotorTransientSystem system(build_linear_system(model), SpeedProfile::constant(0.0),
+                                      LoadSet{}, {std::make_shared<BladedDisk>("fan", 0, p)}, {},
+                                      FreeSpin{300.0, {}, std::nullopt});
+    TransientSettings settings;
+    settings.duration = 0.1;
+    settings.control.time_step = 1e-5;
+    settings.initial = TransientSettings::Initial::Given;
+    settings.q0 = Vector::Zero(model.dof_count());
+    settings.v0 = settings.q0;
+    settings.v0[global_dof(0, Dof::Ux)] = 0.3;
+    return run_transient(model, system, settings);
+  };
+  const TransientResult r = thrown(1e-7);
   ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
+  EXPECT_TRUE(r.warnings.empty());
+  // Ten times the wear per step (h k K v S/(2πR) = 0.0305, v = Ω R_b, R = R_c): warned of.
+  const TransientResult coarse = thrown(1e-6);
+  ASSERT_EQ(coarse.warnings.size(), 1u);
+  EXPECT_NE(coarse.warnings[0].find("wears 0.0305 of a penetration"), std::string::npos)
+      << coarse.warnings[0];
   const InteractionHistory& h = r.interactions.front();
   ASSERT_GT(*std::max_element(h.contacts.begin(), h.contacts.end()), 0);
   ASSERT_EQ(h.contacts.back(), 0);

@@ -7,7 +7,6 @@
 // M_ry = −f_a R_b cos β (P12–P17). Tip forces are summed at the disk node as forces and moments.
 #pragma once
 
-#include <cmath>
 #include <optional>
 #include "rubdyn/core/piecewise_linear.hpp"
 
@@ -79,10 +78,10 @@ class BladedDisk final : public ForceElement {
   /// The tips' modal masses m, coupled to the disk's ux, uy: the kinetic energy of a blade is
   /// ½ m |u̇ + ḋ_j|², within the disk node's mass.
   std::vector<Eigen::Triplet<double>> own_mass() const override;
-  /// √(k_r / m): the blades' stretch along their span, their stiffest mode.
-  double own_frequency_bound() const override {
-    return p_.flexible ? std::sqrt(p_.flexible->radial_stiffness / p_.flexible->modal_mass) : 0.0;
-  }
+  /// A rub strip's Archard step too coarse (the linear law's k, the tips' speed Ω R_b), and
+  /// flexible blades whose span mode √(k_r/m) is above 100/h under an undamped scheme.
+  std::vector<std::string> step_warnings(const KinematicState& start, double h,
+                                         bool undamped_scheme) const override;
   /// η_j = d_j · e_β at blade j's angle β_j (length): the tips' deflections along their motion.
   Vector own_dof_report(const KinematicState& state, const Vector& own) const override;
   /// The first own DOF's local position (the tip deflections follow blade by blade).

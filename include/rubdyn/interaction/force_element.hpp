@@ -67,9 +67,14 @@ class ForceElement {
   /// The mass the own DOFs bring (local indices, positions in dofs() then the own DOFs, both
   /// ways for an off-diagonal entry): constant, added to the system's mass matrix.
   virtual std::vector<Eigen::Triplet<double>> own_mass() const { return {}; }
-  /// The highest natural frequency of the own DOFs on their own (rad/s; 0 without): for a
-  /// warning when a time step leaves it far unresolved.
-  virtual double own_frequency_bound() const { return 0; }
+  /// What a run of time step h (s) starting at `start` should be warned of for this element
+  /// (a step too coarse for its wear, an own DOF far beyond the step under a scheme without
+  /// numerical damping, `undamped_scheme`): sentences, none if fine.
+  virtual std::vector<std::string> step_warnings(const KinematicState& start, double h,
+                                                 bool undamped_scheme) const {
+    (void)start, (void)h, (void)undamped_scheme;
+    return {};
+  }
   /// What a run records of the own DOFs `own` (own_dof_count() values) at a state: for
   /// flexible blades, each tip's deflection along its motion in the rotating frame (length).
   virtual Vector own_dof_report(const KinematicState& state, const Vector& own) const {

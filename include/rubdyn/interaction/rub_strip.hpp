@@ -12,6 +12,7 @@
 #pragma once
 
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "rubdyn/core/types.hpp"
@@ -57,6 +58,13 @@ class RubStrip {
   /// N and sliding speed v, over a step of h (s): wears `next` (depths only).
   void wear(double theta, double raw, double normal_force, double slip_speed, double h,
             Vector& next) const;
+  /// The share of a penetration an Archard step of h wears under a contact of stiffness K at
+  /// sliding speed v, h k K v S / (2π R), which the explicit step needs ≪ 1; 0 for other laws.
+  double step_share(double h, double contact_stiffness, double slip_speed) const;
+  /// A warning naming `element` when step_share() exceeds 0.01 (the wear's work is then off by
+  /// more than a few per cent of itself); empty otherwise.
+  std::string step_warning(std::string_view element, double h, double contact_stiffness,
+                           double slip_speed) const;
 
  private:
   struct Share {
