@@ -85,6 +85,8 @@ class Progress {
 
 void describe(const Screen& screen, const Study& s) {
   const auto& m = *s.model;
+  // A deck's import notes reach the screen whatever its quietness, as a model command's do.
+  for (const std::string& note : s.model_notes) fmt::print(stderr, "note: {}\n", note);
   screen.print("study \"{}\": model \"{}\" ({}, {} nodes, {} DOFs)\n", s.title, m.name(),
                to_string(m.units()), m.nodes().size(), m.dof_count());
   const std::string speed =

@@ -14,7 +14,9 @@
 #include "rubdyn/interaction/gap_ring.hpp"
 #include "rubdyn/interaction/nonlinear_spring.hpp"
 #include "rubdyn/interaction/radial_gap.hpp"
+#include "rubdyn/io/model_file.hpp"
 #include "rubdyn/io/model_reader.hpp"
+#include "rubdyn/io/nastran_import.hpp"
 
 namespace rubdyn {
 namespace {
@@ -790,14 +792,48 @@ TransientSettings read_transient(TableReader& root, const RotorModel& model, Stu
   return s;
 }
 
-std::shared_ptr<const RotorModel> read_study_model(TableReader& root, const std::string& path) {
+// The study's model, and a NASTRAN deck's import notes and the static loads it applies.
+struct StudyModel {
+  std::shared_ptr<const RotorModel> model;
+  std::vector<std::string> notes;
+  std::vector<NodalLoad> deck_loads;
+};
+
+StudyModel read_study_model(TableReader& root, const std::string& path) {
   TableReader m = root.table("model");
   if (m.has("file")) {
     fs::path file = m.string("file");
     if (file.is_relative()) file = fs::path(path).parent_path() / file;
+    // A deck states no units and may select static loads (LOAD = n): the study says which
+    // system its numbers are in, and whether those loads act in the run.
+    const bool deck = is_nastran_deck(file.string());
+    std::optional<UnitSystem> units;
+    if (deck) {
+      const std::string name = m.string("units");
+      units = parse_unit_system(name);
+      if (!units) m.fail("units", fmt::format("expected \"SI\" or \"in-lbf-s\", got \"{}\"", name));
+    } else if (m.has("units")) {
+      m.fail("units",
+             "belongs to a NASTRAN deck (.bdf, .dat, .nas, .blk): a TOML model states "
+             "its own");
+    }
+    std::optional<std::string> loads;
+    if (m.has("deck_loads")) {
+      if (!deck) m.fail("deck_loads", "belongs to a NASTRAN deck");
+      loads = m.choice("deck_loads", {"apply", "ignore"});
+    }
     m.finish();
     try {
-      return std::make_shared<RotorModel>(read_model_file(file.string()));
+      ModelFile read = read_model_or_deck(file.string(), units);
+      if (!read.static_loads.empty() && !loads)
+        m.fail("file", fmt::format("the deck selects {} static loads (its case control's LOAD): "
+                                   "say whether they act during the run, deck_loads = \"apply\" "
+                                   "(constant) or \"ignore\"",
+                                   read.static_loads.size()));
+      StudyModel out{
+          std::make_shared<RotorModel>(std::move(read.model)), std::move(read.notes), {}};
+      if (loads == "apply") out.deck_loads = std::move(read.static_loads);
+      return out;
     } catch (const InputError& e) {
       // A model file that cannot be read (missing, a folder, empty) is an error at the study's
       // line that names it; an error inside the model file stays at its own line.
@@ -807,7 +843,7 @@ std::shared_ptr<const RotorModel> read_study_model(TableReader& root, const std:
   }
   auto model = std::make_shared<RotorModel>(read_model(m));
   m.finish();
-  return model;
+  return {std::move(model), {}, {}};
 }
 
 // Everything but the model, which is read (or given) first because the rest names its nodes.
@@ -847,8 +883,13 @@ Study read_study(TableReader& root, const std::string& path,
 
 Study read_study_document(const TomlDocument& document) {
   TableReader root = TableReader::root(document);
-  auto model = read_study_model(root, document.source_name());
-  return read_study(root, document.source_name(), std::move(model));
+  StudyModel model = read_study_model(root, document.source_name());
+  Study study = read_study(root, document.source_name(), std::move(model.model));
+  study.model_notes = std::move(model.notes);
+  // A deck's static loads join the study's constant loads (deck_loads = "apply").
+  study.loads.constant.insert(study.loads.constant.end(), model.deck_loads.begin(),
+                              model.deck_loads.end());
+  return study;
 }
 
 Study read_study_document(const TomlDocument& document, std::shared_ptr<const RotorModel> model) {

@@ -82,6 +82,8 @@ struct Study {
   /// Deflate level of transient.h5 ([output] compression): 0 stores the data as it is (the
   /// default: the fastest to write), 1-9 shuffle + deflate, smaller and slower.
   int hdf5_compression = 0;
+  /// A NASTRAN deck's import notes (cards ignored or read by a convention), one line each.
+  std::vector<std::string> model_notes = {};
 };
 
 /// The model the study runs: its model with the study's damping, if the study gives one.
