@@ -75,6 +75,24 @@ RotorModel sprung_disk(double stiffness, double torsion, double damping) {
                     NoDamping{});
 }
 
+BladedDiskParameters hertz_bladed_disk(bool plowing, int blades) {
+  BladedDiskParameters p;
+  p.blades = blades;
+  p.blade_phase = 0.05;
+  p.tip_radius = 10.0;
+  p.casing_radius = 10.2;
+  p.stiffness = 3e6;
+  p.exponent = 1.5;
+  p.contact_damping = 200.0;
+  if (plowing) {
+    p.plowing = true;
+    p.plow = {1e-4, 2.0, std::numbers::pi / 6, true};
+  } else {
+    p.friction = PiecewiseLinear(0.1);
+  }
+  return p;
+}
+
 std::string disk_on_springs_model_table() {
   return R"([model]
 [model.units]

@@ -7,6 +7,7 @@
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/elements/material.hpp"
 #include "rubdyn/elements/timoshenko_shaft.hpp"
+#include "rubdyn/interaction/bladed_disk.hpp"
 #include "rubdyn/model/rotor_model.hpp"
 #include "rubdyn/study/study.hpp"
 #include "rubdyn/validation/reference_models.hpp"
@@ -40,6 +41,11 @@ using validation::disk_on_springs;
 /// `stiffness` (N/m, N·m/rad) in ux … ry and `torsion` in rz (0: free, a free spin's spool), with
 /// `damping` (N·s/m) on ux and uy; SI.
 RotorModel sprung_disk(double stiffness, double torsion, double damping = 0);
+
+/// `blades` blades (phase 0.05 rad) at R_b = 10 in a casing of R_c = 10.2, the Hertz law
+/// 3e6 δ^1.5 per blade with 200 of contact damping, and the 30° plowing force (D = 1e-4, chord
+/// 2) or friction 0.1: a disk for tangent checks with every term of the tip force in play.
+BladedDiskParameters hertz_bladed_disk(bool plowing, int blades = 16);
 
 /// A study's inline `[model]` table (TOML, 21 lines): a 10-kg disk (Ip 0.1, Id 0.05 kg·m²) at
 /// node 1 on grounded springs of 1e6 N/m and 1e5 N·m/rad in every direction, SI, no damping.

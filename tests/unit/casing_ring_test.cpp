@@ -15,6 +15,7 @@
 #include "rubdyn/interaction/radial_gap.hpp"
 #include "rubdyn/interaction/ring_radial_gap.hpp"
 #include "support/tangent_check.hpp"
+#include "support/test_models.hpp"
 
 namespace rubdyn {
 namespace {
@@ -264,26 +265,9 @@ TEST(RingRadialGap, TangentsMatchFiniteDifferences) {
   expect_tangents_match(kink, {}, qk, Vector::LinSpaced(qk.size(), 0.2, -0.1), 1e-5, 1.0);
 }
 
-// A 16-blade disk (R_b = 10, R_c = 10.2, k = 5e5 per blade) with the 30° plowing force or
-// friction 0.1, contact damping and the Hertz exponent, in a casing ring of 24 nodes of radius
-// 12; its state with several blades in contact.
-BladedDiskParameters ring_disk(bool plowing) {
-  BladedDiskParameters p;
-  p.blades = 16;
-  p.blade_phase = 0.05;
-  p.tip_radius = 10.0;
-  p.casing_radius = 10.2;
-  p.stiffness = 3e6;
-  p.exponent = 1.5;
-  p.contact_damping = 200.0;
-  if (plowing) {
-    p.plowing = true;
-    p.plow = {1e-4, 2.0, kPi / 6, true};
-  } else {
-    p.friction = PiecewiseLinear(0.1);
-  }
-  return p;
-}
+// The support's 16-blade disk in contact with the Hertz law, with plowing or friction, in a
+// casing ring of 24 nodes of radius 12; its state with several blades in contact.
+BladedDiskParameters ring_disk(bool plowing) { return test::hertz_bladed_disk(plowing); }
 
 // Disk DOFs (6), then ux, uy, uz of each ring node: the ring shifted by `shift`, plus an
 // ovalised shape of amplitude `oval` and an axial wave.

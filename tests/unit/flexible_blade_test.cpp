@@ -127,23 +127,10 @@ TEST(BladeBeam, BadBeamsAndBladesAreRefused) {
   EXPECT_THROW(blade.check(0), ModelError);
 }
 
-// A 12-blade disk (R_b = 10, R_c = 10.2, Hertz law with damping) with plowing or friction, and
-// flexible blades of modal mass 1e-3, 300 Hz, S = 1.2, k_r = 1e7 and 2 % damping.
+// The support's Hertz disk with 12 blades, with plowing or friction, and flexible blades of
+// modal mass 1e-3, 300 Hz, S = 1.2, k_r = 1e7 and 2 % damping.
 BladedDiskParameters flexible_disk(bool plowing) {
-  BladedDiskParameters p;
-  p.blades = 12;
-  p.blade_phase = 0.05;
-  p.tip_radius = 10.0;
-  p.casing_radius = 10.2;
-  p.stiffness = 3e6;
-  p.exponent = 1.5;
-  p.contact_damping = 200.0;
-  if (plowing) {
-    p.plowing = true;
-    p.plow = {1e-4, 2.0, kPi / 6, true};
-  } else {
-    p.friction = PiecewiseLinear(0.1);
-  }
+  BladedDiskParameters p = test::hertz_bladed_disk(plowing, 12);
   p.flexible = FlexibleBlade{1e-3, 2 * kPi * 300, 1.2, 1e7, 0.02};
   return p;
 }
