@@ -195,9 +195,11 @@ struct BladeLoad {
   Eigen::Matrix<double, 6, 1> force;
   Eigen::Matrix<double, 6, 2> du, dud, drd, dd, ddd, dtilt;
   Eigen::Matrix<double, 6, 1> dwz;
-  void clear() {
+  void clear(bool own) {
     force.setZero();
-    for (auto* m : {&du, &dud, &drd, &dd, &ddd, &dtilt}) m->setZero();
+    for (auto* m : {&du, &dud, &drd}) m->setZero();
+    if (own)
+      for (auto* m : {&dd, &ddd, &dtilt}) m->setZero();
     dwz.setZero();
   }
 };
@@ -208,6 +210,14 @@ struct BladeLoad {
 // with u, with its own d and with −w u of the ring nodes.
 void scatter(const BladeLoad& l, const CasingRing::Share* share, Index ring_base, Index own,
              ForceContribution& out) {
+  if (share == nullptr && own < 0) {  // a rigid blade on a rigid casing: the disk's rows only
+    out.force.head<6>() += l.force;
+    out.d_force_d_q.block<6, 2>(0, 0) += l.du;
+    out.d_force_d_qdot.block<6, 2>(0, 0) += l.dud;
+    out.d_force_d_qdot.block<6, 2>(0, 3) += l.drd;
+    out.d_force_d_qdot.block<6, 1>(0, 5) += l.dwz;
+    return;
+  }
   struct Entry {
     Index local;  // row or column position in the element's DOFs
     int load;     // the load's row, or the tip's direction (x, y)
@@ -367,7 +377,7 @@ void BladedDisk::evaluate_blades(const KinematicState& state, const Vector& q, c
     Mat2 df_dud = -nu * dn_dud.transpose();
     Vec2 df_dwz = -dn_dwz * nu;
     Mat2 df_drd = Mat2::Zero();  // columns: ∂/∂ṙx, ∂/∂ṙy
-    load.clear();
+    load.clear(own >= 0);
     out.dissipated_power += law.dissipated_power;
     if (mu != 0) {
       f += -mu * n * et;
@@ -429,9 +439,11 @@ void BladedDisk::evaluate_blades(const KinematicState& state, const Vector& q, c
       };
       axial(load.du, dfp_du);
       axial(load.drd, dfp_drd);
-      axial(load.dd, dfp_dd);
-      axial(load.ddd, dfp_ddd);
-      axial(load.dtilt, dfp_dtilt);
+      if (own >= 0) {
+        axial(load.dd, dfp_dd);
+        axial(load.ddd, dfp_ddd);
+        axial(load.dtilt, dfp_dtilt);
+      }
       out.dissipated_power += fp * sg * eb.dot(tip_velocity);  // (Ω + ṙz) R_b + e_β·(u̇ + ḋ)
     }
     // Tip forces act at R_b (cos β, sin β) from the disk centre: torque M_z = R_b (cos β f_y − sin
