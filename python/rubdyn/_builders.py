@@ -251,13 +251,18 @@ def radial_gap(node, clearance, *, stiffness=None, penetration=None, force=None,
 def gap_ring(node, count, opening, *, closed_stiffness=None, radial_stiffness=None,
              penetration=None, force=None, force_exponent=None, contact_damping=None,
              open_stiffness=None, friction=None, start_angle_deg=None, casing_offset=None,
-             casing_profile_deg=None, casing_profile=None, name=None):
+             casing_profile_deg=None, casing_profile=None, radius=None, rub_strip=None,
+             casing_ring=None, name=None):
     """A ring of `count` 1-D gap elements (CGAP-like) at node id: opening U0 (length),
     closed_stiffness KA per element (with force_exponent e: KA (δ − U0)^e), radial_stiffness k
     (KA = 4k/N) or a force table beyond U0 (penetration, force), contact_damping c per element
     (force·s/length), open_stiffness KB (force/length), friction μ, start_angle_deg,
-    casing_offset [x, y]: the ring's centre (length)."""
+    casing_offset [x, y]: the ring's centre (length); casing_ring: the node ids of a flexible
+    casing ring; rub_strip (rubdyn.rub_strip(...) without sectors): a strip each element wears
+    at its own angle, with radius R (length) the rotor's at the contact for Archard wear."""
     return _table(type="gap_ring", name=name, node=node, count=count, opening=opening,
+                  radius=radius, rub_strip=rub_strip,
+                  casing_ring=None if casing_ring is None else list(casing_ring),
                   casing_offset=None if casing_offset is None else list(casing_offset),
                   closed_stiffness=closed_stiffness, radial_stiffness=radial_stiffness,
                   **_normal_law(penetration, force, force_exponent, contact_damping),

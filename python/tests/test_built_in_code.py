@@ -368,3 +368,22 @@ def test_flexible_blades_deflect_in_a_rub_and_are_recorded_per_blade():
     assert fan.max_penetration.max() == pytest.approx(rigid.max_penetration.max(), rel=0.05)
     with pytest.raises(rubdyn.InputError, match="exactly one"):
         rub(rubdyn.flexible_blades(modal_mass=1e-4, length=6.0))
+
+
+def test_a_gap_ring_wears_its_strip_at_its_elements_angles():
+    """Eight gap elements from 10° around the reference rotor's fan, 0.05 in open, wearing an
+    immediate strip in a blade-out: the worn depths are kept at the elements' own angles."""
+    study = rubdyn.study(
+        reference_rotor_in_code(), speed=rubdyn.constant_speed(6000.0),
+        unbalances=[rubdyn.unbalance(1, 0.02)],
+        interactions=[rubdyn.gap_ring(1, 8, 0.05, radial_stiffness=2e5, start_angle_deg=10.0,
+                                      rub_strip=rubdyn.rub_strip("immediate", depth=0.1),
+                                      name="gaps")],
+        transient=rubdyn.transient(0.02, 2e-5))
+    result = rubdyn.run(study)
+    assert result.status == "completed"
+    gaps = result.interaction("gaps")
+    assert np.allclose(np.degrees(gaps.wear_angles), 10.0 + 45.0 * np.arange(8))
+    assert gaps.worn_depth.shape == (len(result.time), 8)
+    assert gaps.worn_depth[-1].max() > 0
+    assert np.all(np.diff(gaps.worn_depth, axis=0) >= 0)  # wear never heals

@@ -50,10 +50,70 @@ GapRing::GapRing(std::string name, Index node, GapRingParameters parameters,
       throw ModelError("gap ring: the casing profile closes an element's opening (U0 + Δ < 0)");
     if (ring_) shares_.push_back(ring_->at(theta));
   }
+  if (!(p_.radius >= 0)) throw ModelError("gap ring: the rotor's radius must be >= 0");
+  if (p_.wear.law != RubStripParameters::Law::None) {
+    if (p_.count < 3) throw ModelError("gap ring: a rub strip needs 3 gap elements or more");
+    RubStripParameters w = p_.wear;
+    w.sectors = p_.count;  // worn at the elements' own angles
+    w.first_angle = p_.start_angle;
+    if (w.radius == 0) w.radius = p_.radius;
+    strip_ = RubStrip(w, "gap ring");
+  }
+}
+
+std::pair<double, double> GapRing::closing(int i, const Vector& q, const Vector& qdot) const {
+  const double theta = p_.start_angle + 2.0 * std::numbers::pi * i / p_.count;
+  const Eigen::Vector2d n(std::cos(theta), std::sin(theta));
+  Eigen::Vector2d u = Eigen::Vector2d(q[0], q[1]) - p_.casing_offset, ud(qdot[0], qdot[1]);
+  if (ring_) {
+    const CasingRing::Share& sh = shares_[static_cast<std::size_t>(i)];
+    const Index a = 2 + 2 * static_cast<Index>(sh.a), b = 2 + 2 * static_cast<Index>(sh.b);
+    u -= (1 - sh.s) * q.segment<2>(a) + sh.s * q.segment<2>(b);
+    ud -= (1 - sh.s) * qdot.segment<2>(a) + sh.s * qdot.segment<2>(b);
+  }
+  return {u.dot(n), ud.dot(n)};
+}
+
+void GapRing::advance_state(const KinematicState& state, const Vector& q, const Vector& qdot,
+                            double h, const Vector& accepted, Vector& next) const {
+  next = accepted;
+  if (!strip_.wears()) return;
+  // Each element closed into the unworn strip beyond its worn depth at the step's end wears it;
+  // the wear's work is the elastic energy of the penetration it removed.
+  const double slip = state.speed * strip_.parameters().radius;
+  double work = 0;
+  for (int i = 0; i < p_.count; ++i) {
+    const auto [du, rate] = closing(i, q, qdot);
+    const double raw = du - openings_[static_cast<std::size_t>(i)];
+    if (!(raw > strip_.depth_at(accepted, i))) continue;
+    const double worn = strip_.force_depth_at(accepted, i), before = raw - worn;
+    const double kb = p_.open_stiffness;
+    const double normal =
+        before > 0 ? law_.at(before, rate).force + kb * (openings_[i] + worn) : 0.0;
+    strip_.wear_at(i, raw, normal, slip, h, next);
+    // The element's energy at δ beyond its opening U' is ½ KB δ² + V(δ − U') − ½ KB (δ − U')²:
+    // a wider opening releases the last two terms' change.
+    const double after = raw - strip_.force_depth_at(next, i);
+    const auto closed = [&](double d) {
+      return d > 0 ? law_.potential(d) - 0.5 * kb * d * d : 0.0;
+    };
+    work += closed(before) - closed(after);
+  }
+  next[next.size() - 1] += work;
 }
 
 void GapRing::do_evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
                           ForceContribution& out) const {
+  evaluate_gaps(state, q, qdot, nullptr, out);
+}
+
+void GapRing::do_evaluate_in_state(const KinematicState& state, const Vector& q, const Vector& qdot,
+                                   const Vector& element_state, ForceContribution& out) const {
+  evaluate_gaps(state, q, qdot, strip_.wears() ? &element_state : nullptr, out);
+}
+
+void GapRing::evaluate_gaps(const KinematicState& state, const Vector& q, const Vector& qdot,
+                            const Vector* wear, ForceContribution& out) const {
   const double mu = state.speed > 0 ? p_.friction : 0.0;  // against spin: needs spin
   // Relative to the ring's centre: a constant shift leaves every tangent as it is.
   const Eigen::Vector2d u0 = Eigen::Vector2d(q[0], q[1]) - p_.casing_offset;
@@ -74,7 +134,9 @@ void GapRing::do_evaluate(const KinematicState& state, const Vector& q, const Ve
         ud -= w * qdot.segment<2>(at);
       }
     }
-    const double du = u.dot(n), opening = openings_[static_cast<std::size_t>(i)];
+    // A worn strip opens the element by its depth there (the whole strip, immediate wear).
+    const double du = u.dot(n), opening = openings_[static_cast<std::size_t>(i)] +
+                                          (wear ? strip_.force_depth_at(*wear, i) : 0.0);
     Eigen::Vector2d f;
     Eigen::Matrix2d dq, dv = Eigen::Matrix2d::Zero();
     if (du > opening) {

@@ -25,7 +25,8 @@ RubStrip::RubStrip(RubStripParameters p, std::string_view element) : p_(p) {
 
 std::vector<double> RubStrip::angles() const {
   std::vector<double> a;
-  for (int k = 0; k < p_.sectors; ++k) a.push_back(2 * std::numbers::pi * k / p_.sectors);
+  for (int k = 0; k < p_.sectors; ++k)
+    a.push_back(p_.first_angle + 2 * std::numbers::pi * k / p_.sectors);
   return a;
 }
 
@@ -33,7 +34,7 @@ RubStrip::Share RubStrip::at(double theta) const {
   // A diverged trial state gives no angle: angle 0, never an index from a NaN (its step is
   // rejected for its non-finite force).
   if (!std::isfinite(theta)) return {0, 1 % p_.sectors, 0.0};
-  const double x = theta / (2 * std::numbers::pi) * p_.sectors;
+  const double x = (theta - p_.first_angle) / (2 * std::numbers::pi) * p_.sectors;
   const double f = std::floor(x);
   Share s;
   s.t = x - f;
@@ -70,6 +71,18 @@ void RubStrip::wear(double theta, double raw, double normal_force, double slip_s
   const double removed = h * p_.coefficient * normal_force * std::abs(slip_speed) / arc;
   next[s.a] = std::min(p_.depth, next[s.a] + (1 - s.t) * removed);
   next[s.b] = std::min(p_.depth, next[s.b] + s.t * removed);
+}
+
+void RubStrip::wear_at(Index k, double raw, double normal_force, double slip_speed, double h,
+                       Vector& next) const {
+  if (!wears() || !(raw > 0)) return;
+  if (p_.law == RubStripParameters::Law::Immediate) {
+    next[k] = std::max(next[k], std::min(raw, p_.depth));
+    return;
+  }
+  const double arc = 2 * std::numbers::pi * p_.radius / p_.sectors;
+  next[k] =
+      std::min(p_.depth, next[k] + h * p_.coefficient * normal_force * std::abs(slip_speed) / arc);
 }
 
 double RubStrip::step_share(double h, double contact_stiffness, double slip_speed) const {

@@ -385,13 +385,16 @@ void read_stiffness_and_law(TableReader& t, Parameters& p) {
 }
 
 // [interaction.rub_strip]: an abradable strip the contact wears (rub_strip.hpp).
-RubStripParameters read_rub_strip(TableReader& t) {
+// A gap ring's strip is worn at its elements' angles (`at_elements`): it takes no sectors.
+RubStripParameters read_rub_strip(TableReader& t, bool at_elements = false) {
   RubStripParameters p;
   auto strip = t.optional_table("rub_strip");
   if (!strip) return p;
   const std::string law = strip->choice("wear", {"immediate", "archard"});
   p.law =
       law == "immediate" ? RubStripParameters::Law::Immediate : RubStripParameters::Law::Archard;
+  if (at_elements && strip->has("sectors"))
+    strip->fail("sectors", "a gap ring's strip wears at its elements' angles: it has no sectors");
   if (auto sectors = strip->optional_integer("sectors")) {
     if (*sectors < 3 || *sectors > 100000)
       strip->fail("sectors", fmt::format("expected 3 to 100000 angles, got {}", *sectors));
@@ -468,6 +471,14 @@ void read_gap_ring(TableReader& t, InteractionSpec& spec, const RotorModel& mode
   p.friction = t.optional_number("friction", Check::NonNegative).value_or(0.0);
   p.profile = read_casing_profile(t, p.opening);
   p.casing_offset = casing_offset(t, p.opening + p.profile.min_change());
+  p.radius = t.optional_number("radius", Check::Positive).value_or(0.0);
+  p.wear = read_rub_strip(t, true);
+  if (p.wear.law != RubStripParameters::Law::None && p.count < 3)
+    t.fail("count", "a rub strip needs 3 gap elements or more");
+  if (p.wear.law == RubStripParameters::Law::Archard && !(p.radius > 0))
+    t.fail_here(
+        "Archard wear needs the rotor's radius at the contact ('radius'): the sliding "
+        "speed Omega R and the strip's arc");
   spec.parameters = p;
 }
 

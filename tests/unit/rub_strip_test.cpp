@@ -9,6 +9,7 @@
 
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/interaction/contact_law.hpp"
+#include "rubdyn/interaction/gap_ring.hpp"
 #include "rubdyn/interaction/rub_strip.hpp"
 #include "rubdyn/io/study_reader.hpp"
 #include "support/test_models.hpp"
@@ -193,6 +194,92 @@ TEST(StudyReader, ARadialGapTakesARubStripOnARigidCasingOnly) {
   const InputError e =
       expect_study_error(ring_study(gap + "casing_ring = [101, 102, 103, 104]\n" + strip));
   EXPECT_NE(e.detail().find("not on a casing ring"), std::string::npos) << e.what();
+}
+
+// Eight gap elements from 10°, U0 = 0.5 mm, KA = 2e6, KB = 1e3, on a rotor of R = 0.3 m, with
+// a strip worn by `law`; the rotor pushed 0.7 mm toward element 2 (at 100°).
+GapRingParameters wearing_gaps(RubStripParameters::Law law) {
+  GapRingParameters p;
+  p.count = 8;
+  p.start_angle = 10 * kPi / 180;
+  p.opening = 5e-4;
+  p.closed_stiffness = 2e6;
+  p.open_stiffness = 1e3;
+  p.friction = 0.1;
+  p.radius = 0.3;
+  p.wear.law = law;
+  p.wear.depth = 1e-3;
+  p.wear.coefficient = 1e-9;
+  return p;
+}
+
+TEST(GapRingWear, EachElementWearsItsOwnAngleByItsLaw) {
+  const KinematicState spin{0, 0, 300.0, 0};
+  const double beta = 100 * kPi / 180;
+  const Vector q = 7e-4 * Eigen::Vector2d(std::cos(beta), std::sin(beta)), v = Vector::Zero(2);
+  const double raw = 7e-4 - 5e-4;  // element 2's closing beyond U0
+  {
+    const GapRing immediate("gaps", 0, wearing_gaps(RubStripParameters::Law::Immediate));
+    ASSERT_EQ(immediate.state_size(), 9);
+    const std::vector<double> angles = immediate.rub_strip()->angles();
+    EXPECT_NEAR(angles[2], beta, 1e-15);  // the strip's angles are the elements'
+    Vector next;
+    immediate.advance_state(spin, q, v, 1e-5, immediate.initial_state(), next);
+    for (Index k = 0; k < 8; ++k) EXPECT_NEAR(next[k], k == 2 ? raw : 0.0, 1e-18) << k;
+    // The strip never pushes back: element 2 then carries nothing, the opening being U0 + depth.
+    ForceContribution c;
+    immediate.evaluate(spin, q, v, next, c);
+    EXPECT_EQ(c.contacts, 0);
+    // A strip that never pushes back holds no elastic energy: its wear does no work.
+    EXPECT_EQ(next[8], 0.0);
+  }
+  const GapRing archard("gaps", 0, wearing_gaps(RubStripParameters::Law::Archard));
+  Vector next;
+  const double h = 1e-5;
+  archard.advance_state(spin, q, v, h, archard.initial_state(), next);
+  // Area h k N Ω R on the element's arc 2πR/8, N = KA raw + KB U0.
+  const double normal = 2e6 * raw + 1e3 * 5e-4;
+  const double worn = h * 1e-9 * normal * 300 * 0.3 / (2 * kPi * 0.3 / 8);
+  for (Index k = 0; k < 8; ++k) EXPECT_NEAR(next[k], k == 2 ? worn : 0.0, 1e-20) << k;
+  // The work: the elastic energy ½ (KA − KB) (raw² − (raw − w)²) the wear removed (the open
+  // spring KB now carries the element up to its wider opening).
+  const double work = 0.5 * (2e6 - 1e3) * (raw * raw - (raw - worn) * (raw - worn));
+  EXPECT_NEAR(next[8], work, 1e-9 * work);
+  // The worn element's force: KA (raw − w) + KB (U0 + w), (KA − KB) w less along n_2 + μ t_2.
+  ForceContribution a, b;
+  archard.evaluate(spin, q, v, next, a);
+  archard.evaluate(spin, q, v, archard.initial_state(), b);
+  const Eigen::Vector2d n(std::cos(beta), std::sin(beta)), t(-n.y(), n.x());
+  EXPECT_LT((a.force.head<2>() - b.force.head<2>() - (2e6 - 1e3) * worn * (n + 0.1 * t)).norm(),
+            1e-12);
+}
+
+TEST(StudyReader, GapRingStripErrorsNameTheKey) {
+  const std::string gaps = R"([[interaction]]
+type = "gap_ring"
+name = "gaps"
+node = 1
+count = 8
+opening = 5e-4
+closed_stiffness = 2e6
+)";
+  const Study s = read_study_string(
+      ring_study(gaps + "radius = 0.3\n[interaction.rub_strip]\nwear = \"archard\"\n"
+                        "coefficient = 1e-9\n"),
+      "study.toml");
+  EXPECT_EQ(std::get<GapRingParameters>(s.interactions.front().parameters).wear.law,
+            RubStripParameters::Law::Archard);
+  EXPECT_EQ(build_interaction(s.interactions.front(), *s.model)->state_size(), 9);
+  const auto check = [](const InputError& e, const std::string& key, const std::string& words) {
+    EXPECT_EQ(e.key(), key) << e.what();
+    EXPECT_NE(e.detail().find(words), std::string::npos) << e.what();
+  };
+  check(expect_study_error(ring_study(gaps + "[interaction.rub_strip]\nwear = \"archard\"\n"
+                                             "coefficient = 1e-9\n")),
+        "interaction[1]", "needs the rotor's radius");
+  check(expect_study_error(ring_study(gaps + "[interaction.rub_strip]\nwear = \"immediate\"\n"
+                                             "sectors = 16\n")),
+        "interaction[1].rub_strip.sectors", "no sectors");
 }
 
 }  // namespace

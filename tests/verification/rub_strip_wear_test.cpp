@@ -13,6 +13,7 @@
 #include "rubdyn/analysis/linear_system.hpp"
 #include "rubdyn/analysis/rotor_transient_system.hpp"
 #include "rubdyn/core/error.hpp"
+#include "rubdyn/interaction/gap_ring.hpp"
 #include "rubdyn/interaction/radial_gap.hpp"
 #include "rubdyn/study/run.hpp"
 #include "support/tangent_check.hpp"
@@ -29,8 +30,7 @@ constexpr double kTip = 0.3, kClearance = 5e-4;
 
 // With damping c (N·s/m) the orbit lags the unbalance by φ = atan(cΩ/(k − mΩ²)) and the
 // unbalance is U = e |k − mΩ² + i cΩ|/Ω².
-Study whirling_disk(const RubStripParameters& strip, double friction, double duration,
-                    double damping = 0) {
+Study steady_whirl(double duration, double damping) {
   const RotorModel model = test::disk_on_springs(kMass, 0.1, 0.05, kStiffness, damping, 1e5);
   const double dynamic = kStiffness - kMass * kSpeed * kSpeed;
   const double unbalance = kOrbit * std::hypot(dynamic, damping * kSpeed) / (kSpeed * kSpeed);
@@ -45,6 +45,13 @@ Study whirling_disk(const RubStripParameters& strip, double friction, double dur
   study.transient.q0[global_dof(node, Dof::Uy)] = -kOrbit * std::sin(lag);
   study.transient.v0[global_dof(node, Dof::Ux)] = kOrbit * kSpeed * std::sin(lag);
   study.transient.v0[global_dof(node, Dof::Uy)] = kOrbit * kSpeed * std::cos(lag);
+  return study;
+}
+
+// The whirl rubbing 16 tips through `strip`.
+Study whirling_disk(const RubStripParameters& strip, double friction, double duration,
+                    double damping = 0) {
+  Study study = steady_whirl(duration, damping);
   BladedDiskParameters p;
   p.blades = 16;
   p.tip_radius = kTip;
@@ -123,6 +130,44 @@ TEST(RubStripWear, ImmediateWearLeavesTheEnvelopeOfTheTipsAndNoForce) {
   for (Index k = 0; k < 64; ++k) worn += h.state(half, k) > 0.5 * (kOrbit - kClearance);
   EXPECT_GE(worn, 37);
   EXPECT_LE(worn, 43);
+}
+
+TEST(RubStripWear, AGapRingsElementsWearToTheOrbitAtTheirOwnAngles) {
+  // The same whirl in 8 gap elements (U0 = 0.5 mm, KA = 1e6), two turns: immediate wear leaves
+  // each element opened to e (its strip worn to e − g, to Newmark's orbit error) and no force;
+  // Archard wears each by k Ω R ∫ N dt over its arc (the law itself is checked per step in
+  // GapRingWear.EachElementWearsItsOwnAngleByItsLaw), some by more than others: the contacts,
+  // as stiff as the disk's springs, push the orbit off its circle.
+  for (const RubStripParameters& strip : {immediate(1e-3), archard(3e-10)}) {
+    Study study = steady_whirl(2 * 2 * kPi / kSpeed, 0.0);
+    GapRingParameters p;
+    p.count = 8;
+    p.start_angle = 0.1;
+    p.opening = kClearance;
+    p.closed_stiffness = 1e6;
+    p.radius = kTip;
+    p.wear = strip;
+    study.interactions.push_back({"gaps", 1, std::nullopt, p});
+    const TransientResult r = run(study);
+    ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
+    const InteractionHistory& h = r.interactions.front();
+    ASSERT_EQ(h.wear_angles.size(), 8u);
+    EXPECT_NEAR(h.wear_angles[3], 0.1 + 2 * kPi * 3 / 8, 1e-15);
+    const Vector last = h.state.row(h.state.rows() - 1).transpose();
+    for (Index k = 0; k < 8; ++k) {
+      if (strip.law == RubStripParameters::Law::Immediate) {
+        EXPECT_NEAR(last[k], kOrbit - kClearance, 1e-3 * kOrbit) << k;
+      } else {
+        EXPECT_GT(last[k], 0.0) << k;
+        EXPECT_LT(last[k], kOrbit - kClearance) << k;
+      }
+    }
+    if (strip.law == RubStripParameters::Law::Immediate) {
+      for (int c : h.contacts) EXPECT_EQ(c, 0);
+    } else {
+      EXPECT_GT(last[8], 0.0);  // the wear's work
+    }
+  }
 }
 
 TEST(RubStripWear, ImmediateWearStopsAtTheStripsDepthWhereTheCasingTakesOver) {

@@ -11,6 +11,7 @@
 #include "rubdyn/interaction/casing_ring.hpp"
 #include "rubdyn/interaction/contact_law.hpp"
 #include "rubdyn/interaction/force_element.hpp"
+#include "rubdyn/interaction/rub_strip.hpp"
 
 namespace rubdyn {
 
@@ -32,6 +33,12 @@ struct GapRingParameters {
   /// An out-of-round casing: element i opens at U0 + Δ(θ_i) (casing_profile.hpp); round when
   /// empty.
   CasingProfile profile;
+  /// R: the rotor's radius at the contact (length): the sliding speed Ω R and the arc of an
+  /// Archard strip; 0: none.
+  double radius = 0;
+  /// An abradable strip each element wears at its own angle (rub_strip.hpp): the element's
+  /// opening grows by its worn depth. Its angles are the elements' (sectors = N).
+  RubStripParameters wear = {};
 
   /// KA from an equivalent radial stiffness k, the paper's "zero gap" match: with zero opening
   /// only the elements in compression act, whose radial stiffness Σ KA cos² = N KA / 4, so
@@ -53,15 +60,29 @@ class GapRing final : public ForceElement {
   std::vector<Eigen::Vector2d> clearance_outline() const override;
   // Not axisymmetric: the elements stay at fixed angles while the rotor turns.
   const GapRingParameters& parameters() const { return p_; }
+  /// The rub strip's worn depths at the elements and the wear's work, when it wears.
+  Index state_size() const override { return strip_.state_size(); }
+  Vector initial_state() const override { return strip_.initial_state(); }
+  void advance_state(const KinematicState& state, const Vector& q, const Vector& qdot, double h,
+                     const Vector& accepted, Vector& next) const override;
+  const RubStrip* rub_strip() const override { return strip_.wears() ? &strip_ : nullptr; }
 
  private:
   void do_evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
                    ForceContribution& out) const override;
+  void do_evaluate_in_state(const KinematicState& state, const Vector& q, const Vector& qdot,
+                            const Vector& element_state, ForceContribution& out) const override;
+  /// The elements' loads on a strip worn as `wear` (null: unworn).
+  void evaluate_gaps(const KinematicState& state, const Vector& q, const Vector& qdot,
+                     const Vector* wear, ForceContribution& out) const;
+  /// Element i's closing δ_u = (u − offset − the chord's motion)·n_i and its rate.
+  std::pair<double, double> closing(int i, const Vector& q, const Vector& qdot) const;
   GapRingParameters p_;
   ContactLaw law_;
   std::vector<double> openings_;  ///< U0 + Δ(θ_i) of each element (length)
   std::optional<CasingRing> ring_;
   std::vector<CasingRing::Share> shares_;  ///< each element's chord on the ring
+  RubStrip strip_;
 };
 
 }  // namespace rubdyn

@@ -1,5 +1,5 @@
 // An abradable rub strip lining the casing (theory.md §6.10): its worn depth w(θ) (length) kept
-// at S equally spaced angles θ_k = 2πk/S about the casing centre, linear between them, so the
+// at S equally spaced angles θ_k = θ₀ + 2πk/S about the casing centre, linear between them, so the
 // casing's radius at θ is the unworn one plus w(θ). A contact removes strip material by a wear
 // law, up to the strip's depth:
 // - immediate: the two angles around a contact at θ take the deepest penetration into the
@@ -29,6 +29,8 @@ struct RubStripParameters {
   /// unit sliding distance (the wear coefficient over the hardness, per unit axial width).
   double coefficient = 0;
   double radius = 0;  ///< the strip's radius (length), for the arc of each angle
+  /// θ₀ (rad): the first angle, θ_k = θ₀ + 2πk/S (a gap ring's first element; 0 otherwise).
+  double first_angle = 0;
 };
 
 class RubStrip {
@@ -58,6 +60,14 @@ class RubStrip {
   /// N and sliding speed v, over a step of h (s): wears `next` (depths only).
   void wear(double theta, double raw, double normal_force, double slip_speed, double h,
             Vector& next) const;
+  /// The worn depth at angle k itself, and the depth a contact's force meets there.
+  double depth_at(const Vector& state, Index k) const { return wears() ? state[k] : 0.0; }
+  double force_depth_at(const Vector& state, Index k) const {
+    return p_.law == RubStripParameters::Law::Immediate ? p_.depth : depth_at(state, k);
+  }
+  /// wear() for a contact at angle k exactly (a gap element): angle k alone wears.
+  void wear_at(Index k, double raw, double normal_force, double slip_speed, double h,
+               Vector& next) const;
   /// The share of a penetration an Archard step of h wears under a contact of stiffness K at
   /// sliding speed v, h k K v S / (2π R), which the explicit step needs ≪ 1; 0 for other laws.
   double step_share(double h, double contact_stiffness, double slip_speed) const;
