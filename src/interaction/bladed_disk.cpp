@@ -173,11 +173,19 @@ std::vector<BladedDisk::BladeContact> BladedDisk::blade_contacts(const Kinematic
     const Eigen::Vector2d dir = blade_direction(cp, sp, j);
     const TipOnCasing on = tip_on_casing(q, qdot, dir, j, nullptr);
     c.penetration = on.tip.norm() - p_.casing_radius - on.shape.change;
-    if (c.penetration > 0 && p_.plowing) {
-      const double v = state.speed * p_.tip_radius;
+    if (c.penetration > 0 && p_.plowing && state.speed > 0) {
+      // As evaluate_blades: a flexible blade's tip speed and eq. (9)'s term with its rate η̇.
+      double eta_rate = 0;
+      if (p_.flexible) {
+        const Index own = first_own_dof() + 2 * j;
+        eta_rate = qdot.segment<2>(own).dot(Eigen::Vector2d(-dir.y(), dir.x())) -
+                   state.speed * q.segment<2>(own).dot(dir);
+      }
+      const double v = state.speed * p_.tip_radius + eta_rate;
       double gamma = p_.plow.incidence;
-      if (p_.plow.vibratory_incidence && state.speed > 0)
-        gamma -= (qdot[kRy] * dir.x() - qdot[kRx] * dir.y()) / state.speed;
+      if (p_.plow.vibratory_incidence)
+        gamma -= (qdot[kRy] * dir.x() - qdot[kRx] * dir.y()) / state.speed +
+                 (q[kRy] * dir.y() + q[kRx] * dir.x()) * eta_rate / (p_.tip_radius * state.speed);
       c.plowing_force = p_.plow.coefficient * v * v * gamma * p_.plow.chord * c.penetration;
     }
     out.push_back(c);

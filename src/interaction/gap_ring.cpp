@@ -74,6 +74,17 @@ std::pair<double, double> GapRing::closing(int i, const Vector& q, const Vector&
   return {u.dot(n), ud.dot(n)};
 }
 
+std::vector<std::string> GapRing::step_warnings(const KinematicState& start, double h,
+                                                bool undamped_scheme) const {
+  (void)undamped_scheme;
+  if (p_.force_table || p_.exponent != 1 || !strip_.wears()) return {};
+  std::string w =
+      strip_.step_warning(fmt::format("gap ring \"{}\"'s rub strip", name()), h,
+                          p_.closed_stiffness, start.speed * strip_.parameters().radius);
+  if (w.empty()) return {};
+  return {std::move(w)};
+}
+
 void GapRing::advance_state(const KinematicState& state, const Vector& q, const Vector& qdot,
                             double h, const Vector& accepted, Vector& next) const {
   next = accepted;

@@ -209,6 +209,31 @@ TEST(FlexibleBladedDisk, TangentsMatchFiniteDifferences) {
   test::expect_tangents_match(disk, {0, 0.37, 900.0, 0}, q, v, 1e-3, 1.0);
 }
 
+TEST(FlexibleBladedDisk, ABladesReportedPlowingForceTakesItsPassingRate) {
+  // f = D V² γ_t c r_p with V = Ω R_b + η̇ and eq. (9)'s γ_t for each blade in contact, as the
+  // forces use them (here by hand from the state).
+  const BladedDisk disk("fan", 0, flexible_disk(true));
+  Vector q, v;
+  set_state(q, v, disk.local_size());
+  const KinematicState spin{0, 0.37, 900.0, 0};
+  int checked = 0;
+  for (int j = 0; j < 12; ++j) {
+    const auto c = disk.blade_contacts(spin, q, v)[static_cast<std::size_t>(j)];
+    if (!(c.penetration > 0)) continue;
+    const Vec2 er(std::cos(c.angle), std::sin(c.angle)), eb(-er.y(), er.x());
+    const Index own = 6 + 2 * j;
+    const double eta_rate = v.segment<2>(own).dot(eb) - 900.0 * q.segment<2>(own).dot(er);
+    const double speed = 900.0 * 10.0 + eta_rate;
+    const double gamma = kPi / 6 - (v[4] * er.x() - v[3] * er.y()) / 900.0 -
+                         (q[4] * er.y() + q[3] * er.x()) * eta_rate / (10.0 * 900.0);
+    EXPECT_NEAR(c.plowing_force, 1e-4 * speed * speed * gamma * 2.0 * c.penetration,
+                1e-12 * std::abs(c.plowing_force))
+        << j;
+    ++checked;
+  }
+  EXPECT_GE(checked, 2);
+}
+
 TEST(FlexibleBladedDisk, TheModalMassesAreCoupledToTheDisk) {
   const BladedDisk disk("fan", 2, flexible_disk(false));
   Matrix m = Matrix::Zero(disk.local_size(), disk.local_size());

@@ -254,6 +254,17 @@ TEST(GapRingWear, EachElementWearsItsOwnAngleByItsLaw) {
             1e-12);
 }
 
+TEST(GapRingWear, AnArchardStepTooCoarseIsWarnedOf) {
+  // h k KA Ω R S / (2π R) at Ω = 300 rad/s, h = 10 µs: 7.6e-6 with k = 1e-9 (quiet), 0.0153
+  // with 2e-6 (warned, with the share).
+  GapRingParameters p = wearing_gaps(RubStripParameters::Law::Archard);
+  EXPECT_TRUE(GapRing("gaps", 0, p).step_warnings({0, 0, 300, 0}, 1e-5, true).empty());
+  p.wear.coefficient = 2e-6;
+  const auto w = GapRing("gaps", 0, p).step_warnings({0, 0, 300, 0}, 1e-5, true);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("wears 0.0153 of a penetration"), std::string::npos) << w[0];
+}
+
 TEST(StudyReader, GapRingStripErrorsNameTheKey) {
   const std::string gaps = R"([[interaction]]
 type = "gap_ring"

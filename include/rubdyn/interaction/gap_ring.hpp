@@ -66,6 +66,9 @@ class GapRing final : public ForceElement {
   void advance_state(const KinematicState& state, const Vector& q, const Vector& qdot, double h,
                      const Vector& accepted, Vector& next) const override;
   const RubStrip* rub_strip() const override { return strip_.wears() ? &strip_ : nullptr; }
+  /// An Archard step too coarse (the linear law's KA, the sliding speed Ω R).
+  std::vector<std::string> step_warnings(const KinematicState& start, double h,
+                                         bool undamped_scheme) const override;
 
  private:
   void do_evaluate(const KinematicState& state, const Vector& q, const Vector& qdot,
