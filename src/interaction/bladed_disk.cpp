@@ -97,13 +97,8 @@ std::vector<Eigen::Triplet<double>> BladedDisk::own_mass() const {
 
 std::vector<std::string> BladedDisk::step_warnings(const KinematicState& start, double h,
                                                    bool undamped_scheme) const {
-  std::vector<std::string> out;
-  const bool linear = !p_.force_table && p_.exponent == 1;
-  if (linear)
-    if (std::string w = strip_.step_warning(fmt::format("bladed disk \"{}\"'s rub strip", name()),
-                                            h, p_.stiffness, start.speed * p_.tip_radius);
-        !w.empty())
-      out.push_back(std::move(w));
+  std::vector<std::string> out = strip_.step_warnings(
+      fmt::format("bladed disk \"{}\"'s rub strip", name()), h, law_, start.speed * p_.tip_radius);
   if (p_.flexible && undamped_scheme) {
     // Average acceleration has no numerical damping: a stiff spring turning with the rotor, far
     // beyond the step, can grow under it (theory.md §6.11).
@@ -488,6 +483,12 @@ void BladedDisk::add_blade_springs(const KinematicState& state, const Vector& q,
   using Mat2 = Eigen::Matrix2d;
   const FlexibleBlade& blade = *p_.flexible;
   const double w = state.speed;
+  // A Southwell coefficient below −ω₀²/Ω² leaves the tangential mode no stiffness at this speed.
+  if (!(blade.frequency * blade.frequency + blade.southwell * w * w > 0))
+    throw ModelError(fmt::format(
+        "bladed disk \"{}\": at {} rad/s the flexible blades' Southwell coefficient {} leaves "
+        "the tangential mode unstable (ω₀² + S Ω² ≤ 0)",
+        name(), w, blade.southwell));
   if (!(blade.radial_stiffness > 100 * blade.modal_mass * w * w))
     throw ModelError(fmt::format(
         "bladed disk \"{}\": at {} rad/s the flexible blades' radial stiffness {} is not well "

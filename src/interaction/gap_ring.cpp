@@ -61,28 +61,26 @@ GapRing::GapRing(std::string name, Index node, GapRingParameters parameters,
   }
 }
 
-std::pair<double, double> GapRing::closing(int i, const Vector& q, const Vector& qdot) const {
+GapRing::ElementMotion GapRing::element_motion(int i, const Vector& q, const Vector& qdot) const {
   const double theta = p_.start_angle + 2.0 * std::numbers::pi * i / p_.count;
-  const Eigen::Vector2d n(std::cos(theta), std::sin(theta));
-  Eigen::Vector2d u = Eigen::Vector2d(q[0], q[1]) - p_.casing_offset, ud(qdot[0], qdot[1]);
-  if (ring_) {
+  // Relative to the ring's centre: a constant shift leaves every tangent as it is.
+  ElementMotion m{Eigen::Vector2d(q[0], q[1]) - p_.casing_offset, Eigen::Vector2d(qdot[0], qdot[1]),
+                  Eigen::Vector2d(std::cos(theta), std::sin(theta))};
+  if (ring_) {  // relative to the chord at θ_i, its nodes at local a and b with weights w
     const CasingRing::Share& sh = shares_[static_cast<std::size_t>(i)];
-    const Index a = 2 + 2 * static_cast<Index>(sh.a), b = 2 + 2 * static_cast<Index>(sh.b);
-    u -= (1 - sh.s) * q.segment<2>(a) + sh.s * q.segment<2>(b);
-    ud -= (1 - sh.s) * qdot.segment<2>(a) + sh.s * qdot.segment<2>(b);
+    m.nodes = {std::pair{2 + 2 * static_cast<Index>(sh.a), 1 - sh.s},
+               std::pair{2 + 2 * static_cast<Index>(sh.b), sh.s}};
+    for (const auto& [at, w] : m.nodes) {
+      m.u -= w * q.segment<2>(at);
+      m.ud -= w * qdot.segment<2>(at);
+    }
   }
-  return {u.dot(n), ud.dot(n)};
+  return m;
 }
 
-std::vector<std::string> GapRing::step_warnings(const KinematicState& start, double h,
-                                                bool undamped_scheme) const {
-  (void)undamped_scheme;
-  if (p_.force_table || p_.exponent != 1 || !strip_.wears()) return {};
-  std::string w =
-      strip_.step_warning(fmt::format("gap ring \"{}\"'s rub strip", name()), h,
-                          p_.closed_stiffness, start.speed * strip_.parameters().radius);
-  if (w.empty()) return {};
-  return {std::move(w)};
+std::vector<std::string> GapRing::step_warnings(const KinematicState& start, double h, bool) const {
+  return strip_.step_warnings(fmt::format("gap ring \"{}\"'s rub strip", name()), h, law_,
+                              start.speed * strip_.parameters().radius);
 }
 
 void GapRing::advance_state(const KinematicState& state, const Vector& q, const Vector& qdot,
@@ -94,7 +92,8 @@ void GapRing::advance_state(const KinematicState& state, const Vector& q, const 
   const double slip = state.speed * strip_.parameters().radius;
   double work = 0;
   for (int i = 0; i < p_.count; ++i) {
-    const auto [du, rate] = closing(i, q, qdot);
+    const ElementMotion m = element_motion(i, q, qdot);
+    const double du = m.u.dot(m.n), rate = m.ud.dot(m.n);
     const double raw = du - openings_[static_cast<std::size_t>(i)];
     if (!(raw > strip_.depth_at(accepted, i))) continue;
     const double worn = strip_.force_depth_at(accepted, i), before = raw - worn;
@@ -126,25 +125,11 @@ void GapRing::do_evaluate_in_state(const KinematicState& state, const Vector& q,
 void GapRing::evaluate_gaps(const KinematicState& state, const Vector& q, const Vector& qdot,
                             const Vector* wear, ForceContribution& out) const {
   const double mu = state.speed > 0 ? p_.friction : 0.0;  // against spin: needs spin
-  // Relative to the ring's centre: a constant shift leaves every tangent as it is.
-  const Eigen::Vector2d u0 = Eigen::Vector2d(q[0], q[1]) - p_.casing_offset;
-  const Eigen::Vector2d ud0(qdot[0], qdot[1]);
   if (ring_) out.touched = {0, 1};
   for (int i = 0; i < p_.count; ++i) {
-    const double theta = p_.start_angle + 2.0 * std::numbers::pi * i / p_.count;
-    const Eigen::Vector2d n(std::cos(theta), std::sin(theta)), t(-n.y(), n.x());
-    // On a ring: relative to the chord at θ_i, its nodes at local a and b with weights w.
-    Eigen::Vector2d u = u0, ud = ud0;
-    std::array<std::pair<Index, double>, 2> nodes{};
-    if (ring_) {
-      const CasingRing::Share& sh = shares_[static_cast<std::size_t>(i)];
-      nodes = {std::pair{2 + 2 * static_cast<Index>(sh.a), 1 - sh.s},
-               std::pair{2 + 2 * static_cast<Index>(sh.b), sh.s}};
-      for (const auto& [at, w] : nodes) {
-        u -= w * q.segment<2>(at);
-        ud -= w * qdot.segment<2>(at);
-      }
-    }
+    const ElementMotion m = element_motion(i, q, qdot);
+    const Eigen::Vector2d &u = m.u, &ud = m.ud, &n = m.n, t(-n.y(), n.x());
+    const auto& nodes = m.nodes;
     // A worn strip opens the element by its depth there (the whole strip, immediate wear).
     const double du = u.dot(n), opening = openings_[static_cast<std::size_t>(i)] +
                                           (wear ? strip_.force_depth_at(*wear, i) : 0.0);

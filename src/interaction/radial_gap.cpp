@@ -92,13 +92,9 @@ void RadialGap::do_evaluate_in_state(const KinematicState& state, const Vector& 
 }
 
 std::vector<std::string> RadialGap::step_warnings(const KinematicState& start, double h,
-                                                  bool undamped_scheme) const {
-  (void)undamped_scheme;
-  if (p_.force_table || p_.exponent != 1) return {};
-  std::string w = strip_.step_warning(fmt::format("radial gap \"{}\"'s rub strip", name()), h,
-                                      p_.stiffness, start.speed * strip_.parameters().radius);
-  if (w.empty()) return {};
-  return {std::move(w)};
+                                                  bool) const {
+  return strip_.step_warnings(fmt::format("radial gap \"{}\"'s rub strip", name()), h, law_,
+                              start.speed * strip_.parameters().radius);
 }
 
 void RadialGap::advance_state(const KinematicState& state, const Vector& q, const Vector& qdot,

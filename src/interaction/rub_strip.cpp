@@ -91,15 +91,16 @@ double RubStrip::step_share(double h, double contact_stiffness, double slip_spee
          (2 * std::numbers::pi * p_.radius);
 }
 
-std::string RubStrip::step_warning(std::string_view element, double h, double contact_stiffness,
-                                   double slip_speed) const {
-  const double share = step_share(h, contact_stiffness, slip_speed);
+std::vector<std::string> RubStrip::step_warnings(std::string_view element, double h,
+                                                 const ContactLaw& law, double slip_speed) const {
+  if (law.table || law.exponent != 1) return {};
+  const double share = step_share(h, law.stiffness, slip_speed);
   if (!(share > 0.01)) return {};
-  return fmt::format(
+  return {fmt::format(
       "{}: a step wears {:.3g} of a penetration (h k K v S/(2 pi R) at the start's speed): the "
       "wear is explicit in the step and its work is then off by several per cent of itself or "
       "more; shorten the time step or use fewer sectors",
-      element, share);
+      element, share)};
 }
 
 }  // namespace rubdyn

@@ -274,6 +274,17 @@ TEST(FlexibleBladedDisk, TheSpringsHoldTheTipsInTheRotatingFrame) {
   EXPECT_TRUE(c.force.tail(22).isZero());
   // Spinning too fast for the radial stiffness: refused, with the numbers.
   EXPECT_THROW(disk.evaluate({0, psi, 1e4, 0}, q, v, c), ModelError);
+  // A Southwell coefficient that the spin turns unstable (ω₀² − 0.5 Ω² < 0 beyond 2666 rad/s).
+  p.flexible->southwell = -0.5;
+  const BladedDisk softening("fan", 0, p);
+  EXPECT_NO_THROW(softening.evaluate({0, psi, 2000, 0}, q, v, c));
+  try {
+    softening.evaluate({0, psi, 2700, 0}, q, v, c);
+    ADD_FAILURE() << "an unstable blade was evaluated";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("Southwell coefficient -0.5"), std::string::npos)
+        << e.what();
+  }
 }
 
 // A study of the 10-kg disk on springs with 8 blades at R_b = 0.3 m and `blades` after them.

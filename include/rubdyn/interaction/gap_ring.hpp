@@ -4,6 +4,7 @@
 // a closed element adds friction −μ F t_i, t_i = (−sin θ_i, cos θ_i).
 #pragma once
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -78,8 +79,13 @@ class GapRing final : public ForceElement {
   /// The elements' loads on a strip worn as `wear` (null: unworn).
   void evaluate_gaps(const KinematicState& state, const Vector& q, const Vector& qdot,
                      const Vector* wear, ForceContribution& out) const;
-  /// Element i's closing δ_u = (u − offset − the chord's motion)·n_i and its rate.
-  std::pair<double, double> closing(int i, const Vector& q, const Vector& qdot) const;
+  /// Element i's view of the rotor: its motion relative to the ring's centre, less the chord's
+  /// on a ring (length, length/s), the chord's two nodes (local DOF, weight), and n_i.
+  struct ElementMotion {
+    Eigen::Vector2d u, ud, n;
+    std::array<std::pair<Index, double>, 2> nodes{};
+  };
+  ElementMotion element_motion(int i, const Vector& q, const Vector& qdot) const;
   GapRingParameters p_;
   ContactLaw law_;
   std::vector<double> openings_;  ///< U0 + Δ(θ_i) of each element (length)

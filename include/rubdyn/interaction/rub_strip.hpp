@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "rubdyn/core/types.hpp"
+#include "rubdyn/interaction/contact_law.hpp"
 
 namespace rubdyn {
 
@@ -71,10 +72,11 @@ class RubStrip {
   /// The share of a penetration an Archard step of h wears under a contact of stiffness K at
   /// sliding speed v, h k K v S / (2π R), which the explicit step needs ≪ 1; 0 for other laws.
   double step_share(double h, double contact_stiffness, double slip_speed) const;
-  /// A warning naming `element` when step_share() exceeds 0.01 (the wear's work is then off by
-  /// more than a few per cent of itself); empty otherwise.
-  std::string step_warning(std::string_view element, double h, double contact_stiffness,
-                           double slip_speed) const;
+  /// A warning naming `element` when step_share() exceeds 0.01 under a linear contact law
+  /// (its k as K; the wear's work is then off by more than a few per cent of itself); none
+  /// otherwise.
+  std::vector<std::string> step_warnings(std::string_view element, double h, const ContactLaw& law,
+                                         double slip_speed) const;
 
  private:
   struct Share {
