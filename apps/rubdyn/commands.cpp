@@ -132,6 +132,12 @@ int run_import(const ImportArgs& args) {
                "note: the deck's load set (LOAD) is not part of a model file: `rubdyn static {} "
                "--units ...` applies it\n",
                args.deck);
+  if (!file.gaps.empty())
+    fmt::print(stderr,
+               "note: the deck's {} CGAP(s) are not part of a model file: a study that names "
+               "the deck as its model takes them, or give them as [[interaction]] type = "
+               "\"gap_element\"\n",
+               file.gaps.size());
   return 0;
 }
 

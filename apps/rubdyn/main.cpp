@@ -80,7 +80,11 @@ int main(int argc, char** argv) {
 
   RunArgs run;
   auto* run_cmd = app.add_subcommand("run", "run a transient study (blade-out)");
-  run_cmd->add_option("STUDY", run.study, "study file (TOML)")->required();
+  run_cmd
+      ->add_option("STUDY", run.study,
+                   "study file (TOML), or a NASTRAN transient deck (SOL 109, 112, 129, 400)")
+      ->required();
+  add_units_option(run_cmd, run.units);
   run_cmd->add_option("-o,--output", run.output, "output folder (default STUDY-run)");
   add_screen_options(run_cmd, run.screen, true);
   run_cmd->add_flag("--force", run.force,

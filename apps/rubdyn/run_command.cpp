@@ -14,6 +14,7 @@
 #include "output_folder.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/core/units.hpp"
+#include "rubdyn/io/deck_study.hpp"
 #include "rubdyn/io/study_reader.hpp"
 #include "rubdyn/io/transient_output.hpp"
 #include "rubdyn/study/run.hpp"
@@ -156,6 +157,21 @@ void check_size(const Study& study, const fs::path& dir, bool force) {
                     bytes_text(disk), dir.string()));
 }
 
+// A study file, or a NASTRAN deck's own transient (its numbers in --units).
+Study read_run_study(const RunArgs& args) {
+  if (!is_nastran_deck(args.study)) {
+    if (args.units)
+      throw std::invalid_argument(
+          "--units is for a NASTRAN deck: a study states its model's units");
+    return read_study_file(args.study);
+  }
+  if (!args.units)
+    throw std::invalid_argument(
+        "a NASTRAN deck carries no units: say which system its numbers are in (--units SI or "
+        "--units in-lbf-s)");
+  return read_deck_study(args.study, *parse_unit_system(*args.units));
+}
+
 }  // namespace
 
 int check_study(const std::string& path, bool quiet) {
@@ -168,7 +184,7 @@ int check_study(const std::string& path, bool quiet) {
 
 int run_study(const RunArgs& args) {
   const Screen screen(args.screen.quiet);
-  const Study study = read_study_file(args.study);
+  const Study study = read_run_study(args);
   describe(screen, study);
   const fs::path dir = args.output.empty() ? fs::path(fs::path(args.study).stem().string() + "-run")
                                            : fs::path(args.output);

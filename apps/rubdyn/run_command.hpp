@@ -4,13 +4,15 @@
 
 #include "screen.hpp"
 
+#include <optional>
 #include <string>
 
 namespace rubdyn::cli {
 
 struct RunArgs {
-  std::string study;
-  std::string output;  ///< default: STUDY-stem next to the working directory
+  std::string study;                 ///< a study file (TOML) or a NASTRAN transient deck
+  std::optional<std::string> units;  ///< a deck's unit system (--units)
+  std::string output;                ///< default: STUDY-stem next to the working directory
   ScreenOptions screen;
   bool force = false;  ///< run even if the histories would not fit in the machine's memory
 };

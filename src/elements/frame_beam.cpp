@@ -34,13 +34,18 @@ double shear_parameter(double E, double I, double G, double A, double L,
 
 FrameBeam::FrameBeam(Index node_a, Index node_b, const Vector3& position_a,
                      const Vector3& position_b, const Vector3& orientation, BeamSection section,
-                     Material material, BeamMassOptions mass_options, BeamOffsets offsets)
+                     Material material, BeamMassOptions mass_options, BeamOffsets offsets,
+                     double loss_factor)
     : Element({node_a, node_b}),
       length_((position_b + offsets.b - position_a - offsets.a).norm()),
       section_(section),
       material_(std::move(material)),
       mass_options_(mass_options),
-      offsets_(offsets) {
+      offsets_(offsets),
+      loss_factor_(loss_factor) {
+  if (!(loss_factor_ >= 0) || !std::isfinite(loss_factor_))
+    throw ModelError(
+        fmt::format("beam element: its loss factor must be >= 0, got {}", loss_factor_));
   if (!offsets_.a.allFinite() || !offsets_.b.allFinite())
     throw ModelError("beam element: its offsets must be finite");
   if (!(length_ > 0) || !std::isfinite(length_))

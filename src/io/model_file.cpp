@@ -30,7 +30,16 @@ ModelFile read_model_or_deck(const std::string& path, std::optional<UnitSystem> 
                                    *deck.load_set));
     loads = it->second;
   }
-  return {std::move(deck.model), std::move(deck.notes), std::move(loads)};
+  if (!deck.gaps.empty())
+    deck.notes.push_back(fmt::format(
+        "{} CGAP gap element(s): nonlinear, they act in a transient (a study that names the deck "
+        "takes them as interactions cgap_<EID>); modes, static and unbalance runs leave them out",
+        deck.gaps.size()));
+  if (!deck.time_steps.empty() || !deck.initial_sets.empty())
+    deck.notes.push_back(
+        "TSTEP, TSTEPNL and TIC are a transient's controls: `rubdyn run DECK` follows them; a "
+        "study that names the deck as its model gives its own [transient]");
+  return {std::move(deck.model), std::move(deck.notes), std::move(loads), std::move(deck.gaps)};
 }
 
 }  // namespace rubdyn

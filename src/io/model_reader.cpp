@@ -478,15 +478,17 @@ void read_beams(TableReader& root, const NodeTable& nodes,
              "offsets belong to one element: give 'nodes' two nodes");
     offsets.a = read_triple(t, "offset_a", Check::Any);
     offsets.b = read_triple(t, "offset_b", Check::Any);
+    // The beam's own structural loss factor: (g / ω_ref) K_e joins the damping.
+    const double g = t.optional_number("g", Check::NonNegative).value_or(0.0);
     t.finish();
     for (std::size_t i = 0; i + 1 < ids.size(); ++i) {
       const Index a = node_ref(t, "nodes", ids[i], nodes);
       const Index b = node_ref(t, "nodes", ids[i + 1], nodes);
       try {
-        out.push_back(
-            std::make_shared<FrameBeam>(a, b, position(nodes.nodes[static_cast<std::size_t>(a)]),
-                                        position(nodes.nodes[static_cast<std::size_t>(b)]),
-                                        Vector3(v[0], v[1], v[2]), s, mat->second, mass, offsets));
+        out.push_back(std::make_shared<FrameBeam>(
+            a, b, position(nodes.nodes[static_cast<std::size_t>(a)]),
+            position(nodes.nodes[static_cast<std::size_t>(b)]), Vector3(v[0], v[1], v[2]), s,
+            mat->second, mass, offsets, g));
       } catch (const ModelError& e) {
         t.fail("nodes", fmt::format("nodes {} and {}: {}", ids[i], ids[i + 1], e.what()));
       }

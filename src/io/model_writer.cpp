@@ -121,6 +121,7 @@ class Writer {
           fmt::format("shear1 = {}\nshear2 = {}\n", shear(s.shear_factor1), shear(s.shear_factor2));
     if (s.nonstructural_mass != 0.0)
       out_ += fmt::format("nonstructural_mass = {}\n", number(s.nonstructural_mass));
+    if (b.loss_factor() != 0.0) out_ += fmt::format("g = {}\n", number(b.loss_factor()));
     if (m.kind == BeamMass::Lumped) {
       out_ += "mass = \"lumped\"\n";
     } else {

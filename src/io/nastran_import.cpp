@@ -30,10 +30,10 @@ const std::set<std::string> kIgnoredCards = {"MDLPRM", "EIGRL", "EIGR", "ENDDATA
 
 // Cards an importer of rotor system models should read, not read yet: their error says so.
 const std::set<std::string> kPlannedCards = {
-    "CORD1C",  "CORD1S",  "CORD2C", "CORD2S", "RBE3",    "ROTORG", "ROTORD", "RSPINR", "RSPINT",
-    "UNBALNC", "NLRGAP",  "CGAP",   "PGAP",   "TABLED1", "TLOAD1", "TLOAD2", "DAREA",  "DLOAD",
-    "TSTEP",   "TSTEPNL", "PBARL",  "PBEAML", "SUPORT",  "OMIT1",  "ASET1",  "MPC",    "TIC",
-    "SPOINT",  "BAROR",   "BEAMOR", "GRAV",   "LOAD",    "PBUSHT", "CBEND"};
+    "CORD1C", "CORD1S",  "CORD2C", "CORD2S",  "RBE3",   "ROTORG", "ROTORD", "RSPINR",
+    "RSPINT", "UNBALNC", "NLRGAP", "TABLED1", "TLOAD1", "TLOAD2", "DAREA",  "DLOAD",
+    "PBARL",  "PBEAML",  "SUPORT", "OMIT1",   "ASET1",  "MPC",    "SPOINT", "BAROR",
+    "BEAMOR", "GRAV",    "LOAD",   "PBUSHT",  "CBEND"};
 
 struct GridEntry {
   int id;
@@ -67,12 +67,22 @@ class Importer {
       nodes.push_back({g.id, g.position.z(), g.position.x(), g.position.y()});
     const std::string name = std::filesystem::path(deck_.path).stem().string();
     std::vector<RigidLink> links = rigid_links();
+    std::vector<InteractionSpec> gap_elements = gaps();
     if (autospc_) auto_constrain(nodes, elements, links, fixed);
     NastranImport out{model(name, nodes, elements, fixed, links), {}, {}, {}, {}};
     out.notes = std::move(notes_);
     out.solution = deck_.solution;
     out.load_sets = read_loads();
     out.load_set = selected_set("LOAD");
+    out.gaps = std::move(gap_elements);
+    out.initial_sets = initial_conditions();
+    out.initial_set = selected_set("IC");
+    out.time_steps = time_steps();
+    out.output_grids = output_grids();
+    for (const bulk::CaseEntry& e : deck_.case_control)
+      if (e.key == "DLOAD")
+        throw InputError(e.where, "DLOAD",
+                         "dynamic loads (DLOAD, TLOAD1, TLOAD2, DAREA, TABLED1) are not read yet");
     return out;
   }
 
@@ -85,7 +95,10 @@ class Importer {
                    const std::vector<std::shared_ptr<const Element>>& elements,
                    const std::vector<Index>& fixed, const std::vector<RigidLink>& links) const {
     try {
-      return RotorModel(name, units_, nodes, elements, NoDamping{}, {}, fixed, links);
+      // GE's damping takes W4 as the reference frequency of every loss factor.
+      const DampingSpec damping = material_ge_.empty() ? DampingSpec(NoDamping{})
+                                                       : DampingSpec(StructuralDamping{0.0, w4_});
+      return RotorModel(name, units_, nodes, elements, damping, {}, fixed, links);
     } catch (const ModelError& e) {
       throw InputError({deck_.path, 0, 0}, "", e.what());
     }
@@ -93,14 +106,14 @@ class Importer {
 
   // Indexes the cards by kind and id; refuses unknown cards and duplicate ids.
   void collect() {
-    static const std::set<std::string> kElements = {"CBAR",   "CBEAM",  "CROD",   "CONROD",
-                                                    "CTUBE",  "CONM1",  "CONM2",  "CELAS1",
-                                                    "CELAS2", "CDAMP1", "CDAMP2", "CBUSH"};
-    static const std::set<std::string> kProperties = {"PBAR",  "PBEAM", "PROD", "PTUBE",
-                                                      "PBUSH", "PELAS", "PDAMP"};
-    static const std::set<std::string> kOther = {"GRID",   "MAT1",   "SPC",    "SPC1",
-                                                 "SPCADD", "PARAM",  "FORCE",  "MOMENT",
-                                                 "DMIG",   "CORD2R", "CORD1R", "RBE2"};
+    static const std::set<std::string> kElements = {"CBAR",   "CBEAM", "CROD",   "CONROD", "CTUBE",
+                                                    "CONM1",  "CONM2", "CELAS1", "CELAS2", "CDAMP1",
+                                                    "CDAMP2", "CBUSH", "CGAP"};
+    static const std::set<std::string> kProperties = {"PBAR",  "PBEAM", "PROD",  "PTUBE",
+                                                      "PBUSH", "PELAS", "PDAMP", "PGAP"};
+    static const std::set<std::string> kOther = {"GRID",   "MAT1",  "SPC",    "SPC1",  "SPCADD",
+                                                 "PARAM",  "FORCE", "MOMENT", "DMIG",  "CORD2R",
+                                                 "CORD1R", "RBE2",  "TIC",    "TSTEP", "TSTEPNL"};
     std::map<std::string, int> ignored;
     for (const Card& c : deck_.cards) {
       const std::string& n = c.name();
@@ -130,6 +143,8 @@ class Importer {
         if (!c.blank(5)) coordinate_system(c, 5);
       } else if (n == "GRID") {
         unique(grid_cards_, c, "grid");
+      } else if (n == "TSTEP" || n == "TSTEPNL") {
+        unique(time_step_cards_[n], c, "time step set");
       } else if (n == "MAT1") {
         unique(materials_, c, "material");
       } else if (kElements.count(n)) {
@@ -178,6 +193,9 @@ class Importer {
         coupled_mass_ = c.integer(2, "V1") > 0;
       } else if (name == "CK2" || name == "CM2" || name == "CB2") {
         dmig_scale_[name] = c.real(2, "V1");
+      } else if (name == "W4") {
+        w4_ = c.real(2, "V1");
+        if (!(w4_ >= 0)) c.fail(2, "V1", "W4 must be >= 0 (rad/s)");
       } else if (name == "AUTOSPC") {
         const std::string v = c.text(2);
         if (v != "YES" && v != "NO") c.fail(2, "V1", "expected YES or NO");
@@ -300,12 +318,32 @@ class Importer {
       if (G && nu && !E) E = 2 * (1 + *nu) * *G;
       const double rho = m.real(5, "RHO", 0.0);
       if (rho < 0) m.fail(5, "RHO", "the density must be >= 0");
-      if (m.real(8, "GE", 0.0) != 0.0)
-        note(
-            fmt::format("MAT1 {} GE (structural damping) not used: give damping in the study", id));
+      // GE becomes viscous damping (GE / W4) K_e of the material's beams and rods, as in
+      // NASTRAN's transient; without PARAM W4 NASTRAN's transient does not use it either.
+      if (const double ge = m.real(8, "GE", 0.0); ge != 0.0) {
+        if (ge < 0) m.fail(8, "GE", "the structural damping coefficient must be >= 0");
+        if (w4_ > 0) {
+          material_ge_[id] = ge;
+          note(
+              fmt::format("MAT1 {} GE {:g}: damping (GE / W4) K of its beams and rods, W4 = {:g} "
+                          "rad/s, in every analysis (NASTRAN uses it in transients only)",
+                          id, ge, w4_));
+        } else {
+          note(
+              fmt::format("MAT1 {} GE {:g} not used: PARAM W4 is not given (NASTRAN's transient "
+                          "then ignores it too)",
+                          id, ge));
+        }
+      }
       material_values_[id] = {fmt::format("MAT1 {}", id), E.value_or(0.0), G.value_or(0.0),
                               rho * wtmass_};
     }
+  }
+
+  // The loss factor of the material a card names in `field` (its MAT1 GE, 0 without PARAM W4).
+  double loss_factor(const Card& c, std::size_t field) const {
+    const auto it = material_ge_.find(c.integer(field, "MID"));
+    return it == material_ge_.end() ? 0.0 : it->second;
   }
 
   const Material& material(const Card& c, std::size_t field) const {
@@ -453,11 +491,12 @@ class Importer {
 
   std::shared_ptr<const Element> beam(const Card& c, Index a, Index b, const Vector3& v,
                                       const BeamSection& s, const Material& m,
-                                      bool torsional_inertia, BeamOffsets offsets = {}) const {
+                                      bool torsional_inertia, double loss_factor,
+                                      BeamOffsets offsets = {}) const {
     try {
       return std::make_shared<FrameBeam>(a, b, grids_[static_cast<std::size_t>(a)].position,
                                          grids_[static_cast<std::size_t>(b)].position, v, s, m,
-                                         mass_options(torsional_inertia), offsets);
+                                         mass_options(torsional_inertia), offsets, loss_factor);
     } catch (const ModelError& e) {
       c.fail(e.what());
     }
@@ -567,18 +606,19 @@ class Importer {
       const BeamOffsets offsets = read_offsets(c);
       const BeamSection s = bar ? bar_section(p) : beam_section(p);
       // NASTRAN's CBAR has no torsional inertia; CBEAM has ρ (I1 + I2).
-      out.push_back(beam(c, a, b, orientation(c, a), s, material(p, 2), !bar, offsets));
+      out.push_back(
+          beam(c, a, b, orientation(c, a), s, material(p, 2), !bar, loss_factor(p, 2), offsets));
     } else if (n == "CROD" || n == "CTUBE") {
       const Card& p = property(c, 2, n == "CROD" ? "PROD" : "PTUBE");
       const Index a = grid(c, 3, "G1"), b = grid(c, 4, "G2");
       const BeamSection s =
           n == "CROD" ? rod_section(p.real(3, "A"), p.real(4, "J", 0.0), p.real(6, "NSM", 0.0))
                       : tube_section(p);
-      out.push_back(beam(c, a, b, any_normal(a, b), s, material(p, 2), false));
+      out.push_back(beam(c, a, b, any_normal(a, b), s, material(p, 2), false, loss_factor(p, 2)));
     } else if (n == "CONROD") {
       const Index a = grid(c, 2, "G1"), b = grid(c, 3, "G2");
       const BeamSection s = rod_section(c.real(5, "A"), c.real(6, "J", 0.0), c.real(8, "NSM", 0.0));
-      out.push_back(beam(c, a, b, any_normal(a, b), s, material(c, 4), false));
+      out.push_back(beam(c, a, b, any_normal(a, b), s, material(c, 4), false, loss_factor(c, 4)));
     } else if (n == "CONM1" || n == "CONM2") {
       out.push_back(node_mass(c));
     } else if (n == "CELAS1") {
@@ -804,6 +844,7 @@ class Importer {
     for (Index col = 0; col < k.outerSize(); ++col)
       for (SparseMatrix::InnerIterator it(k, col); it; ++it)
         if (it.value() != 0.0) reached[static_cast<std::size_t>(it.row())] = true;
+    for (Index d : gap_dofs_) reached[static_cast<std::size_t>(d)] = true;  // KA, as NASTRAN's
     std::vector<std::string> held;
     const std::vector<Index>& dependent = probe.dependent_dofs();
     for (Index d = 0; d < k.rows(); ++d) {
@@ -819,6 +860,179 @@ class Importer {
           "AUTOSPC held {} DOF(s) that no stiffness reaches: {}{}", held.size(),
           fmt::join(held.begin(), held.begin() + std::min<std::size_t>(held.size(), 8), ", "),
           held.size() > 8 ? ", ..." : ""));
+  }
+
+  // CGAP + PGAP: a gap element from GA to GB, named "cgap_<EID>", along the x axis of system CID
+  // when CID is given, else along GA → GB. The orientation (X1-X3 or GO) sets only the gap's y
+  // axis, which friction alone would use.
+  std::vector<InteractionSpec> gaps() {
+    std::vector<InteractionSpec> out;
+    for (const Card& c : deck_.cards) {
+      if (c.name() != "CGAP") continue;
+      const Card& p = property(c, 2, "PGAP");
+      const Index a = grid(c, 3, "GA"), b = grid(c, 4, "GB");
+      if (a == b) c.fail(4, "GB", "GA and GB must be different grids");
+      GapElementParameters g;
+      if (!c.blank(8)) {
+        g.direction = frame(c.integer(8, "CID"), c, 8).axes.row(0).transpose();
+      } else {
+        g.direction = grids_[static_cast<std::size_t>(b)].position -
+                      grids_[static_cast<std::size_t>(a)].position;
+        if (!(g.direction.norm() > 0))
+          c.fail(8, "CID", "GA and GB coincide: give CID, whose x axis is the gap's axis");
+      }
+      g.opening = p.real(2, "U0", 0.0);
+      if (p.real(3, "F0", 0.0) != 0.0) p.fail(3, "F0", "a preload F0 is not supported");
+      g.closed_stiffness = p.real(4, "KA");
+      if (!(g.closed_stiffness > 0)) p.fail(4, "KA", "KA must be > 0");
+      g.open_stiffness = p.real(5, "KB", 1e-14 * g.closed_stiffness);  // NASTRAN's default
+      if (!(g.open_stiffness >= 0 && g.open_stiffness <= g.closed_stiffness))
+        p.fail(5, "KB", "expected 0 <= KB <= KA");
+      if (p.real(7, "MU1", 0.0) != 0.0 || p.real(8, "MU2", 0.0) != 0.0)
+        p.fail(p.real(7, "MU1", 0.0) != 0.0 ? 7 : 8, "MU1",
+               "friction in a CGAP is not supported yet");
+      if (p.real(6, "KT", 0.0) != 0.0)
+        p.fail(6, "KT", "a closed gap's transverse stiffness KT is not supported");
+      for (std::size_t f = 9; f <= 11; ++f)
+        if (!p.blank(f))
+          noted("PGAP", fmt::format("PGAP {}: TMAX, MAR and TRMIN (NASTRAN's penetration and "
+                                    "step controls) not used",
+                                    p.text(1)));
+      for (int d = 0; d < 3; ++d)
+        if (g.direction[d] != 0)
+          for (Index node : {a, b}) gap_dofs_.insert(global_dof(node, static_cast<Dof>(d)));
+      InteractionSpec spec;
+      spec.name = fmt::format("cgap_{}", c.integer(1, "EID"));
+      spec.node = grids_[static_cast<std::size_t>(a)].id;
+      spec.case_node = grids_[static_cast<std::size_t>(b)].id;
+      spec.parameters = g;
+      out.push_back(std::move(spec));
+    }
+    return out;
+  }
+
+  // TIC sets: a grid component's displacement U0 and velocity V0 at t = 0.
+  std::map<int, std::vector<DeckInitialValue>> initial_conditions() {
+    std::map<int, std::vector<DeckInitialValue>> out;
+    for (const Card& c : deck_.cards) {
+      if (c.name() != "TIC") continue;
+      const Index g = grid(c, 2, "G");
+      const std::vector<int> d = c.components(3, "C");
+      if (d.size() != 1) c.fail(3, "C", "expected one component (1-6)");
+      out[c.integer(1, "SID")].push_back(
+          {global_dof(g, static_cast<Dof>(d[0])), c.real(4, "U0", 0.0), c.real(5, "V0", 0.0)});
+    }
+    return out;
+  }
+
+  // The subcases' time steps in order: each subcase's TSTEP or TSTEPNL (or the one above the
+  // subcases), one transient run through them all, as NASTRAN's SOL 129 continues.
+  std::vector<DeckTimeSteps> time_steps() {
+    std::vector<int> subcases;
+    for (const bulk::CaseEntry& e : deck_.case_control)
+      if (e.subcase != 0 &&
+          std::find(subcases.begin(), subcases.end(), e.subcase) == subcases.end())
+        subcases.push_back(e.subcase);
+    if (subcases.empty()) subcases.push_back(0);
+    const auto choice = [&](int subcase) -> const bulk::CaseEntry* {
+      const bulk::CaseEntry* found = nullptr;
+      for (const bulk::CaseEntry& e : deck_.case_control) {
+        if ((e.key != "TSTEP" && e.key != "TSTEPNL") || e.subcase != subcase) continue;
+        if (found) throw InputError(e.where, e.key, "a subcase chooses its time steps once");
+        found = &e;
+      }
+      return found;
+    };
+    std::vector<DeckTimeSteps> out;
+    for (int subcase : subcases) {
+      const bulk::CaseEntry* e = choice(subcase);
+      if (!e) e = choice(0);
+      if (!e) continue;
+      const auto id = bulk::parse_integer(e->value);
+      if (!id) throw InputError(e->where, e->key, fmt::format("expected {} = n", e->key));
+      const auto& cards = time_step_cards_[e->key];
+      const auto it = cards.find(static_cast<int>(*id));
+      if (it == cards.end())
+        throw InputError(e->where, e->key, fmt::format("there is no {} {}", e->key, *id));
+      read_time_steps(*it->second, out);
+    }
+    return out;
+  }
+
+  // TSTEP: (N, DT, NO) on each line; TSTEPNL: NDT, DT, NO and NASTRAN's own step controls.
+  void read_time_steps(const Card& c, std::vector<DeckTimeSteps>& out) {
+    const auto interval = [&](std::size_t f) {
+      DeckTimeSteps s{c.label(), c.integer(f, "N"), c.real(f + 1, "DT"), c.integer(f + 2, "NO", 1),
+                      c.where()};
+      if (s.steps <= 0) c.fail(f, "N", "expected a number of steps > 0");
+      if (!(s.step > 0)) c.fail(f + 1, "DT", "expected a time step > 0");
+      if (s.output_every <= 0) c.fail(f + 2, "NO", "expected an output interval > 0");
+      out.push_back(s);
+    };
+    if (c.name() == "TSTEP") {
+      for (std::size_t f = 2; f <= c.size(); f += 8)
+        if (f == 2 || !c.blank(f)) interval(f);
+      return;
+    }
+    interval(2);
+    const std::string method = c.blank(5) ? "ADAPT" : c.text(5);
+    if (method != "ADAPT" && method != "AUTO" && method != "TSTEP" && method != "ITER")
+      c.fail(5, "METHOD", "expected ADAPT, AUTO, TSTEP or ITER");
+    if (method == "ADAPT" && c.integer(18, "ADJUST", 5) != 0)
+      noted("TSTEPNL", fmt::format("{}: ADAPT would adjust NASTRAN's step (ADJUST != 0); rubdyn "
+                                   "keeps DT, halving it only when Newton's method fails",
+                                   c.label()));
+    noted("TSTEPNL-solver",
+          "TSTEPNL's iteration controls (KSTEP, MAXITER, CONV, EPSU, ...) not "
+          "used: rubdyn's Newton method converges each step to 1e-10");
+  }
+
+  // The grids the case control's DISPLACEMENT, VELOCITY or ACCELERATION sets name; none: every
+  // grid (ALL, or no request).
+  std::optional<std::vector<int>> output_grids() const {
+    std::map<int, std::vector<int>> sets;
+    for (const bulk::CaseEntry& e : deck_.case_control) {
+      if (e.key.rfind("SET ", 0) != 0) continue;
+      const auto id = bulk::parse_integer(trim_copy(e.key.substr(4)));
+      std::vector<int>& members = sets[id ? static_cast<int>(*id) : -1];
+      std::string list = e.value;
+      for (char& ch : list)
+        if (ch == ',') ch = ' ';
+      std::istringstream words(list);
+      std::optional<long long> last;
+      for (std::string w; words >> w;) {
+        if (w == "THRU") {
+          std::string to;
+          const auto end = (words >> to) ? bulk::parse_integer(to) : std::nullopt;
+          if (!last || !end) return std::nullopt;  // not a plain list: record every grid
+          for (long long k = *last + 1; k <= *end; ++k) members.push_back(static_cast<int>(k));
+          continue;
+        }
+        last = bulk::parse_integer(w);
+        if (!last) return std::nullopt;
+        members.push_back(static_cast<int>(*last));
+      }
+    }
+    std::set<int> grids;
+    bool requested = false;
+    for (const bulk::CaseEntry& e : deck_.case_control) {
+      if (e.key.rfind("DISP", 0) != 0 && e.key.rfind("VELO", 0) != 0 && e.key.rfind("ACCE", 0) != 0)
+        continue;
+      if (e.value == "NONE") continue;
+      const auto id = bulk::parse_integer(e.value);
+      if (!id || !sets.count(static_cast<int>(*id))) return std::nullopt;  // ALL
+      requested = true;
+      for (int g : sets[static_cast<int>(*id)])
+        if (grid_index_.count(g)) grids.insert(g);
+    }
+    if (!requested) return std::nullopt;
+    return std::vector<int>(grids.begin(), grids.end());
+  }
+
+  static std::string trim_copy(const std::string& s) {
+    const auto a = s.find_first_not_of(' ');
+    if (a == std::string::npos) return {};
+    return s.substr(a, s.find_last_not_of(' ') - a + 1);
   }
 
   std::map<int, std::vector<NodalLoad>> read_loads() {
@@ -842,9 +1056,14 @@ class Importer {
   std::vector<std::string> notes_;
   std::set<std::string> noted_;
   double wtmass_ = 1.0;
+  double w4_ = 0.0;  // PARAM W4 (rad/s): 0, NASTRAN's default, leaves GE out of the damping
+  std::map<int, double> material_ge_;
+  std::set<Index>
+      gap_dofs_;  // the translations the CGAPs act on  // MAT1 GE by MID, when W4 makes it damping
   bool coupled_mass_ = false;
   bool autospc_ = true;  // MSC's default
   std::map<int, const Card*> grid_cards_, materials_, properties_, element_ids_;
+  std::map<std::string, std::map<int, const Card*>> time_step_cards_;  // TSTEP, TSTEPNL by id
   std::map<int, Material> material_values_;
   std::map<std::string, std::vector<const Card*>> dmig_;
   std::map<int, std::pair<const Card*, std::size_t>> coord_cards_;  // the card, its CID field

@@ -586,11 +586,27 @@ void read_squeeze_film_damper(TableReader& t, InteractionSpec& spec, const Rotor
   spec.parameters = p;
 }
 
+// A CGAP-like gap element: node, direction, opening, closed and open stiffness (the case node,
+// when given, is read with every type's).
+void read_gap_element(TableReader& t, InteractionSpec& spec, const RotorModel& model) {
+  spec.node = node_id(t, "node", model);
+  GapElementParameters p;
+  const std::vector<double> n = t.number_list("direction");
+  if (n.size() != 3 || (n[0] == 0 && n[1] == 0 && n[2] == 0))
+    t.fail("direction", "expected [x, y, z], a non-zero vector in the global frame");
+  p.direction = Eigen::Vector3d(n[0], n[1], n[2]);
+  p.opening = t.optional_number("opening").value_or(0.0);
+  p.closed_stiffness = t.number("closed_stiffness", Check::Positive);
+  p.open_stiffness = t.optional_number("open_stiffness", Check::NonNegative).value_or(0.0);
+  spec.parameters = p;
+}
+
 std::vector<InteractionSpec> read_interactions(TableReader& root, const RotorModel& model) {
   std::vector<InteractionSpec> out;
   for (TableReader t : root.table_array("interaction")) {
-    const std::string type = t.choice("type", {"radial_gap", "gap_ring", "bladed_disk",
-                                               "nonlinear_spring", "squeeze_film_damper"});
+    const std::string type =
+        t.choice("type", {"radial_gap", "gap_ring", "bladed_disk", "nonlinear_spring",
+                          "squeeze_film_damper", "gap_element"});
     const std::string name =
         t.optional_string("name").value_or(fmt::format("{}_{}", type, out.size() + 1));
     // Names become CSV columns and HDF5 groups: letters, digits, '_' and '-' only.
@@ -610,6 +626,8 @@ std::vector<InteractionSpec> read_interactions(TableReader& root, const RotorMod
       read_bladed_disk(t, spec, model);
     } else if (type == "squeeze_film_damper") {
       read_squeeze_film_damper(t, spec, model);
+    } else if (type == "gap_element") {
+      read_gap_element(t, spec, model);
     } else {
       spec.node = node_id(t, "node", model);
       spec.parameters = NonlinearSpringParameters{t.number("k1", Check::NonNegative),
@@ -808,6 +826,7 @@ struct StudyModel {
   std::shared_ptr<const RotorModel> model;
   std::vector<std::string> notes;
   std::vector<NodalLoad> deck_loads;
+  std::vector<InteractionSpec> deck_gaps = {};
 };
 
 StudyModel read_study_model(TableReader& root, const std::string& path) {
@@ -841,8 +860,10 @@ StudyModel read_study_model(TableReader& root, const std::string& path) {
                                    "say whether they act during the run, deck_loads = \"apply\" "
                                    "(constant) or \"ignore\"",
                                    read.static_loads.size()));
-      StudyModel out{
-          std::make_shared<RotorModel>(std::move(read.model)), std::move(read.notes), {}};
+      StudyModel out{std::make_shared<RotorModel>(std::move(read.model)),
+                     std::move(read.notes),
+                     {},
+                     std::move(read.gaps)};
       if (loads == "apply") out.deck_loads = std::move(read.static_loads);
       return out;
     } catch (const InputError& e) {
@@ -900,6 +921,16 @@ Study read_study_document(const TomlDocument& document) {
   // A deck's static loads join the study's constant loads (deck_loads = "apply").
   study.loads.constant.insert(study.loads.constant.end(), model.deck_loads.begin(),
                               model.deck_loads.end());
+  // A deck's gap elements join the study's interactions.
+  for (InteractionSpec& gap : model.deck_gaps) {
+    for (const InteractionSpec& i : study.interactions)
+      if (i.name == gap.name)
+        throw InputError({document.source_name(), 0, 0}, "interaction",
+                         fmt::format("the interaction \"{}\" has the name of the model deck's "
+                                     "CGAP: name it otherwise",
+                                     gap.name));
+    study.interactions.push_back(std::move(gap));
+  }
   return study;
 }
 

@@ -32,7 +32,8 @@ std::string_view interaction_type(const InteractionSpec::Parameters& parameters)
                  [](const GapRingParameters&) { return "gap_ring"; },
                  [](const BladedDiskParameters&) { return "bladed_disk"; },
                  [](const NonlinearSpringParameters&) { return "nonlinear_spring"; },
-                 [](const SqueezeFilmDamperParameters&) { return "squeeze_film_damper"; }},
+                 [](const SqueezeFilmDamperParameters&) { return "squeeze_film_damper"; },
+                 [](const GapElementParameters&) { return "gap_element"; }},
       parameters);
 }
 
@@ -107,6 +108,9 @@ std::shared_ptr<const ForceElement> build_interaction(const InteractionSpec& spe
             },
             [&](const SqueezeFilmDamperParameters& p) -> std::shared_ptr<const ForceElement> {
               return on_casing(std::make_shared<SqueezeFilmDamper>(spec.name, node, p), casing);
+            },
+            [&](const GapElementParameters& p) -> std::shared_ptr<const ForceElement> {
+              return on_casing(std::make_shared<GapElement>(spec.name, node, p), casing);
             }},
         spec.parameters);
   } catch (const ModelError& e) {  // the element's own checks: say which interaction

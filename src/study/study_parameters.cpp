@@ -121,6 +121,14 @@ const Field<NonlinearSpringParameters> kNonlinearSpring[] = {
     {"k3", [](const auto& p) { return p.k3; }, [](auto& p, double v) { p.k3 = v; }},
 };
 
+const Field<GapElementParameters> kGapElement[] = {
+    {"opening", [](const auto& p) { return p.opening; }, [](auto& p, double v) { p.opening = v; }},
+    {"closed_stiffness", [](const auto& p) { return p.closed_stiffness; },
+     [](auto& p, double v) { p.closed_stiffness = v; }},
+    {"open_stiffness", [](const auto& p) { return p.open_stiffness; },
+     [](auto& p, double v) { p.open_stiffness = v; }},
+};
+
 const Field<SqueezeFilmDamperParameters> kSqueezeFilmDamper[] = {
     {"radius", [](const auto& p) { return p.radius; }, [](auto& p, double v) { p.radius = v; }},
     {"length", [](const auto& p) { return p.length; }, [](auto& p, double v) { p.length = v; }},
@@ -206,6 +214,8 @@ Slot interaction_slot(std::string_view path, Study& study, const std::vector<Key
           return field_slot(path, p, kNonlinearSpring, key, type);
         if constexpr (std::is_same_v<P, SqueezeFilmDamperParameters>)
           return field_slot(path, p, kSqueezeFilmDamper, key, type);
+        if constexpr (std::is_same_v<P, GapElementParameters>)
+          return field_slot(path, p, kGapElement, key, type);
       },
       spec.parameters);
 }

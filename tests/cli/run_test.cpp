@@ -388,4 +388,26 @@ TEST_F(RunCommand, BadStudyNamesFileLineAndKey) {
   EXPECT_NE(output.find("'output.colour': unknown key"), std::string::npos) << output;
 }
 
+TEST_F(RunCommand, ATransientDeckRunsAsItsOwnStudy) {
+  // MSC's V12902 (SOL 129, a CGAP impact, two subcases) run from the deck alone: its units are
+  // stated, its steps, initial velocities and gap come from the deck.
+  const std::string deck =
+      std::string(RUBDYN_TEST_DATA_DIR) + "/nastran/msc_v12902_gap_impact/v12902.bdf";
+  const auto [status, output] =
+      rubdyn("run " + deck + " --units SI --no-pictures -o " + (dir / "out").string());
+  ASSERT_EQ(status, 0) << output;
+  EXPECT_NE(output.find("SOL 129 runs as rubdyn's direct transient"), std::string::npos) << output;
+  EXPECT_NE(output.find("step 0.025 s, 200 steps nominal"), std::string::npos) << output;
+  const nlohmann::json sum = summary();
+  EXPECT_EQ(sum["status"], "completed");
+  EXPECT_NE(read_text(dir / "out" / "interactions.csv").find("cgap_899_fx_N"), std::string::npos);
+  // Without --units, and a deck of another SOL, are refused with what to do.
+  EXPECT_NE(rubdyn("run " + deck).second.find("--units SI or --units in-lbf-s"), std::string::npos);
+  const std::string modes =
+      std::string(RUBDYN_TEST_DATA_DIR) + "/nastran/cofe_svanberg_cantilever/cbar/modes.dat";
+  const auto [refused, why] = rubdyn("run " + modes + " --units SI");
+  EXPECT_EQ(refused, 1);
+  EXPECT_NE(why.find("is not a transient: `rubdyn modes"), std::string::npos) << why;
+}
+
 }  // namespace

@@ -54,15 +54,17 @@ class FrameBeam final : public Element {
   /// Between nodes `node_a` and `node_b` at `position_a`, `position_b` (length unit, global
   /// frame); the beam runs between its ends, the positions plus `offsets`. Throws ModelError for
   /// coincident ends, an orientation vector along the axis, a negative section property or a
-  /// non-positive modulus.
+  /// non-positive modulus. `loss_factor`: the beam's own structural loss factor g_e ≥ 0
+  /// (Element::loss_factor; NASTRAN's MAT1 GE).
   FrameBeam(Index node_a, Index node_b, const Vector3& position_a, const Vector3& position_b,
             const Vector3& orientation, BeamSection section, Material material,
-            BeamMassOptions mass_options = {}, BeamOffsets offsets = {});
+            BeamMassOptions mass_options = {}, BeamOffsets offsets = {}, double loss_factor = 0.0);
 
   std::string_view kind() const override { return "beam"; }
   Matrix mass() const override;
   Matrix stiffness() const override;
   bool carries_structural_damping() const override { return true; }
+  double loss_factor() const override { return loss_factor_; }
 
   double length() const { return length_; }
   const BeamSection& section() const { return section_; }
@@ -84,6 +86,7 @@ class FrameBeam final : public Element {
   Material material_;
   BeamMassOptions mass_options_;
   BeamOffsets offsets_;
+  double loss_factor_ = 0.0;
   double phi1_ = 0.0;  ///< shear parameters 12 E I / (K G A L²) of planes 1 and 2
   double phi2_ = 0.0;
 };

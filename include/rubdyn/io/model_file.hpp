@@ -9,6 +9,7 @@
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/model/loads.hpp"
 #include "rubdyn/model/rotor_model.hpp"
+#include "rubdyn/study/study.hpp"
 
 namespace rubdyn {
 
@@ -18,6 +19,9 @@ struct ModelFile {
   std::vector<std::string> notes;
   /// A deck's static loads: the FORCE/MOMENT set its case control's LOAD = n chooses.
   std::vector<NodalLoad> static_loads;
+  /// A deck's gap elements (CGAP): nonlinear, so a transient study's interactions; the linear
+  /// analyses leave them out (the notes say so).
+  std::vector<InteractionSpec> gaps = {};
 };
 
 /// Reads `path`. A deck (.bdf, .dat, .nas, .blk) needs `deck_units`, the unit system its numbers

@@ -11,11 +11,29 @@
 #include <string_view>
 #include <vector>
 
+#include "rubdyn/core/error.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/model/loads.hpp"
 #include "rubdyn/model/rotor_model.hpp"
+#include "rubdyn/study/study.hpp"
 
 namespace rubdyn {
+
+/// One TIC entry: a DOF's displacement and velocity at t = 0 (global DOF; length or rad, per s).
+struct DeckInitialValue {
+  Index dof = 0;
+  double displacement = 0;
+  double velocity = 0;
+};
+
+/// One interval of a transient's steps: a TSTEP line or a TSTEPNL card.
+struct DeckTimeSteps {
+  std::string card;      ///< "TSTEPNL 10"
+  int steps = 0;         ///< N (NDT)
+  double step = 0;       ///< DT (s)
+  int output_every = 1;  ///< NO
+  SourceLocation where;
+};
 
 struct NastranImport {
   RotorModel model;
@@ -26,6 +44,16 @@ struct NastranImport {
   /// FORCE and MOMENT sets by their SID (global DOF, force or moment unit).
   std::map<int, std::vector<NodalLoad>> load_sets;
   std::optional<int> load_set;  ///< case control LOAD = n
+  /// CGAP + PGAP as gap elements between their grids, named "cgap_<EID>" (study interactions:
+  /// a transient's nonlinear elements, not the linear model's).
+  std::vector<InteractionSpec> gaps = {};
+  std::map<int, std::vector<DeckInitialValue>> initial_sets = {};  ///< TIC sets by SID
+  std::optional<int> initial_set = {};                             ///< case control IC = n
+  /// The subcases' time steps in order (each subcase's TSTEP or TSTEPNL): one run through them.
+  std::vector<DeckTimeSteps> time_steps = {};
+  /// The grids that DISPLACEMENT, VELOCITY or ACCELERATION requests name by their SETs; none:
+  /// every grid (ALL, or no request).
+  std::optional<std::vector<int>> output_grids = {};
 };
 
 /// True if `path` ends in .bdf, .dat, .nas or .blk (any case): a deck, not a TOML model.

@@ -15,6 +15,7 @@
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/interaction/bladed_disk.hpp"
 #include "rubdyn/interaction/force_element.hpp"
+#include "rubdyn/interaction/gap_element.hpp"
 #include "rubdyn/interaction/gap_ring.hpp"
 #include "rubdyn/interaction/nonlinear_spring.hpp"
 #include "rubdyn/interaction/radial_gap.hpp"
@@ -31,8 +32,9 @@ namespace rubdyn {
 /// One interaction element of a study: which model, its parameters (in the model's units) and
 /// where it acts, by the user's node ids.
 struct InteractionSpec {
-  using Parameters = std::variant<RadialGapParameters, GapRingParameters, BladedDiskParameters,
-                                  NonlinearSpringParameters, SqueezeFilmDamperParameters>;
+  using Parameters =
+      std::variant<RadialGapParameters, GapRingParameters, BladedDiskParameters,
+                   NonlinearSpringParameters, SqueezeFilmDamperParameters, GapElementParameters>;
   /// Letters, digits, '_' and '-' (it names CSV columns and HDF5 groups); unique in a study.
   std::string name;
   int node = 0;                  ///< the rotor node id the element acts on
@@ -45,7 +47,7 @@ struct InteractionSpec {
 };
 
 /// The element type's name as in study files: "radial_gap", "gap_ring", "bladed_disk",
-/// "nonlinear_spring" or "squeeze_film_damper".
+/// "nonlinear_spring", "squeeze_film_damper" or "gap_element".
 std::string_view interaction_type(const InteractionSpec::Parameters& parameters);
 
 struct Study {

@@ -1,0 +1,37 @@
+// A NASTRAN deck's own analysis: what its SOL is in rubdyn, and a transient deck (SOL 109, 112,
+// 129, 400) as a study — its model, gap elements (CGAP), initial conditions (TIC, IC) and time
+// steps (TSTEP, TSTEPNL, its subcases in turn), so that `rubdyn run DECK` runs what NASTRAN would.
+// docs/nastran.md §6 lists the mapping.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "rubdyn/core/units.hpp"
+#include "rubdyn/io/nastran_import.hpp"
+#include "rubdyn/study/study.hpp"
+
+namespace rubdyn {
+
+/// The rubdyn analysis a solution sequence maps to.
+enum class DeckAnalysis { Static, Modes, FrequencyResponse, Transient, None };
+
+struct DeckSolution {
+  DeckAnalysis analysis = DeckAnalysis::None;
+  std::string name;     ///< NASTRAN's name of the sequence ("SEMODES"), or the SOL as written
+  std::string command;  ///< the rubdyn command that runs it ("modes"); empty for None
+  std::string reason;   ///< None: why rubdyn has no matching analysis
+};
+
+/// SOL's value as written ("103", "SEMODES", "NLTRAN"); std::nullopt: the deck has no SOL.
+DeckSolution deck_solution(const std::optional<std::string>& sol);
+
+/// The transient study a deck describes. Throws InputError at the deck when its SOL is not a
+/// transient (naming the command that runs it), when it has no time steps, or when its
+/// subcases step at different DT or NO, and for a TIC on a fixed DOF or an IC set it lacks.
+Study deck_study(const NastranImport& deck, const std::string& path);
+
+/// Reads the deck at `path` (its numbers in `units`) and makes its study.
+Study read_deck_study(const std::string& path, UnitSystem units);
+
+}  // namespace rubdyn

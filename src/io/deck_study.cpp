@@ -1,0 +1,160 @@
+#include "rubdyn/io/deck_study.hpp"
+
+#include <fmt/format.h>
+#include <algorithm>
+#include <filesystem>
+#include <set>
+
+#include "rubdyn/core/error.hpp"
+
+namespace rubdyn {
+namespace {
+
+struct SolutionEntry {
+  const char* number;
+  const char* name;
+  DeckAnalysis analysis;
+  const char* command_or_reason;
+};
+
+// NASTRAN's structured solution sequences by number and name.
+constexpr SolutionEntry kSolutions[] = {
+    {"101", "SESTATIC", DeckAnalysis::Static, "static"},
+    {"103", "SEMODES", DeckAnalysis::Modes, "modes"},
+    {"105", "SEBUCKL", DeckAnalysis::None, "buckling: rubdyn has no buckling analysis"},
+    {"106", "NLSTATIC", DeckAnalysis::None,
+     "nonlinear statics: rubdyn's static analysis is linear"},
+    {"107", "SEDCEIG", DeckAnalysis::Modes, "modes"},
+    {"108", "SEDFREQ", DeckAnalysis::FrequencyResponse, "frf"},
+    {"109", "SEDTRAN", DeckAnalysis::Transient, "run"},
+    {"110", "SEMCEIG", DeckAnalysis::Modes, "modes"},
+    {"111", "SEMFREQ", DeckAnalysis::FrequencyResponse, "frf"},
+    {"112", "SEMTRAN", DeckAnalysis::Transient, "run"},
+    {"129", "NLTRAN", DeckAnalysis::Transient, "run"},
+    {"144", "AESTAT", DeckAnalysis::None, "static aeroelasticity is outside rubdyn"},
+    {"145", "SEFLUTTR", DeckAnalysis::None, "flutter is outside rubdyn"},
+    {"146", "SEAERO", DeckAnalysis::None, "dynamic aeroelasticity is outside rubdyn"},
+    {"153", "NLSCSH", DeckAnalysis::None, "heat transfer is outside rubdyn"},
+    {"159", "NLTCSH", DeckAnalysis::None, "heat transfer is outside rubdyn"},
+    {"200", "DESOPT", DeckAnalysis::None, "design optimisation is outside rubdyn"},
+    {"400", "NONLIN", DeckAnalysis::Transient, "run"},
+};
+
+[[noreturn]] void fail(const std::string& path, const std::string& key, const std::string& what) {
+  throw InputError({path, 0, 0}, key, what);
+}
+
+}  // namespace
+
+DeckSolution deck_solution(const std::optional<std::string>& sol) {
+  if (!sol) return {DeckAnalysis::None, "", "", "the deck has no SOL statement"};
+  for (const SolutionEntry& e : kSolutions)
+    if (*sol == e.number || *sol == e.name) {
+      if (e.analysis == DeckAnalysis::None) return {e.analysis, e.name, "", e.command_or_reason};
+      return {e.analysis, e.name, e.command_or_reason, ""};
+    }
+  return {DeckAnalysis::None, *sol, "",
+          fmt::format("SOL {}: rubdyn has no matching analysis", *sol)};
+}
+
+Study deck_study(const NastranImport& deck, const std::string& path) {
+  const DeckSolution sol = deck_solution(deck.solution);
+  if (sol.analysis != DeckAnalysis::Transient) {
+    const std::string sequence = deck.solution ? "SOL " + *deck.solution : "the deck";
+    if (sol.analysis == DeckAnalysis::None)
+      fail(path, "SOL", fmt::format("{} is not a transient: {}", sequence, sol.reason));
+    fail(path, "SOL",
+         fmt::format("{} ({}) is not a transient: `rubdyn {} {} --units ...` runs it", sequence,
+                     sol.name, sol.command, path));
+  }
+  if (deck.time_steps.empty())
+    fail(path, "TSTEP",
+         fmt::format("SOL {} needs its time steps: a case control TSTEPNL = n (TSTEP = n for "
+                     "SOL 109 and 112) that names a TSTEPNL or TSTEP card",
+                     *deck.solution));
+  if ((sol.name == "SEDTRAN" || sol.name == "SEMTRAN") && !deck.gaps.empty())
+    fail(path, "SOL",
+         fmt::format("SOL {} is a linear transient, in which NASTRAN holds a CGAP at its initial "
+                     "stiffness; rubdyn's gap element opens and closes: give SOL 129 (NLTRAN) to "
+                     "run the gaps as NASTRAN's nonlinear transient does",
+                     *deck.solution));
+  if (deck.load_set)
+    fail(path, "LOAD",
+         "the case control's LOAD = n (a static load) is not applied in a transient: take it "
+         "out, or run the deck's statics with `rubdyn static`");
+  const DeckTimeSteps& first = deck.time_steps.front();
+  Study study;
+  study.path = path;
+  study.model = std::make_shared<const RotorModel>(deck.model);
+  study.title = deck.model.name();
+  study.model_notes = deck.notes;
+  TransientSettings& t = study.transient;
+  t.duration = 0;
+  for (const DeckTimeSteps& s : deck.time_steps) {
+    // One fixed step for the whole run: rubdyn's step does not change between intervals.
+    if (s.step != first.step || s.output_every != first.output_every)
+      throw InputError(
+          s.where, s.card,
+          fmt::format("DT {:g} s and NO {} differ from {}'s ({:g} s, {}): rubdyn runs "
+                      "one step and output interval through the subcases",
+                      s.step, s.output_every, first.card, first.step, first.output_every));
+    t.duration += s.steps * s.step;
+  }
+  t.scheme = TimeScheme::newmark_average_acceleration();
+  t.control.time_step = first.step;
+  t.control.adaptive = false;
+  t.record_every = first.output_every;
+  study.interactions = deck.gaps;
+
+  // TIC's values, for the set that IC chooses.
+  if (deck.initial_set) {
+    const auto set = deck.initial_sets.find(*deck.initial_set);
+    if (set == deck.initial_sets.end())
+      fail(path, "IC",
+           fmt::format("the case control chooses IC = {}, but no TIC has that set id",
+                       *deck.initial_set));
+    t.initial = TransientSettings::Initial::Given;
+    t.q0 = Vector::Zero(deck.model.dof_count());
+    t.v0 = Vector::Zero(deck.model.dof_count());
+    for (const DeckInitialValue& v : set->second) {
+      if (deck.model.is_fixed(v.dof))
+        fail(path, "TIC",
+             fmt::format("TIC {} gives {}, which is fixed (SPC or GRID PS)", *deck.initial_set,
+                         deck.model.describe_dof(v.dof)));
+      t.q0[v.dof] = v.displacement;
+      t.v0[v.dof] = v.velocity;
+    }
+  } else if (!deck.initial_sets.empty()) {
+    study.model_notes.push_back(
+        fmt::format("TIC set {} not chosen by an IC = n: the run starts at rest",
+                    deck.initial_sets.begin()->first));
+  }
+
+  // What is recorded: the grids of the output requests, else every DOF and the grids the gaps
+  // and initial conditions act on.
+  std::set<Index> probes;
+  if (deck.output_grids) {
+    for (int id : *deck.output_grids) probes.insert(deck.model.node_index(id));
+  } else {
+    t.record_all_dofs = true;
+    for (const InteractionSpec& g : deck.gaps) {
+      probes.insert(deck.model.node_index(g.node));
+      if (g.case_node) probes.insert(deck.model.node_index(*g.case_node));
+    }
+  }
+  t.probe_nodes.assign(probes.begin(), probes.end());
+  study.model_notes.push_back(fmt::format(
+      "SOL {} runs as rubdyn's direct transient: Newmark's average acceleration at the fixed "
+      "step DT = {:g} s for {:g} s through {} interval(s), output every {} step(s)",
+      *deck.solution, first.step, t.duration, deck.time_steps.size(), first.output_every));
+  if (sol.name == "SEMTRAN")
+    study.model_notes.push_back(
+        "SOL 112 is NASTRAN's modal transient: rubdyn integrates every DOF (no modal truncation)");
+  return study;
+}
+
+Study read_deck_study(const std::string& path, UnitSystem units) {
+  return deck_study(import_nastran_deck(path, units), path);
+}
+
+}  // namespace rubdyn

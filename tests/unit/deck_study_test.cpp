@@ -1,0 +1,128 @@
+// A NASTRAN deck's own analysis (io/deck_study.hpp): SOL mapped to a rubdyn command or refused
+// with a reason, and a transient deck read as its study — subcases' time steps in turn, TIC
+// through IC, CGAPs as gap elements, output SETs as probes — with each error at its card.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "rubdyn/core/error.hpp"
+#include "rubdyn/io/deck_study.hpp"
+#include "rubdyn/io/nastran_import.hpp"
+
+namespace rubdyn {
+namespace {
+
+// A rod along x from a clamped grid 1 to grid 2, a mass at grid 3 beside grid 2, a CGAP from 2
+// to 3 (grids apart: along the line between them).
+std::string deck(const std::string& executive, const std::string& cases,
+                 const std::string& extra = "") {
+  return executive + "\nCEND\nSPC = 1\n" + cases +
+         "\nBEGIN BULK\n"
+         "GRID,1,,0.,0.,0.,,23456\n"
+         "GRID,2,,1.,0.,0.,,23456\n"
+         "GRID,3,,1.5,0.,0.,,23456\n"
+         "CONROD,10,1,2,7,1.-4\n"
+         "MAT1,7,2.+11,,.3,7800.,,,.01\n"
+         "CONM2,20,3,,5.\n"
+         "CGAP,30,31,2,3\n"
+         "PGAP,31,.002,,1.+8\n"
+         "SPC1,1,1,1\n"
+         "TSTEPNL,5,100,1.-4,2\n"
+         "TSTEPNL,6,50,1.-4,2\n"
+         "TIC,8,3,1,,-2.\n" +
+         extra + "ENDDATA\n";
+}
+
+const std::string kSubcases = "SUBCASE 1\nIC = 8\nTSTEPNL = 5\nSUBCASE 2\nTSTEPNL = 6\n";
+
+Study study(const std::string& text) {
+  return deck_study(import_nastran_string(text, "t.bdf", UnitSystem::SI), "t.bdf");
+}
+
+std::string error(const std::string& text) {
+  try {
+    study(text);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(DeckSolutions, EachSolIsMappedOrRefusedWithItsReason) {
+  EXPECT_EQ(deck_solution(std::string("103")).command, "modes");
+  EXPECT_EQ(deck_solution(std::string("SEMODES")).command, "modes");
+  EXPECT_EQ(deck_solution(std::string("101")).analysis, DeckAnalysis::Static);
+  EXPECT_EQ(deck_solution(std::string("111")).command, "frf");
+  for (const char* t : {"109", "112", "129", "NLTRAN", "400"})
+    EXPECT_EQ(deck_solution(std::string(t)).analysis, DeckAnalysis::Transient) << t;
+  EXPECT_EQ(deck_solution(std::string("106")).analysis, DeckAnalysis::None);
+  EXPECT_NE(deck_solution(std::string("106")).reason.find("linear"), std::string::npos);
+  EXPECT_NE(deck_solution(std::string("700")).reason.find("no matching analysis"),
+            std::string::npos);
+  EXPECT_EQ(deck_solution(std::nullopt).analysis, DeckAnalysis::None);
+}
+
+TEST(DeckStudies, ATransientDeckRunsItsSubcasesInTurnFromItsInitialState) {
+  const Study s = study(deck("SOL 129", kSubcases + "SET 4 = 2 THRU 3\nDISP = 4\n"));
+  EXPECT_DOUBLE_EQ(s.transient.duration, 150 * 1e-4);  // 100 + 50 steps of DT
+  EXPECT_EQ(s.transient.control.time_step, 1e-4);
+  EXPECT_EQ(s.transient.record_every, 2);
+  EXPECT_EQ(s.transient.initial, TransientSettings::Initial::Given);
+  EXPECT_EQ(s.transient.v0[global_dof(2, Dof::Ux)], -2.0);
+  EXPECT_EQ(s.transient.v0.cwiseAbs().sum(), 2.0);
+  ASSERT_EQ(s.interactions.size(), 1u);
+  const auto& g = std::get<GapElementParameters>(s.interactions[0].parameters);
+  EXPECT_EQ(g.direction, Eigen::Vector3d(0.5, 0, 0));  // GA → GB
+  EXPECT_EQ(g.opening, 0.002);
+  EXPECT_EQ(g.open_stiffness, 1e-6);  // 1e-14 KA
+  EXPECT_EQ(s.transient.probe_nodes, (std::vector<Index>{1, 2}));
+  // MAT1's GE is not damping without PARAM W4; with it, (GE / W4) K.
+  EXPECT_TRUE(std::holds_alternative<NoDamping>(s.model->damping()));
+  const Study damped = study(deck("SOL 129", kSubcases, "PARAM,W4,100.\n"));
+  EXPECT_EQ(*std::get<StructuralDamping>(damped.model->damping()).reference_frequency, 100.0);
+  EXPECT_EQ(damped.model->elements().front()->loss_factor(), 0.01);
+  // No output request: every DOF is recorded, the gap's grids are the probes.
+  const Study all = study(deck("SOL 129", kSubcases));
+  EXPECT_TRUE(all.transient.record_all_dofs);
+  EXPECT_EQ(all.transient.probe_nodes, (std::vector<Index>{1, 2}));
+  // One TSTEPNL above the subcases serves them all; without IC the run starts at rest.
+  const Study one = study(deck("SOL 129", "TSTEPNL = 6\n"));
+  EXPECT_DOUBLE_EQ(one.transient.duration, 50 * 1e-4);
+  EXPECT_EQ(one.transient.initial, TransientSettings::Initial::Rest);
+}
+
+TEST(DeckStudies, WhatCannotRunAsNastranWouldIsAnErrorAtItsCard) {
+  EXPECT_NE(error(deck("SOL 103", kSubcases)).find("`rubdyn modes t.bdf --units"),
+            std::string::npos);
+  EXPECT_NE(error(deck("SOL 106", kSubcases)).find("nonlinear statics"), std::string::npos);
+  EXPECT_NE(error(deck("SOL 109", kSubcases)).find("give SOL 129"), std::string::npos);
+  EXPECT_NE(error(deck("SOL 129", "IC = 8\n")).find("needs its time steps"), std::string::npos);
+  EXPECT_NE(error(deck("SOL 129", "TSTEPNL = 9\n")).find("there is no TSTEPNL 9"),
+            std::string::npos);
+  EXPECT_NE(error(deck("SOL 129", "IC = 3\nTSTEPNL = 5\n")).find("no TIC has that set id"),
+            std::string::npos);
+  EXPECT_NE(error(deck("SOL 129", "DLOAD = 2\nTSTEPNL = 5\n")).find("DLOAD"), std::string::npos);
+  // Subcases stepping differently, a TIC on a clamped DOF, friction in the gap.
+  const std::string steps =
+      deck("SOL 129", kSubcases)
+          .replace(deck("SOL 129", kSubcases).find("TSTEPNL,6,50,1.-4"), 17, "TSTEPNL,6,50,2.-4");
+  EXPECT_NE(error(steps).find("'TSTEPNL 6': DT 0.0002 s and NO 2 differ"), std::string::npos)
+      << error(steps);
+  EXPECT_NE(error(deck("SOL 129", kSubcases, "TIC,8,1,1,,1.\n")).find("node 1 ux, which is fixed"),
+            std::string::npos);
+  std::string friction = deck("SOL 129", kSubcases);
+  friction.replace(friction.find("PGAP,31,.002,,1.+8"), 18, "PGAP,31,.002,,1.+8,,,.3");
+  EXPECT_NE(error(friction).find("t.bdf:18:1: 'PGAP 31 field 8 (MU1)': friction"),
+            std::string::npos)
+      << error(friction);
+  std::string preload = deck("SOL 129", kSubcases);
+  preload.replace(preload.find("PGAP,31,.002,,1.+8"), 18, "PGAP,31,.002,5.,1.+8");
+  EXPECT_NE(error(preload).find("'PGAP 31 field 4 (F0)': a preload"), std::string::npos)
+      << error(preload);
+  std::string coincident = deck("SOL 129", kSubcases);
+  coincident.replace(coincident.find("GRID,3,,1.5"), 11, "GRID,3,,1.0");
+  EXPECT_NE(error(coincident).find("GA and GB coincide: give CID"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rubdyn

@@ -1,0 +1,124 @@
+// A NASTRAN transient deck run as NASTRAN would: MSC's verification problem V12902 (SOL 129, a
+// CGAP impact on a CONROD bar; tests/data/nastran/msc_v12902_gap_impact, results from MSC's
+// published OP2). `rubdyn run DECK` reads its study the same way (read_deck_study).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "rubdyn/io/deck_study.hpp"
+#include "rubdyn/study/run.hpp"
+
+namespace rubdyn {
+namespace {
+
+const std::string kCase = std::string(RUBDYN_TEST_DATA_DIR) + "/nastran/msc_v12902_gap_impact/";
+
+nlohmann::json expected() {
+  std::ifstream in(kCase + "expected.json");
+  return nlohmann::json::parse(in)["results"];
+}
+
+std::size_t probe(const TransientResult& r, const Study& s, int id) {
+  const Index node = s.model->node_index(id);
+  const auto it = std::find(r.probe_nodes.begin(), r.probe_nodes.end(), node);
+  EXPECT_NE(it, r.probe_nodes.end()) << "grid " << id << " is not recorded";
+  return static_cast<std::size_t>(it - r.probe_nodes.begin());
+}
+
+TEST(V12902GapImpact, TheDeckIsReadAsNastransRun) {
+  const Study s = read_deck_study(kCase + "v12902.bdf", UnitSystem::SI);
+  // Two subcases of 120 and 80 steps of 0.025 s, one run; output every step.
+  EXPECT_DOUBLE_EQ(s.transient.duration, 5.0);
+  EXPECT_DOUBLE_EQ(s.transient.control.time_step, 0.025);
+  EXPECT_FALSE(s.transient.control.adaptive);
+  EXPECT_EQ(s.transient.record_every, 1);
+  // TIC 1 (IC = 1): grids 21 and 99 at −0.1 along x.
+  ASSERT_EQ(s.transient.initial, TransientSettings::Initial::Given);
+  EXPECT_EQ(s.transient.v0.cwiseAbs().sum(), 0.2);
+  EXPECT_EQ(s.transient.v0[global_dof(s.model->node_index(99), Dof::Ux)], -0.1);
+  // The CGAP between the coincident grids 21 and 99, along CID 0's x axis.
+  ASSERT_EQ(s.interactions.size(), 1u);
+  const auto& gap = std::get<GapElementParameters>(s.interactions[0].parameters);
+  EXPECT_EQ(s.interactions[0].name, "cgap_899");
+  EXPECT_EQ(s.interactions[0].node, 21);
+  EXPECT_EQ(*s.interactions[0].case_node, 99);
+  EXPECT_EQ(gap.direction, Eigen::Vector3d::UnitX());
+  EXPECT_EQ(gap.closed_stiffness, 1e5);
+  EXPECT_EQ(gap.open_stiffness, 1e-9);  // NASTRAN's default KB = 1e-14 KA
+  // MAT1 GE = 0.002 with W4 = 1.570796 rad/s: C = (GE / W4) K of the rods.
+  const auto* damping = std::get_if<StructuralDamping>(&s.model->damping());
+  ASSERT_NE(damping, nullptr);
+  EXPECT_EQ(*damping->reference_frequency, 1.570796);
+  // The output requests' SETs: grids 21 and 99.
+  EXPECT_EQ(s.transient.probe_nodes.size(), 2u);
+  EXPECT_FALSE(s.transient.record_all_dofs);
+}
+
+// The mass (10) strikes the bar's free end (the bar's own mass is 10) through a stiff gap: the
+// end is pushed in, the wave runs to the clamp and back, and at about 2 s the returning wave
+// throws the mass off; after 3.1 s it flies free. With KA = 1e5 the gap's own mode (about
+// 780 rad/s, ω h ≈ 20) is far beyond the step: both NASTRAN's run and this one resolve the
+// impact on average only, and its chatter depends on the scheme (a run at h/10 shows force
+// spikes of 7 that neither sees). So the comparison is of the motion and the force's envelope,
+// to the tolerances below, each measured with margin.
+TEST(V12902GapImpact, ReproducesNastransImpactAndRebound) {
+  const Study s = read_deck_study(kCase + "v12902.bdf", UnitSystem::SI);
+  const TransientResult r = run(s);
+  ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
+  ASSERT_EQ(r.time.size(), 201u);
+  const nlohmann::json e = expected();
+  const auto& series = e["displacement_velocity_series"];
+  const std::size_t end = probe(r, s, 21), mass = probe(r, s, 99);
+
+  // The push-in (0-2 s, before the rebound): both grids' displacement to 1.5 % of its peak
+  // (measured: 0.63 %; the bar's mass is consistent, NASTRAN's COUPMASS 1).
+  const double peak = 0.0896;
+  double worst = 0;
+  for (std::size_t k = 0; k <= 80; ++k) {
+    EXPECT_NEAR(r.time[k], series["time"][k].get<double>(), 1e-12);
+    worst = std::max({worst,
+                      std::abs(r.probe_displacement[end](static_cast<Index>(k), 0) -
+                               series["disp_T1_grid21"][k].get<double>()),
+                      std::abs(r.probe_displacement[mass](static_cast<Index>(k), 0) -
+                               series["disp_T1_grid99"][k].get<double>())});
+  }
+  EXPECT_LT(worst, 0.015 * peak);
+
+  // The gap's compression F = −(its force on grid 21)·x, NASTRAN's "compression positive".
+  const Matrix& load = r.interactions.at(0).load;
+  Index at = 0;
+  for (Index k = 0; k < load.rows(); ++k)
+    if (-load(k, 0) > -load(at, 0)) at = k;
+  const double peak_force = -load(at, 0);
+  // NASTRAN: 1.80982 at 2.175 s. Measured: 1.8456 (2.0 %) at 2.100 s.
+  EXPECT_NEAR(peak_force, e["summary"]["peak_gap_force"].get<double>(), 0.04 * 1.80982);
+  EXPECT_NEAR(r.time[static_cast<std::size_t>(at)], 2.175, 0.1);
+  // The last contact: NASTRAN's force is last positive at 3.100 s. Measured: 3.000 s (4 steps
+  // earlier, the chatter's last bounce).
+  Index last = 0;
+  for (Index k = 0; k < load.rows(); ++k)
+    if (-load(k, 0) > 1e-6) last = k;
+  EXPECT_NEAR(r.time[static_cast<std::size_t>(last)], 3.1, 0.15);
+
+  // The flight after it: the mass's velocity and both positions at 5 s. Measured: 0.07062
+  // (NASTRAN 0.07128, 0.9 %), 0.09801 (0.09549) and 0.04297 (0.04558): the positions carry the
+  // separation's 0.1 s.
+  const Index final = load.rows() - 1;
+  const double v_mass = r.probe_velocity[mass](final, 0);
+  EXPECT_NEAR(v_mass, e["summary"]["final_velocity_grid99"].get<double>(), 0.03 * 0.0713);
+  EXPECT_NEAR(r.probe_displacement[mass](final, 0), e["summary"]["disp_at_5s"]["grid99"], 0.003);
+  EXPECT_NEAR(r.probe_displacement[end](final, 0), e["summary"]["disp_at_5s"]["grid21"], 0.004);
+  std::printf(
+      "peak %.6g at %.4g s, last contact %.4g s, v99(5) %.6g, u99(5) %.6g, u21(5) %.6g, "
+      "push-in error %.3g of the peak\n",
+      peak_force, r.time[static_cast<std::size_t>(at)], r.time[static_cast<std::size_t>(last)],
+      v_mass, r.probe_displacement[mass](final, 0), r.probe_displacement[end](final, 0),
+      worst / peak);
+}
+
+}  // namespace
+}  // namespace rubdyn
