@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include "rubdyn/core/error.hpp"
@@ -105,6 +107,7 @@ Study deck_study(const NastranImport& deck, const std::string& path) {
   t.control.adaptive = false;
   t.record_every = first.output_every;
   study.interactions = deck.gaps;
+  study.loads.constant = sample_dynamic_loads(deck.dynamic_loads, first.step, t.duration);
 
   // TIC's values, for the set that IC chooses.
   if (deck.initial_set) {
@@ -143,6 +146,11 @@ Study deck_study(const NastranImport& deck, const std::string& path) {
     }
   }
   t.probe_nodes.assign(probes.begin(), probes.end());
+  if (!deck.dynamic_loads.empty())
+    study.model_notes.push_back(fmt::format(
+        "DLOAD: {} dynamic load entries on {} DOF(s), taken at every step time as NASTRAN "
+        "takes them",
+        deck.dynamic_loads.size(), study.loads.constant.size()));
   study.model_notes.push_back(fmt::format(
       "SOL {} runs as rubdyn's direct transient: Newmark's average acceleration at the fixed "
       "step DT = {:g} s for {:g} s through {} interval(s), output every {} step(s)",
@@ -151,6 +159,24 @@ Study deck_study(const NastranImport& deck, const std::string& path) {
     study.model_notes.push_back(
         "SOL 112 is NASTRAN's modal transient: rubdyn integrates every DOF (no modal truncation)");
   return study;
+}
+
+// A fixed-step scheme reads a load only at the step times: sampled there, the integrator sees
+// what NASTRAN's does.
+std::vector<NodalLoad> sample_dynamic_loads(const std::vector<DeckDynamicLoad>& loads, double step,
+                                            double duration) {
+  if (loads.empty()) return {};
+  const auto count = static_cast<std::size_t>(std::llround(duration / step));
+  std::vector<double> times(count + 1);
+  for (std::size_t k = 0; k <= count; ++k) times[k] = static_cast<double>(k) * step;
+  std::map<Index, std::vector<double>> values;
+  for (const DeckDynamicLoad& l : loads) {
+    std::vector<double>& v = values.try_emplace(l.dof, count + 1, 0.0).first->second;
+    for (std::size_t k = 0; k <= count; ++k) v[k] += l.amplitude * l.function.at(times[k]);
+  }
+  std::vector<NodalLoad> out;
+  for (auto& [dof, v] : values) out.emplace_back(dof, PiecewiseLinear(times, std::move(v)));
+  return out;
 }
 
 Study read_deck_study(const std::string& path, UnitSystem units) {

@@ -39,7 +39,13 @@ ModelFile read_model_or_deck(const std::string& path, std::optional<UnitSystem> 
     deck.notes.push_back(
         "TSTEP, TSTEPNL and TIC are a transient's controls: `rubdyn run DECK` follows them; a "
         "study that names the deck as its model gives its own [transient]");
-  return {std::move(deck.model), std::move(deck.notes), std::move(loads), std::move(deck.gaps)};
+  if (!deck.dynamic_loads.empty())
+    deck.notes.push_back(fmt::format(
+        "DLOAD selects {} dynamic load entries: a transient's (`rubdyn run DECK`, or a study with "
+        "deck_loads = \"apply\"); modes, static and unbalance runs leave them out",
+        deck.dynamic_loads.size()));
+  return {std::move(deck.model), std::move(deck.notes), std::move(loads), std::move(deck.gaps),
+          std::move(deck.dynamic_loads)};
 }
 
 }  // namespace rubdyn

@@ -13,6 +13,7 @@
 #include <Eigen/Geometry>
 
 #include "io/detail/bulk_data.hpp"
+#include "io/detail/nastran_dynamic_loads.hpp"
 #include "rubdyn/elements/frame_beam.hpp"
 #include "rubdyn/elements/matrix_element.hpp"
 #include "rubdyn/elements/node_mass.hpp"
@@ -30,10 +31,9 @@ const std::set<std::string> kIgnoredCards = {"MDLPRM", "EIGRL", "EIGR", "ENDDATA
 
 // Cards an importer of rotor system models should read, not read yet: their error says so.
 const std::set<std::string> kPlannedCards = {
-    "CORD1C", "CORD1S",  "CORD2C", "CORD2S",  "RBE3",   "ROTORG", "ROTORD", "RSPINR",
-    "RSPINT", "UNBALNC", "NLRGAP", "TABLED1", "TLOAD1", "TLOAD2", "DAREA",  "DLOAD",
-    "PBARL",  "PBEAML",  "SUPORT", "OMIT1",   "ASET1",  "MPC",    "SPOINT", "BAROR",
-    "BEAMOR", "GRAV",    "LOAD",   "PBUSHT",  "CBEND"};
+    "CORD1C", "CORD1S",  "CORD2C", "CORD2S", "RBE3",   "ROTORG", "ROTORD", "RSPINR",
+    "RSPINT", "UNBALNC", "NLRGAP", "PBARL",  "PBEAML", "SUPORT", "OMIT1",  "ASET1",
+    "MPC",    "SPOINT",  "BAROR",  "BEAMOR", "GRAV",   "LOAD",   "PBUSHT", "CBEND"};
 
 struct GridEntry {
   int id;
@@ -79,10 +79,14 @@ class Importer {
     out.initial_set = selected_set("IC");
     out.time_steps = time_steps();
     out.output_grids = output_grids();
-    for (const bulk::CaseEntry& e : deck_.case_control)
-      if (e.key == "DLOAD")
-        throw InputError(e.where, "DLOAD",
-                         "dynamic loads (DLOAD, TLOAD1, TLOAD2, DAREA, TABLED1) are not read yet");
+    if (const std::optional<int> set = selected_set("DLOAD")) {
+      const auto chosen = std::find_if(deck_.case_control.begin(), deck_.case_control.end(),
+                                       [](const bulk::CaseEntry& e) { return e.key == "DLOAD"; });
+      out.dynamic_loads = bulk::dynamic_loads(
+          deck_, *set, chosen->where,
+          [this](const Card& c, std::size_t f, std::string_view what) { return grid(c, f, what); },
+          out.load_sets);
+    }
     return out;
   }
 
@@ -111,9 +115,10 @@ class Importer {
                                                     "CDAMP2", "CBUSH", "CGAP"};
     static const std::set<std::string> kProperties = {"PBAR",  "PBEAM", "PROD",  "PTUBE",
                                                       "PBUSH", "PELAS", "PDAMP", "PGAP"};
-    static const std::set<std::string> kOther = {"GRID",   "MAT1",  "SPC",    "SPC1",  "SPCADD",
-                                                 "PARAM",  "FORCE", "MOMENT", "DMIG",  "CORD2R",
-                                                 "CORD1R", "RBE2",  "TIC",    "TSTEP", "TSTEPNL"};
+    static const std::set<std::string> kOther = {"GRID",   "MAT1",   "SPC",    "SPC1",  "SPCADD",
+                                                 "PARAM",  "FORCE",  "MOMENT", "DMIG",  "CORD2R",
+                                                 "CORD1R", "RBE2",   "TIC",    "TSTEP", "TSTEPNL",
+                                                 "TLOAD1", "TLOAD2", "DAREA",  "DLOAD", "TABLED1"};
     std::map<std::string, int> ignored;
     for (const Card& c : deck_.cards) {
       const std::string& n = c.name();

@@ -14,6 +14,7 @@
 #include "rubdyn/interaction/gap_ring.hpp"
 #include "rubdyn/interaction/nonlinear_spring.hpp"
 #include "rubdyn/interaction/radial_gap.hpp"
+#include "rubdyn/io/deck_study.hpp"
 #include "rubdyn/io/model_file.hpp"
 #include "rubdyn/io/model_reader.hpp"
 #include "rubdyn/io/nastran_import.hpp"
@@ -827,6 +828,7 @@ struct StudyModel {
   std::vector<std::string> notes;
   std::vector<NodalLoad> deck_loads;
   std::vector<InteractionSpec> deck_gaps = {};
+  std::vector<DeckDynamicLoad> deck_dynamic_loads = {};
 };
 
 StudyModel read_study_model(TableReader& root, const std::string& path) {
@@ -860,11 +862,19 @@ StudyModel read_study_model(TableReader& root, const std::string& path) {
                                    "say whether they act during the run, deck_loads = \"apply\" "
                                    "(constant) or \"ignore\"",
                                    read.static_loads.size()));
+      if (!read.dynamic_loads.empty() && !loads)
+        m.fail("file", fmt::format("the deck selects {} dynamic load entries (its case control's "
+                                   "DLOAD): say whether they act during the run, deck_loads = "
+                                   "\"apply\" (taken at every time_step) or \"ignore\"",
+                                   read.dynamic_loads.size()));
       StudyModel out{std::make_shared<RotorModel>(std::move(read.model)),
                      std::move(read.notes),
                      {},
                      std::move(read.gaps)};
-      if (loads == "apply") out.deck_loads = std::move(read.static_loads);
+      if (loads == "apply") {
+        out.deck_loads = std::move(read.static_loads);
+        out.deck_dynamic_loads = std::move(read.dynamic_loads);
+      }
       return out;
     } catch (const InputError& e) {
       // A model file that cannot be read (missing, a folder, empty) is an error at the study's
@@ -921,6 +931,10 @@ Study read_study_document(const TomlDocument& document) {
   // A deck's static loads join the study's constant loads (deck_loads = "apply").
   study.loads.constant.insert(study.loads.constant.end(), model.deck_loads.begin(),
                               model.deck_loads.end());
+  // A deck's dynamic loads, at the study's steps (deck_loads = "apply").
+  for (NodalLoad& l : sample_dynamic_loads(
+           model.deck_dynamic_loads, study.transient.control.time_step, study.transient.duration))
+    study.loads.constant.push_back(std::move(l));
   // A deck's gap elements join the study's interactions.
   for (InteractionSpec& gap : model.deck_gaps) {
     for (const InteractionSpec& i : study.interactions)

@@ -530,18 +530,20 @@ IntegrationReport GeneralizedAlphaIntegrator::integrate(
   while (state.time < t_end * (1 - 1e-14)) {
     const double t0 = state.time;
     // Land on breakpoints and on t_end exactly.
+    // (Binary searches: a load sampled at every step has as many breakpoints as steps.)
     double target = t_end;
     bool at_break = false;
-    for (double b : breaks)
-      if (b > t0 * (1 + 1e-14) + 1e-300 && b < target) {
-        target = b;
-        at_break = true;
-        break;
-      }
+    const auto next = std::upper_bound(breaks.begin(), breaks.end(), t0 * (1 + 1e-14) + 1e-300);
+    if (next != breaks.end() && *next < target) {
+      target = *next;
+      at_break = true;
+    }
     // A breakpoint on t_end itself (a spin-down ending with the run) still needs left limits.
-    if (!at_break)
-      for (double b : breaks)
-        if (std::abs(b - target) <= 1e-12 * std::max(1.0, std::abs(target))) at_break = true;
+    if (!at_break) {
+      const double tol = 1e-12 * std::max(1.0, std::abs(target));
+      const auto near = std::lower_bound(breaks.begin(), breaks.end(), target - tol);
+      at_break = near != breaks.end() && *near <= target + tol;
+    }
     double step = std::min(h, target - t0);
     const bool lands = step >= target - t0 - 1e-12 * std::max(1.0, std::abs(target));
     if (lands) step = target - t0;

@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 
 #include "io/detail/study_document.hpp"
 #include "rubdyn/io/nastran_import.hpp"
@@ -125,6 +127,28 @@ TEST_F(StudyDeck, UnitsAndLoadsAreTheStudysToStateNeverGuessed) {
   } catch (const InputError& e) {
     check(e, "model.units", "belongs to a NASTRAN deck");
   }
+}
+
+// The deck's dynamic loads and gaps in a study: the DLOAD needs deck_loads like LOAD; applied,
+// it is taken at the study's steps; its CGAP joins the interactions.
+TEST_F(StudyDeck, TheDecksDynamicLoadsAndGapsJoinTheStudy) {
+  std::string deck = kDeck;
+  deck.replace(deck.find("LOAD = 7"), 8, "DLOAD = 3");
+  deck.replace(deck.find("FORCE,7"), 7, "FORCE,8");
+  deck.replace(deck.find("PARAM,POST"), 0,
+               "TLOAD2,3,8,,,0.,1.,100.,0.\nGRID,2,,0.,0.,0.,,123456\nCGAP,5,6,1,2,1.,0.,0.,0\n"
+               "PGAP,6,1.-3,,1.+7\n");
+  std::ofstream(dir / "disk.bdf") << deck;
+  EXPECT_NE(error("units = \"SI\"").detail().find("dynamic load entries"), std::string::npos);
+  const Study s = read("units = \"SI\"\ndeck_loads = \"apply\"");
+  ASSERT_EQ(s.loads.constant.size(), 1u);  // FORCE 8 as TLOAD2's excitation: 50 cos(2π 100 t)
+  const NodalLoad& l = s.loads.constant[0];
+  ASSERT_TRUE(l.history.has_value());
+  EXPECT_EQ(l.history->knots().size(), 201u);  // every step of 1e-4 s over 0.02 s
+  EXPECT_NEAR(l.at(0.0025), 50 * std::cos(2 * std::numbers::pi * 100 * 0.0025), 1e-9);
+  ASSERT_EQ(s.interactions.size(), 1u);  // the study has none of its own: CGAP 5's
+  EXPECT_EQ(s.interactions[0].name, "cgap_5");
+  EXPECT_TRUE(read("units = \"SI\"\ndeck_loads = \"ignore\"").loads.constant.empty());
 }
 
 }  // namespace

@@ -6,10 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <string>
 
 #include "rubdyn/io/deck_study.hpp"
+#include "rubdyn/io/nastran_import.hpp"
 #include "rubdyn/study/run.hpp"
 
 namespace rubdyn {
@@ -112,12 +115,78 @@ TEST(V12902GapImpact, ReproducesNastransImpactAndRebound) {
   EXPECT_NEAR(v_mass, e["summary"]["final_velocity_grid99"].get<double>(), 0.03 * 0.0713);
   EXPECT_NEAR(r.probe_displacement[mass](final, 0), e["summary"]["disp_at_5s"]["grid99"], 0.003);
   EXPECT_NEAR(r.probe_displacement[end](final, 0), e["summary"]["disp_at_5s"]["grid21"], 0.004);
-  std::printf(
-      "peak %.6g at %.4g s, last contact %.4g s, v99(5) %.6g, u99(5) %.6g, u21(5) %.6g, "
-      "push-in error %.3g of the peak\n",
-      peak_force, r.time[static_cast<std::size_t>(at)], r.time[static_cast<std::size_t>(last)],
-      v_mass, r.probe_displacement[mass](final, 0), r.probe_displacement[end](final, 0),
-      worst / peak);
+}
+
+}  // namespace
+}  // namespace rubdyn
+
+namespace rubdyn {
+namespace {
+
+// A 2-kg CONM2 on a CELAS2 of 800 N/m (ω = 20 rad/s), its other DOFs held, loaded in time by
+// `loads` (the deck's DLOAD = 1) for 2 s at DT = 1e-3 (ω h = 0.02: Newmark's phase error over the
+// run, ω³h²t/12 ≈ 1.3e-3 rad, bounds the tolerances below).
+Study oscillator(const std::string& loads) {
+  const std::string text =
+      "SOL 109\nCEND\nDLOAD = 1\nTSTEP = 1\nBEGIN BULK\n"
+      "GRID,1,,0.,0.,0.,,23456\n"
+      "CONM2,2,1,,2.\n"
+      "CELAS2,3,800.,1,1\n"
+      "TSTEP,1,2000,1.-3,1\n" +
+      loads + "ENDDATA\n";
+  return deck_study(import_nastran_string(text, "sdof.bdf", UnitSystem::SI), "sdof.bdf");
+}
+
+double worst_error(const Study& s, const std::function<double(double)>& exact, double scale) {
+  Study study = s;
+  study.transient.probe_nodes = {0};
+  const TransientResult r = run(study);
+  EXPECT_EQ(r.status, TransientResult::Status::Completed) << r.message;
+  double worst = 0;
+  for (std::size_t k = 0; k < r.time.size(); ++k)
+    worst = std::max(
+        worst, std::abs(r.probe_displacement[0](static_cast<Index>(k), 0) - exact(r.time[k])));
+  return worst / scale;
+}
+
+// TLOAD2 with DAREA: A cos(2π F t̃ + P) from T1. From rest under 10 cos(Ω t), Ω = 2π:
+// x = (A/m)/(ω² − Ω²) (cos Ω t − cos ω t). Measured: 1.3e-3 of the amplitude, the phase error.
+TEST(DeckDynamicLoads, ACosinePulseDrivesTheOscillatorAsItsClosedForm) {
+  const double w = 20, W = 2 * std::numbers::pi, a = 10.0 / 2 / (w * w - W * W);
+  const Study s = oscillator("TLOAD2,1,5,,,0.,100.,1.,0.\nDAREA,5,1,1,10.\n");
+  EXPECT_LT(worst_error(
+                s, [&](double t) { return a * (std::cos(W * t) - std::cos(w * t)); }, a),
+            3e-3);
+  // The same through a DLOAD's scale factors (S = 4, S1 = 0.25) and a FORCE set as EXCITEID.
+  const Study d = oscillator("DLOAD,1,4.,.25,7\nTLOAD2,7,9,,,0.,100.,1.,0.\nFORCE,9,1,,5.,2.\n");
+  ASSERT_EQ(d.loads.constant.size(), 1u);
+  for (double t : {0.0, 0.25, 1.0, 1.9})
+    EXPECT_NEAR(d.loads.constant[0].at(t), s.loads.constant[0].at(t), 1e-12);
+}
+
+// TLOAD1 with a TABLED1 ramp (0 → 1 over 0.5 s, flat before and after: the table's ends are
+// extended along their segments, so they are written flat) delayed by τ = 0.1 s, A = 8 N:
+// x = (A/k)(s/t_r − sin(ω s)/(ω t_r)) over the ramp (s = t − τ), then
+// (A/k)(1 − [sin ω s − sin ω (s − t_r)]/(ω t_r)). Measured: 2.1e-4 of A/k.
+TEST(DeckDynamicLoads, ADelayedTabledRampDrivesTheOscillatorAsItsClosedForm) {
+  const double w = 20, k = 800, tr = 0.5, tau = 0.1, f = 8.0 / k;
+  const Study s = oscillator(
+      "TLOAD1,1,5,.1,,11\nDAREA,5,1,1,8.\nTABLED1,11\n,-1.,0.,0.,0.,.5,1.,10.,1.\n,ENDT\n");
+  const auto exact = [&](double t) {
+    const double u = t - tau;
+    if (u <= 0) return 0.0;
+    if (u <= tr) return f * (u / tr - std::sin(w * u) / (w * tr));
+    return f * (1 - (std::sin(w * u) - std::sin(w * (u - tr))) / (w * tr));
+  };
+  EXPECT_LT(worst_error(s, exact, f), 1e-3);
+  // TABLED1 extends its end segments by default (EXTRAP 0): a table that ends rising keeps
+  // rising; EXTRAP 1 holds it.
+  const Study rising =
+      oscillator("TLOAD1,1,5,,,11\nDAREA,5,1,1,1.\nTABLED1,11\n,0.,0.,1.,1.,ENDT\n");
+  EXPECT_NEAR(rising.loads.constant[0].at(2.0), 2.0, 1e-12);
+  const Study held =
+      oscillator("TLOAD1,1,5,,,11\nDAREA,5,1,1,1.\nTABLED1,11,,,1\n,0.,0.,1.,1.,ENDT\n");
+  EXPECT_NEAR(held.loads.constant[0].at(2.0), 1.0, 1e-12);
 }
 
 }  // namespace

@@ -31,6 +31,11 @@ DeckSolution deck_solution(const std::optional<std::string>& sol);
 /// subcases step at different DT or NO, and for a TIC on a fixed DOF or an IC set it lacks.
 Study deck_study(const NastranImport& deck, const std::string& path);
 
+/// Dynamic loads (an import's) as nodal load histories, one per DOF: taken at every time k·step
+/// up to `duration` (s), as NASTRAN takes them, linear between.
+std::vector<NodalLoad> sample_dynamic_loads(const std::vector<DeckDynamicLoad>& loads, double step,
+                                            double duration);
+
 /// Reads the deck at `path` (its numbers in `units`) and makes its study.
 Study read_deck_study(const std::string& path, UnitSystem units);
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "rubdyn/core/units.hpp"
+#include "rubdyn/io/nastran_import.hpp"
 #include "rubdyn/model/loads.hpp"
 #include "rubdyn/model/rotor_model.hpp"
 #include "rubdyn/study/study.hpp"
@@ -22,6 +23,9 @@ struct ModelFile {
   /// A deck's gap elements (CGAP): nonlinear, so a transient study's interactions; the linear
   /// analyses leave them out (the notes say so).
   std::vector<InteractionSpec> gaps = {};
+  /// A deck's dynamic loads (its case control's DLOAD = n): a transient's; the linear analyses
+  /// leave them out (the notes say so).
+  std::vector<DeckDynamicLoad> dynamic_loads = {};
 };
 
 /// Reads `path`. A deck (.bdf, .dat, .nas, .blk) needs `deck_units`, the unit system its numbers

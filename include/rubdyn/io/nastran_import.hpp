@@ -35,6 +35,39 @@ struct DeckTimeSteps {
   SourceLocation where;
 };
 
+/// NASTRAN's TABLED1: y(x) through its points (x ascending; a repeated x is a jump), linear
+/// between them and, beyond the ends, extended along the end segments (EXTRAP 0, the default) or
+/// held (EXTRAP 1).
+struct DeckTable {
+  std::vector<double> x, y;
+  bool hold_beyond = false;
+  double at(double x) const;
+};
+
+/// A dynamic load's time function (s → its factor of the amplitude A): TLOAD1's F(t − τ), or
+/// TLOAD2's t̃^B e^{C t̃} cos(2π F t̃ + P) for 0 ≤ t̃ = t − T1 − τ ≤ T2 − T1, else 0.
+struct DeckTimeFunction {
+  enum class Kind { Table, Pulse };
+  Kind kind = Kind::Table;
+  double delay = 0;       ///< τ (s)
+  DeckTable table;        ///< Table: F
+  double t1 = 0, t2 = 0;  ///< Pulse: its start and end (s)
+  double frequency = 0;   ///< Pulse: F (Hz)
+  double phase = 0;       ///< Pulse: P (degrees)
+  double growth = 0;      ///< Pulse: C (1/s)
+  double power = 0;       ///< Pulse: B
+  double at(double t) const;
+};
+
+/// One DOF's share of the selected dynamic load: A · f(t), A from a DAREA (or a FORCE or MOMENT
+/// set that TLOAD's EXCITEID names) with the DLOAD's scale factors.
+struct DeckDynamicLoad {
+  Index dof = 0;
+  double amplitude = 0;  ///< A (force or moment unit)
+  DeckTimeFunction function;
+  std::string card;  ///< "TLOAD2 7"
+};
+
 struct NastranImport {
   RotorModel model;
   /// What the import ignored or assumed, one line each (ignored parameters and output cards,
@@ -54,6 +87,8 @@ struct NastranImport {
   /// The grids that DISPLACEMENT, VELOCITY or ACCELERATION requests name by their SETs; none:
   /// every grid (ALL, or no request).
   std::optional<std::vector<int>> output_grids = {};
+  /// The dynamic loads the case control's DLOAD = n selects (TLOAD1, TLOAD2 through DLOAD).
+  std::vector<DeckDynamicLoad> dynamic_loads = {};
 };
 
 /// True if `path` ends in .bdf, .dat, .nas or .blk (any case): a deck, not a TOML model.

@@ -1,0 +1,24 @@
+// NASTRAN's time-dependent loads as the importer reads them: DLOAD combinations of TLOAD1
+// (a TABLED1 in time) and TLOAD2 (a pulse), each over the DAREA entries or the FORCE and MOMENT
+// set its EXCITEID names. Private to the io library (nastran_import.cpp calls it).
+#pragma once
+
+#include <functional>
+#include <map>
+#include <vector>
+
+#include "io/detail/bulk_data.hpp"
+#include "rubdyn/io/nastran_import.hpp"
+
+namespace rubdyn::bulk {
+
+/// The grid a card's field names, as a node position (InputError at the field if none).
+using GridLookup = std::function<Index(const Card&, std::size_t field, std::string_view what)>;
+
+/// The loads of dynamic load set `set` (a DLOAD's SID, or a TLOAD1/TLOAD2 SID), chosen at
+/// `where` (the case control's DLOAD line). `static_sets` are the deck's FORCE and MOMENT sets.
+std::vector<DeckDynamicLoad> dynamic_loads(
+    const Deck& deck, int set, const SourceLocation& where, const GridLookup& grid,
+    const std::map<int, std::vector<NodalLoad>>& static_sets);
+
+}  // namespace rubdyn::bulk
