@@ -20,6 +20,7 @@
 #include "rubdyn/io/mode_shape_plot.hpp"
 #include "rubdyn/io/model_reader.hpp"
 #include "rubdyn/io/model_writer.hpp"
+#include "rubdyn/io/nastran_export.hpp"
 #include "rubdyn/io/nastran_import.hpp"
 #include "rubdyn/io/section_forces_output.hpp"
 #include "rubdyn/io/static_output.hpp"
@@ -112,6 +113,25 @@ int run_check(const std::string& path, const std::optional<std::string>& units, 
   if (sys.damping_reference_frequency)
     screen.print("  structural damping reference frequency {:.6g} Hz\n",
                  rad_s_to_hz(*sys.damping_reference_frequency));
+  return 0;
+}
+
+int run_export(const ExportArgs& args) {
+  const Screen screen(args.screen.quiet);
+  const double speed = args.rpm ? rpm_to_rad_s(*args.rpm) : args.rad_s.value_or(0.0);
+  const ModelFile file = read_command_model(args.model, args.units);
+  const fs::path out = args.output.empty() ? fs::path(fs::path(args.model).stem().string() + ".bdf")
+                                           : fs::path(args.output);
+  if (fs::absolute(out) == fs::absolute(args.model))
+    throw std::invalid_argument(
+        fmt::format("'{}' is the model itself: write elsewhere (-o)", out.string()));
+  write_file_atomically(
+      out, model_to_bulk_data(file.model, {speed, fs::path(args.model).filename().string()}));
+  screen.print("{}: {} grids, {} fixed DOFs, {} rigid links; wrote {} ({})\n", args.model,
+               file.model.nodes().size(), file.model.fixed_dofs().size(),
+               file.model.rigid_links().size(), out.string(),
+               speed != 0 ? fmt::format("damping with Omega G at {:.6g} rad/s", speed)
+                          : std::string("at rest: no gyroscopic terms"));
   return 0;
 }
 

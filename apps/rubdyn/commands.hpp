@@ -50,6 +50,17 @@ struct ImportArgs {
 /// `rubdyn import`: a NASTRAN deck written as a TOML model.
 int run_import(const ImportArgs& args);
 
+struct ExportArgs {
+  ScreenOptions screen;
+  std::string model;
+  std::optional<std::string> units;  ///< a NASTRAN deck's unit system
+  std::optional<double> rpm, rad_s;  ///< the spin speed the damping DMIG holds Ω G at
+  std::string output;                ///< default: the model's name with .bdf, here
+};
+
+/// `rubdyn export`: a model written as a NASTRAN deck (grids, SPC1, RBE2, DMIG matrices).
+int run_export(const ExportArgs& args);
+
 /// `units`: a NASTRAN deck's unit system (--units).
 int run_check(const std::string& model, const std::optional<std::string>& units, bool quiet);
 int run_modes(const ModesArgs& args);

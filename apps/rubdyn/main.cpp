@@ -133,6 +133,23 @@ int main(int argc, char** argv) {
                          "the TOML model to write (default DECK's name with .toml, here)");
   add_screen_options(import_cmd, import.screen, false);
 
+  ExportArgs exported;
+  auto* export_cmd = app.add_subcommand(
+      "export", "write a model as a NASTRAN deck: grids, SPC1, RBE2, DMIG matrices");
+  export_cmd->add_option("MODEL", exported.model, "model file (TOML) or NASTRAN deck")->required();
+  add_units_option(export_cmd, exported.units);
+  auto* export_rpm =
+      export_cmd
+          ->add_option("--rpm", exported.rpm,
+                       "spin speed in rpm: the damping DMIG holds C + Omega G (default: at rest)")
+          ->check(one_speed("--rpm", nullptr));
+  export_cmd->add_option("--rad-s", exported.rad_s, "spin speed in rad/s")
+      ->excludes(export_rpm)
+      ->check(one_speed("--rad-s", nullptr));
+  export_cmd->add_option("-o,--output", exported.output,
+                         "the deck to write (default MODEL's name with .bdf, here)");
+  add_screen_options(export_cmd, exported.screen, false);
+
   ModesArgs modes;
   auto* modes_cmd = app.add_subcommand("modes", "complex modes at one speed");
   modes_cmd->add_option("MODEL", modes.model, "model file (TOML) or NASTRAN deck")->required();
@@ -256,6 +273,7 @@ int main(int argc, char** argv) {
     if (*camp_cmd) return run_campbell(camp);
     if (*stat_cmd) return run_static(stat);
     if (*import_cmd) return run_import(import);
+    if (*export_cmd) return run_export(exported);
   } catch (const rubdyn::InputError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return 1;

@@ -247,6 +247,27 @@ TEST_F(Cli, StaticDeflectionUnderGravity) {
   EXPECT_EQ(run("static " + rotor + " --load 1,uy,10 -o " + dir.string()).status, 0);
 }
 
+// `export` writes a model as a deck whose modes at rest are the rotor's at the speed given; it
+// refuses to write over the model itself.
+TEST_F(Cli, ExportWritesTheRotorAtSpeedAsADeck) {
+  const fs::path deck = dir / "rotor.bdf";
+  const Outcome exported = run("export " + rotor + " --rpm 5000 -o " + deck.string());
+  ASSERT_EQ(exported.status, 0) << exported.output;
+  EXPECT_NE(exported.output.find("damping with Omega G at 523.599 rad/s"), std::string::npos)
+      << exported.output;
+  const Outcome at_speed =
+      run("modes " + rotor + " --rpm 5000 --count 2 -o " + (dir / "a").string());
+  const Outcome at_rest =
+      run("modes " + deck.string() + " --units in-lbf-s --count 2 -o " + (dir / "b").string());
+  ASSERT_EQ(at_rest.status, 0) << at_rest.output;
+  // The first backward and forward whirl frequencies, as printed (Hz).
+  for (const char* f : {"47.0512", "50.9775"}) {
+    EXPECT_NE(at_speed.output.find(f), std::string::npos) << at_speed.output;
+    EXPECT_NE(at_rest.output.find(f), std::string::npos) << at_rest.output;
+  }
+  EXPECT_EQ(run("export " + deck.string() + " --units SI -o " + deck.string()).status, 2);
+}
+
 // A NASTRAN deck in every command that takes a model: modes, static (with the deck's own LOAD
 // set) and check, with --units; without it, or with it on a TOML model, a clear error.
 TEST_F(Cli, ANastranDeckRunsWithItsUnitsStated) {

@@ -1,0 +1,148 @@
+#include "rubdyn/io/nastran_export.hpp"
+
+#include <fmt/format.h>
+#include <cstdlib>
+#include <map>
+#include <string>
+
+#include "rubdyn/analysis/linear_system.hpp"
+#include "rubdyn/core/error.hpp"
+
+namespace rubdyn {
+namespace {
+
+// A large-field real: 16 columns, with as many digits as fit once the exponent is written as
+// NASTRAN allows, without its letter ("1.23456789012+5": 12 or 13 significant digits).
+std::string real16(double v) {
+  if (v == 0) return fmt::format("{:<16}", "0.");
+  for (int digits = 15;; --digits) {
+    std::string s = fmt::format("{:.{}E}", v, digits);
+    const auto e = s.find('E');
+    const int exponent = std::stoi(s.substr(e + 1));
+    s = s.substr(0, e) + (exponent < 0 ? "-" : "+") + std::to_string(std::abs(exponent));
+    if (s.size() <= 16) return fmt::format("{:<16}", s);
+  }
+}
+std::string int16(long long v) { return fmt::format("{:<16d}", v); }
+
+// NASTRAN's component digit of a DOF (ux → 1 … rz → 6).
+int component(Index dof) { return static_cast<int>(dof % kDofsPerNode) + 1; }
+
+class Writer {
+ public:
+  Writer(const RotorModel& model, const NastranExportOptions& options)
+      : model_(model), options_(options) {
+    for (const Node& n : model.nodes())
+      if (n.id < 1 || n.id > 99999999)
+        throw ModelError(fmt::format("node {}: NASTRAN grid ids run from 1 to 99999999", n.id));
+  }
+
+  std::string deck() {
+    const LinearRotorSystem sys = build_linear_system(model_);
+    const double w = options_.speed;
+    SparseMatrix damping = sys.damping_at(w);
+    if (w != 0) damping += w * sys.gyroscopic;
+    // A matrix with no entry is left out (a DMIG needs one), with its case control line.
+    const std::vector<std::pair<std::string, std::string>> dmigs = {
+        {"K2GG", matrix("KRUBDYN", sys.stiffness_at(w))},
+        {"M2GG", matrix("MRUBDYN", sys.mass)},
+        {"B2GG", matrix("BRUBDYN", damping)}};
+    header(dmigs);
+    grids();
+    constraints();
+    links();
+    for (const auto& [key, text] : dmigs) out_ += text;
+    out_ += "ENDDATA\n";
+    return std::move(out_);
+  }
+
+ private:
+  int id(Index node) const { return model_.nodes()[static_cast<std::size_t>(node)].id; }
+
+  void header(const std::vector<std::pair<std::string, std::string>>& dmigs) {
+    out_ += fmt::format(
+        "$ rubdyn model \"{}\"{} as NASTRAN bulk data; units {} (WTMASS 1).\n"
+        "$ Its matrices are DMIG{}.\n"
+        "$ To INCLUDE the bulk data in another deck, give its case control the lines below too\n"
+        "$ (and PARAM,AUTOSPC,NO: the model's own fixed DOFs are SPC set 1).\n"
+        "SOL 103\nCEND\n{}",
+        model_.name(), options_.source.empty() ? "" : " (from " + options_.source + ")",
+        to_string(model_.units()),
+        options_.speed != 0
+            ? fmt::format("; the damping is C + Omega G at Omega = {:.9g} rad/s (the rotor at that "
+                          "speed)",
+                          options_.speed)
+            : "; the rotor at rest (no gyroscopic terms)",
+        model_.fixed_dofs().empty() ? "" : "SPC = 1\n");
+    for (const auto& [key, text] : dmigs)
+      if (!text.empty()) out_ += fmt::format("{} = {}\n", key, text.substr(8, 7));
+    out_ += "BEGIN BULK\nPARAM,AUTOSPC,NO\n";
+  }
+
+  void grids() {
+    for (const Node& n : model_.nodes())
+      out_ += fmt::format("GRID*   {}{}{}{}\n*       {}\n", int16(n.id), int16(0), real16(n.x),
+                          real16(n.y), real16(n.z));
+  }
+
+  // SPC1 set 1: each node's fixed components.
+  void constraints() {
+    std::map<Index, std::string> fixed;
+    for (Index d : model_.fixed_dofs()) fixed[d / kDofsPerNode] += std::to_string(component(d));
+    for (const auto& [node, comps] : fixed) out_ += fmt::format("SPC1,1,{},{}\n", comps, id(node));
+  }
+
+  void links() {
+    int eid = 1;
+    for (const RigidLink& l : model_.rigid_links()) {
+      std::string comps;
+      for (Dof d : l.components) comps += std::to_string(static_cast<int>(d) + 1);
+      std::vector<std::string> fields = {std::to_string(eid++), std::to_string(id(l.independent)),
+                                         comps};
+      for (Index n : l.dependent) fields.push_back(std::to_string(id(n)));
+      // Free field: 8 fields a line, continued with '+'.
+      out_ += "RBE2";
+      for (std::size_t k = 0; k < fields.size(); ++k) {
+        if (k > 0 && k % 8 == 0) out_ += ",+\n+";
+        out_ += "," + fields[k];
+      }
+      out_ += "\n";
+    }
+  }
+
+  // One DMIG: symmetric (IFO 6, the upper triangle) or square (IFO 1), real double (TIN 2), a
+  // column card per column with an entry a line.
+  // Empty when the matrix has no entry.
+  std::string matrix(const std::string& name, SparseMatrix m) const {
+    m.prune(0.0);
+    if (m.nonZeros() == 0) return {};
+    const SparseMatrix t = m.transpose();
+    const bool symmetric = (m - t).norm() == 0;
+    std::string out = fmt::format("DMIG    {:<8}0       {:<8}2       0\n", name, symmetric ? 6 : 1);
+    for (Index col = 0; col < m.outerSize(); ++col) {
+      std::string entries;
+      for (SparseMatrix::InnerIterator it(m, col); it; ++it) {
+        if (symmetric && it.row() > col) continue;
+        entries += fmt::format("*       {}{}{}\n", int16(id(it.row() / kDofsPerNode)),
+                               int16(component(it.row())), real16(it.value()));
+      }
+      if (entries.empty()) continue;
+      out += fmt::format("DMIG*   {}{}{}\n", fmt::format("{:<16}", name),
+                         int16(id(col / kDofsPerNode)), int16(component(col)));
+      out += entries;
+    }
+    return out;
+  }
+
+  const RotorModel& model_;
+  const NastranExportOptions& options_;
+  std::string out_;
+};
+
+}  // namespace
+
+std::string model_to_bulk_data(const RotorModel& model, const NastranExportOptions& options) {
+  return Writer(model, options).deck();
+}
+
+}  // namespace rubdyn
