@@ -32,8 +32,8 @@ const std::set<std::string> kIgnoredCards = {"MDLPRM", "EIGRL", "EIGR", "ENDDATA
 // Cards an importer of rotor system models should read, not read yet: their error says so.
 const std::set<std::string> kPlannedCards = {
     "CORD1C", "CORD1S",  "CORD2C", "CORD2S", "RBE3",   "ROTORG", "ROTORD", "RSPINR",
-    "RSPINT", "UNBALNC", "NLRGAP", "PBARL",  "PBEAML", "SUPORT", "OMIT1",  "ASET1",
-    "MPC",    "SPOINT",  "BAROR",  "BEAMOR", "GRAV",   "LOAD",   "PBUSHT", "CBEND"};
+    "RSPINT", "UNBALNC", "NLRGAP", "SUPORT", "OMIT1",  "ASET1",  "MPC",    "SPOINT",
+    "BAROR",  "BEAMOR",  "GRAV",   "LOAD",   "PBUSHT", "CBEND"};
 
 struct GridEntry {
   int id;
@@ -113,8 +113,8 @@ class Importer {
     static const std::set<std::string> kElements = {"CBAR",   "CBEAM", "CROD",   "CONROD", "CTUBE",
                                                     "CONM1",  "CONM2", "CELAS1", "CELAS2", "CDAMP1",
                                                     "CDAMP2", "CBUSH", "CGAP"};
-    static const std::set<std::string> kProperties = {"PBAR",  "PBEAM", "PROD",  "PTUBE",
-                                                      "PBUSH", "PELAS", "PDAMP", "PGAP"};
+    static const std::set<std::string> kProperties = {"PBAR",  "PBEAM", "PROD", "PTUBE", "PBUSH",
+                                                      "PELAS", "PDAMP", "PGAP", "PBARL", "PBEAML"};
     static const std::set<std::string> kOther = {"GRID",   "MAT1",   "SPC",    "SPC1",  "SPCADD",
                                                  "PARAM",  "FORCE",  "MOMENT", "DMIG",  "CORD2R",
                                                  "CORD1R", "RBE2",   "TIC",    "TSTEP", "TSTEPNL",
@@ -362,11 +362,17 @@ class Importer {
     if (noted_.insert(key + message).second) note(std::move(message));
   }
 
-  const Card& property(const Card& element, std::size_t field, std::string_view kind) const {
+  // `also`: a second kind the element takes (PBARL beside PBAR).
+  const Card& property(const Card& element, std::size_t field, std::string_view kind,
+                       std::string_view also = {}) const {
     const int id = element.integer(field, "PID", element.integer(1, "EID"));
     const auto it = properties_.find(id);
-    if (it == properties_.end() || it->second->name() != kind)
-      element.fail(field, "PID", fmt::format("there is no {} {}", kind, id));
+    if (it == properties_.end() ||
+        (it->second->name() != kind && (also.empty() || it->second->name() != also))) {
+      std::string kinds(kind);
+      if (!also.empty()) kinds.append("/").append(also);
+      element.fail(field, "PID", fmt::format("there is no {} {}", kinds, id));
+    }
     return *it->second;
   }
 
@@ -427,6 +433,31 @@ class Importer {
     if (auto k = p.optional_real(18, "K2")) s.shear_factor2 = shear_factor(*k);
     if (p.real(19, "I12", 0.0) != 0.0)
       p.fail(19, "I12", "a product of inertia I12 != 0 is not supported (principal axes only)");
+    return s;
+  }
+
+  // PBARL and PBEAML by their dimensions: TYPE ROD (DIM1 the radius), a solid circle with
+  // NASTRAN's shear factor 0.9 in both planes. Other types, tapered PBEAMLs and a GROUP other
+  // than MSC's beam library are refused.
+  BeamSection library_section(const Card& p) {
+    const std::string group = p.blank(3) ? "MSCBML0" : p.text(3);
+    if (group != "MSCBML0") p.fail(3, "GROUP", "only MSC's beam library (MSCBML0) is supported");
+    if (p.text(4) != "ROD")
+      p.fail(4, "TYPE",
+             fmt::format("section type {} is not supported yet (ROD is; give others as {} with "
+                         "A, I1, I2, J, K1, K2)",
+                         p.text(4), p.name() == "PBARL" ? "PBAR" : "PBEAM"));
+    const double r = p.real(9, "DIM1");
+    if (!(r > 0)) p.fail(9, "DIM1", "the radius must be > 0");
+    for (std::size_t f = 11; f <= p.size(); ++f)
+      if (!p.blank(f))
+        p.fail(f, "SO", "a tapered PBEAML (more stations than the A end) is not supported yet");
+    BeamSection s;
+    s.area = std::numbers::pi * r * r;
+    s.i1 = s.i2 = std::numbers::pi * std::pow(r, 4) / 4;
+    s.torsion_constant = 2 * s.i1;
+    s.nonstructural_mass = p.real(10, "NSM", 0.0) * wtmass_;
+    s.shear_factor1 = s.shear_factor2 = 0.9;
     return s;
   }
 
@@ -606,10 +637,11 @@ class Importer {
     const std::string& n = c.name();
     if (n == "CBAR" || n == "CBEAM") {
       const bool bar = n == "CBAR";
-      const Card& p = property(c, 2, bar ? "PBAR" : "PBEAM");
+      const Card& p = property(c, 2, bar ? "PBAR" : "PBEAM", bar ? "PBARL" : "PBEAML");
       const Index a = grid(c, 3, "GA"), b = grid(c, 4, "GB");
       const BeamOffsets offsets = read_offsets(c);
-      const BeamSection s = bar ? bar_section(p) : beam_section(p);
+      const bool library = p.name() == "PBARL" || p.name() == "PBEAML";
+      const BeamSection s = library ? library_section(p) : bar ? bar_section(p) : beam_section(p);
       // NASTRAN's CBAR has no torsional inertia; CBEAM has ρ (I1 + I2).
       out.push_back(
           beam(c, a, b, orientation(c, a), s, material(p, 2), !bar, loss_factor(p, 2), offsets));

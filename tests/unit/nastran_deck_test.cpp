@@ -234,6 +234,43 @@ TEST(BulkModel, WtmassScalesEveryMassAndConm2sProductsOfInertiaChangeSign) {
   EXPECT_DOUBLE_EQ(m(12, 12) - bars(12, 12), 2.0);
 }
 
+// PBARL and PBEAML of TYPE ROD are the PBAR and PBEAM of a solid circle of radius DIM1, with
+// NASTRAN's shear factor 0.9: the same matrices; other types are refused at TYPE.
+TEST(BulkModel, LibrarySectionsOfTypeRodAreTheirCirclesPbar) {
+  const double r = 0.02, a = kPi * r * r, i = kPi * std::pow(r, 4) / 4;
+  const std::string head =
+      "SOL 103\nCEND\nSPC = 1\nBEGIN BULK\nGRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\n"
+      "MAT1,20,2.1+11,,.3,7800.\nSPC1,1,123456,1\n";
+  for (const char* element : {"CBAR", "CBEAM"}) {
+    const bool bar = std::string(element) == "CBAR";
+    const std::string cbar = fmt::format("{},1,10,1,2,0.,1.,0.\n", element);
+    const std::string library = fmt::format("{},10,20,,ROD\n,{:.17g},.5\n",
+                                            bar ? "PBARL" : "PBEAML", r);
+    const std::string plain =
+        bar ? fmt::format("PBAR,10,20,{:.17g},{:.17g},{:.17g},{:.17g},.5\n,,,,,,,,\n,.9,.9\n", a,
+                          i, i, 2 * i)
+            : fmt::format("PBEAM,10,20,{:.17g},{:.17g},{:.17g},,{:.17g},.5\n,,,,,,,,\n,.9,.9\n",
+                          a, i, i, 2 * i);
+    const auto model = [&](const std::string& p) {
+      return import_nastran_string(head + cbar + p + "ENDDATA\n", "rod.bdf", UnitSystem::SI).model;
+    };
+    const AssembledMatrices x = assemble(model(library)), y = assemble(model(plain));
+    EXPECT_LT(Matrix(x.stiffness - y.stiffness).norm(), 1e-12 * Matrix(y.stiffness).norm())
+        << element;
+    EXPECT_LT(Matrix(x.mass - y.mass).norm(), 1e-12 * Matrix(y.mass).norm()) << element;
+  }
+  std::string tube;
+  try {
+    import_nastran_string(head + "CBAR,1,10,1,2,0.,1.,0.\nPBARL,10,20,,TUBE\n,.02,.01\nENDDATA\n",
+                          "tube.bdf", UnitSystem::SI);
+  } catch (const InputError& e) {
+    tube = e.what();
+  }
+  EXPECT_NE(tube.find("'PBARL 10 field 5 (TYPE)': section type TUBE is not supported yet"),
+            std::string::npos)
+      << tube;
+}
+
 TEST(BulkModel, MaterialsFollowNastransRulesForABlankConstant) {
   // E and NU: G = E/(2(1+NU)); E and G: NU from them; G and NU: E.
   const auto shear_modulus = [](const std::string& mat1) {
