@@ -149,7 +149,7 @@ TEST(BadDecks, EachErrorNamesFileLineAndCard) {
       {with_line("GRID,2,,5.,0.,0."),
        "bad.bdf:15:1: 'GRID 2 field 2 (ID)': grid 2 is defined "
        "twice (first at bad.bdf:6)"},
-      {with_line("CBAR,3,11,2,3,0.,1.,0."), "'CBAR 3 field 3 (PID)': there is no PBAR 11"},
+      {with_line("CBAR,3,11,2,3,0.,1.,0."), "'CBAR 3 field 3 (PID)': there is no PBAR/PBARL 11"},
       {with_line("CBAR,3,10,2,9,0.,1.,0."), "'CBAR 3 field 5 (GB)': there is no GRID 9"},
       {with_line("CONM2,7,3,,1"),
        "'CONM2 7 field 5 (M)': expected a real number, got the "
