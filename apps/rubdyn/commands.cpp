@@ -126,10 +126,14 @@ int run_export(const ExportArgs& args) {
     throw std::invalid_argument(
         fmt::format("'{}' is the model itself: write elsewhere (-o)", out.string()));
   write_file_atomically(
-      out, model_to_bulk_data(file.model, {speed, fs::path(args.model).filename().string()}));
-  screen.print("{}: {} grids, {} fixed DOFs, {} rigid links; wrote {} ({})\n", args.model,
+      out, model_to_bulk_data(file.model,
+                              {speed, fs::path(args.model).filename().string(), args.boundary}));
+  screen.print("{}: {} grids, {} fixed DOFs, {} rigid links; wrote {} ({}{})\n", args.model,
                file.model.nodes().size(), file.model.fixed_dofs().size(),
                file.model.rigid_links().size(), out.string(),
+               args.boundary.empty()
+                   ? std::string()
+                   : fmt::format("condensed onto {} nodes, ", args.boundary.size()),
                speed != 0 ? fmt::format("damping with Omega G at {:.6g} rad/s", speed)
                           : std::string("at rest: no gyroscopic terms"));
   return 0;

@@ -55,6 +55,7 @@ struct ExportArgs {
   std::string model;
   std::optional<std::string> units;  ///< a NASTRAN deck's unit system
   std::optional<double> rpm, rad_s;  ///< the spin speed the damping DMIG holds Ω G at
+  std::vector<int> boundary;         ///< node ids to condense onto (Guyan); empty: all
   std::string output;                ///< default: the model's name with .bdf, here
 };
 

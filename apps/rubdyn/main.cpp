@@ -146,6 +146,10 @@ int main(int argc, char** argv) {
   export_cmd->add_option("--rad-s", exported.rad_s, "spin speed in rad/s")
       ->excludes(export_rpm)
       ->check(one_speed("--rad-s", nullptr));
+  export_cmd
+      ->add_option("--boundary", exported.boundary,
+                   "node ids to condense the model onto (Guyan's static reduction), e.g. 101,105")
+      ->delimiter(',');
   export_cmd->add_option("-o,--output", exported.output,
                          "the deck to write (default MODEL's name with .bdf, here)");
   add_screen_options(export_cmd, exported.screen, false);

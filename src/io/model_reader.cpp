@@ -4,12 +4,16 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <set>
 
+#include "io/detail/bulk_data.hpp"
+#include "io/detail/dmig.hpp"
 #include "io/detail/model_tables.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/elements/frame_beam.hpp"
+#include "rubdyn/elements/matrix_element.hpp"
 #include "rubdyn/elements/node_mass.hpp"
 #include "rubdyn/elements/point_mass.hpp"
 #include "rubdyn/elements/rigid_disk.hpp"
@@ -19,6 +23,7 @@
 #include "rubdyn/model/assembly.hpp"
 
 namespace rubdyn {
+namespace fs = std::filesystem;
 namespace {
 
 struct NodeTable {
@@ -549,6 +554,50 @@ void read_scalar_springs(TableReader& root, const NodeTable& nodes,
   }
 }
 
+// Reduced matrices on boundary nodes (an airframe's or pylon's DMIG): the DMIGs named in
+// `stiffness`, `mass` and `damping` of the bulk-data file `file`, whose grids are the model's
+// node ids. One matrix element each.
+void read_superelements(TableReader& root, const NodeTable& nodes,
+                        std::vector<std::shared_ptr<const Element>>& out) {
+  for (TableReader t : root.table_array("superelement")) {
+    const std::string name = t.string("name");
+    fs::path file = t.string("file");
+    if (file.is_relative()) file = fs::path(t.file()).parent_path() / file;
+    const std::optional<std::string> names[] = {
+        t.optional_string("stiffness"), t.optional_string("mass"), t.optional_string("damping")};
+    if (!names[0] && !names[1] && !names[2])
+      t.fail_here("a superelement needs a stiffness, mass or damping DMIG name");
+    t.finish();
+    bulk::Deck deck;
+    try {
+      deck = bulk::read_deck_file(file.string());
+    } catch (const InputError& e) {
+      if (e.where().file != file.string() || e.where().line > 0) throw;
+      t.fail("file", fmt::format("cannot read {}: {}", file.string(), e.detail()));
+    }
+    const auto cards = bulk::dmig_cards(deck);
+    // The DMIG's grids are the model's nodes; a grid the model lacks is an error at its card.
+    const bulk::GridLookup grid = bulk::grids_as_nodes(nodes.index_of);
+    const char* keys[] = {"stiffness", "mass", "damping"};
+    for (int k = 0; k < 3; ++k) {
+      if (!names[k]) continue;
+      const auto it = cards.find(*names[k]);
+      if (it == cards.end())
+        t.fail(keys[k], fmt::format("{} has no DMIG named {}", file.string(), *names[k]));
+      bulk::DmigMatrix d = bulk::read_dmig(*names[k], it->second, grid);
+      try {
+        out.push_back(std::make_shared<MatrixElement>(
+            fmt::format("{} {} ({})", name, keys[k], *names[k]), d.nodes,
+            k == 0 ? d.matrix : Matrix(), k == 1 ? d.matrix : Matrix(),
+            k == 2 ? d.matrix : Matrix()));
+      } catch (const ModelError& e) {
+        t.fail(keys[k], e.what());
+      }
+      check_element(t, *out.back(), nodes);
+    }
+  }
+}
+
 // A table's `dofs`: DOF names, or ["all"].
 std::vector<Dof> read_dof_names(TableReader& t) {
   const std::vector<std::string> names = t.string_list("dofs");
@@ -654,6 +703,7 @@ RotorModel read_model(TableReader& root) {
   read_beams(root, nodes, materials, elements, on_beam);
   read_rigid_masses(root, nodes, elements, massive);
   read_scalar_springs(root, nodes, elements);
+  read_superelements(root, nodes, elements);
   const std::vector<Index> fixed = read_fixed(root, nodes);
   const std::vector<RigidLink> links = read_rigid_links(root, nodes);
   // No default: an undamped model is a choice a loads analysis should state.

@@ -1,10 +1,13 @@
 #include "rubdyn/io/nastran_export.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <algorithm>
 #include <cstdlib>
 #include <map>
 #include <string>
 
+#include "rubdyn/analysis/guyan_reduction.hpp"
 #include "rubdyn/analysis/linear_system.hpp"
 #include "rubdyn/core/error.hpp"
 
@@ -40,17 +43,28 @@ class Writer {
   std::string deck() {
     const LinearRotorSystem sys = build_linear_system(model_);
     const double w = options_.speed;
-    SparseMatrix damping = sys.damping_at(w);
+    SparseMatrix stiffness = sys.stiffness_at(w), mass = sys.mass, damping = sys.damping_at(w);
     if (w != 0) damping += w * sys.gyroscopic;
+    written_.assign(model_.nodes().size(), options_.boundary.empty());
+    if (!options_.boundary.empty()) {
+      // Condensed: the matrices on the boundary's DOFs, in the model's DOF numbering.
+      std::vector<Index> nodes;
+      for (int id : options_.boundary) nodes.push_back(model_.node_index(id));
+      const GuyanReduction r = guyan_reduce(model_, sys, nodes, w);
+      stiffness = scatter(r.stiffness, r.dofs);
+      mass = scatter(r.mass, r.dofs);
+      damping = scatter(r.damping, r.dofs);
+      for (Index n : nodes) written_[static_cast<std::size_t>(n)] = true;
+    }
     // A matrix with no entry is left out (a DMIG needs one), with its case control line.
     const std::vector<std::pair<std::string, std::string>> dmigs = {
-        {"K2GG", matrix("KRUBDYN", sys.stiffness_at(w))},
-        {"M2GG", matrix("MRUBDYN", sys.mass)},
+        {"K2GG", matrix("KRUBDYN", stiffness)},
+        {"M2GG", matrix("MRUBDYN", mass)},
         {"B2GG", matrix("BRUBDYN", damping)}};
     header(dmigs);
     grids();
     constraints();
-    links();
+    if (options_.boundary.empty()) links();  // a condensed model's links are in its matrices
     for (const auto& [key, text] : dmigs) out_ += text;
     out_ += "ENDDATA\n";
     return std::move(out_);
@@ -73,22 +87,47 @@ class Writer {
                           "speed)",
                           options_.speed)
             : "; the rotor at rest (no gyroscopic terms)",
-        model_.fixed_dofs().empty() ? "" : "SPC = 1\n");
+        std::any_of(model_.fixed_dofs().begin(), model_.fixed_dofs().end(),
+                    [&](Index d) { return written_[static_cast<std::size_t>(d / kDofsPerNode)]; })
+            ? "SPC = 1\n"
+            : "");
+    if (!options_.boundary.empty())
+      out_.insert(out_.find("SOL 103"),
+                  fmt::format("$ Condensed (Guyan) onto grids {}: exact in statics, and in "
+                              "dynamics where the interior has no mass.\n",
+                              fmt::join(options_.boundary, ", ")));
     for (const auto& [key, text] : dmigs)
       if (!text.empty()) out_ += fmt::format("{} = {}\n", key, text.substr(8, 7));
     out_ += "BEGIN BULK\nPARAM,AUTOSPC,NO\n";
   }
 
+  SparseMatrix scatter(const Matrix& m, const std::vector<Index>& dofs) const {
+    std::vector<Eigen::Triplet<double>> t;
+    for (Index j = 0; j < m.cols(); ++j)
+      for (Index i = 0; i < m.rows(); ++i)
+        if (m(i, j) != 0)
+          t.emplace_back(dofs[static_cast<std::size_t>(i)], dofs[static_cast<std::size_t>(j)],
+                         m(i, j));
+    SparseMatrix out(model_.dof_count(), model_.dof_count());
+    out.setFromTriplets(t.begin(), t.end());
+    return out;
+  }
+
   void grids() {
-    for (const Node& n : model_.nodes())
+    for (std::size_t i = 0; i < model_.nodes().size(); ++i) {
+      if (!written_[i]) continue;
+      const Node& n = model_.nodes()[i];
       out_ += fmt::format("GRID*   {}{}{}{}\n*       {}\n", int16(n.id), int16(0), real16(n.x),
                           real16(n.y), real16(n.z));
+    }
   }
 
   // SPC1 set 1: each node's fixed components.
   void constraints() {
     std::map<Index, std::string> fixed;
-    for (Index d : model_.fixed_dofs()) fixed[d / kDofsPerNode] += std::to_string(component(d));
+    for (Index d : model_.fixed_dofs())
+      if (written_[static_cast<std::size_t>(d / kDofsPerNode)])
+        fixed[d / kDofsPerNode] += std::to_string(component(d));
     for (const auto& [node, comps] : fixed) out_ += fmt::format("SPC1,1,{},{}\n", comps, id(node));
   }
 
@@ -137,6 +176,7 @@ class Writer {
   const RotorModel& model_;
   const NastranExportOptions& options_;
   std::string out_;
+  std::vector<bool> written_;  // the nodes the deck holds
 };
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <Eigen/Geometry>
 
 #include "io/detail/bulk_data.hpp"
+#include "io/detail/dmig.hpp"
 #include "io/detail/nastran_dynamic_loads.hpp"
 #include "rubdyn/elements/frame_beam.hpp"
 #include "rubdyn/elements/matrix_element.hpp"
@@ -706,49 +707,11 @@ class Importer {
   std::shared_ptr<const Element> direct_matrix(const std::string& name,
                                                const std::vector<const Card*>& cards,
                                                const std::string& key) {
-    const Card* header = nullptr;
-    for (const Card* c : cards)
-      if (c->text(2) == "0") {
-        if (header) c->fail(2, "0", fmt::format("DMIG {} has two headers", name));
-        header = c;
-      }
-    if (!header) cards.front()->fail(fmt::format("DMIG {} has no header (field 3 = 0)", name));
-    const int form = header->integer(3, "IFO");
-    if (form != 6 && form != 1)
-      header->fail(3, "IFO", "only symmetric (6) and square (1) matrices are supported");
-    const int type = header->integer(4, "TIN");
-    if (type != 1 && type != 2) header->fail(4, "TIN", "only real matrices (1, 2) are supported");
-    // Entries by (grid position, component), both ends.
-    std::map<std::pair<Index, Index>, double> entries;
-    std::vector<Index> nodes;
-    const auto local = [&](const Card& c, std::size_t g, std::size_t comp) {
-      const Index node = grid(c, g, "G");
-      const std::vector<int> d = c.components(comp, "C");
-      if (d.size() != 1) c.fail(comp, "C", "expected one component (1-6)");
-      auto at = std::find(nodes.begin(), nodes.end(), node);
-      if (at == nodes.end()) at = nodes.insert(nodes.end(), node);
-      return static_cast<Index>(at - nodes.begin()) * kDofsPerNode + d[0];
-    };
-    for (const Card* c : cards) {
-      if (c == header) continue;
-      const Index column = local(*c, 2, 3);
-      for (std::size_t f = 5; f <= c->size(); f += 4) {
-        if (c->blank(f)) continue;
-        const Index row = local(*c, f, f + 1);
-        const double a = c->real(f + 2, "A");
-        if (!c->blank(f + 3)) c->fail(f + 3, "B", "a real matrix has no imaginary part");
-        if (form == 6 && row != column && entries.count({column, row}))
-          c->fail(f, "G", "a symmetric DMIG gives one triangle: this term is given twice");
-        entries[{row, column}] += a;
-      }
-    }
-    if (entries.empty()) header->fail(fmt::format("DMIG {} has no entries", name));
-    const Index n = static_cast<Index>(nodes.size()) * kDofsPerNode;
-    Matrix m = Matrix::Zero(n, n);
-    for (const auto& [at, value] : entries) {
-      m(at.first, at.second) += value;
-      if (form == 6 && at.first != at.second) m(at.second, at.first) += value;
-    }
+    bulk::DmigMatrix d = bulk::read_dmig(
+        name, cards,
+        [this](const Card& c, std::size_t f, std::string_view what) { return grid(c, f, what); });
+    Matrix& m = d.matrix;
+    const std::vector<Index>& nodes = d.nodes;
     const std::string scale_key = key == "K2GG" ? "CK2" : key == "M2GG" ? "CM2" : "CB2";
     const auto scale = dmig_scale_.find(scale_key);
     if (scale != dmig_scale_.end()) m *= scale->second;
@@ -757,7 +720,7 @@ class Importer {
           fmt::format("DMIG {}", name), nodes, key == "K2GG" ? m : Matrix(),
           key == "M2GG" ? m : Matrix(), key == "B2GG" ? m : Matrix());
     } catch (const ModelError& e) {
-      header->fail(e.what());
+      cards.front()->fail(e.what());
     }
   }
 

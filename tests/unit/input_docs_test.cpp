@@ -130,6 +130,8 @@ const std::map<std::pair<std::string, std::string>, std::string> kKeysNotLiteral
     {{"model_reader.cpp", "key"},
      "a helper's key parameter, or a loop over literal keys that are also read by name"},
     {{"study_reader.cpp", "key"}, "a helper's key parameter (its callers' literals are read)"},
+    {{"model_reader.cpp", "keys[k]"},
+     "a superelement's loop over its literal keys stiffness, mass, damping (also read by name)"},
     {{"sweep_reader.cpp", "key"},
      "a helper's key parameter, or a loop over literal keys that are also read by name"},
 };

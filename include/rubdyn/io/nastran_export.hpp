@@ -7,6 +7,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "rubdyn/model/rotor_model.hpp"
 
@@ -15,10 +16,14 @@ namespace rubdyn {
 struct NastranExportOptions {
   double speed = 0;    ///< Ω (rad/s) of the reference spool: B2GG = C(Ω) + Ω G, K2GG = K(Ω)
   std::string source;  ///< what the model was read from, for the deck's header comment
+  /// Node ids to condense the model onto (analysis/guyan_reduction.hpp): the deck then holds
+  /// these grids only, with the reduced matrices. Empty: the whole model.
+  std::vector<int> boundary = {};
 };
 
 /// The model as a complete deck (executive, case control selecting the DMIGs and SPC 1, bulk
-/// data). Throws ModelError for a node id NASTRAN cannot hold (not in 1 … 99999999).
+/// data). Throws ModelError for a node id NASTRAN cannot hold (not in 1 … 99999999), and for a
+/// boundary the model cannot be condensed onto (guyan_reduce's errors, a node it lacks).
 std::string model_to_bulk_data(const RotorModel& model, const NastranExportOptions& options = {});
 
 }  // namespace rubdyn

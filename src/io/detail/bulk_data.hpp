@@ -5,6 +5,7 @@
 // the cards into a model. Every error is an InputError naming file, line and card.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "rubdyn/core/error.hpp"
+#include "rubdyn/core/types.hpp"
 
 namespace rubdyn::bulk {
 
@@ -59,6 +61,9 @@ class Card {
   std::vector<std::string> fields_;
   std::vector<SourceLocation> field_where_;
 };
+
+/// The grid a card's field names, as a node position (InputError at the field if none).
+using GridLookup = std::function<Index(const Card&, std::size_t field, std::string_view what)>;
 
 /// A case control entry ("SPC = 1"), upper case; its subcase (0 above the first SUBCASE).
 struct CaseEntry {

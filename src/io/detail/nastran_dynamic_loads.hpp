@@ -3,7 +3,6 @@
 // set its EXCITEID names. Private to the io library (nastran_import.cpp calls it).
 #pragma once
 
-#include <functional>
 #include <map>
 #include <vector>
 
@@ -11,9 +10,6 @@
 #include "rubdyn/io/nastran_import.hpp"
 
 namespace rubdyn::bulk {
-
-/// The grid a card's field names, as a node position (InputError at the field if none).
-using GridLookup = std::function<Index(const Card&, std::size_t field, std::string_view what)>;
 
 /// The loads of dynamic load set `set` (a DLOAD's SID, or a TLOAD1/TLOAD2 SID), chosen at
 /// `where` (the case control's DLOAD line). `static_sets` are the deck's FORCE and MOMENT sets.
