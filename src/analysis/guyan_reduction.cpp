@@ -79,6 +79,9 @@ GuyanReduction guyan_reduce(const RotorModel& model, const LinearRotorSystem& sy
     r += block(x, out.dofs, interior) * psi;
     r += psi.transpose() * Matrix(block(x, interior, out.dofs));
     r += psi.transpose() * xii_psi;
+    // A symmetric matrix (to round-off) reduces to a symmetric one: kept so.
+    const SparseMatrix skew = x - SparseMatrix(x.transpose());
+    if (skew.norm() <= 1e-13 * x.norm()) r = (0.5 * (r + r.transpose())).eval();
     return r;
   };
   out.stiffness = reduce(k);

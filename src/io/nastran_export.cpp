@@ -93,8 +93,8 @@ class Writer {
             : "");
     if (!options_.boundary.empty())
       out_.insert(out_.find("SOL 103"),
-                  fmt::format("$ Condensed (Guyan) onto grids {}: exact in statics, and in "
-                              "dynamics where the interior has no mass.\n",
+                  fmt::format("$ Condensed (Guyan) onto grids {}:\n$ exact in statics, and "
+                              "in dynamics where the interior has no mass.\n",
                               fmt::join(options_.boundary, ", ")));
     for (const auto& [key, text] : dmigs)
       if (!text.empty()) out_ += fmt::format("{} = {}\n", key, text.substr(8, 7));
@@ -155,8 +155,10 @@ class Writer {
   std::string matrix(const std::string& name, SparseMatrix m) const {
     m.prune(0.0);
     if (m.nonZeros() == 0) return {};
+    // Symmetric to round-off (a beam's transformed matrices): one triangle of ½ (M + Mᵀ).
     const SparseMatrix t = m.transpose();
-    const bool symmetric = (m - t).norm() == 0;
+    const bool symmetric = SparseMatrix(m - t).norm() <= 1e-13 * m.norm();
+    if (symmetric) m = 0.5 * (m + t);
     std::string out = fmt::format("DMIG    {:<8}0       {:<8}2       0\n", name, symmetric ? 6 : 1);
     for (Index col = 0; col < m.outerSize(); ++col) {
       std::string entries;

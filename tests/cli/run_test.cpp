@@ -192,8 +192,8 @@ TEST_F(RunCommand, TheEngineSystemBladeOutLoadsTheMountsAndWritesThemAsBulkData)
     }
   const std::string bulk = read_text(dir / "out" / "interface_loads.bdf");
   EXPECT_NE(bulk.find("DLOAD,1000,1.0,1.0,1001"), std::string::npos);
-  for (const char* grid : {"$ left_mount: at grid 101", "$ right_mount: at grid 105",
-                           "$ rear_mount: at grid 16", "$ fan_rub: at grid 100"})
+  for (const char* grid : {"$ left_mount: at grid 201", "$ right_mount: at grid 205",
+                           "$ rear_mount: at grid 216", "$ fan_rub: at grid 100"})
     EXPECT_NE(bulk.find(grid), std::string::npos) << grid;
   for (const char* f : {"supports.png", "supports.svg", "contact.png"})
     EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;

@@ -174,5 +174,18 @@ TEST_F(Superelement, ItsErrorsNameItsTableAndCards) {
   EXPECT_THROW(model_to_bulk_data(full, o), ModelError);
 }
 
+// The engine system's pylon (examples/engine_system) is committed as the DMIG its model reads:
+// it must stay the export of pylon.toml.
+TEST(ExamplePylon, TheCommittedDeckIsTheExportOfItsModel) {
+  const std::string dir = std::string(RUBDYN_EXAMPLES_DIR) + "/engine_system/";
+  NastranExportOptions o;
+  o.source = "pylon.toml";
+  o.boundary = {201, 205, 216};
+  std::ifstream in(dir + "pylon.bdf");
+  const std::string committed(std::istreambuf_iterator<char>(in), {});
+  EXPECT_EQ(committed, model_to_bulk_data(read_model_file(dir + "pylon.toml"), o))
+      << "regenerate: rubdyn export pylon.toml --boundary 201,205,216 -o pylon.bdf";
+}
+
 }  // namespace
 }  // namespace rubdyn
