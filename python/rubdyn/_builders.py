@@ -341,6 +341,16 @@ def squeeze_film_damper(node, radius, length, clearance, viscosity, *, film=None
                   film=film)
 
 
+def gap_element(node, direction, closed_stiffness, *, opening=None, open_stiffness=None,
+                case_node=None, name=None):
+    """A one-dimensional gap (NASTRAN's CGAP without friction) from node id to ground or
+    case_node along `direction` [x, y, z]: closed stiffness KA (force/length) once the closing
+    displacement reaches `opening` U0 (length, default 0), open stiffness KB (default 0)."""
+    return _table(type="gap_element", name=name, node=node, case_node=case_node,
+                  direction=list(direction), opening=opening, closed_stiffness=closed_stiffness,
+                  open_stiffness=open_stiffness)
+
+
 def nonlinear_spring(node, k1, k3, *, name=None):
     """A cubic spring to ground at node id: k1 (force/length), k3 (force/length³)."""
     return _table(type="nonlinear_spring", name=name, node=node, k1=k1, k3=k3)
@@ -355,7 +365,8 @@ def study(model, *, speed, transient, title=None, damping=None, unbalances=(), l
     dict of the [damping] keys (replaces the model's, e.g. dict(model="structural", g=0.02));
     unbalances: rubdyn.unbalance(...) items; loads: rubdyn.load(...) items; gravity: True
     (standard gravity along −y) or a vector [ax, ay, az] (length/s²); interactions:
-    radial_gap / gap_ring / bladed_disk / nonlinear_spring / squeeze_film_damper items; output:
+    radial_gap / gap_ring / bladed_disk / nonlinear_spring / squeeze_film_damper / gap_element
+    items; output:
     dict(probes=[ids], every=n, displacement_limit=length, all_dofs=bool); initial_state: dicts
     (node, dof, q, v)
     with transient initial="given"; blade_releases: rubdyn.blade_release(...) items.

@@ -7,6 +7,8 @@
 #include "dict_document.hpp"
 #include "io/detail/study_document.hpp"
 #include "rubdyn/core/error.hpp"
+#include "rubdyn/core/units.hpp"
+#include "rubdyn/io/deck_study.hpp"
 #include "rubdyn/io/study_reader.hpp"
 #include "rubdyn/study/run.hpp"
 #include "rubdyn/study/study.hpp"
@@ -104,6 +106,19 @@ value: copy() gives an independent one.)")
         return read_study_file(path);
       },
       py::arg("path"), "Reads a study file (TOML). Errors name file, line, column and key.");
+  m.def(
+      "load_deck_study",
+      [](const std::string& path, const std::string& units) {
+        const std::optional<UnitSystem> system = parse_unit_system(units);
+        if (!system)
+          throw py::value_error(fmt::format("units '{}': expected 'SI' or 'in-lbf-s'", units));
+        py::gil_scoped_release release;
+        return read_deck_study(path, *system);
+      },
+      py::arg("path"), py::arg("units"),
+      "Reads a NASTRAN transient deck (SOL 109, 112, 129, 400) as its own study: its model, "
+      "CGAPs, TIC initial state, time steps and dynamic loads, its numbers in `units` ('SI' or "
+      "'in-lbf-s'). Another SOL is refused with the analysis that runs it.");
   m.def("study_from_dict", &study_from_dict, py::arg("model"), py::arg("document"),
         "A study on `model` from a dictionary with the keys of a study file (without [model]).");
 }

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import rubdyn
-from conftest import BLADE_OUT, EXAMPLES, PLOWING, reference_rotor_in_code
+from conftest import BLADE_OUT, EXAMPLES, PLOWING, SOURCE, reference_rotor_in_code
 
 
 def test_model_built_in_code_equals_the_file(rotor):
@@ -387,3 +387,29 @@ def test_a_gap_ring_wears_its_strip_at_its_elements_angles():
     assert gaps.worn_depth.shape == (len(result.time), 8)
     assert gaps.worn_depth[-1].max() > 0
     assert np.all(np.diff(gaps.worn_depth, axis=0) >= 0)  # wear never heals
+
+
+def test_a_gap_element_built_in_code_stops_the_rotor_and_a_transient_deck_runs():
+    """A stop 1 mm below the reference rotor's fan (node 1) along −y: the fan's orbit reaches
+    it and the gap pushes back along +y. And MSC's V12902 (SOL 129, a CGAP impact) read as its
+    own study: the mass rebounds (its final velocity is NASTRAN's 0.0713 to 3 %)."""
+    model = reference_rotor_in_code()
+    study = rubdyn.study(
+        model, speed=rubdyn.constant_speed(4000.0), unbalances=[rubdyn.unbalance(1, 0.5)],
+        interactions=[rubdyn.gap_element(1, [0.0, -1.0, 0.0], 1e6, opening=0.04, name="stop")],
+        transient=rubdyn.transient(0.1, 2e-5))
+    assert study["interaction.closed_stiffness"] == 1e6
+    result = rubdyn.run(study)
+    assert result.status == "completed"
+    stop = result.interaction("stop")
+    assert stop.contacts.max() == 1
+    assert stop.load[:, 1].max() > 0 and stop.load[:, 1].min() >= 0.0
+    deck = SOURCE / "tests" / "data" / "nastran" / "msc_v12902_gap_impact" / "v12902.bdf"
+    v12902 = rubdyn.load_deck_study(str(deck), "SI")
+    rebound = rubdyn.run(v12902)
+    assert rebound.status == "completed"
+    assert abs(rebound.probe_velocity(99)[-1, 0] - 0.0713) < 0.03 * 0.0713
+    with pytest.raises(rubdyn.InputError, match="rubdyn modes"):
+        rubdyn.load_deck_study(
+            str(SOURCE / "tests" / "data" / "nastran" / "cofe_svanberg_cantilever" / "cbar" /
+                "modes.dat"), "SI")
