@@ -18,6 +18,7 @@
 #include "rubdyn/elements/point_mass.hpp"
 #include "rubdyn/elements/rigid_disk.hpp"
 #include "rubdyn/elements/scalar_spring.hpp"
+#include "rubdyn/elements/spin_inertia.hpp"
 #include "rubdyn/elements/spring_damper.hpp"
 #include "rubdyn/elements/timoshenko_shaft.hpp"
 #include "rubdyn/model/assembly.hpp"
@@ -300,6 +301,17 @@ void read_point_masses(TableReader& root, const NodeTable& nodes,
     t.finish();
     out.push_back(std::make_shared<PointMass>(n, p));
     check_element(t, *out.back(), nodes);
+  }
+}
+
+// Gyroscopic terms of a node whose inertia other tables hold (a NASTRAN rotor's CONM2s).
+void read_spin_inertias(TableReader& root, const NodeTable& nodes,
+                        std::vector<std::shared_ptr<const Element>>& out) {
+  for (TableReader t : root.table_array("spin_inertia")) {
+    const Index n = node_ref(t, "node", t.integer("node"), nodes);
+    const double ip = t.number("polar_inertia", Check::NonNegative);
+    t.finish();
+    out.push_back(std::make_shared<SpinInertia>(n, ip));
   }
 }
 
@@ -698,6 +710,7 @@ RotorModel read_model(TableReader& root) {
   read_shafts(root, nodes, spools, materials, elements, on_shaft);
   read_disks(root, nodes, materials, elements, massive);
   read_point_masses(root, nodes, elements);
+  read_spin_inertias(root, nodes, elements);
   read_supports(root, nodes, elements);
   std::set<Index> on_beam;
   read_beams(root, nodes, materials, elements, on_beam);

@@ -10,6 +10,7 @@
 #include "rubdyn/elements/node_mass.hpp"
 #include "rubdyn/elements/rigid_disk.hpp"
 #include "rubdyn/elements/scalar_spring.hpp"
+#include "rubdyn/elements/spin_inertia.hpp"
 #include "rubdyn/elements/spring_damper.hpp"
 
 namespace rubdyn {
@@ -245,6 +246,11 @@ class Writer {
           "\n[[disk]]\nnode = {}\nmass = {}\npolar_inertia = {}\ndiametral_inertia = {}\n",
           id(d->nodes()[0]), number(d->properties().mass), number(d->properties().polar_inertia),
           number(d->properties().diametral_inertia));
+      return;
+    }
+    if (const auto* g = dynamic_cast<const SpinInertia*>(&e)) {
+      out_ += fmt::format("\n[[spin_inertia]]\nnode = {}\npolar_inertia = {}\n", id(g->nodes()[0]),
+                          number(g->polar_inertia()));
       return;
     }
     throw ModelError(fmt::format(

@@ -19,6 +19,7 @@
 #include "rubdyn/elements/matrix_element.hpp"
 #include "rubdyn/elements/node_mass.hpp"
 #include "rubdyn/elements/scalar_spring.hpp"
+#include "rubdyn/elements/spin_inertia.hpp"
 #include "rubdyn/elements/spring_damper.hpp"
 #include "rubdyn/model/assembly.hpp"
 
@@ -31,10 +32,10 @@ using bulk::Card;
 const std::set<std::string> kIgnoredCards = {"MDLPRM", "EIGRL", "EIGR", "ENDDATA"};
 
 // Cards an importer of rotor system models should read, not read yet: their error says so.
-const std::set<std::string> kPlannedCards = {
-    "CORD1C", "CORD1S",  "CORD2C", "CORD2S", "RBE3",   "ROTORG", "ROTORD", "RSPINR",
-    "RSPINT", "UNBALNC", "NLRGAP", "SUPORT", "OMIT1",  "ASET1",  "MPC",    "SPOINT",
-    "BAROR",  "BEAMOR",  "GRAV",   "LOAD",   "PBUSHT", "CBEND"};
+const std::set<std::string> kPlannedCards = {"CORD1C", "CORD1S", "CORD2C",  "CORD2S", "RBE3",
+                                             "ROTORD", "RSPINT", "UNBALNC", "NLRGAP", "SUPORT",
+                                             "OMIT1",  "ASET1",  "MPC",     "SPOINT", "BAROR",
+                                             "BEAMOR", "GRAV",   "LOAD",    "PBUSHT", "CBEND"};
 
 struct GridEntry {
   int id;
@@ -69,8 +70,9 @@ class Importer {
     const std::string name = std::filesystem::path(deck_.path).stem().string();
     std::vector<RigidLink> links = rigid_links();
     std::vector<InteractionSpec> gap_elements = gaps();
+    std::vector<Spool> spools = rotors(elements);
     if (autospc_) auto_constrain(nodes, elements, links, fixed);
-    NastranImport out{model(name, nodes, elements, fixed, links), {}, {}, {}, {}};
+    NastranImport out{model(name, nodes, elements, fixed, links, spools), {}, {}, {}, {}};
     out.notes = std::move(notes_);
     out.solution = deck_.solution;
     out.load_sets = read_loads();
@@ -98,12 +100,13 @@ class Importer {
   // loop) are checked as the model is made: an error at the deck.
   RotorModel model(const std::string& name, const std::vector<Node>& nodes,
                    const std::vector<std::shared_ptr<const Element>>& elements,
-                   const std::vector<Index>& fixed, const std::vector<RigidLink>& links) const {
+                   const std::vector<Index>& fixed, const std::vector<RigidLink>& links,
+                   const std::vector<Spool>& spools) const {
     try {
       // GE's damping takes W4 as the reference frequency of every loss factor.
       const DampingSpec damping = material_ge_.empty() ? DampingSpec(NoDamping{})
                                                        : DampingSpec(StructuralDamping{0.0, w4_});
-      return RotorModel(name, units_, nodes, elements, damping, {}, fixed, links);
+      return RotorModel(name, units_, nodes, elements, damping, spools, fixed, links);
     } catch (const ModelError& e) {
       throw InputError({deck_.path, 0, 0}, "", e.what());
     }
@@ -116,10 +119,10 @@ class Importer {
                                                     "CDAMP2", "CBUSH", "CGAP"};
     static const std::set<std::string> kProperties = {"PBAR",  "PBEAM", "PROD", "PTUBE", "PBUSH",
                                                       "PELAS", "PDAMP", "PGAP", "PBARL", "PBEAML"};
-    static const std::set<std::string> kOther = {"GRID",   "MAT1",   "SPC",    "SPC1",  "SPCADD",
-                                                 "PARAM",  "FORCE",  "MOMENT", "DMIG",  "CORD2R",
-                                                 "CORD1R", "RBE2",   "TIC",    "TSTEP", "TSTEPNL",
-                                                 "TLOAD1", "TLOAD2", "DAREA",  "DLOAD", "TABLED1"};
+    static const std::set<std::string> kOther = {
+        "GRID",   "MAT1",   "SPC",    "SPC1",  "SPCADD", "PARAM",  "FORCE",   "MOMENT",
+        "DMIG",   "CORD2R", "CORD1R", "RBE2",  "TIC",    "TSTEP",  "TSTEPNL", "ROTORG",
+        "RSPINR", "TLOAD1", "TLOAD2", "DAREA", "DLOAD",  "TABLED1"};
     std::map<std::string, int> ignored;
     for (const Card& c : deck_.cards) {
       const std::string& n = c.name();
@@ -860,6 +863,113 @@ class Importer {
           "AUTOSPC held {} DOF(s) that no stiffness reaches: {}{}", held.size(),
           fmt::join(held.begin(), held.begin() + std::min<std::size_t>(held.size(), 8), ", "),
           held.size() > 8 ? ", ..." : ""));
+  }
+
+  // ROTORG + RSPINR: each rotor a spool of its grids, turning about +z or −z (GRIDA → GRIDB) at
+  // its relative speed SPTID; the lowest ROTORID is the reference. The rotor's masses (CONM2s,
+  // beams) do not spin: its grids gyrate with the polar inertia the rotor's elements put on their
+  // rz DOFs (a SpinInertia each). Rotor grids must lie on the spin axis.
+  std::vector<Spool> rotors(std::vector<std::shared_ptr<const Element>>& elements) {
+    std::map<int, std::vector<Index>> grids;
+    std::map<int, const Card*> spin, first_card;
+    std::map<Index, int> rotor_of;
+    for (const Card& c : deck_.cards) {
+      if (c.name() == "ROTORG") {
+        const int id = c.integer(1, "ROTORID");
+        first_card.emplace(id, &c);
+        for (std::size_t f = 2; f <= c.size(); ++f) {
+          if (c.blank(f)) continue;
+          std::vector<int> ids;
+          if (c.text(f + 1) == "THRU") {
+            const int first = c.integer(f, "G"), last = c.integer(f + 2, "G");
+            if (last < first) c.fail(f + 2, "G", "THRU needs an ascending range");
+            for (int g = first; g <= last; ++g)
+              if (grid_index_.count(g)) ids.push_back(g);
+            f += 2;
+          } else {
+            ids.push_back(c.integer(f, "G"));
+            if (!grid_index_.count(ids.back()))
+              c.fail(f, "G", fmt::format("there is no GRID {}", ids.back()));
+          }
+          for (int g : ids) {
+            const Index at = grid_index_.at(g);
+            const auto [it, added] = rotor_of.emplace(at, id);
+            if (!added && it->second != id)
+              c.fail(f, "G", fmt::format("grid {} is on rotors {} and {}", g, it->second, id));
+            if (added) grids[id].push_back(at);
+          }
+        }
+      } else if (c.name() == "RSPINR") {
+        const auto [it, added] = spin.emplace(c.integer(1, "ROTORID"), &c);
+        if (!added) c.fail(1, "ROTORID", fmt::format("rotor {} has two RSPINR", it->first));
+      }
+    }
+    for (const auto& [id, card] : spin)
+      if (!grids.count(id)) card->fail(1, "ROTORID", fmt::format("there is no ROTORG {}", id));
+    std::vector<Spool> out;
+    double reference = 0;
+    for (const auto& [id, members] : grids) {
+      const auto s = spin.find(id);
+      if (s == spin.end())
+        first_card.at(id)->fail(
+            1, "ROTORID", fmt::format("rotor {} has no RSPINR (its spin axis and speed)", id));
+      const Card& c = *s->second;
+      const Index a = grid(c, 2, "GRIDA"), b = grid(c, 3, "GRIDB");
+      for (auto [g, f] : {std::pair{a, std::size_t{2}}, std::pair{b, std::size_t{3}}})
+        if (!rotor_of.count(g) || rotor_of.at(g) != id)
+          c.fail(f, f == 2 ? "GRIDA" : "GRIDB", fmt::format("the grid is not on rotor {}", id));
+      const Vector3 pa = grids_[static_cast<std::size_t>(a)].position;
+      const Vector3 axis = grids_[static_cast<std::size_t>(b)].position - pa;
+      if (!(axis.norm() > 0) || std::hypot(axis.x(), axis.y()) > 1e-9 * axis.norm())
+        c.fail(3, "GRIDB",
+               "the spin axis GRIDA → GRIDB must be the basic z axis (rotors along other axes "
+               "are not supported yet)");
+      for (Index g : members) {
+        const Vector3 p = grids_[static_cast<std::size_t>(g)].position;
+        if (std::hypot(p.x() - pa.x(), p.y() - pa.y()) > 1e-9 * std::max(1.0, axis.norm()))
+          c.fail(2, "GRIDA",
+                 fmt::format("rotor grid {} is off the spin axis through GRIDA",
+                             grids_[static_cast<std::size_t>(g)].id));
+      }
+      const std::string unit = c.text(4);
+      if (unit != "RPM" && unit != "FREQ") c.fail(4, "SPDUNIT", "expected RPM or FREQ");
+      if (c.is_integer(5))
+        c.fail(5, "SPTID", "a speed table is not supported: give the relative speed as a real");
+      const double relative = (axis.z() > 0 ? 1.0 : -1.0) * c.real(5, "SPTID");
+      if (relative == 0) c.fail(5, "SPTID", "the relative speed must not be 0");
+      for (std::size_t f = 9; f <= 15; ++f)
+        if (!c.blank(f) && c.real(f, "GR/ALPHAR/WR", 0.0) != 0.0)
+          c.fail(f, "GR/ALPHAR/WR", "rotor damping on RSPINR is not supported yet");
+      if (out.empty()) {
+        if (relative < 0)
+          c.fail(5, "SPTID",
+                 "the reference rotor (the lowest ROTORID) must turn about +z at a positive "
+                 "relative speed");
+        reference = relative;
+      }
+      out.push_back({fmt::format("rotor {}", id), relative / reference, members});
+      // The polar inertia on each rotor grid's rz, from the elements wholly on the rotor.
+      std::map<Index, double> polar;
+      for (const auto& e : elements) {
+        const std::vector<Index>& en = e->nodes();
+        if (!std::all_of(en.begin(), en.end(),
+                         [&](Index n) { return rotor_of.count(n) && rotor_of.at(n) == id; }))
+          continue;
+        const Matrix m = e->mass();
+        if (m.size() == 0) continue;
+        for (std::size_t i = 0; i < en.size(); ++i)
+          for (std::size_t j = 0; j < en.size(); ++j)
+            polar[en[i]] += m(static_cast<Index>(6 * i + 5), static_cast<Index>(6 * j + 5));
+      }
+      for (const auto& [node, ip] : polar)
+        if (ip > 0) elements.push_back(std::make_shared<SpinInertia>(node, ip));
+    }
+    if (!out.empty())
+      note(
+          fmt::format("{} rotor(s) (ROTORG, RSPINR) as spools, {} the reference: the speed is the "
+                      "command's (ROTORD and RGYRO are not supported yet)",
+                      out.size(), out.front().name));
+    return out;
   }
 
   // CGAP + PGAP: a gap element from GA to GB, named "cgap_<EID>", along the x axis of system CID
