@@ -5,27 +5,9 @@
 #include <algorithm>
 
 #include "rubdyn/core/error.hpp"
+#include "rubdyn/solvers/dof_partition.hpp"
 
 namespace rubdyn {
-namespace {
-
-// The rows and columns `rows` × `cols` of a sparse matrix, as a sparse matrix.
-SparseMatrix block(const SparseMatrix& m, const std::vector<Index>& rows,
-                   const std::vector<Index>& cols) {
-  std::vector<Index> row_at(static_cast<std::size_t>(m.rows()), -1);
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    row_at[static_cast<std::size_t>(rows[i])] = static_cast<Index>(i);
-  std::vector<Eigen::Triplet<double>> t;
-  for (std::size_t j = 0; j < cols.size(); ++j)
-    for (SparseMatrix::InnerIterator it(m, cols[j]); it; ++it)
-      if (const Index r = row_at[static_cast<std::size_t>(it.row())]; r >= 0)
-        t.emplace_back(r, static_cast<Index>(j), it.value());
-  SparseMatrix out(static_cast<Index>(rows.size()), static_cast<Index>(cols.size()));
-  out.setFromTriplets(t.begin(), t.end());
-  return out;
-}
-
-}  // namespace
 
 GuyanReduction guyan_reduce(const RotorModel& model, const LinearRotorSystem& system,
                             const std::vector<Index>& boundary, double speed) {
@@ -60,24 +42,24 @@ GuyanReduction guyan_reduce(const RotorModel& model, const LinearRotorSystem& sy
   // T's interior rows: −K_II⁻¹ K_IB.
   Matrix psi(static_cast<Index>(interior.size()), static_cast<Index>(out.dofs.size()));
   if (!interior.empty()) {
-    const SparseMatrix kii = block(k, interior, interior);
+    const SparseMatrix kii = extract_block(k, interior, interior);
     Eigen::SparseLU<SparseMatrix> lu;
     lu.compute(kii);
     if (lu.info() != Eigen::Success)
       throw ModelError(
           "the interior is not held: a part of the model that no boundary DOF reaches moves "
           "freely (K_II is singular); add its nodes to the boundary or restrain it");
-    psi = -lu.solve(Matrix(block(k, interior, out.dofs)));
+    psi = -lu.solve(Matrix(extract_block(k, interior, out.dofs)));
     if (!psi.allFinite()) throw ModelError("the interior is not held (K_II is singular)");
   }
   // T = [I; Ψ] in (B, I) order; Tᵀ X T for each matrix.
   const auto reduce = [&](const SparseMatrix& x) {
-    Matrix r = Matrix(block(x, out.dofs, out.dofs));
+    Matrix r = Matrix(extract_block(x, out.dofs, out.dofs));
     if (interior.empty()) return r;
     // Sparse times dense throughout: the interior is never held dense.
-    const Matrix xii_psi = block(x, interior, interior) * psi;
-    r += block(x, out.dofs, interior) * psi;
-    r += psi.transpose() * Matrix(block(x, interior, out.dofs));
+    const Matrix xii_psi = extract_block(x, interior, interior) * psi;
+    r += extract_block(x, out.dofs, interior) * psi;
+    r += psi.transpose() * Matrix(extract_block(x, interior, out.dofs));
     r += psi.transpose() * xii_psi;
     // A symmetric matrix (to round-off) reduces to a symmetric one: kept so.
     const SparseMatrix skew = x - SparseMatrix(x.transpose());

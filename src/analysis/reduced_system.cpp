@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "rubdyn/core/error.hpp"
+#include "rubdyn/solvers/dof_partition.hpp"
 #include "rubdyn/solvers/quadratic_eigen.hpp"
 
 namespace rubdyn {
@@ -13,27 +14,6 @@ namespace {
 
 // A static correction of which the modes hold all but this fraction (M-norm) is left out.
 constexpr double kStaticCorrectionFloor = 1e-6;
-
-// Rows `rows` and columns `cols` of a sparse matrix (positions in those lists).
-SparseMatrix submatrix(const SparseMatrix& a, const std::vector<Index>& rows,
-                       const std::vector<Index>& cols) {
-  std::vector<Index> row_of(static_cast<std::size_t>(a.rows()), -1),
-      col_of(static_cast<std::size_t>(a.cols()), -1);
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    row_of[static_cast<std::size_t>(rows[i])] = static_cast<Index>(i);
-  for (std::size_t j = 0; j < cols.size(); ++j)
-    col_of[static_cast<std::size_t>(cols[j])] = static_cast<Index>(j);
-  std::vector<Eigen::Triplet<double>> t;
-  for (Index c = 0; c < a.outerSize(); ++c)
-    for (SparseMatrix::InnerIterator it(a, c); it; ++it) {
-      const Index i = row_of[static_cast<std::size_t>(it.row())];
-      const Index j = col_of[static_cast<std::size_t>(it.col())];
-      if (i >= 0 && j >= 0) t.emplace_back(i, j, it.value());
-    }
-  SparseMatrix out(static_cast<Index>(rows.size()), static_cast<Index>(cols.size()));
-  out.setFromTriplets(t.begin(), t.end());
-  return out;
-}
 
 // Tᵀ X T, stored sparse for the integrator (it is dense: r is small).
 SparseMatrix project(const SparseMatrix& x, const Matrix& t) {
@@ -79,9 +59,9 @@ ReducedTransientSystem::ReducedTransientSystem(const RotorTransientSystem& full,
         "DOFs: give 1 to {}",
         modes, ni, ni - 1));
 
-  const SparseMatrix k_ii = submatrix(full.stiffness(), interior, interior);
-  const SparseMatrix k_ib = submatrix(full.stiffness(), interior, b);
-  const SparseMatrix m_ii = submatrix(full.mass(), interior, interior);
+  const SparseMatrix k_ii = extract_block(full.stiffness(), interior, interior);
+  const SparseMatrix k_ib = extract_block(full.stiffness(), interior, b);
+  const SparseMatrix m_ii = extract_block(full.mass(), interior, interior);
   Eigen::SparseLU<SparseMatrix> lu;
   lu.compute(k_ii);
   if (lu.info() != Eigen::Success)

@@ -57,16 +57,22 @@ std::vector<std::vector<Index>> without_dofs(std::vector<std::vector<Index>> blo
 }
 
 SparseMatrix extract_block(const SparseMatrix& m, const std::vector<Index>& dofs) {
+  return extract_block(m, dofs, dofs);
+}
+
+SparseMatrix extract_block(const SparseMatrix& m, const std::vector<Index>& rows,
+                           const std::vector<Index>& cols) {
   std::vector<Index> local(static_cast<std::size_t>(m.rows()), -1);
-  for (std::size_t i = 0; i < dofs.size(); ++i) local[dofs[i]] = static_cast<Index>(i);
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    local[static_cast<std::size_t>(rows[i])] = static_cast<Index>(i);
   std::vector<Eigen::Triplet<double>> triplets;
-  for (Index col : dofs) {
-    for (SparseMatrix::InnerIterator it(m, col); it; ++it) {
-      if (local[it.row()] >= 0) triplets.emplace_back(local[it.row()], local[col], it.value());
+  for (std::size_t j = 0; j < cols.size(); ++j) {
+    for (SparseMatrix::InnerIterator it(m, cols[j]); it; ++it) {
+      const Index i = local[static_cast<std::size_t>(it.row())];
+      if (i >= 0) triplets.emplace_back(i, static_cast<Index>(j), it.value());
     }
   }
-  const auto n = static_cast<Index>(dofs.size());
-  SparseMatrix out(n, n);
+  SparseMatrix out(static_cast<Index>(rows.size()), static_cast<Index>(cols.size()));
   out.setFromTriplets(triplets.begin(), triplets.end());
   out.makeCompressed();
   return out;

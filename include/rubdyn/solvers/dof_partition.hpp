@@ -22,5 +22,8 @@ std::vector<std::vector<Index>> without_dofs(std::vector<std::vector<Index>> blo
 
 /// Rows and columns `dofs` of `m`, as a sparse matrix.
 SparseMatrix extract_block(const SparseMatrix& m, const std::vector<Index>& dofs);
+/// Rows `rows` and columns `cols` of `m` (positions in those lists), as a sparse matrix.
+SparseMatrix extract_block(const SparseMatrix& m, const std::vector<Index>& rows,
+                           const std::vector<Index>& cols);
 
 }  // namespace rubdyn
