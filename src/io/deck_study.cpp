@@ -124,6 +124,11 @@ Study deck_study(const NastranImport& deck, const std::string& path) {
         fail(path, "TIC",
              fmt::format("TIC {} gives {}, which is fixed (SPC or GRID PS)", *deck.initial_set,
                          deck.model.describe_dof(v.dof)));
+      const std::vector<Index>& dependent = deck.model.dependent_dofs();
+      if (std::binary_search(dependent.begin(), dependent.end(), v.dof))
+        fail(path, "TIC",
+             fmt::format("TIC {} gives {}, which follows an RBE2: give its independent grid's",
+                         *deck.initial_set, deck.model.describe_dof(v.dof)));
       t.q0[v.dof] = v.displacement;
       t.v0[v.dof] = v.velocity;
     }

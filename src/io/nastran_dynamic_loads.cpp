@@ -11,7 +11,8 @@ double DeckTable::at(double t) const {
   if (n == 1) return y[0];
   const auto along = [&](std::size_t i, double v) {  // the segment from point i to i + 1
     const double dx = x[i + 1] - x[i];
-    return dx == 0 ? y[i + 1] : y[i] + (y[i + 1] - y[i]) * (v - x[i]) / dx;
+    if (dx == 0) return v < x[i] ? y[i] : y[i + 1];  // a jump: before it, then after
+    return y[i] + (y[i + 1] - y[i]) * (v - x[i]) / dx;
   };
   if (t <= x.front()) return hold_beyond ? y.front() : along(0, t);
   if (t >= x.back()) return hold_beyond ? y.back() : along(n - 2, t);

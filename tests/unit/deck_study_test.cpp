@@ -62,6 +62,22 @@ TEST(DeckSolutions, EachSolIsMappedOrRefusedWithItsReason) {
   EXPECT_EQ(deck_solution(std::nullopt).analysis, DeckAnalysis::None);
 }
 
+TEST(DeckTables, Tabled1IsLinearJumpsAtARepeatedXAndExtendsOrHoldsItsEnds) {
+  const DeckTable ramp{{0, 1}, {0, 2}, false};
+  EXPECT_DOUBLE_EQ(ramp.at(0.25), 0.5);
+  EXPECT_DOUBLE_EQ(ramp.at(2), 4);  // EXTRAP 0: along the end segment
+  EXPECT_DOUBLE_EQ(ramp.at(-1), -2);
+  const DeckTable held{{0, 1}, {0, 2}, true};
+  EXPECT_DOUBLE_EQ(held.at(2), 2);  // EXTRAP 1: held
+  EXPECT_DOUBLE_EQ(held.at(-1), 0);
+  const DeckTable step{{0, 0, 1, 2, 2}, {0, 5, 5, 5, 1}, false};
+  EXPECT_DOUBLE_EQ(step.at(-1), 0);  // before the jump at 0
+  EXPECT_DOUBLE_EQ(step.at(0), 5);   // at and after it
+  EXPECT_DOUBLE_EQ(step.at(1.5), 5);
+  EXPECT_DOUBLE_EQ(step.at(2), 1);  // the jump down at 2
+  EXPECT_DOUBLE_EQ(step.at(3), 1);
+}
+
 TEST(DeckStudies, ATransientDeckRunsItsSubcasesInTurnFromItsInitialState) {
   const Study s = study(deck("SOL 129", kSubcases + "SET 4 = 2 THRU 3\nDISP = 4\n"));
   EXPECT_DOUBLE_EQ(s.transient.duration, 150 * 1e-4);  // 100 + 50 steps of DT
@@ -110,6 +126,10 @@ TEST(DeckStudies, WhatCannotRunAsNastranWouldIsAnErrorAtItsCard) {
       << error(steps);
   EXPECT_NE(error(deck("SOL 129", kSubcases, "TIC,8,1,1,,1.\n")).find("node 1 ux, which is fixed"),
             std::string::npos);
+  EXPECT_NE(
+      error(deck("SOL 129", kSubcases, "GRID,4,,2.,0.,0.\nRBE2,40,2,123456,4\nTIC,8,4,1,,1.\n"))
+          .find("node 4 ux, which follows an RBE2"),
+      std::string::npos);
   std::string friction = deck("SOL 129", kSubcases);
   friction.replace(friction.find("PGAP,31,.002,,1.+8"), 18, "PGAP,31,.002,,1.+8,,,.3");
   EXPECT_NE(error(friction).find("t.bdf:18:1: 'PGAP 31 field 8 (MU1)': friction"),
