@@ -32,10 +32,9 @@ using bulk::Card;
 const std::set<std::string> kIgnoredCards = {"MDLPRM", "EIGRL", "EIGR", "ENDDATA"};
 
 // Cards an importer of rotor system models should read, not read yet: their error says so.
-const std::set<std::string> kPlannedCards = {"CORD1C", "CORD1S", "CORD2C",  "CORD2S", "RBE3",
-                                             "ROTORD", "RSPINT", "UNBALNC", "NLRGAP", "SUPORT",
-                                             "OMIT1",  "ASET1",  "MPC",     "SPOINT", "BAROR",
-                                             "BEAMOR", "GRAV",   "LOAD",    "PBUSHT", "CBEND"};
+const std::set<std::string> kPlannedCards = {
+    "RBE3", "ROTORD", "RSPINT", "UNBALNC", "NLRGAP", "SUPORT", "OMIT1",  "ASET1",
+    "MPC",  "SPOINT", "BAROR",  "BEAMOR",  "GRAV",   "LOAD",   "PBUSHT", "CBEND"};
 
 struct GridEntry {
   int id;
@@ -43,11 +42,29 @@ struct GridEntry {
   SourceLocation where;
 };
 
-// A rectangular coordinate system: basic = origin + axesᵀ local (axes: its x, y, z as rows).
+// A coordinate system: its origin and rectangular axes (its x, y, z as rows) in the basic
+// system, and how its three coordinates place a point: rectangular (x, y, z), cylindrical
+// (R, θ, z) or spherical (R, θ, φ), angles in degrees (NASTRAN's CORD2R, CORD2C, CORD2S).
 struct Frame {
+  enum class Kind { Rectangular, Cylindrical, Spherical };
   Vector3 origin = Vector3::Zero();
   Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
-  Vector3 to_basic(const Vector3& local) const { return origin + axes.transpose() * local; }
+  Kind kind = Kind::Rectangular;
+  Vector3 to_basic(const Vector3& local) const {
+    const double deg = std::numbers::pi / 180;
+    Vector3 xyz = local;
+    if (kind == Kind::Cylindrical) {
+      xyz = {local.x() * std::cos(local.y() * deg), local.x() * std::sin(local.y() * deg),
+             local.z()};
+    } else if (kind == Kind::Spherical) {
+      const double theta = local.y() * deg, phi = local.z() * deg;
+      xyz = local.x() * Vector3(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                                std::cos(theta));
+    }
+    return origin + axes.transpose() * xyz;
+  }
+  /// A direction given in the system (rectangular systems only: a cylindrical or spherical one's
+  /// directions depend on the point).
   Vector3 direction_to_basic(const Vector3& local) const { return axes.transpose() * local; }
 };
 
@@ -120,9 +137,9 @@ class Importer {
     static const std::set<std::string> kProperties = {"PBAR",  "PBEAM", "PROD", "PTUBE", "PBUSH",
                                                       "PELAS", "PDAMP", "PGAP", "PBARL", "PBEAML"};
     static const std::set<std::string> kOther = {
-        "GRID",   "MAT1",   "SPC",    "SPC1",  "SPCADD", "PARAM",  "FORCE",   "MOMENT",
-        "DMIG",   "CORD2R", "CORD1R", "RBE2",  "TIC",    "TSTEP",  "TSTEPNL", "ROTORG",
-        "RSPINR", "TLOAD1", "TLOAD2", "DAREA", "DLOAD",  "TABLED1"};
+        "GRID",    "MAT1",   "SPC",    "SPC1",   "SPCADD", "PARAM",  "FORCE", "MOMENT", "DMIG",
+        "CORD2R",  "CORD1R", "CORD2C", "CORD1C", "CORD2S", "CORD1S", "RBE2",  "TIC",    "TSTEP",
+        "TSTEPNL", "ROTORG", "RSPINR", "TLOAD1", "TLOAD2", "DAREA",  "DLOAD", "TABLED1"};
     std::map<std::string, int> ignored;
     for (const Card& c : deck_.cards) {
       const std::string& n = c.name();
@@ -144,9 +161,9 @@ class Importer {
         dmig_[c.text(1)].push_back(&c);
       } else if (n == "RBE2") {
         unique(element_ids_, c, "element");
-      } else if (n == "CORD2R") {
+      } else if (n == "CORD2R" || n == "CORD2C" || n == "CORD2S") {
         coordinate_system(c, 1);
-      } else if (n == "CORD1R") {
+      } else if (n == "CORD1R" || n == "CORD1C" || n == "CORD1S") {
         // One or two systems a card: CID G1 G2 G3 in fields 1-4 and 5-8.
         coordinate_system(c, 1);
         if (!c.blank(5)) coordinate_system(c, 5);
@@ -248,13 +265,14 @@ class Importer {
     if (const auto it = frames_.find(id); it != frames_.end()) return it->second;
     const auto def = coord_cards_.find(id);
     if (def == coord_cards_.end())
-      user.fail(field, what, fmt::format("there is no coordinate system {} (CORD2R, CORD1R)", id));
+      user.fail(field, what,
+                fmt::format("there is no coordinate system {} (CORD1R/C/S, CORD2R/C/S)", id));
     if (!resolving_.insert(fmt::format("C{}", id)).second)
       user.fail(field, what, fmt::format("coordinate system {} is defined through itself", id));
     const Card& c = *def->second.first;
     const std::size_t f = def->second.second;
     std::optional<Frame> made;
-    if (c.name() == "CORD2R") {
+    if (c.name().rfind("CORD2", 0) == 0) {
       const Frame& ref = frame(c.integer(2, "RID", 0), c, 2, "RID");
       const auto point = [&](std::size_t k) {
         return ref.to_basic(Vector3(c.real(k, "A/B/C", 0.0), c.real(k + 1, "A/B/C", 0.0),
@@ -271,8 +289,22 @@ class Importer {
              fmt::format("coordinate system {}: its three points do not define axes "
                          "(coincident, or all on one line)",
                          id));
+    const char kind = c.name().back();
+    made->kind = kind == 'C'   ? Frame::Kind::Cylindrical
+                 : kind == 'S' ? Frame::Kind::Spherical
+                               : Frame::Kind::Rectangular;
     resolving_.erase(fmt::format("C{}", id));
     return frames_.emplace(id, *made).first->second;
+  }
+
+  // A system that gives a direction: rectangular (a cylindrical or spherical system's axes change
+  // from point to point).
+  static const Frame& rectangular(const Frame& f, const Card& user, std::size_t field) {
+    if (f.kind != Frame::Kind::Rectangular)
+      user.fail(field, "CID",
+                "a cylindrical or spherical system gives positions only here: give a "
+                "rectangular system (CORD1R, CORD2R) for a direction");
+    return f;
   }
 
   // The basic position of GRID `id`, its CP system resolved.
@@ -984,7 +1016,7 @@ class Importer {
       if (a == b) c.fail(4, "GB", "GA and GB must be different grids");
       GapElementParameters g;
       if (!c.blank(8)) {
-        g.direction = frame(c.integer(8, "CID"), c, 8).axes.row(0).transpose();
+        g.direction = rectangular(frame(c.integer(8, "CID"), c, 8), c, 8).axes.row(0).transpose();
       } else {
         g.direction = grids_[static_cast<std::size_t>(b)].position -
                       grids_[static_cast<std::size_t>(a)].position;
@@ -1153,7 +1185,8 @@ class Importer {
       const Index g = grid(c, 2, "G");
       // f = F N, N not normalised (NASTRAN's rule), in system CID.
       const Vector3 n(c.real(5, "N1", 0.0), c.real(6, "N2", 0.0), c.real(7, "N3", 0.0));
-      const Vector3 f = frame(c.integer(3, "CID", 0), c, 3).direction_to_basic(c.real(4, "F") * n);
+      const Vector3 f = rectangular(frame(c.integer(3, "CID", 0), c, 3), c, 3)
+                            .direction_to_basic(c.real(4, "F") * n);
       const int first = c.name() == "FORCE" ? 0 : 3;
       for (int k = 0; k < 3; ++k)
         if (f[k] != 0.0) out[sid].emplace_back(global_dof(g, static_cast<Dof>(first + k)), f[k]);

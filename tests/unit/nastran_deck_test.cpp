@@ -307,6 +307,40 @@ TEST(ModelFiles, ADeckNeedsItsUnitsAndATomlModelStatesItsOwn) {
 // Grids placed in a rectangular system: the cantilever of kFree in a system rotated by 30°
 // about y and shifted (CORD2R), and again in one defined by three grids (CORD1R), is the same
 // model turned: its frequencies are the same, and a FORCE given in the system turns with it.
+// CORD2C and CORD2S place grids by (R, θ, z) and (R, θ, φ) in their own axes (here: origin
+// (1, 2, 3), z along basic x, x along basic y); CORD1C by three grids. As a direction
+// (a FORCE's CID) such a system is refused.
+TEST(BulkModel, CylindricalAndSphericalSystemsPlaceGrids) {
+  const std::string deck =
+      "SOL 103\nCEND\nBEGIN BULK\n"
+      "CORD2C,5,,1.,2.,3.,2.,2.,3.\n,1.,3.,3.\n"
+      "CORD2S,6,,1.,2.,3.,2.,2.,3.\n,1.,3.,3.\n"
+      "GRID,1,5,2.,30.,4.\nGRID,2,6,2.,60.,45.\n"
+      "GRID,10,,0.,0.,0.\nGRID,11,,0.,0.,1.\nGRID,12,,1.,0.,0.\nCORD1C,7,10,11,12\n"
+      "GRID,3,7,3.,90.,-1.\n"
+      "CELAS2,1,1.,1,1\nCONM2,2,1,,1.\nENDDATA\n";
+  const RotorModel m = import_nastran_string(deck, "cyl.bdf", UnitSystem::SI).model;
+  const auto at = [&](int id) {
+    const Node& n = m.nodes()[static_cast<std::size_t>(m.node_index(id))];
+    return Eigen::Vector3d(n.x, n.y, n.z);
+  };
+  // System 5/6 axes: x_s = basic y, z_s = basic x, y_s = z_s × x_s = basic z.
+  const double d = kPi / 180;
+  const Eigen::Vector3d o(1, 2, 3), xs(0, 1, 0), ys(0, 0, 1), zs(1, 0, 0);
+  const Eigen::Vector3d g1 = o + 2 * std::cos(30 * d) * xs + 2 * std::sin(30 * d) * ys + 4 * zs;
+  const Eigen::Vector3d g2 = o + 2 * (std::sin(60 * d) * std::cos(45 * d) * xs +
+                                      std::sin(60 * d) * std::sin(45 * d) * ys +
+                                      std::cos(60 * d) * zs);
+  EXPECT_LT((at(1) - g1).norm(), 1e-12);
+  EXPECT_LT((at(2) - g2).norm(), 1e-12);
+  EXPECT_LT((at(3) - Eigen::Vector3d(0, 3, -1)).norm(), 1e-12);  // CORD1C: the basic axes
+  std::string forced = deck;
+  forced.replace(forced.find("ENDDATA"), 7, "FORCE,9,1,5,1.,1.,0.,0.\nENDDATA");
+  EXPECT_NE(import_error(forced).find("a cylindrical or spherical system gives positions only"),
+            std::string::npos)
+      << import_error(forced);
+}
+
 TEST(BulkModel, GridsInARotatedSystemMakeTheSameModelTurned) {
   const double c = std::cos(kPi / 6), s = std::sin(kPi / 6);
   // Local x = (c, 0, -s), local z = (s, 0, c) in basic; origin (1, 2, 3).
