@@ -606,16 +606,19 @@ class Importer {
   std::shared_ptr<const Element> bushing(const Card& c) {
     const Card& p = property(c, 2, "PBUSH");
     const Index a = grid(c, 3, "GA");
-    const std::optional<Index> b =
-        c.blank(4) ? std::nullopt : std::optional<Index>(grid(c, 4, "GB"));
-    if (b && (grids_[static_cast<std::size_t>(*b)].position -
-              grids_[static_cast<std::size_t>(a)].position)
-                     .norm() > 0)
+    const bool grounded = c.blank(4);  // GB blank: a spring to ground
+    const Index b = grounded ? a : grid(c, 4, "GB");
+    if ((grids_[static_cast<std::size_t>(b)].position -
+         grids_[static_cast<std::size_t>(a)].position)
+            .norm() > 0)
       c.fail(4, "GB",
              "a CBUSH between grids apart is not supported yet (coincident grids or "
              "to ground)");
-    if (c.integer(8, "CID", 0) != 0)
-      c.fail(8, "CID", "only the basic coordinate system (CID 0) is supported for CBUSH");
+    if (c.blank(8) && (!c.blank(5) || !c.blank(6) || !c.blank(7)))
+      c.fail(5, "GO/X1",
+             "an orientation by GO or X1-X3 is not supported: give the element axes as CID");
+    // The element axes: those of system CID (rectangular; blank: the basic system).
+    const Frame& axes = rectangular(frame(c.integer(8, "CID", 0), c, 8), c, 8);
     SupportCoefficients k;
     for (std::size_t group = 0; 8 * group + 2 <= p.size(); ++group) {
       const std::size_t f = 8 * group + 2;
@@ -633,9 +636,15 @@ class Importer {
         (flag == "K" ? k.stiffness : k.damping)(d, d) = v;
       }
     }
+    // K and B are given on the element axes: K_basic = Rᵀ K R, R = diag(A, A), A's rows the axes.
+    Eigen::Matrix<double, 6, 6> r = Eigen::Matrix<double, 6, 6>::Zero();
+    r.topLeftCorner<3, 3>() = axes.axes;
+    r.bottomRightCorner<3, 3>() = axes.axes;
+    k.stiffness = r.transpose() * k.stiffness * r;
+    k.damping = r.transpose() * k.damping * r;
     const std::string name = fmt::format("CBUSH_{}", c.text(1));  // a support name: no spaces
-    return b ? std::make_shared<SpringDamper>(a, *b, k, name)
-             : std::make_shared<SpringDamper>(a, k, name);
+    return grounded ? std::make_shared<SpringDamper>(a, k, name)
+                    : std::make_shared<SpringDamper>(a, b, k, name);
   }
 
   std::shared_ptr<const Element> node_mass(const Card& c) const {

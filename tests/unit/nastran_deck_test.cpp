@@ -244,13 +244,13 @@ TEST(BulkModel, LibrarySectionsOfTypeRodAreTheirCirclesPbar) {
   for (const char* element : {"CBAR", "CBEAM"}) {
     const bool bar = std::string(element) == "CBAR";
     const std::string cbar = fmt::format("{},1,10,1,2,0.,1.,0.\n", element);
-    const std::string library = fmt::format("{},10,20,,ROD\n,{:.17g},.5\n",
-                                            bar ? "PBARL" : "PBEAML", r);
+    const std::string library =
+        fmt::format("{},10,20,,ROD\n,{:.17g},.5\n", bar ? "PBARL" : "PBEAML", r);
     const std::string plain =
-        bar ? fmt::format("PBAR,10,20,{:.17g},{:.17g},{:.17g},{:.17g},.5\n,,,,,,,,\n,.9,.9\n", a,
-                          i, i, 2 * i)
-            : fmt::format("PBEAM,10,20,{:.17g},{:.17g},{:.17g},,{:.17g},.5\n,,,,,,,,\n,.9,.9\n",
-                          a, i, i, 2 * i);
+        bar ? fmt::format("PBAR,10,20,{:.17g},{:.17g},{:.17g},{:.17g},.5\n,,,,,,,,\n,.9,.9\n", a, i,
+                          i, 2 * i)
+            : fmt::format("PBEAM,10,20,{:.17g},{:.17g},{:.17g},,{:.17g},.5\n,,,,,,,,\n,.9,.9\n", a,
+                          i, i, 2 * i);
     const auto model = [&](const std::string& p) {
       return import_nastran_string(head + cbar + p + "ENDDATA\n", "rod.bdf", UnitSystem::SI).model;
     };
@@ -328,9 +328,9 @@ TEST(BulkModel, CylindricalAndSphericalSystemsPlaceGrids) {
   const double d = kPi / 180;
   const Eigen::Vector3d o(1, 2, 3), xs(0, 1, 0), ys(0, 0, 1), zs(1, 0, 0);
   const Eigen::Vector3d g1 = o + 2 * std::cos(30 * d) * xs + 2 * std::sin(30 * d) * ys + 4 * zs;
-  const Eigen::Vector3d g2 = o + 2 * (std::sin(60 * d) * std::cos(45 * d) * xs +
-                                      std::sin(60 * d) * std::sin(45 * d) * ys +
-                                      std::cos(60 * d) * zs);
+  const Eigen::Vector3d g2 =
+      o + 2 * (std::sin(60 * d) * std::cos(45 * d) * xs + std::sin(60 * d) * std::sin(45 * d) * ys +
+               std::cos(60 * d) * zs);
   EXPECT_LT((at(1) - g1).norm(), 1e-12);
   EXPECT_LT((at(2) - g2).norm(), 1e-12);
   EXPECT_LT((at(3) - Eigen::Vector3d(0, 3, -1)).norm(), 1e-12);  // CORD1C: the basic axes
@@ -339,6 +339,26 @@ TEST(BulkModel, CylindricalAndSphericalSystemsPlaceGrids) {
   EXPECT_NE(import_error(forced).find("a cylindrical or spherical system gives positions only"),
             std::string::npos)
       << import_error(forced);
+}
+
+// A CBUSH's K and B are on the axes of its CID: here x along basic y and y along basic −x (90°
+// about z), so K1 is the basic y stiffness and K2 the basic x one.
+TEST(BulkModel, ABushingsStiffnessIsOnItsSystemsAxes) {
+  const std::string deck =
+      "SOL 101\nCEND\nBEGIN BULK\nCORD2R,5,,0.,0.,0.,0.,0.,1.\n,0.,1.,0.\n"
+      "GRID,1,,0.,0.,0.\nCBUSH,7,8,1,,,,,5\nPBUSH,8,K,100.,200.,300.,1.,2.,3.\n"
+      ",,B,.1,.2,.3\nENDDATA\n";
+  const RotorModel m = import_nastran_string(deck, "bush.bdf", UnitSystem::SI).model;
+  const AssembledMatrices a = assemble(m);
+  const Matrix k(a.stiffness), c(a.damping);
+  EXPECT_DOUBLE_EQ(k(1, 1), 100.0);  // basic y: the element's x
+  EXPECT_DOUBLE_EQ(k(0, 0), 200.0);  // basic x: the element's y
+  EXPECT_DOUBLE_EQ(k(2, 2), 300.0);
+  EXPECT_DOUBLE_EQ(k(4, 4), 1.0);
+  EXPECT_DOUBLE_EQ(k(3, 3), 2.0);
+  EXPECT_NEAR(k(0, 1), 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(c(1, 1), 0.1);
+  EXPECT_DOUBLE_EQ(c(0, 0), 0.2);
 }
 
 TEST(BulkModel, GridsInARotatedSystemMakeTheSameModelTurned) {
