@@ -16,6 +16,7 @@
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/io/campbell_plot.hpp"
+#include "rubdyn/io/deck_study.hpp"
 #include "rubdyn/io/modal_output.hpp"
 #include "rubdyn/io/mode_shape_plot.hpp"
 #include "rubdyn/io/model_reader.hpp"
@@ -84,7 +85,8 @@ int run_check(const std::string& path, const std::optional<std::string>& units, 
   const auto file_size = fs::file_size(path, ec);
   if (!ec && file_size > kLargeInput)
     fmt::print(stderr, "note: reading {} ({})\n", path, bytes_text(static_cast<double>(file_size)));
-  const RotorModel model = read_command_model(path, units).model;
+  const ModelFile file = read_command_model(path, units);
+  const RotorModel& model = file.model;
   if (model.dof_count() >= kLargeModelDofs)
     fmt::print(stderr,
                "note: {} nodes, {} DOFs: assembling the matrices (a run of it needs about {} for "
@@ -113,6 +115,14 @@ int run_check(const std::string& path, const std::optional<std::string>& units, 
   if (sys.damping_reference_frequency)
     screen.print("  structural damping reference frequency {:.6g} Hz\n",
                  rad_s_to_hz(*sys.damping_reference_frequency));
+  // A deck's own analysis, as `rubdyn run` or another command takes it.
+  if (is_nastran_deck(path) && file.solution) {
+    const DeckSolution sol = deck_solution(file.solution);
+    if (sol.analysis == DeckAnalysis::None)
+      screen.print("  SOL {}: {}\n", *file.solution, sol.reason);
+    else
+      screen.print("  SOL {} ({}): `rubdyn {}` runs it\n", *file.solution, sol.name, sol.command);
+  }
   return 0;
 }
 

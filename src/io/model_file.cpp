@@ -44,8 +44,8 @@ ModelFile read_model_or_deck(const std::string& path, std::optional<UnitSystem> 
         "DLOAD selects {} dynamic load entries: a transient's (`rubdyn run DECK`, or a study with "
         "deck_loads = \"apply\"); modes, static and unbalance runs leave them out",
         deck.dynamic_loads.size()));
-  return {std::move(deck.model), std::move(deck.notes), std::move(loads), std::move(deck.gaps),
-          std::move(deck.dynamic_loads)};
+  return {std::move(deck.model), std::move(deck.notes),         std::move(loads),
+          std::move(deck.gaps),  std::move(deck.dynamic_loads), std::move(deck.solution)};
 }
 
 }  // namespace rubdyn

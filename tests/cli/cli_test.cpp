@@ -287,7 +287,10 @@ TEST_F(Cli, ANastranDeckRunsWithItsUnitsStated) {
   EXPECT_EQ(no_units.status, 1) << no_units.output;
   EXPECT_NE(no_units.output.find("a NASTRAN deck carries no units"), std::string::npos)
       << no_units.output;
-  EXPECT_EQ(run("check " + deck + "modes.dat --units SI").status, 0);
+  const Outcome checked = run("check " + deck + "modes.dat --units SI");
+  EXPECT_EQ(checked.status, 0);
+  EXPECT_NE(checked.output.find("SOL 103 (SEMODES): `rubdyn modes` runs it"), std::string::npos)
+      << checked.output;
   EXPECT_EQ(run("check " + rotor + " --units SI").status, 1);
   EXPECT_EQ(run("check " + deck + "modes.dat --units furlongs").status, 2);
   // `import` writes the deck as a TOML model, which reads and runs as the deck does.

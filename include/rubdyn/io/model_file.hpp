@@ -26,6 +26,7 @@ struct ModelFile {
   /// A deck's dynamic loads (its case control's DLOAD = n): a transient's; the linear analyses
   /// leave them out (the notes say so).
   std::vector<DeckDynamicLoad> dynamic_loads = {};
+  std::optional<std::string> solution = {};  ///< a deck's SOL as written
 };
 
 /// Reads `path`. A deck (.bdf, .dat, .nas, .blk) needs `deck_units`, the unit system its numbers
