@@ -173,5 +173,32 @@ model = "none"
   EXPECT_EQ(c.spools()[0].name, "rotor 1");
 }
 
+// The reference rotor written as a NASTRAN user would (examples/reference_rotor/rotor.bdf:
+// CBEAMs with COUPMASS 1, a CONM2 fan, a CBUSH clamp, ROTORG and RSPINR) against rotor.toml's
+// Timoshenko shaft with consistent mass. They are not the same element: NASTRAN's coupled mass
+// lacks the sections' rotary inertia and the deck's shaft gyrates with its torsional mass
+// lumped. The fan dominates, so the first whirl pair at 3000 rpm agrees to 0.1 % (measured
+// 0.069 % and 0.071 %), the second pair to 1 % (0.48 %, 0.59 %), the first torsion and the
+// axial mode to 1e-6 (the same lumped-or-linear torsion of a rod: 3e-8, 1.4e-7).
+TEST(DeckRotor, TheReferenceRotorsDeckWhirlsAsItsTomlModel) {
+  const std::string dir = std::string(RUBDYN_EXAMPLES_DIR) + "/reference_rotor/";
+  const RotorModel deck = import_nastran_deck(dir + "rotor.bdf", UnitSystem::InLbfS).model;
+  const RotorModel toml = read_model_file(dir + "rotor.toml");
+  ModalOptions o;
+  o.count = 6;
+  const double speed = 3000 * 2 * M_PI / 60;
+  const ModalResult a = ModalSolver(build_linear_system(deck), o).solve(speed);
+  const ModalResult b = ModalSolver(build_linear_system(toml), o).solve(speed);
+  ASSERT_EQ(a.modes.size(), 6u);
+  ASSERT_EQ(b.modes.size(), 6u);
+  const double tolerance[] = {1e-3, 1e-3, 1e-6, 1e-2, 1e-2, 1e-6};
+  for (std::size_t k = 0; k < 6; ++k) {
+    EXPECT_NEAR(a.modes[k].natural_frequency, b.modes[k].natural_frequency,
+                tolerance[k] * b.modes[k].natural_frequency)
+        << k;
+    EXPECT_EQ(a.modes[k].whirl, b.modes[k].whirl) << k;
+  }
+}
+
 }  // namespace
 }  // namespace rubdyn
