@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <map>
 #include <string>
@@ -17,6 +18,7 @@ namespace {
 // A large-field real: 16 columns, with as many digits as fit once the exponent is written as
 // NASTRAN allows, without its letter ("1.23456789012+5": 12 or 13 significant digits).
 std::string real16(double v) {
+  if (!std::isfinite(v)) throw ModelError(fmt::format("a matrix entry {} has no NASTRAN form", v));
   if (v == 0) return fmt::format("{:<16}", "0.");
   for (int digits = 15;; --digits) {
     std::string s = fmt::format("{:.{}E}", v, digits);
