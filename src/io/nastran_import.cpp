@@ -949,7 +949,9 @@ class Importer {
       if (!grids.count(id)) card->fail(1, "ROTORID", fmt::format("there is no ROTORG {}", id));
     std::vector<Spool> out;
     double reference = 0;
-    for (const auto& [id, members] : grids) {
+    for (const auto& [rotor_id, members] : grids) {
+      const int id =
+          rotor_id;  // a plain copy: lambdas below capture it (clang 14 cannot a binding)
       const auto s = spin.find(id);
       if (s == spin.end())
         first_card.at(id)->fail(
