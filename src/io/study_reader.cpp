@@ -654,9 +654,11 @@ std::vector<InteractionSpec> read_interactions(TableReader& root, const RotorMod
         if (id == spec.node) t.fail("casing_ring", fmt::format("node {} is the rotor node", id));
       }
     }
-    // The friction and plowing laws take a positive spin: not a counter-rotating spool's.
+    // The friction and plowing laws take a positive spin: not a counter-rotating spool's (a gap
+    // element reads no spin).
     const int spool = model.node_spools()[static_cast<std::size_t>(model.node_index(spec.node))];
-    if (spool != kNoSpool && model.spools()[static_cast<std::size_t>(spool)].speed_ratio < 0)
+    if (type != "gap_element" && spool != kNoSpool &&
+        model.spools()[static_cast<std::size_t>(spool)].speed_ratio < 0)
       t.fail("node",
              fmt::format("node {} is on spool \"{}\", which turns against the reference spool "
                          "(speed ratio {}): interactions take a positive spin; make that spool "

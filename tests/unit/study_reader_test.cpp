@@ -180,6 +180,11 @@ TEST(StudyReader, LoadsTurnWithTheirSpool) {
   EXPECT_EQ(counter.key(), "interaction[1].node");
   EXPECT_NE(counter.detail().find("turns against the reference"), std::string::npos)
       << counter.detail();
+  // A gap element reads no spin: a counter-rotating spool's node may take one.
+  const std::string stop =
+      "[[interaction]]\ntype = \"gap_element\"\nnode = 3\ndirection = [0.0, 1.0, 0.0]\n"
+      "closed_stiffness = 1e7\n";
+  EXPECT_NO_THROW(read_study_string(kModel + third + hp + kRest + stop, "study.toml"));
 }
 
 TEST(StudyReader, HeldSpoolsAreTheModelsOtherSpools) {
