@@ -950,8 +950,8 @@ class Importer {
     std::vector<Spool> out;
     double reference = 0;
     for (const auto& [rotor_id, members] : grids) {
-      const int id =
-          rotor_id;  // a plain copy: lambdas below capture it (clang 14 cannot a binding)
+      // A plain copy: lambdas below capture it, which clang 14 refuses for a binding.
+      const int id = rotor_id;
       const auto s = spin.find(id);
       if (s == spin.end())
         first_card.at(id)->fail(
@@ -980,9 +980,12 @@ class Importer {
         c.fail(5, "SPTID", "a speed table is not supported: give the relative speed as a real");
       const double relative = (axis.z() > 0 ? 1.0 : -1.0) * c.real(5, "SPTID");
       if (relative == 0) c.fail(5, "SPTID", "the relative speed must not be 0");
-      for (std::size_t f = 9; f <= 15; ++f)
-        if (!c.blank(f) && c.real(f, "GR/ALPHAR/WR", 0.0) != 0.0)
+      // GR, ALPHAR1, ALPHAR2, WR3R, WR4R, WRHR (reals), HYBRID (an id).
+      for (std::size_t f = 9; f <= 14; ++f)
+        if (c.real(f, "GR/ALPHAR/WR", 0.0) != 0.0)
           c.fail(f, "GR/ALPHAR/WR", "rotor damping on RSPINR is not supported yet");
+      if (c.integer(15, "HYBRID", 0) != 0)
+        c.fail(15, "HYBRID", "rotor damping on RSPINR is not supported yet");
       if (out.empty()) {
         if (relative < 0)
           c.fail(5, "SPTID",

@@ -90,6 +90,10 @@ TEST(DeckRotor, WhatItCannotTurnIsAnErrorAtItsCard) {
             std::string::npos);
   EXPECT_NE(error("ROTORG,1,1,2\nRSPINR,1,1,2,RPM,7\n").find("a speed table is not supported"),
             std::string::npos);
+  EXPECT_NE(error("ROTORG,1,1,2\nRSPINR,1,1,2,RPM,1.\n,.02\n").find("rotor damping on RSPINR"),
+            std::string::npos);
+  EXPECT_NE(error("ROTORG,1,1,2\nRSPINR,1,1,2,RPM,1.\n,,,,,,,3\n").find("HYBRID"),
+            std::string::npos);
   EXPECT_NE(error("ROTORG,1,1,2\nROTORG,2,2,4\nRSPINR,1,1,2,RPM,1.\nRSPINR,2,4,2,RPM,1.\n")
                 .find("grid 2 is on rotors 1 and 2"),
             std::string::npos);
