@@ -42,6 +42,9 @@ constexpr SolutionEntry kSolutions[] = {
     {"400", "NONLIN", DeckAnalysis::Transient, "run"},
 };
 
+// The most load samples a run holds (8 bytes each and their times: about 1.6 GB).
+constexpr double kMaxLoadSamples = 1e8;
+
 [[noreturn]] void fail(const std::string& path, const std::string& key, const std::string& what) {
   throw InputError({path, 0, 0}, key, what);
 }
@@ -171,7 +174,16 @@ Study deck_study(const NastranImport& deck, const std::string& path) {
 std::vector<NodalLoad> sample_dynamic_loads(const std::vector<DeckDynamicLoad>& loads, double step,
                                             double duration) {
   if (loads.empty()) return {};
-  const auto count = static_cast<std::size_t>(std::llround(duration / step));
+  const double steps = std::round(duration / step);
+  std::set<Index> dofs;
+  for (const DeckDynamicLoad& l : loads) dofs.insert(l.dof);
+  // Every sample is held through the run: a long run of many loaded DOFs would not fit.
+  if ((steps + 1) * static_cast<double>(dofs.size()) > kMaxLoadSamples)
+    throw ModelError(fmt::format(
+        "the dynamic loads on {} DOF(s) taken at {:.3g} step times would hold {:.3g} values, more "
+        "than {:.0e}: shorten the run or lengthen the step",
+        dofs.size(), steps + 1, (steps + 1) * static_cast<double>(dofs.size()), kMaxLoadSamples));
+  const auto count = static_cast<std::size_t>(steps);
   std::vector<double> times(count + 1);
   for (std::size_t k = 0; k <= count; ++k) times[k] = static_cast<double>(k) * step;
   std::map<Index, std::vector<double>> values;

@@ -130,6 +130,12 @@ TEST(DeckStudies, WhatCannotRunAsNastranWouldIsAnErrorAtItsCard) {
       error(deck("SOL 129", kSubcases, "GRID,4,,2.,0.,0.\nRBE2,40,2,123456,4\nTIC,8,4,1,,1.\n"))
           .find("node 4 ux, which follows an RBE2"),
       std::string::npos);
+  // Loads sampled at 1e8 step times would not fit: refused before they are made.
+  DeckTimeFunction constant;
+  constant.table = {{0.0}, {1.0}, true};
+  const std::vector<DeckDynamicLoad> one = {{0, 1.0, constant, "TLOAD1 1"}};
+  EXPECT_THROW(sample_dynamic_loads(one, 1e-8, 1.0), ModelError);
+  EXPECT_EQ(sample_dynamic_loads(one, 1e-3, 1.0).front().history->knots().size(), 1001u);
   std::string friction = deck("SOL 129", kSubcases);
   friction.replace(friction.find("PGAP,31,.002,,1.+8"), 18, "PGAP,31,.002,,1.+8,,,.3");
   EXPECT_NE(error(friction).find("t.bdf:18:1: 'PGAP 31 field 8 (MU1)': friction"),

@@ -32,7 +32,8 @@ DeckSolution deck_solution(const std::optional<std::string>& sol);
 Study deck_study(const NastranImport& deck, const std::string& path);
 
 /// Dynamic loads (an import's) as nodal load histories, one per DOF: taken at every time k·step
-/// up to `duration` (s), as NASTRAN takes them, linear between.
+/// up to `duration` (s), as NASTRAN takes them, linear between. Throws ModelError when the
+/// samples would number more than 1e8.
 std::vector<NodalLoad> sample_dynamic_loads(const std::vector<DeckDynamicLoad>& loads, double step,
                                             double duration);
 
