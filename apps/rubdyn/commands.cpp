@@ -285,14 +285,17 @@ int run_static(const StaticArgs& args) {
   if (!loads.constant.empty())
     screen.print("the deck's load set: {} nonzero force and moment component(s)\n",
                  loads.constant.size());
-  if (args.gravity) loads.gravity = Eigen::Vector3d(0, -standard_gravity(model.units()), 0);
+  if (args.gravity)  // −y global
+    loads.gravity =
+        to_rotor_frame(model.rotor_axis(), Eigen::Vector3d(0, -standard_gravity(model.units()), 0));
   for (const std::string& load : args.loads) {
     const auto c1 = load.find(','), c2 = load.rfind(',');
     if (c1 == std::string::npos || c1 == c2)
       throw std::invalid_argument(fmt::format("--load '{}': expected NODE,DOF,VALUE", load));
     const std::string what = fmt::format("--load '{}'", load);
     const int node = parse_node_id(load.substr(0, c1), what);
-    const Dof dof = parse_dof(load.substr(c1 + 1, c2 - c1 - 1), what);
+    const Dof dof =
+        model_dof_kind(model.rotor_axis(), parse_dof(load.substr(c1 + 1, c2 - c1 - 1), what));
     const double value = parse_number_list(load.substr(c2 + 1)).at(0);
     loads.constant.push_back({global_dof(node_position(model, node, what), dof), value});
   }
@@ -305,11 +308,14 @@ int run_static(const StaticArgs& args) {
   const Vector q = static_deflection(model, loads);
   screen.print("Static deflection of \"{}\" ({}; rotations in rad)\n", model.name(),
                to_string(model.units()));
-  screen.print("{:>6} {:>10} {:>13} {:>13} {:>13} {:>13} {:>13} {:>13}\n", "node", "z", "ux", "uy",
-               "uz", "rx", "ry", "rz");
+  // The position along the rotor, then the displacements in the global frame.
+  screen.print("{:>6} {:>10} {:>13} {:>13} {:>13} {:>13} {:>13} {:>13}\n", "node",
+               to_string(model.rotor_axis()), "ux", "uy", "uz", "rx", "ry", "rz");
   for (std::size_t i = 0; i < model.nodes().size(); ++i) {
     const auto n = static_cast<Index>(i);
-    const auto s = q.segment<6>(n * kDofsPerNode);
+    const Vector s =
+        global_dof_columns(model.rotor_axis(), q.segment<6>(n * kDofsPerNode).transpose())
+            .transpose();
     screen.print("{:>6} {:>10.4g} {:>13.5e} {:>13.5e} {:>13.5e} {:>13.5e} {:>13.5e} {:>13.5e}\n",
                  model.nodes()[i].id, model.nodes()[i].z, s[0], s[1], s[2], s[3], s[4], s[5]);
   }

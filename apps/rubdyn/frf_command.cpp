@@ -68,7 +68,7 @@ int run_frf(const FrfArgs& args) {
     const ForceInput& in = inputs[i];
     const Index node =
         node_position(model, in.node_id, fmt::format("--force '{}'", args.forces[i]));
-    const Index dof = global_dof(node, in.dof);
+    const Index dof = global_dof(node, model_dof_kind(model.rotor_axis(), in.dof));
     if (model.is_fixed(dof))
       fmt::print(stderr, "warning: --force '{}': node {} {} is fixed: the force does nothing\n",
                  args.forces[i], in.node_id, dof_name(in.dof));
@@ -85,7 +85,7 @@ int run_frf(const FrfArgs& args) {
     if (parts.size() != 2)
       throw std::invalid_argument(fmt::format("{}: expected NODE,DOF (e.g. 3,uy)", what));
     add_response(global_dof(node_position(model, parse_node_id(parts[0], what), what),
-                            parse_dof(parts[1], what)));
+                            model_dof_kind(model.rotor_axis(), parse_dof(parts[1], what))));
   }
   if (responses.empty())
     for (const HarmonicForce& f : forces) add_response(f.dof);
@@ -114,8 +114,9 @@ int run_frf(const FrfArgs& args) {
     const Complex q = response.amplitudes[peak][d];
     screen.print("{:>6} {:>4} {:>12.5e} {:<3} {:>14.4f} {:>12.2f}\n",
                  model.nodes()[static_cast<std::size_t>(d / kDofsPerNode)].id,
-                 dof_name(static_cast<Dof>(d % kDofsPerNode)), std::abs(q), response_unit(model, d),
-                 rad_s_to_hz(frequencies[peak]), std::arg(q) * 180.0 / std::numbers::pi);
+                 global_dof_name(model.rotor_axis(), static_cast<Dof>(d % kDofsPerNode)),
+                 std::abs(q), response_unit(model, d), rad_s_to_hz(frequencies[peak]),
+                 std::arg(q) * 180.0 / std::numbers::pi);
   }
 
   const fs::path dir = args.output.empty()

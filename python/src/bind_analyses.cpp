@@ -112,9 +112,11 @@ std::vector<double> checked_speeds(const std::vector<double>& rad_s, const char*
   return rad_s;
 }
 
-Index dof_index(const std::string& name) {
+// A global DOF name as the model's rotor-frame DOF kind (core/rotor_axis.hpp).
+Dof dof_kind(const RotorModel& model, const std::string& name) {
   for (int d = 0; d < kDofsPerNode; ++d)
-    if (dof_name(static_cast<Dof>(d)) == name) return d;
+    if (dof_name(static_cast<Dof>(d)) == name)
+      return model_dof_kind(model.rotor_axis(), static_cast<Dof>(d));
   throw InputError({"<Python>", 0, 0}, "dof",
                    fmt::format("'{}' is not a DOF (ux, uy, uz, rx, ry, rz)", name));
 }
@@ -238,7 +240,11 @@ void bind_modes(py::module_& m) {
             if (mode >= r.result.modes.size())
               throw py::index_error(fmt::format("mode {} of {}", mode, r.result.modes.size()));
             const Index p = node_position(*r.model, node, "node");
-            return ComplexVector(r.result.modes[mode].shape.segment<6>(p * kDofsPerNode));
+            return ComplexVector(
+                global_dof_columns(
+                    r.model->rotor_axis(),
+                    r.result.modes[mode].shape.segment<6>(p * kDofsPerNode).transpose())
+                    .transpose());
           },
           py::arg("mode"), py::arg("node"),
           "The 6 complex components (ux uy uz rx ry rz) of mode `mode` (0-based) at node id.")
@@ -445,7 +451,7 @@ complex amplitudes per speed; phase lags (degrees) behind the reference unbalanc
             for (std::size_t k = 0; k < r.response.speeds.size(); ++k)
               out.row(static_cast<Index>(k)) =
                   r.response.amplitudes[k].segment<6>(p * kDofsPerNode).transpose();
-            return out;
+            return global_dof_columns(r.model->rotor_axis(), out);
           },
           py::arg("node"),
           "(speeds, 6) complex amplitudes at node id: q(t) = Re(Q e^{iωt}), ω = r Ω; length unit, "
@@ -503,7 +509,7 @@ complex amplitudes per speed; phase lags (degrees) behind the reference unbalanc
                 out.row(static_cast<Index>(k)) =
                     support_load_amplitude(s, r.response.amplitudes[k], r.response.frequency(k))
                         .transpose();
-              return out;
+              return global_dof_columns(r.model->rotor_axis(), out);
             }
             throw ModelError(fmt::format("the model has no support \"{}\"", name));
           },
@@ -618,7 +624,7 @@ FrequencyResponseReport frequency_report(
   for (std::size_t i = 0; i < responses.size(); ++i) {
     const auto& [node, dof] = responses[i];
     const Index p = node_position(*r.model, node, fmt::format("responses[{}].node", i));
-    report.responses.push_back(global_dof(p, static_cast<Dof>(dof_index(dof))));
+    report.responses.push_back(global_dof(p, dof_kind(*r.model, dof)));
   }
   if (report.responses.empty())
     throw InputError({"<Python>", 0, 0}, "responses", "give at least one (node, dof)");
@@ -649,7 +655,7 @@ direction at each excitation frequency, the rotor spinning at one speed: recepta
             for (std::size_t k = 0; k < r.response.frequencies.size(); ++k)
               out.row(static_cast<Index>(k)) =
                   r.response.amplitudes[k].segment<6>(p * kDofsPerNode).transpose();
-            return out;
+            return global_dof_columns(r.model->rotor_axis(), out);
           },
           py::arg("node"),
           "(frequencies, 6) complex amplitudes at node id: q(t) = Re(Q e^{iωt}); per unit force, "
@@ -689,7 +695,7 @@ direction at each excitation frequency, the rotor spinning at one speed: recepta
         for (std::size_t i = 0; i < forces.size(); ++i) {
           const auto& [node, dof, amplitude] = forces[i];
           const Index p = node_position(*model, node, fmt::format("forces[{}].node", i));
-          list.push_back({global_dof(p, static_cast<Dof>(dof_index(dof))), amplitude});
+          list.push_back({global_dof(p, dof_kind(*model, dof)), amplitude});
         }
         if (list.empty()) throw InputError({"<Python>", 0, 0}, "forces", "give at least one force");
         FrequencyRecord out{model, {}};
@@ -709,7 +715,7 @@ void bind_static(py::module_& m) {
             const Index n = static_cast<Index>(r.model->nodes().size());
             Matrix out(n, kDofsPerNode);
             for (Index i = 0; i < n; ++i) out.row(i) = r.q.segment<6>(i * kDofsPerNode).transpose();
-            return out;
+            return global_dof_columns(r.model->rotor_axis(), out);
           },
           "(nodes, 6): ux uy uz (length unit), rx ry rz (rad), in model node order.")
       .def_property_readonly(
@@ -743,13 +749,13 @@ void bind_static(py::module_& m) {
       [](const std::shared_ptr<RotorModel>& model, const Eigen::Vector3d& gravity,
          const std::vector<std::tuple<int, std::string, double>>& loads) {
         LoadSet set;
-        set.gravity = gravity;
+        set.gravity = to_rotor_frame(model->rotor_axis(), gravity);
         for (std::size_t i = 0; i < loads.size(); ++i) {
           const auto& [node, dof, value] = loads[i];
           const Index p = node_position(*model, node, fmt::format("loads[{}].node", i));
-          set.constant.push_back({global_dof(p, static_cast<Dof>(dof_index(dof))), value});
+          set.constant.push_back({global_dof(p, dof_kind(*model, dof)), value});
         }
-        StaticRecord out{model, {}, gravity};
+        StaticRecord out{model, {}, set.gravity};
         py::gil_scoped_release release;
         out.q = static_deflection(*model, set);
         return out;

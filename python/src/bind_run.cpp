@@ -125,9 +125,11 @@ void bind_interaction_history(py::module_& m) {
           "work", [](const InteractionHistory& h) { return to_numpy(h.work); },
           "Rub work so far (force·length).")
       .def_readonly("gyroscopic_moment", &InteractionHistory::gyroscopic_moment,
-                    "(times, 2): −Ω G q̇ of the node's disk(s) on rx, ry (moment unit).")
-      .def_property_readonly("clearance", &interaction_outline,
-                             "(points, 2): the clearance boundary x, y (length unit).")
+                    "(times, 2): −Ω G q̇ of the node's disk(s) about the rotor frame's x and y "
+                    "(moment unit).")
+      .def_property_readonly(
+          "clearance", &interaction_outline,
+          "(points, 2): the clearance boundary in the rotor frame's x, y (length unit).")
       .def_property_readonly(
           "wear_angles", [](const InteractionHistory& h) { return to_numpy(h.wear_angles); },
           "A rub strip's angles (rad); empty without one.")
@@ -193,12 +195,16 @@ support loads, interaction histories, the command line's summary and files.)")
       .def(
           "probe",
           [](const RunRecord& r, int node) {
-            return r.result.probe_displacement[probe_slot(r, node)];
+            return global_dof_columns(r.study.model->rotor_axis(),
+                                      r.result.probe_displacement[probe_slot(r, node)]);
           },
           py::arg("node"), "(n, 6) displacement of node id: ux uy uz (length), rx ry rz (rad).")
       .def(
           "probe_velocity",
-          [](const RunRecord& r, int node) { return r.result.probe_velocity[probe_slot(r, node)]; },
+          [](const RunRecord& r, int node) {
+            return global_dof_columns(r.study.model->rotor_axis(),
+                                      r.result.probe_velocity[probe_slot(r, node)]);
+          },
           py::arg("node"), "(n, 6) velocity of node id (length/s, rad/s).")
       .def_property_readonly(
           "all_dofs",
@@ -206,7 +212,8 @@ support loads, interaction histories, the command line's summary and files.)")
             if (r.result.all_dofs.size() == 0) return py::none();
             return py::cast(r.result.all_dofs);
           },
-          "(n, DOFs) with study.record_all_dofs, else None.")
+          "(n, DOFs) with study.record_all_dofs, else None: the model's DOF order, each node's "
+          "six in the rotor frame (model.describe_dof names each column).")
       .def_property_readonly(
           "events",
           [](const RunRecord& r) {
@@ -269,7 +276,8 @@ support loads, interaction histories, the command line's summary and files.)")
           "supports",
           [](const RunRecord& r) {
             py::dict d;
-            for (const SupportLoadHistory& s : r.result.supports) d[py::str(s.name)] = s.load;
+            for (const SupportLoadHistory& s : r.result.supports)
+              d[py::str(s.name)] = global_dof_columns(r.study.model->rotor_axis(), s.load);
             return d;
           },
           "Support name → (n, 6) force and moment it transmits.")
@@ -277,7 +285,11 @@ support loads, interaction histories, the command line's summary and files.)")
           "interactions",
           [](const RunRecord& r) {
             py::dict d;
-            for (const InteractionHistory& h : r.result.interactions) d[py::str(h.name)] = h;
+            for (const InteractionHistory& h : r.result.interactions) {
+              InteractionHistory global = h;  // its load in the global frame
+              global.load = global_dof_columns(r.study.model->rotor_axis(), h.load);
+              d[py::str(h.name)] = global;
+            }
             return d;
           },
           "Interaction name → InteractionHistory.")

@@ -23,7 +23,7 @@ std::map<std::string, std::vector<const Card*>> dmig_cards(const Deck& deck) {
 }
 
 DmigMatrix read_dmig(const std::string& name, const std::vector<const Card*>& cards,
-                     const GridLookup& grid) {
+                     const GridLookup& grid, RotorAxis axis) {
   const Card* header = nullptr;
   for (const Card* c : cards)
     if (c->text(2) == "0") {
@@ -45,7 +45,8 @@ DmigMatrix read_dmig(const std::string& name, const std::vector<const Card*>& ca
     if (d.size() != 1) c.fail(comp, "C", "expected one component (1-6)");
     auto at = std::find(out.nodes.begin(), out.nodes.end(), node);
     if (at == out.nodes.end()) at = out.nodes.insert(out.nodes.end(), node);
-    return static_cast<Index>(at - out.nodes.begin()) * kDofsPerNode + d[0];
+    return static_cast<Index>(at - out.nodes.begin()) * kDofsPerNode +
+           static_cast<Index>(model_dof_kind(axis, static_cast<Dof>(d[0])));
   };
   for (const Card* c : cards) {
     if (c == header) continue;

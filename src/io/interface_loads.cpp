@@ -67,10 +67,13 @@ std::string interface_loads_bulk(const Study& study, const TransientResult& r) {
   for (std::size_t k = 0; k < loads.size(); ++k) {
     const InterfaceLoad& l = loads[k];
     out += fmt::format("$ {}: at grid {}\n", l.name, l.grid);
-    for (int c = 0; c < 6; ++c) {
+    // Component by global component (1-6): the column of each in the rotor frame.
+    for (int g = 0; g < 6; ++g) {
+      const int c =
+          static_cast<int>(model_dof_kind(study.model->rotor_axis(), static_cast<Dof>(g)));
       if (l.load.col(c).isZero(0.0)) continue;
-      const int id = first + 10 * static_cast<int>(k) + c + 1;
-      out += fmt::format("DAREA   {:>8}{:>8}{:>8}{:>8}\n", id, l.grid, c + 1, "1.0");
+      const int id = first + 10 * static_cast<int>(k) + g + 1;
+      out += fmt::format("DAREA   {:>8}{:>8}{:>8}{:>8}\n", id, l.grid, g + 1, "1.0");
       out += fmt::format("TLOAD1  {:>8}{:>8}{:>8}{:>8}{:>8}\n", id, id, "", 0, id);
       std::vector<std::string> fields;
       for (Index i = 0; i < l.load.rows(); ++i) {

@@ -90,16 +90,19 @@ std::string modes_csv(const ModalResult& r) {
 
 nlohmann::json modes_json(const RotorModel& model, const ModalResult& r) {
   nlohmann::json nodes = nlohmann::json::array();
-  for (const Node& n : model.nodes()) nodes.push_back({{"id", n.id}, {"z", n.z}});
+  // Each node's position along the rotor, keyed by the global axis it runs along.
+  const std::string axial(to_string(model.rotor_axis()));
+  for (const Node& n : model.nodes()) nodes.push_back({{"id", n.id}, {axial, n.z}});
+  // The shapes' six components a node, in the model's (rotor-frame) order, named globally.
+  std::vector<std::string> order;
+  for (int d = 0; d < kDofsPerNode; ++d)
+    order.emplace_back(global_dof_name(model.rotor_axis(), static_cast<Dof>(d)));
   nlohmann::json modes = nlohmann::json::array();
   for (const Mode& m : r.modes) modes.push_back(mode_json(m, r.spool_names, true));
-  return {{"model", model.name()},
-          {"units", units_json(model)},
-          {"speed_rpm", rad_s_to_rpm(r.speed)},
-          {"speed_rad_s", r.speed},
-          {"dof_order", {"ux", "uy", "uz", "rx", "ry", "rz"}},
-          {"nodes", nodes},
-          {"modes", modes}};
+  return {
+      {"model", model.name()},  {"units", units_json(model)}, {"speed_rpm", rad_s_to_rpm(r.speed)},
+      {"speed_rad_s", r.speed}, {"dof_order", order},         {"nodes", nodes},
+      {"modes", modes}};
 }
 
 std::vector<std::string> branch_labels(const CampbellResult& r) {

@@ -28,6 +28,7 @@ namespace fs = std::filesystem;
 namespace {
 
 struct NodeTable {
+  RotorAxis axis = RotorAxis::Z;  // the file's global frame → the model's rotor frame
   std::vector<Node> nodes;
   std::map<int, Index> index_of;
   std::vector<SourceLocation> locations;  // of each [[node]] table, for later errors
@@ -77,19 +78,35 @@ std::map<std::string, Material> read_materials(TableReader& root, UnitSystem uni
   return out;
 }
 
-NodeTable read_nodes(TableReader& root) {
+// The global axis the rotor runs along (`rotor_axis`, z when absent): the model is made in the
+// rotor's frame, and the file's positions, directions and DOF names are global.
+RotorAxis read_rotor_axis(TableReader& root) {
+  if (!root.has("rotor_axis")) return RotorAxis::Z;
+  return *parse_rotor_axis(root.choice("rotor_axis", {"x", "y", "z"}));
+}
+
+NodeTable read_nodes(TableReader& root, RotorAxis axis) {
   NodeTable table;
+  table.axis = axis;
+  const std::string axial(to_string(axis));
   std::vector<TableReader> items = root.table_array("node");
-  if (items.empty()) root.fail("node", "missing: the model needs [[node]] entries (id, z)");
+  if (items.empty())
+    root.fail("node", fmt::format("missing: the model needs [[node]] entries (id, {})", axial));
   for (TableReader& t : items) {
     const int id = t.integer("id");
-    const double z = t.number("z");
-    // x and y place a node of the structure off the rotor axis.
-    const double x = t.optional_number("x").value_or(0.0);
-    const double y = t.optional_number("y").value_or(0.0);
+    // The coordinate along the rotor is required; the other two place a node of the structure
+    // off the rotor axis.
+    const std::optional<double> given[] = {t.optional_number("x"), t.optional_number("y"),
+                                           t.optional_number("z")};
+    const int along = global_axis(axis, 2);
+    if (!given[along])
+      t.fail_here(fmt::format("missing '{}': a node's position along the rotor (rotor_axis = {})",
+                              axial, axial));
+    const Vector3 global(given[0].value_or(0.0), given[1].value_or(0.0), given[2].value_or(0.0));
+    const Vector3 p = to_rotor_frame(axis, global);
     if (table.index_of.count(id)) t.fail("id", fmt::format("node {} is defined twice", id));
     table.index_of[id] = static_cast<Index>(table.nodes.size());
-    table.nodes.push_back({id, z, x, y});
+    table.nodes.push_back({id, p.z(), p.x(), p.y()});
     table.locations.push_back(t.location());
     t.finish();
   }
@@ -414,9 +431,10 @@ void read_supports(TableReader& root, const NodeTable& nodes,
 
 Vector3 position(const Node& n) { return {n.x, n.y, n.z}; }
 
-Dof read_dof_name(TableReader& t, std::string_view key, const std::string& name) {
+// A global DOF name as the rotor-frame DOF it is.
+Dof read_dof_name(TableReader& t, std::string_view key, const std::string& name, RotorAxis axis) {
   for (int d = 0; d < kDofsPerNode; ++d)
-    if (dof_name(static_cast<Dof>(d)) == name) return static_cast<Dof>(d);
+    if (dof_name(static_cast<Dof>(d)) == name) return model_dof_kind(axis, static_cast<Dof>(d));
   t.fail(key, fmt::format("'{}' is not a DOF: expected ux, uy, uz, rx, ry or rz", name));
 }
 
@@ -493,8 +511,8 @@ void read_beams(TableReader& root, const NodeTable& nodes,
     if ((t.has("offset_a") || t.has("offset_b")) && ids.size() != 2)
       t.fail(t.has("offset_a") ? "offset_a" : "offset_b",
              "offsets belong to one element: give 'nodes' two nodes");
-    offsets.a = read_triple(t, "offset_a", Check::Any);
-    offsets.b = read_triple(t, "offset_b", Check::Any);
+    offsets.a = to_rotor_frame(nodes.axis, read_triple(t, "offset_a", Check::Any));
+    offsets.b = to_rotor_frame(nodes.axis, read_triple(t, "offset_b", Check::Any));
     // The beam's own structural loss factor: (g / ω_ref) K_e joins the damping.
     const double g = t.optional_number("g", Check::NonNegative).value_or(0.0);
     t.finish();
@@ -502,10 +520,11 @@ void read_beams(TableReader& root, const NodeTable& nodes,
       const Index a = node_ref(t, "nodes", ids[i], nodes);
       const Index b = node_ref(t, "nodes", ids[i + 1], nodes);
       try {
-        out.push_back(std::make_shared<FrameBeam>(
-            a, b, position(nodes.nodes[static_cast<std::size_t>(a)]),
-            position(nodes.nodes[static_cast<std::size_t>(b)]), Vector3(v[0], v[1], v[2]), s,
-            mat->second, mass, offsets, g));
+        out.push_back(
+            std::make_shared<FrameBeam>(a, b, position(nodes.nodes[static_cast<std::size_t>(a)]),
+                                        position(nodes.nodes[static_cast<std::size_t>(b)]),
+                                        to_rotor_frame(nodes.axis, Vector3(v[0], v[1], v[2])), s,
+                                        mat->second, mass, offsets, g));
       } catch (const ModelError& e) {
         t.fail("nodes", fmt::format("nodes {} and {}: {}", ids[i], ids[i + 1], e.what()));
       }
@@ -523,12 +542,14 @@ void read_rigid_masses(TableReader& root, const NodeTable& nodes,
     const double m = t.number("mass", Check::NonNegative);
     const Vector3 diagonal = read_triple(t, "inertia", Check::NonNegative);
     const Vector3 products = read_triple(t, "products", Check::Any);
-    const Vector3 offset = read_triple(t, "offset", Check::Any);
+    const Vector3 offset = to_rotor_frame(nodes.axis, read_triple(t, "offset", Check::Any));
     t.finish();
-    Eigen::Matrix3d J;
-    J << diagonal.x(), products.x(), products.y(),  //
-        products.x(), diagonal.y(), products.z(),   //
+    Eigen::Matrix3d global;
+    global << diagonal.x(), products.x(), products.y(),  //
+        products.x(), diagonal.y(), products.z(),        //
         products.y(), products.z(), diagonal.z();
+    const Eigen::Matrix3d r = rotor_to_global(nodes.axis);
+    const Eigen::Matrix3d J = r.transpose() * global * r;
     try {
       out.push_back(std::make_shared<NodeMass>(n, rigid_body_mass(m, J, offset)));
     } catch (const ModelError& e) {
@@ -545,11 +566,11 @@ void read_scalar_springs(TableReader& root, const NodeTable& nodes,
                          std::vector<std::shared_ptr<const Element>>& out) {
   for (TableReader t : root.table_array("scalar_spring")) {
     const ScalarDof a{node_ref(t, "node", t.integer("node"), nodes),
-                      read_dof_name(t, "dof", t.string("dof"))};
+                      read_dof_name(t, "dof", t.string("dof"), nodes.axis)};
     std::optional<ScalarDof> b;
     if (t.has("to_node")) {
       b = ScalarDof{node_ref(t, "to_node", t.integer("to_node"), nodes), a.dof};
-      if (t.has("to_dof")) b->dof = read_dof_name(t, "to_dof", t.string("to_dof"));
+      if (t.has("to_dof")) b->dof = read_dof_name(t, "to_dof", t.string("to_dof"), nodes.axis);
     } else if (t.has("to_dof")) {
       t.fail("to_dof", "to_dof needs to_node (without it the spring goes to ground)");
     }
@@ -596,7 +617,7 @@ void read_superelements(TableReader& root, const NodeTable& nodes,
       const auto it = cards.find(*names[k]);
       if (it == cards.end())
         t.fail(keys[k], fmt::format("{} has no DMIG named {}", file.string(), *names[k]));
-      bulk::DmigMatrix d = bulk::read_dmig(*names[k], it->second, grid);
+      bulk::DmigMatrix d = bulk::read_dmig(*names[k], it->second, grid, nodes.axis);
       try {
         out.push_back(std::make_shared<MatrixElement>(
             fmt::format("{} {} ({})", name, keys[k], *names[k]), d.nodes,
@@ -611,7 +632,7 @@ void read_superelements(TableReader& root, const NodeTable& nodes,
 }
 
 // A table's `dofs`: DOF names, or ["all"].
-std::vector<Dof> read_dof_names(TableReader& t) {
+std::vector<Dof> read_dof_names(TableReader& t, RotorAxis axis) {
   const std::vector<std::string> names = t.string_list("dofs");
   if (names.empty()) t.fail("dofs", "expected DOF names (ux, ..., rz) or [\"all\"]");
   std::vector<Dof> dofs;
@@ -620,7 +641,7 @@ std::vector<Dof> read_dof_names(TableReader& t) {
       if (names.size() != 1) t.fail("dofs", "\"all\" stands alone");
       for (int d = 0; d < kDofsPerNode; ++d) dofs.push_back(static_cast<Dof>(d));
     } else {
-      const Dof d = read_dof_name(t, "dofs", name);
+      const Dof d = read_dof_name(t, "dofs", name, axis);
       if (std::find(dofs.begin(), dofs.end(), d) != dofs.end())
         t.fail("dofs", fmt::format("{} is listed twice", name));
       dofs.push_back(d);
@@ -642,7 +663,7 @@ std::vector<RigidLink> read_rigid_links(TableReader& root, const NodeTable& node
       link.dependent.push_back(n);
     }
     if (link.dependent.empty()) t.fail("nodes", "expected at least one node");
-    link.components = read_dof_names(t);
+    link.components = read_dof_names(t, nodes.axis);
     t.finish();
     out.push_back(std::move(link));
   }
@@ -654,13 +675,14 @@ std::vector<Index> read_fixed(TableReader& root, const NodeTable& nodes) {
   for (TableReader t : root.table_array("fixed")) {
     const std::vector<int> ids = t.integer_list("nodes");
     if (ids.empty()) t.fail("nodes", "expected at least one node");
-    const std::vector<Dof> dofs = read_dof_names(t);
+    const std::vector<Dof> dofs = read_dof_names(t, nodes.axis);
     t.finish();
     for (const int id : ids) {
       const Index n = node_ref(t, "nodes", id, nodes);
       for (const Dof d : dofs)
         if (!fixed.insert(global_dof(n, d)).second)
-          t.fail("dofs", fmt::format("node {} {} is fixed twice", id, dof_name(d)));
+          t.fail("dofs",
+                 fmt::format("node {} {} is fixed twice", id, global_dof_name(nodes.axis, d)));
     }
   }
   return {fixed.begin(), fixed.end()};
@@ -703,7 +725,7 @@ RotorModel read_model(TableReader& root) {
   const std::string name = root.optional_string("name").value_or("rotor");
   const UnitSystem units = read_units(root);
   const auto materials = read_materials(root, units);
-  const NodeTable nodes = read_nodes(root);
+  const NodeTable nodes = read_nodes(root, read_rotor_axis(root));
   SpoolTable spools = read_spools(root, nodes);
   std::vector<std::shared_ptr<const Element>> elements;
   std::set<Index> on_shaft, massive;
@@ -736,7 +758,7 @@ RotorModel read_model(TableReader& root) {
   const auto made = [&]() {
     try {
       return RotorModel(name, units, nodes.nodes, std::move(elements), damping,
-                        std::move(spools.spools), fixed, links);
+                        std::move(spools.spools), fixed, links, nodes.axis);
     } catch (const ModelError& e) {
       if (links.empty()) throw;
       root.fail("rigid_link", e.what());

@@ -39,18 +39,22 @@ std::string quoted(const std::string& s) {
 
 class Writer {
  public:
-  explicit Writer(const RotorModel& model) : model_(model) {}
+  explicit Writer(const RotorModel& model) : model_(model), axis_(model.rotor_axis()) {}
 
   std::string run(const std::string& source) {
     out_ =
         fmt::format("# {} as a rubdyn model (docs/input.md), written by rubdyn import\n", source);
-    out_ += fmt::format("name = {}\n\n[units]\nsystem = \"{}\"\n", quoted(model_.name()),
-                        to_string(model_.units()));
+    out_ += fmt::format("name = {}\n", quoted(model_.name()));
+    // Positions, directions and DOF names in the global frame, as the reader takes them.
+    if (axis_ != RotorAxis::Z) out_ += fmt::format("rotor_axis = \"{}\"\n", to_string(axis_));
+    out_ += fmt::format("\n[units]\nsystem = \"{}\"\n", to_string(model_.units()));
     materials();
     for (const Node& n : model_.nodes()) {
-      out_ += fmt::format("\n[[node]]\nid = {}\nz = {}\n", n.id, number(n.z));
-      if (n.x != 0.0) out_ += fmt::format("x = {}\n", number(n.x));
-      if (n.y != 0.0) out_ += fmt::format("y = {}\n", number(n.y));
+      const Eigen::Vector3d p = global(Eigen::Vector3d(n.x, n.y, n.z));
+      out_ += fmt::format("\n[[node]]\nid = {}\n", n.id);
+      for (int k = 0; k < 3; ++k)
+        if (p[k] != 0.0 || k == global_axis(axis_, 2))
+          out_ += fmt::format("{} = {}\n", "xyz"[k], number(p[k]));
     }
     spools();
     for (const auto& e : model_.elements()) element(*e);
@@ -62,6 +66,12 @@ class Writer {
 
  private:
   int id(Index node) const { return model_.nodes()[static_cast<std::size_t>(node)].id; }
+  Eigen::Vector3d global(const Eigen::Vector3d& v) const { return to_global(axis_, v); }
+  Eigen::Matrix3d global_tensor(const Eigen::Matrix3d& t) const {
+    const Eigen::Matrix3d r = rotor_to_global(axis_);
+    return r * t * r.transpose();
+  }
+  std::string_view dof(Dof d) const { return global_dof_name(axis_, d); }
 
   // Each beam's material by name; two different materials of one name are named apart.
   void materials() {
@@ -113,8 +123,8 @@ class Writer {
     out_ += fmt::format(
         "\n[[beam]]\nnodes = [{}, {}]\nmaterial = {}\norientation = {}\narea = {}\ni1 = {}\n"
         "i2 = {}\nj = {}\n",
-        id(b.nodes()[0]), id(b.nodes()[1]), quoted(material_of_.at(&b)), triple(v), number(s.area),
-        number(s.i1), number(s.i2), number(s.torsion_constant));
+        id(b.nodes()[0]), id(b.nodes()[1]), quoted(material_of_.at(&b)), triple(global(v)),
+        number(s.area), number(s.i1), number(s.i2), number(s.torsion_constant));
     if (s.shear_factor1 == s.shear_factor2)
       out_ += fmt::format("shear = {}\n", shear(s.shear_factor1));
     else
@@ -130,8 +140,10 @@ class Writer {
                           m.shear_in_mass);
     }
     out_ += fmt::format("torsional_inertia = {}\n", m.torsional_inertia);
-    if (!b.offsets().a.isZero(0.0)) out_ += fmt::format("offset_a = {}\n", triple(b.offsets().a));
-    if (!b.offsets().b.isZero(0.0)) out_ += fmt::format("offset_b = {}\n", triple(b.offsets().b));
+    if (!b.offsets().a.isZero(0.0))
+      out_ += fmt::format("offset_a = {}\n", triple(global(b.offsets().a)));
+    if (!b.offsets().b.isZero(0.0))
+      out_ += fmt::format("offset_b = {}\n", triple(global(b.offsets().b)));
   }
 
   // A 6×6 mass as one rigid body's: m, the offset c from M_ur = −m S(c), J = M_rr + m S(c)².
@@ -153,18 +165,19 @@ class Writer {
           "file has no table for it",
           id(e.nodes()[0])));
     out_ += fmt::format("\n[[rigid_mass]]\nnode = {}\nmass = {}\ninertia = {}\n", id(e.nodes()[0]),
-                        number(m), triple(J.diagonal()));
-    const Eigen::Vector3d products(J(0, 1), J(0, 2), J(1, 2));
+                        number(m), triple(global_tensor(J).diagonal()));
+    const Eigen::Matrix3d Jg = global_tensor(J);
+    const Eigen::Vector3d products(Jg(0, 1), Jg(0, 2), Jg(1, 2));
     if (!products.isZero(0.0)) out_ += fmt::format("products = {}\n", triple(products));
-    if (!c.isZero(0.0)) out_ += fmt::format("offset = {}\n", triple(c));
+    if (!c.isZero(0.0)) out_ += fmt::format("offset = {}\n", triple(global(c)));
   }
 
   void scalar_spring(const ScalarSpring& e) {
     out_ += fmt::format("\n[[scalar_spring]]\nnode = {}\ndof = \"{}\"\n", id(e.end_a().node),
-                        dof_name(e.end_a().dof));
+                        dof(e.end_a().dof));
     if (e.end_b())
-      out_ += fmt::format("to_node = {}\nto_dof = \"{}\"\n", id(e.end_b()->node),
-                          dof_name(e.end_b()->dof));
+      out_ +=
+          fmt::format("to_node = {}\nto_dof = \"{}\"\n", id(e.end_b()->node), dof(e.end_b()->dof));
     out_ +=
         fmt::format("k = {}\nc = {}\n", number(e.spring_stiffness()), number(e.spring_damping()));
   }
@@ -262,7 +275,7 @@ class Writer {
     std::map<Index, std::vector<std::string>> by_node;
     for (Index d : model_.fixed_dofs())
       by_node[d / kDofsPerNode].push_back(
-          fmt::format("\"{}\"", dof_name(static_cast<Dof>(d % kDofsPerNode))));
+          fmt::format("\"{}\"", dof(static_cast<Dof>(d % kDofsPerNode))));
     for (const auto& [node, dofs] : by_node)
       out_ += fmt::format(
           "\n[[fixed]]\nnodes = [{}]\ndofs = [{}]\n", id(node),
@@ -273,7 +286,7 @@ class Writer {
     for (const RigidLink& link : model_.rigid_links()) {
       std::vector<std::string> ids, dofs;
       for (Index d : link.dependent) ids.push_back(std::to_string(id(d)));
-      for (Dof c : link.components) dofs.push_back(fmt::format("\"{}\"", dof_name(c)));
+      for (Dof c : link.components) dofs.push_back(fmt::format("\"{}\"", dof(c)));
       out_ += fmt::format("\n[[rigid_link]]\nnode = {}\nnodes = [{}]\ndofs = [{}]\n",
                           id(link.independent), fmt::join(ids, ", "), fmt::join(dofs, ", "));
     }
@@ -302,6 +315,7 @@ class Writer {
   }
 
   const RotorModel& model_;
+  RotorAxis axis_;
   std::string out_;
   std::map<std::string, Material> names_;
   std::map<const FrameBeam*, std::string> material_of_;

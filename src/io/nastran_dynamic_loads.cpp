@@ -78,8 +78,8 @@ double delay(const Card& c) {
 class Loads {
  public:
   Loads(const Deck& deck, const GridLookup& grid,
-        const std::map<int, std::vector<NodalLoad>>& static_sets)
-      : grid_(grid), static_sets_(static_sets) {
+        const std::map<int, std::vector<NodalLoad>>& static_sets, RotorAxis axis)
+      : grid_(grid), static_sets_(static_sets), axis_(axis) {
     for (const Card& c : deck.cards) {
       const std::string& n = c.name();
       if (n == "DLOAD") {
@@ -162,7 +162,8 @@ class Loads {
           const Index g = grid_(*a, f, "P");
           const std::vector<int> comp = a->components(f + 1, "C");
           if (comp.size() != 1) a->fail(f + 1, "C", "expected one component (1-6)");
-          out.emplace_back(global_dof(g, static_cast<Dof>(comp[0])), a->real(f + 2, "A"));
+          out.emplace_back(global_dof(g, model_dof_kind(axis_, static_cast<Dof>(comp[0]))),
+                           a->real(f + 2, "A"));
         }
       return out;
     }
@@ -175,16 +176,18 @@ class Loads {
 
   const GridLookup& grid_;
   const std::map<int, std::vector<NodalLoad>>& static_sets_;
+  RotorAxis axis_;
   std::map<int, const Card*> dload_, tables_;
   std::map<int, std::vector<const Card*>> tload_, darea_;
 };
 
 }  // namespace
 
-std::vector<DeckDynamicLoad> dynamic_loads(
-    const Deck& deck, int set, const SourceLocation& where, const GridLookup& grid,
-    const std::map<int, std::vector<NodalLoad>>& static_sets) {
-  return Loads(deck, grid, static_sets).set(set, where);
+std::vector<DeckDynamicLoad> dynamic_loads(const Deck& deck, int set, const SourceLocation& where,
+                                           const GridLookup& grid,
+                                           const std::map<int, std::vector<NodalLoad>>& static_sets,
+                                           RotorAxis axis) {
+  return Loads(deck, grid, static_sets, axis).set(set, where);
 }
 
 }  // namespace bulk

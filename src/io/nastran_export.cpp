@@ -30,8 +30,10 @@ std::string real16(double v) {
 }
 std::string int16(long long v) { return fmt::format("{:<16d}", v); }
 
-// NASTRAN's component digit of a DOF (ux → 1 … rz → 6).
-int component(Index dof) { return static_cast<int>(dof % kDofsPerNode) + 1; }
+// NASTRAN's component digit of a model DOF, in the global frame (ux → 1 … rz → 6).
+int component(Index dof, RotorAxis axis) {
+  return static_cast<int>(global_dof_kind(axis, static_cast<Dof>(dof % kDofsPerNode))) + 1;
+}
 
 class Writer {
  public:
@@ -119,8 +121,9 @@ class Writer {
     for (std::size_t i = 0; i < model_.nodes().size(); ++i) {
       if (!written_[i]) continue;
       const Node& n = model_.nodes()[i];
-      out_ += fmt::format("GRID*   {}{}{}{}\n*       {}\n", int16(n.id), int16(0), real16(n.x),
-                          real16(n.y), real16(n.z));
+      const Eigen::Vector3d p = to_global(model_.rotor_axis(), Eigen::Vector3d(n.x, n.y, n.z));
+      out_ += fmt::format("GRID*   {}{}{}{}\n*       {}\n", int16(n.id), int16(0), real16(p.x()),
+                          real16(p.y()), real16(p.z()));
     }
   }
 
@@ -129,7 +132,7 @@ class Writer {
     std::map<Index, std::string> fixed;
     for (Index d : model_.fixed_dofs())
       if (written_[static_cast<std::size_t>(d / kDofsPerNode)])
-        fixed[d / kDofsPerNode] += std::to_string(component(d));
+        fixed[d / kDofsPerNode] += std::to_string(component(d, model_.rotor_axis()));
     for (const auto& [node, comps] : fixed) out_ += fmt::format("SPC1,1,{},{}\n", comps, id(node));
   }
 
@@ -137,7 +140,8 @@ class Writer {
     int eid = 1;
     for (const RigidLink& l : model_.rigid_links()) {
       std::string comps;
-      for (Dof d : l.components) comps += std::to_string(static_cast<int>(d) + 1);
+      for (Dof d : l.components)
+        comps += std::to_string(component(static_cast<Index>(d), model_.rotor_axis()));
       std::vector<std::string> fields = {std::to_string(eid++), std::to_string(id(l.independent)),
                                          comps};
       for (Index n : l.dependent) fields.push_back(std::to_string(id(n)));
@@ -167,11 +171,11 @@ class Writer {
       for (SparseMatrix::InnerIterator it(m, col); it; ++it) {
         if (symmetric && it.row() > col) continue;
         entries += fmt::format("*       {}{}{}\n", int16(id(it.row() / kDofsPerNode)),
-                               int16(component(it.row())), real16(it.value()));
+                               int16(component(it.row(), model_.rotor_axis())), real16(it.value()));
       }
       if (entries.empty()) continue;
       out += fmt::format("DMIG*   {}{}{}\n", fmt::format("{:<16}", name),
-                         int16(id(col / kDofsPerNode)), int16(component(col)));
+                         int16(id(col / kDofsPerNode)), int16(component(col, model_.rotor_axis())));
       out += entries;
     }
     return out;

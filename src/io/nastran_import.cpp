@@ -76,6 +76,7 @@ class Importer {
     collect();
     read_parameters();
     read_materials();
+    choose_rotor_frame();
     read_grids();
     std::vector<std::shared_ptr<const Element>> elements;
     for (const Card& c : deck_.cards) add_element(c, elements);
@@ -105,7 +106,7 @@ class Importer {
       out.dynamic_loads = bulk::dynamic_loads(
           deck_, *set, chosen->where,
           [this](const Card& c, std::size_t f, std::string_view what) { return grid(c, f, what); },
-          out.load_sets);
+          out.load_sets, axis_);
     }
     return out;
   }
@@ -123,7 +124,7 @@ class Importer {
       // GE's damping takes W4 as the reference frequency of every loss factor.
       const DampingSpec damping = material_ge_.empty() ? DampingSpec(NoDamping{})
                                                        : DampingSpec(StructuralDamping{0.0, w4_});
-      return RotorModel(name, units_, nodes, elements, damping, spools, fixed, links);
+      return RotorModel(name, units_, nodes, elements, damping, spools, fixed, links, axis_);
     } catch (const ModelError& e) {
       throw InputError({deck_.path, 0, 0}, "", e.what());
     }
@@ -260,8 +261,7 @@ class Importer {
   // System `id` in the basic one (0 is the basic system), resolved through its reference system
   // (CORD2R's RID) or its grids (CORD1R's) as needed; a cycle is an error.
   const Frame& frame(int id, const Card& user, std::size_t field, std::string_view what = "CID") {
-    static const Frame basic{};
-    if (id == 0) return basic;
+    if (id == 0) return basic_;
     if (const auto it = frames_.find(id); it != frames_.end()) return it->second;
     const auto def = coord_cards_.find(id);
     if (def == coord_cards_.end())
@@ -307,6 +307,36 @@ class Importer {
     return f;
   }
 
+  // The model is made in the frame of the reference rotor (the lowest ROTORID): z along its spin
+  // axis GRIDA → GRIDB when that is the basic x or y axis (core/rotor_axis.hpp). The basic system
+  // is then that turn of the axes, so that every position and direction read through it, and
+  // every component through model_dof, is in the rotor frame.
+  void choose_rotor_frame() {
+    const Card* reference = nullptr;
+    for (const Card& c : deck_.cards)
+      if (c.name() == "RSPINR" &&
+          (!reference || c.integer(1, "ROTORID") < reference->integer(1, "ROTORID")))
+        reference = &c;
+    if (!reference) return;
+    const Vector3 axis = grid_position(reference->integer(3, "GRIDB"), *reference, 3) -
+                         grid_position(reference->integer(2, "GRIDA"), *reference, 2);
+    for (RotorAxis a : {RotorAxis::X, RotorAxis::Y})
+      if (std::hypot(axis[global_axis(a, 0)], axis[global_axis(a, 1)]) <= 1e-9 * axis.norm() &&
+          axis.norm() > 0)
+        axis_ = a;
+    if (axis_ == RotorAxis::Z) return;
+    basic_.axes = rotor_to_global(axis_);  // rotor frame = Rᵀ basic
+    frames_.clear();
+    grid_positions_.clear();
+    note(
+        fmt::format("the reference rotor runs along basic {}: the model is made in its frame "
+                    "(its x, y, z the basic {}), and results are given in the basic system",
+                    to_string(axis_), axis_ == RotorAxis::X ? "y, z, x" : "z, x, y"));
+  }
+
+  // The rotor-frame DOF of the deck's component d (0-5, in the basic system).
+  Dof model_dof(int d) const { return model_dof_kind(axis_, static_cast<Dof>(d)); }
+
   // The basic position of GRID `id`, its CP system resolved.
   Vector3 grid_position(int id, const Card& user, std::size_t field) {
     const auto card = grid_cards_.find(id);
@@ -332,7 +362,7 @@ class Importer {
       grid_index_[id] = static_cast<Index>(grids_.size());
       grids_.push_back({id, grid_position(id, *c, 1), c->where()});
       for (int d : c->components(7, "PS", true))
-        permanent_.push_back(global_dof(grid_index_[id], static_cast<Dof>(d)));
+        permanent_.push_back(global_dof(grid_index_[id], model_dof(d)));
     }
     if (grids_.empty()) throw InputError({deck_.path, 0, 0}, "GRID", "the deck has no GRID cards");
     // Every system is checked, used or not, as NASTRAN does.
@@ -421,7 +451,7 @@ class Importer {
       return grids_[static_cast<std::size_t>(g0)].position -
              grids_[static_cast<std::size_t>(a)].position;
     }
-    return {c.real(5, "X1"), c.real(6, "X2", 0.0), c.real(7, "X3", 0.0)};
+    return basic_.direction_to_basic({c.real(5, "X1"), c.real(6, "X2", 0.0), c.real(7, "X3", 0.0)});
   }
 
   // CBAR/CBEAM offsets W (fields 11-16) in the grids' displacement system, the basic one here
@@ -438,8 +468,10 @@ class Importer {
       if (!c.blank(f) && c.text(f) != "0")
         c.fail(f, "PA/PB", "pin flags (released DOFs) are not supported yet");
     BeamOffsets o;
-    o.a = Vector3(c.real(11, "W1A", 0.0), c.real(12, "W2A", 0.0), c.real(13, "W3A", 0.0));
-    o.b = Vector3(c.real(14, "W1B", 0.0), c.real(15, "W2B", 0.0), c.real(16, "W3B", 0.0));
+    o.a = basic_.direction_to_basic(
+        {c.real(11, "W1A", 0.0), c.real(12, "W2A", 0.0), c.real(13, "W3A", 0.0)});
+    o.b = basic_.direction_to_basic(
+        {c.real(14, "W1B", 0.0), c.real(15, "W2B", 0.0), c.real(16, "W3B", 0.0)});
     return o;
   }
 
@@ -578,7 +610,7 @@ class Importer {
     if (c.blank(g) || c.integer(g, "G") == 0) return std::nullopt;
     const std::vector<int> d = c.components(comp, "C");
     if (d.size() != 1) c.fail(comp, "C", "expected one component (1-6)");
-    return ScalarDof{grid(c, g, "G"), static_cast<Dof>(d[0])};
+    return ScalarDof{grid(c, g, "G"), model_dof(d[0])};
   }
 
   std::shared_ptr<const Element> scalar(const Card& c, std::size_t g1, double k, double b) const {
@@ -656,20 +688,25 @@ class Importer {
         c.fail(3, "CID",
                "only CID 0 (offset in the basic system) or -1 (CG position) is "
                "supported");
-      Vector3 offset(c.real(5, "X1", 0.0), c.real(6, "X2", 0.0), c.real(7, "X3", 0.0));
-      if (cid == -1) offset -= grids_[static_cast<std::size_t>(g)].position;
+      const Vector3 x(c.real(5, "X1", 0.0), c.real(6, "X2", 0.0), c.real(7, "X3", 0.0));
+      const Vector3 offset = cid == -1
+                                 ? basic_.to_basic(x) - grids_[static_cast<std::size_t>(g)].position
+                                 : basic_.direction_to_basic(x);
       Eigen::Matrix3d J;
       const double i11 = c.real(9, "I11", 0.0), i21 = c.real(10, "I21", 0.0),
                    i22 = c.real(11, "I22", 0.0), i31 = c.real(12, "I31", 0.0),
                    i32 = c.real(13, "I32", 0.0), i33 = c.real(14, "I33", 0.0);
       // NASTRAN's products of inertia enter the tensor with a minus sign.
       J << i11, -i21, -i31, -i21, i22, -i32, -i31, -i32, i33;
-      m = rigid_body_mass(c.real(4, "M", 0.0), J, offset);
+      m = rigid_body_mass(c.real(4, "M", 0.0), basic_.axes.transpose() * J * basic_.axes, offset);
     } else {  // CONM1: the lower triangle M11, M21, M22, ... M66 in fields 4-24
       if (c.integer(3, "CID", 0) != 0) c.fail(3, "CID", "only CID 0 is supported");
       std::size_t f = 4;
       for (int i = 0; i < 6; ++i)
         for (int j = 0; j <= i; ++j) m(i, j) = m(j, i) = c.real(f++, "Mij", 0.0);
+      Matrix6 r = Matrix6::Zero();  // basic → rotor frame, forces and moments alike
+      r.topLeftCorner<3, 3>() = r.bottomRightCorner<3, 3>() = basic_.axes.transpose();
+      m = r * m * r.transpose();
     }
     try {
       return std::make_shared<NodeMass>(g, m * wtmass_);
@@ -753,7 +790,8 @@ class Importer {
                                                const std::string& key) {
     bulk::DmigMatrix d = bulk::read_dmig(
         name, cards,
-        [this](const Card& c, std::size_t f, std::string_view what) { return grid(c, f, what); });
+        [this](const Card& c, std::size_t f, std::string_view what) { return grid(c, f, what); },
+        axis_);
     Matrix& m = d.matrix;
     const std::vector<Index>& nodes = d.nodes;
     const std::string scale_key = key == "K2GG" ? "CK2" : key == "M2GG" ? "CM2" : "CB2";
@@ -777,7 +815,7 @@ class Importer {
       RigidLink link;
       link.name = c.label();
       link.independent = grid(c, 2, "GN");
-      for (int d : c.components(3, "CM")) link.components.push_back(static_cast<Dof>(d));
+      for (int d : c.components(3, "CM")) link.components.push_back(model_dof(d));
       for (std::size_t f = 4; f <= c.size(); ++f) {
         if (c.blank(f)) continue;
         if (!c.is_integer(f)) {
@@ -853,7 +891,7 @@ class Importer {
         const Index g = grid(c, f, "G");
         if (c.real(f + 2, "D", 0.0) != 0.0)
           c.fail(f + 2, "D", "enforced displacements (D != 0) are not supported");
-        for (int d : c.components(f + 1, "C")) fixed.insert(global_dof(g, static_cast<Dof>(d)));
+        for (int d : c.components(f + 1, "C")) fixed.insert(global_dof(g, model_dof(d)));
       }
     } else {  // SPC1: SID C G1 G2 ... or SID C G1 THRU G2
       const std::vector<int> comps = c.components(2, "C");
@@ -868,7 +906,7 @@ class Importer {
           if (!c.blank(f)) grids.push_back(grid(c, f, "G"));
       }
       for (Index g : grids)
-        for (int d : comps) fixed.insert(global_dof(g, static_cast<Dof>(d)));
+        for (int d : comps) fixed.insert(global_dof(g, model_dof(d)));
     }
   }
 
@@ -965,8 +1003,9 @@ class Importer {
       const Vector3 axis = grids_[static_cast<std::size_t>(b)].position - pa;
       if (!(axis.norm() > 0) || std::hypot(axis.x(), axis.y()) > 1e-9 * axis.norm())
         c.fail(3, "GRIDB",
-               "the spin axis GRIDA → GRIDB must be the basic z axis (rotors along other axes "
-               "are not supported yet)");
+               fmt::format("the spin axis GRIDA → GRIDB must be parallel to the reference "
+                           "rotor's, basic {} (rotors along skew axes are not supported yet)",
+                           to_string(axis_)));
       for (Index g : members) {
         const Vector3 p = grids_[static_cast<std::size_t>(g)].position;
         if (std::hypot(p.x() - pa.x(), p.y() - pa.y()) > 1e-9 * std::max(1.0, axis.norm()))
@@ -989,8 +1028,9 @@ class Importer {
       if (out.empty()) {
         if (relative < 0)
           c.fail(5, "SPTID",
-                 "the reference rotor (the lowest ROTORID) must turn about +z at a positive "
-                 "relative speed");
+                 fmt::format("the reference rotor (the lowest ROTORID) must turn about +{} at "
+                             "a positive relative speed",
+                             to_string(axis_)));
         reference = relative;
       }
       out.push_back({fmt::format("rotor {}", id), relative / reference, members});
@@ -1076,7 +1116,7 @@ class Importer {
       const std::vector<int> d = c.components(3, "C");
       if (d.size() != 1) c.fail(3, "C", "expected one component (1-6)");
       out[c.integer(1, "SID")].push_back(
-          {global_dof(g, static_cast<Dof>(d[0])), c.real(4, "U0", 0.0), c.real(5, "V0", 0.0)});
+          {global_dof(g, model_dof(d[0])), c.real(4, "U0", 0.0), c.real(5, "V0", 0.0)});
     }
     return out;
   }
@@ -1224,6 +1264,8 @@ class Importer {
   std::map<int, Material> material_values_;
   std::map<std::string, std::vector<const Card*>> dmig_;
   std::map<int, std::pair<const Card*, std::size_t>> coord_cards_;  // the card, its CID field
+  Frame basic_;  // the basic system in the model's rotor frame
+  RotorAxis axis_ = RotorAxis::Z;
   std::map<int, Frame> frames_;
   std::map<int, Vector3> grid_positions_;
   std::set<std::string> resolving_;  // systems ("C5") and grids ("G12") being resolved

@@ -40,17 +40,23 @@ std::string block(const std::string& name, const std::string& rows) {
   return fmt::format("${} << EOD\n{}EOD\n", name, rows);
 }
 
+// The global axis ("x", "y" or "z") that rotor-frame axis k is: the shafts run along the rotor
+// frame's z and bend in its x and y, named as the user's frame names them.
+char global_name(const RotorModel& model, int k) {
+  return "xyz"[global_axis(model.rotor_axis(), k)];
+}
+
 void two_panels(const std::string& data, const std::string& top, const std::string& top_label,
                 const std::string& bottom, const std::string& bottom_label,
-                const std::string& length_unit, const std::string& title,
+                const std::string& axial_label, const std::string& title,
                 const std::filesystem::path& base) {
   std::string script = data;
   script += fmt::format("set multiplot layout 2,1 title {} font ',13'\n", gnuplot_quote(title));
   script += "set grid\nset lmargin 14\nset rmargin 4\nset key top right box opaque noenhanced\n";
   script += fmt::format("set xzeroaxis lt -1\nunset xlabel\nset ylabel {}\nplot {}\n",
                         gnuplot_quote(top_label), top);
-  script += fmt::format("set xlabel 'z ({})'\nset ylabel {}\nplot {}\nunset multiplot\n",
-                        length_unit, gnuplot_quote(bottom_label), bottom);
+  script += fmt::format("set xlabel {}\nset ylabel {}\nplot {}\nunset multiplot\n",
+                        gnuplot_quote(axial_label), gnuplot_quote(bottom_label), bottom);
   render_gnuplot(script, base, 1200, 900);
 }
 
@@ -60,9 +66,10 @@ std::string static_section_forces_csv(const RotorModel& model,
                                       const std::vector<ShaftSectionForces<SectionResultant>>& s) {
   const UnitNames u = unit_names(model.units());
   std::string csv = fmt::format(
-      "element,node,z_{0},side,shear_x_{1},shear_y_{1},axial_force_{1},moment_x_{2},moment_y_{2},"
-      "torque_{2},shear_{1},bending_moment_{2}\n",
-      u.length, u.force, u.moment);
+      "element,node,{5}_{0},side,shear_{3}_{1},shear_{4}_{1},axial_force_{1},moment_{3}_{2},"
+      "moment_{4}_{2},torque_{2},shear_{1},bending_moment_{2}\n",
+      u.length, u.force, u.moment, global_name(model, 0), global_name(model, 1),
+      global_name(model, 2));
   for_each_end(s, [&](const auto& e, Index n, const char* side, const SectionResultant& r) {
     csv +=
         fmt::format("{},{},{:.10g},{}", e.element + 1, node(model, n).id, node(model, n).z, side);
@@ -83,14 +90,19 @@ void plot_static_section_forces(const RotorModel& model,
                            block("SY", segments(model, s, component(1))) +
                            block("MX", segments(model, s, component(3))) +
                            block("MY", segments(model, s, component(4)));
-  const auto curve = [](const char* name, int colour, const char* label) {
+  const auto curve = [](const char* name, int colour, const std::string& label) {
     return fmt::format("${} with linespoints lc rgb '{}' lw 2 pt 7 ps 0.5 title '{}'", name,
                        series_colour(static_cast<std::size_t>(colour)), label);
   };
-  two_panels(data, curve("SX", 0, "shear x") + ", " + curve("SY", 1, "shear y"),
+  const char gx = global_name(model, 0), gy = global_name(model, 1);
+  two_panels(data,
+             curve("SX", 0, fmt::format("shear {}", gx)) + ", " +
+                 curve("SY", 1, fmt::format("shear {}", gy)),
              fmt::format("Shear force ({})", u.force),
-             curve("MX", 0, "moment about x") + ", " + curve("MY", 1, "moment about y"),
-             fmt::format("Bending moment ({})", u.moment), u.length, title, base);
+             curve("MX", 0, fmt::format("moment about {}", gx)) + ", " +
+                 curve("MY", 1, fmt::format("moment about {}", gy)),
+             fmt::format("Bending moment ({})", u.moment),
+             fmt::format("{} ({})", global_name(model, 2), u.length), title, base);
 }
 
 UnbalanceSectionForces unbalance_section_forces(const UnbalanceReport& report,
@@ -110,9 +122,9 @@ std::string unbalance_section_forces_csv(const UnbalanceReport& report,
   const RotorModel& model = *report.model;
   const UnitNames u = unit_names(model.units());
   std::string csv = fmt::format(
-      "speed_rpm,speed_rad_s,element,node,z_{0},side,shear_major_{1},bending_moment_major_{2},"
+      "speed_rpm,speed_rad_s,element,node,{3}_{0},side,shear_major_{1},bending_moment_major_{2},"
       "axial_force_amplitude_{1},torque_amplitude_{2}\n",
-      u.length, u.force, u.moment);
+      u.length, u.force, u.moment, global_name(model, 2));
   for (std::size_t k = 0; k < forces.per_speed.size(); ++k) {
     const double w = report.response->speeds[k];
     for_each_end(forces.per_speed[k].elements,
@@ -158,7 +170,8 @@ void plot_unbalance_section_forces(const UnbalanceReport& report,
         name, series_colour(0));
   };
   two_panels(data, curve("V"), fmt::format("Shear force amplitude ({})", u.force), curve("M"),
-             fmt::format("Bending moment amplitude ({})", u.moment), u.length, title, base);
+             fmt::format("Bending moment amplitude ({})", u.moment),
+             fmt::format("{} ({})", global_name(*report.model, 2), u.length), title, base);
 }
 
 }  // namespace rubdyn

@@ -12,11 +12,17 @@ std::string static_csv(const RotorModel& model, const Vector& q) {
     throw ModelError(
         fmt::format("static_csv: {} values for a model of {} DOFs", q.size(), model.dof_count()));
   const UnitNames u = unit_names(model.units());
-  // x and y (a structure node's position) come last, after the columns of a rotor on z.
+  // The position along the rotor first, the displacements in the global frame, and the two other
+  // coordinates (a structure node's position) last: for a rotor along z, z … x, y.
+  const RotorAxis a = model.rotor_axis();
   std::string csv =
-      fmt::format("node,z_{0},ux_{0},uy_{0},uz_{0},rx_rad,ry_rad,rz_rad,x_{0},y_{0}\n", u.length);
+      fmt::format("node,{1}_{0},ux_{0},uy_{0},uz_{0},rx_rad,ry_rad,rz_rad,{2}_{0},{3}_{0}\n",
+                  u.length, to_string(a), "xyz"[global_axis(a, 0)], "xyz"[global_axis(a, 1)]);
   for (std::size_t i = 0; i < model.nodes().size(); ++i) {
-    const auto s = q.segment<kDofsPerNode>(static_cast<Index>(i) * kDofsPerNode);
+    const Vector s =
+        global_dof_columns(
+            a, q.segment<kDofsPerNode>(static_cast<Index>(i) * kDofsPerNode).transpose())
+            .transpose();
     const Node& n = model.nodes()[i];
     csv +=
         fmt::format("{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n",

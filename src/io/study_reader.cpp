@@ -180,10 +180,12 @@ SpeedInput read_speed(TableReader& root, const RotorModel& model) {
   return input;
 }
 
-Dof dof_named(TableReader& t, std::string_view key) {
+// A global DOF name as the model's rotor-frame DOF.
+Dof dof_named(TableReader& t, std::string_view key, const RotorModel& model) {
   const std::string d = t.choice(key, {"ux", "uy", "uz", "rx", "ry", "rz"});
   for (int i = 0; i < kDofsPerNode; ++i)
-    if (dof_name(static_cast<Dof>(i)) == d) return static_cast<Dof>(i);
+    if (dof_name(static_cast<Dof>(i)) == d)
+      return model_dof_kind(model.rotor_axis(), static_cast<Dof>(i));
   return Dof::Ux;
 }
 
@@ -247,7 +249,7 @@ LoadSet read_loads(TableReader& root, const RotorModel& model) {
   }
   for (TableReader t : root.table_array("load")) {
     const Index node = node_position(t, "node", model);
-    const Dof dof = dof_named(t, "dof");
+    const Dof dof = dof_named(t, "dof", model);
     if (t.has("value") == t.has("versus_time"))
       t.fail_here("give the load as exactly one of 'value' (constant) and 'versus_time' (a table)");
     NodalLoad load(global_dof(node, dof), 0.0);
@@ -271,6 +273,7 @@ LoadSet read_loads(TableReader& root, const RotorModel& model) {
       loads.gravity = Eigen::Vector3d(0, -standard_gravity(model.units()), 0);
     }
     if (!on) loads.gravity.setZero();
+    loads.gravity = to_rotor_frame(model.rotor_axis(), loads.gravity);
     g->finish();
   }
   return loads;
@@ -595,7 +598,7 @@ void read_gap_element(TableReader& t, InteractionSpec& spec, const RotorModel& m
   const std::vector<double> n = t.number_list("direction");
   if (n.size() != 3 || (n[0] == 0 && n[1] == 0 && n[2] == 0))
     t.fail("direction", "expected [x, y, z], a non-zero vector in the global frame");
-  p.direction = Eigen::Vector3d(n[0], n[1], n[2]);
+  p.direction = to_rotor_frame(model.rotor_axis(), Eigen::Vector3d(n[0], n[1], n[2]));
   p.opening = t.optional_number("opening").value_or(0.0);
   p.closed_stiffness = t.number("closed_stiffness", Check::Positive);
   p.open_stiffness = t.optional_number("open_stiffness", Check::NonNegative).value_or(0.0);
@@ -783,7 +786,7 @@ TransientSettings read_transient(TableReader& root, const RotorModel& model, Stu
     s.v0 = Vector::Zero(model.dof_count());
     for (TableReader& g : given) {
       const Index node = node_position(g, "node", model);
-      const Index dof = global_dof(node, dof_named(g, "dof"));
+      const Index dof = global_dof(node, dof_named(g, "dof", model));
       s.q0[dof] = g.optional_number("q").value_or(0.0);
       s.v0[dof] = g.optional_number("v").value_or(0.0);
       g.finish();

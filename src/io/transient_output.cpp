@@ -29,6 +29,12 @@ std::string speed_label(const Study& study) {
 
 const char* kComponents = "ux,uy,uz,rx,ry,rz";
 
+// The rotor-frame column of global component c (0-5): histories are kept in the rotor frame and
+// written in the global one.
+Index global_column(const RotorModel& model, int c) {
+  return static_cast<Index>(model_dof_kind(model.rotor_axis(), static_cast<Dof>(c)));
+}
+
 int node_id(const RotorModel& model, Index node) {
   return model.nodes()[static_cast<std::size_t>(node)].id;
 }
@@ -47,8 +53,9 @@ std::string probes_csv(const RotorModel& model, const TransientResult& r) {
     append_format(out, "{:.10g},{:.8g}", r.time[k], rad_s_to_rpm(r.speed[k]));
     for (const Matrix& d : r.probe_displacement) {
       const auto row = static_cast<Index>(k);
-      for (int c = 0; c < kDofsPerNode; ++c) append_format(out, ",{:.10g}", d(row, c));
-      append_format(out, ",{:.10g}", std::hypot(d(row, 0), d(row, 1)));
+      for (int c = 0; c < kDofsPerNode; ++c)
+        append_format(out, ",{:.10g}", d(row, global_column(model, c)));
+      append_format(out, ",{:.10g}", std::hypot(d(row, 0), d(row, 1)));  // about the rotor axis
     }
     out += "\n";
   }
@@ -66,7 +73,7 @@ std::string supports_csv(const RotorModel& model, const TransientResult& r) {
     append_format(out, "{:.10g}", r.time[k]);
     for (const auto& s : r.supports)
       for (int c = 0; c < kDofsPerNode; ++c)
-        append_format(out, ",{:.10g}", s.load(static_cast<Index>(k), c));
+        append_format(out, ",{:.10g}", s.load(static_cast<Index>(k), global_column(model, c)));
     out += "\n";
   }
   return out;
@@ -86,19 +93,26 @@ std::string interactions_csv(const RotorModel& model, const TransientResult& r) 
                                                          {"max_penetration", L},
                                                          {"dissipated_power", F + "*" + L + "/s"},
                                                          {"rub_work", F + "*" + L},
-                                                         {"gyro_mx", M},
-                                                         {"gyro_my", M}};
+                                                         {"gyro_m?", M},
+                                                         {"gyro_m?", M}};
+  // The gyroscopic moment's two columns are about the rotor frame's x and y: named globally.
+  const std::string gyro[] = {fmt::format("gyro_m{}", "xyz"[global_axis(model.rotor_axis(), 0)]),
+                              fmt::format("gyro_m{}", "xyz"[global_axis(model.rotor_axis(), 1)])};
   std::string out = "time_s";
   for (const auto& h : r.interactions)
-    for (const auto& [c, unit] : columns)
-      out += unit.empty() ? fmt::format(",{}_{}", h.name, c)
-                          : fmt::format(",{}_{}_{}", h.name, c, unit);
+    for (std::size_t k = 0; k < std::size(columns); ++k) {
+      const auto& [c, unit] = columns[k];
+      const std::string name = k + 2 >= std::size(columns) ? gyro[k + 2 - std::size(columns)] : c;
+      out += unit.empty() ? fmt::format(",{}_{}", h.name, name)
+                          : fmt::format(",{}_{}_{}", h.name, name, unit);
+    }
   out += "\n";
   for (std::size_t k = 0; k < r.time.size(); ++k) {
     append_format(out, "{:.10g}", r.time[k]);
     const auto row = static_cast<Index>(k);
     for (const auto& h : r.interactions) {
-      for (int c = 0; c < kDofsPerNode; ++c) append_format(out, ",{:.10g}", h.load(row, c));
+      for (int c = 0; c < kDofsPerNode; ++c)
+        append_format(out, ",{:.10g}", h.load(row, global_column(model, c)));
       append_format(out, ",{:.10g},{},{:.10g},{:.10g},{:.10g}",
                     std::hypot(h.load(row, 0), h.load(row, 1)), h.contacts[k], h.max_penetration[k],
                     h.dissipated_power[k], h.work[k]);
@@ -309,12 +323,17 @@ void plot_support_loads(const Study& study, const TransientResult& r, const fs::
 
 constexpr const char* kAllDofsFile = "all_dofs.npy";
 
-// The all-DOF history's columns: 6 per node, in model order.
-std::string all_dofs_layout(const UnitNames& u) {
+// The all-DOF history's columns: 6 per node, in model order, each node's in the rotor frame's
+// order (for a rotor along x: uy,uz,ux,ry,rz,rx).
+std::string all_dofs_layout(const UnitNames& u, RotorAxis axis) {
+  std::vector<std::string_view> names;
+  for (int d = 0; d < kDofsPerNode; ++d)
+    names.push_back(global_dof_name(axis, static_cast<Dof>(d)));
   return fmt::format(
-      "rows: the recorded times of /time; columns: 6 per node (ux,uy,uz in {}, rx,ry,rz in rad) "
-      "in the order of the model's nodes",
-      u.length);
+      "rows: the recorded times of /time; columns: 6 per node ({} in {}, {} in rad) in the "
+      "order of the model's nodes",
+      fmt::join(names.begin(), names.begin() + 3, ","), u.length,
+      fmt::join(names.begin() + 3, names.end(), ","));
 }
 
 // A free spin's history: speed, angle, acceleration, each torque on the spool and its work.
@@ -450,20 +469,23 @@ void write_hdf5(const Study& study, const TransientResult& r, const fs::path& fi
     h5.vector("/time", r.time, "s");
     h5.vector("/speed", r.speed, "rad/s");
     h5.vector("/angle", r.angle, "rad");
+    const RotorAxis axis = study.model->rotor_axis();
     const std::string disp = fmt::format("{0} (ux,uy,uz), rad (rx,ry,rz)", u.length);
     const std::string vel = fmt::format("{0}/s (ux,uy,uz), rad/s (rx,ry,rz)", u.length);
     for (std::size_t p = 0; p < r.probe_nodes.size(); ++p) {
       const std::string g = fmt::format("/probes/node_{}", node_id(*study.model, r.probe_nodes[p]));
-      h5.matrix(g + "/displacement", r.probe_displacement[p], disp, kComponents);
-      h5.matrix(g + "/velocity", r.probe_velocity[p], vel, kComponents);
+      h5.matrix(g + "/displacement", global_dof_columns(axis, r.probe_displacement[p]), disp,
+                kComponents);
+      h5.matrix(g + "/velocity", global_dof_columns(axis, r.probe_velocity[p]), vel, kComponents);
     }
     for (const auto& s : r.supports)
-      h5.matrix("/supports/" + s.name + "/load", s.load,
+      h5.matrix("/supports/" + s.name + "/load", global_dof_columns(axis, s.load),
                 fmt::format("{} (fx,fy,fz), {} (mx,my,mz)", u.force, u.moment),
                 "fx,fy,fz,mx,my,mz");
     for (const auto& h : r.interactions) {
       const std::string g = "/interactions/" + h.name;
-      h5.matrix(g + "/load", h.load, fmt::format("{} (fx,fy,fz), {} (mx,my,mz)", u.force, u.moment),
+      h5.matrix(g + "/load", global_dof_columns(axis, h.load),
+                fmt::format("{} (fx,fy,fz), {} (mx,my,mz)", u.force, u.moment),
                 "fx,fy,fz,mx,my,mz");
       std::vector<double> contacts(h.contacts.begin(), h.contacts.end());
       h5.vector(g + "/contacts", contacts, "count");
@@ -471,7 +493,8 @@ void write_hdf5(const Study& study, const TransientResult& r, const fs::path& fi
       h5.vector(g + "/dissipated_power", h.dissipated_power, energy + "/s");
       h5.vector(g + "/rub_work", h.work, energy);
       h5.matrix(g + "/gyroscopic_moment", h.gyroscopic_moment,
-                fmt::format("{}; the node's disks, -Omega G qdot", u.moment), "mx,my");
+                fmt::format("{}; the node's disks, -Omega G qdot", u.moment),
+                fmt::format("m{},m{}", "xyz"[global_axis(axis, 0)], "xyz"[global_axis(axis, 1)]));
       h5.attribute(g, "kind", h.kind);
       if (has_flexible_blades(h))
         h5.matrix(g + "/blade_deflection", h.blade_deflection, u.length,
@@ -513,7 +536,7 @@ void write_hdf5(const Study& study, const TransientResult& r, const fs::path& fi
       for (const auto& node : study.model->nodes()) ids.push_back(node.id);
       h5.vector("/all_dofs/node_ids", ids, "id");
       h5.attribute("/all_dofs", "file", kAllDofsFile);
-      h5.attribute("/all_dofs", "layout", all_dofs_layout(u));
+      h5.attribute("/all_dofs", "layout", all_dofs_layout(u, study.model->rotor_axis()));
     }
     h5.commit();
   }
@@ -581,9 +604,12 @@ void plot_histories(const Study& study, const TransientResult& r, const fs::path
   pictures.add(
       in_plane +
           fmt::format(
-              "set title {0}\nset xlabel 'ux ({1})'\nset ylabel 'uy ({1})'\nset size ratio -1\n"
+              "set title {0}\nset xlabel '{3} ({1})'\nset ylabel '{4} ({1})'\nset size ratio -1\n"
               "set grid\nset key top right\nplot {2}\n",
-              gnuplot_quote(study.title + ": orbits" + status), u.length, orbits),
+              gnuplot_quote(study.title + ": orbits" + status), u.length, orbits,
+              // the orbit is in the rotor's lateral plane: its axes named globally
+              global_dof_name(study.model->rotor_axis(), Dof::Ux),
+              global_dof_name(study.model->rotor_axis(), Dof::Uy)),
       dir / "orbit", 900, 900, style);
 }
 
@@ -597,8 +623,10 @@ nlohmann::json transient_summary(const Study& study, const TransientResult& r) {
         {{"node", p.node_id}, {"max_radial_displacement", p.radial}, {"time_of_max_s", p.time}});
   nlohmann::json final_probes = nlohmann::json::array();
   for (std::size_t p = 0; p < r.probe_nodes.size(); ++p) {
-    const Vector last = r.probe_displacement[p].bottomRows(1).transpose();      // a copy: rows of a
-    final_probes.push_back({{"node", node_id(*study.model, r.probe_nodes[p])},  // column-major
+    const Vector last =  // a copy: rows of a column-major matrix are strided
+        global_dof_columns(study.model->rotor_axis(), r.probe_displacement[p].bottomRows(1))
+            .transpose();
+    final_probes.push_back({{"node", node_id(*study.model, r.probe_nodes[p])},
                             {"displacement", std::vector<double>(last.data(), last.data() + 6)},
                             {"components", kComponents}});
   }
@@ -831,10 +859,11 @@ void TransientOutputFolder::write(const TransientResult& r, WriteOptions options
   nlohmann::json summary = transient_summary(study, r);
   if (!hdf5) summary["hdf5_skipped"] = "transient.h5 not written: rubdyn was built without HDF5";
   if (all_dofs)
-    summary["all_dofs"] = {{"file", kAllDofsFile},
-                           {"rows", all_dofs_->rows()},
-                           {"columns", all_dofs_->columns()},
-                           {"layout", all_dofs_layout(unit_names(study.model->units()))}};
+    summary["all_dofs"] = {
+        {"file", kAllDofsFile},
+        {"rows", all_dofs_->rows()},
+        {"columns", all_dofs_->columns()},
+        {"layout", all_dofs_layout(unit_names(study.model->units()), study.model->rotor_axis())}};
   else if (all_dofs_)
     summary["all_dofs_error"] = fmt::format("{} not written: {} rows recorded for {} times",
                                             kAllDofsFile, all_dofs_->rows(), r.time.size());

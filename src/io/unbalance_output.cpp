@@ -63,6 +63,12 @@ std::string critical_speed_labels(const UnbalanceReport& r, double lo, double hi
   return s;
 }
 
+// The global axis ("x", "y" or "z") that rotor-frame axis k is: the orbits are in the rotor's
+// lateral plane, named as the user's frame names it.
+char global_name(const RotorModel& model, int k) {
+  return "xyz"[global_axis(model.rotor_axis(), k)];
+}
+
 }  // namespace
 
 SupportLoadOrbits support_load_orbits(const Eigen::Matrix<Complex, 6, 1>& load,
@@ -80,10 +86,11 @@ std::string unbalance_supports_csv(const UnbalanceReport& r) {
   const UnitNames u = unit_names(r.model->units());
   std::string out = fmt::format(
       // Support names are letters, digits, '_' and '-' (the model reader's rule): no quoting.
-      "speed_rpm,speed_rad_s,support,node,fx_amplitude_{0},fx_phase_lag_deg,fy_amplitude_{0},"
-      "fy_phase_lag_deg,radial_force_major_{0},fz_amplitude_{0},mx_amplitude_{1},"
-      "my_amplitude_{1},bending_moment_major_{1},mz_amplitude_{1}\n",
-      u.force, u.moment);
+      "speed_rpm,speed_rad_s,support,node,f{2}_amplitude_{0},f{2}_phase_lag_deg,f{3}_amplitude_{0},"
+      "f{3}_phase_lag_deg,radial_force_major_{0},f{4}_amplitude_{0},m{2}_amplitude_{1},"
+      "m{3}_amplitude_{1},bending_moment_major_{1},m{4}_amplitude_{1}\n",
+      u.force, u.moment, global_name(*r.model, 0), global_name(*r.model, 1),
+      global_name(*r.model, 2));
   const std::vector<SupportLoadPath> supports = support_load_paths(*r.model);
   const UnbalanceResponse& response = *r.response;
   for (std::size_t k = 0; k < response.speeds.size(); ++k) {
@@ -167,9 +174,9 @@ std::string unbalance_csv(const UnbalanceReport& r) {
   check(r);
   const std::string L = unit_names(r.model->units()).length;
   std::string out = fmt::format(
-      "speed_rpm,speed_rad_s,node,ux_amplitude_{0},ux_phase_lag_deg,uy_amplitude_{0},"
-      "uy_phase_lag_deg,major_semi_axis_{0}\n",
-      L);
+      "speed_rpm,speed_rad_s,node,u{1}_amplitude_{0},u{1}_phase_lag_deg,u{2}_amplitude_{0},"
+      "u{2}_phase_lag_deg,major_semi_axis_{0}\n",
+      L, global_name(*r.model, 0), global_name(*r.model, 1));
   const UnbalanceResponse& u = *r.response;
   for (std::size_t k = 0; k < u.speeds.size(); ++k) {
     for (Index p : r.probes) {
@@ -223,10 +230,11 @@ void plot_unbalance_bode(const UnbalanceReport& r, const std::string& title,
       plots.push_back(fmt::format("${} with lines lc rgb '{}' dt {} lw 2 title {}", name, c, dash,
                                   gnuplot_quote(label)));
     };
-    add(amp_plots, fmt::format("AX{}", i), amp_x, "1", fmt::format("node {} ux", id));
-    add(amp_plots, fmt::format("AY{}", i), amp_y, "2", fmt::format("node {} uy", id));
-    add(phase_plots, fmt::format("PX{}", i), ph_x, "1", fmt::format("node {} ux", id));
-    add(phase_plots, fmt::format("PY{}", i), ph_y, "2", fmt::format("node {} uy", id));
+    const char gx = global_name(*r.model, 0), gy = global_name(*r.model, 1);
+    add(amp_plots, fmt::format("AX{}", i), amp_x, "1", fmt::format("node {} u{}", id, gx));
+    add(amp_plots, fmt::format("AY{}", i), amp_y, "2", fmt::format("node {} u{}", id, gy));
+    add(phase_plots, fmt::format("PX{}", i), ph_x, "1", fmt::format("node {} u{}", id, gx));
+    add(phase_plots, fmt::format("PY{}", i), ph_y, "2", fmt::format("node {} u{}", id, gy));
   }
 
   const double lo = ks.empty() ? 0.0 : speed_in(r.speed_unit, u.speeds[ks.front()]);

@@ -59,7 +59,8 @@ RotorModel release_blade(const RotorModel& model, const BladeRelease& release) {
   disk.diametral_inertia -= release.released_diametral_inertia();
   elements.push_back(std::make_shared<RigidDisk>(release.node, disk));
   return RotorModel(model.name(), model.units(), model.nodes(), std::move(elements),
-                    model.damping(), model.spools());
+                    model.damping(), model.spools(), model.fixed_dofs(), model.rigid_links(),
+                    model.rotor_axis());
 }
 
 }  // namespace rubdyn

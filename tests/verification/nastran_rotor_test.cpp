@@ -13,7 +13,11 @@
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/io/model_reader.hpp"
 #include "rubdyn/io/model_writer.hpp"
+#include "rubdyn/io/nastran_export.hpp"
 #include "rubdyn/io/nastran_import.hpp"
+#include "rubdyn/io/static_output.hpp"
+#include "rubdyn/model/assembly.hpp"
+#include "rubdyn/study/analyses.hpp"
 
 namespace rubdyn {
 namespace {
@@ -84,7 +88,7 @@ TEST(DeckRotor, WhatItCannotTurnIsAnErrorAtItsCard) {
   EXPECT_NE(error("ROTORG,1,1,2\n").find("rotor 1 has no RSPINR"), std::string::npos);
   EXPECT_NE(error("ROTORG,1,1,2\nRSPINR,1,2,1,RPM,1.\n").find("must turn about +z"),
             std::string::npos);
-  EXPECT_NE(error("ROTORG,1,1,3\nRSPINR,1,1,3,RPM,1.\n").find("must be the basic z axis"),
+  EXPECT_NE(error("ROTORG,1,1,4\nRSPINR,1,1,4,RPM,1.\n").find("rotors along skew axes"),
             std::string::npos);
   EXPECT_NE(error("ROTORG,1,1,2,3\nRSPINR,1,1,2,RPM,1.\n").find("rotor grid 3 is off the spin"),
             std::string::npos);
@@ -201,6 +205,150 @@ TEST(DeckRotor, TheReferenceRotorsDeckWhirlsAsItsTomlModel) {
                 tolerance[k] * b.modes[k].natural_frequency)
         << k;
     EXPECT_EQ(a.modes[k].whirl, b.modes[k].whirl) << k;
+  }
+}
+
+}  // namespace
+}  // namespace rubdyn
+
+namespace rubdyn {
+namespace {
+
+// One rotor written along basic x, y or z: a CBAR shaft of unequal I1, I2 with its orientation
+// vector, a CONM2 disk with three different inertias and an offset, grounded CBUSHes of six
+// different stiffnesses, a CELAS2 and a DMIG on lateral components, an RBE2, an SPC1 on the
+// axial and torsional components, and FORCE and MOMENT loads. Each position, vector and
+// component is given in the rotor frame here and written in the basic system of a rotor along
+// `axis`, so that every deck is the same rotor turned. `dmig` false leaves the DMIG out (a
+// matrix element has no TOML table).
+std::string turned_rotor(RotorAxis axis, bool dmig = true) {
+  const auto at = [axis](double x, double y, double z) {
+    const Eigen::Vector3d b = to_global(axis, Eigen::Vector3d(x, y, z));
+    return fmt::format("{:#.6g},{:#.6g},{:#.6g}", b.x(), b.y(), b.z());
+  };
+  // The basic component digit of rotor-frame component c (1-6), and of a list of them.
+  const auto comp = [axis](int c) {
+    return static_cast<int>(global_dof_kind(axis, static_cast<Dof>(c - 1))) + 1;
+  };
+  const auto comps = [&](const std::string& list) {
+    std::string out;
+    for (char c : list) out += std::to_string(comp(c - '0'));
+    return out;
+  };
+  // Six values given on the rotor frame's components, in the basic order.
+  const auto six = [&](const std::array<double, 6>& v) {
+    std::array<double, 6> b{};
+    for (int c = 1; c <= 6; ++c)
+      b[static_cast<std::size_t>(comp(c) - 1)] = v[static_cast<std::size_t>(c - 1)];
+    return fmt::format("{:#.6g},{:#.6g},{:#.6g},{:#.6g},{:#.6g},{:#.6g}", b[0], b[1], b[2], b[3],
+                       b[4], b[5]);
+  };
+  // A CONM2's I11, I21, I22, I31, I32, I33 for the diagonal rotor-frame inertia (a, b, c).
+  const auto inertia = [axis](double a, double b, double c) {
+    const Eigen::Vector3d d = to_global(axis, Eigen::Vector3d(a, b, c));
+    return fmt::format("{:#.6g},0.,{:#.6g},0.,0.,{:#.6g}", d.x(), d.y(), d.z());
+  };
+  std::string deck =
+      fmt::format("SOL 107\nCEND\nSPC = 1\nLOAD = 7\n{}BEGIN BULK\n", dmig ? "K2GG = KAD\n" : "");
+  for (int g = 1; g <= 5; ++g) deck += fmt::format("GRID,{},,{}\n", g, at(0, 0, 0.25 * (g - 1)));
+  deck += fmt::format("GRID,6,,{}\n", at(0.1, 0, 1.0));  // follows grid 5 through the RBE2
+  for (int e = 1; e <= 4; ++e)
+    deck += fmt::format("CBAR,{},5,{},{},{}\n", 10 + e, e, e + 1, at(1, 0.3, 0));
+  deck += "PBAR,5,7,2.-3,4.-7,2.-7,6.-7\nMAT1,7,2.1+11,,.3,7800.\n";
+  deck += fmt::format("CONM2,21,3,,30.,{}\n,{}\n", at(0.01, 0.02, 0.03), inertia(0.5, 0.6, 0.9));
+  deck += fmt::format("CONM2,22,6,,2.\n,{}\n", inertia(0.01, 0.01, 0.01));
+  deck += fmt::format("PBUSH,31,K,{}\n", six({2e7, 3e7, 5e6, 1e4, 2e4, 0.}));
+  deck += "CBUSH,32,31,1,,,,,0\nCBUSH,33,31,5,,,,,0\n";
+  deck += fmt::format("CELAS2,41,4.+6,2,{}\n", comp(2));
+  deck += fmt::format("DMIG,KAD,0,6,1,0\nDMIG,KAD,4,{},,4,{},3.+6\n", comp(1), comp(1));
+  deck += fmt::format("RBE2,51,5,{},6\n", comps("123456"));
+  deck += fmt::format("SPC1,1,{},1\n", comps("36"));
+  deck += fmt::format("FORCE,7,3,,1000.,{}\nMOMENT,7,4,,50.,{}\n", at(0.6, -0.8, 0.2), at(1, 0, 0));
+  deck += "ROTORG,1,1,THRU,5\nRSPINR,1,1,5,RPM,1.\n";  // grid 6 off the axis: not a rotor grid
+  return deck + "ENDDATA\n";
+}
+
+// The deck along x and along y is the rotor along z turned: the same rotor-frame model (M, K,
+// G to round-off, the same modes at speed and whirls, the same deflection), which names its
+// DOFs, writes its TOML and exports its deck in the basic system again.
+TEST(DeckRotor, ARotorAlongXOrYIsTheRotorAlongZTurned) {
+  const NastranImport z =
+      import_nastran_string(turned_rotor(RotorAxis::Z), "z.bdf", UnitSystem::SI);
+  ASSERT_EQ(z.model.rotor_axis(), RotorAxis::Z);
+  const AssembledMatrices mz = assemble(z.model);
+  const double speed = 1500.0;  // rad/s
+  ModalOptions o;
+  o.count = 14;
+  const ModalResult modes_z = ModalSolver(build_linear_system(z.model), o).solve(speed);
+  LoadSet loads_z;
+  loads_z.constant = z.load_sets.at(7);
+  const Vector qz = static_deflection(z.model, loads_z);
+  const double q_scale = qz.cwiseAbs().maxCoeff();
+  ASSERT_GT(q_scale, 0.0);
+  for (RotorAxis axis : {RotorAxis::X, RotorAxis::Y}) {
+    SCOPED_TRACE(std::string(to_string(axis)));
+    const NastranImport t = import_nastran_string(turned_rotor(axis), "turned.bdf", UnitSystem::SI);
+    ASSERT_EQ(t.model.rotor_axis(), axis);
+    // Round-off: the decks' numbers differ only in their order (6 digits each, written alike).
+    const AssembledMatrices mt = assemble(t.model);
+    EXPECT_LE(SparseMatrix(mt.mass - mz.mass).norm(), 1e-14 * mz.mass.norm());
+    EXPECT_LE(SparseMatrix(mt.stiffness - mz.stiffness).norm(), 1e-14 * mz.stiffness.norm());
+    EXPECT_LE(SparseMatrix(mt.gyroscopic - mz.gyroscopic).norm(), 1e-14 * mz.gyroscopic.norm());
+    EXPECT_EQ(t.model.fixed_dofs(), z.model.fixed_dofs());
+    EXPECT_EQ(t.model.dependent_dofs(), z.model.dependent_dofs());
+    const ModalResult modes_t = ModalSolver(build_linear_system(t.model), o).solve(speed);
+    ASSERT_EQ(modes_t.modes.size(), modes_z.modes.size());
+    for (std::size_t k = 0; k < modes_z.modes.size(); ++k) {
+      EXPECT_NEAR(modes_t.modes[k].natural_frequency, modes_z.modes[k].natural_frequency,
+                  1e-9 * modes_z.modes[k].natural_frequency);
+      EXPECT_EQ(modes_t.modes[k].whirl, modes_z.modes[k].whirl) << k;
+    }
+    LoadSet loads_t;
+    loads_t.constant = t.load_sets.at(7);
+    const Vector qt = static_deflection(t.model, loads_t);
+    EXPECT_LE((qt - qz).cwiseAbs().maxCoeff(), 1e-12 * q_scale);
+
+    // Names and files are in the basic system: the rotor-frame uz of a node is the deck's ux.
+    const char along = to_string(axis)[0];
+    EXPECT_EQ(t.model.describe_dof(global_dof(2, Dof::Uz)), fmt::format("node 3 u{}", along));
+    EXPECT_EQ(t.model.describe_dof(global_dof(2, Dof::Rz)), fmt::format("node 3 r{}", along));
+    const std::string csv = static_csv(t.model, qt);
+    EXPECT_EQ(csv.substr(0, csv.find('\n')),
+              axis == RotorAxis::X ? "node,x_m,ux_m,uy_m,uz_m,rx_rad,ry_rad,rz_rad,y_m,z_m"
+                                   : "node,y_m,ux_m,uy_m,uz_m,rx_rad,ry_rad,rz_rad,z_m,x_m");
+    // Node 5's row: its displacement along the rotor is the z deck's uz, in the u<axis> column.
+    const std::string row5 = csv.substr(csv.find("\n5,") + 1);
+    std::vector<double> values;
+    for (std::size_t at = row5.find(',') + 1; values.size() < 8; at = row5.find(',', at) + 1)
+      values.push_back(std::stod(row5.substr(at)));
+    EXPECT_NEAR(values[1 + static_cast<std::size_t>(global_axis(axis, 2))],
+                qz[global_dof(4, Dof::Uz)], 1e-9 * q_scale);
+    EXPECT_NEAR(values[1 + static_cast<std::size_t>(global_axis(axis, 0))],
+                qz[global_dof(4, Dof::Ux)], 1e-9 * q_scale);
+
+    // Grid 5 at 1 m along the rotor: the TOML says so in the basic system, and reads back.
+    const RotorModel plain =
+        import_nastran_string(turned_rotor(axis, false), "turned.bdf", UnitSystem::SI).model;
+    const AssembledMatrices mp = assemble(
+        import_nastran_string(turned_rotor(RotorAxis::Z, false), "z.bdf", UnitSystem::SI).model);
+    const std::string toml = model_to_toml(plain, "turned.bdf");
+    EXPECT_NE(toml.find(fmt::format("rotor_axis = \"{}\"", along)), std::string::npos);
+    EXPECT_NE(toml.find(fmt::format("id = 5\n{} = 1.0\n", along)), std::string::npos) << toml;
+    const RotorModel back = read_model_string(toml, "turned.toml");
+    EXPECT_EQ(back.rotor_axis(), axis);
+    const AssembledMatrices mb = assemble(back);
+    EXPECT_LE(SparseMatrix(mb.mass - mp.mass).norm(), 1e-12 * mp.mass.norm());
+    EXPECT_LE(SparseMatrix(mb.stiffness - mp.stiffness).norm(), 1e-12 * mp.stiffness.norm());
+    EXPECT_LE(SparseMatrix(mb.gyroscopic - mp.gyroscopic).norm(), 1e-12 * mp.gyroscopic.norm());
+    EXPECT_EQ(back.fixed_dofs(), z.model.fixed_dofs());
+
+    // The export: the SPC1 on the basic components, and grid 5 at its basic position.
+    const std::string bdf = model_to_bulk_data(t.model);
+    EXPECT_NE(bdf.find(fmt::format("SPC1,1,{},1\n", axis == RotorAxis::X ? "14" : "25")),
+              std::string::npos);
+    const NastranImport exported = import_nastran_string(bdf, "exported.bdf", UnitSystem::SI);
+    const Node& n5 = exported.model.nodes()[static_cast<std::size_t>(exported.model.node_index(5))];
+    EXPECT_NEAR(axis == RotorAxis::X ? n5.x : n5.y, 1.0, 1e-12);
   }
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "rubdyn/core/rotor_axis.hpp"
 #include "rubdyn/core/types.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/elements/element.hpp"
@@ -16,8 +17,9 @@
 
 namespace rubdyn {
 
-/// A node's position in the global frame. The rotor axis is z: shafts and disks sit on lines
-/// parallel to it; the non-rotating structure's nodes may be anywhere.
+/// A node's position in the model's rotor frame (core/rotor_axis.hpp), whose z is the rotor axis:
+/// shafts and disks sit on lines parallel to it; the non-rotating structure's nodes may be
+/// anywhere. For a rotor along global z it is the global frame.
 struct Node {
   int id = 0;      ///< the user's node number
   double z = 0.0;  ///< axial position (length unit)
@@ -34,14 +36,18 @@ class RotorModel {
   /// analysis solves for them; any order, each once. `rigid_links`: dependent DOFs that follow
   /// an independent node rigidly (model/rigid_link.hpp); a DOF is dependent in one link at most
   /// and is not fixed; links may chain (an independent node dependent in another link), not
-  /// loop.
+  /// loop. `rotor_axis`: the global axis the rotor frame's z is (core/rotor_axis.hpp); nodes,
+  /// elements and DOFs are all given in the rotor frame, and only what the model names for
+  /// users (describe_dof) is in the global one.
   RotorModel(std::string name, UnitSystem units, std::vector<Node> nodes,
              std::vector<std::shared_ptr<const Element>> elements, DampingSpec damping,
              std::vector<Spool> spools = {}, std::vector<Index> fixed_dofs = {},
-             std::vector<RigidLink> rigid_links = {});
+             std::vector<RigidLink> rigid_links = {}, RotorAxis rotor_axis = RotorAxis::Z);
 
   const std::string& name() const { return name_; }
   UnitSystem units() const { return units_; }
+  /// The global axis the rotor runs along: the rotor frame's z.
+  RotorAxis rotor_axis() const { return rotor_axis_; }
   const std::vector<Node>& nodes() const { return nodes_; }
   const std::vector<std::shared_ptr<const Element>>& elements() const { return elements_; }
   const DampingSpec& damping() const { return damping_; }
@@ -68,7 +74,7 @@ class RotorModel {
   Index dof_count() const { return static_cast<Index>(nodes_.size()) * kDofsPerNode; }
   /// Position of node `id` in nodes(); throws ModelError if there is none.
   Index node_index(int id) const;
-  /// "node 3 uy" for global DOF index `dof`.
+  /// "node 3 uy" for global DOF index `dof`, the DOF named in the global frame.
   std::string describe_dof(Index dof) const;
 
  private:
@@ -88,6 +94,7 @@ class RotorModel {
   std::vector<RigidLink> rigid_links_;
   SparseMatrix constraint_map_;
   std::vector<Index> dependent_dofs_;
+  RotorAxis rotor_axis_ = RotorAxis::Z;
 };
 
 }  // namespace rubdyn

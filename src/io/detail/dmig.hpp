@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "io/detail/bulk_data.hpp"
+#include "rubdyn/core/rotor_axis.hpp"
 
 namespace rubdyn::bulk {
 
@@ -25,7 +26,8 @@ std::map<std::string, std::vector<const Card*>> dmig_cards(const Deck& deck);
 /// DMIG `name` from its cards (one header with field 2 = 0, then its columns): real (TIN 1, 2),
 /// symmetric (IFO 6, one triangle) or square (IFO 1). InputError at the card and field for
 /// anything else, a missing header, a term given twice in a symmetric matrix, or no entry.
+/// The cards' components are global; the matrix is in the rotor frame of a rotor along `axis`.
 DmigMatrix read_dmig(const std::string& name, const std::vector<const Card*>& cards,
-                     const GridLookup& grid);
+                     const GridLookup& grid, RotorAxis axis = RotorAxis::Z);
 
 }  // namespace rubdyn::bulk

@@ -7,14 +7,18 @@
 #include <vector>
 
 #include "io/detail/bulk_data.hpp"
+#include "rubdyn/core/rotor_axis.hpp"
 #include "rubdyn/io/nastran_import.hpp"
 
 namespace rubdyn::bulk {
 
 /// The loads of dynamic load set `set` (a DLOAD's SID, or a TLOAD1/TLOAD2 SID), chosen at
-/// `where` (the case control's DLOAD line). `static_sets` are the deck's FORCE and MOMENT sets.
-std::vector<DeckDynamicLoad> dynamic_loads(
-    const Deck& deck, int set, const SourceLocation& where, const GridLookup& grid,
-    const std::map<int, std::vector<NodalLoad>>& static_sets);
+/// `where` (the case control's DLOAD line). `static_sets` are the deck's FORCE and MOMENT sets,
+/// already in the rotor frame; DAREA components are global, turned into the rotor frame of a
+/// rotor along `axis`.
+std::vector<DeckDynamicLoad> dynamic_loads(const Deck& deck, int set, const SourceLocation& where,
+                                           const GridLookup& grid,
+                                           const std::map<int, std::vector<NodalLoad>>& static_sets,
+                                           RotorAxis axis = RotorAxis::Z);
 
 }  // namespace rubdyn::bulk
