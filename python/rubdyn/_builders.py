@@ -29,13 +29,17 @@ class ModelBuilder:
         b.support(6, name="clamp", kxx=1e10, kyy=1e10, kzz=1e10, krx=1e12, kry=1e12, krz=1e12)
         model = b.build()
 
-    units: "SI" (m, N, kg, s) or "in-lbf-s" (in, lbf, lbf·s²/in, s).
+    units: "SI" (m, N, kg, s) or "in-lbf-s" (in, lbf, lbf·s²/in, s). rotor_axis: the global
+    axis the rotor runs along, "x", "y" or "z" (the default); node positions are along it, and
+    DOF names, loads and results are global (docs/input.md §2.22).
     """
 
-    def __init__(self, name="rotor", units="SI"):
-        self._document = {"name": name, "units": {"system": units}, "material": [], "node": [],
-                          "spool": [], "shaft": [], "disk": [], "point_mass": [], "support": [],
-                          "damping": {"model": "none"}}
+    def __init__(self, name="rotor", units="SI", rotor_axis=None):
+        self._axis = rotor_axis or "z"
+        self._document = _table(name=name, rotor_axis=rotor_axis)
+        self._document.update({"units": {"system": units}, "material": [], "node": [],
+                               "spool": [], "shaft": [], "disk": [], "point_mass": [],
+                               "support": [], "damping": {"model": "none"}})
 
     def material(self, name, E, *, nu=None, G=None, rho=None, rho_lbm_per_in3=None):
         """An isotropic material: E and G in force/length², nu (Poisson), rho in mass/length³
@@ -45,8 +49,9 @@ class ModelBuilder:
         return self
 
     def node(self, id, z):
-        """A node on the rotor axis: id (a whole number) at axial position z (length)."""
-        self._document["node"].append({"id": id, "z": z})
+        """A node on the rotor axis: id (a whole number) at axial position z (length), the
+        coordinate along the rotor axis."""
+        self._document["node"].append({"id": id, self._axis: z})
         return self
 
     def nodes(self, ids, z):

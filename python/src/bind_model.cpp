@@ -139,6 +139,11 @@ the model's consistent unit system (units: "in-lbf-s" or "SI"; see unit_names).)
           "and node ids. One spool \"rotor\" of every node if the model gives none.")
       .def_property_readonly("dof_count", &RotorModel::dof_count,
                              "6 per node: ux, uy, uz, rx, ry, rz.")
+      .def_property_readonly(
+          "rotor_axis", [](const RotorModel& r) { return std::string(to_string(r.rotor_axis())); },
+          "The global axis the rotor runs along: \"x\", \"y\" or \"z\". The model's DOFs (q, "
+          "matrices, shapes) are in its rotor frame, whose z is that axis; names, loads and "
+          "result arrays are global.")
       .def_property_readonly("element_count",
                              [](const RotorModel& r) { return r.elements().size(); })
       .def_property_readonly(
@@ -148,11 +153,13 @@ the model's consistent unit system (units: "in-lbf-s" or "SI"; see unit_names).)
       .def("node_index", &RotorModel::node_index, py::arg("id"),
            "Position (0-based) of node `id` in the model; ModelError if there is none.")
       .def("describe_dof", &RotorModel::describe_dof, py::arg("dof"),
-           "\"node 3 uy\" for a global DOF index (node position * 6 + component).")
+           "\"node 3 uy\" for a DOF index (node position * 6 + component), named in the global "
+           "frame.")
       .def("matrices", &matrices,
            "The assembled matrices as dense numpy arrays: M, K, C (supports and the damping "
            "model), G (multiplies the speed, rad/s, times the velocity) and Kst (multiplies the "
-           "spin acceleration); DOF order node by node, ux, uy, uz, rx, ry, rz.")
+           "spin acceleration); DOF order node by node, ux, uy, uz, rx, ry, rz of the rotor frame "
+           "(the global ones for a rotor along z; describe_dof names each).")
       .def("__repr__", [](const RotorModel& r) {
         return fmt::format("<rubdyn.Model \"{}\": {} nodes, {} elements, {}>", r.name(),
                            r.nodes().size(), r.elements().size(), to_string(r.units()));

@@ -40,9 +40,10 @@ def rotor():
     return rubdyn.load_model(str(ROTOR))
 
 
-def reference_rotor_in_code():
-    """The reference rotor of examples/reference_rotor/rotor.toml, built in code."""
-    b = rubdyn.ModelBuilder("reference rotor", units="in-lbf-s")
+def reference_rotor_in_code(rotor_axis=None):
+    """The reference rotor of examples/reference_rotor/rotor.toml, built in code (along the
+    global rotor_axis, z by default)."""
+    b = rubdyn.ModelBuilder("reference rotor", units="in-lbf-s", rotor_axis=rotor_axis)
     b.material("steel", E=30.0e6, nu=0.3, rho_lbm_per_in3=0.283)
     b.nodes([1, 2, 3, 4, 5, 6], z=[40.0, 32.0, 24.0, 16.0, 8.0, 0.0])
     b.shaft([6, 5, 4, 3, 2, 1], "steel", outer_diameter=6.0, inner_diameter=5.0, shear="cowper")

@@ -413,3 +413,28 @@ def test_a_gap_element_built_in_code_stops_the_rotor_and_a_transient_deck_runs()
         rubdyn.load_deck_study(
             str(SOURCE / "tests" / "data" / "nastran" / "cofe_svanberg_cantilever" / "cbar" /
                 "modes.dat"), "SI")
+
+
+def test_a_rotor_along_x_is_the_rotor_along_z_named_in_the_global_frame():
+    along_z, along_x = reference_rotor_in_code(), reference_rotor_in_code("x")
+    assert along_x.rotor_axis == "x" and along_z.rotor_axis == "z"
+    # The same model in its rotor frame: the same matrices, bit for bit.
+    a, b = along_z.matrices(), along_x.matrices()
+    for name in ("M", "K", "G"):
+        assert np.array_equal(a[name], b[name]), name
+    # The rotor frame's x, y, z are the global y, z, x: its uz at the disk is the global ux.
+    assert along_x.describe_dof(2) == "node 1 ux"
+    assert along_x.describe_dof(0) == "node 1 uy"
+    # A load and gravity given globally deflect the rotor as the same ones along z.
+    g = along_z.standard_gravity
+    sz = rubdyn.static(along_z, gravity=(0.0, -g, 0.0), loads=[(1, "uy", 100.0), (1, "uz", 50.0)])
+    sx = rubdyn.static(along_x, gravity=(0.0, 0.0, -g), loads=[(1, "uz", 100.0), (1, "ux", 50.0)])
+    dz, dx = sz.displacement, sx.displacement
+    assert np.abs(dz).max() > 0
+    # Global columns: ux uy uz rx ry rz. Along x the rotor's lateral y is the global z.
+    assert np.allclose(dx[:, [1, 2, 0, 4, 5, 3]], dz, rtol=0, atol=1e-12 * np.abs(dz).max())
+    modes_z, modes_x = rubdyn.modes(along_z, 3000.0), rubdyn.modes(along_x, 3000.0)
+    assert len(modes_z.modes) == len(modes_x.modes) > 0
+    for mz, mx in zip(modes_z.modes, modes_x.modes):
+        assert mz.natural_frequency == mx.natural_frequency
+        assert mz.whirl == mx.whirl

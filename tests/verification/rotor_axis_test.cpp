@@ -1,0 +1,238 @@
+// A rotor along global x or y (`rotor_axis`): the model works in its rotor frame and reads and
+// writes the global one. The reference rotor turned onto x and y must run a blade-out with
+// rubs, gravity and loads exactly as along z, and write the same results under the global names.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "rubdyn/analysis/modal_analysis.hpp"
+#include "rubdyn/core/error.hpp"
+#include "rubdyn/io/interface_loads.hpp"
+#include "rubdyn/io/model_reader.hpp"
+#include "rubdyn/io/study_reader.hpp"
+#include "rubdyn/io/transient_output.hpp"
+#include "rubdyn/model/assembly.hpp"
+#include "rubdyn/model/blade_release.hpp"
+#include "rubdyn/study/run.hpp"
+
+namespace rubdyn {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The reference rotor along `axis`: its nodes' axial coordinate under that key.
+std::string reference_rotor(RotorAxis axis) {
+  std::string text = read_text(fs::path(RUBDYN_EXAMPLES_DIR) / "reference_rotor/rotor.toml");
+  if (axis == RotorAxis::Z) return text;
+  const std::string key(to_string(axis));
+  for (std::size_t at = text.find("\nz = "); at != std::string::npos;
+       at = text.find("\nz = ", at + 1))
+    text.replace(at + 1, 1, key);
+  const std::size_t name_end = text.find('\n', text.find("name = "));
+  return text.insert(name_end + 1, fmt::format("rotor_axis = \"{}\"\n", key));
+}
+
+// A blade-out at 6000 rpm with a radial-gap rub, gravity, a lateral load and a gap element on
+// the clamp node. Each direction and DOF is given in the rotor frame (`v`, `dof`) and written
+// globally, so that the study along every axis is the same.
+std::string blade_out(RotorAxis axis) {
+  const auto v = [axis](double x, double y, double z) {
+    const Eigen::Vector3d g = to_global(axis, Eigen::Vector3d(x, y, z));
+    return fmt::format("[{:.10g}, {:.10g}, {:.10g}]", g.x(), g.y(), g.z());
+  };
+  const auto dof = [axis](Dof d) { return std::string(global_dof_name(axis, d)); };
+  return fmt::format(
+      "title = \"turned\"\n[model]\nfile = \"rotor.toml\"\n[damping]\nmodel = \"structural\"\n"
+      "g = 0.02\n[speed]\nprofile = \"constant\"\nrpm = 6000.0\n"
+      "[[unbalance]]\nnode = 1\namount = 0.2\n"
+      "[[load]]\nnode = 1\ndof = \"{}\"\nvalue = 300.0\n"
+      "[[load]]\nnode = 1\ndof = \"{}\"\nvalue = 50.0\n"
+      "[gravity]\nvector = {}\n"
+      "[[interaction]]\ntype = \"radial_gap\"\nname = \"casing\"\nnode = 1\nclearance = 0.05\n"
+      "stiffness = 5.0e5\n"
+      "[[interaction]]\ntype = \"gap_element\"\nname = \"stop\"\nnode = 2\ndirection = {}\n"
+      "opening = 0.01\nclosed_stiffness = 1.0e6\n"
+      "[transient]\nduration = 0.03\ntime_step = 1.0e-5\n"
+      "[output]\nprobes = [1, 3]\nevery = 5\ninterface_loads = [\"clamp\", \"casing\"]\n",
+      dof(Dof::Uy), dof(Dof::Uz), v(0, -386.088, 0), v(0.6, 0.8, 0));
+}
+
+class RotorAxisRun : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fs::temp_directory_path() / ("rubdyn-rotor-axis-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+  Study study(RotorAxis axis) {
+    const fs::path d = dir / std::string(to_string(axis));
+    fs::create_directories(d);
+    std::ofstream(d / "rotor.toml") << reference_rotor(axis);
+    std::ofstream(d / "study.toml") << blade_out(axis);
+    return read_study_file((d / "study.toml").string());
+  }
+  fs::path dir;
+};
+
+// The CSV's columns by name, and its last row.
+std::map<std::string, double> last_row(const std::string& csv) {
+  std::vector<std::string> names, values;
+  std::stringstream lines(csv);
+  std::string header, line, last;
+  std::getline(lines, header);
+  while (std::getline(lines, line))
+    if (!line.empty()) last = line;
+  std::map<std::string, double> out;
+  std::stringstream h(header), r(last);
+  std::string name, value;
+  while (std::getline(h, name, ',') && std::getline(r, value, ',')) out[name] = std::stod(value);
+  return out;
+}
+
+// Each interface load's DAREA (grid, component) and the numbers of its TABLED1.
+std::map<std::pair<int, int>, std::string> interface_tables(const std::string& bdf) {
+  std::map<std::pair<int, int>, std::string> out;
+  for (std::size_t at = bdf.find("\nDAREA"); at != std::string::npos;) {
+    std::istringstream card(bdf.substr(at + 6, 32));
+    int id = 0, grid = 0, component = 0;
+    card >> id >> grid >> component;
+    const std::size_t table = bdf.find("\n*       ", bdf.find("\nTABLED1*", at) + 1);
+    const std::size_t next = bdf.find("\nDAREA", at + 1);
+    const std::size_t end = std::min({next, bdf.find("\n$", table), bdf.find("\nDLOAD", table)});
+    out[{grid, component}] = bdf.substr(table, end - table);
+    at = next;
+  }
+  return out;
+}
+
+TEST_F(RotorAxisRun, TheReferenceRotorAlongXOrYRunsAsAlongZAndWritesTheGlobalFrame) {
+  const Study sz = study(RotorAxis::Z);
+  const TransientResult rz = run(sz);
+  ASSERT_EQ(rz.status, TransientResult::Status::Completed);
+  const double peak = rz.probe_displacement[0].cwiseAbs().maxCoeff();
+  ASSERT_GT(peak, 0.05);  // the rub is reached
+  TransientOutputFolder(sz, dir / "out_z").write(rz, {false});
+  const auto probes_z = last_row(read_text(dir / "out_z" / "probes.csv"));
+  const auto supports_z = last_row(read_text(dir / "out_z" / "supports.csv"));
+  const auto tables_z = interface_tables(interface_loads_bulk(sz, rz));
+  for (RotorAxis axis : {RotorAxis::X, RotorAxis::Y}) {
+    SCOPED_TRACE(std::string(to_string(axis)));
+    const Study st = study(axis);
+    ASSERT_EQ(st.model->rotor_axis(), axis);
+    // The same model in the rotor frame: the same matrices, the same run.
+    const AssembledMatrices a = assemble(*sz.model), b = assemble(*st.model);
+    EXPECT_EQ(SparseMatrix(a.stiffness - b.stiffness).norm(), 0.0);
+    EXPECT_EQ(SparseMatrix(a.gyroscopic - b.gyroscopic).norm(), 0.0);
+    const TransientResult rt = run(st);
+    ASSERT_EQ(rt.status, TransientResult::Status::Completed);
+    ASSERT_EQ(rt.time.size(), rz.time.size());
+    for (std::size_t p = 0; p < rz.probe_displacement.size(); ++p)
+      EXPECT_LE((rt.probe_displacement[p] - rz.probe_displacement[p]).cwiseAbs().maxCoeff(),
+                1e-12 * peak);
+
+    // The files name the global axes: the rotor frame's x, y, z are global (y, z, x) along x.
+    TransientOutputFolder(st, dir / "out").write(rt, {false});
+    const auto probes = last_row(read_text(dir / "out" / "probes.csv"));
+    const auto supports = last_row(read_text(dir / "out" / "supports.csv"));
+    for (int d = 0; d < kDofsPerNode; ++d) {
+      const auto kind = static_cast<Dof>(d);
+      const std::string local(dof_name(kind)), global(global_dof_name(axis, kind));
+      for (int node : {1, 3}) {
+        const std::string key = fmt::format("node{}_{}_", node, global);
+        const std::string key_z = fmt::format("node{}_{}_", node, local);
+        const std::string unit = d < 3 ? "in" : "rad";
+        EXPECT_DOUBLE_EQ(probes.at(key + unit), probes_z.at(key_z + unit)) << key;
+      }
+      const char* force = "fffmmm";
+      const std::string f = fmt::format("clamp_{}{}_", force[d], global.substr(1));
+      const std::string fz = fmt::format("clamp_{}{}_", force[d], local.substr(1));
+      const std::string unit = d < 3 ? "lbf" : "lbf*in";
+      EXPECT_DOUBLE_EQ(supports.at(f + unit), supports_z.at(fz + unit)) << f;
+    }
+    // The radial displacement is about the rotor's axis, whichever it is.
+    EXPECT_DOUBLE_EQ(probes.at("node1_radial_in"), probes_z.at("node1_radial_in"));
+    // interface_loads.bdf: each load on its global component, the same history.
+    const auto tables = interface_tables(interface_loads_bulk(st, rt));
+    ASSERT_EQ(tables.size(), tables_z.size());
+    for (const auto& [key, numbers] : tables_z) {
+      const int global =
+          static_cast<int>(global_dof_kind(axis, static_cast<Dof>(key.second - 1))) + 1;
+      ASSERT_TRUE(tables.count({key.first, global})) << key.first << " " << global;
+      EXPECT_TRUE(tables.at({key.first, global}) == numbers) << key.first << " " << global;
+    }
+  }
+}
+
+TEST(RotorAxis, TheModelsModesAlongXOrYAreThoseAlongZ) {
+  const RotorModel z = read_model_string(reference_rotor(RotorAxis::Z), "z.toml");
+  ModalOptions o;
+  o.count = 8;
+  const ModalResult mz = ModalSolver(build_linear_system(z), o).solve(314.159);
+  for (RotorAxis axis : {RotorAxis::X, RotorAxis::Y}) {
+    const RotorModel t = read_model_string(reference_rotor(axis), "turned.toml");
+    const ModalResult mt = ModalSolver(build_linear_system(t), o).solve(314.159);
+    ASSERT_EQ(mt.modes.size(), mz.modes.size());
+    for (std::size_t k = 0; k < mz.modes.size(); ++k) {
+      EXPECT_EQ(mt.modes[k].natural_frequency, mz.modes[k].natural_frequency);
+      EXPECT_EQ(mt.modes[k].whirl, mz.modes[k].whirl);
+    }
+  }
+}
+
+std::string model_error(const std::string& text) {
+  try {
+    read_model_string(text, "bad.toml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(RotorAxis, BadAxesAndMissingCoordinatesAreErrorsAtTheirKeys) {
+  const std::string rotor = reference_rotor(RotorAxis::X);
+  std::string bad = rotor;
+  bad.replace(bad.find("rotor_axis = \"x\""), 16, "rotor_axis = \"w\"");
+  EXPECT_NE(model_error(bad).find("rotor_axis"), std::string::npos) << model_error(bad);
+  // Along x a node needs its x.
+  std::string missing = rotor;
+  missing.replace(missing.find("\nx = 40.0"), 9, "\nz = 40.0");
+  EXPECT_NE(model_error(missing).find("missing 'x': a node's position along the rotor"),
+            std::string::npos)
+      << model_error(missing);
+}
+
+// A blade release makes a new model: it keeps the fixed DOFs, rigid links and rotor axis.
+TEST(RotorAxis, ABladeReleaseKeepsTheModelsConstraintsAndAxis) {
+  std::string text = reference_rotor(RotorAxis::X);
+  text +=
+      "\n[[node]]\nid = 7\nx = 40.0\ny = 1.0\n[[rigid_link]]\nnode = 1\nnodes = [7]\n"
+      "dofs = [\"all\"]\n[[fixed]]\nnodes = [6]\ndofs = [\"ux\"]\n";
+  const RotorModel model = read_model_string(text, "linked.toml");
+  BladeRelease release;
+  release.node = 0;  // node 1's position
+  release.mass = 0.01;
+  release.radius = 10.0;
+  const RotorModel released = release_blade(model, release);
+  EXPECT_EQ(released.fixed_dofs(), model.fixed_dofs());
+  EXPECT_EQ(released.dependent_dofs(), model.dependent_dofs());
+  EXPECT_EQ(released.rotor_axis(), RotorAxis::X);
+  EXPECT_FALSE(model.fixed_dofs().empty());
+  EXPECT_FALSE(model.dependent_dofs().empty());
+}
+
+}  // namespace
+}  // namespace rubdyn
