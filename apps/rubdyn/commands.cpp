@@ -101,6 +101,9 @@ int run_check(const std::string& path, const std::optional<std::string>& units, 
                to_string(model.units()), model.nodes().size(), model.elements().size(), sys.size(),
                sys.blocks.size());
   screen.print("  total mass {:.6g} {}\n", ones.dot(sys.mass * ones), u.mass);
+  if (model.rotor_axis() != RotorAxis::Z)
+    screen.print("  the rotor runs along global {}: results are given in the global frame\n",
+                 to_string(model.rotor_axis()));
   // Spools only where the model names them: one spool of every node is the default.
   const std::size_t still = static_cast<std::size_t>(
       std::count(model.node_spools().begin(), model.node_spools().end(), kNoSpool));
