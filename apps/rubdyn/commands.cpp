@@ -171,9 +171,9 @@ int run_import(const ImportArgs& args) {
                args.deck);
   if (!file.gaps.empty())
     fmt::print(stderr,
-               "note: the deck's {} CGAP(s) are not part of a model file: a study that names "
-               "the deck as its model takes them, or give them as [[interaction]] type = "
-               "\"gap_element\"\n",
+               "note: the deck's {} CGAP(s) and NLRGAP(s) are not part of a model file: a study "
+               "that names the deck as its model takes them, or give them as [[interaction]] "
+               "type = \"gap_element\" or \"radial_gap\"\n",
                file.gaps.size());
   return 0;
 }

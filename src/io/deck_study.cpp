@@ -77,7 +77,10 @@ Study deck_study(const NastranImport& deck, const std::string& path) {
          fmt::format("SOL {} needs its time steps: a case control TSTEPNL = n (TSTEP = n for "
                      "SOL 109 and 112) that names a TSTEPNL or TSTEP card",
                      *deck.solution));
-  if ((sol.name == "SEDTRAN" || sol.name == "SEMTRAN") && !deck.gaps.empty())
+  const bool cgap = std::any_of(deck.gaps.begin(), deck.gaps.end(), [](const InteractionSpec& g) {
+    return std::holds_alternative<GapElementParameters>(g.parameters);
+  });
+  if ((sol.name == "SEDTRAN" || sol.name == "SEMTRAN") && cgap)
     fail(path, "SOL",
          fmt::format("SOL {} is a linear transient, in which NASTRAN holds a CGAP at its initial "
                      "stiffness; rubdyn's gap element opens and closes: give SOL 129 (NLTRAN) to "

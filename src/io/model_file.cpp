@@ -32,8 +32,9 @@ ModelFile read_model_or_deck(const std::string& path, std::optional<UnitSystem> 
   }
   if (!deck.gaps.empty())
     deck.notes.push_back(fmt::format(
-        "{} CGAP gap element(s): nonlinear, they act in a transient (a study that names the deck "
-        "takes them as interactions cgap_<EID>); modes, static and unbalance runs leave them out",
+        "{} CGAP gap element(s) and NLRGAP radial gap(s): nonlinear, they act in a transient (a "
+        "study that names the deck takes them as interactions cgap_<EID>, nlrgap_<GA>); modes, "
+        "static and unbalance runs leave them out",
         deck.gaps.size()));
   if (!deck.time_steps.empty() || !deck.initial_sets.empty())
     deck.notes.push_back(

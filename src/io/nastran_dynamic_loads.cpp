@@ -31,10 +31,9 @@ double DeckTimeFunction::at(double t) const {
 }
 
 namespace bulk {
-namespace {
 
 // TABLED1: TID, XAXIS, YAXIS, EXTRAP; then (x, y) pairs from the continuation to ENDT.
-DeckTable read_table(const Card& c) {
+DeckTable read_tabled1(const Card& c) {
   for (std::size_t f : {2, 3}) {
     const std::string axis = c.blank(f) ? "LINEAR" : c.text(f);
     if (axis != "LINEAR")
@@ -56,6 +55,8 @@ DeckTable read_table(const Card& c) {
   if (t.x.empty()) c.fail(9, "X1", "a TABLED1 needs at least one (x, y) pair");
   return t;
 }
+
+namespace {
 
 // TLOAD's TYPE: 0 (LOAD) only; enforced motion is not read.
 void check_load_type(const Card& c) {
@@ -129,7 +130,7 @@ class Loads {
       const int id = c.integer(5, "TID");
       const auto table = tables_.find(id);
       if (table == tables_.end()) c.fail(5, "TID", fmt::format("there is no TABLED1 {}", id));
-      f.table = read_table(*table->second);
+      f.table = read_tabled1(*table->second);
       for (std::size_t k : {6, 7})
         if (c.real(k, k == 6 ? "US0" : "VS0", 0.0) != 0.0)
           c.fail(k, k == 6 ? "US0" : "VS0", "initial motion for enforced motion is not supported");

@@ -32,9 +32,9 @@ using bulk::Card;
 const std::set<std::string> kIgnoredCards = {"MDLPRM", "EIGRL", "EIGR", "ENDDATA"};
 
 // Cards an importer of rotor system models should read, not read yet: their error says so.
-const std::set<std::string> kPlannedCards = {
-    "RBE3", "ROTORD", "RSPINT", "UNBALNC", "NLRGAP", "SUPORT", "OMIT1",  "ASET1",
-    "MPC",  "SPOINT", "BAROR",  "BEAMOR",  "GRAV",   "LOAD",   "PBUSHT", "CBEND"};
+const std::set<std::string> kPlannedCards = {"RBE3",   "ROTORD", "RSPINT", "UNBALNC", "SUPORT",
+                                             "OMIT1",  "ASET1",  "MPC",    "SPOINT",  "BAROR",
+                                             "BEAMOR", "GRAV",   "LOAD",   "PBUSHT",  "CBEND"};
 
 struct GridEntry {
   int id;
@@ -88,6 +88,7 @@ class Importer {
     const std::string name = std::filesystem::path(deck_.path).stem().string();
     std::vector<RigidLink> links = rigid_links();
     std::vector<InteractionSpec> gap_elements = gaps();
+    for (InteractionSpec& g : radial_gaps(fixed)) gap_elements.push_back(std::move(g));
     std::vector<Spool> spools = rotors(elements);
     if (autospc_) auto_constrain(nodes, elements, links, fixed);
     NastranImport out{model(name, nodes, elements, fixed, links, spools), {}, {}, {}, {}};
@@ -138,9 +139,9 @@ class Importer {
     static const std::set<std::string> kProperties = {"PBAR",  "PBEAM", "PROD", "PTUBE", "PBUSH",
                                                       "PELAS", "PDAMP", "PGAP", "PBARL", "PBEAML"};
     static const std::set<std::string> kOther = {
-        "GRID",    "MAT1",   "SPC",    "SPC1",   "SPCADD", "PARAM",  "FORCE", "MOMENT", "DMIG",
-        "CORD2R",  "CORD1R", "CORD2C", "CORD1C", "CORD2S", "CORD1S", "RBE2",  "TIC",    "TSTEP",
-        "TSTEPNL", "ROTORG", "RSPINR", "TLOAD1", "TLOAD2", "DAREA",  "DLOAD", "TABLED1"};
+        "GRID",    "MAT1",   "SPC",    "SPC1",   "SPCADD", "PARAM",  "FORCE", "MOMENT",  "DMIG",
+        "CORD2R",  "CORD1R", "CORD2C", "CORD1C", "CORD2S", "CORD1S", "RBE2",  "TIC",     "TSTEP",
+        "TSTEPNL", "ROTORG", "RSPINR", "TLOAD1", "TLOAD2", "DAREA",  "DLOAD", "TABLED1", "NLRGAP"};
     std::map<std::string, int> ignored;
     for (const Card& c : deck_.cards) {
       const std::string& n = c.name();
@@ -317,13 +318,21 @@ class Importer {
       if (c.name() == "RSPINR" &&
           (!reference || c.integer(1, "ROTORID") < reference->integer(1, "ROTORID")))
         reference = &c;
-    if (!reference) return;
-    const Vector3 axis = grid_position(reference->integer(3, "GRIDB"), *reference, 3) -
-                         grid_position(reference->integer(2, "GRIDA"), *reference, 2);
-    for (RotorAxis a : {RotorAxis::X, RotorAxis::Y})
-      if (std::hypot(axis[global_axis(a, 0)], axis[global_axis(a, 1)]) <= 1e-9 * axis.norm() &&
-          axis.norm() > 0)
-        axis_ = a;
+    if (reference) {
+      const Vector3 axis = grid_position(reference->integer(3, "GRIDB"), *reference, 3) -
+                           grid_position(reference->integer(2, "GRIDA"), *reference, 2);
+      for (RotorAxis a : {RotorAxis::X, RotorAxis::Y})
+        if (std::hypot(axis[global_axis(a, 0)], axis[global_axis(a, 1)]) <= 1e-9 * axis.norm() &&
+            axis.norm() > 0)
+          axis_ = a;
+    } else {
+      // Without a rotor card, the first NLRGAP's plane is the rotor's lateral plane.
+      const auto first = std::find_if(deck_.cards.begin(), deck_.cards.end(),
+                                      [](const Card& c) { return c.name() == "NLRGAP"; });
+      if (first == deck_.cards.end()) return;
+      for (RotorAxis a : {RotorAxis::X, RotorAxis::Y})
+        if (first->text(4) == lateral_plane(a)) axis_ = a;
+    }
     if (axis_ == RotorAxis::Z) return;
     basic_.axes = rotor_to_global(axis_);  // rotor frame = Rᵀ basic
     frames_.clear();
@@ -332,6 +341,11 @@ class Importer {
         fmt::format("the reference rotor runs along basic {}: the model is made in its frame "
                     "(its x, y, z the basic {}), and results are given in the basic system",
                     to_string(axis_), axis_ == RotorAxis::X ? "y, z, x" : "z, x, y"));
+  }
+
+  // The basic plane a rotor along `a` whirls in (NLRGAP's PLANE).
+  static std::string lateral_plane(RotorAxis a) {
+    return a == RotorAxis::X ? "YZ" : a == RotorAxis::Y ? "ZX" : "XY";
   }
 
   // The rotor-frame DOF of the deck's component d (0-5, in the basic system).
@@ -1102,6 +1116,122 @@ class Importer {
       spec.node = grids_[static_cast<std::size_t>(a)].id;
       spec.case_node = grids_[static_cast<std::size_t>(b)].id;
       spec.parameters = g;
+      out.push_back(std::move(spec));
+    }
+    return out;
+  }
+
+  // TABLED1 `id`, asked for by field `field` of `user`.
+  DeckTable table(const Card& user, std::size_t field, std::string_view what, int id) const {
+    for (const Card& c : deck_.cards)
+      if (c.name() == "TABLED1" && c.integer(1, "TID") == id) return bulk::read_tabled1(c);
+    user.fail(field, what, fmt::format("there is no TABLED1 {}", id));
+  }
+
+  // The one value of a table of time that must not change.
+  static double constant_in_time(const Card& c, std::size_t field, std::string_view what,
+                                 const DeckTable& t, std::string_view quantity) {
+    if (std::any_of(t.y.begin(), t.y.end(), [&](double y) { return y != t.y.front(); }))
+      c.fail(field, what,
+             fmt::format("a {} that changes in time is not supported: give a table of one value",
+                         quantity));
+    return t.y.front();
+  }
+
+  // NLRGAP, in the set the case control's NONLINEAR = n selects: a radial gap between GA (the
+  // shaft) and GB (the housing, its case node), in the rotor's lateral plane, named
+  // "nlrgap_<GA>". TABK > 0 a stiffness, TABK < 0 a force against penetration, TABG the
+  // clearance, TABU the friction against time, RADIUS the shaft's for the friction torque.
+  // rubdyn's friction opposes the spin, as NASTRAN's positive coefficient does for a rotor
+  // turning positively about the plane's normal.
+  // A housing clamped in the plane is a rigid casing (no case node).
+  std::vector<InteractionSpec> radial_gaps(const std::vector<Index>& fixed) {
+    const auto is_fixed = [&](Index dof) {
+      return std::find(fixed.begin(), fixed.end(), dof) != fixed.end();
+    };
+    std::vector<InteractionSpec> out;
+    const std::optional<int> set = selected_set("NONLINEAR");
+    std::set<std::string> names;
+    for (const Card& c : deck_.cards) {
+      if (c.name() != "NLRGAP") continue;
+      if (!set || c.integer(1, "SID") != *set) {
+        noted("NLRGAP", fmt::format("NLRGAP set {} not chosen by NONLINEAR = n: not used",
+                                    c.integer(1, "SID")));
+        continue;
+      }
+      const Index a = grid(c, 2, "GA"), b = grid(c, 3, "GB");
+      const Vector3 pa = grids_[static_cast<std::size_t>(a)].position;
+      if (a == b || (grids_[static_cast<std::size_t>(b)].position - pa).norm() >
+                        1e-9 * std::max(1.0, pa.norm()))
+        c.fail(3, "GB", "GA and GB must be two grids at one place (NASTRAN's rule)");
+      if (c.text(4) != lateral_plane(axis_))
+        c.fail(4, "PLANE",
+               fmt::format("expected {}, the rotor's lateral plane (the rotor runs along basic {})",
+                           lateral_plane(axis_), to_string(axis_)));
+      RadialGapParameters p;
+      const int tabk = c.integer(5, "TABK");
+      if (tabk == 0) c.fail(5, "TABK", "expected a TABLED1 id (> 0 stiffness, < 0 force)");
+      const DeckTable k = table(c, 5, "TABK", std::abs(tabk));
+      if (tabk > 0) {
+        p.stiffness = constant_in_time(c, 5, "TABK", k, "gap stiffness");
+      } else {
+        if (k.x.front() != 0.0 || k.y.front() != 0.0)
+          c.fail(5, "TABK", "the force against penetration must start at (0, 0)");
+        try {
+          p.force_table = PiecewiseLinear(
+              k.x, k.y,
+              k.hold_beyond ? PiecewiseLinear::Beyond::Hold : PiecewiseLinear::Beyond::ExtendLast);
+        } catch (const ModelError& e) {
+          c.fail(5, "TABK", e.what());
+        }
+      }
+      p.clearance =
+          constant_in_time(c, 6, "TABG", table(c, 6, "TABG", c.integer(6, "TABG")), "clearance");
+      const DeckTable mu = table(c, 7, "TABU", c.integer(7, "TABU"));
+      if (std::any_of(mu.y.begin(), mu.y.end(), [](double y) { return y < 0; }))
+        c.fail(7, "TABU",
+               "a negative friction coefficient (NASTRAN's clockwise shaft) is not supported: "
+               "rubdyn's friction opposes the spin, whose sense the speed gives");
+      if (!mu.hold_beyond && mu.x.size() > 1 && mu.x.front() > 0 && mu.y[1] != mu.y[0])
+        c.fail(7, "TABU",
+               "the friction table starts after t = 0 and extends back along its first segment "
+               "(EXTRAP 0): start it at t = 0, or hold its ends (EXTRAP 1)");
+      try {
+        p.friction = mu.x.size() == 1 || std::all_of(mu.y.begin(), mu.y.end(),
+                                                     [&](double y) { return y == mu.y.front(); })
+                         ? PiecewiseLinear(mu.y.front())
+                         : PiecewiseLinear(mu.x, mu.y,
+                                           mu.hold_beyond ? PiecewiseLinear::Beyond::Hold
+                                                          : PiecewiseLinear::Beyond::ExtendLast);
+      } catch (const ModelError& e) {
+        c.fail(7, "TABU", e.what());
+      }
+      p.radius = c.real(8, "RADIUS", 0.0);
+      if (!(p.radius >= 0)) c.fail(8, "RADIUS", "expected RADIUS >= 0");
+      InteractionSpec spec;
+      spec.name = fmt::format("nlrgap_{}", grids_[static_cast<std::size_t>(a)].id);
+      for (int k2 = 2; !names.insert(spec.name).second; ++k2)
+        spec.name = fmt::format("nlrgap_{}_{}", grids_[static_cast<std::size_t>(a)].id, k2);
+      try {
+        check_radial_gap(p, spec.name);
+      } catch (const ModelError& e) {
+        c.fail(e.what());
+      }
+      // The plane's DOFs (and the twist, with a radius) take the gap's stiffness: AUTOSPC
+      // leaves them.
+      for (Index node : {a, b}) {
+        for (Dof d : {Dof::Ux, Dof::Uy}) gap_dofs_.insert(global_dof(node, d));
+        if (p.radius > 0) gap_dofs_.insert(global_dof(node, Dof::Rz));
+      }
+      spec.node = grids_[static_cast<std::size_t>(a)].id;
+      const int held =
+          (is_fixed(global_dof(b, Dof::Ux)) ? 1 : 0) + (is_fixed(global_dof(b, Dof::Uy)) ? 1 : 0);
+      if (held == 1)
+        c.fail(3, "GB",
+               "the housing grid is held in one direction of the plane only: hold both (a "
+               "rigid casing) or neither");
+      if (held == 0) spec.case_node = grids_[static_cast<std::size_t>(b)].id;
+      spec.parameters = p;
       out.push_back(std::move(spec));
     }
     return out;

@@ -191,3 +191,120 @@ TEST(DeckDynamicLoads, ADelayedTabledRampDrivesTheOscillatorAsItsClosedForm) {
 
 }  // namespace
 }  // namespace rubdyn
+
+namespace rubdyn {
+namespace {
+
+// A 2-kg mass at grid 1 moving at 0.5 m/s in its plane towards the housing, grid 2 (clamped, at
+// the same place), through an NLRGAP of clearance g = 0.01 m and stiffness k = 2e5 N/m, without
+// friction. Along z the plane is XY; `along_x` writes the same deck for a rotor along x
+// (PLANE YZ): the mass moves along y and is held along x.
+std::string radial_gap_deck(bool along_x, const std::string& extra_case = "NONLINEAR = 9\n",
+                            const std::string& nlrgap = "") {
+  const std::string plane = along_x ? "YZ" : "XY";
+  return "SOL 129\nCEND\nSPC = 1\nIC = 8\nTSTEPNL = 5\n" + extra_case +
+         "SET 1 = 1\nDISP = 1\nBEGIN BULK\n"
+         "GRID,1,,0.,0.,0.\nGRID,2,,0.,0.,0.\n"
+         "CONM2,10,1,,2.\n,.1,,.1,,,.1\n"
+         "SPC1,1,123456,2\n" +
+         (along_x ? "SPC1,1,1456,1\nTIC,8,1,2,,.5\n" : "SPC1,1,3456,1\nTIC,8,1,1,,.5\n") +
+         (nlrgap.empty() ? "NLRGAP,9,1,2," + plane + ",3,4,5\n" : nlrgap) +
+         "TABLED1,3\n,0.,2.+5,1.,2.+5,ENDT\n"
+         "TABLED1,4\n,0.,.01,ENDT\n"
+         "TABLED1,5\n,0.,0.,ENDT\n"
+         "TSTEPNL,5,4000,1.-5,1\nENDDATA\n";
+}
+
+// Closed form of the free mass's impact on the linear radial gap: contact at t1 = g / v for
+// π √(m / k), a peak of g + v √(m / k), and a rebound at v. h = 1e-5 s resolves the contact's
+// 9.9e-3 s to a step: the times are checked to 2 h, the positions to v · 2 h = 1e-5 m.
+TEST(DeckRadialGap, AMassStrikesTheNlrgapAndReboundsAsTheClosedForm) {
+  const double m = 2, k = 2e5, g = 0.01, v = 0.5;
+  const double t1 = g / v, contact = std::numbers::pi * std::sqrt(m / k);
+  const NastranImport deck =
+      import_nastran_string(radial_gap_deck(false), "nlrgap.bdf", UnitSystem::SI);
+  ASSERT_EQ(deck.gaps.size(), 1u);
+  EXPECT_EQ(deck.gaps[0].name, "nlrgap_1");
+  EXPECT_FALSE(deck.gaps[0].case_node.has_value());  // grid 2 is clamped: a rigid casing
+  const auto& p = std::get<RadialGapParameters>(deck.gaps[0].parameters);
+  EXPECT_EQ(p.clearance, g);
+  EXPECT_EQ(p.stiffness, k);
+  const TransientResult r = run(deck_study(deck, "nlrgap.bdf"));
+  ASSERT_EQ(r.status, TransientResult::Status::Completed);
+  const Matrix& d = r.probe_displacement[0];
+  const double h = 1e-5;
+  double first = -1, last = -1, peak = 0;
+  for (std::size_t i = 0; i < r.time.size(); ++i) {
+    const double radius = std::hypot(d(static_cast<Index>(i), 0), d(static_cast<Index>(i), 1));
+    peak = std::max(peak, radius);
+    if (radius > g) {
+      if (first < 0) first = r.time[i];
+      last = r.time[i];
+    }
+  }
+  EXPECT_NEAR(first, t1, 2 * h);
+  EXPECT_NEAR(last - first, contact, 2 * h);
+  EXPECT_NEAR(peak, g + v * std::sqrt(m / k), v * 2 * h);
+  const double end = r.time.back();
+  EXPECT_NEAR(d(d.rows() - 1, 0), g - v * (end - t1 - contact), v * 2 * h);
+
+  // The same deck along x: the mass's y is the rotor frame's x, the same run.
+  const NastranImport turned =
+      import_nastran_string(radial_gap_deck(true), "nlrgap_x.bdf", UnitSystem::SI);
+  EXPECT_EQ(turned.model.rotor_axis(), RotorAxis::X);
+  const TransientResult rx = run(deck_study(turned, "nlrgap_x.bdf"));
+  EXPECT_LE((rx.probe_displacement[0] - d).cwiseAbs().maxCoeff(), 1e-12 * g);
+}
+
+std::string radial_gap_error(const std::string& text) {
+  try {
+    deck_study(import_nastran_string(text, "bad.bdf", UnitSystem::SI), "bad.bdf");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(DeckRadialGap, WhatItCannotReadIsAnErrorAtItsCard) {
+  const auto has = [](const std::string& text, const std::string& part) {
+    return radial_gap_error(text).find(part) != std::string::npos;
+  };
+  // Without a rotor card the first NLRGAP's plane gives the rotor's axis; the others follow it.
+  EXPECT_TRUE(has(
+      radial_gap_deck(false, "NONLINEAR = 9\n", "NLRGAP,9,1,2,XY,3,4,5\nNLRGAP,9,1,2,YZ,3,4,5\n"),
+      "expected XY, the rotor's lateral plane"));
+  EXPECT_TRUE(has(radial_gap_deck(false, "NONLINEAR = 9\n",
+                                  "NLRGAP,9,1,2,XY,6,4,5\n"
+                                  "TABLED1,6\n,0.,1.+5,1.,2.+5,ENDT\n"),
+                  "a gap stiffness that changes in time is not supported"));
+  EXPECT_TRUE(has(radial_gap_deck(false, "NONLINEAR = 9\n",
+                                  "NLRGAP,9,1,2,XY,3,4,6\n"
+                                  "TABLED1,6\n,0.,-.1,ENDT\n"),
+                  "a negative friction coefficient"));
+  EXPECT_TRUE(has(radial_gap_deck(false, "NONLINEAR = 9\n", "NLRGAP,9,1,2,XY,3,4,7\n"),
+                  "there is no TABLED1 7"));
+  EXPECT_TRUE(
+      has(radial_gap_deck(false, "NONLINEAR = 9\n", "GRID,3,,1.,0.,0.\nNLRGAP,9,1,3,XY,3,4,5\n"),
+          "GA and GB must be two grids at one place"));
+  // A set the case control does not select is noted and left out.
+  const NastranImport unselected = import_nastran_string(
+      radial_gap_deck(false, "", "NLRGAP,9,1,2,XY,3,4,5\nCELAS2,20,1.+5,1,1\nCELAS2,21,1.+5,1,2\n"),
+      "nlrgap.bdf", UnitSystem::SI);
+  EXPECT_TRUE(unselected.gaps.empty());
+  EXPECT_TRUE(
+      std::any_of(unselected.notes.begin(), unselected.notes.end(), [](const std::string& n) {
+        return n.find("NLRGAP set 9 not chosen by NONLINEAR") != std::string::npos;
+      }));
+  // A penetration-force table (TABK < 0) is the contact law, extended past its end.
+  const NastranImport table = import_nastran_string(
+      radial_gap_deck(false, "NONLINEAR = 9\n",
+                      "NLRGAP,9,1,2,XY,-6,4,5,.2\nTABLED1,6\n,0.,0.,.001,300.,ENDT\n"),
+      "nlrgap.bdf", UnitSystem::SI);
+  const auto& p = std::get<RadialGapParameters>(table.gaps.at(0).parameters);
+  ASSERT_TRUE(p.force_table.has_value());
+  EXPECT_DOUBLE_EQ((*p.force_table)(0.002), 600.0);
+  EXPECT_EQ(p.radius, 0.2);
+}
+
+}  // namespace
+}  // namespace rubdyn

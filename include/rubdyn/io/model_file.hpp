@@ -20,8 +20,8 @@ struct ModelFile {
   std::vector<std::string> notes;
   /// A deck's static loads: the FORCE/MOMENT set its case control's LOAD = n chooses.
   std::vector<NodalLoad> static_loads;
-  /// A deck's gap elements (CGAP): nonlinear, so a transient study's interactions; the linear
-  /// analyses leave them out (the notes say so).
+  /// A deck's gap elements (CGAP) and radial gaps (NLRGAP): nonlinear, so a transient study's
+  /// interactions; the linear analyses leave them out (the notes say so).
   std::vector<InteractionSpec> gaps = {};
   /// A deck's dynamic loads (its case control's DLOAD = n): a transient's; the linear analyses
   /// leave them out (the notes say so).

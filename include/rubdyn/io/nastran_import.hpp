@@ -77,8 +77,9 @@ struct NastranImport {
   /// FORCE and MOMENT sets by their SID (global DOF, force or moment unit).
   std::map<int, std::vector<NodalLoad>> load_sets;
   std::optional<int> load_set;  ///< case control LOAD = n
-  /// CGAP + PGAP as gap elements between their grids, named "cgap_<EID>" (study interactions:
-  /// a transient's nonlinear elements, not the linear model's).
+  /// CGAP + PGAP as gap elements between their grids, named "cgap_<EID>", and the NLRGAPs that
+  /// NONLINEAR selects as radial gaps, named "nlrgap_<GA>" (study interactions: a transient's
+  /// nonlinear elements, not the linear model's).
   std::vector<InteractionSpec> gaps = {};
   std::map<int, std::vector<DeckInitialValue>> initial_sets = {};  ///< TIC sets by SID
   std::optional<int> initial_set = {};                             ///< case control IC = n

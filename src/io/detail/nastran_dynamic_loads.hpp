@@ -12,6 +12,10 @@
 
 namespace rubdyn::bulk {
 
+/// A TABLED1's points: LINEAR axes, EXTRAP 0 (extended along its end segments) or 1 (held), x
+/// not decreasing (a repeated x is a jump). InputError at the card for anything else.
+DeckTable read_tabled1(const Card& c);
+
 /// The loads of dynamic load set `set` (a DLOAD's SID, or a TLOAD1/TLOAD2 SID), chosen at
 /// `where` (the case control's DLOAD line). `static_sets` are the deck's FORCE and MOMENT sets,
 /// already in the rotor frame; DAREA components are global, turned into the rotor frame of a
