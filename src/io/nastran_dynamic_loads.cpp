@@ -78,9 +78,9 @@ double delay(const Card& c) {
 
 class Loads {
  public:
-  Loads(const Deck& deck, const GridLookup& grid,
-        const std::map<int, std::vector<NodalLoad>>& static_sets, RotorAxis axis)
-      : grid_(grid), static_sets_(static_sets), axis_(axis) {
+  Loads(const Deck& deck, const ComponentLookup& component,
+        const std::map<int, std::vector<NodalLoad>>& static_sets)
+      : component_(component), static_sets_(static_sets) {
     for (const Card& c : deck.cards) {
       const std::string& n = c.name();
       if (n == "DLOAD") {
@@ -160,11 +160,8 @@ class Loads {
       for (const Card* a : d->second)
         for (std::size_t f = 2; f <= 5; f += 3) {
           if (a->blank(f)) continue;
-          const Index g = grid_(*a, f, "P");
-          const std::vector<int> comp = a->components(f + 1, "C");
-          if (comp.size() != 1) a->fail(f + 1, "C", "expected one component (1-6)");
-          out.emplace_back(global_dof(g, model_dof_kind(axis_, static_cast<Dof>(comp[0]))),
-                           a->real(f + 2, "A"));
+          for (const auto& [dof, factor] : component_(*a, f, f + 1))
+            out.emplace_back(dof, factor * a->real(f + 2, "A"));
         }
       return out;
     }
@@ -175,20 +172,18 @@ class Loads {
     return out;
   }
 
-  const GridLookup& grid_;
+  const ComponentLookup& component_;
   const std::map<int, std::vector<NodalLoad>>& static_sets_;
-  RotorAxis axis_;
   std::map<int, const Card*> dload_, tables_;
   std::map<int, std::vector<const Card*>> tload_, darea_;
 };
 
 }  // namespace
 
-std::vector<DeckDynamicLoad> dynamic_loads(const Deck& deck, int set, const SourceLocation& where,
-                                           const GridLookup& grid,
-                                           const std::map<int, std::vector<NodalLoad>>& static_sets,
-                                           RotorAxis axis) {
-  return Loads(deck, grid, static_sets, axis).set(set, where);
+std::vector<DeckDynamicLoad> dynamic_loads(
+    const Deck& deck, int set, const SourceLocation& where, const ComponentLookup& component,
+    const std::map<int, std::vector<NodalLoad>>& static_sets) {
+  return Loads(deck, component, static_sets).set(set, where);
 }
 
 }  // namespace bulk

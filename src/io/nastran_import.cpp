@@ -69,6 +69,13 @@ struct Frame {
 };
 
 class Importer {
+  // A grid component a card holds (GRID PS, SPC, SPC1), with the card and field that hold it.
+  struct Held {
+    const Card* card;
+    std::size_t field;
+  };
+  using HeldComponents = std::map<Index, std::map<int, Held>>;
+
  public:
   Importer(const bulk::Deck& deck, UnitSystem units) : deck_(deck), units_(units) {}
 
@@ -106,8 +113,12 @@ class Importer {
                                        [](const bulk::CaseEntry& e) { return e.key == "DLOAD"; });
       out.dynamic_loads = bulk::dynamic_loads(
           deck_, *set, chosen->where,
-          [this](const Card& c, std::size_t f, std::string_view what) { return grid(c, f, what); },
-          out.load_sets, axis_);
+          [this](const Card& c, std::size_t g, std::size_t comp) {
+            const std::vector<int> d = c.components(comp, "C");
+            if (d.size() != 1) c.fail(comp, "C", "expected one component (1-6)");
+            return component_dofs(grid(c, g, "P"), d[0]);
+          },
+          out.load_sets);
     }
     return out;
   }
@@ -300,9 +311,10 @@ class Importer {
 
   // A system that gives a direction: rectangular (a cylindrical or spherical system's axes change
   // from point to point).
-  static const Frame& rectangular(const Frame& f, const Card& user, std::size_t field) {
+  static const Frame& rectangular(const Frame& f, const Card& user, std::size_t field,
+                                  std::string_view what = "CID") {
     if (f.kind != Frame::Kind::Rectangular)
-      user.fail(field, "CID",
+      user.fail(field, what,
                 "a cylindrical or spherical system gives positions only here: give a "
                 "rectangular system (CORD1R, CORD2R) for a direction");
     return f;
@@ -368,16 +380,21 @@ class Importer {
 
   void read_grids() {
     for (const auto& [id, c] : grid_cards_) {
-      if (c->integer(6, "CD", 0) != 0)
-        c->fail(6, "CD",
-                "displacement coordinate systems other than the basic one (0) are not "
-                "supported yet");
       if (c->integer(8, "SEID", 0) != 0) c->fail(8, "SEID", "superelements are not supported");
       grid_index_[id] = static_cast<Index>(grids_.size());
       grids_.push_back({id, grid_position(id, *c, 1), c->where()});
-      for (int d : c->components(7, "PS", true))
-        permanent_.push_back(global_dof(grid_index_[id], model_dof(d)));
+      // The grid's displacement system (CD): its components' axes, as rows in the model frame.
+      const int cd = c->integer(6, "CD", 0);
+      grid_axes_.push_back(cd == 0 ? basic_.axes
+                                   : rectangular(frame(cd, *c, 6, "CD"), *c, 6, "CD").axes);
+      if (cd != 0) displaced_.insert(grid_index_[id]);
+      for (int d : c->components(7, "PS", true)) permanent_[grid_index_[id]].emplace(d, Held{c, 7});
     }
+    if (!displaced_.empty())
+      note(
+          fmt::format("{} grid(s) with a displacement system (CD): their components are read in "
+                      "it, and their results are given in the basic system",
+                      displaced_.size()));
     if (grids_.empty()) throw InputError({deck_.path, 0, 0}, "GRID", "the deck has no GRID cards");
     // Every system is checked, used or not, as NASTRAN does.
     for (const auto& [id, card] : coord_cards_) frame(id, *card.first, card.second);
@@ -465,7 +482,9 @@ class Importer {
       return grids_[static_cast<std::size_t>(g0)].position -
              grids_[static_cast<std::size_t>(a)].position;
     }
-    return basic_.direction_to_basic({c.real(5, "X1"), c.real(6, "X2", 0.0), c.real(7, "X3", 0.0)});
+    // X1-X3 in GA's displacement system.
+    return grid_axes_[static_cast<std::size_t>(a)].transpose() *
+           Vector3(c.real(5, "X1"), c.real(6, "X2", 0.0), c.real(7, "X3", 0.0));
   }
 
   // CBAR/CBEAM offsets W (fields 11-16) in the grids' displacement system, the basic one here
@@ -482,10 +501,11 @@ class Importer {
       if (!c.blank(f) && c.text(f) != "0")
         c.fail(f, "PA/PB", "pin flags (released DOFs) are not supported yet");
     BeamOffsets o;
-    o.a = basic_.direction_to_basic(
-        {c.real(11, "W1A", 0.0), c.real(12, "W2A", 0.0), c.real(13, "W3A", 0.0)});
-    o.b = basic_.direction_to_basic(
-        {c.real(14, "W1B", 0.0), c.real(15, "W2B", 0.0), c.real(16, "W3B", 0.0)});
+    // Each end's in its grid's displacement system.
+    o.a = grid_axes_[static_cast<std::size_t>(grid(c, 3, "GA"))].transpose() *
+          Vector3(c.real(11, "W1A", 0.0), c.real(12, "W2A", 0.0), c.real(13, "W3A", 0.0));
+    o.b = grid_axes_[static_cast<std::size_t>(grid(c, 4, "GB"))].transpose() *
+          Vector3(c.real(14, "W1B", 0.0), c.real(15, "W2B", 0.0), c.real(16, "W3B", 0.0));
     return o;
   }
 
@@ -620,20 +640,43 @@ class Importer {
     }
   }
 
-  std::optional<ScalarDof> scalar_end(const Card& c, std::size_t g, std::size_t comp) const {
+  // A scalar element's end: its grid and component (0-5, in the grid's displacement system).
+  std::optional<std::pair<Index, int>> scalar_end(const Card& c, std::size_t g,
+                                                  std::size_t comp) const {
     if (c.blank(g) || c.integer(g, "G") == 0) return std::nullopt;
     const std::vector<int> d = c.components(comp, "C");
     if (d.size() != 1) c.fail(comp, "C", "expected one component (1-6)");
-    return ScalarDof{grid(c, g, "G"), model_dof(d[0])};
+    return std::make_pair(grid(c, g, "G"), d[0]);
   }
 
+  // A CELAS or CDAMP: k and b on (u_a − u_b) along the ends' components. Along model axes of
+  // one sense it is a scalar spring; along a displacement system's skew component, the matrix
+  // k n nᵀ on the ends' directions.
   std::shared_ptr<const Element> scalar(const Card& c, std::size_t g1, double k, double b) const {
-    const std::optional<ScalarDof> a = scalar_end(c, g1, g1 + 1);
+    const auto a = scalar_end(c, g1, g1 + 1);
     if (!a) c.fail(g1, "G1", "G1 must be a grid (scalar points are not supported)");
+    const auto e = scalar_end(c, g1 + 2, g1 + 3);
+    const auto da = aligned(a->first, a->second);
+    const auto db = e ? aligned(e->first, e->second) : da;
     try {
-      return std::make_shared<ScalarSpring>(*a, scalar_end(c, g1 + 2, g1 + 3), k, b);
-    } catch (const ModelError& e) {
-      c.fail(e.what());
+      if (da && db && (!e || da->second == db->second))
+        return std::make_shared<ScalarSpring>(
+            ScalarDof{a->first, da->first},
+            e ? std::optional<ScalarDof>(ScalarDof{e->first, db->first}) : std::nullopt, k, b);
+      std::vector<Index> nodes = {a->first};
+      if (e && e->first != a->first) nodes.push_back(e->first);
+      Vector n = Vector::Zero(static_cast<Index>(nodes.size()) * kDofsPerNode);
+      const auto add = [&](const std::pair<Index, int>& end, double sign) {
+        const Index at = end.first == a->first ? 0 : kDofsPerNode;
+        n.segment<3>(at + end.second / 3 * 3) += sign * direction(end.first, end.second);
+      };
+      add(*a, 1.0);
+      if (e) add(*e, -1.0);
+      const Matrix nn = n * n.transpose();
+      return std::make_shared<MatrixElement>(fmt::format("{} {}", c.name(), c.text(1)), nodes,
+                                             k * nn, Matrix(), b * nn);
+    } catch (const ModelError& e2) {
+      c.fail(e2.what());
     }
   }
 
@@ -804,10 +847,16 @@ class Importer {
                                                const std::string& key) {
     bulk::DmigMatrix d = bulk::read_dmig(
         name, cards,
-        [this](const Card& c, std::size_t f, std::string_view what) { return grid(c, f, what); },
-        axis_);
-    Matrix& m = d.matrix;
+        [this](const Card& c, std::size_t f, std::string_view what) { return grid(c, f, what); });
     const std::vector<Index>& nodes = d.nodes;
+    // The entries are on each grid's components (CD): M = Tᵀ M_cd T, u_cd = T u.
+    Matrix t = Matrix::Zero(d.matrix.rows(), d.matrix.cols());
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+      for (Index k = 0; k < 2; ++k)
+        t.block<3, 3>(static_cast<Index>(i) * kDofsPerNode + 3 * k,
+                      static_cast<Index>(i) * kDofsPerNode + 3 * k) =
+            grid_axes_[static_cast<std::size_t>(nodes[i])];
+    Matrix m = t.transpose() * d.matrix * t;
     const std::string scale_key = key == "K2GG" ? "CK2" : key == "M2GG" ? "CM2" : "CB2";
     const auto scale = dmig_scale_.find(scale_key);
     if (scale != dmig_scale_.end()) m *= scale->second;
@@ -829,7 +878,8 @@ class Importer {
       RigidLink link;
       link.name = c.label();
       link.independent = grid(c, 2, "GN");
-      for (int d : c.components(3, "CM")) link.components.push_back(model_dof(d));
+      const std::vector<int> cm = c.components(3, "CM");
+      for (int d : cm) link.components.push_back(model_dof(d));
       for (std::size_t f = 4; f <= c.size(); ++f) {
         if (c.blank(f)) continue;
         if (!c.is_integer(f)) {
@@ -839,6 +889,15 @@ class Importer {
           c.fail(f, "GM", fmt::format("expected a grid id, got '{}'", c.text(f)));
         }
         link.dependent.push_back(grid(c, f, "GM"));
+        // CM is in each dependent grid's displacement system: whole triplets are any system's.
+        const Index g = link.dependent.back();
+        if (displaced_.count(g))
+          for (int d : cm)
+            if (std::count_if(cm.begin(), cm.end(), [&](int e) { return e / 3 == d / 3; }) != 3)
+              c.fail(3, "CM",
+                     fmt::format("grid {} has a displacement system (CD): an RBE2 moves its "
+                                 "translations (123) or rotations (456) only all together",
+                                 grids_[static_cast<std::size_t>(g)].id));
       }
       if (link.dependent.empty()) c.fail(4, "GM1", "an RBE2 needs at least one dependent grid");
       out.push_back(std::move(link));
@@ -870,7 +929,7 @@ class Importer {
     for (const Card& c : deck_.cards)
       if (c.name() == "SPC" || c.name() == "SPC1" || c.name() == "SPCADD")
         sets[c.integer(1, "SID")].push_back(&c);
-    std::set<Index> fixed(permanent_.begin(), permanent_.end());
+    HeldComponents held = permanent_;
     const std::optional<int> chosen = selected_set("SPC");
     if (!chosen) {
       if (!sets.empty())
@@ -879,6 +938,7 @@ class Importer {
             fmt::format("the deck defines SPC set {} but no case control SPC = n chooses one: "
                         "give the deck with its case control (SOL, CEND, SPC = n, BEGIN BULK)",
                         sets.begin()->first));
+      const std::set<Index> fixed = held_dofs(held);
       return {fixed.begin(), fixed.end()};
     }
     std::set<int> seen;
@@ -887,14 +947,67 @@ class Importer {
       const auto it = sets.find(sid);
       if (it == sets.end())
         throw InputError(at, "SPC", fmt::format("there is no SPC, SPC1 or SPCADD set {}", sid));
-      for (const Card* c : it->second) add_constraint(*c, fixed, add);
+      for (const Card* c : it->second) add_constraint(*c, held, add);
     };
     add(*chosen, deck_.case_control.empty() ? SourceLocation{deck_.path, 0, 0}
                                             : deck_.case_control.front().where);
+    const std::set<Index> fixed = held_dofs(held);
     return {fixed.begin(), fixed.end()};
   }
 
-  void add_constraint(const Card& c, std::set<Index>& fixed,
+  // The model DOFs that each grid's held components are. A component of a displacement system
+  // (CD) holds its direction: a model DOF when it runs along a basic axis; the three
+  // translations (or rotations) held together hold every direction, whatever the system.
+  std::set<Index> held_dofs(const HeldComponents& held) const {
+    std::set<Index> out;
+    for (const auto& [g, components] : held)
+      for (const auto& [c, at] : components) {
+        const int first = c / 3 * 3;
+        if (components.count(first) && components.count(first + 1) && components.count(first + 2)) {
+          out.insert(global_dof(g, static_cast<Dof>(c)));  // the model's DOF of the same index
+          continue;
+        }
+        const std::optional<std::pair<Dof, double>> d = aligned(g, c);
+        if (!d) at.card->fail(at.field, "C", off_axis(g, c));
+        out.insert(global_dof(g, d->first));
+      }
+    return out;
+  }
+
+  // The direction (model frame) of component c (0-5) of grid g, in its displacement system.
+  Vector3 direction(Index g, int c) const {
+    return grid_axes_[static_cast<std::size_t>(g)].row(c % 3).transpose();
+  }
+
+  // The model DOF that component c of grid g runs along, and its sign, when it runs along a
+  // model axis (always, without a displacement system); nothing for a skew direction.
+  std::optional<std::pair<Dof, double>> aligned(Index g, int c) const {
+    const Vector3 n = direction(g, c);
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(n[k]) >= 1 - 1e-12)
+        return std::make_pair(static_cast<Dof>(c / 3 * 3 + k), n[k] > 0 ? 1.0 : -1.0);
+    return std::nullopt;
+  }
+
+  std::string off_axis(Index g, int c) const {
+    const Vector3 n = to_global(axis_, direction(g, c));
+    return fmt::format(
+        "component {} of grid {} runs along ({:.6g}, {:.6g}, {:.6g}) in the basic system (its CD): "
+        "rubdyn reads it only along a basic axis, or, for an SPC, with the other two "
+        "translations (rotations) of the grid",
+        c + 1, grids_[static_cast<std::size_t>(g)].id, n.x(), n.y(), n.z());
+  }
+
+  // Component c of grid g as model DOFs and factors: its direction's components.
+  std::vector<std::pair<Index, double>> component_dofs(Index g, int c) const {
+    std::vector<std::pair<Index, double>> out;
+    const Vector3 n = direction(g, c);
+    for (int k = 0; k < 3; ++k)
+      if (n[k] != 0.0) out.emplace_back(global_dof(g, static_cast<Dof>(c / 3 * 3 + k)), n[k]);
+    return out;
+  }
+
+  void add_constraint(const Card& c, HeldComponents& held,
                       const std::function<void(int, const SourceLocation&)>& add) const {
     if (c.name() == "SPCADD") {
       for (std::size_t f = 2; f <= c.size(); ++f)
@@ -905,7 +1018,7 @@ class Importer {
         const Index g = grid(c, f, "G");
         if (c.real(f + 2, "D", 0.0) != 0.0)
           c.fail(f + 2, "D", "enforced displacements (D != 0) are not supported");
-        for (int d : c.components(f + 1, "C")) fixed.insert(global_dof(g, model_dof(d)));
+        for (int d : c.components(f + 1, "C")) held[g].emplace(d, Held{&c, f + 1});
       }
     } else {  // SPC1: SID C G1 G2 ... or SID C G1 THRU G2
       const std::vector<int> comps = c.components(2, "C");
@@ -920,7 +1033,7 @@ class Importer {
           if (!c.blank(f)) grids.push_back(grid(c, f, "G"));
       }
       for (Index g : grids)
-        for (int d : comps) fixed.insert(global_dof(g, model_dof(d)));
+        for (int d : comps) held[g].emplace(d, Held{&c, 2});
     }
   }
 
@@ -1164,6 +1277,10 @@ class Importer {
       if (a == b || (grids_[static_cast<std::size_t>(b)].position - pa).norm() >
                         1e-9 * std::max(1.0, pa.norm()))
         c.fail(3, "GB", "GA and GB must be two grids at one place (NASTRAN's rule)");
+      for (auto [g, f] : {std::pair{a, std::size_t{2}}, std::pair{b, std::size_t{3}}})
+        if (displaced_.count(g))
+          c.fail(f, f == 2 ? "GA" : "GB",
+                 "a radial gap's grids must have the basic displacement system (CD 0)");
       if (c.text(4) != lateral_plane(axis_))
         c.fail(4, "PLANE",
                fmt::format("expected {}, the rotor's lateral plane (the rotor runs along basic {})",
@@ -1245,8 +1362,11 @@ class Importer {
       const Index g = grid(c, 2, "G");
       const std::vector<int> d = c.components(3, "C");
       if (d.size() != 1) c.fail(3, "C", "expected one component (1-6)");
-      out[c.integer(1, "SID")].push_back(
-          {global_dof(g, model_dof(d[0])), c.real(4, "U0", 0.0), c.real(5, "V0", 0.0)});
+      const auto along = aligned(g, d[0]);
+      if (!along) c.fail(3, "C", off_axis(g, d[0]));
+      out[c.integer(1, "SID")].push_back({global_dof(g, along->first),
+                                          along->second * c.real(4, "U0", 0.0),
+                                          along->second * c.real(5, "V0", 0.0)});
     }
     return out;
   }
@@ -1403,7 +1523,9 @@ class Importer {
   std::map<int, std::pair<const Card*, std::size_t>> scalar_properties_;
   std::vector<GridEntry> grids_;
   std::map<int, Index> grid_index_;
-  std::vector<Index> permanent_;
+  HeldComponents permanent_;                // GRID PS
+  std::vector<Eigen::Matrix3d> grid_axes_;  // each grid's CD axes (rows) in the model frame
+  std::set<Index> displaced_;               // the grids with a CD
 };
 
 }  // namespace

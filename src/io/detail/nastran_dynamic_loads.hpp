@@ -3,11 +3,11 @@
 // set its EXCITEID names. Private to the io library (nastran_import.cpp calls it).
 #pragma once
 
+#include <functional>
 #include <map>
 #include <vector>
 
 #include "io/detail/bulk_data.hpp"
-#include "rubdyn/core/rotor_axis.hpp"
 #include "rubdyn/io/nastran_import.hpp"
 
 namespace rubdyn::bulk {
@@ -16,13 +16,17 @@ namespace rubdyn::bulk {
 /// not decreasing (a repeated x is a jump). InputError at the card for anything else.
 DeckTable read_tabled1(const Card& c);
 
+/// A card's grid and component fields (a DAREA's P and C) as the model DOFs and factors that
+/// component is: its direction, in the grid's displacement system, on the rotor frame's DOFs.
+/// InputError at the card for a bad grid or component.
+using ComponentLookup = std::function<std::vector<std::pair<Index, double>>(
+    const Card&, std::size_t grid_field, std::size_t component_field)>;
+
 /// The loads of dynamic load set `set` (a DLOAD's SID, or a TLOAD1/TLOAD2 SID), chosen at
 /// `where` (the case control's DLOAD line). `static_sets` are the deck's FORCE and MOMENT sets,
-/// already in the rotor frame; DAREA components are global, turned into the rotor frame of a
-/// rotor along `axis`.
-std::vector<DeckDynamicLoad> dynamic_loads(const Deck& deck, int set, const SourceLocation& where,
-                                           const GridLookup& grid,
-                                           const std::map<int, std::vector<NodalLoad>>& static_sets,
-                                           RotorAxis axis = RotorAxis::Z);
+/// already in the rotor frame; `component` places a DAREA's entries.
+std::vector<DeckDynamicLoad> dynamic_loads(
+    const Deck& deck, int set, const SourceLocation& where, const ComponentLookup& component,
+    const std::map<int, std::vector<NodalLoad>>& static_sets);
 
 }  // namespace rubdyn::bulk

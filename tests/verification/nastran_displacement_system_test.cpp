@@ -1,0 +1,156 @@
+// GRID CD: a grid's components in its own rectangular displacement system. A spring, a DMIG
+// entry, a DAREA, a CBAR orientation and an SPC given on such components act along that
+// system's axes, checked against the closed form of a mass on three skew springs and against
+// the same decks written in the basic system.
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "rubdyn/analysis/linear_system.hpp"
+#include "rubdyn/analysis/modal_analysis.hpp"
+#include "rubdyn/core/error.hpp"
+#include "rubdyn/io/nastran_import.hpp"
+#include "rubdyn/model/assembly.hpp"
+
+namespace rubdyn {
+namespace {
+
+// System 5: turned 30° about basic z, then tilted 20° about its own x. Its axes, as rows.
+Eigen::Matrix3d system5() {
+  const double a = 30 * std::numbers::pi / 180, b = 20 * std::numbers::pi / 180;
+  const Eigen::Matrix3d rz = Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d rx = Eigen::AngleAxisd(b, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  return (rz * rx).transpose();  // rows: the system's x, y, z in the basic one
+}
+
+// CORD2R 5 through its origin, a point on its z axis and one in its x-z plane.
+std::string cord2r_5() {
+  const Eigen::Matrix3d a = system5();
+  const Eigen::Vector3d z = a.row(2), x = a.row(0);
+  return fmt::format("CORD2R,5,,0.,0.,0.,{:#.17g},{:#.17g},{:#.17g}\n,{:#.17g},{:#.17g},{:#.17g}\n",
+                     z.x(), z.y(), z.z(), x.x(), x.y(), x.z());
+}
+
+// A 2-kg CONM2 at grid 1 (CD 5) on grounded springs 1e5, 4e5, 9e5 along its system's 1, 2, 3,
+// its rotations held (SPC 456: any system's). `stiffness` gives the springs' cards.
+std::string mass_on_springs(const std::string& stiffness, const std::string& cases = "") {
+  return "SOL 103\nCEND\nSPC = 1\n" + cases + "BEGIN BULK\nGRID,1,,0.,0.,0.,5\n" + cord2r_5() +
+         "CONM2,10,1,,2.\nSPC1,1,456,1\n" + stiffness + "ENDDATA\n";
+}
+
+const std::string kSprings = "CELAS2,21,1.+5,1,1\nCELAS2,22,4.+5,1,2\nCELAS2,23,9.+5,1,3\n";
+
+std::vector<Mode> modes(const RotorModel& m) {
+  ModalOptions o;
+  o.count = 3;
+  return ModalSolver(build_linear_system(m), o).solve(0.0).modes;
+}
+
+// Closed form: ω_i = √(k_i / m), each mode along the system's axis i (to round-off).
+TEST(GridDisplacementSystem, SkewSpringsVibrateAlongTheSystemsAxes) {
+  const NastranImport deck =
+      import_nastran_string(mass_on_springs(kSprings), "cd.bdf", UnitSystem::SI);
+  const std::vector<Mode> m = modes(deck.model);
+  ASSERT_EQ(m.size(), 3u);
+  const Eigen::Matrix3d axes = system5();
+  const double k[] = {1e5, 4e5, 9e5};
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(m[static_cast<std::size_t>(i)].natural_frequency, std::sqrt(k[i] / 2.0),
+                1e-10 * std::sqrt(k[i] / 2.0));
+    const Eigen::Vector3d u = m[static_cast<std::size_t>(i)].shape.head<3>().real();
+    EXPECT_NEAR(std::abs(u.normalized().dot(axes.row(i).transpose())), 1.0, 1e-12) << i;
+  }
+  // The same springs as one DMIG on the system's components: the same stiffness.
+  const NastranImport dmig = import_nastran_string(
+      mass_on_springs("DMIG,KS,0,6,1,0\nDMIG,KS,1,1,,1,1,1.+5\nDMIG,KS,1,2,,1,2,4.+5\n"
+                      "DMIG,KS,1,3,,1,3,9.+5\n",
+                      "K2GG = KS\n"),
+      "cd_dmig.bdf", UnitSystem::SI);
+  const SparseMatrix ks = assemble(deck.model).stiffness, kd = assemble(dmig.model).stiffness;
+  EXPECT_LE(SparseMatrix(ks - kd).norm(), 1e-12 * ks.norm());
+}
+
+// A DAREA and a TIC on the system's components; a component along a basic axis is a DOF.
+TEST(GridDisplacementSystem, LoadsAndHeldComponentsFollowTheSystem) {
+  const NastranImport deck = import_nastran_string(
+      mass_on_springs(kSprings + "TLOAD2,7,8,,,0.,1.,10.\nDAREA,8,1,2,50.\n", "DLOAD = 7\n"),
+      "cd_load.bdf", UnitSystem::SI);
+  Eigen::Vector3d f = Eigen::Vector3d::Zero();
+  for (const DeckDynamicLoad& l : deck.dynamic_loads) f[l.dof] += l.amplitude;
+  EXPECT_LE((f - 50.0 * system5().row(1).transpose()).norm(), 1e-12 * 50);
+
+  // System 6: its x is basic y, its y basic −x. Holding its component 1 holds uy; its 2, ux.
+  const std::string cord6 = "CORD2R,6,,0.,0.,0.,0.,0.,1.\n,0.,1.,0.\n";
+  const auto fixed = [&](const std::string& spc) {
+    const NastranImport d = import_nastran_string(
+        "SOL 103\nCEND\nSPC = 1\nBEGIN BULK\nGRID,1,,0.,0.,0.,6\n" + cord6 +
+            "CONM2,10,1,,2.\n,1.,,1.,,,1.\nCELAS2,21,1.+5,1,1\nCELAS2,22,1.+5,1,2\n"
+            "CELAS2,23,1.+5,1,3\nSPC1,1,456,1\n" +
+            spc + "ENDDATA\n",
+        "cd6.bdf", UnitSystem::SI);
+    return d.model.fixed_dofs();
+  };
+  EXPECT_EQ(fixed("SPC1,1,1,1\n"), (std::vector<Index>{1, 3, 4, 5}));
+  EXPECT_EQ(fixed("SPC1,1,2,1\n"), (std::vector<Index>{0, 3, 4, 5}));
+}
+
+// A CBAR's orientation vector and offsets are in its grids' displacement systems: a cantilever
+// whose root grid's system turns the vector gives the basic deck's frequencies.
+TEST(GridDisplacementSystem, ABarsOrientationIsInItsFirstGridsSystem) {
+  const auto cantilever = [](const std::string& grid1, const std::string& v) {
+    return "SOL 103\nCEND\nSPC = 1\nBEGIN BULK\n" + grid1 +
+           "GRID,2,,1.,0.,0.\nGRID,3,,2.,0.,0.\nCORD2R,6,,0.,0.,0.,0.,0.,1.\n,0.,1.,0.\n"
+           "CBAR,11,5,1,2," +
+           v +
+           "\nCBAR,12,5,2,3,0.,0.,1.\n"
+           "PBAR,5,7,2.-3,4.-7,1.-7,5.-7\nMAT1,7,2.1+11,,.3,7800.\nSPC1,1,123456,1\nENDDATA\n";
+  };
+  // CD 6's y is basic −x, its x basic y: v = (0, 0, 1) basic is (0, 0, 1) in system 6 too, and
+  // basic (0, 1, 0) is its (1, 0, 0).
+  const RotorModel basic =
+      import_nastran_string(cantilever("GRID,1,,0.,0.,0.\n", "0.,1.,0."), "a.bdf", UnitSystem::SI)
+          .model;
+  const RotorModel turned =
+      import_nastran_string(cantilever("GRID,1,,0.,0.,0.,6\n", "1.,0.,0."), "b.bdf", UnitSystem::SI)
+          .model;
+  const SparseMatrix a = assemble(basic).stiffness, b = assemble(turned).stiffness;
+  EXPECT_LE(SparseMatrix(a - b).norm(), 1e-12 * a.norm());
+}
+
+std::string error(const std::string& text) {
+  try {
+    import_nastran_string(text, "bad.bdf", UnitSystem::SI);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(GridDisplacementSystem, WhatItCannotHoldIsAnErrorAtItsCard) {
+  // One skew component held alone is a multipoint constraint.
+  EXPECT_NE(
+      error(mass_on_springs(kSprings + "SPC1,1,1,1\n")).find("component 1 of grid 1 runs along"),
+      std::string::npos);
+  // Held with the two other translations (on two cards), it holds them all: every DOF of the
+  // mass is then held.
+  EXPECT_NE(error(mass_on_springs(kSprings + "SPC1,1,12,1\nSPC1,1,3,1\n"))
+                .find("every DOF of the model is fixed"),
+            std::string::npos);
+  EXPECT_NE(error(mass_on_springs(kSprings + "TIC,9,1,2,,1.\n")).find("runs along"),
+            std::string::npos);
+  EXPECT_NE(error(mass_on_springs(kSprings + "GRID,2,,0.,0.,0.\nCONM2,11,2,,1.\n"
+                                             "RBE2,31,2,12,1\n"))
+                .find("all together"),
+            std::string::npos);
+  const std::string cylindrical =
+      "SOL 103\nCEND\nBEGIN BULK\nGRID,1,,0.,0.,0.,7\nCORD2C,7,,0.,0.,0.,0.,0.,1.\n,1.,0.,0.\n"
+      "CONM2,10,1,,2.\nCELAS2,21,1.+5,1,1\nENDDATA\n";
+  EXPECT_NE(error(cylindrical).find("CD"), std::string::npos) << error(cylindrical);
+}
+
+}  // namespace
+}  // namespace rubdyn
