@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 #include "io/detail/atomic_file.hpp"
@@ -25,6 +26,7 @@
 #include "rubdyn/io/nastran_import.hpp"
 #include "rubdyn/io/section_forces_output.hpp"
 #include "rubdyn/io/static_output.hpp"
+#include "rubdyn/io/study_reader.hpp"
 #include "rubdyn/study/analyses.hpp"
 #include "rubdyn/study/run_size.hpp"
 #include "speed_list.hpp"
@@ -132,18 +134,25 @@ int run_check(const std::string& path, const std::optional<std::string>& units, 
 int run_export(const ExportArgs& args) {
   const Screen screen(args.screen.quiet);
   const double speed = args.rpm ? rpm_to_rad_s(*args.rpm) : args.rad_s.value_or(0.0);
-  const ModelFile file = read_command_model(args.model, args.units);
+  // A study: its model (with the study's damping) and its interactions.
   const fs::path out = args.output.empty() ? fs::path(fs::path(args.model).stem().string() + ".bdf")
                                            : fs::path(args.output);
   if (fs::absolute(out) == fs::absolute(args.model))
     throw std::invalid_argument(
         fmt::format("'{}' is the model itself: write elsewhere (-o)", out.string()));
-  write_file_atomically(
-      out, model_to_bulk_data(file.model,
-                              {speed, fs::path(args.model).filename().string(), args.boundary}));
-  screen.print("{}: {} grids, {} fixed DOFs, {} rigid links; wrote {} ({}{})\n", args.model,
-               file.model.nodes().size(), file.model.fixed_dofs().size(),
-               file.model.rigid_links().size(), out.string(),
+  NastranExportOptions options{speed, fs::path(args.model).filename().string(), args.boundary};
+  std::optional<RotorModel> model;
+  if (!is_nastran_deck(args.model) && is_study_file(args.model)) {
+    const Study study = read_study_file(args.model);
+    model = study.damping ? study.model->with_damping(*study.damping) : *study.model;
+    options.interactions = study.interactions;
+  } else {
+    model = read_command_model(args.model, args.units).model;
+  }
+  write_file_atomically(out, model_to_bulk_data(*model, options));
+  screen.print("{}: {} grids, {} fixed DOFs, {} rigid links, {} interactions; wrote {} ({}{})\n",
+               args.model, model->nodes().size(), model->fixed_dofs().size(),
+               model->rigid_links().size(), options.interactions.size(), out.string(),
                args.boundary.empty()
                    ? std::string()
                    : fmt::format("condensed onto {} nodes, ", args.boundary.size()),

@@ -135,8 +135,12 @@ int main(int argc, char** argv) {
 
   ExportArgs exported;
   auto* export_cmd = app.add_subcommand(
-      "export", "write a model as a NASTRAN deck: grids, SPC1, RBE2, DMIG matrices");
-  export_cmd->add_option("MODEL", exported.model, "model file (TOML) or NASTRAN deck")->required();
+      "export",
+      "write a model as a NASTRAN deck: grids, SPC1, RBE2, DMIG matrices, a study's gaps");
+  export_cmd
+      ->add_option("MODEL", exported.model,
+                   "model file (TOML), NASTRAN deck, or study (its model and interactions)")
+      ->required();
   add_units_option(export_cmd, exported.units);
   auto* export_rpm =
       export_cmd

@@ -8,6 +8,7 @@
 #include <map>
 #include <string>
 
+#include "io/detail/nastran_interaction_cards.hpp"
 #include "rubdyn/analysis/guyan_reduction.hpp"
 #include "rubdyn/analysis/linear_system.hpp"
 #include "rubdyn/core/error.hpp"
@@ -65,10 +66,17 @@ class Writer {
         {"K2GG", matrix("KRUBDYN", stiffness)},
         {"M2GG", matrix("MRUBDYN", mass)},
         {"B2GG", matrix("BRUBDYN", damping)}};
-    header(dmigs);
+    if (!options_.boundary.empty() && !options_.interactions.empty())
+      throw ModelError(
+          "a condensed deck holds its boundary grids only: export the interactions "
+          "with the whole model");
+    const bulk::InteractionCards contacts = bulk::interaction_cards(
+        model_, options_.interactions, static_cast<int>(model_.rigid_links().size()) + 1);
+    header(dmigs, contacts);
     grids();
-    constraints();
+    constraints(contacts.clamped);
     if (options_.boundary.empty()) links();  // a condensed model's links are in its matrices
+    out_ += contacts.bulk;
     for (const auto& [key, text] : dmigs) out_ += text;
     out_ += "ENDDATA\n";
     return std::move(out_);
@@ -77,7 +85,8 @@ class Writer {
  private:
   int id(Index node) const { return model_.nodes()[static_cast<std::size_t>(node)].id; }
 
-  void header(const std::vector<std::pair<std::string, std::string>>& dmigs) {
+  void header(const std::vector<std::pair<std::string, std::string>>& dmigs,
+              const bulk::InteractionCards& contacts) {
     out_ += fmt::format(
         "$ rubdyn model \"{}\"{} as NASTRAN bulk data; units {} (WTMASS 1).\n"
         "$ Its matrices are DMIG{}.\n"
@@ -91,10 +100,17 @@ class Writer {
                           "speed)",
                           options_.speed)
             : "; the rotor at rest (no gyroscopic terms)",
-        std::any_of(model_.fixed_dofs().begin(), model_.fixed_dofs().end(),
+        !contacts.clamped.empty() ||
+                std::any_of(
+                    model_.fixed_dofs().begin(), model_.fixed_dofs().end(),
                     [&](Index d) { return written_[static_cast<std::size_t>(d / kDofsPerNode)]; })
             ? "SPC = 1\n"
             : "");
+    if (!options_.interactions.empty())
+      out_.insert(out_.find("SOL 103"),
+                  "$ Its gaps (CGAP, NLRGAP) act in a nonlinear transient (SOL 129 or 400, with\n"
+                  "$ TSTEPNL): the modes leave them out.\n");
+    out_ += contacts.case_control;
     if (!options_.boundary.empty())
       out_.insert(out_.find("SOL 103"),
                   fmt::format("$ Condensed (Guyan) onto grids {}:\n$ exact in statics, and "
@@ -127,13 +143,18 @@ class Writer {
     }
   }
 
-  // SPC1 set 1: each node's fixed components.
-  void constraints() {
+  // SPC1 set 1: each node's fixed components (in ascending digits), and the clamped grids of
+  // rigid casings.
+  void constraints(const std::vector<int>& clamped) {
     std::map<Index, std::string> fixed;
     for (Index d : model_.fixed_dofs())
       if (written_[static_cast<std::size_t>(d / kDofsPerNode)])
         fixed[d / kDofsPerNode] += std::to_string(component(d, model_.rotor_axis()));
-    for (const auto& [node, comps] : fixed) out_ += fmt::format("SPC1,1,{},{}\n", comps, id(node));
+    for (auto& [node, comps] : fixed) {
+      std::sort(comps.begin(), comps.end());
+      out_ += fmt::format("SPC1,1,{},{}\n", comps, id(node));
+    }
+    for (int grid : clamped) out_ += fmt::format("SPC1,1,123456,{}\n", grid);
   }
 
   void links() {

@@ -94,7 +94,7 @@ class Importer {
       nodes.push_back({g.id, g.position.z(), g.position.x(), g.position.y()});
     const std::string name = std::filesystem::path(deck_.path).stem().string();
     std::vector<RigidLink> links = rigid_links();
-    std::vector<InteractionSpec> gap_elements = gaps();
+    std::vector<InteractionSpec> gap_elements = gaps(fixed);
     for (InteractionSpec& g : radial_gaps(fixed)) gap_elements.push_back(std::move(g));
     std::vector<Spool> spools = rotors(elements);
     if (autospc_) auto_constrain(nodes, elements, links, fixed);
@@ -1188,7 +1188,8 @@ class Importer {
   // CGAP + PGAP: a gap element from GA to GB, named "cgap_<EID>", along the x axis of system CID
   // when CID is given, else along GA → GB. The orientation (X1-X3 or GO) sets only the gap's y
   // axis, which friction alone would use.
-  std::vector<InteractionSpec> gaps() {
+  // A GB clamped along the gap's axis is ground: a rigid stop.
+  std::vector<InteractionSpec> gaps(const std::vector<Index>& fixed) {
     std::vector<InteractionSpec> out;
     for (const Card& c : deck_.cards) {
       if (c.name() != "CGAP") continue;
@@ -1227,7 +1228,17 @@ class Importer {
       InteractionSpec spec;
       spec.name = fmt::format("cgap_{}", c.integer(1, "EID"));
       spec.node = grids_[static_cast<std::size_t>(a)].id;
-      spec.case_node = grids_[static_cast<std::size_t>(b)].id;
+      int axes = 0, held = 0;
+      for (int d = 0; d < 3; ++d) {
+        if (g.direction[d] == 0) continue;
+        ++axes;
+        held += std::binary_search(fixed.begin(), fixed.end(), global_dof(b, static_cast<Dof>(d)));
+      }
+      if (held != 0 && held != axes)
+        c.fail(4, "GB",
+               "GB is held along some of the gap's directions only: hold it along all (a rigid "
+               "stop) or none");
+      if (held == 0) spec.case_node = grids_[static_cast<std::size_t>(b)].id;
       spec.parameters = g;
       out.push_back(std::move(spec));
     }

@@ -268,6 +268,23 @@ TEST_F(Cli, ExportWritesTheRotorAtSpeedAsADeck) {
   EXPECT_EQ(run("export " + deck.string() + " --units SI -o " + deck.string()).status, 2);
 }
 
+// A study exports its model with its gaps: the paper's radial gap as an NLRGAP on a clamped
+// housing grid, which `check` reads back.
+TEST_F(Cli, ExportOfAStudyWritesItsRadialGapAsAnNlrgap) {
+  const fs::path deck = dir / "fig3.bdf";
+  const Outcome exported = run("export " + std::string(RUBDYN_EXAMPLES_DIR) +
+                               "/paper/fig3_radial_gap.toml -o " + deck.string());
+  ASSERT_EQ(exported.status, 0) << exported.output;
+  EXPECT_NE(exported.output.find("1 interactions"), std::string::npos) << exported.output;
+  std::ifstream in(deck);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("NLRGAP*"), std::string::npos);
+  EXPECT_NE(text.find("SPC1,1,123456,7"), std::string::npos);
+  const Outcome checked = run("check " + deck.string() + " --units in-lbf-s");
+  EXPECT_EQ(checked.status, 0) << checked.output;
+  EXPECT_NE(checked.output.find("NLRGAP radial gap"), std::string::npos) << checked.output;
+}
+
 // A NASTRAN deck in every command that takes a model: modes, static (with the deck's own LOAD
 // set) and check, with --units; without it, or with it on a TOML model, a clear error.
 TEST_F(Cli, ANastranDeckRunsWithItsUnitsStated) {

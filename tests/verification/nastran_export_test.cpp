@@ -9,9 +9,11 @@
 
 #include "rubdyn/analysis/linear_system.hpp"
 #include "rubdyn/analysis/modal_analysis.hpp"
+#include "rubdyn/io/deck_study.hpp"
 #include "rubdyn/io/model_reader.hpp"
 #include "rubdyn/io/nastran_export.hpp"
 #include "rubdyn/io/nastran_import.hpp"
+#include "rubdyn/io/study_reader.hpp"
 
 namespace rubdyn {
 namespace {
@@ -94,6 +96,96 @@ TEST(NastranExport, RefusesANodeIdNastranCannotHold) {
   nodes[0].id = 0;
   const RotorModel zero("zero", rotor.units(), nodes, rotor.elements(), rotor.damping());
   EXPECT_THROW(model_to_bulk_data(zero), ModelError);
+}
+
+// A study's gaps written as CGAP and NLRGAP read back as the same interactions: the radial
+// gap with its friction table and radius, the gap element along its skew axis, each to a
+// rigid casing (a new clamped grid) or to its case node; the rotor along x as well as z.
+TEST(NastranExport, AStudysGapsAreWrittenAsCgapAndNlrgapAndReadBack) {
+  const std::string rotor = std::string(RUBDYN_EXAMPLES_DIR) + "/reference_rotor/rotor.toml";
+  const Study study = read_study_string(
+      "title = \"gaps\"\n[model]\nfile = \"" + rotor +
+          "\"\n[damping]\nmodel = \"none\"\n[speed]\nprofile = \"constant\"\nrpm = 3000.0\n"
+          "[[interaction]]\ntype = \"radial_gap\"\nname = \"casing\"\nnode = 1\n"
+          "clearance = 0.05\nstiffness = 5.0e5\nfriction_time = [0.1, 0.2]\n"
+          "friction_values = [0.0, 0.3]\nradius = 10.0\n"
+          "[[interaction]]\ntype = \"gap_element\"\nname = \"stop\"\nnode = 3\n"
+          "direction = [0.6, 0.8, 0.0]\nopening = 0.02\nclosed_stiffness = 2.0e6\n"
+          "open_stiffness = 1.0\n"
+          "[[interaction]]\ntype = \"gap_element\"\nname = \"link\"\nnode = 2\ncase_node = 4\n"
+          "direction = [0.0, 0.0, 1.0]\nclosed_stiffness = 3.0e6\n"
+          "[transient]\nduration = 0.01\ntime_step = 1.0e-5\n",
+      "gaps.toml");
+  NastranExportOptions o;
+  o.interactions = study.interactions;
+  const std::string bdf = model_to_bulk_data(*study.model, o);
+  EXPECT_NE(bdf.find("NONLINEAR = 1\n"), std::string::npos);
+  const NastranImport back = import_nastran_string(bdf, "gaps.bdf", study.model->units());
+  ASSERT_EQ(back.gaps.size(), 3u);
+  // The rigid casings' new grids (7, 8) are clamped: the gaps read back to ground.
+  for (const InteractionSpec& g : back.gaps) {
+    SCOPED_TRACE(g.name);
+    if (const auto* r = std::get_if<RadialGapParameters>(&g.parameters)) {
+      EXPECT_EQ(g.node, 1);
+      EXPECT_FALSE(g.case_node.has_value());
+      const auto& p = std::get<RadialGapParameters>(study.interactions[0].parameters);
+      EXPECT_NEAR(r->clearance, p.clearance, 1e-12 * p.clearance);
+      EXPECT_NEAR(r->stiffness, p.stiffness, 1e-12 * p.stiffness);
+      EXPECT_NEAR(r->radius, p.radius, 1e-12);
+      for (double t : {0.0, 0.05, 0.1, 0.15, 0.2, 0.5})
+        EXPECT_NEAR(r->friction(t), p.friction(t), 1e-12) << t;
+      continue;
+    }
+    const auto& e = std::get<GapElementParameters>(g.parameters);
+    const std::size_t k = g.node == 3 ? 1 : 2;
+    const auto& p = std::get<GapElementParameters>(study.interactions[k].parameters);
+    EXPECT_LE((e.direction.normalized() - p.direction.normalized()).norm(), 1e-12);
+    EXPECT_NEAR(e.opening, p.opening, 1e-14);
+    EXPECT_NEAR(e.closed_stiffness, p.closed_stiffness, 1e-12 * p.closed_stiffness);
+    EXPECT_NEAR(e.open_stiffness, p.open_stiffness, 1e-12 * p.closed_stiffness);
+    EXPECT_EQ(g.case_node, study.interactions[k].case_node);
+  }
+  // As a SOL 129 deck with its time steps, it runs as a transient study of its own.
+  std::string transient = bdf;
+  transient.replace(transient.find("SOL 103"), 7, "SOL 129");
+  transient.insert(transient.find("BEGIN BULK"), "TSTEPNL = 5\n");
+  transient.insert(transient.find("ENDDATA"), "TSTEPNL,5,100,1.-5,1\n");
+  const Study run_deck =
+      deck_study(import_nastran_string(transient, "gaps.bdf", study.model->units()), "gaps.bdf");
+  EXPECT_EQ(run_deck.interactions.size(), 3u);
+}
+
+// What NASTRAN's cards cannot hold as rubdyn runs it is refused, naming the interaction.
+TEST(NastranExport, AnInteractionNoCardHoldsIsRefused) {
+  const std::string rotor = std::string(RUBDYN_EXAMPLES_DIR) + "/reference_rotor/rotor.toml";
+  const auto error = [&](const std::string& interaction) {
+    const Study study = read_study_string(
+        "title = \"x\"\n[model]\nfile = \"" + rotor +
+            "\"\n[damping]\nmodel = \"none\"\n[speed]\nprofile = \"constant\"\nrpm = 3000.0\n" +
+            interaction + "[transient]\nduration = 0.01\ntime_step = 1.0e-5\n",
+        "x.toml");
+    NastranExportOptions o;
+    o.interactions = study.interactions;
+    try {
+      model_to_bulk_data(*study.model, o);
+    } catch (const ModelError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string gap =
+      "[[interaction]]\ntype = \"radial_gap\"\nname = \"casing\"\nnode = 1\nclearance = 0.05\n"
+      "stiffness = 5.0e5\n";
+  EXPECT_EQ(error(gap), "no error");
+  EXPECT_NE(error(gap + "contact_damping = 10.0\n")
+                .find("\"casing\": NLRGAP has no field for contact damping"),
+            std::string::npos);
+  EXPECT_NE(error(gap + "casing_offset = [0.01, 0.0]\n").find("a casing offset"),
+            std::string::npos);
+  EXPECT_NE(error("[[interaction]]\ntype = \"gap_ring\"\nname = \"ring\"\nnode = 1\ncount = 8\n"
+                  "opening = 0.05\nclosed_stiffness = 1.0e5\n")
+                .find("a gap_ring has no NASTRAN card"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "rubdyn/model/rotor_model.hpp"
+#include "rubdyn/study/study.hpp"
 
 namespace rubdyn {
 
@@ -19,11 +20,17 @@ struct NastranExportOptions {
   /// Node ids to condense the model onto (analysis/guyan_reduction.hpp): the deck then holds
   /// these grids only, with the reduced matrices. Empty: the whole model.
   std::vector<int> boundary = {};
+  /// A study's interactions, written as CGAP + PGAP (gap elements) and NLRGAP + TABLED1 (radial
+  /// gaps, with NONLINEAR = 1), each to its case node or to a new clamped grid (a rigid
+  /// casing). They act in NASTRAN's nonlinear transient: the deck's SOL 103 leaves them out.
+  std::vector<InteractionSpec> interactions = {};
 };
 
 /// The model as a complete deck (executive, case control selecting the DMIGs and SPC 1, bulk
 /// data). Throws ModelError for a node id NASTRAN cannot hold (not in 1 … 99999999), and for a
-/// boundary the model cannot be condensed onto (guyan_reduce's errors, a node it lacks).
+/// boundary the model cannot be condensed onto (guyan_reduce's errors, a node it lacks), and for
+/// an interaction no NASTRAN card holds (a bladed disk, a contact law NLRGAP has no field for),
+/// or one on a condensed model.
 std::string model_to_bulk_data(const RotorModel& model, const NastranExportOptions& options = {});
 
 }  // namespace rubdyn
