@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "rubdyn/core/error.hpp"
+#include "rubdyn/elements/matrix_element.hpp"
 #include "rubdyn/solvers/dof_partition.hpp"
 
 namespace rubdyn {
@@ -70,6 +71,51 @@ GuyanReduction guyan_reduce(const RotorModel& model, const LinearRotorSystem& sy
   out.mass = reduce(system.mass);
   out.damping = reduce(damping);
   return out;
+}
+
+RotorModel condensed_model(const RotorModel& model, const std::vector<Index>& kept,
+                           const std::string& name) {
+  for (const auto& e : model.elements())
+    if (e->spins())
+      throw ModelError(
+          fmt::format("a {} element spins: a condensed model would lose its "
+                      "gyroscopic terms",
+                      e->kind()));
+  if (!model.rigid_links().empty())
+    throw ModelError(
+        "a model with rigid links is not condensed here: its links would cross "
+        "the boundary");
+  const GuyanReduction r = guyan_reduce(model, build_linear_system(model), kept);
+  // The reduced matrices on the kept nodes' 6 DOFs each (zero on their fixed DOFs).
+  std::vector<Index> position(static_cast<std::size_t>(model.dof_count()), -1);
+  std::vector<Node> nodes;
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    nodes.push_back(model.nodes().at(static_cast<std::size_t>(kept[i])));
+    for (int d = 0; d < kDofsPerNode; ++d)
+      position[static_cast<std::size_t>(global_dof(kept[i], static_cast<Dof>(d)))] =
+          global_dof(static_cast<Index>(i), static_cast<Dof>(d));
+  }
+  const Index n = static_cast<Index>(kept.size()) * kDofsPerNode;
+  const auto scatter = [&](const Matrix& m) {
+    Matrix out = Matrix::Zero(n, n);
+    for (std::size_t i = 0; i < r.dofs.size(); ++i)
+      for (std::size_t j = 0; j < r.dofs.size(); ++j)
+        out(position[static_cast<std::size_t>(r.dofs[i])],
+            position[static_cast<std::size_t>(r.dofs[j])]) =
+            m(static_cast<Index>(i), static_cast<Index>(j));
+    return out;
+  };
+  std::vector<Index> local(kept.size());
+  for (std::size_t i = 0; i < kept.size(); ++i) local[i] = static_cast<Index>(i);
+  std::vector<Index> fixed;
+  for (Index d : model.fixed_dofs())
+    if (position[static_cast<std::size_t>(d)] >= 0)
+      fixed.push_back(position[static_cast<std::size_t>(d)]);
+  std::sort(fixed.begin(), fixed.end());
+  std::vector<std::shared_ptr<const Element>> elements = {std::make_shared<MatrixElement>(
+      name, local, scatter(r.stiffness), scatter(r.mass), scatter(r.damping))};
+  return RotorModel(model.name(), model.units(), std::move(nodes), std::move(elements), NoDamping{},
+                    {}, std::move(fixed), {}, model.rotor_axis());
 }
 
 }  // namespace rubdyn

@@ -40,6 +40,13 @@ constexpr SolutionEntry kSolutions[] = {
     {"159", "NLTCSH", DeckAnalysis::None, "heat transfer is outside rubdyn"},
     {"200", "DESOPT", DeckAnalysis::None, "design optimisation is outside rubdyn"},
     {"400", "NONLIN", DeckAnalysis::Transient, "run"},
+    // The older rigid formats (NASTRAN-95, and MSC's legacy numbers).
+    {"1", "STATICS", DeckAnalysis::Static, "static"},
+    {"3", "MODES", DeckAnalysis::Modes, "modes"},
+    {"9", "DIRECT TRANSIENT", DeckAnalysis::Transient, "run"},
+    {"12", "MODAL TRANSIENT", DeckAnalysis::None,
+     "a modal transient on a truncated set of modes (PARAM LMODES): rubdyn's transient is "
+     "direct, on the whole model; its modes are `rubdyn modes`"},
 };
 
 // The most load samples a run holds (8 bytes each and their times: about 1.6 GB).

@@ -15,6 +15,7 @@
 #include "io/detail/bulk_data.hpp"
 #include "io/detail/dmig.hpp"
 #include "io/detail/nastran_dynamic_loads.hpp"
+#include "rubdyn/analysis/guyan_reduction.hpp"
 #include "rubdyn/elements/frame_beam.hpp"
 #include "rubdyn/elements/matrix_element.hpp"
 #include "rubdyn/elements/node_mass.hpp"
@@ -32,9 +33,9 @@ using bulk::Card;
 const std::set<std::string> kIgnoredCards = {"MDLPRM", "EIGRL", "EIGR", "ENDDATA"};
 
 // Cards an importer of rotor system models should read, not read yet: their error says so.
-const std::set<std::string> kPlannedCards = {"RBE3",   "ROTORD", "RSPINT", "UNBALNC", "SUPORT",
-                                             "OMIT1",  "ASET1",  "MPC",    "SPOINT",  "BAROR",
-                                             "BEAMOR", "GRAV",   "LOAD",   "PBUSHT",  "CBEND"};
+const std::set<std::string> kPlannedCards = {"RBE3",   "ROTORD", "RSPINT", "UNBALNC", "ASET1",
+                                             "MPC",    "SPOINT", "BEAMOR", "GRAV",    "LOAD",
+                                             "PBUSHT", "CBEND",  "OMIT",   "ASET"};
 
 struct GridEntry {
   int id;
@@ -120,6 +121,7 @@ class Importer {
           },
           out.load_sets);
     }
+    if (!omits_.empty()) condense(out);
     return out;
   }
 
@@ -150,9 +152,10 @@ class Importer {
     static const std::set<std::string> kProperties = {"PBAR",  "PBEAM", "PROD", "PTUBE", "PBUSH",
                                                       "PELAS", "PDAMP", "PGAP", "PBARL", "PBEAML"};
     static const std::set<std::string> kOther = {
-        "GRID",    "MAT1",   "SPC",    "SPC1",   "SPCADD", "PARAM",  "FORCE", "MOMENT",  "DMIG",
-        "CORD2R",  "CORD1R", "CORD2C", "CORD1C", "CORD2S", "CORD1S", "RBE2",  "TIC",     "TSTEP",
-        "TSTEPNL", "ROTORG", "RSPINR", "TLOAD1", "TLOAD2", "DAREA",  "DLOAD", "TABLED1", "NLRGAP"};
+        "GRID",  "MAT1",    "SPC",     "SPC1",   "SPCADD", "PARAM",  "FORCE",  "MOMENT",
+        "DMIG",  "CORD2R",  "CORD1R",  "CORD2C", "CORD1C", "CORD2S", "CORD1S", "RBE2",
+        "TIC",   "TSTEP",   "TSTEPNL", "ROTORG", "RSPINR", "TLOAD1", "TLOAD2", "DAREA",
+        "DLOAD", "TABLED1", "NLRGAP",  "BAROR",  "GRDSET", "OMIT1",  "SUPORT", "TABDMP1"};
     std::map<std::string, int> ignored;
     for (const Card& c : deck_.cards) {
       const std::string& n = c.name();
@@ -182,10 +185,31 @@ class Importer {
         if (!c.blank(5)) coordinate_system(c, 5);
       } else if (n == "GRID") {
         unique(grid_cards_, c, "grid");
+      } else if (n == "BAROR" || n == "GRDSET") {
+        const Card*& one = n == "BAROR" ? baror_ : grdset_;
+        if (one)
+          c.fail(
+              fmt::format("a deck has one {} card (another is at line {})", n, one->where().line));
+        one = &c;
+      } else if (n == "OMIT1") {
+        omits_.push_back(&c);
+      } else if (n == "SUPORT") {
+        noted("SUPORT",
+              "SUPORT not needed: the rigid-body modes come from the model's free "
+              "directions (an analysis that needs its reference DOFs, inertia relief, "
+              "is not read)");
+      } else if (n == "TABDMP1") {
+        noted("TABDMP1", fmt::format("TABDMP1 {}: the modal damping of NASTRAN's modal "
+                                     "transient and frequency response, not used (give the "
+                                     "study's [damping])",
+                                     c.text(1)));
       } else if (n == "TSTEP" || n == "TSTEPNL") {
         unique(time_step_cards_[n], c, "time step set");
       } else if (n == "MAT1") {
         unique(materials_, c, "material");
+      } else if (n == "CONM1" || n == "CONM2") {
+        // Masses have ids of their own: NASTRAN-95 lets a CONM2 share a CBAR's.
+        unique(mass_ids_, c, "mass element");
       } else if (kElements.count(n)) {
         unique(element_ids_, c, "element");
       } else if (n == "PELAS" || n == "PDAMP") {
@@ -363,6 +387,11 @@ class Importer {
   // The rotor-frame DOF of the deck's component d (0-5, in the basic system).
   Dof model_dof(int d) const { return model_dof_kind(axis_, static_cast<Dof>(d)); }
 
+  // The card a GRID's field is read from: the GRID's own, or GRDSET's default when blank.
+  const Card& defaults(const Card& grid, std::size_t field) const {
+    return grid.blank(field) && grdset_ && !grdset_->blank(field) ? *grdset_ : grid;
+  }
+
   // The basic position of GRID `id`, its CP system resolved.
   Vector3 grid_position(int id, const Card& user, std::size_t field) {
     const auto card = grid_cards_.find(id);
@@ -373,22 +402,27 @@ class Importer {
       user.fail(field, "G", fmt::format("GRID {} is placed through itself", id));
     const Card& c = *card->second;
     const Vector3 local(c.real(3, "X1", 0.0), c.real(4, "X2", 0.0), c.real(5, "X3", 0.0));
-    const Vector3 p = frame(c.integer(2, "CP", 0), c, 2, "CP").to_basic(local);
+    const Card& cp = defaults(c, 2);
+    const Vector3 p = frame(cp.integer(2, "CP", 0), cp, 2, "CP").to_basic(local);
     resolving_.erase(fmt::format("G{}", id));
     return grid_positions_.emplace(id, p).first->second;
   }
 
   void read_grids() {
     for (const auto& [id, c] : grid_cards_) {
-      if (c->integer(8, "SEID", 0) != 0) c->fail(8, "SEID", "superelements are not supported");
+      const Card& seid = defaults(*c, 8);
+      if (seid.integer(8, "SEID", 0) != 0) seid.fail(8, "SEID", "superelements are not supported");
       grid_index_[id] = static_cast<Index>(grids_.size());
       grids_.push_back({id, grid_position(id, *c, 1), c->where()});
       // The grid's displacement system (CD): its components' axes, as rows in the model frame.
-      const int cd = c->integer(6, "CD", 0);
+      const Card& cdc = defaults(*c, 6);
+      const int cd = cdc.integer(6, "CD", 0);
       grid_axes_.push_back(cd == 0 ? basic_.axes
-                                   : rectangular(frame(cd, *c, 6, "CD"), *c, 6, "CD").axes);
+                                   : rectangular(frame(cd, cdc, 6, "CD"), cdc, 6, "CD").axes);
       if (cd != 0) displaced_.insert(grid_index_[id]);
-      for (int d : c->components(7, "PS", true)) permanent_[grid_index_[id]].emplace(d, Held{c, 7});
+      const Card& ps = defaults(*c, 7);
+      for (int d : ps.components(7, "PS", true))
+        permanent_[grid_index_[id]].emplace(d, Held{&ps, 7});
     }
     if (!displaced_.empty())
       note(
@@ -474,9 +508,16 @@ class Importer {
   }
 
   // CBAR/CBEAM orientation: X1-X3 (a vector from GA) or G0 (towards a grid).
-  Vector3 orientation(const Card& c, Index a) const {
-    if (c.blank(5) && c.blank(6) && c.blank(7))
-      c.fail(5, "X1/G0", "the orientation vector is blank (BAROR and BEAMOR are not supported)");
+  // Blank on a CBAR, they are BAROR's.
+  Vector3 orientation(const Card& bar, Index a) const {
+    const bool blank = bar.blank(5) && bar.blank(6) && bar.blank(7);
+    if (blank && (bar.name() != "CBAR" || !baror_))
+      bar.fail(5, "X1/G0",
+               bar.name() == "CBAR" ? "the orientation vector is blank, and there is no BAROR"
+                                    : "the orientation vector is blank (BEAMOR is not supported)");
+    const Card& c = blank ? *baror_ : bar;
+    if (blank && c.blank(5) && c.blank(6) && c.blank(7))
+      c.fail(5, "X1/G0", "BAROR gives no orientation vector for the CBARs that leave theirs blank");
     if (c.is_integer(5) && c.blank(6) && c.blank(7)) {
       const Index g0 = grid(c, 5, "G0");
       return grids_[static_cast<std::size_t>(g0)].position -
@@ -776,7 +817,10 @@ class Importer {
     const std::string& n = c.name();
     if (n == "CBAR" || n == "CBEAM") {
       const bool bar = n == "CBAR";
-      const Card& p = property(c, 2, bar ? "PBAR" : "PBEAM", bar ? "PBARL" : "PBEAML");
+      // A CBAR's blank PID is BAROR's, when it gives one.
+      const bool from_baror = bar && c.blank(2) && baror_ && !baror_->blank(2);
+      const Card& p =
+          property(from_baror ? *baror_ : c, 2, bar ? "PBAR" : "PBEAM", bar ? "PBARL" : "PBEAML");
       const Index a = grid(c, 3, "GA"), b = grid(c, 4, "GB");
       const BeamOffsets offsets = read_offsets(c);
       const bool library = p.name() == "PBARL" || p.name() == "PBEAML";
@@ -1245,6 +1289,92 @@ class Importer {
     return out;
   }
 
+  // OMIT1 (C G1 G2 ..., or C G1 THRU G2): the grids whose free components are omitted, each
+  // with the card that omits it. A grid keeps all its free DOFs or loses them all.
+  std::map<Index, const Card*> omitted_grids(const RotorModel& model) const {
+    std::map<Index, std::set<Index>> dofs;
+    std::map<Index, const Card*> by;
+    for (const Card* c : omits_) {
+      const std::vector<int> comps = c->components(1, "C");
+      std::vector<Index> grids;
+      if (c->text(3) == "THRU") {
+        const int from = c->integer(2, "G1"), to = c->integer(4, "G2");
+        if (to < from) c->fail(4, "G2", "expected G1 THRU G2 with G2 >= G1");
+        for (const auto& [id, index] : grid_index_)
+          if (id >= from && id <= to) grids.push_back(index);
+      } else {
+        for (std::size_t f = 2; f <= c->size(); ++f)
+          if (!c->blank(f)) grids.push_back(grid(*c, f, "G"));
+      }
+      for (Index g : grids) {
+        by.emplace(g, c);
+        for (int d : comps)
+          for (const auto& [dof, factor] : component_dofs(g, d)) dofs[g].insert(dof);
+      }
+    }
+    for (const auto& [g, omitted] : dofs)
+      for (int d = 0; d < kDofsPerNode; ++d) {
+        const Index dof = global_dof(g, static_cast<Dof>(d));
+        if (model.is_fixed(dof) || omitted.count(dof)) continue;
+        by.at(g)->fail(
+            1, "C",
+            fmt::format("grid {} keeps {} free: rubdyn condenses whole grids (omit "
+                        "each grid's every free component, or none)",
+                        grids_[static_cast<std::size_t>(g)].id, model.describe_dof(dof)));
+      }
+    return by;
+  }
+
+  // The model condensed (Guyan, as NASTRAN's OMIT) onto the grids not omitted, and what refers
+  // to DOFs renumbered onto them; a load, an initial value, a gap or a rotor on an omitted grid
+  // is an error at the OMIT1 that omits it.
+  void condense(NastranImport& out) const {
+    const std::map<Index, const Card*> omitted = omitted_grids(out.model);
+    std::vector<Index> kept, position(grids_.size(), -1);
+    for (Index g = 0; g < static_cast<Index>(grids_.size()); ++g)
+      if (!omitted.count(g)) {
+        position[static_cast<std::size_t>(g)] = static_cast<Index>(kept.size());
+        kept.push_back(g);
+      }
+    const auto moved = [&](Index dof, const std::string& what) {
+      const Index g = dof / kDofsPerNode;
+      if (position[static_cast<std::size_t>(g)] < 0)
+        omitted.at(g)->fail(
+            fmt::format("grid {} is omitted, but {} acts on it: keep it in the "
+                        "analysis set",
+                        grids_[static_cast<std::size_t>(g)].id, what));
+      return position[static_cast<std::size_t>(g)] * kDofsPerNode + dof % kDofsPerNode;
+    };
+    for (auto& [sid, loads] : out.load_sets)
+      for (NodalLoad& l : loads) l.dof = moved(l.dof, fmt::format("load set {}", sid));
+    for (auto& [sid, values] : out.initial_sets)
+      for (DeckInitialValue& v : values) v.dof = moved(v.dof, fmt::format("TIC set {}", sid));
+    for (DeckDynamicLoad& l : out.dynamic_loads) l.dof = moved(l.dof, "the DLOAD");
+    for (const InteractionSpec& g : out.gaps)
+      for (std::optional<int> id : {std::optional<int>(g.node), g.case_node})
+        if (id) moved(global_dof(out.model.node_index(*id), Dof::Ux), g.name);
+    if (out.output_grids) {
+      std::vector<int> shown;
+      for (int id : *out.output_grids)
+        if (position[static_cast<std::size_t>(out.model.node_index(id))] >= 0) shown.push_back(id);
+      if (shown.size() < out.output_grids->size())
+        out.notes.push_back(
+            fmt::format("{} output grid(s) are omitted (OMIT1): the results are "
+                        "given at the analysis set's grids only",
+                        out.output_grids->size() - shown.size()));
+      out.output_grids = shown;
+    }
+    try {
+      out.model = condensed_model(out.model, kept, "OMIT1 (Guyan)");
+    } catch (const ModelError& e) {
+      omits_.front()->fail(e.what());
+    }
+    out.notes.push_back(fmt::format(
+        "OMIT1: {} grid(s) condensed out (Guyan's static reduction, as NASTRAN's a-set): the "
+        "model is {} grids and one matrix element",
+        omitted.size(), kept.size()));
+  }
+
   // TABLED1 `id`, asked for by field `field` of `user`.
   DeckTable table(const Card& user, std::size_t field, std::string_view what, int id) const {
     for (const Card& c : deck_.cards)
@@ -1520,12 +1650,15 @@ class Importer {
       gap_dofs_;  // the translations the CGAPs act on  // MAT1 GE by MID, when W4 makes it damping
   bool coupled_mass_ = false;
   bool autospc_ = true;  // MSC's default
-  std::map<int, const Card*> grid_cards_, materials_, properties_, element_ids_;
+  std::map<int, const Card*> grid_cards_, materials_, properties_, element_ids_, mass_ids_;
   std::map<std::string, std::map<int, const Card*>> time_step_cards_;  // TSTEP, TSTEPNL by id
   std::map<int, Material> material_values_;
   std::map<std::string, std::vector<const Card*>> dmig_;
   std::map<int, std::pair<const Card*, std::size_t>> coord_cards_;  // the card, its CID field
-  Frame basic_;  // the basic system in the model's rotor frame
+  Frame basic_;                   // the basic system in the model's rotor frame
+  const Card* baror_ = nullptr;   // the CBARs' defaults
+  const Card* grdset_ = nullptr;  // the GRIDs' defaults
+  std::vector<const Card*> omits_;
   RotorAxis axis_ = RotorAxis::Z;
   std::map<int, Frame> frames_;
   std::map<int, Vector3> grid_positions_;

@@ -60,6 +60,10 @@ TEST(DeckSolutions, EachSolIsMappedOrRefusedWithItsReason) {
   EXPECT_NE(deck_solution(std::string("700")).reason.find("no matching analysis"),
             std::string::npos);
   EXPECT_EQ(deck_solution(std::nullopt).analysis, DeckAnalysis::None);
+  // NASTRAN-95's rigid formats: 3 is modes, 9 the direct transient, 12 (modal) is refused.
+  EXPECT_EQ(deck_solution(std::string("3")).command, "modes");
+  EXPECT_EQ(deck_solution(std::string("9")).analysis, DeckAnalysis::Transient);
+  EXPECT_NE(deck_solution(std::string("12")).reason.find("modal transient"), std::string::npos);
 }
 
 TEST(DeckTables, Tabled1IsLinearJumpsAtARepeatedXAndExtendsOrHoldsItsEnds) {

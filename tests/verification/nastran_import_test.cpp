@@ -8,10 +8,13 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <sstream>
 #include <string>
 
+#include "rubdyn/analysis/linear_system.hpp"
 #include "rubdyn/analysis/modal_analysis.hpp"
 #include "rubdyn/analysis/static_analysis.hpp"
 #include "rubdyn/core/error.hpp"
@@ -352,6 +355,60 @@ TEST(RigidLinks, AnRbe2IsARigidBodyExactly) {
   // An SPC on the dependent grid is an error at the deck.
   EXPECT_THROW(import_nastran_string(deck(linked + "SPC1,1,1,7\n"), "bad.bdf", UnitSystem::SI),
                InputError);
+}
+
+}  // namespace
+}  // namespace rubdyn
+
+namespace rubdyn {
+namespace {
+
+// NASTRAN-95's D12-01-1A (tests/data/nastran/nastran95_d12011a_transient_beam): a free 100-cell
+// CBAR beam with a large CONM2 at one end, bending in x-z only (GRDSET PS 1246), its CBARs
+// oriented by BAROR, condensed by OMIT1 onto every tenth grid (Guyan: NASTRAN's a-set), free
+// (SUPORT). Its modes against NASTRAN's printed eigenvalues (7 digits: to 1e-6 relative).
+TEST(NastranDecks, D12011aCondensedBeamHasNastransModes) {
+  const std::string dir =
+      std::string(RUBDYN_TEST_DATA_DIR) + "/nastran/nastran95_d12011a_transient_beam/";
+  const NastranImport deck = import_nastran_deck(dir + "d12011a.inp", UnitSystem::InLbfS);
+  EXPECT_EQ(deck.model.nodes().size(), 11u);  // grids 1, 11, ..., 101
+  EXPECT_EQ(deck.solution, "12");
+  std::ifstream in(dir + "expected.json");
+  const nlohmann::json expected = nlohmann::json::parse(in);
+  ModalOptions o;
+  o.count = 6;
+  const ModalResult r = ModalSolver(build_linear_system(deck.model), o).solve(0.0);
+  ASSERT_GE(r.modes.size(), 6u);
+  for (const auto& m : expected["results"]["real_eigenvalues_2016"]) {
+    const std::size_t k = m["mode"].get<std::size_t>() - 1;
+    const double hz = m["cycles"].get<double>();
+    SCOPED_TRACE(k);
+    if (hz == 0) {
+      EXPECT_TRUE(r.modes[k].rigid_body);
+      continue;
+    }
+    EXPECT_NEAR(r.modes[k].natural_frequency / (2 * std::numbers::pi), hz, 1e-6 * hz);
+  }
+  // Without the OMIT1 the beam is the full model: its higher modes fall (Guyan stiffens them).
+  std::ifstream text(dir + "d12011a.inp");
+  std::string full((std::istreambuf_iterator<char>(text)), std::istreambuf_iterator<char>());
+  const std::size_t omit = full.find("\nOMIT1");
+  full.erase(omit + 1, full.find("\nPARAM", omit) - omit);
+  const NastranImport whole = import_nastran_string(full, "whole.inp", UnitSystem::InLbfS);
+  EXPECT_EQ(whole.model.nodes().size(), 101u);
+  const ModalResult rf = ModalSolver(build_linear_system(whole.model), o).solve(0.0);
+  EXPECT_LT(rf.modes[5].natural_frequency, r.modes[5].natural_frequency * (1 - 5e-4));
+  // Omitting a grid's T3 but not its R2 is refused: rubdyn condenses whole grids.
+  std::string part((std::istreambuf_iterator<char>(std::ifstream(dir + "d12011a.inp").rdbuf())),
+                   std::istreambuf_iterator<char>());
+  part.replace(part.find("OMIT1   53"), 10, "OMIT1   3 ");
+  try {
+    import_nastran_string(part, "part.inp", UnitSystem::InLbfS);
+    ADD_FAILURE() << "a partial OMIT1 was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("grid 2 keeps node 2 ry free"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -25,4 +25,12 @@ struct GuyanReduction {
 GuyanReduction guyan_reduce(const RotorModel& model, const LinearRotorSystem& system,
                             const std::vector<Index>& boundary, double speed = 0);
 
+/// The model condensed onto `kept` (node positions), at rest: a model of those nodes only, in
+/// that order, their fixed DOFs kept, whose one matrix element (named `name`) holds the reduced
+/// stiffness, mass and damping (the damping model's too: the new model has none of its own).
+/// NASTRAN's OMIT. Throws ModelError for a model whose elements spin (the condensed model would
+/// lose their gyroscopic terms) or that has rigid links, and guyan_reduce's errors.
+RotorModel condensed_model(const RotorModel& model, const std::vector<Index>& kept,
+                           const std::string& name);
+
 }  // namespace rubdyn
