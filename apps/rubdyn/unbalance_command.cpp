@@ -116,7 +116,8 @@ int run_unbalance(const UnbalanceArgs& args) {
                "note: the model is undamped; amplitudes grow without bound at the critical "
                "speeds\n");
   screen.print("{:>6} {:>16} {:>12} {:>14} {:>12}\n", "probe",
-               fmt::format("peak orbit ({})", units.length), "at rpm", "ux lag (deg)",
+               fmt::format("peak orbit ({})", units.length), "at rpm",
+               fmt::format("u{} lag (deg)", "xyz"[global_axis(model.rotor_axis(), 0)]),
                "whirl ratio");
   for (Index p : probes) {
     const ResponsePeak peak = peak_response(response, p);

@@ -45,18 +45,28 @@ def plot_campbell(self, ax=None):
     return ax
 
 
+def _lateral(model):
+    """The global names and columns of the rotor's two lateral axes, and its axis's name: for a
+    rotor along z ("x", "y"), (0, 1), "z"; along x ("y", "z"), (1, 2), "x"."""
+    axis = model.rotor_axis
+    names = {"z": ("x", "y"), "x": ("y", "z"), "y": ("z", "x")}[axis]
+    return names, tuple("xyz".index(a) for a in names), axis
+
+
 def plot_modes(self, mode=0, ax=None):
-    """Mode shape `mode` (0-based) along the rotor: real and imaginary ux and uy against z."""
+    """Mode shape `mode` (0-based) along the rotor: real and imaginary lateral displacements
+    (ux and uy for a rotor along z) against the position along it."""
     ax = _axes(ax)
     z = self.model.node_z
     order = np.argsort(z)
-    shape = self.modes[mode].shape.reshape(-1, 6)
-    for c, name in ((0, "ux"), (1, "uy")):
+    shape = self.modes[mode].shape.reshape(-1, 6)  # the rotor frame: its x, y are lateral
+    (gx, gy), _, axis = _lateral(self.model)
+    for c, name in ((0, "u" + gx), (1, "u" + gy)):
         ax.plot(z[order], shape[order, c].real, "-o", label=f"Re {name}")
         ax.plot(z[order], shape[order, c].imag, "--", label=f"Im {name}")
     m = self.modes[mode]
     ax.set_title(f"mode {mode + 1}: {m.natural_frequency_hz:.4g} Hz, {m.kind} {m.whirl}")
-    ax.set_xlabel(f"z ({self.model.unit_names['length']})")
+    ax.set_xlabel(f"{axis} ({self.model.unit_names['length']})")
     ax.set_ylabel("shape (largest entry 1)")
     ax.grid(True)
     ax.legend(fontsize=8)
@@ -71,13 +81,14 @@ def plot_unbalance(self, node=None, kind="bode"):
     orbit = self.orbit(node)
     unit = self.model.unit_names["length"]
     rpm = self.rpm
+    (gx, gy), (cx, _), _ = _lateral(self.model)
     if kind == "polar":
         fig, ax = plt.subplots()
-        x = self.amplitude(node)[:, 0] * np.exp(-1j * self.reference_angle)
+        x = self.amplitude(node)[:, cx] * np.exp(-1j * self.reference_angle)
         ax.plot(x.real, x.imag, "-")
         ax.set_aspect("equal")
-        ax.set_xlabel(f"Re ux ({unit})")
-        ax.set_ylabel(f"Im ux ({unit})")
+        ax.set_xlabel(f"Re u{gx} ({unit})")
+        ax.set_ylabel(f"Im u{gx} ({unit})")
         ax.set_title(f"polar response at node {node} ({self.reference_label})")
         ax.grid(True)
         return fig
@@ -85,14 +96,14 @@ def plot_unbalance(self, node=None, kind="bode"):
         raise ValueError(f'kind: expected "bode" or "polar", got "{kind}"')
     fig, (top, bottom) = plt.subplots(2, 1, sharex=True)
     keep = rpm > 0
-    top.semilogy(rpm[keep], orbit["amplitude_x"][keep], "-", label="ux")
-    top.semilogy(rpm[keep], orbit["amplitude_y"][keep], "--", label="uy")
+    top.semilogy(rpm[keep], orbit[f"amplitude_{gx}"][keep], "-", label="u" + gx)
+    top.semilogy(rpm[keep], orbit[f"amplitude_{gy}"][keep], "--", label="u" + gy)
     top.set_ylabel(f"amplitude ({unit})")
     top.set_title(f"unbalance response at node {node}")
     top.grid(True, which="both")
     top.legend()
-    bottom.plot(rpm[keep], np.rad2deg(np.unwrap(np.deg2rad(orbit["phase_lag_x_deg"][keep]))), "-")
-    bottom.plot(rpm[keep], np.rad2deg(np.unwrap(np.deg2rad(orbit["phase_lag_y_deg"][keep]))), "--")
+    for lag, style in ((f"phase_lag_{gx}_deg", "-"), (f"phase_lag_{gy}_deg", "--")):
+        bottom.plot(rpm[keep], np.rad2deg(np.unwrap(np.deg2rad(orbit[lag][keep]))), style)
     bottom.set_ylabel("phase lag (deg)")
     bottom.set_xlabel("speed (rpm)")
     bottom.grid(True)
@@ -117,14 +128,15 @@ def plot_frequency_response(self, node, dof="ux"):
 
 
 def plot_static(self, component="uy", ax=None):
-    """One component (ux uy uz rx ry rz) of the static deflection against z."""
+    """One global component (ux uy uz rx ry rz) of the static deflection against the position
+    along the rotor."""
     ax = _axes(ax)
     index = ("ux", "uy", "uz", "rx", "ry", "rz").index(component)
     z = self.model.node_z
     order = np.argsort(z)
     ax.plot(z[order], self.displacement[order, index], "-o")
     unit = self.model.unit_names["length"]
-    ax.set_xlabel(f"z ({unit})")
+    ax.set_xlabel(f"{self.model.rotor_axis} ({unit})")
     ax.set_ylabel(f"{component} ({unit if index < 3 else 'rad'})")
     ax.set_title(f"static deflection: {self.model.name}")
     ax.grid(True)
@@ -132,8 +144,9 @@ def plot_static(self, component="uy", ax=None):
 
 
 def plot_transient(self, kind="displacement", nodes=None, ax=None):
-    """kind: "displacement" (radial displacement √(ux²+uy²) against time), "orbit" (uy against
-    ux, with the clearance of each interaction), "speed" (rpm against time), "contact"
+    """kind: "displacement" (radial displacement from the rotor axis against time), "orbit" (the
+    lateral plane: uy against ux for a rotor along z, with the clearance of each interaction),
+    "speed" (rpm against time), "contact"
     (in-plane force of each interaction against time) or "supports" (radial force of each
     support against time). nodes: probe node ids (default: all probes)."""
     ax = _axes(ax)
@@ -141,32 +154,33 @@ def plot_transient(self, kind="displacement", nodes=None, ax=None):
     length, force = model.unit_names["length"], model.unit_names["force"]
     t = self.time
     nodes = self.probes if nodes is None else nodes
+    (gx, gy), (cx, cy), _ = _lateral(model)  # the global columns of the lateral plane
     if kind == "displacement":
         for n in nodes:
             p = self.probe(n)
-            ax.plot(t, np.hypot(p[:, 0], p[:, 1]), label=f"node {n}")
+            ax.plot(t, np.hypot(p[:, cx], p[:, cy]), label=f"node {n}")
         ax.set_ylabel(f"radial displacement ({length})")
     elif kind == "orbit":
         for n in nodes:
             p = self.probe(n)
-            ax.plot(p[:, 0], p[:, 1], linewidth=0.6, label=f"node {n}")
+            ax.plot(p[:, cx], p[:, cy], linewidth=0.6, label=f"node {n}")
         for name, h in self.interactions.items():
-            c = h.clearance
+            c = h.clearance  # in the rotor frame's x, y: the lateral plane's
             if len(c):
                 ax.plot(c[:, 0], c[:, 1], "k--", linewidth=0.8, label=f"{name} clearance")
         ax.set_aspect("equal")
-        ax.set_xlabel(f"ux ({length})")
-        ax.set_ylabel(f"uy ({length})")
+        ax.set_xlabel(f"u{gx} ({length})")
+        ax.set_ylabel(f"u{gy} ({length})")
     elif kind == "speed":
         ax.plot(t, self.rpm)
         ax.set_ylabel("speed (rpm)")
     elif kind == "contact":
         for name, h in self.interactions.items():
-            ax.plot(t, np.hypot(h.load[:, 0], h.load[:, 1]), label=name)
+            ax.plot(t, np.hypot(h.load[:, cx], h.load[:, cy]), label=name)
         ax.set_ylabel(f"in-plane contact force ({force})")
     elif kind == "supports":
         for name, load in self.supports.items():
-            ax.plot(t, np.hypot(load[:, 0], load[:, 1]), label=name)
+            ax.plot(t, np.hypot(load[:, cx], load[:, cy]), label=name)
         ax.set_ylabel(f"radial support force ({force})")
     else:
         raise ValueError(f'kind: expected "displacement", "orbit", "speed", "contact" or '

@@ -194,7 +194,8 @@ void bind_mode(py::module_& m) {
       .def_readonly("residual", &Mode::residual)
       .def_property_readonly("flags", [](const Mode& x) { return mode_flags(x, ", "); })
       .def_readonly("shape", &Mode::shape,
-                    "Complex DOF vector (node by node, ux uy uz rx ry rz), largest entry 1.")
+                    "Complex DOF vector (node by node, ux uy uz rx ry rz of the rotor frame: "
+                    "model.describe_dof names each), largest entry 1.")
       .def("__repr__", [](const Mode& x) {
         return fmt::format("<rubdyn.Mode {:.6g} Hz, ζ {:.4g}, {} {}>",
                            rad_s_to_hz(x.natural_frequency), x.damping_ratio, to_string(x.kind),
@@ -471,19 +472,23 @@ complex amplitudes per speed; phase lags (degrees) behind the reference unbalanc
               minor.push_back(o.minor_semi_axis);
               whirl.push_back(o.whirl_ratio);
             }
+            // The orbit is in the rotor's lateral plane: its axes named globally.
+            const RotorAxis axis = r.model->rotor_axis();
+            const char gx = "xyz"[global_axis(axis, 0)], gy = "xyz"[global_axis(axis, 1)];
             py::dict d;
-            d["amplitude_x"] = to_numpy(ax);
-            d["amplitude_y"] = to_numpy(ay);
-            d["phase_lag_x_deg"] = to_numpy(lx);
-            d["phase_lag_y_deg"] = to_numpy(ly);
+            d[py::str(fmt::format("amplitude_{}", gx))] = to_numpy(ax);
+            d[py::str(fmt::format("amplitude_{}", gy))] = to_numpy(ay);
+            d[py::str(fmt::format("phase_lag_{}_deg", gx))] = to_numpy(lx);
+            d[py::str(fmt::format("phase_lag_{}_deg", gy))] = to_numpy(ly);
             d["major_semi_axis"] = to_numpy(major);
             d["minor_semi_axis"] = to_numpy(minor);
             d["whirl_ratio"] = to_numpy(whirl);
             return d;
           },
           py::arg("node"),
-          "Per speed at node id: amplitudes (length unit), phase lags (deg), orbit semi-axes, "
-          "whirl ratio.")
+          "Per speed at node id: amplitudes (length unit) and phase lags (deg) on the rotor's two "
+          "lateral axes, named globally (amplitude_x, amplitude_y for a rotor along z; "
+          "amplitude_y, amplitude_z along x), orbit semi-axes, whirl ratio.")
       .def(
           "peak",
           [](const UnbalanceRecord& r, int node) {
@@ -719,16 +724,19 @@ void bind_static(py::module_& m) {
           },
           "(nodes, 6): ux uy uz (length unit), rx ry rz (rad), in model node order.")
       .def_property_readonly(
-          "q", [](const StaticRecord& r) { return r.q; }, "The full DOF vector.")
+          "q", [](const StaticRecord& r) { return r.q; },
+          "The full DOF vector, in the rotor frame (model.describe_dof names each).")
       .def(
           "section_forces",
           [](const StaticRecord& r) {
             return section_forces_dict(*r.model, static_section_forces(*r.model, r.q, r.gravity));
           },
           "The shear, bending moment, axial force and torque along the shafts (theory.md "
-          "§4.6): a dict of element, start_node, end_node, z_start, z_end and resultants "
-          "(elements, 2, 6): at each element's start and end, Sx Sy N (force unit) Mx My T "
-          "(moment unit), what the part beyond exerts on the part before.")
+          "§4.6): a dict of element, start_node, end_node, z_start, z_end (positions along the "
+          "rotor) and resultants (elements, 2, 6): at each element's start and end, Sx Sy N "
+          "(force unit) Mx My T (moment unit) in the rotor frame (its x, y the lateral axes: "
+          "the global y, z for a rotor along x), what the part beyond exerts on the part "
+          "before.")
       .def(
           "section_forces_csv",
           [](const StaticRecord& r) {

@@ -103,19 +103,20 @@ the model's consistent unit system (units: "in-lbf-s" or "SI"; see unit_names).)
             for (const Node& n : r.nodes()) z.push_back(n.z);
             return to_numpy(z);
           },
-          "Axial position of each node (length unit), in model order.")
+          "Position of each node along the rotor axis (length unit), in model order.")
       .def_property_readonly(
           "node_positions",
           [](const RotorModel& r) {
             Eigen::MatrixXd p(static_cast<Index>(r.nodes().size()), 3);
             for (std::size_t i = 0; i < r.nodes().size(); ++i) {
               const Node& n = r.nodes()[i];
-              p.row(static_cast<Index>(i)) << n.x, n.y, n.z;
+              p.row(static_cast<Index>(i)) =
+                  to_global(r.rotor_axis(), Eigen::Vector3d(n.x, n.y, n.z)).transpose();
             }
             return p;
           },
-          "(n, 3) array of each node's x, y, z (length unit), in model order: the structure's "
-          "nodes may be off the rotor axis.")
+          "(n, 3) array of each node's global x, y, z (length unit), in model order: the "
+          "structure's nodes may be off the rotor axis.")
       .def_property_readonly(
           "fixed_dofs",
           [](const RotorModel& r) {

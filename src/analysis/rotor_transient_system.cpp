@@ -154,7 +154,8 @@ RotorTransientSystem::RotorTransientSystem(std::shared_ptr<const LinearRotorSyst
   auto mark = [&](Index dof) {
     if (fixed(dof))  // a load there goes straight into the constraint: it moves nothing
       throw ModelError(fmt::format(
-          "DOF {} (node position {}, {}) is fixed or follows a rigid link: a time-varying load, "
+          "DOF {} (node position {}, rotor-frame {}) is fixed or follows a rigid link: a "
+          "time-varying load, "
           "an unbalance or an interaction there is not taken (put it on the independent node)",
           dof, dof / kDofsPerNode, dof_name(static_cast<Dof>(dof % kDofsPerNode))));
     const Index b = block_of[static_cast<std::size_t>(dof)];

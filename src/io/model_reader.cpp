@@ -237,12 +237,14 @@ void read_shafts(TableReader& root, const NodeTable& nodes, const SpoolTable& sp
       const Index b = node_ref(t, "nodes", ids[i + 1], nodes);
       const double length = std::abs(nodes.nodes[b].z - nodes.nodes[a].z);
       if (nodes.nodes[a].x != nodes.nodes[b].x || nodes.nodes[a].y != nodes.nodes[b].y)
-        t.fail("nodes", fmt::format("nodes {} and {} differ in x or y: a shaft runs along z (the "
-                                    "structure's beams in other directions are [[beam]])",
-                                    ids[i], ids[i + 1]));
+        t.fail("nodes",
+               fmt::format("nodes {} and {} are not on one line along the rotor axis ({}): "
+                           "a shaft runs along it (the structure's beams in other "
+                           "directions are [[beam]])",
+                           ids[i], ids[i + 1], to_string(nodes.axis)));
       if (!(length > 0))
-        t.fail("nodes", fmt::format("nodes {} and {} are at the same z: zero-length element",
-                                    ids[i], ids[i + 1]));
+        t.fail("nodes", fmt::format("nodes {} and {} are at the same {}: zero-length element",
+                                    ids[i], ids[i + 1], to_string(nodes.axis)));
       if (spools.node_spool[static_cast<std::size_t>(a)] !=
           spools.node_spool[static_cast<std::size_t>(b)])
         t.fail("nodes", fmt::format("node {} is on {} and node {} on {}: a shaft turns with one "
@@ -311,9 +313,13 @@ void read_point_masses(TableReader& root, const NodeTable& nodes,
         t.fail("mass", "give either 'mass' or 'mass_x', 'mass_y', 'mass_z', not both");
       p.mass_x = p.mass_y = p.mass_z = t.number("mass", Check::NonNegative);
     } else {
-      p.mass_x = t.number("mass_x", Check::NonNegative);
-      p.mass_y = t.number("mass_y", Check::NonNegative);
-      p.mass_z = t.number("mass_z", Check::NonNegative);
+      // Global components, kept in the rotor frame.
+      const Vector3 m = to_rotor_frame(nodes.axis, Vector3(t.number("mass_x", Check::NonNegative),
+                                                           t.number("mass_y", Check::NonNegative),
+                                                           t.number("mass_z", Check::NonNegative)));
+      p.mass_x = m.x();
+      p.mass_y = m.y();
+      p.mass_z = m.z();
     }
     t.finish();
     out.push_back(std::make_shared<PointMass>(n, p));

@@ -292,9 +292,9 @@ void plot_unbalance_polar(const UnbalanceReport& r, Index probe, const std::stri
     curve.push_back({value(k).real(), value(k).imag()});
 
   std::string script = gnuplot_datablock("NYQ", curve);
-  std::vector<std::string> plots{
-      fmt::format("$NYQ with lines lc rgb '{}' lw 2 title {}", series_colour(0),
-                  gnuplot_quote(fmt::format("node {} ux", node_id(r, probe))))};
+  std::vector<std::string> plots{fmt::format(
+      "$NYQ with lines lc rgb '{}' lw 2 title {}", series_colour(0),
+      gnuplot_quote(fmt::format("node {} u{}", node_id(r, probe), global_name(*r.model, 0))))};
 
   // Speeds labelled at about nine points evenly spaced along the curve (not along the speed
   // list: away from resonance the curve barely moves), skipping any within 4 % of the curve's
@@ -365,11 +365,12 @@ void plot_unbalance_polar(const UnbalanceReport& r, Index probe, const std::stri
   const double half = 0.55 * std::max({hi_x - lo_x, hi_y - lo_y, 1e-300});
   const double cx = (lo_x + hi_x) / 2, cy = (lo_y + hi_y) / 2;
   script += fmt::format(
-      "set title {}\nset xlabel 'Re ux ({})'\nset ylabel 'Im ux ({})'\nset size ratio -1\n"
-      "set xrange [{:.10g}:{:.10g}]\nset yrange [{:.10g}:{:.10g}]\n"
+      "set title {0}\nset xlabel 'Re u{7} ({1})'\nset ylabel 'Im u{7} ({2})'\nset size ratio -1\n"
+      "set xrange [{3:.10g}:{4:.10g}]\nset yrange [{5:.10g}:{6:.10g}]\n"
       "set grid\nset xzeroaxis lt -1\nset yzeroaxis lt -1\n"
       "set key top left box opaque\nset bmargin 5\n",
-      gnuplot_quote(title), L, L, cx - half, cx + half, cy - half, cy + half);
+      gnuplot_quote(title), L, L, cx - half, cx + half, cy - half, cy + half,
+      global_name(*r.model, 0));
   script += join_plots(plots);
   render_gnuplot(script, base, 1000, 1000);
 }

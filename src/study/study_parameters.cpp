@@ -418,7 +418,10 @@ Slot resolve(Study& study, std::string_view path) {
   }
   if (head.key == "gravity" && steps.size() == 2 && steps[1].key == "vector" && steps[1].index &&
       *steps[1].index <= 3) {
-    double& g = study.loads.gravity[*steps[1].index - 1];
+    // The vector's global component i, kept in the rotor frame.
+    double& g =
+        study.loads
+            .gravity[model_axis(study.model->rotor_axis(), static_cast<int>(*steps[1].index) - 1)];
     return {[&g] { return g; }, [&g](double v) { g = v; }};
   }
   if (head.key == "output" && steps.size() == 2) {

@@ -388,7 +388,7 @@ TEST(ModelReader, TheStructuresTablesReportTheirErrorsAtTheirKeys) {
       {"inertia = [0.1, 0.1, 0.1]", "inertia = [0.1, 0.1, 0.1]\nproducts = [5.0, 0.0, 0.0]",
        "rigid_mass[1]", "negative eigenvalue"},
       {"x = 0.3", "x = 0.3\n[[shaft]]\nnodes = [2, 3]\nmaterial = \"steel\"\nouter_diameter = 0.05",
-       "shaft[2].nodes", "differ in x or y"},
+       "shaft[2].nodes", "are not on one line along the rotor axis (z)"},
   };
   for (const auto& c : cases) {
     const InputError e = expect_error(replace(s, c.from, c.to));

@@ -21,6 +21,7 @@
 #include "rubdyn/model/assembly.hpp"
 #include "rubdyn/model/blade_release.hpp"
 #include "rubdyn/study/run.hpp"
+#include "rubdyn/study/study_parameters.hpp"
 
 namespace rubdyn {
 namespace {
@@ -163,6 +164,14 @@ TEST_F(RotorAxisRun, TheReferenceRotorAlongXOrYRunsAsAlongZAndWritesTheGlobalFra
       const std::string unit = d < 3 ? "lbf" : "lbf*in";
       EXPECT_DOUBLE_EQ(supports.at(f + unit), supports_z.at(fz + unit)) << f;
     }
+    // A key path names the gravity vector's global components, as the file does.
+    EXPECT_DOUBLE_EQ(
+        study_value(st, "gravity.vector[" + std::to_string(global_axis(axis, 1) + 1) + "]"),
+        -386.088);
+    Study edited = st;
+    set_study_value(edited, "gravity.vector[" + std::to_string(global_axis(axis, 2) + 1) + "]",
+                    5.0);
+    EXPECT_EQ(edited.loads.gravity.z(), 5.0);  // the rotor frame's z: along the rotor
     // The radial displacement is about the rotor's axis, whichever it is.
     EXPECT_DOUBLE_EQ(probes.at("node1_radial_in"), probes_z.at("node1_radial_in"));
     // interface_loads.bdf: each load on its global component, the same history.
@@ -213,6 +222,18 @@ TEST(RotorAxis, BadAxesAndMissingCoordinatesAreErrorsAtTheirKeys) {
   EXPECT_NE(model_error(missing).find("missing 'x': a node's position along the rotor"),
             std::string::npos)
       << model_error(missing);
+}
+
+// A point mass's components are global: along x, mass_x is the rotor frame's axial mass.
+TEST(RotorAxis, APointMassesComponentsAreGlobal) {
+  std::string text = reference_rotor(RotorAxis::X);
+  text += "\n[[point_mass]]\nnode = 3\nmass_x = 1.0\nmass_y = 2.0\nmass_z = 3.0\n";
+  const RotorModel model = read_model_string(text, "point.toml");
+  const RotorModel plain = read_model_string(reference_rotor(RotorAxis::X), "plain.toml");
+  const Matrix added = Matrix(assemble(model).mass - assemble(plain).mass);
+  EXPECT_DOUBLE_EQ(added(global_dof(2, Dof::Uz), global_dof(2, Dof::Uz)), 1.0);  // global x
+  EXPECT_DOUBLE_EQ(added(global_dof(2, Dof::Ux), global_dof(2, Dof::Ux)), 2.0);  // global y
+  EXPECT_DOUBLE_EQ(added(global_dof(2, Dof::Uy), global_dof(2, Dof::Uy)), 3.0);  // global z
 }
 
 // A blade release makes a new model: it keeps the fixed DOFs, rigid links and rotor axis.
