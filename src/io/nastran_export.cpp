@@ -84,6 +84,9 @@ class Writer {
 
  private:
   int id(Index node) const { return model_.nodes()[static_cast<std::size_t>(node)].id; }
+  std::pair<int, int> order(Index dof) const {
+    return {id(dof / kDofsPerNode), component(dof, model_.rotor_axis())};
+  }
 
   void header(const std::vector<std::pair<std::string, std::string>>& dmigs,
               const bulk::InteractionCards& contacts) {
@@ -190,7 +193,8 @@ class Writer {
     for (Index col = 0; col < m.outerSize(); ++col) {
       std::string entries;
       for (SparseMatrix::InnerIterator it(m, col); it; ++it) {
-        if (symmetric && it.row() > col) continue;
+        // One triangle in NASTRAN's order of (grid, component), whatever the rotor frame's.
+        if (symmetric && order(it.row()) > order(col)) continue;
         entries += fmt::format("*       {}{}{}\n", int16(id(it.row() / kDofsPerNode)),
                                int16(component(it.row(), model_.rotor_axis())), real16(it.value()));
       }
