@@ -69,10 +69,34 @@ Matrix SpringDamper::damping_at(double speed) const {
   return speed_dependent() ? expand(table_.at(speed).damping) : damping();
 }
 
+void SpringDamper::set_arms(const Eigen::Vector3d& arm_a, const Eigen::Vector3d& arm_b) {
+  if (grounded()) throw ModelError("a support to ground has no arms: it acts at its node");
+  if (!arm_a.allFinite() || !arm_b.allFinite()) throw ModelError("a support's arms must be finite");
+  arms_ = std::make_pair(arm_a, arm_b);
+}
+
+namespace {
+
+// T = [I −S(r); 0 I]: a node's motion carried rigidly to a point r away (u + θ × r, θ).
+Eigen::Matrix<double, 6, 6> arm(const Eigen::Vector3d& r) {
+  Eigen::Matrix<double, 6, 6> t = Eigen::Matrix<double, 6, 6>::Identity();
+  t.topRightCorner<3, 3>() << 0, r.z(), -r.y(), -r.z(), 0, r.x(), r.y(), -r.x(), 0;
+  return t;
+}
+
+}  // namespace
+
 Matrix SpringDamper::expand(const Eigen::Matrix<double, 6, 6>& k) const {
   if (grounded()) return k;
   Matrix out(12, 12);
-  out << k, -k, -k, k;
+  if (!arms_) {
+    out << k, -k, -k, k;
+    return out;
+  }
+  // d = T_a q_a − T_b q_b: K_e = Bᵀ k B with B = [T_a, −T_b].
+  Eigen::Matrix<double, 6, 12> b;
+  b << arm(arms_->first), -arm(arms_->second);
+  out = b.transpose() * k * b;
   return out;
 }
 

@@ -412,6 +412,19 @@ void read_supports(TableReader& root, const NodeTable& nodes,
         : ends.size() == 1
             ? std::make_shared<SpringDamper>(ends[0], table.coefficients[0], name)
             : std::make_shared<SpringDamper>(ends[0], ends[1], table.coefficients[0], name);
+    // Between two nodes, the spring may act at a point of its own (global), rigid arms carrying
+    // the nodes' motion to it (a NASTRAN CBUSH between grids apart).
+    if (t.has("spring_point")) {
+      if (ends.size() != 2) t.fail("spring_point", "belongs to a support between two nodes");
+      const std::vector<double> v = t.number_list("spring_point");
+      if (v.size() != 3) t.fail("spring_point", "expected [x, y, z] (length)");
+      const Vector3 point = to_rotor_frame(nodes.axis, Vector3(v[0], v[1], v[2]));
+      const auto at = [&](Index n) {
+        const Node& node = nodes.nodes[static_cast<std::size_t>(n)];
+        return Vector3(node.x, node.y, node.z);
+      };
+      support->set_arms(point - at(ends[0]), point - at(ends[1]));
+    }
     // A load-reduction device: `fuse_load`, with `fuse_residual` and `fuse_time`.
     if (t.has("fuse_load")) {
       SupportFuse fuse;

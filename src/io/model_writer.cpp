@@ -233,6 +233,11 @@ class Writer {
       }
     }
     if (!any) out_ += "kxx = 0.0\n";  // a support needs a coefficient; this one is all zero
+    if (const auto& arms = e.arms()) {
+      const Node& a = model_.nodes()[static_cast<std::size_t>(e.nodes()[0])];
+      out_ += fmt::format("spring_point = {}\n",
+                          triple(global(Eigen::Vector3d(a.x, a.y, a.z) + arms->first)));
+    }
     if (const auto& fuse = e.fuse())
       out_ += fmt::format("fuse_load = {}\nfuse_residual = {}\nfuse_time = {}\n",
                           number(fuse->load), number(fuse->residual), number(fuse->time));

@@ -738,12 +738,13 @@ class Importer {
     const Index a = grid(c, 3, "GA");
     const bool grounded = c.blank(4);  // GB blank: a spring to ground
     const Index b = grounded ? a : grid(c, 4, "GB");
-    if ((grids_[static_cast<std::size_t>(b)].position -
-         grids_[static_cast<std::size_t>(a)].position)
-            .norm() > 0)
-      c.fail(4, "GB",
-             "a CBUSH between grids apart is not supported yet (coincident grids or "
-             "to ground)");
+    const Vector3 xa = grids_[static_cast<std::size_t>(a)].position,
+                  xb = grids_[static_cast<std::size_t>(b)].position;
+    const bool apart = (xb - xa).norm() > 0;
+    if (apart && c.blank(8))
+      c.fail(8, "CID",
+             "a CBUSH between grids apart needs its element axes as CID (GO and X1-X3, which "
+             "orient them along GA → GB, are not supported)");
     if (c.blank(8) && (!c.blank(5) || !c.blank(6) || !c.blank(7)))
       c.fail(5, "GO/X1",
              "an orientation by GO or X1-X3 is not supported: give the element axes as CID");
@@ -773,8 +774,20 @@ class Importer {
     k.stiffness = r.transpose() * k.stiffness * r;
     k.damping = r.transpose() * k.damping * r;
     const std::string name = fmt::format("CBUSH_{}", c.text(1));  // a support name: no spaces
-    return grounded ? std::make_shared<SpringDamper>(a, k, name)
-                    : std::make_shared<SpringDamper>(a, b, k, name);
+    if (grounded) return std::make_shared<SpringDamper>(a, k, name);
+    auto bush = std::make_shared<SpringDamper>(a, b, k, name);
+    // The spring's point: S along GA → GB (OCID −1, the default), or (S1, S2, S3) from GA in
+    // system OCID; rigid arms carry the grids' motion to it.
+    const int ocid = c.integer(10, "OCID", -1);
+    Vector3 point = xa + c.real(9, "S", 0.5) * (xb - xa);
+    if (ocid >= 0)
+      point = xa + rectangular(frame(ocid, c, 10, "OCID"), c, 10, "OCID")
+                       .direction_to_basic(
+                           {c.real(11, "S1", 0.0), c.real(12, "S2", 0.0), c.real(13, "S3", 0.0)});
+    else if (!(c.real(9, "S", 0.5) >= 0 && c.real(9, "S", 0.5) <= 1))
+      c.fail(9, "S", "expected 0 <= S <= 1 (the spring's place from GA to GB)");
+    if ((point - xa).norm() > 0 || (point - xb).norm() > 0) bush->set_arms(point - xa, point - xb);
+    return bush;
   }
 
   std::shared_ptr<const Element> node_mass(const Card& c) const {

@@ -413,3 +413,45 @@ TEST(NastranDecks, D12011aCondensedBeamHasNastransModes) {
 
 }  // namespace
 }  // namespace rubdyn
+
+namespace rubdyn {
+namespace {
+
+// A CBUSH between grids 2 m apart, its spring at S along GA → GB: grid 1 clamped, a tip load F
+// at grid 2. Rigid arms carry the load to the spring: the tip moves F/k_y + F a² / k_rz
+// sideways (a = (1 − S) L, the arm from the spring to the tip) and turns F a / k_rz.
+TEST(NastranBush, ACbushBetweenGridsApartActsAtItsSpringPoint) {
+  const double ky = 2e6, kz = 3e6, kry = 4e5, krz = 5e5, f = 100.0, length = 2.0;
+  const auto deck = [&](const std::string& s, const std::string& force) {
+    return "SOL 101\nCEND\nSPC = 1\nLOAD = 7\nBEGIN BULK\nGRID,1,,0.,0.,0.\nGRID,2,,2.,0.,0.\n"
+           "CONM2,20,2,,1.\n,1.,,1.,,,1.\nSPC1,1,123456,1\nCBUSH,10,11,1,2,,,,0\n," +
+           s + "\nPBUSH,11,K,1.+7,2.+6,3.+6,1.+5,4.+5,5.+5\n" + force + "ENDDATA\n";
+  };
+  for (double s : {0.5, 0.0, 0.25}) {
+    SCOPED_TRACE(s);
+    const double a = (1 - s) * length;
+    const NastranImport y = import_nastran_string(
+        deck(fmt::format("{:.2f}", s), "FORCE,7,2,,100.,0.,1.,0.\n"), "bush.bdf", UnitSystem::SI);
+    Vector fy = Vector::Zero(y.model.dof_count());
+    for (const NodalLoad& l : y.load_sets.at(7)) fy[l.dof] += l.value;
+    const Vector q = static_deflection(y.model, build_linear_system(y.model), fy);
+    EXPECT_NEAR(q[global_dof(1, Dof::Uy)], f / ky + f * a * a / krz, 1e-12);
+    EXPECT_NEAR(q[global_dof(1, Dof::Rz)], f * a / krz, 1e-12);
+    const NastranImport z = import_nastran_string(
+        deck(fmt::format("{:.2f}", s), "FORCE,7,2,,100.,0.,0.,1.\n"), "bush.bdf", UnitSystem::SI);
+    Vector fz = Vector::Zero(z.model.dof_count());
+    for (const NodalLoad& l : z.load_sets.at(7)) fz[l.dof] += l.value;
+    const Vector qz = static_deflection(z.model, build_linear_system(z.model), fz);
+    EXPECT_NEAR(qz[global_dof(1, Dof::Uz)], f / kz + f * a * a / kry, 1e-12);
+    EXPECT_NEAR(qz[global_dof(1, Dof::Ry)], -f * a / kry, 1e-12);
+    // Written as TOML, the support keeps its spring point.
+    const std::string toml = model_to_toml(y.model, "bush.bdf");
+    EXPECT_NE(toml.find("spring_point = ["), std::string::npos);
+    const RotorModel back = read_model_string(toml, "bush.toml");
+    EXPECT_LE(SparseMatrix(assemble(back).stiffness - assemble(y.model).stiffness).norm(),
+              1e-9 * assemble(y.model).stiffness.norm());
+  }
+}
+
+}  // namespace
+}  // namespace rubdyn

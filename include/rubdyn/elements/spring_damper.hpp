@@ -64,6 +64,13 @@ class SpringDamper final : public Element {
   const std::optional<SupportFuse>& fuse() const { return fuse_; }
   void set_fuse(SupportFuse fuse);
   const SupportSpeedTable& speed_table() const { return table_; }
+  /// The spring's point p apart from its two nodes (a CBUSH between grids apart): rigid arms
+  /// r_a = p − x_a and r_b = p − x_b (length, rotor frame) carry each node's motion to p, where
+  /// the coefficients act on the difference, d = T_a q_a − T_b q_b with T = [I −S(r); 0 I]
+  /// (u_p = u + θ × r). Throws ModelError on a grounded support or a non-finite arm.
+  void set_arms(const Eigen::Vector3d& arm_a, const Eigen::Vector3d& arm_b);
+  /// The arms (set_arms); none: the coefficients act at the nodes themselves.
+  const std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& arms() const { return arms_; }
   /// K_e and C_e at the speed Ω (rad/s); those of stiffness() and damping() without a table.
   Matrix stiffness_at(double speed) const;
   Matrix damping_at(double speed) const;
@@ -75,6 +82,7 @@ class SpringDamper final : public Element {
   SupportCoefficients coefficients_;
   SupportSpeedTable table_;
   std::optional<SupportFuse> fuse_;
+  std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> arms_;
   std::string name_;
 };
 
