@@ -8,6 +8,7 @@
 #include <map>
 #include <string>
 
+#include "io/detail/large_field.hpp"
 #include "io/detail/nastran_interaction_cards.hpp"
 #include "rubdyn/analysis/guyan_reduction.hpp"
 #include "rubdyn/analysis/linear_system.hpp"
@@ -16,20 +17,8 @@
 namespace rubdyn {
 namespace {
 
-// A large-field real: 16 columns, with as many digits as fit once the exponent is written as
-// NASTRAN allows, without its letter ("1.23456789012+5": 12 or 13 significant digits).
-std::string real16(double v) {
-  if (!std::isfinite(v)) throw ModelError(fmt::format("a matrix entry {} has no NASTRAN form", v));
-  if (v == 0) return fmt::format("{:<16}", "0.");
-  for (int digits = 15;; --digits) {
-    std::string s = fmt::format("{:.{}E}", v, digits);
-    const auto e = s.find('E');
-    const int exponent = std::stoi(s.substr(e + 1));
-    s = s.substr(0, e) + (exponent < 0 ? "-" : "+") + std::to_string(std::abs(exponent));
-    if (s.size() <= 16) return fmt::format("{:<16}", s);
-  }
-}
-std::string int16(long long v) { return fmt::format("{:<16d}", v); }
+using bulk::large_integer;
+using bulk::large_real;
 
 // NASTRAN's component digit of a model DOF, in the global frame (ux → 1 … rz → 6).
 int component(Index dof, RotorAxis axis) {
@@ -141,8 +130,8 @@ class Writer {
       if (!written_[i]) continue;
       const Node& n = model_.nodes()[i];
       const Eigen::Vector3d p = to_global(model_.rotor_axis(), Eigen::Vector3d(n.x, n.y, n.z));
-      out_ += fmt::format("GRID*   {}{}{}{}\n*       {}\n", int16(n.id), int16(0), real16(p.x()),
-                          real16(p.y()), real16(p.z()));
+      out_ += fmt::format("GRID*   {}{}{}{}\n*       {}\n", large_integer(n.id), large_integer(0),
+                          large_real(p.x()), large_real(p.y()), large_real(p.z()));
     }
   }
 
@@ -195,12 +184,14 @@ class Writer {
       for (SparseMatrix::InnerIterator it(m, col); it; ++it) {
         // One triangle in NASTRAN's order of (grid, component), whatever the rotor frame's.
         if (symmetric && order(it.row()) > order(col)) continue;
-        entries += fmt::format("*       {}{}{}\n", int16(id(it.row() / kDofsPerNode)),
-                               int16(component(it.row(), model_.rotor_axis())), real16(it.value()));
+        entries += fmt::format("*       {}{}{}\n", large_integer(id(it.row() / kDofsPerNode)),
+                               large_integer(component(it.row(), model_.rotor_axis())),
+                               large_real(it.value()));
       }
       if (entries.empty()) continue;
       out += fmt::format("DMIG*   {}{}{}\n", fmt::format("{:<16}", name),
-                         int16(id(col / kDofsPerNode)), int16(component(col, model_.rotor_axis())));
+                         large_integer(id(col / kDofsPerNode)),
+                         large_integer(component(col, model_.rotor_axis())));
       out += entries;
     }
     return out;

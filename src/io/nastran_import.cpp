@@ -1285,17 +1285,10 @@ class Importer {
       InteractionSpec spec;
       spec.name = fmt::format("cgap_{}", c.integer(1, "EID"));
       spec.node = grids_[static_cast<std::size_t>(a)].id;
-      int axes = 0, held = 0;
-      for (int d = 0; d < 3; ++d) {
-        if (g.direction[d] == 0) continue;
-        ++axes;
-        held += std::binary_search(fixed.begin(), fixed.end(), global_dof(b, static_cast<Dof>(d)));
-      }
-      if (held != 0 && held != axes)
-        c.fail(4, "GB",
-               "GB is held along some of the gap's directions only: hold it along all (a rigid "
-               "stop) or none");
-      if (held == 0) spec.case_node = grids_[static_cast<std::size_t>(b)].id;
+      std::vector<Dof> along;
+      for (int d = 0; d < 3; ++d)
+        if (g.direction[d] != 0) along.push_back(static_cast<Dof>(d));
+      spec.case_node = housing(c, 4, b, along, fixed, "along the gap's axis");
       spec.parameters = g;
       out.push_back(std::move(spec));
     }
@@ -1411,11 +1404,26 @@ class Importer {
   // clearance, TABU the friction against time, RADIUS the shaft's for the friction torque.
   // rubdyn's friction opposes the spin, as NASTRAN's positive coefficient does for a rotor
   // turning positively about the plane's normal.
+  // A gap's housing grid `gb` (the card's `field`): its case node, unless it is held along every
+  // one of the gap's `directions` — then ground, a rigid casing or stop. Held along some only
+  // is an error at the card. `fixed` is ascending.
+  std::optional<int> housing(const Card& c, std::size_t field, Index gb,
+                             const std::vector<Dof>& directions, const std::vector<Index>& fixed,
+                             std::string_view where) const {
+    std::size_t held = 0;
+    for (Dof d : directions)
+      held += std::binary_search(fixed.begin(), fixed.end(), global_dof(gb, d)) ? 1 : 0;
+    if (held == directions.size()) return std::nullopt;
+    if (held > 0)
+      c.fail(field, "GB",
+             fmt::format("the housing grid is held in some directions {} only: hold it in all "
+                         "(a rigid casing or stop) or none",
+                         where));
+    return grids_[static_cast<std::size_t>(gb)].id;
+  }
+
   // A housing clamped in the plane is a rigid casing (no case node).
   std::vector<InteractionSpec> radial_gaps(const std::vector<Index>& fixed) {
-    const auto is_fixed = [&](Index dof) {
-      return std::find(fixed.begin(), fixed.end(), dof) != fixed.end();
-    };
     std::vector<InteractionSpec> out;
     const std::optional<int> set = selected_set("NONLINEAR");
     std::set<std::string> names;
@@ -1495,13 +1503,7 @@ class Importer {
         if (p.radius > 0) gap_dofs_.insert(global_dof(node, Dof::Rz));
       }
       spec.node = grids_[static_cast<std::size_t>(a)].id;
-      const int held =
-          (is_fixed(global_dof(b, Dof::Ux)) ? 1 : 0) + (is_fixed(global_dof(b, Dof::Uy)) ? 1 : 0);
-      if (held == 1)
-        c.fail(3, "GB",
-               "the housing grid is held in one direction of the plane only: hold both (a "
-               "rigid casing) or neither");
-      if (held == 0) spec.case_node = grids_[static_cast<std::size_t>(b)].id;
+      spec.case_node = housing(c, 3, b, {Dof::Ux, Dof::Uy}, fixed, "in the gap's plane");
       spec.parameters = p;
       out.push_back(std::move(spec));
     }

@@ -7,35 +7,11 @@
 
 #include <Eigen/Geometry>
 
+#include "io/detail/large_field.hpp"
 #include "rubdyn/core/error.hpp"
 
 namespace rubdyn::bulk {
 namespace {
-
-// A large-field real: 16 columns, 12-13 significant digits without the exponent's letter.
-std::string real16(double v) {
-  if (!std::isfinite(v)) throw ModelError(fmt::format("{} has no NASTRAN form", v));
-  if (v == 0) return fmt::format("{:<16}", "0.");
-  for (int digits = 15;; --digits) {
-    std::string s = fmt::format("{:.{}E}", v, digits);
-    const auto e = s.find('E');
-    const int exponent = std::stoi(s.substr(e + 1));
-    s = s.substr(0, e) + (exponent < 0 ? "-" : "+") + std::to_string(std::abs(exponent));
-    if (s.size() <= 16) return fmt::format("{:<16}", s);
-  }
-}
-std::string int16(long long v) { return fmt::format("{:<16d}", v); }
-std::string text16(const std::string& s) { return fmt::format("{:<16}", s); }
-
-// A large-field card: its name and fields 1 … n, four a line, '*' continuations.
-std::string card(const std::string& name, const std::vector<std::string>& fields) {
-  std::string out = fmt::format("{:<8}", name + "*");
-  for (std::size_t k = 0; k < fields.size(); ++k) {
-    if (k > 0 && k % 4 == 0) out += "\n*       ";
-    out += fields[k].empty() ? std::string(16, ' ') : fields[k];
-  }
-  return out + "\n";
-}
 
 class Writer {
  public:
@@ -75,7 +51,8 @@ class Writer {
     const Eigen::Vector3d p = to_global(model_.rotor_axis(), Eigen::Vector3d(n.x, n.y, n.z));
     const int id = next_grid_++;
     out_.bulk += fmt::format("$ the rigid casing of \"{}\"\n", s.name);
-    out_.bulk += card("GRID", {int16(id), "", real16(p.x()), real16(p.y()), real16(p.z())});
+    out_.bulk += large_card(
+        "GRID", {large_integer(id), "", large_real(p.x()), large_real(p.y()), large_real(p.z())});
     out_.clamped.push_back(id);
     return id;
   }
@@ -87,13 +64,14 @@ class Writer {
     const int cid = ++systems_, eid = element_++;
     out_.bulk += fmt::format("$ gap element \"{}\"\n", s.name);
     out_.bulk +=
-        card("CORD2R", {int16(cid), "", real16(0), real16(0), real16(0), real16(z.x()),
-                        real16(z.y()), real16(z.z()), real16(x.x()), real16(x.y()), real16(x.z())});
+        large_card("CORD2R", {large_integer(cid), "", large_real(0), large_real(0), large_real(0),
+                              large_real(z.x()), large_real(z.y()), large_real(z.z()),
+                              large_real(x.x()), large_real(x.y()), large_real(x.z())});
     const int gb = housing(s);
-    out_.bulk +=
-        card("CGAP", {int16(eid), int16(eid), int16(s.node), int16(gb), "", "", "", int16(cid)});
-    out_.bulk += card("PGAP", {int16(eid), real16(g.opening), "", real16(g.closed_stiffness),
-                               real16(g.open_stiffness)});
+    out_.bulk += large_card("CGAP", {large_integer(eid), large_integer(eid), large_integer(s.node),
+                                     large_integer(gb), "", "", "", large_integer(cid)});
+    out_.bulk += large_card("PGAP", {large_integer(eid), large_real(g.opening), "",
+                                     large_real(g.closed_stiffness), large_real(g.open_stiffness)});
   }
 
   void radial_gap(const InteractionSpec& s, const RadialGapParameters& p) {
@@ -111,9 +89,10 @@ class Writer {
     out_.bulk += fmt::format("$ radial gap \"{}\"\n", s.name);
     const RotorAxis a = model_.rotor_axis();
     const std::string plane = a == RotorAxis::X ? "YZ" : a == RotorAxis::Y ? "ZX" : "XY";
-    out_.bulk +=
-        card("NLRGAP", {int16(kNonlinearSet), int16(s.node), int16(gb), text16(plane),
-                        int16(p.force_table ? -k : k), int16(g), int16(u), real16(p.radius)});
+    out_.bulk += large_card(
+        "NLRGAP", {large_integer(kNonlinearSet), large_integer(s.node), large_integer(gb),
+                   large_text(plane), large_integer(p.force_table ? -k : k), large_integer(g),
+                   large_integer(u), large_real(p.radius)});
     if (p.force_table)
       table(k, p.force_table->knots(), p.force_table->values(), extended(*p.force_table));
     else
@@ -136,14 +115,20 @@ class Writer {
   }
 
   void table(int id, const std::vector<double>& x, const std::vector<double>& y, bool extend) {
-    std::vector<std::string> fields = {
-        int16(id), text16("LINEAR"), text16("LINEAR"), int16(extend ? 0 : 1), "", "", "", ""};
+    std::vector<std::string> fields = {large_integer(id),
+                                       large_text("LINEAR"),
+                                       large_text("LINEAR"),
+                                       large_integer(extend ? 0 : 1),
+                                       "",
+                                       "",
+                                       "",
+                                       ""};
     for (std::size_t i = 0; i < x.size(); ++i) {
-      fields.push_back(real16(x[i]));
-      fields.push_back(real16(y[i]));
+      fields.push_back(large_real(x[i]));
+      fields.push_back(large_real(y[i]));
     }
-    fields.push_back(text16("ENDT"));
-    out_.bulk += card("TABLED1", fields);
+    fields.push_back(large_text("ENDT"));
+    out_.bulk += large_card("TABLED1", fields);
   }
 
   const RotorModel& model_;
