@@ -27,6 +27,7 @@
 #include "rubdyn/io/section_forces_output.hpp"
 #include "rubdyn/io/static_output.hpp"
 #include "rubdyn/io/study_reader.hpp"
+#include "rubdyn/model/assembly.hpp"
 #include "rubdyn/study/analyses.hpp"
 #include "rubdyn/study/run_size.hpp"
 #include "speed_list.hpp"
@@ -96,13 +97,20 @@ int run_check(const std::string& path, const std::optional<std::string>& units, 
                model.nodes().size(), model.dof_count(), bytes_text(estimate_system_bytes(model)));
   const LinearRotorSystem sys = build_linear_system(model);
   const UnitNames u = unit_names(model.units());
-  Vector ones = Vector::Zero(sys.size());
-  for (Index i = 0; i < sys.size(); i += kDofsPerNode) ones[i] = 1.0;
+  // The translational mass: Σ M over each direction's DOFs of the unconstrained model (a fixed
+  // or omitted direction holds none), the largest of the three, as NASTRAN's GRDPNT weighs it.
+  const SparseMatrix mass = assemble(model).mass;
+  double total_mass = 0;
+  for (int d = 0; d < 3; ++d) {
+    Vector ones = Vector::Zero(mass.rows());
+    for (Index i = d; i < mass.rows(); i += kDofsPerNode) ones[i] = 1.0;
+    total_mass = std::max(total_mass, ones.dot(mass * ones));
+  }
   screen.print("{}: \"{}\" is valid\n", path, model.name());
   screen.print("  units {}; {} nodes, {} elements, {} DOFs in {} independent blocks\n",
                to_string(model.units()), model.nodes().size(), model.elements().size(), sys.size(),
                sys.blocks.size());
-  screen.print("  total mass {:.6g} {}\n", ones.dot(sys.mass * ones), u.mass);
+  screen.print("  total mass {:.6g} {}\n", total_mass, u.mass);
   if (model.rotor_axis() != RotorAxis::Z)
     screen.print("  the rotor runs along global {}: results are given in the global frame\n",
                  to_string(model.rotor_axis()));

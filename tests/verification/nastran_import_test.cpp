@@ -373,6 +373,12 @@ TEST(NastranDecks, D12011aCondensedBeamHasNastransModes) {
   const NastranImport deck = import_nastran_deck(dir + "d12011a.inp", UnitSystem::InLbfS);
   EXPECT_EQ(deck.model.nodes().size(), 11u);  // grids 1, 11, ..., 101
   EXPECT_EQ(deck.solution, "12");
+  // The condensed model keeps the whole mass along z: NASTRAN's grid point weight, 10.005046
+  // (the beam's 0.005046 and the CONM2's 10).
+  const SparseMatrix mass = assemble(deck.model).mass;
+  Vector along_z = Vector::Zero(mass.rows());
+  for (Index i = static_cast<Index>(Dof::Uz); i < mass.rows(); i += kDofsPerNode) along_z[i] = 1;
+  EXPECT_NEAR(along_z.dot(mass * along_z), 10.005046, 1e-9);
   std::ifstream in(dir + "expected.json");
   const nlohmann::json expected = nlohmann::json::parse(in);
   ModalOptions o;
