@@ -423,7 +423,11 @@ void read_supports(TableReader& root, const NodeTable& nodes,
         const Node& node = nodes.nodes[static_cast<std::size_t>(n)];
         return Vector3(node.x, node.y, node.z);
       };
-      support->set_arms(point - at(ends[0]), point - at(ends[1]));
+      try {
+        support->set_arms(point - at(ends[0]), point - at(ends[1]));
+      } catch (const ModelError& e) {
+        t.fail("spring_point", e.what());
+      }
     }
     // A load-reduction device: `fuse_load`, with `fuse_residual` and `fuse_time`.
     if (t.has("fuse_load")) {

@@ -82,30 +82,27 @@ std::string supports_csv(const RotorModel& model, const TransientResult& r) {
 std::string interactions_csv(const RotorModel& model, const TransientResult& r) {
   const UnitNames u = unit_names(model.units());
   const std::string F = u.force, M = u.moment, L = u.length;
-  const std::pair<const char*, std::string> columns[] = {{"fx", F},
-                                                         {"fy", F},
-                                                         {"fz", F},
-                                                         {"mx", M},
-                                                         {"my", M},
-                                                         {"mz", M},
-                                                         {"in_plane_force", F},
-                                                         {"contacts", ""},
-                                                         {"max_penetration", L},
-                                                         {"dissipated_power", F + "*" + L + "/s"},
-                                                         {"rub_work", F + "*" + L},
-                                                         {"gyro_m?", M},
-                                                         {"gyro_m?", M}};
   // The gyroscopic moment's two columns are about the rotor frame's x and y: named globally.
-  const std::string gyro[] = {fmt::format("gyro_m{}", "xyz"[global_axis(model.rotor_axis(), 0)]),
-                              fmt::format("gyro_m{}", "xyz"[global_axis(model.rotor_axis(), 1)])};
+  const RotorAxis axis = model.rotor_axis();
+  const std::pair<std::string, std::string> columns[] = {
+      {"fx", F},
+      {"fy", F},
+      {"fz", F},
+      {"mx", M},
+      {"my", M},
+      {"mz", M},
+      {"in_plane_force", F},
+      {"contacts", ""},
+      {"max_penetration", L},
+      {"dissipated_power", F + "*" + L + "/s"},
+      {"rub_work", F + "*" + L},
+      {fmt::format("gyro_m{}", "xyz"[global_axis(axis, 0)]), M},
+      {fmt::format("gyro_m{}", "xyz"[global_axis(axis, 1)]), M}};
   std::string out = "time_s";
   for (const auto& h : r.interactions)
-    for (std::size_t k = 0; k < std::size(columns); ++k) {
-      const auto& [c, unit] = columns[k];
-      const std::string name = k + 2 >= std::size(columns) ? gyro[k + 2 - std::size(columns)] : c;
-      out += unit.empty() ? fmt::format(",{}_{}", h.name, name)
-                          : fmt::format(",{}_{}_{}", h.name, name, unit);
-    }
+    for (const auto& [c, unit] : columns)
+      out += unit.empty() ? fmt::format(",{}_{}", h.name, c)
+                          : fmt::format(",{}_{}_{}", h.name, c, unit);
   out += "\n";
   for (std::size_t k = 0; k < r.time.size(); ++k) {
     append_format(out, "{:.10g}", r.time[k]);

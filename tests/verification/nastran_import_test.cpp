@@ -425,7 +425,8 @@ namespace {
 
 // A CBUSH between grids 2 m apart, its spring at S along GA → GB: grid 1 clamped, a tip load F
 // at grid 2. Rigid arms carry the load to the spring: the tip moves F/k_y + F a² / k_rz
-// sideways (a = (1 − S) L, the arm from the spring to the tip) and turns F a / k_rz.
+// sideways (a = (1 − S) L, the arm from the spring to the tip) and turns F a / k_rz. The
+// displacements are about 1e-4 m and the solve is direct: 1e-12 m is round-off, 1e-8 of them.
 TEST(NastranBush, ACbushBetweenGridsApartActsAtItsSpringPoint) {
   const double ky = 2e6, kz = 3e6, kry = 4e5, krz = 5e5, f = 100.0, length = 2.0;
   const auto deck = [&](const std::string& s, const std::string& force) {
