@@ -26,8 +26,10 @@ GuyanReduction guyan_reduce(const RotorModel& model, const LinearRotorSystem& sy
       if (on_boundary[static_cast<std::size_t>(dof)])
         throw ModelError(fmt::format("boundary node {} is given twice", id));
       if (std::binary_search(model.dependent_dofs().begin(), model.dependent_dofs().end(), dof))
-        throw ModelError(fmt::format(
-            "boundary node {} follows a rigid link: give the link's independent node", id));
+        throw ModelError(
+            fmt::format("boundary node {} follows a rigid link or constraint ({}): "
+                        "keep the DOFs it follows instead",
+                        id, model.describe_dof(dof)));
       if (is_eliminated(dof)) continue;
       on_boundary[static_cast<std::size_t>(dof)] = true;
       out.dofs.push_back(dof);
@@ -81,10 +83,9 @@ RotorModel condensed_model(const RotorModel& model, const std::vector<Index>& ke
           fmt::format("a {} element spins: a condensed model would lose its "
                       "gyroscopic terms",
                       e->kind()));
-  if (!model.rigid_links().empty())
-    throw ModelError(
-        "a model with rigid links is not condensed here: its links would cross "
-        "the boundary");
+  // Rigid links and constraints are in the system's matrices (Pᵀ K P): their dependent DOFs may
+  // be condensed out with the interior, never kept (guyan_reduce refuses a boundary node that
+  // has one), so the condensed model needs none of its own.
   const GuyanReduction r = guyan_reduce(model, build_linear_system(model), kept);
   // The reduced matrices on the kept nodes' 6 DOFs each (zero on their fixed DOFs).
   std::vector<Index> position(static_cast<std::size_t>(model.dof_count()), -1);

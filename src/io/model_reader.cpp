@@ -693,6 +693,32 @@ std::vector<RigidLink> read_rigid_links(TableReader& root, const NodeTable& node
   return out;
 }
 
+// Linear constraints (NASTRAN's MPC): the DOF `dof` of `node` is Σ factor × (the terms' DOFs),
+// each DOF named in the global frame.
+std::vector<LinearConstraint> read_constraints(TableReader& root, const NodeTable& nodes) {
+  std::vector<LinearConstraint> out;
+  for (TableReader t : root.table_array("constraint")) {
+    LinearConstraint c;
+    c.name = t.context();
+    c.dependent = global_dof(node_ref(t, "node", t.integer("node"), nodes),
+                             read_dof_name(t, "dof", t.string("dof"), nodes.axis));
+    if (!t.has("terms"))
+      t.fail("terms",
+             "missing: expected the DOFs it follows, [{node = ..., dof = ..., factor = ...}, ...] "
+             "(a DOF held at zero is a [[fixed]])");
+    for (TableReader term : t.table_array("terms")) {
+      const Index dof = global_dof(node_ref(term, "node", term.integer("node"), nodes),
+                                   read_dof_name(term, "dof", term.string("dof"), nodes.axis));
+      if (dof == c.dependent) term.fail("dof", "this is the constraint's own DOF");
+      c.terms.emplace_back(dof, term.number("factor"));
+      term.finish();
+    }
+    t.finish();
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
 std::vector<Index> read_fixed(TableReader& root, const NodeTable& nodes) {
   std::set<Index> fixed;
   for (TableReader t : root.table_array("fixed")) {
@@ -764,6 +790,7 @@ RotorModel read_model(TableReader& root) {
   read_superelements(root, nodes, elements);
   const std::vector<Index> fixed = read_fixed(root, nodes);
   const std::vector<RigidLink> links = read_rigid_links(root, nodes);
+  const std::vector<LinearConstraint> constraints = read_constraints(root, nodes);
   // No default: an undamped model is a choice a loads analysis should state.
   if (!root.has("damping"))
     root.fail("damping",
@@ -776,15 +803,17 @@ RotorModel read_model(TableReader& root) {
   // alone leaves its rotations massless), unless each of its DOFs is fixed or held by a spring
   // (a node of springs only, as a NASTRAN deck's scalar springs make: massless, like a massless
   // shaft's nodes).
-  // The model is made first: the rigid links' rules across tables (a fixed dependent DOF, a
-  // loop) are reported at [[rigid_link]].
+  // The model is made first: the rules of rigid links and constraints across tables (a fixed
+  // dependent DOF, a loop) are reported at [[rigid_link]] or [[constraint]].
   const auto made = [&]() {
     try {
       return RotorModel(name, units, nodes.nodes, std::move(elements), damping,
-                        std::move(spools.spools), fixed, links, nodes.axis);
+                        std::move(spools.spools), fixed, links, nodes.axis, constraints);
     } catch (const ModelError& e) {
-      if (links.empty()) throw;
-      root.fail("rigid_link", e.what());
+      if (links.empty() && constraints.empty()) throw;
+      const bool in_constraint =
+          std::string_view(e.what()).find("constraint[") != std::string::npos;
+      root.fail(in_constraint || links.empty() ? "constraint" : "rigid_link", e.what());
     }
   }();
   // A dependent DOF follows its link; the others see the mass and stiffness the links gather

@@ -60,6 +60,7 @@ class Writer {
     for (const auto& e : model_.elements()) element(*e);
     fixed();
     rigid_links();
+    constraints();
     damping();
     return out_;
   }
@@ -294,6 +295,20 @@ class Writer {
       for (Dof c : link.components) dofs.push_back(fmt::format("\"{}\"", dof(c)));
       out_ += fmt::format("\n[[rigid_link]]\nnode = {}\nnodes = [{}]\ndofs = [{}]\n",
                           id(link.independent), fmt::join(ids, ", "), fmt::join(dofs, ", "));
+    }
+  }
+
+  void constraints() {
+    for (const LinearConstraint& c : model_.constraints()) {
+      std::vector<std::string> terms;
+      for (const auto& [dof, factor] : c.terms)
+        terms.push_back(
+            fmt::format("{{node = {}, dof = \"{}\", factor = {}}}", id(dof / kDofsPerNode),
+                        this->dof(static_cast<Dof>(dof % kDofsPerNode)), number(factor)));
+      out_ +=
+          fmt::format("\n[[constraint]]  # {}\nnode = {}\ndof = \"{}\"\nterms = [\n  {}\n]\n",
+                      c.name, id(c.dependent / kDofsPerNode),
+                      dof(static_cast<Dof>(c.dependent % kDofsPerNode)), fmt::join(terms, ",\n  "));
     }
   }
 

@@ -64,7 +64,10 @@ class Writer {
     header(dmigs, contacts);
     grids();
     constraints(contacts.clamped);
-    if (options_.boundary.empty()) links();  // a condensed model's links are in its matrices
+    if (options_.boundary.empty()) {  // a condensed model's links are in its matrices
+      links();
+      multipoint_constraints();
+    }
     out_ += contacts.bulk;
     for (const auto& [key, text] : dmigs) out_ += text;
     out_ += "ENDDATA\n";
@@ -84,7 +87,7 @@ class Writer {
         "$ Its matrices are DMIG{}.\n"
         "$ To INCLUDE the bulk data in another deck, give its case control the lines below too\n"
         "$ (and PARAM,AUTOSPC,NO: the model's own fixed DOFs are SPC set 1).\n"
-        "SOL 103\nCEND\n{}",
+        "SOL 103\nCEND\n{}{}",
         model_.name(), options_.source.empty() ? "" : " (from " + options_.source + ")",
         to_string(model_.units()),
         options_.speed != 0
@@ -97,7 +100,8 @@ class Writer {
                     model_.fixed_dofs().begin(), model_.fixed_dofs().end(),
                     [&](Index d) { return written_[static_cast<std::size_t>(d / kDofsPerNode)]; })
             ? "SPC = 1\n"
-            : "");
+            : "",
+        options_.boundary.empty() && !model_.constraints().empty() ? "MPC = 1\n" : "");
     if (!options_.interactions.empty())
       out_.insert(out_.find("SOL 103"),
                   "$ Its gaps (CGAP, NLRGAP) act in a nonlinear transient (SOL 129 or 400, with\n"
@@ -165,6 +169,24 @@ class Writer {
         out_ += "," + fields[k];
       }
       out_ += "\n";
+    }
+  }
+
+  // MPC set 1: each constraint as u_d − Σ c_j u_j = 0, the dependent DOF first; G C A triplets
+  // in fields 2-4 and 5-7 of each line (field 1 of a continuation blank).
+  void multipoint_constraints() {
+    for (const LinearConstraint& c : model_.constraints()) {
+      std::vector<std::pair<Index, double>> terms = {{c.dependent, 1.0}};
+      for (const auto& [dof, factor] : c.terms) terms.emplace_back(dof, -factor);
+      std::vector<std::string> fields = {large_integer(1)};
+      for (std::size_t k = 0; k < terms.size(); ++k) {
+        const std::size_t at = 8 * (k / 2) + 3 * (k % 2) + 2;  // G's field (1-based)
+        fields.resize(at + 2);
+        fields[at - 1] = large_integer(id(terms[k].first / kDofsPerNode));
+        fields[at] = large_integer(component(terms[k].first, model_.rotor_axis()));
+        fields[at + 1] = large_real(terms[k].second);
+      }
+      out_ += bulk::large_card("MPC", fields);
     }
   }
 

@@ -14,6 +14,7 @@
 
 #include "io/detail/bulk_data.hpp"
 #include "io/detail/dmig.hpp"
+#include "io/detail/nastran_constraints.hpp"
 #include "io/detail/nastran_dynamic_loads.hpp"
 #include "rubdyn/analysis/guyan_reduction.hpp"
 #include "rubdyn/elements/frame_beam.hpp"
@@ -33,9 +34,9 @@ using bulk::Card;
 const std::set<std::string> kIgnoredCards = {"MDLPRM", "EIGRL", "EIGR", "ENDDATA"};
 
 // Cards an importer of rotor system models should read, not read yet: their error says so.
-const std::set<std::string> kPlannedCards = {"RBE3",   "ROTORD", "RSPINT", "UNBALNC", "ASET1",
-                                             "MPC",    "SPOINT", "BEAMOR", "GRAV",    "LOAD",
-                                             "PBUSHT", "CBEND",  "OMIT",   "ASET"};
+const std::set<std::string> kPlannedCards = {"ROTORD", "RSPINT", "UNBALNC", "ASET1",
+                                             "SPOINT", "BEAMOR", "GRAV",    "LOAD",
+                                             "PBUSHT", "CBEND",  "OMIT",    "ASET"};
 
 struct GridEntry {
   int id;
@@ -95,11 +96,13 @@ class Importer {
       nodes.push_back({g.id, g.position.z(), g.position.x(), g.position.y()});
     const std::string name = std::filesystem::path(deck_.path).stem().string();
     std::vector<RigidLink> links = rigid_links();
+    const std::vector<LinearConstraint> constraints = linear_constraints(fixed, links);
     std::vector<InteractionSpec> gap_elements = gaps(fixed);
     for (InteractionSpec& g : radial_gaps(fixed)) gap_elements.push_back(std::move(g));
     std::vector<Spool> spools = rotors(elements);
-    if (autospc_) auto_constrain(nodes, elements, links, fixed);
-    NastranImport out{model(name, nodes, elements, fixed, links, spools), {}, {}, {}, {}};
+    if (autospc_) auto_constrain(nodes, elements, links, constraints, fixed);
+    NastranImport out{
+        model(name, nodes, elements, fixed, links, constraints, spools), {}, {}, {}, {}};
     out.notes = std::move(notes_);
     out.solution = deck_.solution;
     out.load_sets = read_loads();
@@ -133,12 +136,14 @@ class Importer {
   RotorModel model(const std::string& name, const std::vector<Node>& nodes,
                    const std::vector<std::shared_ptr<const Element>>& elements,
                    const std::vector<Index>& fixed, const std::vector<RigidLink>& links,
+                   const std::vector<LinearConstraint>& constraints,
                    const std::vector<Spool>& spools) const {
     try {
       // GE's damping takes W4 as the reference frequency of every loss factor.
       const DampingSpec damping = material_ge_.empty() ? DampingSpec(NoDamping{})
                                                        : DampingSpec(StructuralDamping{0.0, w4_});
-      return RotorModel(name, units_, nodes, elements, damping, spools, fixed, links, axis_);
+      return RotorModel(name, units_, nodes, elements, damping, spools, fixed, links, axis_,
+                        constraints);
     } catch (const ModelError& e) {
       throw InputError({deck_.path, 0, 0}, "", e.what());
     }
@@ -152,10 +157,10 @@ class Importer {
     static const std::set<std::string> kProperties = {"PBAR",  "PBEAM", "PROD", "PTUBE", "PBUSH",
                                                       "PELAS", "PDAMP", "PGAP", "PBARL", "PBEAML"};
     static const std::set<std::string> kOther = {
-        "GRID",  "MAT1",    "SPC",     "SPC1",   "SPCADD", "PARAM",  "FORCE",  "MOMENT",
-        "DMIG",  "CORD2R",  "CORD1R",  "CORD2C", "CORD1C", "CORD2S", "CORD1S", "RBE2",
-        "TIC",   "TSTEP",   "TSTEPNL", "ROTORG", "RSPINR", "TLOAD1", "TLOAD2", "DAREA",
-        "DLOAD", "TABLED1", "NLRGAP",  "BAROR",  "GRDSET", "OMIT1",  "SUPORT", "TABDMP1"};
+        "GRID",    "MAT1",   "SPC",    "SPC1",   "SPCADD",  "PARAM",  "FORCE",  "MOMENT",  "DMIG",
+        "CORD2R",  "CORD1R", "CORD2C", "CORD1C", "CORD2S",  "CORD1S", "RBE2",   "TIC",     "TSTEP",
+        "TSTEPNL", "ROTORG", "RSPINR", "TLOAD1", "TLOAD2",  "DAREA",  "DLOAD",  "TABLED1", "NLRGAP",
+        "BAROR",   "GRDSET", "OMIT1",  "SUPORT", "TABDMP1", "MPC",    "MPCADD", "RBE3"};
     std::map<std::string, int> ignored;
     for (const Card& c : deck_.cards) {
       const std::string& n = c.name();
@@ -175,7 +180,7 @@ class Importer {
                         n));
       if (n == "DMIG") {
         dmig_[c.text(1)].push_back(&c);
-      } else if (n == "RBE2") {
+      } else if (n == "RBE2" || n == "RBE3") {
         unique(element_ids_, c, "element");
       } else if (n == "CORD2R" || n == "CORD2C" || n == "CORD2S") {
         coordinate_system(c, 1);
@@ -1014,20 +1019,121 @@ class Importer {
 
   // The model DOFs that each grid's held components are. A component of a displacement system
   // (CD) holds its direction: a model DOF when it runs along a basic axis; the three
-  // translations (or rotations) held together hold every direction, whatever the system.
-  std::set<Index> held_dofs(const HeldComponents& held) const {
+  // translations (or rotations) held together hold every direction, whatever the system. One or
+  // two held along skew directions are linear constraints (skew_held_): one held, n·u = 0 solved
+  // for u's largest component; two held, u along the free direction f, u_j = (f_j / f_k) u_k.
+  std::set<Index> held_dofs(const HeldComponents& held) {
     std::set<Index> out;
     for (const auto& [g, components] : held)
-      for (const auto& [c, at] : components) {
-        const int first = c / 3 * 3;
-        if (components.count(first) && components.count(first + 1) && components.count(first + 2)) {
-          out.insert(global_dof(g, static_cast<Dof>(c)));  // the model's DOF of the same index
+      for (int first : {0, 3}) {
+        std::vector<std::pair<int, Held>> in;
+        for (int c = first; c < first + 3; ++c)
+          if (const auto it = components.find(c); it != components.end())
+            in.emplace_back(c, it->second);
+        const bool skew =
+            std::any_of(in.begin(), in.end(), [&](const auto& h) { return !aligned(g, h.first); });
+        if (in.size() == 3 || !skew) {
+          for (const auto& [c, at] : in)
+            out.insert(global_dof(g, in.size() == 3 ? static_cast<Dof>(c) : aligned(g, c)->first));
           continue;
         }
-        const std::optional<std::pair<Dof, double>> d = aligned(g, c);
-        if (!d) at.card->fail(at.field, "C", off_axis(g, c));
-        out.insert(global_dof(g, d->first));
+        const auto& [c, at] = in.front();
+        const std::string name = fmt::format(
+            "{} ({}:{}), grid {} component(s) {}", at.card->label(), at.card->where().file,
+            at.card->where().line, grids_[static_cast<std::size_t>(g)].id, c + 1);
+        const auto dof = [&](int k) { return global_dof(g, static_cast<Dof>(first + k)); };
+        if (in.size() == 1) {
+          std::map<Index, double> equation;
+          std::vector<Index> candidates;
+          const Vector3 n = direction(g, c);
+          for (int k = 0; k < 3; ++k) {
+            equation[dof(k)] = n[k];
+            candidates.push_back(dof(k));
+          }
+          skew_held_.push_back(
+              {bulk::solve_for_largest(equation, candidates, name, *at.card, at.field, "C"),
+               at.card});
+          continue;
+        }
+        const Vector3 free = direction(g, in[0].first).cross(direction(g, in[1].first));
+        int k = 0;
+        for (int j = 1; j < 3; ++j)
+          if (std::abs(free[j]) > std::abs(free[k])) k = j;
+        for (int j = 0; j < 3; ++j)
+          if (j != k)
+            skew_held_.push_back({{name, dof(j), {{dof(k), free[j] / free[k]}}}, at.card});
       }
+    return out;
+  }
+
+  // MPC sets (the case control's MPC = n; MPCADD combines sets), RBE3s and the SPCs along skew
+  // directions, as linear constraints; a dependent DOF that is fixed, or dependent in another
+  // constraint or an RBE2, is an error at its card. One with no term (an MPC of one term) holds
+  // its DOF: it joins `fixed`.
+  std::vector<LinearConstraint> linear_constraints(std::vector<Index>& fixed,
+                                                   const std::vector<RigidLink>& links) const {
+    const bulk::ConstraintGrids geometry{
+        [this](const Card& c, std::size_t f, std::string_view what) { return grid(c, f, what); },
+        [this](Index g, int c) { return direction(g, c); },
+        [this](Index g) { return grids_[static_cast<std::size_t>(g)].position; }};
+    std::vector<std::pair<LinearConstraint, const Card*>> made = skew_held_;
+    std::map<int, std::vector<const Card*>> sets;
+    for (const Card& c : deck_.cards)
+      if (c.name() == "MPC" || c.name() == "MPCADD") sets[c.integer(1, "SID")].push_back(&c);
+    const std::optional<int> chosen = selected_set("MPC");
+    if (!chosen && !sets.empty())
+      throw InputError(
+          sets.begin()->second.front()->where(), "MPC",
+          fmt::format("the deck defines MPC set {} but no case control MPC = n chooses one: "
+                      "give the deck with its case control (SOL, CEND, MPC = n, BEGIN BULK)",
+                      sets.begin()->first));
+    std::set<int> seen;
+    std::function<void(int, const SourceLocation&)> add = [&](int sid, const SourceLocation& at) {
+      if (!seen.insert(sid).second) return;
+      const auto it = sets.find(sid);
+      if (it == sets.end())
+        throw InputError(at, "MPC", fmt::format("there is no MPC or MPCADD set {}", sid));
+      for (const Card* c : it->second) {
+        if (c->name() == "MPC") {
+          made.emplace_back(bulk::multipoint_constraint(*c, geometry), c);
+          continue;
+        }
+        for (std::size_t f = 2; f <= c->size(); ++f)
+          if (!c->blank(f)) add(c->integer(f, "S"), c->where());
+      }
+    };
+    if (chosen) {
+      const auto line = std::find_if(deck_.case_control.begin(), deck_.case_control.end(),
+                                     [](const bulk::CaseEntry& e) { return e.key == "MPC"; });
+      add(*chosen, line->where);
+    }
+    for (const Card& c : deck_.cards)
+      if (c.name() == "RBE3")
+        for (LinearConstraint& l : bulk::interpolation_constraints(c, geometry))
+          made.emplace_back(std::move(l), &c);
+
+    std::map<Index, std::string> owner;
+    for (const RigidLink& l : links)
+      for (Index n : l.dependent)
+        for (Dof d : l.components) owner[global_dof(n, d)] = l.name;
+    std::vector<LinearConstraint> out;
+    std::vector<Index> held;
+    for (auto& [l, card] : made) {
+      const std::string dof =
+          fmt::format("grid {} {}", grids_[static_cast<std::size_t>(l.dependent / kDofsPerNode)].id,
+                      global_dof_name(axis_, static_cast<Dof>(l.dependent % kDofsPerNode)));
+      if (std::binary_search(fixed.begin(), fixed.end(), l.dependent))
+        card->fail(fmt::format("{} is held by an SPC: a dependent DOF cannot be", dof));
+      if (const auto it = owner.find(l.dependent); it != owner.end())
+        card->fail(fmt::format("{} is dependent here and in {}", dof, it->second));
+      owner[l.dependent] = card->label();
+      if (l.terms.empty())
+        held.push_back(l.dependent);
+      else
+        out.push_back(std::move(l));
+    }
+    fixed.insert(fixed.end(), held.begin(), held.end());
+    std::sort(fixed.begin(), fixed.end());
     return out;
   }
 
@@ -1050,8 +1156,7 @@ class Importer {
     const Vector3 n = to_global(axis_, direction(g, c));
     return fmt::format(
         "component {} of grid {} runs along ({:.6g}, {:.6g}, {:.6g}) in the basic system (its CD): "
-        "rubdyn reads it only along a basic axis, or, for an SPC, with the other two "
-        "translations (rotations) of the grid",
+        "rubdyn reads a TIC's component only along a basic axis",
         c + 1, grids_[static_cast<std::size_t>(g)].id, n.x(), n.y(), n.z());
   }
 
@@ -1098,10 +1203,18 @@ class Importer {
   // held (a rod's grid rotations, a spring's unconnected directions).
   void auto_constrain(const std::vector<Node>& nodes,
                       const std::vector<std::shared_ptr<const Element>>& elements,
-                      const std::vector<RigidLink>& links, std::vector<Index>& fixed) {
-    // The stiffness as the links leave it (Pᵀ K P): a node held only through an RBE2 is reached;
-    // a dependent DOF is never held (it follows its node).
-    const RotorModel probe("probe", units_, nodes, elements, NoDamping{}, {}, {}, links);
+                      const std::vector<RigidLink>& links,
+                      const std::vector<LinearConstraint>& constraints, std::vector<Index>& fixed) {
+    // The stiffness as the links and constraints leave it (Pᵀ K P): a node held only through an
+    // RBE2, RBE3 or MPC is reached; a dependent DOF is never held (it follows others).
+    const RotorModel probe = [&]() {
+      try {
+        return RotorModel("probe", units_, nodes, elements, NoDamping{}, {}, {}, links, axis_,
+                          constraints);
+      } catch (const ModelError& e) {
+        throw InputError({deck_.path, 0, 0}, "", e.what());
+      }
+    }();
     SparseMatrix k = assemble(probe).stiffness;
     if (probe.constraint_map().size() > 0)
       k = SparseMatrix(probe.constraint_map().transpose()) * k * probe.constraint_map();
@@ -1682,7 +1795,9 @@ class Importer {
   std::map<int, std::pair<const Card*, std::size_t>> scalar_properties_;
   std::vector<GridEntry> grids_;
   std::map<int, Index> grid_index_;
-  HeldComponents permanent_;                // GRID PS
+  HeldComponents permanent_;  // GRID PS
+  // The SPCs held along skew directions (held_dofs), with their cards.
+  std::vector<std::pair<LinearConstraint, const Card*>> skew_held_;
   std::vector<Eigen::Matrix3d> grid_axes_;  // each grid's CD axes (rows) in the model frame
   std::set<Index> displaced_;               // the grids with a CD
 };

@@ -39,7 +39,8 @@ std::string node_ids(const Element& element, const std::vector<Node>& nodes) {
 RotorModel::RotorModel(std::string name, UnitSystem units, std::vector<Node> nodes,
                        std::vector<std::shared_ptr<const Element>> elements, DampingSpec damping,
                        std::vector<Spool> spools, std::vector<Index> fixed_dofs,
-                       std::vector<RigidLink> rigid_links, RotorAxis rotor_axis)
+                       std::vector<RigidLink> rigid_links, RotorAxis rotor_axis,
+                       std::vector<LinearConstraint> constraints)
     : name_(std::move(name)),
       units_(units),
       nodes_(std::move(nodes)),
@@ -48,6 +49,7 @@ RotorModel::RotorModel(std::string name, UnitSystem units, std::vector<Node> nod
       spools_(std::move(spools)),
       fixed_dofs_(std::move(fixed_dofs)),
       rigid_links_(std::move(rigid_links)),
+      constraints_(std::move(constraints)),
       rotor_axis_(rotor_axis) {
   if (nodes_.empty()) throw ModelError("a rotor model needs at least one node");
   check_damping(damping_);
@@ -64,7 +66,7 @@ RotorModel::RotorModel(std::string name, UnitSystem units, std::vector<Node> nod
 }
 
 void RotorModel::build_constraint_map() {
-  if (rigid_links_.empty()) return;
+  if (rigid_links_.empty() && constraints_.empty()) return;
   const auto node_count = static_cast<Index>(nodes_.size());
   // Each dependent DOF's row: coefficients on the independent node's DOFs, u_d = u_i + θ_i × r
   // and θ_d = θ_i, with r = x_d − x_i.
@@ -110,8 +112,35 @@ void RotorModel::build_constraint_map() {
       }
     }
   }
+  for (const LinearConstraint& c : constraints_) {
+    const Index dof = c.dependent;
+    if (dof < 0 || dof >= dof_count())
+      throw ModelError(fmt::format("{}: its dependent DOF {} is outside the model's {} DOFs",
+                                   c.name, dof, dof_count()));
+    if (is_fixed(dof))
+      throw ModelError(
+          fmt::format("{}: {} is fixed; a dependent DOF cannot be", c.name, describe_dof(dof)));
+    if (const auto it = owner.find(dof); it != owner.end())
+      throw ModelError(
+          fmt::format("{} is dependent in both {} and {}", describe_dof(dof), it->second, c.name));
+    owner[dof] = c.name;
+    std::map<Index, double> row;
+    for (const auto& [j, a] : c.terms) {
+      if (j < 0 || j >= dof_count())
+        throw ModelError(fmt::format("{}: a term's DOF {} is outside the model's {} DOFs", c.name,
+                                     j, dof_count()));
+      if (j == dof)
+        throw ModelError(fmt::format("{}: {} is its dependent DOF and one of its terms", c.name,
+                                     describe_dof(dof)));
+      if (!std::isfinite(a))
+        throw ModelError(
+            fmt::format("{}: the coefficient of {} is not finite", c.name, describe_dof(j)));
+      row[j] += a;
+    }
+    rows[dof].assign(row.begin(), row.end());
+  }
   // Chains: a row that names a dependent DOF takes that DOF's row in its place, until none does
-  // (at most one pass per link; more means a loop).
+  // (at most one pass per link or constraint; more means a loop).
   for (std::size_t pass = 0;; ++pass) {
     bool changed = false;
     for (auto& [dof, row] : rows) {
@@ -123,16 +152,16 @@ void RotorModel::build_constraint_map() {
           continue;
         }
         if (sub->first == dof)
-          throw ModelError(
-              fmt::format("the rigid links make {} depend on itself", describe_dof(dof)));
+          throw ModelError(fmt::format("the rigid links and constraints make {} depend on itself",
+                                       describe_dof(dof)));
         for (const auto& [k, b] : sub->second) resolved[k] += a * b;
         changed = true;
       }
       row.assign(resolved.begin(), resolved.end());
     }
     if (!changed) break;
-    if (pass > rigid_links_.size())
-      throw ModelError("the rigid links form a loop: a node depends on itself");
+    if (pass > rigid_links_.size() + constraints_.size())
+      throw ModelError("the rigid links and constraints form a loop: a DOF depends on itself");
   }
   std::vector<Eigen::Triplet<double>> t;
   for (Index k = 0; k < dof_count(); ++k)
@@ -227,7 +256,7 @@ void RotorModel::assign_spools() {
 
 RotorModel RotorModel::with_damping(DampingSpec damping) const {
   return RotorModel(name_, units_, nodes_, elements_, damping, spools_, fixed_dofs_, rigid_links_,
-                    rotor_axis_);
+                    rotor_axis_, constraints_);
 }
 
 Index RotorModel::node_index(int id) const {

@@ -144,8 +144,10 @@ TEST(BadDecks, EachErrorNamesFileLineAndCard) {
     std::string deck, expect;
   } cases[] = {
       {with_line("CFOO,1,2,3"), "bad.bdf:15:1: 'CFOO 1': unknown or unsupported card 'CFOO'"},
+      {with_line("SPOINT,5"), "bad.bdf:15:1: 'SPOINT 5': the SPOINT card is not supported"},
       {with_line("RBE3,5,,1,123456,1.,123,2"),
-       "bad.bdf:15:1: 'RBE3 5': the RBE3 card is not supported"},
+       "bad.bdf:15:1: 'RBE3 5 field 5 (REFC)': the independent grids' components cannot fix the "
+       "reference grid's component 2"},
       {with_line("GRID,2,,5.,0.,0."),
        "bad.bdf:15:1: 'GRID 2 field 2 (ID)': grid 2 is defined "
        "twice (first at bad.bdf:6)"},

@@ -131,10 +131,7 @@ std::string error(const std::string& text) {
 }
 
 TEST(GridDisplacementSystem, WhatItCannotHoldIsAnErrorAtItsCard) {
-  // One skew component held alone is a multipoint constraint.
-  EXPECT_NE(
-      error(mass_on_springs(kSprings + "SPC1,1,1,1\n")).find("component 1 of grid 1 runs along"),
-      std::string::npos);
+  // (One or two skew components held are linear constraints: nastran_constraint_test.cpp.)
   // Held with the two other translations (on two cards), it holds them all: every DOF of the
   // mass is then held.
   EXPECT_NE(error(mass_on_springs(kSprings + "SPC1,1,12,1\nSPC1,1,3,1\n"))

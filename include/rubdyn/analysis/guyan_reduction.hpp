@@ -20,16 +20,17 @@ struct GuyanReduction {
 
 /// Reduces `system` at spin speed Ω (rad/s: K(Ω), and C(Ω) + Ω G in the damping) onto the
 /// free DOFs of `boundary` (node positions). Throws ModelError for a boundary node that follows
-/// a rigid link or is listed twice, or when the interior is not held (K_II singular: a free
-/// part of the model no boundary DOF reaches).
+/// a rigid link or constraint or is listed twice, or when the interior is not held (K_II singular:
+/// a free part of the model no boundary DOF reaches).
 GuyanReduction guyan_reduce(const RotorModel& model, const LinearRotorSystem& system,
                             const std::vector<Index>& boundary, double speed = 0);
 
 /// The model condensed onto `kept` (node positions), at rest: a model of those nodes only, in
 /// that order, their fixed DOFs kept, whose one matrix element (named `name`) holds the reduced
 /// stiffness, mass and damping (the damping model's too: the new model has none of its own).
-/// NASTRAN's OMIT. Throws ModelError for a model whose elements spin (the condensed model would
-/// lose their gyroscopic terms) or that has rigid links, and guyan_reduce's errors.
+/// NASTRAN's OMIT. Rigid links and constraints act through the matrices; a kept node must have
+/// no dependent DOF. Throws ModelError for a model whose elements spin (the condensed model would
+/// lose their gyroscopic terms), and guyan_reduce's errors.
 RotorModel condensed_model(const RotorModel& model, const std::vector<Index>& kept,
                            const std::string& name);
 

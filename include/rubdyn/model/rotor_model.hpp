@@ -12,6 +12,7 @@
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/elements/element.hpp"
 #include "rubdyn/model/damping_spec.hpp"
+#include "rubdyn/model/linear_constraint.hpp"
 #include "rubdyn/model/rigid_link.hpp"
 #include "rubdyn/model/spool.hpp"
 
@@ -38,11 +39,14 @@ class RotorModel {
   /// and is not fixed; links may chain (an independent node dependent in another link), not
   /// loop. `rotor_axis`: the global axis the rotor frame's z is (core/rotor_axis.hpp); nodes,
   /// elements and DOFs are all given in the rotor frame, and only what the model names for
-  /// users (describe_dof) is in the global one.
+  /// users (describe_dof) is in the global one. `constraints`: more dependent DOFs, each a
+  /// weighted sum of others (model/linear_constraint.hpp), under the rigid links' rules (one
+  /// owner a dependent DOF, not fixed, no loop).
   RotorModel(std::string name, UnitSystem units, std::vector<Node> nodes,
              std::vector<std::shared_ptr<const Element>> elements, DampingSpec damping,
              std::vector<Spool> spools = {}, std::vector<Index> fixed_dofs = {},
-             std::vector<RigidLink> rigid_links = {}, RotorAxis rotor_axis = RotorAxis::Z);
+             std::vector<RigidLink> rigid_links = {}, RotorAxis rotor_axis = RotorAxis::Z,
+             std::vector<LinearConstraint> constraints = {});
 
   const std::string& name() const { return name_; }
   UnitSystem units() const { return units_; }
@@ -62,13 +66,15 @@ class RotorModel {
   const std::vector<Index>& fixed_dofs() const { return fixed_dofs_; }
   bool is_fixed(Index dof) const;
   const std::vector<RigidLink>& rigid_links() const { return rigid_links_; }
-  /// q = P q over every DOF: the identity but on the rigid links' dependent DOFs, whose rows hold
-  /// their rigid-body map onto independent DOFs (chains resolved; P² = P). Empty without links.
+  const std::vector<LinearConstraint>& constraints() const { return constraints_; }
+  /// q = P q over every DOF: the identity but on the dependent DOFs of the rigid links and
+  /// constraints, whose rows hold their map onto independent DOFs (chains resolved; P² = P).
+  /// Empty without links or constraints.
   const SparseMatrix& constraint_map() const { return constraint_map_; }
-  /// The rigid links' dependent DOFs, ascending.
+  /// The dependent DOFs of the rigid links and constraints, ascending.
   const std::vector<Index>& dependent_dofs() const { return dependent_dofs_; }
 
-  /// The same model (nodes, elements, spools, fixed DOFs) with another damping model.
+  /// The same model (nodes, elements, spools, fixed DOFs, links) with another damping model.
   RotorModel with_damping(DampingSpec damping) const;
 
   Index dof_count() const { return static_cast<Index>(nodes_.size()) * kDofsPerNode; }
@@ -92,6 +98,7 @@ class RotorModel {
   std::vector<int> element_spool_;
   std::vector<Index> fixed_dofs_;
   std::vector<RigidLink> rigid_links_;
+  std::vector<LinearConstraint> constraints_;
   SparseMatrix constraint_map_;
   std::vector<Index> dependent_dofs_;
   RotorAxis rotor_axis_ = RotorAxis::Z;
