@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <Eigen/SparseLU>
 #include <algorithm>
+#include <cmath>
 
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/elements/matrix_element.hpp"
@@ -12,38 +13,58 @@ namespace rubdyn {
 
 GuyanReduction guyan_reduce(const RotorModel& model, const LinearRotorSystem& system,
                             const std::vector<Index>& boundary, double speed) {
-  GuyanReduction out;
-  out.nodes = boundary;
   const std::vector<Index> eliminated = system.eliminated_dofs();
-  const auto is_eliminated = [&](Index d) {
-    return std::binary_search(eliminated.begin(), eliminated.end(), d);
-  };
-  std::vector<bool> on_boundary(static_cast<std::size_t>(system.size()), false);
+  std::vector<Index> dofs;
+  std::vector<bool> listed(model.nodes().size(), false);
   for (Index n : boundary) {
     const int id = model.nodes().at(static_cast<std::size_t>(n)).id;
+    if (listed[static_cast<std::size_t>(n)])
+      throw ModelError(fmt::format("boundary node {} is given twice", id));
+    listed[static_cast<std::size_t>(n)] = true;
     for (int d = 0; d < kDofsPerNode; ++d) {
       const Index dof = global_dof(n, static_cast<Dof>(d));
-      if (on_boundary[static_cast<std::size_t>(dof)])
-        throw ModelError(fmt::format("boundary node {} is given twice", id));
       if (std::binary_search(model.dependent_dofs().begin(), model.dependent_dofs().end(), dof))
         throw ModelError(
             fmt::format("boundary node {} follows a rigid link or constraint ({}): "
                         "keep the DOFs it follows instead",
                         id, model.describe_dof(dof)));
-      if (is_eliminated(dof)) continue;
-      on_boundary[static_cast<std::size_t>(dof)] = true;
-      out.dofs.push_back(dof);
+      if (!std::binary_search(eliminated.begin(), eliminated.end(), dof)) dofs.push_back(dof);
     }
   }
-  std::vector<Index> interior;
+  GuyanReduction out = guyan_reduce_dofs(model, system, dofs, speed);
+  out.nodes = boundary;
+  return out;
+}
+
+GuyanReduction guyan_reduce_dofs(const RotorModel& model, const LinearRotorSystem& system,
+                                 const std::vector<Index>& boundary, double speed) {
+  GuyanReduction out;
+  const std::vector<Index> eliminated = system.eliminated_dofs();
+  std::vector<bool> on_boundary(static_cast<std::size_t>(system.size()), false);
+  for (Index dof : boundary) {
+    if (dof < 0 || dof >= system.size())
+      throw ModelError(fmt::format("boundary DOF {} is outside the model", dof));
+    if (on_boundary[static_cast<std::size_t>(dof)])
+      throw ModelError(fmt::format("boundary DOF {} is given twice", model.describe_dof(dof)));
+    if (std::binary_search(eliminated.begin(), eliminated.end(), dof))
+      throw ModelError(fmt::format(
+          "{} is fixed or follows a rigid link or constraint: it cannot be a boundary DOF",
+          model.describe_dof(dof)));
+    on_boundary[static_cast<std::size_t>(dof)] = true;
+  }
+  out.dofs = boundary;
   for (Index d = 0; d < system.size(); ++d)
-    if (!on_boundary[static_cast<std::size_t>(d)] && !is_eliminated(d)) interior.push_back(d);
+    if (!on_boundary[static_cast<std::size_t>(d)] &&
+        !std::binary_search(eliminated.begin(), eliminated.end(), d))
+      out.interior.push_back(d);
+  const std::vector<Index>& interior = out.interior;
 
   SparseMatrix damping = system.damping_at(speed);
   if (speed != 0) damping += speed * system.gyroscopic;
   const SparseMatrix k = system.stiffness_at(speed);
-  // T's interior rows: −K_II⁻¹ K_IB.
-  Matrix psi(static_cast<Index>(interior.size()), static_cast<Index>(out.dofs.size()));
+  // T's interior rows: Ψ = −K_II⁻¹ K_IB.
+  Matrix& psi = out.recovery;
+  psi.resize(static_cast<Index>(interior.size()), static_cast<Index>(out.dofs.size()));
   if (!interior.empty()) {
     const SparseMatrix kii = extract_block(k, interior, interior);
     Eigen::SparseLU<SparseMatrix> lu;
@@ -83,20 +104,25 @@ RotorModel condensed_model(const RotorModel& model, const std::vector<Index>& ke
           fmt::format("a {} element spins: a condensed model would lose its "
                       "gyroscopic terms",
                       e->kind()));
-  // Rigid links and constraints are in the system's matrices (Pᵀ K P): their dependent DOFs may
-  // be condensed out with the interior, never kept (guyan_reduce refuses a boundary node that
-  // has one), so the condensed model needs none of its own.
-  const GuyanReduction r = guyan_reduce(model, build_linear_system(model), kept);
-  // The reduced matrices on the kept nodes' 6 DOFs each (zero on their fixed DOFs).
+  // Rigid links and constraints are in the system's matrices (Pᵀ K P); their dependent DOFs on
+  // the kept nodes are recovered below.
+  const GuyanReduction r = guyan_reduce_dofs(model, build_linear_system(model), kept);
+  // The kept nodes, in the model's order, and each of their DOFs' new index: a node is left out
+  // only when the condensation takes some of its DOFs and keeps none.
+  std::vector<bool> keeps(model.nodes().size(), true);
+  for (Index d : r.interior) keeps[static_cast<std::size_t>(d / kDofsPerNode)] = false;
+  for (Index d : kept) keeps[static_cast<std::size_t>(d / kDofsPerNode)] = true;
   std::vector<Index> position(static_cast<std::size_t>(model.dof_count()), -1);
   std::vector<Node> nodes;
-  for (std::size_t i = 0; i < kept.size(); ++i) {
-    nodes.push_back(model.nodes().at(static_cast<std::size_t>(kept[i])));
+  for (std::size_t i = 0; i < keeps.size(); ++i) {
+    if (!keeps[i]) continue;
+    const auto at = static_cast<Index>(nodes.size());
+    nodes.push_back(model.nodes()[i]);
     for (int d = 0; d < kDofsPerNode; ++d)
-      position[static_cast<std::size_t>(global_dof(kept[i], static_cast<Dof>(d)))] =
-          global_dof(static_cast<Index>(i), static_cast<Dof>(d));
+      position[static_cast<std::size_t>(global_dof(static_cast<Index>(i), static_cast<Dof>(d)))] =
+          global_dof(at, static_cast<Dof>(d));
   }
-  const Index n = static_cast<Index>(kept.size()) * kDofsPerNode;
+  const Index n = static_cast<Index>(nodes.size()) * kDofsPerNode;
   const auto scatter = [&](const Matrix& m) {
     Matrix out = Matrix::Zero(n, n);
     for (std::size_t i = 0; i < r.dofs.size(); ++i)
@@ -106,17 +132,54 @@ RotorModel condensed_model(const RotorModel& model, const std::vector<Index>& ke
             m(static_cast<Index>(i), static_cast<Index>(j));
     return out;
   };
-  std::vector<Index> local(kept.size());
-  for (std::size_t i = 0; i < kept.size(); ++i) local[i] = static_cast<Index>(i);
+  std::vector<Index> local(nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) local[i] = static_cast<Index>(i);
   std::vector<Index> fixed;
   for (Index d : model.fixed_dofs())
     if (position[static_cast<std::size_t>(d)] >= 0)
       fixed.push_back(position[static_cast<std::size_t>(d)]);
   std::sort(fixed.begin(), fixed.end());
+
+  // Each other DOF of a kept node as a row on the kept DOFs: an interior one's Ψ row; a
+  // dependent one's P row, its independent DOFs each kept (itself), interior (Ψ) or fixed (0).
+  std::vector<Index> interior_row(static_cast<std::size_t>(model.dof_count()), -1);
+  for (std::size_t i = 0; i < r.interior.size(); ++i)
+    interior_row[static_cast<std::size_t>(r.interior[i])] = static_cast<Index>(i);
+  std::vector<Index> kept_column(static_cast<std::size_t>(model.dof_count()), -1);
+  for (std::size_t j = 0; j < r.dofs.size(); ++j)
+    kept_column[static_cast<std::size_t>(r.dofs[j])] = static_cast<Index>(j);
+  const auto add_row = [&](Index dof, double factor, Vector& row) {
+    if (const Index j = kept_column[static_cast<std::size_t>(dof)]; j >= 0)
+      row[j] += factor;
+    else if (const Index i = interior_row[static_cast<std::size_t>(dof)]; i >= 0)
+      row += factor * r.recovery.row(i).transpose();
+  };
+  const SparseMatrix p = model.constraint_map();
+  const SparseMatrix p_rows = p.size() > 0 ? SparseMatrix(p.transpose()) : SparseMatrix();
+  std::vector<LinearConstraint> constraints;
+  for (Index dof = 0; dof < model.dof_count(); ++dof) {
+    if (position[static_cast<std::size_t>(dof)] < 0 ||
+        kept_column[static_cast<std::size_t>(dof)] >= 0 || model.is_fixed(dof))
+      continue;
+    Vector row = Vector::Zero(static_cast<Index>(r.dofs.size()));
+    if (std::binary_search(model.dependent_dofs().begin(), model.dependent_dofs().end(), dof)) {
+      for (SparseMatrix::InnerIterator it(p_rows, dof); it; ++it)
+        add_row(it.row(), it.value(), row);
+    } else {
+      add_row(dof, 1.0, row);
+    }
+    LinearConstraint c{name + " recovery", position[static_cast<std::size_t>(dof)], {}};
+    const double scale = row.size() > 0 ? row.cwiseAbs().maxCoeff() : 0.0;
+    for (Index j = 0; j < row.size(); ++j)
+      if (std::abs(row[j]) > 1e-14 * scale)
+        c.terms.emplace_back(
+            position[static_cast<std::size_t>(r.dofs[static_cast<std::size_t>(j)])], row[j]);
+    constraints.push_back(std::move(c));
+  }
   std::vector<std::shared_ptr<const Element>> elements = {std::make_shared<MatrixElement>(
       name, local, scatter(r.stiffness), scatter(r.mass), scatter(r.damping))};
   return RotorModel(model.name(), model.units(), std::move(nodes), std::move(elements), NoDamping{},
-                    {}, std::move(fixed), {}, model.rotor_axis());
+                    {}, std::move(fixed), {}, model.rotor_axis(), std::move(constraints));
 }
 
 }  // namespace rubdyn

@@ -34,9 +34,8 @@ using bulk::Card;
 const std::set<std::string> kIgnoredCards = {"MDLPRM", "EIGRL", "EIGR", "ENDDATA"};
 
 // Cards an importer of rotor system models should read, not read yet: their error says so.
-const std::set<std::string> kPlannedCards = {"ROTORD", "RSPINT", "UNBALNC", "ASET1",
-                                             "SPOINT", "BEAMOR", "GRAV",    "LOAD",
-                                             "PBUSHT", "CBEND",  "OMIT",    "ASET"};
+const std::set<std::string> kPlannedCards = {"ROTORD", "RSPINT", "UNBALNC", "SPOINT", "BEAMOR",
+                                             "GRAV",   "LOAD",   "PBUSHT",  "CBEND"};
 
 struct GridEntry {
   int id;
@@ -124,7 +123,7 @@ class Importer {
           },
           out.load_sets);
     }
-    if (!omits_.empty()) condense(out);
+    if (!omits_.empty() || !asets_.empty()) condense(out);
     return out;
   }
 
@@ -157,10 +156,11 @@ class Importer {
     static const std::set<std::string> kProperties = {"PBAR",  "PBEAM", "PROD", "PTUBE", "PBUSH",
                                                       "PELAS", "PDAMP", "PGAP", "PBARL", "PBEAML"};
     static const std::set<std::string> kOther = {
-        "GRID",    "MAT1",   "SPC",    "SPC1",   "SPCADD",  "PARAM",  "FORCE",  "MOMENT",  "DMIG",
-        "CORD2R",  "CORD1R", "CORD2C", "CORD1C", "CORD2S",  "CORD1S", "RBE2",   "TIC",     "TSTEP",
-        "TSTEPNL", "ROTORG", "RSPINR", "TLOAD1", "TLOAD2",  "DAREA",  "DLOAD",  "TABLED1", "NLRGAP",
-        "BAROR",   "GRDSET", "OMIT1",  "SUPORT", "TABDMP1", "MPC",    "MPCADD", "RBE3"};
+        "GRID",  "MAT1",    "SPC",     "SPC1",   "SPCADD", "PARAM",  "FORCE",  "MOMENT",
+        "DMIG",  "CORD2R",  "CORD1R",  "CORD2C", "CORD1C", "CORD2S", "CORD1S", "RBE2",
+        "TIC",   "TSTEP",   "TSTEPNL", "ROTORG", "RSPINR", "TLOAD1", "TLOAD2", "DAREA",
+        "DLOAD", "TABLED1", "NLRGAP",  "BAROR",  "GRDSET", "OMIT1",  "SUPORT", "TABDMP1",
+        "MPC",   "MPCADD",  "RBE3",    "OMIT",   "ASET",   "ASET1"};
     std::map<std::string, int> ignored;
     for (const Card& c : deck_.cards) {
       const std::string& n = c.name();
@@ -196,8 +196,10 @@ class Importer {
           c.fail(
               fmt::format("a deck has one {} card (another is at line {})", n, one->where().line));
         one = &c;
-      } else if (n == "OMIT1") {
+      } else if (n == "OMIT1" || n == "OMIT") {
         omits_.push_back(&c);
+      } else if (n == "ASET1" || n == "ASET") {
+        asets_.push_back(&c);
       } else if (n == "SUPORT") {
         noted("SUPORT",
               "SUPORT not needed: the rigid-body modes come from the model's free "
@@ -1408,60 +1410,104 @@ class Importer {
     return out;
   }
 
-  // OMIT1 (C G1 G2 ..., or C G1 THRU G2): the grids whose free components are omitted, each
-  // with the card that omits it. A grid keeps all its free DOFs or loses them all.
-  std::map<Index, const Card*> omitted_grids(const RotorModel& model) const {
-    std::map<Index, std::set<Index>> dofs;
-    std::map<Index, const Card*> by;
-    for (const Card* c : omits_) {
-      const std::vector<int> comps = c->components(1, "C");
-      std::vector<Index> grids;
-      if (c->text(3) == "THRU") {
-        const int from = c->integer(2, "G1"), to = c->integer(4, "G2");
-        if (to < from) c->fail(4, "G2", "expected G1 THRU G2 with G2 >= G1");
+  // The grid components an ASET/OMIT card names (ID1 C1 ID2 C2 ...), or an ASET1/OMIT1 (C G1
+  // G2 ..., or C G1 THRU G2), each with its card, as model DOFs: a component along a basic
+  // axis, or a whole triplet in any displacement system.
+  void set_components(const Card& c, std::map<Index, const Card*>& out) const {
+    std::vector<std::pair<Index, std::vector<int>>> named;
+    if (c.name() == "ASET" || c.name() == "OMIT") {
+      for (std::size_t f = 1; f + 1 <= c.size(); f += 2)
+        if (!c.blank(f)) named.emplace_back(grid(c, f, "ID"), c.components(f + 1, "C"));
+    } else {
+      const std::vector<int> comps = c.components(1, "C");
+      if (c.text(3) == "THRU") {
+        const int from = c.integer(2, "G1"), to = c.integer(4, "G2");
+        if (to < from) c.fail(4, "G2", "expected G1 THRU G2 with G2 >= G1");
         for (const auto& [id, index] : grid_index_)
-          if (id >= from && id <= to) grids.push_back(index);
+          if (id >= from && id <= to) named.emplace_back(index, comps);
       } else {
-        for (std::size_t f = 2; f <= c->size(); ++f)
-          if (!c->blank(f)) grids.push_back(grid(*c, f, "G"));
-      }
-      for (Index g : grids) {
-        by.emplace(g, c);
-        for (int d : comps)
-          for (const auto& [dof, factor] : component_dofs(g, d)) dofs[g].insert(dof);
+        for (std::size_t f = 2; f <= c.size(); ++f)
+          if (!c.blank(f)) named.emplace_back(grid(c, f, "G"), comps);
       }
     }
-    for (const auto& [g, omitted] : dofs)
-      for (int d = 0; d < kDofsPerNode; ++d) {
-        const Index dof = global_dof(g, static_cast<Dof>(d));
-        if (model.is_fixed(dof) || omitted.count(dof)) continue;
-        by.at(g)->fail(
-            1, "C",
-            fmt::format("grid {} keeps {} free: rubdyn condenses whole grids (omit "
-                        "each grid's every free component, or none)",
-                        grids_[static_cast<std::size_t>(g)].id, model.describe_dof(dof)));
+    for (const auto& [g, comps] : named)
+      for (int d : comps) {
+        const bool triplet =
+            std::count_if(comps.begin(), comps.end(), [&](int e) { return e / 3 == d / 3; }) == 3;
+        const auto along = aligned(g, d);
+        if (!triplet && !along)
+          c.fail(
+              fmt::format("component {} of grid {} runs skew to the basic axes (its CD): "
+                          "give the grid's whole triplet (123 or 456)",
+                          d + 1, grids_[static_cast<std::size_t>(g)].id));
+        out.emplace(global_dof(g, triplet ? static_cast<Dof>(d) : along->first), &c);
       }
-    return by;
   }
 
-  // The model condensed (Guyan, as NASTRAN's OMIT) onto the grids not omitted, and what refers
-  // to DOFs renumbered onto them; a load, an initial value, a gap or a rotor on an omitted grid
-  // is an error at the OMIT1 that omits it.
+  // The analysis set (NASTRAN's a-set), ascending: the ASET components, or every free
+  // independent DOF but the OMIT ones; and the card that leaves each other DOF out of it.
+  std::pair<std::vector<Index>, std::map<Index, const Card*>> analysis_set(
+      const RotorModel& model) const {
+    if (!omits_.empty() && !asets_.empty())
+      asets_.front()->fail(
+          fmt::format("the deck gives both the a-set (ASET, ASET1) and the omitted set (OMIT, "
+                      "OMIT1, line {}): give one of them",
+                      omits_.front()->where().line));
+    const bool by_aset = !asets_.empty();
+    std::map<Index, const Card*> named;
+    for (const Card* c : by_aset ? asets_ : omits_) set_components(*c, named);
+    const std::vector<Index>& dependent = model.dependent_dofs();
+    const auto dependent_dof = [&](Index dof) {
+      return std::binary_search(dependent.begin(), dependent.end(), dof);
+    };
+    for (const auto& [dof, card] : named)
+      if (model.is_fixed(dof) || dependent_dof(dof))
+        card->fail(
+            fmt::format("{} is {}: it cannot be {}", model.describe_dof(dof),
+                        model.is_fixed(dof) ? "held by an SPC" : "dependent (RBE2, RBE3, MPC)",
+                        by_aset ? "in the a-set" : "omitted"));
+    std::vector<Index> kept;
+    std::map<Index, const Card*> left_out;
+    for (Index dof = 0; dof < model.dof_count(); ++dof) {
+      if (model.is_fixed(dof) || dependent_dof(dof)) continue;
+      const auto it = named.find(dof);
+      if (by_aset == (it != named.end()))
+        kept.push_back(dof);
+      else
+        left_out.emplace(dof, by_aset ? asets_.front() : it->second);
+    }
+    return {kept, left_out};
+  }
+
+  // The model condensed (Guyan, as NASTRAN's a-set) onto the analysis set, and what refers to
+  // DOFs renumbered onto the grids it keeps; a load, an initial value, a gap or a rotor on a
+  // grid with no DOF in it is an error at the card that leaves the grid out.
   void condense(NastranImport& out) const {
-    const std::map<Index, const Card*> omitted = omitted_grids(out.model);
-    std::vector<Index> kept, position(grids_.size(), -1);
-    for (Index g = 0; g < static_cast<Index>(grids_.size()); ++g)
-      if (!omitted.count(g)) {
-        position[static_cast<std::size_t>(g)] = static_cast<Index>(kept.size());
-        kept.push_back(g);
-      }
+    const auto [kept, left_out] = analysis_set(out.model);
+    const Card& first = *(asets_.empty() ? omits_ : asets_).front();
+    // The kept grids in the model's order, as condensed_model keeps them (those with a DOF in
+    // the a-set or none condensed), and the card that leaves out each other grid.
+    std::vector<bool> keeps(grids_.size(), true);
+    for (const auto& [dof, card] : left_out)
+      keeps[static_cast<std::size_t>(dof / kDofsPerNode)] = false;
+    for (Index dof : kept) keeps[static_cast<std::size_t>(dof / kDofsPerNode)] = true;
+    std::vector<Index> position(grids_.size(), -1);
+    Index next = 0;
+    for (std::size_t g = 0; g < grids_.size(); ++g)
+      if (keeps[g]) position[g] = next++;
+    std::map<Index, const Card*> omitted;
+    for (const auto& [dof, card] : left_out)
+      if (!keeps[static_cast<std::size_t>(dof / kDofsPerNode)])
+        omitted.emplace(dof / kDofsPerNode, card);
     const auto moved = [&](Index dof, const std::string& what) {
       const Index g = dof / kDofsPerNode;
-      if (position[static_cast<std::size_t>(g)] < 0)
-        omitted.at(g)->fail(
-            fmt::format("grid {} is omitted, but {} acts on it: keep it in the "
-                        "analysis set",
-                        grids_[static_cast<std::size_t>(g)].id, what));
+      if (position[static_cast<std::size_t>(g)] < 0) {
+        const auto it = omitted.find(g);
+        (it != omitted.end() ? *it->second : first)
+            .fail(fmt::format("grid {} is out of the a-set, but {} acts on it: keep it in the "
+                              "analysis set",
+                              grids_[static_cast<std::size_t>(g)].id, what));
+      }
       return position[static_cast<std::size_t>(g)] * kDofsPerNode + dof % kDofsPerNode;
     };
     for (auto& [sid, loads] : out.load_sets)
@@ -1478,20 +1524,21 @@ class Importer {
         if (position[static_cast<std::size_t>(out.model.node_index(id))] >= 0) shown.push_back(id);
       if (shown.size() < out.output_grids->size())
         out.notes.push_back(
-            fmt::format("{} output grid(s) are omitted (OMIT1): the results are "
+            fmt::format("{} output grid(s) are out of the a-set (ASET, OMIT): the results are "
                         "given at the analysis set's grids only",
                         out.output_grids->size() - shown.size()));
       out.output_grids = shown;
     }
     try {
-      out.model = condensed_model(out.model, kept, "OMIT1 (Guyan)");
+      out.model = condensed_model(out.model, kept, "a-set (Guyan)");
     } catch (const ModelError& e) {
-      omits_.front()->fail(e.what());
+      first.fail(e.what());
     }
     out.notes.push_back(fmt::format(
-        "OMIT1: {} grid(s) condensed out (Guyan's static reduction, as NASTRAN's a-set): the "
-        "model is {} grids and one matrix element",
-        omitted.size(), kept.size()));
+        "{}: the a-set is {} DOF(s) on {} grid(s); {} DOF(s) condensed out (Guyan's static "
+        "reduction), with {} whole grid(s); the components condensed on kept grids follow the "
+        "a-set statically (linear constraints)",
+        first.name(), kept.size(), out.model.nodes().size(), left_out.size(), omitted.size()));
   }
 
   // TABLED1 `id`, asked for by field `field` of `user`.
@@ -1783,10 +1830,11 @@ class Importer {
   std::map<int, Material> material_values_;
   std::map<std::string, std::vector<const Card*>> dmig_;
   std::map<int, std::pair<const Card*, std::size_t>> coord_cards_;  // the card, its CID field
-  Frame basic_;                   // the basic system in the model's rotor frame
-  const Card* baror_ = nullptr;   // the CBARs' defaults
-  const Card* grdset_ = nullptr;  // the GRIDs' defaults
-  std::vector<const Card*> omits_;
+  Frame basic_;                     // the basic system in the model's rotor frame
+  const Card* baror_ = nullptr;     // the CBARs' defaults
+  const Card* grdset_ = nullptr;    // the GRIDs' defaults
+  std::vector<const Card*> omits_;  // OMIT, OMIT1
+  std::vector<const Card*> asets_;  // ASET, ASET1
   RotorAxis axis_ = RotorAxis::Z;
   std::map<int, Frame> frames_;
   std::map<int, Vector3> grid_positions_;

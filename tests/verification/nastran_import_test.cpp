@@ -404,16 +404,22 @@ TEST(NastranDecks, D12011aCondensedBeamHasNastransModes) {
   EXPECT_EQ(whole.model.nodes().size(), 101u);
   const ModalResult rf = ModalSolver(build_linear_system(whole.model), o).solve(0.0);
   EXPECT_LT(rf.modes[5].natural_frequency, r.modes[5].natural_frequency * (1 - 5e-4));
-  // Omitting a grid's T3 but not its R2 is refused: rubdyn condenses whole grids.
+  // Omitting the 90 grids' T3 but not their R2 (OMIT1 3) keeps them with their R2 in the a-set,
+  // and each T3 follows statically. A larger a-set is a larger Ritz basis: each frequency lies
+  // between the full beam's and the every-tenth grid's (to round-off).
   std::string part((std::istreambuf_iterator<char>(std::ifstream(dir + "d12011a.inp").rdbuf())),
                    std::istreambuf_iterator<char>());
   part.replace(part.find("OMIT1   53"), 10, "OMIT1   3 ");
-  try {
-    import_nastran_string(part, "part.inp", UnitSystem::InLbfS);
-    ADD_FAILURE() << "a partial OMIT1 was read";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("grid 2 keeps node 2 ry free"), std::string::npos)
-        << e.what();
+  const NastranImport partial = import_nastran_string(part, "part.inp", UnitSystem::InLbfS);
+  EXPECT_EQ(partial.model.nodes().size(), 101u);
+  ASSERT_EQ(partial.model.constraints().size(), 90u);
+  EXPECT_EQ(partial.model.describe_dof(partial.model.constraints()[0].dependent), "node 2 uz");
+  const ModalResult rp = ModalSolver(build_linear_system(partial.model), o).solve(0.0);
+  for (std::size_t k = 0; k < 6; ++k) {
+    if (r.modes[k].rigid_body) continue;
+    const double f = rp.modes[k].natural_frequency;
+    EXPECT_LE(f, r.modes[k].natural_frequency * (1 + 1e-9)) << k;
+    EXPECT_GE(f, rf.modes[k].natural_frequency * (1 - 1e-9)) << k;
   }
 }
 

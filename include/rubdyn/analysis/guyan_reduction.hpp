@@ -12,10 +12,12 @@
 namespace rubdyn {
 
 struct GuyanReduction {
-  std::vector<Index> nodes;  ///< the boundary node positions, in the order given
-  /// The boundary DOFs (global), each node's free independent DOFs in order; the matrices' rows.
+  std::vector<Index> nodes;  ///< the boundary node positions, in the order given (if by nodes)
+  /// The boundary DOFs (model DOF indices): the matrices' rows and columns, in order.
   std::vector<Index> dofs;
   Matrix stiffness, mass, damping;  ///< on `dofs`
+  std::vector<Index> interior;      ///< the condensed DOFs: the other free independent ones
+  Matrix recovery;                  ///< Ψ = −K_II⁻¹ K_IB: q_interior = Ψ q_dofs
 };
 
 /// Reduces `system` at spin speed Ω (rad/s: K(Ω), and C(Ω) + Ω G in the damping) onto the
@@ -25,12 +27,20 @@ struct GuyanReduction {
 GuyanReduction guyan_reduce(const RotorModel& model, const LinearRotorSystem& system,
                             const std::vector<Index>& boundary, double speed = 0);
 
-/// The model condensed onto `kept` (node positions), at rest: a model of those nodes only, in
-/// that order, their fixed DOFs kept, whose one matrix element (named `name`) holds the reduced
-/// stiffness, mass and damping (the damping model's too: the new model has none of its own).
-/// NASTRAN's OMIT. Rigid links and constraints act through the matrices; a kept node must have
-/// no dependent DOF. Throws ModelError for a model whose elements spin (the condensed model would
-/// lose their gyroscopic terms), and guyan_reduce's errors.
+/// The same onto the DOFs `boundary` (model DOF indices, free and independent, each once).
+/// Throws ModelError for a DOF that is fixed, dependent, outside the model or given twice, and
+/// when the interior is not held.
+GuyanReduction guyan_reduce_dofs(const RotorModel& model, const LinearRotorSystem& system,
+                                 const std::vector<Index>& boundary, double speed = 0);
+
+/// The model condensed onto the DOFs `kept` (NASTRAN's a-set; free independent DOFs), at rest:
+/// a model of the nodes that hold a kept DOF or lose none (all fixed or dependent), in the
+/// model's order, whose one matrix element
+/// (named `name`) holds the reduced stiffness, mass and damping (the damping model's too: the
+/// new model has none of its own). The nodes' fixed DOFs stay fixed; their other DOFs, condensed
+/// or dependent on others, follow the kept DOFs as linear constraints (Guyan's static recovery
+/// q_I = Ψ q_B; a rigid link's row through it). Throws ModelError for a model whose elements
+/// spin (the condensed model would lose their gyroscopic terms), and guyan_reduce_dofs' errors.
 RotorModel condensed_model(const RotorModel& model, const std::vector<Index>& kept,
                            const std::string& name);
 

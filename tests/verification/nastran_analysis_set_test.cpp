@@ -1,0 +1,101 @@
+// A deck's analysis set (NASTRAN's a-set): ASET, ASET1, OMIT and OMIT1 condense the model onto
+// the DOFs they keep by Guyan's static reduction, a component at a time. The condensed DOFs of a
+// kept grid follow the a-set statically as linear constraints. Checked against the closed form
+// of a two-mass chain condensed by hand, between the ASET and OMIT ways of saying the same set,
+// and for the errors of sets that break their rules.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "rubdyn/analysis/linear_system.hpp"
+#include "rubdyn/analysis/modal_analysis.hpp"
+#include "rubdyn/core/error.hpp"
+#include "rubdyn/io/nastran_import.hpp"
+#include "rubdyn/model/assembly.hpp"
+
+namespace rubdyn {
+namespace {
+
+// Grid 1 (2 kg) on k1 = 1e4 to ground along x and ky = 5e4 along y; grid 2 (3 kg) on k2 = 3e4
+// from grid 1 along x; everything else held.
+std::string chain(const std::string& set, const std::string& more = "") {
+  return "SOL 103\nCEND\nSPC = 1\nBEGIN BULK\nGRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\n"
+         "CONM2,11,1,,2.\nCONM2,12,2,,3.\nCELAS2,21,1.+4,1,1\nCELAS2,22,3.+4,1,1,2,1\n"
+         "CELAS2,23,5.+4,1,2\nSPC1,1,3456,1\nSPC1,1,23456,2\n" +
+         set + more + "ENDDATA\n";
+}
+
+NastranImport deck(const std::string& text) {
+  return import_nastran_string(text, "aset.bdf", UnitSystem::SI);
+}
+
+std::string error(const std::string& text) {
+  try {
+    deck(text);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// Closed form of the chain with grid 1's x omitted: u1 = t u2 with t = k2 / (k1 + k2), so the
+// a-set's x stiffness is k1 k2 / (k1 + k2) and its mass m2 + t² m1; grid 1's y stays, ky / m1.
+TEST(DeckAnalysisSet, OmittingOneComponentGivesTheHandCondensedChain) {
+  const double k1 = 1e4, k2 = 3e4, ky = 5e4, m1 = 2, m2 = 3, t = k2 / (k1 + k2);
+  const NastranImport omitted = deck(chain("OMIT,1,1\n"));
+  const RotorModel& m = omitted.model;
+  EXPECT_EQ(m.nodes().size(), 2u);
+  ASSERT_EQ(m.constraints().size(), 1u);
+  const LinearConstraint& c = m.constraints()[0];
+  EXPECT_EQ(m.describe_dof(c.dependent), "node 1 ux");
+  ASSERT_EQ(c.terms.size(), 1u);
+  EXPECT_EQ(m.describe_dof(c.terms[0].first), "node 2 ux");
+  EXPECT_NEAR(c.terms[0].second, t, 1e-14);
+  ModalOptions o;
+  o.count = 2;
+  const ModalResult r = ModalSolver(build_linear_system(m), o).solve(0.0);
+  ASSERT_EQ(r.modes.size(), 2u);
+  const double wx = std::sqrt(k1 * k2 / (k1 + k2) / (m2 + t * t * m1)), wy = std::sqrt(ky / m1);
+  EXPECT_NEAR(r.modes[0].natural_frequency, wx, 1e-12 * wx);
+  EXPECT_NEAR(r.modes[1].natural_frequency, wy, 1e-12 * wy);
+
+  // The same a-set named by ASET, ASET1 or OMIT1: the same matrices.
+  for (const std::string& same :
+       {std::string("ASET,1,2,2,1\n"), std::string("ASET1,1,2\nASET1,2,1\n"),
+        std::string("OMIT1,1,1\n")}) {
+    SCOPED_TRACE(same);
+    const RotorModel other = deck(chain(same)).model;
+    const SparseMatrix a = assemble(m).stiffness, b = assemble(other).stiffness;
+    EXPECT_LE(SparseMatrix(a - b).norm(), 1e-12 * a.norm());
+    const SparseMatrix ma = assemble(m).mass, mb = assemble(other).mass;
+    EXPECT_LE(SparseMatrix(ma - mb).norm(), 1e-12 * ma.norm());
+    EXPECT_EQ(other.constraints().size(), 1u);
+  }
+}
+
+// An RBE2's dependent grid is neither kept nor condensed: it stays, following the a-set through
+// its link (here grid 3 on grid 2, 1 m further along x, so its ux is grid 2's).
+TEST(DeckAnalysisSet, ADependentGridFollowsTheASetThroughItsLink) {
+  const RotorModel m = deck(chain("OMIT,1,1\n", "GRID,3,,2.,0.,0.\nRBE2,31,2,123456,3\n")).model;
+  EXPECT_EQ(m.nodes().size(), 3u);
+  const Vector q = [&] {
+    Vector independent = Vector::Zero(m.dof_count());
+    independent[global_dof(m.node_index(2), Dof::Ux)] = 1.0;
+    return Vector(m.constraint_map() * independent);
+  }();
+  EXPECT_NEAR(q[global_dof(m.node_index(3), Dof::Ux)], 1.0, 1e-14);
+  EXPECT_NEAR(q[global_dof(m.node_index(1), Dof::Ux)], 0.75, 1e-14);
+}
+
+TEST(DeckAnalysisSet, ASetThatBreaksARuleIsAnErrorAtItsCard) {
+  EXPECT_NE(error(chain("OMIT,1,1\nASET,2,1\n")).find("give one of them"), std::string::npos);
+  EXPECT_NE(error(chain("ASET,1,2,2,13\n")).find("node 2 uz is held by an SPC"), std::string::npos);
+  EXPECT_NE(error(chain("OMIT1,12,1\n", "FORCE,5,1,,10.,1.,0.,0.\n")).find("out of the a-set"),
+            std::string::npos)
+      << error(chain("OMIT1,12,1\n", "FORCE,5,1,,10.,1.,0.,0.\n"));
+  EXPECT_NE(error(chain("OMIT1,1,9\n")).find("there is no GRID 9"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rubdyn
