@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <variant>
 
 #include <Eigen/Geometry>
@@ -30,10 +31,12 @@ class Writer {
         gap(s, *g);
       } else if (const auto* r = std::get_if<RadialGapParameters>(&s.parameters)) {
         radial_gap(s, *r);
+      } else if (const auto* ring = std::get_if<GapRingParameters>(&s.parameters)) {
+        gap_ring(s, *ring);
       } else {
         throw ModelError(fmt::format(
-            "interaction \"{}\": a {} has no NASTRAN card (CGAP and NLRGAP hold gap elements and "
-            "radial gaps)",
+            "interaction \"{}\": a {} has no NASTRAN card (CGAP and NLRGAP hold gap elements, "
+            "gap rings and radial gaps)",
             s.name, interaction_type(s.parameters)));
       }
     }
@@ -58,20 +61,52 @@ class Writer {
   }
 
   void gap(const InteractionSpec& s, const GapElementParameters& g) {
-    // CORD2R through the origin: its x is the gap's axis (global), its z any normal to it.
-    const Eigen::Vector3d x = to_global(model_.rotor_axis(), g.direction.normalized());
-    Eigen::Vector3d z = x.unitOrthogonal();
-    const int cid = ++systems_, eid = element_++;
     out_.bulk += fmt::format("$ gap element \"{}\"\n", s.name);
+    const Eigen::Vector3d x = to_global(model_.rotor_axis(), g.direction.normalized());
+    cgap(s.node, housing(s), x, x.unitOrthogonal(), g.opening, g.closed_stiffness,
+         g.open_stiffness);
+  }
+
+  // One CGAP + PGAP from grid a to grid b, closing along x (global), with its CORD2R through the
+  // origin: x its x axis, z (normal to x) its z.
+  void cgap(int a, int b, const Eigen::Vector3d& x, const Eigen::Vector3d& z, double opening,
+            double closed, double open) {
+    const int cid = ++systems_, eid = element_++;
     out_.bulk +=
         large_card("CORD2R", {large_integer(cid), "", large_real(0), large_real(0), large_real(0),
                               large_real(z.x()), large_real(z.y()), large_real(z.z()),
                               large_real(x.x()), large_real(x.y()), large_real(x.z())});
+    out_.bulk += large_card("CGAP", {large_integer(eid), large_integer(eid), large_integer(a),
+                                     large_integer(b), "", "", "", large_integer(cid)});
+    out_.bulk += large_card("PGAP", {large_integer(eid), large_real(opening), "",
+                                     large_real(closed), large_real(open)});
+  }
+
+  // A gap ring as its N CGAPs from the rotor node to the housing: element i closes along
+  // n_i = (cos θ_i, sin θ_i) of the rotor's lateral plane, open by U0 + offset·n_i (it reads
+  // (u − offset)·n_i against U0).
+  void gap_ring(const InteractionSpec& s, const GapRingParameters& p) {
+    const auto refuse = [&](const std::string& what) {
+      throw ModelError(fmt::format("interaction \"{}\": CGAP has no field for {}", s.name, what));
+    };
+    if (p.force_table || p.exponent != 1) refuse("a contact law other than its linear KA");
+    if (p.contact_damping != 0) refuse("contact damping");
+    if (p.friction != 0)
+      refuse("the gap ring's sliding friction (its MU1, MU2 and KT are a stick-slip law)");
+    if (!p.profile.round()) refuse("an out-of-round casing");
+    if (p.wear.law != RubStripParameters::Law::None) refuse("a wearing rub strip");
+    // The ring's open law KB (u − c)·n_i reads the offset; a CGAP's KB δ cannot.
+    if (p.open_stiffness != 0 && !p.casing_offset.isZero(0.0))
+      refuse("a casing offset with an open stiffness KB > 0");
+    out_.bulk += fmt::format("$ gap ring \"{}\": {} CGAPs\n", s.name, p.count);
     const int gb = housing(s);
-    out_.bulk += large_card("CGAP", {large_integer(eid), large_integer(eid), large_integer(s.node),
-                                     large_integer(gb), "", "", "", large_integer(cid)});
-    out_.bulk += large_card("PGAP", {large_integer(eid), large_real(g.opening), "",
-                                     large_real(g.closed_stiffness), large_real(g.open_stiffness)});
+    const Eigen::Vector3d axis = to_global(model_.rotor_axis(), Eigen::Vector3d::UnitZ());
+    for (int i = 0; i < p.count; ++i) {
+      const double theta = p.start_angle + 2 * std::numbers::pi * i / p.count;
+      const Eigen::Vector2d n(std::cos(theta), std::sin(theta));
+      cgap(s.node, gb, to_global(model_.rotor_axis(), Eigen::Vector3d(n.x(), n.y(), 0)), axis,
+           p.opening + p.casing_offset.dot(n), p.closed_stiffness, p.open_stiffness);
+    }
   }
 
   void radial_gap(const InteractionSpec& s, const RadialGapParameters& p) {

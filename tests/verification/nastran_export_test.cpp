@@ -14,6 +14,7 @@
 #include "rubdyn/io/nastran_export.hpp"
 #include "rubdyn/io/nastran_import.hpp"
 #include "rubdyn/io/study_reader.hpp"
+#include "rubdyn/study/study.hpp"
 
 namespace rubdyn {
 namespace {
@@ -155,6 +156,59 @@ TEST(NastranExport, AStudysGapsAreWrittenAsCgapAndNlrgapAndReadBack) {
   EXPECT_EQ(run_deck.interactions.size(), 3u);
 }
 
+// A gap ring goes out as its N CGAPs (each along its element's axis, open by U0 + offset·n_i;
+// KB 0, as a ring's KB reads the offset and a CGAP's does not)
+// and reads back as N gap elements whose forces add up to the ring's, at displacements that
+// close some elements and not others (to round-off).
+TEST(NastranExport, AGapRingIsWrittenAsItsCgapsWithTheSameForce) {
+  const std::string rotor = std::string(RUBDYN_EXAMPLES_DIR) + "/reference_rotor/rotor.toml";
+  const Study study = read_study_string(
+      "title = \"ring\"\n[model]\nfile = \"" + rotor +
+          "\"\n[damping]\nmodel = \"none\"\n[speed]\nprofile = \"constant\"\nrpm = 3000.0\n"
+          "[[interaction]]\ntype = \"gap_ring\"\nname = \"ring\"\nnode = 1\ncount = 8\n"
+          "start_angle_deg = 10.0\nopening = 0.05\nclosed_stiffness = 1.0e5\n"
+          "casing_offset = [0.01, -0.005]\n"
+          "[transient]\nduration = 0.01\ntime_step = 1.0e-5\n",
+      "ring.toml");
+  NastranExportOptions o;
+  o.interactions = study.interactions;
+  const NastranImport back =
+      import_nastran_string(model_to_bulk_data(*study.model, o), "ring.bdf", study.model->units());
+  ASSERT_EQ(back.gaps.size(), 8u);
+  const auto ring = build_interaction(study.interactions[0], *study.model);
+  std::vector<std::shared_ptr<const ForceElement>> gaps;
+  for (const InteractionSpec& g : back.gaps) {
+    EXPECT_FALSE(g.case_node.has_value());  // the rigid casing's new grid is clamped: ground
+    gaps.push_back(build_interaction(g, back.model));
+  }
+  // The force on node 1's ux, uy from elements of `model` at node 1's lateral displacement u.
+  const auto lateral_force = [](const RotorModel& model,
+                                const std::vector<std::shared_ptr<const ForceElement>>& elements,
+                                const Eigen::Vector2d& u) {
+    const Index ux = global_dof(model.node_index(1), Dof::Ux);
+    Eigen::Vector2d f = Eigen::Vector2d::Zero();
+    for (const auto& e : elements) {
+      Vector q = Vector::Zero(e->local_size());
+      for (std::size_t i = 0; i < e->dofs().size(); ++i)
+        if (e->dofs()[i] == ux || e->dofs()[i] == ux + 1)
+          q[static_cast<Index>(i)] = u[e->dofs()[i] - ux];
+      ForceContribution out;
+      e->evaluate(KinematicState{}, q, Vector::Zero(q.size()), out);
+      for (std::size_t i = 0; i < e->dofs().size(); ++i)
+        if (e->dofs()[i] == ux || e->dofs()[i] == ux + 1)
+          f[e->dofs()[i] - ux] += out.force[static_cast<Index>(i)];
+    }
+    return f;
+  };
+  for (const Eigen::Vector2d& u :
+       {Eigen::Vector2d(0.07, 0.02), Eigen::Vector2d(-0.03, 0.08), Eigen::Vector2d(0.01, 0.0)}) {
+    const Eigen::Vector2d a = lateral_force(*study.model, {ring}, u);
+    const Eigen::Vector2d b = lateral_force(back.model, gaps, u);
+    EXPECT_LE((a - b).norm(), 1e-10 * std::max(a.norm(), 1.0)) << u.transpose();
+  }
+  EXPECT_GT(lateral_force(*study.model, {ring}, {0.07, 0.02}).norm(), 1e3);  // some are closed
+}
+
 // What NASTRAN's cards cannot hold as rubdyn runs it is refused, naming the interaction.
 TEST(NastranExport, AnInteractionNoCardHoldsIsRefused) {
   const std::string rotor = std::string(RUBDYN_EXAMPLES_DIR) + "/reference_rotor/rotor.toml";
@@ -182,9 +236,19 @@ TEST(NastranExport, AnInteractionNoCardHoldsIsRefused) {
             std::string::npos);
   EXPECT_NE(error(gap + "casing_offset = [0.01, 0.0]\n").find("a casing offset"),
             std::string::npos);
-  EXPECT_NE(error("[[interaction]]\ntype = \"gap_ring\"\nname = \"ring\"\nnode = 1\ncount = 8\n"
-                  "opening = 0.05\nclosed_stiffness = 1.0e5\n")
-                .find("a gap_ring has no NASTRAN card"),
+  const std::string ring =
+      "[[interaction]]\ntype = \"gap_ring\"\nname = \"ring\"\nnode = 1\ncount = 8\n"
+      "opening = 0.05\nclosed_stiffness = 1.0e5\n";
+  EXPECT_EQ(error(ring), "no error");
+  EXPECT_NE(error(ring + "friction = 0.1\n").find("\"ring\": CGAP has no field for the gap ring's"),
+            std::string::npos);
+  EXPECT_NE(error(ring + "contact_damping = 3.0\n").find("contact damping"), std::string::npos);
+  EXPECT_NE(error(ring + "open_stiffness = 2.0\ncasing_offset = [0.01, 0.0]\n")
+                .find("a casing offset with an open stiffness"),
+            std::string::npos);
+  EXPECT_NE(error("[[interaction]]\ntype = \"bladed_disk\"\nname = \"fan\"\nnode = 1\n"
+                  "blades = 8\ntip_radius = 10.0\nclearance = 0.05\nstiffness = 1.0e5\n")
+                .find("a bladed_disk has no NASTRAN card"),
             std::string::npos);
 }
 

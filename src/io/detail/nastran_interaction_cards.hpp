@@ -1,7 +1,8 @@
 // A study's interactions as NASTRAN bulk data, for the model deck nastran_export.cpp writes: a
-// gap element as CGAP + PGAP (its axis as a CORD2R's x), a radial gap as NLRGAP with its
-// TABLED1s, each to a housing grid (a new clamped grid for a rigid casing). Reading the deck
-// back (nastran_import.hpp) gives the same interactions. Private to the io library.
+// gap element as CGAP + PGAP (its axis as a CORD2R's x), a gap ring as its elements' CGAPs, a
+// radial gap as NLRGAP with its TABLED1s, each to a housing grid (a new clamped grid for a rigid
+// casing). Reading the deck back (nastran_import.hpp) gives the same interactions (a gap ring as
+// its gap elements). Private to the io library.
 #pragma once
 
 #include <string>
@@ -20,7 +21,8 @@ struct InteractionCards {
 
 /// The interactions' cards. `first_element` is the first element id free in the deck (its
 /// RBE2s take the ones before). Throws ModelError naming an interaction NASTRAN's cards cannot
-/// hold as rubdyn runs it (a bladed disk, a contact law or casing a card has no field for).
+/// hold as rubdyn runs it (a bladed disk, a contact law, friction or casing a card has no field
+/// for).
 InteractionCards interaction_cards(const RotorModel& model,
                                    const std::vector<InteractionSpec>& interactions,
                                    int first_element);
