@@ -67,6 +67,25 @@ struct Frame {
   /// A direction given in the system (rectangular systems only: a cylindrical or spherical one's
   /// directions depend on the point).
   Vector3 direction_to_basic(const Vector3& local) const { return axes.transpose() * local; }
+  /// The system's unit directions at basic point p, as rows in the basic system: its x, y, z
+  /// (rectangular), the radial, tangential and axial directions e_R, e_θ, e_z (cylindrical), or
+  /// e_R, e_θ, e_φ (spherical: θ from its z axis, φ about it). Nothing where they are undefined
+  /// (on a cylindrical system's axis, a spherical one's z axis).
+  std::optional<Eigen::Matrix3d> axes_at(const Vector3& p) const {
+    if (kind == Kind::Rectangular) return axes;
+    const Vector3 x = axes * (p - origin);  // p in the system's rectangular axes
+    const double rho = std::hypot(x.x(), x.y());
+    if (!(rho > 1e-12 * std::max(x.norm(), 1e-300))) return std::nullopt;
+    const double c = x.x() / rho, s = x.y() / rho;
+    Eigen::Matrix3d e;
+    if (kind == Kind::Cylindrical) {
+      e << c, s, 0, -s, c, 0, 0, 0, 1;
+    } else {
+      const double ct = x.z() / x.norm(), st = rho / x.norm();
+      e << st * c, st * s, ct, ct * c, ct * s, -st, -s, c, 0;
+    }
+    return e * axes;
+  }
 };
 
 class Importer {
@@ -340,6 +359,19 @@ class Importer {
     return frames_.emplace(id, *made).first->second;
   }
 
+  // A system's directions at basic point p (Frame::axes_at); where a cylindrical or spherical
+  // system's are undefined, an error at the user's field naming `at` ("grid", "the force's grid").
+  static Eigen::Matrix3d axes_at(const Frame& f, const Vector3& p, const Card& user,
+                                 std::size_t field, std::string_view what, std::string_view at) {
+    const std::optional<Eigen::Matrix3d> axes = f.axes_at(p);
+    if (!axes)
+      user.fail(field, what,
+                fmt::format("the {} lies on the polar axis of this {} system, where its radial and "
+                            "tangential directions are undefined",
+                            at, f.kind == Frame::Kind::Cylindrical ? "cylindrical" : "spherical"));
+    return *axes;
+  }
+
   // A system that gives a direction: rectangular (a cylindrical or spherical system's axes change
   // from point to point).
   static const Frame& rectangular(const Frame& f, const Card& user, std::size_t field,
@@ -424,8 +456,8 @@ class Importer {
       // The grid's displacement system (CD): its components' axes, as rows in the model frame.
       const Card& cdc = defaults(*c, 6);
       const int cd = cdc.integer(6, "CD", 0);
-      grid_axes_.push_back(cd == 0 ? basic_.axes
-                                   : rectangular(frame(cd, cdc, 6, "CD"), cdc, 6, "CD").axes);
+      grid_axes_.push_back(
+          axes_at(frame(cd, cdc, 6, "CD"), grids_.back().position, cdc, 6, "CD", "grid"));
       if (cd != 0) displaced_.insert(grid_index_[id]);
       const Card& ps = defaults(*c, 7);
       for (int d : ps.components(7, "PS", true))
@@ -797,33 +829,33 @@ class Importer {
     return bush;
   }
 
-  std::shared_ptr<const Element> node_mass(const Card& c) const {
+  std::shared_ptr<const Element> node_mass(const Card& c) {
     const Index g = grid(c, 2, "G");
     Matrix6 m;
     if (c.name() == "CONM2") {
+      // CID ≥ 0: the offset and the inertia in that (rectangular) system; −1: X is the centre
+      // of gravity in the basic system, the inertia in the basic system too.
       const int cid = c.integer(3, "CID", 0);
-      if (cid != 0 && cid != -1)
-        c.fail(3, "CID",
-               "only CID 0 (offset in the basic system) or -1 (CG position) is "
-               "supported");
+      if (cid < -1) c.fail(3, "CID", "expected -1 (CG position) or a coordinate system id");
+      const Frame& system = cid == -1 ? basic_ : rectangular(frame(cid, c, 3), c, 3);
       const Vector3 x(c.real(5, "X1", 0.0), c.real(6, "X2", 0.0), c.real(7, "X3", 0.0));
       const Vector3 offset = cid == -1
                                  ? basic_.to_basic(x) - grids_[static_cast<std::size_t>(g)].position
-                                 : basic_.direction_to_basic(x);
+                                 : system.direction_to_basic(x);
       Eigen::Matrix3d J;
       const double i11 = c.real(9, "I11", 0.0), i21 = c.real(10, "I21", 0.0),
                    i22 = c.real(11, "I22", 0.0), i31 = c.real(12, "I31", 0.0),
                    i32 = c.real(13, "I32", 0.0), i33 = c.real(14, "I33", 0.0);
       // NASTRAN's products of inertia enter the tensor with a minus sign.
       J << i11, -i21, -i31, -i21, i22, -i32, -i31, -i32, i33;
-      m = rigid_body_mass(c.real(4, "M", 0.0), basic_.axes.transpose() * J * basic_.axes, offset);
-    } else {  // CONM1: the lower triangle M11, M21, M22, ... M66 in fields 4-24
-      if (c.integer(3, "CID", 0) != 0) c.fail(3, "CID", "only CID 0 is supported");
+      m = rigid_body_mass(c.real(4, "M", 0.0), system.axes.transpose() * J * system.axes, offset);
+    } else {  // CONM1: the lower triangle M11, M21, M22, ... M66 in fields 4-24, in system CID
+      const Frame& system = rectangular(frame(c.integer(3, "CID", 0), c, 3), c, 3);
       std::size_t f = 4;
       for (int i = 0; i < 6; ++i)
         for (int j = 0; j <= i; ++j) m(i, j) = m(j, i) = c.real(f++, "Mij", 0.0);
-      Matrix6 r = Matrix6::Zero();  // basic → rotor frame, forces and moments alike
-      r.topLeftCorner<3, 3>() = r.bottomRightCorner<3, 3>() = basic_.axes.transpose();
+      Matrix6 r = Matrix6::Zero();  // the system → rotor frame, forces and moments alike
+      r.topLeftCorner<3, 3>() = r.bottomRightCorner<3, 3>() = system.axes.transpose();
       m = r * m * r.transpose();
     }
     try {
@@ -1803,10 +1835,13 @@ class Importer {
       if (c.name() != "FORCE" && c.name() != "MOMENT") continue;
       const int sid = c.integer(1, "SID");
       const Index g = grid(c, 2, "G");
-      // f = F N, N not normalised (NASTRAN's rule), in system CID.
+      // f = F N, N not normalised (NASTRAN's rule), in system CID: a cylindrical or spherical
+      // system's directions at the grid.
       const Vector3 n(c.real(5, "N1", 0.0), c.real(6, "N2", 0.0), c.real(7, "N3", 0.0));
-      const Vector3 f = rectangular(frame(c.integer(3, "CID", 0), c, 3), c, 3)
-                            .direction_to_basic(c.real(4, "F") * n);
+      const Vector3 f = axes_at(frame(c.integer(3, "CID", 0), c, 3),
+                                grids_[static_cast<std::size_t>(g)].position, c, 3, "CID", "grid")
+                            .transpose() *
+                        (c.real(4, "F") * n);
       const int first = c.name() == "FORCE" ? 0 : 3;
       for (int k = 0; k < 3; ++k)
         if (f[k] != 0.0) out[sid].emplace_back(global_dof(g, static_cast<Dof>(first + k)), f[k]);

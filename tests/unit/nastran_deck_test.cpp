@@ -310,8 +310,8 @@ TEST(ModelFiles, ADeckNeedsItsUnitsAndATomlModelStatesItsOwn) {
 // about y and shifted (CORD2R), and again in one defined by three grids (CORD1R), is the same
 // model turned: its frequencies are the same, and a FORCE given in the system turns with it.
 // CORD2C and CORD2S place grids by (R, θ, z) and (R, θ, φ) in their own axes (here: origin
-// (1, 2, 3), z along basic x, x along basic y); CORD1C by three grids. As a direction
-// (a FORCE's CID) such a system is refused.
+// (1, 2, 3), z along basic x, x along basic y); CORD1C by three grids. As a FORCE's direction
+// such a system gives its directions at the force's grid.
 TEST(BulkModel, CylindricalAndSphericalSystemsPlaceGrids) {
   const std::string deck =
       "SOL 103\nCEND\nBEGIN BULK\n"
@@ -336,11 +336,22 @@ TEST(BulkModel, CylindricalAndSphericalSystemsPlaceGrids) {
   EXPECT_LT((at(1) - g1).norm(), 1e-12);
   EXPECT_LT((at(2) - g2).norm(), 1e-12);
   EXPECT_LT((at(3) - Eigen::Vector3d(0, 3, -1)).norm(), 1e-12);  // CORD1C: the basic axes
+  // As a FORCE's direction, system 5's at grid 1: radial e_R = cos 30° x_s + sin 30° y_s, and
+  // tangential; system 6's components at grid 2 are (e_R, e_θ, e_φ), e_R along o → grid 2.
   std::string forced = deck;
-  forced.replace(forced.find("ENDDATA"), 7, "FORCE,9,1,5,1.,1.,0.,0.\nENDDATA");
-  EXPECT_NE(import_error(forced).find("a cylindrical or spherical system gives positions only"),
-            std::string::npos)
-      << import_error(forced);
+  forced.replace(forced.find("ENDDATA"), 7,
+                 "FORCE,9,1,5,2.,1.,0.,0.\nFORCE,9,2,6,3.,1.,0.,0.\nENDDATA");
+  const NastranImport loaded = import_nastran_string(forced, "cyl.bdf", UnitSystem::SI);
+  Eigen::Vector3d f1 = Eigen::Vector3d::Zero(), f2 = Eigen::Vector3d::Zero();
+  for (const NodalLoad& l : loaded.load_sets.at(9))
+    (l.dof / kDofsPerNode == loaded.model.node_index(1) ? f1 : f2)[l.dof % kDofsPerNode] += l.value;
+  EXPECT_LT((f1 - 2 * (std::cos(30 * d) * xs + std::sin(30 * d) * ys)).norm(), 1e-12);
+  EXPECT_LT((f2 - 3 * (g2 - o).normalized()).norm(), 1e-12);
+  // On the system's axis the radial direction is undefined.
+  std::string on_axis = deck;
+  on_axis.replace(on_axis.find("ENDDATA"), 7, "GRID,4,,5.,2.,3.\nFORCE,9,4,5,1.,1.,0.,0.\nENDDATA");
+  EXPECT_NE(import_error(on_axis).find("lies on the polar axis"), std::string::npos)
+      << import_error(on_axis);
 }
 
 // A CBUSH's K and B are on the axes of its CID: here x along basic y and y along basic −x (90°

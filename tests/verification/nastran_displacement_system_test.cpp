@@ -130,6 +130,79 @@ std::string error(const std::string& text) {
   return "no error";
 }
 
+// A cylindrical or spherical displacement system gives each grid its directions at the grid:
+// (e_R, e_θ, e_z) or (e_R, e_θ, e_φ). Here found independently of the importer's angles, by
+// projection: e_R the grid's offset from the axis (from the origin, spherical), e_z the axis,
+// e_θ = e_z × e_R (cylindrical); e_φ = e_z × e_R normalised and e_θ = e_φ × e_R (spherical).
+// The mass on springs along them vibrates at √(k_i/m) along each (closed form, to round-off).
+TEST(GridDisplacementSystem, CylindricalAndSphericalSystemsGiveTheGridsDirections) {
+  // System 8: origin (1, 0, 2), z along (0, 1, 1)/√2, x in the plane with (1, 0, 0).
+  const std::string systems =
+      "CORD2C,8,,1.,0.,2.,1.,1.,3.\n,2.,0.,2.\nCORD2S,9,,1.,0.,2.,1.,1.,3.\n,2.,0.,2.\n";
+  const Eigen::Vector3d origin(1, 0, 2), ez = Eigen::Vector3d(0, 1, 1).normalized();
+  const Eigen::Vector3d p(2.5, -0.7, 1.1);
+  for (const int cd : {8, 9}) {
+    SCOPED_TRACE(cd);
+    const NastranImport deck = import_nastran_string(
+        fmt::format("SOL 103\nCEND\nSPC = 1\nBEGIN BULK\nGRID,1,,{:#.6g},{:#.6g},{:#.6g},{}\n",
+                    p.x(), p.y(), p.z(), cd) +
+            systems + "CONM2,10,1,,2.\nSPC1,1,456,1\n" + kSprings + "ENDDATA\n",
+        "curved.bdf", UnitSystem::SI);
+    Eigen::Matrix3d e;
+    if (cd == 8) {
+      const Eigen::Vector3d r = (p - origin) - (p - origin).dot(ez) * ez;
+      e.row(0) = r.normalized();
+      e.row(2) = ez;
+      e.row(1) = ez.cross(r.normalized());
+    } else {
+      const Eigen::Vector3d r = (p - origin).normalized(), phi = ez.cross(r).normalized();
+      e.row(0) = r;
+      e.row(2) = phi;
+      e.row(1) = phi.cross(r);
+    }
+    const std::vector<Mode> m = modes(deck.model);
+    ASSERT_EQ(m.size(), 3u);
+    const double k[] = {1e5, 4e5, 9e5};
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(m[static_cast<std::size_t>(i)].natural_frequency, std::sqrt(k[i] / 2.0),
+                  1e-10 * std::sqrt(k[i] / 2.0));
+      const Eigen::Vector3d u = m[static_cast<std::size_t>(i)].shape.head<3>().real();
+      EXPECT_NEAR(std::abs(u.normalized().dot(e.row(i).transpose())), 1.0, 1e-12) << i;
+    }
+  }
+  // On the cylinder's axis the radial direction is undefined: an error at the GRID's CD.
+  const std::string on_axis = error("SOL 103\nCEND\nBEGIN BULK\nGRID,1,,1.,1.,3.,8\n" + systems +
+                                    "CONM2,10,1,,2.\nENDDATA\n");
+  EXPECT_NE(on_axis.find("lies on the polar axis of this cylindrical system"), std::string::npos)
+      << on_axis;
+}
+
+// A CONM2 in a rectangular system CID gives its offset and inertia in that system: the same
+// mass as the CONM2 whose offset and inertia are turned into the basic system by hand.
+TEST(GridDisplacementSystem, AConm2InASystemIsTheTurnedBasicOne) {
+  const Eigen::Matrix3d a = system5();  // rows: the system's axes in the basic one
+  const Eigen::Vector3d x(0.3, -0.2, 0.5), xb = a.transpose() * x;
+  Eigen::Matrix3d j;
+  j << 2.0, -0.1, -0.2, -0.1, 3.0, -0.3, -0.2, -0.3, 4.0;
+  const Eigen::Matrix3d jb = a.transpose() * j * a;
+  const auto mass = [&](const std::string& conm2) {
+    const NastranImport d =
+        import_nastran_string("SOL 103\nCEND\nBEGIN BULK\nGRID,1,,0.,0.,0.\n" + cord2r_5() + conm2 +
+                                  "CELAS2,21,1.,1,1\nENDDATA\n",
+                              "conm2.bdf", UnitSystem::SI);
+    return Matrix(assemble(d.model).mass);
+  };
+  const auto card = [](int cid, const Eigen::Vector3d& off, const Eigen::Matrix3d& i) {
+    // NASTRAN's I21, I31, I32 are the negated off-diagonal terms.
+    return fmt::format(
+        "CONM2,10,1,{},3.,{:#.17g},{:#.17g},{:#.17g}\n,{:#.17g},{:#.17g},{:#.17g},"
+        "{:#.17g},{:#.17g},{:#.17g}\n",
+        cid, off.x(), off.y(), off.z(), i(0, 0), -i(1, 0), i(1, 1), -i(2, 0), -i(2, 1), i(2, 2));
+  };
+  const Matrix turned = mass(card(5, x, j)), basic = mass(card(0, xb, jb));
+  EXPECT_LE((turned - basic).norm(), 1e-12 * basic.norm());
+}
+
 TEST(GridDisplacementSystem, WhatItCannotHoldIsAnErrorAtItsCard) {
   // (One or two skew components held are linear constraints: nastran_constraint_test.cpp.)
   // Held with the two other translations (on two cards), it holds them all: every DOF of the
@@ -143,10 +216,6 @@ TEST(GridDisplacementSystem, WhatItCannotHoldIsAnErrorAtItsCard) {
                                              "RBE2,31,2,12,1\n"))
                 .find("all together"),
             std::string::npos);
-  const std::string cylindrical =
-      "SOL 103\nCEND\nBEGIN BULK\nGRID,1,,0.,0.,0.,7\nCORD2C,7,,0.,0.,0.,0.,0.,1.\n,1.,0.,0.\n"
-      "CONM2,10,1,,2.\nCELAS2,21,1.+5,1,1\nENDDATA\n";
-  EXPECT_NE(error(cylindrical).find("CD"), std::string::npos) << error(cylindrical);
 }
 
 }  // namespace
