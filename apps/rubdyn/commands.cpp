@@ -177,10 +177,17 @@ int run_import(const ImportArgs& args) {
   const ModelFile file = read_command_model(args.deck, args.units);
   const fs::path out = args.output.empty() ? fs::path(fs::path(args.deck).stem().string() + ".toml")
                                            : fs::path(args.output);
-  write_file_atomically(out, model_to_toml(file.model, fs::path(args.deck).filename().string()));
-  screen.print("{}: {} nodes, {} elements, {} fixed DOFs; wrote {}\n", args.deck,
+  // Matrix elements (DMIG, a condensed a-set) go to a bulk-data file beside the model, written
+  // first: the model never names a file that is not there.
+  const fs::path matrices = fs::path(out).replace_extension(".dmig.bdf");
+  const ModelText text = model_to_toml_files(file.model, fs::path(args.deck).filename().string(),
+                                             matrices.filename().string());
+  if (!text.matrices.empty()) write_file_atomically(matrices, text.matrices);
+  write_file_atomically(out, text.toml);
+  screen.print("{}: {} nodes, {} elements, {} fixed DOFs; wrote {}{}\n", args.deck,
                file.model.nodes().size(), file.model.elements().size(),
-               file.model.fixed_dofs().size(), out.string());
+               file.model.fixed_dofs().size(), out.string(),
+               text.matrices.empty() ? "" : " and its matrices " + matrices.string());
   if (!file.static_loads.empty())
     fmt::print(stderr,
                "note: the deck's load set (LOAD) is not part of a model file: `rubdyn static {} "

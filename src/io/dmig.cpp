@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <algorithm>
 
+#include "io/detail/large_field.hpp"
+
 namespace rubdyn::bulk {
 
 GridLookup grids_as_nodes(const std::map<int, Index>& index_of) {
@@ -67,6 +69,40 @@ DmigMatrix read_dmig(const std::string& name, const std::vector<const Card*>& ca
   for (const auto& [at, value] : entries) {
     out.matrix(at.first, at.second) += value;
     if (form == 6 && at.first != at.second) out.matrix(at.second, at.first) += value;
+  }
+  return out;
+}
+
+std::string dmig_text(const std::string& name, SparseMatrix m, const RotorModel& model) {
+  const auto id = [&](Index dof) {
+    return model.nodes()[static_cast<std::size_t>(dof / kDofsPerNode)].id;
+  };
+  // NASTRAN's component digit of a model DOF, in the global frame (ux → 1 … rz → 6).
+  const auto component = [&](Index dof) {
+    return static_cast<int>(
+               global_dof_kind(model.rotor_axis(), static_cast<Dof>(dof % kDofsPerNode))) +
+           1;
+  };
+  const auto order = [&](Index dof) { return std::make_pair(id(dof), component(dof)); };
+  m.prune(0.0);
+  if (m.nonZeros() == 0) return {};
+  // Symmetric to round-off (a beam's transformed matrices): one triangle of ½ (M + Mᵀ).
+  const SparseMatrix t = m.transpose();
+  const bool symmetric = SparseMatrix(m - t).norm() <= 1e-13 * m.norm();
+  if (symmetric) m = 0.5 * (m + t);
+  std::string out = fmt::format("DMIG    {:<8}0       {:<8}2       0\n", name, symmetric ? 6 : 1);
+  for (Index col = 0; col < m.outerSize(); ++col) {
+    std::string entries;
+    for (SparseMatrix::InnerIterator it(m, col); it; ++it) {
+      // One triangle in NASTRAN's order of (grid, component), whatever the rotor frame's.
+      if (symmetric && order(it.row()) > order(col)) continue;
+      entries += fmt::format("*       {}{}{}\n", large_integer(id(it.row())),
+                             large_integer(component(it.row())), large_real(it.value()));
+    }
+    if (entries.empty()) continue;
+    out += fmt::format("DMIG*   {}{}{}\n", fmt::format("{:<16}", name), large_integer(id(col)),
+                       large_integer(component(col)));
+    out += entries;
   }
   return out;
 }

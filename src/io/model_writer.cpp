@@ -3,15 +3,19 @@
 #include <fmt/format.h>
 #include <algorithm>
 #include <map>
+#include <optional>
 
+#include "io/detail/dmig.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/elements/frame_beam.hpp"
+#include "rubdyn/elements/matrix_element.hpp"
 #include "rubdyn/elements/node_mass.hpp"
 #include "rubdyn/elements/rigid_disk.hpp"
 #include "rubdyn/elements/scalar_spring.hpp"
 #include "rubdyn/elements/spin_inertia.hpp"
 #include "rubdyn/elements/spring_damper.hpp"
+#include "rubdyn/model/assembly.hpp"
 
 namespace rubdyn {
 namespace {
@@ -39,7 +43,11 @@ std::string quoted(const std::string& s) {
 
 class Writer {
  public:
-  explicit Writer(const RotorModel& model) : model_(model), axis_(model.rotor_axis()) {}
+  Writer(const RotorModel& model, std::optional<std::string> matrices_file)
+      : model_(model), axis_(model.rotor_axis()), matrices_file_(std::move(matrices_file)) {}
+
+  /// The DMIG bulk data of the matrix elements written so far (run() first).
+  const std::string& matrices() const { return matrices_; }
 
   std::string run(const std::string& source) {
     out_ =
@@ -267,6 +275,7 @@ class Writer {
           number(d->properties().diametral_inertia));
       return;
     }
+    if (const auto* m = dynamic_cast<const MatrixElement*>(&e)) return superelement(*m);
     if (const auto* g = dynamic_cast<const SpinInertia*>(&e)) {
       out_ += fmt::format("\n[[spin_inertia]]\nnode = {}\npolar_inertia = {}\n", id(g->nodes()[0]),
                           number(g->polar_inertia()));
@@ -275,6 +284,33 @@ class Writer {
     throw ModelError(fmt::format(
         "the {} element at node {} has no table in the model file: it cannot be written as TOML",
         e.kind(), id(e.nodes()[0])));
+  }
+
+  // A matrix element (a deck's DMIG, a condensed a-set, a skew spring) as a [[superelement]]:
+  // its matrices as DMIGs K<n>, M<n>, B<n> of the matrices file beside the model.
+  void superelement(const MatrixElement& e) {
+    if (!matrices_file_)
+      throw ModelError(
+          fmt::format("the matrix element \"{}\" at node {} is written with a "
+                      "matrices file beside the model: name one",
+                      e.name(), id(e.nodes()[0])));
+    const int n = ++superelements_;
+    const std::pair<const char*, Matrix> parts[] = {
+        {"stiffness", e.stiffness()}, {"mass", e.mass()}, {"damping", e.damping()}};
+    std::string keys;
+    for (const auto& [key, local] : parts) {
+      // NASTRAN's letters: K stiffness, M mass, B damping.
+      const char letter = key[0] == 's' ? 'K' : key[0] == 'm' ? 'M' : 'B';
+      const std::string dmig = fmt::format("{}{}", letter, n);
+      const std::string text =
+          bulk::dmig_text(dmig, assemble_element_matrix(model_.dof_count(), e, local), model_);
+      if (text.empty()) continue;
+      matrices_ += text;
+      keys += fmt::format("{} = \"{}\"\n", key, dmig);
+    }
+    if (keys.empty()) return;  // all zero: it adds nothing
+    out_ += fmt::format("\n[[superelement]]\nname = {}\nfile = {}\n{}",
+                        quoted(std::string(e.name())), quoted(*matrices_file_), keys);
   }
 
   void fixed() {
@@ -336,7 +372,9 @@ class Writer {
 
   const RotorModel& model_;
   RotorAxis axis_;
-  std::string out_;
+  std::optional<std::string> matrices_file_;
+  std::string out_, matrices_;
+  int superelements_ = 0;
   std::map<std::string, Material> names_;
   std::map<const FrameBeam*, std::string> material_of_;
 };
@@ -344,7 +382,22 @@ class Writer {
 }  // namespace
 
 std::string model_to_toml(const RotorModel& model, const std::string& source) {
-  return Writer(model).run(source);
+  return Writer(model, std::nullopt).run(source);
+}
+
+ModelText model_to_toml_files(const RotorModel& model, const std::string& source,
+                              const std::string& matrices_file) {
+  Writer w(model, matrices_file);
+  ModelText out;
+  out.toml = w.run(source);
+  if (!w.matrices().empty())
+    out.matrices =
+        fmt::format(
+            "$ The matrices of {}'s superelements (rubdyn import of {}), as DMIG bulk data: units "
+            "{}, mass in the model's units (no WTMASS).\n",
+            model.name(), source, to_string(model.units())) +
+        w.matrices();
+  return out;
 }
 
 }  // namespace rubdyn

@@ -8,6 +8,7 @@
 #include <map>
 #include <string>
 
+#include "io/detail/dmig.hpp"
 #include "io/detail/large_field.hpp"
 #include "io/detail/nastran_interaction_cards.hpp"
 #include "rubdyn/analysis/guyan_reduction.hpp"
@@ -76,9 +77,6 @@ class Writer {
 
  private:
   int id(Index node) const { return model_.nodes()[static_cast<std::size_t>(node)].id; }
-  std::pair<int, int> order(Index dof) const {
-    return {id(dof / kDofsPerNode), component(dof, model_.rotor_axis())};
-  }
 
   void header(const std::vector<std::pair<std::string, std::string>>& dmigs,
               const bulk::InteractionCards& contacts) {
@@ -190,33 +188,8 @@ class Writer {
     }
   }
 
-  // One DMIG: symmetric (IFO 6, the upper triangle) or square (IFO 1), real double (TIN 2), a
-  // column card per column with an entry a line.
-  // Empty when the matrix has no entry.
-  std::string matrix(const std::string& name, SparseMatrix m) const {
-    m.prune(0.0);
-    if (m.nonZeros() == 0) return {};
-    // Symmetric to round-off (a beam's transformed matrices): one triangle of ½ (M + Mᵀ).
-    const SparseMatrix t = m.transpose();
-    const bool symmetric = SparseMatrix(m - t).norm() <= 1e-13 * m.norm();
-    if (symmetric) m = 0.5 * (m + t);
-    std::string out = fmt::format("DMIG    {:<8}0       {:<8}2       0\n", name, symmetric ? 6 : 1);
-    for (Index col = 0; col < m.outerSize(); ++col) {
-      std::string entries;
-      for (SparseMatrix::InnerIterator it(m, col); it; ++it) {
-        // One triangle in NASTRAN's order of (grid, component), whatever the rotor frame's.
-        if (symmetric && order(it.row()) > order(col)) continue;
-        entries += fmt::format("*       {}{}{}\n", large_integer(id(it.row() / kDofsPerNode)),
-                               large_integer(component(it.row(), model_.rotor_axis())),
-                               large_real(it.value()));
-      }
-      if (entries.empty()) continue;
-      out += fmt::format("DMIG*   {}{}{}\n", fmt::format("{:<16}", name),
-                         large_integer(id(col / kDofsPerNode)),
-                         large_integer(component(col, model_.rotor_axis())));
-      out += entries;
-    }
-    return out;
+  std::string matrix(const std::string& name, const SparseMatrix& m) const {
+    return bulk::dmig_text(name, m, model_);
   }
 
   const RotorModel& model_;

@@ -319,6 +319,20 @@ TEST_F(Cli, ANastranDeckRunsWithItsUnitsStated) {
   EXPECT_NE(again.output.find("46.46440"), std::string::npos) << again.output;
   EXPECT_EQ(run("import " + deck + "modes.dat -o " + toml.string()).status, 2);  // no --units
   EXPECT_EQ(run("import " + rotor + " --units SI").status, 2);                   // not a deck
+  // A deck's DMIG goes to a matrices file beside the model, which the model's [[superelement]]
+  // names: a 2-kg mass on a DMIG of 1e5 N/m along x, y, z, √(1e5/2)/2π = 35.58813 Hz.
+  std::ofstream(dir / "dmig.bdf")
+      << "SOL 103\nCEND\nK2GG = KX\nSPC = 1\nBEGIN BULK\nGRID,1,,0.,0.,0.\nCONM2,1,1,,2.\n"
+         "SPC1,1,456,1\nDMIG,KX,0,6,1,0\nDMIG,KX,1,1,,1,1,1.+5\nDMIG,KX,1,2,,1,2,1.+5\n"
+         "DMIG,KX,1,3,,1,3,1.+5\nENDDATA\n";
+  const Outcome with_matrices = run("import " + (dir / "dmig.bdf").string() + " --units SI -o " +
+                                    (dir / "dmig.toml").string());
+  ASSERT_EQ(with_matrices.status, 0) << with_matrices.output;
+  EXPECT_TRUE(fs::exists(dir / "dmig.dmig.bdf"));
+  const Outcome its_modes =
+      run("modes " + (dir / "dmig.toml").string() + " --count 3 -o " + (dir / "dm").string());
+  ASSERT_EQ(its_modes.status, 0) << its_modes.output;
+  EXPECT_NE(its_modes.output.find("35.58813"), std::string::npos) << its_modes.output;
 }
 
 // The rotor in its structure (examples/engine_system/engine.toml) through the linear analyses:

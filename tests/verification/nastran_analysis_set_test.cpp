@@ -6,11 +6,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "rubdyn/analysis/linear_system.hpp"
 #include "rubdyn/analysis/modal_analysis.hpp"
 #include "rubdyn/core/error.hpp"
+#include "rubdyn/io/model_reader.hpp"
+#include "rubdyn/io/model_writer.hpp"
 #include "rubdyn/io/nastran_import.hpp"
 #include "rubdyn/model/assembly.hpp"
 
@@ -86,6 +90,25 @@ TEST(DeckAnalysisSet, ADependentGridFollowsTheASetThroughItsLink) {
   }();
   EXPECT_NEAR(q[global_dof(m.node_index(3), Dof::Ux)], 1.0, 1e-14);
   EXPECT_NEAR(q[global_dof(m.node_index(1), Dof::Ux)], 0.75, 1e-14);
+}
+
+// The condensed model goes out as TOML with its matrix element as a [[superelement]] whose
+// DMIGs are in the matrices file beside it; read back, the same matrices and constraints.
+TEST(DeckAnalysisSet, TheCondensedModelIsWrittenWithItsMatricesFile) {
+  const RotorModel m = deck(chain("OMIT,1,1\n")).model;
+  EXPECT_THROW(model_to_toml(m, "aset.bdf"), ModelError);  // a matrix element needs the file
+  const ModelText text = model_to_toml_files(m, "aset.bdf", "aset.dmig.bdf");
+  EXPECT_NE(text.toml.find("[[superelement]]"), std::string::npos);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "rubdyn_aset_written";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "aset.dmig.bdf") << text.matrices;
+  std::ofstream(dir / "aset.toml") << text.toml;
+  const RotorModel back = read_model_file((dir / "aset.toml").string());
+  std::filesystem::remove_all(dir);
+  const AssembledMatrices a = assemble(m), b = assemble(back);
+  EXPECT_LE(SparseMatrix(a.stiffness - b.stiffness).norm(), 1e-12 * a.stiffness.norm());
+  EXPECT_LE(SparseMatrix(a.mass - b.mass).norm(), 1e-12 * a.mass.norm());
+  EXPECT_LE(SparseMatrix(back.constraint_map() - m.constraint_map()).norm(), 1e-14);
 }
 
 TEST(DeckAnalysisSet, ASetThatBreaksARuleIsAnErrorAtItsCard) {

@@ -8,6 +8,7 @@
 
 #include "io/detail/bulk_data.hpp"
 #include "rubdyn/core/rotor_axis.hpp"
+#include "rubdyn/model/rotor_model.hpp"
 
 namespace rubdyn::bulk {
 
@@ -29,5 +30,12 @@ std::map<std::string, std::vector<const Card*>> dmig_cards(const Deck& deck);
 /// The cards' components are global; the matrix is in the rotor frame of a rotor along `axis`.
 DmigMatrix read_dmig(const std::string& name, const std::vector<const Card*>& cards,
                      const GridLookup& grid, RotorAxis axis = RotorAxis::Z);
+
+/// Matrix `m` (on all of `model`'s DOFs, rotor frame) as DMIG `name` in large field: symmetric
+/// (IFO 6, the upper triangle in NASTRAN's (grid, component) order, of ½ (M + Mᵀ)) when it is
+/// to round-off, else square (IFO 1); real double (TIN 2); a column card per column, an entry a
+/// line, the components global. Empty when `m` has no entry. ModelError for a node id NASTRAN
+/// cannot hold or an entry that is not finite.
+std::string dmig_text(const std::string& name, SparseMatrix m, const RotorModel& model);
 
 }  // namespace rubdyn::bulk
