@@ -1,5 +1,6 @@
 // Benchmarks of the system model (issue goals: importing a 100k-card NASTRAN deck under 2 s;
-// modes of a 20k-DOF rotor-and-structure model under 5 s, memory linear in DOFs).
+// modes of a 20k-DOF rotor-and-structure model under 5 s, memory linear in DOFs; the same
+// model as a DMIG deck, read sparse).
 // Run: build/bench/rubdyn_bench_system  (peak RSS is reported as a counter, in MiB).
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
@@ -17,6 +18,7 @@
 #include "rubdyn/elements/rigid_disk.hpp"
 #include "rubdyn/elements/spring_damper.hpp"
 #include "rubdyn/elements/timoshenko_shaft.hpp"
+#include "rubdyn/io/nastran_export.hpp"
 #include "rubdyn/io/nastran_import.hpp"
 
 namespace rubdyn {
@@ -139,6 +141,30 @@ void SystemModesAtSpeed(benchmark::State& state) {
   state.counters["peak_rss_MiB"] = peak_rss_mib();
 }
 BENCHMARK(SystemModesAtSpeed)->Arg(20)->Arg(95)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The same model written as a deck of DMIG matrices on all its DOFs (rubdyn export) and read back:
+// the import holds a DMIG sparse, so its time and memory grow with the entries, not with the
+// square of the DOFs. Then its modes at rest (the deck's matrices are the model at rest).
+void DmigDeckModes(benchmark::State& state) {
+  const RotorModel model = rotor_in_casing(static_cast<int>(state.range(0)));
+  const auto path = std::filesystem::temp_directory_path() /
+                    fmt::format("rubdyn_dmig_{}.bdf", state.range(0));
+  std::ofstream(path) << model_to_bulk_data(model, {});
+  ModalOptions options;
+  options.count = 10;
+  Index dofs = 0;
+  for (auto _ : state) {
+    const NastranImport deck = import_nastran_deck(path.string(), UnitSystem::SI);
+    dofs = deck.model.dof_count();
+    const ModalSolver solver(build_linear_system(deck.model), options);
+    benchmark::DoNotOptimize(solver.solve(0.0));
+  }
+  state.counters["dofs"] = static_cast<double>(dofs);
+  state.counters["deck_MiB"] = static_cast<double>(std::filesystem::file_size(path)) / 1048576.0;
+  state.counters["peak_rss_MiB"] = peak_rss_mib();
+  std::filesystem::remove(path);
+}
+BENCHMARK(DmigDeckModes)->Arg(20)->Arg(95)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 }  // namespace rubdyn

@@ -65,11 +65,13 @@ DmigMatrix read_dmig(const std::string& name, const std::vector<const Card*>& ca
   }
   if (entries.empty()) header->fail(fmt::format("DMIG {} has no entries", name));
   const Index n = static_cast<Index>(out.nodes.size()) * kDofsPerNode;
-  out.matrix = Matrix::Zero(n, n);
+  std::vector<Eigen::Triplet<double>> t;
   for (const auto& [at, value] : entries) {
-    out.matrix(at.first, at.second) += value;
-    if (form == 6 && at.first != at.second) out.matrix(at.second, at.first) += value;
+    t.emplace_back(at.first, at.second, value);
+    if (form == 6 && at.first != at.second) t.emplace_back(at.second, at.first, value);
   }
+  out.matrix.resize(n, n);
+  out.matrix.setFromTriplets(t.begin(), t.end());
   return out;
 }
 

@@ -644,8 +644,8 @@ void read_superelements(TableReader& root, const NodeTable& nodes,
       try {
         out.push_back(std::make_shared<MatrixElement>(
             fmt::format("{} {} ({})", name, keys[k], *names[k]), d.nodes,
-            k == 0 ? d.matrix : Matrix(), k == 1 ? d.matrix : Matrix(),
-            k == 2 ? d.matrix : Matrix()));
+            k == 0 ? d.matrix : SparseMatrix(), k == 1 ? d.matrix : SparseMatrix(),
+            k == 2 ? d.matrix : SparseMatrix()));
       } catch (const ModelError& e) {
         t.fail(keys[k], e.what());
       }

@@ -295,15 +295,16 @@ class Writer {
                       "matrices file beside the model: name one",
                       e.name(), id(e.nodes()[0])));
     const int n = ++superelements_;
-    const std::pair<const char*, Matrix> parts[] = {
-        {"stiffness", e.stiffness()}, {"mass", e.mass()}, {"damping", e.damping()}};
+    const std::pair<const char*, MatrixKind> parts[] = {{"stiffness", MatrixKind::Stiffness},
+                                                        {"mass", MatrixKind::Mass},
+                                                        {"damping", MatrixKind::Damping}};
     std::string keys;
-    for (const auto& [key, local] : parts) {
+    for (const auto& [key, kind] : parts) {
       // NASTRAN's letters: K stiffness, M mass, B damping.
       const char letter = key[0] == 's' ? 'K' : key[0] == 'm' ? 'M' : 'B';
       const std::string dmig = fmt::format("{}{}", letter, n);
-      const std::string text =
-          bulk::dmig_text(dmig, assemble_element_matrix(model_.dof_count(), e, local), model_);
+      const std::string text = bulk::dmig_text(
+          dmig, assemble_element_matrix(model_.dof_count(), e, *e.sparse_matrix(kind)), model_);
       if (text.empty()) continue;
       matrices_ += text;
       keys += fmt::format("{} = \"{}\"\n", key, dmig);

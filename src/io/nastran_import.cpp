@@ -946,20 +946,26 @@ class Importer {
         [this](const Card& c, std::size_t f, std::string_view what) { return grid(c, f, what); });
     const std::vector<Index>& nodes = d.nodes;
     // The entries are on each grid's components (CD): M = Tᵀ M_cd T, u_cd = T u.
-    Matrix t = Matrix::Zero(d.matrix.rows(), d.matrix.cols());
+    std::vector<Eigen::Triplet<double>> entries;
     for (std::size_t i = 0; i < nodes.size(); ++i)
       for (Index k = 0; k < 2; ++k)
-        t.block<3, 3>(static_cast<Index>(i) * kDofsPerNode + 3 * k,
-                      static_cast<Index>(i) * kDofsPerNode + 3 * k) =
-            grid_axes_[static_cast<std::size_t>(nodes[i])];
-    Matrix m = t.transpose() * d.matrix * t;
+        for (Index r = 0; r < 3; ++r)
+          for (Index c = 0; c < 3; ++c) {
+            const double a = grid_axes_[static_cast<std::size_t>(nodes[i])](r, c);
+            if (a != 0.0)
+              entries.emplace_back(static_cast<Index>(i) * kDofsPerNode + 3 * k + r,
+                                   static_cast<Index>(i) * kDofsPerNode + 3 * k + c, a);
+          }
+    SparseMatrix t(d.matrix.rows(), d.matrix.cols());
+    t.setFromTriplets(entries.begin(), entries.end());
+    SparseMatrix m = SparseMatrix(t.transpose()) * d.matrix * t;
     const std::string scale_key = key == "K2GG" ? "CK2" : key == "M2GG" ? "CM2" : "CB2";
     const auto scale = dmig_scale_.find(scale_key);
     if (scale != dmig_scale_.end()) m *= scale->second;
     try {
       return std::make_shared<MatrixElement>(
-          fmt::format("DMIG {}", name), nodes, key == "K2GG" ? m : Matrix(),
-          key == "M2GG" ? m : Matrix(), key == "B2GG" ? m : Matrix());
+          fmt::format("DMIG {}", name), nodes, key == "K2GG" ? m : SparseMatrix(),
+          key == "M2GG" ? m : SparseMatrix(), key == "B2GG" ? m : SparseMatrix());
     } catch (const ModelError& e) {
       cards.front()->fail(e.what());
     }

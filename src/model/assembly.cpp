@@ -1,6 +1,7 @@
 #include "rubdyn/model/assembly.hpp"
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -41,6 +42,34 @@ void scatter(const Element& element, const Matrix& local, Triplets& out) {
   }
 }
 
+// A sparse local matrix, scaled by `factor`, into the model's DOFs.
+void scatter(const Element& element, const SparseMatrix& local, double factor, Triplets& out) {
+  const auto& nodes = element.nodes();
+  for (Index col = 0; col < local.outerSize(); ++col) {
+    const Index gj = nodes[col / kDofsPerNode] * kDofsPerNode + col % kDofsPerNode;
+    for (SparseMatrix::InnerIterator it(local, col); it; ++it) {
+      if (it.value() == 0.0) continue;
+      const Index gi = nodes[it.row() / kDofsPerNode] * kDofsPerNode + it.row() % kDofsPerNode;
+      out.emplace_back(gi, gj, factor * it.value());
+    }
+  }
+}
+
+// The checks of check_matrix on a sparse matrix's entries.
+void check_matrix(const Element& element, const std::vector<Node>& nodes, const SparseMatrix& m,
+                  double factor, const char* which) {
+  double largest = 0.0;
+  bool finite = true;
+  for (Index k = 0; k < m.nonZeros(); ++k) {
+    const double v = factor * m.valuePtr()[k];
+    finite = finite && std::isfinite(v);
+    largest = std::max(largest, std::abs(v));
+  }
+  if (finite && largest <= kMatrixEntryLimit) return;
+  // The dense check names the element and the entry.
+  check_matrix(element, nodes, Matrix(factor * m), which);
+}
+
 SparseMatrix to_sparse(Index n, const Triplets& triplets) {
   SparseMatrix m(n, n);
   m.setFromTriplets(triplets.begin(), triplets.end());
@@ -56,7 +85,25 @@ SparseMatrix assemble_element_matrix(Index dof_count, const Element& element, co
   return to_sparse(dof_count, entries);
 }
 
+SparseMatrix assemble_element_matrix(Index dof_count, const Element& element,
+                                     const SparseMatrix& local) {
+  Triplets entries;
+  scatter(element, local, 1.0, entries);
+  return to_sparse(dof_count, entries);
+}
+
 void check_element_matrices(const Element& element, const std::vector<Node>& nodes) {
+  if (element.sparse_matrix(MatrixKind::Mass)) {
+    const std::pair<MatrixKind, const char*> kinds[] = {
+        {MatrixKind::Mass, "mass"},
+        {MatrixKind::Stiffness, "stiffness"},
+        {MatrixKind::Damping, "damping"},
+        {MatrixKind::Gyroscopic, "gyroscopic"},
+        {MatrixKind::SpinAcceleration, "spin acceleration"}};
+    for (const auto& [kind, which] : kinds)
+      check_matrix(element, nodes, *element.sparse_matrix(kind), 1.0, which);
+    return;
+  }
   check_matrix(element, nodes, element.mass(), "mass");
   check_matrix(element, nodes, element.stiffness(), "stiffness");
   check_matrix(element, nodes, element.damping(), "damping");
@@ -68,19 +115,21 @@ AssembledMatrices assemble(const RotorModel& model) {
   const Index n = model.dof_count();
   // One matrix at a time, so that a single list of entries is held (a shaft of 10⁶ elements has
   // 4·10⁷ entries a matrix), reserved at its upper bound so that it never grows by copies.
-  std::size_t bound = 0;
-  for (const auto& element : model.elements()) {
-    const auto dofs = static_cast<std::size_t>(kDofsPerNode) * element->nodes().size();
-    bound += dofs * dofs;
-  }
   Triplets entries;
   // The gyroscopic terms of a spinning element turn with its spool: Ω_spool G = (r Ω) G, so they
   // enter at r times the reference speed's matrix (0 for an element that does not turn).
   enum class Scale { None, StructuralOnly, SpoolSpeed, LossFactor };
-  const auto matrix = [&](const char* which, auto local, Scale scale = Scale::None) {
+  const auto matrix = [&](const char* which, MatrixKind kind, auto local,
+                          Scale scale = Scale::None) {
+    const auto& elements = model.elements();
+    std::size_t bound = 0;
+    for (const auto& element : elements) {
+      const auto dofs = static_cast<std::size_t>(element->local_size());
+      const SparseMatrix* s = element->sparse_matrix(kind);
+      bound += s ? static_cast<std::size_t>(s->nonZeros()) : dofs * dofs;
+    }
     entries.clear();
     entries.reserve(bound);
-    const auto& elements = model.elements();
     for (std::size_t k = 0; k < elements.size(); ++k) {
       const Element& element = *elements[k];
       if (scale == Scale::StructuralOnly && !element.carries_structural_damping()) continue;
@@ -91,6 +140,11 @@ AssembledMatrices assemble(const RotorModel& model) {
         if (spool == kNoSpool) continue;
         factor = model.spools()[static_cast<std::size_t>(spool)].speed_ratio;
       }
+      if (const SparseMatrix* s = element.sparse_matrix(kind)) {
+        check_matrix(element, model.nodes(), *s, factor, which);
+        scatter(element, *s, factor, entries);
+        continue;
+      }
       Matrix m = local(element);
       if (factor != 1.0) m *= factor;  // checked as scaled: a huge speed ratio overflows too
       check_matrix(element, model.nodes(), m, which);
@@ -99,18 +153,22 @@ AssembledMatrices assemble(const RotorModel& model) {
     return to_sparse(n, entries);
   };
   AssembledMatrices a;
-  a.mass = matrix("mass", [](const Element& e) { return e.mass(); });
-  a.stiffness = matrix("stiffness", [](const Element& e) { return e.stiffness(); });
+  a.mass = matrix("mass", MatrixKind::Mass, [](const Element& e) { return e.mass(); });
+  a.stiffness =
+      matrix("stiffness", MatrixKind::Stiffness, [](const Element& e) { return e.stiffness(); });
   a.structural_stiffness = matrix(
-      "stiffness", [](const Element& e) { return e.stiffness(); }, Scale::StructuralOnly);
-  a.damping = matrix("damping", [](const Element& e) { return e.damping(); });
+      "stiffness", MatrixKind::Stiffness, [](const Element& e) { return e.stiffness(); },
+      Scale::StructuralOnly);
+  a.damping = matrix("damping", MatrixKind::Damping, [](const Element& e) { return e.damping(); });
   a.loss_factor_stiffness = matrix(
-      "stiffness", [](const Element& e) { return e.stiffness(); }, Scale::LossFactor);
+      "stiffness", MatrixKind::Stiffness, [](const Element& e) { return e.stiffness(); },
+      Scale::LossFactor);
   a.gyroscopic = matrix(
-      "gyroscopic", [](const Element& e) { return e.gyroscopic(); }, Scale::SpoolSpeed);
-  a.spin_acceleration = matrix(
-      "spin acceleration", [](const Element& e) { return e.spin_acceleration_stiffness(); },
+      "gyroscopic", MatrixKind::Gyroscopic, [](const Element& e) { return e.gyroscopic(); },
       Scale::SpoolSpeed);
+  a.spin_acceleration = matrix(
+      "spin acceleration", MatrixKind::SpinAcceleration,
+      [](const Element& e) { return e.spin_acceleration_stiffness(); }, Scale::SpoolSpeed);
   return a;
 }
 

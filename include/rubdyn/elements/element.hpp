@@ -10,6 +10,9 @@
 
 namespace rubdyn {
 
+/// The matrices an element contributes.
+enum class MatrixKind { Mass, Stiffness, Damping, Gyroscopic, SpinAcceleration };
+
 class Element {
  public:
   virtual ~Element() = default;
@@ -32,6 +35,14 @@ class Element {
   /// Kst: the term Ω̇ Kst q. For a body of revolution H = Ip Ω n + ..., so d/dt gives the same
   /// matrix as G (docs/theory.md §2.2); elements override only if that is not so.
   virtual Matrix spin_acceleration_stiffness() const { return gyroscopic(); }
+
+  /// The element's matrix of `kind` as a sparse one on its local DOFs, for an element whose
+  /// matrices are large and mostly zero (a DMIG superelement): assembly reads it in place of
+  /// the dense accessor. Null (the default): the dense accessor is the matrix.
+  virtual const SparseMatrix* sparse_matrix(MatrixKind kind) const {
+    (void)kind;
+    return nullptr;
+  }
 
   /// The user's name of this element, if it has one (a support's names its load history).
   virtual std::string_view name() const { return {}; }

@@ -34,6 +34,9 @@ inline constexpr double kMatrixEntryLimit = 1e150;
 
 /// One element's local matrix (on its nodes' DOFs) scattered into an n × n sparse matrix.
 SparseMatrix assemble_element_matrix(Index dof_count, const Element& element, const Matrix& local);
+/// The same from a sparse local matrix.
+SparseMatrix assemble_element_matrix(Index dof_count, const Element& element,
+                                     const SparseMatrix& local);
 /// Checks one element as assemble() does; `nodes` gives the ids of the model's nodes for the
 /// message. Throws ModelError.
 void check_element_matrices(const Element& element, const std::vector<Node>& nodes);

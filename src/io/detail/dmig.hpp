@@ -14,7 +14,7 @@ namespace rubdyn::bulk {
 
 struct DmigMatrix {
   std::vector<Index> nodes;  ///< node positions, in the order the cards name them
-  Matrix matrix;             ///< on the nodes' DOFs (6 each), symmetric forms completed
+  SparseMatrix matrix;       ///< on the nodes' DOFs (6 each), symmetric forms completed
 };
 
 /// Grid ids read as the ids of a model's nodes (`index_of`: id → node position); a grid that is
