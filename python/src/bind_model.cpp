@@ -125,6 +125,24 @@ the model's consistent unit system (units: "in-lbf-s" or "SI"; see unit_names).)
           },
           "Global indices of the fixed DOFs (6 per node in model order), eliminated exactly.")
       .def_property_readonly(
+          "dependent_dofs",
+          [](const RotorModel& r) {
+            std::vector<Index> d = r.dependent_dofs();
+            return py::array_t<Index>(static_cast<py::ssize_t>(d.size()), d.data());
+          },
+          "Indices of the DOFs that follow others (rigid links, constraints: RBE2, RBE3, MPC), "
+          "eliminated exactly: constraint_map() gives how.")
+      .def(
+          "constraint_map",
+          [](const RotorModel& r) {
+            if (r.constraint_map().size() == 0)
+              return Matrix(Matrix::Identity(r.dof_count(), r.dof_count()));
+            return Matrix(r.constraint_map());
+          },
+          "The (n, n) map q = P q of the rigid links and constraints, as a dense numpy array: "
+          "the identity but on dependent_dofs' rows, which hold each one's factors on the DOFs "
+          "it follows. matrices() are Pᵀ A P with those rows and columns zero.")
+      .def_property_readonly(
           "spools",
           [](const RotorModel& r) {
             py::list out;

@@ -132,3 +132,20 @@ def test_a_nastran_deck_loads_with_its_units_and_refuses_without():
         rubdyn.load_model(str(deck))
     with pytest.raises(ValueError, match="expected 'SI' or 'in-lbf-s'"):
         rubdyn.load_model(str(deck), units="cgs")
+
+
+def test_a_decks_constraints_show_as_dependent_dofs_and_their_map(tmp_path):
+    # An MPC lever: u2 = 2 u1 along x (1·u2 − 2·u1 = 0), the other DOFs held.
+    deck = tmp_path / "lever.bdf"
+    deck.write_text(
+        "SOL 103\nCEND\nSPC = 1\nMPC = 7\nBEGIN BULK\nGRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\n"
+        "CONM2,11,1,,2.\nCONM2,12,2,,3.\nCELAS2,21,1.+4,1,1\nSPC1,1,23456,1,2\n"
+        "MPC,7,2,1,1.,1,1,-2.\nENDDATA\n")
+    model = rubdyn.load_model(str(deck), units="SI")
+    assert list(model.dependent_dofs) == [6]  # grid 2 ux
+    p = model.constraint_map()
+    assert p.shape == (12, 12) and p[6, 0] == pytest.approx(2.0) and p[6, 6] == 0.0
+    # ω² = k / (m1 + 4 m2): the reduced matrices hold the lever.
+    modes = rubdyn.modes(model, 0.0, count=1)
+    assert modes.modes[0].natural_frequency_hz * 2 * 3.141592653589793 == pytest.approx(
+        (1e4 / 14) ** 0.5, rel=1e-10)
