@@ -4,9 +4,11 @@
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/elements/matrix_element.hpp"
+#include "rubdyn/elements/spin_inertia.hpp"
 #include "rubdyn/solvers/dof_partition.hpp"
 
 namespace rubdyn {
@@ -98,12 +100,29 @@ GuyanReduction guyan_reduce_dofs(const RotorModel& model, const LinearRotorSyste
 
 RotorModel condensed_model(const RotorModel& model, const std::vector<Index>& kept,
                            const std::string& name) {
-  for (const auto& e : model.elements())
-    if (e->spins())
+  // A spin inertia (a deck rotor's grid) carries over onto its node, whose tilts (rx, ry) must
+  // stay in the a-set: its gyroscopic terms act there, and the reduction at rest does not see
+  // them. Other spinning elements (shafts, disks) would lose theirs.
+  const std::set<Index> keeps_dof(kept.begin(), kept.end());
+  std::vector<const SpinInertia*> spinning;
+  for (const auto& e : model.elements()) {
+    if (!e->spins()) continue;
+    const auto* s = dynamic_cast<const SpinInertia*>(e.get());
+    if (s == nullptr)
       throw ModelError(
-          fmt::format("a {} element spins: a condensed model would lose its "
-                      "gyroscopic terms",
+          fmt::format("a {} element spins: a condensed model keeps a rotor only as its nodes' spin "
+                      "inertias (a deck's ROTORG rotor), and would lose its gyroscopic terms",
                       e->kind()));
+    for (Dof d : {Dof::Rx, Dof::Ry}) {
+      const Index dof = global_dof(s->nodes()[0], d);
+      if (!model.is_fixed(dof) && !keeps_dof.count(dof))
+        throw ModelError(
+            fmt::format("{} spins (a rotor's): keep it in the a-set, where its "
+                        "gyroscopic terms act",
+                        model.describe_dof(dof)));
+    }
+    spinning.push_back(s);
+  }
   // Rigid links and constraints are in the system's matrices (Pᵀ K P); their dependent DOFs on
   // the kept nodes are recovered below.
   const GuyanReduction r = guyan_reduce_dofs(model, build_linear_system(model), kept);
@@ -178,8 +197,22 @@ RotorModel condensed_model(const RotorModel& model, const std::vector<Index>& ke
   }
   std::vector<std::shared_ptr<const Element>> elements = {std::make_shared<MatrixElement>(
       name, local, scatter(r.stiffness), scatter(r.mass), scatter(r.damping))};
+  for (const SpinInertia* s : spinning)
+    elements.push_back(std::make_shared<SpinInertia>(
+        position[static_cast<std::size_t>(global_dof(s->nodes()[0], Dof::Ux))] / kDofsPerNode,
+        s->polar_inertia()));
+  // The spools on the kept nodes (a spool whose nodes are all condensed out is left out).
+  std::vector<Spool> spools;
+  for (const Spool& s : model.spools()) {
+    Spool kept_spool{s.name, s.speed_ratio, {}};
+    for (Index n : s.nodes)
+      if (const Index at = position[static_cast<std::size_t>(global_dof(n, Dof::Ux))]; at >= 0)
+        kept_spool.nodes.push_back(at / kDofsPerNode);
+    if (!kept_spool.nodes.empty()) spools.push_back(std::move(kept_spool));
+  }
   return RotorModel(model.name(), model.units(), std::move(nodes), std::move(elements), NoDamping{},
-                    {}, std::move(fixed), {}, model.rotor_axis(), std::move(constraints));
+                    std::move(spools), std::move(fixed), {}, model.rotor_axis(),
+                    std::move(constraints));
 }
 
 }  // namespace rubdyn

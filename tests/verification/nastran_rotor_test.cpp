@@ -76,6 +76,36 @@ TEST(DeckRotor, ADisksTiltWhirlsSplitByItsPolarInertiaAndItsRotorsSpeedRatio) {
   EXPECT_TRUE(has(frequencies(deck.model, 0.0), std::sqrt(1e5 / 0.1)));
 }
 
+// Disk 1's tilt springs as two in series through a massless grid 5 (2e5 and 2e5: k_r = 1e5),
+// grid 5 condensed out (OMIT1): the interior has no mass, so Guyan's reduction is exact and the
+// condensed rotor whirls at the closed form's tilt frequencies; its spin inertia and spools
+// carry over. Omitting the disk's own tilts is refused: its gyroscopic terms act there.
+TEST(DeckRotor, ARotorKeepsItsWhirlsThroughACondensedStructure) {
+  std::string deck = disks(
+      "ROTORG,1,1,2\nRSPINR,1,1,2,RPM,1.\nROTORG,2,3,4\nRSPINR,2,3,4,RPM,-.5\n"
+      "GRID,5,,0.,0.,-1.\nCELAS1,41,7,1,4,5,4\nCELAS1,42,7,1,5,5,5\n"
+      "CELAS2,43,2.+5,5,4\nCELAS2,44,2.+5,5,5\nPELAS,7,2.+5\nOMIT1,45,5\n");
+  deck.replace(deck.find("CELAS2,24,1.+5,1,4\nCELAS2,25,1.+5,1,5\n"), 38, "");
+  const NastranImport condensed = import_nastran_string(deck, "condensed.bdf", UnitSystem::SI);
+  EXPECT_EQ(condensed.model.nodes().size(), 4u);  // grid 5 condensed out
+  ASSERT_EQ(condensed.model.spools().size(), 2u);
+  EXPECT_EQ(condensed.model.spools()[1].speed_ratio, -0.5);
+  const double speed = 800.0;
+  const std::vector<double> f = frequencies(condensed.model, speed);
+  for (int sense : {+1, -1}) {
+    EXPECT_TRUE(has(f, tilt(0.2, speed, sense))) << sense;
+    EXPECT_TRUE(has(f, tilt(0.3, 0.5 * speed, sense))) << sense;
+  }
+  std::string tilts_omitted = deck;
+  tilts_omitted.replace(tilts_omitted.find("OMIT1,45,5"), 10, "OMIT1,45,1");
+  try {
+    import_nastran_string(tilts_omitted, "omitted.bdf", UnitSystem::SI);
+    ADD_FAILURE() << "a rotor grid's tilts were condensed out";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("node 1 rx spins"), std::string::npos) << e.what();
+  }
+}
+
 TEST(DeckRotor, WhatItCannotTurnIsAnErrorAtItsCard) {
   const auto error = [](const std::string& rotor) {
     try {
