@@ -52,6 +52,53 @@ LinearConstraint solve_for_largest(const std::map<Index, double>& equation,
   return out;
 }
 
+std::vector<LinearConstraint> solve_on_triplet(const std::vector<Vector3>& n,
+                                               const std::vector<std::map<Index, double>>& rhs,
+                                               const std::array<Index, 3>& dofs,
+                                               const std::string& name) {
+  const auto m = static_cast<int>(n.size());
+  // The m columns of N (m × 3) with the largest |det|: those DOFs depend on the others.
+  std::vector<int> best;
+  double best_det = -1;
+  for (int mask = 0; mask < 8; ++mask) {
+    std::vector<int> cols;
+    for (int k = 0; k < 3; ++k)
+      if (mask & (1 << k)) cols.push_back(k);
+    if (static_cast<int>(cols.size()) != m) continue;
+    Matrix a(m, m);
+    for (int i = 0; i < m; ++i)
+      for (int j = 0; j < m; ++j)
+        a(i, j) = n[static_cast<std::size_t>(i)][cols[static_cast<std::size_t>(j)]];
+    const double det = std::abs(a.determinant());
+    if (det > best_det) {
+      best_det = det;
+      best = cols;
+    }
+  }
+  Matrix a(m, m);
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j)
+      a(i, j) = n[static_cast<std::size_t>(i)][best[static_cast<std::size_t>(j)]];
+  const Matrix inverse = a.inverse();
+  // u_D = A⁻¹ (rhs − N_F u_F).
+  std::vector<LinearConstraint> out;
+  for (int j = 0; j < m; ++j) {
+    std::map<Index, double> row;
+    for (int i = 0; i < m; ++i) {
+      const double w = inverse(j, i);
+      for (const auto& [dof, v] : rhs[static_cast<std::size_t>(i)]) row[dof] += w * v;
+      for (int k = 0; k < 3; ++k)
+        if (std::find(best.begin(), best.end(), k) == best.end())
+          row[dofs[static_cast<std::size_t>(k)]] -= w * n[static_cast<std::size_t>(i)][k];
+    }
+    LinearConstraint c{name, dofs[static_cast<std::size_t>(best[static_cast<std::size_t>(j)])], {}};
+    for (const auto& [dof, v] : row)
+      if (std::abs(v) > 1e-15) c.terms.emplace_back(dof, v);
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
 LinearConstraint multipoint_constraint(const Card& c, const ConstraintGrids& grids) {
   std::map<Index, double> equation;
   std::vector<Index> dependent;

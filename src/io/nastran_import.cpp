@@ -972,8 +972,10 @@ class Importer {
   }
 
   // RBE2: the GMi grids follow GN rigidly on components CM (the last field may be ALPHA, a
-  // real: thermal expansion, not used).
-  std::vector<RigidLink> rigid_links() const {
+  // real: thermal expansion, not used). CM is in each dependent grid's displacement system:
+  // whole triplets are any system's; a displaced grid whose CM splits a triplet follows through
+  // linear constraints instead (split_links_).
+  std::vector<RigidLink> rigid_links() {
     std::vector<RigidLink> out;
     for (const Card& c : deck_.cards) {
       if (c.name() != "RBE2") continue;
@@ -982,6 +984,10 @@ class Importer {
       link.independent = grid(c, 2, "GN");
       const std::vector<int> cm = c.components(3, "CM");
       for (int d : cm) link.components.push_back(model_dof(d));
+      const bool splits = std::any_of(cm.begin(), cm.end(), [&](int d) {
+        return std::count_if(cm.begin(), cm.end(), [&](int e) { return e / 3 == d / 3; }) != 3;
+      });
+      bool any = false;
       for (std::size_t f = 4; f <= c.size(); ++f) {
         if (c.blank(f)) continue;
         if (!c.is_integer(f)) {
@@ -990,21 +996,50 @@ class Importer {
           if (last && bulk::parse_real(c.text(f))) continue;  // ALPHA
           c.fail(f, "GM", fmt::format("expected a grid id, got '{}'", c.text(f)));
         }
-        link.dependent.push_back(grid(c, f, "GM"));
-        // CM is in each dependent grid's displacement system: whole triplets are any system's.
-        const Index g = link.dependent.back();
-        if (displaced_.count(g))
-          for (int d : cm)
-            if (std::count_if(cm.begin(), cm.end(), [&](int e) { return e / 3 == d / 3; }) != 3)
-              c.fail(3, "CM",
-                     fmt::format("grid {} has a displacement system (CD): an RBE2 moves its "
-                                 "translations (123) or rotations (456) only all together",
-                                 grids_[static_cast<std::size_t>(g)].id));
+        const Index g = grid(c, f, "GM");
+        if (g == link.independent) c.fail(f, "GM", "a dependent grid must be another grid than GN");
+        any = true;
+        if (splits && displaced_.count(g))
+          split_link(c, link.independent, g, cm);
+        else
+          link.dependent.push_back(g);
       }
-      if (link.dependent.empty()) c.fail(4, "GM1", "an RBE2 needs at least one dependent grid");
-      out.push_back(std::move(link));
+      if (!any) c.fail(4, "GM1", "an RBE2 needs at least one dependent grid");
+      if (!link.dependent.empty()) out.push_back(std::move(link));
     }
     return out;
+  }
+
+  // Grid d follows grid i rigidly on components `cm` of its displacement system: n·u_d =
+  // n·(u_i + θ_i × r) = n·u_i + (r × n)·θ_i for a translation along n, n·θ_d = n·θ_i for a
+  // rotation (r = x_d − x_i), solved for d's model DOFs a triplet at a time.
+  void split_link(const Card& c, Index i, Index d, const std::vector<int>& cm) {
+    const Vector3 r =
+        grids_[static_cast<std::size_t>(d)].position - grids_[static_cast<std::size_t>(i)].position;
+    const std::string name = fmt::format("{} ({}:{}), grid {}", c.label(), c.where().file,
+                                         c.where().line, grids_[static_cast<std::size_t>(d)].id);
+    for (int first : {0, 3}) {
+      std::vector<Vector3> n;
+      std::vector<std::map<Index, double>> rhs;
+      for (int comp : cm) {
+        if (comp / 3 != first / 3) continue;
+        n.push_back(direction(d, comp));
+        std::map<Index, double> row;
+        const Vector3 arm = first == 0 ? Vector3(r.cross(n.back())) : Vector3(n.back());
+        for (int k = 0; k < 3; ++k) {
+          if (first == 0 && n.back()[k] != 0.0)
+            row[global_dof(i, static_cast<Dof>(k))] += n.back()[k];
+          if (arm[k] != 0.0) row[global_dof(i, static_cast<Dof>(3 + k))] += arm[k];
+        }
+        rhs.push_back(std::move(row));
+      }
+      if (n.empty()) continue;
+      const std::array<Index, 3> dofs = {global_dof(d, static_cast<Dof>(first)),
+                                         global_dof(d, static_cast<Dof>(first + 1)),
+                                         global_dof(d, static_cast<Dof>(first + 2))};
+      for (LinearConstraint& l : bulk::solve_on_triplet(n, rhs, dofs, name))
+        split_links_.push_back({std::move(l), &c});
+    }
   }
 
   // The set the case control names for `key` (SPC, LOAD); one for the whole deck.
@@ -1060,8 +1095,8 @@ class Importer {
   // The model DOFs that each grid's held components are. A component of a displacement system
   // (CD) holds its direction: a model DOF when it runs along a basic axis; the three
   // translations (or rotations) held together hold every direction, whatever the system. One or
-  // two held along skew directions are linear constraints (skew_held_): one held, n·u = 0 solved
-  // for u's largest component; two held, u along the free direction f, u_j = (f_j / f_k) u_k.
+  // two held along skew directions n_i are linear constraints (skew_held_): n_i·u = 0 solved for
+  // the model DOFs they fix best (bulk::solve_on_triplet).
   std::set<Index> held_dofs(const HeldComponents& held) {
     std::set<Index> out;
     for (const auto& [g, components] : held)
@@ -1081,27 +1116,14 @@ class Importer {
         const std::string name = fmt::format(
             "{} ({}:{}), grid {} component(s) {}", at.card->label(), at.card->where().file,
             at.card->where().line, grids_[static_cast<std::size_t>(g)].id, c + 1);
-        const auto dof = [&](int k) { return global_dof(g, static_cast<Dof>(first + k)); };
-        if (in.size() == 1) {
-          std::map<Index, double> equation;
-          std::vector<Index> candidates;
-          const Vector3 n = direction(g, c);
-          for (int k = 0; k < 3; ++k) {
-            equation[dof(k)] = n[k];
-            candidates.push_back(dof(k));
-          }
-          skew_held_.push_back(
-              {bulk::solve_for_largest(equation, candidates, name, *at.card, at.field, "C"),
-               at.card});
-          continue;
-        }
-        const Vector3 free = direction(g, in[0].first).cross(direction(g, in[1].first));
-        int k = 0;
-        for (int j = 1; j < 3; ++j)
-          if (std::abs(free[j]) > std::abs(free[k])) k = j;
-        for (int j = 0; j < 3; ++j)
-          if (j != k)
-            skew_held_.push_back({{name, dof(j), {{dof(k), free[j] / free[k]}}}, at.card});
+        std::vector<Vector3> n;
+        for (const auto& h : in) n.push_back(direction(g, h.first));
+        const std::array<Index, 3> dofs = {global_dof(g, static_cast<Dof>(first)),
+                                           global_dof(g, static_cast<Dof>(first + 1)),
+                                           global_dof(g, static_cast<Dof>(first + 2))};
+        for (LinearConstraint& l :
+             bulk::solve_on_triplet(n, std::vector<std::map<Index, double>>(in.size()), dofs, name))
+          skew_held_.push_back({std::move(l), at.card});
       }
     return out;
   }
@@ -1117,6 +1139,7 @@ class Importer {
         [this](Index g, int c) { return direction(g, c); },
         [this](Index g) { return grids_[static_cast<std::size_t>(g)].position; }};
     std::vector<std::pair<LinearConstraint, const Card*>> made = skew_held_;
+    made.insert(made.end(), split_links_.begin(), split_links_.end());
     std::map<int, std::vector<const Card*>> sets;
     for (const Card& c : deck_.cards)
       if (c.name() == "MPC" || c.name() == "MPCADD") sets[c.integer(1, "SID")].push_back(&c);
@@ -1885,8 +1908,9 @@ class Importer {
   std::vector<GridEntry> grids_;
   std::map<int, Index> grid_index_;
   HeldComponents permanent_;  // GRID PS
-  // The SPCs held along skew directions (held_dofs), with their cards.
-  std::vector<std::pair<LinearConstraint, const Card*>> skew_held_;
+  // The SPCs held along skew directions (held_dofs), and the RBE2s' displaced grids whose CM
+  // splits a triplet (split_link), as linear constraints with their cards.
+  std::vector<std::pair<LinearConstraint, const Card*>> skew_held_, split_links_;
   std::vector<Eigen::Matrix3d> grid_axes_;  // each grid's CD axes (rows) in the model frame
   std::set<Index> displaced_;               // the grids with a CD
 };

@@ -203,6 +203,46 @@ TEST(GridDisplacementSystem, AConm2InASystemIsTheTurnedBasicOne) {
   EXPECT_LE((turned - basic).norm(), 1e-12 * basic.norm());
 }
 
+// An RBE2 whose CM splits a displaced grid's triplet (grid 2, CD 5, follows grid 1 on its
+// component 1 only) is the MPC of that rigid motion, n·u2 = n·u1 + (r × n)·θ1, n system 5's x:
+// the same modes, to round-off, and each mode keeps the relation.
+TEST(GridDisplacementSystem, AnRbe2OnPartOfADisplacedGridsTripletIsItsRigidMotion) {
+  const Eigen::Vector3d n = system5().row(0).transpose(), r(0.3, 0.1, -0.2), arm = r.cross(n);
+  const auto deck = [&](const std::string& tie, const std::string& cases) {
+    return import_nastran_string("SOL 103\nCEND\nSPC = 1\n" + cases +
+                                     "BEGIN BULK\nGRID,1,,0.,0.,0.\nGRID,2,,.3,.1,-.2,5\n" +
+                                     cord2r_5() +
+                                     "CONM2,10,1,,2.\n,.1,,.2,,,.3\nCONM2,11,2,,1.\n"
+                                     "CELAS2,21,1.+5,1,1\nCELAS2,22,2.+5,1,2\nCELAS2,23,3.+5,1,3\n"
+                                     "CELAS2,24,1.+4,1,4\nCELAS2,25,2.+4,1,5\nCELAS2,26,3.+4,1,6\n"
+                                     "CELAS2,27,4.+5,2,2\nCELAS2,28,9.+5,2,3\nSPC1,1,456,2\n" +
+                                     tie + "ENDDATA\n",
+                                 "split.bdf", UnitSystem::SI)
+        .model;
+  };
+  const RotorModel rbe2 = deck("RBE2,31,1,1,2\n", "");
+  const RotorModel mpc =
+      deck(fmt::format("MPC,7,2,1,1.,1,1,{:#.17g}\n,,1,2,{:#.17g},1,3,{:#.17g}\n,,1,4,{:#.17g},1,5,"
+                       "{:#.17g}\n,,1,6,{:#.17g}\n",
+                       -n.x(), -n.y(), -n.z(), -arm.x(), -arm.y(), -arm.z()),
+           "MPC = 7\n");
+  EXPECT_EQ(rbe2.constraints().size(), 1u);
+  EXPECT_TRUE(rbe2.rigid_links().empty());
+  ModalOptions o;
+  o.count = 8;
+  const LinearRotorSystem sys = build_linear_system(rbe2);
+  const std::vector<Mode> a = ModalSolver(sys, o).solve(0.0).modes;
+  const std::vector<Mode> b = ModalSolver(build_linear_system(mpc), o).solve(0.0).modes;
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_GE(a.size(), 6u);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_NEAR(a[k].natural_frequency, b[k].natural_frequency, 1e-10 * b[k].natural_frequency);
+    const Vector u = sys.expand(a[k].shape).real();
+    const double lhs = n.dot(u.segment<3>(6)), rhs = n.dot(u.head<3>()) + arm.dot(u.segment<3>(3));
+    EXPECT_NEAR(lhs, rhs, 1e-12 * u.norm()) << k;
+  }
+}
+
 TEST(GridDisplacementSystem, WhatItCannotHoldIsAnErrorAtItsCard) {
   // (One or two skew components held are linear constraints: nastran_constraint_test.cpp.)
   // Held with the two other translations (on two cards), it holds them all: every DOF of the
@@ -211,10 +251,6 @@ TEST(GridDisplacementSystem, WhatItCannotHoldIsAnErrorAtItsCard) {
                 .find("every DOF of the model is fixed"),
             std::string::npos);
   EXPECT_NE(error(mass_on_springs(kSprings + "TIC,9,1,2,,1.\n")).find("runs along"),
-            std::string::npos);
-  EXPECT_NE(error(mass_on_springs(kSprings + "GRID,2,,0.,0.,0.\nCONM2,11,2,,1.\n"
-                                             "RBE2,31,2,12,1\n"))
-                .find("all together"),
             std::string::npos);
 }
 

@@ -4,6 +4,7 @@
 // exactly. Private to the io library (nastran_import.cpp calls it).
 #pragma once
 
+#include <array>
 #include <functional>
 #include <map>
 #include <vector>
@@ -27,6 +28,15 @@ struct ConstraintGrids {
 LinearConstraint solve_for_largest(const std::map<Index, double>& equation,
                                    const std::vector<Index>& candidates, std::string name,
                                    const Card& card, std::size_t field, std::string_view what);
+
+/// m (1 to 3) equations on one triplet of a node's model DOFs `dofs` (its translations or its
+/// rotations), row i: n_i · u = Σ rhs[i] (terms on other DOFs), n_i orthonormal (a displacement
+/// system's directions): solved for the m DOFs of u whose columns of N are best conditioned,
+/// each a constraint named `name` on the other DOFs of the triplet and the right-hand sides.
+std::vector<LinearConstraint> solve_on_triplet(const std::vector<Eigen::Vector3d>& n,
+                                               const std::vector<std::map<Index, double>>& rhs,
+                                               const std::array<Index, 3>& dofs,
+                                               const std::string& name);
 
 /// One MPC card (SID G1 C1 A1 G2 C2 A2, continued with G C A triplets in fields 2-4 and 5-7 of
 /// each line): Σ A_i u_i = 0, the first grid's component dependent (solved for its largest
