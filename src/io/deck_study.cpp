@@ -140,10 +140,12 @@ Study deck_study(const NastranImport& deck, const std::string& path) {
       const std::vector<Index>& dependent = deck.model.dependent_dofs();
       if (std::binary_search(dependent.begin(), dependent.end(), v.dof))
         fail(path, "TIC",
-             fmt::format("TIC {} gives {}, which follows an RBE2: give its independent grid's",
+             fmt::format("TIC {} gives {}, which follows an RBE2, RBE3 or MPC: give the DOFs "
+                         "it follows",
                          *deck.initial_set, deck.model.describe_dof(v.dof)));
-      t.q0[v.dof] = v.displacement;
-      t.v0[v.dof] = v.velocity;
+      // A skew component's value spreads over the model DOFs its direction has parts on.
+      t.q0[v.dof] += v.displacement;
+      t.v0[v.dof] += v.velocity;
     }
   } else if (!deck.initial_sets.empty()) {
     study.model_notes.push_back(

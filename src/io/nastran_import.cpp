@@ -9,6 +9,7 @@
 #include <numbers>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include <Eigen/Geometry>
 
@@ -1215,14 +1216,6 @@ class Importer {
     return std::nullopt;
   }
 
-  std::string off_axis(Index g, int c) const {
-    const Vector3 n = to_global(axis_, direction(g, c));
-    return fmt::format(
-        "component {} of grid {} runs along ({:.6g}, {:.6g}, {:.6g}) in the basic system (its CD): "
-        "rubdyn reads a TIC's component only along a basic axis",
-        c + 1, grids_[static_cast<std::size_t>(g)].id, n.x(), n.y(), n.z());
-  }
-
   // Component c of grid g as model DOFs and factors: its direction's components.
   std::vector<std::pair<Index, double>> component_dofs(Index g, int c) const {
     std::vector<std::pair<Index, double>> out;
@@ -1731,19 +1724,26 @@ class Importer {
     return out;
   }
 
-  // TIC sets: a grid component's displacement U0 and velocity V0 at t = 0.
+  // TIC sets: a grid component's displacement U0 and velocity V0 at t = 0, along its direction
+  // (its displacement system's: the components a set leaves out start at 0, so a skew one's
+  // value lies along it alone); a component given twice in a set is an error.
   std::map<int, std::vector<DeckInitialValue>> initial_conditions() {
     std::map<int, std::vector<DeckInitialValue>> out;
+    std::map<std::tuple<int, Index, int>, const Card*> given;
     for (const Card& c : deck_.cards) {
       if (c.name() != "TIC") continue;
+      const int sid = c.integer(1, "SID");
       const Index g = grid(c, 2, "G");
       const std::vector<int> d = c.components(3, "C");
       if (d.size() != 1) c.fail(3, "C", "expected one component (1-6)");
-      const auto along = aligned(g, d[0]);
-      if (!along) c.fail(3, "C", off_axis(g, d[0]));
-      out[c.integer(1, "SID")].push_back({global_dof(g, along->first),
-                                          along->second * c.real(4, "U0", 0.0),
-                                          along->second * c.real(5, "V0", 0.0)});
+      if (const auto [it, fresh] = given.emplace(std::make_tuple(sid, g, d[0]), &c); !fresh)
+        c.fail(3, "C",
+               fmt::format("TIC set {} gives grid {} component {} twice (first at line {})", sid,
+                           grids_[static_cast<std::size_t>(g)].id, d[0] + 1,
+                           it->second->where().line));
+      const double u0 = c.real(4, "U0", 0.0), v0 = c.real(5, "V0", 0.0);
+      for (const auto& [dof, factor] : component_dofs(g, d[0]))
+        out[sid].push_back({dof, factor * u0, factor * v0});
     }
     return out;
   }

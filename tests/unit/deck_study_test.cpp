@@ -132,7 +132,7 @@ TEST(DeckStudies, WhatCannotRunAsNastranWouldIsAnErrorAtItsCard) {
             std::string::npos);
   EXPECT_NE(
       error(deck("SOL 129", kSubcases, "GRID,4,,2.,0.,0.\nRBE2,40,2,123456,4\nTIC,8,4,1,,1.\n"))
-          .find("node 4 ux, which follows an RBE2"),
+          .find("node 4 ux, which follows an RBE2, RBE3 or MPC"),
       std::string::npos);
   // Loads sampled at 1e8 step times would not fit: refused before they are made.
   DeckTimeFunction constant;

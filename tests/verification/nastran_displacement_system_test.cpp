@@ -74,7 +74,7 @@ TEST(GridDisplacementSystem, SkewSpringsVibrateAlongTheSystemsAxes) {
   EXPECT_LE(SparseMatrix(ks - kd).norm(), 1e-12 * ks.norm());
 }
 
-// A DAREA and a TIC on the system's components; a component along a basic axis is a DOF.
+// A DAREA and TICs on the system's components; a component along a basic axis is a DOF.
 TEST(GridDisplacementSystem, LoadsAndHeldComponentsFollowTheSystem) {
   const NastranImport deck = import_nastran_string(
       mass_on_springs(kSprings + "TLOAD2,7,8,,,0.,1.,10.\nDAREA,8,1,2,50.\n", "DLOAD = 7\n"),
@@ -82,6 +82,17 @@ TEST(GridDisplacementSystem, LoadsAndHeldComponentsFollowTheSystem) {
   Eigen::Vector3d f = Eigen::Vector3d::Zero();
   for (const DeckDynamicLoad& l : deck.dynamic_loads) f[l.dof] += l.amplitude;
   EXPECT_LE((f - 50.0 * system5().row(1).transpose()).norm(), 1e-12 * 50);
+  // A TIC on the system's components: the velocity V0 along its axis 2, the displacement U0
+  // along its axis 3 (the components it leaves out start at 0).
+  const NastranImport started = import_nastran_string(
+      mass_on_springs(kSprings + "TIC,9,1,2,,3.\nTIC,9,1,3,.5\n"), "cd_tic.bdf", UnitSystem::SI);
+  Eigen::Vector3d u0 = Eigen::Vector3d::Zero(), v0 = Eigen::Vector3d::Zero();
+  for (const DeckInitialValue& v : started.initial_sets.at(9)) {
+    u0[v.dof] += v.displacement;
+    v0[v.dof] += v.velocity;
+  }
+  EXPECT_LE((v0 - 3.0 * system5().row(1).transpose()).norm(), 1e-12 * 3);
+  EXPECT_LE((u0 - 0.5 * system5().row(2).transpose()).norm(), 1e-12);
 
   // System 6: its x is basic y, its y basic −x. Holding its component 1 holds uy; its 2, ux.
   const std::string cord6 = "CORD2R,6,,0.,0.,0.,0.,0.,1.\n,0.,1.,0.\n";
@@ -250,7 +261,8 @@ TEST(GridDisplacementSystem, WhatItCannotHoldIsAnErrorAtItsCard) {
   EXPECT_NE(error(mass_on_springs(kSprings + "SPC1,1,12,1\nSPC1,1,3,1\n"))
                 .find("every DOF of the model is fixed"),
             std::string::npos);
-  EXPECT_NE(error(mass_on_springs(kSprings + "TIC,9,1,2,,1.\n")).find("runs along"),
+  EXPECT_NE(error(mass_on_springs(kSprings + "TIC,9,1,2,,1.\nTIC,9,1,2,,2.\n"))
+                .find("gives grid 1 component 2 twice"),
             std::string::npos);
 }
 
