@@ -115,11 +115,17 @@ RotorModel condensed_model(const RotorModel& model, const std::vector<Index>& ke
                       e->kind()));
     for (Dof d : {Dof::Rx, Dof::Ry}) {
       const Index dof = global_dof(s->nodes()[0], d);
-      if (!model.is_fixed(dof) && !keeps_dof.count(dof))
+      if (model.is_fixed(dof) || keeps_dof.count(dof)) continue;
+      if (std::binary_search(model.dependent_dofs().begin(), model.dependent_dofs().end(), dof))
         throw ModelError(
-            fmt::format("{} spins (a rotor's): keep it in the a-set, where its "
-                        "gyroscopic terms act",
+            fmt::format("{} spins (a rotor's) but follows a rigid link or "
+                        "constraint: a condensed model cannot keep its gyroscopic "
+                        "terms there",
                         model.describe_dof(dof)));
+      throw ModelError(
+          fmt::format("{} spins (a rotor's): keep it in the a-set, where its "
+                      "gyroscopic terms act",
+                      model.describe_dof(dof)));
     }
     spinning.push_back(s);
   }

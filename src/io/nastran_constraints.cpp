@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <set>
 
@@ -12,11 +13,6 @@ namespace rubdyn::bulk {
 namespace {
 
 using Vector3 = Eigen::Vector3d;
-
-// "RBE3 12 (engine.bdf:40)": the card and where it is, for the model's messages.
-std::string constraint_name(const Card& c) {
-  return fmt::format("{} ({}:{})", c.label(), c.where().file, c.where().line);
-}
 
 // The equation's terms of a component's value: component c (0-5) of `node` along its direction.
 void add_component(std::map<Index, double>& equation, Index node, int c, const Vector3& n,
@@ -31,83 +27,79 @@ void add_component(std::map<Index, double>& equation, Index node, int c, const V
 
 }  // namespace
 
-LinearConstraint solve_for_largest(const std::map<Index, double>& equation,
-                                   const std::vector<Index>& candidates, std::string name,
-                                   const Card& card, std::size_t field, std::string_view what) {
-  double scale = 0.0;
-  for (const auto& [dof, a] : equation) scale = std::max(scale, std::abs(a));
-  std::optional<std::pair<Index, double>> chosen;
-  for (Index d : candidates) {
-    const auto it = equation.find(d);
-    if (it != equation.end() && (!chosen || std::abs(it->second) > std::abs(chosen->second)))
-      chosen = *it;
+std::optional<std::vector<LinearConstraint>> solve_triplet(
+    const std::vector<TripletEquation>& equations, const std::array<bool, 3>& free,
+    const std::string& name) {
+  const auto m = static_cast<Index>(equations.size());
+  if (m == 0 || m > 3) return std::nullopt;
+  // The rows, each scaled to unit length for the choice of columns.
+  Matrix rows(m, 3);
+  for (Index i = 0; i < m; ++i) {
+    const Vector3& l = equations[static_cast<std::size_t>(i)].left;
+    const Vector3 unit = l.norm() > 0 ? Vector3(l.normalized()) : l;
+    rows.row(i) = unit.transpose();
   }
-  if (!chosen || !(std::abs(chosen->second) > 1e-12 * scale))
-    card.fail(field, what,
-              "the dependent DOF's coefficient is zero (or its terms cancel): the equation "
-              "cannot be solved for it");
-  LinearConstraint out{std::move(name), chosen->first, {}};
-  for (const auto& [dof, a] : equation)
-    if (dof != chosen->first && a != 0.0) out.terms.emplace_back(dof, -a / chosen->second);
-  return out;
-}
-
-std::vector<LinearConstraint> solve_on_triplet(const std::vector<Vector3>& n,
-                                               const std::vector<std::map<Index, double>>& rhs,
-                                               const std::array<Index, 3>& dofs,
-                                               const std::string& name) {
-  const auto m = static_cast<int>(n.size());
-  // The m columns of N (m × 3) with the largest |det|: those DOFs depend on the others.
   std::vector<int> best;
-  double best_det = -1;
+  double best_det = 0;
   for (int mask = 0; mask < 8; ++mask) {
     std::vector<int> cols;
     for (int k = 0; k < 3; ++k)
-      if (mask & (1 << k)) cols.push_back(k);
-    if (static_cast<int>(cols.size()) != m) continue;
+      if ((mask & (1 << k)) && free[static_cast<std::size_t>(k)]) cols.push_back(k);
+    if (static_cast<Index>(cols.size()) != m || std::popcount(static_cast<unsigned>(mask)) != m)
+      continue;
     Matrix a(m, m);
-    for (int i = 0; i < m; ++i)
-      for (int j = 0; j < m; ++j)
-        a(i, j) = n[static_cast<std::size_t>(i)][cols[static_cast<std::size_t>(j)]];
+    for (Index i = 0; i < m; ++i)
+      for (Index j = 0; j < m; ++j) a(i, j) = rows(i, cols[static_cast<std::size_t>(j)]);
     const double det = std::abs(a.determinant());
     if (det > best_det) {
       best_det = det;
       best = cols;
     }
   }
+  if (!(best_det > 1e-9)) return std::nullopt;
   Matrix a(m, m);
-  for (int i = 0; i < m; ++i)
-    for (int j = 0; j < m; ++j)
-      a(i, j) = n[static_cast<std::size_t>(i)][best[static_cast<std::size_t>(j)]];
+  for (Index i = 0; i < m; ++i)
+    for (Index j = 0; j < m; ++j)
+      a(i, j) = equations[static_cast<std::size_t>(i)].left[best[static_cast<std::size_t>(j)]];
   const Matrix inverse = a.inverse();
-  // u_D = A⁻¹ (rhs − N_F u_F).
+  const TripletEquation& any = equations.front();
+  const auto dof = [&](int k) { return global_dof(any.node, static_cast<Dof>(any.first + k)); };
+  // u_D = A⁻¹ (rhs − L_F u_F), F the free DOFs left (a fixed one is 0).
   std::vector<LinearConstraint> out;
-  for (int j = 0; j < m; ++j) {
+  for (Index j = 0; j < m; ++j) {
     std::map<Index, double> row;
-    for (int i = 0; i < m; ++i) {
+    for (Index i = 0; i < m; ++i) {
+      const TripletEquation& e = equations[static_cast<std::size_t>(i)];
       const double w = inverse(j, i);
-      for (const auto& [dof, v] : rhs[static_cast<std::size_t>(i)]) row[dof] += w * v;
+      for (const auto& [d, v] : e.rhs) row[d] += w * v;
       for (int k = 0; k < 3; ++k)
-        if (std::find(best.begin(), best.end(), k) == best.end())
-          row[dofs[static_cast<std::size_t>(k)]] -= w * n[static_cast<std::size_t>(i)][k];
+        if (free[static_cast<std::size_t>(k)] &&
+            std::find(best.begin(), best.end(), k) == best.end())
+          row[dof(k)] -= w * e.left[k];
     }
-    LinearConstraint c{name, dofs[static_cast<std::size_t>(best[static_cast<std::size_t>(j)])], {}};
-    for (const auto& [dof, v] : row)
-      if (std::abs(v) > 1e-15) c.terms.emplace_back(dof, v);
+    double scale = 0.0;
+    for (const auto& [d, v] : row) scale = std::max(scale, std::abs(v));
+    LinearConstraint c{name, dof(best[static_cast<std::size_t>(j)]), {}};
+    for (const auto& [d, v] : row)
+      if (std::abs(v) > 1e-14 * scale) c.terms.emplace_back(d, v);
     out.push_back(std::move(c));
   }
   return out;
 }
 
-LinearConstraint multipoint_constraint(const Card& c, const ConstraintGrids& grids) {
+TripletEquation multipoint_constraint(const Card& c, const ConstraintGrids& grids) {
   std::map<Index, double> equation;
   std::vector<Index> dependent;
+  int first_component = 0;
+  Index first_node = 0;
   bool first = true;
   // G C A triplets: fields 2-4 and 5-7 of the first line, and of each continuation (whose
   // field 1, NASTRAN's field 2, is blank).
   for (std::size_t line = 0; 8 * line + 2 <= c.size(); ++line) {
     if (line > 0 && !c.blank(8 * line + 1))
       c.fail(8 * line + 1, "blank", "expected a blank field before a continuation's G C A");
+    if (!c.blank(8 * line + 8))
+      c.fail(8 * line + 8, "blank", "expected a blank last field (a line holds two G C A)");
     for (const std::size_t f : {8 * line + 2, 8 * line + 5}) {
       if (c.blank(f)) {
         if (first) c.fail(f, "G1", "expected the dependent grid");
@@ -118,6 +110,7 @@ LinearConstraint multipoint_constraint(const Card& c, const ConstraintGrids& gri
       const Index g = grids.grid(c, f, first ? "G1" : "G");
       const std::vector<int> comps = c.components(f + 1, first ? "C1" : "C");
       if (comps.size() != 1) c.fail(f + 1, "C", "expected one component (1-6)");
+      if (first) first_component = comps[0], first_node = g;
       const double a = c.real(f + 2, first ? "A1" : "A");
       add_component(equation, g, comps[0], grids.direction(g, comps[0]), a,
                     first ? &dependent : nullptr);
@@ -125,11 +118,28 @@ LinearConstraint multipoint_constraint(const Card& c, const ConstraintGrids& gri
     }
   }
   if (first) c.fail(2, "G1", "expected at least one term (G1 C1 A1)");
-  return solve_for_largest(equation, dependent, constraint_name(c), c, 4, "A1");
+  // The first term's triplet is the equation's left side (with any other term on it).
+  TripletEquation out;
+  out.node = first_node;
+  out.first = first_component / 3 * 3;
+  double scale = 0.0;
+  for (const auto& [dof, a] : equation) {
+    scale = std::max(scale, std::abs(a));
+    const Index k = dof - global_dof(out.node, static_cast<Dof>(out.first));
+    if (dof / kDofsPerNode == out.node && k >= 0 && k < 3)
+      out.left[k] += a;
+    else
+      out.rhs[dof] -= a;
+  }
+  if (!(out.left.norm() > 1e-12 * scale))
+    c.fail(4, "A1",
+           "the dependent component's coefficient is zero (or its terms cancel): the equation "
+           "cannot be solved for it");
+  return out;
 }
 
-std::vector<LinearConstraint> interpolation_constraints(const Card& c,
-                                                        const ConstraintGrids& grids) {
+std::vector<TripletEquation> interpolation_constraints(const Card& c,
+                                                       const ConstraintGrids& grids) {
   if (!c.blank(2)) c.fail(2, "blank", "expected field 3 blank (RBE3 EID, blank, REFGRID, REFC)");
   const Index ref = grids.grid(c, 3, "REFGRID");
   const std::vector<int> refc = c.components(4, "REFC");
@@ -214,57 +224,44 @@ std::vector<LinearConstraint> interpolation_constraints(const Card& c,
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(a);
   const double largest = eig.eigenvalues().maxCoeff();
   Eigen::Matrix<double, 6, 6> pseudo_inverse = Eigen::Matrix<double, 6, 6>::Zero();
-  Eigen::Matrix<double, 6, 1> undetermined = Eigen::Matrix<double, 6, 1>::Zero();
   for (int k = 0; k < 6; ++k) {
     const auto v = eig.eigenvectors().col(k);
     if (eig.eigenvalues()[k] > 1e-10 * largest)
       pseudo_inverse += v * v.transpose() / eig.eigenvalues()[k];
-    else
-      undetermined += v.cwiseAbs2();
   }
   const Matrix fit = pseudo_inverse * s.transpose() * w.asDiagonal();  // 6 x m
 
-  // The reference grid's REFC components as model DOFs: a whole triplet is its three model
-  // DOFs in any displacement system; a lone component must run along a model axis.
-  std::vector<std::pair<int, int>> dependent;  // the model DOF, and its REFC digit's index
+  // Each REFC component along its direction n (the reference grid's CD): n·u = n·x, its rows
+  // of the fit. A component with a part in A's null space is not fixed by the independent grids.
+  std::vector<TripletEquation> out;
   for (int k : refc) {
-    const int first = k / 3 * 3;
-    const bool triplet =
-        std::count_if(refc.begin(), refc.end(), [&](int j) { return j / 3 == k / 3; }) == 3;
-    if (triplet) {
-      dependent.emplace_back(k, k);
-      continue;
-    }
     const Vector3 n = grids.direction(ref, k);
-    int along = -1;
-    for (int j = 0; j < 3; ++j)
-      if (std::abs(n[j]) >= 1 - 1e-12) along = j;
-    if (along < 0)
-      c.fail(4, "REFC",
-             fmt::format("component {} of the reference grid runs skew to the basic axes (its "
-                         "CD): give the whole triplet, or a CD along the basic axes",
-                         k + 1));
-    dependent.emplace_back(first + along, k);
-  }
-  std::vector<LinearConstraint> out;
-  for (const auto& [j, digit] : dependent) {
-    if (undetermined[j] > 1e-8)
+    const int first = k / 3 * 3;
+    double free_part = 0.0;
+    for (int e = 0; e < 6; ++e) {
+      const auto v = eig.eigenvectors().col(e);
+      if (eig.eigenvalues()[e] > 1e-10 * largest) continue;
+      free_part += std::pow(n.dot(v.segment<3>(first)), 2);
+    }
+    if (free_part > 1e-8)
       c.fail(4, "REFC",
              fmt::format("the independent grids' components cannot fix the reference grid's "
                          "component {} (collinear grids leave the rotation about their line "
                          "free): add components or grids, or leave it out of REFC",
-                         digit + 1));
-    std::map<Index, double> row;
+                         k + 1));
+    TripletEquation eq;
+    eq.node = ref;
+    eq.first = first;
+    eq.left = n;
     for (Index i = 0; i < m; ++i) {
       const Entry& e = entries[static_cast<std::size_t>(i)];
-      add_component(row, e.node, e.component, grids.direction(e.node, e.component), fit(j, i));
+      add_component(eq.rhs, e.node, e.component, grids.direction(e.node, e.component),
+                    n.dot(fit.col(i).segment<3>(first)));
     }
     double scale = 0.0;
-    for (const auto& [dof, v] : row) scale = std::max(scale, std::abs(v));
-    LinearConstraint l{constraint_name(c), global_dof(ref, static_cast<Dof>(j)), {}};
-    for (const auto& [dof, v] : row)
-      if (std::abs(v) > 1e-14 * scale) l.terms.emplace_back(dof, v);
-    out.push_back(std::move(l));
+    for (const auto& [dof, v] : eq.rhs) scale = std::max(scale, std::abs(v));
+    std::erase_if(eq.rhs, [&](const auto& t) { return std::abs(t.second) <= 1e-14 * scale; });
+    out.push_back(std::move(eq));
   }
   return out;
 }

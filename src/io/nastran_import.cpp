@@ -975,7 +975,7 @@ class Importer {
   // RBE2: the GMi grids follow GN rigidly on components CM (the last field may be ALPHA, a
   // real: thermal expansion, not used). CM is in each dependent grid's displacement system:
   // whole triplets are any system's; a displaced grid whose CM splits a triplet follows through
-  // linear constraints instead (split_links_).
+  // equations on its triplets instead (split_link).
   std::vector<RigidLink> rigid_links() {
     std::vector<RigidLink> out;
     for (const Card& c : deck_.cards) {
@@ -1013,33 +1013,19 @@ class Importer {
 
   // Grid d follows grid i rigidly on components `cm` of its displacement system: n·u_d =
   // n·(u_i + θ_i × r) = n·u_i + (r × n)·θ_i for a translation along n, n·θ_d = n·θ_i for a
-  // rotation (r = x_d − x_i), solved for d's model DOFs a triplet at a time.
+  // rotation (r = x_d − x_i), equations on d's triplets (equations_).
   void split_link(const Card& c, Index i, Index d, const std::vector<int>& cm) {
     const Vector3 r =
         grids_[static_cast<std::size_t>(d)].position - grids_[static_cast<std::size_t>(i)].position;
-    const std::string name = fmt::format("{} ({}:{}), grid {}", c.label(), c.where().file,
-                                         c.where().line, grids_[static_cast<std::size_t>(d)].id);
-    for (int first : {0, 3}) {
-      std::vector<Vector3> n;
-      std::vector<std::map<Index, double>> rhs;
-      for (int comp : cm) {
-        if (comp / 3 != first / 3) continue;
-        n.push_back(direction(d, comp));
-        std::map<Index, double> row;
-        const Vector3 arm = first == 0 ? Vector3(r.cross(n.back())) : Vector3(n.back());
-        for (int k = 0; k < 3; ++k) {
-          if (first == 0 && n.back()[k] != 0.0)
-            row[global_dof(i, static_cast<Dof>(k))] += n.back()[k];
-          if (arm[k] != 0.0) row[global_dof(i, static_cast<Dof>(3 + k))] += arm[k];
-        }
-        rhs.push_back(std::move(row));
+    for (int comp : cm) {
+      const int first = comp / 3 * 3;
+      bulk::TripletEquation e{d, first, direction(d, comp), {}};
+      const Vector3 arm = first == 0 ? Vector3(r.cross(e.left)) : e.left;
+      for (int k = 0; k < 3; ++k) {
+        if (first == 0 && e.left[k] != 0.0) e.rhs[global_dof(i, static_cast<Dof>(k))] += e.left[k];
+        if (arm[k] != 0.0) e.rhs[global_dof(i, static_cast<Dof>(3 + k))] += arm[k];
       }
-      if (n.empty()) continue;
-      const std::array<Index, 3> dofs = {global_dof(d, static_cast<Dof>(first)),
-                                         global_dof(d, static_cast<Dof>(first + 1)),
-                                         global_dof(d, static_cast<Dof>(first + 2))};
-      for (LinearConstraint& l : bulk::solve_on_triplet(n, rhs, dofs, name))
-        split_links_.push_back({std::move(l), &c});
+      equations_.push_back({std::move(e), &c});
     }
   }
 
@@ -1063,32 +1049,8 @@ class Importer {
   }
 
   std::vector<Index> fixed_dofs() {
-    std::map<int, std::vector<const Card*>> sets;
-    for (const Card& c : deck_.cards)
-      if (c.name() == "SPC" || c.name() == "SPC1" || c.name() == "SPCADD")
-        sets[c.integer(1, "SID")].push_back(&c);
     HeldComponents held = permanent_;
-    const std::optional<int> chosen = selected_set("SPC");
-    if (!chosen) {
-      if (!sets.empty())
-        throw InputError(
-            sets.begin()->second.front()->where(), "SPC",
-            fmt::format("the deck defines SPC set {} but no case control SPC = n chooses one: "
-                        "give the deck with its case control (SOL, CEND, SPC = n, BEGIN BULK)",
-                        sets.begin()->first));
-      const std::set<Index> fixed = held_dofs(held);
-      return {fixed.begin(), fixed.end()};
-    }
-    std::set<int> seen;
-    std::function<void(int, const SourceLocation&)> add = [&](int sid, const SourceLocation& at) {
-      if (!seen.insert(sid).second) return;
-      const auto it = sets.find(sid);
-      if (it == sets.end())
-        throw InputError(at, "SPC", fmt::format("there is no SPC, SPC1 or SPCADD set {}", sid));
-      for (const Card* c : it->second) add_constraint(*c, held, add);
-    };
-    add(*chosen, deck_.case_control.empty() ? SourceLocation{deck_.path, 0, 0}
-                                            : deck_.case_control.front().where);
+    for (const Card* c : chosen_cards("SPC", {"SPC", "SPC1"}, "SPCADD")) add_constraint(*c, held);
     const std::set<Index> fixed = held_dofs(held);
     return {fixed.begin(), fixed.end()};
   }
@@ -1096,8 +1058,7 @@ class Importer {
   // The model DOFs that each grid's held components are. A component of a displacement system
   // (CD) holds its direction: a model DOF when it runs along a basic axis; the three
   // translations (or rotations) held together hold every direction, whatever the system. One or
-  // two held along skew directions n_i are linear constraints (skew_held_): n_i·u = 0 solved for
-  // the model DOFs they fix best (bulk::solve_on_triplet).
+  // two held along skew directions n_i are equations n_i·u = 0 on the triplet (equations_).
   std::set<Index> held_dofs(const HeldComponents& held) {
     std::set<Index> out;
     for (const auto& [g, components] : held)
@@ -1113,91 +1074,141 @@ class Importer {
             out.insert(global_dof(g, in.size() == 3 ? static_cast<Dof>(c) : aligned(g, c)->first));
           continue;
         }
-        const auto& [c, at] = in.front();
-        const std::string name = fmt::format(
-            "{} ({}:{}), grid {} component(s) {}", at.card->label(), at.card->where().file,
-            at.card->where().line, grids_[static_cast<std::size_t>(g)].id, c + 1);
-        std::vector<Vector3> n;
-        for (const auto& h : in) n.push_back(direction(g, h.first));
-        const std::array<Index, 3> dofs = {global_dof(g, static_cast<Dof>(first)),
-                                           global_dof(g, static_cast<Dof>(first + 1)),
-                                           global_dof(g, static_cast<Dof>(first + 2))};
-        for (LinearConstraint& l :
-             bulk::solve_on_triplet(n, std::vector<std::map<Index, double>>(in.size()), dofs, name))
-          skew_held_.push_back({std::move(l), at.card});
+        for (const auto& [c, at] : in)
+          equations_.push_back({{g, first, direction(g, c), {}}, at.card});
       }
     return out;
   }
 
-  // MPC sets (the case control's MPC = n; MPCADD combines sets), RBE3s and the SPCs along skew
-  // directions, as linear constraints; a dependent DOF that is fixed, or dependent in another
-  // constraint or an RBE2, is an error at its card. One with no term (an MPC of one term) holds
-  // its DOF: it joins `fixed`.
+  // MPC sets (the case control's MPC = n; MPCADD combines sets), RBE3s, the SPCs along skew
+  // directions and the RBE2s that split a displaced grid's triplet, as linear constraints: the
+  // equations each card gives on a grid's triplet are solved together for its free DOFs
+  // (bulk::solve_triplet), so that no two cards claim one DOF. A dependent DOF of an RBE2 as
+  // well is an error at the card. One with no term (an MPC of one term) holds its DOF: it joins
+  // `fixed`.
   std::vector<LinearConstraint> linear_constraints(std::vector<Index>& fixed,
                                                    const std::vector<RigidLink>& links) const {
     const bulk::ConstraintGrids geometry{
         [this](const Card& c, std::size_t f, std::string_view what) { return grid(c, f, what); },
         [this](Index g, int c) { return direction(g, c); },
         [this](Index g) { return grids_[static_cast<std::size_t>(g)].position; }};
-    std::vector<std::pair<LinearConstraint, const Card*>> made = skew_held_;
-    made.insert(made.end(), split_links_.begin(), split_links_.end());
-    std::map<int, std::vector<const Card*>> sets;
-    for (const Card& c : deck_.cards)
-      if (c.name() == "MPC" || c.name() == "MPCADD") sets[c.integer(1, "SID")].push_back(&c);
-    const std::optional<int> chosen = selected_set("MPC");
-    if (!chosen && !sets.empty())
-      throw InputError(
-          sets.begin()->second.front()->where(), "MPC",
-          fmt::format("the deck defines MPC set {} but no case control MPC = n chooses one: "
-                      "give the deck with its case control (SOL, CEND, MPC = n, BEGIN BULK)",
-                      sets.begin()->first));
-    std::set<int> seen;
-    std::function<void(int, const SourceLocation&)> add = [&](int sid, const SourceLocation& at) {
-      if (!seen.insert(sid).second) return;
-      const auto it = sets.find(sid);
-      if (it == sets.end())
-        throw InputError(at, "MPC", fmt::format("there is no MPC or MPCADD set {}", sid));
-      for (const Card* c : it->second) {
-        if (c->name() == "MPC") {
-          made.emplace_back(bulk::multipoint_constraint(*c, geometry), c);
-          continue;
-        }
-        for (std::size_t f = 2; f <= c->size(); ++f)
-          if (!c->blank(f)) add(c->integer(f, "S"), c->where());
-      }
-    };
-    if (chosen) {
-      const auto line = std::find_if(deck_.case_control.begin(), deck_.case_control.end(),
-                                     [](const bulk::CaseEntry& e) { return e.key == "MPC"; });
-      add(*chosen, line->where);
-    }
+    std::vector<std::pair<bulk::TripletEquation, const Card*>> made = equations_;
+    for (const Card* c : chosen_cards("MPC", {"MPC"}, "MPCADD"))
+      made.emplace_back(bulk::multipoint_constraint(*c, geometry), c);
     for (const Card& c : deck_.cards)
       if (c.name() == "RBE3")
-        for (LinearConstraint& l : bulk::interpolation_constraints(c, geometry))
-          made.emplace_back(std::move(l), &c);
+        for (bulk::TripletEquation& e : bulk::interpolation_constraints(c, geometry))
+          made.emplace_back(std::move(e), &c);
 
+    // Each triplet's equations, in the order given.
+    std::map<std::pair<Index, int>, std::vector<std::size_t>> triplets;
+    for (std::size_t k = 0; k < made.size(); ++k)
+      triplets[{made[k].first.node, made[k].first.first}].push_back(k);
     std::map<Index, std::string> owner;
     for (const RigidLink& l : links)
       for (Index n : l.dependent)
         for (Dof d : l.components) owner[global_dof(n, d)] = l.name;
     std::vector<LinearConstraint> out;
     std::vector<Index> held;
-    for (auto& [l, card] : made) {
-      const std::string dof =
-          fmt::format("grid {} {}", grids_[static_cast<std::size_t>(l.dependent / kDofsPerNode)].id,
-                      global_dof_name(axis_, static_cast<Dof>(l.dependent % kDofsPerNode)));
-      if (std::binary_search(fixed.begin(), fixed.end(), l.dependent))
-        card->fail(fmt::format("{} is held by an SPC: a dependent DOF cannot be", dof));
-      if (const auto it = owner.find(l.dependent); it != owner.end())
-        card->fail(fmt::format("{} is dependent here and in {}", dof, it->second));
-      owner[l.dependent] = card->label();
-      if (l.terms.empty())
-        held.push_back(l.dependent);
-      else
-        out.push_back(std::move(l));
+    for (const auto& [at, which] : triplets) {
+      const auto [node, first] = at;
+      std::vector<bulk::TripletEquation> equations;
+      std::vector<std::string> cards;
+      for (std::size_t k : which) {
+        equations.push_back(made[k].first);
+        const Card& c = *made[k].second;
+        const std::string name =
+            fmt::format("{} ({}:{})", c.label(), c.where().file, c.where().line);
+        if (std::find(cards.begin(), cards.end(), name) == cards.end()) cards.push_back(name);
+      }
+      const std::string grid_part =
+          fmt::format("grid {}'s {}", grids_[static_cast<std::size_t>(node)].id,
+                      first == 0 ? "translations" : "rotations");
+      std::array<bool, 3> free{};
+      for (int k = 0; k < 3; ++k)
+        free[static_cast<std::size_t>(k)] = !std::binary_search(
+            fixed.begin(), fixed.end(), global_dof(node, static_cast<Dof>(first + k)));
+      const std::string name = fmt::format("{} on {}", fmt::join(cards, " + "), grid_part);
+      const std::optional<std::vector<LinearConstraint>> solved =
+          bulk::solve_triplet(equations, free, name);
+      const Card& last = *made[which.back()].second;
+      if (!solved) {
+        // Independent once the held components are free again: they name held ones.
+        if (bulk::solve_triplet(equations, {true, true, true}, name)) {
+          std::vector<std::string> held_ones;
+          for (int k = 0; k < 3; ++k)
+            if (!free[static_cast<std::size_t>(k)] &&
+                std::any_of(equations.begin(), equations.end(),
+                            [&](const bulk::TripletEquation& e) { return e.left[k] != 0.0; }))
+              held_ones.push_back(fmt::format("grid {} {}",
+                                              grids_[static_cast<std::size_t>(node)].id,
+                                              global_dof_name(axis_, static_cast<Dof>(first + k))));
+          last.fail(
+              fmt::format("{} is held by an SPC: the constraints on {} ({}) need a free "
+                          "dependent DOF",
+                          fmt::join(held_ones, " and "), grid_part, fmt::join(cards, ", ")));
+        }
+        last.fail(
+            fmt::format("the constraints on {} ({}) are not independent: they cannot all "
+                        "hold",
+                        grid_part, fmt::join(cards, ", ")));
+      }
+      for (const LinearConstraint& l : *solved) {
+        if (const auto it = owner.find(l.dependent); it != owner.end())
+          last.fail(fmt::format(
+              "grid {} {} is dependent here and in {}", grids_[static_cast<std::size_t>(node)].id,
+              global_dof_name(axis_, static_cast<Dof>(l.dependent % kDofsPerNode)), it->second));
+        if (l.terms.empty())
+          held.push_back(l.dependent);
+        else
+          out.push_back(l);
+      }
     }
     fixed.insert(fixed.end(), held.begin(), held.end());
     std::sort(fixed.begin(), fixed.end());
+    return out;
+  }
+
+  // The cards of the set the case control's `key` chooses (SPC, MPC), with those of the sets an
+  // `add` card (SPCADD, MPCADD: set ids from field 2) combines, each set once. A deck with sets of
+  // `kinds` but no choice is an error; without either, none.
+  std::vector<const Card*> chosen_cards(const std::string& key, const std::set<std::string>& kinds,
+                                        const std::string& add) const {
+    std::map<int, std::vector<const Card*>> sets;
+    for (const Card& c : deck_.cards)
+      if (kinds.count(c.name()) || c.name() == add) sets[c.integer(1, "SID")].push_back(&c);
+    const std::optional<int> chosen = selected_set(key);
+    if (!chosen) {
+      if (!sets.empty())
+        throw InputError(
+            sets.begin()->second.front()->where(), key,
+            fmt::format("the deck defines {} set {} but no case control {} = n chooses one: "
+                        "give the deck with its case control (SOL, CEND, {} = n, BEGIN BULK)",
+                        key, sets.begin()->first, key, key));
+      return {};
+    }
+    std::vector<const Card*> out;
+    std::set<int> seen;
+    std::function<void(int, const SourceLocation&)> take = [&](int sid,
+                                                               const SourceLocation& where) {
+      if (!seen.insert(sid).second) return;
+      const auto it = sets.find(sid);
+      if (it == sets.end())
+        throw InputError(
+            where, key,
+            fmt::format("there is no {} or {} set {}", fmt::join(kinds, ", "), add, sid));
+      for (const Card* c : it->second) {
+        if (c->name() != add) {
+          out.push_back(c);
+          continue;
+        }
+        for (std::size_t f = 2; f <= c->size(); ++f)
+          if (!c->blank(f)) take(c->integer(f, "S"), c->where());
+      }
+    };
+    const auto line = std::find_if(deck_.case_control.begin(), deck_.case_control.end(),
+                                   [&](const bulk::CaseEntry& e) { return e.key == key; });
+    take(*chosen, line->where);
     return out;
   }
 
@@ -1225,12 +1236,9 @@ class Importer {
     return out;
   }
 
-  void add_constraint(const Card& c, HeldComponents& held,
-                      const std::function<void(int, const SourceLocation&)>& add) const {
-    if (c.name() == "SPCADD") {
-      for (std::size_t f = 2; f <= c.size(); ++f)
-        if (!c.blank(f)) add(c.integer(f, "S"), c.where());
-    } else if (c.name() == "SPC") {
+  // An SPC's or SPC1's held components.
+  void add_constraint(const Card& c, HeldComponents& held) const {
+    if (c.name() == "SPC") {
       for (std::size_t f = 2; f + 1 <= c.size(); f += 3) {
         if (c.blank(f)) continue;
         const Index g = grid(c, f, "G");
@@ -1394,6 +1402,14 @@ class Importer {
         if (!std::all_of(en.begin(), en.end(),
                          [&](Index n) { return rotor_of.count(n) && rotor_of.at(n) == id; }))
           continue;
+        // A sparse (DMIG) mass is read as it is held: never made dense.
+        if (const SparseMatrix* sm = e->sparse_matrix(MatrixKind::Mass)) {
+          for (Index col = 0; col < sm->outerSize(); ++col)
+            for (SparseMatrix::InnerIterator it(*sm, col); it; ++it)
+              if (it.row() % kDofsPerNode == 5 && col % kDofsPerNode == 5)
+                polar[en[static_cast<std::size_t>(it.row() / kDofsPerNode)]] += it.value();
+          continue;
+        }
         const Matrix m = e->mass();
         if (m.size() == 0) continue;
         for (std::size_t i = 0; i < en.size(); ++i)
@@ -1467,16 +1483,23 @@ class Importer {
   // The grid components an ASET/OMIT card names (ID1 C1 ID2 C2 ...), or an ASET1/OMIT1 (C G1
   // G2 ..., or C G1 THRU G2), each with its card, as model DOFs: a component along a basic
   // axis, or a whole triplet in any displacement system.
-  void set_components(const Card& c, std::map<Index, const Card*>& out) const {
+  struct SetComponent {
+    const Card* card;
+    bool in_skew_triplet;  // a whole triplet of a displaced grid: its held DOFs are left out
+  };
+  void set_components(const Card& c, std::map<Index, SetComponent>& out) const {
     std::vector<std::pair<Index, std::vector<int>>> named;
     if (c.name() == "ASET" || c.name() == "OMIT") {
-      for (std::size_t f = 1; f + 1 <= c.size(); f += 2)
-        if (!c.blank(f)) named.emplace_back(grid(c, f, "ID"), c.components(f + 1, "C"));
+      for (std::size_t f = 1; f <= c.size(); f += 2)
+        if (!c.blank(f) || !c.blank(f + 1))
+          named.emplace_back(grid(c, f, "ID"), c.components(f + 1, "C"));
     } else {
       const std::vector<int> comps = c.components(1, "C");
       if (c.text(3) == "THRU") {
         const int from = c.integer(2, "G1"), to = c.integer(4, "G2");
         if (to < from) c.fail(4, "G2", "expected G1 THRU G2 with G2 >= G1");
+        for (std::size_t f = 5; f <= c.size(); ++f)
+          if (!c.blank(f)) c.fail(f, "G", "expected nothing after G1 THRU G2");
         for (const auto& [id, index] : grid_index_)
           if (id >= from && id <= to) named.emplace_back(index, comps);
       } else {
@@ -1492,9 +1515,11 @@ class Importer {
         if (!triplet && !along)
           c.fail(
               fmt::format("component {} of grid {} runs skew to the basic axes (its CD): "
-                          "give the grid's whole triplet (123 or 456)",
+                          "give the grid's whole triplet (123 or 456: its held or dependent "
+                          "DOFs are then left out)",
                           d + 1, grids_[static_cast<std::size_t>(g)].id));
-        out.emplace(global_dof(g, triplet ? static_cast<Dof>(d) : along->first), &c);
+        out.emplace(global_dof(g, triplet ? static_cast<Dof>(d) : along->first),
+                    SetComponent{&c, triplet && !along});
       }
   }
 
@@ -1508,18 +1533,25 @@ class Importer {
                       "OMIT1, line {}): give one of them",
                       omits_.front()->where().line));
     const bool by_aset = !asets_.empty();
-    std::map<Index, const Card*> named;
+    std::map<Index, SetComponent> named;
     for (const Card* c : by_aset ? asets_ : omits_) set_components(*c, named);
     const std::vector<Index>& dependent = model.dependent_dofs();
     const auto dependent_dof = [&](Index dof) {
       return std::binary_search(dependent.begin(), dependent.end(), dof);
     };
-    for (const auto& [dof, card] : named)
-      if (model.is_fixed(dof) || dependent_dof(dof))
-        card->fail(
-            fmt::format("{} is {}: it cannot be {}", model.describe_dof(dof),
-                        model.is_fixed(dof) ? "held by an SPC" : "dependent (RBE2, RBE3, MPC)",
-                        by_aset ? "in the a-set" : "omitted"));
+    for (auto it = named.begin(); it != named.end();) {
+      const Index dof = it->first;
+      if (!model.is_fixed(dof) && !dependent_dof(dof)) {
+        ++it;
+        continue;
+      }
+      if (!it->second.in_skew_triplet)
+        it->second.card->fail(fmt::format(
+            "{} is {}: it cannot be {}", model.describe_dof(dof),
+            model.is_fixed(dof) ? "fixed (SPC, GRID PS or AUTOSPC)" : "dependent (RBE2, RBE3, MPC)",
+            by_aset ? "in the a-set" : "omitted"));
+      it = named.erase(it);
+    }
     std::vector<Index> kept;
     std::map<Index, const Card*> left_out;
     for (Index dof = 0; dof < model.dof_count(); ++dof) {
@@ -1528,7 +1560,7 @@ class Importer {
       if (by_aset == (it != named.end()))
         kept.push_back(dof);
       else
-        left_out.emplace(dof, by_aset ? asets_.front() : it->second);
+        left_out.emplace(dof, by_aset ? asets_.front() : it->second.card);
     }
     return {kept, left_out};
   }
@@ -1553,7 +1585,10 @@ class Importer {
     for (const auto& [dof, card] : left_out)
       if (!keeps[static_cast<std::size_t>(dof / kDofsPerNode)])
         omitted.emplace(dof / kDofsPerNode, card);
-    const auto moved = [&](Index dof, const std::string& what) {
+    // A load, initial value or gap on a condensed DOF of a kept grid would act on a DOF that
+    // follows the a-set: a transient cannot give it one of its own. A static load may (its
+    // share reaches the a-set through the recovery, Guyan's load reduction).
+    const auto moved = [&](Index dof, const std::string& what, bool static_load = false) {
       const Index g = dof / kDofsPerNode;
       if (position[static_cast<std::size_t>(g)] < 0) {
         const auto it = omitted.find(g);
@@ -1562,16 +1597,29 @@ class Importer {
                               "analysis set",
                               grids_[static_cast<std::size_t>(g)].id, what));
       }
+      if (const auto it = left_out.find(dof); it != left_out.end() && !static_load)
+        it->second->fail(
+            fmt::format("{} is condensed out of the a-set, but {} acts on it: keep "
+                        "it in the analysis set",
+                        out.model.describe_dof(dof), what));
       return position[static_cast<std::size_t>(g)] * kDofsPerNode + dof % kDofsPerNode;
     };
     for (auto& [sid, loads] : out.load_sets)
-      for (NodalLoad& l : loads) l.dof = moved(l.dof, fmt::format("load set {}", sid));
+      for (NodalLoad& l : loads) l.dof = moved(l.dof, fmt::format("load set {}", sid), true);
     for (auto& [sid, values] : out.initial_sets)
       for (DeckInitialValue& v : values) v.dof = moved(v.dof, fmt::format("TIC set {}", sid));
     for (DeckDynamicLoad& l : out.dynamic_loads) l.dof = moved(l.dof, "the DLOAD");
-    for (const InteractionSpec& g : out.gaps)
+    // A gap acts on its nodes' translations along its axis (a radial gap and a ring: the
+    // lateral ones).
+    for (const InteractionSpec& g : out.gaps) {
+      Eigen::Vector3d along(1, 1, 0);
+      if (const auto* e = std::get_if<GapElementParameters>(&g.parameters)) along = e->direction;
       for (std::optional<int> id : {std::optional<int>(g.node), g.case_node})
-        if (id) moved(global_dof(out.model.node_index(*id), Dof::Ux), g.name);
+        if (id)
+          for (int k = 0; k < 3; ++k)
+            if (along[k] != 0.0)
+              moved(global_dof(out.model.node_index(*id), static_cast<Dof>(k)), g.name);
+    }
     if (out.output_grids) {
       std::vector<int> shown;
       for (int id : *out.output_grids)
@@ -1908,9 +1956,9 @@ class Importer {
   std::vector<GridEntry> grids_;
   std::map<int, Index> grid_index_;
   HeldComponents permanent_;  // GRID PS
-  // The SPCs held along skew directions (held_dofs), and the RBE2s' displaced grids whose CM
-  // splits a triplet (split_link), as linear constraints with their cards.
-  std::vector<std::pair<LinearConstraint, const Card*>> skew_held_, split_links_;
+  // The equations on grids' triplets from the SPCs held along skew directions (held_dofs) and
+  // the RBE2s' displaced grids whose CM splits a triplet (split_link), with their cards.
+  std::vector<std::pair<bulk::TripletEquation, const Card*>> equations_;
   std::vector<Eigen::Matrix3d> grid_axes_;  // each grid's CD axes (rows) in the model frame
   std::set<Index> displaced_;               // the grids with a CD
 };

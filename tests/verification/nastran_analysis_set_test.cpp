@@ -111,9 +111,38 @@ TEST(DeckAnalysisSet, TheCondensedModelIsWrittenWithItsMatricesFile) {
   EXPECT_LE(SparseMatrix(back.constraint_map() - m.constraint_map()).norm(), 1e-14);
 }
 
+// A middle grid condensed out: the grids after it renumber, and what acts on them (a FORCE, a
+// TIC) follows. Grid 2 carries no mass, so the condensed chain is exact: k2 and k3 in series.
+TEST(DeckAnalysisSet, WhatActsOnTheGridsAfterACondensedOneFollowsThem) {
+  const NastranImport d = deck(
+      "SOL 103\nCEND\nSPC = 1\nBEGIN BULK\nGRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\n"
+      "GRID,3,,2.,0.,0.\nCONM2,11,1,,2.\nCONM2,13,3,,3.\nCELAS2,21,1.+4,1,1\n"
+      "CELAS2,22,3.+4,1,1,2,1\nCELAS2,23,6.+4,2,1,3,1\nSPC1,1,23456,1,THRU,3\nOMIT1,1,2\n"
+      "FORCE,5,3,,10.,1.,0.,0.\nTIC,6,3,1,.01\nENDDATA\n");
+  EXPECT_EQ(d.model.nodes().size(), 2u);
+  ASSERT_EQ(d.load_sets.at(5).size(), 1u);
+  EXPECT_EQ(d.model.describe_dof(d.load_sets.at(5)[0].dof), "node 3 ux");
+  EXPECT_EQ(d.model.describe_dof(d.initial_sets.at(6)[0].dof), "node 3 ux");
+  // Two masses on k1 and k = k2 k3 / (k2 + k3) = 2e4: ω² from det(K − ω² M) = 0.
+  const double k1 = 1e4, k = 2e4, m1 = 2, m3 = 3;
+  const double b = (k1 + k) / m1 + k / m3, c = k1 * k / (m1 * m3);
+  ModalOptions o;
+  o.count = 2;
+  const ModalResult r = ModalSolver(build_linear_system(d.model), o).solve(0.0);
+  ASSERT_EQ(r.modes.size(), 2u);
+  const double w1 = std::sqrt((b - std::sqrt(b * b - 4 * c)) / 2),
+               w2 = std::sqrt((b + std::sqrt(b * b - 4 * c)) / 2);
+  // To 1e-10: the eigensolver's round-off on a stiffness spread of 6 (and the root's).
+  EXPECT_NEAR(r.modes[0].natural_frequency, w1, 1e-10 * w1);
+  EXPECT_NEAR(r.modes[1].natural_frequency, w2, 1e-10 * w2);
+}
+
 TEST(DeckAnalysisSet, ASetThatBreaksARuleIsAnErrorAtItsCard) {
+  // A TIC on a condensed component of a kept grid: a transient could not give it its own.
+  EXPECT_NE(error(chain("OMIT,1,1\n", "TIC,6,1,1,.01\n")).find("node 1 ux is condensed out"),
+            std::string::npos);
   EXPECT_NE(error(chain("OMIT,1,1\nASET,2,1\n")).find("give one of them"), std::string::npos);
-  EXPECT_NE(error(chain("ASET,1,2,2,13\n")).find("node 2 uz is held by an SPC"), std::string::npos);
+  EXPECT_NE(error(chain("ASET,1,2,2,13\n")).find("node 2 uz is fixed (SPC, GRID PS or AUTOSPC)"), std::string::npos);
   EXPECT_NE(error(chain("OMIT1,12,1\n", "FORCE,5,1,,10.,1.,0.,0.\n")).find("out of the a-set"),
             std::string::npos)
       << error(chain("OMIT1,12,1\n", "FORCE,5,1,,10.,1.,0.,0.\n"));

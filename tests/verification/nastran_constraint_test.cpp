@@ -87,6 +87,37 @@ TEST(DeckMultipointConstraint, AnMpcThatBreaksARuleIsAnErrorAtItsCard) {
   EXPECT_NE(loop.find("depend on itself"), std::string::npos) << loop;
 }
 
+// Cards on one skew triplet are solved together: grid 2, whose CD is turned 45° about z, is held
+// on its component 2 by an SPC and tied on its component 1 to grid 1's x by an MPC (u2,1 =
+// 2 u1x). It then moves along its axis 1 only, a lever again: ω² = k / (m1 + 4 m2); its z on its
+// own spring, √(4e5 / m2).
+TEST(DeckMultipointConstraint, ASkewTripletsCardsHoldTogether) {
+  const std::string deck_text =
+      "SOL 103\nCEND\nSPC = 1\nMPC = 7\nBEGIN BULK\nGRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.,5\n"
+      "CORD2R,5,,0.,0.,0.,0.,0.,1.\n,1.,1.,0.\nCONM2,11,1,,2.\nCONM2,12,2,,3.\n"
+      "CELAS2,21,1.+4,1,1\nCELAS2,22,4.+5,2,3\nSPC1,1,23456,1\nSPC1,1,456,2\nSPC1,1,2,2\n"
+      "MPC,7,2,1,1.,1,1,-2.\nENDDATA\n";
+  const RotorModel m = deck(deck_text);
+  EXPECT_EQ(m.constraints().size(), 2u);
+  const std::vector<Mode> found = modes(m, 2);
+  ASSERT_EQ(found.size(), 2u);
+  const double lever = std::sqrt(1e4 / 14.0), axial = std::sqrt(4e5 / 3.0);
+  EXPECT_NEAR(found[0].natural_frequency, lever, 1e-12 * lever);
+  EXPECT_NEAR(found[1].natural_frequency, axial, 1e-12 * axial);
+  const Eigen::Vector3d n1 = Eigen::Vector3d(1, 1, 0).normalized(),
+                        n2 = Eigen::Vector3d(-1, 1, 0).normalized();
+  const Vector u = build_linear_system(m).expand(found[0].shape).real();
+  EXPECT_NEAR(n2.dot(u.segment<3>(6)), 0.0, 1e-12 * u.norm());
+  EXPECT_NEAR(n1.dot(u.segment<3>(6)), 2 * u[0], 1e-12 * u.norm());
+  // Both components by cards that cannot both hold (u2,2 held and u2,2 = u1x): an error at the
+  // last card, naming both.
+  std::string clash = deck_text;
+  clash.replace(clash.find("MPC,7,2,1,"), 10, "MPC,7,2,2,");
+  const std::string message = error(clash);
+  EXPECT_NE(message.find("grid 2's translations"), std::string::npos) << message;
+  EXPECT_NE(message.find("SPC1 1"), std::string::npos) << message;
+}
+
 // Four corner grids of a square (±a, ±a, 0) on springs k in x, y, z (their rotations held),
 // and grid 9 at (0, 0, h) tied to them by an RBE3 on 123 with `weights`.
 std::string square(double h, const std::string& rbe3, const std::string& more = "") {
@@ -155,6 +186,24 @@ TEST(DeckInterpolationConstraint, TheReferenceGridMovesAsTheWeightedMean) {
     EXPECT_NEAR(turn.constraint_map().coeff(row, global_dof(n, Dof::Uy)), g.x / (8 * a * a), 1e-14);
     EXPECT_NEAR(turn.constraint_map().coeff(row, global_dof(n, Dof::Ux)), -g.y / (8 * a * a),
                 1e-14);
+  }
+}
+
+// A lone REFC component along a skew CD direction n (45° about z): n·u(9) is the mean of the
+// corners' n·u, whatever the other DOFs do (checked on random independent motions).
+TEST(DeckInterpolationConstraint, ALoneSkewReferenceComponentIsTheMeanAlongIt) {
+  const RotorModel m = deck(
+      "SOL 103\nCEND\nBEGIN BULK\nGRID,1,,.5,.5,0.\nGRID,2,,-.5,.5,0.\nGRID,3,,-.5,-.5,0.\n"
+      "GRID,4,,.5,-.5,0.\nGRID,9,,0.,0.,0.,5\nCORD2R,5,,0.,0.,0.,0.,0.,1.\n,1.,1.,0.\n"
+      "RBE3,100,,9,1,1.,123,1,2\n,3,4\nENDDATA\n");
+  ASSERT_EQ(m.constraints().size(), 1u);
+  const Eigen::Vector3d n = Eigen::Vector3d(1, 1, 0).normalized();
+  for (int trial = 0; trial < 3; ++trial) {
+    const Vector q = m.constraint_map() * Vector(Vector::Random(m.dof_count()));
+    double mean = 0;
+    for (int id = 1; id <= 4; ++id)
+      mean += 0.25 * n.dot(q.segment<3>(global_dof(m.node_index(id), Dof::Ux)));
+    EXPECT_NEAR(n.dot(q.segment<3>(global_dof(m.node_index(9), Dof::Ux))), mean, 1e-12);
   }
 }
 

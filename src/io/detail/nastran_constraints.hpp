@@ -7,6 +7,7 @@
 #include <array>
 #include <functional>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include "io/detail/bulk_data.hpp"
@@ -23,30 +24,34 @@ struct ConstraintGrids {
   std::function<Eigen::Vector3d(Index node)> position;  ///< a node's position (length unit)
 };
 
-/// Σ a_j q_j = 0 solved for the DOF among `candidates` with the largest |a_j|: that DOF depends
-/// on the others. `where` and `what` name it in errors (an InputError at `card`'s `field`).
-LinearConstraint solve_for_largest(const std::map<Index, double>& equation,
-                                   const std::vector<Index>& candidates, std::string name,
-                                   const Card& card, std::size_t field, std::string_view what);
+/// One equation on a triplet of a node's model DOFs (its translations, first = 0, or its
+/// rotations, first = 3): left · u = Σ rhs (terms on DOFs off the triplet). Every constraint
+/// card gives such equations, and the importer solves each triplet's together (solve_triplet),
+/// so that cards on one skew triplet (an SPC, an MPC, an RBE2) never claim the same DOF.
+struct TripletEquation {
+  Index node = 0;
+  int first = 0;
+  Eigen::Vector3d left = Eigen::Vector3d::Zero();
+  std::map<Index, double> rhs;
+};
 
-/// m (1 to 3) equations on one triplet of a node's model DOFs `dofs` (its translations or its
-/// rotations), row i: n_i · u = Σ rhs[i] (terms on other DOFs), n_i orthonormal (a displacement
-/// system's directions): solved for the m DOFs of u whose columns of N are best conditioned,
-/// each a constraint named `name` on the other DOFs of the triplet and the right-hand sides.
-std::vector<LinearConstraint> solve_on_triplet(const std::vector<Eigen::Vector3d>& n,
-                                               const std::vector<std::map<Index, double>>& rhs,
-                                               const std::array<Index, 3>& dofs,
-                                               const std::string& name);
+/// A triplet's equations solved together for as many of its `free` DOFs (those not fixed), the
+/// choice whose columns are best conditioned: each a constraint named `name` on the triplet's
+/// other free DOFs and the right-hand sides. Nothing when they are not independent on the free
+/// DOFs (or outnumber them).
+std::optional<std::vector<LinearConstraint>> solve_triplet(
+    const std::vector<TripletEquation>& equations, const std::array<bool, 3>& free,
+    const std::string& name);
 
 /// One MPC card (SID G1 C1 A1 G2 C2 A2, continued with G C A triplets in fields 2-4 and 5-7 of
-/// each line): Σ A_i u_i = 0, the first grid's component dependent (solved for its largest
-/// model DOF when its displacement system is skew). InputError at the card.
-LinearConstraint multipoint_constraint(const Card& mpc, const ConstraintGrids& grids);
+/// each line): Σ A_i u_i = 0, on the first grid's triplet of its first component. InputError
+/// at the card.
+TripletEquation multipoint_constraint(const Card& mpc, const ConstraintGrids& grids);
 
-/// One RBE3 card: the reference grid's REFC components, each a constraint on the independent
+/// One RBE3 card: the reference grid's REFC components, each an equation on the independent
 /// grids' components (the weighted least-squares rigid motion that fits them). InputError at
 /// the card (UM, independent grids that cannot fix a REFC component).
-std::vector<LinearConstraint> interpolation_constraints(const Card& rbe3,
-                                                        const ConstraintGrids& grids);
+std::vector<TripletEquation> interpolation_constraints(const Card& rbe3,
+                                                       const ConstraintGrids& grids);
 
 }  // namespace rubdyn::bulk
