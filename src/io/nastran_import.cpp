@@ -1067,8 +1067,9 @@ class Importer {
         for (int c = first; c < first + 3; ++c)
           if (const auto it = components.find(c); it != components.end())
             in.emplace_back(c, it->second);
-        const bool skew =
-            std::any_of(in.begin(), in.end(), [&](const auto& h) { return !aligned(g, h.first); });
+        const Index grid_index = g;  // a structured binding is not captured (C++20 clang)
+        const bool skew = std::any_of(in.begin(), in.end(),
+                                      [&](const auto& h) { return !aligned(grid_index, h.first); });
         if (in.size() == 3 || !skew) {
           for (const auto& [c, at] : in)
             out.insert(global_dof(g, in.size() == 3 ? static_cast<Dof>(c) : aligned(g, c)->first));
@@ -1569,7 +1570,9 @@ class Importer {
   // DOFs renumbered onto the grids it keeps; a load, an initial value, a gap or a rotor on a
   // grid with no DOF in it is an error at the card that leaves the grid out.
   void condense(NastranImport& out) const {
-    const auto [kept, left_out] = analysis_set(out.model);
+    const auto set = analysis_set(out.model);
+    const std::vector<Index>& kept = set.first;
+    const std::map<Index, const Card*>& left_out = set.second;
     const Card& first = *(asets_.empty() ? omits_ : asets_).front();
     // The kept grids in the model's order, as condensed_model keeps them (those with a DOF in
     // the a-set or none condensed), and the card that leaves out each other grid.
