@@ -342,10 +342,11 @@ class Writer {
         terms.push_back(
             fmt::format("{{node = {}, dof = \"{}\", factor = {}}}", id(dof / kDofsPerNode),
                         this->dof(static_cast<Dof>(dof % kDofsPerNode)), number(factor)));
-      out_ +=
-          fmt::format("\n[[constraint]]  # {}\nnode = {}\ndof = \"{}\"\nterms = [\n  {}\n]\n",
-                      c.name, id(c.dependent / kDofsPerNode),
-                      dof(static_cast<Dof>(c.dependent % kDofsPerNode)), fmt::join(terms, ",\n  "));
+      // No term: the DOF is held at zero (a condensed DOF that nothing moves).
+      out_ += fmt::format(
+          "\n[[constraint]]  # {}\nnode = {}\ndof = \"{}\"\nterms = {}\n", c.name,
+          id(c.dependent / kDofsPerNode), dof(static_cast<Dof>(c.dependent % kDofsPerNode)),
+          terms.empty() ? std::string("[]") : fmt::format("[\n  {}\n]", fmt::join(terms, ",\n  ")));
     }
   }
 

@@ -320,7 +320,8 @@ std::vector<TableReader> TableReader::table_array(std::string_view key) {
   std::vector<TableReader> out;
   if (n == nullptr) return out;
   const toml::array* a = n->as_array();
-  if (a == nullptr || !a->is_array_of_tables())
+  // An empty array (`key = []`) is an array of no tables.
+  if (a == nullptr || (!a->empty() && !a->is_array_of_tables()))
     fail(key, fmt::format("expected an array of tables ([[{}]]), got {}", key, type_name(*n)));
   std::size_t i = 0;
   for (const toml::node& item : *a)

@@ -261,6 +261,33 @@ TEST(DeckSkewSupport, HoldingSkewComponentsLeavesTheOtherAxesModes) {
   EXPECT_NEAR(one_left[0].natural_frequency, std::sqrt(9e5 / 2), 1e-10 * std::sqrt(9e5 / 2));
 }
 
+// A [[constraint]] of no terms holds its DOF at zero (as a condensed DOF that nothing moves is
+// written): the lever's second mass then stands still, ω = √(k / m1).
+TEST(DeckConstraints, AConstraintOfNoTermsHoldsItsDof) {
+  const std::string lever =
+      "[units]\nsystem = \"SI\"\n[[node]]\nid = 1\nz = 0.0\n[[node]]\nid = 2\nz = 1.0\n"
+      "[[rigid_mass]]\nnode = 1\nmass = 2.0\ninertia = [1.0, 1.0, 1.0]\n"
+      "[[rigid_mass]]\nnode = 2\nmass = 3.0\ninertia = [1.0, 1.0, 1.0]\n"
+      "[[scalar_spring]]\nnode = 1\ndof = \"ux\"\nk = 1.0e4\n"
+      "[[fixed]]\nnodes = [1, 2]\ndofs = [\"uy\", \"uz\", \"rx\", \"ry\", \"rz\"]\n"
+      "[[constraint]]\nnode = 2\ndof = \"ux\"\nterms = TERMS\n[damping]\nmodel = \"none\"\n";
+  const auto with = [&](const std::string& terms) {
+    std::string text = lever;
+    text.replace(text.find("TERMS"), 5, terms);
+    return read_model_string(text, "lever.toml");
+  };
+  const RotorModel tied = with("[{node = 1, dof = \"ux\", factor = 2.0}]");
+  EXPECT_NEAR(modes(tied, 1)[0].natural_frequency, std::sqrt(1e4 / 14),
+              1e-12 * std::sqrt(1e4 / 14));
+  const RotorModel held = with("[]");
+  ASSERT_EQ(held.constraints().size(), 1u);
+  EXPECT_TRUE(held.constraints()[0].terms.empty());
+  EXPECT_NEAR(modes(held, 1)[0].natural_frequency, std::sqrt(1e4 / 2), 1e-12 * std::sqrt(1e4 / 2));
+  // Written and read back, the same.
+  const RotorModel again = read_model_string(model_to_toml(held, "lever.toml"), "again.toml");
+  EXPECT_TRUE(again.constraints()[0].terms.empty());
+}
+
 // The constraints go out and back: as [[constraint]] tables of the TOML model and as an MPC set
 // of the exported deck, the same constraint map and matrices.
 TEST(DeckConstraints, TheTomlModelAndTheExportedDeckKeepThem) {
