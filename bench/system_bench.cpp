@@ -147,8 +147,8 @@ BENCHMARK(SystemModesAtSpeed)->Arg(20)->Arg(95)->Unit(benchmark::kMillisecond)->
 // square of the DOFs. Then its modes at rest (the deck's matrices are the model at rest).
 void DmigDeckModes(benchmark::State& state) {
   const RotorModel model = rotor_in_casing(static_cast<int>(state.range(0)));
-  const auto path = std::filesystem::temp_directory_path() /
-                    fmt::format("rubdyn_dmig_{}.bdf", state.range(0));
+  const auto path =
+      std::filesystem::temp_directory_path() / fmt::format("rubdyn_dmig_{}.bdf", state.range(0));
   std::ofstream(path) << model_to_bulk_data(model, {});
   ModalOptions options;
   options.count = 10;

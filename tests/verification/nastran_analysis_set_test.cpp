@@ -142,7 +142,8 @@ TEST(DeckAnalysisSet, ASetThatBreaksARuleIsAnErrorAtItsCard) {
   EXPECT_NE(error(chain("OMIT,1,1\n", "TIC,6,1,1,.01\n")).find("node 1 ux is condensed out"),
             std::string::npos);
   EXPECT_NE(error(chain("OMIT,1,1\nASET,2,1\n")).find("give one of them"), std::string::npos);
-  EXPECT_NE(error(chain("ASET,1,2,2,13\n")).find("node 2 uz is fixed (SPC, GRID PS or AUTOSPC)"), std::string::npos);
+  EXPECT_NE(error(chain("ASET,1,2,2,13\n")).find("node 2 uz is fixed (SPC, GRID PS or AUTOSPC)"),
+            std::string::npos);
   EXPECT_NE(error(chain("OMIT1,12,1\n", "FORCE,5,1,,10.,1.,0.,0.\n")).find("out of the a-set"),
             std::string::npos)
       << error(chain("OMIT1,12,1\n", "FORCE,5,1,,10.,1.,0.,0.\n"));

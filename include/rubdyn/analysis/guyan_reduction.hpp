@@ -36,12 +36,12 @@ GuyanReduction guyan_reduce_dofs(const RotorModel& model, const LinearRotorSyste
 /// The model condensed onto the DOFs `kept` (NASTRAN's a-set; free independent DOFs), at rest:
 /// a model of the nodes that hold a kept DOF or lose none (all fixed or dependent), in the
 /// model's order, whose one matrix element (named `name`) holds the reduced stiffness, mass and
-/// damping (the damping model's too: the new model has none of its own). The nodes' fixed DOFs stay fixed; their other DOFs, condensed
-/// or dependent on others, follow the kept DOFs as linear constraints (Guyan's static recovery
-/// q_I = Ψ q_B; a rigid link's row through it). Spin inertias (a deck rotor's grids) and the
-/// spools carry over onto the kept nodes. Throws ModelError for a spin inertia's tilt (rx, ry)
-/// not kept, another spinning element (a shaft, a disk: the condensed model would lose its
-/// gyroscopic terms), and guyan_reduce_dofs' errors.
+/// damping (the damping model's too: the new model has none of its own). The nodes' fixed DOFs stay
+/// fixed; their other DOFs, condensed or dependent on others, follow the kept DOFs as linear
+/// constraints (Guyan's static recovery q_I = Ψ q_B; a rigid link's row through it). Spin inertias
+/// (a deck rotor's grids) and the spools carry over onto the kept nodes. Throws ModelError for a
+/// spin inertia's tilt (rx, ry) not kept, another spinning element (a shaft, a disk: the condensed
+/// model would lose its gyroscopic terms), and guyan_reduce_dofs' errors.
 RotorModel condensed_model(const RotorModel& model, const std::vector<Index>& kept,
                            const std::string& name);
 
