@@ -16,12 +16,11 @@ using Vector3 = Eigen::Vector3d;
 
 // The equation's terms of a component's value: component c (0-5) of `node` along its direction.
 void add_component(std::map<Index, double>& equation, Index node, int c, const Vector3& n,
-                   double factor, std::vector<Index>* dofs = nullptr) {
+                   double factor) {
   for (int k = 0; k < 3; ++k) {
     if (n[k] == 0.0) continue;
     const Index dof = global_dof(node, static_cast<Dof>(c / 3 * 3 + k));
     equation[dof] += factor * n[k];
-    if (dofs) dofs->push_back(dof);
   }
 }
 
@@ -89,7 +88,6 @@ std::optional<std::vector<LinearConstraint>> solve_triplet(
 
 TripletEquation multipoint_constraint(const Card& c, const ConstraintGrids& grids) {
   std::map<Index, double> equation;
-  std::vector<Index> dependent;
   int first_component = 0;
   Index first_node = 0;
   bool first = true;
@@ -110,10 +108,12 @@ TripletEquation multipoint_constraint(const Card& c, const ConstraintGrids& grid
       const Index g = grids.grid(c, f, first ? "G1" : "G");
       const std::vector<int> comps = c.components(f + 1, first ? "C1" : "C");
       if (comps.size() != 1) c.fail(f + 1, "C", "expected one component (1-6)");
-      if (first) first_component = comps[0], first_node = g;
+      if (first) {
+        first_component = comps[0];
+        first_node = g;
+      }
       const double a = c.real(f + 2, first ? "A1" : "A");
-      add_component(equation, g, comps[0], grids.direction(g, comps[0]), a,
-                    first ? &dependent : nullptr);
+      add_component(equation, g, comps[0], grids.direction(g, comps[0]), a);
       first = false;
     }
   }

@@ -10,11 +10,9 @@
 namespace rubdyn {
 namespace {
 
-void check_matrix(const Element& element, const std::vector<Node>& nodes, const Matrix& m,
-                  const char* which) {
-  const bool finite = m.allFinite();
-  const double largest = finite ? m.cwiseAbs().maxCoeff() : 0.0;
-  if (finite && largest <= kMatrixEntryLimit) return;
+// An element matrix whose largest entry (or a non-finite one) double precision cannot carry.
+[[noreturn]] void fail_matrix(const Element& element, const std::vector<Node>& nodes,
+                              const char* which, bool finite, double largest) {
   std::string ids;
   for (const Index n : element.nodes())
     ids += fmt::format("{}{}", ids.empty() ? "" : ", ", nodes[static_cast<std::size_t>(n)].id);
@@ -25,6 +23,14 @@ void check_matrix(const Element& element, const std::vector<Node>& nodes, const 
       which, element.kind(), ids,
       finite ? fmt::format("has an entry of {:.3g}, beyond ±{:g}", largest, kMatrixEntryLimit)
              : std::string("is not finite (inf or NaN)")));
+}
+
+void check_matrix(const Element& element, const std::vector<Node>& nodes, const Matrix& m,
+                  const char* which) {
+  const bool finite = m.allFinite();
+  const double largest = finite ? m.cwiseAbs().maxCoeff() : 0.0;
+  if (finite && largest <= kMatrixEntryLimit) return;
+  fail_matrix(element, nodes, which, finite, largest);
 }
 
 using Triplets = std::vector<Eigen::Triplet<double>>;
@@ -66,8 +72,7 @@ void check_matrix(const Element& element, const std::vector<Node>& nodes, const 
     largest = std::max(largest, std::abs(v));
   }
   if (finite && largest <= kMatrixEntryLimit) return;
-  // The dense check names the element and the entry.
-  check_matrix(element, nodes, Matrix(factor * m), which);
+  fail_matrix(element, nodes, which, finite, largest);
 }
 
 SparseMatrix to_sparse(Index n, const Triplets& triplets) {
