@@ -111,9 +111,14 @@ int run_check(const std::string& path, const std::optional<std::string>& units, 
                to_string(model.units()), model.nodes().size(), model.elements().size(), sys.size(),
                sys.blocks.size());
   screen.print("  total mass {:.6g} {}\n", total_mass, u.mass);
-  if (model.rotor_axis() != RotorAxis::Z)
+  if (model.rotor_frame().is_skew())
+    screen.print(
+        "  the rotor runs along global {}, skew to the global axes: its DOFs are the rotor "
+        "frame's (ux' … rz'), its results are given in the global frame\n",
+        model.rotor_frame().name());
+  else if (model.rotor_frame().aligned() != RotorAxis::Z)
     screen.print("  the rotor runs along global {}: results are given in the global frame\n",
-                 to_string(model.rotor_axis()));
+                 model.rotor_frame().name());
   // Spools only where the model names them: one spool of every node is the default.
   const std::size_t still = static_cast<std::size_t>(
       std::count(model.node_spools().begin(), model.node_spools().end(), kNoSpool));
@@ -314,15 +319,14 @@ int run_static(const StaticArgs& args) {
                  loads.constant.size());
   if (args.gravity)  // −y global
     loads.gravity =
-        to_rotor_frame(model.rotor_axis(), Eigen::Vector3d(0, -standard_gravity(model.units()), 0));
+        model.rotor_frame().to_rotor_frame(Eigen::Vector3d(0, -standard_gravity(model.units()), 0));
   for (const std::string& load : args.loads) {
     const auto c1 = load.find(','), c2 = load.rfind(',');
     if (c1 == std::string::npos || c1 == c2)
       throw std::invalid_argument(fmt::format("--load '{}': expected NODE,DOF,VALUE", load));
     const std::string what = fmt::format("--load '{}'", load);
     const int node = parse_node_id(load.substr(0, c1), what);
-    const Dof dof =
-        model_dof_kind(model.rotor_axis(), parse_dof(load.substr(c1 + 1, c2 - c1 - 1), what));
+    const Dof dof = model_dof(model, load.substr(c1 + 1, c2 - c1 - 1), what);
     const double value = parse_number_list(load.substr(c2 + 1)).at(0);
     loads.constant.push_back({global_dof(node_position(model, node, what), dof), value});
   }
@@ -337,11 +341,11 @@ int run_static(const StaticArgs& args) {
                to_string(model.units()));
   // The position along the rotor, then the displacements in the global frame.
   screen.print("{:>6} {:>10} {:>13} {:>13} {:>13} {:>13} {:>13} {:>13}\n", "node",
-               to_string(model.rotor_axis()), "ux", "uy", "uz", "rx", "ry", "rz");
+               model.rotor_frame().axis_name(2), "ux", "uy", "uz", "rx", "ry", "rz");
   for (std::size_t i = 0; i < model.nodes().size(); ++i) {
     const auto n = static_cast<Index>(i);
     const Vector s =
-        global_dof_columns(model.rotor_axis(), q.segment<6>(n * kDofsPerNode).transpose())
+        global_dof_columns(model.rotor_frame(), q.segment<6>(n * kDofsPerNode).transpose())
             .transpose();
     screen.print("{:>6} {:>10.4g} {:>13.5e} {:>13.5e} {:>13.5e} {:>13.5e} {:>13.5e} {:>13.5e}\n",
                  model.nodes()[i].id, model.nodes()[i].z, s[0], s[1], s[2], s[3], s[4], s[5]);

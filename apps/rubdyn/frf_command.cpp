@@ -23,7 +23,7 @@ namespace {
 
 struct ForceInput {
   int node_id = 0;
-  Dof dof = Dof::Ux;
+  std::string dof;         // its name, read once the model is
   double amplitude = 1.0;  // force or moment unit
   double phase_deg = 0;
 };
@@ -36,7 +36,7 @@ ForceInput parse_force(const std::string& text) {
         "{}: expected NODE,DOF[,AMPLITUDE[,PHASE_DEG]] (e.g. 3,uy or 3,uy,100,0)", what));
   ForceInput f;
   f.node_id = parse_node_id(parts[0], what);
-  f.dof = parse_dof(parts[1], what);
+  f.dof = parts[1];
   if (parts.size() > 2) f.amplitude = parse_number_list(parts[2]).at(0);
   if (parts.size() > 3) f.phase_deg = parse_number_list(parts[3]).at(0);
   if (!(f.amplitude > 0))
@@ -68,10 +68,11 @@ int run_frf(const FrfArgs& args) {
     const ForceInput& in = inputs[i];
     const Index node =
         node_position(model, in.node_id, fmt::format("--force '{}'", args.forces[i]));
-    const Index dof = global_dof(node, model_dof_kind(model.rotor_axis(), in.dof));
+    const Index dof =
+        global_dof(node, model_dof(model, in.dof, fmt::format("--force '{}'", args.forces[i])));
     if (model.is_fixed(dof))
       fmt::print(stderr, "warning: --force '{}': node {} {} is fixed: the force does nothing\n",
-                 args.forces[i], in.node_id, dof_name(in.dof));
+                 args.forces[i], in.node_id, in.dof);
     forces.push_back({dof, std::polar(in.amplitude, in.phase_deg * std::numbers::pi / 180.0)});
   }
   std::vector<Index> responses;
@@ -85,7 +86,7 @@ int run_frf(const FrfArgs& args) {
     if (parts.size() != 2)
       throw std::invalid_argument(fmt::format("{}: expected NODE,DOF (e.g. 3,uy)", what));
     add_response(global_dof(node_position(model, parse_node_id(parts[0], what), what),
-                            model_dof_kind(model.rotor_axis(), parse_dof(parts[1], what))));
+                            model_dof(model, parts[1], what)));
   }
   if (responses.empty())
     for (const HarmonicForce& f : forces) add_response(f.dof);
@@ -101,9 +102,10 @@ int run_frf(const FrfArgs& args) {
       model.name(), rad_s_to_rpm(spin), frequencies.size(), rad_s_to_hz(frequencies.front()),
       rad_s_to_hz(frequencies.back()));
   for (const ForceInput& in : inputs) {
-    const bool moment = static_cast<int>(in.dof) >= static_cast<int>(Dof::Rx);
-    screen.print("  force at node {} {}: {:g} {} at {:g} deg\n", in.node_id, dof_name(in.dof),
-                 in.amplitude, moment ? u.moment : u.force, in.phase_deg);
+    const bool moment =
+        static_cast<int>(model_dof(model, in.dof, "--force")) >= static_cast<int>(Dof::Rx);
+    screen.print("  force at node {} {}: {:g} {} at {:g} deg\n", in.node_id, in.dof, in.amplitude,
+                 moment ? u.moment : u.force, in.phase_deg);
   }
   screen.print("{:>6} {:>4} {:>16} {:>14} {:>12}\n", "node", "dof", "peak amplitude", "at (Hz)",
                "phase (deg)");
@@ -114,8 +116,8 @@ int run_frf(const FrfArgs& args) {
     const Complex q = response.amplitudes[peak][d];
     screen.print("{:>6} {:>4} {:>12.5e} {:<3} {:>14.4f} {:>12.2f}\n",
                  model.nodes()[static_cast<std::size_t>(d / kDofsPerNode)].id,
-                 global_dof_name(model.rotor_axis(), static_cast<Dof>(d % kDofsPerNode)),
-                 std::abs(q), response_unit(model, d), rad_s_to_hz(frequencies[peak]),
+                 model.rotor_frame().dof_name(static_cast<Dof>(d % kDofsPerNode)), std::abs(q),
+                 response_unit(model, d), rad_s_to_hz(frequencies[peak]),
                  std::arg(q) * 180.0 / std::numbers::pi);
   }
 

@@ -26,11 +26,14 @@ int parse_node_id(const std::string& text, const std::string& what) {
   return id;
 }
 
-Dof parse_dof(const std::string& text, const std::string& what) {
-  for (int d = 0; d < kDofsPerNode; ++d)
-    if (dof_name(static_cast<Dof>(d)) == text) return static_cast<Dof>(d);
-  throw std::invalid_argument(
-      fmt::format("{}: '{}' is not a DOF (ux, uy, uz, rx, ry, rz)", what, text));
+Dof model_dof(const RotorModel& model, const std::string& text, const std::string& what) {
+  const RotorFrame& frame = model.rotor_frame();
+  if (const auto d = frame.parse_dof(text)) return *d;
+  throw std::invalid_argument(fmt::format(
+      "{}: '{}' is not a DOF of this model ({})", what, text,
+      frame.is_skew() ? "ux', uy', uz', rx', ry', rz': its rotor axis is skew, and its DOFs "
+                        "are the rotor frame's"
+                      : "ux, uy, uz, rx, ry, rz"));
 }
 
 Index node_position(const RotorModel& model, int id, const std::string& what) {

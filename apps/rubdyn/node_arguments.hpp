@@ -16,8 +16,10 @@ std::vector<std::string> split_fields(const std::string& text);
 /// A node id; throws std::invalid_argument "WHAT: 'TEXT' is not a node number".
 int parse_node_id(const std::string& text, const std::string& what);
 
-/// ux, uy, uz, rx, ry or rz; throws std::invalid_argument naming the six.
-Dof parse_dof(const std::string& text, const std::string& what);
+/// A DOF of `model` by name, as its rotor-frame DOF kind: ux, uy, uz, rx, ry or rz (global) when
+/// its rotor frame is aligned, ux' … rz' (the rotor frame's) always; throws
+/// std::invalid_argument naming the six.
+Dof model_dof(const RotorModel& model, const std::string& text, const std::string& what);
 
 /// The position of node `id` in the model; throws std::invalid_argument "WHAT: the model has no
 /// node ID".

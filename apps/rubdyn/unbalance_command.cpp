@@ -117,8 +117,7 @@ int run_unbalance(const UnbalanceArgs& args) {
                "speeds\n");
   screen.print("{:>6} {:>16} {:>12} {:>14} {:>12}\n", "probe",
                fmt::format("peak orbit ({})", units.length), "at rpm",
-               fmt::format("u{} lag (deg)", "xyz"[global_axis(model.rotor_axis(), 0)]),
-               "whirl ratio");
+               fmt::format("u{} lag (deg)", model.rotor_frame().axis_name(0)), "whirl ratio");
   for (Index p : probes) {
     const ResponsePeak peak = peak_response(response, p);
     const NodeOrbit o = node_orbit(response.amplitudes[peak.index], p, report.reference_angle);

@@ -112,13 +112,16 @@ std::vector<double> checked_speeds(const std::vector<double>& rad_s, const char*
   return rad_s;
 }
 
-// A global DOF name as the model's rotor-frame DOF kind (core/rotor_axis.hpp).
+// A DOF name as the model's rotor-frame DOF kind (core/rotor_frame.hpp): global names when the
+// frame is aligned, primed ones (ux' … rz') always.
 Dof dof_kind(const RotorModel& model, const std::string& name) {
-  for (int d = 0; d < kDofsPerNode; ++d)
-    if (dof_name(static_cast<Dof>(d)) == name)
-      return model_dof_kind(model.rotor_axis(), static_cast<Dof>(d));
-  throw InputError({"<Python>", 0, 0}, "dof",
-                   fmt::format("'{}' is not a DOF (ux, uy, uz, rx, ry, rz)", name));
+  const RotorFrame& frame = model.rotor_frame();
+  if (const auto d = frame.parse_dof(name)) return *d;
+  throw InputError(
+      {"<Python>", 0, 0}, "dof",
+      fmt::format("'{}' is not a DOF of this model ({})", name,
+                  frame.is_skew() ? "ux', uy', uz', rx', ry', rz': its rotor axis is skew"
+                                  : "ux, uy, uz, rx, ry, rz"));
 }
 
 void write_text(const std::string& path, const std::string& text) {
@@ -243,7 +246,7 @@ void bind_modes(py::module_& m) {
             const Index p = node_position(*r.model, node, "node");
             return ComplexVector(
                 global_dof_columns(
-                    r.model->rotor_axis(),
+                    r.model->rotor_frame(),
                     r.result.modes[mode].shape.segment<6>(p * kDofsPerNode).transpose())
                     .transpose());
           },
@@ -452,7 +455,7 @@ complex amplitudes per speed; phase lags (degrees) behind the reference unbalanc
             for (std::size_t k = 0; k < r.response.speeds.size(); ++k)
               out.row(static_cast<Index>(k)) =
                   r.response.amplitudes[k].segment<6>(p * kDofsPerNode).transpose();
-            return global_dof_columns(r.model->rotor_axis(), out);
+            return global_dof_columns(r.model->rotor_frame(), out);
           },
           py::arg("node"),
           "(speeds, 6) complex amplitudes at node id: q(t) = Re(Q e^{iωt}), ω = r Ω; length unit, "
@@ -472,9 +475,9 @@ complex amplitudes per speed; phase lags (degrees) behind the reference unbalanc
               minor.push_back(o.minor_semi_axis);
               whirl.push_back(o.whirl_ratio);
             }
-            // The orbit is in the rotor's lateral plane: its axes named globally.
-            const RotorAxis axis = r.model->rotor_axis();
-            const char gx = "xyz"[global_axis(axis, 0)], gy = "xyz"[global_axis(axis, 1)];
+            // The orbit is in the rotor's lateral plane: its axes named as the frame names them.
+            const RotorFrame& axis = r.model->rotor_frame();
+            const std::string gx = axis.axis_name(0), gy = axis.axis_name(1);
             py::dict d;
             d[py::str(fmt::format("amplitude_{}", gx))] = to_numpy(ax);
             d[py::str(fmt::format("amplitude_{}", gy))] = to_numpy(ay);
@@ -514,7 +517,7 @@ complex amplitudes per speed; phase lags (degrees) behind the reference unbalanc
                 out.row(static_cast<Index>(k)) =
                     support_load_amplitude(s, r.response.amplitudes[k], r.response.frequency(k))
                         .transpose();
-              return global_dof_columns(r.model->rotor_axis(), out);
+              return global_dof_columns(r.model->rotor_frame(), out);
             }
             throw ModelError(fmt::format("the model has no support \"{}\"", name));
           },
@@ -660,7 +663,7 @@ direction at each excitation frequency, the rotor spinning at one speed: recepta
             for (std::size_t k = 0; k < r.response.frequencies.size(); ++k)
               out.row(static_cast<Index>(k)) =
                   r.response.amplitudes[k].segment<6>(p * kDofsPerNode).transpose();
-            return global_dof_columns(r.model->rotor_axis(), out);
+            return global_dof_columns(r.model->rotor_frame(), out);
           },
           py::arg("node"),
           "(frequencies, 6) complex amplitudes at node id: q(t) = Re(Q e^{iωt}); per unit force, "
@@ -720,7 +723,7 @@ void bind_static(py::module_& m) {
             const Index n = static_cast<Index>(r.model->nodes().size());
             Matrix out(n, kDofsPerNode);
             for (Index i = 0; i < n; ++i) out.row(i) = r.q.segment<6>(i * kDofsPerNode).transpose();
-            return global_dof_columns(r.model->rotor_axis(), out);
+            return global_dof_columns(r.model->rotor_frame(), out);
           },
           "(nodes, 6): ux uy uz (length unit), rx ry rz (rad), in model node order.")
       .def_property_readonly(
@@ -757,7 +760,7 @@ void bind_static(py::module_& m) {
       [](const std::shared_ptr<RotorModel>& model, const Eigen::Vector3d& gravity,
          const std::vector<std::tuple<int, std::string, double>>& loads) {
         LoadSet set;
-        set.gravity = to_rotor_frame(model->rotor_axis(), gravity);
+        set.gravity = model->rotor_frame().to_rotor_frame(gravity);
         for (std::size_t i = 0; i < loads.size(); ++i) {
           const auto& [node, dof, value] = loads[i];
           const Index p = node_position(*model, node, fmt::format("loads[{}].node", i));

@@ -111,7 +111,7 @@ the model's consistent unit system (units: "in-lbf-s" or "SI"; see unit_names).)
             for (std::size_t i = 0; i < r.nodes().size(); ++i) {
               const Node& n = r.nodes()[i];
               p.row(static_cast<Index>(i)) =
-                  to_global(r.rotor_axis(), Eigen::Vector3d(n.x, n.y, n.z)).transpose();
+                  r.rotor_frame().to_global(Eigen::Vector3d(n.x, n.y, n.z)).transpose();
             }
             return p;
           },
@@ -159,10 +159,25 @@ the model's consistent unit system (units: "in-lbf-s" or "SI"; see unit_names).)
       .def_property_readonly("dof_count", &RotorModel::dof_count,
                              "6 per node: ux, uy, uz, rx, ry, rz.")
       .def_property_readonly(
-          "rotor_axis", [](const RotorModel& r) { return std::string(to_string(r.rotor_axis())); },
-          "The global axis the rotor runs along: \"x\", \"y\" or \"z\". The model's DOFs (q, "
-          "matrices, shapes) are in its rotor frame, whose z is that axis; names, loads and "
-          "result arrays are global.")
+          "rotor_axis", [](const RotorModel& r) { return r.rotor_frame().name(); },
+          "The global axis the rotor runs along: \"x\", \"y\" or \"z\", or its direction "
+          "\"[x, y, z]\" when it is skew. The model's DOFs (q, matrices, shapes) are in its rotor "
+          "frame, whose z is that axis; names, loads and result arrays are global.")
+      .def_property_readonly(
+          "rotor_frame",
+          [](const RotorModel& r) { return Eigen::Matrix3d(r.rotor_frame().rotation()); },
+          "R (3 x 3), global = R @ rotor frame: its columns are the rotor frame's x, y and z (the "
+          "rotor axis) in the global frame.")
+      .def_property_readonly(
+          "dof_names",
+          [](const RotorModel& r) {
+            std::vector<std::string> names;
+            for (int d = 0; d < kDofsPerNode; ++d)
+              names.push_back(r.rotor_frame().dof_name(static_cast<Dof>(d)));
+            return names;
+          },
+          "The names of a node's six DOFs in the model's order (the rotor frame's): global names "
+          "in the rotor frame's order when it is aligned, ux' … rz' when it is skew.")
       .def_property_readonly("element_count",
                              [](const RotorModel& r) { return r.elements().size(); })
       .def_property_readonly(

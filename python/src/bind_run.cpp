@@ -195,14 +195,14 @@ support loads, interaction histories, the command line's summary and files.)")
       .def(
           "probe",
           [](const RunRecord& r, int node) {
-            return global_dof_columns(r.study.model->rotor_axis(),
+            return global_dof_columns(r.study.model->rotor_frame(),
                                       r.result.probe_displacement[probe_slot(r, node)]);
           },
           py::arg("node"), "(n, 6) displacement of node id: ux uy uz (length), rx ry rz (rad).")
       .def(
           "probe_velocity",
           [](const RunRecord& r, int node) {
-            return global_dof_columns(r.study.model->rotor_axis(),
+            return global_dof_columns(r.study.model->rotor_frame(),
                                       r.result.probe_velocity[probe_slot(r, node)]);
           },
           py::arg("node"), "(n, 6) velocity of node id (length/s, rad/s).")
@@ -277,7 +277,7 @@ support loads, interaction histories, the command line's summary and files.)")
           [](const RunRecord& r) {
             py::dict d;
             for (const SupportLoadHistory& s : r.result.supports)
-              d[py::str(s.name)] = global_dof_columns(r.study.model->rotor_axis(), s.load);
+              d[py::str(s.name)] = global_dof_columns(r.study.model->rotor_frame(), s.load);
             return d;
           },
           "Support name → (n, 6) force and moment it transmits.")
@@ -287,7 +287,7 @@ support loads, interaction histories, the command line's summary and files.)")
             py::dict d;
             for (const InteractionHistory& h : r.result.interactions) {
               InteractionHistory global = h;  // its load in the global frame
-              global.load = global_dof_columns(r.study.model->rotor_axis(), h.load);
+              global.load = global_dof_columns(r.study.model->rotor_frame(), h.load);
               d[py::str(h.name)] = global;
             }
             return d;

@@ -217,7 +217,7 @@ RotorModel condensed_model(const RotorModel& model, const std::vector<Index>& ke
     if (!kept_spool.nodes.empty()) spools.push_back(std::move(kept_spool));
   }
   return RotorModel(model.name(), model.units(), std::move(nodes), std::move(elements), NoDamping{},
-                    std::move(spools), std::move(fixed), {}, model.rotor_axis(),
+                    std::move(spools), std::move(fixed), {}, model.rotor_frame(),
                     std::move(constraints));
 }
 

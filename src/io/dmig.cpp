@@ -25,7 +25,7 @@ std::map<std::string, std::vector<const Card*>> dmig_cards(const Deck& deck) {
 }
 
 DmigMatrix read_dmig(const std::string& name, const std::vector<const Card*>& cards,
-                     const GridLookup& grid, RotorAxis axis) {
+                     const GridLookup& grid) {
   const Card* header = nullptr;
   for (const Card* c : cards)
     if (c->text(2) == "0") {
@@ -47,8 +47,7 @@ DmigMatrix read_dmig(const std::string& name, const std::vector<const Card*>& ca
     if (d.size() != 1) c.fail(comp, "C", "expected one component (1-6)");
     auto at = std::find(out.nodes.begin(), out.nodes.end(), node);
     if (at == out.nodes.end()) at = out.nodes.insert(out.nodes.end(), node);
-    return static_cast<Index>(at - out.nodes.begin()) * kDofsPerNode +
-           static_cast<Index>(model_dof_kind(axis, static_cast<Dof>(d[0])));
+    return static_cast<Index>(at - out.nodes.begin()) * kDofsPerNode + d[0];
   };
   for (const Card* c : cards) {
     if (c == header) continue;
@@ -75,16 +74,17 @@ DmigMatrix read_dmig(const std::string& name, const std::vector<const Card*>& ca
   return out;
 }
 
-std::string dmig_text(const std::string& name, SparseMatrix m, const RotorModel& model) {
+std::string dmig_text(const std::string& name, SparseMatrix m, const RotorModel& model,
+                      DmigComponents components) {
   const auto id = [&](Index dof) {
     return model.nodes()[static_cast<std::size_t>(dof / kDofsPerNode)].id;
   };
-  // NASTRAN's component digit of a model DOF, in the global frame (ux → 1 … rz → 6).
-  const auto component = [&](Index dof) {
-    return static_cast<int>(
-               global_dof_kind(model.rotor_axis(), static_cast<Dof>(dof % kDofsPerNode))) +
-           1;
-  };
+  // NASTRAN's component digit of a DOF (ux → 1 … rz → 6), once the matrix is on them.
+  const auto component = [&](Index dof) { return static_cast<int>(dof % kDofsPerNode) + 1; };
+  if (components == DmigComponents::Global) {
+    const SparseMatrix b = node_rotations(model.rotor_frame(), model.dof_count() / kDofsPerNode);
+    m = SparseMatrix(b * m * SparseMatrix(b.transpose()));
+  }
   const auto order = [&](Index dof) { return std::make_pair(id(dof), component(dof)); };
   m.prune(0.0);
   if (m.nonZeros() == 0) return {};

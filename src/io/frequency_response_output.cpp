@@ -28,8 +28,7 @@ bool is_rotation(Index dof) { return dof % kDofsPerNode >= static_cast<Index>(Do
 // "n12_uy": the user's node id and the DOF's name.
 std::string dof_label(const RotorModel& model, Index dof, const char* separator) {
   return fmt::format("n{}{}{}", model.nodes()[static_cast<std::size_t>(dof / kDofsPerNode)].id,
-                     separator,
-                     global_dof_name(model.rotor_axis(), static_cast<Dof>(dof % kDofsPerNode)));
+                     separator, model.rotor_frame().dof_name(static_cast<Dof>(dof % kDofsPerNode)));
 }
 
 // arg Q in degrees, with −0 written as 0.

@@ -67,18 +67,17 @@ std::string interface_loads_bulk(const Study& study, const TransientResult& r) {
   for (std::size_t k = 0; k < loads.size(); ++k) {
     const InterfaceLoad& l = loads[k];
     out += fmt::format("$ {}: at grid {}\n", l.name, l.grid);
-    // Component by global component (1-6): the column of each in the rotor frame.
+    // Component by global component (1-6).
+    const Matrix global = global_dof_columns(study.model->rotor_frame(), l.load);
     for (int g = 0; g < 6; ++g) {
-      const int c =
-          static_cast<int>(model_dof_kind(study.model->rotor_axis(), static_cast<Dof>(g)));
-      if (l.load.col(c).isZero(0.0)) continue;
+      if (global.col(g).isZero(0.0)) continue;
       const int id = first + 10 * static_cast<int>(k) + g + 1;
       out += fmt::format("DAREA   {:>8}{:>8}{:>8}{:>8}\n", id, l.grid, g + 1, "1.0");
       out += fmt::format("TLOAD1  {:>8}{:>8}{:>8}{:>8}{:>8}\n", id, id, "", 0, id);
       std::vector<std::string> fields;
       for (Index i = 0; i < l.load.rows(); ++i) {
         fields.push_back(large(r.time[static_cast<std::size_t>(i)]));
-        fields.push_back(large(l.load(i, c)));
+        fields.push_back(large(global(i, g)));
       }
       fields.push_back(fmt::format("{:<16}", "ENDT"));
       out += fmt::format("TABLED1*{:>16}{:>16}{:>16}\n*\n", id, "LINEAR", "LINEAR");

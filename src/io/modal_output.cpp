@@ -90,13 +90,14 @@ std::string modes_csv(const ModalResult& r) {
 
 nlohmann::json modes_json(const RotorModel& model, const ModalResult& r) {
   nlohmann::json nodes = nlohmann::json::array();
-  // Each node's position along the rotor, keyed by the global axis it runs along.
-  const std::string axial(to_string(model.rotor_axis()));
+  // Each node's position along the rotor, keyed by the axis it runs along (z' when skew).
+  const std::string axial = model.rotor_frame().axis_name(2);
   for (const Node& n : model.nodes()) nodes.push_back({{"id", n.id}, {axial, n.z}});
-  // The shapes' six components a node, in the model's (rotor-frame) order, named globally.
+  // The shapes' six components a node, in the model's (rotor-frame) order, named as the frame
+  // names them.
   std::vector<std::string> order;
   for (int d = 0; d < kDofsPerNode; ++d)
-    order.emplace_back(global_dof_name(model.rotor_axis(), static_cast<Dof>(d)));
+    order.push_back(model.rotor_frame().dof_name(static_cast<Dof>(d)));
   nlohmann::json modes = nlohmann::json::array();
   for (const Mode& m : r.modes) modes.push_back(mode_json(m, r.spool_names, true));
   return {

@@ -76,7 +76,7 @@ void plot_mode_shapes(const RotorModel& model, const ModalResult& result, const 
       "set multiplot layout {},2 title {} font ',13'\nset grid\nset yrange [-1.15:1.15]\n"
       "set xlabel {}\nset key bottom right font ',9'\n",
       rows, gnuplot_quote(title),
-      gnuplot_quote(fmt::format("{} ({})", to_string(model.rotor_axis()), length)));
+      gnuplot_quote(fmt::format("{} ({})", model.rotor_frame().axis_name(2), length)));
   for (std::size_t k = 0; k < shown.size(); ++k) {
     const Mode& m = *shown[k];
     const std::vector<double> shape = deflected_shape(m);
@@ -113,7 +113,7 @@ void plot_mode_shapes(const RotorModel& model, const ModalResult& result, const 
             rad_s_to_hz(m.damped_frequency > 0 ? m.damped_frequency : m.natural_frequency),
             to_string(m.kind), whirl, spool,
             std::abs(m.damping_ratio) < 5e-5 ? 0.0 : m.damping_ratio)),
-        gnuplot_quote(std::string(global_dof_name(model.rotor_axis(), dof))),
+        gnuplot_quote(model.rotor_frame().dof_name(dof)),
         fmt::format("{}", fmt::join(plots, ", ")));
   }
   script += "unset multiplot\n";

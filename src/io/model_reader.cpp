@@ -28,7 +28,7 @@ namespace fs = std::filesystem;
 namespace {
 
 struct NodeTable {
-  RotorAxis axis = RotorAxis::Z;  // the file's global frame → the model's rotor frame
+  RotorFrame axis;  // the file's global frame → the model's rotor frame
   std::vector<Node> nodes;
   std::map<int, Index> index_of;
   std::vector<SourceLocation> locations;  // of each [[node]] table, for later errors
@@ -78,17 +78,25 @@ std::map<std::string, Material> read_materials(TableReader& root, UnitSystem uni
   return out;
 }
 
-// The global axis the rotor runs along (`rotor_axis`, z when absent): the model is made in the
-// rotor's frame, and the file's positions, directions and DOF names are global.
-RotorAxis read_rotor_axis(TableReader& root) {
+// The direction the rotor runs in (`rotor_axis`: a global axis "x", "y" or "z", z when absent, or
+// a global direction [x, y, z]): the model is made in the rotor's frame, and the file's
+// positions, directions and DOF names are global (a skew frame's DOFs are named primed).
+RotorFrame read_rotor_axis(TableReader& root) {
   if (!root.has("rotor_axis")) return RotorAxis::Z;
-  return *parse_rotor_axis(root.choice("rotor_axis", {"x", "y", "z"}));
+  if (root.is_string("rotor_axis"))
+    return *parse_rotor_axis(root.choice("rotor_axis", {"x", "y", "z"}));
+  const std::vector<double> v = root.number_list("rotor_axis");
+  if (v.size() != 3)
+    root.fail("rotor_axis", "expected \"x\", \"y\", \"z\" or a direction [x, y, z]");
+  const auto frame = RotorFrame::along(Vector3(v[0], v[1], v[2]));
+  if (!frame) root.fail("rotor_axis", "expected a direction [x, y, z] that is not zero");
+  return *frame;
 }
 
-NodeTable read_nodes(TableReader& root, RotorAxis axis) {
+NodeTable read_nodes(TableReader& root, const RotorFrame& axis) {
   NodeTable table;
   table.axis = axis;
-  const std::string axial(to_string(axis));
+  const std::string axial = axis.aligned() ? axis.name() : "x, y or z";
   std::vector<TableReader> items = root.table_array("node");
   if (items.empty())
     root.fail("node", fmt::format("missing: the model needs [[node]] entries (id, {})", axial));
@@ -98,12 +106,16 @@ NodeTable read_nodes(TableReader& root, RotorAxis axis) {
     // off the rotor axis.
     const std::optional<double> given[] = {t.optional_number("x"), t.optional_number("y"),
                                            t.optional_number("z")};
-    const int along = global_axis(axis, 2);
-    if (!given[along])
+    // Along a skew rotor axis any coordinate places a node along it.
+    int along = -1;
+    for (int k = 0; k < 3; ++k)
+      if (axis.aligned() && axis.axis()[k] == 1.0) along = k;
+    const bool placed = along >= 0 ? given[along].has_value() : given[0] || given[1] || given[2];
+    if (!placed)
       t.fail_here(fmt::format("missing '{}': a node's position along the rotor (rotor_axis = {})",
                               axial, axial));
     const Vector3 global(given[0].value_or(0.0), given[1].value_or(0.0), given[2].value_or(0.0));
-    const Vector3 p = to_rotor_frame(axis, global);
+    const Vector3 p = axis.to_rotor_frame(global);
     if (table.index_of.count(id)) t.fail("id", fmt::format("node {} is defined twice", id));
     table.index_of[id] = static_cast<Index>(table.nodes.size());
     table.nodes.push_back({id, p.z(), p.x(), p.y()});
@@ -236,15 +248,22 @@ void read_shafts(TableReader& root, const NodeTable& nodes, const SpoolTable& sp
       const Index a = node_ref(t, "nodes", ids[i], nodes);
       const Index b = node_ref(t, "nodes", ids[i + 1], nodes);
       const double length = std::abs(nodes.nodes[b].z - nodes.nodes[a].z);
-      if (nodes.nodes[a].x != nodes.nodes[b].x || nodes.nodes[a].y != nodes.nodes[b].y)
+      // Along a skew axis global positions cannot be exact: one line to 1e-6 of the node's
+      // distance from the origin (a deck's 8-character fields, a typed direction's digits).
+      const Node &na = nodes.nodes[a], &nb = nodes.nodes[b];
+      const double scale =
+          nodes.axis.is_skew()
+              ? 1e-6 * std::max({1.0, std::abs(na.z), std::abs(nb.z), std::hypot(na.x, na.y)})
+              : 0.0;
+      if (std::abs(na.x - nb.x) > scale || std::abs(na.y - nb.y) > scale)
         t.fail("nodes",
                fmt::format("nodes {} and {} are not on one line along the rotor axis ({}): "
                            "a shaft runs along it (the structure's beams in other "
                            "directions are [[beam]])",
-                           ids[i], ids[i + 1], to_string(nodes.axis)));
+                           ids[i], ids[i + 1], nodes.axis.name()));
       if (!(length > 0))
         t.fail("nodes", fmt::format("nodes {} and {} are at the same {}: zero-length element",
-                                    ids[i], ids[i + 1], to_string(nodes.axis)));
+                                    ids[i], ids[i + 1], nodes.axis.name()));
       if (spools.node_spool[static_cast<std::size_t>(a)] !=
           spools.node_spool[static_cast<std::size_t>(b)])
         t.fail("nodes", fmt::format("node {} is on {} and node {} on {}: a shaft turns with one "
@@ -314,9 +333,9 @@ void read_point_masses(TableReader& root, const NodeTable& nodes,
       p.mass_x = p.mass_y = p.mass_z = t.number("mass", Check::NonNegative);
     } else {
       // Global components, kept in the rotor frame.
-      const Vector3 m = to_rotor_frame(nodes.axis, Vector3(t.number("mass_x", Check::NonNegative),
-                                                           t.number("mass_y", Check::NonNegative),
-                                                           t.number("mass_z", Check::NonNegative)));
+      const Vector3 m = nodes.axis.to_rotor_frame(Vector3(t.number("mass_x", Check::NonNegative),
+                                                          t.number("mass_y", Check::NonNegative),
+                                                          t.number("mass_z", Check::NonNegative)));
       p.mass_x = m.x();
       p.mass_y = m.y();
       p.mass_z = m.z();
@@ -418,7 +437,7 @@ void read_supports(TableReader& root, const NodeTable& nodes,
       if (ends.size() != 2) t.fail("spring_point", "belongs to a support between two nodes");
       const std::vector<double> v = t.number_list("spring_point");
       if (v.size() != 3) t.fail("spring_point", "expected [x, y, z] (length)");
-      const Vector3 point = to_rotor_frame(nodes.axis, Vector3(v[0], v[1], v[2]));
+      const Vector3 point = nodes.axis.to_rotor_frame(Vector3(v[0], v[1], v[2]));
       const auto at = [&](Index n) {
         const Node& node = nodes.nodes[static_cast<std::size_t>(n)];
         return Vector3(node.x, node.y, node.z);
@@ -455,10 +474,17 @@ void read_supports(TableReader& root, const NodeTable& nodes,
 Vector3 position(const Node& n) { return {n.x, n.y, n.z}; }
 
 // A global DOF name as the rotor-frame DOF it is.
-Dof read_dof_name(TableReader& t, std::string_view key, const std::string& name, RotorAxis axis) {
+Dof read_dof_name(TableReader& t, std::string_view key, const std::string& name,
+                  const RotorFrame& frame) {
+  if (const auto d = frame.parse_dof(name)) return *d;
   for (int d = 0; d < kDofsPerNode; ++d)
-    if (dof_name(static_cast<Dof>(d)) == name) return model_dof_kind(axis, static_cast<Dof>(d));
-  t.fail(key, fmt::format("'{}' is not a DOF: expected ux, uy, uz, rx, ry or rz", name));
+    if (name == dof_name(static_cast<Dof>(d)))
+      t.fail(key, fmt::format("'{}' is a global DOF, and the rotor axis {} is skew: a DOF is one "
+                              "of the rotor frame's, ux', uy', uz', rx', ry' or rz'",
+                              name, frame.name()));
+  t.fail(key, fmt::format(
+                  "'{}' is not a DOF: expected {}", name,
+                  frame.is_skew() ? "ux', uy', uz', rx', ry' or rz'" : "ux, uy, uz, rx, ry or rz"));
 }
 
 // Three numbers at `key`; zero when it is absent.
@@ -534,8 +560,8 @@ void read_beams(TableReader& root, const NodeTable& nodes,
     if ((t.has("offset_a") || t.has("offset_b")) && ids.size() != 2)
       t.fail(t.has("offset_a") ? "offset_a" : "offset_b",
              "offsets belong to one element: give 'nodes' two nodes");
-    offsets.a = to_rotor_frame(nodes.axis, read_triple(t, "offset_a", Check::Any));
-    offsets.b = to_rotor_frame(nodes.axis, read_triple(t, "offset_b", Check::Any));
+    offsets.a = nodes.axis.to_rotor_frame(read_triple(t, "offset_a", Check::Any));
+    offsets.b = nodes.axis.to_rotor_frame(read_triple(t, "offset_b", Check::Any));
     // The beam's own structural loss factor: (g / ω_ref) K_e joins the damping.
     const double g = t.optional_number("g", Check::NonNegative).value_or(0.0);
     t.finish();
@@ -546,7 +572,7 @@ void read_beams(TableReader& root, const NodeTable& nodes,
         out.push_back(
             std::make_shared<FrameBeam>(a, b, position(nodes.nodes[static_cast<std::size_t>(a)]),
                                         position(nodes.nodes[static_cast<std::size_t>(b)]),
-                                        to_rotor_frame(nodes.axis, Vector3(v[0], v[1], v[2])), s,
+                                        nodes.axis.to_rotor_frame(Vector3(v[0], v[1], v[2])), s,
                                         mat->second, mass, offsets, g));
       } catch (const ModelError& e) {
         t.fail("nodes", fmt::format("nodes {} and {}: {}", ids[i], ids[i + 1], e.what()));
@@ -565,13 +591,13 @@ void read_rigid_masses(TableReader& root, const NodeTable& nodes,
     const double m = t.number("mass", Check::NonNegative);
     const Vector3 diagonal = read_triple(t, "inertia", Check::NonNegative);
     const Vector3 products = read_triple(t, "products", Check::Any);
-    const Vector3 offset = to_rotor_frame(nodes.axis, read_triple(t, "offset", Check::Any));
+    const Vector3 offset = nodes.axis.to_rotor_frame(read_triple(t, "offset", Check::Any));
     t.finish();
     Eigen::Matrix3d global;
     global << diagonal.x(), products.x(), products.y(),  //
         products.x(), diagonal.y(), products.z(),        //
         products.y(), products.z(), diagonal.z();
-    const Eigen::Matrix3d r = rotor_to_global(nodes.axis);
+    const Eigen::Matrix3d& r = nodes.axis.rotation();
     const Eigen::Matrix3d J = r.transpose() * global * r;
     try {
       out.push_back(std::make_shared<NodeMass>(n, rigid_body_mass(m, J, offset)));
@@ -640,7 +666,10 @@ void read_superelements(TableReader& root, const NodeTable& nodes,
       const auto it = cards.find(*names[k]);
       if (it == cards.end())
         t.fail(keys[k], fmt::format("{} has no DMIG named {}", file.string(), *names[k]));
-      bulk::DmigMatrix d = bulk::read_dmig(*names[k], it->second, grid, nodes.axis);
+      bulk::DmigMatrix d = bulk::read_dmig(*names[k], it->second, grid);
+      // The file's components are global: M = Bᵀ M_global B in the rotor frame.
+      const SparseMatrix b = node_rotations(nodes.axis, static_cast<Index>(d.nodes.size()));
+      d.matrix = SparseMatrix(SparseMatrix(b.transpose()) * d.matrix * b);
       try {
         out.push_back(std::make_shared<MatrixElement>(
             fmt::format("{} {} ({})", name, keys[k], *names[k]), d.nodes,
@@ -654,26 +683,39 @@ void read_superelements(TableReader& root, const NodeTable& nodes,
   }
 }
 
-// A table's `dofs`: DOF names, or ["all"].
-std::vector<Dof> read_dof_names(TableReader& t, RotorAxis axis) {
+// A table's `dofs`: DOF names, or ["all"]. A skew rotor frame takes global names as whole
+// triplets (ux, uy and uz; rx, ry and rz), which are its own.
+std::vector<Dof> read_dof_names(TableReader& t, const RotorFrame& frame) {
   const std::vector<std::string> names = t.string_list("dofs");
-  if (names.empty()) t.fail("dofs", "expected DOF names (ux, ..., rz) or [\"all\"]");
+  if (names.empty())
+    t.fail("dofs", fmt::format("expected DOF names ({}) or [\"all\"]",
+                               frame.is_skew() ? "ux', ..., rz'" : "ux, ..., rz"));
   std::vector<Dof> dofs;
+  const auto global_triplet = [&](int first) {
+    int count = 0;
+    for (int k = first; k < first + 3; ++k)
+      count += static_cast<int>(
+          std::count(names.begin(), names.end(), std::string(dof_name(static_cast<Dof>(k)))));
+    return count == 3;
+  };
   for (const std::string& name : names) {
     if (name == "all") {
       if (names.size() != 1) t.fail("dofs", "\"all\" stands alone");
       for (int d = 0; d < kDofsPerNode; ++d) dofs.push_back(static_cast<Dof>(d));
-    } else {
-      const Dof d = read_dof_name(t, "dofs", name, axis);
-      if (std::find(dofs.begin(), dofs.end(), d) != dofs.end())
-        t.fail("dofs", fmt::format("{} is listed twice", name));
-      dofs.push_back(d);
+      continue;
     }
+    int k = 0;  // a global name's kind, for a whole triplet of a skew frame
+    while (k < kDofsPerNode && name != dof_name(static_cast<Dof>(k))) ++k;
+    const Dof d = frame.is_skew() && k < kDofsPerNode && global_triplet(k / 3 * 3)
+                      ? static_cast<Dof>(k)
+                      : read_dof_name(t, "dofs", name, frame);
+    if (std::find(dofs.begin(), dofs.end(), d) != dofs.end())
+      t.fail("dofs", fmt::format("{} is listed twice", name));
+    dofs.push_back(d);
   }
   return dofs;
 }
 
-// Rigid links (NASTRAN's RBE2): `nodes` follow `node` rigidly on `dofs`.
 std::vector<RigidLink> read_rigid_links(TableReader& root, const NodeTable& nodes) {
   std::vector<RigidLink> out;
   for (TableReader t : root.table_array("rigid_link")) {
@@ -730,8 +772,7 @@ std::vector<Index> read_fixed(TableReader& root, const NodeTable& nodes) {
       const Index n = node_ref(t, "nodes", id, nodes);
       for (const Dof d : dofs)
         if (!fixed.insert(global_dof(n, d)).second)
-          t.fail("dofs",
-                 fmt::format("node {} {} is fixed twice", id, global_dof_name(nodes.axis, d)));
+          t.fail("dofs", fmt::format("node {} {} is fixed twice", id, nodes.axis.dof_name(d)));
     }
   }
   return {fixed.begin(), fixed.end()};

@@ -44,7 +44,7 @@ std::string quoted(const std::string& s) {
 class Writer {
  public:
   Writer(const RotorModel& model, std::optional<std::string> matrices_file)
-      : model_(model), axis_(model.rotor_axis()), matrices_file_(std::move(matrices_file)) {}
+      : model_(model), frame_(model.rotor_frame()), matrices_file_(std::move(matrices_file)) {}
 
   /// The DMIG bulk data of the matrix elements written so far (run() first).
   const std::string& matrices() const { return matrices_; }
@@ -54,14 +54,20 @@ class Writer {
         fmt::format("# {} as a rubdyn model (docs/input.md), written by rubdyn import\n", source);
     out_ += fmt::format("name = {}\n", quoted(model_.name()));
     // Positions, directions and DOF names in the global frame, as the reader takes them.
-    if (axis_ != RotorAxis::Z) out_ += fmt::format("rotor_axis = \"{}\"\n", to_string(axis_));
+    if (frame_.is_skew()) {
+      const Eigen::Vector3d a = frame_.axis();
+      out_ +=
+          fmt::format("rotor_axis = [{}, {}, {}]\n", number(a.x()), number(a.y()), number(a.z()));
+    } else if (frame_.aligned() != RotorAxis::Z) {
+      out_ += fmt::format("rotor_axis = \"{}\"\n", to_string(*frame_.aligned()));
+    }
     out_ += fmt::format("\n[units]\nsystem = \"{}\"\n", to_string(model_.units()));
     materials();
     for (const Node& n : model_.nodes()) {
       const Eigen::Vector3d p = global(Eigen::Vector3d(n.x, n.y, n.z));
       out_ += fmt::format("\n[[node]]\nid = {}\n", n.id);
       for (int k = 0; k < 3; ++k)
-        if (p[k] != 0.0 || k == global_axis(axis_, 2))
+        if (p[k] != 0.0 || frame_.is_skew() || frame_.axis()[k] == 1.0)
           out_ += fmt::format("{} = {}\n", "xyz"[k], number(p[k]));
     }
     spools();
@@ -75,12 +81,12 @@ class Writer {
 
  private:
   int id(Index node) const { return model_.nodes()[static_cast<std::size_t>(node)].id; }
-  Eigen::Vector3d global(const Eigen::Vector3d& v) const { return to_global(axis_, v); }
+  Eigen::Vector3d global(const Eigen::Vector3d& v) const { return frame_.to_global(v); }
   Eigen::Matrix3d global_tensor(const Eigen::Matrix3d& t) const {
-    const Eigen::Matrix3d r = rotor_to_global(axis_);
+    const Eigen::Matrix3d& r = frame_.rotation();
     return r * t * r.transpose();
   }
-  std::string_view dof(Dof d) const { return global_dof_name(axis_, d); }
+  std::string dof(Dof d) const { return frame_.dof_name(d); }
 
   // Each beam's material by name; two different materials of one name are named apart.
   void materials() {
@@ -373,7 +379,7 @@ class Writer {
   }
 
   const RotorModel& model_;
-  RotorAxis axis_;
+  RotorFrame frame_;
   std::optional<std::string> matrices_file_;
   std::string out_, matrices_;
   int superelements_ = 0;

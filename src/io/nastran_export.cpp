@@ -21,9 +21,11 @@ namespace {
 using bulk::large_integer;
 using bulk::large_real;
 
-// NASTRAN's component digit of a model DOF, in the global frame (ux → 1 … rz → 6).
-int component(Index dof, RotorAxis axis) {
-  return static_cast<int>(global_dof_kind(axis, static_cast<Dof>(dof % kDofsPerNode))) + 1;
+// NASTRAN's component digit of a model DOF (ux → 1 … rz → 6): in the global frame for an aligned
+// rotor frame; for a skew one in the grids' displacement system, which is the rotor frame.
+int component(Index dof, const RotorFrame& frame) {
+  const Dof d = static_cast<Dof>(dof % kDofsPerNode);
+  return static_cast<int>(global_dof_kind(frame, d).value_or(d)) + 1;
 }
 
 class Writer {
@@ -127,13 +129,28 @@ class Writer {
     return out;
   }
 
+  // The grids at their global places. Along a skew rotor axis each grid's displacement system
+  // (CD) is the rotor frame, a CORD2R through the origin: its components are the model's DOFs.
   void grids() {
+    const RotorFrame& frame = model_.rotor_frame();
+    int cd = 0;
+    if (frame.is_skew()) {
+      cd = bulk::kRotorFrameSystem;
+      const Eigen::Vector3d z = frame.axis(), x = frame.rotation().col(0);
+      out_ += fmt::format("$ the rotor frame (z' along the rotor axis {}): every grid's CD\n",
+                          frame.name());
+      out_ += bulk::large_card(
+          "CORD2R", {large_integer(cd), "", large_real(0), large_real(0), large_real(0),
+                     large_real(z.x()), large_real(z.y()), large_real(z.z()), large_real(x.x()),
+                     large_real(x.y()), large_real(x.z())});
+    }
     for (std::size_t i = 0; i < model_.nodes().size(); ++i) {
       if (!written_[i]) continue;
       const Node& n = model_.nodes()[i];
-      const Eigen::Vector3d p = to_global(model_.rotor_axis(), Eigen::Vector3d(n.x, n.y, n.z));
-      out_ += fmt::format("GRID*   {}{}{}{}\n*       {}\n", large_integer(n.id), large_integer(0),
-                          large_real(p.x()), large_real(p.y()), large_real(p.z()));
+      const Eigen::Vector3d p = frame.to_global(Eigen::Vector3d(n.x, n.y, n.z));
+      out_ += fmt::format("GRID*   {}{}{}{}\n*       {}{}\n", large_integer(n.id), large_integer(0),
+                          large_real(p.x()), large_real(p.y()), large_real(p.z()),
+                          cd ? large_integer(cd) : "");
     }
   }
 
@@ -143,7 +160,7 @@ class Writer {
     std::map<Index, std::string> fixed;
     for (Index d : model_.fixed_dofs())
       if (written_[static_cast<std::size_t>(d / kDofsPerNode)])
-        fixed[d / kDofsPerNode] += std::to_string(component(d, model_.rotor_axis()));
+        fixed[d / kDofsPerNode] += std::to_string(component(d, model_.rotor_frame()));
     for (auto& [node, comps] : fixed) {
       std::sort(comps.begin(), comps.end());
       out_ += fmt::format("SPC1,1,{},{}\n", comps, id(node));
@@ -156,7 +173,7 @@ class Writer {
     for (const RigidLink& l : model_.rigid_links()) {
       std::string comps;
       for (Dof d : l.components)
-        comps += std::to_string(component(static_cast<Index>(d), model_.rotor_axis()));
+        comps += std::to_string(component(static_cast<Index>(d), model_.rotor_frame()));
       std::vector<std::string> fields = {std::to_string(eid++), std::to_string(id(l.independent)),
                                          comps};
       for (Index n : l.dependent) fields.push_back(std::to_string(id(n)));
@@ -181,7 +198,7 @@ class Writer {
         const std::size_t at = 8 * (k / 2) + 3 * (k % 2) + 2;  // G's field (1-based)
         fields.resize(at + 2);
         fields[at - 1] = large_integer(id(terms[k].first / kDofsPerNode));
-        fields[at] = large_integer(component(terms[k].first, model_.rotor_axis()));
+        fields[at] = large_integer(component(terms[k].first, model_.rotor_frame()));
         fields[at + 1] = large_real(terms[k].second);
       }
       out_ += bulk::large_card("MPC", fields);
@@ -189,7 +206,9 @@ class Writer {
   }
 
   std::string matrix(const std::string& name, const SparseMatrix& m) const {
-    return bulk::dmig_text(name, m, model_);
+    return bulk::dmig_text(name, m, model_,
+                           model_.rotor_frame().is_skew() ? bulk::DmigComponents::RotorFrame
+                                                          : bulk::DmigComponents::Global);
   }
 
   const RotorModel& model_;

@@ -161,7 +161,7 @@ class Importer {
       // GE's damping takes W4 as the reference frequency of every loss factor.
       const DampingSpec damping = material_ge_.empty() ? DampingSpec(NoDamping{})
                                                        : DampingSpec(StructuralDamping{0.0, w4_});
-      return RotorModel(name, units_, nodes, elements, damping, spools, fixed, links, axis_,
+      return RotorModel(name, units_, nodes, elements, damping, spools, fixed, links, frame_,
                         constraints);
     } catch (const ModelError& e) {
       throw InputError({deck_.path, 0, 0}, "", e.what());
@@ -384,10 +384,11 @@ class Importer {
     return f;
   }
 
-  // The model is made in the frame of the reference rotor (the lowest ROTORID): z along its spin
-  // axis GRIDA → GRIDB when that is the basic x or y axis (core/rotor_axis.hpp). The basic system
-  // is then that turn of the axes, so that every position and direction read through it, and
-  // every component through model_dof, is in the rotor frame.
+  // The model is made in the frame of the reference rotor (the lowest ROTORID): its z along the
+  // spin axis GRIDA → GRIDB (core/rotor_frame.hpp), the aligned frame when that is the basic x, y
+  // or z axis (either sense), a skew frame along any other direction. The basic system is then
+  // that turn of the axes, so that every position and direction read through it, and every
+  // component through the grids' axes (grid_axes_), is in the rotor frame.
   void choose_rotor_frame() {
     const Card* reference = nullptr;
     for (const Card& c : deck_.cards)
@@ -397,35 +398,49 @@ class Importer {
     if (reference) {
       const Vector3 axis = grid_position(reference->integer(3, "GRIDB"), *reference, 3) -
                            grid_position(reference->integer(2, "GRIDA"), *reference, 2);
-      for (RotorAxis a : {RotorAxis::X, RotorAxis::Y})
-        if (std::hypot(axis[global_axis(a, 0)], axis[global_axis(a, 1)]) <= 1e-9 * axis.norm() &&
-            axis.norm() > 0)
-          axis_ = a;
+      if (!(axis.norm() > 0))
+        reference->fail(3, "GRIDB", "GRIDA and GRIDB are at one place: no spin axis");
+      bool aligned = false;
+      for (RotorAxis a : {RotorAxis::X, RotorAxis::Y, RotorAxis::Z}) {
+        const RotorFrame f(a);
+        const Vector3 lateral = f.to_rotor_frame(axis);
+        if (std::hypot(lateral.x(), lateral.y()) <= 1e-9 * axis.norm()) {
+          frame_ = f;
+          aligned = true;
+        }
+      }
+      if (!aligned) frame_ = *RotorFrame::along(axis);
     } else {
       // Without a rotor card, the first NLRGAP's plane is the rotor's lateral plane.
       const auto first = std::find_if(deck_.cards.begin(), deck_.cards.end(),
                                       [](const Card& c) { return c.name() == "NLRGAP"; });
       if (first == deck_.cards.end()) return;
       for (RotorAxis a : {RotorAxis::X, RotorAxis::Y})
-        if (first->text(4) == lateral_plane(a)) axis_ = a;
+        if (first->text(4) == lateral_plane(a)) frame_ = a;
     }
-    if (axis_ == RotorAxis::Z) return;
-    basic_.axes = rotor_to_global(axis_);  // rotor frame = Rᵀ basic
+    if (frame_.aligned() == RotorAxis::Z) return;
+    basic_.axes = frame_.rotation();  // its rows: the basic axes in the rotor frame
     frames_.clear();
     grid_positions_.clear();
-    note(
-        fmt::format("the reference rotor runs along basic {}: the model is made in its frame "
-                    "(its x, y, z the basic {}), and results are given in the basic system",
-                    to_string(axis_), axis_ == RotorAxis::X ? "y, z, x" : "z, x, y"));
+    const Eigen::Matrix3d& r = frame_.rotation();
+    note(frame_.is_skew()
+             ? fmt::format(
+                   "the reference rotor runs along basic {}, skew to the basic axes: the model "
+                   "is made in its frame (x' = [{:.6g}, {:.6g}, {:.6g}], y' = [{:.6g}, {:.6g}, "
+                   "{:.6g}], z' along the rotor), its DOFs named ux' … rz'; positions, loads and "
+                   "results are given in the basic system",
+                   frame_.name(), r(0, 0), r(1, 0), r(2, 0), r(0, 1), r(1, 1), r(2, 1))
+             : fmt::format("the reference rotor runs along basic {}: the model is made in its "
+                           "frame (its x, y, z the basic {}), and results are given in the basic "
+                           "system",
+                           frame_.name(),
+                           frame_.aligned() == RotorAxis::X ? "y, z, x" : "z, x, y"));
   }
 
   // The basic plane a rotor along `a` whirls in (NLRGAP's PLANE).
   static std::string lateral_plane(RotorAxis a) {
     return a == RotorAxis::X ? "YZ" : a == RotorAxis::Y ? "ZX" : "XY";
   }
-
-  // The rotor-frame DOF of the deck's component d (0-5, in the basic system).
-  Dof model_dof(int d) const { return model_dof_kind(axis_, static_cast<Dof>(d)); }
 
   // The card a GRID's field is read from: the GRID's own, or GRDSET's default when blank.
   const Card& defaults(const Card& grid, std::size_t field) const {
@@ -449,6 +464,7 @@ class Importer {
   }
 
   void read_grids() {
+    std::size_t given_cd = 0;
     for (const auto& [id, c] : grid_cards_) {
       const Card& seid = defaults(*c, 8);
       if (seid.integer(8, "SEID", 0) != 0) seid.fail(8, "SEID", "superelements are not supported");
@@ -459,16 +475,18 @@ class Importer {
       const int cd = cdc.integer(6, "CD", 0);
       grid_axes_.push_back(
           axes_at(frame(cd, cdc, 6, "CD"), grids_.back().position, cdc, 6, "CD", "grid"));
-      if (cd != 0) displaced_.insert(grid_index_[id]);
+      // Along a skew rotor axis every grid's components are skew to the model's DOFs.
+      if (cd != 0 || frame_.is_skew()) displaced_.insert(grid_index_[id]);
+      if (cd != 0) ++given_cd;
       const Card& ps = defaults(*c, 7);
       for (int d : ps.components(7, "PS", true))
         permanent_[grid_index_[id]].emplace(d, Held{&ps, 7});
     }
-    if (!displaced_.empty())
+    if (given_cd > 0)
       note(
           fmt::format("{} grid(s) with a displacement system (CD): their components are read in "
                       "it, and their results are given in the basic system",
-                      displaced_.size()));
+                      given_cd));
     if (grids_.empty()) throw InputError({deck_.path, 0, 0}, "GRID", "the deck has no GRID cards");
     // Every system is checked, used or not, as NASTRAN does.
     for (const auto& [id, card] : coord_cards_) frame(id, *card.first, card.second);
@@ -984,7 +1002,10 @@ class Importer {
       link.name = c.label();
       link.independent = grid(c, 2, "GN");
       const std::vector<int> cm = c.components(3, "CM");
-      for (int d : cm) link.components.push_back(model_dof(d));
+      // A whole triplet of CM is the same triplet of the model: any system's.
+      for (int d : cm)
+        link.components.push_back(
+            model_dof_kind(frame_, static_cast<Dof>(d)).value_or(static_cast<Dof>(d)));
       const bool splits = std::any_of(cm.begin(), cm.end(), [&](int d) {
         return std::count_if(cm.begin(), cm.end(), [&](int e) { return e / 3 == d / 3; }) != 3;
       });
@@ -1143,7 +1164,7 @@ class Importer {
                             [&](const bulk::TripletEquation& e) { return e.left[k] != 0.0; }))
               held_ones.push_back(fmt::format("grid {} {}",
                                               grids_[static_cast<std::size_t>(node)].id,
-                                              global_dof_name(axis_, static_cast<Dof>(first + k))));
+                                              frame_.dof_name(static_cast<Dof>(first + k))));
           last.fail(
               fmt::format("{} is held by an SPC: the constraints on {} ({}) need a free "
                           "dependent DOF",
@@ -1158,7 +1179,7 @@ class Importer {
         if (const auto it = owner.find(l.dependent); it != owner.end())
           last.fail(fmt::format(
               "grid {} {} is dependent here and in {}", grids_[static_cast<std::size_t>(node)].id,
-              global_dof_name(axis_, static_cast<Dof>(l.dependent % kDofsPerNode)), it->second));
+              frame_.dof_name(static_cast<Dof>(l.dependent % kDofsPerNode)), it->second));
         if (l.terms.empty())
           held.push_back(l.dependent);
         else
@@ -1274,7 +1295,7 @@ class Importer {
     // RBE2, RBE3 or MPC is reached; a dependent DOF is never held (it follows others).
     const RotorModel probe = [&]() {
       try {
-        return RotorModel("probe", units_, nodes, elements, NoDamping{}, {}, {}, links, axis_,
+        return RotorModel("probe", units_, nodes, elements, NoDamping{}, {}, {}, links, frame_,
                           constraints);
       } catch (const ModelError& e) {
         throw InputError({deck_.path, 0, 0}, "", e.what());
@@ -1363,14 +1384,17 @@ class Importer {
           c.fail(f, f == 2 ? "GRIDA" : "GRIDB", fmt::format("the grid is not on rotor {}", id));
       const Vector3 pa = grids_[static_cast<std::size_t>(a)].position;
       const Vector3 axis = grids_[static_cast<std::size_t>(b)].position - pa;
-      if (!(axis.norm() > 0) || std::hypot(axis.x(), axis.y()) > 1e-9 * axis.norm())
+      // A skew axis's grids are placed through the turn, from fields of 8 or 16 characters:
+      // on its line to 1e-6 (an aligned one's to 1e-9).
+      const double on_line = frame_.is_skew() ? 1e-6 : 1e-9;
+      if (!(axis.norm() > 0) || std::hypot(axis.x(), axis.y()) > on_line * axis.norm())
         c.fail(3, "GRIDB",
                fmt::format("the spin axis GRIDA → GRIDB must be parallel to the reference "
-                           "rotor's, basic {} (rotors along skew axes are not supported yet)",
-                           to_string(axis_)));
+                           "rotor's, basic {}",
+                           frame_.name()));
       for (Index g : members) {
         const Vector3 p = grids_[static_cast<std::size_t>(g)].position;
-        if (std::hypot(p.x() - pa.x(), p.y() - pa.y()) > 1e-9 * std::max(1.0, axis.norm()))
+        if (std::hypot(p.x() - pa.x(), p.y() - pa.y()) > on_line * std::max(1.0, axis.norm()))
           c.fail(2, "GRIDA",
                  fmt::format("rotor grid {} is off the spin axis through GRIDA",
                              grids_[static_cast<std::size_t>(g)].id));
@@ -1392,7 +1416,7 @@ class Importer {
           c.fail(5, "SPTID",
                  fmt::format("the reference rotor (the lowest ROTORID) must turn about +{} at "
                              "a positive relative speed",
-                             to_string(axis_)));
+                             frame_.axis_name(2)));
         reference = relative;
       }
       out.push_back({fmt::format("rotor {}", id), relative / reference, members});
@@ -1704,14 +1728,20 @@ class Importer {
       if (a == b || (grids_[static_cast<std::size_t>(b)].position - pa).norm() >
                         1e-9 * std::max(1.0, pa.norm()))
         c.fail(3, "GB", "GA and GB must be two grids at one place (NASTRAN's rule)");
+      if (frame_.is_skew())
+        c.fail(4, "PLANE",
+               fmt::format("the rotor runs along basic {}, skew to the basic axes, and PLANE is "
+                           "a basic plane: a radial gap needs a rotor along x, y or z",
+                           frame_.name()));
       for (auto [g, f] : {std::pair{a, std::size_t{2}}, std::pair{b, std::size_t{3}}})
         if (displaced_.count(g))
           c.fail(f, f == 2 ? "GA" : "GB",
                  "a radial gap's grids must have the basic displacement system (CD 0)");
-      if (c.text(4) != lateral_plane(axis_))
+      const RotorAxis axis = *frame_.aligned();
+      if (c.text(4) != lateral_plane(axis))
         c.fail(4, "PLANE",
                fmt::format("expected {}, the rotor's lateral plane (the rotor runs along basic {})",
-                           lateral_plane(axis_), to_string(axis_)));
+                           lateral_plane(axis), to_string(axis)));
       RadialGapParameters p;
       const int tabk = c.integer(5, "TABK");
       if (tabk == 0) c.fail(5, "TABK", "expected a TABLED1 id (> 0 stiffness, < 0 force)");
@@ -1950,7 +1980,7 @@ class Importer {
   const Card* grdset_ = nullptr;    // the GRIDs' defaults
   std::vector<const Card*> omits_;  // OMIT, OMIT1
   std::vector<const Card*> asets_;  // ASET, ASET1
-  RotorAxis axis_ = RotorAxis::Z;
+  RotorFrame frame_;                // the model's rotor frame
   std::map<int, Frame> frames_;
   std::map<int, Vector3> grid_positions_;
   std::set<std::string> resolving_;  // systems ("C5") and grids ("G12") being resolved

@@ -18,6 +18,7 @@ class Writer {
  public:
   Writer(const RotorModel& model, int first_element) : model_(model), element_(first_element) {
     for (const Node& n : model.nodes()) next_grid_ = std::max(next_grid_, n.id + 1);
+    if (model.rotor_frame().is_skew()) systems_ = kRotorFrameSystem;  // taken by the grids' CD
   }
 
   InteractionCards run(const std::vector<InteractionSpec>& interactions) {
@@ -51,7 +52,7 @@ class Writer {
   int housing(const InteractionSpec& s) {
     if (s.case_node) return *s.case_node;
     const Node& n = model_.nodes()[static_cast<std::size_t>(model_.node_index(s.node))];
-    const Eigen::Vector3d p = to_global(model_.rotor_axis(), Eigen::Vector3d(n.x, n.y, n.z));
+    const Eigen::Vector3d p = model_.rotor_frame().to_global(Eigen::Vector3d(n.x, n.y, n.z));
     const int id = next_grid_++;
     out_.bulk += fmt::format("$ the rigid casing of \"{}\"\n", s.name);
     out_.bulk += large_card(
@@ -62,7 +63,7 @@ class Writer {
 
   void gap(const InteractionSpec& s, const GapElementParameters& g) {
     out_.bulk += fmt::format("$ gap element \"{}\"\n", s.name);
-    const Eigen::Vector3d x = to_global(model_.rotor_axis(), g.direction.normalized());
+    const Eigen::Vector3d x = model_.rotor_frame().to_global(g.direction.normalized());
     cgap(s.node, housing(s), x, x.unitOrthogonal(), g.opening, g.closed_stiffness,
          g.open_stiffness);
   }
@@ -100,11 +101,11 @@ class Writer {
       refuse("a casing offset with an open stiffness KB > 0");
     out_.bulk += fmt::format("$ gap ring \"{}\": {} CGAPs\n", s.name, p.count);
     const int gb = housing(s);
-    const Eigen::Vector3d axis = to_global(model_.rotor_axis(), Eigen::Vector3d::UnitZ());
+    const Eigen::Vector3d axis = model_.rotor_frame().axis();
     for (int i = 0; i < p.count; ++i) {
       const double theta = p.start_angle + 2 * std::numbers::pi * i / p.count;
       const Eigen::Vector2d n(std::cos(theta), std::sin(theta));
-      cgap(s.node, gb, to_global(model_.rotor_axis(), Eigen::Vector3d(n.x(), n.y(), 0)), axis,
+      cgap(s.node, gb, model_.rotor_frame().to_global(Eigen::Vector3d(n.x(), n.y(), 0)), axis,
            p.opening + p.casing_offset.dot(n), p.closed_stiffness, p.open_stiffness);
     }
   }
@@ -122,7 +123,10 @@ class Writer {
     const int gb = housing(s);
     const int k = ++tables_, g = ++tables_, u = ++tables_;
     out_.bulk += fmt::format("$ radial gap \"{}\"\n", s.name);
-    const RotorAxis a = model_.rotor_axis();
+    if (model_.rotor_frame().is_skew())
+      refuse(fmt::format("a skew rotor axis {} (its PLANE is XY, YZ or ZX of the basic system)",
+                         model_.rotor_frame().name()));
+    const RotorAxis a = *model_.rotor_frame().aligned();
     const std::string plane = a == RotorAxis::X ? "YZ" : a == RotorAxis::Y ? "ZX" : "XY";
     out_.bulk += large_card(
         "NLRGAP", {large_integer(kNonlinearSet), large_integer(s.node), large_integer(gb),

@@ -40,11 +40,10 @@ std::string block(const std::string& name, const std::string& rows) {
   return fmt::format("${} << EOD\n{}EOD\n", name, rows);
 }
 
-// The global axis ("x", "y" or "z") that rotor-frame axis k is: the shafts run along the rotor
+// The name of rotor-frame axis k: the global axis ("x", "y" or "z") it is, or "x'", "y'", "z'"
+// along a skew rotor axis. The shafts run along the rotor
 // frame's z and bend in its x and y, named as the user's frame names them.
-char global_name(const RotorModel& model, int k) {
-  return "xyz"[global_axis(model.rotor_axis(), k)];
-}
+std::string axis_name(const RotorModel& model, int k) { return model.rotor_frame().axis_name(k); }
 
 void two_panels(const std::string& data, const std::string& top, const std::string& top_label,
                 const std::string& bottom, const std::string& bottom_label,
@@ -68,8 +67,7 @@ std::string static_section_forces_csv(const RotorModel& model,
   std::string csv = fmt::format(
       "element,node,{5}_{0},side,shear_{3}_{1},shear_{4}_{1},axial_force_{1},moment_{3}_{2},"
       "moment_{4}_{2},torque_{2},shear_{1},bending_moment_{2}\n",
-      u.length, u.force, u.moment, global_name(model, 0), global_name(model, 1),
-      global_name(model, 2));
+      u.length, u.force, u.moment, axis_name(model, 0), axis_name(model, 1), axis_name(model, 2));
   for_each_end(s, [&](const auto& e, Index n, const char* side, const SectionResultant& r) {
     csv +=
         fmt::format("{},{},{:.10g},{}", e.element + 1, node(model, n).id, node(model, n).z, side);
@@ -94,7 +92,7 @@ void plot_static_section_forces(const RotorModel& model,
     return fmt::format("${} with linespoints lc rgb '{}' lw 2 pt 7 ps 0.5 title '{}'", name,
                        series_colour(static_cast<std::size_t>(colour)), label);
   };
-  const char gx = global_name(model, 0), gy = global_name(model, 1);
+  const std::string gx = axis_name(model, 0), gy = axis_name(model, 1);
   two_panels(data,
              curve("SX", 0, fmt::format("shear {}", gx)) + ", " +
                  curve("SY", 1, fmt::format("shear {}", gy)),
@@ -102,7 +100,7 @@ void plot_static_section_forces(const RotorModel& model,
              curve("MX", 0, fmt::format("moment about {}", gx)) + ", " +
                  curve("MY", 1, fmt::format("moment about {}", gy)),
              fmt::format("Bending moment ({})", u.moment),
-             fmt::format("{} ({})", global_name(model, 2), u.length), title, base);
+             fmt::format("{} ({})", axis_name(model, 2), u.length), title, base);
 }
 
 UnbalanceSectionForces unbalance_section_forces(const UnbalanceReport& report,
@@ -124,7 +122,7 @@ std::string unbalance_section_forces_csv(const UnbalanceReport& report,
   std::string csv = fmt::format(
       "speed_rpm,speed_rad_s,element,node,{3}_{0},side,shear_major_{1},bending_moment_major_{2},"
       "axial_force_amplitude_{1},torque_amplitude_{2}\n",
-      u.length, u.force, u.moment, global_name(model, 2));
+      u.length, u.force, u.moment, axis_name(model, 2));
   for (std::size_t k = 0; k < forces.per_speed.size(); ++k) {
     const double w = report.response->speeds[k];
     for_each_end(forces.per_speed[k].elements,
@@ -171,7 +169,7 @@ void plot_unbalance_section_forces(const UnbalanceReport& report,
   };
   two_panels(data, curve("V"), fmt::format("Shear force amplitude ({})", u.force), curve("M"),
              fmt::format("Bending moment amplitude ({})", u.moment),
-             fmt::format("{} ({})", global_name(*report.model, 2), u.length), title, base);
+             fmt::format("{} ({})", axis_name(*report.model, 2), u.length), title, base);
 }
 
 }  // namespace rubdyn

@@ -14,10 +14,10 @@ std::string static_csv(const RotorModel& model, const Vector& q) {
   const UnitNames u = unit_names(model.units());
   // The position along the rotor first, the displacements in the global frame, and the two other
   // coordinates (a structure node's position) last: for a rotor along z, z … x, y.
-  const RotorAxis a = model.rotor_axis();
+  const RotorFrame& a = model.rotor_frame();
   std::string csv =
       fmt::format("node,{1}_{0},ux_{0},uy_{0},uz_{0},rx_rad,ry_rad,rz_rad,{2}_{0},{3}_{0}\n",
-                  u.length, to_string(a), "xyz"[global_axis(a, 0)], "xyz"[global_axis(a, 1)]);
+                  u.length, a.axis_name(2), a.axis_name(0), a.axis_name(1));
   for (std::size_t i = 0; i < model.nodes().size(); ++i) {
     const Vector s =
         global_dof_columns(

@@ -180,13 +180,16 @@ SpeedInput read_speed(TableReader& root, const RotorModel& model) {
   return input;
 }
 
-// A global DOF name as the model's rotor-frame DOF.
+// A DOF name as the model's rotor-frame DOF: global (ux … rz) when the rotor frame is aligned,
+// primed (ux' … rz') always.
 Dof dof_named(TableReader& t, std::string_view key, const RotorModel& model) {
-  const std::string d = t.choice(key, {"ux", "uy", "uz", "rx", "ry", "rz"});
-  for (int i = 0; i < kDofsPerNode; ++i)
-    if (dof_name(static_cast<Dof>(i)) == d)
-      return model_dof_kind(model.rotor_axis(), static_cast<Dof>(i));
-  return Dof::Ux;
+  const RotorFrame& frame = model.rotor_frame();
+  const std::string d = t.string(key);
+  if (const auto kind = frame.parse_dof(d)) return *kind;
+  t.fail(key,
+         fmt::format("'{}' is not a DOF of this model: expected {}", d,
+                     frame.is_skew() ? "ux', uy', uz', rx', ry' or rz' (the rotor axis is skew)"
+                                     : "ux, uy, uz, rx, ry or rz"));
 }
 
 // When a release happens: at a time, or when a prescribed speed first reaches a speed.
@@ -273,7 +276,7 @@ LoadSet read_loads(TableReader& root, const RotorModel& model) {
       loads.gravity = Eigen::Vector3d(0, -standard_gravity(model.units()), 0);
     }
     if (!on) loads.gravity.setZero();
-    loads.gravity = to_rotor_frame(model.rotor_axis(), loads.gravity);
+    loads.gravity = model.rotor_frame().to_rotor_frame(loads.gravity);
     g->finish();
   }
   return loads;
@@ -598,7 +601,7 @@ void read_gap_element(TableReader& t, InteractionSpec& spec, const RotorModel& m
   const std::vector<double> n = t.number_list("direction");
   if (n.size() != 3 || (n[0] == 0 && n[1] == 0 && n[2] == 0))
     t.fail("direction", "expected [x, y, z], a non-zero vector in the global frame");
-  p.direction = to_rotor_frame(model.rotor_axis(), Eigen::Vector3d(n[0], n[1], n[2]));
+  p.direction = model.rotor_frame().to_rotor_frame(Eigen::Vector3d(n[0], n[1], n[2]));
   p.opening = t.optional_number("opening").value_or(0.0);
   p.closed_stiffness = t.number("closed_stiffness", Check::Positive);
   p.open_stiffness = t.optional_number("open_stiffness", Check::NonNegative).value_or(0.0);

@@ -29,10 +29,10 @@ std::string speed_label(const Study& study) {
 
 const char* kComponents = "ux,uy,uz,rx,ry,rz";
 
-// The rotor-frame column of global component c (0-5): histories are kept in the rotor frame and
-// written in the global one.
-Index global_column(const RotorModel& model, int c) {
-  return static_cast<Index>(model_dof_kind(model.rotor_axis(), static_cast<Dof>(c)));
+// Row `row` of a history kept in the rotor frame (6 columns: a node's DOFs or loads), in the
+// global frame, as it is written.
+Eigen::RowVectorXd global_row(const RotorModel& model, const Matrix& m, Index row) {
+  return global_dof_columns(model.rotor_frame(), m.block(row, 0, 1, kDofsPerNode));
 }
 
 int node_id(const RotorModel& model, Index node) {
@@ -53,8 +53,8 @@ std::string probes_csv(const RotorModel& model, const TransientResult& r) {
     append_format(out, "{:.10g},{:.8g}", r.time[k], rad_s_to_rpm(r.speed[k]));
     for (const Matrix& d : r.probe_displacement) {
       const auto row = static_cast<Index>(k);
-      for (int c = 0; c < kDofsPerNode; ++c)
-        append_format(out, ",{:.10g}", d(row, global_column(model, c)));
+      const Eigen::RowVectorXd g = global_row(model, d, row);
+      for (int c = 0; c < kDofsPerNode; ++c) append_format(out, ",{:.10g}", g[c]);
       append_format(out, ",{:.10g}", std::hypot(d(row, 0), d(row, 1)));  // about the rotor axis
     }
     out += "\n";
@@ -71,9 +71,10 @@ std::string supports_csv(const RotorModel& model, const TransientResult& r) {
   out += "\n";
   for (std::size_t k = 0; k < r.time.size(); ++k) {
     append_format(out, "{:.10g}", r.time[k]);
-    for (const auto& s : r.supports)
-      for (int c = 0; c < kDofsPerNode; ++c)
-        append_format(out, ",{:.10g}", s.load(static_cast<Index>(k), global_column(model, c)));
+    for (const auto& s : r.supports) {
+      const Eigen::RowVectorXd g = global_row(model, s.load, static_cast<Index>(k));
+      for (int c = 0; c < kDofsPerNode; ++c) append_format(out, ",{:.10g}", g[c]);
+    }
     out += "\n";
   }
   return out;
@@ -83,7 +84,7 @@ std::string interactions_csv(const RotorModel& model, const TransientResult& r) 
   const UnitNames u = unit_names(model.units());
   const std::string F = u.force, M = u.moment, L = u.length;
   // The gyroscopic moment's two columns are about the rotor frame's x and y: named globally.
-  const RotorAxis axis = model.rotor_axis();
+  const RotorFrame& axis = model.rotor_frame();
   const std::pair<std::string, std::string> columns[] = {
       {"fx", F},
       {"fy", F},
@@ -96,8 +97,8 @@ std::string interactions_csv(const RotorModel& model, const TransientResult& r) 
       {"max_penetration", L},
       {"dissipated_power", F + "*" + L + "/s"},
       {"rub_work", F + "*" + L},
-      {fmt::format("gyro_m{}", "xyz"[global_axis(axis, 0)]), M},
-      {fmt::format("gyro_m{}", "xyz"[global_axis(axis, 1)]), M}};
+      {fmt::format("gyro_m{}", axis.axis_name(0)), M},
+      {fmt::format("gyro_m{}", axis.axis_name(1)), M}};
   std::string out = "time_s";
   for (const auto& h : r.interactions)
     for (const auto& [c, unit] : columns)
@@ -108,8 +109,8 @@ std::string interactions_csv(const RotorModel& model, const TransientResult& r) 
     append_format(out, "{:.10g}", r.time[k]);
     const auto row = static_cast<Index>(k);
     for (const auto& h : r.interactions) {
-      for (int c = 0; c < kDofsPerNode; ++c)
-        append_format(out, ",{:.10g}", h.load(row, global_column(model, c)));
+      const Eigen::RowVectorXd g = global_row(model, h.load, row);
+      for (int c = 0; c < kDofsPerNode; ++c) append_format(out, ",{:.10g}", g[c]);
       append_format(out, ",{:.10g},{},{:.10g},{:.10g},{:.10g}",
                     std::hypot(h.load(row, 0), h.load(row, 1)), h.contacts[k], h.max_penetration[k],
                     h.dissipated_power[k], h.work[k]);
@@ -321,11 +322,10 @@ void plot_support_loads(const Study& study, const TransientResult& r, const fs::
 constexpr const char* kAllDofsFile = "all_dofs.npy";
 
 // The all-DOF history's columns: 6 per node, in model order, each node's in the rotor frame's
-// order (for a rotor along x: uy,uz,ux,ry,rz,rx).
-std::string all_dofs_layout(const UnitNames& u, RotorAxis axis) {
-  std::vector<std::string_view> names;
-  for (int d = 0; d < kDofsPerNode; ++d)
-    names.push_back(global_dof_name(axis, static_cast<Dof>(d)));
+// order (for a rotor along x: uy,uz,ux,ry,rz,rx; along a skew axis: ux',uy',uz',rx',ry',rz').
+std::string all_dofs_layout(const UnitNames& u, const RotorFrame& axis) {
+  std::vector<std::string> names;
+  for (int d = 0; d < kDofsPerNode; ++d) names.push_back(axis.dof_name(static_cast<Dof>(d)));
   return fmt::format(
       "rows: the recorded times of /time; columns: 6 per node ({} in {}, {} in rad) in the "
       "order of the model's nodes",
@@ -466,7 +466,7 @@ void write_hdf5(const Study& study, const TransientResult& r, const fs::path& fi
     h5.vector("/time", r.time, "s");
     h5.vector("/speed", r.speed, "rad/s");
     h5.vector("/angle", r.angle, "rad");
-    const RotorAxis axis = study.model->rotor_axis();
+    const RotorFrame& axis = study.model->rotor_frame();
     const std::string disp = fmt::format("{0} (ux,uy,uz), rad (rx,ry,rz)", u.length);
     const std::string vel = fmt::format("{0}/s (ux,uy,uz), rad/s (rx,ry,rz)", u.length);
     for (std::size_t p = 0; p < r.probe_nodes.size(); ++p) {
@@ -491,7 +491,7 @@ void write_hdf5(const Study& study, const TransientResult& r, const fs::path& fi
       h5.vector(g + "/rub_work", h.work, energy);
       h5.matrix(g + "/gyroscopic_moment", h.gyroscopic_moment,
                 fmt::format("{}; the node's disks, -Omega G qdot", u.moment),
-                fmt::format("m{},m{}", "xyz"[global_axis(axis, 0)], "xyz"[global_axis(axis, 1)]));
+                fmt::format("m{},m{}", axis.axis_name(0), axis.axis_name(1)));
       h5.attribute(g, "kind", h.kind);
       if (has_flexible_blades(h))
         h5.matrix(g + "/blade_deflection", h.blade_deflection, u.length,
@@ -533,7 +533,7 @@ void write_hdf5(const Study& study, const TransientResult& r, const fs::path& fi
       for (const auto& node : study.model->nodes()) ids.push_back(node.id);
       h5.vector("/all_dofs/node_ids", ids, "id");
       h5.attribute("/all_dofs", "file", kAllDofsFile);
-      h5.attribute("/all_dofs", "layout", all_dofs_layout(u, study.model->rotor_axis()));
+      h5.attribute("/all_dofs", "layout", all_dofs_layout(u, study.model->rotor_frame()));
     }
     h5.commit();
   }
@@ -605,8 +605,8 @@ void plot_histories(const Study& study, const TransientResult& r, const fs::path
               "set grid\nset key top right\nplot {2}\n",
               gnuplot_quote(study.title + ": orbits" + status), u.length, orbits,
               // the orbit is in the rotor's lateral plane: its axes named globally
-              global_dof_name(study.model->rotor_axis(), Dof::Ux),
-              global_dof_name(study.model->rotor_axis(), Dof::Uy)),
+              study.model->rotor_frame().dof_name(Dof::Ux),
+              study.model->rotor_frame().dof_name(Dof::Uy)),
       dir / "orbit", 900, 900, style);
 }
 
@@ -621,7 +621,7 @@ nlohmann::json transient_summary(const Study& study, const TransientResult& r) {
   nlohmann::json final_probes = nlohmann::json::array();
   for (std::size_t p = 0; p < r.probe_nodes.size(); ++p) {
     const Vector last =  // a copy: rows of a column-major matrix are strided
-        global_dof_columns(study.model->rotor_axis(), r.probe_displacement[p].bottomRows(1))
+        global_dof_columns(study.model->rotor_frame(), r.probe_displacement[p].bottomRows(1))
             .transpose();
     final_probes.push_back({{"node", node_id(*study.model, r.probe_nodes[p])},
                             {"displacement", std::vector<double>(last.data(), last.data() + 6)},
@@ -860,7 +860,7 @@ void TransientOutputFolder::write(const TransientResult& r, WriteOptions options
         {"file", kAllDofsFile},
         {"rows", all_dofs_->rows()},
         {"columns", all_dofs_->columns()},
-        {"layout", all_dofs_layout(unit_names(study.model->units()), study.model->rotor_axis())}};
+        {"layout", all_dofs_layout(unit_names(study.model->units()), study.model->rotor_frame())}};
   else if (all_dofs_)
     summary["all_dofs_error"] = fmt::format("{} not written: {} rows recorded for {} times",
                                             kAllDofsFile, all_dofs_->rows(), r.time.size());

@@ -63,11 +63,10 @@ std::string critical_speed_labels(const UnbalanceReport& r, double lo, double hi
   return s;
 }
 
-// The global axis ("x", "y" or "z") that rotor-frame axis k is: the orbits are in the rotor's
+// The name of rotor-frame axis k: the global axis ("x", "y" or "z") it is, or "x'", "y'", "z'"
+// along a skew rotor axis. The orbits are in the rotor's
 // lateral plane, named as the user's frame names it.
-char global_name(const RotorModel& model, int k) {
-  return "xyz"[global_axis(model.rotor_axis(), k)];
-}
+std::string axis_name(const RotorModel& model, int k) { return model.rotor_frame().axis_name(k); }
 
 }  // namespace
 
@@ -89,8 +88,7 @@ std::string unbalance_supports_csv(const UnbalanceReport& r) {
       "speed_rpm,speed_rad_s,support,node,f{2}_amplitude_{0},f{2}_phase_lag_deg,f{3}_amplitude_{0},"
       "f{3}_phase_lag_deg,radial_force_major_{0},f{4}_amplitude_{0},m{2}_amplitude_{1},"
       "m{3}_amplitude_{1},bending_moment_major_{1},m{4}_amplitude_{1}\n",
-      u.force, u.moment, global_name(*r.model, 0), global_name(*r.model, 1),
-      global_name(*r.model, 2));
+      u.force, u.moment, axis_name(*r.model, 0), axis_name(*r.model, 1), axis_name(*r.model, 2));
   const std::vector<SupportLoadPath> supports = support_load_paths(*r.model);
   const UnbalanceResponse& response = *r.response;
   for (std::size_t k = 0; k < response.speeds.size(); ++k) {
@@ -176,7 +174,7 @@ std::string unbalance_csv(const UnbalanceReport& r) {
   std::string out = fmt::format(
       "speed_rpm,speed_rad_s,node,u{1}_amplitude_{0},u{1}_phase_lag_deg,u{2}_amplitude_{0},"
       "u{2}_phase_lag_deg,major_semi_axis_{0}\n",
-      L, global_name(*r.model, 0), global_name(*r.model, 1));
+      L, axis_name(*r.model, 0), axis_name(*r.model, 1));
   const UnbalanceResponse& u = *r.response;
   for (std::size_t k = 0; k < u.speeds.size(); ++k) {
     for (Index p : r.probes) {
@@ -230,7 +228,7 @@ void plot_unbalance_bode(const UnbalanceReport& r, const std::string& title,
       plots.push_back(fmt::format("${} with lines lc rgb '{}' dt {} lw 2 title {}", name, c, dash,
                                   gnuplot_quote(label)));
     };
-    const char gx = global_name(*r.model, 0), gy = global_name(*r.model, 1);
+    const std::string gx = axis_name(*r.model, 0), gy = axis_name(*r.model, 1);
     add(amp_plots, fmt::format("AX{}", i), amp_x, "1", fmt::format("node {} u{}", id, gx));
     add(amp_plots, fmt::format("AY{}", i), amp_y, "2", fmt::format("node {} u{}", id, gy));
     add(phase_plots, fmt::format("PX{}", i), ph_x, "1", fmt::format("node {} u{}", id, gx));
@@ -294,7 +292,7 @@ void plot_unbalance_polar(const UnbalanceReport& r, Index probe, const std::stri
   std::string script = gnuplot_datablock("NYQ", curve);
   std::vector<std::string> plots{fmt::format(
       "$NYQ with lines lc rgb '{}' lw 2 title {}", series_colour(0),
-      gnuplot_quote(fmt::format("node {} u{}", node_id(r, probe), global_name(*r.model, 0))))};
+      gnuplot_quote(fmt::format("node {} u{}", node_id(r, probe), axis_name(*r.model, 0))))};
 
   // Speeds labelled at about nine points evenly spaced along the curve (not along the speed
   // list: away from resonance the curve barely moves), skipping any within 4 % of the curve's
@@ -370,7 +368,7 @@ void plot_unbalance_polar(const UnbalanceReport& r, Index probe, const std::stri
       "set grid\nset xzeroaxis lt -1\nset yzeroaxis lt -1\n"
       "set key top left box opaque\nset bmargin 5\n",
       gnuplot_quote(title), L, L, cx - half, cx + half, cy - half, cy + half,
-      global_name(*r.model, 0));
+      axis_name(*r.model, 0));
   script += join_plots(plots);
   render_gnuplot(script, base, 1000, 1000);
 }

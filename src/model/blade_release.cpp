@@ -60,7 +60,7 @@ RotorModel release_blade(const RotorModel& model, const BladeRelease& release) {
   elements.push_back(std::make_shared<RigidDisk>(release.node, disk));
   return RotorModel(model.name(), model.units(), model.nodes(), std::move(elements),
                     model.damping(), model.spools(), model.fixed_dofs(), model.rigid_links(),
-                    model.rotor_axis(), model.constraints());
+                    model.rotor_frame(), model.constraints());
 }
 
 }  // namespace rubdyn

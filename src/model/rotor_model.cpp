@@ -39,7 +39,7 @@ std::string node_ids(const Element& element, const std::vector<Node>& nodes) {
 RotorModel::RotorModel(std::string name, UnitSystem units, std::vector<Node> nodes,
                        std::vector<std::shared_ptr<const Element>> elements, DampingSpec damping,
                        std::vector<Spool> spools, std::vector<Index> fixed_dofs,
-                       std::vector<RigidLink> rigid_links, RotorAxis rotor_axis,
+                       std::vector<RigidLink> rigid_links, RotorFrame rotor_frame,
                        std::vector<LinearConstraint> constraints)
     : name_(std::move(name)),
       units_(units),
@@ -50,7 +50,7 @@ RotorModel::RotorModel(std::string name, UnitSystem units, std::vector<Node> nod
       fixed_dofs_(std::move(fixed_dofs)),
       rigid_links_(std::move(rigid_links)),
       constraints_(std::move(constraints)),
-      rotor_axis_(rotor_axis) {
+      rotor_frame_(std::move(rotor_frame)) {
   if (nodes_.empty()) throw ModelError("a rotor model needs at least one node");
   check_damping(damping_);
   for (const auto& element : elements_) {
@@ -256,7 +256,7 @@ void RotorModel::assign_spools() {
 
 RotorModel RotorModel::with_damping(DampingSpec damping) const {
   return RotorModel(name_, units_, nodes_, elements_, damping, spools_, fixed_dofs_, rigid_links_,
-                    rotor_axis_, constraints_);
+                    rotor_frame_, constraints_);
 }
 
 Index RotorModel::node_index(int id) const {
@@ -268,7 +268,7 @@ Index RotorModel::node_index(int id) const {
 std::string RotorModel::describe_dof(Index dof) const {
   const auto node = static_cast<std::size_t>(dof / kDofsPerNode);
   const auto kind = static_cast<Dof>(dof % kDofsPerNode);
-  return fmt::format("node {} {}", nodes_.at(node).id, global_dof_name(rotor_axis_, kind));
+  return fmt::format("node {} {}", nodes_.at(node).id, rotor_frame_.dof_name(kind));
 }
 
 }  // namespace rubdyn

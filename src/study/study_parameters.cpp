@@ -418,11 +418,16 @@ Slot resolve(Study& study, std::string_view path) {
   }
   if (head.key == "gravity" && steps.size() == 2 && steps[1].key == "vector" && steps[1].index &&
       *steps[1].index <= 3) {
-    // The vector's global component i, kept in the rotor frame.
-    double& g =
-        study.loads
-            .gravity[model_axis(study.model->rotor_axis(), static_cast<int>(*steps[1].index) - 1)];
-    return {[&g] { return g; }, [&g](double v) { g = v; }};
+    // The vector's global component i; the vector is kept in the rotor frame.
+    Eigen::Vector3d& g = study.loads.gravity;
+    const RotorFrame frame = study.model->rotor_frame();
+    const int i = static_cast<int>(*steps[1].index) - 1;
+    return {[&g, frame, i] { return frame.to_global(g)[i]; },
+            [&g, frame, i](double v) {
+              Eigen::Vector3d global = frame.to_global(g);
+              global[i] = v;
+              g = frame.to_rotor_frame(global);
+            }};
   }
   if (head.key == "output" && steps.size() == 2) {
     TransientSettings& t = study.transient;

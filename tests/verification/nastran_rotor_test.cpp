@@ -118,8 +118,14 @@ TEST(DeckRotor, WhatItCannotTurnIsAnErrorAtItsCard) {
   EXPECT_NE(error("ROTORG,1,1,2\n").find("rotor 1 has no RSPINR"), std::string::npos);
   EXPECT_NE(error("ROTORG,1,1,2\nRSPINR,1,2,1,RPM,1.\n").find("must turn about +z"),
             std::string::npos);
-  EXPECT_NE(error("ROTORG,1,1,4\nRSPINR,1,1,4,RPM,1.\n").find("rotors along skew axes"),
-            std::string::npos);
+  // A skew reference axis makes a skew rotor frame; a second rotor must run along it.
+  EXPECT_NE(error("GRID,5,,2.,0.,1.\nROTORG,1,1,2\nRSPINR,1,1,2,RPM,1.\nROTORG,2,3,5\nRSPINR,2,3,5,"
+                  "RPM,1.\n")
+                .find("must be parallel to the reference rotor's, basic z"),
+            std::string::npos)
+      << error(
+             "GRID,5,,2.,0.,1.\nROTORG,1,1,2\nRSPINR,1,1,2,RPM,1.\nROTORG,2,3,5\nRSPINR,2,3,5,RPM,"
+             "1.\n");
   EXPECT_NE(error("ROTORG,1,1,2,3\nRSPINR,1,1,2,RPM,1.\n").find("rotor grid 3 is off the spin"),
             std::string::npos);
   EXPECT_NE(error("ROTORG,1,1,2\nRSPINR,1,1,2,RPM,7\n").find("a speed table is not supported"),
@@ -244,6 +250,12 @@ TEST(DeckRotor, TheReferenceRotorsDeckWhirlsAsItsTomlModel) {
 namespace rubdyn {
 namespace {
 
+// The global axis (0 x, 1 y, 2 z) that rotor-frame axis k of an aligned frame is.
+std::size_t global_index(RotorAxis axis, int k) {
+  const Eigen::Vector3d e = RotorFrame(axis).rotation().col(k);
+  return e.x() == 1.0 ? 0 : e.y() == 1.0 ? 1 : 2;
+}
+
 // One rotor written along basic x, y or z: a CBAR shaft of unequal I1, I2 with its orientation
 // vector, a CONM2 disk with three different inertias and an offset, grounded CBUSHes of six
 // different stiffnesses, a CELAS2 and a DMIG on lateral components, an RBE2, an SPC1 on the
@@ -253,12 +265,12 @@ namespace {
 // matrix element has no TOML table).
 std::string turned_rotor(RotorAxis axis, bool dmig = true) {
   const auto at = [axis](double x, double y, double z) {
-    const Eigen::Vector3d b = to_global(axis, Eigen::Vector3d(x, y, z));
+    const Eigen::Vector3d b = RotorFrame(axis).to_global(Eigen::Vector3d(x, y, z));
     return fmt::format("{:#.6g},{:#.6g},{:#.6g}", b.x(), b.y(), b.z());
   };
   // The basic component digit of rotor-frame component c (1-6), and of a list of them.
   const auto comp = [axis](int c) {
-    return static_cast<int>(global_dof_kind(axis, static_cast<Dof>(c - 1))) + 1;
+    return static_cast<int>(*global_dof_kind(axis, static_cast<Dof>(c - 1))) + 1;
   };
   const auto comps = [&](const std::string& list) {
     std::string out;
@@ -275,7 +287,7 @@ std::string turned_rotor(RotorAxis axis, bool dmig = true) {
   };
   // A CONM2's I11, I21, I22, I31, I32, I33 for the diagonal rotor-frame inertia (a, b, c).
   const auto inertia = [axis](double a, double b, double c) {
-    const Eigen::Vector3d d = to_global(axis, Eigen::Vector3d(a, b, c));
+    const Eigen::Vector3d d = RotorFrame(axis).to_global(Eigen::Vector3d(a, b, c));
     return fmt::format("{:#.6g},0.,{:#.6g},0.,0.,{:#.6g}", d.x(), d.y(), d.z());
   };
   std::string deck =
@@ -304,7 +316,7 @@ std::string turned_rotor(RotorAxis axis, bool dmig = true) {
 TEST(DeckRotor, ARotorAlongXOrYIsTheRotorAlongZTurned) {
   const NastranImport z =
       import_nastran_string(turned_rotor(RotorAxis::Z), "z.bdf", UnitSystem::SI);
-  ASSERT_EQ(z.model.rotor_axis(), RotorAxis::Z);
+  ASSERT_EQ(z.model.rotor_frame(), RotorFrame(RotorAxis::Z));
   const AssembledMatrices mz = assemble(z.model);
   const double speed = 1500.0;  // rad/s
   ModalOptions o;
@@ -318,7 +330,7 @@ TEST(DeckRotor, ARotorAlongXOrYIsTheRotorAlongZTurned) {
   for (RotorAxis axis : {RotorAxis::X, RotorAxis::Y}) {
     SCOPED_TRACE(std::string(to_string(axis)));
     const NastranImport t = import_nastran_string(turned_rotor(axis), "turned.bdf", UnitSystem::SI);
-    ASSERT_EQ(t.model.rotor_axis(), axis);
+    ASSERT_EQ(t.model.rotor_frame(), RotorFrame(axis));
     // Round-off: the decks' numbers differ only in their order (6 digits each, written alike).
     const AssembledMatrices mt = assemble(t.model);
     EXPECT_LE(SparseMatrix(mt.mass - mz.mass).norm(), 1e-14 * mz.mass.norm());
@@ -351,10 +363,8 @@ TEST(DeckRotor, ARotorAlongXOrYIsTheRotorAlongZTurned) {
     std::vector<double> values;
     for (std::size_t at = row5.find(',') + 1; values.size() < 8; at = row5.find(',', at) + 1)
       values.push_back(std::stod(row5.substr(at)));
-    EXPECT_NEAR(values[1 + static_cast<std::size_t>(global_axis(axis, 2))],
-                qz[global_dof(4, Dof::Uz)], 1e-9 * q_scale);
-    EXPECT_NEAR(values[1 + static_cast<std::size_t>(global_axis(axis, 0))],
-                qz[global_dof(4, Dof::Ux)], 1e-9 * q_scale);
+    EXPECT_NEAR(values[1 + global_index(axis, 2)], qz[global_dof(4, Dof::Uz)], 1e-9 * q_scale);
+    EXPECT_NEAR(values[1 + global_index(axis, 0)], qz[global_dof(4, Dof::Ux)], 1e-9 * q_scale);
 
     // Grid 5 at 1 m along the rotor: the TOML says so in the basic system, and reads back.
     const RotorModel plain =
@@ -365,7 +375,7 @@ TEST(DeckRotor, ARotorAlongXOrYIsTheRotorAlongZTurned) {
     EXPECT_NE(toml.find(fmt::format("rotor_axis = \"{}\"", along)), std::string::npos);
     EXPECT_NE(toml.find(fmt::format("id = 5\n{} = 1.0\n", along)), std::string::npos) << toml;
     const RotorModel back = read_model_string(toml, "turned.toml");
-    EXPECT_EQ(back.rotor_axis(), axis);
+    EXPECT_EQ(back.rotor_frame(), RotorFrame(axis));
     const AssembledMatrices mb = assemble(back);
     EXPECT_LE(SparseMatrix(mb.mass - mp.mass).norm(), 1e-12 * mp.mass.norm());
     EXPECT_LE(SparseMatrix(mb.stiffness - mp.stiffness).norm(), 1e-12 * mp.stiffness.norm());

@@ -251,7 +251,7 @@ TEST(DeckRadialGap, AMassStrikesTheNlrgapAndReboundsAsTheClosedForm) {
   // The same deck along x: the mass's y is the rotor frame's x, the same run.
   const NastranImport turned =
       import_nastran_string(radial_gap_deck(true), "nlrgap_x.bdf", UnitSystem::SI);
-  EXPECT_EQ(turned.model.rotor_axis(), RotorAxis::X);
+  EXPECT_EQ(turned.model.rotor_frame(), RotorFrame(RotorAxis::X));
   const TransientResult rx = run(deck_study(turned, "nlrgap_x.bdf"));
   EXPECT_LE((rx.probe_displacement[0] - d).cwiseAbs().maxCoeff(), 1e-12 * g);
 }

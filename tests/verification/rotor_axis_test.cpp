@@ -1,6 +1,8 @@
-// A rotor along global x or y (`rotor_axis`): the model works in its rotor frame and reads and
-// writes the global one. The reference rotor turned onto x and y must run a blade-out with
-// rubs, gravity and loads exactly as along z, and write the same results under the global names.
+// A rotor along global x or y, or along a skew direction (`rotor_axis`): the model works in its
+// rotor frame and reads and writes the global one. The reference rotor turned onto x and y must
+// run a blade-out with rubs, gravity and loads exactly as along z, and write the same results
+// under the global names; turned onto a skew axis, the same run to round-off, its results turned
+// by the frame's rotation.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -35,27 +37,40 @@ std::string read_text(const fs::path& p) {
   return s.str();
 }
 
-// The reference rotor along `axis`: its nodes' axial coordinate under that key.
-std::string reference_rotor(RotorAxis axis) {
+// The reference rotor along `frame`'s axis: its nodes' axial coordinate under that key (aligned),
+// or each node placed at z·axis (skew).
+std::string reference_rotor(const RotorFrame& frame) {
   std::string text = read_text(fs::path(RUBDYN_EXAMPLES_DIR) / "reference_rotor/rotor.toml");
-  if (axis == RotorAxis::Z) return text;
-  const std::string key(to_string(axis));
+  if (frame.aligned() == RotorAxis::Z) return text;
+  const std::string key = frame.aligned() ? frame.name() : "";
   for (std::size_t at = text.find("\nz = "); at != std::string::npos;
-       at = text.find("\nz = ", at + 1))
-    text.replace(at + 1, 1, key);
+       at = text.find("\nz = ", at + 1)) {
+    if (!key.empty()) {
+      text.replace(at + 1, 1, key);
+      continue;
+    }
+    const std::size_t end = text.find('\n', at + 1);
+    const Eigen::Vector3d p = std::stod(text.substr(at + 5, end - at - 5)) * frame.axis();
+    text.replace(at + 1, end - at - 1,
+                 fmt::format("x = {:.17g}\ny = {:.17g}\nz = {:.17g}", p.x(), p.y(), p.z()));
+  }
+  const Eigen::Vector3d a = frame.axis();
+  const std::string axis = key.empty()
+                               ? fmt::format("[{:.17g}, {:.17g}, {:.17g}]", a.x(), a.y(), a.z())
+                               : fmt::format("\"{}\"", key);
   const std::size_t name_end = text.find('\n', text.find("name = "));
-  return text.insert(name_end + 1, fmt::format("rotor_axis = \"{}\"\n", key));
+  return text.insert(name_end + 1, fmt::format("rotor_axis = {}\n", axis));
 }
 
 // A blade-out at 6000 rpm with a radial-gap rub, gravity, a lateral load and a gap element on
 // the clamp node. Each direction and DOF is given in the rotor frame (`v`, `dof`) and written
 // globally, so that the study along every axis is the same.
-std::string blade_out(RotorAxis axis) {
+std::string blade_out(const RotorFrame& axis) {
   const auto v = [axis](double x, double y, double z) {
-    const Eigen::Vector3d g = to_global(axis, Eigen::Vector3d(x, y, z));
-    return fmt::format("[{:.10g}, {:.10g}, {:.10g}]", g.x(), g.y(), g.z());
+    const Eigen::Vector3d g = axis.to_global(Eigen::Vector3d(x, y, z));
+    return fmt::format("[{:.17g}, {:.17g}, {:.17g}]", g.x(), g.y(), g.z());
   };
-  const auto dof = [axis](Dof d) { return std::string(global_dof_name(axis, d)); };
+  const auto dof = [axis](Dof d) { return axis.dof_name(d); };
   return fmt::format(
       "title = \"turned\"\n[model]\nfile = \"rotor.toml\"\n[damping]\nmodel = \"structural\"\n"
       "g = 0.02\n[speed]\nprofile = \"constant\"\nrpm = 6000.0\n"
@@ -79,8 +94,8 @@ class RotorAxisRun : public ::testing::Test {
     fs::create_directories(dir);
   }
   void TearDown() override { fs::remove_all(dir); }
-  Study study(RotorAxis axis) {
-    const fs::path d = dir / std::string(to_string(axis));
+  Study study(const RotorFrame& axis) {
+    const fs::path d = dir / (axis.is_skew() ? std::string("skew") : axis.name());
     fs::create_directories(d);
     std::ofstream(d / "rotor.toml") << reference_rotor(axis);
     std::ofstream(d / "study.toml") << blade_out(axis);
@@ -120,6 +135,12 @@ std::map<std::pair<int, int>, std::string> interface_tables(const std::string& b
   return out;
 }
 
+// The global axis (0 x, 1 y, 2 z) that rotor-frame axis k of an aligned frame is.
+int global_index(RotorAxis axis, int k) {
+  const Eigen::Vector3d e = RotorFrame(axis).rotation().col(k);
+  return e.x() == 1.0 ? 0 : e.y() == 1.0 ? 1 : 2;
+}
+
 TEST_F(RotorAxisRun, TheReferenceRotorAlongXOrYRunsAsAlongZAndWritesTheGlobalFrame) {
   const Study sz = study(RotorAxis::Z);
   const TransientResult rz = run(sz);
@@ -133,7 +154,7 @@ TEST_F(RotorAxisRun, TheReferenceRotorAlongXOrYRunsAsAlongZAndWritesTheGlobalFra
   for (RotorAxis axis : {RotorAxis::X, RotorAxis::Y}) {
     SCOPED_TRACE(std::string(to_string(axis)));
     const Study st = study(axis);
-    ASSERT_EQ(st.model->rotor_axis(), axis);
+    ASSERT_EQ(st.model->rotor_frame().aligned(), axis);
     // The same model in the rotor frame: the same matrices, the same run.
     const AssembledMatrices a = assemble(*sz.model), b = assemble(*st.model);
     EXPECT_EQ(SparseMatrix(a.stiffness - b.stiffness).norm(), 0.0);
@@ -151,7 +172,7 @@ TEST_F(RotorAxisRun, TheReferenceRotorAlongXOrYRunsAsAlongZAndWritesTheGlobalFra
     const auto supports = last_row(read_text(dir / "out" / "supports.csv"));
     for (int d = 0; d < kDofsPerNode; ++d) {
       const auto kind = static_cast<Dof>(d);
-      const std::string local(dof_name(kind)), global(global_dof_name(axis, kind));
+      const std::string local(dof_name(kind)), global(RotorFrame(axis).dof_name(kind));
       for (int node : {1, 3}) {
         const std::string key = fmt::format("node{}_{}_", node, global);
         const std::string key_z = fmt::format("node{}_{}_", node, local);
@@ -166,10 +187,10 @@ TEST_F(RotorAxisRun, TheReferenceRotorAlongXOrYRunsAsAlongZAndWritesTheGlobalFra
     }
     // A key path names the gravity vector's global components, as the file does.
     EXPECT_DOUBLE_EQ(
-        study_value(st, "gravity.vector[" + std::to_string(global_axis(axis, 1) + 1) + "]"),
+        study_value(st, "gravity.vector[" + std::to_string(global_index(axis, 1) + 1) + "]"),
         -386.088);
     Study edited = st;
-    set_study_value(edited, "gravity.vector[" + std::to_string(global_axis(axis, 2) + 1) + "]",
+    set_study_value(edited, "gravity.vector[" + std::to_string(global_index(axis, 2) + 1) + "]",
                     5.0);
     EXPECT_EQ(edited.loads.gravity.z(), 5.0);  // the rotor frame's z: along the rotor
     // The radial displacement is about the rotor's axis, whichever it is.
@@ -179,7 +200,7 @@ TEST_F(RotorAxisRun, TheReferenceRotorAlongXOrYRunsAsAlongZAndWritesTheGlobalFra
     ASSERT_EQ(tables.size(), tables_z.size());
     for (const auto& [key, numbers] : tables_z) {
       const int global =
-          static_cast<int>(global_dof_kind(axis, static_cast<Dof>(key.second - 1))) + 1;
+          static_cast<int>(*global_dof_kind(axis, static_cast<Dof>(key.second - 1))) + 1;
       ASSERT_TRUE(tables.count({key.first, global})) << key.first << " " << global;
       EXPECT_TRUE(tables.at({key.first, global}) == numbers) << key.first << " " << global;
     }
@@ -250,7 +271,7 @@ TEST(RotorAxis, ABladeReleaseKeepsTheModelsConstraintsAndAxis) {
   const RotorModel released = release_blade(model, release);
   EXPECT_EQ(released.fixed_dofs(), model.fixed_dofs());
   EXPECT_EQ(released.dependent_dofs(), model.dependent_dofs());
-  EXPECT_EQ(released.rotor_axis(), RotorAxis::X);
+  EXPECT_EQ(released.rotor_frame(), RotorFrame(RotorAxis::X));
   EXPECT_FALSE(model.fixed_dofs().empty());
   EXPECT_FALSE(model.dependent_dofs().empty());
 }

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "rubdyn/core/rotor_axis.hpp"
+#include "rubdyn/core/rotor_frame.hpp"
 #include "rubdyn/core/types.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/elements/element.hpp"
@@ -18,7 +18,7 @@
 
 namespace rubdyn {
 
-/// A node's position in the model's rotor frame (core/rotor_axis.hpp), whose z is the rotor axis:
+/// A node's position in the model's rotor frame (core/rotor_frame.hpp), whose z is the rotor axis:
 /// shafts and disks sit on lines parallel to it; the non-rotating structure's nodes may be
 /// anywhere. For a rotor along global z it is the global frame.
 struct Node {
@@ -37,21 +37,21 @@ class RotorModel {
   /// analysis solves for them; any order, each once. `rigid_links`: dependent DOFs that follow
   /// an independent node rigidly (model/rigid_link.hpp); a DOF is dependent in one link at most
   /// and is not fixed; links may chain (an independent node dependent in another link), not
-  /// loop. `rotor_axis`: the global axis the rotor frame's z is (core/rotor_axis.hpp); nodes,
-  /// elements and DOFs are all given in the rotor frame, and only what the model names for
-  /// users (describe_dof) is in the global one. `constraints`: more dependent DOFs, each a
-  /// weighted sum of others (model/linear_constraint.hpp), under the rigid links' rules (one
-  /// owner a dependent DOF, not fixed, no loop).
+  /// loop. `rotor_frame`: the rotor frame, whose z is the rotor axis (core/rotor_frame.hpp); nodes,
+  /// elements and DOFs are all given in it, and only what the model names for users
+  /// (describe_dof) is in the global frame when the rotor frame is aligned. `constraints`: more
+  /// dependent DOFs, each a weighted sum of others (model/linear_constraint.hpp), under the rigid
+  /// links' rules (one owner a dependent DOF, not fixed, no loop).
   RotorModel(std::string name, UnitSystem units, std::vector<Node> nodes,
              std::vector<std::shared_ptr<const Element>> elements, DampingSpec damping,
              std::vector<Spool> spools = {}, std::vector<Index> fixed_dofs = {},
-             std::vector<RigidLink> rigid_links = {}, RotorAxis rotor_axis = RotorAxis::Z,
+             std::vector<RigidLink> rigid_links = {}, RotorFrame rotor_frame = {},
              std::vector<LinearConstraint> constraints = {});
 
   const std::string& name() const { return name_; }
   UnitSystem units() const { return units_; }
-  /// The global axis the rotor runs along: the rotor frame's z.
-  RotorAxis rotor_axis() const { return rotor_axis_; }
+  /// The rotor frame: its z is the rotor axis, and R takes its vectors to the global frame.
+  const RotorFrame& rotor_frame() const { return rotor_frame_; }
   const std::vector<Node>& nodes() const { return nodes_; }
   const std::vector<std::shared_ptr<const Element>>& elements() const { return elements_; }
   const DampingSpec& damping() const { return damping_; }
@@ -80,7 +80,8 @@ class RotorModel {
   Index dof_count() const { return static_cast<Index>(nodes_.size()) * kDofsPerNode; }
   /// Position of node `id` in nodes(); throws ModelError if there is none.
   Index node_index(int id) const;
-  /// "node 3 uy" for global DOF index `dof`, the DOF named in the global frame.
+  /// "node 3 uy" for global DOF index `dof`, named as the rotor frame names it (the global name
+  /// when it is aligned, the primed rotor-frame one when it is skew).
   std::string describe_dof(Index dof) const;
 
  private:
@@ -101,7 +102,7 @@ class RotorModel {
   std::vector<LinearConstraint> constraints_;
   SparseMatrix constraint_map_;
   std::vector<Index> dependent_dofs_;
-  RotorAxis rotor_axis_ = RotorAxis::Z;
+  RotorFrame rotor_frame_;
 };
 
 }  // namespace rubdyn

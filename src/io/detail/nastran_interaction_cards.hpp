@@ -19,10 +19,14 @@ struct InteractionCards {
   std::vector<int> clamped;  ///< the new housing grids, for SPC set 1
 };
 
+/// The CORD2R a deck of a model with a skew rotor axis takes as its rotor frame: every grid's
+/// displacement system (CD), so that its components are the model's DOFs.
+inline constexpr int kRotorFrameSystem = 1;
+
 /// The interactions' cards. `first_element` is the first element id free in the deck (its
 /// RBE2s take the ones before). Throws ModelError naming an interaction NASTRAN's cards cannot
 /// hold as rubdyn runs it (a bladed disk, a contact law, friction or casing a card has no field
-/// for).
+/// for, or an NLRGAP about a skew rotor axis: its plane is a basic one).
 InteractionCards interaction_cards(const RotorModel& model,
                                    const std::vector<InteractionSpec>& interactions,
                                    int first_element);
