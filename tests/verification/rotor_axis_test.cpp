@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <sstream>
 #include <string>
 
@@ -18,6 +19,9 @@
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/io/interface_loads.hpp"
 #include "rubdyn/io/model_reader.hpp"
+#include "rubdyn/io/model_writer.hpp"
+#include "rubdyn/io/nastran_export.hpp"
+#include "rubdyn/io/nastran_import.hpp"
 #include "rubdyn/io/study_reader.hpp"
 #include "rubdyn/io/transient_output.hpp"
 #include "rubdyn/model/assembly.hpp"
@@ -43,16 +47,14 @@ std::string reference_rotor(const RotorFrame& frame) {
   std::string text = read_text(fs::path(RUBDYN_EXAMPLES_DIR) / "reference_rotor/rotor.toml");
   if (frame.aligned() == RotorAxis::Z) return text;
   const std::string key = frame.aligned() ? frame.name() : "";
-  for (std::size_t at = text.find("\nz = "); at != std::string::npos;
-       at = text.find("\nz = ", at + 1)) {
-    if (!key.empty()) {
-      text.replace(at + 1, 1, key);
-      continue;
+  for (std::size_t at = text.find("\nz = "); at != std::string::npos;) {
+    std::string line = key + text.substr(at + 2, text.find('\n', at + 1) - at - 2);
+    if (key.empty()) {
+      const Eigen::Vector3d p = std::stod(line.substr(3)) * frame.axis();
+      line = fmt::format("x = {:.17g}\ny = {:.17g}\nz = {:.17g}", p.x(), p.y(), p.z());
     }
-    const std::size_t end = text.find('\n', at + 1);
-    const Eigen::Vector3d p = std::stod(text.substr(at + 5, end - at - 5)) * frame.axis();
-    text.replace(at + 1, end - at - 1,
-                 fmt::format("x = {:.17g}\ny = {:.17g}\nz = {:.17g}", p.x(), p.y(), p.z()));
+    text.replace(at + 1, text.find('\n', at + 1) - at - 1, line);
+    at = text.find("\nz = ", at + 1 + line.size());
   }
   const Eigen::Vector3d a = frame.axis();
   const std::string axis = key.empty()
@@ -207,6 +209,173 @@ TEST_F(RotorAxisRun, TheReferenceRotorAlongXOrYRunsAsAlongZAndWritesTheGlobalFra
   }
 }
 
+std::string model_error(const std::string& text) {
+  try {
+    read_model_string(text, "bad.toml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// An engine axis as airframe coordinates give it: 3° of toe-in about z, 2° of pitch.
+RotorFrame skew_frame() {
+  const double toe = 3.0 * std::numbers::pi / 180, pitch = 2.0 * std::numbers::pi / 180;
+  return *RotorFrame::along(Eigen::Vector3d(std::cos(pitch) * std::cos(toe),
+                                            std::cos(pitch) * std::sin(toe), std::sin(pitch)));
+}
+
+// The six columns of a node's history or row (rotor frame) in the global frame.
+Eigen::Matrix<double, 1, 6> turned(const RotorFrame& f, const Eigen::Matrix<double, 1, 6>& row) {
+  Eigen::Matrix<double, 1, 6> out;
+  out.head<3>() = (f.rotation() * row.head<3>().transpose()).transpose();
+  out.tail<3>() = (f.rotation() * row.tail<3>().transpose()).transpose();
+  return out;
+}
+
+// The same blade-out with the rotor along a skew axis: every node placed along it from global
+// coordinates, the loads on the rotor frame's primed DOFs, the gravity and gap direction
+// turned. The model in its rotor frame is the z one to round-off (positions pass through the
+// turn and back: 1e-13 of the matrices), so the run is the same to round-off, and each file's
+// global columns are the z run's turned by R.
+TEST_F(RotorAxisRun, TheReferenceRotorAlongASkewAxisRunsAsAlongZTurned) {
+  const RotorFrame frame = skew_frame();
+  ASSERT_TRUE(frame.is_skew());
+  const Study sz = study(RotorAxis::Z);
+  const Study st = study(frame);
+  ASSERT_TRUE(st.model->rotor_frame().is_skew());
+  EXPECT_LE((st.model->rotor_frame().rotation() - frame.rotation()).cwiseAbs().maxCoeff(), 1e-15);
+  const AssembledMatrices a = assemble(*sz.model), b = assemble(*st.model);
+  EXPECT_LE(SparseMatrix(a.stiffness - b.stiffness).norm(), 1e-13 * a.stiffness.norm());
+  EXPECT_LE(SparseMatrix(a.mass - b.mass).norm(), 1e-13 * a.mass.norm());
+  EXPECT_LE(SparseMatrix(a.gyroscopic - b.gyroscopic).norm(), 1e-13 * a.gyroscopic.norm());
+
+  const TransientResult rz = run(sz), rt = run(st);
+  ASSERT_EQ(rz.status, TransientResult::Status::Completed);
+  ASSERT_EQ(rt.status, TransientResult::Status::Completed);
+  ASSERT_EQ(rt.time.size(), rz.time.size());
+  const double peak = rz.probe_displacement[0].cwiseAbs().maxCoeff();
+  ASSERT_GT(peak, 0.05);  // the rub is reached
+  // Round-off of 1e-13 in the matrices, through a run with contact: 1e-8 of the peak.
+  for (std::size_t p = 0; p < rz.probe_displacement.size(); ++p)
+    EXPECT_LE((rt.probe_displacement[p] - rz.probe_displacement[p]).cwiseAbs().maxCoeff(),
+              1e-8 * peak);
+
+  TransientOutputFolder(sz, dir / "out_z").write(rz, {false});
+  TransientOutputFolder(st, dir / "out_skew").write(rt, {false});
+  const auto probes_z = last_row(read_text(dir / "out_z" / "probes.csv"));
+  const auto probes = last_row(read_text(dir / "out_skew" / "probes.csv"));
+  const auto supports_z = last_row(read_text(dir / "out_z" / "supports.csv"));
+  const auto supports = last_row(read_text(dir / "out_skew" / "supports.csv"));
+  const char* names[] = {"ux", "uy", "uz", "rx", "ry", "rz"};
+  const char* loads[] = {"fx", "fy", "fz", "mx", "my", "mz"};
+  for (int node : {1, 3}) {
+    Eigen::Matrix<double, 1, 6> z, t;
+    for (int d = 0; d < 6; ++d) {
+      const std::string key = fmt::format("node{}_{}_{}", node, names[d], d < 3 ? "in" : "rad");
+      z[d] = probes_z.at(key);
+      t[d] = probes.at(key);
+    }
+    EXPECT_LE((t - turned(frame, z)).cwiseAbs().maxCoeff(), 1e-8 * peak) << node;
+  }
+  Eigen::Matrix<double, 1, 6> fz, ft;
+  for (int d = 0; d < 6; ++d) {
+    const std::string key = fmt::format("clamp_{}_{}", loads[d], d < 3 ? "lbf" : "lbf*in");
+    fz[d] = supports_z.at(key);
+    ft[d] = supports.at(key);
+  }
+  EXPECT_LE((ft - turned(frame, fz)).cwiseAbs().maxCoeff(), 1e-7 * fz.cwiseAbs().maxCoeff());
+  EXPECT_NEAR(probes.at("node1_radial_in"), probes_z.at("node1_radial_in"), 1e-8 * peak);
+  // The rotor frame's own names where the columns are its own: the gyroscopic moments, the
+  // all-DOF layout.
+  const std::string interactions = read_text(dir / "out_skew" / "interactions.csv");
+  EXPECT_NE(interactions.find("casing_gyro_mx'_lbf*in"), std::string::npos);
+  // interface_loads.bdf: the clamp's load on all six global components.
+  const auto tables = interface_tables(interface_loads_bulk(st, rt));
+  for (int c = 1; c <= 6; ++c) EXPECT_TRUE(tables.count({6, c})) << c;
+
+  // The gravity key path names the global components; a set one stays global.
+  EXPECT_NEAR(study_value(st, "gravity.vector[2]"),
+              -386.088 * frame.rotation()(1, 1) + 0.0 * frame.rotation()(1, 0), 1e-12 * 386.088);
+  Study edited = st;
+  set_study_value(edited, "gravity.vector[3]", 5.0);
+  EXPECT_NEAR(frame.to_global(edited.loads.gravity).z(), 5.0, 1e-12);
+  EXPECT_NEAR(study_value(edited, "gravity.vector[3]"), 5.0, 1e-12);
+
+  // Modes at speed: the same frequencies and whirls. The matrices agree to 1e-13 of their norm,
+  // which the clamp's rigid springs set (1e4 to 1e5 times the shaft's): 1e-8 of a frequency.
+  ModalOptions o;
+  o.count = 8;
+  const ModalResult mz = ModalSolver(build_linear_system(*sz.model), o).solve(314.159);
+  const ModalResult mt = ModalSolver(build_linear_system(*st.model), o).solve(314.159);
+  ASSERT_EQ(mt.modes.size(), mz.modes.size());
+  for (std::size_t k = 0; k < mz.modes.size(); ++k) {
+    EXPECT_NEAR(mt.modes[k].natural_frequency, mz.modes[k].natural_frequency,
+                1e-8 * mz.modes[k].natural_frequency);
+    EXPECT_EQ(mt.modes[k].whirl, mz.modes[k].whirl) << k;
+  }
+}
+
+// A skew model's fixed DOFs are the rotor frame's, primed or as a whole global triplet. Its deck
+// gives every grid the rotor frame as CD, and reads back as the same matrices in the global
+// frame, B K Bᵀ, and the same modes. (Its TOML is checked with a skew deck's: the writer writes
+// imported models.)
+TEST(RotorAxis, ASkewModelExportsInItsFrame) {
+  const RotorFrame frame = skew_frame();
+  std::string text = reference_rotor(frame);
+  text += "\n[[fixed]]\nnodes = [6]\ndofs = [\"uz'\", \"rz'\"]\n";
+  text += "\n[[fixed]]\nnodes = [5]\ndofs = [\"ux\", \"uy\", \"uz\"]\n";  // a whole triplet
+  const RotorModel model = read_model_string(text, "skew.toml");
+  EXPECT_EQ(model.describe_dof(global_dof(5, Dof::Uz)), "node 6 uz'");
+  EXPECT_TRUE(model.is_fixed(global_dof(5, Dof::Uz)) && model.is_fixed(global_dof(5, Dof::Rz)));
+  for (Dof d : {Dof::Ux, Dof::Uy, Dof::Uz}) EXPECT_TRUE(model.is_fixed(global_dof(4, d)));
+  const std::string bdf = model_to_bulk_data(model);
+  EXPECT_NE(bdf.find("CORD2R*"), std::string::npos) << bdf.substr(0, 2000);
+  const NastranImport deck = import_nastran_string(bdf, "skew.bdf", UnitSystem::InLbfS);
+  EXPECT_EQ(deck.model.rotor_frame(), RotorFrame(RotorAxis::Z));  // no rotor cards: global DOFs
+  const SparseMatrix turn = node_rotations(frame, model.dof_count() / kDofsPerNode);
+  const LinearRotorSystem sys = build_linear_system(model);
+  const SparseMatrix k_global = turn * sys.stiffness_at(0.0) * SparseMatrix(turn.transpose());
+  const AssembledMatrices md = assemble(deck.model);
+  // A large field holds 13 digits, of the DMIG's entries and of the CORD2R's directions: 1e-11.
+  EXPECT_LE(SparseMatrix(md.stiffness - k_global).norm(), 1e-11 * k_global.norm());
+  // The SPCs on the grids' CD components: node 5's whole triplet is held in any frame; node 6's
+  // uz' and rz' are skew to the deck's global DOFs, so they are held as constraints n·u = 0.
+  for (Dof d : {Dof::Ux, Dof::Uy, Dof::Uz}) EXPECT_TRUE(deck.model.is_fixed(global_dof(4, d)));
+  const auto& dependent = deck.model.dependent_dofs();
+  EXPECT_EQ(std::count_if(dependent.begin(), dependent.end(),
+                          [](Index d) { return d / kDofsPerNode == 5; }),
+            2);
+  // So the deck's modes (at rest: its DMIG is the model at rest) are the model's, to 1e-8 as
+  // above (the rigid clamp sets the matrices' norm).
+  ModalOptions o;
+  o.count = 6;
+  const ModalResult ours = ModalSolver(sys, o).solve(0.0);
+  const ModalResult theirs = ModalSolver(build_linear_system(deck.model), o).solve(0.0);
+  ASSERT_EQ(theirs.modes.size(), ours.modes.size());
+  for (std::size_t k = 0; k < ours.modes.size(); ++k)
+    EXPECT_NEAR(theirs.modes[k].natural_frequency, ours.modes[k].natural_frequency,
+                1e-8 * ours.modes[k].natural_frequency);
+}
+
+// In a skew model a global DOF alone is no DOF: an error that names the rotor frame's.
+TEST(RotorAxis, ASkewModelsGlobalDofAloneIsAnErrorNamingThePrimedOnes) {
+  std::string text = reference_rotor(skew_frame());
+  const std::string fixed = text + "\n[[fixed]]\nnodes = [6]\ndofs = [\"ux\"]\n";
+  EXPECT_NE(model_error(fixed).find("'ux' is a global DOF, and the rotor axis"), std::string::npos)
+      << model_error(fixed);
+  EXPECT_NE(model_error(fixed).find("ux', uy', uz', rx', ry' or rz'"), std::string::npos);
+  std::string zero = text;
+  const std::size_t axis = zero.find("rotor_axis = [");
+  zero.replace(axis, zero.find('\n', axis) - axis, "rotor_axis = [0.0, 0.0, 0.0]");
+  EXPECT_NE(model_error(zero).find("rotor_axis"), std::string::npos) << model_error(zero);
+  std::string nowhere = text;
+  const std::size_t node = nowhere.find("[[node]]\nid = 1\n") + 16;
+  nowhere.erase(node, nowhere.find("[[node]]", node) - node);
+  EXPECT_NE(model_error(nowhere).find("missing 'x, y or z'"), std::string::npos)
+      << model_error(nowhere);
+}
+
 TEST(RotorAxis, TheModelsModesAlongXOrYAreThoseAlongZ) {
   const RotorModel z = read_model_string(reference_rotor(RotorAxis::Z), "z.toml");
   ModalOptions o;
@@ -221,15 +390,6 @@ TEST(RotorAxis, TheModelsModesAlongXOrYAreThoseAlongZ) {
       EXPECT_EQ(mt.modes[k].whirl, mz.modes[k].whirl);
     }
   }
-}
-
-std::string model_error(const std::string& text) {
-  try {
-    read_model_string(text, "bad.toml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
 }
 
 TEST(RotorAxis, BadAxesAndMissingCoordinatesAreErrorsAtTheirKeys) {
