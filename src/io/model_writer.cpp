@@ -256,13 +256,26 @@ class Writer {
     if (const auto& fuse = e.fuse())
       out_ += fmt::format("fuse_load = {}\nfuse_residual = {}\nfuse_time = {}\n",
                           number(fuse->load), number(fuse->residual), number(fuse->time));
+    // Turned into a skew rotor frame, a spring keeps round-off on couplings it does not have
+    // (a CBUSH along the rotor axis: 1e-16 of its stiffness between uz' and ux'): below 1e-13
+    // of its largest coefficient they are dropped, as no key holds them.
+    double largest_k = c.stiffness.cwiseAbs().maxCoeff(),
+           largest_c = c.damping.cwiseAbs().maxCoeff();
+    for (const SupportCoefficients& set : table.coefficients) {
+      largest_k = std::max(largest_k, set.stiffness.cwiseAbs().maxCoeff());
+      largest_c = std::max(largest_c, set.damping.cwiseAbs().maxCoeff());
+    }
+    const double round_off = frame_.is_skew() ? 1e-13 : 0.0;
+    const auto held = [&](const Eigen::Matrix<double, 6, 6>& k,
+                          const Eigen::Matrix<double, 6, 6>& d, int i, int j) {
+      return std::abs(k(i, j)) > round_off * largest_k || std::abs(d(i, j)) > round_off * largest_c;
+    };
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j)
-        if (covered(i, j) == 0 && (c.stiffness(i, j) != 0.0 || c.damping(i, j) != 0.0 ||
+        if (covered(i, j) == 0 && (held(c.stiffness, c.damping, i, j) ||
                                    std::any_of(table.coefficients.begin(), table.coefficients.end(),
                                                [&](const SupportCoefficients& set) {
-                                                 return set.stiffness(i, j) != 0.0 ||
-                                                        set.damping(i, j) != 0.0;
+                                                 return held(set.stiffness, set.damping, i, j);
                                                })))
           throw ModelError(
               fmt::format("support at node {}: its coefficient ({}, {}) has no [[support]] key",

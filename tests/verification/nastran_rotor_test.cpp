@@ -2,10 +2,16 @@
 // the polar inertia its CONM2s and beams hold. Checked against the closed form of a disk's tilt
 // whirl on rotational springs, and against the same rotor as a TOML model of rigid disks.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <Eigen/Geometry>
 
 #include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
 #include <string>
 
 #include "rubdyn/analysis/linear_system.hpp"
@@ -390,6 +396,159 @@ TEST(DeckRotor, ARotorAlongXOrYIsTheRotorAlongZTurned) {
     const Node& n5 = exported.model.nodes()[static_cast<std::size_t>(exported.model.node_index(5))];
     EXPECT_NEAR(axis == RotorAxis::X ? n5.x : n5.y, 1.0, 1e-12);
   }
+}
+
+// A rectangular system whose z is an engine axis as airframe coordinates give it (3° of toe-in,
+// 2° of pitch), away from the origin, its x turned about z away from any rule's choice: the
+// columns of `axes` its x, y, z in the basic system.
+struct EngineSystem {
+  Eigen::Vector3d origin{0.3, -0.2, 0.1};
+  Eigen::Matrix3d axes;
+  EngineSystem() {
+    const double toe = 3.0 * std::numbers::pi / 180, pitch = 2.0 * std::numbers::pi / 180;
+    const Eigen::Vector3d z(std::cos(pitch) * std::cos(toe), std::cos(pitch) * std::sin(toe),
+                            std::sin(pitch));
+    const Eigen::Vector3d c(0.2, 0.9, 0.3);  // in its xz-plane
+    const Eigen::Vector3d x = (c - c.dot(z) * z).normalized();
+    axes.col(0) = x;
+    axes.col(1) = z.cross(x);
+    axes.col(2) = z;
+  }
+  // CORD2R 1: A (origin), B (on z), C (in the xz-plane).
+  std::string card() const {
+    const Eigen::Vector3d b = origin + axes.col(2), c = origin + axes.col(0);
+    return fmt::format(
+        "CORD2R,1,,{:.15g},{:.15g},{:.15g},{:.15g},{:.15g},{:.15g}\n,{:.15g},{:.15g},{:.15g}\n",
+        origin.x(), origin.y(), origin.z(), b.x(), b.y(), b.z(), c.x(), c.y(), c.z());
+  }
+};
+
+// The rotor of turned_rotor written in that system: every grid placed (CP) and displaced (CD) in
+// it, the CONM2s', the CBUSHes' and the loads' CID it, the CBAR's vector in GA's CD. The deck is
+// the z deck, word for word in the system's coordinates.
+std::string skew_rotor(bool dmig = true) {
+  std::string deck = turned_rotor(RotorAxis::Z, dmig);
+  const auto swap = [&](const std::string& from, const std::string& to) {
+    for (std::size_t at = deck.find(from); at != std::string::npos;
+         at = deck.find(from, at + to.size()))
+      deck.replace(at, from.size(), to);
+  };
+  for (int g = 1; g <= 6; ++g) {
+    const std::string head = fmt::format("GRID,{},,", g);
+    const std::size_t at = deck.find(head), end = deck.find('\n', at);
+    deck.replace(
+        at, end - at,
+        fmt::format("GRID,{},1,{},1", g, deck.substr(at + head.size(), end - at - head.size())));
+  }
+  swap("CONM2,21,3,,", "CONM2,21,3,1,");
+  swap("CONM2,22,6,,", "CONM2,22,6,1,");
+  swap(",,,,,0\n", ",,,,,1\n");
+  swap("FORCE,7,3,,", "FORCE,7,3,1,");
+  swap("MOMENT,7,4,,", "MOMENT,7,4,1,");
+  swap("BEGIN BULK\n", "BEGIN BULK\n" + EngineSystem().card());
+  return deck;
+}
+
+// The same rotor with its spin axis skew to the basic axes: the model is made in a skew rotor
+// frame F (z' the spin axis, x' by the frame's rule), so it is the z deck's rotor in the deck's
+// system turned about the spin axis by S = Cᵀ F: its matrices are Sᵀ M S node by node (to the
+// 15 digits of the CORD2R), its modes and whirls the same, its deflection Sᵀ q. Its names are
+// primed, its TOML gives the axis as a direction and reads back, and its deck exports.
+TEST(DeckRotor, ARotorAlongASkewAxisIsTheRotorInItsSystem) {
+  const NastranImport z =
+      import_nastran_string(turned_rotor(RotorAxis::Z), "z.bdf", UnitSystem::SI);
+  const NastranImport t = import_nastran_string(skew_rotor(), "skew.bdf", UnitSystem::SI);
+  const RotorFrame& f = t.model.rotor_frame();
+  ASSERT_TRUE(f.is_skew());
+  const EngineSystem c;
+  EXPECT_LE((f.axis() - c.axes.col(2)).norm(), 1e-12);
+  EXPECT_TRUE(std::any_of(t.notes.begin(), t.notes.end(), [](const std::string& n) {
+    return n.find("skew to the basic axes") != std::string::npos;
+  }));
+  const Eigen::Matrix3d s3 = c.axes.transpose() * f.rotation();
+  EXPECT_LE(std::abs(s3(2, 2) - 1.0), 1e-12);  // a turn about the spin axis
+  Eigen::Matrix<double, 6, 6> s6 = Eigen::Matrix<double, 6, 6>::Zero();
+  s6.topLeftCorner<3, 3>() = s3;
+  s6.bottomRightCorner<3, 3>() = s3;
+  std::vector<Eigen::Triplet<double>> entries;
+  for (Index n = 0; n < 6; ++n)
+    for (Index r = 0; r < 6; ++r)
+      for (Index k = 0; k < 6; ++k)
+        if (s6(r, k) != 0.0) entries.emplace_back(6 * n + r, 6 * n + k, s6(r, k));
+  SparseMatrix turn(36, 36);
+  turn.setFromTriplets(entries.begin(), entries.end());
+  const SparseMatrix turn_t = turn.transpose();
+  const AssembledMatrices mz = assemble(z.model), mt = assemble(t.model);
+  const auto expect_turned = [&](const SparseMatrix& a, const SparseMatrix& b, const char* what) {
+    const SparseMatrix expected = turn_t * a * turn;
+    EXPECT_LE(SparseMatrix(b - expected).norm(), 1e-12 * expected.norm()) << what;
+  };
+  expect_turned(mz.mass, mt.mass, "M");
+  expect_turned(mz.stiffness, mt.stiffness, "K");
+  expect_turned(mz.gyroscopic, mt.gyroscopic, "G");
+  EXPECT_EQ(t.model.fixed_dofs(), z.model.fixed_dofs());  // uz', rz' of grid 1: along the axis
+  EXPECT_EQ(t.model.dependent_dofs(), z.model.dependent_dofs());
+
+  const double speed = 1500.0;  // rad/s
+  ModalOptions o;
+  o.count = 14;
+  const ModalResult modes_z = ModalSolver(build_linear_system(z.model), o).solve(speed);
+  const ModalResult modes_t = ModalSolver(build_linear_system(t.model), o).solve(speed);
+  // The matrices agree to 1e-12 of their norm, which the stiff CBUSH (2e7 N/m) sets: the
+  // softest modes' frequencies to 1e-8.
+  ASSERT_EQ(modes_t.modes.size(), modes_z.modes.size());
+  for (std::size_t k = 0; k < modes_z.modes.size(); ++k) {
+    EXPECT_NEAR(modes_t.modes[k].natural_frequency, modes_z.modes[k].natural_frequency,
+                1e-8 * modes_z.modes[k].natural_frequency);
+    EXPECT_EQ(modes_t.modes[k].whirl, modes_z.modes[k].whirl) << k;
+  }
+  LoadSet loads_z, loads_t;
+  loads_z.constant = z.load_sets.at(7);
+  loads_t.constant = t.load_sets.at(7);
+  const Vector qz = static_deflection(z.model, loads_z), qt = static_deflection(t.model, loads_t);
+  const double q_scale = qz.cwiseAbs().maxCoeff();
+  EXPECT_LE((qt - turn_t * qz).cwiseAbs().maxCoeff(), 1e-9 * q_scale);
+
+  // Names: primed in the rotor frame; the static CSV's displacements global: C q_z at node 5.
+  EXPECT_EQ(t.model.describe_dof(global_dof(2, Dof::Uz)), "node 3 uz'");
+  const std::string csv = static_csv(t.model, qt);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "node,z'_m,ux_m,uy_m,uz_m,rx_rad,ry_rad,rz_rad,x'_m,y'_m");
+  const std::string row5 = csv.substr(csv.find("\n5,") + 1);
+  std::vector<double> values;
+  for (std::size_t at = row5.find(',') + 1; values.size() < 7; at = row5.find(',', at) + 1)
+    values.push_back(std::stod(row5.substr(at)));
+  const Eigen::Vector3d u5 = c.axes * qz.segment<3>(global_dof(4, Dof::Ux));
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(values[1 + k], u5[k], 1e-8 * q_scale) << k;
+
+  // The TOML: the axis as a direction, the DOFs primed, the skew CELAS2 a [[superelement]] on
+  // global components beside it; it reads back.
+  const RotorModel plain =
+      import_nastran_string(skew_rotor(false), "skew.bdf", UnitSystem::SI).model;
+  const ModelText text = model_to_toml_files(plain, "skew.bdf", "skew.dmig.bdf");
+  EXPECT_NE(text.toml.find("rotor_axis = ["), std::string::npos) << text.toml;
+  EXPECT_NE(text.toml.find("\"uz'\""), std::string::npos) << text.toml;
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("rubdyn-skew-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "skew.dmig.bdf") << text.matrices;
+  std::ofstream(dir / "skew.toml") << text.toml;
+  const RotorModel back = read_model_file((dir / "skew.toml").string());
+  std::filesystem::remove_all(dir);
+  EXPECT_LE((back.rotor_frame().rotation() - f.rotation()).cwiseAbs().maxCoeff(), 1e-15);
+  const AssembledMatrices mp = assemble(plain), mb = assemble(back);
+  EXPECT_LE(SparseMatrix(mb.mass - mp.mass).norm(), 1e-12 * mp.mass.norm());
+  EXPECT_LE(SparseMatrix(mb.stiffness - mp.stiffness).norm(), 1e-12 * mp.stiffness.norm());
+  EXPECT_LE(SparseMatrix(mb.gyroscopic - mp.gyroscopic).norm(), 1e-12 * mp.gyroscopic.norm());
+  EXPECT_EQ(back.fixed_dofs(), plain.fixed_dofs());
+  EXPECT_EQ(back.dependent_dofs(), plain.dependent_dofs());
+
+  // The export: every grid's CD the rotor frame, so its SPC1 holds the frame's 3 and 6.
+  const std::string bdf = model_to_bulk_data(t.model);
+  EXPECT_NE(bdf.find("SPC1,1,36,1\n"), std::string::npos) << bdf.substr(0, 1500);
+  const NastranImport exported = import_nastran_string(bdf, "exported.bdf", UnitSystem::SI);
+  const Node& n5 = exported.model.nodes()[static_cast<std::size_t>(exported.model.node_index(5))];
+  EXPECT_LE((Eigen::Vector3d(n5.x, n5.y, n5.z) - (c.origin + c.axes.col(2))).norm(), 1e-12);
 }
 
 }  // namespace
