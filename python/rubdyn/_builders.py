@@ -30,12 +30,22 @@ class ModelBuilder:
         model = b.build()
 
     units: "SI" (m, N, kg, s) or "in-lbf-s" (in, lbf, lbf·s²/in, s). rotor_axis: the global
-    axis the rotor runs along, "x", "y" or "z" (the default); node positions are along it, and
-    DOF names, loads and results are global (docs/input.md §2.22).
+    axis the rotor runs along, "x", "y" or "z" (the default), or a global direction [x, y, z]
+    (a skew axis, whose DOFs are named ux' ... rz'); node positions are along it, and loads and
+    results are global (docs/input.md §2.22).
     """
 
     def __init__(self, name="rotor", units="SI", rotor_axis=None):
-        self._axis = rotor_axis or "z"
+        if rotor_axis is None or isinstance(rotor_axis, str):
+            self._axis = rotor_axis or "z"
+        else:
+            direction = [float(v) for v in rotor_axis]
+            length = sum(v * v for v in direction) ** 0.5
+            if len(direction) != 3 or not length > 0:
+                raise ValueError(f"rotor_axis: expected \"x\", \"y\", \"z\" or a non-zero "
+                                 f"direction [x, y, z], got {rotor_axis!r}")
+            self._axis = [v / length for v in direction]
+            rotor_axis = direction
         self._document = _table(name=name, rotor_axis=rotor_axis)
         self._document.update({"units": {"system": units}, "material": [], "node": [],
                                "spool": [], "shaft": [], "disk": [], "point_mass": [],
@@ -51,7 +61,11 @@ class ModelBuilder:
     def node(self, id, z):
         """A node on the rotor axis: id (a whole number) at axial position z (length), the
         coordinate along the rotor axis."""
-        self._document["node"].append({"id": id, self._axis: z})
+        if isinstance(self._axis, str):
+            self._document["node"].append({"id": id, self._axis: z})
+        else:  # z along the skew axis
+            x, y, w = (a * z for a in self._axis)
+            self._document["node"].append({"id": id, "x": x, "y": y, "z": w})
         return self
 
     def nodes(self, ids, z):

@@ -46,11 +46,18 @@ def plot_campbell(self, ax=None):
 
 
 def _lateral(model):
-    """The global names and columns of the rotor's two lateral axes, and its axis's name: for a
-    rotor along z ("x", "y"), (0, 1), "z"; along x ("y", "z"), (1, 2), "x"."""
+    """The names of the rotor's two lateral axes, a function taking an array of global columns
+    (ux, uy, uz, ... or fx, fy, fz, ...) to its two components in the rotor's lateral plane, and
+    the axis's name: for a rotor along z ("x", "y"), columns 0 and 1, "z"; along x ("y", "z"),
+    columns 1 and 2, "x"; along a skew axis ("x'", "y'"), the projections on the rotor frame's
+    x' and y', "z'"."""
     axis = model.rotor_axis
-    names = {"z": ("x", "y"), "x": ("y", "z"), "y": ("z", "x")}[axis]
-    return names, tuple("xyz".index(a) for a in names), axis
+    if axis in ("x", "y", "z"):
+        names = {"z": ("x", "y"), "x": ("y", "z"), "y": ("z", "x")}[axis]
+        columns = ["xyz".index(a) for a in names]
+        return names, lambda a: np.asarray(a)[:, columns], axis
+    r = np.asarray(model.rotor_frame)
+    return ("x'", "y'"), lambda a: np.asarray(a)[:, :3] @ r[:, :2], "z'"
 
 
 def plot_modes(self, mode=0, ax=None):
@@ -81,10 +88,10 @@ def plot_unbalance(self, node=None, kind="bode"):
     orbit = self.orbit(node)
     unit = self.model.unit_names["length"]
     rpm = self.rpm
-    (gx, gy), (cx, _), _ = _lateral(self.model)
+    (gx, gy), lateral, _ = _lateral(self.model)
     if kind == "polar":
         fig, ax = plt.subplots()
-        x = self.amplitude(node)[:, cx] * np.exp(-1j * self.reference_angle)
+        x = lateral(self.amplitude(node))[:, 0] * np.exp(-1j * self.reference_angle)
         ax.plot(x.real, x.imag, "-")
         ax.set_aspect("equal")
         ax.set_xlabel(f"Re u{gx} ({unit})")
@@ -136,7 +143,7 @@ def plot_static(self, component="uy", ax=None):
     order = np.argsort(z)
     ax.plot(z[order], self.displacement[order, index], "-o")
     unit = self.model.unit_names["length"]
-    ax.set_xlabel(f"{self.model.rotor_axis} ({unit})")
+    ax.set_xlabel(f"{_lateral(self.model)[2]} ({unit})")
     ax.set_ylabel(f"{component} ({unit if index < 3 else 'rad'})")
     ax.set_title(f"static deflection: {self.model.name}")
     ax.grid(True)
@@ -154,16 +161,16 @@ def plot_transient(self, kind="displacement", nodes=None, ax=None):
     length, force = model.unit_names["length"], model.unit_names["force"]
     t = self.time
     nodes = self.probes if nodes is None else nodes
-    (gx, gy), (cx, cy), _ = _lateral(model)  # the global columns of the lateral plane
+    (gx, gy), lateral, _ = _lateral(model)  # the lateral plane's components of global columns
     if kind == "displacement":
         for n in nodes:
-            p = self.probe(n)
-            ax.plot(t, np.hypot(p[:, cx], p[:, cy]), label=f"node {n}")
+            p = lateral(self.probe(n))
+            ax.plot(t, np.hypot(p[:, 0], p[:, 1]), label=f"node {n}")
         ax.set_ylabel(f"radial displacement ({length})")
     elif kind == "orbit":
         for n in nodes:
-            p = self.probe(n)
-            ax.plot(p[:, cx], p[:, cy], linewidth=0.6, label=f"node {n}")
+            p = lateral(self.probe(n))
+            ax.plot(p[:, 0], p[:, 1], linewidth=0.6, label=f"node {n}")
         for name, h in self.interactions.items():
             c = h.clearance  # in the rotor frame's x, y: the lateral plane's
             if len(c):
@@ -176,11 +183,13 @@ def plot_transient(self, kind="displacement", nodes=None, ax=None):
         ax.set_ylabel("speed (rpm)")
     elif kind == "contact":
         for name, h in self.interactions.items():
-            ax.plot(t, np.hypot(h.load[:, cx], h.load[:, cy]), label=name)
+            f = lateral(h.load)
+            ax.plot(t, np.hypot(f[:, 0], f[:, 1]), label=name)
         ax.set_ylabel(f"in-plane contact force ({force})")
     elif kind == "supports":
         for name, load in self.supports.items():
-            ax.plot(t, np.hypot(load[:, cx], load[:, cy]), label=name)
+            f = lateral(load)
+            ax.plot(t, np.hypot(f[:, 0], f[:, 1]), label=name)
         ax.set_ylabel(f"radial support force ({force})")
     else:
         raise ValueError(f'kind: expected "displacement", "orbit", "speed", "contact" or '

@@ -438,3 +438,50 @@ def test_a_rotor_along_x_is_the_rotor_along_z_named_in_the_global_frame():
     for mz, mx in zip(modes_z.modes, modes_x.modes):
         assert mz.natural_frequency == mx.natural_frequency
         assert mz.whirl == mx.whirl
+
+
+def test_a_rotor_along_a_skew_axis_is_the_rotor_along_z_turned():
+    # An engine axis as airframe coordinates give it: 3 deg of toe-in, 2 deg of pitch.
+    toe, pitch = np.deg2rad(3.0), np.deg2rad(2.0)
+    axis = [np.cos(pitch) * np.cos(toe), np.cos(pitch) * np.sin(toe), np.sin(pitch)]
+    along_z, skew = reference_rotor_in_code(), reference_rotor_in_code(axis)
+    assert skew.rotor_axis.startswith("[")
+    r = np.asarray(skew.rotor_frame)
+    assert np.allclose(r.T @ r, np.eye(3), atol=1e-15)
+    assert np.allclose(r[:, 2], axis, atol=1e-15)
+    assert skew.dof_names == ["ux'", "uy'", "uz'", "rx'", "ry'", "rz'"]
+    assert skew.describe_dof(2) == "node 1 uz'"
+    # The same model in its rotor frame to round-off: the nodes pass through the turn and back.
+    a, b = along_z.matrices(), skew.matrices()
+    for name in ("M", "K", "G"):
+        assert np.abs(a[name] - b[name]).max() <= 1e-13 * np.abs(a[name]).max(), name
+    # A load on a primed DOF and gravity given globally: the deflection is the z one turned.
+    g = along_z.standard_gravity
+    gravity_rotor = np.array([0.0, -g, 0.0])  # the rotor frame's -y, given globally
+    sz = rubdyn.static(along_z, gravity=tuple(gravity_rotor), loads=[(1, "uy", 100.0)])
+    ss = rubdyn.static(skew, gravity=tuple(r @ gravity_rotor), loads=[(1, "uy'", 100.0)])
+    dz, ds = sz.displacement, ss.displacement
+    turned = np.hstack([dz[:, :3] @ r.T, dz[:, 3:] @ r.T])  # global = R · rotor frame
+    assert np.abs(ds - turned).max() <= 1e-9 * np.abs(dz).max()
+    with pytest.raises(rubdyn.InputError, match="rotor axis is skew"):
+        rubdyn.static(skew, gravity=(0.0, 0.0, 0.0), loads=[(1, "uy", 100.0)])
+    # At rest the dense eigenvalues of M⁻¹K are the same to 1e-10 (round-off of 1e-13 in K, whose
+    # norm the clamp's rigid springs set).
+    wz = np.sort(np.linalg.eigvals(np.linalg.solve(a["M"], a["K"])).real)
+    ws = np.sort(np.linalg.eigvals(np.linalg.solve(b["M"], b["K"])).real)
+    assert np.abs(ws - wz).max() <= 1e-10 * np.abs(wz).max()
+    # At speed, the same whirls; the frequencies to 1e-7, the modal solver's convergence on its
+    # highest modes (2e-8 against a dense solve, along z alone).
+    modes_z, modes_s = rubdyn.modes(along_z, 3000.0), rubdyn.modes(skew, 3000.0)
+    assert len(modes_z.modes) == len(modes_s.modes) > 0
+    for mz, ms in zip(modes_z.modes, modes_s.modes):
+        assert abs(mz.natural_frequency - ms.natural_frequency) <= 1e-7 * mz.natural_frequency
+        assert mz.whirl == ms.whirl
+    with pytest.raises(ValueError, match="rotor_axis"):
+        rubdyn.ModelBuilder("bad", rotor_axis=[0.0, 0.0, 0.0])
+    # The pictures draw the lateral plane: the global columns projected on the frame's x', y'.
+    from rubdyn._plotting import _lateral
+    names, lateral, along = _lateral(skew)
+    assert names == ("x'", "y'") and along == "z'"
+    row = np.hstack([r[:, 0] * 2.0 + r[:, 2] * 5.0, np.zeros(3)])[None, :]
+    assert np.allclose(lateral(row), [[2.0, 0.0]], atol=1e-14)
