@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -245,6 +246,40 @@ TEST_F(Cli, StaticDeflectionUnderGravity) {
   EXPECT_EQ(run("static " + rotor + " --load 9,uy,1 -o " + dir.string()).status, 2);
   EXPECT_EQ(run("static " + rotor + " --load 2x,uy,1 -o " + dir.string()).status, 2);
   EXPECT_EQ(run("static " + rotor + " --load 1,uy,10 -o " + dir.string()).status, 0);
+}
+
+// A rotor along a skew axis (an engine with toe-in in airframe coordinates): `check` says its
+// DOFs are the rotor frame's, `static` writes global displacements beside the primed position
+// along the rotor, takes a primed DOF and refuses a global one.
+TEST_F(Cli, ASkewRotorNamesItsDofsPrimed) {
+  std::string model =
+      "name = \"skew\"\nrotor_axis = [0.996, 0.0872, 0.0]\n[units]\nsystem = \"in-lbf-s\"\n"
+      "[[material]]\nname = \"steel\"\nE = 30.0e6\nnu = 0.3\nrho_lbm_per_in3 = 0.283\n";
+  for (int n = 0; n < 3; ++n)  // 10 in apart along the unit axis
+    model += "[[node]]\nid = " + std::to_string(n + 1) +
+             "\nx = " + std::to_string(10.0 * n * 0.996 / std::hypot(0.996, 0.0872)) +
+             "\ny = " + std::to_string(10.0 * n * 0.0872 / std::hypot(0.996, 0.0872)) + "\n";
+  model +=
+      "[[shaft]]\nnodes = [1, 2, 3]\nmaterial = \"steel\"\nouter_diameter = 2.0\n"
+      "[[disk]]\nnode = 3\nmass = 0.1\npolar_inertia = 1.0\ndiametral_inertia = 0.5\n"
+      "[[support]]\nnode = 1\nname = \"clamp\"\nkxx = 1.0e9\nkyy = 1.0e9\nkzz = 1.0e9\n"
+      "krx = 1.0e10\nkry = 1.0e10\nkrz = 1.0e10\n[damping]\nmodel = \"none\"\n";
+  std::ofstream(dir / "skew.toml") << model;
+  const std::string path = (dir / "skew.toml").string();
+  const Outcome check = run("check " + path);
+  ASSERT_EQ(check.status, 0) << check.output;
+  EXPECT_NE(check.output.find("skew to the global axes: its DOFs are the rotor frame's"),
+            std::string::npos)
+      << check.output;
+  const Outcome loaded = run("static " + path + " --load \"3,uy',100\" -o " + dir.string());
+  ASSERT_EQ(loaded.status, 0) << loaded.output;
+  EXPECT_NE(read_text(dir / "static.csv")
+                .find("node,z'_in,ux_in,uy_in,uz_in,rx_rad,ry_rad,"
+                      "rz_rad,x'_in,y'_in"),
+            std::string::npos);
+  const Outcome global = run("static " + path + " --load 3,uy,100 -o " + dir.string());
+  EXPECT_EQ(global.status, 2);
+  EXPECT_NE(global.output.find("its rotor axis is skew"), std::string::npos) << global.output;
 }
 
 // `export` writes a model as a deck whose modes at rest are the rotor's at the speed given; it
