@@ -806,8 +806,11 @@ class Importer {
     if (c.blank(8) && (!c.blank(5) || !c.blank(6) || !c.blank(7)))
       c.fail(5, "GO/X1",
              "an orientation by GO or X1-X3 is not supported: give the element axes as CID");
-    // The element axes: those of system CID (rectangular; blank: the basic system).
-    const Frame& axes = rectangular(frame(c.integer(8, "CID", 0), c, 8), c, 8);
+    // The element axes: those of system CID (blank: the basic system); a cylindrical or
+    // spherical system's at GA (its e_R, e_θ, e_z or e_R, e_θ, e_φ there), as CBUSH's
+    // definition locates them.
+    const Eigen::Matrix3d axes =
+        axes_at(frame(c.integer(8, "CID", 0), c, 8), xa, c, 8, "CID", "grid GA");
     SupportCoefficients k;
     for (std::size_t group = 0; 8 * group + 2 <= p.size(); ++group) {
       const std::size_t f = 8 * group + 2;
@@ -827,8 +830,8 @@ class Importer {
     }
     // K and B are given on the element axes: K_basic = Rᵀ K R, R = diag(A, A), A's rows the axes.
     Eigen::Matrix<double, 6, 6> r = Eigen::Matrix<double, 6, 6>::Zero();
-    r.topLeftCorner<3, 3>() = axes.axes;
-    r.bottomRightCorner<3, 3>() = axes.axes;
+    r.topLeftCorner<3, 3>() = axes;
+    r.bottomRightCorner<3, 3>() = axes;
     k.stiffness = r.transpose() * k.stiffness * r;
     k.damping = r.transpose() * k.damping * r;
     const std::string name = fmt::format("CBUSH_{}", c.text(1));  // a support name: no spaces

@@ -188,6 +188,56 @@ TEST(GridDisplacementSystem, CylindricalAndSphericalSystemsGiveTheGridsDirection
       << on_axis;
 }
 
+// A grounded CBUSH whose CID is cylindrical or spherical takes the system's directions at GA, as
+// CBUSH's definition locates a curvilinear CID (OptiStruct's CBUSH remarks): its K1, K2, K3
+// along e_R, e_θ and e_z (or e_φ) there, found by projection as above, so that the mass on it
+// vibrates at √(k_i/m) along each.
+TEST(GridDisplacementSystem, ACbushInACylindricalOrSphericalSystemActsAlongItsDirectionsAtGa) {
+  const std::string systems =
+      "CORD2C,8,,1.,0.,2.,1.,1.,3.\n,2.,0.,2.\nCORD2S,9,,1.,0.,2.,1.,1.,3.\n,2.,0.,2.\n";
+  const Eigen::Vector3d origin(1, 0, 2), ez = Eigen::Vector3d(0, 1, 1).normalized();
+  const Eigen::Vector3d p(2.5, -0.7, 1.1);
+  for (const int cid : {8, 9}) {
+    SCOPED_TRACE(cid);
+    const NastranImport deck = import_nastran_string(
+        fmt::format("SOL 103\nCEND\nSPC = 1\nBEGIN BULK\nGRID,1,,{:#.6g},{:#.6g},{:#.6g}\n", p.x(),
+                    p.y(), p.z()) +
+            systems +
+            fmt::format("CONM2,10,1,,2.\nSPC1,1,456,1\nPBUSH,20,K,1.+5,4.+5,9.+5\n"
+                        "CBUSH,21,20,1,,,,,{}\nENDDATA\n",
+                        cid),
+        "bush.bdf", UnitSystem::SI);
+    Eigen::Matrix3d e;
+    if (cid == 8) {
+      const Eigen::Vector3d r = (p - origin) - (p - origin).dot(ez) * ez;
+      e.row(0) = r.normalized();
+      e.row(2) = ez;
+      e.row(1) = ez.cross(r.normalized());
+    } else {
+      const Eigen::Vector3d r = (p - origin).normalized(), phi = ez.cross(r).normalized();
+      e.row(0) = r;
+      e.row(2) = phi;
+      e.row(1) = phi.cross(r);
+    }
+    const std::vector<Mode> m = modes(deck.model);
+    ASSERT_EQ(m.size(), 3u);
+    const double k[] = {1e5, 4e5, 9e5};
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(m[static_cast<std::size_t>(i)].natural_frequency, std::sqrt(k[i] / 2.0),
+                  1e-10 * std::sqrt(k[i] / 2.0));
+      const Eigen::Vector3d u = m[static_cast<std::size_t>(i)].shape.head<3>().real();
+      EXPECT_NEAR(std::abs(u.normalized().dot(e.row(i).transpose())), 1.0, 1e-12) << i;
+    }
+  }
+  // GA on the cylinder's axis: an error at CID.
+  const std::string on_axis =
+      error("SOL 103\nCEND\nBEGIN BULK\nGRID,1,,1.,1.,3.\n" + systems +
+            "CONM2,10,1,,2.\nPBUSH,20,K,1.+5,4.+5,9.+5\nCBUSH,21,20,1,,,,,8\nENDDATA\n");
+  EXPECT_NE(on_axis.find("grid GA lies on the polar axis of this cylindrical system"),
+            std::string::npos)
+      << on_axis;
+}
+
 // A CONM2 in a rectangular system CID gives its offset and inertia in that system: the same
 // mass as the CONM2 whose offset and inertia are turned into the basic system by hand.
 TEST(GridDisplacementSystem, AConm2InASystemIsTheTurnedBasicOne) {
