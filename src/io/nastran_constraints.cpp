@@ -8,6 +8,8 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <Eigen/SVD>
 
 namespace rubdyn::bulk {
 namespace {
@@ -138,8 +140,7 @@ TripletEquation multipoint_constraint(const Card& c, const ConstraintGrids& grid
   return out;
 }
 
-std::vector<TripletEquation> interpolation_constraints(const Card& c,
-                                                       const ConstraintGrids& grids) {
+Interpolation interpolation_constraints(const Card& c, const ConstraintGrids& grids) {
   if (!c.blank(2)) c.fail(2, "blank", "expected field 3 blank (RBE3 EID, blank, REFGRID, REFC)");
   const Index ref = grids.grid(c, 3, "REFGRID");
   const std::vector<int> refc = c.components(4, "REFC");
@@ -152,16 +153,17 @@ std::vector<TripletEquation> interpolation_constraints(const Card& c,
   std::vector<Entry> entries;
   std::optional<double> weight;
   std::vector<int> comps;
+  std::optional<std::size_t> um;  // the field of UM
   for (std::size_t f = 5; f <= c.size();) {
     if (c.blank(f)) {
       ++f;
       continue;
     }
     const std::string t = c.text(f);
-    if (t == "UM")
-      c.fail(f, "UM",
-             "UM (dependent DOFs moved off the reference grid) is not supported: make the "
-             "reference grid's REFC components the dependent ones");
+    if (t == "UM") {
+      um = f;
+      break;
+    }
     if (t == "ALPHA") break;  // thermal expansion: not used
     if (!c.is_integer(f)) {
       weight = c.real(f, "WT");
@@ -177,6 +179,45 @@ std::vector<TripletEquation> interpolation_constraints(const Card& c,
     ++f;
   }
   if (entries.empty()) c.fail(5, "WT1", "expected independent grids (WT1 C1 G1,1 ...)");
+  // UM GM1 CM1 GM2 CM2 ... (blanks between pairs), up to ALPHA: the dependent components in
+  // place of REFC's, each one of the RBE3's own and along a model DOF.
+  std::vector<Index> dependent;
+  if (um) {
+    std::size_t f = *um + 1;
+    for (; f <= c.size(); ++f) {
+      if (c.blank(f)) continue;
+      if (c.text(f) == "ALPHA") break;
+      const Index g = grids.grid(c, f, "GM");
+      for (int k : c.components(f + 1, "CM")) {
+        const bool own =
+            g == ref ? std::find(refc.begin(), refc.end(), k) != refc.end()
+                     : std::any_of(entries.begin(), entries.end(),
+                                   [&](const Entry& e) { return e.node == g && e.component == k; });
+        if (!own)
+          c.fail(f + 1, "CM",
+                 fmt::format("component {} of this grid is not one of the RBE3's: a UM component "
+                             "is one of REFGRID's REFC or of a grid Gi,j's Ci",
+                             k + 1));
+        const Vector3 n = grids.direction(g, k);
+        Eigen::Index along = 0;
+        if (n.cwiseAbs().maxCoeff(&along) < 1 - 1e-12)
+          c.fail(f + 1, "CM",
+                 fmt::format("component {} of this grid runs skew to the model's DOFs (its "
+                             "displacement system): a UM component must be one of them",
+                             k + 1));
+        const Index dof = global_dof(g, static_cast<Dof>(k / 3 * 3 + static_cast<int>(along)));
+        if (std::find(dependent.begin(), dependent.end(), dof) != dependent.end())
+          c.fail(f + 1, "CM", fmt::format("component {} of this grid is given twice", k + 1));
+        dependent.push_back(dof);
+      }
+      ++f;  // past CM
+    }
+    if (dependent.size() != refc.size())
+      c.fail(*um, "UM",
+             fmt::format("UM gives {} component(s) for the {} of REFC: as many as REFC's, which "
+                         "they take the place of",
+                         dependent.size(), refc.size()));
+  }
 
   // Rotational components are weighted w Lc², Lc the independent grids' root-mean-square
   // distance from their weighted centroid, so a rotation and a translation weigh alike.
@@ -262,6 +303,51 @@ std::vector<TripletEquation> interpolation_constraints(const Card& c,
     for (const auto& [dof, v] : eq.rhs) scale = std::max(scale, std::abs(v));
     std::erase_if(eq.rhs, [&](const auto& t) { return std::abs(t.second) <= 1e-14 * scale; });
     out.push_back(std::move(eq));
+  }
+  return {std::move(out), std::move(dependent)};
+}
+
+std::optional<std::vector<LinearConstraint>> solve_for(
+    const std::vector<TripletEquation>& equations, const std::vector<Index>& dependent,
+    const std::string& name) {
+  const auto m = static_cast<Index>(equations.size());
+  if (m == 0 || static_cast<Index>(dependent.size()) != m) return std::nullopt;
+  // Each equation as Σ e_j q_j = 0 over every DOF it names.
+  std::vector<std::map<Index, double>> rows(equations.size());
+  std::set<Index> others;
+  for (std::size_t i = 0; i < equations.size(); ++i) {
+    const TripletEquation& e = equations[i];
+    for (int k = 0; k < 3; ++k)
+      if (e.left[k] != 0.0) rows[i][global_dof(e.node, static_cast<Dof>(e.first + k))] += e.left[k];
+    for (const auto& [dof, v] : e.rhs) rows[i][dof] -= v;
+    for (const auto& [dof, v] : rows[i])
+      if (std::find(dependent.begin(), dependent.end(), dof) == dependent.end()) others.insert(dof);
+  }
+  // E_D q_D = −E_R q_R, with E_D well conditioned.
+  Matrix ed = Matrix::Zero(m, m), er = Matrix::Zero(m, static_cast<Index>(others.size()));
+  const std::vector<Index> rest(others.begin(), others.end());
+  for (Index i = 0; i < m; ++i)
+    for (const auto& [dof, v] : rows[static_cast<std::size_t>(i)]) {
+      const auto d = std::find(dependent.begin(), dependent.end(), dof);
+      if (d != dependent.end())
+        ed(i, d - dependent.begin()) = v;
+      else
+        er(i, std::lower_bound(rest.begin(), rest.end(), dof) - rest.begin()) = v;
+    }
+  const Eigen::JacobiSVD<Matrix> svd(ed);
+  const Vector sigma = svd.singularValues();
+  if (!(sigma[m - 1] > 1e-9 * sigma[0])) return std::nullopt;
+  const Matrix solution = -ed.fullPivLu().solve(er);  // q_D = S q_R
+  std::vector<LinearConstraint> out;
+  for (Index i = 0; i < m; ++i) {
+    LinearConstraint l;
+    l.name = name;
+    l.dependent = dependent[static_cast<std::size_t>(i)];
+    const double scale = rest.empty() ? 0.0 : solution.row(i).cwiseAbs().maxCoeff();
+    for (std::size_t j = 0; j < rest.size(); ++j)
+      if (std::abs(solution(i, static_cast<Index>(j))) > 1e-14 * scale)
+        l.terms.emplace_back(rest[j], solution(i, static_cast<Index>(j)));
+    out.push_back(std::move(l));
   }
   return out;
 }

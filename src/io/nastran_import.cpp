@@ -1120,10 +1120,22 @@ class Importer {
     std::vector<std::pair<bulk::TripletEquation, const Card*>> made = equations_;
     for (const Card* c : chosen_cards("MPC", {"MPC"}, "MPCADD"))
       made.emplace_back(bulk::multipoint_constraint(*c, geometry), c);
-    for (const Card& c : deck_.cards)
-      if (c.name() == "RBE3")
-        for (bulk::TripletEquation& e : bulk::interpolation_constraints(c, geometry))
-          made.emplace_back(std::move(e), &c);
+    // An RBE3 with UM is solved on its own, for its UM components.
+    std::vector<std::pair<LinearConstraint, const Card*>> moved;
+    for (const Card& c : deck_.cards) {
+      if (c.name() != "RBE3") continue;
+      bulk::Interpolation rbe3 = bulk::interpolation_constraints(c, geometry);
+      if (rbe3.dependent.empty()) {
+        for (bulk::TripletEquation& e : rbe3.equations) made.emplace_back(std::move(e), &c);
+        continue;
+      }
+      const auto solved = bulk::solve_for(rbe3.equations, rbe3.dependent, c.label());
+      if (!solved)
+        c.fail(
+            "its UM components cannot be solved for: the REFC equations do not fix them "
+            "(choose UM components that the weighted average moves)");
+      for (const LinearConstraint& l : *solved) moved.emplace_back(l, &c);
+    }
 
     // Each triplet's equations, in the order given.
     std::map<std::pair<Index, int>, std::vector<std::size_t>> triplets;
@@ -1183,11 +1195,26 @@ class Importer {
           last.fail(fmt::format(
               "grid {} {} is dependent here and in {}", grids_[static_cast<std::size_t>(node)].id,
               frame_.dof_name(static_cast<Dof>(l.dependent % kDofsPerNode)), it->second));
+        owner[l.dependent] = last.label();
         if (l.terms.empty())
           held.push_back(l.dependent);
         else
           out.push_back(l);
       }
+    }
+    for (const auto& [l, card] : moved) {
+      const std::string what =
+          fmt::format("grid {} {}", grids_[static_cast<std::size_t>(l.dependent / kDofsPerNode)].id,
+                      frame_.dof_name(static_cast<Dof>(l.dependent % kDofsPerNode)));
+      if (const auto it = owner.find(l.dependent); it != owner.end())
+        card->fail(fmt::format("{} is dependent here (UM) and in {}", what, it->second));
+      if (std::binary_search(fixed.begin(), fixed.end(), l.dependent))
+        card->fail(fmt::format("{} is dependent here (UM) and held by an SPC", what));
+      owner[l.dependent] = card->label();
+      if (l.terms.empty())
+        held.push_back(l.dependent);
+      else
+        out.push_back(l);
     }
     fixed.insert(fixed.end(), held.begin(), held.end());
     std::sort(fixed.begin(), fixed.end());

@@ -207,6 +207,60 @@ TEST(DeckInterpolationConstraint, ALoneSkewReferenceComponentIsTheMeanAlongIt) {
   }
 }
 
+// UM moves the dependent DOFs of an RBE3 off its reference grid: the same equations, solved for
+// other components. The square under a force at the reference grid keeps its closed form, with
+// corner 1's translations (or its uz and the reference's ux, uy) dependent instead.
+TEST(DeckInterpolationConstraint, UmMovesTheDependentDofsAndKeepsTheClosedForm) {
+  const double a = 0.5, h = 0.3, k = 2e6, f = 1e3;
+  const RotorModel plain = deck(square(h, "RBE3,100,,9,123,1.,123,1,2\n,3,4\nSPC1,1,456,9\n"));
+  const LinearRotorSystem plain_sys = build_linear_system(plain);
+  Vector load = Vector::Zero(plain.dof_count());
+  load[global_dof(plain.node_index(9), Dof::Ux)] = f;
+  const Vector q_plain = static_deflection(plain, plain_sys, load);
+  for (const std::string um : {"1,123", "9,12,1,3", "9,123"}) {
+    SCOPED_TRACE(um);
+    const RotorModel m =
+        deck(square(h, "RBE3,100,,9,123,1.,123,1,2\n,3,4\n,UM," + um + "\nSPC1,1,456,9\n"));
+    ASSERT_EQ(m.constraints().size(), 3u);
+    std::vector<Index> dependent;
+    for (const LinearConstraint& c : m.constraints()) dependent.push_back(c.dependent);
+    std::sort(dependent.begin(), dependent.end());
+    std::vector<Index> expected;
+    const auto add = [&](int id, std::initializer_list<Dof> dofs) {
+      for (Dof d : dofs) expected.push_back(global_dof(m.node_index(id), d));
+    };
+    if (um == "1,123") add(1, {Dof::Ux, Dof::Uy, Dof::Uz});
+    if (um == "9,12,1,3") add(1, {Dof::Uz}), add(9, {Dof::Ux, Dof::Uy});
+    if (um == "9,123") add(9, {Dof::Ux, Dof::Uy, Dof::Uz});
+    std::sort(expected.begin(), expected.end());
+    EXPECT_EQ(dependent, expected);
+    const Vector q = static_deflection(m, build_linear_system(m), load);
+    const double ux9 = f / (4 * k) * (1 + h * h / (a * a));
+    EXPECT_NEAR(q[global_dof(m.node_index(9), Dof::Ux)], ux9, 1e-12 * ux9);
+    for (int id = 1; id <= 4; ++id) {
+      const Index n = m.node_index(id);
+      const double x = m.nodes()[static_cast<std::size_t>(n)].x;
+      EXPECT_NEAR(q[global_dof(n, Dof::Uz)], -x * f * h / (4 * a * a * k), 1e-12 * f / k) << id;
+    }
+    EXPECT_LE((q - q_plain).cwiseAbs().maxCoeff(), 1e-12 * q_plain.cwiseAbs().maxCoeff());
+  }
+  const auto with = [&](const std::string& um) {
+    return error(square(h, "RBE3,100,,9,123,1.,123,1,2\n,3,4\n,UM," + um + "\nSPC1,1,456,9\n"));
+  };
+  EXPECT_NE(with("1,12").find("UM gives 2 component(s) for the 3 of REFC"), std::string::npos)
+      << with("1,12");
+  EXPECT_NE(with("1,4,2,12").find("component 4 of this grid is not one of the RBE3's"),
+            std::string::npos)
+      << with("1,4,2,12");
+  // The reference's uz is the corners' mean uz: their ux cannot stand for it.
+  EXPECT_NE(with("1,1,2,1,3,1").find("its UM components cannot be solved for"), std::string::npos)
+      << with("1,1,2,1,3,1");
+  // A UM component held by an SPC.
+  const std::string held =
+      error(square(h, "RBE3,100,,9,123,1.,123,1,2\n,3,4\n,UM,1,123\nSPC1,1,456,9\nSPC1,1,3,1\n"));
+  EXPECT_NE(held.find("held by an SPC"), std::string::npos) << held;
+}
+
 TEST(DeckInterpolationConstraint, AnRbe3ThatCannotHoldIsAnErrorAtItsCard) {
   const std::string line =
       "SOL 103\nCEND\nBEGIN BULK\nGRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nGRID,3,,2.,0.,0.\n"
@@ -216,8 +270,6 @@ TEST(DeckInterpolationConstraint, AnRbe3ThatCannotHoldIsAnErrorAtItsCard) {
             std::string::npos);
   // The reference on the line: its translations are fixed all the same.
   EXPECT_EQ(error(line + "RBE3,100,,9,123,1.,123,1,2,\n,3\nENDDATA\n"), "no error");
-  EXPECT_NE(error(line + "RBE3,100,,9,123,1.,123,1,2,\n,3,UM,9,1\nENDDATA\n").find("UM"),
-            std::string::npos);
   EXPECT_NE(error(line + "RBE3,100,,9,123,1.,123,1,9\nENDDATA\n").find("its own independent"),
             std::string::npos);
   EXPECT_NE(error(line + "RBE3,100,,9,123,1,123,1,2\nENDDATA\n").find("expected a weight"),

@@ -48,10 +48,25 @@ std::optional<std::vector<LinearConstraint>> solve_triplet(
 /// at the card.
 TripletEquation multipoint_constraint(const Card& mpc, const ConstraintGrids& grids);
 
-/// One RBE3 card: the reference grid's REFC components, each an equation on the independent
-/// grids' components (the weighted least-squares rigid motion that fits them). InputError at
-/// the card (UM, independent grids that cannot fix a REFC component).
-std::vector<TripletEquation> interpolation_constraints(const Card& rbe3,
-                                                       const ConstraintGrids& grids);
+/// One RBE3 card's equations, and the DOFs they are solved for.
+struct Interpolation {
+  /// The reference grid's REFC components, each an equation on the independent grids'
+  /// components (the weighted least-squares rigid motion that fits them).
+  std::vector<TripletEquation> equations;
+  /// The UM components as model DOFs, as many as the equations: the dependent ones in place of
+  /// the REFC components. Empty without UM.
+  std::vector<Index> dependent;
+};
+
+/// One RBE3 card. InputError at the card: independent grids that cannot fix a REFC component;
+/// UM components that are not the RBE3's own (REFGRID's REFC, or a Ci of the grids Gi,j), not
+/// as many as REFC's, or skew to the model's DOFs (a displacement system).
+Interpolation interpolation_constraints(const Card& rbe3, const ConstraintGrids& grids);
+
+/// Equations solved together for the model DOFs `dependent` (as many as the equations), each a
+/// constraint named `name` on the other DOFs. Nothing when they cannot be solved for them.
+std::optional<std::vector<LinearConstraint>> solve_for(
+    const std::vector<TripletEquation>& equations, const std::vector<Index>& dependent,
+    const std::string& name);
 
 }  // namespace rubdyn::bulk
