@@ -27,6 +27,7 @@
 #include "rubdyn/model/assembly.hpp"
 #include "rubdyn/model/blade_release.hpp"
 #include "rubdyn/study/run.hpp"
+#include "rubdyn/study/study.hpp"
 #include "rubdyn/study/study_parameters.hpp"
 
 namespace rubdyn {
@@ -356,6 +357,77 @@ TEST(RotorAxis, ASkewModelExportsInItsFrame) {
   for (std::size_t k = 0; k < ours.modes.size(); ++k)
     EXPECT_NEAR(theirs.modes[k].natural_frequency, ours.modes[k].natural_frequency,
                 1e-8 * ours.modes[k].natural_frequency);
+}
+
+// A skew model's gap ring goes out as CGAPs along the turned directions n_i, its grids' CD the
+// rotor frame; read back (global DOFs) they push on node 1 as the ring does in the rotor frame:
+// f_global = R f_ring at u_global = R u, to round-off. Its radial gap (NLRGAP, a basic plane) is
+// refused.
+TEST_F(RotorAxisRun, ASkewModelsGapRingExportsAsTurnedCgaps) {
+  const RotorFrame frame = skew_frame();
+  fs::create_directories(dir / "ring");
+  std::ofstream(dir / "ring" / "rotor.toml") << reference_rotor(frame);
+  const std::string head =
+      "title = \"ring\"\n[model]\nfile = \"rotor.toml\"\n[damping]\nmodel = \"none\"\n"
+      "[speed]\nprofile = \"constant\"\nrpm = 3000.0\n";
+  const std::string tail = "[transient]\nduration = 0.01\ntime_step = 1.0e-5\n";
+  std::ofstream(dir / "ring" / "ring.toml")
+      << head +
+             "[[interaction]]\ntype = \"gap_ring\"\nname = \"ring\"\nnode = 1\ncount = 8\n"
+             "start_angle_deg = 10.0\nopening = 0.05\nclosed_stiffness = 1.0e5\n" +
+             tail;
+  const Study study = read_study_file((dir / "ring" / "ring.toml").string());
+  NastranExportOptions o;
+  o.interactions = study.interactions;
+  const NastranImport back =
+      import_nastran_string(model_to_bulk_data(*study.model, o), "ring.bdf", UnitSystem::InLbfS);
+  ASSERT_EQ(back.gaps.size(), 8u);
+  const auto ring = build_interaction(study.interactions[0], *study.model);
+  std::vector<std::shared_ptr<const ForceElement>> gaps;
+  for (const InteractionSpec& g : back.gaps) gaps.push_back(build_interaction(g, back.model));
+  // The force on node 1's translations from `elements` at node 1's translation u.
+  const auto force = [](const RotorModel& model,
+                        const std::vector<std::shared_ptr<const ForceElement>>& elements,
+                        const Eigen::Vector3d& u) {
+    const Index ux = global_dof(model.node_index(1), Dof::Ux);
+    Eigen::Vector3d f = Eigen::Vector3d::Zero();
+    for (const auto& e : elements) {
+      Vector q = Vector::Zero(e->local_size());
+      for (std::size_t i = 0; i < e->dofs().size(); ++i)
+        if (e->dofs()[i] >= ux && e->dofs()[i] < ux + 3)
+          q[static_cast<Index>(i)] = u[e->dofs()[i] - ux];
+      ForceContribution out;
+      e->evaluate(KinematicState{}, q, Vector::Zero(q.size()), out);
+      for (std::size_t i = 0; i < e->dofs().size(); ++i)
+        if (e->dofs()[i] >= ux && e->dofs()[i] < ux + 3)
+          f[e->dofs()[i] - ux] += out.force[static_cast<Index>(i)];
+    }
+    return f;
+  };
+  for (const Eigen::Vector3d& u :
+       {Eigen::Vector3d(0.07, 0.02, 0.0), Eigen::Vector3d(-0.03, 0.08, 0.0),
+        Eigen::Vector3d(0.01, 0.0, 0.0)}) {
+    const Eigen::Vector3d a = frame.to_global(force(*study.model, {ring}, u));
+    const Eigen::Vector3d b = force(back.model, gaps, frame.to_global(u));
+    EXPECT_LE((a - b).norm(), 1e-9 * std::max(a.norm(), 1.0)) << u.transpose();
+  }
+  EXPECT_GT(force(*study.model, {ring}, {0.07, 0.02, 0.0}).norm(), 1e3);  // some are closed
+
+  std::ofstream(dir / "ring" / "gap.toml")
+      << head +
+             "[[interaction]]\ntype = \"radial_gap\"\nname = \"casing\"\nnode = 1\n"
+             "clearance = 0.05\nstiffness = 5.0e5\n" +
+             tail;
+  const Study gap = read_study_file((dir / "ring" / "gap.toml").string());
+  o.interactions = gap.interactions;
+  try {
+    model_to_bulk_data(*gap.model, o);
+    ADD_FAILURE() << "an NLRGAP about a skew axis was written";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("NLRGAP has no field for a skew rotor axis"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 // In a skew model a global DOF alone is no DOF: an error that names the rotor frame's.
