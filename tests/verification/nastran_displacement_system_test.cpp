@@ -141,16 +141,51 @@ std::string error(const std::string& text) {
   return "no error";
 }
 
-// A cylindrical or spherical displacement system gives each grid its directions at the grid:
-// (e_R, e_θ, e_z) or (e_R, e_θ, e_φ). Here found independently of the importer's angles, by
-// projection: e_R the grid's offset from the axis (from the origin, spherical), e_z the axis,
-// e_θ = e_z × e_R (cylindrical); e_φ = e_z × e_R normalised and e_θ = e_φ × e_R (spherical).
-// The mass on springs along them vibrates at √(k_i/m) along each (closed form, to round-off).
-TEST(GridDisplacementSystem, CylindricalAndSphericalSystemsGiveTheGridsDirections) {
-  // System 8: origin (1, 0, 2), z along (0, 1, 1)/√2, x in the plane with (1, 0, 0).
-  const std::string systems =
-      "CORD2C,8,,1.,0.,2.,1.,1.,3.\n,2.,0.,2.\nCORD2S,9,,1.,0.,2.,1.,1.,3.\n,2.,0.,2.\n";
+// Systems 8 (cylindrical) and 9 (spherical): origin (1, 0, 2), z along (0, 1, 1)/√2, x in the
+// plane with (1, 0, 0).
+const std::string kCurvedSystems =
+    "CORD2C,8,,1.,0.,2.,1.,1.,3.\n,2.,0.,2.\nCORD2S,9,,1.,0.,2.,1.,1.,3.\n,2.,0.,2.\n";
+
+// The directions of system 8 (cylindrical: e_R, e_θ, e_z) or 9 (spherical: e_R, e_θ, e_φ) at p,
+// as rows, found independently of the importer's angles by projection: e_R the offset from the
+// axis (from the origin, spherical), e_z the axis, e_θ = e_z × e_R (cylindrical); e_φ = e_z × e_R
+// normalised and e_θ = e_φ × e_R (spherical).
+Eigen::Matrix3d curved_directions(bool cylindrical, const Eigen::Vector3d& p) {
   const Eigen::Vector3d origin(1, 0, 2), ez = Eigen::Vector3d(0, 1, 1).normalized();
+  Eigen::Matrix3d e;
+  if (cylindrical) {
+    const Eigen::Vector3d r = ((p - origin) - (p - origin).dot(ez) * ez).normalized();
+    e.row(0) = r;
+    e.row(2) = ez;
+    e.row(1) = ez.cross(r);
+  } else {
+    const Eigen::Vector3d r = (p - origin).normalized(), phi = ez.cross(r).normalized();
+    e.row(0) = r;
+    e.row(2) = phi;
+    e.row(1) = phi.cross(r);
+  }
+  return e;
+}
+
+// A 2 kg mass on stiffnesses 1e5, 4e5, 9e5 along the rows of `e`: √(k_i/m) along each (closed
+// form, to round-off).
+void expect_modes_along(const RotorModel& model, const Eigen::Matrix3d& e) {
+  const std::vector<Mode> m = modes(model);
+  ASSERT_EQ(m.size(), 3u);
+  const double k[] = {1e5, 4e5, 9e5};
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(m[static_cast<std::size_t>(i)].natural_frequency, std::sqrt(k[i] / 2.0),
+                1e-10 * std::sqrt(k[i] / 2.0));
+    const Eigen::Vector3d u = m[static_cast<std::size_t>(i)].shape.head<3>().real();
+    EXPECT_NEAR(std::abs(u.normalized().dot(e.row(i).transpose())), 1.0, 1e-12) << i;
+  }
+}
+
+// A cylindrical or spherical displacement system gives each grid its directions at the grid:
+// (e_R, e_θ, e_z) or (e_R, e_θ, e_φ), found here by projection (curved_directions). The mass on
+// springs along them vibrates at √(k_i/m) along each (closed form, to round-off).
+TEST(GridDisplacementSystem, CylindricalAndSphericalSystemsGiveTheGridsDirections) {
+  const std::string& systems = kCurvedSystems;
   const Eigen::Vector3d p(2.5, -0.7, 1.1);
   for (const int cd : {8, 9}) {
     SCOPED_TRACE(cd);
@@ -159,27 +194,7 @@ TEST(GridDisplacementSystem, CylindricalAndSphericalSystemsGiveTheGridsDirection
                     p.x(), p.y(), p.z(), cd) +
             systems + "CONM2,10,1,,2.\nSPC1,1,456,1\n" + kSprings + "ENDDATA\n",
         "curved.bdf", UnitSystem::SI);
-    Eigen::Matrix3d e;
-    if (cd == 8) {
-      const Eigen::Vector3d r = (p - origin) - (p - origin).dot(ez) * ez;
-      e.row(0) = r.normalized();
-      e.row(2) = ez;
-      e.row(1) = ez.cross(r.normalized());
-    } else {
-      const Eigen::Vector3d r = (p - origin).normalized(), phi = ez.cross(r).normalized();
-      e.row(0) = r;
-      e.row(2) = phi;
-      e.row(1) = phi.cross(r);
-    }
-    const std::vector<Mode> m = modes(deck.model);
-    ASSERT_EQ(m.size(), 3u);
-    const double k[] = {1e5, 4e5, 9e5};
-    for (int i = 0; i < 3; ++i) {
-      EXPECT_NEAR(m[static_cast<std::size_t>(i)].natural_frequency, std::sqrt(k[i] / 2.0),
-                  1e-10 * std::sqrt(k[i] / 2.0));
-      const Eigen::Vector3d u = m[static_cast<std::size_t>(i)].shape.head<3>().real();
-      EXPECT_NEAR(std::abs(u.normalized().dot(e.row(i).transpose())), 1.0, 1e-12) << i;
-    }
+    expect_modes_along(deck.model, curved_directions(cd == 8, p));
   }
   // On the cylinder's axis the radial direction is undefined: an error at the GRID's CD.
   const std::string on_axis = error("SOL 103\nCEND\nBEGIN BULK\nGRID,1,,1.,1.,3.,8\n" + systems +
@@ -190,12 +205,10 @@ TEST(GridDisplacementSystem, CylindricalAndSphericalSystemsGiveTheGridsDirection
 
 // A grounded CBUSH whose CID is cylindrical or spherical takes the system's directions at GA, as
 // CBUSH's definition locates a curvilinear CID (OptiStruct's CBUSH remarks): its K1, K2, K3
-// along e_R, e_θ and e_z (or e_φ) there, found by projection as above, so that the mass on it
-// vibrates at √(k_i/m) along each.
+// along e_R, e_θ and e_z (or e_φ) there, found by projection (curved_directions), so that the
+// mass on it vibrates at √(k_i/m) along each.
 TEST(GridDisplacementSystem, ACbushInACylindricalOrSphericalSystemActsAlongItsDirectionsAtGa) {
-  const std::string systems =
-      "CORD2C,8,,1.,0.,2.,1.,1.,3.\n,2.,0.,2.\nCORD2S,9,,1.,0.,2.,1.,1.,3.\n,2.,0.,2.\n";
-  const Eigen::Vector3d origin(1, 0, 2), ez = Eigen::Vector3d(0, 1, 1).normalized();
+  const std::string& systems = kCurvedSystems;
   const Eigen::Vector3d p(2.5, -0.7, 1.1);
   for (const int cid : {8, 9}) {
     SCOPED_TRACE(cid);
@@ -207,27 +220,7 @@ TEST(GridDisplacementSystem, ACbushInACylindricalOrSphericalSystemActsAlongItsDi
                         "CBUSH,21,20,1,,,,,{}\nENDDATA\n",
                         cid),
         "bush.bdf", UnitSystem::SI);
-    Eigen::Matrix3d e;
-    if (cid == 8) {
-      const Eigen::Vector3d r = (p - origin) - (p - origin).dot(ez) * ez;
-      e.row(0) = r.normalized();
-      e.row(2) = ez;
-      e.row(1) = ez.cross(r.normalized());
-    } else {
-      const Eigen::Vector3d r = (p - origin).normalized(), phi = ez.cross(r).normalized();
-      e.row(0) = r;
-      e.row(2) = phi;
-      e.row(1) = phi.cross(r);
-    }
-    const std::vector<Mode> m = modes(deck.model);
-    ASSERT_EQ(m.size(), 3u);
-    const double k[] = {1e5, 4e5, 9e5};
-    for (int i = 0; i < 3; ++i) {
-      EXPECT_NEAR(m[static_cast<std::size_t>(i)].natural_frequency, std::sqrt(k[i] / 2.0),
-                  1e-10 * std::sqrt(k[i] / 2.0));
-      const Eigen::Vector3d u = m[static_cast<std::size_t>(i)].shape.head<3>().real();
-      EXPECT_NEAR(std::abs(u.normalized().dot(e.row(i).transpose())), 1.0, 1e-12) << i;
-    }
+    expect_modes_along(deck.model, curved_directions(cid == 8, p));
   }
   // GA on the cylinder's axis: an error at CID.
   const std::string on_axis =
