@@ -33,8 +33,8 @@ std::optional<RotorFrame> RotorFrame::along(const Eigen::Vector3d& direction) {
   if (!std::isfinite(length) || length == 0.0) return std::nullopt;
   const Eigen::Vector3d z = direction / length;
   for (RotorAxis a : {RotorAxis::X, RotorAxis::Y, RotorAxis::Z})
-    if (z[cyclic_axis(a, 2)] >= 1.0 - 1e-12 &&
-        std::hypot(z[cyclic_axis(a, 0)], z[cyclic_axis(a, 1)]) <= 1e-12)
+    if (z[cyclic_axis(a, 2)] > 0 &&
+        std::hypot(z[cyclic_axis(a, 0)], z[cyclic_axis(a, 1)]) <= kAlignedTolerance)
       return RotorFrame(a);
   // x' from the aligned frame of the axis's largest component: continuous as the axis leaves it.
   Eigen::Index dominant = 0;
@@ -69,7 +69,7 @@ std::string RotorFrame::dof_name(Dof d) const {
 std::optional<Dof> RotorFrame::parse_dof(std::string_view name) const {
   for (int d = 0; d < kDofsPerNode; ++d) {
     const Dof kind = static_cast<Dof>(d);
-    if (name == std::string(rubdyn::dof_name(kind)) + "'") return kind;
+    if (!aligned_ && name == std::string(rubdyn::dof_name(kind)) + "'") return kind;
     if (aligned_ && name == rubdyn::dof_name(kind)) return model_dof_kind(*this, kind);
   }
   return std::nullopt;

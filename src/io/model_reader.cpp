@@ -113,7 +113,7 @@ NodeTable read_nodes(TableReader& root, const RotorFrame& axis) {
     const bool placed = along >= 0 ? given[along].has_value() : given[0] || given[1] || given[2];
     if (!placed)
       t.fail_here(fmt::format("missing '{}': a node's position along the rotor (rotor_axis = {})",
-                              axial, axial));
+                              axial, axis.name()));
     const Vector3 global(given[0].value_or(0.0), given[1].value_or(0.0), given[2].value_or(0.0));
     const Vector3 p = axis.to_rotor_frame(global);
     if (table.index_of.count(id)) t.fail("id", fmt::format("node {} is defined twice", id));
@@ -332,13 +332,25 @@ void read_point_masses(TableReader& root, const NodeTable& nodes,
         t.fail("mass", "give either 'mass' or 'mass_x', 'mass_y', 'mass_z', not both");
       p.mass_x = p.mass_y = p.mass_z = t.number("mass", Check::NonNegative);
     } else {
-      // Global components, kept in the rotor frame.
-      const Vector3 m = nodes.axis.to_rotor_frame(Vector3(t.number("mass_x", Check::NonNegative),
-                                                          t.number("mass_y", Check::NonNegative),
-                                                          t.number("mass_z", Check::NonNegative)));
-      p.mass_x = m.x();
-      p.mass_y = m.y();
-      p.mass_z = m.z();
+      // Global components: the diagonal of the translations' mass in the global frame, which is
+      // Rᵀ diag(m) R in the rotor frame. An aligned turn keeps it diagonal (a permutation).
+      const Vector3 global(t.number("mass_x", Check::NonNegative),
+                           t.number("mass_y", Check::NonNegative),
+                           t.number("mass_z", Check::NonNegative));
+      const Eigen::Matrix3d& r = nodes.axis.rotation();
+      Eigen::Matrix3d turned = r.transpose() * global.asDiagonal() * r;
+      turned = 0.5 * (turned + turned.transpose()).eval();  // symmetric to the last bit
+      if (nodes.axis.is_skew() && (global.array() != global.x()).any()) {
+        t.finish();
+        Matrix6 m = Matrix6::Zero();
+        m.topLeftCorner<3, 3>() = turned;
+        out.push_back(std::make_shared<NodeMass>(n, m));
+        check_element(t, *out.back(), nodes);
+        continue;
+      }
+      p.mass_x = turned(0, 0);
+      p.mass_y = turned(1, 1);
+      p.mass_z = turned(2, 2);
     }
     t.finish();
     out.push_back(std::make_shared<PointMass>(n, p));
@@ -414,6 +426,26 @@ void read_supports(TableReader& root, const NodeTable& nodes,
         }
       }
     }
+    // Or the whole 6 × 6 matrices on the rotor frame's ux … rz: a spring whose couplings no key
+    // holds (a deck's CBUSH turned into a skew rotor frame).
+    for (const char* key : {"stiffness", "damping"}) {
+      if (!t.has(key)) continue;
+      if (any)
+        t.fail(key,
+               "give the coefficient keys (kxx, ...) or the 6 x 6 stiffness and damping, "
+               "not both");
+      if (!table.speeds.empty()) t.fail(key, "a 6 x 6 matrix holds no speed table: give keys");
+      const std::vector<std::vector<double>> rows = t.number_rows(key, 6, 6);
+      SupportCoefficients& c = table.coefficients[0];
+      for (int i = 0; i < 6; ++i) {
+        for (int j = 0; j < 6; ++j)
+          (key[0] == 's' ? c.stiffness : c.damping)(i, j) =
+              rows[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+        if (rows[static_cast<std::size_t>(i)][static_cast<std::size_t>(i)] < 0)
+          t.fail(key, fmt::format("diagonal entry {} is negative", i + 1));
+      }
+    }
+    if (t.has("stiffness") || t.has("damping")) any = true;
     if (!any) t.fail_here("a support needs at least one coefficient (kxx, kyy, cxx, ...)");
     const bool has_node = t.has("node"), has_nodes = t.has("nodes");
     if (has_node == has_nodes)

@@ -205,7 +205,37 @@ class Writer {
     } kKeys[] = {{"xx", 0, 0}, {"yy", 1, 1}, {"xy", 0, 1},  {"yx", 1, 0},  {"zz", 2, 2},
                  {"rx", 3, 3}, {"ry", 4, 4}, {"rxy", 3, 4}, {"ryx", 4, 3}, {"rz", 5, 5}};
     const SupportCoefficients& c = e.coefficients();
+    const SupportSpeedTable& table = e.speed_table();
     Eigen::Matrix<double, 6, 6> covered = Eigen::Matrix<double, 6, 6>::Zero();
+    for (const auto& k : kKeys) covered(k.row, k.col) = 1;
+    // A coupling no key holds (a deck's CBUSH turned into a skew rotor frame) makes the support
+    // write its whole 6 × 6 matrices. Turned, a spring also keeps round-off on couplings it does
+    // not have (1e-16 of its stiffness): below 1e-13 of its largest coefficient they are none.
+    double largest_k = c.stiffness.cwiseAbs().maxCoeff(),
+           largest_c = c.damping.cwiseAbs().maxCoeff();
+    for (const SupportCoefficients& set : table.coefficients) {
+      largest_k = std::max(largest_k, set.stiffness.cwiseAbs().maxCoeff());
+      largest_c = std::max(largest_c, set.damping.cwiseAbs().maxCoeff());
+    }
+    const double round_off = frame_.is_skew() ? 1e-13 : 0.0;
+    const auto held = [&](const SupportCoefficients& set, int i, int j) {
+      return std::abs(set.stiffness(i, j)) > round_off * largest_k ||
+             std::abs(set.damping(i, j)) > round_off * largest_c;
+    };
+    bool uncovered = false;
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j)
+        if (covered(i, j) == 0 &&
+            (held(c, i, j) ||
+             std::any_of(table.coefficients.begin(), table.coefficients.end(),
+                         [&](const SupportCoefficients& set) { return held(set, i, j); }))) {
+          if (e.speed_dependent())
+            throw ModelError(fmt::format(
+                "support at node {}: its coefficient ({}, {}) has no [[support]] key, and a "
+                "speed table has no 6 x 6 form",
+                id(e.nodes()[0]), i + 1, j + 1));
+          uncovered = true;
+        }
     out_ += "\n[[support]]\n";
     if (!e.name().empty()) out_ += fmt::format("name = {}\n", quoted(std::string(e.name())));
     if (e.grounded())
@@ -213,8 +243,20 @@ class Writer {
     else
       out_ += fmt::format("nodes = [{}, {}]\n", id(e.nodes()[0]), id(e.nodes()[1]));
     bool any = false;
+    if (uncovered) {
+      for (const auto& [key, m] : {std::pair{"stiffness", &c.stiffness}, {"damping", &c.damping}}) {
+        if (m->isZero(0.0)) continue;
+        std::vector<std::string> rows;
+        for (int i = 0; i < 6; ++i) {
+          std::vector<std::string> row;
+          for (int j = 0; j < 6; ++j) row.push_back(number(held(c, i, j) ? (*m)(i, j) : 0.0));
+          rows.push_back(fmt::format("[{}]", fmt::join(row, ", ")));
+        }
+        out_ += fmt::format("{} = [{}]\n", key, fmt::join(rows, ",\n  "));
+        any = true;
+      }
+    }
     // A speed table: `speed_rpm`, then each coefficient as one value per speed.
-    const SupportSpeedTable& table = e.speed_table();
     if (e.speed_dependent()) {
       std::string speeds;
       for (double w : table.speeds) {
@@ -224,7 +266,7 @@ class Writer {
       out_ += fmt::format("speed_rpm = [{}]\n", speeds);
     }
     for (const auto& k : kKeys) {
-      covered(k.row, k.col) = 1;
+      if (uncovered) break;
       for (const char letter : {'k', 'c'}) {
         const auto entry = [&](const SupportCoefficients& set) {
           return (letter == 'k' ? set.stiffness : set.damping)(k.row, k.col);
@@ -256,30 +298,6 @@ class Writer {
     if (const auto& fuse = e.fuse())
       out_ += fmt::format("fuse_load = {}\nfuse_residual = {}\nfuse_time = {}\n",
                           number(fuse->load), number(fuse->residual), number(fuse->time));
-    // Turned into a skew rotor frame, a spring keeps round-off on couplings it does not have
-    // (a CBUSH along the rotor axis: 1e-16 of its stiffness between uz' and ux'): below 1e-13
-    // of its largest coefficient they are dropped, as no key holds them.
-    double largest_k = c.stiffness.cwiseAbs().maxCoeff(),
-           largest_c = c.damping.cwiseAbs().maxCoeff();
-    for (const SupportCoefficients& set : table.coefficients) {
-      largest_k = std::max(largest_k, set.stiffness.cwiseAbs().maxCoeff());
-      largest_c = std::max(largest_c, set.damping.cwiseAbs().maxCoeff());
-    }
-    const double round_off = frame_.is_skew() ? 1e-13 : 0.0;
-    const auto held = [&](const Eigen::Matrix<double, 6, 6>& k,
-                          const Eigen::Matrix<double, 6, 6>& d, int i, int j) {
-      return std::abs(k(i, j)) > round_off * largest_k || std::abs(d(i, j)) > round_off * largest_c;
-    };
-    for (int i = 0; i < 6; ++i)
-      for (int j = 0; j < 6; ++j)
-        if (covered(i, j) == 0 && (held(c.stiffness, c.damping, i, j) ||
-                                   std::any_of(table.coefficients.begin(), table.coefficients.end(),
-                                               [&](const SupportCoefficients& set) {
-                                                 return held(set.stiffness, set.damping, i, j);
-                                               })))
-          throw ModelError(
-              fmt::format("support at node {}: its coefficient ({}, {}) has no [[support]] key",
-                          id(e.nodes()[0]), i + 1, j + 1));
   }
 
   void element(const Element& e) {

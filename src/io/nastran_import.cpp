@@ -404,7 +404,7 @@ class Importer {
       for (RotorAxis a : {RotorAxis::X, RotorAxis::Y, RotorAxis::Z}) {
         const RotorFrame f(a);
         const Vector3 lateral = f.to_rotor_frame(axis);
-        if (std::hypot(lateral.x(), lateral.y()) <= 1e-9 * axis.norm()) {
+        if (std::hypot(lateral.x(), lateral.y()) <= kAlignedTolerance * axis.norm()) {
           frame_ = f;
           aligned = true;
         }
@@ -1424,7 +1424,9 @@ class Importer {
                            frame_.name()));
       for (Index g : members) {
         const Vector3 p = grids_[static_cast<std::size_t>(g)].position;
-        if (std::hypot(p.x() - pa.x(), p.y() - pa.y()) > on_line * std::max(1.0, axis.norm()))
+        // The axis's direction comes from two rounded places: its error grows along it.
+        if (std::hypot(p.x() - pa.x(), p.y() - pa.y()) >
+            on_line * std::max({1.0, axis.norm(), (p - pa).norm()}))
           c.fail(2, "GRIDA",
                  fmt::format("rotor grid {} is off the spin axis through GRIDA",
                              grids_[static_cast<std::size_t>(g)].id));

@@ -286,6 +286,37 @@ std::vector<double> TableReader::number_list(std::string_view key, Check check) 
   return out;
 }
 
+std::vector<std::vector<double>> TableReader::number_rows(std::string_view key, std::size_t rows,
+                                                          std::size_t columns) {
+  const std::string expected =
+      fmt::format("expected {} rows of {} numbers, [[...], [...], ...]", rows, columns);
+  const toml::node* n = lookup(key);
+  if (n == nullptr) fail(key, "missing: " + expected);
+  const toml::array* a = n->as_array();
+  if (a == nullptr || a->size() != rows)
+    fail(key, fmt::format("{}, got {}", expected,
+                          a ? fmt::format("{} rows", a->size()) : std::string(type_name(*n))));
+  std::vector<std::vector<double>> out;
+  for (const toml::node& row : *a) {
+    const toml::array* r = row.as_array();
+    if (r == nullptr || r->size() != columns)
+      throw InputError(
+          to_location(row.source(), file_), path(key),
+          fmt::format("{}: row {} is not {} numbers", expected, out.size() + 1, columns));
+    std::vector<double> values;
+    for (const toml::node& item : *r) {
+      const auto v = item.value<double>();
+      if (!item.is_number() || !v || !std::isfinite(*v))
+        throw InputError(to_location(item.source(), file_), path(key),
+                         fmt::format("{}: row {} holds something that is not a finite number",
+                                     expected, out.size() + 1));
+      values.push_back(*v);
+    }
+    out.push_back(std::move(values));
+  }
+  return out;
+}
+
 std::vector<std::string> TableReader::string_list(std::string_view key) {
   const toml::node* n = lookup(key);
   if (n == nullptr) fail(key, "missing: expected an array of strings");

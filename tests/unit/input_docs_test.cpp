@@ -112,10 +112,24 @@ std::string trimmed(std::string s) {
 
 // TableReader's methods that read a key, and those that take a key without reading it.
 const std::set<std::string> kReadingMethods = {
-    "has",     "is_string",        "is_array",    "number",          "optional_number",
-    "integer", "optional_integer", "string",      "optional_string", "optional_boolean",
-    "choice",  "integer_list",     "number_list", "string_list",     "optional_table",
-    "table",   "table_array",
+    "has",
+    "is_string",
+    "is_array",
+    "number",
+    "optional_number",
+    "integer",
+    "optional_integer",
+    "string",
+    "optional_string",
+    "optional_boolean",
+    "choice",
+    "integer_list",
+    "number_list",
+    "number_rows",
+    "string_list",
+    "optional_table",
+    "table",
+    "table_array",
 };
 const std::set<std::string> kNonReadingMethods = {
     "fail",      // reports an error at a key

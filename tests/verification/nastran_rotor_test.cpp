@@ -523,11 +523,16 @@ TEST(DeckRotor, ARotorAlongASkewAxisIsTheRotorInItsSystem) {
 
   // The TOML: the axis as a direction, the DOFs primed, the skew CELAS2 a [[superelement]] on
   // global components beside it; it reads back.
-  const RotorModel plain =
-      import_nastran_string(skew_rotor(false), "skew.bdf", UnitSystem::SI).model;
+  // Its CBUSH at grid 5 back on the basic axes (CID 0): K1 != K3 turned into the rotor frame
+  // couples ux' and uz', which no [[support]] key holds: the TOML gives its 6 x 6 stiffness.
+  std::string basic_bush = skew_rotor(false);
+  basic_bush.replace(basic_bush.find("CBUSH,33,31,5,,,,,1"), 19, "CBUSH,33,31,5,,,,,0");
+  const RotorModel plain = import_nastran_string(basic_bush, "skew.bdf", UnitSystem::SI).model;
   const ModelText text = model_to_toml_files(plain, "skew.bdf", "skew.dmig.bdf");
   EXPECT_NE(text.toml.find("rotor_axis = ["), std::string::npos) << text.toml;
   EXPECT_NE(text.toml.find("\"uz'\""), std::string::npos) << text.toml;
+  EXPECT_NE(text.toml.find("name = \"CBUSH_33\"\nnode = 5\nstiffness = [["), std::string::npos)
+      << text.toml;
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("rubdyn-skew-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);

@@ -138,6 +138,28 @@ std::map<std::pair<int, int>, std::string> interface_tables(const std::string& b
   return out;
 }
 
+// A TABLED1's values (every second number of its x, y pairs), in NASTRAN's real form.
+std::vector<double> table_values(const std::string& table) {
+  std::vector<double> numbers;
+  std::istringstream lines(table);
+  std::string line;
+  while (std::getline(lines, line))
+    for (std::size_t at = 8; at < line.size(); at += 16) {
+      std::string field = line.substr(at, 16);
+      field.erase(field.find_last_not_of(' ') + 1);
+      field.erase(0, field.find_first_not_of(' '));
+      if (field.empty() || field == "ENDT") continue;
+      // 1.234+5 → 1.234e+5
+      const std::size_t sign = field.find_last_of("+-");
+      if (sign != std::string::npos && sign > 0 && field[sign - 1] != 'e' && field[sign - 1] != 'E')
+        field = field.substr(0, sign) + 'e' + field.substr(sign);
+      numbers.push_back(std::stod(field));
+    }
+  std::vector<double> values;
+  for (std::size_t k = 1; k < numbers.size(); k += 2) values.push_back(numbers[k]);
+  return values;
+}
+
 // The global axis (0 x, 1 y, 2 z) that rotor-frame axis k of an aligned frame is.
 int global_index(RotorAxis axis, int k) {
   const Eigen::Vector3d e = RotorFrame(axis).rotation().col(k);
@@ -291,13 +313,34 @@ TEST_F(RotorAxisRun, TheReferenceRotorAlongASkewAxisRunsAsAlongZTurned) {
   // all-DOF layout.
   const std::string interactions = read_text(dir / "out_skew" / "interactions.csv");
   EXPECT_NE(interactions.find("casing_gyro_mx'_lbf*in"), std::string::npos);
-  // interface_loads.bdf: the clamp's load on all six global components.
+  // interface_loads.bdf: the clamp's load on its six global components, the z run's turned by R
+  // at every time (its 13 digits, and the run's 1e-8).
   const auto tables = interface_tables(interface_loads_bulk(st, rt));
-  for (int c = 1; c <= 6; ++c) EXPECT_TRUE(tables.count({6, c})) << c;
+  const auto tables_z = interface_tables(interface_loads_bulk(sz, rz));
+  std::vector<std::vector<double>> z(6), t(6);
+  for (int c = 1; c <= 6; ++c) {
+    ASSERT_TRUE(tables.count({6, c})) << c;
+    t[static_cast<std::size_t>(c - 1)] = table_values(tables.at({6, c}));
+    if (tables_z.count({6, c}))
+      z[static_cast<std::size_t>(c - 1)] = table_values(tables_z.at({6, c}));
+  }
+  double scale = 0.0;
+  for (const auto& v : z)
+    for (double x : v) scale = std::max(scale, std::abs(x));
+  ASSERT_GT(scale, 0.0);
+  ASSERT_GT(t[0].size(), 100u);  // the recorded times
+  for (std::size_t i = 0; i < t[0].size(); ++i) {
+    Eigen::Matrix<double, 1, 6> load_z = Eigen::Matrix<double, 1, 6>::Zero(), load_t;
+    for (std::size_t c = 0; c < 6; ++c) {
+      if (!z[c].empty()) load_z[static_cast<Index>(c)] = z[c].at(i);
+      load_t[static_cast<Index>(c)] = t[c].at(i);
+    }
+    EXPECT_LE((load_t - turned(frame, load_z)).cwiseAbs().maxCoeff(), 1e-7 * scale) << i;
+  }
 
   // The gravity key path names the global components; a set one stays global.
-  EXPECT_NEAR(study_value(st, "gravity.vector[2]"),
-              -386.088 * frame.rotation()(1, 1) + 0.0 * frame.rotation()(1, 0), 1e-12 * 386.088);
+  EXPECT_NEAR(study_value(st, "gravity.vector[2]"), -386.088 * frame.rotation()(1, 1),
+              1e-12 * 386.088);
   Study edited = st;
   set_study_value(edited, "gravity.vector[3]", 5.0);
   EXPECT_NEAR(frame.to_global(edited.loads.gravity).z(), 5.0, 1e-12);
@@ -428,6 +471,37 @@ TEST_F(RotorAxisRun, ASkewModelsGapRingExportsAsTurnedCgaps) {
               std::string::npos)
         << e.what();
   }
+}
+
+// The structure is given in the global frame, whatever the rotor's: a beam with its orientation,
+// a rigid mass with products and an offset, a point mass of unequal components and a fixed
+// triplet give, turned back by B (global = B · rotor frame), the global matrices of the same
+// structure in a model along z, to round-off (1e-12 of their norms).
+TEST(RotorAxis, AStructureInASkewModelHasItsGlobalMatrices) {
+  const std::string structure =
+      "\n[[node]]\nid = 101\nx = 3.0\ny = -2.0\nz = 5.0\n[[node]]\nid = 102\nx = 9.0\ny = 4.0\n"
+      "z = 1.0\n[[beam]]\nnodes = [101, 102]\nmaterial = \"steel\"\norientation = [0.2, 0.3, "
+      "1.0]\narea = 2.0\ni1 = 1.5\ni2 = 0.7\nj = 1.9\n[[rigid_mass]]\nnode = 102\nmass = 0.3\n"
+      "inertia = [2.0, 3.0, 4.0]\nproducts = [0.1, -0.2, 0.3]\noffset = [0.5, -0.4, 0.2]\n"
+      "[[point_mass]]\nnode = 101\nmass_x = 0.1\nmass_y = 0.2\nmass_z = 0.3\n"
+      "[[fixed]]\nnodes = [101]\ndofs = [\"rx\", \"ry\", \"rz\"]\n";
+  const RotorModel z = read_model_string(reference_rotor(RotorAxis::Z) + structure, "z.toml");
+  const RotorFrame frame = skew_frame();
+  const RotorModel t = read_model_string(reference_rotor(frame) + structure, "skew.toml");
+  const SparseMatrix turn = node_rotations(frame, t.dof_count() / kDofsPerNode);
+  const AssembledMatrices mz = assemble(z), mt = assemble(t);
+  // The structure's two nodes (after the rotor's six): their 12 × 12 blocks.
+  const Index first = global_dof(z.node_index(101), Dof::Ux);
+  ASSERT_EQ(first, global_dof(t.node_index(101), Dof::Ux));
+  for (const auto& [a, b] : {std::pair{&mz.stiffness, &mt.stiffness}, {&mz.mass, &mt.mass}}) {
+    const Matrix global =
+        Matrix(turn * *b * SparseMatrix(turn.transpose())).block(first, first, 12, 12);
+    const Matrix expected = Matrix(*a).block(first, first, 12, 12);
+    EXPECT_LE((global - expected).norm(), 1e-12 * expected.norm());
+  }
+  // Its held rotations are the rotor frame's triplet: the same three DOFs.
+  for (Dof d : {Dof::Rx, Dof::Ry, Dof::Rz})
+    EXPECT_TRUE(t.is_fixed(global_dof(t.node_index(101), d)));
 }
 
 // In a skew model a global DOF alone is no DOF: an error that names the rotor frame's.

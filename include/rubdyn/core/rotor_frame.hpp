@@ -39,14 +39,18 @@ constexpr std::optional<RotorAxis> parse_rotor_axis(std::string_view s) {
   return std::nullopt;
 }
 
+/// How far from a global axis (its share of the direction's length) a rotor axis is still along
+/// it: a deck's positions carry 8 or 16 digits.
+inline constexpr double kAlignedTolerance = 1e-9;
+
 class RotorFrame {
  public:
   /// The aligned frame of a rotor along global axis `a`.
   RotorFrame(
       RotorAxis a = RotorAxis::Z);  // NOLINT(google-explicit-constructor): an axis is a frame
   /// The frame of a rotor turning about `direction` (global, any length): the aligned one when it
-  /// points along +x, +y or +z to round-off (1e-12 of its length), else a skew one. Nothing for a
-  /// zero or non-finite direction.
+  /// points along +x, +y or +z (its other components within kAlignedTolerance of its length),
+  /// else a skew one. Nothing for a zero or non-finite direction.
   static std::optional<RotorFrame> along(const Eigen::Vector3d& direction);
 
   /// R, with global = R · rotor frame, for vectors and (as R A Rᵀ) tensors; its columns are the
@@ -71,8 +75,8 @@ class RotorFrame {
   /// The name of rotor-frame DOF kind `d`: its global name (ux … rz) in an aligned frame, its
   /// primed one (ux' … rz') in a skew frame.
   std::string dof_name(Dof d) const;
-  /// The rotor-frame DOF kind a name gives: a primed name always (ux' … rz'), a global one
-  /// (ux … rz) when the frame is aligned; nothing for anything else.
+  /// The rotor-frame DOF kind a name gives: a global one (ux … rz) when the frame is aligned, a
+  /// primed one (ux' … rz') when it is skew; nothing for anything else.
   std::optional<Dof> parse_dof(std::string_view name) const;
 
   bool operator==(const RotorFrame& o) const { return r_ == o.r_; }

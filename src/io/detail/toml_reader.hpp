@@ -67,6 +67,9 @@ class TableReader {
   std::string choice(std::string_view key, const std::vector<std::string_view>& options);
   std::vector<int> integer_list(std::string_view key);
   std::vector<double> number_list(std::string_view key, Check check = Check::Any);
+  /// An array of `rows` arrays of `columns` numbers each (a matrix by rows).
+  std::vector<std::vector<double>> number_rows(std::string_view key, std::size_t rows,
+                                               std::size_t columns);
   std::vector<std::string> string_list(std::string_view key);
   std::optional<TableReader> optional_table(std::string_view key);
   TableReader table(std::string_view key);
