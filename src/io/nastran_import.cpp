@@ -1169,6 +1169,9 @@ class Importer {
       const std::optional<std::vector<LinearConstraint>> solved =
           bulk::solve_triplet(equations, free, name);
       const Card& last = *made[which.back()].second;
+      if (!solved && equations.size() > 3)
+        last.fail(fmt::format("{} equations on {} ({}): a triplet holds three at most",
+                              equations.size(), grid_part, fmt::join(cards, ", ")));
       if (!solved) {
         // Independent once the held components are free again: they name held ones.
         if (bulk::solve_triplet(equations, {true, true, true}, name)) {

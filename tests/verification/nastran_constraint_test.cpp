@@ -82,6 +82,12 @@ TEST(DeckMultipointConstraint, AnMpcThatBreaksARuleIsAnErrorAtItsCard) {
   EXPECT_NE(zero.find("coefficient is zero"), std::string::npos) << zero;
   EXPECT_NE(error(lever("MPC,7,2,12,1.,1,1,-2.\n")).find("expected one component"),
             std::string::npos);
+  // Four equations on grid 2's translations: more than a triplet holds.
+  const std::string four =
+      error(lever("MPC,7,2,1,1.,1,1,-2.\nMPC,7,2,1,2.,1,1,-1.\nMPC,7,2,1,1.,1,2,-1.\n"
+                  "MPC,7,2,1,3.,1,3,-1.\n"));
+  EXPECT_NE(four.find("4 equations on grid 2's translations"), std::string::npos) << four;
+  EXPECT_NE(four.find("a triplet holds three at most"), std::string::npos) << four;
   // u1 = 2 u2 and u2 = 2 u1: a loop.
   const std::string loop = error(lever("MPC,7,2,1,1.,1,1,-2.\nMPC,7,1,1,1.,2,1,-2.\n"));
   EXPECT_NE(loop.find("depend on itself"), std::string::npos) << loop;
