@@ -505,7 +505,8 @@ void read_supports(TableReader& root, const NodeTable& nodes,
 
 Vector3 position(const Node& n) { return {n.x, n.y, n.z}; }
 
-// A global DOF name as the rotor-frame DOF it is.
+// A DOF name (global in an aligned rotor frame, primed in a skew one) as the rotor-frame DOF it
+// is.
 Dof read_dof_name(TableReader& t, std::string_view key, const std::string& name,
                   const RotorFrame& frame) {
   if (const auto d = frame.parse_dof(name)) return *d;
@@ -748,6 +749,7 @@ std::vector<Dof> read_dof_names(TableReader& t, const RotorFrame& frame) {
   return dofs;
 }
 
+// Rigid links (NASTRAN's RBE2): `nodes` follow `node` rigidly on `dofs`.
 std::vector<RigidLink> read_rigid_links(TableReader& root, const NodeTable& nodes) {
   std::vector<RigidLink> out;
   for (TableReader t : root.table_array("rigid_link")) {
