@@ -17,7 +17,7 @@ std::vector<std::string> split_fields(const std::string& text);
 int parse_node_id(const std::string& text, const std::string& what);
 
 /// A DOF of `model` by name, as its rotor-frame DOF kind: ux, uy, uz, rx, ry or rz (global) when
-/// its rotor frame is aligned, ux' … rz' (the rotor frame's) always; throws
+/// its rotor frame is aligned, ux' … rz' (the rotor frame's) when it is skew; throws
 /// std::invalid_argument naming the six.
 Dof model_dof(const RotorModel& model, const std::string& text, const std::string& what);
 

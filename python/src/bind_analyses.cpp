@@ -113,7 +113,7 @@ std::vector<double> checked_speeds(const std::vector<double>& rad_s, const char*
 }
 
 // A DOF name as the model's rotor-frame DOF kind (core/rotor_frame.hpp): global names when the
-// frame is aligned, primed ones (ux' … rz') always.
+// frame is aligned, primed ones (ux' … rz') when it is skew.
 Dof dof_kind(const RotorModel& model, const std::string& name) {
   const RotorFrame& frame = model.rotor_frame();
   if (const auto d = frame.parse_dof(name)) return *d;

@@ -181,7 +181,7 @@ SpeedInput read_speed(TableReader& root, const RotorModel& model) {
 }
 
 // A DOF name as the model's rotor-frame DOF: global (ux … rz) when the rotor frame is aligned,
-// primed (ux' … rz') always.
+// primed (ux' … rz') when it is skew.
 Dof dof_named(TableReader& t, std::string_view key, const RotorModel& model) {
   const RotorFrame& frame = model.rotor_frame();
   const std::string d = t.string(key);
