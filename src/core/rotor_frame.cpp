@@ -96,6 +96,18 @@ SparseMatrix node_rotations(const RotorFrame& f, Index nodes) {
   return b;
 }
 
+SparseMatrix to_global_blocks(const RotorFrame& f, const SparseMatrix& m) {
+  if (f.aligned() == RotorAxis::Z) return m;
+  const SparseMatrix b = node_rotations(f, m.rows() / kDofsPerNode);
+  return SparseMatrix(b * m * SparseMatrix(b.transpose()));
+}
+
+SparseMatrix to_rotor_frame_blocks(const RotorFrame& f, const SparseMatrix& m) {
+  if (f.aligned() == RotorAxis::Z) return m;
+  const SparseMatrix b = node_rotations(f, m.rows() / kDofsPerNode);
+  return SparseMatrix(SparseMatrix(b.transpose()) * m * b);
+}
+
 std::optional<Dof> global_dof_kind(const RotorFrame& f, Dof d) {
   if (!f.aligned()) return std::nullopt;
   const int i = static_cast<int>(d);

@@ -81,10 +81,7 @@ std::string dmig_text(const std::string& name, SparseMatrix m, const RotorModel&
   };
   // NASTRAN's component digit of a DOF (ux → 1 … rz → 6), once the matrix is on them.
   const auto component = [&](Index dof) { return static_cast<int>(dof % kDofsPerNode) + 1; };
-  if (components == DmigComponents::Global) {
-    const SparseMatrix b = node_rotations(model.rotor_frame(), model.dof_count() / kDofsPerNode);
-    m = SparseMatrix(b * m * SparseMatrix(b.transpose()));
-  }
+  if (components == DmigComponents::Global) m = to_global_blocks(model.rotor_frame(), m);
   const auto order = [&](Index dof) { return std::make_pair(id(dof), component(dof)); };
   m.prune(0.0);
   if (m.nonZeros() == 0) return {};

@@ -701,8 +701,7 @@ void read_superelements(TableReader& root, const NodeTable& nodes,
         t.fail(keys[k], fmt::format("{} has no DMIG named {}", file.string(), *names[k]));
       bulk::DmigMatrix d = bulk::read_dmig(*names[k], it->second, grid);
       // The file's components are global: M = Bᵀ M_global B in the rotor frame.
-      const SparseMatrix b = node_rotations(nodes.axis, static_cast<Index>(d.nodes.size()));
-      d.matrix = SparseMatrix(SparseMatrix(b.transpose()) * d.matrix * b);
+      d.matrix = to_rotor_frame_blocks(nodes.axis, d.matrix);
       try {
         out.push_back(std::make_shared<MatrixElement>(
             fmt::format("{} {} ({})", name, keys[k], *names[k]), d.nodes,

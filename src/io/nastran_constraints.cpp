@@ -8,7 +8,6 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
-#include <Eigen/LU>
 #include <Eigen/SVD>
 
 namespace rubdyn::bulk {
@@ -334,10 +333,11 @@ std::optional<std::vector<LinearConstraint>> solve_for(
       else
         er(i, std::lower_bound(rest.begin(), rest.end(), dof) - rest.begin()) = v;
     }
-  const Eigen::JacobiSVD<Matrix> svd(ed);
+  // One decomposition: its singular values judge E_D's condition, and it solves.
+  const Eigen::JacobiSVD<Matrix> svd(ed, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Vector sigma = svd.singularValues();
   if (!(sigma[m - 1] > 1e-9 * sigma[0])) return std::nullopt;
-  const Matrix solution = -ed.fullPivLu().solve(er);  // q_D = S q_R
+  const Matrix solution = -svd.solve(er);  // q_D = S q_R
   std::vector<LinearConstraint> out;
   for (Index i = 0; i < m; ++i) {
     LinearConstraint l;

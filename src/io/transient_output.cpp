@@ -29,10 +29,14 @@ std::string speed_label(const Study& study) {
 
 const char* kComponents = "ux,uy,uz,rx,ry,rz";
 
-// Row `row` of a history kept in the rotor frame (6 columns: a node's DOFs or loads), in the
-// global frame, as it is written.
-Eigen::RowVectorXd global_row(const RotorModel& model, const Matrix& m, Index row) {
-  return global_dof_columns(model.rotor_frame(), m.block(row, 0, 1, kDofsPerNode));
+// Histories kept in the rotor frame (6 columns: a node's DOFs or loads), each turned once into
+// the global frame they are written in.
+template <class Items, class History>
+std::vector<Matrix> global_histories(const RotorModel& model, const Items& items, History history) {
+  std::vector<Matrix> out;
+  for (const auto& item : items)
+    out.push_back(global_dof_columns(model.rotor_frame(), history(item)));
+  return out;
 }
 
 int node_id(const RotorModel& model, Index node) {
@@ -49,12 +53,14 @@ std::string probes_csv(const RotorModel& model, const TransientResult& r) {
       append_format(out, ",node{}_{}_{}", node_id(model, node), c, rotation ? "rad" : L);
     }
   out += "\n";
+  const std::vector<Matrix> global = global_histories(
+      model, r.probe_displacement, [](const Matrix& d) -> const Matrix& { return d; });
   for (std::size_t k = 0; k < r.time.size(); ++k) {
     append_format(out, "{:.10g},{:.8g}", r.time[k], rad_s_to_rpm(r.speed[k]));
-    for (const Matrix& d : r.probe_displacement) {
-      const auto row = static_cast<Index>(k);
-      const Eigen::RowVectorXd g = global_row(model, d, row);
-      for (int c = 0; c < kDofsPerNode; ++c) append_format(out, ",{:.10g}", g[c]);
+    const auto row = static_cast<Index>(k);
+    for (std::size_t p = 0; p < global.size(); ++p) {
+      for (int c = 0; c < kDofsPerNode; ++c) append_format(out, ",{:.10g}", global[p](row, c));
+      const Matrix& d = r.probe_displacement[p];
       append_format(out, ",{:.10g}", std::hypot(d(row, 0), d(row, 1)));  // about the rotor axis
     }
     out += "\n";
@@ -69,12 +75,13 @@ std::string supports_csv(const RotorModel& model, const TransientResult& r) {
     for (const char* c : {"fx", "fy", "fz", "mx", "my", "mz"})
       append_format(out, ",{}_{}_{}", s.name, c, c[0] == 'f' ? u.force : u.moment);
   out += "\n";
+  const std::vector<Matrix> global =
+      global_histories(model, r.supports, [](const auto& s) -> const Matrix& { return s.load; });
   for (std::size_t k = 0; k < r.time.size(); ++k) {
     append_format(out, "{:.10g}", r.time[k]);
-    for (const auto& s : r.supports) {
-      const Eigen::RowVectorXd g = global_row(model, s.load, static_cast<Index>(k));
-      for (int c = 0; c < kDofsPerNode; ++c) append_format(out, ",{:.10g}", g[c]);
-    }
+    for (const Matrix& g : global)
+      for (int c = 0; c < kDofsPerNode; ++c)
+        append_format(out, ",{:.10g}", g(static_cast<Index>(k), c));
     out += "\n";
   }
   return out;
@@ -83,7 +90,8 @@ std::string supports_csv(const RotorModel& model, const TransientResult& r) {
 std::string interactions_csv(const RotorModel& model, const TransientResult& r) {
   const UnitNames u = unit_names(model.units());
   const std::string F = u.force, M = u.moment, L = u.length;
-  // The gyroscopic moment's two columns are about the rotor frame's x and y: named globally.
+  // The gyroscopic moment's two columns are about the rotor frame's x and y, named as the frame
+  // names them (primed along a skew axis).
   const RotorFrame& axis = model.rotor_frame();
   const std::pair<std::string, std::string> columns[] = {
       {"fx", F},
@@ -105,12 +113,14 @@ std::string interactions_csv(const RotorModel& model, const TransientResult& r) 
       out += unit.empty() ? fmt::format(",{}_{}", h.name, c)
                           : fmt::format(",{}_{}_{}", h.name, c, unit);
   out += "\n";
+  const std::vector<Matrix> global = global_histories(
+      model, r.interactions, [](const auto& h) -> const Matrix& { return h.load; });
   for (std::size_t k = 0; k < r.time.size(); ++k) {
     append_format(out, "{:.10g}", r.time[k]);
     const auto row = static_cast<Index>(k);
-    for (const auto& h : r.interactions) {
-      const Eigen::RowVectorXd g = global_row(model, h.load, row);
-      for (int c = 0; c < kDofsPerNode; ++c) append_format(out, ",{:.10g}", g[c]);
+    for (std::size_t i = 0; i < global.size(); ++i) {
+      const auto& h = r.interactions[i];
+      for (int c = 0; c < kDofsPerNode; ++c) append_format(out, ",{:.10g}", global[i](row, c));
       append_format(out, ",{:.10g},{},{:.10g},{:.10g},{:.10g}",
                     std::hypot(h.load(row, 0), h.load(row, 1)), h.contacts[k], h.max_penetration[k],
                     h.dissipated_power[k], h.work[k]);

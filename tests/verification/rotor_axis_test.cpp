@@ -404,8 +404,9 @@ TEST(RotorAxis, ASkewModelExportsInItsFrame) {
 
 // A skew model's gap ring goes out as CGAPs along the turned directions n_i, its grids' CD the
 // rotor frame; read back (global DOFs) they push on node 1 as the ring does in the rotor frame:
-// f_global = R f_ring at u_global = R u, to round-off. Its radial gap (NLRGAP, a basic plane) is
-// refused.
+// f_global = R f_ring at u_global = R u, to 1e-9: the CGAPs' CORD2Rs, the grids and the openings
+// pass through large fields (13 digits), on forces of 1e3 to 1e4 from openings of 0.05. Its
+// radial gap (NLRGAP, a basic plane) is refused.
 TEST_F(RotorAxisRun, ASkewModelsGapRingExportsAsTurnedCgaps) {
   const RotorFrame frame = skew_frame();
   fs::create_directories(dir / "ring");

@@ -109,6 +109,11 @@ Eigen::Matrix<double, 6, 6> node_rotation(const RotorFrame& f);
 /// components = B · rotor-frame components, and a matrix on them M_global = B M Bᵀ.
 SparseMatrix node_rotations(const RotorFrame& f, Index nodes);
 
+/// A matrix on nodes' DOFs (6 a node) turned from the rotor frame into the global one, B M Bᵀ,
+/// and back, Bᵀ M B; returned as it is when the two frames are one (a rotor along z).
+SparseMatrix to_global_blocks(const RotorFrame& f, const SparseMatrix& m);
+SparseMatrix to_rotor_frame_blocks(const RotorFrame& f, const SparseMatrix& m);
+
 /// For an aligned frame, the global DOF kind that rotor-frame DOF kind `d` is (translations and
 /// rotations alike), and the rotor-frame kind of global kind `d`. Nothing for a skew frame.
 std::optional<Dof> global_dof_kind(const RotorFrame& f, Dof d);
