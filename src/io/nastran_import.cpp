@@ -13,6 +13,7 @@
 
 #include <Eigen/Geometry>
 
+#include "io/detail/beam_library.hpp"
 #include "io/detail/bulk_data.hpp"
 #include "io/detail/dmig.hpp"
 #include "io/detail/nastran_constraints.hpp"
@@ -637,28 +638,59 @@ class Importer {
     return s;
   }
 
-  // PBARL and PBEAML by their dimensions: TYPE ROD (DIM1 the radius), a solid circle with
-  // NASTRAN's shear factor 0.9 in both planes. Other types, tapered PBEAMLs and a GROUP other
-  // than MSC's beam library are refused.
-  BeamSection library_section(const Card& p) {
+  // PBARL and PBEAML by their dimensions (beam_library.hpp: which types, and the shear factors
+  // each gets). A PBEAML may repeat its A end at later stations (SO, X/XB, the same DIMi and
+  // NSM); other stations taper it, which is refused, as are GROUPs other than MSC's library.
+  BeamSection library_section(const Card& p, const Material& material) {
     const std::string group = p.blank(3) ? "MSCBML0" : p.text(3);
     if (group != "MSCBML0") p.fail(3, "GROUP", "only MSC's beam library (MSCBML0) is supported");
-    if (p.text(4) != "ROD")
+    const std::string type = p.text(4);
+    const std::size_t n = bulk::library_dimension_count(type);
+    if (n == 0)
       p.fail(4, "TYPE",
-             fmt::format("section type {} is not supported yet (ROD is; give others as {} with "
+             fmt::format("section type {} is not supported yet ({} are; give others as {} with "
                          "A, I1, I2, J, K1, K2)",
-                         p.text(4), p.name() == "PBARL" ? "PBAR" : "PBEAM"));
-    const double r = p.real(9, "DIM1");
-    if (!(r > 0)) p.fail(9, "DIM1", "the radius must be > 0");
-    for (std::size_t f = 11; f <= p.size(); ++f)
-      if (!p.blank(f))
-        p.fail(f, "SO", "a tapered PBEAML (more stations than the A end) is not supported yet");
+                         type, bulk::library_types(), p.name() == "PBARL" ? "PBAR" : "PBEAM"));
+    std::vector<double> dims;
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::string what = fmt::format("DIM{}", k + 1);
+      dims.push_back(p.real(9 + k, what));
+      if (!(dims.back() > 0)) p.fail(9 + k, what, "a dimension must be > 0");
+    }
+    const double nsm = p.real(9 + n, "NSM", 0.0);
+    for (std::size_t f = 10 + n; f <= p.size(); f += n + 3) {
+      if (p.name() == "PBARL") {
+        for (; f <= p.size(); ++f)
+          if (!p.blank(f)) p.fail(f, "field", "nothing is read after a PBARL's NSM");
+        break;
+      }
+      bool given = false;
+      for (std::size_t k = f; k < f + n + 3 && k <= p.size(); ++k) given = given || !p.blank(k);
+      if (!given) continue;
+      if (p.text(f) != "YES" && p.text(f) != "YESA" && p.text(f) != "NO")
+        p.fail(f, "SO", "expected a station's SO: YES, YESA or NO");
+      for (std::size_t k = 0; k <= n; ++k) {
+        const double a_end = k < n ? dims[k] : nsm;
+        const char* what = k < n ? "station DIM" : "station NSM";
+        const auto v = p.optional_real(f + 2 + k, what);
+        if (v && std::abs(*v - a_end) > 1e-12 * std::max(1.0, std::abs(a_end)))
+          p.fail(f + 2 + k, what,
+                 "a tapered PBEAML (dimensions that change along the beam) is not supported yet");
+      }
+    }
     BeamSection s;
-    s.area = std::numbers::pi * r * r;
-    s.i1 = s.i2 = std::numbers::pi * std::pow(r, 4) / 4;
-    s.torsion_constant = 2 * s.i1;
-    s.nonstructural_mass = p.real(10, "NSM", 0.0) * wtmass_;
-    s.shear_factor1 = s.shear_factor2 = 0.9;
+    try {
+      s = bulk::library_section(type, dims, material.poisson_ratio());
+    } catch (const std::invalid_argument& e) {
+      p.fail(10, "DIM2", e.what());
+    }
+    s.nonstructural_mass = nsm * wtmass_;
+    if (type != "ROD")
+      noted(p.name() + p.text(1),
+            fmt::format("{} {} {}: shear factors K1 = K2 = {:.6g} (rubdyn's choice for {}: NASTRAN "
+                        "prints no value for it here; a {} with K1, K2 sets others)",
+                        p.name(), p.text(1), type, *s.shear_factor1, type,
+                        p.name() == "PBARL" ? "PBAR" : "PBEAM"));
     return s;
   }
 
@@ -898,7 +930,9 @@ class Importer {
       const Index a = grid(c, 3, "GA"), b = grid(c, 4, "GB");
       const BeamOffsets offsets = read_offsets(c);
       const bool library = p.name() == "PBARL" || p.name() == "PBEAML";
-      const BeamSection s = library ? library_section(p) : bar ? bar_section(p) : beam_section(p);
+      const BeamSection s = library ? library_section(p, material(p, 2))
+                            : bar   ? bar_section(p)
+                                    : beam_section(p);
       // NASTRAN's CBAR has no torsional inertia; CBEAM has ρ (I1 + I2).
       out.push_back(
           beam(c, a, b, orientation(c, a), s, material(p, 2), !bar, loss_factor(p, 2), offsets));

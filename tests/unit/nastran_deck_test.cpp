@@ -236,41 +236,98 @@ TEST(BulkModel, WtmassScalesEveryMassAndConm2sProductsOfInertiaChangeSign) {
   EXPECT_DOUBLE_EQ(m(12, 12) - bars(12, 12), 2.0);
 }
 
-// PBARL and PBEAML of TYPE ROD are the PBAR and PBEAM of a solid circle of radius DIM1, with
-// NASTRAN's shear factor 0.9: the same matrices; other types are refused at TYPE.
-TEST(BulkModel, LibrarySectionsOfTypeRodAreTheirCirclesPbar) {
-  const double r = 0.02, a = kPi * r * r, i = kPi * std::pow(r, 4) / 4;
+// PBARL and PBEAML are the PBAR and PBEAM of their section: ROD a solid circle with NASTRAN's
+// shear factor 0.9; TUBE and TUBE2 a hollow circle with Cowper's factor; BAR a rectangle of
+// width DIM1 along z and height DIM2 along y with 5/6. The values of each PBAR here are worked
+// out by hand from those formulas, so the test pins the card's fields and the section's axes.
+TEST(BulkModel, LibrarySectionsAreTheirSectionsPbar) {
+  const double nu = 0.3;
+  const auto cowper = [nu](double m) {
+    const double p = (1 + m * m) * (1 + m * m);
+    return 6 * (1 + nu) * p / ((7 + 6 * nu) * p + (20 + 12 * nu) * m * m);
+  };
+  struct Case {
+    std::string type, dims;
+    double a, i1, i2, j, k;
+  };
+  const double r = 0.02, ro = 0.03, ri = 0.02, w = 0.01, h = 0.04;
+  const double bar_j =
+      h * std::pow(w, 3) * (1.0 / 3 - 0.21 * (w / h) * (1 - std::pow(w / h, 4) / 12));
+  const std::vector<Case> cases = {
+      {"ROD", fmt::format("{:.17g}", r), kPi * r * r, kPi * std::pow(r, 4) / 4,
+       kPi * std::pow(r, 4) / 4, kPi * std::pow(r, 4) / 2, 0.9},
+      {"TUBE", fmt::format("{:.17g},{:.17g}", ro, ri), kPi * (ro * ro - ri * ri),
+       kPi * (std::pow(ro, 4) - std::pow(ri, 4)) / 4, kPi * (std::pow(ro, 4) - std::pow(ri, 4)) / 4,
+       kPi * (std::pow(ro, 4) - std::pow(ri, 4)) / 2, cowper(ri / ro)},
+      {"TUBE2", fmt::format("{:.17g},{:.17g}", ro, ro - ri), kPi * (ro * ro - ri * ri),
+       kPi * (std::pow(ro, 4) - std::pow(ri, 4)) / 4, kPi * (std::pow(ro, 4) - std::pow(ri, 4)) / 4,
+       kPi * (std::pow(ro, 4) - std::pow(ri, 4)) / 2, cowper(ri / ro)},
+      {"BAR", fmt::format("{:.17g},{:.17g}", w, h), w * h, w * std::pow(h, 3) / 12,
+       h * std::pow(w, 3) / 12, bar_j, 5.0 / 6}};
   const std::string head =
       "SOL 103\nCEND\nSPC = 1\nBEGIN BULK\nGRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\n"
       "MAT1,20,2.1+11,,.3,7800.\nSPC1,1,123456,1\n";
-  for (const char* element : {"CBAR", "CBEAM"}) {
-    const bool bar = std::string(element) == "CBAR";
-    const std::string cbar = fmt::format("{},1,10,1,2,0.,1.,0.\n", element);
-    const std::string library =
-        fmt::format("{},10,20,,ROD\n,{:.17g},.5\n", bar ? "PBARL" : "PBEAML", r);
-    const std::string plain =
-        bar ? fmt::format("PBAR,10,20,{:.17g},{:.17g},{:.17g},{:.17g},.5\n,,,,,,,,\n,.9,.9\n", a, i,
-                          i, 2 * i)
-            : fmt::format("PBEAM,10,20,{:.17g},{:.17g},{:.17g},,{:.17g},.5\n,,,,,,,,\n,.9,.9\n", a,
-                          i, i, 2 * i);
-    const auto model = [&](const std::string& p) {
-      return import_nastran_string(head + cbar + p + "ENDDATA\n", "rod.bdf", UnitSystem::SI).model;
-    };
-    const AssembledMatrices x = assemble(model(library)), y = assemble(model(plain));
-    EXPECT_LT(Matrix(x.stiffness - y.stiffness).norm(), 1e-12 * Matrix(y.stiffness).norm())
-        << element;
-    EXPECT_LT(Matrix(x.mass - y.mass).norm(), 1e-12 * Matrix(y.mass).norm()) << element;
+  for (const Case& c : cases) {
+    for (const char* element : {"CBAR", "CBEAM"}) {
+      const bool bar = std::string(element) == "CBAR";
+      const std::string cbar = fmt::format("{},1,10,1,2,0.,1.,0.\n", element);
+      const std::string library =
+          fmt::format("{},10,20,,{}\n,{},.5\n", bar ? "PBARL" : "PBEAML", c.type, c.dims);
+      const std::string plain =
+          bar ? fmt::format(
+                    "PBAR,10,20,{:.17g},{:.17g},{:.17g},{:.17g},.5\n,,,,,,,,\n,{:.17g},"
+                    "{:.17g}\n",
+                    c.a, c.i1, c.i2, c.j, c.k, c.k)
+              : fmt::format(
+                    "PBEAM,10,20,{:.17g},{:.17g},{:.17g},,{:.17g},.5\n,,,,,,,,\n,{:.17g},"
+                    "{:.17g}\n",
+                    c.a, c.i1, c.i2, c.j, c.k, c.k);
+      const auto model = [&](const std::string& p) {
+        return import_nastran_string(head + cbar + p + "ENDDATA\n", "l.bdf", UnitSystem::SI).model;
+      };
+      const AssembledMatrices x = assemble(model(library)), y = assemble(model(plain));
+      EXPECT_LT(Matrix(x.stiffness - y.stiffness).norm(), 1e-12 * Matrix(y.stiffness).norm())
+          << element << " " << c.type;
+      EXPECT_LT(Matrix(x.mass - y.mass).norm(), 1e-12 * Matrix(y.mass).norm())
+          << element << " " << c.type;
+    }
   }
-  std::string tube;
-  try {
-    import_nastran_string(head + "CBAR,1,10,1,2,0.,1.,0.\nPBARL,10,20,,TUBE\n,.02,.01\nENDDATA\n",
-                          "tube.bdf", UnitSystem::SI);
-  } catch (const InputError& e) {
-    tube = e.what();
-  }
-  EXPECT_NE(tube.find("'PBARL 10 field 5 (TYPE)': section type TUBE is not supported yet"),
-            std::string::npos)
-      << tube;
+  // A PBEAML's B end that repeats the A end is the same beam; one that changes is refused.
+  const auto beam = [&](const std::string& p) {
+    return assemble(import_nastran_string(head + "CBEAM,1,10,1,2,0.,1.,0.\n" + p + "ENDDATA\n",
+                                          "b.bdf", UnitSystem::SI)
+                        .model)
+        .stiffness;
+  };
+  EXPECT_LT(Matrix(beam("PBEAML,10,20,,TUBE\n,.03,.02,.5,NO,1.,.03,.02,.5\n") -
+                   beam("PBEAML,10,20,,TUBE\n,.03,.02,.5\n"))
+                .norm(),
+            1e-12 * Matrix(beam("PBEAML,10,20,,TUBE\n,.03,.02,.5\n")).norm());
+  const auto error = [&](const std::string& p) {
+    try {
+      import_nastran_string(
+          head + "CBEAM,1,10,1,2,0.,1.,0.\nCBAR,2,11,1,2,0.,1.,0.\n" + p + "ENDDATA\n", "e.bdf",
+          UnitSystem::SI);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string pbarl = "PBARL,11,20,,ROD\n,.02\n";
+  for (const auto& [deck, message] : std::vector<std::pair<std::string, std::string>>{
+           {"PBEAML,10,20,,TUBE\n,.03,.02,.5,NO,1.,.04,.02,.5\n" + pbarl,
+            "'PBEAML 10 field 15 (station DIM)': a tapered PBEAML"},
+           {"PBEAML,10,20,,TUBE\n,.02,.03\n" + pbarl,
+            "'PBEAML 10 field 11 (DIM2)': the inner radius 0.03 must be less than the outer "
+            "radius 0.02"},
+           {"PBEAML,10,20,,BAR\n,.02,0.\n" + pbarl,
+            "'PBEAML 10 field 11 (DIM2)': a dimension must be > 0"},
+           {"PBEAML,10,20,,I\n,.02,.01,.01,.01,.001,.001\n" + pbarl,
+            "'PBEAML 10 field 5 (TYPE)': section type I is not supported yet (ROD, TUBE, TUBE2 "
+            "and BAR are"},
+           {"PBEAML,10,20,,ROD\n,.02\nPBARL,11,20,,ROD\n,.02,,.5\n",
+            "'PBARL 11 field 12 (field)': nothing is read after a PBARL's NSM"}})
+    EXPECT_NE(error(deck).find(message), std::string::npos) << error(deck);
 }
 
 TEST(BulkModel, MaterialsFollowNastransRulesForABlankConstant) {
