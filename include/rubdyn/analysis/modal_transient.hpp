@@ -1,0 +1,43 @@
+// A linear transient by modal superposition, as NASTRAN's modal transient (SOL 112) runs it:
+// the lowest n modes of K φ = ω² M φ (rigid-body modes included, massless DOFs following their
+// neighbours statically), each mode with its own damping ratio ζ(f) and uncoupled from the
+// others, integrated exactly for a load that is linear between the step times: each mode's
+// state-transition matrix over one step is computed once (the matrix exponential of its state
+// equation, augmented with the load and its slope), so the only error is the load's sampling.
+// theory.md §7.9.
+#pragma once
+
+#include <vector>
+
+#include "rubdyn/core/piecewise_linear.hpp"
+#include "rubdyn/core/types.hpp"
+#include "rubdyn/solvers/second_order_system.hpp"
+
+namespace rubdyn {
+
+struct ModalTransientSettings {
+  int modes = 0;  ///< n ≥ 1: how many of the lowest modes, rigid-body modes included
+  /// ζ, each mode's fraction of critical damping, against its frequency (Hz): NASTRAN's SDAMP
+  /// table (TABDMP1), held beyond its ends.
+  PiecewiseLinear damping_ratio{0.0};
+};
+
+struct ModalTransientResult {
+  Vector frequency;                  ///< each mode's f (Hz), ascending; 0 for a rigid-body mode
+  Vector damping_ratio;              ///< ζ of each mode
+  Matrix shapes;                     ///< φ on the system's DOFs (columns), φᵀ M φ = 1
+  std::vector<double> time;          ///< s, the recorded step times from 0
+  Matrix coordinates;                ///< η (rows: times; columns: modes)
+  Matrix velocities, accelerations;  ///< η̇, η̈ (the same layout)
+};
+
+/// Integrates `system` (linear: no nonlinear forces, no damping C₀, no speed-scaled terms at a
+/// non-zero scale, from rest) over `steps` fixed steps of `step` (s), recording every
+/// `record_every`-th step time and the last. The load is the system's external force, taken at
+/// the step times and linear between. Throws ModelError naming what the system has that a
+/// modal transient cannot take, or asking for more modes than it has DOFs with mass.
+ModalTransientResult integrate_modal_transient(const SecondOrderSystem& system,
+                                               const ModalTransientSettings& settings, double step,
+                                               Index steps, int record_every = 1);
+
+}  // namespace rubdyn

@@ -1,0 +1,177 @@
+#include "rubdyn/analysis/modal_transient.hpp"
+
+#include <fmt/format.h>
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "rubdyn/core/error.hpp"
+#include "rubdyn/solvers/quadratic_eigen.hpp"
+
+namespace rubdyn {
+namespace {
+
+// Above this many DOFs with mass, the modes come from Spectra instead of a dense solve.
+constexpr Index kDenseLimit = 600;
+// Massless DOFs are condensed densely: beyond this many DOFs in all that would not fit.
+constexpr Index kCondensationLimit = 4000;
+// ω² below this fraction of the highest kept one is a rigid-body mode's round-off.
+constexpr double kRigidFraction = 1e-10;
+
+// The lowest `count` modes on every DOF: the DOFs without mass (a zero row of M) follow the
+// others statically, φ₀ = −K₀₀⁻¹ K₀ₘ φₘ, which is exact for the modes of finite frequency.
+UndampedModes lowest_modes(const SparseMatrix& mass, const SparseMatrix& stiffness, Index count) {
+  const Index n = mass.rows();
+  std::vector<Index> massed, massless;
+  Vector row_mass = Vector::Zero(n);
+  for (Index c = 0; c < mass.outerSize(); ++c)
+    for (SparseMatrix::InnerIterator it(mass, c); it; ++it)
+      row_mass[it.row()] += std::abs(it.value());
+  for (Index d = 0; d < n; ++d) (row_mass[d] > 0 ? massed : massless).push_back(d);
+  const Index nm = static_cast<Index>(massed.size());
+  if (count > nm)
+    throw ModelError(
+        fmt::format("a modal transient of {} modes: the system has {} DOFs with mass", count, nm));
+  if (massless.empty()) {
+    UndampedModes m = n <= kDenseLimit ? solve_undamped_dense(Matrix(mass), Matrix(stiffness))
+                                       : solve_undamped_sparse(mass, stiffness, count);
+    m.omega_squared.conservativeResize(count);
+    m.shapes.conservativeResize(Eigen::NoChange, count);
+    return m;
+  }
+  if (n > kCondensationLimit)
+    throw ModelError(fmt::format(
+        "a modal transient of {} DOFs of which {} have no mass: more than {} DOFs are not "
+        "condensed (give the massless DOFs mass, or run the direct transient)",
+        n, massless.size(), kCondensationLimit));
+  const Matrix k = Matrix(stiffness), m = Matrix(mass);
+  const Matrix k00 = k(massless, massless), k0m = k(massless, massed);
+  const Eigen::LDLT<Matrix> k00_inverse(k00);
+  if (k00_inverse.info() != Eigen::Success || !(k00_inverse.vectorD().cwiseAbs().minCoeff() > 0))
+    throw ModelError(
+        "a modal transient: the DOFs without mass have no stiffness of their own to follow the "
+        "others by (a DOF with neither mass nor stiffness)");
+  const Matrix follow = -k00_inverse.solve(k0m);
+  const Matrix condensed = k(massed, massed) + k(massed, massless) * follow;
+  UndampedModes reduced =
+      solve_undamped_dense(m(massed, massed), 0.5 * (condensed + condensed.transpose()));
+  UndampedModes out;
+  out.omega_squared = reduced.omega_squared.head(count);
+  out.shapes = Matrix::Zero(n, count);
+  out.shapes(massed, Eigen::all) = reduced.shapes.leftCols(count);
+  out.shapes(massless, Eigen::all) = follow * reduced.shapes.leftCols(count);
+  return out;
+}
+
+// One mode's exact step: with x = (s η, η̇) (s scales η so that the matrix is well balanced)
+// and the modal load p linear over the step, p = p₀ + w τ, the augmented state (x, p, w)
+// obeys ż = F z with constant F, so z(Δ) = exp(F Δ) z(0).
+struct ModeStep {
+  double scale = 1;
+  Eigen::Matrix4d transition;
+};
+
+ModeStep mode_step(double omega_squared, double zeta, double step) {
+  const double omega = std::sqrt(std::max(omega_squared, 0.0));
+  ModeStep m;
+  m.scale = std::max(omega, 1 / step);
+  Eigen::Matrix4d f = Eigen::Matrix4d::Zero();
+  f(0, 1) = m.scale;                   // d(s η)/dt = s η̇
+  f(1, 0) = -omega_squared / m.scale;  // dη̇/dt = −ω² η − 2ζω η̇ + p
+  f(1, 1) = -2 * zeta * omega;
+  f(1, 2) = 1;
+  f(2, 3) = 1;  // dp/dt = w
+  m.transition = (f * step).exp();
+  return m;
+}
+
+}  // namespace
+
+ModalTransientResult integrate_modal_transient(const SecondOrderSystem& system,
+                                               const ModalTransientSettings& settings, double step,
+                                               Index steps, int record_every) {
+  if (settings.modes < 1) throw ModelError("a modal transient needs at least one mode");
+  if (!(step > 0) || steps < 1 || record_every < 1)
+    throw ModelError(
+        fmt::format("a modal transient needs a step > 0 ({} s), steps >= 1 ({}) and "
+                    "an output interval >= 1 ({})",
+                    step, steps, record_every));
+  if (system.nonlinear())
+    throw ModelError(
+        "a modal transient is linear: the system has nonlinear forces (gaps, contacts, speed "
+        "terms); run the direct transient");
+  const SparseMatrix& c = system.damping();
+  if (std::any_of(c.valuePtr(), c.valuePtr() + c.nonZeros(), [](double v) { return v != 0; }))
+    throw ModelError(
+        "a modal transient damps each mode by its own ratio: the system has physical damping "
+        "(dampers, bearing damping, structural damping with W4), which couples the modes; run the "
+        "direct transient");
+  const auto speed_terms_at = [&](double t) {
+    return (system.damping_scale(t) != 0 && system.varying_damping().nonZeros() > 0) ||
+           (system.stiffness_scale(t) != 0 && system.varying_stiffness().nonZeros() > 0);
+  };
+
+  const UndampedModes modes = lowest_modes(system.mass(), system.stiffness(), settings.modes);
+  const Index n = settings.modes;
+  const double top = modes.omega_squared.cwiseAbs().maxCoeff();
+  ModalTransientResult r;
+  r.frequency.resize(n);
+  r.damping_ratio.resize(n);
+  r.shapes = modes.shapes;
+  Vector omega_squared(n);
+  std::vector<ModeStep> transitions;
+  for (Index j = 0; j < n; ++j) {
+    omega_squared[j] =
+        std::abs(modes.omega_squared[j]) <= kRigidFraction * top ? 0.0 : modes.omega_squared[j];
+    if (omega_squared[j] < 0)
+      throw ModelError(fmt::format("mode {} has ω² = {:.6g} < 0: the system is unstable", j + 1,
+                                   omega_squared[j]));
+    r.frequency[j] = std::sqrt(omega_squared[j]) / (2 * std::numbers::pi);
+    r.damping_ratio[j] = settings.damping_ratio(r.frequency[j]);
+    transitions.push_back(mode_step(omega_squared[j], r.damping_ratio[j], step));
+  }
+
+  Vector force = Vector::Zero(system.size());
+  const auto modal_load = [&](double t) {
+    force.setZero();
+    system.external_force(t, force);
+    return Vector(modes.shapes.transpose() * force);
+  };
+  Vector eta = Vector::Zero(n), eta_dot = Vector::Zero(n), p = modal_load(0.0);
+  const auto record = [&](double t) {
+    r.time.push_back(t);
+    const Index row = static_cast<Index>(r.time.size()) - 1;
+    r.coordinates.conservativeResize(row + 1, n);
+    r.velocities.conservativeResize(row + 1, n);
+    r.accelerations.conservativeResize(row + 1, n);
+    r.coordinates.row(row) = eta.transpose();
+    r.velocities.row(row) = eta_dot.transpose();
+    for (Index j = 0; j < n; ++j)
+      r.accelerations(row, j) = p[j] - omega_squared[j] * eta[j] -
+                                2 * r.damping_ratio[j] * std::sqrt(omega_squared[j]) * eta_dot[j];
+  };
+  record(0.0);
+  for (Index k = 1; k <= steps; ++k) {
+    const double t = static_cast<double>(k) * step;
+    if (speed_terms_at(t))
+      throw ModelError(fmt::format(
+          "a modal transient has no speed terms: the rotor turns at t = {:g} s (gyroscopic or "
+          "spin-acceleration terms); run the direct transient",
+          t));
+    const Vector p_next = modal_load(t);
+    for (Index j = 0; j < n; ++j) {
+      const ModeStep& m = transitions[static_cast<std::size_t>(j)];
+      const Eigen::Vector4d z(m.scale * eta[j], eta_dot[j], p[j], (p_next[j] - p[j]) / step);
+      const Eigen::Vector4d next = m.transition * z;
+      eta[j] = next[0] / m.scale;
+      eta_dot[j] = next[1];
+    }
+    p = p_next;
+    if (k % record_every == 0 || k == steps) record(t);
+  }
+  return r;
+}
+
+}  // namespace rubdyn

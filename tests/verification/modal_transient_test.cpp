@@ -1,0 +1,146 @@
+// The modal transient (NASTRAN's SOL 112) against closed forms: a damped mode under a ramp and
+// hold is exact whatever the step (the load is linear between steps), a harmonic load
+// converges at second order in the step (its sampling is the only error), a rigid-body mode
+// moves as F t²/(2m), and massless DOFs follow statically, as the same system without them.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "rubdyn/analysis/modal_transient.hpp"
+#include "rubdyn/core/error.hpp"
+#include "support/test_systems.hpp"
+
+namespace rubdyn {
+namespace {
+
+using test::MatrixSystem;
+
+// A damped single mode (unit mass) from rest under the ramp f = a t: η = a/ω² (t − 2ζ/ω) plus
+// the free motion that starts it at rest.
+double ramp_response(double t, double omega, double zeta, double a) {
+  if (t <= 0) return 0.0;
+  const double wd = omega * std::sqrt(1 - zeta * zeta);
+  const double c1 = 2 * zeta * a / std::pow(omega, 3);
+  const double c2 = (zeta * omega * c1 - a / (omega * omega)) / wd;
+  return a / (omega * omega) * (t - 2 * zeta / omega) +
+         std::exp(-zeta * omega * t) * (c1 * std::cos(wd * t) + c2 * std::sin(wd * t));
+}
+
+// Ramp to F over T, then held: r(t) − r(t − T) with slope F/T. T is a step time, so the load is
+// linear between steps and the integration is exact: 1e-12 of the static deflection F/k is
+// round-off of the 4 × 4 exponential and of 100 steps.
+TEST(ModalTransient, ADampedModeUnderARampAndHoldIsExactAtAnyStep) {
+  const double m = 2.0, k = 800.0, force = 3.0, ramp = 0.05, zeta = 0.04;
+  const double omega = std::sqrt(k / m);
+  for (const double step : {0.001, 0.005, 0.025}) {
+    MatrixSystem s(Matrix::Constant(1, 1, m), Matrix::Zero(1, 1), Matrix::Constant(1, 1, k),
+                   [&](double t, Vector& f) { f[0] = force * std::min(t / ramp, 1.0); });
+    ModalTransientSettings settings;
+    settings.modes = 1;
+    settings.damping_ratio = PiecewiseLinear(zeta);
+    const auto steps = static_cast<Index>(std::lround(0.5 / step));
+    const ModalTransientResult r = integrate_modal_transient(s, settings, step, steps);
+    // φ = 1/√m: the modal load is f/√m, the displacement φ η.
+    const double phi = 1 / std::sqrt(m), slope = force / ramp * phi;
+    for (std::size_t i = 0; i < r.time.size(); ++i) {
+      const double t = r.time[i];
+      const double exact = phi * (ramp_response(t, omega, zeta, slope) -
+                                  ramp_response(t - ramp, omega, zeta, slope));
+      EXPECT_NEAR(r.shapes(0, 0) * r.coordinates(static_cast<Index>(i), 0), exact,
+                  1e-12 * force / k)
+          << "step " << step << " t " << t;
+    }
+    EXPECT_NEAR(r.frequency[0], omega / (2 * std::numbers::pi), 1e-12 * omega);
+  }
+}
+
+// f = F sin(Ωt) on an undamped mode: q = F/(m(ω² − Ω²)) (sin Ωt − (Ω/ω) sin ωt). Taken at
+// the steps and linear between, the load is off by O(Δ²), and so is q: halving the step
+// quarters the error (order 2 ± 0.05).
+TEST(ModalTransient, AHarmonicLoadConvergesAtSecondOrderInTheStep) {
+  const double m = 1.5, k = 600.0, force = 2.0, big_omega = 7.0;
+  const double omega = std::sqrt(k / m);
+  const auto error_at = [&](double step) {
+    MatrixSystem s(Matrix::Constant(1, 1, m), Matrix::Zero(1, 1), Matrix::Constant(1, 1, k),
+                   [&](double t, Vector& f) { f[0] = force * std::sin(big_omega * t); });
+    ModalTransientSettings settings;
+    settings.modes = 1;
+    const auto steps = static_cast<Index>(std::lround(1.0 / step));
+    const ModalTransientResult r = integrate_modal_transient(s, settings, step, steps);
+    const double t = r.time.back();
+    const double exact = force / (m * (omega * omega - big_omega * big_omega)) *
+                         (std::sin(big_omega * t) - big_omega / omega * std::sin(omega * t));
+    return std::abs(r.shapes(0, 0) * r.coordinates(r.coordinates.rows() - 1, 0) - exact);
+  };
+  const double coarse = error_at(0.01), fine = error_at(0.005), finer = error_at(0.0025);
+  EXPECT_NEAR(std::log2(coarse / fine), 2.0, 0.05);
+  EXPECT_NEAR(std::log2(fine / finer), 2.0, 0.05);
+}
+
+// Two masses on springs, one free of ground: a rigid-body mode and an elastic one. A constant
+// force on the free system moves its centre of mass as F t²/(2 (m1 + m2)); the massless middle
+// DOF between the masses follows them as the series spring k/2 it stands for.
+TEST(ModalTransient, ARigidModeAndAMasslessDofFollowTheirClosedForms) {
+  const double m1 = 1.0, m2 = 3.0, k = 500.0, force = 4.0;
+  // DOFs: m1, the massless node, m2; springs k from m1 to the node and from the node to m2.
+  Matrix mass = Matrix::Zero(3, 3), stiffness = Matrix::Zero(3, 3);
+  mass(0, 0) = m1;
+  mass(2, 2) = m2;
+  stiffness << k, -k, 0, -k, 2 * k, -k, 0, -k, k;
+  MatrixSystem with_node(mass, Matrix::Zero(3, 3), stiffness,
+                         [&](double, Vector& f) { f[0] = force; });
+  const Matrix equivalent_mass = Eigen::Vector2d(m1, m2).asDiagonal();
+  Matrix equivalent_stiffness(2, 2);
+  equivalent_stiffness << k / 2, -k / 2, -k / 2, k / 2;
+  MatrixSystem without(equivalent_mass, Matrix::Zero(2, 2), equivalent_stiffness,
+                       [&](double, Vector& f) { f[0] = force; });
+  ModalTransientSettings settings;
+  settings.modes = 2;
+  const double step = 0.002;
+  const ModalTransientResult a = integrate_modal_transient(with_node, settings, step, 400, 10);
+  const ModalTransientResult b = integrate_modal_transient(without, settings, step, 400, 10);
+  EXPECT_EQ(a.frequency[0], 0.0);
+  EXPECT_NEAR(a.frequency[1], std::sqrt(k / 2 * (1 / m1 + 1 / m2)) / (2 * std::numbers::pi),
+              1e-12 * a.frequency[1]);
+  for (std::size_t i = 0; i < a.time.size(); ++i) {
+    const auto row = static_cast<Index>(i);
+    const Vector qa = a.shapes * a.coordinates.row(row).transpose();
+    const Vector qb = b.shapes * b.coordinates.row(row).transpose();
+    const double t = a.time[i], centre = force * t * t / (2 * (m1 + m2));
+    // 1e-12 of the motion's scale: both are exact, up to the round-off of their modes.
+    const double scale = force / k + centre;
+    EXPECT_NEAR(qa[0], qb[0], 1e-12 * scale) << t;
+    EXPECT_NEAR(qa[2], qb[1], 1e-12 * scale) << t;
+    EXPECT_NEAR((m1 * qa[0] + m2 * qa[2]) / (m1 + m2), centre, 1e-12 * scale) << t;
+    EXPECT_NEAR(qa[1], 0.5 * (qa[0] + qa[2]), 1e-12 * scale) << t;  // the series springs' middle
+  }
+}
+
+TEST(ModalTransient, WhatModesCannotCarryIsRefused) {
+  const Matrix one = Matrix::Constant(1, 1, 1.0);
+  ModalTransientSettings settings;
+  settings.modes = 1;
+  const auto message = [&](const SecondOrderSystem& s, int modes) {
+    ModalTransientSettings o = settings;
+    o.modes = modes;
+    try {
+      integrate_modal_transient(s, o, 0.01, 10);
+    } catch (const ModelError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message(MatrixSystem(one, one, one), 1).find("physical damping"), std::string::npos);
+  EXPECT_NE(message(MatrixSystem(one, Matrix::Zero(1, 1), one, {}, 5.0), 1).find("nonlinear"),
+            std::string::npos);
+  EXPECT_NE(message(MatrixSystem(one, Matrix::Zero(1, 1), one), 2).find("1 DOFs with mass"),
+            std::string::npos);
+  MatrixSystem turning(one, Matrix::Zero(1, 1), one);
+  turning.vary(one, [](double t) { return t > 0.05 ? 100.0 : 0.0; }, Matrix::Zero(1, 1), {});
+  EXPECT_NE(message(turning, 1).find("the rotor turns at t = 0.06 s"), std::string::npos)
+      << message(turning, 1);
+}
+
+}  // namespace
+}  // namespace rubdyn
