@@ -223,6 +223,7 @@ int run_study(const RunArgs& args) {
       screen.problem("{}\n", result.message);
   }
   for (const std::string& w : result.warnings) fmt::print(stderr, "warning: {}\n", w);
+  for (const std::string& n : result.notes) screen.print("  {}\n", n);
   // What the rotor went through: a blade release, a fuse that failed.
   for (const TransientEvent& e : result.events)
     screen.print("  t = {:.6g} s: {}\n", e.time, e.description);

@@ -3,10 +3,12 @@
 #include <fmt/format.h>
 #include <Eigen/Dense>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "rubdyn/analysis/support_loads.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/solvers/quadratic_eigen.hpp"
 
@@ -91,7 +93,8 @@ ModeStep mode_step(double omega_squared, double zeta, double step) {
 
 ModalTransientResult integrate_modal_transient(const SecondOrderSystem& system,
                                                const ModalTransientSettings& settings, double step,
-                                               Index steps, int record_every) {
+                                               Index steps, int record_every,
+                                               const std::function<bool(double)>& progress) {
   if (settings.modes < 1) throw ModelError("a modal transient needs at least one mode");
   if (!(step > 0) || steps < 1 || record_every < 1)
     throw ModelError(
@@ -169,9 +172,100 @@ ModalTransientResult integrate_modal_transient(const SecondOrderSystem& system,
       eta_dot[j] = next[1];
     }
     p = p_next;
-    if (k % record_every == 0 || k == steps) record(t);
+    const bool go_on = !progress || progress(t);
+    if (k % record_every == 0 || k == steps || !go_on) record(t);
+    if (!go_on) {
+      r.interrupted = true;
+      break;
+    }
   }
   return r;
+}
+
+TransientResult run_modal_transient(const RotorModel& model, const RotorTransientSystem& system,
+                                    const TransientSettings& settings,
+                                    const std::function<bool(double)>& progress,
+                                    HistorySink* all_dofs) {
+  const auto start = std::chrono::steady_clock::now();
+  if (settings.initial != TransientSettings::Initial::Rest)
+    throw ModelError("a modal transient starts at rest (no initial state, no static start)");
+  if (settings.reduced_modes > 0)
+    throw ModelError("a modal transient is already modal: not with reduced_modes");
+  const double step = settings.control.time_step;
+  if (!(step > 0)) throw ModelError("a modal transient needs a fixed time step > 0");
+  const auto steps = static_cast<Index>(std::llround(settings.duration / step));
+  const ModalTransientResult m = integrate_modal_transient(
+      system, *settings.modal, step, std::max<Index>(steps, 1), settings.record_every, progress);
+
+  TransientResult result;
+  result.probe_nodes = settings.probe_nodes;
+  std::string modes;
+  for (Index j = 0; j < m.frequency.size(); ++j)
+    modes +=
+        fmt::format("{}{:.7g} Hz (ζ {:.4g})", j ? ", " : "", m.frequency[j], m.damping_ratio[j]);
+  result.notes.push_back(fmt::format(
+      "modal transient on the {} lowest modes, each damped by its own ratio and integrated "
+      "exactly for a load linear between steps: {}",
+      m.frequency.size(), modes));
+  const std::vector<SupportLoadPath> supports = support_load_paths(model);
+  const auto rows = static_cast<Index>(m.time.size());
+  for (std::size_t p = 0; p < settings.probe_nodes.size(); ++p) {
+    result.probe_displacement.emplace_back(rows, kDofsPerNode);
+    result.probe_velocity.emplace_back(rows, kDofsPerNode);
+  }
+  for (const SupportLoadPath& sp : supports)
+    result.supports.push_back({sp.name, sp.node, Matrix(rows, kDofsPerNode)});
+  if (settings.record_all_dofs && all_dofs == nullptr)
+    result.all_dofs.resize(rows, system.full_size());
+  std::optional<std::string> sink_failure;
+  for (Index r = 0; r < rows; ++r) {
+    const double t = m.time[static_cast<std::size_t>(r)];
+    const KinematicState spin = system.kinematics(t);
+    const Vector q = system.expand(m.shapes * m.coordinates.row(r).transpose());
+    const Vector v = system.expand(m.shapes * m.velocities.row(r).transpose());
+    result.time.push_back(t);
+    result.speed.push_back(spin.speed);
+    result.angle.push_back(spin.angle);
+    for (std::size_t p = 0; p < settings.probe_nodes.size(); ++p) {
+      const Index base = settings.probe_nodes[p] * kDofsPerNode;
+      result.probe_displacement[p].row(r) = q.segment(base, kDofsPerNode).transpose();
+      result.probe_velocity[p].row(r) = v.segment(base, kDofsPerNode).transpose();
+    }
+    for (std::size_t k = 0; k < supports.size(); ++k) {
+      const SupportLoadPath& sp = supports[k];
+      const Vector ql = q(sp.dofs), vl = v(sp.dofs);
+      result.supports[k].load.row(r) =
+          (sp.stiffness_at(spin.speed) * ql + sp.damping_at(spin.speed) * vl)
+              .head(kDofsPerNode)
+              .transpose();
+    }
+    if (!settings.record_all_dofs || sink_failure) continue;
+    if (all_dofs == nullptr) {
+      result.all_dofs.row(r) = q.transpose();
+      continue;
+    }
+    try {
+      all_dofs->append(q);
+    } catch (const std::exception& e) {
+      sink_failure = e.what();
+    }
+  }
+  result.stats.steps = static_cast<long>(std::llround(m.time.back() / step));
+  const Index last = rows - 1;
+  result.final_state = {m.time.back(),
+                        system.expand(m.shapes * m.coordinates.row(last).transpose()),
+                        system.expand(m.shapes * m.velocities.row(last).transpose()),
+                        system.expand(m.shapes * m.accelerations.row(last).transpose())};
+  if (sink_failure) {
+    result.status = TransientResult::Status::Failed;
+    result.message = fmt::format("the all-DOF history could not be recorded: {}", *sink_failure);
+  } else if (m.interrupted) {
+    result.status = TransientResult::Status::Interrupted;
+    result.message = fmt::format("interrupted at t = {:.6g} s", m.time.back());
+  }
+  result.wall_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
 }
 
 }  // namespace rubdyn

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "rubdyn/analysis/modal_analysis.hpp"
+#include "rubdyn/analysis/modal_transient.hpp"
 #include "rubdyn/analysis/reduced_system.hpp"
 #include "rubdyn/analysis/static_analysis.hpp"
 #include "rubdyn/analysis/support_fuse.hpp"
@@ -151,6 +152,12 @@ TransientResult run_transient(const RotorModel& first_model,
           "probe node position {} is outside the model's {} nodes (probes are node positions: "
           "RotorModel::node_index(id) gives one)",
           p, model.nodes().size()));
+  if (settings.modal) {
+    if (!changes.empty())
+      throw ModelError(
+          "a modal transient: not with a blade release (the rotor changes in the run)");
+    return run_modal_transient(first_model, first_system, settings, progress, all_dofs_sink);
+  }
   TransientResult result;
   result.probe_nodes = settings.probe_nodes;
   FreeSpool* spool = sys->free_spool();

@@ -44,9 +44,7 @@ constexpr SolutionEntry kSolutions[] = {
     {"1", "STATICS", DeckAnalysis::Static, "static"},
     {"3", "MODES", DeckAnalysis::Modes, "modes"},
     {"9", "DIRECT TRANSIENT", DeckAnalysis::Transient, "run"},
-    {"12", "MODAL TRANSIENT", DeckAnalysis::None,
-     "a modal transient on a truncated set of modes (PARAM LMODES): rubdyn's transient is "
-     "direct, on the whole model; its modes are `rubdyn modes`"},
+    {"12", "MODAL TRANSIENT", DeckAnalysis::Transient, "run"},
 };
 
 // The most load samples a run holds (8 bytes each and their times: about 1.6 GB).
@@ -87,7 +85,8 @@ Study deck_study(const NastranImport& deck, const std::string& path) {
   const bool cgap = std::any_of(deck.gaps.begin(), deck.gaps.end(), [](const InteractionSpec& g) {
     return std::holds_alternative<GapElementParameters>(g.parameters);
   });
-  if ((sol.name == "SEDTRAN" || sol.name == "SEMTRAN") && cgap)
+  const bool modal = sol.name == "SEMTRAN" || sol.name == "MODAL TRANSIENT";
+  if ((sol.name == "SEDTRAN" || modal) && cgap)
     fail(path, "SOL",
          fmt::format("SOL {} is a linear transient, in which NASTRAN holds a CGAP at its initial "
                      "stiffness; rubdyn's gap element opens and closes: give SOL 129 (NLTRAN) to "
@@ -114,6 +113,21 @@ Study deck_study(const NastranImport& deck, const std::string& path) {
                       "one step and output interval through the subcases",
                       s.step, s.output_every, first.card, first.step, first.output_every));
     t.duration += s.steps * s.step;
+  }
+  if (modal) {
+    if (!deck.modal.modes)
+      fail(path, "METHOD",
+           fmt::format("SOL {} is a modal transient: it needs its mode count, PARAM LMODES or the "
+                       "ND of the EIGRL (or EIGR) that the case control's METHOD selects (a "
+                       "frequency range alone is not read)",
+                       *deck.solution));
+    if (deck.initial_set)
+      fail(path, "IC",
+           fmt::format("SOL {} runs as rubdyn's modal transient, which starts at rest: the "
+                       "initial conditions IC = {} are not projected on the modes",
+                       *deck.solution, *deck.initial_set));
+    t.modal = ModalTransientSettings{*deck.modal.modes,
+                                     deck.modal.damping_ratio.value_or(PiecewiseLinear(0.0))};
   }
   t.scheme = TimeScheme::newmark_average_acceleration();
   t.control.time_step = first.step;
@@ -171,13 +185,20 @@ Study deck_study(const NastranImport& deck, const std::string& path) {
         "DLOAD: {} dynamic load entries on {} DOF(s), taken at every step time as NASTRAN "
         "takes them",
         deck.dynamic_loads.size(), study.loads.constant.size()));
-  study.model_notes.push_back(fmt::format(
-      "SOL {} runs as rubdyn's direct transient: Newmark's average acceleration at the fixed "
-      "step DT = {:g} s for {:g} s through {} interval(s), output every {} step(s)",
-      *deck.solution, first.step, t.duration, deck.time_steps.size(), first.output_every));
-  if (sol.name == "SEMTRAN")
-    study.model_notes.push_back(
-        "SOL 112 is NASTRAN's modal transient: rubdyn integrates every DOF (no modal truncation)");
+  if (modal)
+    study.model_notes.push_back(fmt::format(
+        "SOL {} runs as rubdyn's modal transient: the {} lowest modes ({}), {}, each integrated "
+        "exactly for the load linear between steps of DT = {:g} s, for {:g} s through {} "
+        "interval(s), output every {} step(s)",
+        *deck.solution, *deck.modal.modes, deck.modal.modes_from,
+        deck.modal.damping_ratio ? "damped as " + deck.modal.damping_from + " gives (SDAMP)"
+                                 : "undamped (no SDAMP)",
+        first.step, t.duration, deck.time_steps.size(), first.output_every));
+  else
+    study.model_notes.push_back(fmt::format(
+        "SOL {} runs as rubdyn's direct transient: Newmark's average acceleration at the fixed "
+        "step DT = {:g} s for {:g} s through {} interval(s), output every {} step(s)",
+        *deck.solution, first.step, t.duration, deck.time_steps.size(), first.output_every));
   return study;
 }
 

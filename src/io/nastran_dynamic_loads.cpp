@@ -56,6 +56,28 @@ DeckTable read_tabled1(const Card& c) {
   return t;
 }
 
+// TABDMP1: TID, TYPE (G, CRIT or Q); then (f, g) pairs from the continuation to ENDT, f in Hz.
+PiecewiseLinear read_tabdmp1(const Card& c) {
+  const std::string type = c.blank(2) ? "G" : c.text(2);
+  if (type != "G" && type != "CRIT" && type != "Q") c.fail(2, "TYPE", "expected G, CRIT or Q");
+  std::vector<double> frequency, ratio;
+  std::size_t f = 9;
+  for (; f <= c.size() && c.text(f) != "ENDT"; f += 2) {
+    if (c.text(f) == "SKIP") c.fail(f, "F", "SKIP pairs are not supported");
+    frequency.push_back(c.real(f, "F"));
+    const double v = c.real(f + 1, "G");
+    if (type == "Q" && !(v > 0)) c.fail(f + 1, "G", "a quality factor Q must be > 0");
+    if (type != "Q" && !(v >= 0)) c.fail(f + 1, "G", "the damping must be >= 0");
+    // ζ: half the structural damping g, the fraction of critical itself, or 1/(2Q).
+    ratio.push_back(type == "G" ? v / 2 : type == "CRIT" ? v : 1 / (2 * v));
+    if (frequency.size() > 1 && !(frequency.back() > frequency[frequency.size() - 2]))
+      c.fail(f, "F", "the frequencies must increase");
+  }
+  if (f > c.size()) c.fail("a TABDMP1 ends with ENDT");
+  if (frequency.empty()) c.fail(9, "F1", "a TABDMP1 needs at least one (f, g) pair");
+  return PiecewiseLinear(std::move(frequency), std::move(ratio));
+}
+
 namespace {
 
 // TLOAD's TYPE: 0 (LOAD) only; enforced motion is not read.

@@ -144,6 +144,7 @@ class Importer {
           },
           out.load_sets);
     }
+    out.modal = modal_setup();
     if (!omits_.empty() || !asets_.empty()) condense(out);
     return out;
   }
@@ -227,10 +228,7 @@ class Importer {
               "directions (an analysis that needs its reference DOFs, inertia relief, "
               "is not read)");
       } else if (n == "TABDMP1") {
-        noted("TABDMP1", fmt::format("TABDMP1 {}: the modal damping of NASTRAN's modal "
-                                     "transient and frequency response, not used (give the "
-                                     "study's [damping])",
-                                     c.text(1)));
+        unique(damping_tables_, c, "modal damping table");
       } else if (n == "TSTEP" || n == "TSTEPNL") {
         unique(time_step_cards_[n], c, "time step set");
       } else if (n == "MAT1") {
@@ -257,7 +255,8 @@ class Importer {
       if (n == "ENDDATA") continue;
       const bool eigen = n == "EIGRL" || n == "EIGR";
       note(fmt::format("{} card(s) {} not used ({})", count, n,
-                       eigen ? "the command's options choose the modes"
+                       eigen ? "the command's options choose the modes; a modal transient "
+                               "takes the ND that METHOD selects"
                              : "NASTRAN's output and solver settings"));
     }
   }
@@ -287,6 +286,9 @@ class Importer {
       } else if (name == "W4") {
         w4_ = c.real(2, "V1");
         if (!(w4_ >= 0)) c.fail(2, "V1", "W4 must be >= 0 (rad/s)");
+      } else if (name == "LMODES") {
+        lmodes_ = c.integer(2, "V1");
+        if (!(*lmodes_ > 0)) c.fail(2, "V1", "LMODES must be > 0");
       } else if (name == "AUTOSPC") {
         const std::string v = c.text(2);
         if (v != "YES" && v != "NO") c.fail(2, "V1", "expected YES or NO");
@@ -2008,6 +2010,43 @@ class Importer {
     return s.substr(a, s.find_last_not_of(' ') - a + 1);
   }
 
+  // A modal transient's modes (PARAM LMODES, else the ND of the EIGRL or EIGR that METHOD
+  // selects) and damping (the TABDMP1 that SDAMP selects); the TABDMP1s nothing selects are
+  // noted as not used.
+  DeckModalSetup modal_setup() {
+    DeckModalSetup m;
+    if (lmodes_) {
+      m.modes = *lmodes_;
+      m.modes_from = "PARAM LMODES";
+    } else if (const std::optional<int> method = selected_set("METHOD")) {
+      for (const Card& c : deck_.cards) {
+        if ((c.name() != "EIGRL" && c.name() != "EIGR") || c.integer(1, "SID") != *method) continue;
+        const std::size_t nd = c.name() == "EIGRL" ? 4 : 6;
+        if (c.blank(nd)) continue;
+        m.modes = c.integer(nd, "ND");
+        if (!(*m.modes > 0)) c.fail(nd, "ND", "ND must be > 0");
+        m.modes_from = fmt::format("{} {} ND", c.name(), *method);
+      }
+    }
+    const std::optional<int> sdamp = selected_set("SDAMP");
+    if (sdamp) {
+      const auto it = damping_tables_.find(*sdamp);
+      if (it == damping_tables_.end()) {
+        const auto line = std::find_if(deck_.case_control.begin(), deck_.case_control.end(),
+                                       [](const bulk::CaseEntry& e) { return e.key == "SDAMP"; });
+        throw InputError(
+            line->where, "SDAMP",
+            fmt::format("there is no TABDMP1 {} (the modal damping SDAMP selects)", *sdamp));
+      }
+      m.damping_ratio = bulk::read_tabdmp1(*it->second);
+      m.damping_from = fmt::format("TABDMP1 {}", *sdamp);
+    }
+    for (const auto& [id, card] : damping_tables_)
+      if (!sdamp || id != *sdamp)
+        note(fmt::format("TABDMP1 {}: not selected by SDAMP, not used", id));
+    return m;
+  }
+
   std::map<int, std::vector<NodalLoad>> read_loads() {
     std::map<int, std::vector<NodalLoad>> out;
     for (const Card& c : deck_.cards) {
@@ -2038,7 +2077,9 @@ class Importer {
   std::set<Index>
       gap_dofs_;  // the translations the CGAPs act on  // MAT1 GE by MID, when W4 makes it damping
   bool coupled_mass_ = false;
-  bool autospc_ = true;  // MSC's default
+  bool autospc_ = true;                        // MSC's default
+  std::optional<int> lmodes_;                  // PARAM LMODES: a modal transient's modes
+  std::map<int, const Card*> damping_tables_;  // TABDMP1 by TID
   std::map<int, const Card*> grid_cards_, materials_, properties_, element_ids_, mass_ids_;
   std::map<std::string, std::map<int, const Card*>> time_step_cards_;  // TSTEP, TSTEPNL by id
   std::map<int, Material> material_values_;

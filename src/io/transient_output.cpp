@@ -712,6 +712,7 @@ nlohmann::json transient_summary(const Study& study, const TransientResult& r) {
       {"status", to_string(r.status)},
       {"message", r.message},
       {"warnings", r.warnings},
+      {"notes", r.notes},
       {"units",
        {{"system", to_string(study.model->units())},
         {"length", u.length},
@@ -719,7 +720,9 @@ nlohmann::json transient_summary(const Study& study, const TransientResult& r) {
         {"moment", u.moment},
         {"time", "s"},
         {"speed", "rpm"}}},
-      {"scheme", study.transient.scheme.name},
+      {"scheme", study.transient.modal
+                     ? std::string("modal (exact for a load linear between steps)")
+                     : study.transient.scheme.name},
       {"time_step_s", study.transient.control.time_step},
       {"adaptive", study.transient.control.adaptive},
       {"duration_s", study.transient.duration},

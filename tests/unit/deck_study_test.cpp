@@ -60,10 +60,49 @@ TEST(DeckSolutions, EachSolIsMappedOrRefusedWithItsReason) {
   EXPECT_NE(deck_solution(std::string("700")).reason.find("no matching analysis"),
             std::string::npos);
   EXPECT_EQ(deck_solution(std::nullopt).analysis, DeckAnalysis::None);
-  // NASTRAN-95's rigid formats: 3 is modes, 9 the direct transient, 12 (modal) is refused.
+  // NASTRAN-95's rigid formats: 3 is modes, 9 the direct transient, 12 the modal one.
   EXPECT_EQ(deck_solution(std::string("3")).command, "modes");
   EXPECT_EQ(deck_solution(std::string("9")).analysis, DeckAnalysis::Transient);
-  EXPECT_NE(deck_solution(std::string("12")).reason.find("modal transient"), std::string::npos);
+  EXPECT_EQ(deck_solution(std::string("12")).analysis, DeckAnalysis::Transient);
+}
+
+// SOL 112 runs as rubdyn's modal transient: its modes from PARAM LMODES or the ND of the EIGRL
+// that METHOD selects, its damping from the TABDMP1 that SDAMP selects, as ζ (G: g/2, CRIT: ζ,
+// Q: 1/(2Q)); what it lacks or cannot take is an error at its line.
+TEST(DeckStudies, AModalTransientDeckTakesItsModesAndDampingFromTheDeck) {
+  const auto modal = [](const std::string& cases, const std::string& extra) {
+    return "SOL 112\nCEND\nSPC = 1\nTSTEP = 5\n" + cases +
+           "\nBEGIN BULK\nGRID,1,,0.,0.,0.,,23456\nGRID,2,,1.,0.,0.,,23456\n"
+           "GRID,3,,2.,0.,0.,,23456\nCONROD,10,1,2,7,1.-4\nCONROD,11,2,3,7,1.-4\n"
+           "MAT1,7,2.+11,,.3,7800.\nCONM2,20,3,,5.\nSPC1,1,1,1\nTSTEP,5,100,1.-4,2\n"
+           "EIGRL,4,,,2\n" +
+           extra + "ENDDATA\n";
+  };
+  const Study g = study(modal("METHOD = 4\nSDAMP = 9", "TABDMP1,9\n,0.,.02,1000.,.04,ENDT\n"));
+  ASSERT_TRUE(g.transient.modal.has_value());
+  EXPECT_EQ(g.transient.modal->modes, 2);
+  EXPECT_DOUBLE_EQ(g.transient.modal->damping_ratio(500.0), 0.015);  // g = 0.03
+  EXPECT_DOUBLE_EQ(g.transient.modal->damping_ratio(5000.0), 0.02);  // held beyond the end
+  const Study crit =
+      study(modal("METHOD = 4\nSDAMP = 9", "PARAM,LMODES,1\nTABDMP1,9,CRIT\n,0.,.03,ENDT\n"));
+  EXPECT_EQ(crit.transient.modal->modes, 1);  // LMODES before the EIGRL's ND
+  EXPECT_DOUBLE_EQ(crit.transient.modal->damping_ratio(10.0), 0.03);
+  const Study q = study(modal("METHOD = 4\nSDAMP = 9", "TABDMP1,9,Q\n,0.,25.,ENDT\n"));
+  EXPECT_DOUBLE_EQ(q.transient.modal->damping_ratio(10.0), 0.02);
+  const Study undamped = study(modal("METHOD = 4", ""));
+  EXPECT_DOUBLE_EQ(undamped.transient.modal->damping_ratio(10.0), 0.0);
+
+  EXPECT_NE(error(modal("", "")).find("it needs its mode count"), std::string::npos);
+  EXPECT_NE(error(modal("METHOD = 4\nSDAMP = 8", "")).find("there is no TABDMP1 8"),
+            std::string::npos);
+  EXPECT_NE(error(modal("METHOD = 4\nSDAMP = 9", "TABDMP1,9,LOG\n,0.,.02,ENDT\n"))
+                .find("expected G, CRIT or Q"),
+            std::string::npos);
+  EXPECT_NE(error(modal("METHOD = 4\nSDAMP = 9", "TABDMP1,9\n,10.,.02,5.,.01,ENDT\n"))
+                .find("the frequencies must increase"),
+            std::string::npos);
+  EXPECT_NE(error(modal("METHOD = 4\nIC = 8", "TIC,8,3,1,,-2.\n")).find("starts at rest"),
+            std::string::npos);
 }
 
 TEST(DeckTables, Tabled1IsLinearJumpsAtARepeatedXAndExtendsOrHoldsItsEnds) {

@@ -11,6 +11,7 @@
 #include <numbers>
 #include <string>
 
+#include "rubdyn/analysis/modal_transient.hpp"
 #include "rubdyn/io/deck_study.hpp"
 #include "rubdyn/io/nastran_import.hpp"
 #include "rubdyn/study/run.hpp"
@@ -304,6 +305,93 @@ TEST(DeckRadialGap, WhatItCannotReadIsAnErrorAtItsCard) {
   ASSERT_TRUE(p.force_table.has_value());
   EXPECT_DOUBLE_EQ((*p.force_table)(0.002), 600.0);
   EXPECT_EQ(p.radius, 0.2);
+}
+
+}  // namespace
+}  // namespace rubdyn
+
+namespace rubdyn {
+namespace {
+
+// NASTRAN-95's D12-01-1A (tests/data/nastran/nastran95_d12011a_transient_beam): rigid format
+// 12, a modal transient of the free 100-cell beam condensed by OMIT1 onto every tenth grid, on
+// its 6 lowest modes (PARAM LMODES; two rigid-body modes), damped by TABDMP1 15 (SDAMP) and
+// driven at the free end by TLOAD2's 100 cos(2π 60 t) for 0.1 s, 104 steps of 1.388 ms.
+// NASTRAN integrates each mode exactly for the load linear between steps, as rubdyn's modal
+// transient does (a step spans four periods of the highest mode, which a step-by-step scheme
+// would not follow).
+const std::string kBeam =
+    std::string(RUBDYN_TEST_DATA_DIR) + "/nastran/nastran95_d12011a_transient_beam/";
+
+TEST(D12011aModalTransient, TheDeckIsReadAsNastransModalRun) {
+  const Study s = read_deck_study(kBeam + "d12011a.inp", UnitSystem::InLbfS);
+  ASSERT_TRUE(s.transient.modal.has_value());
+  EXPECT_EQ(s.transient.modal->modes, 6);
+  // TABDMP1 15, TYPE G: g = 0.01 at 10 Hz, 0.1 at 100 Hz and beyond; ζ = g/2.
+  EXPECT_NEAR(s.transient.modal->damping_ratio(10.0), 0.005, 1e-15);
+  EXPECT_NEAR(s.transient.modal->damping_ratio(55.0), 0.0275, 1e-15);
+  EXPECT_NEAR(s.transient.modal->damping_ratio(2000.0), 0.05, 1e-15);
+  EXPECT_NEAR(s.transient.control.time_step, 1.388e-3, 1e-15);
+  EXPECT_NEAR(s.transient.duration, 104 * 1.388e-3, 1e-12);
+}
+
+// The printed T3 histories of grids 51 and 101 (XY curves) and grid 1 (SORT2), and the
+// accelerations of 51 and 101. NASTRAN's two runs (1995 and 2016) agree to 3e-7 of each
+// curve's peak; rubdyn's frequencies agree with NASTRAN's to its 7 printed digits (1e-6), and
+// a relative frequency error δ shifts a mode's phase by ω t δ: 7e-5 rad for the 82 Hz mode
+// that carries the tip over the 0.144 s run. So each value must agree to 3e-5 of its curve's
+// peak (measured: 1.4e-5 for the displacements, 1.3e-5 for the accelerations). Grid 1, the
+// heavy end, moves 3000 times less than the tip, by the higher modes, whose phases drift
+// faster: 2e-4 of its own peak (measured 8.3e-5).
+TEST(D12011aModalTransient, ReproducesNastransPrintedHistories) {
+  Study s = read_deck_study(kBeam + "d12011a.inp", UnitSystem::InLbfS);
+  // DISPLACEMENT = 2 names grids 1, 26 and 76 (26 and 76 are condensed away); the XY curves'
+  // grids 51 and 101 are plot requests, which are not read: recorded here.
+  s.transient.probe_nodes = {s.model->node_index(1), s.model->node_index(51),
+                             s.model->node_index(101)};
+  const TransientResult r = run(s);
+  ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
+  ASSERT_EQ(r.time.size(), 105u);
+  std::ifstream in(kBeam + "expected.json");
+  const nlohmann::json e = nlohmann::json::parse(in)["results"];
+  const auto compare = [](const std::string& what, const nlohmann::json& printed,
+                          const std::function<double(std::size_t)>& value, std::size_t column,
+                          double of_peak) {
+    double peak = 0;
+    for (const auto& row : printed) peak = std::max(peak, std::abs(row[column].get<double>()));
+    for (std::size_t k = 0; k < printed.size(); ++k) {
+      const double p = printed[k][column].get<double>();
+      EXPECT_NEAR(value(k), p, of_peak * peak) << what << " at t = " << printed[k][0];
+    }
+  };
+  const auto t3 = [&](int grid) {
+    const std::size_t p = probe(r, s, grid);
+    return [&r, p](std::size_t k) {
+      return r.probe_displacement[p](static_cast<Index>(k), static_cast<Index>(Dof::Uz));
+    };
+  };
+  const auto& curves = e["xy_printed_curves"]["curves_2016"];
+  // NASTRAN sums its printed times in single precision: 1e-6 of them.
+  for (std::size_t k = 0; k < r.time.size(); ++k)
+    EXPECT_NEAR(r.time[k], curves["displacement_51_comp3"][k][0].get<double>(), 1e-6 * r.time[k]);
+  compare("grid 51 T3", curves["displacement_51_comp3"], t3(51), 1, 3e-5);
+  compare("grid 101 T3", curves["displacement_101_comp3"], t3(101), 1, 3e-5);
+  compare("grid 1 T3", e["displacements_sort2"]["by_grid"]["1"], t3(1), 3, 2e-4);
+
+  // Accelerations: Φ η̈ of the same run, from the modal integration itself.
+  const StudySystem system = build(s);
+  const ModalTransientResult m = integrate_modal_transient(*system.transient, *s.transient.modal,
+                                                           s.transient.control.time_step, 104);
+  const auto acceleration = [&](int grid) {
+    const Index dof = global_dof(s.model->node_index(grid), Dof::Uz);
+    return [&, dof](std::size_t k) {
+      const Vector a = system.transient->expand(
+          m.shapes * m.accelerations.row(static_cast<Index>(k)).transpose());
+      return a[dof];
+    };
+  };
+  compare("grid 51 acceleration", curves["acceleration_51_comp3"], acceleration(51), 1, 3e-5);
+  compare("grid 101 acceleration", curves["acceleration_101_comp3"], acceleration(101), 1, 3e-5);
 }
 
 }  // namespace

@@ -4,23 +4,18 @@
 // others, integrated exactly for a load that is linear between the step times: each mode's
 // state-transition matrix over one step is computed once (the matrix exponential of its state
 // equation, augmented with the load and its slope), so the only error is the load's sampling.
-// theory.md §7.9.
+// theory.md §5.10.
 #pragma once
 
+#include <functional>
 #include <vector>
 
-#include "rubdyn/core/piecewise_linear.hpp"
+#include "rubdyn/analysis/modal_transient_settings.hpp"
+#include "rubdyn/analysis/transient_analysis.hpp"
 #include "rubdyn/core/types.hpp"
 #include "rubdyn/solvers/second_order_system.hpp"
 
 namespace rubdyn {
-
-struct ModalTransientSettings {
-  int modes = 0;  ///< n ≥ 1: how many of the lowest modes, rigid-body modes included
-  /// ζ, each mode's fraction of critical damping, against its frequency (Hz): NASTRAN's SDAMP
-  /// table (TABDMP1), held beyond its ends.
-  PiecewiseLinear damping_ratio{0.0};
-};
 
 struct ModalTransientResult {
   Vector frequency;                  ///< each mode's f (Hz), ascending; 0 for a rigid-body mode
@@ -29,6 +24,7 @@ struct ModalTransientResult {
   std::vector<double> time;          ///< s, the recorded step times from 0
   Matrix coordinates;                ///< η (rows: times; columns: modes)
   Matrix velocities, accelerations;  ///< η̇, η̈ (the same layout)
+  bool interrupted = false;          ///< `progress` returned false: the times so far are kept
 };
 
 /// Integrates `system` (linear: no nonlinear forces, no damping C₀, no speed-scaled terms at a
@@ -36,8 +32,19 @@ struct ModalTransientResult {
 /// `record_every`-th step time and the last. The load is the system's external force, taken at
 /// the step times and linear between. Throws ModelError naming what the system has that a
 /// modal transient cannot take, or asking for more modes than it has DOFs with mass.
+/// `progress(t)` after each step; false stops the run there (`interrupted`).
 ModalTransientResult integrate_modal_transient(const SecondOrderSystem& system,
                                                const ModalTransientSettings& settings, double step,
-                                               Index steps, int record_every = 1);
+                                               Index steps, int record_every = 1,
+                                               const std::function<bool(double)>& progress = {});
+
+/// A rotor model's run as a modal transient (run_transient with TransientSettings::modal set):
+/// the fixed step settings.control.time_step over settings.duration, from rest, recorded as the
+/// direct run records (probes, supports, every DOF), with q = Φ η and q̇ = Φ η̇; the modes'
+/// frequencies and damping ratios are the result's notes.
+TransientResult run_modal_transient(const RotorModel& model, const RotorTransientSystem& system,
+                                    const TransientSettings& settings,
+                                    const std::function<bool(double)>& progress = {},
+                                    HistorySink* all_dofs = nullptr);
 
 }  // namespace rubdyn

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "rubdyn/analysis/energy_budget.hpp"
+#include "rubdyn/analysis/modal_transient_settings.hpp"
 #include "rubdyn/analysis/rotor_transient_system.hpp"
 #include "rubdyn/model/rotor_model.hpp"
 #include "rubdyn/solvers/generalized_alpha.hpp"
@@ -31,6 +32,9 @@ struct TransientSettings {
   /// (analysis/reduced_system.hpp): prescribed speed, from rest, no blade release; the
   /// displacement limit is then watched at the probes, supports and contact nodes.
   int reduced_modes = 0;
+  /// Set: a modal transient (analysis/modal_transient.hpp) in place of the direct integration:
+  /// linear, from rest, at the fixed step control.time_step.
+  std::optional<ModalTransientSettings> modal;
 };
 
 /// One support's load history: the force and moment it transmits to ground (or, node-to-node,
@@ -104,6 +108,7 @@ struct TransientResult {
   /// (the initial state starts inside its clearance), with the penetration.
   std::vector<std::string> warnings;
   std::vector<TransientEvent> events;  ///< the changes of the rotor the run went through
+  std::vector<std::string> notes;      ///< how the run was made (a modal transient's modes)
   std::vector<double> time, speed, angle;
   std::optional<SpinHistory> spin;  ///< a free spin's torques and energy; none if prescribed
   std::vector<Index> probe_nodes;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "rubdyn/core/error.hpp"
+#include "rubdyn/core/piecewise_linear.hpp"
 #include "rubdyn/core/units.hpp"
 #include "rubdyn/model/loads.hpp"
 #include "rubdyn/model/rotor_model.hpp"
@@ -68,6 +69,17 @@ struct DeckDynamicLoad {
   std::string card;  ///< "TLOAD2 7"
 };
 
+/// A modal transient's set-up as the deck gives it (SOL 112, NASTRAN-95's rigid format 12).
+struct DeckModalSetup {
+  /// How many of the lowest modes: PARAM LMODES, else the ND of the EIGRL or EIGR that the case
+  /// control's METHOD selects; none if neither gives a count.
+  std::optional<int> modes;
+  std::string modes_from;  ///< "PARAM LMODES", "EIGRL 10 ND"
+  /// ζ against frequency (Hz) from the TABDMP1 that SDAMP selects; none: undamped modes.
+  std::optional<PiecewiseLinear> damping_ratio;
+  std::string damping_from;  ///< "TABDMP1 15"
+};
+
 struct NastranImport {
   RotorModel model;
   /// What the import ignored or assumed, one line each (ignored parameters and output cards,
@@ -90,6 +102,7 @@ struct NastranImport {
   std::optional<std::vector<int>> output_grids = {};
   /// The dynamic loads the case control's DLOAD = n selects (TLOAD1, TLOAD2 through DLOAD).
   std::vector<DeckDynamicLoad> dynamic_loads = {};
+  DeckModalSetup modal = {};
 };
 
 /// True if `path` ends in .bdf, .dat, .nas or .blk (any case): a deck, not a TOML model.

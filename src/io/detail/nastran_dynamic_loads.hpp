@@ -16,6 +16,11 @@ namespace rubdyn::bulk {
 /// not decreasing (a repeated x is a jump). InputError at the card for anything else.
 DeckTable read_tabled1(const Card& c);
 
+/// A TABDMP1's modal damping as ζ, the fraction of critical, against frequency (Hz), held
+/// beyond its ends: TYPE G gives g/2, CRIT the value, Q 1/(2Q). InputError at the card for a
+/// LOG axis, SKIP, frequencies that do not increase or a negative damping.
+PiecewiseLinear read_tabdmp1(const Card& c);
+
 /// A card's grid and component fields (a DAREA's P and C) as the model DOFs and factors that
 /// component is: its direction, in the grid's displacement system, on the rotor frame's DOFs.
 /// InputError at the card for a bad grid or component.
