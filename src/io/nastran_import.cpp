@@ -123,7 +123,7 @@ class Importer {
     if (autospc_) auto_constrain(nodes, elements, links, constraints, fixed);
     NastranImport out{
         model(name, nodes, elements, fixed, links, constraints, spools), {}, {}, {}, {}};
-    out.notes = std::move(notes_);
+    out.modal = modal_setup();
     out.solution = deck_.solution;
     out.load_sets = read_loads();
     out.load_set = selected_set("LOAD");
@@ -144,7 +144,10 @@ class Importer {
           },
           out.load_sets);
     }
-    out.modal = modal_setup();
+    // The notes of every step above (the time steps note too), then the condensation's.
+    out.notes.insert(out.notes.begin(), std::make_move_iterator(notes_.begin()),
+                     std::make_move_iterator(notes_.end()));
+    notes_.clear();
     if (!omits_.empty() || !asets_.empty()) condense(out);
     return out;
   }
@@ -2040,6 +2043,12 @@ class Importer {
       }
       m.damping_ratio = bulk::read_tabdmp1(*it->second);
       m.damping_from = fmt::format("TABDMP1 {}", *sdamp);
+      const std::string sol = deck_.solution.value_or("");
+      if (sol != "112" && sol != "SEMTRAN" && sol != "12" && sol != "MODAL TRANSIENT")
+        note(
+            fmt::format("SDAMP's TABDMP1 {}: the damping of a modal transient (SOL 112), not "
+                        "used by {} (give the model's damping)",
+                        *sdamp, sol.empty() ? "a deck without SOL" : "SOL " + sol));
     }
     for (const auto& [id, card] : damping_tables_)
       if (!sdamp || id != *sdamp)

@@ -3,6 +3,7 @@
 // through IC, CGAPs as gap elements, output SETs as probes — with each error at its card.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 
 #include "rubdyn/core/error.hpp"
@@ -91,6 +92,15 @@ TEST(DeckStudies, AModalTransientDeckTakesItsModesAndDampingFromTheDeck) {
   EXPECT_DOUBLE_EQ(q.transient.modal->damping_ratio(10.0), 0.02);
   const Study undamped = study(modal("METHOD = 4", ""));
   EXPECT_DOUBLE_EQ(undamped.transient.modal->damping_ratio(10.0), 0.0);
+
+  // Another SOL's SDAMP is noted as not used.
+  std::string frf = modal("METHOD = 4\nSDAMP = 9", "TABDMP1,9\n,0.,.02,ENDT\n");
+  frf.replace(0, 7, "SOL 111");
+  const NastranImport response = import_nastran_string(frf, "f.bdf", UnitSystem::SI);
+  EXPECT_TRUE(std::any_of(response.notes.begin(), response.notes.end(), [](const std::string& n) {
+    return n.find("TABDMP1 9: the damping of a modal transient (SOL 112), not used by SOL 111") !=
+           std::string::npos;
+  }));
 
   EXPECT_NE(error(modal("", "")).find("it needs its mode count"), std::string::npos);
   EXPECT_NE(error(modal("METHOD = 4\nSDAMP = 8", "")).find("there is no TABDMP1 8"),
