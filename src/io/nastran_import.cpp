@@ -890,31 +890,38 @@ class Importer {
 
   std::shared_ptr<const Element> node_mass(const Card& c) {
     const Index g = grid(c, 2, "G");
+    // System CID's axes at the grid: a cylindrical or spherical system's directions there, as
+    // displacement systems are taken (the mass has no other point; OptiStruct's and Autodesk
+    // Nastran's CONM2 remarks: a local Cartesian system, even for a curvilinear CID).
+    const auto axes_at_grid = [&](int cid) -> Eigen::Matrix3d {
+      return axes_at(frame(cid, c, 3), grids_[static_cast<std::size_t>(g)].position, c, 3, "CID",
+                     "grid");
+    };
     Matrix6 m;
     if (c.name() == "CONM2") {
-      // CID ≥ 0: the offset and the inertia in that (rectangular) system; −1: X is the centre
-      // of gravity in the basic system, the inertia in the basic system too.
+      // CID ≥ 0: the offset and the inertia in that system; −1: X is the centre of gravity in
+      // the basic system, the inertia in the basic system too.
       const int cid = c.integer(3, "CID", 0);
       if (cid < -1) c.fail(3, "CID", "expected -1 (CG position) or a coordinate system id");
-      const Frame& system = cid == -1 ? basic_ : rectangular(frame(cid, c, 3), c, 3);
+      const Eigen::Matrix3d axes = cid == -1 ? basic_.axes : axes_at_grid(cid);
       const Vector3 x(c.real(5, "X1", 0.0), c.real(6, "X2", 0.0), c.real(7, "X3", 0.0));
       const Vector3 offset = cid == -1
                                  ? basic_.to_basic(x) - grids_[static_cast<std::size_t>(g)].position
-                                 : system.direction_to_basic(x);
+                                 : Vector3(axes.transpose() * x);
       Eigen::Matrix3d J;
       const double i11 = c.real(9, "I11", 0.0), i21 = c.real(10, "I21", 0.0),
                    i22 = c.real(11, "I22", 0.0), i31 = c.real(12, "I31", 0.0),
                    i32 = c.real(13, "I32", 0.0), i33 = c.real(14, "I33", 0.0);
       // NASTRAN's products of inertia enter the tensor with a minus sign.
       J << i11, -i21, -i31, -i21, i22, -i32, -i31, -i32, i33;
-      m = rigid_body_mass(c.real(4, "M", 0.0), system.axes.transpose() * J * system.axes, offset);
+      m = rigid_body_mass(c.real(4, "M", 0.0), axes.transpose() * J * axes, offset);
     } else {  // CONM1: the lower triangle M11, M21, M22, ... M66 in fields 4-24, in system CID
-      const Frame& system = rectangular(frame(c.integer(3, "CID", 0), c, 3), c, 3);
+      const Eigen::Matrix3d axes = axes_at_grid(c.integer(3, "CID", 0));
       std::size_t f = 4;
       for (int i = 0; i < 6; ++i)
         for (int j = 0; j <= i; ++j) m(i, j) = m(j, i) = c.real(f++, "Mij", 0.0);
       Matrix6 r = Matrix6::Zero();  // the system → rotor frame, forces and moments alike
-      r.topLeftCorner<3, 3>() = r.bottomRightCorner<3, 3>() = system.axes.transpose();
+      r.topLeftCorner<3, 3>() = r.bottomRightCorner<3, 3>() = axes.transpose();
       m = r * m * r.transpose();
     }
     try {

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <string>
 
@@ -255,6 +256,48 @@ TEST(GridDisplacementSystem, AConm2InASystemIsTheTurnedBasicOne) {
   };
   const Matrix turned = mass(card(5, x, j)), basic = mass(card(0, xb, jb));
   EXPECT_LE((turned - basic).norm(), 1e-12 * basic.norm());
+}
+
+// A CONM2 or CONM1 whose CID is cylindrical or spherical gives its offset and inertia in that
+// system's directions at its grid (the local Cartesian system there, as OptiStruct's and
+// Autodesk Nastran's CONM2 remarks put it): the same mass as the card in a rectangular system
+// whose axes are those directions, found by projection (curved_directions).
+TEST(GridDisplacementSystem, AMassInACylindricalOrSphericalSystemTakesItsDirectionsAtTheGrid) {
+  const Eigen::Vector3d p(2.5, -0.7, 1.1);
+  const auto mass = [&](const std::string& cards) {
+    const NastranImport d = import_nastran_string(
+        fmt::format("SOL 103\nCEND\nBEGIN BULK\nGRID,1,,{:#.17g},{:#.17g},{:#.17g}\n", p.x(), p.y(),
+                    p.z()) +
+            kCurvedSystems + cards + "CELAS2,21,1.,1,1\nENDDATA\n",
+        "mass.bdf", UnitSystem::SI);
+    return Matrix(assemble(d.model).mass);
+  };
+  for (const int cid : {8, 9}) {
+    SCOPED_TRACE(cid);
+    const Eigen::Matrix3d e = curved_directions(cid == 8, p);
+    const std::string local =
+        fmt::format("CORD2R,7,,0.,0.,0.,{:#.17g},{:#.17g},{:#.17g}\n,{:#.17g},{:#.17g},{:#.17g}\n",
+                    e(2, 0), e(2, 1), e(2, 2), e(0, 0), e(0, 1), e(0, 2));
+    const auto conm2 = [](int system) {
+      return fmt::format("CONM2,10,1,{},3.,.3,-.2,.5\n,2.,.1,3.,.2,.3,4.\n", system);
+    };
+    const auto conm1 = [](int system) {
+      return fmt::format(
+          "CONM1,10,1,{},2.,.1,3.,.2,.3\n,4.,.01,.02,.03,1.,.04,.05,.06\n"
+          ",.07,2.,.08,.09,.1,.11,.12,3.\n",
+          system);
+    };
+    for (const auto& card : {std::function<std::string(int)>(conm2), {conm1}}) {
+      const Matrix curved = mass(card(cid)), rectangular = mass(local + card(7));
+      EXPECT_LE((curved - rectangular).norm(), 1e-12 * rectangular.norm());
+    }
+  }
+  // A grid on the cylinder's axis has no radial direction: an error at CID.
+  const std::string on_axis = error("SOL 103\nCEND\nBEGIN BULK\nGRID,1,,1.,1.,3.\n" +
+                                    kCurvedSystems + "CONM2,10,1,8,2.,.1\nENDDATA\n");
+  EXPECT_NE(on_axis.find("grid lies on the polar axis of this cylindrical system"),
+            std::string::npos)
+      << on_axis;
 }
 
 // An RBE2 whose CM splits a displaced grid's triplet (grid 2, CD 5, follows grid 1 on its
