@@ -141,6 +141,13 @@ class DeckReader {
       subcase_ = static_cast<int>(*n);
       return;
     }
+    // An XY output request (OUTPUT(XYOUT)): XYPLOT DISP RESP / 51(T3), 101(T3), kept as the
+    // entry "XY" with its response type and its list.
+    if (t.rfind("XY", 0) == 0 && t.find('/') != std::string::npos) {
+      deck.case_control.push_back(
+          {"XY", trim(t.substr(t.find_first_of(" ,") + 1)), subcase_, where});
+      return;
+    }
     const auto eq = t.find('=');
     if (eq == std::string::npos) return;  // TITLE-like lines without '=' and ECHO options
     std::string key = trim(t.substr(0, eq));

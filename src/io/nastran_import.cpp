@@ -2010,6 +2010,25 @@ class Importer {
       for (int g : sets[static_cast<int>(*id)])
         if (grid_index_.count(g)) grids.insert(g);
     }
+    // XY requests of displacements, velocities and accelerations: the grids before each "(".
+    for (const bulk::CaseEntry& e : deck_.case_control) {
+      if (e.key != "XY") continue;
+      const std::string what = e.value.substr(0, e.value.find('/'));
+      if (what.find("DISP") == std::string::npos && what.find("VELO") == std::string::npos &&
+          what.find("ACCE") == std::string::npos)
+        continue;
+      std::string list = e.value.substr(e.value.find('/') + 1);
+      for (char& ch : list)
+        if (ch == ',' || ch == '/') ch = ' ';
+      std::istringstream words(list);
+      for (std::string w; words >> w;) {
+        const auto id = bulk::parse_integer(w.substr(0, w.find('(')));
+        if (id && grid_index_.count(static_cast<int>(*id))) {
+          grids.insert(static_cast<int>(*id));
+          requested = true;
+        }
+      }
+    }
     if (!requested) return std::nullopt;
     return std::vector<int>(grids.begin(), grids.end());
   }

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "rubdyn/analysis/modal_transient.hpp"
 #include "rubdyn/io/deck_study.hpp"
@@ -344,11 +345,12 @@ TEST(D12011aModalTransient, TheDeckIsReadAsNastransModalRun) {
 // heavy end, moves 3000 times less than the tip, by the higher modes, whose phases drift
 // faster: 2e-4 of its own peak (measured 8.3e-5).
 TEST(D12011aModalTransient, ReproducesNastransPrintedHistories) {
-  Study s = read_deck_study(kBeam + "d12011a.inp", UnitSystem::InLbfS);
-  // DISPLACEMENT = 2 names grids 1, 26 and 76 (26 and 76 are condensed away); the XY curves'
-  // grids 51 and 101 are plot requests, which are not read: recorded here.
-  s.transient.probe_nodes = {s.model->node_index(1), s.model->node_index(51),
-                             s.model->node_index(101)};
+  // DISPLACEMENT = 2 names grids 1, 26 and 76 (26 and 76 are condensed away), the XY requests
+  // 51 and 101: those three are recorded.
+  const Study s = read_deck_study(kBeam + "d12011a.inp", UnitSystem::InLbfS);
+  ASSERT_EQ(s.transient.probe_nodes,
+            (std::vector<Index>{s.model->node_index(1), s.model->node_index(51),
+                                s.model->node_index(101)}));
   const TransientResult r = run(s);
   ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
   ASSERT_EQ(r.time.size(), 105u);
