@@ -779,6 +779,38 @@ TransientSettings read_transient(TableReader& root, const RotorModel& model, Stu
              "a reduced run cannot release a blade (the rotor changes in the run)");
     s.reduced_modes = static_cast<int>(*modes);
   }
+  if (auto modes = t.optional_integer("modal_modes")) {
+    if (*modes < 1) t.fail("modal_modes", fmt::format("expected an integer >= 1, got {}", *modes));
+    const auto refuse = [&](const std::string& why) {
+      t.fail("modal_modes", "a modal transient (theory.md §5.10) " + why);
+    };
+    if (initial != "rest") refuse("starts at rest: leave out 'initial' or give \"rest\"");
+    if (s.reduced_modes > 0) refuse("is already modal: not with reduced_modes");
+    if (s.control.adaptive) refuse("steps at the fixed time_step: not with adaptive = true");
+    if (t.has("scheme")) refuse("integrates each mode exactly: leave out 'scheme'");
+    if (study.free_spin) refuse("needs a prescribed speed (not free = true)");
+    if (!study.blade_releases.empty()) refuse("cannot release a blade (the rotor changes)");
+    if (!study.interactions.empty())
+      refuse("is linear: not with [[interaction]] elements (run the direct transient)");
+    ModalTransientSettings m;
+    m.modes = *modes;
+    if (t.has("modal_damping_frequency")) {
+      m.damping_ratio = read_table(t, "modal_damping", "modal_damping_frequency",
+                                   t.number_list("modal_damping_frequency", Check::NonNegative));
+      if (m.damping_ratio.min_value() < 0)
+        t.fail("modal_damping", "the damping ratios must be >= 0");
+    } else if (t.has("modal_damping")) {
+      if (t.is_array("modal_damping"))
+        t.fail("modal_damping",
+               "a list of ratios needs modal_damping_frequency (Hz), one frequency per ratio");
+      m.damping_ratio = PiecewiseLinear(t.number("modal_damping", Check::NonNegative));
+    }
+    s.modal = m;
+  } else {
+    for (const char* key : {"modal_damping", "modal_damping_frequency"})
+      if (t.has(key))
+        t.fail(key, fmt::format("'{}' belongs to a modal transient (modal_modes)", key));
+  }
   std::vector<TableReader> given = root.table_array("initial_state");
   if (initial == "given" && given.empty())
     t.fail("initial", "initial = \"given\" needs [[initial_state]] entries (node, dof, q, v)");

@@ -561,3 +561,47 @@ TEST(StudyReader, ABladeReleaseTheDiskCannotLoseIsAnErrorAtItsTable) {
 
 }  // namespace
 }  // namespace rubdyn
+
+namespace rubdyn {
+namespace {
+
+// [transient] modal_modes runs the study as a modal transient (theory.md §5.10): its damping a
+// ratio for every mode or a table against frequency (Hz); what a modal run cannot take is an
+// error at modal_modes, and the modal keys without it an error at theirs.
+TEST(StudyReader, AModalTransientTakesItsModesAndDamping) {
+  const std::string hht = "scheme = \"hht\"\nalpha = -0.1";
+  const Study table =
+      read_study_string(kModel + replace(kRest, hht,
+                                         "modal_modes = 4\nmodal_damping = [0.01, 0.03]\n"
+                                         "modal_damping_frequency = [10.0, 100.0]"),
+                        "s");
+  ASSERT_TRUE(table.transient.modal.has_value());
+  EXPECT_EQ(table.transient.modal->modes, 4);
+  EXPECT_DOUBLE_EQ(table.transient.modal->damping_ratio(55.0), 0.02);
+  EXPECT_DOUBLE_EQ(table.transient.modal->damping_ratio(1e4), 0.03);  // held beyond
+  const Study constant =
+      read_study_string(kModel + replace(kRest, hht, "modal_modes = 2\nmodal_damping = 0.02"), "s");
+  EXPECT_DOUBLE_EQ(constant.transient.modal->damping_ratio(3.0), 0.02);
+  for (const auto& [keys, key] : std::vector<std::pair<std::string, std::string>>{
+           {"modal_modes = 0", "transient.modal_modes"},
+           {hht + "\nmodal_modes = 2", "transient.modal_modes"},
+           {"modal_modes = 2\ninitial = \"static\"", "transient.modal_modes"},
+           {"modal_modes = 2\nadaptive = true", "transient.modal_modes"},
+           {"modal_damping = 0.02", "transient.modal_damping"},
+           {"modal_modes = 2\nmodal_damping = [0.01, 0.02]", "transient.modal_damping"},
+           {"modal_modes = 2\nmodal_damping = [0.01]\nmodal_damping_frequency = [1.0, 2.0]",
+            "transient.modal_damping"},
+           {"modal_modes = 2\nmodal_damping = -0.1", "transient.modal_damping"}})
+    EXPECT_EQ(expect_error(kModel + replace(kRest, hht, keys)).key(), key) << keys;
+  // The rotor spins down from 6000 rpm: its gyroscopic terms couple the modes, and the run says
+  // so.
+  try {
+    run(constant);
+    ADD_FAILURE() << "a turning rotor ran as a modal transient";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("the rotor turns"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace rubdyn
