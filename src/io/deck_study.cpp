@@ -129,6 +129,23 @@ Study deck_study(const NastranImport& deck, const std::string& path) {
     t.modal = ModalTransientSettings{*deck.modal.modes,
                                      deck.modal.damping_ratio.value_or(PiecewiseLinear(0.0))};
   }
+  if (deck.reference_speed) {
+    // The reference rotor's RSPINT: its table's points, and the run's ends where the table
+    // stops short of them (extended along its end segments, or held, as TABLED1 says).
+    const DeckTable& table = *deck.reference_speed;
+    std::vector<double> times, speeds;
+    if (table.x.front() > 0) times.push_back(0.0);
+    for (double x : table.x)
+      if (times.empty() || x > times.back()) times.push_back(x);
+    if (times.back() < t.duration) times.push_back(t.duration);
+    for (double x : times) speeds.push_back(table.at(x));
+    study.speed = SpeedProfile::table(std::move(times), std::move(speeds));
+    study.model_notes.push_back(fmt::format(
+        "the rotors turn as {} gives: the reference at {:.6g} rad/s at t = 0 and {:.6g} rad/s "
+        "at the end ({:g} s)",
+        deck.reference_speed_from, study.speed.speed(0.0), study.speed.speed(t.duration),
+        t.duration));
+  }
   t.scheme = TimeScheme::newmark_average_acceleration();
   t.control.time_step = first.step;
   t.control.adaptive = false;

@@ -36,8 +36,8 @@ using bulk::Card;
 const std::set<std::string> kIgnoredCards = {"MDLPRM", "EIGRL", "EIGR", "ENDDATA"};
 
 // Cards an importer of rotor system models should read, not read yet: their error says so.
-const std::set<std::string> kPlannedCards = {"ROTORD", "RSPINT", "UNBALNC", "SPOINT", "BEAMOR",
-                                             "GRAV",   "LOAD",   "PBUSHT",  "CBEND"};
+const std::set<std::string> kPlannedCards = {"ROTORD", "UNBALNC", "SPOINT", "BEAMOR",
+                                             "GRAV",   "LOAD",    "PBUSHT", "CBEND"};
 
 struct GridEntry {
   int id;
@@ -124,6 +124,8 @@ class Importer {
     NastranImport out{
         model(name, nodes, elements, fixed, links, constraints, spools), {}, {}, {}, {}};
     out.modal = modal_setup();
+    out.reference_speed = reference_speed_;
+    out.reference_speed_from = reference_speed_from_;
     out.solution = deck_.solution;
     out.load_sets = read_loads();
     out.load_set = selected_set("LOAD");
@@ -185,7 +187,7 @@ class Importer {
         "DMIG",  "CORD2R",  "CORD1R",  "CORD2C", "CORD1C", "CORD2S", "CORD1S", "RBE2",
         "TIC",   "TSTEP",   "TSTEPNL", "ROTORG", "RSPINR", "TLOAD1", "TLOAD2", "DAREA",
         "DLOAD", "TABLED1", "NLRGAP",  "BAROR",  "GRDSET", "OMIT1",  "SUPORT", "TABDMP1",
-        "MPC",   "MPCADD",  "RBE3",    "OMIT",   "ASET",   "ASET1"};
+        "MPC",   "MPCADD",  "RBE3",    "OMIT",   "ASET",   "ASET1",  "RSPINT"};
     std::map<std::string, int> ignored;
     for (const Card& c : deck_.cards) {
       const std::string& n = c.name();
@@ -1412,7 +1414,7 @@ class Importer {
   // rz DOFs (a SpinInertia each). Rotor grids must lie on the spin axis.
   std::vector<Spool> rotors(std::vector<std::shared_ptr<const Element>>& elements) {
     std::map<int, std::vector<Index>> grids;
-    std::map<int, const Card*> spin, first_card;
+    std::map<int, const Card*> spin, spin_in_time, first_card;
     std::map<Index, int> rotor_of;
     for (const Card& c : deck_.cards) {
       if (c.name() == "ROTORG") {
@@ -1440,23 +1442,33 @@ class Importer {
             if (added) grids[id].push_back(at);
           }
         }
-      } else if (c.name() == "RSPINR") {
-        const auto [it, added] = spin.emplace(c.integer(1, "ROTORID"), &c);
-        if (!added) c.fail(1, "ROTORID", fmt::format("rotor {} has two RSPINR", it->first));
+      } else if (c.name() == "RSPINR" || c.name() == "RSPINT") {
+        auto& cards = c.name() == "RSPINR" ? spin : spin_in_time;
+        const auto [it, added] = cards.emplace(c.integer(1, "ROTORID"), &c);
+        if (!added) c.fail(1, "ROTORID", fmt::format("rotor {} has two {}", it->first, c.name()));
       }
     }
-    for (const auto& [id, card] : spin)
-      if (!grids.count(id)) card->fail(1, "ROTORID", fmt::format("there is no ROTORG {}", id));
+    for (const auto* cards : {&spin, &spin_in_time})
+      for (const auto& [id, card] : *cards)
+        if (!grids.count(id)) card->fail(1, "ROTORID", fmt::format("there is no ROTORG {}", id));
     std::vector<Spool> out;
     double reference = 0;
     for (const auto& [rotor_id, members] : grids) {
       // A plain copy: lambdas below capture it, which clang 14 refuses for a binding.
       const int id = rotor_id;
       const auto s = spin.find(id);
-      if (s == spin.end())
+      const auto st = spin_in_time.find(id);
+      if (s == spin.end() && st == spin_in_time.end())
         first_card.at(id)->fail(
-            1, "ROTORID", fmt::format("rotor {} has no RSPINR (its spin axis and speed)", id));
-      const Card& c = *s->second;
+            1, "ROTORID",
+            fmt::format("rotor {} has no RSPINR or RSPINT (its spin axis and speed)", id));
+      // The spin axis from RSPINR, else from RSPINT; both must give the same one.
+      const Card& c = s != spin.end() ? *s->second : *st->second;
+      if (s != spin.end() && st != spin_in_time.end() &&
+          (st->second->integer(2, "GRIDA") != c.integer(2, "GRIDA") ||
+           st->second->integer(3, "GRIDB") != c.integer(3, "GRIDB")))
+        st->second->fail(2, "GRIDA",
+                         fmt::format("rotor {}'s RSPINT and RSPINR give different spin axes", id));
       const Index a = grid(c, 2, "GRIDA"), b = grid(c, 3, "GRIDB");
       for (auto [g, f] : {std::pair{a, std::size_t{2}}, std::pair{b, std::size_t{3}}})
         if (!rotor_of.count(g) || rotor_of.at(g) != id)
@@ -1480,18 +1492,61 @@ class Importer {
                  fmt::format("rotor grid {} is off the spin axis through GRIDA",
                              grids_[static_cast<std::size_t>(g)].id));
       }
-      const std::string unit = c.text(4);
-      if (unit != "RPM" && unit != "FREQ") c.fail(4, "SPDUNIT", "expected RPM or FREQ");
-      if (c.is_integer(5))
-        c.fail(5, "SPTID", "a speed table is not supported: give the relative speed as a real");
-      const double relative = (axis.z() > 0 ? 1.0 : -1.0) * c.real(5, "SPTID");
-      if (relative == 0) c.fail(5, "SPTID", "the relative speed must not be 0");
-      // GR, ALPHAR1, ALPHAR2, WR3R, WR4R, WRHR (reals), HYBRID (an id).
-      for (std::size_t f = 9; f <= 14; ++f)
-        if (c.real(f, "GR/ALPHAR/WR", 0.0) != 0.0)
-          c.fail(f, "GR/ALPHAR/WR", "rotor damping on RSPINR is not supported yet");
-      if (c.integer(15, "HYBRID", 0) != 0)
-        c.fail(15, "HYBRID", "rotor damping on RSPINR is not supported yet");
+      const double sense = axis.z() > 0 ? 1.0 : -1.0;
+      for (const Card* card : {s != spin.end() ? s->second : nullptr,
+                               st != spin_in_time.end() ? st->second : nullptr}) {
+        if (!card) continue;
+        const std::string unit = card->text(4);
+        if (unit != "RPM" && unit != "FREQ") card->fail(4, "SPDUNIT", "expected RPM or FREQ");
+        // GR, ALPHAR1, ALPHAR2, WR3R, WR4R, WRHR (reals), HYBRID (an id).
+        for (std::size_t f = 9; f <= 14; ++f)
+          if (card->real(f, "GR/ALPHAR/WR", 0.0) != 0.0)
+            card->fail(f, "GR/ALPHAR/WR",
+                       fmt::format("rotor damping on {} is not supported yet", card->name()));
+        if (card->integer(15, "HYBRID", 0) != 0)
+          card->fail(15, "HYBRID",
+                     fmt::format("rotor damping on {} is not supported yet", card->name()));
+      }
+      // RSPINT: the rotor's speed against time (rad/s, signed about the reference axis).
+      std::optional<DeckTable> history;
+      if (st != spin_in_time.end()) history = spin_history(*st->second, sense);
+      double relative = 0;
+      if (s != spin.end()) {
+        if (c.is_integer(5))
+          c.fail(5, "SPTID",
+                 "a speed table is not supported on RSPINR: give the relative speed as a real");
+        relative = sense * c.real(5, "SPTID");
+        if (relative == 0) c.fail(5, "SPTID", "the relative speed must not be 0");
+      }
+      if (out.empty() && history) {
+        if (sense < 0)
+          st->second->fail(3, "GRIDB",
+                           fmt::format("the reference rotor (the lowest ROTORID) must turn about "
+                                       "+{}: give GRIDA → GRIDB along it",
+                                       frame_.axis_name(2)));
+        reference_speed_ = history;
+        reference_speed_from_ = fmt::format("RSPINT {}", id);
+        if (s == spin.end()) relative = 1.0;
+      } else if (history) {
+        // Another rotor's history must be a fixed multiple of the reference's: rubdyn's spools
+        // turn at fixed ratios.
+        if (!reference_speed_)
+          st->second->fail(5, "SPTID",
+                           "an RSPINT needs the reference rotor's (the lowest ROTORID) RSPINT too");
+        const std::optional<double> ratio = fixed_ratio(*history, *reference_speed_);
+        if (!ratio)
+          st->second->fail(5, "SPTID",
+                           fmt::format("rotor {}'s speed is not a fixed multiple of the reference "
+                                       "rotor's: spools turning at changing ratios are not "
+                                       "supported",
+                                       id));
+        if (s == spin.end()) relative = *ratio * reference;
+        if (std::abs(*ratio * reference - relative) > 1e-9 * std::abs(relative))
+          st->second->fail(5, "SPTID",
+                           fmt::format("rotor {}'s RSPINT turns it at {:.6g} times the reference, "
+                                       "its RSPINR at {:.6g}",
+                                       id, *ratio, relative / reference));
+      }
       if (out.empty()) {
         if (relative < 0)
           c.fail(5, "SPTID",
@@ -1526,11 +1581,56 @@ class Importer {
         if (ip > 0) elements.push_back(std::make_shared<SpinInertia>(node, ip));
     }
     if (!out.empty())
-      note(
-          fmt::format("{} rotor(s) (ROTORG, RSPINR) as spools, {} the reference: the speed is the "
-                      "command's (ROTORD and RGYRO are not supported yet)",
-                      out.size(), out.front().name));
+      note(fmt::format("{} rotor(s) (ROTORG, RSPINR or RSPINT) as spools, {} the reference: {}",
+                       out.size(), out.front().name,
+                       reference_speed_
+                           ? "a transient's speed follows its RSPINT, other analyses take the "
+                             "command's"
+                           : "the speed is the command's (ROTORD and RGYRO are not supported "
+                             "yet)"));
     return out;
+  }
+
+  // RSPINT's speed against time: its TABLED1 SPTID (or a real: a constant), in rad/s from
+  // SPDUNIT (RPM, or FREQ: revolutions per second), signed by the sense of the spin axis.
+  DeckTable spin_history(const Card& c, double sense) const {
+    const double unit = c.text(4) == "RPM" ? 2 * std::numbers::pi / 60 : 2 * std::numbers::pi;
+    DeckTable t;
+    if (!c.is_integer(5)) {
+      t.x = {0.0};
+      t.y = {c.real(5, "SPTID")};
+      t.hold_beyond = true;
+    } else {
+      const int id = c.integer(5, "SPTID");
+      const auto table = std::find_if(deck_.cards.begin(), deck_.cards.end(), [&](const Card& k) {
+        return k.name() == "TABLED1" && k.integer(1, "TID") == id;
+      });
+      if (table == deck_.cards.end())
+        c.fail(5, "SPTID", fmt::format("there is no TABLED1 {} (the speed against time)", id));
+      t = bulk::read_tabled1(*table);
+    }
+    for (double& y : t.y) y *= sense * unit;
+    return t;
+  }
+
+  // a(t) / b(t) if it is one number wherever b is not 0 (at the knots of both, to 1e-9).
+  static std::optional<double> fixed_ratio(const DeckTable& a, const DeckTable& b) {
+    std::vector<double> at = a.x;
+    at.insert(at.end(), b.x.begin(), b.x.end());
+    std::optional<double> ratio;
+    double scale = 0;
+    for (double t : at) scale = std::max(scale, std::abs(b.at(t)));
+    for (double t : at) {
+      if (std::abs(b.at(t)) <= 1e-12 * scale) {
+        if (std::abs(a.at(t)) > 1e-9 * scale * std::abs(ratio.value_or(1.0))) return std::nullopt;
+        continue;
+      }
+      const double r = a.at(t) / b.at(t);
+      if (ratio && std::abs(r - *ratio) > 1e-9 * std::abs(*ratio)) return std::nullopt;
+      ratio = r;
+    }
+    if (!ratio || *ratio == 0) return std::nullopt;
+    return ratio;
   }
 
   // CGAP + PGAP: a gap element from GA to GB, named "cgap_<EID>", along the x axis of system CID
@@ -2112,8 +2212,10 @@ class Importer {
   std::set<Index>
       gap_dofs_;  // the translations the CGAPs act on  // MAT1 GE by MID, when W4 makes it damping
   bool coupled_mass_ = false;
-  bool autospc_ = true;                        // MSC's default
-  std::optional<int> lmodes_;                  // PARAM LMODES: a modal transient's modes
+  bool autospc_ = true;                       // MSC's default
+  std::optional<int> lmodes_;                 // PARAM LMODES: a modal transient's modes
+  std::optional<DeckTable> reference_speed_;  // the reference rotor's RSPINT (rad/s vs s)
+  std::string reference_speed_from_;
   std::map<int, const Card*> damping_tables_;  // TABDMP1 by TID
   std::map<int, const Card*> grid_cards_, materials_, properties_, element_ids_, mass_ids_;
   std::map<std::string, std::map<int, const Card*>> time_step_cards_;  // TSTEP, TSTEPNL by id

@@ -17,6 +17,7 @@
 #include "rubdyn/analysis/linear_system.hpp"
 #include "rubdyn/analysis/modal_analysis.hpp"
 #include "rubdyn/core/error.hpp"
+#include "rubdyn/io/deck_study.hpp"
 #include "rubdyn/io/model_reader.hpp"
 #include "rubdyn/io/model_writer.hpp"
 #include "rubdyn/io/nastran_export.hpp"
@@ -24,6 +25,7 @@
 #include "rubdyn/io/static_output.hpp"
 #include "rubdyn/model/assembly.hpp"
 #include "rubdyn/study/analyses.hpp"
+#include "rubdyn/study/run.hpp"
 
 namespace rubdyn {
 namespace {
@@ -143,6 +145,63 @@ TEST(DeckRotor, WhatItCannotTurnIsAnErrorAtItsCard) {
   EXPECT_NE(error("ROTORG,1,1,2\nROTORG,2,2,4\nRSPINR,1,1,2,RPM,1.\nRSPINR,2,4,2,RPM,1.\n")
                 .find("grid 2 is on rotors 1 and 2"),
             std::string::npos);
+}
+
+// RSPINT gives a transient its rotors' speeds against time: the reference rotor's TABLED1 in
+// RPM (6000 to 3000 rpm over 0.1 s, extended along its last segment to 0 at 0.2 s, TABLED1's
+// EXTRAP 0), the second rotor's in revolutions per second at a fixed −1/2 of it. The deck's
+// transient turns the reference so at every recorded time, and the second spool's ratio is −1/2.
+TEST(DeckRotor, RspintTurnsATransientsRotorsAsItsTablesSay) {
+  const auto transient = [](const std::string& rotor) {
+    std::string deck = disks(rotor + "TSTEP,5,200,1.-3,10\n");
+    deck.replace(0, deck.find("BEGIN BULK"), "SOL 109\nCEND\nTSTEP = 5\n");
+    return deck;
+  };
+  const std::string tables =
+      "TABLED1,30\n,0.,6000.,.1,3000.,ENDT\nTABLED1,31\n,0.,-50.,.1,-25.,ENDT\n";
+  const std::string rotors =
+      "ROTORG,1,1,2\nRSPINT,1,1,2,RPM,30\nROTORG,2,3,4\nRSPINT,2,3,4,FREQ,31\n" + tables;
+  const NastranImport deck = import_nastran_string(transient(rotors), "spin.bdf", UnitSystem::SI);
+  ASSERT_EQ(deck.model.spools().size(), 2u);
+  EXPECT_NEAR(deck.model.spools()[1].speed_ratio, -0.5, 1e-12);
+  const double rpm = 2 * std::numbers::pi / 60;
+  const Study s = deck_study(deck, "spin.bdf");
+  EXPECT_NEAR(s.speed.speed(0.0), 6000 * rpm, 1e-9);
+  EXPECT_NEAR(s.speed.speed(0.05), 4500 * rpm, 1e-9);
+  EXPECT_NEAR(s.speed.speed(0.15), 1500 * rpm, 1e-9);
+  EXPECT_NEAR(s.speed.speed(0.2), 0.0, 1e-9);
+  const TransientResult r = run(s);
+  ASSERT_EQ(r.status, TransientResult::Status::Completed) << r.message;
+  ASSERT_EQ(r.time.size(), 21u);
+  for (std::size_t k = 0; k < r.time.size(); ++k)
+    EXPECT_NEAR(r.speed[k], (6000 - 30000 * r.time[k]) * rpm, 1e-9 * 6000 * rpm) << r.time[k];
+
+  const auto error = [&](const std::string& rotor) {
+    try {
+      import_nastran_string(transient(rotor), "spin.bdf", UnitSystem::SI);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error("ROTORG,1,1,2\nRSPINT,1,1,2,RPM,30\nROTORG,2,3,4\nRSPINT,2,3,4,FREQ,31\n"
+                  "TABLED1,30\n,0.,6000.,.1,3000.,ENDT\nTABLED1,31\n,0.,-50.,.1,-30.,ENDT\n")
+                .find("rotor 2's speed is not a fixed multiple of the reference rotor's"),
+            std::string::npos);
+  EXPECT_NE(error("ROTORG,1,1,2\nRSPINT,1,1,2,RPM,32\n" + tables).find("there is no TABLED1 32"),
+            std::string::npos);
+  EXPECT_NE(
+      error("ROTORG,1,1,2\nRSPINR,1,1,2,RPM,1.\nROTORG,2,3,4\nRSPINT,2,3,4,FREQ,31\n" + tables)
+          .find("an RSPINT needs the reference rotor's"),
+      std::string::npos);
+  EXPECT_NE(error("ROTORG,1,1,2\nRSPINR,1,1,2,RPM,1.\nRSPINT,1,2,1,RPM,30\n" + tables)
+                .find("rotor 1's RSPINT and RSPINR give different spin axes"),
+            std::string::npos);
+  EXPECT_NE(error("ROTORG,1,1,2\nRSPINT,1,2,1,RPM,30\n" + tables).find("must turn about +z"),
+            std::string::npos);
+  EXPECT_NE(
+      error("ROTORG,1,1,2\nRSPINT,1,1,2,RPM,30\n,.02\n" + tables).find("rotor damping on RSPINT"),
+      std::string::npos);
 }
 
 // Two disks on a CBAR shaft along z, clamped at one end (lumped mass: NASTRAN's, no torsional

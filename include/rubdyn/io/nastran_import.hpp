@@ -103,6 +103,10 @@ struct NastranImport {
   /// The dynamic loads the case control's DLOAD = n selects (TLOAD1, TLOAD2 through DLOAD).
   std::vector<DeckDynamicLoad> dynamic_loads = {};
   DeckModalSetup modal = {};
+  /// The reference rotor's speed against time (rad/s, signed about its spin axis) from its
+  /// RSPINT, for a transient; none: the command's speed.
+  std::optional<DeckTable> reference_speed = {};
+  std::string reference_speed_from = {};  ///< "RSPINT 1"
 };
 
 /// True if `path` ends in .bdf, .dat, .nas or .blk (any case): a deck, not a TOML model.
