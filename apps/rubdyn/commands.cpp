@@ -210,10 +210,14 @@ int run_import(const ImportArgs& args) {
 int run_modes(const ModesArgs& args) {
   const Screen screen(args.screen.quiet);
   if (args.rpm && args.rad_s) throw std::invalid_argument("give --rpm or --rad-s, not both");
-  const double speed = args.rpm ? rpm_to_rad_s(*args.rpm) : args.rad_s.value_or(0.0);
+  const ModelFile file = read_command_model(args.model, args.units);
+  // The command's speed, else a deck's RGYRO speed, else at rest.
+  const double speed = args.rpm     ? rpm_to_rad_s(*args.rpm)
+                       : args.rad_s ? *args.rad_s
+                                    : file.speed.value_or(0.0);
   if (!(speed >= 0) || !std::isfinite(speed))
     throw std::invalid_argument("the speed must be a finite number >= 0");
-  const RotorModel model = read_command_model(args.model, args.units).model;
+  const RotorModel& model = file.model;
   ModalOptions options;
   options.count = args.count;
   options.method = parse_method(args.method);

@@ -145,6 +145,12 @@ Study deck_study(const NastranImport& deck, const std::string& path) {
         "at the end ({:g} s)",
         deck.reference_speed_from, study.speed.speed(0.0), study.speed.speed(t.duration),
         t.duration));
+  } else if (deck.rotor_speed) {
+    study.speed = SpeedProfile::constant(*deck.rotor_speed);
+    study.model_notes.push_back(
+        fmt::format("the rotors turn at the speed {} gives: the reference "
+                    "at {:.6g} rad/s throughout",
+                    deck.rotor_speed_from, *deck.rotor_speed));
   }
   t.scheme = TimeScheme::newmark_average_acceleration();
   t.control.time_step = first.step;

@@ -120,11 +120,13 @@ class Importer {
     std::vector<InteractionSpec> gap_elements = gaps(fixed);
     for (InteractionSpec& g : radial_gaps(fixed)) gap_elements.push_back(std::move(g));
     std::vector<Spool> spools = rotors(elements);
+    spools_ = spools;
     if (autospc_) auto_constrain(nodes, elements, links, constraints, fixed);
     NastranImport out{
         model(name, nodes, elements, fixed, links, constraints, spools), {}, {}, {}, {}};
     out.modal = modal_setup();
     out.reference_speed = reference_speed_;
+    std::tie(out.rotor_speed, out.rotor_speed_from) = rotor_speed();
     out.reference_speed_from = reference_speed_from_;
     out.solution = deck_.solution;
     out.load_sets = read_loads();
@@ -187,7 +189,7 @@ class Importer {
         "DMIG",  "CORD2R",  "CORD1R",  "CORD2C", "CORD1C", "CORD2S", "CORD1S", "RBE2",
         "TIC",   "TSTEP",   "TSTEPNL", "ROTORG", "RSPINR", "TLOAD1", "TLOAD2", "DAREA",
         "DLOAD", "TABLED1", "NLRGAP",  "BAROR",  "GRDSET", "OMIT1",  "SUPORT", "TABDMP1",
-        "MPC",   "MPCADD",  "RBE3",    "OMIT",   "ASET",   "ASET1",  "RSPINT"};
+        "MPC",   "MPCADD",  "RBE3",    "OMIT",   "ASET",   "ASET1",  "RSPINT", "RGYRO"};
     std::map<std::string, int> ignored;
     for (const Card& c : deck_.cards) {
       const std::string& n = c.name();
@@ -1586,8 +1588,8 @@ class Importer {
                        reference_speed_
                            ? "a transient's speed follows its RSPINT, other analyses take the "
                              "command's"
-                           : "the speed is the command's (ROTORD and RGYRO are not supported "
-                             "yet)"));
+                           : "the speed is the command's, or the RGYRO's that the case "
+                             "control selects (ROTORD is not read)"));
     return out;
   }
 
@@ -2139,6 +2141,58 @@ class Importer {
     return s.substr(a, s.find_last_not_of(' ') - a + 1);
   }
 
+  // The RGYRO that the case control's RGYRO = n selects: an asynchronous analysis (ASYNC) at the
+  // reference rotor REFROTR's speed SPEED (a real, in SPDUNIT: RPM or FREQ, revolutions per
+  // second), as the speed of the model's reference rotor (the lowest ROTORID) in rad/s. A
+  // synchronous one (SYNC) ties the speed to the frequency: noted, not read.
+  std::pair<std::optional<double>, std::string> rotor_speed() {
+    std::map<int, const Card*> cards;
+    for (const Card& c : deck_.cards)
+      if (c.name() == "RGYRO") unique(cards, c, "RGYRO");
+    const std::optional<int> set = selected_set("RGYRO");
+    for (const auto& [id, card] : cards)
+      if (!set || id != *set)
+        note(fmt::format("RGYRO {}: not selected by RGYRO = n, not used", id));
+    if (!set) return {std::nullopt, ""};
+    const auto it = cards.find(*set);
+    if (it == cards.end()) {
+      const auto line = std::find_if(deck_.case_control.begin(), deck_.case_control.end(),
+                                     [](const bulk::CaseEntry& e) { return e.key == "RGYRO"; });
+      throw InputError(line->where, "RGYRO", fmt::format("there is no RGYRO {}", *set));
+    }
+    const Card& c = *it->second;
+    const std::string sync = c.text(2);
+    if (sync != "SYNC" && sync != "ASYNC") c.fail(2, "SYNCFLG", "expected SYNC or ASYNC");
+    const int reference = c.integer(3, "REFROTR");
+    const auto on = std::find_if(spools_.begin(), spools_.end(), [&](const Spool& s) {
+      return s.name == fmt::format("rotor {}", reference);
+    });
+    if (on == spools_.end())
+      c.fail(3, "REFROTR", fmt::format("there is no rotor {} (ROTORG)", reference));
+    const std::string unit = c.text(4);
+    if (unit != "RPM" && unit != "FREQ") c.fail(4, "SPDUNIT", "expected RPM or FREQ");
+    if (sync == "SYNC") {
+      note(
+          fmt::format("RGYRO {}: a synchronous analysis (the speed tied to the frequency) is "
+                      "`rubdyn unbalance` or `rubdyn campbell` here; its speeds are not read",
+                      *set));
+      return {std::nullopt, ""};
+    }
+    if (c.is_integer(7))
+      c.fail(7, "SPEED", "a set of speeds (RSPEED) is not supported: give one speed as a real");
+    const double factor = unit == "RPM" ? 2 * std::numbers::pi / 60 : 2 * std::numbers::pi;
+    const double speed = c.real(7, "SPEED", 0.0) * factor;
+    if (!(speed >= 0)) c.fail(7, "SPEED", "the speed must be >= 0");
+    // The model's speed is its reference rotor's: REFROTR's divided by its ratio.
+    if (on->speed_ratio < 0 && speed > 0)
+      c.fail(3, "REFROTR",
+             fmt::format("rotor {} turns against the reference rotor (the lowest ROTORID): give "
+                         "the speed of a rotor that turns with it",
+                         reference));
+    return {speed / on->speed_ratio, fmt::format("RGYRO {} (rotor {} at {:g} {})", *set, reference,
+                                                 c.real(7, "SPEED", 0.0), unit)};
+  }
+
   // A modal transient's modes (PARAM LMODES, else the ND of the EIGRL or EIGR that METHOD
   // selects) and damping (the TABDMP1 that SDAMP selects); the TABDMP1s nothing selects are
   // noted as not used.
@@ -2216,6 +2270,7 @@ class Importer {
   std::optional<int> lmodes_;                 // PARAM LMODES: a modal transient's modes
   std::optional<DeckTable> reference_speed_;  // the reference rotor's RSPINT (rad/s vs s)
   std::string reference_speed_from_;
+  std::vector<Spool> spools_;                  // the rotors, for RGYRO's reference rotor
   std::map<int, const Card*> damping_tables_;  // TABDMP1 by TID
   std::map<int, const Card*> grid_cards_, materials_, properties_, element_ids_, mass_ids_;
   std::map<std::string, std::map<int, const Card*>> time_step_cards_;  // TSTEP, TSTEPNL by id

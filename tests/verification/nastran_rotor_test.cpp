@@ -18,6 +18,7 @@
 #include "rubdyn/analysis/modal_analysis.hpp"
 #include "rubdyn/core/error.hpp"
 #include "rubdyn/io/deck_study.hpp"
+#include "rubdyn/io/model_file.hpp"
 #include "rubdyn/io/model_reader.hpp"
 #include "rubdyn/io/model_writer.hpp"
 #include "rubdyn/io/nastran_export.hpp"
@@ -202,6 +203,71 @@ TEST(DeckRotor, RspintTurnsATransientsRotorsAsItsTablesSay) {
   EXPECT_NE(
       error("ROTORG,1,1,2\nRSPINT,1,1,2,RPM,30\n,.02\n" + tables).find("rotor damping on RSPINT"),
       std::string::npos);
+}
+
+// RGYRO = n selects an asynchronous analysis at a rotor's speed: rotor 2 (at 1/2 of the
+// reference) at 25 revolutions per second makes the reference turn at 3000 rpm, the speed of the
+// deck's modes when the command gives none (ModelFile::speed) and of its transient without
+// RSPINT. What RGYRO holds that rubdyn cannot read is an error at its field.
+TEST(DeckRotor, RgyroGivesTheSpeedOfAnAsynchronousAnalysis) {
+  const auto with_rgyro = [](const std::string& cases, const std::string& rgyro) {
+    std::string deck =
+        disks("ROTORG,1,1,2\nRSPINR,1,1,2,RPM,1.\nROTORG,2,3,4\nRSPINR,2,3,4,RPM,.5\n" + rgyro);
+    deck.insert(deck.find("BEGIN BULK"), cases);
+    return deck;
+  };
+  const std::string rgyro = "RGYRO,14,ASYNC,2,FREQ,,,25.\n";
+  const NastranImport deck =
+      import_nastran_string(with_rgyro("RGYRO = 14\n", rgyro), "rgyro.bdf", UnitSystem::SI);
+  const double reference = 3000 * 2 * std::numbers::pi / 60;
+  ASSERT_TRUE(deck.rotor_speed.has_value());
+  EXPECT_NEAR(*deck.rotor_speed, reference, 1e-12 * reference);
+  // The deck as a file: the linear analyses' speed; at it the first disk whirls as its closed
+  // form at Ω, the second at Ω/2.
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / fmt::format("rgyro_{}.bdf", ::getpid());
+  std::ofstream(path) << with_rgyro("RGYRO = 14\n", rgyro);
+  const ModelFile file = read_model_or_deck(path.string(), UnitSystem::SI);
+  std::filesystem::remove(path);
+  ASSERT_TRUE(file.speed.has_value());
+  EXPECT_NEAR(*file.speed, reference, 1e-12 * reference);
+  const std::vector<double> f = frequencies(file.model, *file.speed);
+  for (const int sense : {1, -1}) {
+    EXPECT_TRUE(has(f, tilt(0.2, reference, sense))) << sense;
+    EXPECT_TRUE(has(f, tilt(0.3, reference / 2, sense))) << sense;
+  }
+  // A transient of the deck turns at it throughout.
+  std::string transient = with_rgyro("RGYRO = 14\nTSTEP = 5\n", rgyro + "TSTEP,5,10,1.-3,1\n");
+  transient.replace(0, 7, "SOL 109");
+  const Study s =
+      deck_study(import_nastran_string(transient, "rgyro.bdf", UnitSystem::SI), "rgyro.bdf");
+  EXPECT_NEAR(s.speed.speed(0.0), reference, 1e-12 * reference);
+  EXPECT_NEAR(s.speed.speed(0.01), reference, 1e-12 * reference);
+
+  // A synchronous RGYRO is noted, not read; an unselected one too.
+  const NastranImport sync = import_nastran_string(
+      with_rgyro("RGYRO = 14\n", "RGYRO,14,SYNC,1,RPM,0.,3000.\n"), "s.bdf", UnitSystem::SI);
+  EXPECT_FALSE(sync.rotor_speed.has_value());
+  const NastranImport unselected =
+      import_nastran_string(with_rgyro("", rgyro), "u.bdf", UnitSystem::SI);
+  EXPECT_FALSE(unselected.rotor_speed.has_value());
+  EXPECT_TRUE(std::any_of(unselected.notes.begin(), unselected.notes.end(), [](const auto& n) {
+    return n.find("RGYRO 14: not selected by RGYRO = n") != std::string::npos;
+  }));
+  const auto error = [&](const std::string& cases, const std::string& card) {
+    try {
+      import_nastran_string(with_rgyro(cases, card), "e.bdf", UnitSystem::SI);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error("RGYRO = 15\n", rgyro).find("there is no RGYRO 15"), std::string::npos);
+  EXPECT_NE(error("RGYRO = 14\n", "RGYRO,14,ASYNC,7,RPM,,,3000.\n").find("there is no rotor 7"),
+            std::string::npos);
+  EXPECT_NE(error("RGYRO = 14\n", "RGYRO,14,ASYNC,1,RPM,,,20\n").find("RSPEED"), std::string::npos);
+  EXPECT_NE(error("RGYRO = 14\n", "RGYRO,14,BOTH,1,RPM,,,3000.\n").find("SYNC or ASYNC"),
+            std::string::npos);
 }
 
 // Two disks on a CBAR shaft along z, clamped at one end (lumped mass: NASTRAN's, no torsional

@@ -27,6 +27,9 @@ struct ModelFile {
   /// leave them out (the notes say so).
   std::vector<DeckDynamicLoad> dynamic_loads = {};
   std::optional<std::string> solution = {};  ///< a deck's SOL as written
+  /// A deck's speed (rad/s of its reference rotor) from the asynchronous RGYRO its case control
+  /// selects: `rubdyn modes`'s speed when the command gives none.
+  std::optional<double> speed = {};
 };
 
 /// Reads `path`. A deck (.bdf, .dat, .nas, .blk) needs `deck_units`, the unit system its numbers

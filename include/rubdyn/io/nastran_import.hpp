@@ -107,6 +107,10 @@ struct NastranImport {
   /// RSPINT, for a transient; none: the command's speed.
   std::optional<DeckTable> reference_speed = {};
   std::string reference_speed_from = {};  ///< "RSPINT 1"
+  /// The reference rotor's speed (rad/s) of the asynchronous RGYRO that RGYRO = n selects: a
+  /// transient's without RSPINT, and `rubdyn modes`'s when the command gives none.
+  std::optional<double> rotor_speed = {};
+  std::string rotor_speed_from = {};  ///< "RGYRO 14 (rotor 2 at 3000 RPM)"
 };
 
 /// True if `path` ends in .bdf, .dat, .nas or .blk (any case): a deck, not a TOML model.
