@@ -39,15 +39,16 @@ TEST(BeamLibrary, AHollowCirclesShearFactorReachesCowpersLimits) {
 
 // Saint-Venant's torsion constant of a b × h rectangle (b ≥ h), from Timoshenko and Goodier's
 // Theory of Elasticity: J = (b h³/3) (1 − (192/π⁵)(h/b) Σ_{n odd} tanh(nπb/(2h))/n⁵). Roark's
-// fit the library uses is within 0.2 % of it at every aspect ratio.
+// fit the library uses is within 0.5 % of it at every aspect ratio (0.49 % at its worst, b/h =
+// 1.145; 0.18 % for a square, under 0.01 % beyond b/h = 5).
 TEST(BeamLibrary, ARectanglesTorsionConstantIsSaintVenants) {
-  for (const double aspect : {1.0, 1.5, 2.0, 3.0, 5.0, 10.0, 50.0}) {
+  for (const double aspect : {1.0, 1.145, 1.5, 2.0, 3.0, 5.0, 10.0, 50.0}) {
     const double h = 0.01, b = aspect * h;
     double series = 0.0;
     for (int n = 1; n < 200; n += 2) series += std::tanh(n * kPi * b / (2 * h)) / std::pow(n, 5);
     const double exact = b * std::pow(h, 3) / 3 * (1 - 192 / std::pow(kPi, 5) * (h / b) * series);
     for (const std::vector<double>& dims : {std::vector<double>{b, h}, std::vector<double>{h, b}})
-      EXPECT_NEAR(bulk::library_section("BAR", dims, 0.3).torsion_constant / exact, 1.0, 2e-3)
+      EXPECT_NEAR(bulk::library_section("BAR", dims, 0.3).torsion_constant / exact, 1.0, 5e-3)
           << aspect;
   }
 }

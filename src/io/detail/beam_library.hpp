@@ -26,7 +26,7 @@ std::size_t library_dimension_count(const std::string& type);
 ///   with m the ratio of the radii.
 /// - BAR: DIM1 the width along the element's z, DIM2 the height along its y: I1 = DIM1 DIM2³/12
 ///   (plane 1 bends along y), I2 = DIM2 DIM1³/12, J = b h³ (1/3 − 0.21 (h/b)(1 − h⁴/(12 b⁴)))
-///   with b ≥ h (Roark's fit to Saint-Venant's rectangle, within 0.2 %), K = 5/6 both planes.
+///   with b ≥ h (Roark's fit to Saint-Venant's rectangle, within 0.5 %), K = 5/6 both planes.
 /// Nonstructural mass is the card's, not set here.
 BeamSection library_section(const std::string& type, std::span<const double> dims, double poisson);
 
