@@ -191,6 +191,10 @@ TransientResult run_modal_transient(const RotorModel& model, const RotorTransien
     throw ModelError("a modal transient starts at rest (no initial state, no static start)");
   if (settings.reduced_modes > 0)
     throw ModelError("a modal transient is already modal: not with reduced_modes");
+  if (settings.displacement_limit > 0)
+    throw ModelError(
+        "a modal transient is linear and does not watch a displacement limit: leave out "
+        "displacement_limit");
   const double step = settings.control.time_step;
   if (!(step > 0)) throw ModelError("a modal transient needs a fixed time step > 0");
   const auto steps = static_cast<Index>(std::llround(settings.duration / step));

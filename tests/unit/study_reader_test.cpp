@@ -593,10 +593,18 @@ TEST(StudyReader, AModalTransientTakesItsModesAndDamping) {
             "transient.modal_damping"},
            {"modal_modes = 2\nmodal_damping = -0.1", "transient.modal_damping"}})
     EXPECT_EQ(expect_error(kModel + replace(kRest, hht, keys)).key(), key) << keys;
-  // The rotor spins down from 6000 rpm: its gyroscopic terms couple the modes, and the run says
-  // so.
+  // kRest's displacement limit is not watched by a linear modal run; without it, the rotor
+  // spins down from 6000 rpm: its gyroscopic terms couple the modes. The run says each.
   try {
     run(constant);
+    ADD_FAILURE() << "a modal run took a displacement limit";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("displacement limit"), std::string::npos) << e.what();
+  }
+  Study turning = constant;
+  turning.transient.displacement_limit = 0;
+  try {
+    run(turning);
     ADD_FAILURE() << "a turning rotor ran as a modal transient";
   } catch (const ModelError& e) {
     EXPECT_NE(std::string(e.what()).find("the rotor turns"), std::string::npos) << e.what();
