@@ -1,7 +1,8 @@
 // A NASTRAN deck's own analysis: what its SOL is in rubdyn, and a transient deck (SOL 109, 112,
-// 129, 400) as a study — its model, gap elements (CGAP), initial conditions (TIC, IC) and time
-// steps (TSTEP, TSTEPNL, its subcases in turn), so that `rubdyn run DECK` runs what NASTRAN would.
-// docs/nastran.md §6 lists the mapping.
+// 129, 400, NASTRAN-95's 9 and 12) as a study — its model, gap elements (CGAP), initial
+// conditions (TIC, IC), time steps (TSTEP, TSTEPNL, its subcases in turn), rotor speed (RSPINT,
+// else RGYRO) and, for a modal transient (112, 12), its modes and modal damping (LMODES or ND,
+// SDAMP), so that `rubdyn run DECK` runs what NASTRAN would. docs/nastran.md §6 lists the mapping.
 #pragma once
 
 #include <optional>
