@@ -143,12 +143,15 @@ ModalTransientResult integrate_modal_transient(const SecondOrderSystem& system,
     return Vector(modes.shapes.transpose() * force);
   };
   Vector eta = Vector::Zero(n), eta_dot = Vector::Zero(n), p = modal_load(0.0);
+  // Rows for t = 0, every record_every-th step and the last, filled in turn and trimmed at the
+  // end: one allocation, not a copy of the history at each record.
+  const Index capacity = steps / record_every + 2;
+  r.coordinates.resize(capacity, n);
+  r.velocities.resize(capacity, n);
+  r.accelerations.resize(capacity, n);
   const auto record = [&](double t) {
+    const auto row = static_cast<Index>(r.time.size());
     r.time.push_back(t);
-    const Index row = static_cast<Index>(r.time.size()) - 1;
-    r.coordinates.conservativeResize(row + 1, n);
-    r.velocities.conservativeResize(row + 1, n);
-    r.accelerations.conservativeResize(row + 1, n);
     r.coordinates.row(row) = eta.transpose();
     r.velocities.row(row) = eta_dot.transpose();
     for (Index j = 0; j < n; ++j)
@@ -179,6 +182,10 @@ ModalTransientResult integrate_modal_transient(const SecondOrderSystem& system,
       break;
     }
   }
+  const auto rows = static_cast<Index>(r.time.size());
+  r.coordinates.conservativeResize(rows, n);
+  r.velocities.conservativeResize(rows, n);
+  r.accelerations.conservativeResize(rows, n);
   return r;
 }
 

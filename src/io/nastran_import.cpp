@@ -2202,8 +2202,14 @@ class Importer {
       m.modes = *lmodes_;
       m.modes_from = "PARAM LMODES";
     } else if (const std::optional<int> method = selected_set("METHOD")) {
+      const Card* first = nullptr;  // two cards of the set would leave its count a guess
       for (const Card& c : deck_.cards) {
         if ((c.name() != "EIGRL" && c.name() != "EIGR") || c.integer(1, "SID") != *method) continue;
+        if (first)
+          c.fail(1, "SID",
+                 fmt::format("eigenvalue method {} is defined twice (first at {}:{})", *method,
+                             first->where().file, first->where().line));
+        first = &c;
         const std::size_t nd = c.name() == "EIGRL" ? 4 : 6;
         if (c.blank(nd)) continue;
         m.modes = c.integer(nd, "ND");

@@ -103,6 +103,9 @@ TEST(DeckStudies, AModalTransientDeckTakesItsModesAndDampingFromTheDeck) {
   }));
 
   EXPECT_NE(error(modal("", "")).find("it needs its mode count"), std::string::npos);
+  EXPECT_NE(
+      error(modal("METHOD = 4", "EIGR,4,LAN,,,,3\n")).find("eigenvalue method 4 is defined twice"),
+      std::string::npos);
   EXPECT_NE(error(modal("METHOD = 4\nSDAMP = 8", "")).find("there is no TABDMP1 8"),
             std::string::npos);
   EXPECT_NE(error(modal("METHOD = 4\nSDAMP = 9", "TABDMP1,9,LOG\n,0.,.02,ENDT\n"))
